@@ -1,0 +1,22 @@
+add_library(PrecisionDVRBase
+  FixedPointQuantizer.cxx
+  ImageFidelity.cxx
+  MpfrArithmetic.cxx
+  MpfrRayIntegrator.cxx
+  NumberFormat.cxx
+  RayCastRenderer.cxx
+  RayGeometry.cxx
+  TransferFunction.cxx)
+add_library(PrecisionDVR::Base ALIAS PrecisionDVRBase)
+target_include_directories(PrecisionDVRBase PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/PrecisionDVR>")
+target_compile_options(PrecisionDVRBase PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})
+find_package(Threads REQUIRED)
+target_link_libraries(PrecisionDVRBase PUBLIC PkgConfig::MPFR PkgConfig::GMP Threads::Threads)
+set_target_properties(PrecisionDVRBase PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# Exported with the VTK modules that link it.
+install(TARGETS PrecisionDVRBase EXPORT PrecisionDVR
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,122 @@
+// Rounded arithmetic on MPFR numbers: every operation is one correctly rounded
+// (round-to-nearest-even) MPFR call at the destination's precision, followed by
+// gradual underflow when the format asks for subnormals. This is the ground
+// truth every faster back-end must reproduce bit for bit.
+#pragma once
+
+#include "NumberFormat.h"
+
+#include <mpfr.h>
+
+namespace pdvr
+{
+
+// Sets MPFR's exponent range for the calling thread and restores it on exit.
+// MPFR keeps emin/emax per thread, so every worker thread needs its own scope,
+// opened before any number it uses is created.
+class MpfrExponentScope
+{
+public:
+  explicit MpfrExponentScope(const NumberFormat& f);
+  ~MpfrExponentScope();
+  MpfrExponentScope(const MpfrExponentScope&) = delete;
+  MpfrExponentScope& operator=(const MpfrExponentScope&) = delete;
+
+private:
+  mpfr_exp_t SavedEMin;
+  mpfr_exp_t SavedEMax;
+};
+
+// An MPFR number that owns its storage (cleared on every path, RAII).
+class MpfrReal
+{
+public:
+  explicit MpfrReal(int precision = 53) { mpfr_init2(V, precision); }
+  ~MpfrReal() { mpfr_clear(V); }
+  MpfrReal(const MpfrReal&) = delete;
+  MpfrReal& operator=(const MpfrReal&) = delete;
+  MpfrReal(MpfrReal&& o) noexcept
+  {
+    mpfr_init2(V, mpfr_get_prec(o.V));
+    mpfr_swap(V, o.V);
+  }
+
+  void SetPrecision(int p) { mpfr_set_prec(V, p); }
+  int Precision() const { return static_cast<int>(mpfr_get_prec(V)); }
+  double ToDouble() const { return mpfr_get_d(V, MPFR_RNDN); }
+
+  mpfr_ptr get() { return V; }
+  mpfr_srcptr get() const { return V; }
+
+private:
+  mpfr_t V;
+};
+
+// Applies the format's rounding rules after each MPFR call.
+class Rounding
+{
+public:
+  explicit Rounding(bool subnormals)
+    : Subnormals(subnormals)
+  {
+  }
+
+  // r = RN(a + b) etc.; r's precision is the stage's precision.
+  void Add(MpfrReal& r, const MpfrReal& a, const MpfrReal& b) const
+  {
+    this->Fix(r, mpfr_add(r.get(), a.get(), b.get(), MPFR_RNDN));
+  }
+  void Sub(MpfrReal& r, const MpfrReal& a, const MpfrReal& b) const
+  {
+    this->Fix(r, mpfr_sub(r.get(), a.get(), b.get(), MPFR_RNDN));
+  }
+  void Mul(MpfrReal& r, const MpfrReal& a, const MpfrReal& b) const
+  {
+    this->Fix(r, mpfr_mul(r.get(), a.get(), b.get(), MPFR_RNDN));
+  }
+  void Div(MpfrReal& r, const MpfrReal& a, const MpfrReal& b) const
+  {
+    this->Fix(r, mpfr_div(r.get(), a.get(), b.get(), MPFR_RNDN));
+  }
+  void Pow(MpfrReal& r, const MpfrReal& a, const MpfrReal& b) const
+  {
+    this->Fix(r, mpfr_pow(r.get(), a.get(), b.get(), MPFR_RNDN));
+  }
+  // r = RN(1 - a): the operation behind the paper's flat 0 dB region.
+  void OneMinus(MpfrReal& r, const MpfrReal& a) const
+  {
+    this->Fix(r, mpfr_ui_sub(r.get(), 1, a.get(), MPFR_RNDN));
+  }
+  // r = RN(a - i) for an integer i (the fractional part in interpolation).
+  void SubInt(MpfrReal& r, const MpfrReal& a, long i) const
+  {
+    this->Fix(r, mpfr_sub_si(r.get(), a.get(), i, MPFR_RNDN));
+  }
+  // Conversions into r's precision (the rounding at stage boundaries).
+  void Set(MpfrReal& r, const MpfrReal& a) const
+  {
+    this->Fix(r, mpfr_set(r.get(), a.get(), MPFR_RNDN));
+  }
+  void SetDouble(MpfrReal& r, double d) const
+  {
+    this->Fix(r, mpfr_set_d(r.get(), d, MPFR_RNDN));
+  }
+  // r = RN(n / d) of two doubles, one rounding.
+  void DivDoubles(MpfrReal& r, double n, double d) const;
+
+private:
+  void Fix(MpfrReal& r, int ternary) const
+  {
+    if (this->Subnormals)
+    {
+      mpfr_subnormalize(r.get(), ternary, MPFR_RNDN);
+    }
+  }
+
+  bool Subnormals;
+};
+
+// Rounds a double to the given format through MPFR (for tests and docs).
+double RoundToFormat(double x, const NumberFormat& f);
+
+} // namespace pdvr

@@ -1,0 +1,62 @@
+// NumberFormat: the floating-point system F(p, emin, emax) one pipeline stage
+// computes in, and the per-stage table the ray caster is configured with.
+// VTK-free so the numerics can be tested on their own.
+#pragma once
+
+#include <array>
+#include <string>
+
+namespace pdvr
+{
+
+// Exponents follow MPFR's convention: a number is m * 2^e with m in [0.5, 1),
+// so MPFR's exponent of a value is its IEEE exponent + 1.
+struct NumberFormat
+{
+  int Precision = 53;      // significand bits, the leading one included
+  long EMin = -1000;       // the paper's default range (MPFR convention)
+  long EMax = 1000;
+  bool Subnormals = false; // gradual underflow via mpfr_subnormalize
+
+  bool operator==(const NumberFormat& o) const
+  {
+    return Precision == o.Precision && EMin == o.EMin && EMax == o.EMax &&
+      Subnormals == o.Subnormals;
+  }
+  bool operator!=(const NumberFormat& o) const { return !(*this == o); }
+};
+
+// Bounds enforced everywhere a precision can be given.
+constexpr int MinPrecision = 2;
+constexpr int MaxPrecision = 4096;
+
+// The five stages the paper rounds (Sec. 3): each may run at its own format.
+enum class Stage : int
+{
+  Position = 0,
+  Interpolation = 1,
+  Classification = 2,
+  Correction = 3,
+  Compositing = 4
+};
+constexpr int NumberOfStages = 5;
+const char* StageName(Stage s);
+
+struct StageFormats
+{
+  std::array<NumberFormat, NumberOfStages> Formats;
+
+  const NumberFormat& operator[](Stage s) const { return Formats[static_cast<int>(s)]; }
+  NumberFormat& operator[](Stage s) { return Formats[static_cast<int>(s)]; }
+
+  // Every stage at the same format.
+  static StageFormats Uniform(const NumberFormat& f);
+};
+
+// Returns an empty string when valid, else a message naming the bad value.
+// The exponent range is one per pipeline (MPFR's emin/emax are per thread),
+// so all stages must agree on it.
+std::string Validate(const NumberFormat& f);
+std::string Validate(const StageFormats& f);
+
+} // namespace pdvr

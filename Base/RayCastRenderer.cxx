@@ -1,0 +1,133 @@
+#include "RayCastRenderer.h"
+
+#include "MpfrArithmetic.h"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <sstream>
+#include <thread>
+#include <vector>
+
+namespace pdvr
+{
+
+std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* stats)
+{
+  RenderStatistics local;
+  RenderStatistics& st = stats ? *stats : local;
+  st = RenderStatistics();
+  if (!job.Rays || !job.Functions || !rgba)
+  {
+    return "render job is incomplete (rays, transfer functions or output missing)";
+  }
+  if (!job.Rays->Error().empty())
+  {
+    return job.Rays->Error();
+  }
+  std::string err = Validate(job.Settings.Formats);
+  if (err.empty())
+  {
+    err = Validate(*job.Functions);
+  }
+  if (!err.empty())
+  {
+    return err;
+  }
+  if (!job.Volume.Values)
+  {
+    return "volume has no values";
+  }
+  if (!(job.Settings.CorrectionNumerator > 0.0) || !(job.Settings.CorrectionDenominator > 0.0))
+  {
+    return "opacity-correction distances must be positive";
+  }
+  const size_t pixels = static_cast<size_t>(job.Width) * static_cast<size_t>(job.Height);
+  std::fill(rgba, rgba + 4 * pixels, 0.0);
+
+  int threads = job.Threads > 0 ? job.Threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, std::min(threads, job.Height));
+  st.Threads = threads;
+
+  std::atomic<int> nextRow(0);
+  std::atomic<int> rowsDone(0);
+  std::atomic<bool> stop(false);
+  std::atomic<long long> samples(0), hits(0);
+  std::mutex errorMutex;
+  std::string rayError;
+
+  // Each thread sets MPFR's exponent range (per thread in MPFR) before it
+  // creates any number, and owns its integrator.
+  auto work = [&](bool caller) {
+    MpfrExponentScope scope(job.Settings.Formats[Stage::Position]);
+    MpfrRayIntegrator integrator(job.Volume, *job.Functions, job.Settings);
+    long long myHits = 0;
+    while (!stop.load(std::memory_order_relaxed))
+    {
+      const int j = nextRow.fetch_add(1);
+      if (j >= job.Height)
+      {
+        break;
+      }
+      for (int i = 0; i < job.Width; ++i)
+      {
+        const RaySetup ray = job.Rays->Ray(i, j);
+        if (ray.Samples < 0)
+        {
+          std::lock_guard<std::mutex> lock(errorMutex);
+          std::ostringstream msg;
+          msg << "ray through pixel (" << i << ", " << j << ") needs more than "
+              << MaxSamplesPerRay << " samples: move the camera closer or lower s";
+          rayError = msg.str();
+          stop = true;
+          break;
+        }
+        if (ray.Samples > 0)
+        {
+          ++myHits;
+          integrator.Integrate(ray, rgba + 4 * (static_cast<size_t>(j) * job.Width + i));
+        }
+      }
+      const int done = rowsDone.fetch_add(1) + 1;
+      if (caller)
+      {
+        if (job.AbortCheck && job.AbortCheck())
+        {
+          stop = true;
+        }
+        if (job.Progress)
+        {
+          job.Progress(static_cast<double>(done) / job.Height);
+        }
+      }
+    }
+    samples += integrator.SamplesTaken();
+    hits += myHits;
+  };
+
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+  {
+    pool.emplace_back(work, false);
+  }
+  work(true);
+  for (auto& t : pool)
+  {
+    t.join();
+  }
+  const auto t1 = std::chrono::steady_clock::now();
+  st.Seconds = std::chrono::duration<double>(t1 - t0).count();
+  st.Samples = samples;
+  st.RaysHit = hits;
+  if (!rayError.empty())
+  {
+    std::fill(rgba, rgba + 4 * pixels, 0.0);
+    return rayError;
+  }
+  st.Aborted = stop.load() && rowsDone.load() < job.Height;
+  return std::string();
+}
+
+} // namespace pdvr

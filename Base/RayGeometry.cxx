@@ -1,0 +1,204 @@
+#include "RayGeometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace pdvr
+{
+namespace
+{
+void Cross(const double a[3], const double b[3], double r[3])
+{
+  r[0] = a[1] * b[2] - a[2] * b[1];
+  r[1] = a[2] * b[0] - a[0] * b[2];
+  r[2] = a[0] * b[1] - a[1] * b[0];
+}
+
+double Normalize(double v[3])
+{
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (n > 0.0)
+  {
+    v[0] = v[0] / n;
+    v[1] = v[1] / n;
+    v[2] = v[2] / n;
+  }
+  return n;
+}
+
+bool AllFinite(const double* v, int n)
+{
+  for (int i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(v[i]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+RayGenerator::RayGenerator(
+  const CameraModel& camera, const GridGeometry& grid, int width, int height)
+  : Camera(camera)
+  , Grid(grid)
+  , Width(width)
+  , Height(height)
+{
+  std::ostringstream msg;
+  if (width < 1 || height < 1)
+  {
+    msg << "image size " << width << "x" << height << " must be at least 1x1";
+  }
+  else if (!(grid.StepWorld > 0.0) || !std::isfinite(grid.StepWorld))
+  {
+    msg << "sample step " << grid.StepWorld << " must be a positive finite distance";
+  }
+  else if (!AllFinite(camera.Position, 3) || !AllFinite(camera.FocalPoint, 3) ||
+    !AllFinite(camera.ViewUp, 3) || !AllFinite(&grid.WorldToIndex[0][0], 12))
+  {
+    msg << "camera or volume geometry is not finite";
+  }
+  for (int k = 0; k < 3 && msg.str().empty(); ++k)
+  {
+    if (grid.Dimensions[k] < 1)
+    {
+      msg << "volume dimensions " << grid.Dimensions[0] << "x" << grid.Dimensions[1] << "x"
+          << grid.Dimensions[2] << " must be at least 1 along every axis";
+    }
+  }
+  if (msg.str().empty())
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Forward[k] = camera.FocalPoint[k] - camera.Position[k];
+      this->Up[k] = camera.ViewUp[k];
+    }
+    if (Normalize(this->Forward) == 0.0)
+    {
+      msg << "camera position equals its focal point";
+    }
+    else
+    {
+      Cross(this->Forward, this->Up, this->Right);
+      if (Normalize(this->Right) == 0.0)
+      {
+        msg << "camera view-up is parallel to the view direction";
+      }
+      else
+      {
+        Cross(this->Right, this->Forward, this->Up);
+      }
+    }
+  }
+  if (msg.str().empty())
+  {
+    if (camera.Parallel)
+    {
+      if (!(camera.ParallelScale > 0.0))
+      {
+        msg << "parallel scale " << camera.ParallelScale << " must be positive";
+      }
+      this->TanHalfAngle = 0.0;
+    }
+    else
+    {
+      if (!(camera.ViewAngleDegrees > 0.0 && camera.ViewAngleDegrees < 180.0))
+      {
+        msg << "view angle " << camera.ViewAngleDegrees << " must be in (0, 180) degrees";
+      }
+      this->TanHalfAngle = std::tan(camera.ViewAngleDegrees * (3.14159265358979323846 / 360.0));
+    }
+  }
+  // Index-space box: the points [0, n-1]; an axis with one point gets a slab of
+  // one voxel, [-0.5, 0.5], so that flat volumes are visible from the side.
+  for (int k = 0; k < 3; ++k)
+  {
+    const int n = std::max(grid.Dimensions[k], 1);
+    this->Lo[k] = n == 1 ? -0.5 : 0.0;
+    this->Hi[k] = n == 1 ? 0.5 : static_cast<double>(n - 1);
+  }
+  this->ErrorMessage = msg.str();
+}
+
+RaySetup RayGenerator::Ray(int i, int j) const
+{
+  RaySetup ray;
+  if (!this->ErrorMessage.empty())
+  {
+    return ray;
+  }
+  // Pixel centre in normalized device coordinates, [-1, 1].
+  const double ndcX = (2.0 * i + 1.0) / this->Width - 1.0;
+  const double ndcY = (2.0 * j + 1.0) / this->Height - 1.0;
+  const double aspect = static_cast<double>(this->Width) / this->Height;
+
+  double origin[3], dir[3];
+  if (this->Camera.Parallel)
+  {
+    const double sx = ndcX * aspect * this->Camera.ParallelScale;
+    const double sy = ndcY * this->Camera.ParallelScale;
+    for (int k = 0; k < 3; ++k)
+    {
+      origin[k] = this->Camera.Position[k] + sx * this->Right[k] + sy * this->Up[k];
+      dir[k] = this->Forward[k];
+    }
+  }
+  else
+  {
+    const double sx = ndcX * aspect * this->TanHalfAngle;
+    const double sy = ndcY * this->TanHalfAngle;
+    for (int k = 0; k < 3; ++k)
+    {
+      origin[k] = this->Camera.Position[k];
+      dir[k] = this->Forward[k] + sx * this->Right[k] + sy * this->Up[k];
+    }
+    Normalize(dir);
+  }
+
+  // World -> index space; t stays in world units along the unit direction.
+  double o[3], d[3];
+  const auto& m = this->Grid.WorldToIndex;
+  for (int r = 0; r < 3; ++r)
+  {
+    o[r] = m[r][0] * origin[0] + m[r][1] * origin[1] + m[r][2] * origin[2] + m[r][3];
+    d[r] = m[r][0] * dir[0] + m[r][1] * dir[1] + m[r][2] * dir[2];
+  }
+
+  // Slab clipping; samples start at or in front of the camera (t >= 0).
+  double tNear = 0.0;
+  double tFar = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+  {
+    if (d[k] == 0.0)
+    {
+      if (o[k] < this->Lo[k] || o[k] > this->Hi[k])
+      {
+        return ray;
+      }
+      continue;
+    }
+    const double t1 = (this->Lo[k] - o[k]) / d[k];
+    const double t2 = (this->Hi[k] - o[k]) / d[k];
+    tNear = std::max(tNear, std::min(t1, t2));
+    tFar = std::min(tFar, std::max(t1, t2));
+  }
+  if (!(tFar >= tNear))
+  {
+    return ray;
+  }
+  const double h = this->Grid.StepWorld;
+  const double count = std::floor((tFar - tNear) / h) + 1.0;
+  ray.Samples = count > static_cast<double>(MaxSamplesPerRay) ? -1 : static_cast<long long>(count);
+  for (int k = 0; k < 3; ++k)
+  {
+    ray.Entry[k] = o[k] + tNear * d[k];
+    ray.Step[k] = h * d[k];
+  }
+  return ray;
+}
+
+} // namespace pdvr

@@ -1,0 +1,63 @@
+// Ray setup in binary64: one ray per pixel centre, clipped to the volume's
+// index-space box. The setup is the same for every precision p, so rounding
+// starts at the sample positions (the first stage the paper rounds).
+#pragma once
+
+#include <string>
+
+namespace pdvr
+{
+
+struct CameraModel
+{
+  double Position[3] = { 0, 0, 1 };
+  double FocalPoint[3] = { 0, 0, 0 };
+  double ViewUp[3] = { 0, 1, 0 };
+  double ViewAngleDegrees = 30.0; // vertical full angle, as vtkCamera
+  bool Parallel = false;
+  double ParallelScale = 1.0; // half the view height in world units, as vtkCamera
+};
+
+struct GridGeometry
+{
+  int Dimensions[3] = { 0, 0, 0 };
+  // Affine map world -> index relative to the extent start:
+  // idx_r = sum_c M[r][c] * x_c + M[r][3].
+  double WorldToIndex[3][4] = { { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 } };
+  // Sample spacing along the ray in world units (voxel size / s).
+  double StepWorld = 0.5;
+};
+
+struct RaySetup
+{
+  double Entry[3] = { 0, 0, 0 }; // index-space position of sample 0
+  double Step[3] = { 0, 0, 0 };  // index-space increment between samples
+  long long Samples = 0;         // 0: the ray misses the volume
+};
+
+// The largest number of samples one ray may take (guards against a camera
+// placed absurdly far away or s set absurdly high).
+constexpr long long MaxSamplesPerRay = 100000000LL;
+
+class RayGenerator
+{
+public:
+  RayGenerator(const CameraModel& camera, const GridGeometry& grid, int width, int height);
+
+  // Empty when usable, else the reason (degenerate camera, bad step, ...).
+  const std::string& Error() const { return this->ErrorMessage; }
+
+  // Pixel (i, j): i from the left, j from the bottom (VTK image order).
+  RaySetup Ray(int i, int j) const;
+
+private:
+  CameraModel Camera;
+  GridGeometry Grid;
+  int Width, Height;
+  double Forward[3], Right[3], Up[3];
+  double TanHalfAngle;
+  double Lo[3], Hi[3];
+  std::string ErrorMessage;
+};
+
+} // namespace pdvr

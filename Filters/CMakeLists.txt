@@ -1,0 +1,8 @@
+vtk_module_add_module(PrecisionDVR::Filters
+  CLASSES
+    vtkFixedPointQuantizer
+    vtkImageFidelity
+    vtkMarschnerLobbSource
+    vtkSheppLoganSource)
+vtk_module_link(PrecisionDVR::Filters PRIVATE PrecisionDVR::Base)
+vtk_module_compile_options(PrecisionDVR::Filters PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})

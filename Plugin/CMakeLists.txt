@@ -1,0 +1,30 @@
+set(precisiondvr_gui_sources)
+set(precisiondvr_gui_interfaces)
+if (PARAVIEW_USE_QT)
+  # Restores for "Precision Volume" what ParaView 5.11 only does for the
+  # stock "Volume" representation (colour array, scalar bar).
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqPrecisionVolumeBehavior
+    STARTUP onStartup
+    SHUTDOWN onShutdown
+    INTERFACES autostart_interface
+    SOURCES autostart_sources)
+  list(APPEND precisiondvr_gui_interfaces ${autostart_interface})
+  list(APPEND precisiondvr_gui_sources
+    ${autostart_sources}
+    pqPrecisionVolumeBehavior.cxx
+    pqPrecisionVolumeBehavior.h)
+endif ()
+
+paraview_add_plugin(PrecisionDVR
+  VERSION "${PROJECT_VERSION}"
+  MODULES PrecisionDVR::Filters PrecisionDVR::Rendering PrecisionDVR::Representations
+  SERVER_MANAGER_XML PrecisionDVRSources.xml PrecisionDVRRepresentations.xml
+  UI_INTERFACES ${precisiondvr_gui_interfaces}
+  SOURCES ${precisiondvr_gui_sources}
+  XML_DOCUMENTATION OFF)
+
+if (PARAVIEW_USE_QT)
+  target_link_libraries(PrecisionDVR PRIVATE
+    ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews)
+endif ()

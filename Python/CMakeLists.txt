@@ -1,0 +1,22 @@
+# The pure-Python part of the package (CLI, data catalogue, transfer
+# functions) is copied next to the wrapped modules in the build tree, so
+# PYTHONPATH=<build>/python is all a script needs.
+file(GLOB precisiondvr_python_sources CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/precisiondvr/*.py")
+set(precisiondvr_python_outputs)
+foreach (src IN LISTS precisiondvr_python_sources)
+  get_filename_component(name "${src}" NAME)
+  set(dst "${PRECISIONDVR_PYTHON_DIR}/precisiondvr/${name}")
+  add_custom_command(OUTPUT "${dst}"
+    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${src}" "${dst}"
+    DEPENDS "${src}")
+  list(APPEND precisiondvr_python_outputs "${dst}")
+endforeach ()
+add_custom_target(precisiondvr_python ALL DEPENDS ${precisiondvr_python_outputs})
+
+# Where the package finds the build's plugin and data presets.
+file(GENERATE OUTPUT "${PRECISIONDVR_PYTHON_DIR}/precisiondvr/_build_paths.py" CONTENT
+"PLUGIN = r'$<TARGET_FILE:PrecisionDVR>'
+SOURCE_DIR = r'${CMAKE_SOURCE_DIR}'
+VERSION = '${PROJECT_VERSION}'
+")

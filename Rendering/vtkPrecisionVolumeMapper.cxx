@@ -1,0 +1,543 @@
+#include "vtkPrecisionVolumeMapper.h"
+
+#include "FixedPointQuantizer.h"
+#include "vtkFixedPointQuantizer.h"
+#include "RayCastRenderer.h"
+
+#include "vtkCamera.h"
+#include "vtkColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkImageData.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRayCastImageDisplayHelper.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkPrecisionVolumeMapper);
+
+struct vtkPrecisionVolumeMapper::Internals
+{
+  // Voxel values in data units after quantization, x fastest.
+  std::vector<double> Values;
+  int Dimensions[3] = { 0, 0, 0 };
+  int DataBits = 0;
+  vtkMTimeType PreparedInput = 0;
+  vtkMTimeType PreparedScalars = 0;
+  int PreparedQuantization = -1;
+  std::string PreparedArray;
+  bool Prepared = false;
+
+  vtkNew<vtkImageData> Output;
+  // What the displayed image was computed from, to redraw without re-casting.
+  std::vector<vtkMTimeType> ImageKey;
+  std::vector<unsigned char> Display;
+  vtkSmartPointer<vtkRayCastImageDisplayHelper> Helper;
+  bool WarnedColourSpace = false;
+};
+
+namespace
+{
+// Opacity: only linear segments (midpoint 0.5, sharpness 0) are ray cast
+// exactly; anything else is reported rather than silently approximated.
+std::string ToPiecewise(vtkPiecewiseFunction* f, const char* what, pdvr::PiecewiseLinear& out)
+{
+  out.X.clear();
+  out.Y.clear();
+  if (!f || f->GetSize() == 0)
+  {
+    return std::string("the volume property has no ") + what + " transfer function nodes";
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[2] != 0.5 || node[3] != 0.0)
+    {
+      std::ostringstream msg;
+      msg << what << " transfer function node " << i << " has midpoint " << node[2]
+          << " and sharpness " << node[3]
+          << ": only linear segments (midpoint 0.5, sharpness 0) are supported";
+      return msg.str();
+    }
+    out.X.push_back(node[0]);
+    out.Y.push_back(node[1]);
+  }
+  return pdvr::Validate(out, what);
+}
+
+bool IsLinearRGB(vtkColorTransferFunction* ctf)
+{
+  if (ctf->GetColorSpace() != VTK_CTF_RGB)
+  {
+    return false;
+  }
+  double node[6];
+  for (int i = 0; i < ctf->GetSize(); ++i)
+  {
+    ctf->GetNodeValue(i, node);
+    if (node[4] != 0.5 || node[5] != 0.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+vtkPrecisionVolumeMapper::vtkPrecisionVolumeMapper()
+  : Internal(new Internals)
+{
+}
+
+vtkPrecisionVolumeMapper::~vtkPrecisionVolumeMapper() = default;
+
+bool vtkPrecisionVolumeMapper::Fail(const std::string& message)
+{
+  this->LastError = message;
+  this->Internal->ImageKey.clear();
+  vtkErrorMacro(<< message);
+  return false;
+}
+
+int vtkPrecisionVolumeMapper::GetDataResolutionBits()
+{
+  return this->PrepareVolume() ? this->Internal->DataBits : 0;
+}
+
+bool vtkPrecisionVolumeMapper::PrepareVolume()
+{
+  Internals& in = *this->Internal;
+  vtkDataSet* data = this->GetInput();
+  vtkImageData* input = vtkImageData::SafeDownCast(data);
+  if (!data)
+  {
+    return this->Fail("no input: connect a vtkImageData");
+  }
+  if (!input)
+  {
+    return this->Fail(std::string("input is a ") + data->GetClassName() +
+      ": the precision ray caster renders vtkImageData only");
+  }
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(
+    input, this->ScalarMode, this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  if (!scalars)
+  {
+    return this->Fail("the input has no point scalars to render (select a point array)");
+  }
+  if (cellFlag)
+  {
+    return this->Fail(std::string("array '") + (scalars->GetName() ? scalars->GetName() : "") +
+      "' is cell data: the ray caster interpolates point scalars only");
+  }
+  if (scalars->GetNumberOfComponents() != 1)
+  {
+    std::ostringstream msg;
+    msg << "array '" << (scalars->GetName() ? scalars->GetName() : "") << "' has "
+        << scalars->GetNumberOfComponents()
+        << " components: only single-component scalars are supported";
+    return this->Fail(msg.str());
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  const vtkIdType n = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
+  if (n <= 0 || scalars->GetNumberOfTuples() != n)
+  {
+    std::ostringstream msg;
+    msg << "the volume is empty or inconsistent: dimensions " << dims[0] << "x" << dims[1] << "x"
+        << dims[2] << " but " << scalars->GetNumberOfTuples() << " scalars";
+    return this->Fail(msg.str());
+  }
+  const int bits = vtkFixedPointQuantizer::ResolutionBits(scalars->GetDataType());
+  if (bits == 0)
+  {
+    return this->Fail(std::string("scalar type ") + scalars->GetDataTypeAsString() +
+      " is not supported");
+  }
+  const std::string arrayName = scalars->GetName() ? scalars->GetName() : "";
+  if (in.Prepared && in.PreparedInput == input->GetMTime() &&
+    in.PreparedScalars == scalars->GetMTime() && in.PreparedQuantization == this->Quantization &&
+    in.PreparedArray == arrayName)
+  {
+    return true;
+  }
+  in.Prepared = false;
+  if (this->Quantization != 0 && this->Quantization > bits)
+  {
+    std::ostringstream msg;
+    msg << "quantization q=" << this->Quantization << " exceeds the data's own resolution: "
+        << scalars->GetDataTypeAsString() << " data resolves " << bits << " bits";
+    return this->Fail(msg.str());
+  }
+  if (this->Quantization == 1)
+  {
+    return this->Fail("quantization q=1 is below the minimum of 2 bits");
+  }
+  in.Values.resize(static_cast<size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    const double v = scalars->GetComponent(i, 0);
+    if (!std::isfinite(v))
+    {
+      int ijk[3] = { static_cast<int>(i % dims[0]), static_cast<int>((i / dims[0]) % dims[1]),
+        static_cast<int>(i / (static_cast<vtkIdType>(dims[0]) * dims[1])) };
+      std::ostringstream msg;
+      msg << "voxel (" << ijk[0] << ", " << ijk[1] << ", " << ijk[2] << ") of array '"
+          << arrayName << "' is " << v << ": non-finite data is rejected";
+      in.Values.clear();
+      return this->Fail(msg.str());
+    }
+    in.Values[static_cast<size_t>(i)] = v;
+  }
+  if (this->Quantization != 0 && this->Quantization < bits)
+  {
+    double range[2];
+    scalars->GetRange(range, 0);
+    const std::string err = pdvr::QuantizeFixedPoint(in.Values.data(), in.Values.size(), range[0],
+      range[1], this->Quantization, bits, in.Values.data());
+    if (!err.empty())
+    {
+      return this->Fail(err);
+    }
+  }
+  std::copy(dims, dims + 3, in.Dimensions);
+  in.DataBits = bits;
+  in.PreparedInput = input->GetMTime();
+  in.PreparedScalars = scalars->GetMTime();
+  in.PreparedQuantization = this->Quantization;
+  in.PreparedArray = arrayName;
+  in.Prepared = true;
+  return true;
+}
+
+bool vtkPrecisionVolumeMapper::ComputeImage(
+  vtkVolume* volume, vtkCamera* camera, int width, int height)
+{
+  return this->RenderInternal(volume, camera, width, height, nullptr);
+}
+
+bool vtkPrecisionVolumeMapper::RenderInternal(
+  vtkVolume* vol, vtkCamera* camera, int width, int height, vtkRenderer* ren)
+{
+  Internals& in = *this->Internal;
+  this->LastError.clear();
+  this->LastAborted = false;
+  vtkImageData* out = in.Output;
+  // Never leave a stale image behind: size and zero it first.
+  out->Initialize();
+  out->SetDimensions(std::max(width, 1), std::max(height, 1), 1);
+  vtkNew<vtkDoubleArray> rgba;
+  rgba->SetName("RGBA");
+  rgba->SetNumberOfComponents(4);
+  rgba->SetNumberOfTuples(static_cast<vtkIdType>(std::max(width, 1)) * std::max(height, 1));
+  rgba->Fill(0.0);
+  out->GetPointData()->SetScalars(rgba);
+
+  if (!vol || !camera || !vol->GetProperty())
+  {
+    return this->Fail("a volume with a property and a camera are required");
+  }
+  if (width < 1 || height < 1)
+  {
+    std::ostringstream msg;
+    msg << "image size " << width << "x" << height << " must be at least 1x1";
+    return this->Fail(msg.str());
+  }
+  if (!(this->SamplesPerVoxel > 0.0) || !std::isfinite(this->SamplesPerVoxel))
+  {
+    std::ostringstream msg;
+    msg << "sampling rate s=" << this->SamplesPerVoxel << " must be a positive number";
+    return this->Fail(msg.str());
+  }
+  if (!this->PrepareVolume())
+  {
+    return false;
+  }
+
+  // Numeric formats per stage.
+  pdvr::NumberFormat base;
+  base.Precision = this->Precision;
+  base.EMin = this->ExponentMin;
+  base.EMax = this->ExponentMax;
+  base.Subnormals = this->Subnormals;
+  pdvr::IntegrationSettings settings;
+  settings.Formats = pdvr::StageFormats::Uniform(base);
+  const int overrides[5] = { this->PositionPrecision, this->InterpolationPrecision,
+    this->ClassificationPrecision, this->CorrectionPrecision, this->CompositingPrecision };
+  for (int k = 0; k < 5; ++k)
+  {
+    if (overrides[k] == 1)
+    {
+      return this->Fail(std::string(pdvr::StageName(static_cast<pdvr::Stage>(k))) +
+        " precision 1 is below the minimum of 2 bits");
+    }
+    if (overrides[k] > 0)
+    {
+      settings.Formats.Formats[k].Precision = overrides[k];
+    }
+  }
+  settings.EarlyTermination = this->EarlyRayTermination;
+
+  // Transfer functions from the property (component 0).
+  vtkVolumeProperty* property = vol->GetProperty();
+  pdvr::TransferFunctions tf;
+  std::string err = ToPiecewise(property->GetScalarOpacity(0), "opacity", tf.Opacity);
+  if (!err.empty())
+  {
+    return this->Fail(err);
+  }
+  if (property->GetColorChannels(0) == 1)
+  {
+    tf.Colour.resize(1);
+    err = ToPiecewise(property->GetGrayTransferFunction(0), "grey", tf.Colour[0]);
+  }
+  else
+  {
+    vtkColorTransferFunction* ctf = property->GetRGBTransferFunction(0);
+    tf.Colour.resize(3);
+    if (!ctf || ctf->GetSize() == 0)
+    {
+      err = "the volume property has no colour transfer function nodes";
+    }
+    else if (IsLinearRGB(ctf))
+    {
+      double node[6];
+      for (int i = 0; i < ctf->GetSize(); ++i)
+      {
+        ctf->GetNodeValue(i, node);
+        for (int c = 0; c < 3; ++c)
+        {
+          tf.Colour[c].X.push_back(node[0]);
+          tf.Colour[c].Y.push_back(node[1 + c]);
+        }
+      }
+    }
+    else
+    {
+      // Lab/diverging/HSV or curved segments are not linear in RGB: resample
+      // in binary64 into 256 linear RGB segments (documented approximation).
+      if (!in.WarnedColourSpace)
+      {
+        vtkWarningMacro("colour transfer function is not linear RGB; it is resampled into "
+                        "256 linear RGB segments before rounding");
+        in.WarnedColourSpace = true;
+      }
+      double range[2];
+      ctf->GetRange(range);
+      const int samples = range[1] > range[0] ? 257 : 1;
+      for (int i = 0; i < samples; ++i)
+      {
+        const double x = samples == 1 ? range[0] : range[0] + (range[1] - range[0]) * i / 256.0;
+        double rgb[3];
+        ctf->GetColor(x, rgb);
+        for (int c = 0; c < 3; ++c)
+        {
+          tf.Colour[c].X.push_back(x);
+          tf.Colour[c].Y.push_back(std::min(1.0, std::max(0.0, rgb[c])));
+        }
+      }
+    }
+    for (int c = 0; c < 3 && err.empty(); ++c)
+    {
+      err = pdvr::Validate(tf.Colour[c], "colour");
+    }
+  }
+  if (!err.empty())
+  {
+    return this->Fail(err);
+  }
+
+  // Geometry: world -> data (inverse actor matrix) -> physical-to-index,
+  // minus the extent start.
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  vtkNew<vtkMatrix4x4> worldToData;
+  vtkMatrix4x4::Invert(vol->GetMatrix(), worldToData);
+  vtkNew<vtkMatrix4x4> worldToIndex;
+  vtkMatrix4x4::Multiply4x4(input->GetPhysicalToIndexMatrix(), worldToData, worldToIndex);
+  int extent[6];
+  input->GetExtent(extent);
+  pdvr::GridGeometry grid;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      grid.WorldToIndex[r][c] = worldToIndex->GetElement(r, c);
+    }
+    grid.WorldToIndex[r][3] -= extent[2 * r];
+    grid.Dimensions[r] = in.Dimensions[r];
+  }
+  const double* spacing = input->GetSpacing();
+  double voxel = std::fabs(spacing[0]);
+  for (int k = 0; k < 3; ++k)
+  {
+    if (in.Dimensions[k] > 1)
+    {
+      voxel = std::min(voxel, std::fabs(spacing[k]));
+    }
+  }
+  if (!(voxel > 0.0) || !std::isfinite(voxel))
+  {
+    std::ostringstream msg;
+    msg << "spacing (" << spacing[0] << ", " << spacing[1] << ", " << spacing[2]
+        << ") must be non-zero and finite";
+    return this->Fail(msg.str());
+  }
+  grid.StepWorld = voxel / this->SamplesPerVoxel;
+  if (this->VoxelOpacityUnitDistance)
+  {
+    settings.CorrectionNumerator = 1.0;
+    settings.CorrectionDenominator = this->SamplesPerVoxel;
+  }
+  else
+  {
+    settings.CorrectionNumerator = grid.StepWorld;
+    settings.CorrectionDenominator = property->GetScalarOpacityUnitDistance(0);
+  }
+
+  pdvr::CameraModel cam;
+  camera->GetPosition(cam.Position);
+  camera->GetFocalPoint(cam.FocalPoint);
+  camera->GetViewUp(cam.ViewUp);
+  cam.ViewAngleDegrees = camera->GetViewAngle();
+  cam.Parallel = camera->GetParallelProjection() != 0;
+  cam.ParallelScale = camera->GetParallelScale();
+  if (camera->GetUseHorizontalViewAngle())
+  {
+    return this->Fail("cameras with a horizontal view angle are not supported");
+  }
+  pdvr::RayGenerator rays(cam, grid, width, height);
+
+  pdvr::RenderJob job;
+  job.Rays = &rays;
+  job.Volume.Values = in.Values.data();
+  std::copy(in.Dimensions, in.Dimensions + 3, job.Volume.Dimensions);
+  job.Functions = &tf;
+  job.Settings = settings;
+  job.Width = width;
+  job.Height = height;
+  job.Threads = this->NumberOfThreads;
+  if (ren && ren->GetRenderWindow())
+  {
+    vtkRenderWindow* win = ren->GetRenderWindow();
+    job.AbortCheck = [win]() { return win->CheckAbortStatus() != 0; };
+  }
+  job.Progress = [this](double f) { this->UpdateProgress(f); };
+
+  pdvr::RenderStatistics stats;
+  err = pdvr::RenderImage(job, rgba->GetPointer(0), &stats);
+  this->LastRenderSeconds = stats.Seconds;
+  this->LastSamples = stats.Samples;
+  this->LastAborted = stats.Aborted;
+  if (!err.empty())
+  {
+    rgba->Fill(0.0);
+    return this->Fail(err);
+  }
+  if (stats.Aborted)
+  {
+    rgba->Fill(0.0);
+    this->LastError = "render aborted";
+    in.ImageKey.clear();
+    return false;
+  }
+  rgba->Modified();
+  out->Modified();
+  return true;
+}
+
+vtkImageData* vtkPrecisionVolumeMapper::GetOutputImage()
+{
+  return this->Internal->Output;
+}
+
+void vtkPrecisionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& in = *this->Internal;
+  int* size = ren->GetSize();
+  const int vpW = size[0], vpH = size[1];
+  if (vpW < 1 || vpH < 1)
+  {
+    return;
+  }
+  const int w = std::max(1, (vpW + this->ImageSampleDistance - 1) / this->ImageSampleDistance);
+  const int h = std::max(1, (vpH + this->ImageSampleDistance - 1) / this->ImageSampleDistance);
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkDataSet* input = this->GetInput();
+
+  // Re-cast only when something that affects the bits changed.
+  std::vector<vtkMTimeType> key = { this->GetMTime(), vol->GetMTime(),
+    vol->GetProperty() ? vol->GetProperty()->GetMTime() : 0, camera->GetMTime(),
+    input ? input->GetMTime() : 0, static_cast<vtkMTimeType>(w),
+    static_cast<vtkMTimeType>(h) };
+  if (key != in.ImageKey)
+  {
+    if (!this->RenderInternal(vol, camera, w, h, ren))
+    {
+      return; // error already reported; nothing stale is drawn
+    }
+    in.ImageKey = key;
+    // 8-bit copy for display only; the double image keeps full precision.
+    vtkDoubleArray* rgba = vtkDoubleArray::SafeDownCast(in.Output->GetPointData()->GetScalars());
+    in.Display.resize(static_cast<size_t>(w) * h * 4);
+    const double* src = rgba->GetPointer(0);
+    for (size_t i = 0; i < in.Display.size(); ++i)
+    {
+      const double v = std::min(1.0, std::max(0.0, src[i]));
+      in.Display[i] = static_cast<unsigned char>(std::lround(v * 255.0));
+    }
+  }
+  if (in.ImageKey.empty())
+  {
+    return;
+  }
+  if (!in.Helper)
+  {
+    in.Helper = vtkSmartPointer<vtkOpenGLRayCastImageDisplayHelper>::New();
+    in.Helper->PreMultipliedColorsOn();
+    in.Helper->SetPixelScale(1.0);
+  }
+  int memory[2] = { w, h };
+  int viewport[2] = { w, h };
+  int inUse[2] = { w, h };
+  int origin[2] = { 0, 0 };
+  in.Helper->RenderTexture(vol, ren, memory, viewport, inUse, origin, -1.0f, in.Display.data());
+}
+
+void vtkPrecisionVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
+{
+  if (this->Internal->Helper)
+  {
+    this->Internal->Helper->ReleaseGraphicsResources(win);
+  }
+  this->Superclass::ReleaseGraphicsResources(win);
+}
+
+void vtkPrecisionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Precision: " << this->Precision << "\n";
+  os << indent << "Stage overrides: " << this->PositionPrecision << " "
+     << this->InterpolationPrecision << " " << this->ClassificationPrecision << " "
+     << this->CorrectionPrecision << " " << this->CompositingPrecision << "\n";
+  os << indent << "Exponent range: [" << this->ExponentMin << ", " << this->ExponentMax
+     << "] subnormals " << this->Subnormals << "\n";
+  os << indent << "Quantization: " << this->Quantization << "\n";
+  os << indent << "SamplesPerVoxel: " << this->SamplesPerVoxel << "\n";
+  os << indent << "VoxelOpacityUnitDistance: " << this->VoxelOpacityUnitDistance << "\n";
+  os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
+  os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
+  os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "LastError: " << this->LastError << "\n";
+}

@@ -1,0 +1,204 @@
+/**
+ * @class vtkPrecisionVolumeMapper
+ * @brief CPU ray caster of vtkImageData with every operation rounded to a
+ * chosen floating-point precision (MPFR), input quantized to q bits.
+ *
+ * Emission-absorption, post-classified through the vtkVolumeProperty's scalar
+ * opacity and grey or RGB colour transfer functions, trilinear, front to back,
+ * opacity corrected a_d = 1 - (1 - a)^(d/d_r) (Kronander et al. 2010). The
+ * exact order of operations is in docs/numerics.md.
+ *
+ * The unclamped RGBA image (double, premultiplied) is kept as vtkImageData
+ * (GetOutputImage) and drawn into the render window as VTK's CPU mappers do.
+ * ComputeImage renders without any window, for scripts and tests.
+ */
+#ifndef vtkPrecisionVolumeMapper_h
+#define vtkPrecisionVolumeMapper_h
+
+#include "PrecisionDVRRenderingModule.h"
+#include "vtkVolumeMapper.h"
+
+#include <memory>
+#include <string>
+
+class vtkCamera;
+class vtkImageData;
+class vtkRayCastImageDisplayHelper;
+class vtkVolumeProperty;
+
+class PRECISIONDVRRENDERING_EXPORT vtkPrecisionVolumeMapper : public vtkVolumeMapper
+{
+public:
+  static vtkPrecisionVolumeMapper* New();
+  vtkTypeMacro(vtkPrecisionVolumeMapper, vtkVolumeMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * Pipeline precision p in bits (2..4096), for every stage without an
+   * override. Default 24 (the significand of IEEE single).
+   */
+  vtkSetClampMacro(Precision, int, 2, 4096);
+  vtkGetMacro(Precision, int);
+  ///@}
+
+  ///@{
+  /**
+   * Per-stage overrides; 0 means "use Precision".
+   */
+  vtkSetClampMacro(PositionPrecision, int, 0, 4096);
+  vtkGetMacro(PositionPrecision, int);
+  vtkSetClampMacro(InterpolationPrecision, int, 0, 4096);
+  vtkGetMacro(InterpolationPrecision, int);
+  vtkSetClampMacro(ClassificationPrecision, int, 0, 4096);
+  vtkGetMacro(ClassificationPrecision, int);
+  vtkSetClampMacro(CorrectionPrecision, int, 0, 4096);
+  vtkGetMacro(CorrectionPrecision, int);
+  vtkSetClampMacro(CompositingPrecision, int, 0, 4096);
+  vtkGetMacro(CompositingPrecision, int);
+  ///@}
+
+  ///@{
+  /**
+   * Exponent range in MPFR's convention (mantissa in [0.5, 1)); default the
+   * paper's [-1000, 1000]. Subnormals turn on gradual underflow.
+   */
+  vtkSetMacro(ExponentMin, long);
+  vtkGetMacro(ExponentMin, long);
+  vtkSetMacro(ExponentMax, long);
+  vtkGetMacro(ExponentMax, long);
+  vtkSetMacro(Subnormals, bool);
+  vtkGetMacro(Subnormals, bool);
+  vtkBooleanMacro(Subnormals, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Input quantization q in bits; 0 (default) keeps the data as it is. Must
+   * not exceed the data's own resolution (8 for 8-bit integers, 24 for float,
+   * 53 for double, ...): asking for more is an error.
+   */
+  vtkSetClampMacro(Quantization, int, 0, 64);
+  vtkGetMacro(Quantization, int);
+  ///@}
+
+  ///@{
+  /**
+   * Sampling rate s in samples per voxel (voxel = smallest spacing).
+   */
+  vtkSetMacro(SamplesPerVoxel, double);
+  vtkGetMacro(SamplesPerVoxel, double);
+  ///@}
+
+  ///@{
+  /**
+   * When on (default), the opacity reference distance d_r is one voxel, as in
+   * the paper, so the correction exponent is exactly 1/s. When off, d_r is the
+   * volume property's ScalarOpacityUnitDistance.
+   */
+  vtkSetMacro(VoxelOpacityUnitDistance, bool);
+  vtkGetMacro(VoxelOpacityUnitDistance, bool);
+  vtkBooleanMacro(VoxelOpacityUnitDistance, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Stop a ray when accumulated opacity is exactly 1 (bit-identical).
+   */
+  vtkSetMacro(EarlyRayTermination, bool);
+  vtkGetMacro(EarlyRayTermination, bool);
+  vtkBooleanMacro(EarlyRayTermination, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Worker threads; 0 uses every core. The image does not depend on it.
+   */
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /**
+   * Pixels per ray in each direction when drawing into a window (1 = every
+   * pixel). ComputeImage ignores it.
+   */
+  vtkSetClampMacro(ImageSampleDistance, int, 1, 64);
+  vtkGetMacro(ImageSampleDistance, int);
+  ///@}
+
+  /**
+   * Renders the volume as seen by the camera into an image of the given size,
+   * with no window. Returns false on error (see GetLastError); the output
+   * image is then zero and flagged invalid, never stale.
+   */
+  bool ComputeImage(vtkVolume* volume, vtkCamera* camera, int width, int height);
+
+  /**
+   * The last image: RGBA doubles, premultiplied, unclamped, point array
+   * "RGBA", dimensions width x height x 1.
+   */
+  vtkImageData* GetOutputImage();
+
+  /**
+   * Empty after a successful render, else what went wrong.
+   */
+  const char* GetLastError() const { return this->LastError.c_str(); }
+
+  ///@{
+  /**
+   * Statistics of the last render.
+   */
+  vtkGetMacro(LastRenderSeconds, double);
+  vtkGetMacro(LastSamples, long long);
+  vtkGetMacro(LastAborted, bool);
+  ///@}
+
+  /**
+   * The data's own resolution in bits for the current input scalars (the
+   * largest valid Quantization), or 0 when there is no valid input.
+   */
+  int GetDataResolutionBits();
+
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
+  void ReleaseGraphicsResources(vtkWindow*) override;
+
+protected:
+  vtkPrecisionVolumeMapper();
+  ~vtkPrecisionVolumeMapper() override;
+
+  int Precision = 24;
+  int PositionPrecision = 0;
+  int InterpolationPrecision = 0;
+  int ClassificationPrecision = 0;
+  int CorrectionPrecision = 0;
+  int CompositingPrecision = 0;
+  long ExponentMin = -1000;
+  long ExponentMax = 1000;
+  bool Subnormals = false;
+  int Quantization = 0;
+  double SamplesPerVoxel = 2.0;
+  bool VoxelOpacityUnitDistance = true;
+  bool EarlyRayTermination = true;
+  int NumberOfThreads = 0;
+  int ImageSampleDistance = 1;
+
+  std::string LastError;
+  double LastRenderSeconds = 0.0;
+  long long LastSamples = 0;
+  bool LastAborted = false;
+
+private:
+  vtkPrecisionVolumeMapper(const vtkPrecisionVolumeMapper&) = delete;
+  void operator=(const vtkPrecisionVolumeMapper&) = delete;
+
+  bool Fail(const std::string& message);
+  bool PrepareVolume();
+  bool RenderInternal(vtkVolume* vol, vtkCamera* camera, int width, int height,
+    vtkRenderer* renForAbort);
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif
