@@ -1,1 +1,117 @@
-int main(){return 0;}
+// Rounding at small p against values worked out by hand, the (1 - a) collapse
+// behind the paper's flat 0 dB region, subnormals, and p = 53 equal to IEEE
+// binary64 for a whole compositing recurrence.
+#include "MpfrArithmetic.h"
+#include "MpfrRayIntegrator.h"
+#include "TestHarness.h"
+
+#include <cmath>
+
+using namespace pdvr;
+
+static NumberFormat Fmt(int p, long emin = -1000, long emax = 1000, bool sub = false)
+{
+  NumberFormat f;
+  f.Precision = p;
+  f.EMin = emin;
+  f.EMax = emax;
+  f.Subnormals = sub;
+  return f;
+}
+
+int main()
+{
+  // p = 2 represents 1.0 and 1.5 between 1 and 2; ties go to the even
+  // significand.
+  PDVR_CHECK_EQ(RoundToFormat(1.5, Fmt(2)), 1.5);
+  PDVR_CHECK_EQ(RoundToFormat(1.25, Fmt(2)), 1.0);  // tie -> 1.0 (10b)
+  PDVR_CHECK_EQ(RoundToFormat(1.75, Fmt(2)), 2.0);  // tie -> 2.0
+  PDVR_CHECK_EQ(RoundToFormat(1.3, Fmt(2)), 1.5);
+  PDVR_CHECK_EQ(RoundToFormat(3.0, Fmt(2)), 3.0);
+  PDVR_CHECK_EQ(RoundToFormat(5.0, Fmt(2)), 4.0);   // tie between 4 and 6 -> 4
+  PDVR_CHECK_EQ(RoundToFormat(1.125, Fmt(3)), 1.0); // tie between 1 and 1.25
+  PDVR_CHECK_EQ(RoundToFormat(1.375, Fmt(3)), 1.5); // tie between 1.25 and 1.5 -> 1.5 (110b)
+  // 0.1 = 1.6 * 2^-4; at p = 4 the neighbours are 1.5 and 1.625 -> 1.625 * 2^-4.
+  PDVR_CHECK_EQ(RoundToFormat(0.1, Fmt(4)), 0.1015625);
+  PDVR_CHECK_EQ(RoundToFormat(0.1, Fmt(53)), 0.1);
+  PDVR_CHECK_EQ(RoundToFormat(1.0 / 3.0, Fmt(24)), static_cast<double>(1.0f / 3.0f));
+
+  {
+    // 1 - a for small a: at p = 3 the numbers below 1 are 0.875, 0.9375 is not
+    // one of them, so 1 - 0.01 rounds back to exactly 1 (no absorption at all).
+    MpfrExponentScope scope(Fmt(3));
+    Rounding r(false);
+    MpfrReal a(3), om(3);
+    r.SetDouble(a, 0.01);
+    r.OneMinus(om, a);
+    PDVR_CHECK_EQ(om.ToDouble(), 1.0);
+    r.SetDouble(a, 0.1);
+    r.OneMinus(om, a);
+    PDVR_CHECK_EQ(om.ToDouble(), 0.875); // 0.9 -> 0.875 at p = 3
+  }
+  {
+    // IEEE half: p = 11, MPFR emin = -23, emax = 16 with subnormals.
+    const NumberFormat half = Fmt(11, -23, 16, true);
+    PDVR_CHECK_EQ(RoundToFormat(std::ldexp(1.25, -24), half), std::ldexp(1.0, -24));
+    PDVR_CHECK_EQ(RoundToFormat(std::ldexp(1.5, -24), half), std::ldexp(1.0, -23)); // tie to even
+    PDVR_CHECK_EQ(RoundToFormat(std::ldexp(1.0, -25), half), 0.0);                  // tie to 0
+    PDVR_CHECK_EQ(RoundToFormat(65504.0, half), 65504.0);
+    PDVR_CHECK(std::isinf(RoundToFormat(65520.0, half))); // rounds past the largest half
+    // Without subnormals the same number keeps 11 bits.
+    PDVR_CHECK_EQ(RoundToFormat(std::ldexp(1.25, -24), Fmt(11, -23, 16, false)),
+      std::ldexp(1.25, -24));
+  }
+  {
+    // Exponent range violations are reported, not silently accepted.
+    PDVR_CHECK(!Validate(Fmt(1)).empty());
+    PDVR_CHECK(!Validate(Fmt(5000)).empty());
+    PDVR_CHECK(!Validate(Fmt(24, 10, 5)).empty());
+    PDVR_CHECK(Validate(Fmt(256)).empty());
+  }
+  {
+    // A ray through a constant 1x1xN volume at p = 53 (emin large enough that
+    // nothing is subnormal) must equal the same recurrence in binary64:
+    // s = 2, so the correction is pow(x, 0.5), which is correctly rounded
+    // sqrt in IEEE arithmetic.
+    const int n = 50;
+    std::vector<double> values(n, 0.7);
+    VolumeSamples vol;
+    vol.Values = values.data();
+    vol.Dimensions[0] = 1;
+    vol.Dimensions[1] = 1;
+    vol.Dimensions[2] = n;
+    TransferFunctions tf;
+    tf.Opacity.X = { 0.0, 1.0 };
+    tf.Opacity.Y = { 0.0, 0.3 };
+    tf.Colour.resize(1);
+    tf.Colour[0].X = { 0.0, 1.0 };
+    tf.Colour[0].Y = { 0.2, 0.9 };
+    IntegrationSettings s;
+    s.Formats = StageFormats::Uniform(Fmt(53, -1021, 1024));
+    s.CorrectionNumerator = 1.0;
+    s.CorrectionDenominator = 2.0;
+    RaySetup ray;
+    ray.Entry[2] = 0.0;
+    ray.Step[2] = 0.5;
+    ray.Samples = 2 * (n - 1) + 1;
+    MpfrExponentScope scope(s.Formats[Stage::Position]);
+    MpfrRayIntegrator integ(vol, tf, s);
+    double rgba[4];
+    integ.Integrate(ray, rgba);
+    // The same operations in binary64 (classification: 0 + ((0.7-0)/(1-0))*(0.3-0)).
+    const double a = 0.0 + ((0.7 - 0.0) / (1.0 - 0.0)) * (0.3 - 0.0);
+    const double c = 0.2 + ((0.7 - 0.0) / (1.0 - 0.0)) * (0.9 - 0.2);
+    const double ad = 1.0 - std::sqrt(1.0 - a);
+    double C = 0.0, A = 0.0;
+    for (long long k = 0; k < ray.Samples; ++k)
+    {
+      const double T = 1.0 - A;
+      C = C + T * (c * ad);
+      A = A + T * ad;
+    }
+    PDVR_CHECK_EQ(rgba[0], C);
+    PDVR_CHECK_EQ(rgba[3], A);
+    PDVR_CHECK_EQ(integ.SamplesTaken(), ray.Samples);
+  }
+  return PDVR_TEST_RESULT();
+}

@@ -1,0 +1,45 @@
+// Minimal check macros for the VTK-free unit tests: each failed check prints
+// where and why, and the test exits non-zero.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+
+static int pdvrFailures = 0;
+
+#define PDVR_CHECK(cond)                                                                          \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::printf("%s:%d: check failed: %s\n", __FILE__, __LINE__, #cond);                        \
+      ++pdvrFailures;                                                                              \
+    }                                                                                              \
+  } while (0)
+
+#define PDVR_CHECK_EQ(a, b)                                                                       \
+  do                                                                                               \
+  {                                                                                                \
+    const double pdvrA = (a), pdvrB = (b);                                                         \
+    if (!(pdvrA == pdvrB))                                                                         \
+    {                                                                                              \
+      std::printf("%s:%d: %s = %.17g, expected %s = %.17g\n", __FILE__, __LINE__, #a, pdvrA, #b,  \
+        pdvrB);                                                                                    \
+      ++pdvrFailures;                                                                              \
+    }                                                                                              \
+  } while (0)
+
+#define PDVR_CHECK_NEAR(a, b, tol)                                                                \
+  do                                                                                               \
+  {                                                                                                \
+    const double pdvrA = (a), pdvrB = (b);                                                         \
+    if (!(std::fabs(pdvrA - pdvrB) <= (tol)))                                                      \
+    {                                                                                              \
+      std::printf("%s:%d: %s = %.17g, expected %.17g +- %g\n", __FILE__, __LINE__, #a, pdvrA,     \
+        pdvrB, (double)(tol));                                                                     \
+      ++pdvrFailures;                                                                              \
+    }                                                                                              \
+  } while (0)
+
+#define PDVR_TEST_RESULT()                                                                        \
+  (std::printf("%s\n", pdvrFailures ? "FAILED" : "passed"), pdvrFailures ? 1 : 0)
