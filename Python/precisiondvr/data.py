@@ -1,0 +1,190 @@
+"""Volume data: the built-in sources and the real volumes in shared/data.
+
+Every loader returns a vtkImageData with single-component point scalars, or
+raises DataError naming the problem (missing file, wrong size, bad header).
+"""
+import gzip
+import os
+
+from . import _build_paths
+
+
+class DataError(ValueError):
+    """A data set that cannot be loaded, with the reason."""
+
+
+def shared_data_dir():
+    """shared/data beside the checkout, or $PRECISIONDVR_DATA."""
+    env = os.environ.get("PRECISIONDVR_DATA")
+    if env:
+        return env
+    return os.path.normpath(os.path.join(_build_paths.SOURCE_DIR, "..", "shared", "data"))
+
+
+def _require(path, size=None):
+    if not os.path.isfile(path):
+        raise DataError("data file %s does not exist (set PRECISIONDVR_DATA to the shared data folder)" % path)
+    if size is not None and os.path.getsize(path) != size:
+        raise DataError("%s has %d bytes, expected %d: truncated or not this data set"
+                        % (path, os.path.getsize(path), size))
+
+
+def _raw(path, dims, scalar_type, spacing=(1, 1, 1), little_endian=True):
+    from vtkmodules.vtkIOImage import vtkImageReader2
+    from vtkmodules.util import vtkConstants as C
+    sizes = {C.VTK_UNSIGNED_CHAR: 1, C.VTK_SHORT: 2, C.VTK_UNSIGNED_SHORT: 2}
+    _require(path, dims[0] * dims[1] * dims[2] * sizes[scalar_type])
+    r = vtkImageReader2()
+    r.SetFileName(path)
+    r.SetFileDimensionality(3)
+    r.SetDataExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1)
+    r.SetDataScalarType(scalar_type)
+    r.SetDataSpacing(*spacing)
+    if little_endian:
+        r.SetDataByteOrderToLittleEndian()
+    else:
+        r.SetDataByteOrderToBigEndian()
+    return _finish(r, os.path.basename(path))
+
+
+def _finish(reader, name):
+    reader.Update()
+    image = reader.GetOutput()
+    scalars = image.GetPointData().GetScalars()
+    if scalars is None or image.GetNumberOfPoints() == 0:
+        raise DataError("%s: the reader produced no point scalars" % name)
+    if not scalars.GetName():
+        scalars.SetName("scalars")
+    out = image.NewInstance()
+    out.ShallowCopy(image)
+    return out
+
+
+def marschner_lobb(resolution=40):
+    from precisiondvr_vtk.PrecisionDVRFilters import vtkMarschnerLobbSource
+    s = vtkMarschnerLobbSource()
+    s.SetResolution(resolution)
+    return _finish(s, "marschner-lobb")
+
+
+def shepp_logan(resolution=128):
+    from precisiondvr_vtk.PrecisionDVRFilters import vtkSheppLoganSource
+    s = vtkSheppLoganSource()
+    s.SetResolution(resolution)
+    return _finish(s, "shepp-logan")
+
+
+def _hydrogen_atom():
+    from vtkmodules.util import vtkConstants as C
+    return _raw(os.path.join(shared_data_dir(), "hydrogen_atom", "hydrogen_atom_128x128x128_uint8.raw"),
+                (128, 128, 128), C.VTK_UNSIGNED_CHAR)
+
+
+def _headsq():
+    # 93 little-endian int16 slices of 64x64, spacing 3.2 x 3.2 x 1.5.
+    from vtkmodules.vtkIOImage import vtkImageReader2
+    from vtkmodules.util import vtkConstants as C
+    folder = os.path.join(shared_data_dir(), "headsq_ct")
+    for k in (1, 93):
+        _require(os.path.join(folder, "quarter.%d" % k), 64 * 64 * 2)
+    r = vtkImageReader2()
+    r.SetFilePrefix(os.path.join(folder, "quarter"))
+    r.SetFilePattern("%s.%d")
+    r.SetFileNameSliceOffset(1)
+    r.SetFileDimensionality(2)
+    r.SetDataExtent(0, 63, 0, 63, 0, 92)
+    r.SetDataScalarType(C.VTK_SHORT)
+    r.SetDataByteOrderToLittleEndian()
+    r.SetDataSpacing(3.2, 3.2, 1.5)
+    return _finish(r, "headsq")
+
+
+def _head_mr():
+    from vtkmodules.vtkIOImage import vtkMetaImageReader
+    path = os.path.join(shared_data_dir(), "head_mr_vtk", "HeadMRVolume.mhd")
+    _require(path)
+    _require(os.path.join(os.path.dirname(path), "HeadMRVolume.raw"), 48 * 62 * 42)
+    r = vtkMetaImageReader()
+    r.SetFileName(path)
+    return _finish(r, "head-mr")
+
+
+def _shared(*parts):
+    return os.path.join(shared_data_dir(), *parts)
+
+
+def _slc(path):
+    from vtkmodules.vtkIOImage import vtkSLCReader
+    _require(path)
+    r = vtkSLCReader()
+    r.SetFileName(path)
+    return _finish(r, os.path.basename(path))
+
+
+def _legacy_vtk(path):
+    from vtkmodules.vtkIOLegacy import vtkStructuredPointsReader
+    _require(path)
+    r = vtkStructuredPointsReader()
+    r.SetFileName(path)
+    return _finish(r, os.path.basename(path))
+
+
+def _vti(path):
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    _require(path)
+    r = vtkXMLImageDataReader()
+    r.SetFileName(path)
+    return _finish(r, os.path.basename(path))
+
+
+def _lidc2():
+    # gzip raw, 256x256x133 uint8, spacing 1.40625 x 1.40625 x 2.5.
+    import tempfile
+    path = os.path.join(shared_data_dir(), "lidc2_ct", "LIDC2_256x256x133_uint8.raw.gz")
+    _require(path)
+    with gzip.open(path) as f:
+        payload = f.read()
+    if len(payload) != 256 * 256 * 133:
+        raise DataError("%s unpacks to %d bytes, expected %d" % (path, len(payload), 256 * 256 * 133))
+    from vtkmodules.util import vtkConstants as C
+    with tempfile.TemporaryDirectory() as tmp:
+        raw = os.path.join(tmp, "lidc2.raw")
+        with open(raw, "wb") as f:
+            f.write(payload)
+        return _raw(raw, (256, 256, 133), C.VTK_UNSIGNED_CHAR, (1.40625, 1.40625, 2.5))
+
+
+CATALOGUE = {
+    "marschner-lobb": (marschner_lobb, "Marschner-Lobb 40^3 (synthetic, double)"),
+    "shepp-logan": (shepp_logan, "3-D Shepp-Logan phantom 128^3 (synthetic, double)"),
+    "hydrogen-atom": (_hydrogen_atom, "hydrogen atom 128^3 uint8 (simulated)"),
+    "headsq": (_headsq, "VTK headsq CT 64x64x93 int16 (real CT)"),
+    "head-mr": (_head_mr, "VTK HeadMRVolume 48x62x42 uint8 (real MRI)"),
+    "neghip": (lambda: _slc(_shared("neghip_vtk", "neghip.slc")), "neghip 66^3 uint8 (simulated)"),
+    "embryo": (lambda: _slc(_shared("embryo", "embryo.slc")), "embryo 256^3 uint8 (real scan)"),
+    "iron-protein": (lambda: _legacy_vtk(_shared("iron_protein", "ironProt.vtk")), "iron protein 68^3 uint8"),
+    "hydrogen-orbital": (lambda: _vti(os.path.join(shared_data_dir(), "hydrogen_orbital_float", "hydrogen.vti")),
+                         "hydrogen orbital 64^3 float32"),
+    "lidc2": (_lidc2, "LIDC2 chest CT 256x256x133 uint8 (real CT)"),
+}
+
+
+def load(name):
+    """A catalogue name or a path to a .vti / .mhd / .vtk / .slc file."""
+    if name in CATALOGUE:
+        return CATALOGUE[name][0]()
+    lower = name.lower()
+    if lower.endswith(".vti"):
+        return _vti(name)
+    if lower.endswith(".mhd") or lower.endswith(".mha"):
+        from vtkmodules.vtkIOImage import vtkMetaImageReader
+        _require(name)
+        r = vtkMetaImageReader()
+        r.SetFileName(name)
+        return _finish(r, name)
+    if lower.endswith(".vtk"):
+        return _legacy_vtk(name)
+    if lower.endswith(".slc"):
+        return _slc(name)
+    raise DataError("unknown data '%s': use one of %s or a .vti/.mhd/.vtk/.slc file"
+                    % (name, ", ".join(sorted(CATALOGUE))))

@@ -1,0 +1,187 @@
+"""Rendering a volume with vtkPrecisionVolumeMapper from Python, and writing
+its outputs (PNG for viewing, .vti float image, JSON record) so that no file
+is ever left half written: each goes to a temporary name first.
+"""
+import json
+import math
+import os
+import tempfile
+import time
+
+from . import _build_paths
+
+
+class RenderError(RuntimeError):
+    """The mapper refused or failed; the message names the problem."""
+
+
+def default_camera(image, direction=(1.0, 1.0, 2.0), view_angle=30.0):
+    """A camera looking at the volume's centre from `direction`, far enough
+    that the whole bounding sphere fits the view (like ResetCamera)."""
+    from vtkmodules.vtkRenderingCore import vtkCamera
+    b = image.GetBounds()
+    centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
+    radius = 0.5 * math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
+    n = math.sqrt(sum(d * d for d in direction))
+    if n == 0:
+        raise RenderError("camera direction must not be zero")
+    dist = radius / math.sin(math.radians(view_angle) / 2)
+    cam = vtkCamera()
+    cam.SetFocalPoint(*centre)
+    cam.SetPosition(*[centre[k] + dist * direction[k] / n for k in range(3)])
+    # y up, unless the view is along y.
+    cam.SetViewUp(*((0.0, 0.0, 1.0) if abs(direction[1]) > 0.99 * n else (0.0, 1.0, 0.0)))
+    cam.OrthogonalizeViewUp()
+    cam.SetViewAngle(view_angle)
+    return cam
+
+
+def make_volume(image, opacity, colour, mapper_settings):
+    """A vtkVolume with our mapper configured from a dict of Set<Name> values."""
+    from vtkmodules.vtkRenderingCore import vtkVolume, vtkVolumeProperty
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
+    mapper = vtkPrecisionVolumeMapper()
+    mapper.SetInputData(image)
+    for name, value in mapper_settings.items():
+        getattr(mapper, "Set" + name)(value)
+    prop = vtkVolumeProperty()
+    prop.SetScalarOpacity(opacity)
+    prop.SetColor(colour)
+    prop.SetInterpolationTypeToLinear()
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    return volume, mapper
+
+
+def render(image, opacity, colour, camera, size, mapper_settings):
+    """Returns (float RGBA vtkImageData copy, seconds, samples)."""
+    volume, mapper = make_volume(image, opacity, colour, mapper_settings)
+    if mapper.GetDataResolutionBits() == 0 and mapper.GetLastError():
+        raise RenderError(mapper.GetLastError())
+    ok = mapper.ComputeImage(volume, camera, size[0], size[1])
+    if not ok:
+        raise RenderError(mapper.GetLastError() or "render failed")
+    out = mapper.GetOutputImage().NewInstance()
+    out.DeepCopy(mapper.GetOutputImage())
+    return out, mapper.GetLastRenderSeconds(), mapper.GetLastSamples()
+
+
+def to_numpy(image):
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    dims = image.GetDimensions()
+    a = vtk_to_numpy(image.GetPointData().GetScalars())
+    return a.reshape(dims[1], dims[0], -1)
+
+
+def fidelity(reference, test):
+    """SNR (dB), RMSE and max abs error of `test` against `reference` via
+    vtkImageFidelity; raises RenderError on mismatched or undefined input."""
+    from precisiondvr_vtk.PrecisionDVRFilters import vtkImageFidelity
+    f = vtkImageFidelity()
+    f.SetReferenceData(reference)
+    f.SetTestData(test)
+    f.Update()
+    if f.GetLastError():
+        raise RenderError(f.GetLastError())
+    return {"snr_db": f.GetSNR(), "rmse": f.GetRMSE(), "max_abs_error": f.GetMaxAbsError(),
+            "identical": bool(f.GetIdentical())}
+
+
+def format_snr(snr):
+    return "+inf dB (identical)" if math.isinf(snr) and snr > 0 else "%.2f dB" % snr
+
+
+def _atomic(path, write):
+    """Write via a temporary file in the same folder, then rename."""
+    folder = os.path.dirname(os.path.abspath(path))
+    if not os.path.isdir(folder):
+        raise RenderError("output folder %s does not exist" % folder)
+    if not os.access(folder, os.W_OK):
+        raise RenderError("output folder %s is not writable" % folder)
+    fd, tmp = tempfile.mkstemp(prefix=".pdvr-", suffix=os.path.splitext(path)[1], dir=folder)
+    os.close(fd)
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def display_rgb8(image):
+    """8-bit RGB over a black background (premultiplied colour, clamped)."""
+    import numpy as np
+    a = to_numpy(image)[:, :, :3]
+    return (np.clip(a, 0.0, 1.0) * 255.0 + 0.5).astype(np.uint8)
+
+
+def write_png(image, path):
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    rgb = display_rgb8(image)
+    h, w = rgb.shape[:2]
+    img = vtkImageData()
+    img.SetDimensions(w, h, 1)
+    arr = numpy_to_vtk(rgb.reshape(-1, 3), deep=True)
+    arr.SetName("RGB")
+    img.GetPointData().SetScalars(arr)
+
+    def write(tmp):
+        wtr = vtkPNGWriter()
+        wtr.SetFileName(tmp)
+        wtr.SetInputData(img)
+        wtr.Write()
+        if wtr.GetErrorCode():
+            raise RenderError("could not write PNG %s" % path)
+    _atomic(path, write)
+
+
+def write_vti(image, path):
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+
+    def write(tmp):
+        wtr = vtkXMLImageDataWriter()
+        wtr.SetFileName(tmp)
+        wtr.SetInputData(image)
+        wtr.SetDataModeToBinary()
+        if not wtr.Write():
+            raise RenderError("could not write %s" % path)
+    _atomic(path, write)
+
+
+def write_json(record, path):
+    def write(tmp):
+        with open(tmp, "w") as f:
+            json.dump(record, f, indent=2, sort_keys=True, allow_nan=False,
+                      default=lambda o: str(o))
+            f.write("\n")
+    _atomic(path, write)
+
+
+def json_safe(v):
+    """JSON has no infinities: +inf SNR is written as the string "inf"."""
+    if isinstance(v, float) and not math.isfinite(v):
+        return "inf" if v > 0 else ("-inf" if v < 0 else "nan")
+    if isinstance(v, dict):
+        return {k: json_safe(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [json_safe(x) for x in v]
+    return v
+
+
+def code_version():
+    """Project version plus the git commit of the source tree, if known."""
+    import subprocess
+    try:
+        rev = subprocess.run(["git", "-C", _build_paths.SOURCE_DIR, "rev-parse", "--short", "HEAD"],
+                             capture_output=True, text=True, timeout=10).stdout.strip()
+    except (OSError, subprocess.SubprocessError):
+        rev = ""
+    return _build_paths.VERSION + ("+" + rev if rev else "")
+
+
+def now():
+    return time.strftime("%Y-%m-%dT%H:%M:%S%z")
