@@ -22,7 +22,7 @@
       </Hints>
     </SourceProxy>
 
-    <SourceProxy name="SheppLogan" class="vtkSheppLoganSource" label="Shepp-Logan Phantom">
+    <SourceProxy name="SheppLogan" class="vtkSheppLoganSource" label="Shepp-Logan">
       <Documentation short_help="3-D Shepp-Logan head phantom on [-1,1]^3.">
         The 3-D Shepp-Logan phantom (ten ellipsoids), 128^3 by default.
       </Documentation>
@@ -38,7 +38,7 @@
 
   <ProxyGroup name="filters">
     <SourceProxy name="FixedPointQuantizer" class="vtkFixedPointQuantizer"
-                 label="Fixed-Point Quantize">
+                 label="Fixed-Point Quantizer">
       <Documentation short_help="Quantize scalars to q-bit fixed point.">
         Maps the point scalars to 2^q levels over their range (the paper's input
         quantization q). q above the data's own resolution is an error.
@@ -57,7 +57,7 @@
       </Hints>
     </SourceProxy>
 
-    <SourceProxy name="ImageFidelity" class="vtkImageFidelity" label="Image Fidelity (SNR)">
+    <SourceProxy name="ImageFidelity" class="vtkImageFidelity" label="Image Fidelity">
       <Documentation short_help="SNR, RMSE and max error of a test image against a reference.">
         SNR_dB = 20 log10(||X|| / ||X - Y||) with X the reference (first input).
       </Documentation>

@@ -181,9 +181,10 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
         << scalars->GetDataTypeAsString() << " data resolves " << bits << " bits";
     return this->Fail(msg.str());
   }
-  if (this->Quantization == 1)
+  if (this->Quantization < 0 || this->Quantization == 1)
   {
-    return this->Fail("quantization q=1 is below the minimum of 2 bits");
+    return this->Fail("quantization q=" + std::to_string(this->Quantization) +
+      " is below the minimum of 2 bits (0 keeps the data as it is)");
   }
   in.Values.resize(static_cast<size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
@@ -278,10 +279,10 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     this->ClassificationPrecision, this->CorrectionPrecision, this->CompositingPrecision };
   for (int k = 0; k < 5; ++k)
   {
-    if (overrides[k] == 1)
+    if (overrides[k] < 0)
     {
       return this->Fail(std::string(pdvr::StageName(static_cast<pdvr::Stage>(k))) +
-        " precision 1 is below the minimum of 2 bits");
+        " precision override " + std::to_string(overrides[k]) + " is negative (0 means none)");
     }
     if (overrides[k] > 0)
     {
@@ -289,6 +290,13 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     }
   }
   settings.EarlyTermination = this->EarlyRayTermination;
+  {
+    const std::string bad = pdvr::Validate(settings.Formats);
+    if (!bad.empty())
+    {
+      return this->Fail(bad);
+    }
+  }
 
   // Transfer functions from the property (component 0).
   vtkVolumeProperty* property = vol->GetProperty();

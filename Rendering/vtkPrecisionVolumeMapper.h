@@ -36,9 +36,10 @@ public:
   ///@{
   /**
    * Pipeline precision p in bits (2..4096), for every stage without an
-   * override. Default 24 (the significand of IEEE single).
+   * override. Default 24 (the significand of IEEE single). Values outside
+   * the range are reported as errors at render time, never clamped.
    */
-  vtkSetClampMacro(Precision, int, 2, 4096);
+  vtkSetMacro(Precision, int);
   vtkGetMacro(Precision, int);
   ///@}
 
@@ -46,15 +47,15 @@ public:
   /**
    * Per-stage overrides; 0 means "use Precision".
    */
-  vtkSetClampMacro(PositionPrecision, int, 0, 4096);
+  vtkSetMacro(PositionPrecision, int);
   vtkGetMacro(PositionPrecision, int);
-  vtkSetClampMacro(InterpolationPrecision, int, 0, 4096);
+  vtkSetMacro(InterpolationPrecision, int);
   vtkGetMacro(InterpolationPrecision, int);
-  vtkSetClampMacro(ClassificationPrecision, int, 0, 4096);
+  vtkSetMacro(ClassificationPrecision, int);
   vtkGetMacro(ClassificationPrecision, int);
-  vtkSetClampMacro(CorrectionPrecision, int, 0, 4096);
+  vtkSetMacro(CorrectionPrecision, int);
   vtkGetMacro(CorrectionPrecision, int);
-  vtkSetClampMacro(CompositingPrecision, int, 0, 4096);
+  vtkSetMacro(CompositingPrecision, int);
   vtkGetMacro(CompositingPrecision, int);
   ///@}
 
@@ -78,7 +79,7 @@ public:
    * not exceed the data's own resolution (8 for 8-bit integers, 24 for float,
    * 53 for double, ...): asking for more is an error.
    */
-  vtkSetClampMacro(Quantization, int, 0, 64);
+  vtkSetMacro(Quantization, int);
   vtkGetMacro(Quantization, int);
   ///@}
 

@@ -1,0 +1,99 @@
+"""Bad input to the mapper gives a clear error naming the problem, a zeroed
+(never stale) image, and no crash."""
+import math
+
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkImageData, vtkRectilinearGrid
+from vtkmodules.vtkRenderingCore import vtkCamera
+
+from precisiondvr import render as R
+from precisiondvr import transfer_function as TF
+from harness import check, finish
+
+
+def volume(n=4, comps=1, value=0.5):
+    img = vtkImageData()
+    img.SetDimensions(n, n, n)
+    a = vtkDoubleArray()
+    a.SetName("v")
+    a.SetNumberOfComponents(comps)
+    a.SetNumberOfTuples(n ** 3)
+    a.Fill(value)
+    img.GetPointData().SetScalars(a)
+    return img
+
+
+def attempt(image, **settings):
+    op, col = TF.build(TF.load("transparent"), (0.0, 1.0))
+    vol, mapper = R.make_volume(image, op, col, settings)
+    cam = R.default_camera(image) if isinstance(image, vtkImageData) and image.GetNumberOfPoints() else vtkCamera()
+    ok = mapper.ComputeImage(vol, cam, 8, 8)
+    out = mapper.GetOutputImage().GetPointData().GetScalars()
+    zero = all(out.GetRange(c) == (0.0, 0.0) for c in range(4))
+    return ok, mapper.GetLastError(), zero
+
+
+ok, err, zero = attempt(volume(), Precision=16)
+check(ok and err == "", "a valid volume renders (%s)" % err)
+
+ok, err, zero = attempt(volume(), Precision=1)
+check(not ok and "p=1" in err and zero, "p = 1 is an error: %s" % err)
+ok, err, zero = attempt(volume(), Precision=5000)
+check(not ok and "p=5000" in err, "p = 5000 is an error: %s" % err)
+ok, err, zero = attempt(volume(), Precision=24, CompositingPrecision=-3)
+check(not ok and "negative" in err, "negative stage override is an error: %s" % err)
+
+ok, err, zero = attempt(volume(comps=3))
+check(not ok and "3 components" in err and zero, "3-component scalars are an error: %s" % err)
+
+nan = volume()
+nan.GetPointData().GetScalars().SetValue(5, math.nan)
+ok, err, zero = attempt(nan)
+check(not ok and "voxel (1, 1, 0)" in err and zero, "a NaN voxel is rejected with its index: %s" % err)
+inf = volume()
+inf.GetPointData().GetScalars().SetValue(0, math.inf)
+ok, err, zero = attempt(inf)
+check(not ok and "voxel (0, 0, 0)" in err, "an Inf voxel is rejected: %s" % err)
+
+byte = vtkImageData()
+byte.SetDimensions(4, 4, 4)
+from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+b = vtkUnsignedCharArray()
+b.SetNumberOfTuples(64)
+b.Fill(7)
+b.SetName("bytes")
+byte.GetPointData().SetScalars(b)
+ok, err, zero = attempt(byte, Quantization=12)
+check(not ok and "q=12" in err and "8 bits" in err, "q above an 8-bit data's resolution: %s" % err)
+ok, err, zero = attempt(byte, Quantization=8)
+check(ok, "q equal to the data's resolution is fine (%s)" % err)
+
+empty = vtkImageData()
+empty.SetDimensions(0, 0, 0)
+ok, err, zero = attempt(empty)
+check(not ok and err != "", "an empty volume is an error: %s" % err)
+
+grid = vtkRectilinearGrid()
+grid.SetDimensions(2, 2, 2)
+f = vtkFloatArray()
+f.SetNumberOfTuples(8)
+f.Fill(1.0)
+grid.GetPointData().SetScalars(f)
+ok, err, zero = attempt(grid)
+check(not ok and "vtkImageData" in err, "non-image input is an error: %s" % err)
+
+ok, err, zero = attempt(volume(), SamplesPerVoxel=0.0)
+check(not ok and "s=0" in err, "s = 0 is an error: %s" % err)
+
+# A TF JSON with unsorted, NaN or missing nodes is refused with the reason.
+for bad, needle in (({"Points": [0, 0, 0.5, 0]}, "RGBPoints"),
+                    ({"RGBPoints": [1, 0, 0, 0, 0, 1, 1, 1]}, "sorted"),
+                    ({"RGBPoints": [0, 0, 0, 0, 1, float("nan"), 1, 1]}, "non-finite"),
+                    ({"RGBPoints": [0, 0, 0, 0], "Points": [0, 2.0, 0.5, 0]}, "outside [0, 1]")):
+    try:
+        TF.parse(bad, "bad.json")
+        check(False, "malformed TF %s refused" % bad)
+    except TF.TransferFunctionError as e:
+        check(needle in str(e), "malformed TF refused: %s" % e)
+
+finish("test_bad_input")

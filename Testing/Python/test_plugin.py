@@ -1,0 +1,70 @@
+"""pvpython: the plugin loads, its sources and filters work, and the
+"Precision Volume" representation renders with p, q, s as properties."""
+import math
+
+from paraview import simple
+from paraview import servermanager as sm
+
+from precisiondvr import paraview_support
+
+from harness import check, finish
+
+
+paraview_support.load_plugin()
+ml = simple.MarschnerLobb(Resolution=24)
+ml.UpdatePipeline()
+info = ml.GetDataInformation()
+check(info.GetNumberOfPoints() == 24 ** 3, "MarschnerLobb source gives 24^3 points")
+rng = ml.PointData["MarschnerLobb"].GetRange()
+check(0.0 <= rng[0] < 0.1 and 0.9 < rng[1] <= 1.0, "Marschner-Lobb values span [0, 1] (%g, %g)" % rng)
+
+sl = simple.SheppLogan(Resolution=32)
+sl.UpdatePipeline()
+check(sl.PointData["SheppLogan"].GetRange()[1] == 1.0, "Shepp-Logan maximum density is 1")
+
+qz = simple.FixedPointQuantizer(Input=ml, Bits=3)
+qz.UpdatePipeline()
+values = sm.Fetch(qz).GetPointData().GetScalars()
+distinct = {round(values.GetValue(i), 12) for i in range(values.GetNumberOfTuples())}
+check(len(distinct) <= 8, "3-bit quantization leaves at most 8 levels (%d)" % len(distinct))
+
+view = simple.CreateRenderView()
+view.ViewSize = [120, 120]
+view.OrientationAxesVisibility = 0
+rep = paraview_support.show_precision_volume(ml, view, Precision=10, SamplesPerVoxel=1.5)
+check(rep.Representation == "Precision Volume", "representation type is 'Precision Volume'")
+check(rep.ColorArrayName[1] == "MarschnerLobb", "colour array chosen: %s" % (rep.ColorArrayName,))
+bar = simple.GetScalarBar(rep.LookupTable, view)
+check(bar.Visibility == 1, "scalar bar shown")
+check(rep.Precision == 10 and rep.SamplesPerVoxel == 1.5, "p and s exposed as properties")
+simple.ResetCamera(view)
+simple.Render(view)
+
+# The representation's mapper really is the precision mapper and rendered.
+vtkrep = rep.GetClientSideObject()
+import precisiondvr_vtk.PrecisionDVRRendering  # noqa: F401 (wraps the mapper class)
+active = rep.GetClientSideObject().GetActiveRepresentation()
+check(active.GetClassName() == "vtkPrecisionVolumeRepresentation", "active representation %s" % active.GetClassName())
+mapper = active.GetActor().GetMapper()
+check(mapper.GetClassName() == "vtkPrecisionVolumeMapper", "mapper class %s" % mapper.GetClassName())
+check(mapper.GetPrecision() == 10, "precision forwarded to the mapper")
+img = mapper.GetOutputImage()
+dims = img.GetDimensions()
+check(dims[0] == 120 and dims[1] == 120, "mapper image matches the view size %s" % (dims,))
+alpha = img.GetPointData().GetScalars().GetRange(3)
+check(alpha[1] > 0.1, "something was rendered (max alpha %g)" % alpha[1])
+check(mapper.GetLastError() == "", "no render error")
+
+# Changing p re-renders with different bits.
+rep.Precision = 4
+simple.Render(view)
+alpha4 = mapper.GetOutputImage().GetPointData().GetScalars().GetRange(3)
+check(mapper.GetPrecision() == 4 and alpha4 != alpha, "p = 4 renders differently (%s vs %s)" % (alpha4, alpha))
+
+# Fidelity filter through the proxy layer: identical inputs give +inf.
+fid = simple.ImageFidelity(Input=ml, Test=ml)
+fid.UpdatePipeline()
+snr = sm.Fetch(fid).GetColumnByName("SNR_dB").GetValue(0)
+check(math.isinf(snr) and snr > 0, "ImageFidelity of identical inputs is +inf (%s)" % snr)
+
+finish("test_plugin")
