@@ -1,1 +1,24 @@
 add_subdirectory(Cxx)
+
+# pvpython tests: they need an X server, so each runs under xvfb-run.
+find_program(PRECISIONDVR_PVPYTHON pvpython REQUIRED)
+find_program(PRECISIONDVR_XVFB_RUN xvfb-run REQUIRED)
+set(precisiondvr_test_env
+  "PYTHONPATH=${PRECISIONDVR_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/Python"
+  "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR}")
+set(precisiondvr_xvfb "${PRECISIONDVR_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+
+foreach (test IN ITEMS plugin bad_input)
+  add_test(NAME Python.${test}
+    COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_${test}.py")
+endforeach ()
+add_test(NAME Python.regression
+  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_regression.py" "${CMAKE_CURRENT_SOURCE_DIR}/Baseline")
+add_test(NAME Python.cli
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli.py"
+    "${CMAKE_SOURCE_DIR}/bin/precision-dvr")
+set_tests_properties(Python.plugin Python.bad_input Python.regression Python.cli PROPERTIES
+  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 900)
+set_tests_properties(Python.cli PROPERTIES ENVIRONMENT "${precisiondvr_test_env};DISPLAY=")

@@ -103,6 +103,10 @@ def _atomic(path, write):
     os.close(fd)
     try:
         write(tmp)
+        # mkstemp makes the file private; outputs get the usual umask mode.
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):

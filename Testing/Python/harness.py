@@ -1,5 +1,6 @@
 """Shared checks for the pvpython tests: each check prints ok/FAIL, and
 finish() exits non-zero when any failed."""
+import os
 import sys
 
 _failures = []
@@ -14,4 +15,9 @@ def check(cond, what):
 
 def finish(name):
     print("%s: %d checks failed" % (name, len(_failures)))
-    sys.exit(1 if _failures else 0)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    # Exit without interpreter teardown: under Xvfb, Mesa's GLX can raise
+    # GLXBadContext while ParaView destroys its windows at exit, after every
+    # check has run, which would turn a passing run into a crash report.
+    os._exit(1 if _failures else 0)

@@ -1,0 +1,66 @@
+"""The precision-dvr command line, end to end through its launcher (pvpython
+under xvfb-run when there is no display)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(__file__))
+from harness import check, finish  # noqa: E402
+
+cli = sys.argv[1]
+
+
+def run(*args):
+    p = subprocess.run([cli] + list(args), capture_output=True, text=True, timeout=600)
+    return p.returncode, p.stdout, p.stderr
+
+
+with tempfile.TemporaryDirectory() as tmp:
+    out = os.path.join(tmp, "ml")
+    rc, so, se = run("render", "--data", "marschner-lobb", "--p", "8", "--q", "8", "--s", "2",
+                     "--camera", "1,1,2", "--size", "40", "--out", out, "--reference-p", "53")
+    check(rc == 0, "render exits 0 (%s)" % se.strip()[-300:])
+    check(all(os.path.isfile(out + e) for e in (".png", ".vti", ".json")), "render writes PNG, VTI and JSON")
+    rec = json.load(open(out + ".json"))
+    check(rec["mapper"]["Precision"] == 8 and rec["mapper"]["Quantization"] == 8, "JSON records p and q")
+    check("code_version" in rec and rec["render_seconds"] >= 0, "JSON records code version and time")
+    check(0 < rec["fidelity_vs_p53"]["snr_db"] < 60, "JSON records the SNR vs p=53 (%s)" % rec["fidelity_vs_p53"])
+    before = os.path.getmtime(out + ".vti")
+    rc, so, se = run("render", "--size", "40", "--out", out)
+    check(rc == 2 and "--overwrite" in se and os.path.getmtime(out + ".vti") == before,
+          "an existing result is not overwritten without --overwrite")
+    rc, so, se = run("compare", out + ".vti", out + ".vti")
+    check(rc == 0 and json.loads(so)["snr_db"] == "inf", "compare of identical images gives inf")
+
+    locked = os.path.join(tmp, "locked")
+    os.mkdir(locked)
+    os.chmod(locked, 0o500)
+    if os.geteuid() != 0:  # root writes anywhere; the check is meaningful for users
+        rc, so, se = run("render", "--size", "16", "--out", os.path.join(locked, "x"))
+        check(rc == 2 and "not writable" in se and not os.listdir(locked), "unwritable folder: clear error, no files")
+    rc, so, se = run("render", "--size", "16", "--out", os.path.join(tmp, "missing", "x"))
+    check(rc == 2 and "does not exist" in se, "missing output folder: clear error")
+
+    rc, so, se = run("render", "--data", os.path.join(tmp, "nope.vti"), "--out", os.path.join(tmp, "y"))
+    check(rc == 2 and "does not exist" in se, "missing data file: clear error (%s)" % se.strip()[-200:])
+    bad = os.path.join(tmp, "bad.json")
+    with open(bad, "w") as f:
+        f.write('[{"RGBPoints": [0, 0, 0]}]')
+    rc, so, se = run("render", "--tf", bad, "--out", os.path.join(tmp, "z"))
+    check(rc == 2 and "RGBPoints" in se, "malformed TF JSON: clear error")
+    rc, so, se = run("render", "--q", "60", "--out", os.path.join(tmp, "z"))
+    check(rc == 2 and "q=60" in se, "q out of range: clear error")
+    check(not any(n.startswith("z") or n.startswith(".pdvr-") for n in os.listdir(tmp)),
+          "failed runs leave no partial files")
+    rc, so, se = run("data")
+    check(rc == 0 and "hydrogen-atom" in so, "data lists the catalogue")
+
+    demo = os.path.join(tmp, "demo")
+    rc, so, se = run("demo", "--out", demo, "--size", "32", "--p-min", "4", "--p-max", "6")
+    check(rc == 0 and os.path.isfile(os.path.join(demo, "demo.png")), "demo writes a contact sheet")
+    rows = json.load(open(os.path.join(demo, "demo.json")))["rows"]
+    check([r["p"] for r in rows] == [4, 5, 6], "demo rows for p = 4..6")
+    check(all(isinstance(r["snr_db"], float) for r in rows), "demo SNRs are finite numbers")
+finish("test_cli")
