@@ -52,16 +52,18 @@ void pqPrecisionVolumeBehavior::onRepresentationAdded(pqRepresentation* repr)
     return;
   }
   this->Connections->Connect(data->getProxy()->GetProperty("Representation"),
-    vtkCommand::ModifiedEvent, this, SLOT(onRepresentationTypeChanged(QObject*)), data);
+    vtkCommand::ModifiedEvent, this,
+    SLOT(onRepresentationTypeChanged(vtkObject*, unsigned long, void*)), data);
   if (ApplyVolumeDefaults(data))
   {
     data->renderViewEventually();
   }
 }
 
-void pqPrecisionVolumeBehavior::onRepresentationTypeChanged(QObject* repr)
+void pqPrecisionVolumeBehavior::onRepresentationTypeChanged(
+  vtkObject*, unsigned long, void* clientData)
 {
-  auto* data = qobject_cast<pqDataRepresentation*>(repr);
+  auto* data = qobject_cast<pqDataRepresentation*>(static_cast<QObject*>(clientData));
   if (data && ApplyVolumeDefaults(data))
   {
     data->renderViewEventually();

@@ -14,6 +14,7 @@
 class pqDataRepresentation;
 class pqRepresentation;
 class vtkEventQtSlotConnect;
+class vtkObject;
 
 class pqPrecisionVolumeBehavior : public QObject
 {
@@ -33,7 +34,8 @@ public:
 
 private Q_SLOTS:
   void onRepresentationAdded(pqRepresentation* repr);
-  void onRepresentationTypeChanged(QObject* repr);
+  // vtkEventQtSlotConnect slot form; clientData is the pqDataRepresentation.
+  void onRepresentationTypeChanged(vtkObject* caller, unsigned long event, void* clientData);
 
 private:
   vtkEventQtSlotConnect* Connections;

@@ -22,3 +22,10 @@ add_test(NAME Python.cli
 set_tests_properties(Python.plugin Python.bad_input Python.regression Python.cli PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 900)
 set_tests_properties(Python.cli PROPERTIES ENVIRONMENT "${precisiondvr_test_env};DISPLAY=")
+
+# The real ParaView GUI on its own Xvfb server, with a screenshot.
+add_test(NAME GUI.precision_volume
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui.sh"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
+    "${CMAKE_BINARY_DIR}/Testing/gui_precision_volume.png")
+set_tests_properties(GUI.precision_volume PROPERTIES LABELS "paraview;gui" TIMEOUT 300)

@@ -1,0 +1,31 @@
+"""Runs inside the ParaView GUI (paraview --script): the plugin was autoloaded
+from PV_PLUGIN_PATH; switch a Marschner-Lobb source to "Precision Volume"
+exactly as a user does, without choosing a colour array, and record what the
+plugin's GUI behaviour did. Writes $PDVR_GUI_RESULT when done."""
+import json
+import os
+
+from paraview import simple
+
+import traceback
+
+try:
+    src = simple.MarschnerLobb()
+    view = simple.GetActiveViewOrCreate("RenderView")
+    rep = simple.Show(src, view)
+    rep.SetRepresentationType("Precision Volume")
+    rep.Precision = 10
+    simple.ResetCamera(view)
+    simple.Render(view)
+    lut = rep.LookupTable
+    result = {
+        "representation": rep.SMProxy.GetProperty("Representation").GetElement(0),
+        "color_array": [str(x) for x in rep.ColorArrayName],
+        "scalar_bar": bool(lut is not None and simple.GetScalarBar(lut, view).Visibility),
+        "precision": int(rep.Precision),
+    }
+except Exception:
+    result = {"error": traceback.format_exc()}
+with open(os.environ["PDVR_GUI_RESULT"] + ".tmp", "w") as f:
+    json.dump(result, f)
+os.replace(os.environ["PDVR_GUI_RESULT"] + ".tmp", os.environ["PDVR_GUI_RESULT"])

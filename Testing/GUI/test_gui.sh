@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# The plugin in the real ParaView GUI: a window on its own Xvfb server, the
+# plugin autoloaded, "Precision Volume" chosen by script as a user would,
+# then a screenshot of the whole screen. Checks what the GUI behaviour set
+# (colour array, scalar bar) and that the window shows a rendered volume.
+#   test_gui.sh PLUGIN_DIR OUTPUT_PNG
+set -euo pipefail
+plugin_dir="$1"
+shot="$2"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+work="$(mktemp -d)"
+display=""
+for n in $(seq 90 130); do
+  if [ ! -e "/tmp/.X11-unix/X$n" ] && [ ! -e "/tmp/.X$n-lock" ]; then display=":$n"; break; fi
+done
+[ -n "$display" ] || { echo "no free X display"; exit 1; }
+Xvfb "$display" -screen 0 1280x1024x24 -nolisten tcp > "$work/xvfb.log" 2>&1 &
+xvfb=$!
+gui=""
+cleanup() {
+  [ -n "$gui" ] && kill "$gui" 2>/dev/null || true
+  kill "$xvfb" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+sleep 2
+export DISPLAY="$display" PV_PLUGIN_PATH="$plugin_dir" PDVR_GUI_RESULT="$work/result.json"
+paraview --script="$here/gui_session.py" > "$work/paraview.log" 2>&1 &
+gui=$!
+for _ in $(seq 1 120); do
+  [ -f "$work/result.json" ] && break
+  kill -0 "$gui" 2>/dev/null || { echo "paraview exited early:"; cat "$work/paraview.log"; exit 1; }
+  sleep 1
+done
+[ -f "$work/result.json" ] || { echo "the GUI script did not finish in 120 s"; cat "$work/paraview.log"; exit 1; }
+sleep 3 # let the window repaint
+xwd -root -display "$display" -silent > "$work/screen.xwd"
+convert "xwd:$work/screen.xwd" "$shot"
+echo "screenshot: $shot"
+cat "$work/result.json"; echo
+python3 - "$work/result.json" "$shot" <<'PY'
+import json, subprocess, sys
+r = json.load(open(sys.argv[1]))
+if "error" in r:
+    print("the GUI script failed:\n" + r["error"]); sys.exit(1)
+fails = []
+def check(c, what):
+    print(("ok   " if c else "FAIL ") + what)
+    c or fails.append(what)
+check(r["representation"] == "Precision Volume", "representation is Precision Volume")
+check(r["color_array"][1] == "MarschnerLobb", "GUI behaviour coloured by MarschnerLobb (%s)" % r["color_array"])
+check(r["scalar_bar"], "GUI behaviour showed the scalar bar")
+check(r["precision"] == 10, "Precision property set")
+# The screen is not blank: many distinct colours (window, panels, volume).
+colours = int(subprocess.run(["identify", "-format", "%k", sys.argv[2]], capture_output=True, text=True).stdout or 0)
+check(colours > 200, "screenshot has %d distinct colours (a real window)" % colours)
+print("test_gui: %d checks failed" % len(fails))
+sys.exit(1 if fails else 0)
+PY
