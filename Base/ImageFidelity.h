@@ -16,9 +16,9 @@ struct Fidelity
   double ReferenceNorm = 0.0;
   double ErrorNorm = 0.0;
   bool Identical = false;
-  // False when the SNR is undefined (a zero reference against a different
-  // image); Message then says why and SNRdB is NaN by definition of the
-  // caller's choice to check Defined first.
+  // False when the SNR is undefined (empty images, non-finite values, or a
+  // zero reference against a different image): Message says why and SNRdB
+  // is NaN, so callers must check Defined before using the numbers.
   bool Defined = true;
   std::string Message;
 };

@@ -1,5 +1,6 @@
 vtk_module_add_module(PrecisionDVR::Filters
   CLASSES
+    vtkAnalyticVolumeSource
     vtkFixedPointQuantizer
     vtkImageFidelity
     vtkMarschnerLobbSource

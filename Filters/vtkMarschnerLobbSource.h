@@ -9,19 +9,16 @@
 #ifndef vtkMarschnerLobbSource_h
 #define vtkMarschnerLobbSource_h
 
-#include "vtkImageAlgorithm.h"
 #include "PrecisionDVRFiltersModule.h"
+#include "vtkAnalyticVolumeSource.h"
 
-class PRECISIONDVRFILTERS_EXPORT vtkMarschnerLobbSource : public vtkImageAlgorithm
+class PRECISIONDVRFILTERS_EXPORT vtkMarschnerLobbSource : public vtkAnalyticVolumeSource
 {
 public:
   static vtkMarschnerLobbSource* New();
-  vtkTypeMacro(vtkMarschnerLobbSource, vtkImageAlgorithm);
+  vtkTypeMacro(vtkMarschnerLobbSource, vtkAnalyticVolumeSource);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  /** Lattice points per axis (default 40). */
-  vtkSetClampMacro(Resolution, int, 2, 2048);
-  vtkGetMacro(Resolution, int);
   /** Modulation frequency f_M (default 6). */
   vtkSetMacro(Frequency, double);
   vtkGetMacro(Frequency, double);
@@ -36,10 +33,12 @@ protected:
   vtkMarschnerLobbSource();
   ~vtkMarschnerLobbSource() override = default;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  void ExecuteDataWithInformation(vtkDataObject* output, vtkInformation* outInfo) override;
+  double Value(double x, double y, double z) const override
+  {
+    return Evaluate(x, y, z, this->Frequency, this->Alpha);
+  }
+  const char* ArrayName() const override { return "MarschnerLobb"; }
 
-  int Resolution = 40;
   double Frequency = 6.0;
   double Alpha = 0.25;
 

@@ -2,25 +2,21 @@
  * @class vtkSheppLoganSource
  * @brief The 3-D Shepp-Logan head phantom (Shepp & Logan 1974; ten ellipsoids,
  * Kak & Slaney's 3-D extension with Toft's higher-contrast densities) sampled
- * on [-1, 1]^3, 128^3 by default. Values are sums of the densities of the
+ * on [-1, 1]^3 (Resolution, default 128). Values are sums of the densities of the
  * ellipsoids containing the point, in [0, 1].
  */
 #ifndef vtkSheppLoganSource_h
 #define vtkSheppLoganSource_h
 
-#include "vtkImageAlgorithm.h"
 #include "PrecisionDVRFiltersModule.h"
+#include "vtkAnalyticVolumeSource.h"
 
-class PRECISIONDVRFILTERS_EXPORT vtkSheppLoganSource : public vtkImageAlgorithm
+class PRECISIONDVRFILTERS_EXPORT vtkSheppLoganSource : public vtkAnalyticVolumeSource
 {
 public:
   static vtkSheppLoganSource* New();
-  vtkTypeMacro(vtkSheppLoganSource, vtkImageAlgorithm);
+  vtkTypeMacro(vtkSheppLoganSource, vtkAnalyticVolumeSource);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /** Lattice points per axis (default 128). */
-  vtkSetClampMacro(Resolution, int, 2, 2048);
-  vtkGetMacro(Resolution, int);
 
   static double Evaluate(double x, double y, double z);
 
@@ -28,10 +24,8 @@ protected:
   vtkSheppLoganSource();
   ~vtkSheppLoganSource() override = default;
 
-  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-  void ExecuteDataWithInformation(vtkDataObject* output, vtkInformation* outInfo) override;
-
-  int Resolution = 128;
+  double Value(double x, double y, double z) const override { return Evaluate(x, y, z); }
+  const char* ArrayName() const override { return "SheppLogan"; }
 
 private:
   vtkSheppLoganSource(const vtkSheppLoganSource&) = delete;

@@ -450,12 +450,11 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   this->LastAborted = stats.Aborted;
   if (!err.empty())
   {
-    rgba->Fill(0.0);
-    return this->Fail(err);
+    return this->Fail(err); // RenderImage left the image zeroed
   }
   if (stats.Aborted)
   {
-    rgba->Fill(0.0);
+    rgba->Fill(0.0); // partially cast rows are not an image
     this->LastError = "render aborted";
     in.ImageKey.clear();
     return false;

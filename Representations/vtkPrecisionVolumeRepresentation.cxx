@@ -36,19 +36,9 @@ PDVR_FORWARD(SamplesPerVoxel, double)
 PDVR_FORWARD(VoxelOpacityUnitDistance, bool)
 PDVR_FORWARD(ImageSampleDistance, int)
 PDVR_FORWARD(NumberOfThreads, int)
+PDVR_FORWARD(ExponentMin, int)
+PDVR_FORWARD(ExponentMax, int)
 #undef PDVR_FORWARD
-
-void vtkPrecisionVolumeRepresentation::SetExponentMin(int e)
-{
-  this->GetPrecisionMapper()->SetExponentMin(e);
-  this->Modified();
-}
-
-void vtkPrecisionVolumeRepresentation::SetExponentMax(int e)
-{
-  this->GetPrecisionMapper()->SetExponentMax(e);
-  this->Modified();
-}
 
 void vtkPrecisionVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {

@@ -138,18 +138,19 @@ def cmd_render(args):
     record = {"command": "render", "scene": scene_record(args), "mapper": settings,
               "render_seconds": seconds, "samples": samples, "code_version": R.code_version(),
               "created": R.now(), "outputs": [out + ".png", out + ".vti", out + ".json"]}
+    fid = None
     if args.reference_p:
         ref, _, _ = R.render(image, opacity, colour, camera, args.size,
                              mapper_settings(args, precision=args.reference_p))
-        record["fidelity_vs_p%d" % args.reference_p] = R.json_safe(R.fidelity(ref, result))
+        fid = R.fidelity(ref, result)
+        record["fidelity_vs_p%d" % args.reference_p] = R.json_safe(fid)
     R.write_vti(result, out + ".vti")
     R.write_png(result, out + ".png")
     R.write_json(R.json_safe(record), out + ".json")
     msg = "rendered %s p=%d q=%d s=%g %dx%d in %.2f s (%d samples)" % (
         args.data, args.p, args.q, args.s, args.size[0], args.size[1], seconds, samples)
-    if args.reference_p:
-        msg += "; SNR vs p=%d: %s" % (args.reference_p,
-                                       R.format_snr(R.fidelity(ref, result)["snr_db"]))
+    if fid is not None:
+        msg += "; SNR vs p=%d: %s" % (args.reference_p, R.format_snr(fid["snr_db"]))
     print(msg)
     print("wrote %s.png, %s.vti, %s.json" % (out, out, out))
     return 0

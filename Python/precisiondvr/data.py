@@ -139,19 +139,22 @@ def _vti(path):
 
 def _lidc2():
     # gzip raw, 256x256x133 uint8, spacing 1.40625 x 1.40625 x 2.5.
-    import tempfile
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonDataModel import vtkImageData
     path = os.path.join(shared_data_dir(), "lidc2_ct", "LIDC2_256x256x133_uint8.raw.gz")
     _require(path)
     with gzip.open(path) as f:
         payload = f.read()
     if len(payload) != 256 * 256 * 133:
         raise DataError("%s unpacks to %d bytes, expected %d" % (path, len(payload), 256 * 256 * 133))
-    from vtkmodules.util import vtkConstants as C
-    with tempfile.TemporaryDirectory() as tmp:
-        raw = os.path.join(tmp, "lidc2.raw")
-        with open(raw, "wb") as f:
-            f.write(payload)
-        return _raw(raw, (256, 256, 133), C.VTK_UNSIGNED_CHAR, (1.40625, 1.40625, 2.5))
+    image = vtkImageData()
+    image.SetDimensions(256, 256, 133)
+    image.SetSpacing(1.40625, 1.40625, 2.5)
+    scalars = numpy_to_vtk(np.frombuffer(payload, dtype=np.uint8), deep=True)
+    scalars.SetName("ImageScalars")
+    image.GetPointData().SetScalars(scalars)
+    return image
 
 
 CATALOGUE = {

@@ -57,8 +57,6 @@ def make_volume(image, opacity, colour, mapper_settings):
 def render(image, opacity, colour, camera, size, mapper_settings):
     """Returns (float RGBA vtkImageData copy, seconds, samples)."""
     volume, mapper = make_volume(image, opacity, colour, mapper_settings)
-    if mapper.GetDataResolutionBits() == 0 and mapper.GetLastError():
-        raise RenderError(mapper.GetLastError())
     ok = mapper.ComputeImage(volume, camera, size[0], size[1])
     if not ok:
         raise RenderError(mapper.GetLastError() or "render failed")

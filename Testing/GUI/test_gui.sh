@@ -38,15 +38,12 @@ xwd -root -display "$display" -silent > "$work/screen.xwd"
 convert "xwd:$work/screen.xwd" "$shot"
 echo "screenshot: $shot"
 cat "$work/result.json"; echo
-python3 - "$work/result.json" "$shot" <<'PY'
+PYTHONPATH="$here/../Python" python3 - "$work/result.json" "$shot" <<'PY'
 import json, subprocess, sys
+from harness import check, finish
 r = json.load(open(sys.argv[1]))
 if "error" in r:
     print("the GUI script failed:\n" + r["error"]); sys.exit(1)
-fails = []
-def check(c, what):
-    print(("ok   " if c else "FAIL ") + what)
-    c or fails.append(what)
 check(r["representation"] == "Precision Volume", "representation is Precision Volume")
 check(r["color_array"][1] == "MarschnerLobb", "GUI behaviour coloured by MarschnerLobb (%s)" % r["color_array"])
 check(r["scalar_bar"], "GUI behaviour showed the scalar bar")
@@ -54,6 +51,5 @@ check(r["precision"] == 10, "Precision property set")
 # The screen is not blank: many distinct colours (window, panels, volume).
 colours = int(subprocess.run(["identify", "-format", "%k", sys.argv[2]], capture_output=True, text=True).stdout or 0)
 check(colours > 200, "screenshot has %d distinct colours (a real window)" % colours)
-print("test_gui: %d checks failed" % len(fails))
-sys.exit(1 if fails else 0)
+finish("test_gui")
 PY
