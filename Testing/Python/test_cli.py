@@ -55,7 +55,7 @@ with tempfile.TemporaryDirectory() as tmp:
     check(not any(n.startswith("z") or n.startswith(".pdvr-") for n in os.listdir(tmp)),
           "failed runs leave no partial files")
     # Each real volume in shared/data loads and renders (tiny image).
-    for name in ("hydrogen-atom", "headsq", "head-mr", "neghip", "iron-protein", "hydrogen-orbital"):
+    for name in ("hydrogen-atom", "headsq", "head-mr", "neghip", "iron-protein", "hydrogen-orbital", "lidc2"):
         o = os.path.join(tmp, "real_" + name)
         rc, so, se = run("render", "--data", name, "--size", "8", "--p", "11", "--out", o)
         check(rc == 0 and os.path.isfile(o + ".vti"), "real data %s loads and renders (%s)" % (name, se.strip()[-200:]))
