@@ -23,6 +23,14 @@ set_tests_properties(Python.plugin Python.bad_input Python.regression Python.cli
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 900)
 set_tests_properties(Python.cli PROPERTIES ENVIRONMENT "${precisiondvr_test_env};DISPLAY=")
 
+# The real volumes of ../shared/data (skipped, visibly, where that folder is absent).
+add_test(NAME Python.real_data
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_real_data.py"
+    "${CMAKE_SOURCE_DIR}/bin/precision-dvr")
+set_tests_properties(Python.real_data PROPERTIES
+  ENVIRONMENT "${precisiondvr_test_env};DISPLAY=" LABELS "paraview;data" TIMEOUT 900
+  SKIP_RETURN_CODE 77)
+
 # The real ParaView GUI on its own Xvfb server, with a screenshot.
 add_test(NAME GUI.precision_volume
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui.sh"

@@ -54,11 +54,6 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 2 and "q=60" in se, "q out of range: clear error")
     check(not any(n.startswith("z") or n.startswith(".pdvr-") for n in os.listdir(tmp)),
           "failed runs leave no partial files")
-    # Each real volume in shared/data loads and renders (tiny image).
-    for name in ("hydrogen-atom", "headsq", "head-mr", "neghip", "iron-protein", "hydrogen-orbital", "lidc2"):
-        o = os.path.join(tmp, "real_" + name)
-        rc, so, se = run("render", "--data", name, "--size", "8", "--p", "11", "--out", o)
-        check(rc == 0 and os.path.isfile(o + ".vti"), "real data %s loads and renders (%s)" % (name, se.strip()[-200:]))
     rc, so, se = run("data")
     check(rc == 0 and "hydrogen-atom" in so, "data lists the catalogue")
 

@@ -1,0 +1,28 @@
+"""Each real volume of shared/data loads through the catalogue and renders
+(tiny image). Without the shared data folder the test is reported as
+skipped by ctest (exit code 77), never as passed."""
+import os
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(__file__))
+from harness import check, finish  # noqa: E402
+
+cli = sys.argv[1]
+data_dir = os.environ.get("PRECISIONDVR_DATA") or os.path.normpath(
+    os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data"))
+if not os.path.isdir(data_dir):
+    print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA)" % data_dir)
+    sys.exit(77)
+
+names = ("hydrogen-atom", "headsq", "head-mr", "neghip", "iron-protein", "hydrogen-orbital", "lidc2")
+with tempfile.TemporaryDirectory() as tmp:
+    for name in names:
+        out = os.path.join(tmp, name)
+        p = subprocess.run([cli, "render", "--data", name, "--size", "8", "--p", "11", "--out", out],
+                           capture_output=True, text=True, timeout=600,
+                           env=dict(os.environ, PRECISIONDVR_DATA=data_dir))
+        check(p.returncode == 0 and os.path.isfile(out + ".vti"),
+              "real data %s loads and renders (%s)" % (name, p.stderr.strip()[-200:]))
+finish("test_real_data")
