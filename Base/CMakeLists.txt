@@ -1,11 +1,12 @@
 add_library(PrecisionDVRBase
+  FastArithmetic.cxx
   FixedPointQuantizer.cxx
   ImageFidelity.cxx
   MpfrArithmetic.cxx
-  MpfrRayIntegrator.cxx
   NumberFormat.cxx
   RayCastRenderer.cxx
   RayGeometry.cxx
+  RayIntegrator.cxx
   TransferFunction.cxx)
 add_library(PrecisionDVR::Base ALIAS PrecisionDVRBase)
 target_include_directories(PrecisionDVRBase PUBLIC

@@ -18,14 +18,22 @@ class MpfrExponentScope
 {
 public:
   explicit MpfrExponentScope(const NumberFormat& f);
+  // The union of all stages' ranges; narrower stages are then brought into
+  // their own range after each operation (see Rounding).
+  explicit MpfrExponentScope(const StageFormats& f);
   ~MpfrExponentScope();
   MpfrExponentScope(const MpfrExponentScope&) = delete;
   MpfrExponentScope& operator=(const MpfrExponentScope&) = delete;
 
 private:
+  void Set(long emin, long emax);
   mpfr_exp_t SavedEMin;
   mpfr_exp_t SavedEMax;
 };
+
+// Sets the calling thread's exponent range (widening first, so that emin is
+// never set above the current emax).
+void SetExponentRange(long emin, long emax);
 
 // An MPFR number that owns its storage (cleared on every path, RAII).
 class MpfrReal
@@ -52,12 +60,17 @@ private:
   mpfr_t V;
 };
 
-// Applies the format's rounding rules after each MPFR call.
+// Applies the format's rounding rules after each MPFR call. When the thread's
+// range is wider than the format's (stages with different ranges), the
+// result is brought into the format's range with mpfr_check_range, which
+// uses the ternary value so that no double rounding occurs.
 class Rounding
 {
 public:
-  explicit Rounding(bool subnormals)
-    : Subnormals(subnormals)
+  explicit Rounding(const NumberFormat& f)
+    : Subnormals(f.Subnormals)
+    , EMin(f.EMin)
+    , EMax(f.EMax)
   {
   }
 
@@ -77,6 +90,10 @@ public:
   void Div(MpfrReal& r, const MpfrReal& a, const MpfrReal& b) const
   {
     this->Fix(r, mpfr_div(r.get(), a.get(), b.get(), MPFR_RNDN));
+  }
+  void Sqrt(MpfrReal& r, const MpfrReal& a) const
+  {
+    this->Fix(r, mpfr_sqrt(r.get(), a.get(), MPFR_RNDN));
   }
   void Pow(MpfrReal& r, const MpfrReal& a, const MpfrReal& b) const
   {
@@ -107,13 +124,19 @@ public:
 private:
   void Fix(MpfrReal& r, int ternary) const
   {
-    if (this->Subnormals)
+    if (mpfr_get_emin() != this->EMin || mpfr_get_emax() != this->EMax)
+    {
+      this->Narrow(r, ternary);
+    }
+    else if (this->Subnormals)
     {
       mpfr_subnormalize(r.get(), ternary, MPFR_RNDN);
     }
   }
+  void Narrow(MpfrReal& r, int ternary) const;
 
   bool Subnormals;
+  long EMin, EMax;
 };
 
 // Rounds a double to the given format through MPFR (for tests and docs).

@@ -25,6 +25,67 @@ const char* StageName(Stage s)
   return "unknown";
 }
 
+namespace
+{
+struct NamedFormat
+{
+  const char* Name;
+  NumberFormat Format;
+};
+// MPFR convention (significand in [0.5, 1)): emax is the IEEE emax + 1, and
+// emin is chosen so that 2^(emin-1) is the smallest subnormal.
+const NamedFormat NamedFormats[] = {
+  { "fp64", { 53, -1073, 1024, true } },
+  { "fp32", { 24, -148, 128, true } },
+  { "tf32", { 11, -135, 128, true } },
+  { "fp16", { 11, -23, 16, true } },
+  { "bf16", { 8, -132, 128, true } },
+  // OCP FP8 E4M3 keeps the top binade's last code for NaN (largest finite
+  // 448) and has no infinity; emulated here as an IEEE-style format whose
+  // largest finite value is 480 and which overflows to infinity.
+  { "fp8-e4m3", { 4, -8, 9, true } },
+  { "fp8-e5m2", { 3, -15, 16, true } },
+};
+} // namespace
+
+bool FormatByName(const std::string& name, NumberFormat* f)
+{
+  for (const auto& n : NamedFormats)
+  {
+    if (name == n.Name)
+    {
+      if (f)
+      {
+        *f = n.Format;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+std::string FormatNames()
+{
+  std::string s;
+  for (const auto& n : NamedFormats)
+  {
+    s += (s.empty() ? "" : ", ") + std::string(n.Name);
+  }
+  return s;
+}
+
+std::string FormatName(const NumberFormat& f)
+{
+  for (const auto& n : NamedFormats)
+  {
+    if (f == n.Format)
+    {
+      return n.Name;
+    }
+  }
+  return "custom";
+}
+
 StageFormats StageFormats::Uniform(const NumberFormat& f)
 {
   StageFormats s;
@@ -70,13 +131,6 @@ std::string Validate(const StageFormats& s)
     if (!e.empty())
     {
       return std::string(StageName(static_cast<Stage>(i))) + " stage: " + e;
-    }
-    if (s.Formats[i].EMin != s.Formats[0].EMin || s.Formats[i].EMax != s.Formats[0].EMax ||
-      s.Formats[i].Subnormals != s.Formats[0].Subnormals)
-    {
-      return std::string(StageName(static_cast<Stage>(i))) +
-        " stage: all stages must share one exponent range and subnormal setting "
-        "(MPFR keeps emin/emax per thread)";
     }
   }
   return std::string();

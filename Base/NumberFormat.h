@@ -26,6 +26,15 @@ struct NumberFormat
   bool operator!=(const NumberFormat& o) const { return !(*this == o); }
 };
 
+// Hardware formats by name (IEEE 754 and the common ML formats), with their
+// real exponent ranges and subnormals: fp64, fp32, tf32, fp16, bf16,
+// fp8-e4m3, fp8-e5m2. Returns false for an unknown name.
+bool FormatByName(const std::string& name, NumberFormat* f);
+// The names FormatByName accepts, comma separated (for messages and docs).
+std::string FormatNames();
+// The name of a format if it is one of the named ones, else "custom".
+std::string FormatName(const NumberFormat& f);
+
 // Bounds enforced everywhere a precision can be given.
 constexpr int MinPrecision = 2;
 constexpr int MaxPrecision = 4096;

@@ -46,6 +46,19 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   const size_t pixels = static_cast<size_t>(job.Width) * static_cast<size_t>(job.Height);
   std::fill(rgba, rgba + 4 * pixels, 0.0);
 
+  const auto t0 = std::chrono::steady_clock::now();
+  PreparedScene scene;
+  err = PrepareScene(job.Volume, *job.Functions, job.Settings, &scene);
+  if (!err.empty())
+  {
+    return err;
+  }
+  st.Chosen = scene.Chosen;
+  st.Kernels = scene.Kernels;
+  st.TransparentBlocks = scene.TransparentBlocks;
+  st.PrepareSeconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
   int threads = job.Threads > 0 ? job.Threads : static_cast<int>(std::thread::hardware_concurrency());
   threads = std::max(1, std::min(threads, job.Height));
   st.Threads = threads;
@@ -53,15 +66,16 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   std::atomic<int> nextRow(0);
   std::atomic<int> rowsDone(0);
   std::atomic<bool> stop(false);
-  std::atomic<long long> samples(0), hits(0);
+  std::atomic<long long> samples(0), skipped(0), fallbacks(0), hits(0);
   std::mutex errorMutex;
   std::string rayError;
 
   // Each thread sets MPFR's exponent range (per thread in MPFR) before it
   // creates any number, and owns its integrator.
   auto work = [&](bool caller) {
-    MpfrExponentScope scope(job.Settings.Formats[Stage::Position]);
-    MpfrRayIntegrator integrator(job.Volume, *job.Functions, job.Settings);
+    MpfrExponentScope scope(job.Settings.Formats);
+    std::unique_ptr<RayIntegrator> integrator =
+      MakeRayIntegrator(scene, *job.Functions, job.Settings);
     long long myHits = 0;
     while (!stop.load(std::memory_order_relaxed))
     {
@@ -86,7 +100,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
         if (ray.Samples > 0)
         {
           ++myHits;
-          integrator.Integrate(ray, rgba + 4 * (static_cast<size_t>(j) * job.Width + i));
+          integrator->Integrate(ray, rgba + 4 * (static_cast<size_t>(j) * job.Width + i));
         }
       }
       const int done = rowsDone.fetch_add(1) + 1;
@@ -102,11 +116,12 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
         }
       }
     }
-    samples += integrator.SamplesTaken();
+    samples += integrator->SamplesTaken();
+    skipped += integrator->SamplesSkipped();
+    fallbacks += integrator->Fallbacks();
     hits += myHits;
   };
 
-  const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t)
   {
@@ -120,6 +135,8 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   const auto t1 = std::chrono::steady_clock::now();
   st.Seconds = std::chrono::duration<double>(t1 - t0).count();
   st.Samples = samples;
+  st.SamplesSkipped = skipped;
+  st.Fallbacks = fallbacks;
   st.RaysHit = hits;
   if (!rayError.empty())
   {

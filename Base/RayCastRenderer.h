@@ -2,7 +2,7 @@
 // are independent, so the image is the same for any thread count.
 #pragma once
 
-#include "MpfrRayIntegrator.h"
+#include "RayIntegrator.h"
 #include "RayGeometry.h"
 
 #include <functional>
@@ -13,11 +13,17 @@ namespace pdvr
 
 struct RenderStatistics
 {
-  long long Samples = 0; // samples composited over all rays
-  long long RaysHit = 0; // rays that met the volume
-  double Seconds = 0.0;  // wall time of the ray loop
+  long long Samples = 0;        // samples composited over all rays
+  long long SamplesSkipped = 0; // samples in provably transparent blocks
+  long long RaysHit = 0;        // rays that met the volume
+  long long Fallbacks = 0;      // fast-kernel operations redone in MPFR
+  long long TransparentBlocks = 0;
+  double Seconds = 0.0;         // wall time: preparation plus the ray loop
+  double PrepareSeconds = 0.0;  // rounding voxels, building blocks
   int Threads = 1;
   bool Aborted = false;
+  Backend Chosen = Backend::Mpfr;
+  std::array<Kernel, NumberOfStages> Kernels{};
 };
 
 struct RenderJob

@@ -2,7 +2,7 @@
 // behind the paper's flat 0 dB region, subnormals, and p = 53 equal to IEEE
 // binary64 for a whole compositing recurrence.
 #include "MpfrArithmetic.h"
-#include "MpfrRayIntegrator.h"
+#include "RayIntegrator.h"
 #include "TestHarness.h"
 
 #include <cmath>
@@ -40,7 +40,7 @@ int main()
     // 1 - a for small a: at p = 3 the numbers below 1 are 0.875, 0.9375 is not
     // one of them, so 1 - 0.01 rounds back to exactly 1 (no absorption at all).
     MpfrExponentScope scope(Fmt(3));
-    Rounding r(false);
+    Rounding r(Fmt(3));
     MpfrReal a(3), om(3);
     r.SetDouble(a, 0.01);
     r.OneMinus(om, a);
@@ -94,10 +94,6 @@ int main()
     ray.Entry[2] = 0.0;
     ray.Step[2] = 0.5;
     ray.Samples = 2 * (n - 1) + 1;
-    MpfrExponentScope scope(s.Formats[Stage::Position]);
-    MpfrRayIntegrator integ(vol, tf, s);
-    double rgba[4];
-    integ.Integrate(ray, rgba);
     // The same operations in binary64 (classification: 0 + ((0.7-0)/(1-0))*(0.3-0)).
     const double a = 0.0 + ((0.7 - 0.0) / (1.0 - 0.0)) * (0.3 - 0.0);
     const double c = 0.2 + ((0.7 - 0.0) / (1.0 - 0.0)) * (0.9 - 0.2);
@@ -109,9 +105,21 @@ int main()
       C = C + T * (c * ad);
       A = A + T * ad;
     }
-    PDVR_CHECK_EQ(rgba[0], C);
-    PDVR_CHECK_EQ(rgba[3], A);
-    PDVR_CHECK_EQ(integ.SamplesTaken(), ray.Samples);
+    // Both back-ends: MPFR at p = 53 and the fast path's native double.
+    for (Backend b : { Backend::Mpfr, Backend::Fast })
+    {
+      s.Arithmetic = b;
+      PreparedScene scene;
+      PDVR_CHECK(PrepareScene(vol, tf, s, &scene).empty());
+      PDVR_CHECK(scene.Chosen == b);
+      MpfrExponentScope scope(s.Formats);
+      std::unique_ptr<RayIntegrator> integ = MakeRayIntegrator(scene, tf, s);
+      double rgba[4];
+      integ->Integrate(ray, rgba);
+      PDVR_CHECK_EQ(rgba[0], C);
+      PDVR_CHECK_EQ(rgba[3], A);
+      PDVR_CHECK_EQ(integ->SamplesTaken(), ray.Samples);
+    }
   }
   return PDVR_TEST_RESULT();
 }

@@ -1,0 +1,96 @@
+// The ray integrator: emission-absorption, post-classified, trilinear,
+// front-to-back, with opacity correction (Kronander et al. 2010, eqs. 2-3).
+// One algorithm, written once over an arithmetic back-end: MPFR (the ground
+// truth) or the exact fast kernels of FastArithmetic.h, which give the same
+// bits. docs/numerics.md lists every operation in order.
+#pragma once
+
+#include "FastArithmetic.h"
+#include "NumberFormat.h"
+#include "RayGeometry.h"
+#include "TransferFunction.h"
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pdvr
+{
+
+// Voxel values in data units (already quantized), x fastest.
+struct VolumeSamples
+{
+  const double* Values = nullptr;
+  int Dimensions[3] = { 0, 0, 0 };
+};
+
+enum class Backend : int
+{
+  Automatic = 0, // fast kernels where every stage has one, else MPFR
+  Mpfr = 1,      // MPFR for every operation (the reference)
+  Fast = 2       // fast kernels; an error if a stage has none
+};
+const char* BackendName(Backend b);
+
+struct IntegrationSettings
+{
+  StageFormats Formats = StageFormats::Uniform(NumberFormat());
+  // Opacity-correction exponent d / d_r, given as a quotient of two doubles and
+  // rounded once to the correction format: (1, s) when d_r is one voxel.
+  double CorrectionNumerator = 1.0;
+  double CorrectionDenominator = 1.0;
+  // Stop a ray once accumulated opacity is exactly 1: every later update adds
+  // RN(0 * x) = +0, so the bits cannot change.
+  bool EarlyTermination = true;
+  // Skip samples in blocks whose values provably classify to opacity exactly
+  // 0: such a sample adds RN(T * 0) = +0 and changes no bit.
+  bool EmptySpaceSkipping = true;
+  Backend Arithmetic = Backend::Automatic;
+};
+
+// Everything shared read-only by the threads of one render: the back-end
+// chosen, the voxels rounded into the interpolation format (fast back-end),
+// and the empty-space blocks.
+struct PreparedScene
+{
+  VolumeSamples Volume;
+  Backend Chosen = Backend::Mpfr;
+  std::array<Kernel, NumberOfStages> Kernels{};
+  std::vector<double> RoundedStorage;  // empty when Volume.Values serve as is
+  const double* Voxels = nullptr;      // what the integrator loads
+  int BlockSize = 4;                   // cells per block edge
+  int Blocks[3] = { 0, 0, 0 };
+  std::vector<std::uint8_t> Transparent; // per block: opacity provably 0
+  long long TransparentBlocks = 0;
+};
+
+// Returns an empty string on success, else a message naming the problem.
+// Opens its own MPFR exponent scope.
+std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& tf,
+  const IntegrationSettings& settings, PreparedScene* scene);
+
+// One per thread: owns its temporaries. Construct it inside that thread's
+// MpfrExponentScope(settings.Formats).
+class RayIntegrator
+{
+public:
+  virtual ~RayIntegrator() = default;
+  // Integrates one ray; rgba receives premultiplied colour and opacity (the
+  // compositing-format values converted to double, round to nearest).
+  virtual void Integrate(const RaySetup& ray, double rgba[4]) = 0;
+
+  long long SamplesTaken() const { return this->Samples; }   // composited
+  long long SamplesSkipped() const { return this->Skipped; } // in empty blocks
+  virtual long long Fallbacks() const { return 0; }           // fast ops redone in MPFR
+
+protected:
+  long long Samples = 0;
+  long long Skipped = 0;
+};
+
+std::unique_ptr<RayIntegrator> MakeRayIntegrator(
+  const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings);
+
+} // namespace pdvr
