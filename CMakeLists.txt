@@ -21,6 +21,11 @@ set(CMAKE_BUILD_RPATH "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 # Rounded results must not depend on the compiler: no contraction into fused
 # multiply-adds, no fast-math, SSE2 arithmetic (never x87 extended precision).
 set(PRECISIONDVR_NUMERIC_FLAGS -ffp-contract=off -fno-fast-math)
+# Calls inside our libraries need not go through the PLT (GCC assumes they may
+# be interposed otherwise, and will not inline them).
+if (CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND PRECISIONDVR_NUMERIC_FLAGS -fno-semantic-interposition -fvisibility-inlines-hidden)
+endif ()
 if (CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|i.86")
   list(APPEND PRECISIONDVR_NUMERIC_FLAGS -msse2 -mfpmath=sse)
 endif ()

@@ -1,5 +1,7 @@
 #include "FastArithmetic.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -8,45 +10,10 @@ namespace pdvr
 {
 namespace
 {
-// Inside this range every double operation we use is exact-rounded binary64
-// with no underflow in its error term, so the error-free transformations are
-// exact. Outside it (and for zeros where a product or quotient would hide an
-// underflow, infinities, NaN) the operation is redone in MPFR.
-constexpr double GuardLow = 0x1p-960;
-constexpr double GuardHigh = 0x1p960;
-
-inline bool Moderate(double x)
-{
-  const double ax = std::fabs(x);
-  return ax >= GuardLow && ax <= GuardHigh; // false for 0, inf and NaN
-}
-
-inline std::uint64_t Bits(double x)
-{
-  std::uint64_t b;
-  std::memcpy(&b, &x, sizeof b);
-  return b;
-}
-
-inline double FromBits(std::uint64_t b)
-{
-  double x;
-  std::memcpy(&x, &b, sizeof x);
-  return x;
-}
-
-inline int Sign(double x)
-{
-  return (x > 0.0) - (x < 0.0);
-}
-
-// The sign of (a + b) - RN(a + b), by Knuth's TwoSum (exact, no branches).
-inline int SumErrorSign(double a, double b, double s)
-{
-  const double bb = s - a;
-  const double err = (a - (s - bb)) + (b - bb);
-  return Sign(err);
-}
+using fast_detail::GuardHigh;
+using fast_detail::Moderate;
+using fast_detail::Bits;
+using fast_detail::FromBits;
 
 bool IsBinary32(const NumberFormat& f)
 {
@@ -102,6 +69,17 @@ FastFormat::FastFormat(const NumberFormat& f)
   , P(f.Precision)
   , OverflowAt(f.EMax >= 1024 ? std::numeric_limits<double>::infinity() : std::ldexp(1.0, static_cast<int>(f.EMax)))
   , UnderflowAt(std::ldexp(1.0, static_cast<int>(f.EMin - 1)))
+  // Below 2^(emin+p-2) subnormals lose bits; without them the range simply
+  // starts at 2^(emin-1).
+  , NormalMin(std::ldexp(1.0, static_cast<int>(f.Subnormals ? f.EMin + f.Precision - 2 : f.EMin - 1)))
+  , One(f.Precision >= 53 ? 0 : 1ull << (53 - f.Precision))
+  , Mask(One == 0 ? 0 : One - 1)
+  , Half(One >> 1)
+  , Shift(f.Precision >= 53 ? 0 : 53 - f.Precision)
+  // A format whose subnormal range reaches 2^emax has no "normal" range:
+  // an empty interval sends everything to the general path.
+  , NormalMinBits(std::min(Bits(NormalMin), Bits(OverflowAt)))
+  , OverflowBits(Bits(OverflowAt))
   , A(53)
   , B(53)
   , R(f.Precision)
@@ -109,7 +87,7 @@ FastFormat::FastFormat(const NumberFormat& f)
 {
 }
 
-double FastFormat::RoundNear(double r, int t) const
+double FastFormat::RoundNearGeneral(double r, int t) const
 {
   std::uint64_t b = Bits(r);
   const std::uint64_t sign = b & 0x8000000000000000ull;
@@ -181,245 +159,6 @@ double FastFormat::RoundNear(double r, int t) const
   return sign ? -m : m;
 }
 
-double FastFormat::Set(double x)
-{
-  switch (this->K)
-  {
-    case Kernel::NativeFloat:
-      return static_cast<double>(static_cast<float>(x));
-    case Kernel::NativeDouble:
-      if (x == 0.0 || Moderate(x))
-      {
-        return x;
-      }
-      break;
-    default:
-      if (x == 0.0)
-      {
-        return x;
-      }
-      if (Moderate(x))
-      {
-        return this->RoundNear(x, 0);
-      }
-      break;
-  }
-  return this->SlowSet(x);
-}
-
-double FastFormat::Add(double a, double b)
-{
-  const double s = a + b;
-  switch (this->K)
-  {
-    case Kernel::NativeFloat:
-      return static_cast<double>(static_cast<float>(a) + static_cast<float>(b));
-    case Kernel::NativeDouble:
-      if (s == 0.0 || Moderate(s))
-      {
-        return s;
-      }
-      break;
-    case Kernel::RoundedDouble:
-      if (s == 0.0) // a sum of doubles that is zero is exact
-      {
-        return s;
-      }
-      if (Moderate(s))
-      {
-        return this->RoundNear(s, 0);
-      }
-      break;
-    default:
-      if (s == 0.0)
-      {
-        return s;
-      }
-      if (Moderate(s))
-      {
-        return this->RoundNear(s, SumErrorSign(a, b, s));
-      }
-      break;
-  }
-  return this->Slow(Op::Add, a, b);
-}
-
-double FastFormat::Sub(double a, double b)
-{
-  const double s = a - b;
-  switch (this->K)
-  {
-    case Kernel::NativeFloat:
-      return static_cast<double>(static_cast<float>(a) - static_cast<float>(b));
-    case Kernel::NativeDouble:
-      if (s == 0.0 || Moderate(s))
-      {
-        return s;
-      }
-      break;
-    case Kernel::RoundedDouble:
-      if (s == 0.0)
-      {
-        return s;
-      }
-      if (Moderate(s))
-      {
-        return this->RoundNear(s, 0);
-      }
-      break;
-    default:
-      if (s == 0.0)
-      {
-        return s;
-      }
-      if (Moderate(s))
-      {
-        return this->RoundNear(s, SumErrorSign(a, -b, s));
-      }
-      break;
-  }
-  return this->Slow(Op::Sub, a, b);
-}
-
-double FastFormat::Mul(double a, double b)
-{
-  const double m = a * b;
-  if (this->K == Kernel::NativeFloat)
-  {
-    return static_cast<double>(static_cast<float>(a) * static_cast<float>(b));
-  }
-  if (m == 0.0 && (a == 0.0 || b == 0.0) && std::isfinite(a) && std::isfinite(b))
-  {
-    return m; // an exact zero with IEEE's (and MPFR's) sign rule
-  }
-  if (Moderate(m))
-  {
-    switch (this->K)
-    {
-      case Kernel::NativeDouble:
-        return m;
-      case Kernel::RoundedDouble: // a product of two p <= 26 bit numbers is exact in binary64
-        return this->RoundNear(m, 0);
-      default:
-        return this->RoundNear(m, Sign(std::fma(a, b, -m)));
-    }
-  }
-  return this->Slow(Op::Mul, a, b);
-}
-
-double FastFormat::Div(double a, double b)
-{
-  if (this->K == Kernel::NativeFloat)
-  {
-    return static_cast<double>(static_cast<float>(a) / static_cast<float>(b));
-  }
-  const double q = a / b;
-  if (a == 0.0 && Moderate(b))
-  {
-    return q; // +-0
-  }
-  if (Moderate(q) && Moderate(a) && Moderate(b))
-  {
-    switch (this->K)
-    {
-      case Kernel::NativeDouble:
-        return q;
-      case Kernel::RoundedDouble:
-        return this->RoundNear(q, 0);
-      default:
-        // a - q*b is exact in one fma; the quotient's error has its sign
-        // times b's.
-        return this->RoundNear(q, Sign(std::fma(-q, b, a)) * Sign(b));
-    }
-  }
-  return this->Slow(Op::Div, a, b);
-}
-
-double FastFormat::Sqrt(double a)
-{
-  if (this->K == Kernel::NativeFloat)
-  {
-    return static_cast<double>(std::sqrt(static_cast<float>(a)));
-  }
-  if (Moderate(a) && a > 0.0)
-  {
-    const double r = std::sqrt(a);
-    switch (this->K)
-    {
-      case Kernel::NativeDouble:
-        return r;
-      case Kernel::RoundedDouble:
-        return this->RoundNear(r, 0);
-      default:
-        return this->RoundNear(r, Sign(std::fma(-r, r, a)));
-    }
-  }
-  if (a == 0.0)
-  {
-    return a; // sqrt(-0) = -0, as in MPFR
-  }
-  return this->Slow(Op::Sqrt, a, 0.0);
-}
-
-double FastFormat::SubInt(double a, long i)
-{
-  const double c = static_cast<double>(i); // exact: |i| is far below 2^53 here
-  const double s = a - c;
-  if (this->K == Kernel::NativeDouble && (s == 0.0 || Moderate(s)))
-  {
-    return s;
-  }
-  // The integer need not be a p-bit number, so always take the exact error.
-  if (s == 0.0)
-  {
-    return s;
-  }
-  if (Moderate(s) && std::isfinite(a))
-  {
-    return this->RoundNear(s, SumErrorSign(a, -c, s));
-  }
-  ++this->FallbackCount;
-  mpfr_set_d(this->A.get(), a, MPFR_RNDN);
-  this->Rnd.SubInt(this->R, this->A, i);
-  return this->R.ToDouble();
-}
-
-double FastFormat::Pow(double x, double e)
-{
-  // Cases that need no work: x^1 = x (x is a format number), 1^e = 1, and
-  // +-0^e = +0 for e > 0 that is not an odd integer (opacity exponents are
-  // positive; odd integers other than 1 go to the general path).
-  if (e == 1.0)
-  {
-    return x;
-  }
-  if (x == 1.0)
-  {
-    return 1.0;
-  }
-  if (x == 0.0 && e > 0.0 && std::isfinite(e) && (std::fmod(e, 2.0) != 1.0))
-  {
-    return 0.0;
-  }
-  if (e == 0.5 && x > 0.0)
-  {
-    return this->Sqrt(x);
-  }
-  // Opacity correction evaluates one exponent on values that repeat often at
-  // low p: a small direct-mapped memo keyed by the exact bits.
-  const std::uint64_t xb = Bits(x), eb = Bits(e);
-  PowEntry& slot = this->PowMemo[(xb ^ (xb >> 29) ^ (xb >> 47)) & (this->PowMemo.size() - 1)];
-  if (slot.X == xb && slot.E == eb)
-  {
-    return slot.Result;
-  }
-  const double r = this->PowUncached(x, e);
-  slot.X = xb;
-  slot.E = eb;
-  slot.Result = r;
-  return r;
-}
-
 double FastFormat::RoundLong(long double v) const
 {
   const double d = static_cast<double>(v);
@@ -468,6 +207,14 @@ double FastFormat::PowUncached(double x, double e)
     }
   }
   return this->Slow(Op::Pow, x, e);
+}
+
+double FastFormat::SlowSubInt(double a, long i)
+{
+  ++this->FallbackCount;
+  mpfr_set_d(this->A.get(), a, MPFR_RNDN);
+  this->Rnd.SubInt(this->R, this->A, i);
+  return this->R.ToDouble();
 }
 
 double FastFormat::SlowSet(double x)

@@ -11,7 +11,10 @@
 #include "NumberFormat.h"
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <cstring>
+#include <limits>
 
 namespace pdvr
 {
@@ -27,6 +30,9 @@ enum class Kernel : int
 };
 const char* KernelName(Kernel k);
 
+// For FastFormat's operations: "the kernel of this format, read at run time".
+constexpr Kernel AnyKernel = Kernel::Mpfr;
+
 // The kernel a format gets (the cheapest one that is provably exact).
 Kernel ChooseKernel(const NumberFormat& f);
 
@@ -41,20 +47,32 @@ public:
   Kernel Kind() const { return this->K; }
   const NumberFormat& Format() const { return this->F; }
 
+  // The operations; KK fixes the kernel at compile time (it must equal
+  // Kind()), AnyKernel reads it at run time.
   // RN of a double into the format (a conversion, one rounding).
+  template <Kernel KK = AnyKernel>
   double Set(double x);
+  template <Kernel KK = AnyKernel>
   double Add(double a, double b);
+  template <Kernel KK = AnyKernel>
   double Sub(double a, double b);
+  template <Kernel KK = AnyKernel>
   double Mul(double a, double b);
+  template <Kernel KK = AnyKernel>
   double Div(double a, double b);
+  template <Kernel KK = AnyKernel>
   double Sqrt(double a);
+  template <Kernel KK = AnyKernel>
   double SubInt(double a, long i);
   // RN(x^e) with MPFR's special cases (mpfr_pow), for x, e in the format.
+  template <Kernel KK = AnyKernel>
   double Pow(double x, double e);
 
   // RN_p of the exact value v, given r = RN_53(v) and t = sign(v - r).
   // r must be finite, nonzero and within [2^-960, 2^960].
   double RoundNear(double r, int t) const;
+  // The same for any r in the guard range (subnormal, underflow, overflow).
+  double RoundNearGeneral(double r, int t) const;
 
   // Operations that fell outside the fast kernel's proven range.
   long long Fallbacks() const { return this->FallbackCount; }
@@ -71,6 +89,7 @@ private:
   };
   double Slow(Op op, double a, double b);
   double SlowSet(double x);
+  double SlowSubInt(double a, long i);
   double PowUncached(double x, double e);
   double RoundLong(long double v) const;
 
@@ -79,6 +98,10 @@ private:
   int P;
   double OverflowAt;  // 2^emax: results at or above overflow to infinity
   double UnderflowAt; // 2^(emin-1): the smallest positive format number
+  double NormalMin;   // from here up, rounding drops 53 - p bits
+  std::uint64_t One, Mask, Half; // 2^(53-p), its mask and half, for the normal range
+  int Shift;                     // 53 - p
+  std::uint64_t NormalMinBits, OverflowBits; // bit patterns of NormalMin, OverflowAt
   MpfrReal A, B, R;
   Rounding Rnd;
   long long FallbackCount = 0;
@@ -90,5 +113,297 @@ private:
   };
   std::array<PowEntry, 4096> PowMemo;
 };
+
+// Hot paths inline: one call per rounded operation would cost more than
+// the operation.
+#if defined(__GNUC__)
+#define PDVR_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define PDVR_ALWAYS_INLINE inline
+#endif
+namespace fast_detail
+{
+// Inside this range every double operation we use is exact-rounded binary64
+// with no underflow in its error term, so the error-free transformations are
+// exact. Outside it (and for zeros where a product or quotient would hide an
+// underflow, infinities, NaN) the operation is redone in MPFR.
+constexpr double GuardLow = 0x1p-960;
+constexpr double GuardHigh = 0x1p960;
+
+// |x| in [2^-960, 2^961), read from the biased exponent in one unsigned
+// comparison: false for 0, subnormals, inf and NaN.
+inline bool Moderate(double x)
+{
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return ((b >> 52) & 0x7FF) - 63u <= 1920u;
+}
+
+inline std::uint64_t Bits(double x)
+{
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+inline double FromBits(std::uint64_t b)
+{
+  double x;
+  std::memcpy(&x, &b, sizeof x);
+  return x;
+}
+
+inline int Sign(double x)
+{
+  return (x > 0.0) - (x < 0.0);
+}
+
+// The sign of (a + b) - RN(a + b), by Knuth's TwoSum (exact, no branches).
+inline int SumErrorSign(double a, double b, double s)
+{
+  const double bb = s - a;
+  const double err = (a - (s - bb)) + (b - bb);
+  return Sign(err);
+}
+} // namespace fast_detail
+
+PDVR_ALWAYS_INLINE double FastFormat::RoundNear(double r, int t) const
+{
+  // The common case: |r| in the format's normal range, where the number of
+  // binary64 bits to drop is the constant 53 - p. Everything is done on the
+  // bit pattern without data-dependent branches (rounding directions would
+  // defeat the branch predictor): adding half - 1 + d and truncating rounds
+  // to nearest, d = 1 taking a midpoint up in magnitude. At a true tie d is
+  // the kept lsb (to even); otherwise the exact value's side of r decides. A
+  // carry out of the significand moves into the exponent field, which is the
+  // next binade's correct encoding; the sign bit is never reached.
+  const std::uint64_t b = fast_detail::Bits(r);
+  const std::uint64_t mag = b & 0x7FFFFFFFFFFFFFFFull;
+  if (mag - this->NormalMinBits >= this->OverflowBits - this->NormalMinBits)
+  {
+    return this->RoundNearGeneral(r, t);
+  }
+  if (this->Mask == 0)
+  {
+    return r; // p = 53
+  }
+  const std::uint64_t lsb = (b >> this->Shift) & 1;
+  const std::uint64_t up = static_cast<std::uint64_t>((t > 0) == ((b >> 63) == 0));
+  const std::uint64_t d = t == 0 ? lsb : up;
+  const std::uint64_t y = (b + (this->Half - 1) + d) & ~this->Mask;
+  if ((y & 0x7FFFFFFFFFFFFFFFull) >= this->OverflowBits)
+  {
+    return (b >> 63) ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+  }
+  return fast_detail::FromBits(y);
+}
+
+// Each operation takes the kernel as a template argument so that a render
+// whose stages share one kernel compiles to straight-line code; AnyKernel
+// decides at run time.
+#define PDVR_KERNEL const Kernel k = KK == AnyKernel ? this->K : KK
+
+template <Kernel KK>
+PDVR_ALWAYS_INLINE double FastFormat::Set(double x)
+{
+  PDVR_KERNEL;
+  if (k == Kernel::NativeFloat)
+  {
+    return static_cast<double>(static_cast<float>(x));
+  }
+  if (fast_detail::Moderate(x))
+  {
+    return k == Kernel::NativeDouble ? x : this->RoundNear(x, 0);
+  }
+  if (x == 0.0)
+  {
+    return x;
+  }
+  return this->SlowSet(x);
+}
+
+template <Kernel KK>
+PDVR_ALWAYS_INLINE double FastFormat::Add(double a, double b)
+{
+  PDVR_KERNEL;
+  if (k == Kernel::NativeFloat)
+  {
+    return static_cast<double>(static_cast<float>(a) + static_cast<float>(b));
+  }
+  const double s = a + b;
+  if (fast_detail::Moderate(s))
+  {
+    if (k == Kernel::NativeDouble)
+    {
+      return s;
+    }
+    return this->RoundNear(s, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, b, s));
+  }
+  if (s == 0.0) // a sum of doubles that is zero is exact
+  {
+    return s;
+  }
+  return this->Slow(Op::Add, a, b);
+}
+
+template <Kernel KK>
+PDVR_ALWAYS_INLINE double FastFormat::Sub(double a, double b)
+{
+  PDVR_KERNEL;
+  if (k == Kernel::NativeFloat)
+  {
+    return static_cast<double>(static_cast<float>(a) - static_cast<float>(b));
+  }
+  const double s = a - b;
+  if (fast_detail::Moderate(s))
+  {
+    if (k == Kernel::NativeDouble)
+    {
+      return s;
+    }
+    return this->RoundNear(s, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, -b, s));
+  }
+  if (s == 0.0)
+  {
+    return s;
+  }
+  return this->Slow(Op::Sub, a, b);
+}
+
+template <Kernel KK>
+PDVR_ALWAYS_INLINE double FastFormat::Mul(double a, double b)
+{
+  PDVR_KERNEL;
+  if (k == Kernel::NativeFloat)
+  {
+    return static_cast<double>(static_cast<float>(a) * static_cast<float>(b));
+  }
+  const double m = a * b;
+  if (fast_detail::Moderate(m))
+  {
+    if (k == Kernel::NativeDouble)
+    {
+      return m;
+    }
+    // A product of two p <= 26 bit numbers is exact in binary64.
+    return this->RoundNear(m, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(a, b, -m)));
+  }
+  if (m == 0.0 && (a == 0.0 || b == 0.0) && std::isfinite(a) && std::isfinite(b))
+  {
+    return m; // an exact zero with IEEE's (and MPFR's) sign rule
+  }
+  return this->Slow(Op::Mul, a, b);
+}
+
+template <Kernel KK>
+PDVR_ALWAYS_INLINE double FastFormat::Div(double a, double b)
+{
+  PDVR_KERNEL;
+  if (k == Kernel::NativeFloat)
+  {
+    return static_cast<double>(static_cast<float>(a) / static_cast<float>(b));
+  }
+  const double q = a / b;
+  if (fast_detail::Moderate(q) && fast_detail::Moderate(a) && fast_detail::Moderate(b))
+  {
+    if (k == Kernel::NativeDouble)
+    {
+      return q;
+    }
+    // a - q*b is exact in one fma; the quotient's error has its sign times b's.
+    return this->RoundNear(q,
+      k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(-q, b, a)) * fast_detail::Sign(b));
+  }
+  if (a == 0.0 && fast_detail::Moderate(b))
+  {
+    return q; // +-0
+  }
+  return this->Slow(Op::Div, a, b);
+}
+
+template <Kernel KK>
+PDVR_ALWAYS_INLINE double FastFormat::Sqrt(double a)
+{
+  PDVR_KERNEL;
+  if (k == Kernel::NativeFloat)
+  {
+    return static_cast<double>(std::sqrt(static_cast<float>(a)));
+  }
+  if (fast_detail::Moderate(a) && a > 0.0)
+  {
+    const double r = std::sqrt(a);
+    if (k == Kernel::NativeDouble)
+    {
+      return r;
+    }
+    return this->RoundNear(r, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(-r, r, a)));
+  }
+  if (a == 0.0)
+  {
+    return a; // sqrt(-0) = -0, as in MPFR
+  }
+  return this->Slow(Op::Sqrt, a, 0.0);
+}
+
+template <Kernel KK>
+PDVR_ALWAYS_INLINE double FastFormat::SubInt(double a, long i)
+{
+  PDVR_KERNEL;
+  const double c = static_cast<double>(i); // exact: |i| is far below 2^53 here
+  const double s = a - c;
+  if (fast_detail::Moderate(s) && std::isfinite(a))
+  {
+    if (k == Kernel::NativeDouble)
+    {
+      return s;
+    }
+    // The integer need not be a p-bit number, so always take the exact error.
+    return this->RoundNear(s, fast_detail::SumErrorSign(a, -c, s));
+  }
+  if (s == 0.0)
+  {
+    return s;
+  }
+  return this->SlowSubInt(a, i);
+}
+
+template <Kernel KK>
+PDVR_ALWAYS_INLINE double FastFormat::Pow(double x, double e)
+{
+  // Cases that need no work: x^1 = x (x is a format number), 1^e = 1, and
+  // +-0^e = +0 for e > 0 that is not an odd integer (opacity exponents are
+  // positive; odd integers other than 1 go to the general path).
+  if (e == 1.0)
+  {
+    return x;
+  }
+  if (x == 1.0)
+  {
+    return 1.0;
+  }
+  if (x == 0.0 && e > 0.0 && std::isfinite(e) && (std::fmod(e, 2.0) != 1.0))
+  {
+    return 0.0;
+  }
+  if (e == 0.5 && x > 0.0)
+  {
+    return this->Sqrt<KK>(x);
+  }
+  // Opacity correction evaluates one exponent on values that repeat often at
+  // low p: a small direct-mapped memo keyed by the exact bits.
+  const std::uint64_t xb = fast_detail::Bits(x), eb = fast_detail::Bits(e);
+  PowEntry& slot = this->PowMemo[(xb ^ (xb >> 29) ^ (xb >> 47)) & (this->PowMemo.size() - 1)];
+  if (slot.X == xb && slot.E == eb)
+  {
+    return slot.Result;
+  }
+  const double r = this->PowUncached(x, e);
+  slot.X = xb;
+  slot.E = eb;
+  slot.Result = r;
+  return r;
+}
+
+#undef PDVR_KERNEL
 
 } // namespace pdvr

@@ -26,10 +26,12 @@ public:
   {
   }
   Value Make() const { return MpfrReal(this->P); }
+  void Init(Value& v) const { v.SetPrecision(this->P); }
   void SetDouble(Value& r, double d) { this->R.SetDouble(r, d); }
   // Voxels are stored unrounded; rounding into the format happens on load.
   void Load(Value& r, double stored) { this->R.SetDouble(r, stored); }
   void Set(Value& r, const Value& a) { this->R.Set(r, a); }
+  static void Copy(Value& r, const Value& a) { mpfr_set(r.get(), a.get(), MPFR_RNDN); }
   void Add(Value& r, const Value& a, const Value& b) { this->R.Add(r, a, b); }
   void Sub(Value& r, const Value& a, const Value& b) { this->R.Sub(r, a, b); }
   void Mul(Value& r, const Value& a, const Value& b) { this->R.Mul(r, a, b); }
@@ -53,6 +55,8 @@ private:
   Rounding R;
 };
 
+// KK: the kernel every stage uses, fixed at compile time, or AnyKernel.
+template <Kernel KK>
 class FastArith
 {
 public:
@@ -62,17 +66,19 @@ public:
   {
   }
   Value Make() const { return 0.0; }
-  void SetDouble(Value& r, double d) { r = this->K.Set(d); }
+  void Init(Value& v) const { v = 0.0; }
+  void SetDouble(Value& r, double d) { r = this->K.template Set<KK>(d); }
   // Voxels were rounded into the interpolation format in PrepareScene.
   void Load(Value& r, double stored) { r = stored; }
-  void Set(Value& r, const Value& a) { r = this->K.Set(a); }
-  void Add(Value& r, const Value& a, const Value& b) { r = this->K.Add(a, b); }
-  void Sub(Value& r, const Value& a, const Value& b) { r = this->K.Sub(a, b); }
-  void Mul(Value& r, const Value& a, const Value& b) { r = this->K.Mul(a, b); }
-  void Div(Value& r, const Value& a, const Value& b) { r = this->K.Div(a, b); }
-  void Pow(Value& r, const Value& a, const Value& b) { r = this->K.Pow(a, b); }
-  void OneMinus(Value& r, const Value& a) { r = this->K.Sub(1.0, a); }
-  void SubInt(Value& r, const Value& a, long i) { r = this->K.SubInt(a, i); }
+  void Set(Value& r, const Value& a) { r = this->K.template Set<KK>(a); }
+  static void Copy(Value& r, const Value& a) { r = a; }
+  void Add(Value& r, const Value& a, const Value& b) { r = this->K.template Add<KK>(a, b); }
+  void Sub(Value& r, const Value& a, const Value& b) { r = this->K.template Sub<KK>(a, b); }
+  void Mul(Value& r, const Value& a, const Value& b) { r = this->K.template Mul<KK>(a, b); }
+  void Div(Value& r, const Value& a, const Value& b) { r = this->K.template Div<KK>(a, b); }
+  void Pow(Value& r, const Value& a, const Value& b) { r = this->K.template Pow<KK>(a, b); }
+  void OneMinus(Value& r, const Value& a) { r = this->K.template Sub<KK>(1.0, a); }
+  void SubInt(Value& r, const Value& a, long i) { r = this->K.template SubInt<KK>(a, i); }
   void DivDoubles(Value& r, double n, double d)
   {
     // Matches Rounding::DivDoubles: one correctly rounded quotient of the two
@@ -96,16 +102,13 @@ public:
     {
       return 0;
     }
-    const double f = std::floor(a);
-    if (f <= static_cast<double>(LONG_MIN))
+    if (!(a > -0x1p62 && a < 0x1p62))
     {
-      return LONG_MIN;
+      return a < 0.0 ? LONG_MIN : LONG_MAX;
     }
-    if (f >= static_cast<double>(LONG_MAX))
-    {
-      return LONG_MAX;
-    }
-    return static_cast<long>(f);
+    // Truncate, then step down for negative non-integers (no libm call).
+    const long t = static_cast<long>(a);
+    return t - (static_cast<double>(t) > a);
   }
   static double ToDouble(Value a) { return a; }
   long long Fallbacks() const { return this->K.Fallbacks(); }
@@ -157,29 +160,37 @@ public:
   {
     for (int k = 0; k < 3; ++k)
     {
-      this->Pos.push_back(this->APos.Make());
-      this->Step.push_back(this->APos.Make());
-      this->X.push_back(this->AInt.Make());
-      this->Frac.push_back(this->AInt.Make());
-      this->Colour.push_back(this->ACmp.Make());
-      this->AccColour.push_back(this->ACmp.Make());
+      this->APos.Init(this->Pos[k]);
+      this->APos.Init(this->Step[k]);
+      this->AInt.Init(this->X[k]);
+      this->AInt.Init(this->Frac[k]);
+      this->ACmp.Init(this->Colour[k]);
+      this->ACmp.Init(this->AccColour[k]);
       this->Dim[k] = std::max(scene.Volume.Dimensions[k], 1);
     }
-    for (int c = 0; c < 8; ++c)
+    for (auto& c : this->Corner)
     {
-      this->Corner.push_back(this->AInt.Make());
+      this->AInt.Init(c);
+    }
+    for (auto& c : this->Classified)
+    {
+      this->ACls.Init(c);
     }
     this->Functions.push_back(this->Round(tf.Opacity));
     for (const auto& c : tf.Colour)
     {
       this->Functions.push_back(this->Round(c));
-      this->Classified.push_back(this->ACls.Make());
     }
-    this->Classified.push_back(this->ACls.Make());
     this->Channels = static_cast<int>(tf.Colour.size());
     // The correction exponent d/d_r, one rounding (exactly 1 when s = 1).
     this->ACor.DivDoubles(this->Exponent, s.CorrectionNumerator, s.CorrectionDenominator);
     this->Skipping = s.EmptySpaceSkipping && !scene.Transparent.empty();
+    const auto& F = s.Formats;
+    this->SamePosInt = F[Stage::Position] == F[Stage::Interpolation];
+    this->SameIntCls = F[Stage::Interpolation] == F[Stage::Classification];
+    this->SameClsCor = F[Stage::Classification] == F[Stage::Correction];
+    this->SameCorCmp = F[Stage::Correction] == F[Stage::Compositing];
+    this->SameClsCmp = F[Stage::Classification] == F[Stage::Compositing];
   }
 
   long long Fallbacks() const override
@@ -223,16 +234,16 @@ public:
         this->Classify(this->Functions[f], this->Classified[f]);
       }
       // Opacity correction a_d = 1 - (1 - a)^(d/d_r).
-      this->ACor.Set(this->Alpha, this->Classified[0]);
+      Convert(this->ACor, this->SameClsCor, this->Alpha, this->Classified[0]);
       this->ACor.OneMinus(this->OneMinusAlpha, this->Alpha);
       this->ACor.Pow(this->Powered, this->OneMinusAlpha, this->Exponent);
       this->ACor.OneMinus(this->Corrected, this->Powered);
       // Compositing, eqs. (2)-(3): T = 1 - A'; C' += T * (c * a_d); A' += T * a_d.
-      this->ACmp.Set(this->AlphaD, this->Corrected);
+      Convert(this->ACmp, this->SameCorCmp, this->AlphaD, this->Corrected);
       this->ACmp.OneMinus(this->Transparency, this->AccAlpha);
       for (int c = 0; c < this->Channels; ++c)
       {
-        this->ACmp.Set(this->Colour[c], this->Classified[c + 1]);
+        Convert(this->ACmp, this->SameClsCmp, this->Colour[c], this->Classified[c + 1]);
         this->ACmp.Mul(this->Associated, this->Colour[c], this->AlphaD);
         this->ACmp.Mul(this->Product, this->Transparency, this->Associated);
         this->ACmp.Add(this->AccColour[c], this->AccColour[c], this->Product);
@@ -290,6 +301,16 @@ private:
       return;
     }
     size_t lo = 0, hi = n - 1; // invariant: x[lo] <= v < x[hi]
+    if (n <= 16)
+    {
+      // The same segment (the last node at or below v; nodes are sorted) by
+      // counting, without data-dependent branches.
+      for (size_t j = 1; j + 1 < n; ++j)
+      {
+        lo += static_cast<size_t>(Arith::Cmp(f.X[j], this->Sample) <= 0);
+      }
+      hi = lo + 1;
+    }
     while (hi - lo > 1)
     {
       const size_t mid = (lo + hi) / 2;
@@ -314,12 +335,26 @@ private:
     this->ACls.Add(out, f.Y[lo], this->CProd);
   }
 
+  // RN into dest's format of a value from another stage: a plain copy when
+  // the two stages share a format (the value is already a format number).
+  static void Convert(Arith& dest, bool same, V& r, const V& a)
+  {
+    if (same)
+    {
+      Arith::Copy(r, a);
+    }
+    else
+    {
+      dest.Set(r, a);
+    }
+  }
+
   // The position in the interpolation format and the cell it falls in.
   void Locate(long cell[3])
   {
     for (int k = 0; k < 3; ++k)
     {
-      this->AInt.Set(this->X[k], this->Pos[k]);
+      Convert(this->AInt, this->SamePosInt, this->X[k], this->Pos[k]);
       long c = Arith::Floor(this->X[k]);
       cell[k] = std::min(std::max(c, 0L), std::max(this->Dim[k] - 2, 0L));
     }
@@ -328,10 +363,11 @@ private:
   bool InTransparentBlock(const long cell[3]) const
   {
     const PreparedScene& s = this->Scene;
-    const size_t b = static_cast<size_t>(cell[0] / s.BlockSize) +
+    const int sh = s.BlockShift;
+    const size_t b = static_cast<size_t>(cell[0] >> sh) +
       static_cast<size_t>(s.Blocks[0]) *
-        (static_cast<size_t>(cell[1] / s.BlockSize) +
-          static_cast<size_t>(s.Blocks[1]) * static_cast<size_t>(cell[2] / s.BlockSize));
+        (static_cast<size_t>(cell[1] >> sh) +
+          static_cast<size_t>(s.Blocks[1]) * static_cast<size_t>(cell[2] >> sh));
     return s.Transparent[b] != 0;
   }
 
@@ -386,7 +422,7 @@ private:
     this->Lerp(this->Corner[0], this->Corner[2], this->Frac[1]);
     this->Lerp(this->Corner[4], this->Corner[6], this->Frac[1]);
     this->Lerp(this->Corner[0], this->Corner[4], this->Frac[2]);
-    this->ACls.Set(this->Sample, this->Corner[0]);
+    Convert(this->ACls, this->SameIntCls, this->Sample, this->Corner[0]);
   }
 
   const PreparedScene& Scene;
@@ -395,16 +431,18 @@ private:
   long Dim[3];
   int Channels = 1;
   bool Skipping = false;
+  bool SamePosInt, SameIntCls, SameClsCor, SameCorCmp, SameClsCmp;
   std::vector<RoundedFunction> Functions;
-  std::vector<V> Pos, Step, X, Frac, Corner;
+  std::array<V, 3> Pos, Step, X, Frac;
+  std::array<V, 8> Corner;
   V Sample, CDiff, CT, CProd;
   V IDiff, IProd;
-  std::vector<V> Classified;
+  std::array<V, 4> Classified; // opacity, then 1 or 3 colour channels
   V Alpha, OneMinusAlpha, Powered, Corrected, Exponent;
   V AlphaD;
-  std::vector<V> Colour;
+  std::array<V, 3> Colour;
   V Associated, Transparency, Product;
-  std::vector<V> AccColour;
+  std::array<V, 3> AccColour;
   V AccAlpha;
 };
 
@@ -456,7 +494,8 @@ private:
 // opacity classifies to exactly 0, for each run of zero-valued nodes.
 struct ZeroRun
 {
-  double Low, High; // -inf / +inf when the run reaches an end node
+  double Low, High;      // -inf / +inf when the run reaches an end node
+  double NodeMagnitude;  // largest |x| among the run's nodes
 };
 
 std::vector<ZeroRun> ZeroOpacityRuns(const PiecewiseLinear& opacity, DoubleRounder& cls)
@@ -486,7 +525,12 @@ std::vector<ZeroRun> ZeroOpacityRuns(const PiecewiseLinear& opacity, DoubleRound
     // Inside (x_a, x_b) the search lands on a segment of the run, whose
     // dy is 0, so the value is y_a + RN(t * 0) = 0. At the ends the clamped
     // value is used (v <= x_0 or v >= x_{n-1}).
-    runs.push_back({ j == 0 ? -inf : x[j], b == n - 1 ? inf : x[b] });
+    double mag = 0.0;
+    for (size_t k = j; k <= b; ++k)
+    {
+      mag = std::max(mag, std::fabs(x[k]));
+    }
+    runs.push_back({ j == 0 ? -inf : x[j], b == n - 1 ? inf : x[b], mag });
     j = b + 1;
   }
   return runs;
@@ -496,9 +540,12 @@ std::vector<ZeroRun> ZeroOpacityRuns(const PiecewiseLinear& opacity, DoubleRound
 // lerp RN(a + RN(f * RN(b - a))) with f in [0, 1] errs from the exact lerp by
 // at most u (M + 3.5 D) + 4 eta (u = 2^-p, eta the largest absolute error of
 // an underflow, M the largest magnitude, D = hi - lo); three levels. Doubled,
-// plus a term for this double computation's own rounding.
-void WidenForInterpolation(const NumberFormat& f, double& lo, double& hi)
+// plus a term for this double computation's own rounding. The bound assumes
+// no overflow: returns false when an intermediate (at most M + 2D) could
+// reach the format's overflow threshold.
+bool WidenForInterpolation(const NumberFormat& f, double& lo, double& hi)
 {
+  const double limit = std::ldexp(1.0, static_cast<int>(std::min(f.EMax - 1, 1020L)));
   const double u = std::ldexp(1.0, -std::min(f.Precision, 1074));
   const double eta = std::ldexp(1.0, static_cast<int>(std::max(f.EMin - 1, -1074L)));
   for (int level = 0; level < 3; ++level)
@@ -508,7 +555,12 @@ void WidenForInterpolation(const NumberFormat& f, double& lo, double& hi)
     const double e = 2.0 * (u * (m + 3.5 * d) + 4.0 * eta) + 0x1p-50 * m;
     lo -= e;
     hi += e;
+    if (!(m + 2.0 * (hi - lo) < limit))
+    {
+      return false;
+    }
   }
+  return true;
 }
 } // namespace
 
@@ -595,9 +647,11 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
       }
     }
     const std::vector<ZeroRun> runs = ZeroOpacityRuns(tf.Opacity, cls);
+    const double clsLimit = std::ldexp(
+      1.0, static_cast<int>(std::min(settings.Formats[Stage::Classification].EMax - 1, 1020L)));
     if (coloursFinite && !runs.empty())
     {
-      const int B = s.BlockSize;
+      const int B = 1 << s.BlockShift;
       size_t cells[3];
       for (int k = 0; k < 3; ++k)
       {
@@ -639,17 +693,19 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
             {
               continue;
             }
-            WidenForInterpolation(fint, vmin, vmax);
-            if (!std::isfinite(vmin) || !std::isfinite(vmax))
+            if (!WidenForInterpolation(fint, vmin, vmax))
             {
               continue;
             }
             // The sample is RN_cls of a value in [vmin, vmax]; rounding is
-            // monotonic, so it lies in [RN(vmin), RN(vmax)].
+            // monotonic, so it lies in [RN(vmin), RN(vmax)]. Inside a run,
+            // v - x_j must not overflow the classification format either.
             const double rlo = cls(vmin), rhi = cls(vmax);
+            const double sampleMagnitude = std::max(std::fabs(rlo), std::fabs(rhi));
             for (const ZeroRun& run : runs)
             {
-              if (rlo > run.Low && rhi < run.High)
+              if (rlo > run.Low && rhi < run.High &&
+                sampleMagnitude + run.NodeMagnitude < clsLimit)
               {
                 s.Transparent[bx + static_cast<size_t>(s.Blocks[0]) * (by + static_cast<size_t>(s.Blocks[1]) * bz)] = 1;
                 ++s.TransparentBlocks;
@@ -684,7 +740,32 @@ std::unique_ptr<RayIntegrator> MakeRayIntegrator(
 {
   if (scene.Chosen == Backend::Fast)
   {
-    return std::unique_ptr<RayIntegrator>(new Integrator<FastArith>(scene, tf, settings));
+    // One compiled kernel when all stages share it (the common case), else
+    // a per-operation switch.
+    const Kernel k = scene.Kernels[0];
+    const bool uniform = std::all_of(
+      scene.Kernels.begin(), scene.Kernels.end(), [k](Kernel x) { return x == k; });
+    if (uniform && k == Kernel::NativeDouble)
+    {
+      return std::unique_ptr<RayIntegrator>(
+        new Integrator<FastArith<Kernel::NativeDouble>>(scene, tf, settings));
+    }
+    if (uniform && k == Kernel::NativeFloat)
+    {
+      return std::unique_ptr<RayIntegrator>(
+        new Integrator<FastArith<Kernel::NativeFloat>>(scene, tf, settings));
+    }
+    if (uniform && k == Kernel::RoundedDouble)
+    {
+      return std::unique_ptr<RayIntegrator>(
+        new Integrator<FastArith<Kernel::RoundedDouble>>(scene, tf, settings));
+    }
+    if (uniform && k == Kernel::ErrorFreeDouble)
+    {
+      return std::unique_ptr<RayIntegrator>(
+        new Integrator<FastArith<Kernel::ErrorFreeDouble>>(scene, tf, settings));
+    }
+    return std::unique_ptr<RayIntegrator>(new Integrator<FastArith<AnyKernel>>(scene, tf, settings));
   }
   return std::unique_ptr<RayIntegrator>(new Integrator<MpfrArith>(scene, tf, settings));
 }

@@ -60,7 +60,7 @@ struct PreparedScene
   std::array<Kernel, NumberOfStages> Kernels{};
   std::vector<double> RoundedStorage;  // empty when Volume.Values serve as is
   const double* Voxels = nullptr;      // what the integrator loads
-  int BlockSize = 4;                   // cells per block edge
+  int BlockShift = 2;                  // 2^BlockShift cells per block edge
   int Blocks[3] = { 0, 0, 0 };
   std::vector<std::uint8_t> Transparent; // per block: opacity provably 0
   long long TransparentBlocks = 0;

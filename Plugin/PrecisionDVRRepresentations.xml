@@ -68,6 +68,106 @@
         <IntRangeDomain name="range" min="1" max="16"/>
         <Documentation>Pixels per ray in each direction (higher is faster, coarser).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Format" command="SetFormat" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="custom"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+        <Documentation>A named hardware format for every stage (real exponent range and
+          subnormals); custom uses Precision, ExponentMin/Max and Subnormals.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PositionFormat" command="SetPositionFormat" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+        <Documentation>Named format of the position stage (overrides its precision).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="InterpolationFormat" command="SetInterpolationFormat" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+        <Documentation>Named format of the interpolation stage (overrides its precision).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ClassificationFormat" command="SetClassificationFormat" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+        <Documentation>Named format of the classification stage (overrides its precision).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CorrectionFormat" command="SetCorrectionFormat" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+        <Documentation>Named format of the correction stage (overrides its precision).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="CompositingFormat" command="SetCompositingFormat" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+        <Documentation>Named format of the compositing stage (overrides its precision).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Backend" command="SetBackend" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="MPFR"/>
+          <Entry value="2" text="Fast"/>
+        </EnumerationDomain>
+        <Documentation>Arithmetic back-end. Automatic uses the exact fast kernels where every
+          stage has one (p up to 53), else MPFR; all give the same bits.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="EmptySpaceSkipping" command="SetEmptySpaceSkipping"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Skip blocks that provably classify to opacity 0 (same bits).</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
@@ -85,6 +185,7 @@
         </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="Precision Volume">
+            <Property name="Format"/>
             <Property name="Precision"/>
             <Property name="Quantization"/>
             <Property name="SamplesPerVoxel"/>
@@ -98,6 +199,13 @@
             <Property name="ExponentMax"/>
             <Property name="Subnormals"/>
             <Property name="VoxelOpacityUnitDistance"/>
+            <Property name="PositionFormat"/>
+            <Property name="InterpolationFormat"/>
+            <Property name="ClassificationFormat"/>
+            <Property name="CorrectionFormat"/>
+            <Property name="CompositingFormat"/>
+            <Property name="Backend"/>
+            <Property name="EmptySpaceSkipping"/>
             <Property name="NumberOfThreads"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"

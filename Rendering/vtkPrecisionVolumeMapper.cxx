@@ -273,8 +273,16 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   base.EMin = this->ExponentMin;
   base.EMax = this->ExponentMax;
   base.Subnormals = this->Subnormals;
+  if (!this->Format.empty() && this->Format != "custom" &&
+    !pdvr::FormatByName(this->Format, &base))
+  {
+    return this->Fail("unknown format '" + this->Format + "' (known: " + pdvr::FormatNames() +
+      ", custom)");
+  }
   pdvr::IntegrationSettings settings;
   settings.Formats = pdvr::StageFormats::Uniform(base);
+  settings.Arithmetic = static_cast<pdvr::Backend>(this->Backend);
+  settings.EmptySpaceSkipping = this->EmptySpaceSkipping;
   const int overrides[5] = { this->PositionPrecision, this->InterpolationPrecision,
     this->ClassificationPrecision, this->CorrectionPrecision, this->CompositingPrecision };
   for (int k = 0; k < 5; ++k)
@@ -287,6 +295,17 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     if (overrides[k] > 0)
     {
       settings.Formats.Formats[k].Precision = overrides[k];
+    }
+  }
+  const std::string* stageFormats[5] = { &this->PositionFormat, &this->InterpolationFormat,
+    &this->ClassificationFormat, &this->CorrectionFormat, &this->CompositingFormat };
+  for (int k = 0; k < 5; ++k)
+  {
+    const std::string& name = *stageFormats[k];
+    if (!name.empty() && !pdvr::FormatByName(name, &settings.Formats.Formats[k]))
+    {
+      return this->Fail(std::string("unknown ") + pdvr::StageName(static_cast<pdvr::Stage>(k)) +
+        " format '" + name + "' (known: " + pdvr::FormatNames() + ")");
     }
   }
   settings.EarlyTermination = this->EarlyRayTermination;
@@ -448,6 +467,14 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   this->LastRenderSeconds = stats.Seconds;
   this->LastSamples = stats.Samples;
   this->LastAborted = stats.Aborted;
+  this->LastSamplesSkipped = stats.SamplesSkipped;
+  this->LastFallbacks = stats.Fallbacks;
+  this->LastPrepareSeconds = stats.PrepareSeconds;
+  this->LastBackend = pdvr::BackendName(stats.Chosen);
+  for (int k = 0; k < 5; ++k)
+  {
+    this->LastKernels[k] = pdvr::KernelName(stats.Kernels[k]);
+  }
   if (!err.empty())
   {
     return this->Fail(err); // RenderImage left the image zeroed
@@ -531,9 +558,17 @@ void vtkPrecisionVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
   this->Superclass::ReleaseGraphicsResources(win);
 }
 
+const char* vtkPrecisionVolumeMapper::GetLastKernel(int stage) const
+{
+  return stage >= 0 && stage < 5 ? this->LastKernels[stage].c_str() : "";
+}
+
 void vtkPrecisionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Format: " << (this->Format.empty() ? "custom" : this->Format) << "\n";
+  os << indent << "Backend: " << this->Backend << "\n";
+  os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "Precision: " << this->Precision << "\n";
   os << indent << "Stage overrides: " << this->PositionPrecision << " "
      << this->InterpolationPrecision << " " << this->ClassificationPrecision << " "

@@ -75,6 +75,58 @@ public:
 
   ///@{
   /**
+   * A named hardware format for every stage: fp64, fp32, tf32, fp16, bf16,
+   * fp8-e4m3 or fp8-e5m2 (real exponent ranges and subnormals). When set it
+   * replaces Precision, ExponentMin/Max and Subnormals; empty or "custom"
+   * (default) uses those.
+   */
+  vtkSetStdStringFromCharMacro(Format);
+  vtkGetCharFromStdStringMacro(Format);
+  ///@}
+
+  ///@{
+  /**
+   * Per-stage named formats (empty = none); they take precedence over the
+   * per-stage precision overrides. Stages may have different exponent ranges
+   * (fp16 storage with fp32 compositing, say).
+   */
+  vtkSetStdStringFromCharMacro(PositionFormat);
+  vtkGetCharFromStdStringMacro(PositionFormat);
+  vtkSetStdStringFromCharMacro(InterpolationFormat);
+  vtkGetCharFromStdStringMacro(InterpolationFormat);
+  vtkSetStdStringFromCharMacro(ClassificationFormat);
+  vtkGetCharFromStdStringMacro(ClassificationFormat);
+  vtkSetStdStringFromCharMacro(CorrectionFormat);
+  vtkGetCharFromStdStringMacro(CorrectionFormat);
+  vtkSetStdStringFromCharMacro(CompositingFormat);
+  vtkGetCharFromStdStringMacro(CompositingFormat);
+  ///@}
+
+  ///@{
+  /**
+   * Arithmetic back-end: 0 automatic (default; the exact fast kernels where
+   * every stage has one, else MPFR), 1 MPFR for every operation, 2 fast
+   * (an error if a stage needs MPFR). All give the same bits.
+   */
+  vtkSetClampMacro(Backend, int, 0, 2);
+  vtkGetMacro(Backend, int);
+  void SetBackendToAutomatic() { this->SetBackend(0); }
+  void SetBackendToMpfr() { this->SetBackend(1); }
+  void SetBackendToFast() { this->SetBackend(2); }
+  ///@}
+
+  ///@{
+  /**
+   * Skip samples in blocks whose values provably classify to opacity exactly
+   * 0 (default on; the image is bit-identical either way).
+   */
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  ///@}
+
+  ///@{
+  /**
    * Input quantization q in bits; 0 (default) keeps the data as it is. Must
    * not exceed the data's own resolution (8 for 8-bit integers, 24 for float,
    * 53 for double, ...): asking for more is an error.
@@ -153,7 +205,18 @@ public:
   vtkGetMacro(LastRenderSeconds, double);
   vtkGetMacro(LastSamples, long long);
   vtkGetMacro(LastAborted, bool);
+  vtkGetMacro(LastSamplesSkipped, long long);
+  vtkGetMacro(LastFallbacks, long long);
+  vtkGetMacro(LastPrepareSeconds, double);
   ///@}
+
+  /**
+   * The back-end the last render used ("mpfr" or "fast") and the kernel of
+   * each stage (0 position .. 4 compositing): native-double, native-float,
+   * rounded-double, error-free-double or mpfr.
+   */
+  const char* GetLastBackend() const { return this->LastBackend.c_str(); }
+  const char* GetLastKernel(int stage) const;
 
   /**
    * The data's own resolution in bits for the current input scalars (the
@@ -183,8 +246,18 @@ protected:
   bool EarlyRayTermination = true;
   int NumberOfThreads = 0;
   int ImageSampleDistance = 1;
+  std::string Format;
+  std::string PositionFormat, InterpolationFormat, ClassificationFormat, CorrectionFormat,
+    CompositingFormat;
+  int Backend = 0;
+  bool EmptySpaceSkipping = true;
 
   std::string LastError;
+  std::string LastBackend;
+  std::string LastKernels[5];
+  long long LastSamplesSkipped = 0;
+  long long LastFallbacks = 0;
+  double LastPrepareSeconds = 0.0;
   double LastRenderSeconds = 0.0;
   long long LastSamples = 0;
   bool LastAborted = false;

@@ -38,7 +38,37 @@ PDVR_FORWARD(ImageSampleDistance, int)
 PDVR_FORWARD(NumberOfThreads, int)
 PDVR_FORWARD(ExponentMin, int)
 PDVR_FORWARD(ExponentMax, int)
+PDVR_FORWARD(Backend, int)
+PDVR_FORWARD(EmptySpaceSkipping, bool)
 #undef PDVR_FORWARD
+
+namespace
+{
+// The XML enumerations' order; index 0 means "no named format".
+const char* FormatForIndex(int index)
+{
+  static const char* names[] = { "", "fp64", "fp32", "tf32", "fp16", "bf16", "fp8-e4m3",
+    "fp8-e5m2" };
+  // An index the XML does not offer reaches the mapper as a bad name, which
+  // it reports.
+  return index >= 0 && index < 8 ? names[index] : "unknown-format-index";
+}
+} // namespace
+
+#define PDVR_FORWARD_FORMAT(name)                                                                  \
+  void vtkPrecisionVolumeRepresentation::Set##name(int index)                                      \
+  {                                                                                                \
+    this->GetPrecisionMapper()->Set##name(FormatForIndex(index));                                   \
+    this->Modified();                                                                              \
+  }
+
+PDVR_FORWARD_FORMAT(Format)
+PDVR_FORWARD_FORMAT(PositionFormat)
+PDVR_FORWARD_FORMAT(InterpolationFormat)
+PDVR_FORWARD_FORMAT(ClassificationFormat)
+PDVR_FORWARD_FORMAT(CorrectionFormat)
+PDVR_FORWARD_FORMAT(CompositingFormat)
+#undef PDVR_FORWARD_FORMAT
 
 void vtkPrecisionVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {

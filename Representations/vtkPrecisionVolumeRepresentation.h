@@ -34,6 +34,22 @@ public:
   void SetVoxelOpacityUnitDistance(bool on);
   void SetImageSampleDistance(int d);
   void SetNumberOfThreads(int n);
+  void SetBackend(int b);
+  void SetEmptySpaceSkipping(bool on);
+
+  ///@{
+  /**
+   * Named formats by index, as the XML's enumerations list them:
+   * 0 none/custom, 1 fp64, 2 fp32, 3 tf32, 4 fp16, 5 bf16, 6 fp8-e4m3,
+   * 7 fp8-e5m2.
+   */
+  void SetFormat(int index);
+  void SetPositionFormat(int index);
+  void SetInterpolationFormat(int index);
+  void SetClassificationFormat(int index);
+  void SetCorrectionFormat(int index);
+  void SetCompositingFormat(int index);
+  ///@}
 
   /** The mapper, e.g. for its float image (GetOutputImage) in scripts. */
   vtkPrecisionVolumeMapper* GetPrecisionMapper();

@@ -1,11 +1,20 @@
-"""Benchmark: the paper's timing configuration (a 256^3 volume, s = 2,
-250x250 pixels, p = 24) through our MPFR path, beside VTK's
-vtkFixedPointVolumeRayCastMapper on the same scene and sampling, in the same
-run. Prints figures and the ratio; it is not a test.
+"""Benchmark of the arithmetic back-ends, printed as a table; not a test.
 
-  scripts/bench.sh [--resolution N] [--size PIXELS] [--p P] [--s S]
+For each scene (Marschner-Lobb at 40^3 and at 256^3 by default; s = 2,
+250x250 pixels, the paper's timing configuration) and each precision p it
+renders the same image with the MPFR back-end, with the exact fast back-end
+(checking that the two are bit-identical), with our renderer's native-double
+kernel (fp64), and with VTK's vtkFixedPointVolumeRayCastMapper on the same
+scene and sampling; all in this run, on this machine's cores. Ratios are
+against figures measured in the same run. Peak memory is the process's
+maximum resident set size after each scene.
+
+  scripts/bench.sh [--resolutions 40 256] [--p 8 11 24 40 53] [--size 250] [--s 2]
+                   [--skip-mpfr-above N] [--json FILE]
 """
 import argparse
+import json
+import resource
 import time
 
 from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkRenderer, vtkVolume, vtkVolumeProperty
@@ -17,53 +26,107 @@ from precisiondvr import data
 from precisiondvr import render as R
 from precisiondvr import transfer_function as TF
 
-ap = argparse.ArgumentParser()
-ap.add_argument("--resolution", type=int, default=256, help="Marschner-Lobb lattice points per axis")
+ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+ap.add_argument("--resolutions", type=int, nargs="+", default=[40, 256],
+                help="Marschner-Lobb lattice points per axis, one scene each")
+ap.add_argument("--p", type=int, nargs="+", default=[8, 11, 24, 40, 53])
 ap.add_argument("--size", type=int, default=250)
-ap.add_argument("--p", type=int, default=24)
 ap.add_argument("--s", type=float, default=2.0)
-ap.add_argument("--threads", type=int, default=0)
+ap.add_argument("--threads", type=int, default=0, help="0: every core")
+ap.add_argument("--tf", default="transparent", help="transfer-function preset or JSON file")
+ap.add_argument("--json", help="also write the figures to this JSON file")
 args = ap.parse_args()
 
-image = data.marschner_lobb(args.resolution)
-op, col = TF.build(TF.load("transparent"), image.GetPointData().GetScalars().GetRange(0))
-cam = R.default_camera(image)
-settings = {"Precision": args.p, "SamplesPerVoxel": args.s, "NumberOfThreads": args.threads}
-_, mpfr_seconds, samples = R.render(image, op, col, cam, (args.size, args.size), settings)
 
-# VTK's fixed-point CPU ray caster on the same volume, camera and sample distance.
-voxel = min(abs(x) for x in image.GetSpacing())
-fp = vtkFixedPointVolumeRayCastMapper()
-fp.SetInputData(image)
-fp.SetSampleDistance(voxel / args.s)
-fp.SetInteractiveSampleDistance(voxel / args.s)
-fp.AutoAdjustSampleDistancesOff()
-fp.SetImageSampleDistance(1.0)
-if args.threads:
-    fp.SetNumberOfThreads(args.threads)
-vol = vtkVolume()
-vol.SetMapper(fp)
-prop = vtkVolumeProperty()
-prop.SetScalarOpacity(op)
-prop.SetColor(col)
-prop.SetInterpolationTypeToLinear()
-vol.SetProperty(prop)
-ren = vtkRenderer()
-ren.AddVolume(vol)
-ren.SetActiveCamera(cam)
-win = vtkRenderWindow()
-win.SetOffScreenRendering(1)
-win.SetSize(args.size, args.size)
-win.AddRenderer(ren)
-win.Render()  # warm-up (builds fixed-point tables)
-t0 = time.perf_counter()
-win.Render()
-fixed_seconds = time.perf_counter() - t0
+def peak_mib():
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0
 
-print("scene: Marschner-Lobb %d^3, s=%g, %dx%d pixels, camera (1,1,2)" % (args.resolution, args.s, args.size, args.size))
-print("%-44s %10s" % ("renderer", "seconds"))
-print("%-44s %10.3f   (%d samples, %.1f ns/sample)" % ("PrecisionDVR MPFR path, p=%d" % args.p, mpfr_seconds, samples,
-                                                     1e9 * mpfr_seconds / max(samples, 1)))
-print("%-44s %10.3f" % ("vtkFixedPointVolumeRayCastMapper", fixed_seconds))
-print("ratio MPFR / fixed-point: %.1fx" % (mpfr_seconds / fixed_seconds))
-print("paper (GMP 4.2.4 + MPFR 2.4.0, 2.4 GHz Core 2 Duo): 120-180 s for this configuration")
+
+def ours(image, op, col, cam, settings):
+    volume, mapper = R.make_volume(image, op, col, dict(settings, NumberOfThreads=args.threads))
+    t0 = time.perf_counter()
+    if not mapper.ComputeImage(volume, cam, args.size, args.size):
+        raise SystemExit("render failed: %s" % mapper.GetLastError())
+    wall = time.perf_counter() - t0
+    out = R.to_numpy(mapper.GetOutputImage()).copy()
+    kernels = [mapper.GetLastKernel(k) for k in range(5)]
+    return {"seconds": mapper.GetLastRenderSeconds(), "wall": wall, "samples": mapper.GetLastSamples(),
+            "skipped": mapper.GetLastSamplesSkipped(), "fallbacks": mapper.GetLastFallbacks(),
+            "backend": mapper.GetLastBackend(), "kernel": kernels[4], "image": out}
+
+
+def fixed_point(image, op, col, cam):
+    voxel = min(abs(x) for x in image.GetSpacing())
+    fp = vtkFixedPointVolumeRayCastMapper()
+    fp.SetInputData(image)
+    fp.SetSampleDistance(voxel / args.s)
+    fp.SetInteractiveSampleDistance(voxel / args.s)
+    fp.AutoAdjustSampleDistancesOff()
+    fp.SetImageSampleDistance(1.0)
+    if args.threads:
+        fp.SetNumberOfThreads(args.threads)
+    vol = vtkVolume()
+    vol.SetMapper(fp)
+    prop = vtkVolumeProperty()
+    prop.SetScalarOpacity(op)
+    prop.SetColor(col)
+    prop.SetInterpolationTypeToLinear()
+    vol.SetProperty(prop)
+    ren = vtkRenderer()
+    ren.AddVolume(vol)
+    ren.SetActiveCamera(cam)
+    win = vtkRenderWindow()
+    win.SetOffScreenRendering(1)
+    win.SetSize(args.size, args.size)
+    win.AddRenderer(ren)
+    win.Render()  # warm-up: builds the fixed-point tables
+    best = None
+    for _ in range(3):
+        t0 = time.perf_counter()
+        win.Render()
+        dt = time.perf_counter() - t0
+        best = dt if best is None else min(best, dt)
+    win.Finalize()
+    return best
+
+
+results = []
+for res in args.resolutions:
+    image = data.marschner_lobb(res)
+    op, col = TF.build(TF.load(args.tf), image.GetPointData().GetScalars().GetRange(0))
+    cam = R.default_camera(image)
+    fixed = fixed_point(image, op, col, cam)
+    native = ours(image, op, col, cam, {"Format": "fp64", "SamplesPerVoxel": args.s, "Backend": 2})
+    print()
+    print("scene: Marschner-Lobb %d^3, s=%g, %dx%d pixels, tf %s, %s threads" % (
+        res, args.s, args.size, args.size, args.tf, args.threads or "all"))
+    print("vtkFixedPointVolumeRayCastMapper: %.3f s (best of 3);  ours native double (fp64): %.3f s "
+          "(%d samples, %d skipped)" % (fixed, native["seconds"], native["samples"], native["skipped"]))
+    print("%4s  %-18s %10s %10s %9s %12s %10s %9s %10s" % (
+        "p", "fast kernel", "MPFR s", "fast s", "MPFR/fast", "fast/fixedpt", "ns/sample", "fallbacks",
+        "identical"))
+    for p in args.p:
+        base = {"Precision": p, "SamplesPerVoxel": args.s}
+        fast = ours(image, op, col, cam, dict(base, Backend=0))
+        mp = ours(image, op, col, cam, dict(base, Backend=1))
+        same = bool((fast["image"].view("u8") == mp["image"].view("u8")).all())
+        row = {"resolution": res, "p": p, "kernel": fast["kernel"], "mpfr_seconds": mp["seconds"],
+               "fast_seconds": fast["seconds"], "native_double_seconds": native["seconds"],
+               "fixed_point_seconds": fixed, "samples": fast["samples"], "skipped": fast["skipped"],
+               "fallbacks": fast["fallbacks"], "identical": same,
+               "speedup": mp["seconds"] / fast["seconds"], "vs_fixed_point": fast["seconds"] / fixed}
+        results.append(row)
+        print("%4d  %-18s %10.3f %10.3f %8.1fx %11.2fx %10.1f %9d %10s" % (
+            p, fast["kernel"], mp["seconds"], fast["seconds"], row["speedup"], row["vs_fixed_point"],
+            1e9 * fast["seconds"] / max(fast["samples"], 1), fast["fallbacks"], "yes" if same else "NO"))
+    print("peak resident memory so far: %.0f MiB (volume as doubles: %.0f MiB)" % (
+        peak_mib(), res ** 3 * 8 / 2.0 ** 20))
+
+print()
+print("targets: fast >= 50x MPFR for p <= 24, >= 20x for 25..53; fast within 3x of the fixed-point mapper")
+print("paper (GMP 4.2.4 + MPFR 2.4.0, 2.4 GHz Core 2 Duo): 120-180 s for the 256^3 configuration")
+if args.json:
+    with open(args.json, "w") as f:
+        json.dump({"rows": results, "peak_mib": peak_mib(), "size": args.size, "s": args.s}, f, indent=1)
+if not all(r["identical"] for r in results):
+    raise SystemExit("fast and MPFR images differ: a bug")

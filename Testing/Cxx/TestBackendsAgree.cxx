@@ -1,0 +1,302 @@
+// Differential test of whole renders: random small scenes (volumes, transfer
+// functions, cameras, s, precisions per stage, exponent ranges) rendered by
+// the MPFR back-end with no skipping (the reference) and by the fast
+// back-end, with empty-space skipping on and off and with 1 and 2 threads.
+// Every image must be equal bit for bit.
+//
+// Usage: TestBackendsAgree [scenes] [seed]   (the seed is printed)
+#include "RayCastRenderer.h"
+#include "TestHarness.h"
+
+#include <cinttypes>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+using namespace pdvr;
+
+namespace
+{
+struct Scene
+{
+  std::vector<double> Values;
+  VolumeSamples Volume;
+  GridGeometry Grid;
+  CameraModel Camera;
+  TransferFunctions Functions;
+  IntegrationSettings Settings;
+  int Width = 7, Height = 6;
+  std::string Description;
+};
+
+double Uniform(std::mt19937_64& rng, double lo, double hi)
+{
+  return lo + (hi - lo) * std::ldexp(static_cast<double>(rng() >> 11), -53);
+}
+
+NumberFormat RandomFormat(std::mt19937_64& rng, int maxP)
+{
+  static const char* names[] = { "fp64", "fp32", "tf32", "fp16", "bf16", "fp8-e4m3", "fp8-e5m2" };
+  NumberFormat f;
+  const int kind = static_cast<int>(rng() % 10);
+  if (kind < 6)
+  {
+    f.Precision = 2 + static_cast<int>(rng() % (maxP - 1));
+  }
+  else if (kind < 8)
+  {
+    FormatByName(names[rng() % 7], &f);
+  }
+  else
+  {
+    f.Precision = 2 + static_cast<int>(rng() % 30);
+    f.EMin = -static_cast<long>(4 + rng() % 30);
+    f.EMax = static_cast<long>(3 + rng() % 20);
+    f.Subnormals = (rng() & 1) != 0;
+  }
+  return f;
+}
+
+PiecewiseLinear RandomFunction(std::mt19937_64& rng, double lo, double hi, bool opacity)
+{
+  PiecewiseLinear f;
+  const int n = 2 + static_cast<int>(rng() % 5);
+  double x = lo - 0.1 * (hi - lo);
+  for (int j = 0; j < n; ++j)
+  {
+    x += Uniform(rng, 0.0, 1.4 * (hi - lo) / n);
+    f.X.push_back(x);
+    double y = Uniform(rng, 0.0, 1.0);
+    if (opacity)
+    {
+      const int k = static_cast<int>(rng() % 6);
+      y = k == 0 ? 0.0 : k == 1 ? 1.0 : k == 2 ? 1e-7 : k == 3 ? 0.0 : y;
+    }
+    f.Y.push_back(y);
+  }
+  return f;
+}
+
+Scene RandomScene(std::mt19937_64& rng)
+{
+  Scene s;
+  int* d = s.Grid.Dimensions;
+  for (int k = 0; k < 3; ++k)
+  {
+    d[k] = 1 + static_cast<int>(rng() % 9);
+  }
+  if (rng() % 4 == 0)
+  {
+    d[rng() % 3] = 1; // a slab
+  }
+  const size_t n = static_cast<size_t>(d[0]) * d[1] * d[2];
+  const double lo = (rng() & 1) ? 0.0 : -50.0, hi = (rng() & 1) ? 1.0 : 255.0;
+  const bool integers = (rng() & 1) != 0;
+  s.Values.resize(n);
+  for (size_t i = 0; i < n; ++i)
+  {
+    double v = Uniform(rng, lo, hi);
+    if (rng() % 3 == 0)
+    {
+      v = lo; // runs of empty space
+    }
+    s.Values[i] = integers ? std::floor(v) : v;
+  }
+  s.Volume.Values = s.Values.data();
+  for (int k = 0; k < 3; ++k)
+  {
+    s.Volume.Dimensions[k] = d[k];
+  }
+  // Index space = world space with a random anisotropic scale; step by s.
+  double spacing[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    spacing[k] = Uniform(rng, 0.3, 2.0);
+    s.Grid.WorldToIndex[k][k] = 1.0 / spacing[k];
+  }
+  const double samplesPerVoxel[] = { 0.5, 1.0, 1.7, 2.0, 3.0, 5.0 };
+  const double sv = samplesPerVoxel[rng() % 6];
+  s.Grid.StepWorld = std::min(spacing[0], std::min(spacing[1], spacing[2])) / sv;
+  // A camera around the box, parallel or perspective, sometimes inside it.
+  double centre[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    centre[k] = 0.5 * (d[k] - 1) * spacing[k];
+    s.Camera.FocalPoint[k] = centre[k] + Uniform(rng, -0.3, 0.3);
+  }
+  const double size = (d[0] * spacing[0] + d[1] * spacing[1] + d[2] * spacing[2]) / 3.0;
+  const double dist = (rng() % 5 == 0) ? 0.2 : Uniform(rng, 1.5, 3.0) * size + 1.0;
+  const double th = Uniform(rng, 0, 6.283), ph = Uniform(rng, -1.2, 1.2);
+  s.Camera.Position[0] = centre[0] + dist * std::cos(th) * std::cos(ph);
+  s.Camera.Position[1] = centre[1] + dist * std::sin(ph);
+  s.Camera.Position[2] = centre[2] + dist * std::sin(th) * std::cos(ph);
+  s.Camera.ViewUp[0] = 0.1;
+  s.Camera.ViewUp[1] = 1.0;
+  s.Camera.ViewUp[2] = 0.05;
+  s.Camera.Parallel = (rng() & 1) != 0;
+  s.Camera.ParallelScale = 0.7 * size + 0.5;
+  s.Camera.ViewAngleDegrees = 40.0;
+  s.Functions.Opacity = RandomFunction(rng, lo, hi, true);
+  const int channels = (rng() & 1) ? 1 : 3;
+  for (int c = 0; c < channels; ++c)
+  {
+    s.Functions.Colour.push_back(RandomFunction(rng, lo, hi, false));
+  }
+  // Formats: uniform or a per-stage mix; up to 64 bits.
+  const NumberFormat base = RandomFormat(rng, 64);
+  s.Settings.Formats = StageFormats::Uniform(base);
+  if (rng() % 3 == 0)
+  {
+    for (auto& f : s.Settings.Formats.Formats)
+    {
+      f = RandomFormat(rng, 64);
+    }
+  }
+  s.Settings.CorrectionNumerator = 1.0;
+  s.Settings.CorrectionDenominator = sv;
+  s.Settings.EarlyTermination = (rng() % 4) != 0;
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "dims %dx%dx%d s=%g p=%d..%d channels=%d %s", d[0], d[1], d[2],
+    sv, s.Settings.Formats.Formats[0].Precision, s.Settings.Formats.Formats[4].Precision,
+    channels, s.Camera.Parallel ? "parallel" : "perspective");
+  s.Description = buf;
+  return s;
+}
+
+bool Render(const Scene& s, Backend b, bool skipping, int threads, std::vector<double>& out,
+  RenderStatistics* stats)
+{
+  RayGenerator rays(s.Camera, s.Grid, s.Width, s.Height);
+  RenderJob job;
+  job.Rays = &rays;
+  job.Volume = s.Volume;
+  job.Functions = &s.Functions;
+  job.Settings = s.Settings;
+  job.Settings.Arithmetic = b;
+  job.Settings.EmptySpaceSkipping = skipping;
+  job.Width = s.Width;
+  job.Height = s.Height;
+  job.Threads = threads;
+  out.assign(4 * s.Width * s.Height, 0.0);
+  const std::string err = RenderImage(job, out.data(), stats);
+  if (!err.empty())
+  {
+    std::printf("render failed (%s): %s\n", s.Description.c_str(), err.c_str());
+    return false;
+  }
+  return true;
+}
+
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b)
+{
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const long scenes = argc > 1 ? std::atol(argv[1]) : 2000;
+  // "random" draws a fresh seed; either way it is printed so a failure can be replayed.
+  std::uint64_t seed = 42ull;
+  if (argc > 2)
+  {
+    seed = std::strcmp(argv[2], "random") == 0 ? std::random_device()() * 2654435761ull + 1
+                                                : std::strtoull(argv[2], nullptr, 10);
+  }
+  std::printf("TestBackendsAgree: %ld scenes, seed %" PRIu64 "\n", scenes, seed);
+  // PDVR_DEBUG_SCENE=n renders only scene n of the sequence and prints it.
+  const long debugScene = std::getenv("PDVR_DEBUG_SCENE") ? std::atol(std::getenv("PDVR_DEBUG_SCENE")) : -1;
+  std::mt19937_64 rng(seed);
+  long fastScenes = 0, skippedScenes = 0, mismatches = 0;
+  long long samples = 0, skipped = 0, fallbacks = 0;
+  for (long n = 0; n < scenes; ++n)
+  {
+    const Scene s = RandomScene(rng);
+    if (debugScene >= 0 && n != debugScene)
+    {
+      continue;
+    }
+    if (debugScene >= 0)
+    {
+      for (const auto& f : s.Settings.Formats.Formats)
+      {
+        std::printf("format p=%d emin=%ld emax=%ld sub=%d\n", f.Precision, f.EMin, f.EMax, f.Subnormals);
+      }
+      for (double v : s.Values)
+      {
+        std::printf("%g ", v);
+      }
+      std::printf("\nopacity:");
+      for (size_t j = 0; j < s.Functions.Opacity.X.size(); ++j)
+      {
+        std::printf(" (%a, %a)", s.Functions.Opacity.X[j], s.Functions.Opacity.Y[j]);
+      }
+      std::printf("\n");
+    }
+    std::vector<double> ref, img;
+    RenderStatistics st;
+    if (!Render(s, Backend::Mpfr, false, 1, ref, &st))
+    {
+      ++mismatches;
+      continue;
+    }
+    samples += st.Samples;
+    struct Variant
+    {
+      Backend B;
+      bool Skip;
+      int Threads;
+    };
+    for (const Variant v : { Variant{ Backend::Mpfr, true, 2 }, Variant{ Backend::Automatic, false, 1 },
+           Variant{ Backend::Automatic, true, 2 } })
+    {
+      if (!Render(s, v.B, v.Skip, v.Threads, img, &st))
+      {
+        ++mismatches;
+        continue;
+      }
+      if (v.B == Backend::Automatic && st.Chosen == Backend::Fast)
+      {
+        ++fastScenes;
+        fallbacks += st.Fallbacks;
+      }
+      if (v.Skip && st.SamplesSkipped > 0)
+      {
+        ++skippedScenes;
+        skipped += st.SamplesSkipped;
+      }
+      if (!SameBits(ref, img))
+      {
+        ++mismatches;
+        if (mismatches <= 10)
+        {
+          std::printf("MISMATCH scene %ld (%s) backend %s skip %d threads %d\n", n,
+            s.Description.c_str(), BackendName(st.Chosen), v.Skip ? 1 : 0, v.Threads);
+          for (size_t i = 0; i < ref.size(); ++i)
+          {
+            if (std::memcmp(&ref[i], &img[i], sizeof(double)) != 0)
+            {
+              std::printf("  first differing value %zu: %a vs %a\n", i, img[i], ref[i]);
+              break;
+            }
+          }
+        }
+      }
+    }
+  }
+  std::printf("%ld scenes (%lld reference samples), %ld renders on the fast back-end, %ld with "
+              "skipping active (%lld samples skipped), %lld fast operations redone in MPFR, %ld "
+              "mismatches\n",
+    scenes, samples, fastScenes / 2, skippedScenes, skipped, fallbacks, mismatches);
+  PDVR_CHECK(mismatches == 0);
+  if (debugScene < 0)
+  {
+    // The run must exercise what it claims to compare.
+    PDVR_CHECK(fastScenes > 0);
+    PDVR_CHECK(skippedScenes > 0);
+  }
+  return PDVR_TEST_RESULT();
+}
