@@ -76,10 +76,13 @@ FastFormat::FastFormat(const NumberFormat& f)
   , Mask(One == 0 ? 0 : One - 1)
   , Half(One >> 1)
   , Shift(f.Precision >= 53 ? 0 : 53 - f.Precision)
-  // A format whose subnormal range reaches 2^emax has no "normal" range:
-  // an empty interval sends everything to the general path.
-  , NormalMinBits(std::min(Bits(NormalMin), Bits(OverflowAt)))
+  , HalfMinusOne(Half - 1)
+  , KeepMask(~Mask)
   , OverflowBits(Bits(OverflowAt))
+  , HiBits(std::min(Bits(OverflowAt), Bits(2.0 * fast_detail::GuardHigh)))
+  // A format whose subnormal range reaches 2^emax has no normal range: the
+  // interval is then empty and everything takes the general path.
+  , LoBits(std::min(std::max(Bits(NormalMin), Bits(fast_detail::GuardLow)), HiBits))
   , A(53)
   , B(53)
   , R(f.Precision)
@@ -209,19 +212,98 @@ double FastFormat::PowUncached(double x, double e)
   return this->Slow(Op::Pow, x, e);
 }
 
-double FastFormat::SlowSubInt(double a, long i)
+double FastFormat::OutsideSubInt(double a, long i)
 {
+  const double c = static_cast<double>(i);
+  const double s = a - c;
+  if (s == 0.0)
+  {
+    return s;
+  }
+  if (Moderate(s) && std::isfinite(a))
+  {
+    return this->RoundNearGeneral(s, fast_detail::SumErrorSign(a, -c, s));
+  }
   ++this->FallbackCount;
   mpfr_set_d(this->A.get(), a, MPFR_RNDN);
   this->Rnd.SubInt(this->R, this->A, i);
   return this->R.ToDouble();
 }
 
-double FastFormat::SlowSet(double x)
+double FastFormat::Outside(Op op, double a, double b, double r)
 {
-  ++this->FallbackCount;
-  this->Rnd.SetDouble(this->R, x);
-  return this->R.ToDouble();
+  // Inside the guard range the inline paths' reasoning holds; only the
+  // rounding needs the general routine (subnormals, underflow, overflow).
+  const bool native = this->K == Kernel::NativeDouble;
+  const bool rounded = this->K == Kernel::RoundedDouble;
+  switch (op)
+  {
+    case Op::Set:
+      if (a == 0.0)
+      {
+        return a;
+      }
+      if (Moderate(a))
+      {
+        return native ? a : this->RoundNearGeneral(a, 0);
+      }
+      break;
+    case Op::Add:
+    case Op::Sub:
+      if (r == 0.0) // a sum of doubles that is zero is exact
+      {
+        return r;
+      }
+      if (Moderate(r))
+      {
+        return native ? r
+                      : this->RoundNearGeneral(r,
+                          rounded ? 0 : fast_detail::SumErrorSign(a, op == Op::Add ? b : -b, r));
+      }
+      break;
+    case Op::Mul:
+      if (Moderate(r))
+      {
+        return native ? r : this->RoundNearGeneral(r, rounded ? 0 : fast_detail::Sign(std::fma(a, b, -r)));
+      }
+      if (r == 0.0 && (a == 0.0 || b == 0.0) && std::isfinite(a) && std::isfinite(b))
+      {
+        return r; // an exact zero with IEEE's (and MPFR's) sign rule
+      }
+      break;
+    case Op::Div:
+      if (Moderate(r) && Moderate(a) && Moderate(b))
+      {
+        return native ? r
+                      : this->RoundNearGeneral(
+                          r, rounded ? 0 : fast_detail::Sign(std::fma(-r, b, a)) * fast_detail::Sign(b));
+      }
+      if (a == 0.0 && Moderate(b))
+      {
+        return r; // +-0
+      }
+      break;
+    case Op::Sqrt:
+      if (Moderate(a) && a > 0.0)
+      {
+        const double s = std::sqrt(a);
+        return native ? s : this->RoundNearGeneral(s, rounded ? 0 : fast_detail::Sign(std::fma(-s, s, a)));
+      }
+      if (a == 0.0)
+      {
+        return a; // sqrt(-0) = -0, as in MPFR
+      }
+      break;
+    case Op::Pow:
+      break;
+  }
+  if (op == Op::Set)
+  {
+    ++this->FallbackCount;
+    this->Rnd.SetDouble(this->R, a);
+    return this->R.ToDouble();
+  }
+  return this->Slow(op, a, b);
 }
 
 double FastFormat::Slow(Op op, double a, double b)
@@ -249,6 +331,9 @@ double FastFormat::Slow(Op op, double a, double b)
       break;
     case Op::Pow:
       this->Rnd.Pow(this->R, this->A, this->B);
+      break;
+    case Op::Set:
+      this->Rnd.Set(this->R, this->A);
       break;
   }
   return this->R.ToDouble();

@@ -80,6 +80,7 @@ public:
 private:
   enum class Op
   {
+    Set,
     Add,
     Sub,
     Mul,
@@ -87,9 +88,14 @@ private:
     Sqrt,
     Pow
   };
+  bool InFastRange(std::uint64_t bits) const;
+  double RoundBits(std::uint64_t bits, int t) const;
+  // Everything the inline paths do not cover: zeros, values outside the
+  // fast range but inside the guard range (rounded by RoundNearGeneral),
+  // and the rest (redone in MPFR). r is the binary64 result.
+  double Outside(Op op, double a, double b, double r);
+  double OutsideSubInt(double a, long i);
   double Slow(Op op, double a, double b);
-  double SlowSet(double x);
-  double SlowSubInt(double a, long i);
   double PowUncached(double x, double e);
   double RoundLong(long double v) const;
 
@@ -101,7 +107,11 @@ private:
   double NormalMin;   // from here up, rounding drops 53 - p bits
   std::uint64_t One, Mask, Half; // 2^(53-p), its mask and half, for the normal range
   int Shift;                     // 53 - p
-  std::uint64_t NormalMinBits, OverflowBits; // bit patterns of NormalMin, OverflowAt
+  std::uint64_t HalfMinusOne, KeepMask; // Half - 1 and ~Mask
+  std::uint64_t OverflowBits;    // bit pattern of OverflowAt
+  // The fast range [Lo, Hi): the format's normal range inside the guard
+  // range, as bit patterns of magnitudes.
+  std::uint64_t HiBits, LoBits;
   MpfrReal A, B, R;
   Rounding Rnd;
   long long FallbackCount = 0;
@@ -167,40 +177,49 @@ inline int SumErrorSign(double a, double b, double s)
 }
 } // namespace fast_detail
 
-PDVR_ALWAYS_INLINE double FastFormat::RoundNear(double r, int t) const
+PDVR_ALWAYS_INLINE bool FastFormat::InFastRange(std::uint64_t b) const
 {
-  // The common case: |r| in the format's normal range, where the number of
-  // binary64 bits to drop is the constant 53 - p. Everything is done on the
-  // bit pattern without data-dependent branches (rounding directions would
-  // defeat the branch predictor): adding half - 1 + d and truncating rounds
-  // to nearest, d = 1 taking a midpoint up in magnitude. At a true tie d is
-  // the kept lsb (to even); otherwise the exact value's side of r decides. A
-  // carry out of the significand moves into the exponent field, which is the
-  // next binade's correct encoding; the sign bit is never reached.
-  const std::uint64_t b = fast_detail::Bits(r);
-  const std::uint64_t mag = b & 0x7FFFFFFFFFFFFFFFull;
-  if (mag - this->NormalMinBits >= this->OverflowBits - this->NormalMinBits)
-  {
-    return this->RoundNearGeneral(r, t);
-  }
+  return (b & 0x7FFFFFFFFFFFFFFFull) - this->LoBits < this->HiBits - this->LoBits;
+}
+
+PDVR_ALWAYS_INLINE double FastFormat::RoundBits(std::uint64_t b, int t) const
+{
+  // In the normal range the number of binary64 bits to drop is the constant
+  // 53 - p. Everything is done on the bit pattern without data-dependent
+  // branches (rounding directions would defeat the branch predictor): adding
+  // half - 1 + d and truncating rounds to nearest, d = 1 taking a midpoint up
+  // in magnitude. At a true tie d is the kept lsb (to even); otherwise the
+  // exact value's side of r decides. A carry out of the significand moves
+  // into the exponent field, which is the next binade's correct encoding;
+  // the sign bit is never reached.
   if (this->Mask == 0)
   {
-    return r; // p = 53
+    return fast_detail::FromBits(b); // p = 53
   }
   const std::uint64_t lsb = (b >> this->Shift) & 1;
   const std::uint64_t up = static_cast<std::uint64_t>((t > 0) == ((b >> 63) == 0));
   const std::uint64_t d = t == 0 ? lsb : up;
-  const std::uint64_t y = (b + (this->Half - 1) + d) & ~this->Mask;
+  const std::uint64_t y = (b + this->HalfMinusOne + d) & this->KeepMask;
   if ((y & 0x7FFFFFFFFFFFFFFFull) >= this->OverflowBits)
   {
-    return (b >> 63) ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    // The carry reached 2^emax: overflow to infinity, as MPFR does.
+    return (b >> 63) ? -std::numeric_limits<double>::infinity()
+                     : std::numeric_limits<double>::infinity();
   }
   return fast_detail::FromBits(y);
 }
 
+PDVR_ALWAYS_INLINE double FastFormat::RoundNear(double r, int t) const
+{
+  const std::uint64_t b = fast_detail::Bits(r);
+  return this->InFastRange(b) ? this->RoundBits(b, t) : this->RoundNearGeneral(r, t);
+}
+
 // Each operation takes the kernel as a template argument so that a render
 // whose stages share one kernel compiles to straight-line code; AnyKernel
-// decides at run time.
+// decides at run time. The rounding kernels test one range (the format's
+// normal range inside the guard range) and leave everything else to the
+// out-of-line Outside().
 #define PDVR_KERNEL const Kernel k = KK == AnyKernel ? this->K : KK
 
 template <Kernel KK>
@@ -211,15 +230,12 @@ PDVR_ALWAYS_INLINE double FastFormat::Set(double x)
   {
     return static_cast<double>(static_cast<float>(x));
   }
-  if (fast_detail::Moderate(x))
+  if (k == Kernel::NativeDouble)
   {
-    return k == Kernel::NativeDouble ? x : this->RoundNear(x, 0);
+    return fast_detail::Moderate(x) ? x : this->Outside(Op::Set, x, 0.0, x);
   }
-  if (x == 0.0)
-  {
-    return x;
-  }
-  return this->SlowSet(x);
+  const std::uint64_t b = fast_detail::Bits(x);
+  return this->InFastRange(b) ? this->RoundBits(b, 0) : this->Outside(Op::Set, x, 0.0, x);
 }
 
 template <Kernel KK>
@@ -231,19 +247,20 @@ PDVR_ALWAYS_INLINE double FastFormat::Add(double a, double b)
     return static_cast<double>(static_cast<float>(a) + static_cast<float>(b));
   }
   const double s = a + b;
-  if (fast_detail::Moderate(s))
+  if (k == Kernel::NativeDouble)
   {
-    if (k == Kernel::NativeDouble)
-    {
-      return s;
-    }
-    return this->RoundNear(s, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, b, s));
+    return fast_detail::Moderate(s) ? s : this->Outside(Op::Add, a, b, s);
   }
-  if (s == 0.0) // a sum of doubles that is zero is exact
+  const std::uint64_t bits = fast_detail::Bits(s);
+  if (this->InFastRange(bits))
   {
-    return s;
+    return this->RoundBits(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, b, s));
   }
-  return this->Slow(Op::Add, a, b);
+  if (s == 0.0)
+  {
+    return s; // a sum of doubles that is zero is exact
+  }
+  return this->Outside(Op::Add, a, b, s);
 }
 
 template <Kernel KK>
@@ -255,19 +272,16 @@ PDVR_ALWAYS_INLINE double FastFormat::Sub(double a, double b)
     return static_cast<double>(static_cast<float>(a) - static_cast<float>(b));
   }
   const double s = a - b;
-  if (fast_detail::Moderate(s))
+  if (k == Kernel::NativeDouble)
   {
-    if (k == Kernel::NativeDouble)
-    {
-      return s;
-    }
-    return this->RoundNear(s, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, -b, s));
+    return fast_detail::Moderate(s) ? s : this->Outside(Op::Sub, a, b, s);
   }
-  if (s == 0.0)
+  const std::uint64_t bits = fast_detail::Bits(s);
+  if (this->InFastRange(bits))
   {
-    return s;
+    return this->RoundBits(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, -b, s));
   }
-  return this->Slow(Op::Sub, a, b);
+  return this->Outside(Op::Sub, a, b, s);
 }
 
 template <Kernel KK>
@@ -279,20 +293,22 @@ PDVR_ALWAYS_INLINE double FastFormat::Mul(double a, double b)
     return static_cast<double>(static_cast<float>(a) * static_cast<float>(b));
   }
   const double m = a * b;
-  if (fast_detail::Moderate(m))
+  if (k == Kernel::NativeDouble)
   {
-    if (k == Kernel::NativeDouble)
-    {
-      return m;
-    }
-    // A product of two p <= 26 bit numbers is exact in binary64.
-    return this->RoundNear(m, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(a, b, -m)));
+    return fast_detail::Moderate(m) ? m : this->Outside(Op::Mul, a, b, m);
   }
-  if (m == 0.0 && (a == 0.0 || b == 0.0) && std::isfinite(a) && std::isfinite(b))
+  const std::uint64_t bits = fast_detail::Bits(m);
+  if (m == 0.0 && (a == 0.0 || b == 0.0))
   {
-    return m; // an exact zero with IEEE's (and MPFR's) sign rule
+    return m; // an exact zero (m would be NaN for 0 * inf) with IEEE's and MPFR's sign
   }
-  return this->Slow(Op::Mul, a, b);
+  if (this->InFastRange(bits))
+  {
+    // A product of two p <= 26 bit numbers is exact in binary64; above, the
+    // fma gives the exact error (no underflow at this magnitude).
+    return this->RoundBits(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(a, b, -m)));
+  }
+  return this->Outside(Op::Mul, a, b, m);
 }
 
 template <Kernel KK>
@@ -304,21 +320,27 @@ PDVR_ALWAYS_INLINE double FastFormat::Div(double a, double b)
     return static_cast<double>(static_cast<float>(a) / static_cast<float>(b));
   }
   const double q = a / b;
-  if (fast_detail::Moderate(q) && fast_detail::Moderate(a) && fast_detail::Moderate(b))
+  if (k == Kernel::NativeDouble)
   {
-    if (k == Kernel::NativeDouble)
+    return fast_detail::Moderate(q) && fast_detail::Moderate(a) && fast_detail::Moderate(b)
+      ? q
+      : this->Outside(Op::Div, a, b, q);
+  }
+  const std::uint64_t bits = fast_detail::Bits(q);
+  if (this->InFastRange(bits))
+  {
+    if (k == Kernel::RoundedDouble)
     {
-      return q;
+      return this->RoundBits(bits, 0);
     }
-    // a - q*b is exact in one fma; the quotient's error has its sign times b's.
-    return this->RoundNear(q,
-      k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(-q, b, a)) * fast_detail::Sign(b));
+    // a - q*b is exact in one fma when nothing underflows; the quotient's
+    // error has its sign times b's.
+    if (fast_detail::Moderate(a) && fast_detail::Moderate(b))
+    {
+      return this->RoundBits(bits, fast_detail::Sign(std::fma(-q, b, a)) * fast_detail::Sign(b));
+    }
   }
-  if (a == 0.0 && fast_detail::Moderate(b))
-  {
-    return q; // +-0
-  }
-  return this->Slow(Op::Div, a, b);
+  return this->Outside(Op::Div, a, b, q);
 }
 
 template <Kernel KK>
@@ -336,13 +358,13 @@ PDVR_ALWAYS_INLINE double FastFormat::Sqrt(double a)
     {
       return r;
     }
-    return this->RoundNear(r, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(-r, r, a)));
+    const std::uint64_t bits = fast_detail::Bits(r);
+    if (this->InFastRange(bits))
+    {
+      return this->RoundBits(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(-r, r, a)));
+    }
   }
-  if (a == 0.0)
-  {
-    return a; // sqrt(-0) = -0, as in MPFR
-  }
-  return this->Slow(Op::Sqrt, a, 0.0);
+  return this->Outside(Op::Sqrt, a, 0.0, 0.0);
 }
 
 template <Kernel KK>
@@ -351,20 +373,23 @@ PDVR_ALWAYS_INLINE double FastFormat::SubInt(double a, long i)
   PDVR_KERNEL;
   const double c = static_cast<double>(i); // exact: |i| is far below 2^53 here
   const double s = a - c;
-  if (fast_detail::Moderate(s) && std::isfinite(a))
+  if (k == Kernel::NativeDouble)
   {
-    if (k == Kernel::NativeDouble)
+    if (fast_detail::Moderate(s))
     {
       return s;
     }
-    // The integer need not be a p-bit number, so always take the exact error.
-    return this->RoundNear(s, fast_detail::SumErrorSign(a, -c, s));
   }
-  if (s == 0.0)
+  else
   {
-    return s;
+    const std::uint64_t bits = fast_detail::Bits(s);
+    if (this->InFastRange(bits))
+    {
+      // The integer need not be a p-bit number, so always take the exact error.
+      return this->RoundBits(bits, fast_detail::SumErrorSign(a, -c, s));
+    }
   }
-  return this->SlowSubInt(a, i);
+  return this->OutsideSubInt(a, i);
 }
 
 template <Kernel KK>

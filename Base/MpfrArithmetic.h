@@ -63,7 +63,9 @@ private:
 // Applies the format's rounding rules after each MPFR call. When the thread's
 // range is wider than the format's (stages with different ranges), the
 // result is brought into the format's range with mpfr_check_range, which
-// uses the ternary value so that no double rounding occurs.
+// uses the ternary value so that no double rounding occurs. Construct it
+// under the exponent scope it will be used in (that is when it compares the
+// two ranges, so that each operation need not read MPFR's thread-local state).
 class Rounding
 {
 public:
@@ -71,6 +73,7 @@ public:
     : Subnormals(f.Subnormals)
     , EMin(f.EMin)
     , EMax(f.EMax)
+    , NeedsNarrowing(mpfr_get_emin() != f.EMin || mpfr_get_emax() != f.EMax)
   {
   }
 
@@ -124,7 +127,7 @@ public:
 private:
   void Fix(MpfrReal& r, int ternary) const
   {
-    if (mpfr_get_emin() != this->EMin || mpfr_get_emax() != this->EMax)
+    if (this->NeedsNarrowing)
     {
       this->Narrow(r, ternary);
     }
@@ -137,6 +140,7 @@ private:
 
   bool Subnormals;
   long EMin, EMax;
+  bool NeedsNarrowing;
 };
 
 // Rounds a double to the given format through MPFR (for tests and docs).

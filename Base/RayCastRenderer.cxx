@@ -77,6 +77,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
     std::unique_ptr<RayIntegrator> integrator =
       MakeRayIntegrator(scene, *job.Functions, job.Settings);
     long long myHits = 0;
+    std::vector<RaySetup> row(static_cast<size_t>(job.Width));
     while (!stop.load(std::memory_order_relaxed))
     {
       const int j = nextRow.fetch_add(1);
@@ -84,10 +85,11 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
       {
         break;
       }
+      bool rowOk = true;
       for (int i = 0; i < job.Width; ++i)
       {
-        const RaySetup ray = job.Rays->Ray(i, j);
-        if (ray.Samples < 0)
+        row[i] = job.Rays->Ray(i, j);
+        if (row[i].Samples < 0)
         {
           std::lock_guard<std::mutex> lock(errorMutex);
           std::ostringstream msg;
@@ -95,14 +97,16 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
               << MaxSamplesPerRay << " samples: move the camera closer or lower s";
           rayError = msg.str();
           stop = true;
+          rowOk = false;
           break;
         }
-        if (ray.Samples > 0)
-        {
-          ++myHits;
-          integrator->Integrate(ray, rgba + 4 * (static_cast<size_t>(j) * job.Width + i));
-        }
+        myHits += row[i].Samples > 0;
       }
+      if (!rowOk)
+      {
+        break;
+      }
+      integrator->IntegrateRays(row.data(), job.Width, rgba + 4 * static_cast<size_t>(j) * job.Width);
       const int done = rowsDone.fetch_add(1) + 1;
       if (caller)
       {

@@ -32,6 +32,8 @@ public:
   void Load(Value& r, double stored) { this->R.SetDouble(r, stored); }
   void Set(Value& r, const Value& a) { this->R.Set(r, a); }
   static void Copy(Value& r, const Value& a) { mpfr_set(r.get(), a.get(), MPFR_RNDN); }
+  // a - i when it is known to be exact (mpfr_sub_si is then exact too).
+  static void SubIntExact(Value& r, const Value& a, long i) { mpfr_sub_si(r.get(), a.get(), i, MPFR_RNDN); }
   void Add(Value& r, const Value& a, const Value& b) { this->R.Add(r, a, b); }
   void Sub(Value& r, const Value& a, const Value& b) { this->R.Sub(r, a, b); }
   void Mul(Value& r, const Value& a, const Value& b) { this->R.Mul(r, a, b); }
@@ -46,6 +48,8 @@ public:
   static int CmpOne(const Value& a) { return mpfr_cmp_ui(a.get(), 1); }
   static int Sign(const Value& a) { return mpfr_sgn(a.get()); }
   static bool IsZero(const Value& a) { return mpfr_zero_p(a.get()) != 0; }
+  static bool IsFinite(const Value& a) { return mpfr_number_p(a.get()) != 0; }
+  static bool SignBit(const Value& a) { return mpfr_signbit(a.get()) != 0; }
   static long Floor(const Value& a) { return mpfr_get_si(a.get(), MPFR_RNDD); }
   static double ToDouble(const Value& a) { return a.ToDouble(); }
   long long Fallbacks() const { return 0; }
@@ -72,6 +76,7 @@ public:
   void Load(Value& r, double stored) { r = stored; }
   void Set(Value& r, const Value& a) { r = this->K.template Set<KK>(a); }
   static void Copy(Value& r, const Value& a) { r = a; }
+  static void SubIntExact(Value& r, const Value& a, long i) { r = a - static_cast<double>(i); }
   void Add(Value& r, const Value& a, const Value& b) { r = this->K.template Add<KK>(a, b); }
   void Sub(Value& r, const Value& a, const Value& b) { r = this->K.template Sub<KK>(a, b); }
   void Mul(Value& r, const Value& a, const Value& b) { r = this->K.template Mul<KK>(a, b); }
@@ -95,6 +100,8 @@ public:
   static int CmpOne(Value a) { return (a > 1.0) - (a < 1.0); }
   static int Sign(Value a) { return (a > 0.0) - (a < 0.0); }
   static bool IsZero(Value a) { return a == 0.0; }
+  static bool IsFinite(Value a) { return std::isfinite(a); }
+  static bool SignBit(Value a) { return std::signbit(a); }
   static long Floor(Value a)
   {
     // mpfr_get_si(RNDD): NaN gives 0, out-of-range values saturate.
@@ -118,9 +125,15 @@ private:
 };
 
 // ---------------------------------------------------------------------------
-// The algorithm, once, over a back-end.
+// The algorithm, once, over a back-end, on L rays at a time. Each lane runs
+// exactly the scalar algorithm on its own ray; the lanes only share the loop,
+// so that the fast kernels' dependency chains of L rays interleave (one ray's
+// chain of rounded operations is latency-bound). Lanes never exchange values.
+// Work is skipped only when it provably changes no bit in any live lane; a
+// lane for which skipping would be allowed but which computes anyway gets the
+// same bits, by the same argument.
 
-template <class Arith>
+template <class Arith, int L>
 class Integrator final : public RayIntegrator
 {
   using V = typename Arith::Value;
@@ -130,6 +143,28 @@ class Integrator final : public RayIntegrator
   {
     std::vector<V> X, Y;
     std::vector<V> DX, DY; // RN(x[j+1] - x[j]), RN(y[j+1] - y[j]) per segment
+    // Every node value is the same finite y (not -0): then every segment adds
+    // RN(t * 0) = +0 to y (t >= 0 and finite when v - x_j cannot overflow).
+    bool Constant = false;
+  };
+
+  // One ray's state. The first sample is at the entry point; each later one
+  // adds the step (incremental positions, rounded per addition).
+  struct Lane
+  {
+    std::array<V, 3> Pos, Step, X, Frac;
+    std::array<V, 8> Corner;
+    V Sample, CDiff, CT, CProd, IDiff, IProd;
+    std::array<V, 4> Classified; // opacity, then 1 or 3 colour channels
+    V Alpha, OneMinusAlpha, Powered, Corrected;
+    V AlphaD, Associated, Transparency, Product;
+    std::array<V, 3> Colour, AccColour;
+    V AccAlpha;
+    long Cell[3] = { 0, 0, 0 };
+    bool Inside[3] = { false, false, false }; // the cell is floor(X), not clamped
+    long long N = 0;     // samples taken so far
+    long long Total = 0; // samples on this ray
+    int Pixel = -1;      // index into the caller's rays; -1: idle
   };
 
 public:
@@ -141,40 +176,15 @@ public:
     , ACls(s.Formats[Stage::Classification])
     , ACor(s.Formats[Stage::Correction])
     , ACmp(s.Formats[Stage::Compositing])
-    , Sample(ACls.Make())
-    , CDiff(ACls.Make())
-    , CT(ACls.Make())
-    , CProd(ACls.Make())
-    , IDiff(AInt.Make())
-    , IProd(AInt.Make())
-    , Alpha(ACor.Make())
-    , OneMinusAlpha(ACor.Make())
-    , Powered(ACor.Make())
-    , Corrected(ACor.Make())
     , Exponent(ACor.Make())
-    , AlphaD(ACmp.Make())
-    , Associated(ACmp.Make())
-    , Transparency(ACmp.Make())
-    , Product(ACmp.Make())
-    , AccAlpha(ACmp.Make())
   {
+    for (Lane& l : this->Lanes)
+    {
+      this->InitLane(l);
+    }
     for (int k = 0; k < 3; ++k)
     {
-      this->APos.Init(this->Pos[k]);
-      this->APos.Init(this->Step[k]);
-      this->AInt.Init(this->X[k]);
-      this->AInt.Init(this->Frac[k]);
-      this->ACmp.Init(this->Colour[k]);
-      this->ACmp.Init(this->AccColour[k]);
       this->Dim[k] = std::max(scene.Volume.Dimensions[k], 1);
-    }
-    for (auto& c : this->Corner)
-    {
-      this->AInt.Init(c);
-    }
-    for (auto& c : this->Classified)
-    {
-      this->ACls.Init(c);
     }
     this->Functions.push_back(this->Round(tf.Opacity));
     for (const auto& c : tf.Colour)
@@ -185,8 +195,14 @@ public:
     // The correction exponent d/d_r, one rounding (exactly 1 when s = 1).
     this->ACor.DivDoubles(this->Exponent, s.CorrectionNumerator, s.CorrectionDenominator);
     this->Skipping = s.EmptySpaceSkipping && !scene.Transparent.empty();
+    this->ZeroSkipping = s.EmptySpaceSkipping && scene.ColoursBounded;
+    // Half the limit: the MPFR sample converted to double may round up.
+    this->ColourSampleLimit = 0.5 * scene.ColourSampleLimit;
+    // For constant functions: v - x_j must not overflow (opacity included).
+    this->SampleLimit = 0.5 * scene.ConstantSampleLimit;
     const auto& F = s.Formats;
     this->SamePosInt = F[Stage::Position] == F[Stage::Interpolation];
+    this->FracExact = F[Stage::Interpolation].EMin <= 2 - F[Stage::Interpolation].Precision;
     this->SameIntCls = F[Stage::Interpolation] == F[Stage::Classification];
     this->SameClsCor = F[Stage::Classification] == F[Stage::Correction];
     this->SameCorCmp = F[Stage::Correction] == F[Stage::Compositing];
@@ -201,69 +217,261 @@ public:
 
   void Integrate(const RaySetup& ray, double rgba[4]) override
   {
-    for (int c = 0; c < 3; ++c)
+    this->IntegrateRays(&ray, 1, rgba);
+  }
+
+  void IntegrateRays(const RaySetup* rays, int count, double* rgba) override
+  {
+    int next = 0;
+    int live = 0;
+    for (Lane& l : this->Lanes)
     {
-      Arith::SetZero(this->AccColour[c]);
+      live += this->Start(l, rays, count, next, rgba);
     }
-    Arith::SetZero(this->AccAlpha);
-    for (int k = 0; k < 3; ++k)
+    while (live > 0)
     {
-      this->APos.SetDouble(this->Pos[k], ray.Entry[k]);
-      this->APos.SetDouble(this->Step[k], ray.Step[k]);
+      this->SampleAll(rays, count, next, rgba, live);
     }
-    long cell[3];
-    for (long long n = 0; n < ray.Samples; ++n)
-    {
-      if (n > 0)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          this->APos.Add(this->Pos[k], this->Pos[k], this->Step[k]);
-        }
-      }
-      this->Locate(cell);
-      if (this->Skipping && this->InTransparentBlock(cell))
-      {
-        ++this->Skipped;
-        continue;
-      }
-      this->Interpolate(cell);
-      // Classification (post-classified): opacity, then colour channels.
-      for (size_t f = 0; f < this->Functions.size(); ++f)
-      {
-        this->Classify(this->Functions[f], this->Classified[f]);
-      }
-      // Opacity correction a_d = 1 - (1 - a)^(d/d_r).
-      Convert(this->ACor, this->SameClsCor, this->Alpha, this->Classified[0]);
-      this->ACor.OneMinus(this->OneMinusAlpha, this->Alpha);
-      this->ACor.Pow(this->Powered, this->OneMinusAlpha, this->Exponent);
-      this->ACor.OneMinus(this->Corrected, this->Powered);
-      // Compositing, eqs. (2)-(3): T = 1 - A'; C' += T * (c * a_d); A' += T * a_d.
-      Convert(this->ACmp, this->SameCorCmp, this->AlphaD, this->Corrected);
-      this->ACmp.OneMinus(this->Transparency, this->AccAlpha);
-      for (int c = 0; c < this->Channels; ++c)
-      {
-        Convert(this->ACmp, this->SameClsCmp, this->Colour[c], this->Classified[c + 1]);
-        this->ACmp.Mul(this->Associated, this->Colour[c], this->AlphaD);
-        this->ACmp.Mul(this->Product, this->Transparency, this->Associated);
-        this->ACmp.Add(this->AccColour[c], this->AccColour[c], this->Product);
-      }
-      this->ACmp.Mul(this->Product, this->Transparency, this->AlphaD);
-      this->ACmp.Add(this->AccAlpha, this->AccAlpha, this->Product);
-      ++this->Samples;
-      if (this->Settings.EarlyTermination && Arith::CmpOne(this->AccAlpha) == 0)
-      {
-        break;
-      }
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      rgba[c] = Arith::ToDouble(this->AccColour[this->Channels == 1 ? 0 : c]);
-    }
-    rgba[3] = Arith::ToDouble(this->AccAlpha);
   }
 
 private:
+  // Loops over lanes with a constant trip count, which the compiler unrolls:
+  // one rounded operation for every lane, then the next.
+  template <class F>
+  static void ForLanes(F&& f)
+  {
+    for (int i = 0; i < L; ++i)
+    {
+      f(i);
+    }
+  }
+
+  void InitLane(Lane& l)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->APos.Init(l.Pos[k]);
+      this->APos.Init(l.Step[k]);
+      this->AInt.Init(l.X[k]);
+      this->AInt.Init(l.Frac[k]);
+      this->ACmp.Init(l.Colour[k]);
+      this->ACmp.Init(l.AccColour[k]);
+    }
+    for (auto& c : l.Corner)
+    {
+      this->AInt.Init(c);
+    }
+    for (auto& c : l.Classified)
+    {
+      this->ACls.Init(c);
+    }
+    this->AInt.Init(l.IDiff);
+    this->AInt.Init(l.IProd);
+    for (V* v : { &l.Sample, &l.CDiff, &l.CT, &l.CProd })
+    {
+      this->ACls.Init(*v);
+    }
+    for (V* v : { &l.Alpha, &l.OneMinusAlpha, &l.Powered, &l.Corrected })
+    {
+      this->ACor.Init(*v);
+    }
+    for (V* v : { &l.AlphaD, &l.Associated, &l.Transparency, &l.Product, &l.AccAlpha })
+    {
+      this->ACmp.Init(*v);
+    }
+  }
+
+  // Gives the lane the next ray that meets the volume (rays that miss are
+  // left black); false when there is none. An idle lane keeps its last
+  // values, so computing it along with the others stays on ordinary numbers.
+  bool Start(Lane& l, const RaySetup* rays, int count, int& next, double* rgba)
+  {
+    while (next < count)
+    {
+      const int i = next++;
+      const RaySetup& ray = rays[i];
+      if (ray.Samples <= 0)
+      {
+        for (int c = 0; c < 4; ++c)
+        {
+          rgba[4 * i + c] = 0.0;
+        }
+        continue;
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        Arith::SetZero(l.AccColour[c]);
+      }
+      Arith::SetZero(l.AccAlpha);
+      for (int k = 0; k < 3; ++k)
+      {
+        this->APos.SetDouble(l.Pos[k], ray.Entry[k]);
+        this->APos.SetDouble(l.Step[k], ray.Step[k]);
+      }
+      l.N = 0;
+      l.Total = ray.Samples;
+      l.Pixel = i;
+      return true;
+    }
+    l.Pixel = -1;
+    return false;
+  }
+
+  void Finish(Lane& l, double* rgba)
+  {
+    double* out = rgba + 4 * l.Pixel;
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] = Arith::ToDouble(l.AccColour[this->Channels == 1 ? 0 : c]);
+    }
+    out[3] = Arith::ToDouble(l.AccAlpha);
+  }
+
+  // One sample on every lane; finished lanes take the next ray.
+  void SampleAll(const RaySetup* rays, int count, int& next, double* rgba, int& live)
+  {
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      if (l.N > 0)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          this->APos.Add(l.Pos[k], l.Pos[k], l.Step[k]);
+        }
+      }
+    });
+    ForLanes([&](int i) { this->Locate(this->Lanes[i]); });
+    bool skip = this->Skipping;
+    ForLanes([&](int i) {
+      const Lane& l = this->Lanes[i];
+      skip = skip && (l.Pixel < 0 || this->InTransparentBlock(l.Cell));
+    });
+    if (!skip)
+    {
+      skip = this->Shade();
+    }
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      if (l.Pixel < 0)
+      {
+        return;
+      }
+      ++l.N;
+      ++(skip ? this->Skipped : this->Samples);
+      if (l.N >= l.Total ||
+        (!skip && this->Settings.EarlyTermination && Arith::CmpOne(l.AccAlpha) == 0))
+      {
+        this->Finish(l, rgba);
+        live -= !this->Start(l, rays, count, next, rgba);
+      }
+    });
+  }
+
+  // Interpolation, classification, correction and compositing of the current
+  // sample on every lane. Returns true when the compositing was skipped (every
+  // live lane's corrected opacity is exactly 0, see below).
+  bool Shade()
+  {
+    this->Interpolate();
+    // Classification (post-classified) of opacity; colours only when used.
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->Classify(this->Functions[0], l, l.Classified[0]);
+    });
+    // Opacity correction a_d = 1 - (1 - a)^(d/d_r).
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      Convert(this->ACor, this->SameClsCor, l.Alpha, l.Classified[0]);
+    });
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->ACor.OneMinus(l.OneMinusAlpha, l.Alpha);
+    });
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->ACor.Pow(l.Powered, l.OneMinusAlpha, this->Exponent);
+    });
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->ACor.OneMinus(l.Corrected, l.Powered);
+    });
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      Convert(this->ACmp, this->SameCorCmp, l.AlphaD, l.Corrected);
+    });
+    // With a_d exactly 0, finite A (so finite T) and bounded colours, every
+    // update below adds RN(T * (c * 0)) = +-0: skip it, bits unchanged.
+    // Lanes whose update is such a no-op skip their colour classification
+    // and composite c = 0 instead (also a no-op); when all live lanes do,
+    // the compositing is skipped as well.
+    bool noop[L];
+    if (this->ZeroSkipping)
+    {
+      bool all = true;
+      ForLanes([&](int i) {
+        const Lane& l = this->Lanes[i];
+        noop[i] = Arith::IsZero(l.AlphaD) && Arith::IsFinite(l.AccAlpha) &&
+          std::fabs(Arith::ToDouble(l.Sample)) < this->ColourSampleLimit;
+        all = all && (l.Pixel < 0 || noop[i]);
+      });
+      if (all)
+      {
+        return true;
+      }
+    }
+    else
+    {
+      ForLanes([&](int i) { noop[i] = false; });
+    }
+    for (size_t f = 1; f < this->Functions.size(); ++f)
+    {
+      ForLanes([&](int i) {
+        Lane& l = this->Lanes[i];
+        if (noop[i])
+        {
+          Arith::SetZero(l.Classified[f]);
+        }
+        else
+        {
+          this->Classify(this->Functions[f], l, l.Classified[f]);
+        }
+      });
+    }
+    // Compositing, eqs. (2)-(3): T = 1 - A'; C' += T * (c * a_d); A' += T * a_d.
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->ACmp.OneMinus(l.Transparency, l.AccAlpha);
+    });
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      ForLanes([&](int i) {
+        Lane& l = this->Lanes[i];
+        Convert(this->ACmp, this->SameClsCmp, l.Colour[c], l.Classified[c + 1]);
+      });
+      ForLanes([&](int i) {
+        Lane& l = this->Lanes[i];
+        this->ACmp.Mul(l.Associated, l.Colour[c], l.AlphaD);
+      });
+      ForLanes([&](int i) {
+        Lane& l = this->Lanes[i];
+        this->ACmp.Mul(l.Product, l.Transparency, l.Associated);
+      });
+      ForLanes([&](int i) {
+        Lane& l = this->Lanes[i];
+        this->ACmp.Add(l.AccColour[c], l.AccColour[c], l.Product);
+      });
+    }
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->ACmp.Mul(l.Product, l.Transparency, l.AlphaD);
+    });
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->ACmp.Add(l.AccAlpha, l.AccAlpha, l.Product);
+    });
+    return false;
+  }
+
   RoundedFunction Round(const PiecewiseLinear& f)
   {
     RoundedFunction r;
@@ -274,6 +482,11 @@ private:
       r.Y.push_back(this->ACls.Make());
       this->ACls.SetDouble(r.X[j], f.X[j]);
       this->ACls.SetDouble(r.Y[j], f.Y[j]);
+    }
+    r.Constant = n > 0 && Arith::IsFinite(r.Y[0]) && !(Arith::IsZero(r.Y[0]) && Arith::SignBit(r.Y[0]));
+    for (size_t j = 1; j < n; ++j)
+    {
+      r.Constant = r.Constant && Arith::Cmp(r.Y[j], r.Y[0]) == 0 && !Arith::SignBit(r.Y[j]) == !Arith::SignBit(r.Y[0]);
     }
     for (size_t j = 0; j + 1 < n; ++j)
     {
@@ -287,15 +500,20 @@ private:
 
   // out = f(Sample): clamp outside the nodes; inside, with j the last node at
   // or below the sample, y_j + RN(RN(RN(v - x_j) / dx_j) * dy_j).
-  void Classify(const RoundedFunction& f, V& out)
+  void Classify(const RoundedFunction& f, Lane& l, V& out)
   {
     const size_t n = f.X.size();
-    if (Arith::Cmp(this->Sample, f.X[0]) <= 0)
+    if (f.Constant && std::fabs(Arith::ToDouble(l.Sample)) < this->SampleLimit)
+    {
+      Arith::Copy(out, f.Y[0]);
+      return;
+    }
+    if (Arith::Cmp(l.Sample, f.X[0]) <= 0)
     {
       this->ACls.Set(out, f.Y[0]);
       return;
     }
-    if (Arith::Cmp(this->Sample, f.X[n - 1]) >= 0)
+    if (Arith::Cmp(l.Sample, f.X[n - 1]) >= 0)
     {
       this->ACls.Set(out, f.Y[n - 1]);
       return;
@@ -307,14 +525,14 @@ private:
       // counting, without data-dependent branches.
       for (size_t j = 1; j + 1 < n; ++j)
       {
-        lo += static_cast<size_t>(Arith::Cmp(f.X[j], this->Sample) <= 0);
+        lo += static_cast<size_t>(Arith::Cmp(f.X[j], l.Sample) <= 0);
       }
       hi = lo + 1;
     }
     while (hi - lo > 1)
     {
       const size_t mid = (lo + hi) / 2;
-      if (Arith::Cmp(f.X[mid], this->Sample) <= 0)
+      if (Arith::Cmp(f.X[mid], l.Sample) <= 0)
       {
         lo = mid;
       }
@@ -329,10 +547,10 @@ private:
       this->ACls.Set(out, f.Y[lo + 1]);
       return;
     }
-    this->ACls.Sub(this->CDiff, this->Sample, f.X[lo]);
-    this->ACls.Div(this->CT, this->CDiff, f.DX[lo]);
-    this->ACls.Mul(this->CProd, this->CT, f.DY[lo]);
-    this->ACls.Add(out, f.Y[lo], this->CProd);
+    this->ACls.Sub(l.CDiff, l.Sample, f.X[lo]);
+    this->ACls.Div(l.CT, l.CDiff, f.DX[lo]);
+    this->ACls.Mul(l.CProd, l.CT, f.DY[lo]);
+    this->ACls.Add(out, f.Y[lo], l.CProd);
   }
 
   // RN into dest's format of a value from another stage: a plain copy when
@@ -350,13 +568,14 @@ private:
   }
 
   // The position in the interpolation format and the cell it falls in.
-  void Locate(long cell[3])
+  void Locate(Lane& l)
   {
     for (int k = 0; k < 3; ++k)
     {
-      Convert(this->AInt, this->SamePosInt, this->X[k], this->Pos[k]);
-      long c = Arith::Floor(this->X[k]);
-      cell[k] = std::min(std::max(c, 0L), std::max(this->Dim[k] - 2, 0L));
+      Convert(this->AInt, this->SamePosInt, l.X[k], l.Pos[k]);
+      const long c = Arith::Floor(l.X[k]);
+      l.Cell[k] = std::min(std::max(c, 0L), std::max(this->Dim[k] - 2, 0L));
+      l.Inside[k] = c == l.Cell[k];
     }
   }
 
@@ -371,58 +590,82 @@ private:
     return s.Transparent[b] != 0;
   }
 
-  double Voxel(long i, long j, long k) const
+  // a = RN(a + RN(f * RN(b - a))) on every lane, corners a and b, fraction k.
+  void Lerp(int a, int b, int k)
   {
-    const size_t idx = static_cast<size_t>(i) +
-      static_cast<size_t>(this->Dim[0]) *
-        (static_cast<size_t>(j) + static_cast<size_t>(this->Dim[1]) * static_cast<size_t>(k));
-    return this->Scene.Voxels[idx];
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->AInt.Sub(l.IDiff, l.Corner[b], l.Corner[a]);
+    });
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->AInt.Mul(l.IProd, l.Frac[k], l.IDiff);
+    });
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      this->AInt.Add(l.Corner[a], l.Corner[a], l.IProd);
+    });
   }
 
-  // r = RN(a + RN(f * RN(b - a))), in place into a.
-  void Lerp(V& a, const V& b, const V& f)
+  // Trilinear interpolation at the current positions into Sample.
+  void Interpolate()
   {
-    this->AInt.Sub(this->IDiff, b, a);
-    this->AInt.Mul(this->IProd, f, this->IDiff);
-    this->AInt.Add(a, a, this->IProd);
-  }
-
-  // Trilinear interpolation at the current position into Sample.
-  void Interpolate(const long cell[3])
-  {
-    long i1[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      i1[k] = std::min(cell[k] + 1, this->Dim[k] - 1);
-      this->AInt.SubInt(this->Frac[k], this->X[k], cell[k]);
-      // Clamp to [0, 1]: positions outside the box (rounding at low p) take
-      // the boundary value.
-      if (Arith::Sign(this->Frac[k]) < 0)
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      long i1[3];
+      for (int k = 0; k < 3; ++k)
       {
-        Arith::SetZero(this->Frac[k]);
+        i1[k] = std::min(l.Cell[k] + 1, this->Dim[k] - 1);
+        if (this->FracExact && l.Inside[k])
+        {
+          // X - floor(X) for X >= 0 keeps a subset of X's bits, all at or
+          // above 2^(1-p) >= 2^(emin-1): a format number in [0, 1), so the
+          // rounding (and the clamp) cannot change it.
+          Arith::SubIntExact(l.Frac[k], l.X[k], l.Cell[k]);
+          continue;
+        }
+        this->AInt.SubInt(l.Frac[k], l.X[k], l.Cell[k]);
+        // Clamp to [0, 1]: positions outside the box (rounding at low p)
+        // take the boundary value.
+        if (Arith::Sign(l.Frac[k]) < 0)
+        {
+          Arith::SetZero(l.Frac[k]);
+        }
+        else if (Arith::CmpOne(l.Frac[k]) > 0)
+        {
+          Arith::SetOne(l.Frac[k]);
+        }
       }
-      else if (Arith::CmpOne(this->Frac[k]) > 0)
-      {
-        Arith::SetOne(this->Frac[k]);
-      }
-    }
-    // Corners in order (x, y, z) bit 0 = x, bit 1 = y, bit 2 = z.
-    for (int c = 0; c < 8; ++c)
-    {
-      const long x = (c & 1) ? i1[0] : cell[0];
-      const long y = (c & 2) ? i1[1] : cell[1];
-      const long z = (c & 4) ? i1[2] : cell[2];
-      this->AInt.Load(this->Corner[c], this->Voxel(x, y, z));
-    }
+      // Corners in order (x, y, z) bit 0 = x, bit 1 = y, bit 2 = z.
+      const size_t nx = static_cast<size_t>(this->Dim[0]);
+      const size_t nxy = nx * static_cast<size_t>(this->Dim[1]);
+      const size_t o = static_cast<size_t>(l.Cell[0]) + nx * static_cast<size_t>(l.Cell[1]) +
+        nxy * static_cast<size_t>(l.Cell[2]);
+      const size_t dx = static_cast<size_t>(i1[0] - l.Cell[0]);
+      const size_t dy = nx * static_cast<size_t>(i1[1] - l.Cell[1]);
+      const size_t dz = nxy * static_cast<size_t>(i1[2] - l.Cell[2]);
+      const double* v = this->Scene.Voxels + o;
+      this->AInt.Load(l.Corner[0], v[0]);
+      this->AInt.Load(l.Corner[1], v[dx]);
+      this->AInt.Load(l.Corner[2], v[dy]);
+      this->AInt.Load(l.Corner[3], v[dx + dy]);
+      this->AInt.Load(l.Corner[4], v[dz]);
+      this->AInt.Load(l.Corner[5], v[dx + dz]);
+      this->AInt.Load(l.Corner[6], v[dy + dz]);
+      this->AInt.Load(l.Corner[7], v[dx + dy + dz]);
+    });
     // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
-    this->Lerp(this->Corner[0], this->Corner[1], this->Frac[0]);
-    this->Lerp(this->Corner[2], this->Corner[3], this->Frac[0]);
-    this->Lerp(this->Corner[4], this->Corner[5], this->Frac[0]);
-    this->Lerp(this->Corner[6], this->Corner[7], this->Frac[0]);
-    this->Lerp(this->Corner[0], this->Corner[2], this->Frac[1]);
-    this->Lerp(this->Corner[4], this->Corner[6], this->Frac[1]);
-    this->Lerp(this->Corner[0], this->Corner[4], this->Frac[2]);
-    Convert(this->ACls, this->SameIntCls, this->Sample, this->Corner[0]);
+    this->Lerp(0, 1, 0);
+    this->Lerp(2, 3, 0);
+    this->Lerp(4, 5, 0);
+    this->Lerp(6, 7, 0);
+    this->Lerp(0, 2, 1);
+    this->Lerp(4, 6, 1);
+    this->Lerp(0, 4, 2);
+    ForLanes([&](int i) {
+      Lane& l = this->Lanes[i];
+      Convert(this->ACls, this->SameIntCls, l.Sample, l.Corner[0]);
+    });
   }
 
   const PreparedScene& Scene;
@@ -431,19 +674,14 @@ private:
   long Dim[3];
   int Channels = 1;
   bool Skipping = false;
+  bool ZeroSkipping = false;
+  double ColourSampleLimit = 0.0;
+  double SampleLimit = 0.0;
+  bool FracExact = false;
   bool SamePosInt, SameIntCls, SameClsCor, SameCorCmp, SameClsCmp;
   std::vector<RoundedFunction> Functions;
-  std::array<V, 3> Pos, Step, X, Frac;
-  std::array<V, 8> Corner;
-  V Sample, CDiff, CT, CProd;
-  V IDiff, IProd;
-  std::array<V, 4> Classified; // opacity, then 1 or 3 colour channels
-  V Alpha, OneMinusAlpha, Powered, Corrected, Exponent;
-  V AlphaD;
-  std::array<V, 3> Colour;
-  V Associated, Transparency, Product;
-  std::array<V, 3> AccColour;
-  V AccAlpha;
+  V Exponent;
+  std::array<Lane, L> Lanes;
 };
 
 // ---------------------------------------------------------------------------
@@ -605,6 +843,28 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   }
 
   MpfrExponentScope scope(settings.Formats);
+  {
+    // |v| + |x_j| below the classification format's overflow threshold for
+    // every node of every function: v - x_j cannot overflow.
+    DoubleRounder cls(settings.Formats[Stage::Classification]);
+    double nodes = 0.0;
+    for (const PiecewiseLinear* f : { &tf.Opacity })
+    {
+      for (double x : f->X)
+      {
+        nodes = std::max(nodes, std::fabs(cls(x)));
+      }
+    }
+    for (const auto& c : tf.Colour)
+    {
+      for (double x : c.X)
+      {
+        nodes = std::max(nodes, std::fabs(cls(x)));
+      }
+    }
+    s.ConstantSampleLimit = std::ldexp(1.0,
+      static_cast<int>(std::min(settings.Formats[Stage::Classification].EMax - 1, 1020L))) - nodes;
+  }
   const NumberFormat& fint = settings.Formats[Stage::Interpolation];
   const size_t dims[3] = { static_cast<size_t>(std::max(volume.Dimensions[0], 1)),
     static_cast<size_t>(std::max(volume.Dimensions[1], 1)),
@@ -635,20 +895,31 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   {
     // Skipping needs c * 0 = +-0 for every colour, so colours must stay finite.
     DoubleRounder cls(settings.Formats[Stage::Classification]);
+    const double clsLimit = std::ldexp(
+      1.0, static_cast<int>(std::min(settings.Formats[Stage::Classification].EMax - 1, 1020L)));
     const long emaxColour = std::min(settings.Formats[Stage::Classification].EMax,
       settings.Formats[Stage::Compositing].EMax);
     const double colourLimit = std::ldexp(1.0, static_cast<int>(std::min(emaxColour - 2, 1000L)));
     bool coloursFinite = true;
+    double colourNodeMagnitude = 0.0;
     for (const auto& c : tf.Colour)
     {
       for (double y : c.Y)
       {
         coloursFinite = coloursFinite && std::fabs(cls(y)) <= colourLimit;
       }
+      for (double x : c.X)
+      {
+        colourNodeMagnitude = std::max(colourNodeMagnitude, std::fabs(cls(x)));
+      }
     }
     const std::vector<ZeroRun> runs = ZeroOpacityRuns(tf.Opacity, cls);
-    const double clsLimit = std::ldexp(
-      1.0, static_cast<int>(std::min(settings.Formats[Stage::Classification].EMax - 1, 1020L)));
+    // A colour is then finite for any sample v with |v| + |x_j| below the
+    // classification format's overflow threshold (v - x_j cannot overflow;
+    // the rest of the interpolation stays within the node values).
+    s.ColourSampleLimit = clsLimit - colourNodeMagnitude;
+    s.ColoursBounded = coloursFinite && s.ColourSampleLimit > 0.0;
+    coloursFinite = s.ColoursBounded;
     if (coloursFinite && !runs.empty())
     {
       const int B = 1 << s.BlockShift;
@@ -705,7 +976,8 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
             for (const ZeroRun& run : runs)
             {
               if (rlo > run.Low && rhi < run.High &&
-                sampleMagnitude + run.NodeMagnitude < clsLimit)
+                sampleMagnitude + run.NodeMagnitude < clsLimit &&
+                sampleMagnitude < s.ColourSampleLimit)
               {
                 s.Transparent[bx + static_cast<size_t>(s.Blocks[0]) * (by + static_cast<size_t>(s.Blocks[1]) * bz)] = 1;
                 ++s.TransparentBlocks;
@@ -735,6 +1007,10 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   return std::string();
 }
 
+// Rays per fast integrator: enough independent chains to hide the rounding
+// kernels' latency.
+constexpr int FastLanes = 4;
+
 std::unique_ptr<RayIntegrator> MakeRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings)
 {
@@ -748,26 +1024,26 @@ std::unique_ptr<RayIntegrator> MakeRayIntegrator(
     if (uniform && k == Kernel::NativeDouble)
     {
       return std::unique_ptr<RayIntegrator>(
-        new Integrator<FastArith<Kernel::NativeDouble>>(scene, tf, settings));
+        new Integrator<FastArith<Kernel::NativeDouble>, FastLanes>(scene, tf, settings));
     }
     if (uniform && k == Kernel::NativeFloat)
     {
       return std::unique_ptr<RayIntegrator>(
-        new Integrator<FastArith<Kernel::NativeFloat>>(scene, tf, settings));
+        new Integrator<FastArith<Kernel::NativeFloat>, FastLanes>(scene, tf, settings));
     }
     if (uniform && k == Kernel::RoundedDouble)
     {
       return std::unique_ptr<RayIntegrator>(
-        new Integrator<FastArith<Kernel::RoundedDouble>>(scene, tf, settings));
+        new Integrator<FastArith<Kernel::RoundedDouble>, FastLanes>(scene, tf, settings));
     }
     if (uniform && k == Kernel::ErrorFreeDouble)
     {
       return std::unique_ptr<RayIntegrator>(
-        new Integrator<FastArith<Kernel::ErrorFreeDouble>>(scene, tf, settings));
+        new Integrator<FastArith<Kernel::ErrorFreeDouble>, FastLanes>(scene, tf, settings));
     }
-    return std::unique_ptr<RayIntegrator>(new Integrator<FastArith<AnyKernel>>(scene, tf, settings));
+    return std::unique_ptr<RayIntegrator>(new Integrator<FastArith<AnyKernel>, FastLanes>(scene, tf, settings));
   }
-  return std::unique_ptr<RayIntegrator>(new Integrator<MpfrArith>(scene, tf, settings));
+  return std::unique_ptr<RayIntegrator>(new Integrator<MpfrArith, 1>(scene, tf, settings));
 }
 
 } // namespace pdvr

@@ -44,8 +44,10 @@ struct IntegrationSettings
   // Stop a ray once accumulated opacity is exactly 1: every later update adds
   // RN(0 * x) = +0, so the bits cannot change.
   bool EarlyTermination = true;
-  // Skip samples in blocks whose values provably classify to opacity exactly
-  // 0: such a sample adds RN(T * 0) = +0 and changes no bit.
+  // Skip work that provably changes no bit: samples in blocks whose values
+  // classify to opacity exactly 0, and the colour classification and
+  // compositing of any sample whose corrected opacity is exactly 0 (each
+  // would add RN(T * (c * 0)) = +-0).
   bool EmptySpaceSkipping = true;
   Backend Arithmetic = Backend::Automatic;
 };
@@ -64,6 +66,11 @@ struct PreparedScene
   int Blocks[3] = { 0, 0, 0 };
   std::vector<std::uint8_t> Transparent; // per block: opacity provably 0
   long long TransparentBlocks = 0;
+  // Every classified colour is finite, so c * 0 = +-0 (what both skips need).
+  bool ColoursBounded = false;
+  double ColourSampleLimit = 0.0; // ... for samples below this magnitude
+  // Below this sample magnitude no v - x_j overflows in classification.
+  double ConstantSampleLimit = 0.0;
 };
 
 // Returns an empty string on success, else a message naming the problem.
@@ -80,9 +87,13 @@ public:
   // Integrates one ray; rgba receives premultiplied colour and opacity (the
   // compositing-format values converted to double, round to nearest).
   virtual void Integrate(const RaySetup& ray, double rgba[4]) = 0;
+  // The same for count rays (rgba: 4 values per ray; rays that miss get 0).
+  // The fast back-end advances several rays at once; each gets the bits it
+  // would get alone.
+  virtual void IntegrateRays(const RaySetup* rays, int count, double* rgba) = 0;
 
   long long SamplesTaken() const { return this->Samples; }   // composited
-  long long SamplesSkipped() const { return this->Skipped; } // in empty blocks
+  long long SamplesSkipped() const { return this->Skipped; } // provably without effect
   virtual long long Fallbacks() const { return 0; }           // fast ops redone in MPFR
 
 protected:
