@@ -79,7 +79,7 @@ FastFormat::FastFormat(const NumberFormat& f)
   , HalfMinusOne(Half - 1)
   , KeepMask(~Mask)
   , OverflowBits(Bits(OverflowAt))
-  , HiBits(std::min(Bits(OverflowAt), Bits(2.0 * fast_detail::GuardHigh)))
+  , HiBits(std::min(Bits(OverflowAt) - One + (One == 0 ? 0 : 1), Bits(2.0 * fast_detail::GuardHigh)))
   // A format whose subnormal range reaches 2^emax has no normal range: the
   // interval is then empty and everything takes the general path.
   , LoBits(std::min(std::max(Bits(NormalMin), Bits(fast_detail::GuardLow)), HiBits))

@@ -109,8 +109,8 @@ private:
   int Shift;                     // 53 - p
   std::uint64_t HalfMinusOne, KeepMask; // Half - 1 and ~Mask
   std::uint64_t OverflowBits;    // bit pattern of OverflowAt
-  // The fast range [Lo, Hi): the format's normal range inside the guard
-  // range, as bit patterns of magnitudes.
+  // The fast range [Lo, Hi): the format's normal range up to its largest
+  // finite number, inside the guard range, as bit patterns of magnitudes.
   std::uint64_t HiBits, LoBits;
   MpfrReal A, B, R;
   Rounding Rnd;
@@ -192,6 +192,8 @@ PDVR_ALWAYS_INLINE double FastFormat::RoundBits(std::uint64_t b, int t) const
   // exact value's side of r decides. A carry out of the significand moves
   // into the exponent field, which is the next binade's correct encoding;
   // the sign bit is never reached.
+  // The fast range ends at the largest format number, so rounding cannot
+  // carry to 2^emax (overflow is left to the general path).
   if (this->Mask == 0)
   {
     return fast_detail::FromBits(b); // p = 53
@@ -199,14 +201,7 @@ PDVR_ALWAYS_INLINE double FastFormat::RoundBits(std::uint64_t b, int t) const
   const std::uint64_t lsb = (b >> this->Shift) & 1;
   const std::uint64_t up = static_cast<std::uint64_t>((t > 0) == ((b >> 63) == 0));
   const std::uint64_t d = t == 0 ? lsb : up;
-  const std::uint64_t y = (b + this->HalfMinusOne + d) & this->KeepMask;
-  if ((y & 0x7FFFFFFFFFFFFFFFull) >= this->OverflowBits)
-  {
-    // The carry reached 2^emax: overflow to infinity, as MPFR does.
-    return (b >> 63) ? -std::numeric_limits<double>::infinity()
-                     : std::numeric_limits<double>::infinity();
-  }
-  return fast_detail::FromBits(y);
+  return fast_detail::FromBits((b + this->HalfMinusOne + d) & this->KeepMask);
 }
 
 PDVR_ALWAYS_INLINE double FastFormat::RoundNear(double r, int t) const
