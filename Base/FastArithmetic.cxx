@@ -83,6 +83,7 @@ FastFormat::FastFormat(const NumberFormat& f)
   // A format whose subnormal range reaches 2^emax has no normal range: the
   // interval is then empty and everything takes the general path.
   , LoBits(std::min(std::max(Bits(NormalMin), Bits(fast_detail::GuardLow)), HiBits))
+  , RangeBits(HiBits - LoBits)
   , A(53)
   , B(53)
   , R(f.Precision)

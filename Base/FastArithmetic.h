@@ -89,6 +89,7 @@ private:
     Pow
   };
   bool InFastRange(std::uint64_t bits) const;
+  template <Kernel KK = AnyKernel>
   double RoundBits(std::uint64_t bits, int t) const;
   // Everything the inline paths do not cover: zeros, values outside the
   // fast range but inside the guard range (rounded by RoundNearGeneral),
@@ -111,7 +112,7 @@ private:
   std::uint64_t OverflowBits;    // bit pattern of OverflowAt
   // The fast range [Lo, Hi): the format's normal range up to its largest
   // finite number, inside the guard range, as bit patterns of magnitudes.
-  std::uint64_t HiBits, LoBits;
+  std::uint64_t HiBits, LoBits, RangeBits; // RangeBits = HiBits - LoBits
   MpfrReal A, B, R;
   Rounding Rnd;
   long long FallbackCount = 0;
@@ -179,9 +180,10 @@ inline int SumErrorSign(double a, double b, double s)
 
 PDVR_ALWAYS_INLINE bool FastFormat::InFastRange(std::uint64_t b) const
 {
-  return (b & 0x7FFFFFFFFFFFFFFFull) - this->LoBits < this->HiBits - this->LoBits;
+  return (b & 0x7FFFFFFFFFFFFFFFull) - this->LoBits < this->RangeBits;
 }
 
+template <Kernel KK>
 PDVR_ALWAYS_INLINE double FastFormat::RoundBits(std::uint64_t b, int t) const
 {
   // In the normal range the number of binary64 bits to drop is the constant
@@ -194,11 +196,12 @@ PDVR_ALWAYS_INLINE double FastFormat::RoundBits(std::uint64_t b, int t) const
   // the sign bit is never reached.
   // The fast range ends at the largest format number, so rounding cannot
   // carry to 2^emax (overflow is left to the general path).
-  if (this->Mask == 0)
+  // p = 53 (no bits to drop) only reaches here on the error-free kernel.
+  if (KK != Kernel::RoundedDouble && this->Mask == 0)
   {
-    return fast_detail::FromBits(b); // p = 53
+    return fast_detail::FromBits(b);
   }
-  const std::uint64_t lsb = (b >> this->Shift) & 1;
+  const std::uint64_t lsb = (b & this->One) != 0;
   const std::uint64_t up = static_cast<std::uint64_t>((t > 0) == ((b >> 63) == 0));
   const std::uint64_t d = t == 0 ? lsb : up;
   return fast_detail::FromBits((b + this->HalfMinusOne + d) & this->KeepMask);
@@ -207,7 +210,7 @@ PDVR_ALWAYS_INLINE double FastFormat::RoundBits(std::uint64_t b, int t) const
 PDVR_ALWAYS_INLINE double FastFormat::RoundNear(double r, int t) const
 {
   const std::uint64_t b = fast_detail::Bits(r);
-  return this->InFastRange(b) ? this->RoundBits(b, t) : this->RoundNearGeneral(r, t);
+  return this->InFastRange(b) ? this->template RoundBits<AnyKernel>(b, t) : this->RoundNearGeneral(r, t);
 }
 
 // Each operation takes the kernel as a template argument so that a render
@@ -230,7 +233,11 @@ PDVR_ALWAYS_INLINE double FastFormat::Set(double x)
     return fast_detail::Moderate(x) ? x : this->Outside(Op::Set, x, 0.0, x);
   }
   const std::uint64_t b = fast_detail::Bits(x);
-  return this->InFastRange(b) ? this->RoundBits(b, 0) : this->Outside(Op::Set, x, 0.0, x);
+  if (this->InFastRange(b))
+  {
+    return this->template RoundBits<KK>(b, 0);
+  }
+  return x == 0.0 ? x : this->Outside(Op::Set, x, 0.0, x);
 }
 
 template <Kernel KK>
@@ -249,7 +256,7 @@ PDVR_ALWAYS_INLINE double FastFormat::Add(double a, double b)
   const std::uint64_t bits = fast_detail::Bits(s);
   if (this->InFastRange(bits))
   {
-    return this->RoundBits(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, b, s));
+    return this->template RoundBits<KK>(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, b, s));
   }
   if (s == 0.0)
   {
@@ -274,7 +281,11 @@ PDVR_ALWAYS_INLINE double FastFormat::Sub(double a, double b)
   const std::uint64_t bits = fast_detail::Bits(s);
   if (this->InFastRange(bits))
   {
-    return this->RoundBits(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, -b, s));
+    return this->template RoundBits<KK>(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, -b, s));
+  }
+  if (s == 0.0)
+  {
+    return s; // x - x = +0 exactly
   }
   return this->Outside(Op::Sub, a, b, s);
 }
@@ -293,15 +304,15 @@ PDVR_ALWAYS_INLINE double FastFormat::Mul(double a, double b)
     return fast_detail::Moderate(m) ? m : this->Outside(Op::Mul, a, b, m);
   }
   const std::uint64_t bits = fast_detail::Bits(m);
-  if (m == 0.0 && (a == 0.0 || b == 0.0))
-  {
-    return m; // an exact zero (m would be NaN for 0 * inf) with IEEE's and MPFR's sign
-  }
   if (this->InFastRange(bits))
   {
     // A product of two p <= 26 bit numbers is exact in binary64; above, the
     // fma gives the exact error (no underflow at this magnitude).
-    return this->RoundBits(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(a, b, -m)));
+    return this->template RoundBits<KK>(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(a, b, -m)));
+  }
+  if (m == 0.0 && (a == 0.0 || b == 0.0))
+  {
+    return m; // an exact zero (m would be NaN for 0 * inf) with IEEE's and MPFR's sign
   }
   return this->Outside(Op::Mul, a, b, m);
 }
@@ -326,13 +337,13 @@ PDVR_ALWAYS_INLINE double FastFormat::Div(double a, double b)
   {
     if (k == Kernel::RoundedDouble)
     {
-      return this->RoundBits(bits, 0);
+      return this->template RoundBits<KK>(bits, 0);
     }
     // a - q*b is exact in one fma when nothing underflows; the quotient's
     // error has its sign times b's.
     if (fast_detail::Moderate(a) && fast_detail::Moderate(b))
     {
-      return this->RoundBits(bits, fast_detail::Sign(std::fma(-q, b, a)) * fast_detail::Sign(b));
+      return this->template RoundBits<KK>(bits, fast_detail::Sign(std::fma(-q, b, a)) * fast_detail::Sign(b));
     }
   }
   return this->Outside(Op::Div, a, b, q);
@@ -356,7 +367,7 @@ PDVR_ALWAYS_INLINE double FastFormat::Sqrt(double a)
     const std::uint64_t bits = fast_detail::Bits(r);
     if (this->InFastRange(bits))
     {
-      return this->RoundBits(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(-r, r, a)));
+      return this->template RoundBits<KK>(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(-r, r, a)));
     }
   }
   return this->Outside(Op::Sqrt, a, 0.0, 0.0);
@@ -381,8 +392,12 @@ PDVR_ALWAYS_INLINE double FastFormat::SubInt(double a, long i)
     if (this->InFastRange(bits))
     {
       // The integer need not be a p-bit number, so always take the exact error.
-      return this->RoundBits(bits, fast_detail::SumErrorSign(a, -c, s));
+      return this->template RoundBits<KK>(bits, fast_detail::SumErrorSign(a, -c, s));
     }
+  }
+  if (s == 0.0)
+  {
+    return s;
   }
   return this->OutsideSubInt(a, i);
 }
@@ -393,9 +408,21 @@ PDVR_ALWAYS_INLINE double FastFormat::Pow(double x, double e)
   // Cases that need no work: x^1 = x (x is a format number), 1^e = 1, and
   // +-0^e = +0 for e > 0 that is not an odd integer (opacity exponents are
   // positive; odd integers other than 1 go to the general path).
+  // The exponent is fixed for a render, so these tests predict well; tests on
+  // x would not (at low p, 1 - a is often exactly 1).
   if (e == 1.0)
   {
     return x;
+  }
+  if (e == 0.5)
+  {
+    // sqrt is the power for x > 0 (sqrt(1) = 1 needs no test); pow's own
+    // rules for +-0 (+0), negative x (NaN) and -inf (+inf) differ from sqrt's.
+    if (x > 0.0)
+    {
+      return this->Sqrt<KK>(x);
+    }
+    return x == 0.0 ? 0.0 : this->PowUncached(x, e);
   }
   if (x == 1.0)
   {
@@ -404,10 +431,6 @@ PDVR_ALWAYS_INLINE double FastFormat::Pow(double x, double e)
   if (x == 0.0 && e > 0.0 && std::isfinite(e) && (std::fmod(e, 2.0) != 1.0))
   {
     return 0.0;
-  }
-  if (e == 0.5 && x > 0.0)
-  {
-    return this->Sqrt<KK>(x);
   }
   // Opacity correction evaluates one exponent on values that repeat often at
   // low p: a small direct-mapped memo keyed by the exact bits.

@@ -71,19 +71,19 @@ public:
   }
   Value Make() const { return 0.0; }
   void Init(Value& v) const { v = 0.0; }
-  void SetDouble(Value& r, double d) { r = this->K.template Set<KK>(d); }
+  PDVR_ALWAYS_INLINE void SetDouble(Value& r, double d) { r = this->K.template Set<KK>(d); }
   // Voxels were rounded into the interpolation format in PrepareScene.
-  void Load(Value& r, double stored) { r = stored; }
-  void Set(Value& r, const Value& a) { r = this->K.template Set<KK>(a); }
+  PDVR_ALWAYS_INLINE void Load(Value& r, double stored) { r = stored; }
+  PDVR_ALWAYS_INLINE void Set(Value& r, const Value& a) { r = this->K.template Set<KK>(a); }
   static void Copy(Value& r, const Value& a) { r = a; }
   static void SubIntExact(Value& r, const Value& a, long i) { r = a - static_cast<double>(i); }
-  void Add(Value& r, const Value& a, const Value& b) { r = this->K.template Add<KK>(a, b); }
-  void Sub(Value& r, const Value& a, const Value& b) { r = this->K.template Sub<KK>(a, b); }
-  void Mul(Value& r, const Value& a, const Value& b) { r = this->K.template Mul<KK>(a, b); }
-  void Div(Value& r, const Value& a, const Value& b) { r = this->K.template Div<KK>(a, b); }
-  void Pow(Value& r, const Value& a, const Value& b) { r = this->K.template Pow<KK>(a, b); }
-  void OneMinus(Value& r, const Value& a) { r = this->K.template Sub<KK>(1.0, a); }
-  void SubInt(Value& r, const Value& a, long i) { r = this->K.template SubInt<KK>(a, i); }
+  PDVR_ALWAYS_INLINE void Add(Value& r, const Value& a, const Value& b) { r = this->K.template Add<KK>(a, b); }
+  PDVR_ALWAYS_INLINE void Sub(Value& r, const Value& a, const Value& b) { r = this->K.template Sub<KK>(a, b); }
+  PDVR_ALWAYS_INLINE void Mul(Value& r, const Value& a, const Value& b) { r = this->K.template Mul<KK>(a, b); }
+  PDVR_ALWAYS_INLINE void Div(Value& r, const Value& a, const Value& b) { r = this->K.template Div<KK>(a, b); }
+  PDVR_ALWAYS_INLINE void Pow(Value& r, const Value& a, const Value& b) { r = this->K.template Pow<KK>(a, b); }
+  PDVR_ALWAYS_INLINE void OneMinus(Value& r, const Value& a) { r = this->K.template Sub<KK>(1.0, a); }
+  PDVR_ALWAYS_INLINE void SubInt(Value& r, const Value& a, long i) { r = this->K.template SubInt<KK>(a, i); }
   void DivDoubles(Value& r, double n, double d)
   {
     // Matches Rounding::DivDoubles: one correctly rounded quotient of the two
@@ -238,7 +238,7 @@ private:
   // Loops over lanes with a constant trip count, which the compiler unrolls:
   // one rounded operation for every lane, then the next.
   template <class F>
-  static void ForLanes(F&& f)
+  static PDVR_ALWAYS_INLINE void ForLanes(F&& f)
   {
     for (int i = 0; i < L; ++i)
     {
@@ -370,7 +370,7 @@ private:
   // Interpolation, classification, correction and compositing of the current
   // sample on every lane. Returns true when the compositing was skipped (every
   // live lane's corrected opacity is exactly 0, see below).
-  bool Shade()
+  PDVR_ALWAYS_INLINE bool Shade()
   {
     this->Interpolate();
     // Classification (post-classified) of opacity; colours only when used.
@@ -500,7 +500,7 @@ private:
 
   // out = f(Sample): clamp outside the nodes; inside, with j the last node at
   // or below the sample, y_j + RN(RN(RN(v - x_j) / dx_j) * dy_j).
-  void Classify(const RoundedFunction& f, Lane& l, V& out)
+  PDVR_ALWAYS_INLINE void Classify(const RoundedFunction& f, Lane& l, V& out)
   {
     const size_t n = f.X.size();
     if (f.Constant && std::fabs(Arith::ToDouble(l.Sample)) < this->SampleLimit)
@@ -555,7 +555,7 @@ private:
 
   // RN into dest's format of a value from another stage: a plain copy when
   // the two stages share a format (the value is already a format number).
-  static void Convert(Arith& dest, bool same, V& r, const V& a)
+  static PDVR_ALWAYS_INLINE void Convert(Arith& dest, bool same, V& r, const V& a)
   {
     if (same)
     {
@@ -568,7 +568,7 @@ private:
   }
 
   // The position in the interpolation format and the cell it falls in.
-  void Locate(Lane& l)
+  PDVR_ALWAYS_INLINE void Locate(Lane& l)
   {
     for (int k = 0; k < 3; ++k)
     {
@@ -579,7 +579,7 @@ private:
     }
   }
 
-  bool InTransparentBlock(const long cell[3]) const
+  PDVR_ALWAYS_INLINE bool InTransparentBlock(const long cell[3]) const
   {
     const PreparedScene& s = this->Scene;
     const int sh = s.BlockShift;
@@ -591,7 +591,7 @@ private:
   }
 
   // a = RN(a + RN(f * RN(b - a))) on every lane, corners a and b, fraction k.
-  void Lerp(int a, int b, int k)
+  PDVR_ALWAYS_INLINE void Lerp(int a, int b, int k)
   {
     ForLanes([&](int i) {
       Lane& l = this->Lanes[i];
@@ -608,7 +608,7 @@ private:
   }
 
   // Trilinear interpolation at the current positions into Sample.
-  void Interpolate()
+  PDVR_ALWAYS_INLINE void Interpolate()
   {
     ForLanes([&](int i) {
       Lane& l = this->Lanes[i];

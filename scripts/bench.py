@@ -34,6 +34,8 @@ ap.add_argument("--size", type=int, default=250)
 ap.add_argument("--s", type=float, default=2.0)
 ap.add_argument("--threads", type=int, default=0, help="0: every core")
 ap.add_argument("--tf", default="transparent", help="transfer-function preset or JSON file")
+ap.add_argument("--repeat", type=int, default=2,
+                help="renders per configuration; the fastest counts (the same for every renderer)")
 ap.add_argument("--json", help="also write the figures to this JSON file")
 args = ap.parse_args()
 
@@ -44,13 +46,17 @@ def peak_mib():
 
 def ours(image, op, col, cam, settings):
     volume, mapper = R.make_volume(image, op, col, dict(settings, NumberOfThreads=args.threads))
-    t0 = time.perf_counter()
-    if not mapper.ComputeImage(volume, cam, args.size, args.size):
-        raise SystemExit("render failed: %s" % mapper.GetLastError())
-    wall = time.perf_counter() - t0
+    best = None
+    for _ in range(args.repeat):
+        mapper.Modified()  # render again, not from the mapper's cache
+        t0 = time.perf_counter()
+        if not mapper.ComputeImage(volume, cam, args.size, args.size):
+            raise SystemExit("render failed: %s" % mapper.GetLastError())
+        wall = time.perf_counter() - t0
+        best = mapper.GetLastRenderSeconds() if best is None else min(best, mapper.GetLastRenderSeconds())
     out = R.to_numpy(mapper.GetOutputImage()).copy()
     kernels = [mapper.GetLastKernel(k) for k in range(5)]
-    return {"seconds": mapper.GetLastRenderSeconds(), "wall": wall, "samples": mapper.GetLastSamples(),
+    return {"seconds": best, "wall": wall, "samples": mapper.GetLastSamples(),
             "skipped": mapper.GetLastSamplesSkipped(), "fallbacks": mapper.GetLastFallbacks(),
             "backend": mapper.GetLastBackend(), "kernel": kernels[4], "image": out}
 
@@ -81,7 +87,8 @@ def fixed_point(image, op, col, cam):
     win.AddRenderer(ren)
     win.Render()  # warm-up: builds the fixed-point tables
     best = None
-    for _ in range(3):
+    for _ in range(max(args.repeat, 1)):
+        vol.Modified()
         t0 = time.perf_counter()
         win.Render()
         dt = time.perf_counter() - t0
@@ -98,9 +105,9 @@ for res in args.resolutions:
     fixed = fixed_point(image, op, col, cam)
     native = ours(image, op, col, cam, {"Format": "fp64", "SamplesPerVoxel": args.s, "Backend": 2})
     print()
-    print("scene: Marschner-Lobb %d^3, s=%g, %dx%d pixels, tf %s, %s threads" % (
-        res, args.s, args.size, args.size, args.tf, args.threads or "all"))
-    print("vtkFixedPointVolumeRayCastMapper: %.3f s (best of 3);  ours native double (fp64): %.3f s "
+    print("scene: Marschner-Lobb %d^3, s=%g, %dx%d pixels, tf %s, %s threads, best of %d" % (
+        res, args.s, args.size, args.size, args.tf, args.threads or "all", args.repeat))
+    print("vtkFixedPointVolumeRayCastMapper: %.3f s;  ours native double (fp64): %.3f s "
           "(%d samples, %d skipped)" % (fixed, native["seconds"], native["samples"], native["skipped"]))
     print("%4s  %-18s %10s %10s %9s %12s %10s %9s %10s" % (
         "p", "fast kernel", "MPFR s", "fast s", "MPFR/fast", "fast/fixedpt", "ns/sample", "fallbacks",

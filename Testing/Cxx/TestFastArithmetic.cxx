@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -96,7 +97,7 @@ void TestFormat(const NumberFormat& f, long long cases, std::mt19937_64& rng, Co
   MpfrExponentScope scope(f);
   FastFormat fast(f);
   Rounding rnd(f);
-  MpfrReal A(f.Precision), B(f.Precision), R(f.Precision), T(f.Precision);
+  MpfrReal A(f.Precision), B(f.Precision), R(f.Precision), T(f.Precision), E(f.Precision);
   // Opacity-correction exponents: RN(1/s) for s from 0.1 to 1000.
   const double svals[] = { 0.1, 0.3, 1.0 / 3.0, 0.7, 1.5, 2.0, 3.0, 4.0, 7.0, 10.0, 20.0, 100.0, 1000.0 };
   for (long long n = 0; n < cases; ++n)
@@ -151,7 +152,7 @@ void TestFormat(const NumberFormat& f, long long cases, std::mt19937_64& rng, Co
     rnd.Sub(R, B, T);
     if (!Same(onem, R.ToDouble()))
       Report("oneminus", f, 1.0, T.ToDouble(), onem, R.ToDouble(), counts);
-    MpfrReal E(f.Precision), Num(53), Den(53);
+    MpfrReal Num(53), Den(53);
     mpfr_set_d(Num.get(), 1.0, MPFR_RNDN);
     mpfr_set_d(Den.get(), svals[rng() % (sizeof svals / sizeof svals[0])], MPFR_RNDN);
     rnd.Div(E, Num, Den);
@@ -162,6 +163,22 @@ void TestFormat(const NumberFormat& f, long long cases, std::mt19937_64& rng, Co
     if (!Same(pw, R.ToDouble()))
       Report("pow", f, onem, e, pw, R.ToDouble(), counts);
     counts.Cases += 9;
+  }
+  // mpfr_pow's special cases against the shortcuts (exponent 1, 1/2, ...).
+  const double inf = std::numeric_limits<double>::infinity();
+  for (double x : { 0.0, -0.0, 1.0, -1.0, 0.25, inf, -inf, std::nan(""), 2.0, 1e-30 })
+  {
+    for (double e : { 1.0, 0.5, 0.25, 2.0, 3.0, 1.0 / 3.0 })
+    {
+      rnd.SetDouble(A, x);
+      rnd.SetDouble(E, e);
+      rnd.Pow(R, A, E);
+      const double xf = A.ToDouble(), ef = E.ToDouble();
+      const double got = fast.Pow(xf, ef);
+      if (!Same(got, R.ToDouble()))
+        Report("pow-special", f, xf, ef, got, R.ToDouble(), counts);
+      ++counts.Cases;
+    }
   }
 }
 } // namespace
