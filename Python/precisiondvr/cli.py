@@ -60,6 +60,17 @@ def _vector3(text):
     return v
 
 
+# The mapper's named formats (pdvr::FormatByName) and back-end codes.
+FORMATS = ("fp64", "fp32", "tf32", "fp16", "bf16", "fp8-e4m3", "fp8-e5m2")
+BACKENDS = {"automatic": 0, "mpfr": 1, "fast": 2}
+
+
+def _format(text):
+    if text not in FORMATS:
+        raise argparse.ArgumentTypeError("unknown format %r (known: %s)" % (text, ", ".join(FORMATS)))
+    return text
+
+
 def _size(text):
     try:
         parts = [int(x) for x in text.lower().split("x")]
@@ -83,6 +94,17 @@ def add_render_options(p):
     for stage in ("position", "interpolation", "classification", "correction", "compositing"):
         p.add_argument("--%s-p" % stage, type=_precision, default=None,
                        help="override the precision of the %s stage" % stage)
+    p.add_argument("--format", type=_format, default=None,
+                   help="named hardware format for every stage (%s); replaces --p/--emin/--emax/"
+                        "--subnormals" % ", ".join(FORMATS))
+    for stage in ("position", "interpolation", "classification", "correction", "compositing"):
+        p.add_argument("--%s-format" % stage, type=_format, default=None,
+                       help="named format of the %s stage (overrides --%s-p)" % (stage, stage))
+    p.add_argument("--backend", choices=("automatic", "mpfr", "fast"), default="automatic",
+                   help="arithmetic back-end (default automatic: exact fast kernels where every stage has "
+                        "one, else MPFR; all give the same bits)")
+    p.add_argument("--no-skipping", action="store_true",
+                   help="turn off empty-space skipping (the image is the same; for timing)")
     p.add_argument("--q", type=_quant, default=0, help="input quantization in bits (0: the data as is)")
     p.add_argument("--s", type=_rate, default=2.0, help="samples per voxel (default 2)")
     p.add_argument("--emin", type=int, default=-1000, help="minimum exponent, MPFR convention (default -1000)")
@@ -95,14 +117,23 @@ def add_render_options(p):
 
 
 def mapper_settings(args, precision=None):
+    """The mapper's Set<Name> values. An explicit precision (references, sweeps)
+    replaces any named format."""
     s = {"Precision": precision if precision is not None else args.p,
          "Quantization": args.q, "SamplesPerVoxel": args.s,
          "ExponentMin": args.emin, "ExponentMax": args.emax,
-         "Subnormals": bool(args.subnormals), "NumberOfThreads": args.threads}
+         "Subnormals": bool(args.subnormals), "NumberOfThreads": args.threads,
+         "Backend": BACKENDS[getattr(args, "backend", "automatic")],
+         "EmptySpaceSkipping": not getattr(args, "no_skipping", False)}
+    if getattr(args, "format", None) and precision is None:
+        s["Format"] = args.format
     for stage in ("position", "interpolation", "classification", "correction", "compositing"):
         v = getattr(args, "%s_p" % stage)
         if v is not None:
             s[stage.capitalize() + "Precision"] = v
+        f = getattr(args, "%s_format" % stage, None)
+        if f and precision is None:
+            s[stage.capitalize() + "Format"] = f
     return s
 
 

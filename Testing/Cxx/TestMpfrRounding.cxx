@@ -94,32 +94,59 @@ int main()
     ray.Entry[2] = 0.0;
     ray.Step[2] = 0.5;
     ray.Samples = 2 * (n - 1) + 1;
-    // The same operations in binary64 (classification: 0 + ((0.7-0)/(1-0))*(0.3-0)).
-    const double a = 0.0 + ((0.7 - 0.0) / (1.0 - 0.0)) * (0.3 - 0.0);
-    const double c = 0.2 + ((0.7 - 0.0) / (1.0 - 0.0)) * (0.9 - 0.2);
-    const double ad = 1.0 - std::sqrt(1.0 - a);
-    double C = 0.0, A = 0.0;
-    for (long long k = 0; k < ray.Samples; ++k)
+    // The same recurrence in native float and native double (classification:
+    // 0 + ((0.7-0)/(1-0))*(0.3-0)); every value is first rounded to T, as the
+    // emulation rounds its constants.
+    auto native = [&](auto zero, double out[2]) {
+      using T = decltype(zero);
+      const T v = T(0.7), x0 = T(0.0), x1 = T(1.0), y0 = T(0.0), y1 = T(0.3), c0 = T(0.2), c1 = T(0.9);
+      const T a = y0 + ((v - x0) / (x1 - x0)) * (y1 - y0);
+      const T c = c0 + ((v - x0) / (x1 - x0)) * (c1 - c0);
+      const T ad = T(1) - std::sqrt(T(1) - a);
+      T C = T(0), A = T(0);
+      for (long long k = 0; k < ray.Samples; ++k)
+      {
+        const T t = T(1) - A;
+        C = C + t * (c * ad);
+        A = A + t * ad;
+      }
+      out[0] = C;
+      out[1] = A;
+    };
+    double asDouble[2], asFloat[2];
+    native(0.0, asDouble);
+    native(0.0f, asFloat);
+    struct Case
     {
-      const double T = 1.0 - A;
-      C = C + T * (c * ad);
-      A = A + T * ad;
-    }
-    // Both back-ends: MPFR at p = 53 and the fast path's native double.
-    for (Backend b : { Backend::Mpfr, Backend::Fast })
+      NumberFormat Format;
+      const double* Expected;
+    };
+    NumberFormat fp32, fp64;
+    PDVR_CHECK(FormatByName("fp32", &fp32));
+    PDVR_CHECK(FormatByName("fp64", &fp64));
+    // Both back-ends, at a p = 53 range without subnormal effects, at IEEE
+    // binary64 and at IEEE binary32: the emulation equals native arithmetic.
+    for (const Case& k : { Case{ Fmt(53, -1021, 1024), asDouble }, Case{ fp64, asDouble },
+           Case{ fp32, asFloat } })
     {
-      s.Arithmetic = b;
-      PreparedScene scene;
-      PDVR_CHECK(PrepareScene(vol, tf, s, &scene).empty());
-      PDVR_CHECK(scene.Chosen == b);
-      MpfrExponentScope scope(s.Formats);
-      std::unique_ptr<RayIntegrator> integ = MakeRayIntegrator(scene, tf, s);
-      double rgba[4];
-      integ->Integrate(ray, rgba);
-      PDVR_CHECK_EQ(rgba[0], C);
-      PDVR_CHECK_EQ(rgba[3], A);
-      PDVR_CHECK_EQ(integ->SamplesTaken(), ray.Samples);
+      s.Formats = StageFormats::Uniform(k.Format);
+      for (Backend b : { Backend::Mpfr, Backend::Fast })
+      {
+        s.Arithmetic = b;
+        PreparedScene scene;
+        PDVR_CHECK(PrepareScene(vol, tf, s, &scene).empty());
+        PDVR_CHECK(scene.Chosen == b);
+        MpfrExponentScope scope(s.Formats);
+        std::unique_ptr<RayIntegrator> integ = MakeRayIntegrator(scene, tf, s);
+        double rgba[4];
+        integ->Integrate(ray, rgba);
+        PDVR_CHECK_EQ(rgba[0], k.Expected[0]);
+        PDVR_CHECK_EQ(rgba[3], k.Expected[1]);
+        PDVR_CHECK_EQ(integ->SamplesTaken(), ray.Samples);
+      }
     }
+    PDVR_CHECK(ChooseKernel(fp32) == Kernel::NativeFloat);
+    PDVR_CHECK(ChooseKernel(fp64) == Kernel::NativeDouble);
   }
   return PDVR_TEST_RESULT();
 }

@@ -43,6 +43,13 @@ check(not ok and "p=5000" in err, "p = 5000 is an error: %s" % err)
 ok, err, zero = attempt(volume(), Precision=24, CompositingPrecision=-3)
 check(not ok and "negative" in err, "negative stage override is an error: %s" % err)
 
+ok, err, zero = attempt(volume(), Format="fp17")
+check(not ok and "fp17" in err and "fp16" in err and zero, "an unknown format name is an error listing the known ones: %s" % err)
+ok, err, zero = attempt(volume(), InterpolationFormat="half")
+check(not ok and "interpolation" in err and "'half'" in err, "an unknown stage format is an error: %s" % err)
+ok, err, zero = attempt(volume(), Precision=64, Backend=2)
+check(not ok and "fast back-end" in err and zero, "the fast back-end refuses p > 53: %s" % err)
+
 ok, err, zero = attempt(volume(comps=3))
 check(not ok and "3 components" in err and zero, "3-component scalars are an error: %s" % err)
 

@@ -52,6 +52,20 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 2 and "RGBPoints" in se, "malformed TF JSON: clear error")
     rc, so, se = run("render", "--q", "60", "--out", os.path.join(tmp, "z"))
     check(rc == 2 and "q=60" in se, "q out of range: clear error")
+    rc, so, se = run("render", "--format", "fp17", "--out", os.path.join(tmp, "z"))
+    check(rc == 2 and "fp17" in se and "fp16" in se, "unknown format: clear error listing the known ones")
+    # A named format per stage, against MPFR; the JSON says which was used.
+    half = os.path.join(tmp, "half")
+    rc, so, se = run("render", "--data", "marschner-lobb", "--format", "fp32", "--interpolation-format", "fp16",
+                     "--size", "24", "--out", half, "--reference-p", "53")
+    rec = json.load(open(half + ".json")) if rc == 0 else {}
+    check(rc == 0 and rec["mapper"].get("Format") == "fp32" and rec["mapper"].get("InterpolationFormat") == "fp16",
+          "render with --format fp32 --interpolation-format fp16 records both (%s)" % se.strip()[-200:])
+    mp = os.path.join(tmp, "half-mpfr")
+    rc, so, se = run("render", "--data", "marschner-lobb", "--format", "fp32", "--interpolation-format", "fp16",
+                     "--size", "24", "--backend", "mpfr", "--out", mp)
+    rc2, so, se = run("compare", half + ".vti", mp + ".vti")
+    check(rc == 0 and rc2 == 0 and json.loads(so)["snr_db"] == "inf", "the MPFR back-end gives the same image")
     check(not any(n.startswith("z") or n.startswith(".pdvr-") for n in os.listdir(tmp)),
           "failed runs leave no partial files")
     rc, so, se = run("data")
