@@ -91,6 +91,8 @@ private:
   bool InFastRange(std::uint64_t bits) const;
   template <Kernel KK = AnyKernel>
   double RoundBits(std::uint64_t bits, int t) const;
+  template <Kernel KK, class ErrorSign>
+  double RoundBitsLazy(std::uint64_t bits, ErrorSign&& sign) const;
   // Everything the inline paths do not cover: zeros, values outside the
   // fast range but inside the guard range (rounded by RoundNearGeneral),
   // and the rest (redone in MPFR). r is the binary64 result.
@@ -196,21 +198,36 @@ PDVR_ALWAYS_INLINE double FastFormat::RoundBits(std::uint64_t b, int t) const
   // the sign bit is never reached.
   // The fast range ends at the largest format number, so rounding cannot
   // carry to 2^emax (overflow is left to the general path).
-  // p = 53 (no bits to drop) only reaches here on the error-free kernel.
-  if (KK != Kernel::RoundedDouble && this->Mask == 0)
-  {
-    return fast_detail::FromBits(b);
-  }
+  // p = 53 drops nothing: One = Mask = 0, Half - 1 = 0, so y = b (d is 0
+  // since no midpoint is ever seen; see the constructor).
   const std::uint64_t lsb = (b & this->One) != 0;
   const std::uint64_t up = static_cast<std::uint64_t>((t > 0) == ((b >> 63) == 0));
   const std::uint64_t d = t == 0 ? lsb : up;
   return fast_detail::FromBits((b + this->HalfMinusOne + d) & this->KeepMask);
 }
 
+// Rounds with the exact error's sign evaluated only when it can matter: when
+// the binary64 result lies exactly on a p-bit midpoint (probability about
+// 2^(p-53)), which a predictable branch detects.
+template <Kernel KK, class ErrorSign>
+PDVR_ALWAYS_INLINE double FastFormat::RoundBitsLazy(std::uint64_t b, ErrorSign&& sign) const
+{
+  const Kernel k = KK == AnyKernel ? this->K : KK;
+  int t = 0;
+  if (k != Kernel::RoundedDouble && (b & this->Mask) == this->Half)
+  {
+    t = sign();
+  }
+  return this->template RoundBits<KK>(b, t);
+}
+
 PDVR_ALWAYS_INLINE double FastFormat::RoundNear(double r, int t) const
 {
   const std::uint64_t b = fast_detail::Bits(r);
-  return this->InFastRange(b) ? this->template RoundBits<AnyKernel>(b, t) : this->RoundNearGeneral(r, t);
+  // t only matters at a midpoint (and never at p = 53, where nothing is dropped).
+  const int tm = (b & this->Mask) == this->Half ? t : 0;
+  return this->InFastRange(b) ? this->template RoundBits<Kernel::ErrorFreeDouble>(b, tm)
+                              : this->RoundNearGeneral(r, t);
 }
 
 // Each operation takes the kernel as a template argument so that a render
@@ -256,7 +273,7 @@ PDVR_ALWAYS_INLINE double FastFormat::Add(double a, double b)
   const std::uint64_t bits = fast_detail::Bits(s);
   if (this->InFastRange(bits))
   {
-    return this->template RoundBits<KK>(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, b, s));
+    return this->template RoundBitsLazy<KK>(bits, [&] { return fast_detail::SumErrorSign(a, b, s); });
   }
   if (s == 0.0)
   {
@@ -281,7 +298,7 @@ PDVR_ALWAYS_INLINE double FastFormat::Sub(double a, double b)
   const std::uint64_t bits = fast_detail::Bits(s);
   if (this->InFastRange(bits))
   {
-    return this->template RoundBits<KK>(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::SumErrorSign(a, -b, s));
+    return this->template RoundBitsLazy<KK>(bits, [&] { return fast_detail::SumErrorSign(a, -b, s); });
   }
   if (s == 0.0)
   {
@@ -308,7 +325,7 @@ PDVR_ALWAYS_INLINE double FastFormat::Mul(double a, double b)
   {
     // A product of two p <= 26 bit numbers is exact in binary64; above, the
     // fma gives the exact error (no underflow at this magnitude).
-    return this->template RoundBits<KK>(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(a, b, -m)));
+    return this->template RoundBitsLazy<KK>(bits, [&] { return fast_detail::Sign(std::fma(a, b, -m)); });
   }
   if (m == 0.0 && (a == 0.0 || b == 0.0))
   {
@@ -343,7 +360,8 @@ PDVR_ALWAYS_INLINE double FastFormat::Div(double a, double b)
     // error has its sign times b's.
     if (fast_detail::Moderate(a) && fast_detail::Moderate(b))
     {
-      return this->template RoundBits<KK>(bits, fast_detail::Sign(std::fma(-q, b, a)) * fast_detail::Sign(b));
+      return this->template RoundBitsLazy<KK>(
+        bits, [&] { return fast_detail::Sign(std::fma(-q, b, a)) * fast_detail::Sign(b); });
     }
   }
   return this->Outside(Op::Div, a, b, q);
@@ -367,7 +385,7 @@ PDVR_ALWAYS_INLINE double FastFormat::Sqrt(double a)
     const std::uint64_t bits = fast_detail::Bits(r);
     if (this->InFastRange(bits))
     {
-      return this->template RoundBits<KK>(bits, k == Kernel::RoundedDouble ? 0 : fast_detail::Sign(std::fma(-r, r, a)));
+      return this->template RoundBitsLazy<KK>(bits, [&] { return fast_detail::Sign(std::fma(-r, r, a)); });
     }
   }
   return this->Outside(Op::Sqrt, a, 0.0, 0.0);
@@ -392,7 +410,8 @@ PDVR_ALWAYS_INLINE double FastFormat::SubInt(double a, long i)
     if (this->InFastRange(bits))
     {
       // The integer need not be a p-bit number, so always take the exact error.
-      return this->template RoundBits<KK>(bits, fast_detail::SumErrorSign(a, -c, s));
+      return this->template RoundBitsLazy<Kernel::ErrorFreeDouble>(
+        bits, [&] { return fast_detail::SumErrorSign(a, -c, s); });
     }
   }
   if (s == 0.0)

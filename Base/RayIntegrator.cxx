@@ -235,16 +235,8 @@ public:
   }
 
 private:
-  // Loops over lanes with a constant trip count, which the compiler unrolls:
-  // one rounded operation for every lane, then the next.
-  template <class F>
-  static PDVR_ALWAYS_INLINE void ForLanes(F&& f)
-  {
-    for (int i = 0; i < L; ++i)
-    {
-      f(i);
-    }
-  }
+  // Per-lane loops have the constant trip count L, which the compiler
+  // unrolls: one rounded operation for every lane, then the next.
 
   void InitLane(Lane& l)
   {
@@ -330,7 +322,8 @@ private:
   // One sample on every lane; finished lanes take the next ray.
   void SampleAll(const RaySetup* rays, int count, int& next, double* rgba, int& live)
   {
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       if (l.N > 0)
       {
@@ -339,22 +332,27 @@ private:
           this->APos.Add(l.Pos[k], l.Pos[k], l.Step[k]);
         }
       }
-    });
-    ForLanes([&](int i) { this->Locate(this->Lanes[i]); });
+    }
+    for (int i = 0; i < L; ++i)
+    {
+      this->Locate(this->Lanes[i]);
+    }
     bool skip = this->Skipping;
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       const Lane& l = this->Lanes[i];
       skip = skip && (l.Pixel < 0 || this->InTransparentBlock(l.Cell));
-    });
+    }
     if (!skip)
     {
       skip = this->Shade();
     }
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       if (l.Pixel < 0)
       {
-        return;
+        continue;
       }
       ++l.N;
       ++(skip ? this->Skipped : this->Samples);
@@ -364,7 +362,7 @@ private:
         this->Finish(l, rgba);
         live -= !this->Start(l, rays, count, next, rgba);
       }
-    });
+    }
   }
 
   // Interpolation, classification, correction and compositing of the current
@@ -374,31 +372,37 @@ private:
   {
     this->Interpolate();
     // Classification (post-classified) of opacity; colours only when used.
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->Classify(this->Functions[0], l, l.Classified[0]);
-    });
+    }
     // Opacity correction a_d = 1 - (1 - a)^(d/d_r).
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       Convert(this->ACor, this->SameClsCor, l.Alpha, l.Classified[0]);
-    });
-    ForLanes([&](int i) {
+    }
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->ACor.OneMinus(l.OneMinusAlpha, l.Alpha);
-    });
-    ForLanes([&](int i) {
+    }
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->ACor.Pow(l.Powered, l.OneMinusAlpha, this->Exponent);
-    });
-    ForLanes([&](int i) {
+    }
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->ACor.OneMinus(l.Corrected, l.Powered);
-    });
-    ForLanes([&](int i) {
+    }
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       Convert(this->ACmp, this->SameCorCmp, l.AlphaD, l.Corrected);
-    });
+    }
     // With a_d exactly 0, finite A (so finite T) and bounded colours, every
     // update below adds RN(T * (c * 0)) = +-0: skip it, bits unchanged.
     // Lanes whose update is such a no-op skip their colour classification
@@ -408,12 +412,13 @@ private:
     if (this->ZeroSkipping)
     {
       bool all = true;
-      ForLanes([&](int i) {
+      for (int i = 0; i < L; ++i)
+      {
         const Lane& l = this->Lanes[i];
         noop[i] = Arith::IsZero(l.AlphaD) && Arith::IsFinite(l.AccAlpha) &&
           std::fabs(Arith::ToDouble(l.Sample)) < this->ColourSampleLimit;
         all = all && (l.Pixel < 0 || noop[i]);
-      });
+      }
       if (all)
       {
         return true;
@@ -421,11 +426,15 @@ private:
     }
     else
     {
-      ForLanes([&](int i) { noop[i] = false; });
+      for (int i = 0; i < L; ++i)
+      {
+        noop[i] = false;
+      }
     }
     for (size_t f = 1; f < this->Functions.size(); ++f)
     {
-      ForLanes([&](int i) {
+      for (int i = 0; i < L; ++i)
+      {
         Lane& l = this->Lanes[i];
         if (noop[i])
         {
@@ -435,40 +444,47 @@ private:
         {
           this->Classify(this->Functions[f], l, l.Classified[f]);
         }
-      });
+      }
     }
     // Compositing, eqs. (2)-(3): T = 1 - A'; C' += T * (c * a_d); A' += T * a_d.
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->ACmp.OneMinus(l.Transparency, l.AccAlpha);
-    });
+    }
     for (int c = 0; c < this->Channels; ++c)
     {
-      ForLanes([&](int i) {
+      for (int i = 0; i < L; ++i)
+      {
         Lane& l = this->Lanes[i];
         Convert(this->ACmp, this->SameClsCmp, l.Colour[c], l.Classified[c + 1]);
-      });
-      ForLanes([&](int i) {
+      }
+      for (int i = 0; i < L; ++i)
+      {
         Lane& l = this->Lanes[i];
         this->ACmp.Mul(l.Associated, l.Colour[c], l.AlphaD);
-      });
-      ForLanes([&](int i) {
+      }
+      for (int i = 0; i < L; ++i)
+      {
         Lane& l = this->Lanes[i];
         this->ACmp.Mul(l.Product, l.Transparency, l.Associated);
-      });
-      ForLanes([&](int i) {
+      }
+      for (int i = 0; i < L; ++i)
+      {
         Lane& l = this->Lanes[i];
         this->ACmp.Add(l.AccColour[c], l.AccColour[c], l.Product);
-      });
+      }
     }
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->ACmp.Mul(l.Product, l.Transparency, l.AlphaD);
-    });
-    ForLanes([&](int i) {
+    }
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->ACmp.Add(l.AccAlpha, l.AccAlpha, l.Product);
-    });
+    }
     return false;
   }
 
@@ -593,24 +609,28 @@ private:
   // a = RN(a + RN(f * RN(b - a))) on every lane, corners a and b, fraction k.
   PDVR_ALWAYS_INLINE void Lerp(int a, int b, int k)
   {
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->AInt.Sub(l.IDiff, l.Corner[b], l.Corner[a]);
-    });
-    ForLanes([&](int i) {
+    }
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->AInt.Mul(l.IProd, l.Frac[k], l.IDiff);
-    });
-    ForLanes([&](int i) {
+    }
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       this->AInt.Add(l.Corner[a], l.Corner[a], l.IProd);
-    });
+    }
   }
 
   // Trilinear interpolation at the current positions into Sample.
   PDVR_ALWAYS_INLINE void Interpolate()
   {
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       long i1[3];
       for (int k = 0; k < 3; ++k)
@@ -653,7 +673,7 @@ private:
       this->AInt.Load(l.Corner[5], v[dx + dz]);
       this->AInt.Load(l.Corner[6], v[dy + dz]);
       this->AInt.Load(l.Corner[7], v[dx + dy + dz]);
-    });
+    }
     // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
     this->Lerp(0, 1, 0);
     this->Lerp(2, 3, 0);
@@ -662,10 +682,11 @@ private:
     this->Lerp(0, 2, 1);
     this->Lerp(4, 6, 1);
     this->Lerp(0, 4, 2);
-    ForLanes([&](int i) {
+    for (int i = 0; i < L; ++i)
+    {
       Lane& l = this->Lanes[i];
       Convert(this->ACls, this->SameIntCls, l.Sample, l.Corner[0]);
-    });
+    }
   }
 
   const PreparedScene& Scene;
