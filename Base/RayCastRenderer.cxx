@@ -13,6 +13,38 @@
 namespace pdvr
 {
 
+namespace
+{
+// Everything PrepareScene's result depends on, exactly (doubles in hex).
+std::string PreparationKey(const RenderJob& job)
+{
+  std::ostringstream k;
+  k << std::hexfloat << static_cast<const void*>(job.Volume.Values) << ' ' << job.VolumeVersion;
+  for (int d : job.Volume.Dimensions)
+  {
+    k << ' ' << d;
+  }
+  for (const NumberFormat& f : job.Settings.Formats.Formats)
+  {
+    k << " f" << f.Precision << ',' << f.EMin << ',' << f.EMax << ',' << f.Subnormals;
+  }
+  k << " b" << static_cast<int>(job.Settings.Arithmetic) << " s" << job.Settings.EmptySpaceSkipping;
+  auto nodes = [&k](const PiecewiseLinear& f) {
+    k << " |";
+    for (size_t j = 0; j < f.X.size(); ++j)
+    {
+      k << ' ' << f.X[j] << ':' << f.Y[j];
+    }
+  };
+  nodes(job.Functions->Opacity);
+  for (const auto& c : job.Functions->Colour)
+  {
+    nodes(c);
+  }
+  return k.str();
+}
+} // namespace
+
 std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* stats)
 {
   RenderStatistics local;
@@ -46,21 +78,38 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   const size_t pixels = static_cast<size_t>(job.Width) * static_cast<size_t>(job.Height);
   std::fill(rgba, rgba + 4 * pixels, 0.0);
 
+  int threads = job.Threads > 0 ? job.Threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::max(1, std::min(threads, job.Height));
+
   const auto t0 = std::chrono::steady_clock::now();
-  PreparedScene scene;
-  err = PrepareScene(job.Volume, *job.Functions, job.Settings, &scene);
-  if (!err.empty())
+  std::shared_ptr<PreparedScene> prepared;
+  const std::string key = job.Cache ? PreparationKey(job) : std::string();
+  if (job.Cache && job.Cache->Scene && job.Cache->Key == key)
   {
-    return err;
+    prepared = job.Cache->Scene;
+    st.PreparedFromCache = true;
   }
+  else
+  {
+    prepared = std::make_shared<PreparedScene>();
+    err = PrepareScene(job.Volume, *job.Functions, job.Settings, prepared.get(), threads);
+    if (!err.empty())
+    {
+      return err;
+    }
+    if (job.Cache)
+    {
+      job.Cache->Key = key;
+      job.Cache->Scene = prepared;
+    }
+  }
+  const PreparedScene& scene = *prepared;
   st.Chosen = scene.Chosen;
   st.Kernels = scene.Kernels;
   st.TransparentBlocks = scene.TransparentBlocks;
   st.PrepareSeconds =
     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  int threads = job.Threads > 0 ? job.Threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min(threads, job.Height));
   st.Threads = threads;
 
   std::atomic<int> nextRow(0);

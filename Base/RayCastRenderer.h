@@ -6,6 +6,7 @@
 #include "RayGeometry.h"
 
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace pdvr
@@ -20,10 +21,21 @@ struct RenderStatistics
   long long TransparentBlocks = 0;
   double Seconds = 0.0;         // wall time: preparation plus the ray loop
   double PrepareSeconds = 0.0;  // rounding voxels, building blocks
+  bool PreparedFromCache = false;
   int Threads = 1;
   bool Aborted = false;
   Backend Chosen = Backend::Mpfr;
   std::array<Kernel, NumberOfStages> Kernels{};
+};
+
+// The prepared scene of the last render, kept by a caller that renders the
+// same volume again (new camera, size or s): preparation (rounding every
+// voxel, building the blocks) is then skipped. The key holds everything the
+// preparation depends on.
+struct PreparedSceneCache
+{
+  std::string Key;
+  std::shared_ptr<PreparedScene> Scene;
 };
 
 struct RenderJob
@@ -39,6 +51,10 @@ struct RenderJob
   std::function<bool()> AbortCheck;
   // Called on the calling thread with the fraction of rows done.
   std::function<void(double)> Progress;
+  // Optional: reuse the preparation when nothing it depends on changed.
+  // VolumeVersion must change whenever the voxel values change.
+  PreparedSceneCache* Cache = nullptr;
+  unsigned long long VolumeVersion = 0;
 };
 
 // Fills rgba (Width*Height*4 doubles, premultiplied, row 0 at the bottom).

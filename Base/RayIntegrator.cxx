@@ -3,10 +3,13 @@
 #include "MpfrArithmetic.h"
 
 #include <algorithm>
+#include <atomic>
 #include <climits>
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <thread>
+#include <type_traits>
 
 namespace pdvr
 {
@@ -626,6 +629,19 @@ private:
     }
   }
 
+  template <class T>
+  PDVR_ALWAYS_INLINE void LoadCorners(Lane& l, const T* v, size_t dx, size_t dy, size_t dz)
+  {
+    this->AInt.Load(l.Corner[0], static_cast<double>(v[0]));
+    this->AInt.Load(l.Corner[1], static_cast<double>(v[dx]));
+    this->AInt.Load(l.Corner[2], static_cast<double>(v[dy]));
+    this->AInt.Load(l.Corner[3], static_cast<double>(v[dx + dy]));
+    this->AInt.Load(l.Corner[4], static_cast<double>(v[dz]));
+    this->AInt.Load(l.Corner[5], static_cast<double>(v[dx + dz]));
+    this->AInt.Load(l.Corner[6], static_cast<double>(v[dy + dz]));
+    this->AInt.Load(l.Corner[7], static_cast<double>(v[dx + dy + dz]));
+  }
+
   // Trilinear interpolation at the current positions into Sample.
   PDVR_ALWAYS_INLINE void Interpolate()
   {
@@ -664,15 +680,14 @@ private:
       const size_t dx = static_cast<size_t>(i1[0] - l.Cell[0]);
       const size_t dy = nx * static_cast<size_t>(i1[1] - l.Cell[1]);
       const size_t dz = nxy * static_cast<size_t>(i1[2] - l.Cell[2]);
-      const double* v = this->Scene.Voxels + o;
-      this->AInt.Load(l.Corner[0], v[0]);
-      this->AInt.Load(l.Corner[1], v[dx]);
-      this->AInt.Load(l.Corner[2], v[dy]);
-      this->AInt.Load(l.Corner[3], v[dx + dy]);
-      this->AInt.Load(l.Corner[4], v[dz]);
-      this->AInt.Load(l.Corner[5], v[dx + dz]);
-      this->AInt.Load(l.Corner[6], v[dy + dz]);
-      this->AInt.Load(l.Corner[7], v[dx + dy + dz]);
+      if (this->Scene.VoxelsFloat)
+      {
+        this->LoadCorners(l, this->Scene.VoxelsFloat + o, dx, dy, dz);
+      }
+      else
+      {
+        this->LoadCorners(l, this->Scene.Voxels + o, dx, dy, dz);
+      }
     }
     // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
     this->Lerp(0, 1, 0);
@@ -821,6 +836,75 @@ bool WidenForInterpolation(const NumberFormat& f, double& lo, double& hi)
   }
   return true;
 }
+// Whether every sample in a block (its cells read voxels [bB, bB + B] per
+// axis) provably classifies to opacity exactly 0, with no overflow on the way.
+template <class T>
+bool BlockIsTransparent(const T* rounded, const size_t dims[3], const size_t block[3], int B,
+  const NumberFormat& fint, DoubleRounder& cls, const std::vector<ZeroRun>& runs, double clsLimit,
+  double colourSampleLimit)
+{
+  size_t lo[3], hi[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    lo[k] = block[k] * B;
+    hi[k] = std::min(lo[k] + B, dims[k] - 1);
+  }
+  double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;
+  bool finite = true;
+  for (size_t z = lo[2]; z <= hi[2]; ++z)
+  {
+    for (size_t y = lo[1]; y <= hi[1]; ++y)
+    {
+      for (size_t x = lo[0]; x <= hi[0]; ++x)
+      {
+        const double v = static_cast<double>(rounded[x + dims[0] * (y + dims[1] * z)]);
+        finite = finite && std::isfinite(v);
+        vmin = std::min(vmin, v);
+        vmax = std::max(vmax, v);
+      }
+    }
+  }
+  if (!finite || !WidenForInterpolation(fint, vmin, vmax))
+  {
+    return false;
+  }
+  // The sample is RN_cls of a value in [vmin, vmax]; rounding is monotonic,
+  // so it lies in [RN(vmin), RN(vmax)]. Inside a run, v - x_j must not
+  // overflow the classification format either.
+  const double rlo = cls(vmin), rhi = cls(vmax);
+  const double sampleMagnitude = std::max(std::fabs(rlo), std::fabs(rhi));
+  for (const ZeroRun& run : runs)
+  {
+    if (rlo > run.Low && rhi < run.High && sampleMagnitude + run.NodeMagnitude < clsLimit &&
+      sampleMagnitude < colourSampleLimit)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+// Runs f(begin, end) over [0, n) in contiguous parts on up to `threads`
+// threads (the caller's included); each other thread opens its own MPFR
+// exponent scope (MPFR's range is per thread).
+template <class F>
+void ParallelRanges(size_t n, int threads, const StageFormats& formats, F&& f)
+{
+  const size_t parts = std::max<size_t>(1, std::min<size_t>(n, static_cast<size_t>(std::max(threads, 1))));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < parts; ++t)
+  {
+    pool.emplace_back([&, t]() {
+      MpfrExponentScope scope(formats);
+      f(n * t / parts, n * (t + 1) / parts);
+    });
+  }
+  f(0, n / parts);
+  for (auto& th : pool)
+  {
+    th.join();
+  }
+}
 } // namespace
 
 const char* BackendName(Backend b)
@@ -838,7 +922,7 @@ const char* BackendName(Backend b)
 }
 
 std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& tf,
-  const IntegrationSettings& settings, PreparedScene* scene)
+  const IntegrationSettings& settings, PreparedScene* scene, int threads)
 {
   PreparedScene& s = *scene;
   s = PreparedScene();
@@ -897,20 +981,49 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   // only while the blocks are built.
   const bool needRounded = s.Chosen == Backend::Fast || settings.EmptySpaceSkipping;
   bool identity = s.Chosen == Backend::Fast && s.Kernels[1] == Kernel::NativeDouble;
-  if (needRounded)
+  // At p <= 24 the rounded values are normally floats: rounded straight into
+  // a float array (half the memory and memory traffic), checked value by
+  // value; if one is not a float, the doubles are used instead.
+  bool useFloat = needRounded && fint.Precision <= 24;
+  auto roundInto = [&](auto* out, bool& same, bool& exact) {
+    std::atomic<bool> allSame(true), allExact(true);
+    ParallelRanges(count, threads, settings.Formats, [&](size_t begin, size_t end) {
+      using T = std::remove_pointer_t<decltype(out)>;
+      DoubleRounder round(fint);
+      bool mySame = true, myExact = true;
+      for (size_t i = begin; i < end; ++i)
+      {
+        const double v = volume.Values[i];
+        const double r = round(v);
+        const T stored = static_cast<T>(r);
+        mySame = mySame && (r == v || (std::isnan(r) && std::isnan(v)));
+        myExact = myExact && (static_cast<double>(stored) == r || std::isnan(r));
+        out[i] = stored;
+      }
+      allSame = allSame && mySame;
+      allExact = allExact && myExact;
+    });
+    same = allSame;
+    exact = allExact;
+  };
+  if (useFloat)
   {
-    DoubleRounder round(fint);
-    s.RoundedStorage.resize(count);
-    identity = true;
-    for (size_t i = 0; i < count; ++i)
+    s.RoundedFloat.resize(count);
+    bool same = false, exact = false;
+    roundInto(s.RoundedFloat.data(), same, exact);
+    if (!exact)
     {
-      const double v = volume.Values[i];
-      const double r = round(v);
-      identity = identity && (r == v || (std::isnan(r) && std::isnan(v)));
-      s.RoundedStorage[i] = r;
+      std::vector<float>().swap(s.RoundedFloat);
+      useFloat = false;
     }
   }
-  const double* rounded = needRounded ? s.RoundedStorage.data() : volume.Values;
+  if (needRounded && !useFloat)
+  {
+    s.RoundedStorage.resize(count);
+    bool same = false, exact = false;
+    roundInto(s.RoundedStorage.data(), same, exact);
+    identity = same;
+  }
 
   if (settings.EmptySpaceSkipping)
   {
@@ -952,62 +1065,35 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
       }
       s.Transparent.assign(
         static_cast<size_t>(s.Blocks[0]) * s.Blocks[1] * s.Blocks[2], 0);
-      for (int bz = 0; bz < s.Blocks[2]; ++bz)
-      {
-        for (int by = 0; by < s.Blocks[1]; ++by)
-        {
-          for (int bx = 0; bx < s.Blocks[0]; ++bx)
+      std::atomic<long long> transparent(0);
+      const NumberFormat fcls = settings.Formats[Stage::Classification];
+      ParallelRanges(static_cast<size_t>(s.Blocks[2]), threads, settings.Formats,
+        [&](size_t zBegin, size_t zEnd) {
+          DoubleRounder blockCls(fcls);
+          long long mine = 0;
+          for (size_t bz = zBegin; bz < zEnd; ++bz)
           {
-            // Voxels the block's cells can read: [bB, bB + B] per axis.
-            const int b[3] = { bx, by, bz };
-            size_t lo[3], hi[3];
-            for (int k = 0; k < 3; ++k)
+            for (int by = 0; by < s.Blocks[1]; ++by)
             {
-              lo[k] = static_cast<size_t>(b[k]) * B;
-              hi[k] = std::min(lo[k] + B, dims[k] - 1);
-            }
-            double vmin = std::numeric_limits<double>::infinity(), vmax = -vmin;
-            bool finite = true;
-            for (size_t z = lo[2]; z <= hi[2]; ++z)
-            {
-              for (size_t y = lo[1]; y <= hi[1]; ++y)
+              for (int bx = 0; bx < s.Blocks[0]; ++bx)
               {
-                for (size_t x = lo[0]; x <= hi[0]; ++x)
+                const size_t block[3] = { static_cast<size_t>(bx), static_cast<size_t>(by), bz };
+                const bool empty = useFloat
+                  ? BlockIsTransparent(s.RoundedFloat.data(), dims, block, B, fint, blockCls, runs,
+                      clsLimit, s.ColourSampleLimit)
+                  : BlockIsTransparent(needRounded ? s.RoundedStorage.data() : volume.Values, dims,
+                      block, B, fint, blockCls, runs, clsLimit, s.ColourSampleLimit);
+                if (empty)
                 {
-                  const double v = rounded[x + dims[0] * (y + dims[1] * z)];
-                  finite = finite && std::isfinite(v);
-                  vmin = std::min(vmin, v);
-                  vmax = std::max(vmax, v);
+                  s.Transparent[bx + static_cast<size_t>(s.Blocks[0]) * (by + static_cast<size_t>(s.Blocks[1]) * bz)] = 1;
+                  ++mine;
                 }
               }
             }
-            if (!finite)
-            {
-              continue;
-            }
-            if (!WidenForInterpolation(fint, vmin, vmax))
-            {
-              continue;
-            }
-            // The sample is RN_cls of a value in [vmin, vmax]; rounding is
-            // monotonic, so it lies in [RN(vmin), RN(vmax)]. Inside a run,
-            // v - x_j must not overflow the classification format either.
-            const double rlo = cls(vmin), rhi = cls(vmax);
-            const double sampleMagnitude = std::max(std::fabs(rlo), std::fabs(rhi));
-            for (const ZeroRun& run : runs)
-            {
-              if (rlo > run.Low && rhi < run.High &&
-                sampleMagnitude + run.NodeMagnitude < clsLimit &&
-                sampleMagnitude < s.ColourSampleLimit)
-              {
-                s.Transparent[bx + static_cast<size_t>(s.Blocks[0]) * (by + static_cast<size_t>(s.Blocks[1]) * bz)] = 1;
-                ++s.TransparentBlocks;
-                break;
-              }
-            }
           }
-        }
-      }
+          transparent += mine;
+        });
+      s.TransparentBlocks = transparent;
       if (s.TransparentBlocks == 0)
       {
         s.Transparent.clear();
@@ -1015,7 +1101,11 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
     }
   }
 
-  if (s.Chosen == Backend::Fast && !identity)
+  if (s.Chosen == Backend::Fast && useFloat)
+  {
+    s.VoxelsFloat = s.RoundedFloat.data();
+  }
+  else if (s.Chosen == Backend::Fast && !identity)
   {
     s.Voxels = s.RoundedStorage.data();
   }
@@ -1024,6 +1114,7 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
     // MPFR rounds on load; or the rounding changed no voxel.
     s.Voxels = volume.Values;
     std::vector<double>().swap(s.RoundedStorage);
+    std::vector<float>().swap(s.RoundedFloat);
   }
   return std::string();
 }

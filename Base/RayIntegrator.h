@@ -61,7 +61,9 @@ struct PreparedScene
   Backend Chosen = Backend::Mpfr;
   std::array<Kernel, NumberOfStages> Kernels{};
   std::vector<double> RoundedStorage;  // empty when Volume.Values serve as is
-  const double* Voxels = nullptr;      // what the integrator loads
+  std::vector<float> RoundedFloat;     // the same when every value is a float
+  const double* Voxels = nullptr;      // what the integrator loads...
+  const float* VoxelsFloat = nullptr;  // ... unless this is set
   int BlockShift = 2;                  // 2^BlockShift cells per block edge
   int Blocks[3] = { 0, 0, 0 };
   std::vector<std::uint8_t> Transparent; // per block: opacity provably 0
@@ -74,9 +76,9 @@ struct PreparedScene
 };
 
 // Returns an empty string on success, else a message naming the problem.
-// Opens its own MPFR exponent scope.
+// Opens its own MPFR exponent scope; uses up to `threads` threads.
 std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& tf,
-  const IntegrationSettings& settings, PreparedScene* scene);
+  const IntegrationSettings& settings, PreparedScene* scene, int threads = 1);
 
 // One per thread: owns its temporaries. Construct it inside that thread's
 // MpfrExponentScope(settings.Formats).

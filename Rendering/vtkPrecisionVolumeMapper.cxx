@@ -45,6 +45,9 @@ struct vtkPrecisionVolumeMapper::Internals
   std::vector<unsigned char> Display;
   vtkSmartPointer<vtkRayCastImageDisplayHelper> Helper;
   bool WarnedColourSpace = false;
+  // The last render's preparation, reused while data and formats stay.
+  pdvr::PreparedSceneCache PreparedScene;
+  unsigned long long ValuesVersion = 0; // bumped whenever Values is rebuilt
 };
 
 namespace
@@ -220,6 +223,7 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
   in.PreparedQuantization = this->Quantization;
   in.PreparedArray = arrayName;
   in.Prepared = true;
+  ++in.ValuesVersion;
   return true;
 }
 
@@ -461,6 +465,8 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     job.AbortCheck = [win]() { return win->CheckAbortStatus() != 0; };
   }
   job.Progress = [this](double f) { this->UpdateProgress(f); };
+  job.Cache = &in.PreparedScene;
+  job.VolumeVersion = in.ValuesVersion;
 
   pdvr::RenderStatistics stats;
   err = pdvr::RenderImage(job, rgba->GetPointer(0), &stats);
@@ -470,6 +476,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   this->LastSamplesSkipped = stats.SamplesSkipped;
   this->LastFallbacks = stats.Fallbacks;
   this->LastPrepareSeconds = stats.PrepareSeconds;
+  this->LastPreparedFromCache = stats.PreparedFromCache;
   this->LastBackend = pdvr::BackendName(stats.Chosen);
   for (int k = 0; k < 5; ++k)
   {

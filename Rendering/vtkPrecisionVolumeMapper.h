@@ -208,6 +208,10 @@ public:
   vtkGetMacro(LastSamplesSkipped, long long);
   vtkGetMacro(LastFallbacks, long long);
   vtkGetMacro(LastPrepareSeconds, double);
+  // True when the last render reused the previous render's preparation
+  // (rounded voxels, empty-space blocks): same data, formats and transfer
+  // function.
+  vtkGetMacro(LastPreparedFromCache, bool);
   ///@}
 
   /**
@@ -258,6 +262,7 @@ protected:
   long long LastSamplesSkipped = 0;
   long long LastFallbacks = 0;
   double LastPrepareSeconds = 0.0;
+  bool LastPreparedFromCache = false;
   double LastRenderSeconds = 0.0;
   long long LastSamples = 0;
   bool LastAborted = false;

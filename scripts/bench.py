@@ -1,5 +1,10 @@
 """Benchmark of the arithmetic back-ends, printed as a table; not a test.
 
+Times are the best of --repeat casts with one mapper, as when the camera
+moves: the first cast's preparation (voxels rounded into the format, empty-
+space blocks) is reused by the later ones, for MPFR and fast alike; the
+"prepare s" column is that first preparation.
+
 For each scene (Marschner-Lobb at 40^3 and at 256^3 by default; s = 2,
 250x250 pixels, the paper's timing configuration) and each precision p it
 renders the same image with the MPFR back-end, with the exact fast back-end
@@ -47,16 +52,19 @@ def peak_mib():
 def ours(image, op, col, cam, settings):
     volume, mapper = R.make_volume(image, op, col, dict(settings, NumberOfThreads=args.threads))
     best = None
+    prepare = None
     for _ in range(args.repeat):
-        mapper.Modified()  # render again, not from the mapper's cache
+        mapper.Modified()  # cast again (the preparation of the first render is reused)
         t0 = time.perf_counter()
         if not mapper.ComputeImage(volume, cam, args.size, args.size):
             raise SystemExit("render failed: %s" % mapper.GetLastError())
         wall = time.perf_counter() - t0
         best = mapper.GetLastRenderSeconds() if best is None else min(best, mapper.GetLastRenderSeconds())
+        if prepare is None:
+            prepare = mapper.GetLastPrepareSeconds()
     out = R.to_numpy(mapper.GetOutputImage()).copy()
     kernels = [mapper.GetLastKernel(k) for k in range(5)]
-    return {"seconds": best, "wall": wall, "samples": mapper.GetLastSamples(),
+    return {"seconds": best, "wall": wall, "prepare": prepare, "samples": mapper.GetLastSamples(),
             "skipped": mapper.GetLastSamplesSkipped(), "fallbacks": mapper.GetLastFallbacks(),
             "backend": mapper.GetLastBackend(), "kernel": kernels[4], "image": out}
 
@@ -109,9 +117,9 @@ for res in args.resolutions:
         res, args.s, args.size, args.size, args.tf, args.threads or "all", args.repeat))
     print("vtkFixedPointVolumeRayCastMapper: %.3f s;  ours native double (fp64): %.3f s "
           "(%d samples, %d skipped)" % (fixed, native["seconds"], native["samples"], native["skipped"]))
-    print("%4s  %-18s %10s %10s %9s %12s %10s %9s %10s" % (
+    print("%4s  %-18s %10s %10s %9s %12s %10s %9s %10s %10s" % (
         "p", "fast kernel", "MPFR s", "fast s", "MPFR/fast", "fast/fixedpt", "ns/sample", "fallbacks",
-        "identical"))
+        "identical", "prepare s"))
     for p in args.p:
         base = {"Precision": p, "SamplesPerVoxel": args.s}
         fast = ours(image, op, col, cam, dict(base, Backend=0))
@@ -123,9 +131,11 @@ for res in args.resolutions:
                "fallbacks": fast["fallbacks"], "identical": same,
                "speedup": mp["seconds"] / fast["seconds"], "vs_fixed_point": fast["seconds"] / fixed}
         results.append(row)
-        print("%4d  %-18s %10.3f %10.3f %8.1fx %11.2fx %10.1f %9d %10s" % (
+        row["fast_prepare_seconds"] = fast["prepare"]
+        print("%4d  %-18s %10.3f %10.3f %8.1fx %11.2fx %10.1f %9d %10s %10.3f" % (
             p, fast["kernel"], mp["seconds"], fast["seconds"], row["speedup"], row["vs_fixed_point"],
-            1e9 * fast["seconds"] / max(fast["samples"], 1), fast["fallbacks"], "yes" if same else "NO"))
+            1e9 * fast["seconds"] / max(fast["samples"], 1), fast["fallbacks"], "yes" if same else "NO",
+            fast["prepare"]))
     print("peak resident memory so far: %.0f MiB (volume as doubles: %.0f MiB)" % (
         peak_mib(), res ** 3 * 8 / 2.0 ** 20))
 

@@ -18,6 +18,12 @@ def render(image, op, col, cam, **settings):
     return img, info
 
 
+def render_size(image, op, col, cam, n, **settings):
+    volume, mapper = R.make_volume(image, op, col, settings)
+    mapper.ComputeImage(volume, cam, n, n)
+    return R.to_numpy(mapper.GetOutputImage()).copy()
+
+
 def same(a, b):
     return a.shape == b.shape and (a.view("u8") == b.view("u8")).all()
 
@@ -64,4 +70,25 @@ check(info["backend"] == "mpfr" and info["kernels"] == ["mpfr"] * 5, "p=64 runs 
 # Skipping is exercised where there is empty space.
 _, info = render(scenes[1][1], scenes[1][2][0], scenes[1][2][1], R.default_camera(scenes[1][1]), Precision=24)
 check(info["skipped"] > 0, "Shepp-Logan's background is skipped (%d samples)" % info["skipped"])
+# The preparation (rounded voxels, blocks) is reused for a new camera, and
+# redone when the data change; the image is always the fresh one.
+image = data.shepp_logan(32)
+op, col = TF.build(TF.load("iso"), image.GetPointData().GetScalars().GetRange(0))
+volume, mapper = R.make_volume(image, op, col, {"Precision": 12})
+cam = R.default_camera(image)
+mapper.ComputeImage(volume, cam, 32, 32)
+first = mapper.GetLastPreparedFromCache()
+cam2 = R.default_camera(image, (1.0, 0.3, 0.2))
+mapper.ComputeImage(volume, cam2, 32, 32)
+check(not first and mapper.GetLastPreparedFromCache(), "a new camera reuses the preparation")
+arr = image.GetPointData().GetScalars()
+for i in range(arr.GetNumberOfTuples()):
+    arr.SetValue(i, arr.GetValue(i) * 0.5)
+arr.Modified()
+mapper.ComputeImage(volume, cam2, 32, 32)
+reused = mapper.GetLastPreparedFromCache()
+changed = R.to_numpy(mapper.GetOutputImage()).copy()
+check(not reused, "changed data are prepared again")
+check(changed.shape == (32, 32, 4) and same(changed, render_size(image, op, col, cam2, 32, Precision=12)),
+      "after the change the image equals a fresh mapper's")
 finish("test_backends")
