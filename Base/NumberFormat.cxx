@@ -114,6 +114,16 @@ std::string Validate(const NumberFormat& f)
         << "] cannot represent 1 (MPFR convention needs emin <= 0 and emax >= 2)";
     return msg.str();
   }
+  // Gradual underflow needs a normal binade: below exponent emin + p - 1 a
+  // number has fewer than p bits, and a rounding there could carry past
+  // emax (mpfr_subnormalize's behaviour is then undefined).
+  if (f.Subnormals && f.EMax < f.EMin + f.Precision - 1)
+  {
+    msg << "format p=" << f.Precision << " [" << f.EMin << ", " << f.EMax
+        << "] with subnormals has no normal numbers: emax must be at least emin + p - 1 = "
+        << f.EMin + f.Precision - 1;
+    return msg.str();
+  }
   if (f.EMin < mpfr_get_emin_min() || f.EMax > mpfr_get_emax_max())
   {
     msg << "exponent range [" << f.EMin << ", " << f.EMax << "] exceeds MPFR's limits ["

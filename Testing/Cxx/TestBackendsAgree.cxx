@@ -55,7 +55,8 @@ NumberFormat RandomFormat(std::mt19937_64& rng, int maxP)
     f.Precision = 2 + static_cast<int>(rng() % 30);
     f.EMin = -static_cast<long>(4 + rng() % 30);
     f.EMax = static_cast<long>(3 + rng() % 20);
-    f.Subnormals = (rng() & 1) != 0;
+    // Gradual underflow needs a normal binade (Validate refuses it otherwise).
+    f.Subnormals = (rng() & 1) != 0 && f.EMax >= f.EMin + f.Precision - 1;
   }
   return f;
 }

@@ -195,7 +195,10 @@ int main(int argc, char** argv)
   {
     formats.push_back({ p, -1000, 1000, false }); // the paper's default range
     formats.push_back({ p, -20, 20, false });     // narrow: underflow and overflow bite
-    formats.push_back({ p, -20, 20, true });      // narrow, gradual underflow
+    if (p <= 41)
+    {
+      formats.push_back({ p, -20, 20, true }); // narrow, gradual underflow (needs emax >= emin + p - 1)
+    }
   }
   for (const char* name : { "fp64", "fp32", "tf32", "fp16", "bf16", "fp8-e4m3", "fp8-e5m2" })
   {
@@ -221,5 +224,8 @@ int main(int argc, char** argv)
   PDVR_CHECK(ChooseKernel({ 40, -1000, 1000, false }) == Kernel::ErrorFreeDouble);
   PDVR_CHECK(ChooseKernel({ 64, -1000, 1000, false }) == Kernel::Mpfr);
   PDVR_CHECK(ChooseKernel({ 24, -5000, 1000, false }) == Kernel::Mpfr);
+  // A subnormal format without a normal binade is refused, not emulated.
+  PDVR_CHECK(!Validate(NumberFormat{ 18, -7, 3, true }).empty());
+  PDVR_CHECK(Validate(NumberFormat{ 18, -7, 10, true }).empty());
   return PDVR_TEST_RESULT();
 }

@@ -47,6 +47,8 @@ ok, err, zero = attempt(volume(), Format="fp17")
 check(not ok and "fp17" in err and "fp16" in err and zero, "an unknown format name is an error listing the known ones: %s" % err)
 ok, err, zero = attempt(volume(), InterpolationFormat="half")
 check(not ok and "interpolation" in err and "'half'" in err, "an unknown stage format is an error: %s" % err)
+ok, err, zero = attempt(volume(), Precision=18, ExponentMin=-7, ExponentMax=3, Subnormals=True)
+check(not ok and "no normal numbers" in err and zero, "subnormals without a normal binade are refused: %s" % err)
 ok, err, zero = attempt(volume(), Precision=64, Backend=2)
 check(not ok and "fast back-end" in err and zero, "the fast back-end refuses p > 53: %s" % err)
 
