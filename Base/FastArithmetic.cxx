@@ -15,6 +15,34 @@ using fast_detail::Moderate;
 using fast_detail::Bits;
 using fast_detail::FromBits;
 
+// The powl test below relies on x87 extended precision being real. Under an
+// emulator that computes it in binary64 (valgrind does), powl is far less
+// accurate than its margin: check a few powers against MPFR once per
+// process and use MPFR instead if any misses by more than 2 ulps.
+bool PowlIsAccurate()
+{
+  static const bool accurate = [] {
+    const long emin = mpfr_get_emin(), emax = mpfr_get_emax();
+    SetExponentRange(-1000, 1000);
+    MpfrReal x(64), e(64), r(64);
+    bool ok = true;
+    const double cases[][2] = { { 0.7, 1.0 / 3.0 }, { 0.123456789, 0.1 }, { 0.999, 1e-3 },
+      { 0.5, 1.0 / 7.0 }, { 0.31, 10.0 } };
+    for (const auto& c : cases)
+    {
+      const long double y = powl(static_cast<long double>(c[0]), static_cast<long double>(c[1]));
+      mpfr_set_d(x.get(), c[0], MPFR_RNDN);
+      mpfr_set_d(e.get(), c[1], MPFR_RNDN);
+      mpfr_pow(r.get(), x.get(), e.get(), MPFR_RNDN);
+      const long double ref = mpfr_get_ld(r.get(), MPFR_RNDN);
+      ok = ok && std::fabs(static_cast<double>((y - ref) / ref)) <= 0x1p-62;
+    }
+    SetExponentRange(emin, emax);
+    return ok;
+  }();
+  return accurate;
+}
+
 bool IsBinary32(const NumberFormat& f)
 {
   return f.Precision == 24 && f.EMin == -148 && f.EMax == 128 && f.Subnormals;
@@ -199,6 +227,10 @@ double FastFormat::PowUncached(double x, double e)
     }
     // The same test with x87 powl (64-bit significand) and a margin of
     // 2^-58 relative, 16 units of its last place, for larger p.
+    if (!PowlIsAccurate())
+    {
+      return this->Slow(Op::Pow, x, e);
+    }
     const long double yl = powl(static_cast<long double>(x), static_cast<long double>(e));
     const double y = static_cast<double>(yl);
     if (Moderate(y) && Moderate(std::nextafter(y, 0.0)) && std::fabs(y) < GuardHigh / 2)

@@ -5,6 +5,11 @@
 namespace pdvr
 {
 
+void ReleaseThreadCaches()
+{
+  mpfr_free_cache2(MPFR_FREE_LOCAL_CACHE);
+}
+
 void SetExponentRange(long emin, long emax)
 {
   mpfr_set_emax(mpfr_get_emax_max());

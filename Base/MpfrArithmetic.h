@@ -31,6 +31,11 @@ private:
   mpfr_exp_t SavedEMax;
 };
 
+// Frees the calling thread's MPFR caches (constants such as log 2 that
+// mpfr_pow computes once per thread). Worker threads call it before they
+// end; otherwise each thread's cache would be lost when it exits.
+void ReleaseThreadCaches();
+
 // Sets the calling thread's exponent range (widening first, so that emin is
 // never set above the current emax).
 void SetExponentRange(long emin, long emax);

@@ -178,7 +178,10 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   std::vector<std::thread> pool;
   for (int t = 1; t < threads; ++t)
   {
-    pool.emplace_back(work, false);
+    pool.emplace_back([&work]() {
+      work(false);
+      ReleaseThreadCaches();
+    });
   }
   work(true);
   for (auto& t : pool)

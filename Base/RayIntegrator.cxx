@@ -895,8 +895,11 @@ void ParallelRanges(size_t n, int threads, const StageFormats& formats, F&& f)
   for (size_t t = 1; t < parts; ++t)
   {
     pool.emplace_back([&, t]() {
-      MpfrExponentScope scope(formats);
-      f(n * t / parts, n * (t + 1) / parts);
+      {
+        MpfrExponentScope scope(formats);
+        f(n * t / parts, n * (t + 1) / parts);
+      }
+      ReleaseThreadCaches();
     });
   }
   f(0, n / parts);

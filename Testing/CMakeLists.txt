@@ -37,3 +37,10 @@ add_test(NAME GUI.precision_volume
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
     "${CMAKE_BINARY_DIR}/Testing/gui_precision_volume.png")
 set_tests_properties(GUI.precision_volume PROPERTIES LABELS "paraview;gui" TIMEOUT 300)
+
+# The numerics and their C++ tests under AddressSanitizer + UBSan, and the
+# MPFR paths under valgrind (no errors, no leaks): a separate build.
+add_test(NAME Sanitizers.base
+  COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/sanitize.sh")
+set_tests_properties(Sanitizers.base PROPERTIES LABELS "sanitize" TIMEOUT 1200
+  ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR};PRECISIONDVR_SANITIZE_BUILD=${CMAKE_BINARY_DIR}/sanitize")

@@ -1,0 +1,27 @@
+# The VTK-free numerics and their C++ tests, built on their own with
+# AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize.sh).
+cmake_minimum_required(VERSION 3.16)
+project(PrecisionDVRSanitized LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+get_filename_component(root "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MPFR REQUIRED IMPORTED_TARGET mpfr)
+pkg_check_modules(GMP REQUIRED IMPORTED_TARGET gmp)
+find_package(Threads REQUIRED)
+set(flags -O1 -g -fno-omit-frame-pointer -ffp-contract=off -fno-fast-math
+  -fsanitize=address,undefined -fno-sanitize-recover=all)
+file(GLOB base_sources "${root}/Base/*.cxx")
+add_library(base STATIC ${base_sources})
+target_include_directories(base PUBLIC "${root}/Base")
+target_compile_options(base PRIVATE ${flags})
+target_link_libraries(base PUBLIC PkgConfig::MPFR PkgConfig::GMP Threads::Threads)
+target_link_options(base PUBLIC -fsanitize=address,undefined)
+enable_testing()
+foreach (test IN ITEMS TestMpfrRounding TestFastArithmetic TestBackendsAgree TestImageFidelity
+    TestQuantizer TestRayGeometry TestSlabConvergence)
+  add_executable(${test} "${root}/Testing/Cxx/${test}.cxx")
+  target_compile_options(${test} PRIVATE ${flags})
+  target_link_libraries(${test} PRIVATE base)
+  add_test(NAME ${test} COMMAND ${test})
+endforeach ()
