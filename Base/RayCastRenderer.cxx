@@ -3,6 +3,7 @@
 #include "MpfrArithmetic.h"
 
 #include <algorithm>
+#include <cmath>
 #include <atomic>
 #include <chrono>
 #include <mutex>
@@ -200,6 +201,12 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
     return rayError;
   }
   st.Aborted = stop.load() && rowsDone.load() < job.Height;
+  for (size_t i = 0; i < pixels; ++i)
+  {
+    const double* px = rgba + 4 * i;
+    st.NonFinitePixels += !(std::isfinite(px[0]) && std::isfinite(px[1]) && std::isfinite(px[2]) &&
+      std::isfinite(px[3]));
+  }
   return std::string();
 }
 

@@ -22,6 +22,10 @@ struct RenderStatistics
   double Seconds = 0.0;         // wall time: preparation plus the ray loop
   double PrepareSeconds = 0.0;  // rounding voxels, building blocks
   bool PreparedFromCache = false;
+  // Pixels with a NaN or infinite component: the emulated format overflowed
+  // (data or transfer-function nodes beyond its range). Never silent: the
+  // mapper reports them.
+  long long NonFinitePixels = 0;
   int Threads = 1;
   bool Aborted = false;
   Backend Chosen = Backend::Mpfr;

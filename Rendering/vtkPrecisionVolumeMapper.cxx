@@ -477,6 +477,13 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   this->LastFallbacks = stats.Fallbacks;
   this->LastPrepareSeconds = stats.PrepareSeconds;
   this->LastPreparedFromCache = stats.PreparedFromCache;
+  this->LastNonFinitePixels = stats.NonFinitePixels;
+  if (stats.NonFinitePixels > 0 && !stats.Aborted && err.empty())
+  {
+    vtkWarningMacro(<< stats.NonFinitePixels << " of " << width * height
+                    << " pixels are NaN or infinite: the format overflowed (data or transfer-function "
+                       "nodes beyond its range; see GetLastKernel and the stage formats)");
+  }
   this->LastBackend = pdvr::BackendName(stats.Chosen);
   for (int k = 0; k < 5; ++k)
   {

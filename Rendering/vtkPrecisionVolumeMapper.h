@@ -212,6 +212,9 @@ public:
   // (rounded voxels, empty-space blocks): same data, formats and transfer
   // function.
   vtkGetMacro(LastPreparedFromCache, bool);
+  // Pixels of the last image with a NaN or infinite component (the emulated
+  // format overflowed); a warning is issued whenever this is not 0.
+  vtkGetMacro(LastNonFinitePixels, long long);
   ///@}
 
   /**
@@ -263,6 +266,7 @@ protected:
   long long LastFallbacks = 0;
   double LastPrepareSeconds = 0.0;
   bool LastPreparedFromCache = false;
+  long long LastNonFinitePixels = 0;
   double LastRenderSeconds = 0.0;
   long long LastSamples = 0;
   bool LastAborted = false;
