@@ -1,4 +1,5 @@
 add_library(PrecisionDVRBase
+  AnalyticVolumes.cxx
   FastArithmetic.cxx
   FixedPointQuantizer.cxx
   ImageFidelity.cxx

@@ -18,7 +18,7 @@ target_compile_options(base PRIVATE ${flags})
 target_link_libraries(base PUBLIC PkgConfig::MPFR PkgConfig::GMP Threads::Threads)
 target_link_options(base PUBLIC -fsanitize=address,undefined)
 enable_testing()
-foreach (test IN ITEMS TestMpfrRounding TestFastArithmetic TestBackendsAgree TestHardCases TestImageFidelity
+foreach (test IN ITEMS TestMpfrRounding TestFastArithmetic TestBackendsAgree TestHardCases TestConvergenceAlongP TestImageFidelity
     TestQuantizer TestRayGeometry TestSlabConvergence)
   add_executable(${test} "${root}/Testing/Cxx/${test}.cxx")
   target_compile_options(${test} PRIVATE ${flags})
