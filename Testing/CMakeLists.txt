@@ -44,3 +44,10 @@ add_test(NAME Sanitizers.base
   COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/sanitize.sh")
 set_tests_properties(Sanitizers.base PROPERTIES LABELS "sanitize" TIMEOUT 1200
   ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR};PRECISIONDVR_SANITIZE_BUILD=${CMAKE_BINARY_DIR}/sanitize")
+
+# A bounded libFuzzer run of the rounding kernels against MPFR (clang), on
+# the corpus kept in Testing/Fuzz/corpus (copied; the repository is unchanged).
+add_test(NAME Fuzz.rounding_kernels
+  COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/fuzz.sh" 60)
+set_tests_properties(Fuzz.rounding_kernels PROPERTIES LABELS "fuzz" TIMEOUT 600
+  ENVIRONMENT "PRECISIONDVR_FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz")
