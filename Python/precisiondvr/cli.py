@@ -236,32 +236,51 @@ def contact_sheet(tiles, path, title):
     plt.close(fig)
 
 
-def cmd_demo(args):
+def contact_sweep(args, configs, name, what):
+    """Renders each (label, file stem, mapper settings) of configs against the
+    --reference-p image; writes the float images, NAME.png (a contact sheet
+    with each SNR) and NAME.json into --out."""
     os.makedirs(args.out, exist_ok=True)
     image, opacity, colour, camera = prepare_scene(args)
     ref_settings = mapper_settings(args, precision=args.reference_p)
-    print("demo: %s, %s TF, s=%g, %dx%d; reference p=%d" % (args.data, args.tf, args.s, args.size[0],
-                                                             args.size[1], args.reference_p))
+    print("%s: %s, %s TF, s=%g, %dx%d; reference p=%d" % (name, args.data, args.tf, args.s, args.size[0],
+                                                         args.size[1], args.reference_p))
     ref, ref_seconds, _ = R.render(image, opacity, colour, camera, args.size, ref_settings)
     R.write_vti(ref, os.path.join(args.out, "reference_p%d.vti" % args.reference_p))
     tiles, rows = [], []
-    for p in range(args.p_min, args.p_max + 1):
-        img, seconds, samples = R.render(image, opacity, colour, camera, args.size, mapper_settings(args, precision=p))
+    for label, stem, settings, key in configs:
+        img, seconds, samples = R.render(image, opacity, colour, camera, args.size, settings)
         f = R.fidelity(ref, img)
-        R.write_vti(img, os.path.join(args.out, "p%02d.vti" % p))
-        tiles.append((R.display_rgb8(img), "p = %d: SNR %s" % (p, R.format_snr(f["snr_db"]))))
-        rows.append({"p": p, "render_seconds": seconds, "samples": samples, **R.json_safe(f)})
-        print("  p=%2d  SNR %-22s RMSE %.3e  max %.3e  (%.2f s)" % (p, R.format_snr(f["snr_db"]), f["rmse"],
-                                                                  f["max_abs_error"], seconds))
+        R.write_vti(img, os.path.join(args.out, stem + ".vti"))
+        tiles.append((R.display_rgb8(img), "%s: SNR %s" % (label, R.format_snr(f["snr_db"]))))
+        rows.append({**key, "render_seconds": seconds, "samples": samples, **R.json_safe(f)})
+        print("  %-10s SNR %-22s RMSE %.3e  max %.3e  (%.2f s)" % (label, R.format_snr(f["snr_db"]), f["rmse"],
+                                                                 f["max_abs_error"], seconds))
     tiles.append((R.display_rgb8(ref), "reference p = %d" % args.reference_p))
-    sheet = os.path.join(args.out, "demo.png")
-    contact_sheet(tiles, sheet, "%s, SNR against p = %d (MPFR)" % (args.data, args.reference_p))
-    record = {"command": "demo", "scene": scene_record(args), "reference_p": args.reference_p,
+    sheet = os.path.join(args.out, name + ".png")
+    contact_sheet(tiles, sheet, "%s: %s, SNR against p = %d (MPFR)" % (args.data, what, args.reference_p))
+    record = {"command": name, "scene": scene_record(args), "reference_p": args.reference_p,
               "reference_seconds": ref_seconds, "rows": rows, "code_version": R.code_version(),
               "created": R.now()}
-    R.write_json(R.json_safe(record), os.path.join(args.out, "demo.json"))
-    print("wrote %s and demo.json" % sheet)
+    R.write_json(R.json_safe(record), os.path.join(args.out, name + ".json"))
+    print("wrote %s and %s.json" % (sheet, name))
     return 0
+
+
+def cmd_demo(args):
+    configs = [("p = %d" % p, "p%02d" % p, mapper_settings(args, precision=p), {"p": p})
+               for p in range(args.p_min, args.p_max + 1)]
+    return contact_sweep(args, configs, "demo", "precision p")
+
+
+def cmd_formats(args):
+    configs = []
+    for name in args.names:
+        settings = mapper_settings(args)
+        settings.pop("Precision", None)
+        settings["Format"] = name
+        configs.append((name, name, settings, {"format": name}))
+    return contact_sweep(args, configs, "formats", "hardware formats")
 
 
 def parser():
@@ -288,6 +307,13 @@ def parser():
     m.add_argument("--p-max", type=_precision, default=12)
     m.add_argument("--reference-p", type=_precision, default=100)
     m.set_defaults(func=cmd_demo)
+    f = sub.add_parser("formats", help="the named hardware formats (fp8 .. fp64) against p = 100")
+    add_render_options(f)
+    f.add_argument("--out", default="precision-dvr-formats", help="output folder (default ./precision-dvr-formats)")
+    f.add_argument("--names", type=_format, nargs="+", default=list(reversed(FORMATS)),
+                   help="formats to render (default all: %s)" % ", ".join(reversed(FORMATS)))
+    f.add_argument("--reference-p", type=_precision, default=100)
+    f.set_defaults(func=cmd_formats)
     return top
 
 

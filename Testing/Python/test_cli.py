@@ -66,6 +66,12 @@ with tempfile.TemporaryDirectory() as tmp:
                      "--size", "24", "--backend", "mpfr", "--out", mp)
     rc2, so, se = run("compare", half + ".vti", mp + ".vti")
     check(rc == 0 and rc2 == 0 and json.loads(so)["snr_db"] == "inf", "the MPFR back-end gives the same image")
+    fm = os.path.join(tmp, "formats")
+    rc, so, se = run("formats", "--names", "fp16", "fp32", "--size", "24", "--out", fm, "--reference-p", "53")
+    rows = json.load(open(os.path.join(fm, "formats.json")))["rows"] if rc == 0 else []
+    check(rc == 0 and [r["format"] for r in rows] == ["fp16", "fp32"] and rows[0]["snr_db"] < rows[1]["snr_db"]
+          and os.path.isfile(os.path.join(fm, "formats.png")),
+          "formats writes a contact sheet; fp16 has a lower SNR than fp32 (%s)" % se.strip()[-200:])
     check(not any(n.startswith("z") or n.startswith(".pdvr-") for n in os.listdir(tmp)),
           "failed runs leave no partial files")
     rc, so, se = run("data")
