@@ -105,10 +105,8 @@ FastFormat::FastFormat(const NumberFormat& f)
   // At p = 53 nothing is dropped: Half = 1 can never equal a (zero)
   // remainder, so no midpoint is seen, and adding Half - 1 = 0 keeps r.
   , Half(One == 0 ? 1 : One >> 1)
-  , Shift(f.Precision >= 53 ? 0 : 53 - f.Precision)
   , HalfMinusOne(Half - 1)
   , KeepMask(~Mask)
-  , OverflowBits(Bits(OverflowAt))
   , HiBits(std::min(Bits(OverflowAt) - One + (One == 0 ? 0 : 1), Bits(2.0 * fast_detail::GuardHigh)))
   // A format whose subnormal range reaches 2^emax has no normal range: the
   // interval is then empty and everything takes the general path.
@@ -332,18 +330,18 @@ double FastFormat::Outside(Op op, double a, double b, double r)
     case Op::Pow:
       break;
   }
-  if (op == Op::Set)
-  {
-    ++this->FallbackCount;
-    this->Rnd.SetDouble(this->R, a);
-    return this->R.ToDouble();
-  }
   return this->Slow(op, a, b);
 }
 
 double FastFormat::Slow(Op op, double a, double b)
 {
   ++this->FallbackCount;
+  if (op == Op::Set)
+  {
+    // Any double, rounded once into the format.
+    this->Rnd.SetDouble(this->R, a);
+    return this->R.ToDouble();
+  }
   // Operands are format numbers, so 53 bits hold them exactly.
   mpfr_set_d(this->A.get(), a, MPFR_RNDN);
   mpfr_set_d(this->B.get(), b, MPFR_RNDN);
@@ -368,7 +366,6 @@ double FastFormat::Slow(Op op, double a, double b)
       this->Rnd.Pow(this->R, this->A, this->B);
       break;
     case Op::Set:
-      this->Rnd.Set(this->R, this->A);
       break;
   }
   return this->R.ToDouble();

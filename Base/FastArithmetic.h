@@ -89,7 +89,6 @@ private:
     Pow
   };
   bool InFastRange(std::uint64_t bits) const;
-  template <Kernel KK = AnyKernel>
   double RoundBits(std::uint64_t bits, int t) const;
   template <Kernel KK, class ErrorSign>
   double RoundBitsLazy(std::uint64_t bits, ErrorSign&& sign) const;
@@ -109,9 +108,7 @@ private:
   double UnderflowAt; // 2^(emin-1): the smallest positive format number
   double NormalMin;   // from here up, rounding drops 53 - p bits
   std::uint64_t One, Mask, Half; // 2^(53-p), its mask and half, for the normal range
-  int Shift;                     // 53 - p
   std::uint64_t HalfMinusOne, KeepMask; // Half - 1 and ~Mask
-  std::uint64_t OverflowBits;    // bit pattern of OverflowAt
   // The fast range [Lo, Hi): the format's normal range up to its largest
   // finite number, inside the guard range, as bit patterns of magnitudes.
   std::uint64_t HiBits, LoBits, RangeBits; // RangeBits = HiBits - LoBits
@@ -185,7 +182,6 @@ PDVR_ALWAYS_INLINE bool FastFormat::InFastRange(std::uint64_t b) const
   return (b & 0x7FFFFFFFFFFFFFFFull) - this->LoBits < this->RangeBits;
 }
 
-template <Kernel KK>
 PDVR_ALWAYS_INLINE double FastFormat::RoundBits(std::uint64_t b, int t) const
 {
   // In the normal range the number of binary64 bits to drop is the constant
@@ -218,7 +214,7 @@ PDVR_ALWAYS_INLINE double FastFormat::RoundBitsLazy(std::uint64_t b, ErrorSign&&
   {
     t = sign();
   }
-  return this->template RoundBits<KK>(b, t);
+  return this->RoundBits(b, t);
 }
 
 PDVR_ALWAYS_INLINE double FastFormat::RoundNear(double r, int t) const
@@ -226,7 +222,7 @@ PDVR_ALWAYS_INLINE double FastFormat::RoundNear(double r, int t) const
   const std::uint64_t b = fast_detail::Bits(r);
   // t only matters at a midpoint (and never at p = 53, where nothing is dropped).
   const int tm = (b & this->Mask) == this->Half ? t : 0;
-  return this->InFastRange(b) ? this->template RoundBits<Kernel::ErrorFreeDouble>(b, tm)
+  return this->InFastRange(b) ? this->RoundBits(b, tm)
                               : this->RoundNearGeneral(r, t);
 }
 
@@ -252,7 +248,7 @@ PDVR_ALWAYS_INLINE double FastFormat::Set(double x)
   const std::uint64_t b = fast_detail::Bits(x);
   if (this->InFastRange(b))
   {
-    return this->template RoundBits<KK>(b, 0);
+    return this->RoundBits(b, 0);
   }
   return x == 0.0 ? x : this->Outside(Op::Set, x, 0.0, x);
 }
@@ -354,7 +350,7 @@ PDVR_ALWAYS_INLINE double FastFormat::Div(double a, double b)
   {
     if (k == Kernel::RoundedDouble)
     {
-      return this->template RoundBits<KK>(bits, 0);
+      return this->RoundBits(bits, 0);
     }
     // a - q*b is exact in one fma when nothing underflows; the quotient's
     // error has its sign times b's.

@@ -64,6 +64,12 @@ bool FormatByName(const std::string& name, NumberFormat* f)
   return false;
 }
 
+const char* FormatNameAt(int i)
+{
+  const int n = static_cast<int>(sizeof(NamedFormats) / sizeof(NamedFormats[0]));
+  return i >= 0 && i < n ? NamedFormats[i].Name : nullptr;
+}
+
 std::string FormatNames()
 {
   std::string s;

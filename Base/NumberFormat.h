@@ -30,6 +30,9 @@ struct NumberFormat
 // real exponent ranges and subnormals: fp64, fp32, tf32, fp16, bf16,
 // fp8-e4m3, fp8-e5m2. Returns false for an unknown name.
 bool FormatByName(const std::string& name, NumberFormat* f);
+// The i-th named format's name (0 = fp64, ..., in the order listed above),
+// or nullptr past the end.
+const char* FormatNameAt(int i);
 // The names FormatByName accepts, comma separated (for messages and docs).
 std::string FormatNames();
 // The name of a format if it is one of the named ones, else "custom".

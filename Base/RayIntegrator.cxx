@@ -89,12 +89,10 @@ public:
   PDVR_ALWAYS_INLINE void SubInt(Value& r, const Value& a, long i) { r = this->K.template SubInt<KK>(a, i); }
   void DivDoubles(Value& r, double n, double d)
   {
-    // Matches Rounding::DivDoubles: one correctly rounded quotient of the two
-    // doubles (the fast Div needs format-number operands, so use MPFR here).
-    MpfrReal rr(this->K.Format().Precision), nn(53), dd(53);
-    mpfr_set_d(nn.get(), n, MPFR_RNDN);
-    mpfr_set_d(dd.get(), d, MPFR_RNDN);
-    Rounding(this->K.Format()).Div(rr, nn, dd);
+    // Once per integrator, and the fast Div needs format-number operands: the
+    // MPFR path's own routine.
+    MpfrReal rr(this->K.Format().Precision);
+    Rounding(this->K.Format()).DivDoubles(rr, n, d);
     r = rr.ToDouble();
   }
   static void SetZero(Value& r) { r = 0.0; }
@@ -216,11 +214,6 @@ public:
   {
     return this->APos.Fallbacks() + this->AInt.Fallbacks() + this->ACls.Fallbacks() +
       this->ACor.Fallbacks() + this->ACmp.Fallbacks();
-  }
-
-  void Integrate(const RaySetup& ray, double rgba[4]) override
-  {
-    this->IntegrateRays(&ray, 1, rgba);
   }
 
   void IntegrateRays(const RaySetup* rays, int count, double* rgba) override
@@ -951,28 +944,24 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   }
 
   MpfrExponentScope scope(settings.Formats);
+  // Transfer-function nodes in the classification format, for the limits
+  // below which no v - x_j overflows there (constant functions, skipping).
+  DoubleRounder cls(settings.Formats[Stage::Classification]);
+  const double clsLimit = std::ldexp(
+    1.0, static_cast<int>(std::min(settings.Formats[Stage::Classification].EMax - 1, 1020L)));
+  double colourNodeMagnitude = 0.0, opacityNodeMagnitude = 0.0;
+  for (double x : tf.Opacity.X)
   {
-    // |v| + |x_j| below the classification format's overflow threshold for
-    // every node of every function: v - x_j cannot overflow.
-    DoubleRounder cls(settings.Formats[Stage::Classification]);
-    double nodes = 0.0;
-    for (const PiecewiseLinear* f : { &tf.Opacity })
-    {
-      for (double x : f->X)
-      {
-        nodes = std::max(nodes, std::fabs(cls(x)));
-      }
-    }
-    for (const auto& c : tf.Colour)
-    {
-      for (double x : c.X)
-      {
-        nodes = std::max(nodes, std::fabs(cls(x)));
-      }
-    }
-    s.ConstantSampleLimit = std::ldexp(1.0,
-      static_cast<int>(std::min(settings.Formats[Stage::Classification].EMax - 1, 1020L))) - nodes;
+    opacityNodeMagnitude = std::max(opacityNodeMagnitude, std::fabs(cls(x)));
   }
+  for (const auto& c : tf.Colour)
+  {
+    for (double x : c.X)
+    {
+      colourNodeMagnitude = std::max(colourNodeMagnitude, std::fabs(cls(x)));
+    }
+  }
+  s.ConstantSampleLimit = clsLimit - std::max(opacityNodeMagnitude, colourNodeMagnitude);
   const NumberFormat& fint = settings.Formats[Stage::Interpolation];
   const size_t dims[3] = { static_cast<size_t>(std::max(volume.Dimensions[0], 1)),
     static_cast<size_t>(std::max(volume.Dimensions[1], 1)),
@@ -1031,23 +1020,15 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   if (settings.EmptySpaceSkipping)
   {
     // Skipping needs c * 0 = +-0 for every colour, so colours must stay finite.
-    DoubleRounder cls(settings.Formats[Stage::Classification]);
-    const double clsLimit = std::ldexp(
-      1.0, static_cast<int>(std::min(settings.Formats[Stage::Classification].EMax - 1, 1020L)));
     const long emaxColour = std::min(settings.Formats[Stage::Classification].EMax,
       settings.Formats[Stage::Compositing].EMax);
     const double colourLimit = std::ldexp(1.0, static_cast<int>(std::min(emaxColour - 2, 1000L)));
     bool coloursFinite = true;
-    double colourNodeMagnitude = 0.0;
     for (const auto& c : tf.Colour)
     {
       for (double y : c.Y)
       {
         coloursFinite = coloursFinite && std::fabs(cls(y)) <= colourLimit;
-      }
-      for (double x : c.X)
-      {
-        colourNodeMagnitude = std::max(colourNodeMagnitude, std::fabs(cls(x)));
       }
     }
     const std::vector<ZeroRun> runs = ZeroOpacityRuns(tf.Opacity, cls);

@@ -88,7 +88,7 @@ public:
   virtual ~RayIntegrator() = default;
   // Integrates one ray; rgba receives premultiplied colour and opacity (the
   // compositing-format values converted to double, round to nearest).
-  virtual void Integrate(const RaySetup& ray, double rgba[4]) = 0;
+  void Integrate(const RaySetup& ray, double rgba[4]) { this->IntegrateRays(&ray, 1, rgba); }
   // The same for count rays (rgba: 4 values per ray; rays that miss get 0).
   // The fast back-end advances several rays at once; each gets the bits it
   // would get alone.

@@ -1,5 +1,7 @@
 #include "vtkPrecisionVolumeRepresentation.h"
 
+#include "NumberFormat.h"
+
 #include "vtkObjectFactory.h"
 #include "vtkPrecisionVolumeMapper.h"
 
@@ -44,14 +46,18 @@ PDVR_FORWARD(EmptySpaceSkipping, bool)
 
 namespace
 {
-// The XML enumerations' order; index 0 means "no named format".
+// The XML enumerations list "none" (0) and then pdvr's named formats in
+// their order (1 = fp64, ...).
 const char* FormatForIndex(int index)
 {
-  static const char* names[] = { "", "fp64", "fp32", "tf32", "fp16", "bf16", "fp8-e4m3",
-    "fp8-e5m2" };
+  if (index == 0)
+  {
+    return "";
+  }
+  const char* name = pdvr::FormatNameAt(index - 1);
   // An index the XML does not offer reaches the mapper as a bad name, which
   // it reports.
-  return index >= 0 && index < 8 ? names[index] : "unknown-format-index";
+  return name ? name : "unknown-format-index";
 }
 } // namespace
 

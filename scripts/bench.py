@@ -55,18 +55,15 @@ def ours(image, op, col, cam, settings):
     prepare = None
     for _ in range(args.repeat):
         mapper.Modified()  # cast again (the preparation of the first render is reused)
-        t0 = time.perf_counter()
         if not mapper.ComputeImage(volume, cam, args.size, args.size):
             raise SystemExit("render failed: %s" % mapper.GetLastError())
-        wall = time.perf_counter() - t0
         best = mapper.GetLastRenderSeconds() if best is None else min(best, mapper.GetLastRenderSeconds())
         if prepare is None:
             prepare = mapper.GetLastPrepareSeconds()
     out = R.to_numpy(mapper.GetOutputImage()).copy()
-    kernels = [mapper.GetLastKernel(k) for k in range(5)]
-    return {"seconds": best, "wall": wall, "prepare": prepare, "samples": mapper.GetLastSamples(),
+    return {"seconds": best, "prepare": prepare, "samples": mapper.GetLastSamples(),
             "skipped": mapper.GetLastSamplesSkipped(), "fallbacks": mapper.GetLastFallbacks(),
-            "backend": mapper.GetLastBackend(), "kernel": kernels[4], "image": out}
+            "backend": mapper.GetLastBackend(), "kernel": mapper.GetLastKernel(4), "image": out}
 
 
 def fixed_point(image, op, col, cam):

@@ -191,10 +191,6 @@ bool Render(const Scene& s, Backend b, bool skipping, int threads, std::vector<d
   return true;
 }
 
-bool SameBits(const std::vector<double>& a, const std::vector<double>& b)
-{
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
 } // namespace
 
 int main(int argc, char** argv)
@@ -269,7 +265,7 @@ int main(int argc, char** argv)
         ++skippedScenes;
         skipped += st.SamplesSkipped;
       }
-      if (!SameBits(ref, img))
+      if (!PdvrSameBits(ref, img))
       {
         ++mismatches;
         if (mismatches <= 10)

@@ -79,10 +79,6 @@ std::string Render(const Scene& sc, Backend b, int threads, std::vector<double>&
   return RenderImage(job, out.data(), st ? st : &local);
 }
 
-bool SameBits(const std::vector<double>& a, const std::vector<double>& b)
-{
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
-}
 
 bool Finite(const std::vector<double>& a)
 {
@@ -110,7 +106,7 @@ std::vector<double> Both(const char* what, const Scene& sc, RenderStatistics* st
     std::printf("%s: render failed: %s %s %s\n", what, e1.c_str(), e2.c_str(), e3.c_str());
   }
   PDVR_CHECK(e1.empty() && e2.empty() && e3.empty() && e4.empty());
-  const bool same = SameBits(ref, fast) && SameBits(fast, threads3) && SameBits(fast, again);
+  const bool same = PdvrSameBits(ref, fast) && PdvrSameBits(fast, threads3) && PdvrSameBits(fast, again);
   if (!same)
   {
     std::printf("%s: back-ends, thread counts or runs differ\n", what);
@@ -320,7 +316,7 @@ int main()
     flipped.Grid.WorldToIndex[2][3] = 0.0;
     flipped.Camera.Position[2] = -40.0;
     const std::vector<double> back = Both("negative z spacing, seen from -z", flipped);
-    PDVR_CHECK(SameBits(front, back));
+    PDVR_CHECK(PdvrSameBits(front, back));
     Scene aniso = base;
     aniso.Volume.Values = aniso.Values.data();
     aniso.Grid.WorldToIndex[2][2] = 1.0 / 7.5; // 7.5 world units per voxel in z
@@ -332,7 +328,7 @@ int main()
     offset.Grid.WorldToIndex[2][3] = -100.0; // extent starting at 100
     offset.Camera.Position[2] = 250.0;
     const std::vector<double> off = Both("extent starting at z=100", offset);
-    PDVR_CHECK(SameBits(front, off));
+    PDVR_CHECK(PdvrSameBits(front, off));
     Scene inside = base;
     inside.Volume.Values = inside.Values.data();
     inside.Camera.Parallel = false;

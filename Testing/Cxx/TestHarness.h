@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
+#include <vector>
 
 static int pdvrFailures = 0;
 
@@ -43,3 +45,9 @@ static int pdvrFailures = 0;
 
 #define PDVR_TEST_RESULT()                                                                        \
   (std::printf("%s\n", pdvrFailures ? "FAILED" : "passed"), pdvrFailures ? 1 : 0)
+
+// Images equal bit for bit (the sign of zero and NaN payloads included).
+inline bool PdvrSameBits(const std::vector<double>& a, const std::vector<double>& b)
+{
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}

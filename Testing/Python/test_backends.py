@@ -8,20 +8,14 @@ from precisiondvr import transfer_function as TF
 from harness import check, finish
 
 
-def render(image, op, col, cam, **settings):
+def render(image, op, col, cam, size=(48, 40), **settings):
     volume, mapper = R.make_volume(image, op, col, settings)
-    ok = mapper.ComputeImage(volume, cam, 48, 40)
+    ok = mapper.ComputeImage(volume, cam, size[0], size[1])
     img = R.to_numpy(mapper.GetOutputImage()).copy()
     info = {"ok": ok, "error": mapper.GetLastError(), "backend": mapper.GetLastBackend(),
             "kernels": [mapper.GetLastKernel(k) for k in range(5)],
             "skipped": mapper.GetLastSamplesSkipped(), "samples": mapper.GetLastSamples()}
     return img, info
-
-
-def render_size(image, op, col, cam, n, **settings):
-    volume, mapper = R.make_volume(image, op, col, settings)
-    mapper.ComputeImage(volume, cam, n, n)
-    return R.to_numpy(mapper.GetOutputImage()).copy()
 
 
 def same(a, b):
@@ -89,6 +83,6 @@ mapper.ComputeImage(volume, cam2, 32, 32)
 reused = mapper.GetLastPreparedFromCache()
 changed = R.to_numpy(mapper.GetOutputImage()).copy()
 check(not reused, "changed data are prepared again")
-check(changed.shape == (32, 32, 4) and same(changed, render_size(image, op, col, cam2, 32, Precision=12)),
+check(changed.shape == (32, 32, 4) and same(changed, render(image, op, col, cam2, (32, 32), Precision=12)[0]),
       "after the change the image equals a fresh mapper's")
 finish("test_backends")
