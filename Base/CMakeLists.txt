@@ -1,13 +1,18 @@
 add_library(PrecisionDVRBase
   AnalyticVolumes.cxx
+  ColourMapJson.cxx
+  ContentHash.cxx
   FastArithmetic.cxx
   FixedPointQuantizer.cxx
   ImageFidelity.cxx
+  Landscape.cxx
+  LandscapeFeatures.cxx
   MpfrArithmetic.cxx
   NumberFormat.cxx
   RayCastRenderer.cxx
   RayGeometry.cxx
   RayIntegrator.cxx
+  RenderCache.cxx
   TransferFunction.cxx)
 add_library(PrecisionDVR::Base ALIAS PrecisionDVRBase)
 target_include_directories(PrecisionDVRBase PUBLIC
@@ -15,7 +20,8 @@ target_include_directories(PrecisionDVRBase PUBLIC
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/PrecisionDVR>")
 target_compile_options(PrecisionDVRBase PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})
 find_package(Threads REQUIRED)
-target_link_libraries(PrecisionDVRBase PUBLIC PkgConfig::MPFR PkgConfig::GMP Threads::Threads)
+find_package(ZLIB REQUIRED)
+target_link_libraries(PrecisionDVRBase PUBLIC PkgConfig::MPFR PkgConfig::GMP Threads::Threads PRIVATE ZLIB::ZLIB)
 set_target_properties(PrecisionDVRBase PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # Exported with the VTK modules that link it.
 install(TARGETS PrecisionDVRBase EXPORT PrecisionDVR

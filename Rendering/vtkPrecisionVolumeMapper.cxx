@@ -464,6 +464,10 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     vtkRenderWindow* win = ren->GetRenderWindow();
     job.AbortCheck = [win]() { return win->CheckAbortStatus() != 0; };
   }
+  else if (this->AbortCallback)
+  {
+    job.AbortCheck = this->AbortCallback;
+  }
   job.Progress = [this](double f) { this->UpdateProgress(f); };
   job.Cache = &in.PreparedScene;
   job.VolumeVersion = in.ValuesVersion;

@@ -19,6 +19,7 @@
 #include "vtkVolumeMapper.h"
 
 #include <memory>
+#include <functional>
 #include <string>
 
 class vtkCamera;
@@ -187,6 +188,14 @@ public:
    */
   bool ComputeImage(vtkVolume* volume, vtkCamera* camera, int width, int height);
 
+#ifndef __VTK_WRAP__
+  /**
+   * Polled between image rows when no render window asks (ComputeImage from
+   * a filter): returning true aborts the render. C++ only.
+   */
+  void SetAbortCallback(std::function<bool()> callback) { this->AbortCallback = std::move(callback); }
+#endif
+
   /**
    * The last image: RGBA doubles, premultiplied, unclamped, point array
    * "RGBA", dimensions width x height x 1.
@@ -258,6 +267,7 @@ protected:
     CompositingFormat;
   int Backend = 0;
   bool EmptySpaceSkipping = true;
+  std::function<bool()> AbortCallback;
 
   std::string LastError;
   std::string LastBackend;

@@ -1,0 +1,266 @@
+/**
+ * @class vtkSNRLandscape
+ * @brief Error landscapes (Kronander et al. 2010, Sec. 3-4): the SNR of
+ * renders of the input volume over pipeline precision p and either input
+ * quantization q or sampling rate s (or all three), against a reference.
+ *
+ * Input: a vtkImageData volume (active point scalars). The transfer function
+ * is ParaView's colour-map JSON (SetTransferFunctionJSON) or flat nodes
+ * (AddOpacityNode / AddColourNode); in ParaView 5.11 only representations
+ * take transfer-function proxies, so a filter takes them as values.
+ *
+ * Outputs:
+ *  - port 0: vtkImageData, one point per (p, q or s[, s]) with arrays SNR_dB
+ *    (clamped at 0, +inf for identical images), SNR_raw_dB, RenderSeconds,
+ *    FromCache and Backend (0 mpfr, 1 fast, 2 cache);
+ *  - port 1: vtkTable of the same rows (p, q, s, the reference, SNR, time,
+ *    back-end, a note where the SNR is undefined);
+ *  - port 2: vtkTable of the features per column (p-q and p-s sweeps), and
+ *    GetFeaturesJSON() with the global fits.
+ *
+ * Renders run through vtkPrecisionVolumeMapper; references are rendered
+ * once per group of points that share them. With a cache directory every
+ * render is stored keyed by everything that affects its bits, so a re-run
+ * or an extended range renders only new points. Under MPI (mpiexec pvbatch)
+ * points are partitioned over the ranks by whole reference groups and
+ * gathered on rank 0; the result equals a serial run bit for bit.
+ */
+#ifndef vtkSNRLandscape_h
+#define vtkSNRLandscape_h
+
+#include "PrecisionDVRLandscapeModule.h"
+#include "vtkAlgorithm.h"
+
+#include <memory>
+#include <string>
+
+class vtkImageData;
+class vtkTable;
+
+class PRECISIONDVRLANDSCAPE_EXPORT vtkSNRLandscape : public vtkAlgorithm
+{
+public:
+  static vtkSNRLandscape* New();
+  vtkTypeMacro(vtkSNRLandscape, vtkAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SweepKinds
+  {
+    SWEEP_PQ = 0,
+    SWEEP_PS = 1,
+    SWEEP_PQS = 2
+  };
+  enum ReferenceKinds
+  {
+    REFERENCE_SAME = 0,
+    REFERENCE_CONVERGED = 1
+  };
+
+  ///@{
+  /** Sweep kind: 0 p-q (at FixedSamplesPerVoxel), 1 p-s (at FixedQuantization), 2 p-q-s. */
+  vtkSetClampMacro(SweepKind, int, 0, 2);
+  vtkGetMacro(SweepKind, int);
+  /**
+   * Reference: 0 "same" (p = ReferencePrecision, the data's own q, at the
+   * point's s: no truncation, Fig. 1b); 1 "converged" (also s =
+   * ReferenceSamplesPerVoxel: the truncated landscape, Fig. 1a).
+   */
+  vtkSetClampMacro(ReferenceKind, int, 0, 1);
+  vtkGetMacro(ReferenceKind, int);
+  ///@}
+
+  ///@{
+  /** Swept ranges (inclusive) and steps. q is capped at the data's resolution. */
+  vtkSetVector2Macro(PrecisionRange, int);
+  vtkGetVector2Macro(PrecisionRange, int);
+  vtkSetMacro(PrecisionStep, int);
+  vtkGetMacro(PrecisionStep, int);
+  vtkSetVector2Macro(QuantizationRange, int);
+  vtkGetVector2Macro(QuantizationRange, int);
+  vtkSetMacro(QuantizationStep, int);
+  vtkGetMacro(QuantizationStep, int);
+  vtkSetVector2Macro(SamplesPerVoxelRange, double);
+  vtkGetVector2Macro(SamplesPerVoxelRange, double);
+  vtkSetMacro(SamplesPerVoxelStep, double);
+  vtkGetMacro(SamplesPerVoxelStep, double);
+  ///@}
+
+  ///@{
+  /** The parameter held fixed: q of a p-s sweep (0: the data), s of a p-q sweep. */
+  vtkSetMacro(FixedQuantization, int);
+  vtkGetMacro(FixedQuantization, int);
+  vtkSetMacro(FixedSamplesPerVoxel, double);
+  vtkGetMacro(FixedSamplesPerVoxel, double);
+  ///@}
+
+  ///@{
+  /** The reference's precision (default 100) and, for "converged", its s (default 100). */
+  vtkSetMacro(ReferencePrecision, int);
+  vtkGetMacro(ReferencePrecision, int);
+  vtkSetMacro(ReferenceSamplesPerVoxel, double);
+  vtkGetMacro(ReferenceSamplesPerVoxel, double);
+  ///@}
+
+  ///@{
+  /** Image size of every render (default 250 x 250, the paper's). */
+  vtkSetVector2Macro(ImageSize, int);
+  vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Camera: by default it looks at the volume's centre from CameraDirection
+   * (default 1,1,2), far enough that the bounding sphere fits ViewAngle, as
+   * the CLI does. With UseExplicitCamera the position, focal point and view
+   * up are used as given.
+   */
+  vtkSetVector3Macro(CameraDirection, double);
+  vtkGetVector3Macro(CameraDirection, double);
+  vtkSetMacro(ViewAngle, double);
+  vtkGetMacro(ViewAngle, double);
+  vtkSetMacro(ParallelProjection, bool);
+  vtkGetMacro(ParallelProjection, bool);
+  vtkSetMacro(UseExplicitCamera, bool);
+  vtkGetMacro(UseExplicitCamera, bool);
+  vtkSetVector3Macro(CameraPosition, double);
+  vtkGetVector3Macro(CameraPosition, double);
+  vtkSetVector3Macro(CameraFocalPoint, double);
+  vtkGetVector3Macro(CameraFocalPoint, double);
+  vtkSetVector3Macro(CameraViewUp, double);
+  vtkGetVector3Macro(CameraViewUp, double);
+  ///@}
+
+  ///@{
+  /**
+   * The transfer function as ParaView colour-map JSON (its first preset).
+   * With NormalizedTransferFunction its node positions are on [0, 1] and
+   * scaled to the data range (the CLI's built-in presets); else in data
+   * units as ParaView saves them. Greyscale (default on, as the paper):
+   * colour is the luminance of the RGB nodes.
+   */
+  vtkSetStdStringFromCharMacro(TransferFunctionJSON);
+  vtkGetCharFromStdStringMacro(TransferFunctionJSON);
+  vtkSetMacro(NormalizedTransferFunction, bool);
+  vtkGetMacro(NormalizedTransferFunction, bool);
+  vtkSetMacro(Greyscale, bool);
+  vtkGetMacro(Greyscale, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Flat transfer-function nodes, used when TransferFunctionJSON is empty:
+   * opacity (x, a) and colour (x, r, g, b; grey when r = g = b or Greyscale).
+   */
+  void AddOpacityNode(double x, double a);
+  void RemoveAllOpacityNodes();
+  void AddColourNode(double x, double r, double g, double b);
+  void RemoveAllColourNodes();
+  ///@}
+
+  ///@{
+  /** Exponent range and gradual underflow of the swept formats (MPFR convention). */
+  vtkSetMacro(ExponentMin, long);
+  vtkGetMacro(ExponentMin, long);
+  vtkSetMacro(ExponentMax, long);
+  vtkGetMacro(ExponentMax, long);
+  vtkSetMacro(Subnormals, bool);
+  vtkGetMacro(Subnormals, bool);
+  ///@}
+
+  ///@{
+  /** Arithmetic back-end (0 automatic, 1 MPFR, 2 fast; same bits) and threads per render. */
+  vtkSetClampMacro(Backend, int, 0, 2);
+  vtkGetMacro(Backend, int);
+  vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
+  vtkGetMacro(NumberOfThreads, int);
+  ///@}
+
+  ///@{
+  /** On-disk render cache (empty: none). */
+  vtkSetStdStringFromCharMacro(CacheDirectory);
+  vtkGetCharFromStdStringMacro(CacheDirectory);
+  ///@}
+
+  ///@{
+  /** Partition the points over the MPI ranks of the global controller (default on). */
+  vtkSetMacro(DistributeOverRanks, bool);
+  vtkGetMacro(DistributeOverRanks, bool);
+  ///@}
+
+  /** Empty after success, else what went wrong (also reported as a VTK error). */
+  const char* GetLastError() const { return this->LastError.c_str(); }
+  /** Warnings of the last run (e.g. the cache directory filled up), newline separated. */
+  const char* GetLastWarnings() const { return this->LastWarnings.c_str(); }
+  /** Renders done by the last run, over all ranks (cache hits not counted). */
+  vtkGetMacro(LastImagesRendered, int);
+  vtkGetMacro(LastCacheHits, int);
+  vtkGetMacro(LastSeconds, double);
+  /** The features of the last 2-D landscape (p-q or p-s) as JSON. */
+  const char* GetFeaturesJSON() const { return this->FeaturesJSON.c_str(); }
+  /** The cache key text of everything but p, q, s (for tests and reports). */
+  const char* GetLastSceneKey() const { return this->LastSceneKey.c_str(); }
+
+  vtkImageData* GetLandscape();
+  vtkTable* GetTable();
+  vtkTable* GetFeatures();
+
+  vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+protected:
+  vtkSNRLandscape();
+  ~vtkSNRLandscape() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
+
+  int SweepKind = SWEEP_PS;
+  int ReferenceKind = REFERENCE_SAME;
+  int PrecisionRange[2] = { 2, 40 };
+  int PrecisionStep = 1;
+  int QuantizationRange[2] = { 2, 40 };
+  int QuantizationStep = 1;
+  double SamplesPerVoxelRange[2] = { 1, 20 };
+  double SamplesPerVoxelStep = 1;
+  int FixedQuantization = 0;
+  double FixedSamplesPerVoxel = 2.0;
+  int ReferencePrecision = 100;
+  double ReferenceSamplesPerVoxel = 100.0;
+  int ImageSize[2] = { 250, 250 };
+  double CameraDirection[3] = { 1, 1, 2 };
+  double ViewAngle = 30.0;
+  bool ParallelProjection = false;
+  bool UseExplicitCamera = false;
+  double CameraPosition[3] = { 0, 0, 1 };
+  double CameraFocalPoint[3] = { 0, 0, 0 };
+  double CameraViewUp[3] = { 0, 1, 0 };
+  std::string TransferFunctionJSON;
+  bool NormalizedTransferFunction = false;
+  bool Greyscale = true;
+  long ExponentMin = -1000;
+  long ExponentMax = 1000;
+  bool Subnormals = false;
+  int Backend = 0;
+  int NumberOfThreads = 0;
+  std::string CacheDirectory;
+  bool DistributeOverRanks = true;
+
+  std::string LastError;
+  std::string LastWarnings;
+  std::string FeaturesJSON;
+  std::string LastSceneKey;
+  int LastImagesRendered = 0;
+  int LastCacheHits = 0;
+  double LastSeconds = 0.0;
+
+private:
+  vtkSNRLandscape(const vtkSNRLandscape&) = delete;
+  void operator=(const vtkSNRLandscape&) = delete;
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+  bool Fail(const std::string& message);
+};
+
+#endif
