@@ -180,7 +180,8 @@ std::string RenderCache::Store(const std::string& key, const std::vector<double>
   const int fd = ::mkstemp(&tmp[0]);
   if (fd < 0)
   {
-    return "cannot write to cache directory " + this->Directory + ": " + std::strerror(errno);
+    return "cannot write to cache directory " + this->Directory + " (" + std::strerror(errno) +
+      "); the image is kept, only not cached";
   }
   const uint64_t keyLength = key.size(), n = values.size(), size = packed;
   bool ok = WriteAll(fd, Magic, 8) && WriteAll(fd, &keyLength, 8) &&

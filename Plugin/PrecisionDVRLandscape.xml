@@ -1,0 +1,151 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="SNRLandscape" class="vtkSNRLandscape" label="SNR Error Landscape">
+      <Documentation short_help="SNR over precision p and quantization q or sampling rate s (Kronander et al. 2010).">
+        Renders the input volume over pipeline precision p and input quantization q
+        (p-q), sampling rate s (p-s) or both (p-q-s), each against a reference at
+        p = 100, and outputs the landscape (an image, one point per parameter pair,
+        SNR_dB colour-mapped), the same rows as a table, and the paper's features
+        (flat 0 dB region, slopes of II/V and III, ridges I/IV, VI) fitted by least
+        squares with their residuals. With a cache directory every render is kept
+        on disk: re-running or extending a range renders only new points. Under
+        MPI the points are shared out over the ranks.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>The volume (its active point scalars).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="SweepKind" command="SetSweepKind" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="p-q (fixed s)"/>
+          <Entry value="1" text="p-s (fixed q)"/>
+          <Entry value="2" text="p-q-s volume"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="ReferenceKind" command="SetReferenceKind" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="same s, p = reference (no truncation, Fig. 1b)"/>
+          <Entry value="1" text="converged: s = reference too (truncated, Fig. 1a)"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="PrecisionRange" command="SetPrecisionRange" number_of_elements="2"
+                         default_values="2 40">
+        <Documentation>First and last pipeline precision p (bits, the leading one included).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="PrecisionStep" command="SetPrecisionStep" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="64"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="QuantizationRange" command="SetQuantizationRange" number_of_elements="2"
+                         default_values="2 40">
+        <Documentation>First and last input quantization q (capped at the data's own resolution).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SweepKind" value="1" inverse="1"/></Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="QuantizationStep" command="SetQuantizationStep" number_of_elements="1" default_values="1">
+        <IntRangeDomain name="range" min="1" max="53"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SweepKind" value="1" inverse="1"/></Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SamplesPerVoxelRange" command="SetSamplesPerVoxelRange" number_of_elements="2"
+                            default_values="1 20">
+        <Documentation>First and last sampling rate s (samples per voxel).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SweepKind" value="0" inverse="1"/></Hints>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SamplesPerVoxelStep" command="SetSamplesPerVoxelStep" number_of_elements="1" default_values="1">
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SweepKind" value="0" inverse="1"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FixedQuantization" command="SetFixedQuantization" number_of_elements="1" default_values="0">
+        <Documentation>q of a p-s sweep (0: the data as it is).</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SweepKind" value="1"/></Hints>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FixedSamplesPerVoxel" command="SetFixedSamplesPerVoxel" number_of_elements="1" default_values="2">
+        <Documentation>s of a p-q sweep.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SweepKind" value="0"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ReferencePrecision" command="SetReferencePrecision" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="2" max="4096"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ReferenceSamplesPerVoxel" command="SetReferenceSamplesPerVoxel" number_of_elements="1"
+                            default_values="100">
+        <Documentation>s of the converged reference.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ReferenceKind" value="1"/></Hints>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="2" default_values="250 250">
+        <IntRangeDomain name="range" min="1 1" max="16384 16384"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CameraDirection" command="SetCameraDirection" number_of_elements="3"
+                            default_values="1 1 2">
+        <Documentation>The view direction (from the volume's centre towards the camera); the distance fits the volume.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ViewAngle" command="SetViewAngle" number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="1" max="179"/>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ParallelProjection" command="SetParallelProjection" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <StringVectorProperty name="TransferFunctionJSON" command="SetTransferFunctionJSON" number_of_elements="1"
+                            default_values="">
+        <Documentation>
+          The transfer function as ParaView colour-map JSON (Color Map Editor, Save to
+          preset / Export). Empty: the Opacity and Colour nodes below.
+        </Documentation>
+        <Hints><Widget type="multi_line"/></Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="NormalizedTransferFunction" command="SetNormalizedTransferFunction"
+                         number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Node positions on [0, 1], scaled to the data range.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="OpacityNodes" command="AddOpacityNode" clean_command="RemoveAllOpacityNodes"
+                            repeat_command="1" number_of_elements_per_command="2" use_index="0"
+                            number_of_elements="8" default_values="0 0 0.3 0 0.5 0.05 1 0">
+        <Documentation>Opacity nodes (x, a) in data units (or normalized).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="ColourNodes" command="AddColourNode" clean_command="RemoveAllColourNodes"
+                            repeat_command="1" number_of_elements_per_command="4" use_index="0"
+                            number_of_elements="8" default_values="0 1 1 1 1 1 1 1">
+        <Documentation>Colour nodes (x, r, g, b).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Greyscale" command="SetGreyscale" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Render the luminance of the colours, as the paper.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ExponentMin" command="SetExponentMin" number_of_elements="1" default_values="-1000"
+                         panel_visibility="advanced"/>
+      <IntVectorProperty name="ExponentMax" command="SetExponentMax" number_of_elements="1" default_values="1000"
+                         panel_visibility="advanced"/>
+      <IntVectorProperty name="Subnormals" command="SetSubnormals" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="Backend" command="SetBackend" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="MPFR"/>
+          <Entry value="2" text="Fast (exact)"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+      </IntVectorProperty>
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>Keep every render here (empty: no cache).</Documentation>
+        <Hints><UseDirectoryName/><AcceptAnyFile/></Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="DistributeOverRanks" command="SetDistributeOverRanks" number_of_elements="1"
+                         default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <OutputPort name="Landscape" index="0"/>
+      <OutputPort name="Table" index="1"/>
+      <OutputPort name="Features" index="2"/>
+      <Hints>
+        <ShowInMenu category="PrecisionDVR"/>
+        <View type="SpreadSheetView" port="1"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
