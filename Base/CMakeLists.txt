@@ -2,9 +2,11 @@ add_library(PrecisionDVRBase
   AnalyticVolumes.cxx
   ColourMapJson.cxx
   ContentHash.cxx
+  ErrorModel.cxx
   FastArithmetic.cxx
   FixedPointQuantizer.cxx
   ImageFidelity.cxx
+  Json.cxx
   Landscape.cxx
   LandscapeFeatures.cxx
   MpfrArithmetic.cxx

@@ -1,9 +1,8 @@
 #include "ColourMapJson.h"
 
+#include "Json.h"
+
 #include <cmath>
-#include <cstdlib>
-#include <map>
-#include <memory>
 #include <sstream>
 
 namespace pdvr
@@ -11,287 +10,7 @@ namespace pdvr
 
 namespace
 {
-struct Value
-{
-  enum Type { Null, Bool, Number, String, Array, Object } T = Null;
-  double N = 0.0;
-  std::string S;
-  std::vector<Value> A;
-  std::vector<std::pair<std::string, Value>> O;
-};
-
-class Parser
-{
-public:
-  explicit Parser(const std::string& t) : Text(t) {}
-
-  std::string Parse(Value& v)
-  {
-    if (!this->ParseValue(v, 0))
-    {
-      return this->Error;
-    }
-    this->SkipSpace();
-    if (this->Pos != this->Text.size())
-    {
-      return this->Fail("unexpected text after the JSON value"), this->Error;
-    }
-    return std::string();
-  }
-
-private:
-  const std::string& Text;
-  size_t Pos = 0;
-  std::string Error;
-
-  bool Fail(const std::string& what)
-  {
-    std::ostringstream msg;
-    msg << "not valid JSON at character " << this->Pos << ": " << what;
-    this->Error = msg.str();
-    return false;
-  }
-
-  void SkipSpace()
-  {
-    while (this->Pos < this->Text.size() &&
-      (this->Text[this->Pos] == ' ' || this->Text[this->Pos] == '\t' || this->Text[this->Pos] == '\n' ||
-        this->Text[this->Pos] == '\r'))
-    {
-      ++this->Pos;
-    }
-  }
-
-  bool Literal(const char* word)
-  {
-    const std::string w(word);
-    if (this->Text.compare(this->Pos, w.size(), w) != 0)
-    {
-      return this->Fail("unknown literal");
-    }
-    this->Pos += w.size();
-    return true;
-  }
-
-  bool ParseString(std::string& out)
-  {
-    ++this->Pos; // opening quote
-    while (this->Pos < this->Text.size())
-    {
-      const char c = this->Text[this->Pos++];
-      if (c == '"')
-      {
-        return true;
-      }
-      if (static_cast<unsigned char>(c) < 0x20)
-      {
-        return this->Fail("control character in a string");
-      }
-      if (c == '\\')
-      {
-        if (this->Pos >= this->Text.size())
-        {
-          break;
-        }
-        const char e = this->Text[this->Pos++];
-        switch (e)
-        {
-          case '"': out += '"'; break;
-          case '\\': out += '\\'; break;
-          case '/': out += '/'; break;
-          case 'b': out += '\b'; break;
-          case 'f': out += '\f'; break;
-          case 'n': out += '\n'; break;
-          case 'r': out += '\r'; break;
-          case 't': out += '\t'; break;
-          case 'u':
-            // Names only: keep the escape as text rather than decode UTF-16.
-            if (this->Pos + 4 > this->Text.size())
-            {
-              return this->Fail("truncated \\u escape");
-            }
-            out += "\\u" + this->Text.substr(this->Pos, 4);
-            this->Pos += 4;
-            break;
-          default:
-            return this->Fail("bad escape in a string");
-        }
-      }
-      else
-      {
-        out += c;
-      }
-    }
-    return this->Fail("unterminated string");
-  }
-
-  bool ParseNumber(double& out)
-  {
-    const size_t start = this->Pos;
-    if (this->Pos < this->Text.size() && this->Text[this->Pos] == '-')
-    {
-      ++this->Pos;
-    }
-    auto digits = [this]() {
-      size_t n = 0;
-      while (this->Pos < this->Text.size() && this->Text[this->Pos] >= '0' && this->Text[this->Pos] <= '9')
-      {
-        ++this->Pos;
-        ++n;
-      }
-      return n;
-    };
-    if (digits() == 0)
-    {
-      return this->Fail("bad number");
-    }
-    if (this->Pos < this->Text.size() && this->Text[this->Pos] == '.')
-    {
-      ++this->Pos;
-      if (digits() == 0)
-      {
-        return this->Fail("bad number");
-      }
-    }
-    if (this->Pos < this->Text.size() && (this->Text[this->Pos] == 'e' || this->Text[this->Pos] == 'E'))
-    {
-      ++this->Pos;
-      if (this->Pos < this->Text.size() && (this->Text[this->Pos] == '+' || this->Text[this->Pos] == '-'))
-      {
-        ++this->Pos;
-      }
-      if (digits() == 0)
-      {
-        return this->Fail("bad exponent");
-      }
-    }
-    const std::string s = this->Text.substr(start, this->Pos - start);
-    out = std::strtod(s.c_str(), nullptr); // overflow gives inf: rejected later
-    return true;
-  }
-
-  bool ParseValue(Value& v, int depth)
-  {
-    if (depth > 64)
-    {
-      return this->Fail("nested deeper than 64 levels");
-    }
-    this->SkipSpace();
-    if (this->Pos >= this->Text.size())
-    {
-      return this->Fail("unexpected end of text");
-    }
-    const char c = this->Text[this->Pos];
-    if (c == '{')
-    {
-      v.T = Value::Object;
-      ++this->Pos;
-      this->SkipSpace();
-      if (this->Pos < this->Text.size() && this->Text[this->Pos] == '}')
-      {
-        ++this->Pos;
-        return true;
-      }
-      for (;;)
-      {
-        this->SkipSpace();
-        if (this->Pos >= this->Text.size() || this->Text[this->Pos] != '"')
-        {
-          return this->Fail("expected a key");
-        }
-        std::string key;
-        if (!this->ParseString(key))
-        {
-          return false;
-        }
-        this->SkipSpace();
-        if (this->Pos >= this->Text.size() || this->Text[this->Pos] != ':')
-        {
-          return this->Fail("expected ':'");
-        }
-        ++this->Pos;
-        v.O.emplace_back(key, Value());
-        if (!this->ParseValue(v.O.back().second, depth + 1))
-        {
-          return false;
-        }
-        this->SkipSpace();
-        if (this->Pos < this->Text.size() && this->Text[this->Pos] == ',')
-        {
-          ++this->Pos;
-          continue;
-        }
-        if (this->Pos < this->Text.size() && this->Text[this->Pos] == '}')
-        {
-          ++this->Pos;
-          return true;
-        }
-        return this->Fail("expected ',' or '}'");
-      }
-    }
-    if (c == '[')
-    {
-      v.T = Value::Array;
-      ++this->Pos;
-      this->SkipSpace();
-      if (this->Pos < this->Text.size() && this->Text[this->Pos] == ']')
-      {
-        ++this->Pos;
-        return true;
-      }
-      for (;;)
-      {
-        v.A.emplace_back();
-        if (!this->ParseValue(v.A.back(), depth + 1))
-        {
-          return false;
-        }
-        this->SkipSpace();
-        if (this->Pos < this->Text.size() && this->Text[this->Pos] == ',')
-        {
-          ++this->Pos;
-          continue;
-        }
-        if (this->Pos < this->Text.size() && this->Text[this->Pos] == ']')
-        {
-          ++this->Pos;
-          return true;
-        }
-        return this->Fail("expected ',' or ']'");
-      }
-    }
-    if (c == '"')
-    {
-      v.T = Value::String;
-      return this->ParseString(v.S);
-    }
-    if (c == 't' || c == 'f')
-    {
-      v.T = Value::Bool;
-      v.N = c == 't';
-      return this->Literal(c == 't' ? "true" : "false");
-    }
-    if (c == 'n')
-    {
-      v.T = Value::Null;
-      return this->Literal("null");
-    }
-    v.T = Value::Number;
-    return this->ParseNumber(v.N);
-  }
-};
-
-const Value* Find(const Value& object, const char* key)
-{
-  for (const auto& kv : object.O)
-  {
-    if (kv.first == key)
-    {
-      return &kv.second;
-    }
-  }
-  return nullptr;
-}
+using json::Value;
 
 std::string Quadruples(const Value* v, const char* key, std::vector<std::array<double, 4>>& out)
 {
@@ -331,7 +50,7 @@ std::string ParseColourMapJson(const std::string& text, ColourMapPreset* preset)
 {
   *preset = ColourMapPreset();
   Value doc;
-  std::string err = Parser(text).Parse(doc);
+  std::string err = json::Parse(text, doc);
   if (!err.empty())
   {
     return err;
@@ -349,7 +68,7 @@ std::string ParseColourMapJson(const std::string& text, ColourMapPreset* preset)
   {
     return "a preset must be a JSON object";
   }
-  const Value* rgb = Find(*p, "RGBPoints");
+  const Value* rgb = p->Find("RGBPoints");
   if (!rgb)
   {
     return "missing key 'RGBPoints' (ParaView colour-map JSON)";
@@ -369,7 +88,7 @@ std::string ParseColourMapJson(const std::string& text, ColourMapPreset* preset)
       }
     }
   }
-  if (const Value* op = Find(*p, "Points"))
+  if (const Value* op = p->Find("Points"))
   {
     err = Quadruples(op, "Points", preset->Points);
     if (!err.empty())
@@ -386,7 +105,7 @@ std::string ParseColourMapJson(const std::string& text, ColourMapPreset* preset)
       }
     }
   }
-  if (const Value* cs = Find(*p, "ColorSpace"))
+  if (const Value* cs = p->Find("ColorSpace"))
   {
     if (cs->T != Value::String)
     {
@@ -394,7 +113,7 @@ std::string ParseColourMapJson(const std::string& text, ColourMapPreset* preset)
     }
     preset->ColorSpace = cs->S;
   }
-  if (const Value* name = Find(*p, "Name"))
+  if (const Value* name = p->Find("Name"))
   {
     if (name->T == Value::String)
     {

@@ -105,6 +105,15 @@ public:
   }
   void Pow(MpfrReal& r, const MpfrReal& a, const MpfrReal& b) const
   {
+    // x^(1/2) of a positive regular x is the correctly rounded sqrt(x), the
+    // same value and ternary as mpfr_pow's, at a fraction of its cost (s = 2,
+    // the CLI's default rate). Zeros, infinities, negatives and NaN keep
+    // pow's own rules (pow(-0, 1/2) = +0 while sqrt(-0) = -0).
+    if (mpfr_regular_p(a.get()) && mpfr_sgn(a.get()) > 0 && mpfr_cmp_ui_2exp(b.get(), 1, -1) == 0)
+    {
+      this->Fix(r, mpfr_sqrt(r.get(), a.get(), MPFR_RNDN));
+      return;
+    }
     this->Fix(r, mpfr_pow(r.get(), a.get(), b.get(), MPFR_RNDN));
   }
   // r = RN(1 - a): the operation behind the paper's flat 0 dB region.

@@ -8,7 +8,7 @@ set(precisiondvr_test_env
   "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR}")
 set(precisiondvr_xvfb "${PRECISIONDVR_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
 
-foreach (test IN ITEMS plugin bad_input backends)
+foreach (test IN ITEMS plugin bad_input backends landscape)
   add_test(NAME Python.${test}
     COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
       "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_${test}.py")
@@ -19,7 +19,7 @@ add_test(NAME Python.regression
 add_test(NAME Python.cli
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli.py"
     "${CMAKE_SOURCE_DIR}/bin/precision-dvr")
-set_tests_properties(Python.plugin Python.bad_input Python.backends Python.regression Python.cli PROPERTIES
+set_tests_properties(Python.plugin Python.bad_input Python.backends Python.landscape Python.regression Python.cli PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 900)
 set_tests_properties(Python.cli PROPERTIES ENVIRONMENT "${precisiondvr_test_env};DISPLAY=")
 
@@ -45,9 +45,21 @@ add_test(NAME Sanitizers.base
 set_tests_properties(Sanitizers.base PROPERTIES LABELS "sanitize" TIMEOUT 1200
   ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR};PRECISIONDVR_SANITIZE_BUILD=${CMAKE_BINARY_DIR}/sanitize")
 
-# A bounded libFuzzer run of the rounding kernels against MPFR (clang), on
-# the corpus kept in Testing/Fuzz/corpus (copied; the repository is unchanged).
-add_test(NAME Fuzz.rounding_kernels
+# Bounded libFuzzer runs (clang) of the rounding kernels against MPFR and of
+# the JSON readers, on the corpora kept in Testing/Fuzz/corpus (copied).
+add_test(NAME Fuzz.readers_and_kernels
   COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/fuzz.sh" 60)
-set_tests_properties(Fuzz.rounding_kernels PROPERTIES LABELS "fuzz" TIMEOUT 600
+set_tests_properties(Fuzz.readers_and_kernels PROPERTIES LABELS "fuzz" TIMEOUT 600
   ENVIRONMENT "PRECISIONDVR_FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz")
+
+# A landscape shared out over 2 MPI ranks (ParaView's own engine) equals the
+# serial run.
+find_program(PRECISIONDVR_MPIEXEC NAMES mpiexec mpirun)
+find_program(PRECISIONDVR_PVBATCH pvbatch)
+if (PRECISIONDVR_MPIEXEC AND PRECISIONDVR_PVBATCH)
+  add_test(NAME Python.landscape_mpi
+    COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_MPIEXEC}" -np 2 "${PRECISIONDVR_PVBATCH}" --symmetric
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_landscape_mpi.py")
+  set_tests_properties(Python.landscape_mpi PROPERTIES LABELS "paraview;mpi" TIMEOUT 600
+    ENVIRONMENT "${precisiondvr_test_env};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+endif ()

@@ -4,12 +4,15 @@
   precision-dvr render ...            one image: PNG, float .vti and a JSON record
   precision-dvr compare REF TEST      SNR / RMSE / max error of two .vti images
   precision-dvr data                  the data sets it knows
+  precision-dvr landscape ...         SNR error landscape over p x q or p x s, its features and figures
+  precision-dvr banding ...           the same view at p = 6..10 with normalized difference images (Fig. 4)
 """
 import argparse
 import json
 import math
 import os
 import sys
+import time
 
 from . import data as datasets
 from . import render as R
@@ -81,6 +84,31 @@ def _size(text):
     if len(parts) != 2 or not all(1 <= x <= 16384 for x in parts):
         raise argparse.ArgumentTypeError("image size %r must be N or WxH with 1..16384 pixels" % text)
     return parts
+
+
+def _int_range(text):
+    parts = text.split(":")
+    try:
+        v = [int(x) for x in parts]
+    except ValueError:
+        v = []
+    if len(v) not in (2, 3) or (len(v) == 3 and v[2] < 1) or v[0] > v[1]:
+        raise argparse.ArgumentTypeError("range %r must be FIRST:LAST or FIRST:LAST:STEP with FIRST <= LAST "
+                                         "and STEP >= 1" % text)
+    return v if len(v) == 3 else v + [1]
+
+
+def _real_range(text):
+    parts = text.split(":")
+    try:
+        v = [float(x) for x in parts]
+    except ValueError:
+        v = []
+    if len(v) not in (2, 3) or not all(math.isfinite(x) for x in v) or v[0] > v[1] or v[0] <= 0 \
+            or (len(v) == 3 and v[2] <= 0):
+        raise argparse.ArgumentTypeError("sampling-rate range %r must be FIRST:LAST[:STEP] with 0 < FIRST <= LAST "
+                                         "and STEP > 0" % text)
+    return v if len(v) == 3 else v + [1.0]
 
 
 def add_render_options(p):
@@ -213,13 +241,13 @@ def cmd_data(args):
     return 0
 
 
-def contact_sheet(tiles, path, title):
+def contact_sheet(tiles, path, title, cols=5):
     """tiles: list of (rgb8 array, caption). Written with matplotlib (Agg)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     n = len(tiles)
-    cols = min(n, 5)
+    cols = min(n, cols)
     rows = (n + cols - 1) // cols
     fig, axes = plt.subplots(rows, cols, figsize=(2.6 * cols, 2.9 * rows + 0.4), squeeze=False)
     for ax in axes.flat:
@@ -236,10 +264,22 @@ def contact_sheet(tiles, path, title):
     plt.close(fig)
 
 
-def contact_sweep(args, configs, name, what):
+def difference_rgb8(reference, image):
+    """|reference - image| over the colour channels, normalized by its maximum
+    (black: equal; white: the largest difference in this image)."""
+    import numpy as np
+    d = np.abs(R.to_numpy(reference)[:, :, :3] - R.to_numpy(image)[:, :, :3]).max(axis=2)
+    top = d.max()
+    g = (d / top if top > 0 else d) * 255.0 + 0.5
+    g = g.astype(np.uint8)
+    return np.stack([g, g, g], axis=2), top
+
+
+def contact_sweep(args, configs, name, what, differences=False):
     """Renders each (label, file stem, mapper settings) of configs against the
     --reference-p image; writes the float images, NAME.png (a contact sheet
-    with each SNR) and NAME.json into --out."""
+    with each SNR; with differences, a second row of normalized difference
+    images) and NAME.json into --out."""
     os.makedirs(args.out, exist_ok=True)
     image, opacity, colour, camera = prepare_scene(args)
     ref_settings = mapper_settings(args, precision=args.reference_p)
@@ -247,18 +287,24 @@ def contact_sweep(args, configs, name, what):
                                                          args.size[1], args.reference_p))
     ref, ref_seconds, _ = R.render(image, opacity, colour, camera, args.size, ref_settings)
     R.write_vti(ref, os.path.join(args.out, "reference_p%d.vti" % args.reference_p))
-    tiles, rows = [], []
+    tiles, rows, diffs = [], [], []
     for label, stem, settings, key in configs:
         img, seconds, samples = R.render(image, opacity, colour, camera, args.size, settings)
         f = R.fidelity(ref, img)
+        if differences:
+            rgb, top = difference_rgb8(ref, img)
+            diffs.append((rgb, "|ref - %s|, max %.2e" % (label, top)))
         R.write_vti(img, os.path.join(args.out, stem + ".vti"))
         tiles.append((R.display_rgb8(img), "%s: SNR %s" % (label, R.format_snr(f["snr_db"]))))
         rows.append({**key, "render_seconds": seconds, "samples": samples, **R.json_safe(f)})
         print("  %-10s SNR %-22s RMSE %.3e  max %.3e  (%.2f s)" % (label, R.format_snr(f["snr_db"]), f["rmse"],
                                                                  f["max_abs_error"], seconds))
     tiles.append((R.display_rgb8(ref), "reference p = %d" % args.reference_p))
+    if differences:
+        tiles += diffs
     sheet = os.path.join(args.out, name + ".png")
-    contact_sheet(tiles, sheet, "%s: %s, SNR against p = %d (MPFR)" % (args.data, what, args.reference_p))
+    contact_sheet(tiles, sheet, "%s: %s, SNR against p = %d (MPFR)" % (args.data, what, args.reference_p),
+                  cols=len(configs) + 1 if differences else 5)
     record = {"command": name, "scene": scene_record(args), "reference_p": args.reference_p,
               "reference_seconds": ref_seconds, "rows": rows, "code_version": R.code_version(),
               "created": R.now()}
@@ -271,6 +317,81 @@ def cmd_demo(args):
     configs = [("p = %d" % p, "p%02d" % p, mapper_settings(args, precision=p), {"p": p})
                for p in range(args.p_min, args.p_max + 1)]
     return contact_sweep(args, configs, "demo", "precision p")
+
+
+def _tf_json(args):
+    """(JSON text, normalized) of --tf for the landscape filter."""
+    preset = TF.load(args.tf)
+    normalized = not preset.pop("_absolute", False)  # built-in presets are on [0, 1]
+    return json.dumps(preset), normalized
+
+
+def cmd_landscape(args):
+    from . import landscape as L
+    me, ranks = L.rank()
+    out = args.out
+    if me == 0:
+        if os.path.exists(os.path.join(out, "landscape.json")) and not args.overwrite:
+            raise UsageError("%s already holds a landscape: pass --overwrite to replace it (earlier results are "
+                             "kept otherwise)" % out)
+        try:
+            os.makedirs(out, exist_ok=True)
+        except OSError as e:
+            raise UsageError("cannot create output folder %s: %s" % (out, e.strerror))
+        if not os.access(out, os.W_OK):
+            raise UsageError("output folder %s is not writable" % out)
+    image = datasets.load(args.data)
+    tf_json, normalized = _tf_json(args)
+    cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
+    settings = {"SweepKind": L.KINDS[args.kind], "ReferenceKind": L.REFERENCES[args.reference],
+                "PrecisionRange": args.p_range[:2], "PrecisionStep": args.p_range[2],
+                "QuantizationRange": args.q_range[:2], "QuantizationStep": args.q_range[2],
+                "SamplesPerVoxelRange": args.s_range[:2], "SamplesPerVoxelStep": args.s_range[2],
+                "FixedQuantization": args.q, "FixedSamplesPerVoxel": args.s,
+                "ReferencePrecision": args.reference_p, "ReferenceSamplesPerVoxel": args.reference_s,
+                "ImageSize": args.size, "CameraDirection": args.camera, "ParallelProjection": bool(args.parallel),
+                "Greyscale": not args.rgb, "ExponentMin": args.emin, "ExponentMax": args.emax,
+                "Subnormals": bool(args.subnormals), "Backend": BACKENDS[args.backend],
+                "NumberOfThreads": args.threads, "CacheDirectory": cache}
+    f = L.make_filter(image, tf_json, normalized, settings)
+    t0 = time.time()
+    L.run(f, progress=not args.quiet)
+    seconds = time.time() - t0
+    if me != 0:
+        return 0
+    landscape = f.GetLandscape()
+    n = landscape.GetNumberOfPoints()
+    fixed = ("s = %g" % args.s) if args.kind == "pq" else ("q = %s" % (args.q or "data")) if args.kind == "ps" else ""
+    title = "%s, %s TF, %s landscape%s, reference %s (p = %d%s)" % (
+        args.data, args.tf, {"pq": "p-q", "ps": "p-s", "pqs": "p-q-s"}[args.kind], (", " + fixed) if fixed else "",
+        args.reference, args.reference_p, (", s = %g" % args.reference_s) if args.reference == "converged" else "")
+    record = {"command": "landscape", "scene": scene_record(args), "kind": args.kind, "reference": args.reference,
+              "filter": {k: v for k, v in settings.items() if k != "CacheDirectory"}, "cache": cache,
+              "points": n, "images_rendered": f.GetLastImagesRendered(), "cache_hits": f.GetLastCacheHits(),
+              "wall_seconds": seconds, "mpi_ranks": ranks, "warnings": f.GetLastWarnings(),
+              "code_version": R.code_version(), "created": R.now()}
+    files, features = L.write_outputs(f, args.kind, title, out, record)
+    print("landscape %s: %d points, %d images rendered, %d from the cache, %.1f s on %d rank(s)" % (
+        title, n, f.GetLastImagesRendered(), f.GetLastCacheHits(), seconds, ranks))
+    slope = features.get("mean_rise_slope_db_per_bit")
+    if isinstance(slope, (int, float)):
+        print("  feature %s slope: %.2f dB/bit (std %.2f)" % ("II" if args.kind == "pq" else "V", slope,
+                                                              features.get("rise_slope_std") or 0.0))
+    for key, label in (("III", "III: plateau = %.3f q %+.2f dB"), ("ridge_I", "ridge I: p = %.3f q %+.2f"),
+                       ("VI", "VI: plateau = %.4f s^2 %+.3f s %+.2f dB"),
+                       ("ridge_IV", "ridge IV: p = %.4f s^2 %+.3f s %+.2f")):
+        fit = features.get(key)
+        if fit and fit.get("valid"):
+            print("  " + label % tuple(fit["coefficients"]) + " (rms %.2f dB)" % fit["residual_db"])
+    for w in filter(None, f.GetLastWarnings().split("\n")):
+        print("  warning: " + w)
+    print("wrote %s" % ", ".join([files["vti"], files["csv"], files["features"], files["record"]] + files["figures"]))
+    return 0
+
+
+def cmd_banding(args):
+    configs = [("p = %d" % p, "p%02d" % p, mapper_settings(args, precision=p), {"p": p}) for p in args.precisions]
+    return contact_sweep(args, configs, "banding", "banding and normalized difference", differences=True)
 
 
 def cmd_formats(args):
@@ -314,6 +435,31 @@ def parser():
                    help="formats to render (default all: %s)" % ", ".join(reversed(FORMATS)))
     f.add_argument("--reference-p", type=_precision, default=100)
     f.set_defaults(func=cmd_formats)
+    ls = sub.add_parser("landscape", help="SNR error landscape over p x q, p x s or p x q x s, with its features")
+    add_render_options(ls)
+    ls.add_argument("--kind", choices=("pq", "ps", "pqs"), default="ps",
+                    help="p-q at fixed --s, p-s at fixed --q (default), or the full p-q-s volume")
+    ls.add_argument("--reference", choices=("same", "converged"), default="same",
+                    help="same: reference at the point's own s (no truncation, Fig. 1b); converged: at "
+                         "--reference-s too (Fig. 1a)")
+    ls.add_argument("--p-range", type=_int_range, default=[2, 40, 1], help="FIRST:LAST[:STEP] (default 2:40)")
+    ls.add_argument("--q-range", type=_int_range, default=[2, 40, 1],
+                    help="FIRST:LAST[:STEP] (default 2:40, capped at the data's resolution)")
+    ls.add_argument("--s-range", type=_real_range, default=[1.0, 20.0, 1.0], help="FIRST:LAST[:STEP] (default 1:20)")
+    ls.add_argument("--reference-p", type=_precision, default=100)
+    ls.add_argument("--reference-s", type=_rate, default=100.0)
+    ls.add_argument("--cache", default=None, help="render cache folder (default %s)" % "~/.cache/precisiondvr/renders")
+    ls.add_argument("--no-cache", action="store_true", help="render every point (nothing read or written)")
+    ls.add_argument("--out", default="precision-dvr-landscape", help="output folder")
+    ls.add_argument("--overwrite", action="store_true", help="replace a landscape already in --out")
+    ls.add_argument("--quiet", action="store_true", help="no progress lines")
+    ls.set_defaults(func=cmd_landscape)
+    b = sub.add_parser("banding", help="the same view at several p with normalized difference images (Fig. 4)")
+    add_render_options(b)
+    b.add_argument("--precisions", type=_precision, nargs="+", default=[6, 7, 8, 9, 10])
+    b.add_argument("--reference-p", type=_precision, default=100)
+    b.add_argument("--out", default="precision-dvr-banding", help="output folder")
+    b.set_defaults(func=cmd_banding)
     return top
 
 

@@ -6,6 +6,7 @@
 #include "TestHarness.h"
 
 #include <cmath>
+#include <cstdio>
 
 using namespace pdvr;
 
@@ -147,6 +148,66 @@ int main()
     }
     PDVR_CHECK(ChooseKernel(fp32) == Kernel::NativeFloat);
     PDVR_CHECK(ChooseKernel(fp64) == Kernel::NativeDouble);
+  }
+  {
+    // Pow with exponent 1/2 takes mpfr_sqrt for positive regular x: the same
+    // value and flags as mpfr_pow, at every p, with and without narrow
+    // ranges and subnormals; zeros, infinities and negatives keep pow's rules.
+    const NumberFormat formats[] = { Fmt(2), Fmt(11, -23, 16, true), Fmt(24, -148, 128, true), Fmt(53),
+      Fmt(100), Fmt(100, -40, 40, true), Fmt(160), Fmt(5, -6, 3, true) };
+    unsigned long long state = 88172645463325252ULL;
+    auto next = [&state]() {
+      state ^= state << 13;
+      state ^= state >> 7;
+      state ^= state << 17;
+      return state;
+    };
+    long mismatches = 0, cases = 0;
+    for (const NumberFormat& f : formats)
+    {
+      MpfrExponentScope scope(f);
+      Rounding rnd(f);
+      MpfrReal a(f.Precision), half(f.Precision), got(f.Precision), ref(f.Precision);
+      mpfr_set_d(half.get(), 0.5, MPFR_RNDN);
+      for (int i = 0; i < 4000; ++i)
+      {
+        // Random significands over a wide exponent span (subnormal and
+        // overflowing results included), then the special values.
+        const double m = 0.5 + static_cast<double>(next() >> 11) * 0x1.0p-54;
+        const long e = static_cast<long>(next() % 160) - 100;
+        double x = std::ldexp(m, static_cast<int>(e));
+        if (i < 6)
+        {
+          const double special[6] = { 0.0, -0.0, INFINITY, -INFINITY, -0.25, NAN };
+          x = special[i];
+        }
+        rnd.SetDouble(a, x);
+        mpfr_clear_flags();
+        rnd.Pow(got, a, half);
+        const unsigned gotFlags = mpfr_flags_save();
+        mpfr_clear_flags();
+        const int t = mpfr_pow(ref.get(), a.get(), half.get(), MPFR_RNDN);
+        const int t2 = mpfr_check_range(ref.get(), t, MPFR_RNDN);
+        if (f.Subnormals)
+        {
+          mpfr_subnormalize(ref.get(), t2, MPFR_RNDN);
+        }
+        const unsigned refFlags = mpfr_flags_save();
+        ++cases;
+        const bool same = (mpfr_nan_p(got.get()) && mpfr_nan_p(ref.get())) ||
+          (mpfr_equal_p(got.get(), ref.get()) && mpfr_signbit(got.get()) == mpfr_signbit(ref.get()));
+        if (!same || (gotFlags & MPFR_FLAGS_INEXACT) != (refFlags & MPFR_FLAGS_INEXACT))
+        {
+          if (++mismatches <= 5)
+          {
+            std::printf("pow(x, 1/2) p=%d x=%a: %a vs mpfr_pow %a\n", f.Precision, x, mpfr_get_d(got.get(), MPFR_RNDN),
+              mpfr_get_d(ref.get(), MPFR_RNDN));
+          }
+        }
+      }
+    }
+    std::printf("pow(x, 1/2) via sqrt against mpfr_pow: %ld cases, %ld mismatches\n", cases, mismatches);
+    PDVR_CHECK_EQ(mismatches, 0);
   }
   return PDVR_TEST_RESULT();
 }

@@ -13,10 +13,14 @@ def check(cond, what):
     return cond
 
 
-def finish(name):
+def finish(name, mpi_controller=None):
     print("%s: %d checks failed" % (name, len(_failures)))
     sys.stdout.flush()
     sys.stderr.flush()
+    if mpi_controller is not None:
+        # mpiexec counts a rank that exits without MPI_Finalize as failed.
+        mpi_controller.Barrier()
+        mpi_controller.Finalize(0)
     # Exit without interpreter teardown: under Xvfb, Mesa's GLX can raise
     # GLXBadContext while ParaView destroys its windows at exit, after every
     # check has run, which would turn a passing run into a crash report.

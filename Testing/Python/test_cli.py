@@ -83,4 +83,42 @@ with tempfile.TemporaryDirectory() as tmp:
     rows = json.load(open(os.path.join(demo, "demo.json")))["rows"]
     check([r["p"] for r in rows] == [4, 5, 6], "demo rows for p = 4..6")
     check(all(isinstance(r["snr_db"], float) for r in rows), "demo SNRs are finite numbers")
+
+    # Landscapes: the files, the cache, the refusal to overwrite, bad ranges.
+    ls = os.path.join(tmp, "landscape")
+    cache = os.path.join(tmp, "cache")
+    args = ["landscape", "--kind", "ps", "--p-range", "3:12", "--s-range", "1:2", "--size", "20",
+            "--cache", cache, "--out", ls]
+    rc, so, se = run(*args)
+    names = ("landscape.png", "snr_vs_p.png", "landscape.vti", "landscape.csv", "features.json", "landscape.json")
+    check(rc == 0 and all(os.path.isfile(os.path.join(ls, n)) for n in names),
+          "landscape writes PNGs, VTI, CSV, features and record (%s)" % se.strip()[-300:])
+    rec = json.load(open(os.path.join(ls, "landscape.json"))) if rc == 0 else {}
+    check(rec.get("points") == 20 and rec.get("images_rendered") == 22, "20 points, 22 renders (%s)"
+          % {k: rec.get(k) for k in ("points", "images_rendered")})
+    csv = open(os.path.join(ls, "landscape.csv")).read().splitlines() if rc == 0 else []
+    check(len(csv) == 21 and csv[0].startswith("p,q,s,SNR_dB"), "CSV: header and 20 rows")
+    check("landscape:" in se, "progress lines on stderr")
+    before = os.path.getmtime(os.path.join(ls, "landscape.vti")) if rc == 0 else 0
+    rc, so, se = run(*args)
+    check(rc == 2 and "--overwrite" in se and os.path.getmtime(os.path.join(ls, "landscape.vti")) == before,
+          "an existing landscape is kept without --overwrite")
+    rc, so, se = run(*(args + ["--overwrite", "--quiet"]))
+    rec = json.load(open(os.path.join(ls, "landscape.json"))) if rc == 0 else {}
+    check(rc == 0 and rec.get("images_rendered") == 0 and rec.get("cache_hits") == 20,
+          "re-run with the cache renders nothing (%s)" % so.strip()[-200:])
+    rc, so, se = run("landscape", "--p-range", "9:3", "--out", os.path.join(tmp, "bad"))
+    check(rc == 2 and "9:3" in se, "reversed p range: clear error")
+    rc, so, se = run("landscape", "--s-range", "0:2", "--out", os.path.join(tmp, "bad"))
+    check(rc == 2 and "0:2" in se, "s range from 0: clear error")
+    rc, so, se = run("landscape", "--data", "hydrogen-atom", "--kind", "ps", "--q", "12", "--size", "8",
+                     "--p-range", "3:4", "--s-range", "1:1", "--no-cache", "--out", os.path.join(tmp, "bad"))
+    check(rc == 2 and ("exceeds the data's own resolution" in se or "does not exist" in se),
+          "fixed q above the data's bits: clear error (%s)" % se.strip()[-200:])
+    check(not os.path.exists(os.path.join(tmp, "bad", "landscape.json")), "failed landscapes leave no record")
+    band = os.path.join(tmp, "banding")
+    rc, so, se = run("banding", "--precisions", "6", "8", "--size", "24", "--out", band)
+    rows = json.load(open(os.path.join(band, "banding.json")))["rows"] if rc == 0 else []
+    check(rc == 0 and [r["p"] for r in rows] == [6, 8] and os.path.isfile(os.path.join(band, "banding.png")),
+          "banding writes the series with difference images")
 finish("test_cli")

@@ -1,0 +1,66 @@
+// The error model of Sec. 5 (eqs. 4-6, with the reading in
+// shared/paper/READING-NOTES.md): a landscape predicted from nine parameters.
+//
+//   SNR_III(q)       = k1 q + m1                       (quantization)
+//   SNR_VI(s)        = k3 s^2 + k4 s + m3              (sampling, converged reference)
+//   SNR_II,V(p,s,l)  = k2(s,l) p + m2(s,l)             (precision)
+//   k2(s,l) = k_k2 s l + k_m2,  m2(s,l) = m_k2 s l + m_m2
+//   SNR_pq  = max(0, min(SNR_III(q), SNR_II,V(p, s_f, l_f)))
+//   SNR_ps  = max(0, min(SNR_VI(s),  SNR_II,V(p, s, l_f)))
+//   SNR_pqs = max(0, min(SNR_III(q), SNR_VI(s), SNR_II,V(p, s, l)))
+// and the ridges I and IV where the minimum switches, in closed form.
+#pragma once
+
+#include "LandscapeFeatures.h"
+
+#include <string>
+#include <vector>
+
+namespace pdvr
+{
+
+struct ModelParameters
+{
+  // Table 3's means (the paper's mean model).
+  double K1 = 6.34, M1 = -1.53;
+  double KK2 = 6.96e-4, KM2 = 4.92, MK2 = -1.13e-2, MM2 = -19.8;
+  double K3 = -0.106, K4 = 3.50, M3 = 34.0;
+};
+
+double SnrIII(const ModelParameters& m, double q);
+double SnrVI(const ModelParameters& m, double s);
+double SlopeK2(const ModelParameters& m, double s, double l);
+double InterceptM2(const ModelParameters& m, double s, double l);
+double SnrIIV(const ModelParameters& m, double p, double s, double l);
+double PredictPQ(const ModelParameters& m, double p, double q, double s, double l);
+double PredictPS(const ModelParameters& m, double p, double s, double l);
+double PredictPQS(const ModelParameters& m, double p, double q, double s, double l);
+// p of ridge I at q (fixed s, l) and of ridge IV at s: where the rise meets
+// the plateau. NaN where k2 <= 0 (no rise).
+double RidgeI(const ModelParameters& m, double q, double s, double l);
+double RidgeIV(const ModelParameters& m, double s, double l);
+
+struct ErrorModel
+{
+  std::string Kind = "mean"; // mean, instance or hybrid
+  ModelParameters Parameters;
+  std::string Scenario;      // what it was fitted to (data, TF, camera)
+  double RayLength = 0.0;    // l of the scenario (largest lattice dimension)
+  int ImagesUsed = 0;        // renders the fit needed (mean: 0)
+  double FitResidual = 0.0;  // rms of the fits it came from (dB)
+  std::vector<std::string> Notes;
+  std::string CodeVersion;
+};
+
+std::string ModelToJson(const ErrorModel& m);
+// Empty string or the problem (not JSON, a missing or non-finite parameter).
+std::string ModelFromJson(const std::string& text, ErrorModel* m);
+
+// Parameters from extracted features: III from a p-q landscape, V's
+// co-dependency and VI from a p-s landscape with a converged reference.
+// Where a feature is missing, the parameter keeps its value in `base`;
+// notes say which.
+ModelParameters ParametersFromFeatures(const LandscapeFeatures* pq, const LandscapeFeatures* ps,
+  const ModelParameters& base, std::vector<std::string>* notes);
+
+} // namespace pdvr

@@ -1,0 +1,171 @@
+"""pvpython: the SNR landscape filter (issue 4).
+
+A small landscape whose SNRs equal independently rendered pairs; the cache
+(hits give the same bits, an extended range renders only new points, a
+changed transfer function misses); abort leaves no half-written entry; the
+ParaView proxy with its three outputs; bad parameters give clear errors.
+"""
+import glob
+import json
+import math
+import os
+import shutil
+import tempfile
+
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkCommand
+
+from precisiondvr import landscape as L
+from precisiondvr import render as R
+from precisiondvr import transfer_function as TF
+from precisiondvr_vtk.PrecisionDVRFilters import vtkMarschnerLobbSource
+
+from harness import check, finish
+
+work = tempfile.mkdtemp(prefix="pdvr-test-landscape-")
+src = vtkMarschnerLobbSource()
+src.SetResolution(12)
+src.Update()
+volume = src.GetOutput()
+preset = TF.PRESETS["iso"]
+size = [32, 28]
+
+
+def landscape(**settings):
+    base = {"SweepKind": 1, "PrecisionRange": [3, 14], "SamplesPerVoxelRange": [1.0, 3.0],
+            "SamplesPerVoxelStep": 1.0, "ImageSize": size, "NumberOfThreads": 2}
+    base.update(settings)
+    return L.make_filter(volume, json.dumps(preset), True, base)
+
+
+def snr(f, name="SNR_raw_dB"):
+    return vtk_to_numpy(f.GetLandscape().GetPointData().GetArray(name)).copy()
+
+
+# 1. SNRs equal independently rendered pairs (same mapper, fidelity filter).
+cache = os.path.join(work, "cache")
+f = L.run(landscape(CacheDirectory=cache), progress=False)
+img = f.GetLandscape()
+check(img.GetDimensions() == (12, 3, 1), "p-s landscape of 12 x 3 points (%s)" % (img.GetDimensions(),))
+check(img.GetOrigin()[:2] == (3.0, 1.0), "origin at p = 3, s = 1")
+check(f.GetLastImagesRendered() == 36 + 3, "36 points + 3 shared references rendered (%d)" % f.GetLastImagesRendered())
+opacity, colour = TF.build(preset, volume.GetPointData().GetScalars().GetRange(0))
+camera = R.default_camera(volume)
+values = snr(f)
+table = f.GetTable()
+worst = 0.0
+for i in range(table.GetNumberOfRows()):
+    p, s = int(table.GetValueByName(i, "p").ToDouble()), table.GetValueByName(i, "s").ToDouble()
+    if i % 5 and i not in (0, 35):
+        continue  # a spread of points, the corners included
+    ref, _, _ = R.render(volume, opacity, colour, camera, size, {"Precision": 100, "SamplesPerVoxel": s})
+    test, _, _ = R.render(volume, opacity, colour, camera, size, {"Precision": p, "SamplesPerVoxel": s})
+    expect = R.fidelity(ref, test)["snr_db"]
+    worst = max(worst, abs(expect - values[i]) if math.isfinite(expect) else (0 if expect == values[i] else 1e9))
+check(worst == 0.0, "landscape SNRs equal independently rendered pairs exactly (worst %.3g dB)" % worst)
+check(values.max() > 40 and values.min() < 1, "the landscape spans the flat region and the rise (%.1f..%.1f dB)"
+      % (values.min(), values.max()))
+cols = [table.GetColumnName(k) for k in range(table.GetNumberOfColumns())]
+check(all(c in cols for c in ("p", "q", "s", "SNR_dB", "render_seconds", "backend", "reference_p", "note")),
+      "table columns %s" % cols)
+feat = json.loads(f.GetFeaturesJSON())
+check(feat["kind"] == "p-s" and len(feat["columns"]) == 3, "features JSON has one column per s")
+check(f.GetFeatures().GetNumberOfRows() == 3, "features table has one row per s")
+
+# 2. Cache: a re-run renders nothing and gives the same bits.
+g = L.run(landscape(CacheDirectory=cache), progress=False)
+check(g.GetLastImagesRendered() == 0 and g.GetLastCacheHits() == 36, "re-run: 0 renders, 36 cache hits (%d, %d)"
+      % (g.GetLastImagesRendered(), g.GetLastCacheHits()))
+check(snr(g).tobytes() == values.tobytes(), "cache hits give the same SNR bits")
+backend = vtk_to_numpy(g.GetLandscape().GetPointData().GetArray("Backend"))
+check((backend == 2).all(), "Backend array marks cache hits (2)")
+# An extended range renders only the new points (and not the references).
+h = L.run(landscape(CacheDirectory=cache, PrecisionRange=[3, 16]), progress=False)
+check(h.GetLastImagesRendered() == 2 * 3, "p range 3..16 renders only the 6 new points (%d)" % h.GetLastImagesRendered())
+check(snr(h).reshape(3, 14)[:, :12].tobytes() == values.reshape(3, 12).tobytes(), "old points unchanged")
+# A changed transfer function, camera or size misses.
+changed = dict(preset)
+changed["Points"] = list(preset["Points"])
+changed["Points"][9] = 0.8  # the peak opacity
+k = L.make_filter(volume, json.dumps(changed), True, {"SweepKind": 1, "PrecisionRange": [3, 14],
+                                                      "SamplesPerVoxelRange": [1.0, 3.0], "ImageSize": size,
+                                                      "CacheDirectory": cache})
+L.run(k, progress=False)
+check(k.GetLastImagesRendered() == 39, "changed TF: every point re-rendered (%d)" % k.GetLastImagesRendered())
+m = L.run(landscape(CacheDirectory=cache, CameraDirection=[1, 0.5, 2]), progress=False)
+check(m.GetLastImagesRendered() == 39, "changed camera: every point re-rendered")
+check(not glob.glob(os.path.join(cache, "*tmp*")), "no temporary files in the cache")
+
+# 3. Abort during the run: an error naming it, no half-written entries, and
+# the next run keeps what was finished.
+abort_cache = os.path.join(work, "abort")
+a = landscape(CacheDirectory=abort_cache)
+a.AddObserver(vtkCommand.ProgressEvent, lambda obj, ev: obj.SetAbortExecute(1) if obj.GetProgress() > 0.3 else None)
+a.Update()
+check("aborted" in a.GetLastError(), "abort reported: %r" % a.GetLastError())
+check(a.GetLandscape().GetNumberOfPoints() == 0, "an aborted landscape is empty, not partial")
+done = len(glob.glob(os.path.join(abort_cache, "*.pdvrimg")))
+check(0 < done < 39 and not glob.glob(os.path.join(abort_cache, "*tmp*")),
+      "%d complete entries kept, no temporary files" % done)
+b = L.run(landscape(CacheDirectory=abort_cache), progress=False)
+check(b.GetLastImagesRendered() == 39 - done and snr(b).tobytes() == values.tobytes(),
+      "resumed run renders only the rest (%d) and equals the first" % b.GetLastImagesRendered())
+
+# 4. p-q and converged references.
+pq = L.run(landscape(SweepKind=0, QuantizationRange=[4, 10], QuantizationStep=3, FixedSamplesPerVoxel=1.5),
+           progress=False)
+check(pq.GetLandscape().GetDimensions() == (12, 3, 1), "p-q landscape 12 x 3")
+check(pq.GetLastImagesRendered() == 37, "p-q: one shared reference (%d renders)" % pq.GetLastImagesRendered())
+conv = L.run(landscape(ReferenceKind=1, ReferenceSamplesPerVoxel=8.0, PrecisionRange=[10, 14]), progress=False)
+cs = snr(conv).reshape(3, 5)
+check(conv.GetLastImagesRendered() == 16, "converged: one reference for all (%d)" % conv.GetLastImagesRendered())
+check(cs[2, -1] > cs[0, -1], "converged reference: higher s is closer (%.1f > %.1f dB)" % (cs[2, -1], cs[0, -1]))
+
+# 5. Bad parameters: clear errors, no output.
+from vtkmodules.vtkImagingCore import vtkImageShiftScale
+to8 = vtkImageShiftScale()
+to8.SetInputData(volume)
+to8.SetScale(255.0)
+to8.SetOutputScalarTypeToUnsignedChar()
+to8.Update()
+
+
+def error_of(**settings):
+    tf = settings.pop("tf", json.dumps(preset))
+    data = to8.GetOutput() if settings.pop("uint8", False) else volume
+    f = L.make_filter(data, tf, True, {"SweepKind": 1, "PrecisionRange": [3, 5], "SamplesPerVoxelRange": [1.0, 1.0],
+                                         "ImageSize": [8, 8], **settings})
+    f.Update()
+    return f.GetLastError(), f.GetLandscape().GetNumberOfPoints()
+
+
+for settings, expect in (({"tf": "{\"RGBPoints\": [0, 0, 0]}"}, "4-tuples"),
+                         ({"tf": "not json"}, "not valid JSON"),
+                         ({"PrecisionRange": [9, 3]}, "precision range 9..3"),
+                         ({"PrecisionRange": [1, 3]}, "p = 1"),
+                         ({"SamplesPerVoxelRange": [-1.0, 1.0]}, "sampling rate"),
+                         ({"FixedQuantization": 12, "uint8": True}, "exceeds the data's own resolution of 8 bits"),
+                         ({"FixedQuantization": 60}, "q=60"),
+                         ({"ImageSize": [0, 8]}, "image size 0x8"),
+                         ({"CameraDirection": [0, 0, 0]}, "camera direction"),
+                         ({"CacheDirectory": os.path.join(work, "cache", os.listdir(cache)[0])}, "not a directory")):
+    err, points = error_of(**settings)
+    check(expect in err and points == 0, "%s -> %r" % (settings, err))
+
+# 6. The ParaView proxy, its three outputs.
+from paraview import simple, servermanager as sm
+from precisiondvr import paraview_support
+paraview_support.load_plugin()
+ml = simple.MarschnerLobb(Resolution=10)
+pv = simple.SNRErrorLandscape(Input=ml, SweepKind=1, PrecisionRange=[4, 8], SamplesPerVoxelRange=[1, 2],
+                         ImageSize=[16, 16], TransferFunctionJSON=json.dumps(preset), NormalizedTransferFunction=1)
+pv.UpdatePipeline()
+land = sm.Fetch(pv)
+check(land.GetDimensions() == (5, 2, 1) and land.GetPointData().GetArray("SNR_dB") is not None,
+      "proxy output 0: 5 x 2 landscape with SNR_dB")
+tab = sm.Fetch(pv, idx=1)
+check(tab.GetNumberOfRows() == 10, "proxy output 1: table of 10 rows (%d)" % tab.GetNumberOfRows())
+feats = sm.Fetch(pv, idx=2)
+check(feats.GetNumberOfRows() == 2, "proxy output 2: features, one row per s")
+shutil.rmtree(work, ignore_errors=True)
+finish("test_landscape")
