@@ -6,6 +6,7 @@ add_library(PrecisionDVRBase
   FastArithmetic.cxx
   FixedPointQuantizer.cxx
   ImageFidelity.cxx
+  InstanceModel.cxx
   Json.cxx
   Landscape.cxx
   LandscapeFeatures.cxx

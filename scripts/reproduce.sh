@@ -34,10 +34,13 @@ for tf in transparent iso colour; do
   run "ml-$tf-ps-converged" --data marschner-lobb --tf "$tf" --kind ps --reference converged
   run "ml-$tf-pq-same" --data marschner-lobb --tf "$tf" --kind pq --s 2
 done
-run "sl-transparent-ps-converged" --data shepp-logan --tf transparent --kind ps --reference converged
-run "sl-transparent-pq-same" --data shepp-logan --tf transparent --kind pq --s 2
-run "hydrogen-transparent-ps-converged" --data hydrogen-atom --tf transparent --kind ps --reference converged
-run "hydrogen-transparent-pq-same" --data hydrogen-atom --tf transparent --kind pq --s 2
+# The 128^3 volumes at half the image size: their converged references
+# (s = 100, p = 100, MPFR) cost 3.2 times more per ray than the 40^3 one.
+run "sl-transparent-ps-converged" --data shepp-logan --tf transparent --kind ps --reference converged --size $((size / 2))
+run "sl-transparent-pq-same" --data shepp-logan --tf transparent --kind pq --s 2 --size $((size / 2))
+run "hydrogen-transparent-ps-converged" --data hydrogen-atom --tf transparent --kind ps --reference converged \
+  --size $((size / 2))
+run "hydrogen-transparent-pq-same" --data hydrogen-atom --tf transparent --kind pq --s 2 --size $((size / 2))
 PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python" python3 "$here/scripts/reproduction_table.py" "$out" \
   > "$out/table.md"
 cat "$out/table.md"

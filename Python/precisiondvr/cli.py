@@ -6,6 +6,8 @@
   precision-dvr data                  the data sets it knows
   precision-dvr landscape ...         SNR error landscape over p x q or p x s, its features and figures
   precision-dvr banding ...           the same view at p = 6..10 with normalized difference images (Fig. 4)
+  precision-dvr fit ...               fit an error model (instance, hybrid, or the mean over training landscapes)
+  precision-dvr advise ...            which format and s reach a target SNR, and at what cost in time
 """
 import argparse
 import json
@@ -394,6 +396,163 @@ def cmd_banding(args):
     return contact_sweep(args, configs, "banding", "banding and normalized difference", differences=True)
 
 
+def _landscape_settings(args, cache):
+    return {"ImageSize": args.size, "CameraDirection": args.camera, "ParallelProjection": bool(args.parallel),
+            "Greyscale": not args.rgb, "NumberOfThreads": args.threads, "CacheDirectory": cache,
+            "ReferencePrecision": args.reference_p, "ReferenceSamplesPerVoxel": args.reference_s}
+
+
+def _fitted_model(args):
+    """The model --model names, or one fitted now (--fit instance/hybrid) on
+    the scene; with its fit record."""
+    from . import models as M
+    from . import landscape as L
+    if getattr(args, "model", None):
+        m = M.new_model()
+        if not m.Load(args.model):
+            raise UsageError(m.GetLastError())
+        return m, {"model_file": args.model}
+    image = datasets.load(args.data)
+    tf_json, normalized = _tf_json(args)
+    cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
+    m = M.fitting_model(image, tf_json, normalized, _landscape_settings(args, cache))
+    hybrid_p = M.FORMAT_P[args.hybrid_format]
+    M.fit(m, args.fit, args.landscape, fixed_s=args.s, hybrid_p=hybrid_p)
+    m.SetScenario("%s, %s TF, camera %s, %dx%d" % (args.data, args.tf, ",".join("%g" % c for c in args.camera),
+                                                  args.size[0], args.size[1]))
+    m.SetCodeVersion(R.code_version())
+    images = M.fit_images(m)
+    return m, {"images": images}
+
+
+def _model_residual(m, images, kind, fixed_s):
+    """rms of model - rendered SNR over the fit's own images (dB)."""
+    if not images:
+        return None
+    d = [(m.PredictPS(p, s) if kind == "ps" else m.PredictPQ(p, q, fixed_s)) - v for p, q, s, v in images
+         if math.isfinite(v)]
+    return math.sqrt(sum(x * x for x in d) / len(d)) if d else None
+
+
+def cmd_fit(args):
+    from . import models as M
+    if os.path.exists(args.out) and not args.overwrite:
+        raise UsageError("%s exists: pass --overwrite to replace it" % args.out)
+    if args.fit == "mean":
+        if not args.training:
+            raise UsageError("--fit mean needs --training DIR (landscapes from scripts/reproduce.sh)")
+        sets, used = [], []
+        for name in sorted(os.listdir(args.training)):
+            if not name.endswith("-ps-converged"):
+                continue
+            stem = name[: -len("-ps-converged")]
+
+            def features(n):
+                path = os.path.join(args.training, n, "features.json")
+                return json.load(open(path)) if os.path.exists(path) else None
+            params = M.parameters_from_features(features(stem + "-pq-same"), features(name))
+            if params:
+                sets.append(params)
+                used.append(stem)
+        if not sets:
+            raise UsageError("no training landscapes (NAME-ps-converged, NAME-pq-same) in %s" % args.training)
+        t3 = M.table3(sets)
+        m = M.new_model({k: v["mean"] for k, v in t3.items() if v["mean"] is not None})
+        m.SetScenario("mean over %d training scenarios: %s" % (len(used), ", ".join(used)))
+        m.SetCodeVersion(R.code_version())
+        print("| parameter | ours: mean | std | max | min | scenarios | paper: mean | std | max | min |")
+        print("|---|---|---|---|---|---|---|---|---|---|")
+        for k in M.PARAMETERS:
+            r, pp = t3[k], M.PAPER_TABLE3[k]
+
+            def g(v):
+                return "-" if v is None else "%.3g" % v
+            print("| %s | %s | %s | %s | %s | %d | %s | %s | %s | %s |" % (k, g(r["mean"]), g(r["std"]), g(r["max"]),
+                                                                     g(r["min"]), r["scenarios"], *map(g, pp)))
+        record = {"table3": t3, "training": used}
+    else:
+        m, record = _fitted_model(args)
+        record["residual_db"] = _model_residual(m, record.get("images"), args.landscape, args.s)
+        print("%s model of %s (%s landscape): %d images; rms at its images %.2f dB" % (
+            args.fit, m.GetScenario(), args.landscape, m.GetImagesUsed(), record["residual_db"] or 0.0))
+        print("  " + ", ".join("%s = %.4g" % (k, m.GetParameter(k)) for k in M.PARAMETERS))
+    if not m.Save(args.out):
+        raise UsageError(m.GetLastError())
+    side = os.path.splitext(args.out)[0] + ".fit.json"
+    R.write_json(R.json_safe(record), side)
+    print("wrote %s and %s" % (args.out, side))
+    return 0
+
+
+def cmd_advise(args):
+    from . import models as M
+    os.makedirs(args.out, exist_ok=True)
+    m, record = _fitted_model(args)
+    residual = _model_residual(m, record.get("images"), "ps", args.s)
+    uncertainty = args.uncertainty if args.uncertainty is not None else max(1.0, residual or 0.0)
+    image = datasets.load(args.data)
+    opacity, colour = TF.build(TF.load(args.tf), image.GetPointData().GetScalars().GetRange(0), grey=not args.rgb,
+                               source=args.tf)
+    camera = R.default_camera(image, args.camera)
+    costs = M.measure_costs(image, opacity, colour, camera, args.size, args.formats, args.threads)
+    rows, best, smallest = M.advise(m, costs, args.target_snr, args.rates, uncertainty)
+    print("advice for %s, %s TF, %dx%d, target %.0f dB (model: %s, uncertainty +-%.1f dB)" % (
+        args.data, args.tf, args.size[0], args.size[1], args.target_snr, m.GetKind(), uncertainty))
+    print("| format | p | s | predicted SNR (dB) | predicted time (s) | meets target | Pareto |")
+    print("|---|---|---|---|---|---|---|")
+    for r in sorted(rows, key=lambda r: (r["s"], r["p"])):
+        print("| %s%s | %d | %g | %.1f | %.3f | %s | %s |" % (
+            r["format"], " (cheapest)" if r["cheapest"] else "", r["p"], r["s"], r["predicted_snr_db"],
+            r["predicted_seconds"], "yes" if r["meets_target"] else "no", "yes" if r["pareto"] else ""))
+    for s in args.rates:
+        print("  s = %g: smallest p for %.0f dB: %s; ridge IV (more precision buys nothing) at p = %.1f" % (
+            s, args.target_snr, smallest[s], m.RidgeIV(s)))
+    if best:
+        print("cheapest meeting the target: %s at s = %g, %.1f dB predicted, %.3f s per frame" % (
+            best["format"], best["s"], best["predicted_snr_db"], best["predicted_seconds"]))
+    else:
+        print("no candidate meets %.0f dB (with the uncertainty margin)" % args.target_snr)
+    advice = {"command": "advise", "scene": scene_record(args), "target_snr_db": args.target_snr,
+              "uncertainty_db": uncertainty, "model": json.loads(m.ToJSON()), "costs": costs, "candidates": rows,
+              "cheapest": best, "smallest_p": {str(k): v for k, v in smallest.items()},
+              "code_version": R.code_version(), "created": R.now(), **record}
+    R.write_json(R.json_safe(advice), os.path.join(args.out, "advice.json"))
+    _pareto_plot(rows, args, os.path.join(args.out, "advice.png"))
+    print("wrote %s and %s" % (os.path.join(args.out, "advice.json"), os.path.join(args.out, "advice.png")))
+    return 0
+
+
+def _pareto_plot(rows, args, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for name in args.formats:
+        rs = [r for r in rows if r["format"] == name]
+        ax.plot([r["predicted_seconds"] for r in rs], [r["predicted_snr_db"] for r in rs], "o-", markersize=3,
+                linewidth=0.8, label=name)
+    front = sorted([r for r in rows if r["pareto"]], key=lambda r: r["predicted_seconds"])
+    ax.step([r["predicted_seconds"] for r in front], [r["predicted_snr_db"] for r in front], "k--", where="post",
+            linewidth=0.8, label="Pareto front")
+    best = [r for r in rows if r["cheapest"]]
+    if best:
+        ax.plot([best[0]["predicted_seconds"]], [best[0]["predicted_snr_db"]], "r*", markersize=12,
+                label="cheapest >= %.0f dB" % args.target_snr)
+    ax.axhline(args.target_snr, color="red", linewidth=0.6)
+    ax.set_xlabel("predicted time per frame (s, this machine)")
+    ax.set_ylabel("predicted SNR (dB)")
+    ax.set_title("%s, %s TF: SNR against time (s = %s)" % (args.data, args.tf, ", ".join("%g" % s for s in args.rates)),
+                 fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+
+    def write(tmp):
+        fig.savefig(tmp, dpi=110, format="png")
+    R._atomic(path, write)
+    plt.close(fig)
+
+
 def cmd_formats(args):
     configs = []
     for name in args.names:
@@ -460,6 +619,35 @@ def parser():
     b.add_argument("--reference-p", type=_precision, default=100)
     b.add_argument("--out", default="precision-dvr-banding", help="output folder")
     b.set_defaults(func=cmd_banding)
+
+    def model_options(q, default_fit):
+        add_render_options(q)
+        q.add_argument("--fit", choices=("instance", "hybrid") if default_fit != "mean" else ("instance", "hybrid", "mean"),
+                       default=default_fit, help="instance: a few arbitrary-precision images of this scene; hybrid: "
+                       "images at one standard format only (VI), V from the mean model")
+        q.add_argument("--landscape", choices=("ps", "pq"), default="ps", help="the landscape the model predicts")
+        q.add_argument("--hybrid-format", type=_format, default="fp32", help="the standard format of a hybrid fit")
+        q.add_argument("--reference-p", type=_precision, default=100)
+        q.add_argument("--reference-s", type=_rate, default=100.0)
+        q.add_argument("--cache", default=None, help="render cache folder (default ~/.cache/precisiondvr/renders)")
+        q.add_argument("--no-cache", action="store_true")
+    fi = sub.add_parser("fit", help="fit an error model and save it as JSON")
+    model_options(fi, "instance")
+    fi.add_argument("--training", help="with --fit mean: a folder of training landscapes (scripts/reproduce.sh)")
+    fi.add_argument("--out", default="model.json", help="the model file (default model.json)")
+    fi.add_argument("--overwrite", action="store_true")
+    fi.set_defaults(func=cmd_fit)
+    ad = sub.add_parser("advise", help="the cheapest format and s that reach a target SNR")
+    model_options(ad, "instance")
+    ad.add_argument("--model", help="a model file from 'precision-dvr fit' (default: fit one on this scene now)")
+    ad.add_argument("--target-snr", type=float, default=40.0)
+    ad.add_argument("--uncertainty", type=float, default=None,
+                    help="dB subtracted from predictions before comparing with the target (default: the fit's rms, "
+                         "at least 1 dB)")
+    ad.add_argument("--rates", type=_rate, nargs="+", default=[1.0, 2.0, 4.0, 8.0, 16.0])
+    ad.add_argument("--formats", type=_format, nargs="+", default=["bf16", "fp16", "fp32", "fp64"])
+    ad.add_argument("--out", default="precision-dvr-advice", help="output folder")
+    ad.set_defaults(func=cmd_advise)
     return top
 
 

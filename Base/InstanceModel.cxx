@@ -1,0 +1,238 @@
+#include "InstanceModel.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <tuple>
+
+namespace pdvr
+{
+
+namespace
+{
+// Memoized SNR lookups: every distinct image is rendered (and counted) once.
+class Images
+{
+public:
+  Images(const SnrFunction& f, InstanceResult& r) : F(f), R(r) {}
+
+  double At(int p, int q, double s)
+  {
+    const auto key = std::make_tuple(p, q, s);
+    auto it = this->Memo.find(key);
+    if (it != this->Memo.end())
+    {
+      return it->second;
+    }
+    const double v = this->F(p, q, s);
+    this->Memo[key] = v;
+    this->R.Images.push_back({ static_cast<double>(p), static_cast<double>(q), s, v });
+    if (!std::isfinite(v) && this->R.Error.empty())
+    {
+      std::ostringstream msg;
+      msg << "the image at p=" << p << " q=" << q << " s=" << s << " has no finite SNR";
+      this->R.Error = msg.str();
+    }
+    return v;
+  }
+
+private:
+  const SnrFunction& F;
+  InstanceResult& R;
+  std::map<std::tuple<int, int, double>, double> Memo;
+};
+
+// Traces one rise (feature II or V) at a fixed q, s. The start (the first
+// p whose SNR leaves 0 dB) is searched from a guess (the base model's),
+// stepping down while the SNR is still above the threshold or up while it
+// is not; the paper: "render images with increasing p until a change is
+// detected". Then RisePoints images spread from the start to just below
+// the ridge, which the plateau (the converged level) and the ideal 6 dB/bit
+// locate; SNR = k p + m fitted through them. Returns {k, m}, or empty when
+// the SNR never leaves 0 dB.
+std::vector<double> TraceRise(Images& img, int q, double s, const InstanceSettings& st, double plateau, double guess)
+{
+  int p = static_cast<int>(std::lround(std::isfinite(guess) ? guess : 8.0));
+  p = std::max(st.MinP, std::min(st.MaxP, p));
+  if (img.At(p, q, s) > st.StartThreshold)
+  {
+    while (p > st.MinP && img.At(p - 1, q, s) > st.StartThreshold)
+    {
+      --p;
+    }
+  }
+  else
+  {
+    while (p + 2 <= st.MaxP && img.At(p + 2, q, s) <= st.StartThreshold)
+    {
+      p += 2;
+    }
+    if (p + 2 > st.MaxP)
+    {
+      return {};
+    }
+    p = img.At(p + 1, q, s) > st.StartThreshold ? p + 1 : p + 2;
+  }
+  const int start = p;
+  // The rise ends about (plateau - 3 dB) / 6 dB/bit after the start.
+  const double level = std::isfinite(plateau) ? plateau : 120.0;
+  const int span = std::max(2, std::min(st.MaxP - start, static_cast<int>((level - 3.0) / 6.0)));
+  std::vector<double> px, py;
+  const int n = std::max(2, st.RisePoints);
+  for (int i = 0; i < n; ++i)
+  {
+    const int pi = start + static_cast<int>(std::lround(static_cast<double>(span) * i / (n - 1)));
+    if (!px.empty() && pi <= px.back())
+    {
+      continue;
+    }
+    px.push_back(pi);
+    py.push_back(img.At(pi, q, s));
+  }
+  const LineFit f = FitPolynomial(px, py, 1);
+  if (!f.Valid || !(f.Coefficients[0] > 0))
+  {
+    return {};
+  }
+  return { f.Coefficients[0], f.Coefficients[1] };
+}
+
+double GuessStart(const ModelParameters& m, double s, double l)
+{
+  const double k = SlopeK2(m, s, l);
+  return k > 0 ? -InterceptM2(m, s, l) / k : 8.0;
+}
+
+void Finish(InstanceResult& r, const char* kind, const ModelParameters& m, const InstanceSettings& st)
+{
+  r.Model.Kind = kind;
+  r.Model.Parameters = m;
+  r.Model.RayLength = st.RayLength;
+  r.Model.ImagesUsed = static_cast<int>(r.Images.size());
+}
+}
+
+InstanceResult FitInstancePS(const SnrFunction& snr, const InstanceSettings& st, const ModelParameters& base)
+{
+  InstanceResult r;
+  Images img(snr, r);
+  ModelParameters m = base;
+  // VI at high p.
+  std::vector<double> vs, vy;
+  for (double s : st.S)
+  {
+    vs.push_back(s);
+    vy.push_back(img.At(st.HighP, 0, s));
+  }
+  const LineFit vi = FitPolynomial(vs, vy, vs.size() >= 3 ? 2 : 1);
+  if (vi.Valid)
+  {
+    m.K3 = vs.size() >= 3 ? vi.Coefficients[0] : 0.0;
+    m.K4 = vi.Coefficients[vs.size() >= 3 ? 1 : 0];
+    m.M3 = vi.Coefficients.back();
+  }
+  else
+  {
+    r.Error = "feature VI needs images at three s";
+  }
+  // V for each traced s, then its co-dependency on s*l.
+  std::vector<double> sl, k2, m2;
+  for (double s : st.RiseS)
+  {
+    const std::vector<double> km = TraceRise(img, 0, s, st, SnrVI(m, s), GuessStart(base, s, st.RayLength));
+    if (km.size() == 2)
+    {
+      sl.push_back(s * st.RayLength);
+      k2.push_back(km[0]);
+      m2.push_back(km[1]);
+    }
+  }
+  if (sl.size() >= 2)
+  {
+    const LineFit fk = FitPolynomial(sl, k2, 1), fm = FitPolynomial(sl, m2, 1);
+    m.KK2 = fk.Coefficients[0];
+    m.KM2 = fk.Coefficients[1];
+    m.MK2 = fm.Coefficients[0];
+    m.MM2 = fm.Coefficients[1];
+  }
+  else if (sl.size() == 1)
+  {
+    // One rise: keep the base co-dependency, shift it through this point.
+    m.KM2 = k2[0] - m.KK2 * sl[0];
+    m.MM2 = m2[0] - m.MK2 * sl[0];
+    r.Model.Notes.push_back("feature V traced at one s only: its co-dependency on s*l is the base model's");
+  }
+  else if (r.Error.empty())
+  {
+    r.Error = "feature V: the SNR never left 0 dB up to p = " + std::to_string(st.MaxP);
+  }
+  Finish(r, "instance", m, st);
+  return r;
+}
+
+InstanceResult FitInstancePQ(const SnrFunction& snr, const InstanceSettings& st, const ModelParameters& base)
+{
+  InstanceResult r;
+  Images img(snr, r);
+  ModelParameters m = base;
+  std::vector<double> qx, qy;
+  for (int q : st.Q)
+  {
+    qx.push_back(q);
+    qy.push_back(img.At(st.HighP, q, st.FixedS));
+  }
+  const LineFit iii = FitPolynomial(qx, qy, 1);
+  if (iii.Valid)
+  {
+    m.K1 = iii.Coefficients[0];
+    m.M1 = iii.Coefficients[1];
+  }
+  else
+  {
+    r.Error = "feature III needs images at two q";
+  }
+  const std::vector<double> km =
+    TraceRise(img, st.RiseQ, st.FixedS, st, SnrIII(m, st.RiseQ), GuessStart(base, st.FixedS, st.RayLength));
+  if (km.size() == 2)
+  {
+    const double sl = st.FixedS * st.RayLength;
+    m.KM2 = km[0] - m.KK2 * sl;
+    m.MM2 = km[1] - m.MK2 * sl;
+  }
+  else if (r.Error.empty())
+  {
+    r.Error = "feature II: the SNR never left 0 dB up to p = " + std::to_string(st.MaxP);
+  }
+  Finish(r, "instance", m, st);
+  return r;
+}
+
+InstanceResult FitHybridPS(const SnrFunction& snr, int p, const InstanceSettings& st, const ModelParameters& base)
+{
+  InstanceResult r;
+  Images img(snr, r);
+  ModelParameters m = base;
+  std::vector<double> vs, vy;
+  for (double s : st.S)
+  {
+    vs.push_back(s);
+    vy.push_back(img.At(p, 0, s));
+  }
+  const LineFit vi = FitPolynomial(vs, vy, vs.size() >= 3 ? 2 : 1);
+  if (vi.Valid && vs.size() >= 3)
+  {
+    m.K3 = vi.Coefficients[0];
+    m.K4 = vi.Coefficients[1];
+    m.M3 = vi.Coefficients[2];
+  }
+  else
+  {
+    r.Error = "the hybrid model needs images at three s";
+  }
+  Finish(r, "hybrid", m, st);
+  return r;
+}
+
+} // namespace pdvr

@@ -1,0 +1,65 @@
+// Fitting the error model to one scenario from a few rendered images
+// (Sec. 5): the instance model and the hybrid model. Images are requested
+// through a callback, so the same procedure runs on real renders (the VTK
+// layer, with the render cache) and on synthetic landscapes (the tests).
+//
+// Instance model, p-s (against a converged reference):
+//   VI   at a high p, for at least three s: a quadratic in s;
+//   V    for at least two s: trace the start of V by raising p until the
+//        SNR leaves 0 dB, then render the rise until it flattens: a line per
+//        s, whose slope and intercept are then fitted linearly in s*l.
+// Instance model, p-q (against the data's own q at the same s):
+//   III  at a high p, for at least two q >= 8: a line in q;
+//   II   for one q >= 8: trace the start and the rise as for V; the slope
+//        and intercept at s_f give k_m2 and m_m2 with the base model's
+//        co-dependency on s*l.
+// Hybrid model, p-s: VI from images at one standard precision (p = 24, or
+// a named format) against a reference at high s and the same precision; V
+// from the base (mean) model. No arbitrary-precision pipeline is needed.
+#pragma once
+
+#include "ErrorModel.h"
+
+#include <array>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace pdvr
+{
+
+// The SNR (dB, clamped at 0) of one image at (p, q, s) against the
+// procedure's reference; q = 0 is the data as is. Returns NaN on failure.
+using SnrFunction = std::function<double(int p, int q, double s)>;
+
+struct InstanceSettings
+{
+  int HighP = 40;             // "large enough to be unaffected by masking"
+  int MinP = 2;
+  int MaxP = 40;
+  std::vector<double> S = { 1, 10, 20 };   // s for VI (p-s)
+  std::vector<double> RiseS = { 1, 20 };   // s whose V is traced (p-s)
+  std::vector<int> Q = { 8, 16 };          // q for III (p-q)
+  int RiseQ = 16;                          // q whose II is traced (p-q)
+  double FixedS = 2.0;                     // s of a p-q model
+  double RayLength = 40.0;                 // l of the scenario
+  double StartThreshold = 0.5;             // dB: "a change is detected"
+  int RisePoints = 3;                      // images on each rise (the start included)
+};
+
+struct InstanceResult
+{
+  ErrorModel Model;
+  std::vector<std::array<double, 4>> Images; // p, q, s, SNR of every image used
+  std::string Error;
+};
+
+// p-s instance model (V and VI fitted; III kept from base).
+InstanceResult FitInstancePS(const SnrFunction& snr, const InstanceSettings& settings, const ModelParameters& base);
+// p-q instance model (III and II fitted).
+InstanceResult FitInstancePQ(const SnrFunction& snr, const InstanceSettings& settings, const ModelParameters& base);
+// Hybrid p-s model: VI from images at precision p (snr must use references
+// at that precision and high s); V from base.
+InstanceResult FitHybridPS(const SnrFunction& snr, int p, const InstanceSettings& settings, const ModelParameters& base);
+
+} // namespace pdvr

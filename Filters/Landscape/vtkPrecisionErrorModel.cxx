@@ -1,0 +1,355 @@
+#include "vtkPrecisionErrorModel.h"
+
+#include "ErrorModel.h"
+#include "InstanceModel.h"
+#include "vtkSNRLandscape.h"
+
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+vtkStandardNewMacro(vtkPrecisionErrorModel);
+
+struct vtkPrecisionErrorModel::Internals
+{
+  pdvr::ErrorModel Model;
+  vtkNew<vtkSNRLandscape> Landscape;
+  std::vector<std::array<double, 4>> Images;
+};
+
+namespace
+{
+double* Field(pdvr::ModelParameters& m, const std::string& name)
+{
+  if (name == "k1") return &m.K1;
+  if (name == "m1") return &m.M1;
+  if (name == "k_k2") return &m.KK2;
+  if (name == "k_m2") return &m.KM2;
+  if (name == "m_k2") return &m.MK2;
+  if (name == "m_m2") return &m.MM2;
+  if (name == "k3") return &m.K3;
+  if (name == "k4") return &m.K4;
+  if (name == "m3") return &m.M3;
+  return nullptr;
+}
+}
+
+vtkPrecisionErrorModel::vtkPrecisionErrorModel()
+  : Internal(new Internals)
+{
+}
+
+vtkPrecisionErrorModel::~vtkPrecisionErrorModel() = default;
+
+void vtkPrecisionErrorModel::SetParameter(const char* name, double value)
+{
+  double* f = Field(this->Internal->Model.Parameters, name ? name : "");
+  if (!f)
+  {
+    vtkErrorMacro(<< "unknown model parameter '" << (name ? name : "") << "' (k1 m1 k_k2 k_m2 m_k2 m_m2 k3 k4 m3)");
+    return;
+  }
+  *f = value;
+  this->Modified();
+}
+
+double vtkPrecisionErrorModel::GetParameter(const char* name)
+{
+  double* f = Field(this->Internal->Model.Parameters, name ? name : "");
+  return f ? *f : std::numeric_limits<double>::quiet_NaN();
+}
+
+void vtkPrecisionErrorModel::ResetToPaperMean()
+{
+  this->Internal->Model = pdvr::ErrorModel();
+  this->Modified();
+}
+
+double vtkPrecisionErrorModel::PredictPQ(double p, double q, double s)
+{
+  return pdvr::PredictPQ(this->Internal->Model.Parameters, p, q, s, this->RayLength);
+}
+
+double vtkPrecisionErrorModel::PredictPS(double p, double s)
+{
+  return pdvr::PredictPS(this->Internal->Model.Parameters, p, s, this->RayLength);
+}
+
+double vtkPrecisionErrorModel::PredictPQS(double p, double q, double s)
+{
+  return pdvr::PredictPQS(this->Internal->Model.Parameters, p, q, s, this->RayLength);
+}
+
+double vtkPrecisionErrorModel::RidgeI(double q, double s)
+{
+  return pdvr::RidgeI(this->Internal->Model.Parameters, q, s, this->RayLength);
+}
+
+double vtkPrecisionErrorModel::RidgeIV(double s)
+{
+  return pdvr::RidgeIV(this->Internal->Model.Parameters, s, this->RayLength);
+}
+
+void vtkPrecisionErrorModel::SetInputData(vtkImageData* volume)
+{
+  this->Internal->Landscape->SetInputDataObject(0, volume);
+  if (volume)
+  {
+    int d[3];
+    volume->GetDimensions(d);
+    this->RayLength = std::max(d[0], std::max(d[1], d[2]));
+  }
+  this->Modified();
+}
+
+vtkSNRLandscape* vtkPrecisionErrorModel::GetLandscapeFilter()
+{
+  return this->Internal->Landscape;
+}
+
+namespace
+{
+// One landscape point through the filter (and its render cache).
+struct PointRenderer
+{
+  vtkSNRLandscape* L;
+  std::string* Error;
+  double operator()(int p, int q, double s, int kind) const
+  {
+    L->SetSweepKind(kind);
+    L->SetPrecisionRange(p, p);
+    L->SetPrecisionStep(1);
+    if (kind == vtkSNRLandscape::SWEEP_PS)
+    {
+      L->SetSamplesPerVoxelRange(s, s);
+      L->SetFixedQuantization(q);
+    }
+    else
+    {
+      L->SetQuantizationRange(q, q);
+      L->SetFixedSamplesPerVoxel(s);
+    }
+    L->Update();
+    if (*L->GetLastError())
+    {
+      if (Error->empty())
+      {
+        *Error = L->GetLastError();
+      }
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    vtkDataArray* a = L->GetLandscape()->GetPointData()->GetArray("SNR_dB");
+    return a && a->GetNumberOfTuples() == 1 ? a->GetTuple1(0) : std::numeric_limits<double>::quiet_NaN();
+  }
+};
+}
+
+bool vtkPrecisionErrorModel::FitInstancePS()
+{
+  this->LastError.clear();
+  vtkSNRLandscape* L = this->Internal->Landscape;
+  if (!L->GetInputDataObject(0, 0))
+  {
+    this->LastError = "no input volume to fit to";
+    return false;
+  }
+  L->SetReferenceKind(vtkSNRLandscape::REFERENCE_CONVERGED);
+  PointRenderer r{ L, &this->LastError };
+  pdvr::InstanceSettings st;
+  st.RayLength = this->RayLength;
+  const pdvr::InstanceResult res = pdvr::FitInstancePS(
+    [&](int p, int q, double s) { return r(p, q, s, vtkSNRLandscape::SWEEP_PS); }, st,
+    this->Internal->Model.Parameters);
+  if (!this->LastError.empty() || !res.Error.empty())
+  {
+    this->LastError = this->LastError.empty() ? res.Error : this->LastError;
+    return false;
+  }
+  const std::string scenario = this->Internal->Model.Scenario, version = this->Internal->Model.CodeVersion;
+  this->Internal->Model = res.Model;
+  this->Internal->Model.Scenario = scenario;
+  this->Internal->Model.CodeVersion = version;
+  this->Internal->Images = res.Images;
+  this->Modified();
+  return true;
+}
+
+bool vtkPrecisionErrorModel::FitInstancePQ(double fixedS)
+{
+  this->LastError.clear();
+  vtkSNRLandscape* L = this->Internal->Landscape;
+  if (!L->GetInputDataObject(0, 0))
+  {
+    this->LastError = "no input volume to fit to";
+    return false;
+  }
+  L->SetReferenceKind(vtkSNRLandscape::REFERENCE_SAME);
+  PointRenderer r{ L, &this->LastError };
+  pdvr::InstanceSettings st;
+  st.RayLength = this->RayLength;
+  st.FixedS = fixedS;
+  const pdvr::InstanceResult res = pdvr::FitInstancePQ(
+    [&](int p, int q, double s) { return r(p, q, s, vtkSNRLandscape::SWEEP_PQ); }, st,
+    this->Internal->Model.Parameters);
+  if (!this->LastError.empty() || !res.Error.empty())
+  {
+    this->LastError = this->LastError.empty() ? res.Error : this->LastError;
+    return false;
+  }
+  const std::string scenario = this->Internal->Model.Scenario, version = this->Internal->Model.CodeVersion;
+  this->Internal->Model = res.Model;
+  this->Internal->Model.Scenario = scenario;
+  this->Internal->Model.CodeVersion = version;
+  this->Internal->Images = res.Images;
+  this->Modified();
+  return true;
+}
+
+bool vtkPrecisionErrorModel::FitHybridPS(int precision)
+{
+  this->LastError.clear();
+  vtkSNRLandscape* L = this->Internal->Landscape;
+  if (!L->GetInputDataObject(0, 0))
+  {
+    this->LastError = "no input volume to fit to";
+    return false;
+  }
+  // The reference: high s at the same (standard) precision; no MPFR.
+  L->SetReferenceKind(vtkSNRLandscape::REFERENCE_CONVERGED);
+  const int savedP = L->GetReferencePrecision();
+  L->SetReferencePrecision(precision);
+  PointRenderer r{ L, &this->LastError };
+  pdvr::InstanceSettings st;
+  st.RayLength = this->RayLength;
+  const pdvr::InstanceResult res = pdvr::FitHybridPS(
+    [&](int p, int q, double s) { return r(p, q, s, vtkSNRLandscape::SWEEP_PS); }, precision, st,
+    this->Internal->Model.Parameters);
+  L->SetReferencePrecision(savedP);
+  if (!this->LastError.empty() || !res.Error.empty())
+  {
+    this->LastError = this->LastError.empty() ? res.Error : this->LastError;
+    return false;
+  }
+  const std::string scenario = this->Internal->Model.Scenario, version = this->Internal->Model.CodeVersion;
+  this->Internal->Model = res.Model;
+  this->Internal->Model.Scenario = scenario;
+  this->Internal->Model.CodeVersion = version;
+  this->Internal->Images = res.Images;
+  this->Modified();
+  return true;
+}
+
+int vtkPrecisionErrorModel::GetImagesUsed()
+{
+  return this->Internal->Model.ImagesUsed;
+}
+
+int vtkPrecisionErrorModel::GetNumberOfFitImages()
+{
+  return static_cast<int>(this->Internal->Images.size());
+}
+
+double vtkPrecisionErrorModel::GetFitImage(int i, int component)
+{
+  if (i < 0 || i >= this->GetNumberOfFitImages() || component < 0 || component > 3)
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return this->Internal->Images[static_cast<size_t>(i)][static_cast<size_t>(component)];
+}
+
+const char* vtkPrecisionErrorModel::GetKind()
+{
+  return this->Internal->Model.Kind.c_str();
+}
+
+std::string vtkPrecisionErrorModel::ToJSON()
+{
+  this->Internal->Model.RayLength = this->RayLength;
+  return pdvr::ModelToJson(this->Internal->Model);
+}
+
+bool vtkPrecisionErrorModel::FromJSON(const char* text)
+{
+  pdvr::ErrorModel m;
+  const std::string err = pdvr::ModelFromJson(text ? text : "", &m);
+  if (!err.empty())
+  {
+    this->LastError = "error model JSON: " + err;
+    return false;
+  }
+  this->Internal->Model = m;
+  if (m.RayLength > 0)
+  {
+    this->RayLength = m.RayLength;
+  }
+  this->LastError.clear();
+  this->Modified();
+  return true;
+}
+
+bool vtkPrecisionErrorModel::Save(const char* path)
+{
+  const std::string target = path ? path : "";
+  const std::string tmp = target + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << this->ToJSON();
+    if (!out.good())
+    {
+      std::remove(tmp.c_str());
+      this->LastError = "cannot write " + target;
+      return false;
+    }
+  }
+  if (std::rename(tmp.c_str(), target.c_str()) != 0)
+  {
+    std::remove(tmp.c_str());
+    this->LastError = "cannot write " + target;
+    return false;
+  }
+  return true;
+}
+
+bool vtkPrecisionErrorModel::Load(const char* path)
+{
+  std::ifstream in(path ? path : "");
+  if (!in)
+  {
+    this->LastError = std::string("cannot read error model ") + (path ? path : "");
+    return false;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  return this->FromJSON(text.str().c_str());
+}
+
+void vtkPrecisionErrorModel::SetScenario(const char* text)
+{
+  this->Internal->Model.Scenario = text ? text : "";
+}
+
+const char* vtkPrecisionErrorModel::GetScenario()
+{
+  return this->Internal->Model.Scenario.c_str();
+}
+
+void vtkPrecisionErrorModel::SetCodeVersion(const char* text)
+{
+  this->Internal->Model.CodeVersion = text ? text : "";
+}
+
+void vtkPrecisionErrorModel::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Kind: " << this->Internal->Model.Kind << "\n";
+  os << indent << "RayLength: " << this->RayLength << "\n";
+}

@@ -1,0 +1,111 @@
+/**
+ * @class vtkPrecisionErrorModel
+ * @brief The error model of Kronander et al. 2010, Sec. 5: predicts an SNR
+ * landscape from nine parameters, and fits them to a scenario.
+ *
+ * Kinds: "mean" (Table 3's parameters, or any loaded set; no images),
+ * "instance" (fitted to a few images of the input volume and transfer
+ * function, FitInstancePS / FitInstancePQ) and "hybrid" (VI from images at
+ * one standard precision, V from the mean model; FitHybridPS).
+ *
+ * Fitting renders through vtkSNRLandscape (so through the render cache):
+ * set the input, the transfer function, camera and image size as on the
+ * landscape filter (GetLandscapeFilter() gives it). Models save to and load
+ * from JSON (parameters, scenario, images used, code version).
+ */
+#ifndef vtkPrecisionErrorModel_h
+#define vtkPrecisionErrorModel_h
+
+#include "PrecisionDVRLandscapeModule.h"
+#include "vtkObject.h"
+
+#include <memory>
+#include <string>
+
+class vtkImageData;
+class vtkSNRLandscape;
+
+class PRECISIONDVRLANDSCAPE_EXPORT vtkPrecisionErrorModel : public vtkObject
+{
+public:
+  static vtkPrecisionErrorModel* New();
+  vtkTypeMacro(vtkPrecisionErrorModel, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /** The nine parameters (Table 3's names: k1 m1 k_k2 k_m2 m_k2 m_m2 k3 k4 m3). */
+  void SetParameter(const char* name, double value);
+  double GetParameter(const char* name);
+  /** Back to Table 3's means (the paper's mean model). */
+  void ResetToPaperMean();
+  ///@}
+
+  ///@{
+  /** l: the lattice resolution along the rays (largest dimension) of the scenario. */
+  vtkSetMacro(RayLength, double);
+  vtkGetMacro(RayLength, double);
+  ///@}
+
+  ///@{
+  /** Predictions (dB, clamped at 0) and ridges (p). */
+  double PredictPQ(double p, double q, double s);
+  double PredictPS(double p, double s);
+  double PredictPQS(double p, double q, double s);
+  double RidgeI(double q, double s);
+  double RidgeIV(double s);
+  ///@}
+
+  ///@{
+  /** The scenario to fit: a volume; the rest is set on GetLandscapeFilter(). */
+  void SetInputData(vtkImageData* volume);
+  vtkSNRLandscape* GetLandscapeFilter();
+  ///@}
+
+  ///@{
+  /**
+   * Fit to the input by rendering a few images; false on error (see
+   * GetLastError). The model's other parameters start from the current
+   * ones (by default the paper's mean model).
+   */
+  bool FitInstancePS();
+  bool FitInstancePQ(double fixedS);
+  bool FitHybridPS(int precision);
+  ///@}
+
+  /** Images rendered (or found in the cache) by the last fit. */
+  int GetImagesUsed();
+  /** p, q, s, SNR of each image of the last fit, as a flat list. */
+  int GetNumberOfFitImages();
+  double GetFitImage(int i, int component);
+
+  const char* GetKind();
+  const char* GetLastError() const { return this->LastError.c_str(); }
+
+  ///@{
+  /** JSON save/load; false with GetLastError on a bad file. */
+  std::string ToJSON();
+  bool FromJSON(const char* text);
+  bool Save(const char* path);
+  bool Load(const char* path);
+  ///@}
+
+  /** Free text kept in the JSON: what the model was fitted to. */
+  void SetScenario(const char* text);
+  const char* GetScenario();
+  void SetCodeVersion(const char* text);
+
+protected:
+  vtkPrecisionErrorModel();
+  ~vtkPrecisionErrorModel() override;
+
+  double RayLength = 40.0;
+  std::string LastError;
+
+private:
+  vtkPrecisionErrorModel(const vtkPrecisionErrorModel&) = delete;
+  void operator=(const vtkPrecisionErrorModel&) = delete;
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

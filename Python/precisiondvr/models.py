@@ -1,0 +1,173 @@
+"""Error models from Python (issue 5): fitting (instance, hybrid), the mean
+model over training landscapes (our Table 3), validation against rendered
+landscapes (our Table 4), a measured cost model of rendering time, and the
+precision advisor that puts the two together.
+"""
+import json
+import math
+import os
+import statistics
+
+from . import landscape as L
+from . import render as R
+
+PARAMETERS = ("k1", "m1", "k_k2", "k_m2", "m_k2", "m_m2", "k3", "k4", "m3")
+PAPER_TABLE3 = {  # mean, std, max, min (Table 3; READING-NOTES pairing)
+    "k1": (6.34, 0.59, None, None), "m1": (-1.53, None, None, None), "k_k2": (6.96e-4, None, None, None),
+    "k_m2": (4.92, None, None, None), "m_k2": (-1.13e-2, None, None, None), "m_m2": (-19.8, None, None, None),
+    "k3": (-0.106, None, None, None), "k4": (3.50, 1.64, 5.86, 0.666), "m3": (34.0, 16.6, 64.5, 3.13)}
+# The pipeline precision p of each named format (significand bits, the
+# leading one included), as the model sees it.
+FORMAT_P = {"fp8-e5m2": 3, "fp8-e4m3": 4, "bf16": 8, "fp16": 11, "tf32": 11, "fp32": 24, "fp64": 53}
+
+
+def new_model(parameters=None):
+    from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionErrorModel
+    m = vtkPrecisionErrorModel()
+    for k, v in (parameters or {}).items():
+        m.SetParameter(k, float(v))
+    return m
+
+
+def parameters_of(model):
+    return {k: model.GetParameter(k) for k in PARAMETERS}
+
+
+def fitting_model(image, tf_json, normalized, settings):
+    """A model whose landscape filter renders the scenario (settings:
+    Set<Name> values of vtkSNRLandscape: ImageSize, CameraDirection,
+    CacheDirectory, Greyscale, NumberOfThreads...)."""
+    m = new_model()
+    m.SetInputData(image)
+    f = m.GetLandscapeFilter()
+    f.SetTransferFunctionJSON(tf_json)
+    f.SetNormalizedTransferFunction(bool(normalized))
+    for name, value in settings.items():
+        v = value if isinstance(value, (list, tuple)) else [value]
+        getattr(f, "Set" + name)(*v)
+    return m
+
+
+def fit(model, kind, landscape_kind="ps", fixed_s=2.0, hybrid_p=24):
+    ok = {"instance": lambda: model.FitInstancePS() if landscape_kind == "ps" else model.FitInstancePQ(fixed_s),
+          "hybrid": lambda: model.FitHybridPS(hybrid_p)}[kind]()
+    if not ok:
+        raise R.RenderError("model fit failed: %s" % model.GetLastError())
+    return model
+
+
+def fit_images(model):
+    return [[model.GetFitImage(i, k) for k in range(4)] for i in range(model.GetNumberOfFitImages())]
+
+
+def predict_grid(model, kind, p_axis, x_axis, fixed_s=2.0):
+    """Model SNR on a landscape's grid: rows x (s or q), columns p."""
+    if kind == "ps":
+        return [[model.PredictPS(p, s) for p in p_axis] for s in x_axis]
+    return [[model.PredictPQ(p, q, fixed_s) for p in p_axis] for q in x_axis]
+
+
+def validate(model, landscape_vti, kind, fixed_s=2.0):
+    """mean and std of |model - rendered| over every point of a rendered
+    landscape (.vti from `precision-dvr landscape`); p-q points with q < 8
+    left out, as the paper does; identical-image (+inf) points left out."""
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    r = vtkXMLImageDataReader()
+    r.SetFileName(landscape_vti)
+    r.Update()
+    img = r.GetOutput()
+    snr = L.grid(img)
+    p_axis, x_axis, _ = L.axes(img)
+    errors = []
+    for j, x in enumerate(x_axis):
+        if kind == "pq" and x < 8:
+            continue
+        for i, p in enumerate(p_axis):
+            true = snr[j][i]
+            if not math.isfinite(true):
+                continue
+            pred = model.PredictPS(p, x) if kind == "ps" else model.PredictPQ(p, x, fixed_s)
+            errors.append(abs(pred - true))
+    if not errors:
+        raise R.RenderError("%s has no finite landscape points to validate against" % landscape_vti)
+    return {"mean_db": statistics.fmean(errors), "std_db": statistics.pstdev(errors), "points": len(errors)}
+
+
+def table3(parameter_sets):
+    """mean, std, max, min of each parameter over training scenarios."""
+    rows = {}
+    for k in PARAMETERS:
+        v = [ps[k] for ps in parameter_sets if ps.get(k) is not None and math.isfinite(ps[k])]
+        rows[k] = {"mean": statistics.fmean(v) if v else None, "std": statistics.pstdev(v) if len(v) > 1 else 0.0,
+                   "max": max(v) if v else None, "min": min(v) if v else None, "scenarios": len(v)}
+    return rows
+
+
+def parameters_from_features(pq_features, ps_features):
+    """One training scenario's parameters from its landscapes' features.json
+    (p-q against the same-s reference; p-s against the converged one)."""
+    out = {}
+    iii = (pq_features or {}).get("III") or {}
+    if iii.get("valid"):
+        out["k1"], out["m1"] = iii["coefficients"]
+    k2, m2 = (ps_features or {}).get("k2_of_sl") or {}, (ps_features or {}).get("m2_of_sl") or {}
+    if k2.get("valid") and m2.get("valid"):
+        out["k_k2"], out["k_m2"] = k2["coefficients"]
+        out["m_k2"], out["m_m2"] = m2["coefficients"]
+    vi = (ps_features or {}).get("VI") or {}
+    if vi.get("valid"):
+        out["k3"], out["k4"], out["m3"] = vi["coefficients"]
+    return out
+
+
+# --- what accuracy costs in time -------------------------------------------
+
+def measure_costs(image, opacity, colour, camera, size, formats, threads=0):
+    """Seconds per frame of our renderer for each named format at s = 1 and
+    s = 4 on this machine and this scene; the cost is modelled as linear in
+    s between them (samples grow with s; ray setup and the image do not)."""
+    costs = {}
+    for name in formats:
+        t = {}
+        for s in (1.0, 4.0):
+            best = None
+            for _ in range(2):  # the first render prepares the volume
+                _, sec, _ = R.render(image, opacity, colour, camera, size,
+                                     {"Format": name, "SamplesPerVoxel": s, "NumberOfThreads": threads})
+                best = sec if best is None else min(best, sec)
+            t[s] = best
+        slope = max(0.0, (t[4.0] - t[1.0]) / 3.0)
+        costs[name] = {"seconds_at_s1": t[1.0], "seconds_per_unit_s": slope, "intercept": t[1.0] - slope}
+    return costs
+
+
+def predicted_seconds(cost, s):
+    return cost["intercept"] + cost["seconds_per_unit_s"] * s
+
+
+def advise(model, costs, target_snr, rates, uncertainty_db):
+    """Candidates (format, s) with predicted SNR (p-s model) and time; the
+    cheapest that meets the target; the Pareto front of SNR against time."""
+    rows = []
+    for name, cost in costs.items():
+        p = FORMAT_P[name]
+        for s in rates:
+            rows.append({"format": name, "p": p, "s": s, "predicted_snr_db": model.PredictPS(p, s),
+                         "predicted_seconds": predicted_seconds(cost, s), "ridge_p": model.RidgeIV(s)})
+    meets = [r for r in rows if r["predicted_snr_db"] - uncertainty_db >= target_snr]
+    best = min(meets, key=lambda r: r["predicted_seconds"]) if meets else None
+    front, top = [], -1.0
+    for r in sorted(rows, key=lambda r: (r["predicted_seconds"], -r["predicted_snr_db"])):
+        if r["predicted_snr_db"] > top:
+            front.append(r)
+            top = r["predicted_snr_db"]
+    for r in rows:
+        r["pareto"] = r in front
+        r["meets_target"] = r in meets
+        r["cheapest"] = r is best
+    # The smallest p that meets the target at each s (and where more stops helping).
+    smallest = {}
+    for s in rates:
+        ps = [p for p in range(2, 54) if model.PredictPS(p, s) - uncertainty_db >= target_snr]
+        smallest[s] = min(ps) if ps else None
+    return rows, best, smallest

@@ -1,0 +1,106 @@
+// The instance and hybrid model procedures (issue 5) on synthetic scenarios
+// whose true landscape is the model itself plus noise: they recover the
+// parameters with few images, and predict the whole landscape to within
+// 1 dB on average (the issue's target for the instance model).
+#include "ErrorModel.h"
+#include "InstanceModel.h"
+#include "TestHarness.h"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+
+using namespace pdvr;
+
+namespace
+{
+// Deterministic noise per point, so a re-render gives the same SNR.
+double Noise(int p, int q, double s)
+{
+  uint64_t h = static_cast<uint64_t>(p) * 0x9e3779b97f4a7c15ULL ^ static_cast<uint64_t>(q + 77) * 0xc2b2ae3d27d4eb4fULL ^
+    static_cast<uint64_t>(s * 1000) * 0x165667b19e3779f9ULL;
+  h ^= h >> 29;
+  h *= 0xbf58476d1ce4e5b9ULL;
+  h ^= h >> 32;
+  return (static_cast<double>(h % 10001) / 10000.0 - 0.5) * 0.8; // +-0.4 dB
+}
+
+double MeanError(const ModelParameters& m, const ModelParameters& truth, bool ps, double l, double sf)
+{
+  double sum = 0;
+  int n = 0;
+  for (int p = 2; p <= 40; ++p)
+  {
+    if (ps)
+    {
+      for (int s = 1; s <= 20; ++s, ++n)
+      {
+        sum += std::fabs(PredictPS(m, p, s, l) - PredictPS(truth, p, s, l));
+      }
+    }
+    else
+    {
+      for (int q = 8; q <= 24; ++q, ++n) // the paper leaves q < 8 out
+      {
+        sum += std::fabs(PredictPQ(m, p, q, sf, l) - PredictPQ(truth, p, q, sf, l));
+      }
+    }
+  }
+  return sum / n;
+}
+}
+
+int main()
+{
+  const ModelParameters mean; // Table 3
+  for (int scenario = 0; scenario < 3; ++scenario)
+  {
+    ModelParameters truth = mean;
+    const double l = scenario == 0 ? 40 : scenario == 1 ? 128 : 256;
+    truth.KK2 = 2e-4 * (scenario + 1);
+    truth.KM2 = 5.2 + 0.3 * scenario;
+    truth.MK2 = -4e-3 * (scenario + 1);
+    truth.MM2 = -18.0 - 3 * scenario;
+    truth.K3 = -0.05 * (scenario + 1);
+    truth.K4 = 2.0 + scenario;
+    truth.M3 = 30.0 + 5 * scenario;
+    truth.K1 = 6.0 + 0.2 * scenario;
+    truth.M1 = -2.0 + scenario;
+    InstanceSettings st;
+    st.RayLength = l;
+    auto ps = [&](int p, int, double s) { return std::max(0.0, PredictPS(truth, p, s, l) + Noise(p, 0, s)); };
+    InstanceResult r = FitInstancePS(ps, st, mean);
+    PDVR_CHECK(r.Error.empty());
+    const double eps = MeanError(r.Model.Parameters, truth, true, l, 0);
+    std::printf("scenario %d (l = %g) p-s instance: %d images, mean |model - truth| %.2f dB "
+                "(mean model %.2f dB)\n", scenario, l, r.Model.ImagesUsed, eps, MeanError(mean, truth, true, l, 0));
+    PDVR_CHECK(r.Model.ImagesUsed <= 15);
+    PDVR_CHECK(eps <= 1.0);
+
+    const double sf = 2.0;
+    auto pq = [&](int p, int q, double s) {
+      return std::max(0.0, std::min(SnrIII(truth, q), SnrIIV(truth, p, s, l)) + Noise(p, q, s));
+    };
+    r = FitInstancePQ(pq, st, mean);
+    PDVR_CHECK(r.Error.empty());
+    const double epq = MeanError(r.Model.Parameters, truth, false, l, sf);
+    std::printf("scenario %d p-q instance: %d images, mean |model - truth| %.2f dB (mean model %.2f dB)\n", scenario,
+      r.Model.ImagesUsed, epq, MeanError(mean, truth, false, l, sf));
+    PDVR_CHECK(r.Model.ImagesUsed <= 10);
+    PDVR_CHECK(epq <= 1.0);
+
+    // Hybrid: VI from images at p = 24 (the precision does not mask VI
+    // here), V from the mean model.
+    r = FitHybridPS(ps, 24, st, mean);
+    PDVR_CHECK(r.Error.empty() && r.Model.Kind == "hybrid" && r.Model.ImagesUsed == 3);
+    PDVR_CHECK_NEAR(r.Model.Parameters.M3, truth.M3, 1.5);
+  }
+  // A scene that never leaves 0 dB is an error naming the feature.
+  auto flat = [](int, int, double) { return 0.0; };
+  InstanceResult r = FitInstancePS(flat, InstanceSettings(), mean);
+  PDVR_CHECK(r.Error.find("never left 0 dB") != std::string::npos);
+  auto broken = [](int, int, double) { return std::nan(""); };
+  r = FitInstancePQ(broken, InstanceSettings(), mean);
+  PDVR_CHECK(r.Error.find("no finite SNR") != std::string::npos);
+  return PDVR_TEST_RESULT();
+}

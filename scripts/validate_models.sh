@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Our Table 4: the error models validated on scenarios held out from
+# training (three real data sets from ../shared/data, two transfer functions
+# each). For each scenario it renders the full p-s landscape (converged
+# reference) and p-q landscape (same-s reference) as ground truth, fits the
+# instance (p-s and p-q) and hybrid (p-s, fp32 images) models with as few
+# images as they need, and compares every model with every landscape point.
+# The mean model is Table 3's over the training landscapes of
+# scripts/reproduce.sh (TRAINING, default ./reproduction).
+#
+#   scripts/validate_models.sh [OUT] [--training DIR] [--size N]
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+out="validation"
+training="reproduction"
+size=48
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --training) training="$2"; shift 2 ;;
+    --size) size="$2"; shift 2 ;;
+    -*) echo "validate_models: unknown option $1" >&2; exit 2 ;;
+    *) out="$1"; shift ;;
+  esac
+done
+mkdir -p "$out"
+cli="$here/bin/precision-dvr"
+"$cli" fit --fit mean --training "$training" --out "$out/mean-model.json" --overwrite | tee "$out/table3.md"
+for data in head-mr headsq neghip; do
+  for tf in transparent iso; do
+    name="$data-$tf"
+    echo "== $name"
+    common=(--data "$data" --tf "$tf" --size "$size")
+    "$cli" landscape "${common[@]}" --kind ps --reference converged --quiet --overwrite --out "$out/$name-ps"
+    "$cli" landscape "${common[@]}" --kind pq --s 2 --quiet --overwrite --out "$out/$name-pq"
+    "$cli" fit "${common[@]}" --fit instance --landscape ps --overwrite --out "$out/$name-instance-ps.json"
+    "$cli" fit "${common[@]}" --fit instance --landscape pq --s 2 --overwrite --out "$out/$name-instance-pq.json"
+    "$cli" fit "${common[@]}" --fit hybrid --hybrid-format fp32 --overwrite --out "$out/$name-hybrid-ps.json"
+  done
+done
+PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python${PYTHONPATH:+:$PYTHONPATH}" \
+  xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --no-mpi "$here/scripts/validation_table.py" "$out" \
+  | tee "$out/table4.md"
