@@ -76,14 +76,18 @@ std::vector<double> TraceRise(Images& img, int q, double s, const InstanceSettin
     p = img.At(p + 1, q, s) > st.StartThreshold ? p + 1 : p + 2;
   }
   const int start = p;
-  // The rise ends about (plateau - 3 dB) / 6 dB/bit after the start.
+  // The rise ends about (plateau - 3 dB) / 6 dB/bit after the start. The
+  // start itself sits on the first step of the staircase the paper
+  // describes (low), so the points run from one bit after it to 80% of the
+  // way to the ridge.
   const double level = std::isfinite(plateau) ? plateau : 120.0;
-  const int span = std::max(2, std::min(st.MaxP - start, static_cast<int>((level - 3.0) / 6.0)));
+  const int span = std::max(3, std::min(st.MaxP - start, static_cast<int>((level - 3.0) / 6.0)));
   std::vector<double> px, py;
   const int n = std::max(2, st.RisePoints);
   for (int i = 0; i < n; ++i)
   {
-    const int pi = start + static_cast<int>(std::lround(static_cast<double>(span) * i / (n - 1)));
+    const double at = 1.0 + (0.8 * span - 1.0) * i / (n - 1);
+    const int pi = std::min(st.MaxP, start + static_cast<int>(std::lround(at)));
     if (!px.empty() && pi <= px.back())
     {
       continue;

@@ -9,6 +9,7 @@
 # scripts/reproduce.sh (TRAINING, default ./reproduction).
 #
 #   scripts/validate_models.sh [OUT] [--training DIR] [--size N]
+# (about 40 minutes on 2 cores cold; seconds from the render cache)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="validation"
@@ -24,19 +25,25 @@ while [ $# -gt 0 ]; do
 done
 mkdir -p "$out"
 cli="$here/bin/precision-dvr"
-"$cli" fit --fit mean --training "$training" --out "$out/mean-model.json" --overwrite | tee "$out/table3.md"
-for data in head-mr headsq neghip; do
+# head-mr is 8-bit: p-s only (the paper leaves q < 8 out of p-q validation).
+for data in head-mr headsq walnut; do
   for tf in transparent iso; do
     name="$data-$tf"
     echo "== $name"
     common=(--data "$data" --tf "$tf" --size "$size")
     "$cli" landscape "${common[@]}" --kind ps --reference converged --quiet --overwrite --out "$out/$name-ps"
-    "$cli" landscape "${common[@]}" --kind pq --s 2 --quiet --overwrite --out "$out/$name-pq"
+    if [ "$data" != head-mr ]; then
+      "$cli" landscape "${common[@]}" --kind pq --s 2 --quiet --overwrite --out "$out/$name-pq"
+    fi
     "$cli" fit "${common[@]}" --fit instance --landscape ps --overwrite --out "$out/$name-instance-ps.json"
-    "$cli" fit "${common[@]}" --fit instance --landscape pq --s 2 --overwrite --out "$out/$name-instance-pq.json"
+    if [ "$data" != head-mr ]; then
+      "$cli" fit "${common[@]}" --fit instance --landscape pq --s 2 --overwrite --out "$out/$name-instance-pq.json"
+    fi
     "$cli" fit "${common[@]}" --fit hybrid --hybrid-format fp32 --overwrite --out "$out/$name-hybrid-ps.json"
   done
 done
+# The mean model last: its training landscapes may still be rendering.
+"$cli" fit --fit mean --training "$training" --out "$out/mean-model.json" --overwrite | tee "$out/table3.md"
 PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python${PYTHONPATH:+:$PYTHONPATH}" \
   xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --no-mpi "$here/scripts/validation_table.py" "$out" \
   | tee "$out/table4.md"

@@ -30,6 +30,9 @@ for name in sorted(n[:-3] for n in os.listdir(out) if n.endswith("-ps") and os.p
     cells = []
     for kind, path, vti in (("ps", "instance-ps", ps_vti), ("ps", "hybrid-ps", ps_vti), ("ps", None, ps_vti),
                             ("pq", "instance-pq", pq_vti), ("pq", None, pq_vti)):
+        if not os.path.exists(vti) or (path and not os.path.exists(os.path.join(out, "%s-%s.json" % (name, path)))):
+            cells.append("- (8-bit data: no p-q)")
+            continue
         model = load(os.path.join(out, "%s-%s.json" % (name, path))) if path else mean
         if not path:
             # The mean model at this scenario's ray length l.

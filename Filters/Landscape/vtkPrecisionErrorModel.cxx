@@ -2,6 +2,7 @@
 
 #include "ErrorModel.h"
 #include "InstanceModel.h"
+#include "vtkFixedPointQuantizer.h"
 #include "vtkSNRLandscape.h"
 
 #include "vtkDataArray.h"
@@ -196,6 +197,19 @@ bool vtkPrecisionErrorModel::FitInstancePQ(double fixedS)
   pdvr::InstanceSettings st;
   st.RayLength = this->RayLength;
   st.FixedS = fixedS;
+  // III at two q >= 8 (the paper: q below 8 is masked) that stay below the
+  // data's own resolution (the reference's q).
+  vtkImageData* volume = vtkImageData::SafeDownCast(L->GetInputDataObject(0, 0));
+  vtkDataArray* scalars = volume ? volume->GetPointData()->GetScalars() : nullptr;
+  const int bits = scalars ? vtkFixedPointQuantizer::ResolutionBits(scalars->GetDataType()) : 0;
+  if (bits - 2 < 9)
+  {
+    this->LastError = "the p-q model needs data with at least 11 bits of resolution (feature III at two q >= 8 "
+                      "below the data's own); this data has " + std::to_string(bits);
+    return false;
+  }
+  st.Q = { 8, std::min(12, bits - 2) };
+  st.RiseQ = st.Q.back();
   const pdvr::InstanceResult res = pdvr::FitInstancePQ(
     [&](int p, int q, double s) { return r(p, q, s, vtkSNRLandscape::SWEEP_PQ); }, st,
     this->Internal->Model.Parameters);

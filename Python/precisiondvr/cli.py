@@ -620,11 +620,11 @@ def parser():
     b.add_argument("--out", default="precision-dvr-banding", help="output folder")
     b.set_defaults(func=cmd_banding)
 
-    def model_options(q, default_fit):
+    def model_options(q, kinds):
         add_render_options(q)
-        q.add_argument("--fit", choices=("instance", "hybrid") if default_fit != "mean" else ("instance", "hybrid", "mean"),
-                       default=default_fit, help="instance: a few arbitrary-precision images of this scene; hybrid: "
-                       "images at one standard format only (VI), V from the mean model")
+        q.add_argument("--fit", choices=kinds, default="instance", help="instance: a few arbitrary-precision images of this scene; hybrid: "
+                       "images at one standard format only (VI), V from the mean model" + ("; mean: Table 3 over --training landscapes"
+                       if "mean" in kinds else ""))
         q.add_argument("--landscape", choices=("ps", "pq"), default="ps", help="the landscape the model predicts")
         q.add_argument("--hybrid-format", type=_format, default="fp32", help="the standard format of a hybrid fit")
         q.add_argument("--reference-p", type=_precision, default=100)
@@ -632,13 +632,13 @@ def parser():
         q.add_argument("--cache", default=None, help="render cache folder (default ~/.cache/precisiondvr/renders)")
         q.add_argument("--no-cache", action="store_true")
     fi = sub.add_parser("fit", help="fit an error model and save it as JSON")
-    model_options(fi, "instance")
+    model_options(fi, ("instance", "hybrid", "mean"))
     fi.add_argument("--training", help="with --fit mean: a folder of training landscapes (scripts/reproduce.sh)")
     fi.add_argument("--out", default="model.json", help="the model file (default model.json)")
     fi.add_argument("--overwrite", action="store_true")
     fi.set_defaults(func=cmd_fit)
     ad = sub.add_parser("advise", help="the cheapest format and s that reach a target SNR")
-    model_options(ad, "instance")
+    model_options(ad, ("instance", "hybrid"))
     ad.add_argument("--model", help="a model file from 'precision-dvr fit' (default: fit one on this scene now)")
     ad.add_argument("--target-snr", type=float, default=40.0)
     ad.add_argument("--uncertainty", type=float, default=None,

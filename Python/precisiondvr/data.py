@@ -80,6 +80,13 @@ def _hydrogen_atom():
                 (128, 128, 128), C.VTK_UNSIGNED_CHAR)
 
 
+def _walnut():
+    from vtkmodules.util import vtkConstants as C
+    # walnut.dat: Resolution 128 96 114, SliceThickness 1 1 1, Format USHORT
+    # (Voreen's raw layout: little-endian, x fastest).
+    return _raw(os.path.join(shared_data_dir(), "walnut_ct", "walnut.raw"), (128, 96, 114), C.VTK_UNSIGNED_SHORT)
+
+
 def _headsq():
     # 93 little-endian int16 slices of 64x64, spacing 3.2 x 3.2 x 1.5.
     from vtkmodules.vtkIOImage import vtkImageReader2
@@ -169,6 +176,7 @@ CATALOGUE = {
     "hydrogen-orbital": (lambda: _vti(os.path.join(shared_data_dir(), "hydrogen_orbital_float", "hydrogen.vti")),
                          "hydrogen orbital 64^3 float32"),
     "lidc2": (_lidc2, "LIDC2 chest CT 256x256x133 uint8 (real CT)"),
+    "walnut": (_walnut, "walnut CT 128x96x114 uint16 (real CT, EIMI Muenster)"),
 }
 
 

@@ -92,7 +92,7 @@ int main()
     // Hybrid: VI from images at p = 24 (the precision does not mask VI
     // here), V from the mean model.
     r = FitHybridPS(ps, 24, st, mean);
-    PDVR_CHECK(r.Error.empty() && r.Model.Kind == "hybrid" && r.Model.ImagesUsed == 3);
+    PDVR_CHECK(r.Error.empty() && r.Model.Kind == "hybrid" && r.Model.ImagesUsed == static_cast<int>(st.S.size()));
     PDVR_CHECK_NEAR(r.Model.Parameters.M3, truth.M3, 1.5);
   }
   // A scene that never leaves 0 dB is an error naming the feature.

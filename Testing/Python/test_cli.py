@@ -121,4 +121,37 @@ with tempfile.TemporaryDirectory() as tmp:
     rows = json.load(open(os.path.join(band, "banding.json")))["rows"] if rc == 0 else []
     check(rc == 0 and [r["p"] for r in rows] == [6, 8] and os.path.isfile(os.path.join(band, "banding.png")),
           "banding writes the series with difference images")
+
+    # Models: an instance fit, the advisor on it, and the mean over training
+    # features (two synthetic scenarios in the filter's features.json format).
+    model = os.path.join(tmp, "model.json")
+    rc, so, se = run("fit", "--fit", "instance", "--size", "12", "--cache", cache, "--out", model)
+    doc = json.load(open(model)) if rc == 0 else {}
+    check(rc == 0 and doc.get("kind") == "instance" and 0 < doc.get("images_used", 0) <= 15,
+          "fit writes an instance model (%s)" % (so.strip()[-200:] or se.strip()[-300:]))
+    rc, so, se = run("fit", "--fit", "instance", "--size", "12", "--cache", cache, "--out", model)
+    check(rc == 2 and "--overwrite" in se, "fit keeps an existing model without --overwrite")
+    adv = os.path.join(tmp, "advice")
+    rc, so, se = run("advise", "--model", model, "--size", "12", "--target-snr", "30", "--rates", "1", "4",
+                     "--formats", "fp16", "fp32", "--out", adv)
+    advice = json.load(open(os.path.join(adv, "advice.json"))) if rc == 0 else {}
+    check(rc == 0 and len(advice.get("candidates", [])) == 4 and os.path.isfile(os.path.join(adv, "advice.png")),
+          "advise writes 4 candidates and the Pareto plot (%s)" % se.strip()[-300:])
+    check("cheapest" in so or "no candidate" in so, "advise names the cheapest candidate")
+    training = os.path.join(tmp, "training")
+    for i, (k1, k3) in enumerate(((6.0, -0.1), (7.0, -0.2))):
+        for kind, feats in (("pq-same", {"III": {"valid": True, "coefficients": [k1, -1.0]}}),
+                            ("ps-converged", {"VI": {"valid": True, "coefficients": [k3, 3.0, 30.0]},
+                                              "k2_of_sl": {"valid": True, "coefficients": [1e-3, 5.0]},
+                                              "m2_of_sl": {"valid": True, "coefficients": [-1e-2, -20.0]}})):
+            os.makedirs(os.path.join(training, "s%d-%s" % (i, kind)))
+            json.dump(feats, open(os.path.join(training, "s%d-%s" % (i, kind), "features.json"), "w"))
+    mean = os.path.join(tmp, "mean.json")
+    rc, so, se = run("fit", "--fit", "mean", "--training", training, "--out", mean)
+    doc = json.load(open(mean)) if rc == 0 else {"parameters": {}}
+    check(rc == 0 and abs(doc["parameters"].get("k1", 0) - 6.5) < 1e-12 and abs(doc["parameters"].get("k3", 0) + 0.15) < 1e-12,
+          "mean model averages the training scenarios (k1 6.5, k3 -0.15): %s" % doc["parameters"])
+    check("| k1 | 6.5 |" in so, "fit --fit mean prints our Table 3")
+    rc, so, se = run("fit", "--fit", "mean", "--training", os.path.join(tmp, "demo"), "--out", mean + "2")
+    check(rc == 2 and "no training landscapes" in se, "mean fit without training landscapes: clear error")
 finish("test_cli")

@@ -1,0 +1,85 @@
+"""pvpython: the error models through vtkPrecisionErrorModel (issue 5).
+
+On a small scene the instance model, fitted with few renders, predicts the
+fully rendered p-s landscape within its stated error (the rms at its own
+images, at least 1 dB, plus the paper's own noise margin of 1 dB); JSON
+round trips; the advisor's pick, rendered from a view it was not fitted on,
+reaches the target SNR; bad model files are refused with their problem.
+"""
+import json
+import os
+import shutil
+import tempfile
+
+from precisiondvr import landscape as L
+from precisiondvr import models as M
+from precisiondvr import render as R
+from precisiondvr import transfer_function as TF
+from precisiondvr_vtk.PrecisionDVRFilters import vtkMarschnerLobbSource
+
+from harness import check, finish
+
+work = tempfile.mkdtemp(prefix="pdvr-test-models-")
+cache = os.path.join(work, "cache")
+src = vtkMarschnerLobbSource()
+src.SetResolution(24)
+src.Update()
+volume = src.GetOutput()
+tf = json.dumps(TF.PRESETS["transparent"])
+scene = {"ImageSize": [20, 20], "CacheDirectory": cache, "NumberOfThreads": 2}
+
+model = M.fitting_model(volume, tf, True, scene)
+M.fit(model, "instance", "ps")
+images = M.fit_images(model)
+check(model.GetKind() == "instance" and 5 <= model.GetImagesUsed() <= 15,
+      "p-s instance model fitted with %d images (at most 15)" % model.GetImagesUsed())
+rms = (sum((model.PredictPS(p, s) - v) ** 2 for p, q, s, v in images) / len(images)) ** 0.5
+stated = max(1.0, rms)
+
+# The whole landscape, rendered (the fit's images come from the cache).
+full = L.run(L.make_filter(volume, tf, True, dict(scene, SweepKind=1, ReferenceKind=1)), progress=False)
+vti = os.path.join(work, "ps.vti")
+R.write_vti(full.GetLandscape(), vti)
+v = M.validate(model, vti, "ps")
+check(v["points"] == 780, "validated over the 780 points of p 2..40 x s 1..20")
+check(v["mean_db"] <= stated + 1.0, "instance model within its stated error: mean |model - rendered| %.2f dB, "
+      "stated %.2f dB (+1)" % (v["mean_db"], stated))
+mean_model = M.new_model()
+mean_model.SetRayLength(24)
+vm = M.validate(mean_model, vti, "ps")
+check(vm["mean_db"] > v["mean_db"], "the instance model beats the paper's mean model here (%.2f < %.2f dB)"
+      % (v["mean_db"], vm["mean_db"]))
+
+# JSON round trip (file), and refusals.
+path = os.path.join(work, "model.json")
+check(model.Save(path), "model saved")
+again = M.new_model()
+check(again.Load(path), "model loaded")
+check(all(again.GetParameter(k) == model.GetParameter(k) for k in M.PARAMETERS) and
+      again.GetRayLength() == model.GetRayLength() and again.GetKind() == "instance", "JSON round trip is exact")
+with open(path) as f:
+    doc = json.load(f)
+del doc["parameters"]["k4"]
+with open(path, "w") as f:
+    json.dump(doc, f)
+check(not again.Load(path) and "'k4'" in again.GetLastError(), "a model without k4: %r" % again.GetLastError())
+check(not again.Load(os.path.join(work, "missing.json")) and "cannot read" in again.GetLastError(),
+      "a missing model file: clear error")
+
+# Advisor: the cheapest (format, s) meeting 30 dB, rendered from another view
+# against the converged reference, reaches 30 dB.
+opacity, colour = TF.build(TF.PRESETS["transparent"], volume.GetPointData().GetScalars().GetRange(0))
+camera = R.default_camera(volume)
+costs = M.measure_costs(volume, opacity, colour, camera, [20, 20], ["bf16", "fp16", "fp32"], 2)
+rows, best, smallest = M.advise(model, costs, 30.0, [1.0, 2.0, 4.0, 8.0], stated)
+check(best is not None, "the advisor finds a candidate for 30 dB: %s" % (best,))
+if best:
+    other = R.default_camera(volume, (2.0, -1.0, 1.0))
+    ref, _, _ = R.render(volume, opacity, colour, other, [20, 20], {"Precision": 100, "SamplesPerVoxel": 100.0})
+    img, _, _ = R.render(volume, opacity, colour, other, [20, 20], {"Format": best["format"],
+                                                                      "SamplesPerVoxel": best["s"]})
+    snr = R.fidelity(ref, img)["snr_db"]
+    check(snr >= 30.0, "advised %s at s = %g reaches %.1f dB >= 30 from an unseen view" % (best["format"], best["s"], snr))
+check(all(r["predicted_seconds"] > 0 for r in rows), "every candidate has a positive predicted time")
+shutil.rmtree(work, ignore_errors=True)
+finish("test_models")
