@@ -504,6 +504,9 @@ def cmd_advise(args):
         print("| %s%s | %d | %g | %.1f | %.3f | %s | %s |" % (
             r["format"], " (cheapest)" if r["cheapest"] else "", r["p"], r["s"], r["predicted_snr_db"],
             r["predicted_seconds"], "yes" if r["meets_target"] else "no", "yes" if r["pareto"] else ""))
+    for name, c in costs.items():
+        print("  cost of %s here: %.3f s per frame at s = 1, +%.3f s per unit of s; %.0f ns per sample" % (
+            name, c["seconds_at_s1"], c["seconds_per_unit_s"], c["ns_per_sample"] or 0))
     for s in args.rates:
         print("  s = %g: smallest p for %.0f dB: %s; ridge IV (more precision buys nothing) at p = %.1f" % (
             s, args.target_snr, smallest[s], m.RidgeIV(s)))

@@ -128,16 +128,20 @@ def measure_costs(image, opacity, colour, camera, size, formats, threads=0):
     s between them (samples grow with s; ray setup and the image do not)."""
     costs = {}
     for name in formats:
-        t = {}
+        t, samples = {}, {}
         for s in (1.0, 4.0):
             best = None
             for _ in range(2):  # the first render prepares the volume
-                _, sec, _ = R.render(image, opacity, colour, camera, size,
+                _, sec, n = R.render(image, opacity, colour, camera, size,
                                      {"Format": name, "SamplesPerVoxel": s, "NumberOfThreads": threads})
                 best = sec if best is None else min(best, sec)
-            t[s] = best
+            t[s], samples[s] = best, n
         slope = max(0.0, (t[4.0] - t[1.0]) / 3.0)
-        costs[name] = {"seconds_at_s1": t[1.0], "seconds_per_unit_s": slope, "intercept": t[1.0] - slope}
+        # Per composited sample: what carries over to other volume and image
+        # sizes (time = samples x this, samples ~ pixels hit x l x s).
+        per_sample = t[4.0] / samples[4.0] if samples[4.0] else None
+        costs[name] = {"seconds_at_s1": t[1.0], "seconds_per_unit_s": slope, "intercept": t[1.0] - slope,
+                       "ns_per_sample": 1e9 * per_sample if per_sample else None, "samples_at_s4": samples[4.0]}
     return costs
 
 
