@@ -76,17 +76,18 @@ std::vector<double> TraceRise(Images& img, int q, double s, const InstanceSettin
     p = img.At(p + 1, q, s) > st.StartThreshold ? p + 1 : p + 2;
   }
   const int start = p;
-  // The rise ends about (plateau - 3 dB) / 6 dB/bit after the start. The
-  // start itself sits on the first step of the staircase the paper
-  // describes (low), so the points run from one bit after it to 80% of the
-  // way to the ridge.
+  // The rise ends about (plateau - 3 dB) / 6 dB/bit after the start; the
+  // images run from the start (on the first step of the paper's staircase,
+  // as the least-squares lines of whole landscapes include it) to 80% of
+  // the way to the ridge. Chosen on the training landscapes
+  // (scripts/reproduce.sh), not on the validation ones.
   const double level = std::isfinite(plateau) ? plateau : 120.0;
   const int span = std::max(3, std::min(st.MaxP - start, static_cast<int>((level - 3.0) / 6.0)));
   std::vector<double> px, py;
   const int n = std::max(2, st.RisePoints);
   for (int i = 0; i < n; ++i)
   {
-    const double at = 1.0 + (0.8 * span - 1.0) * i / (n - 1);
+    const double at = 0.8 * span * i / (n - 1);
     const int pi = std::min(st.MaxP, start + static_cast<int>(std::lround(at)));
     if (!px.empty() && pi <= px.back())
     {
@@ -143,14 +144,17 @@ InstanceResult FitInstancePS(const SnrFunction& snr, const InstanceSettings& st,
   }
   // V for each traced s, then its co-dependency on s*l.
   std::vector<double> sl, k2, m2;
+  double shift = 0.0; // how far the previous traced start was from the base model's guess
   for (double s : st.RiseS)
   {
-    const std::vector<double> km = TraceRise(img, 0, s, st, SnrVI(m, s), GuessStart(base, s, st.RayLength));
+    const double guess = GuessStart(base, s, st.RayLength) + shift;
+    const std::vector<double> km = TraceRise(img, 0, s, st, SnrVI(m, s), guess);
     if (km.size() == 2)
     {
       sl.push_back(s * st.RayLength);
       k2.push_back(km[0]);
       m2.push_back(km[1]);
+      shift = -km[1] / km[0] - GuessStart(base, s, st.RayLength);
     }
   }
   if (sl.size() >= 2)

@@ -37,8 +37,8 @@ struct InstanceSettings
   int HighP = 40;             // "large enough to be unaffected by masking"
   int MinP = 2;
   int MaxP = 40;
-  std::vector<double> S = { 1, 3, 8, 20 }; // s for VI (p-s)
-  std::vector<double> RiseS = { 1, 20 };   // s whose V is traced (p-s)
+  std::vector<double> S = { 1, 2, 4, 8, 14, 20 }; // s for VI (p-s)
+  std::vector<double> RiseS = { 2, 14 };   // s whose V is traced (p-s)
   std::vector<int> Q = { 8, 16 };          // q for III (p-q)
   int RiseQ = 16;                          // q whose II is traced (p-q)
   double FixedS = 2.0;                     // s of a p-q model

@@ -21,6 +21,7 @@ vtkStandardNewMacro(vtkPrecisionErrorModel);
 
 struct vtkPrecisionErrorModel::Internals
 {
+  pdvr::InstanceSettings Plan;
   pdvr::ErrorModel Model;
   vtkNew<vtkSNRLandscape> Landscape;
   std::vector<std::array<double, 4>> Images;
@@ -46,6 +47,50 @@ double* Field(pdvr::ModelParameters& m, const std::string& name)
 vtkPrecisionErrorModel::vtkPrecisionErrorModel()
   : Internal(new Internals)
 {
+}
+
+namespace
+{
+bool ParseRates(const char* list, std::vector<double>& out, std::string& err)
+{
+  std::vector<double> v;
+  std::istringstream in(list ? list : "");
+  double x;
+  while (in >> x)
+  {
+    if (!(x > 0) || !std::isfinite(x))
+    {
+      err = "sampling rates must be positive numbers";
+      return false;
+    }
+    v.push_back(x);
+  }
+  if (!in.eof() || v.empty())
+  {
+    err = std::string("'") + (list ? list : "") + "' is not a list of sampling rates";
+    return false;
+  }
+  out = v;
+  return true;
+}
+}
+
+void vtkPrecisionErrorModel::SetVIRates(const char* list)
+{
+  if (!ParseRates(list, this->Internal->Plan.S, this->LastError))
+  {
+    vtkErrorMacro(<< this->LastError);
+  }
+  this->Modified();
+}
+
+void vtkPrecisionErrorModel::SetTracedRates(const char* list)
+{
+  if (!ParseRates(list, this->Internal->Plan.RiseS, this->LastError))
+  {
+    vtkErrorMacro(<< this->LastError);
+  }
+  this->Modified();
 }
 
 vtkPrecisionErrorModel::~vtkPrecisionErrorModel() = default;
@@ -164,7 +209,8 @@ bool vtkPrecisionErrorModel::FitInstancePS()
   }
   L->SetReferenceKind(vtkSNRLandscape::REFERENCE_CONVERGED);
   PointRenderer r{ L, &this->LastError };
-  pdvr::InstanceSettings st;
+  pdvr::InstanceSettings st = this->Internal->Plan;
+  st.RisePoints = this->RisePoints;
   st.RayLength = this->RayLength;
   const pdvr::InstanceResult res = pdvr::FitInstancePS(
     [&](int p, int q, double s) { return r(p, q, s, vtkSNRLandscape::SWEEP_PS); }, st,
@@ -194,7 +240,8 @@ bool vtkPrecisionErrorModel::FitInstancePQ(double fixedS)
   }
   L->SetReferenceKind(vtkSNRLandscape::REFERENCE_SAME);
   PointRenderer r{ L, &this->LastError };
-  pdvr::InstanceSettings st;
+  pdvr::InstanceSettings st = this->Internal->Plan;
+  st.RisePoints = this->RisePoints;
   st.RayLength = this->RayLength;
   st.FixedS = fixedS;
   // III at two q >= 8 (the paper: q below 8 is masked) that stay below the
@@ -241,7 +288,8 @@ bool vtkPrecisionErrorModel::FitHybridPS(int precision)
   const int savedP = L->GetReferencePrecision();
   L->SetReferencePrecision(precision);
   PointRenderer r{ L, &this->LastError };
-  pdvr::InstanceSettings st;
+  pdvr::InstanceSettings st = this->Internal->Plan;
+  st.RisePoints = this->RisePoints;
   st.RayLength = this->RayLength;
   const pdvr::InstanceResult res = pdvr::FitHybridPS(
     [&](int p, int q, double s) { return r(p, q, s, vtkSNRLandscape::SWEEP_PS); }, precision, st,

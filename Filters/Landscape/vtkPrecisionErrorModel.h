@@ -72,6 +72,18 @@ public:
   bool FitHybridPS(int precision);
   ///@}
 
+  ///@{
+  /**
+   * The instance procedure's sampling plan (p-s): the s values of feature
+   * VI's images (default "1 2 4 8 14 20"), the s values whose rise V is
+   * traced (default "2 14"), and the images on each rise (default 2).
+   */
+  void SetVIRates(const char* list);
+  void SetTracedRates(const char* list);
+  vtkSetClampMacro(RisePoints, int, 2, 10);
+  vtkGetMacro(RisePoints, int);
+  ///@}
+
   /** Images rendered (or found in the cache) by the last fit. */
   int GetImagesUsed();
   /** p, q, s, SNR of each image of the last fit, as a flat list. */
@@ -99,6 +111,7 @@ protected:
   ~vtkPrecisionErrorModel() override;
 
   double RayLength = 40.0;
+  int RisePoints = 2;
   std::string LastError;
 
 private:

@@ -489,7 +489,10 @@ def cmd_advise(args):
     os.makedirs(args.out, exist_ok=True)
     m, record = _fitted_model(args)
     residual = _model_residual(m, record.get("images"), "ps", args.s)
-    uncertainty = args.uncertainty if args.uncertainty is not None else max(1.0, residual or 0.0)
+    # The larger of the fit's own rms and the validated error of its kind.
+    kind = m.GetKind()
+    uncertainty = args.uncertainty if args.uncertainty is not None else max(
+        M.VALIDATED_ERROR_DB.get(kind, 10.0), residual or 0.0)
     image = datasets.load(args.data)
     opacity, colour = TF.build(TF.load(args.tf), image.GetPointData().GetScalars().GetRange(0), grey=not args.rgb,
                                source=args.tf)
@@ -645,8 +648,8 @@ def parser():
     ad.add_argument("--model", help="a model file from 'precision-dvr fit' (default: fit one on this scene now)")
     ad.add_argument("--target-snr", type=float, default=40.0)
     ad.add_argument("--uncertainty", type=float, default=None,
-                    help="dB subtracted from predictions before comparing with the target (default: the fit's rms, "
-                         "at least 1 dB)")
+                    help="dB subtracted from predictions before comparing with the target (default: the larger of "
+                         "the fit's rms and the validated error of its kind, docs/models.md)")
     ad.add_argument("--rates", type=_rate, nargs="+", default=[1.0, 2.0, 4.0, 8.0, 16.0])
     ad.add_argument("--formats", type=_format, nargs="+", default=["bf16", "fp16", "fp32", "fp64"])
     ad.add_argument("--out", default="precision-dvr-advice", help="output folder")

@@ -16,6 +16,10 @@ PAPER_TABLE3 = {  # mean, std, max, min (Table 3; READING-NOTES pairing)
     "k1": (6.34, 0.59, None, None), "m1": (-1.53, None, None, None), "k_k2": (6.96e-4, None, None, None),
     "k_m2": (4.92, None, None, None), "m_k2": (-1.13e-2, None, None, None), "m_m2": (-19.8, None, None, None),
     "k3": (-0.106, None, None, None), "k4": (3.50, 1.64, 5.86, 0.666), "m3": (34.0, 16.6, 64.5, 3.13)}
+# The mean |model - rendered| of each kind of p-s model on held-out real
+# scenarios (our Table 4, scripts/validate_models.sh, docs/models.md): the
+# advisor's uncertainty when the fit itself does not show a larger one.
+VALIDATED_ERROR_DB = {"instance": 1.96, "hybrid": 9.49, "mean": 9.93}
 # The pipeline precision p of each named format (significand bits, the
 # leading one included), as the model sees it.
 FORMAT_P = {"fp8-e5m2": 3, "fp8-e4m3": 4, "bf16": 8, "fp16": 11, "tf32": 11, "fp32": 24, "fp64": 53}
@@ -78,6 +82,10 @@ def validate(model, landscape_vti, kind, fixed_s=2.0):
     img = r.GetOutput()
     snr = L.grid(img)
     p_axis, x_axis, _ = L.axes(img)
+    # The same-s reference of a p-q landscape has the data's own q (the
+    # largest q swept): there the image has no quantization error at all,
+    # SNR_III is infinite and the model is the rise alone.
+    q_ref = max(x_axis) if kind == "pq" else None
     errors = []
     for j, x in enumerate(x_axis):
         if kind == "pq" and x < 8:
@@ -86,7 +94,12 @@ def validate(model, landscape_vti, kind, fixed_s=2.0):
             true = snr[j][i]
             if not math.isfinite(true):
                 continue
-            pred = model.PredictPS(p, x) if kind == "ps" else model.PredictPQ(p, x, fixed_s)
+            if kind == "ps":
+                pred = model.PredictPS(p, x)
+            elif x >= q_ref:
+                pred = max(0.0, model.PredictPQ(p, 1e9, fixed_s))
+            else:
+                pred = model.PredictPQ(p, x, fixed_s)
             errors.append(abs(pred - true))
     if not errors:
         raise R.RenderError("%s has no finite landscape points to validate against" % landscape_vti)
