@@ -16,7 +16,8 @@ add_library(PrecisionDVRBase
   RayGeometry.cxx
   RayIntegrator.cxx
   RenderCache.cxx
-  TransferFunction.cxx)
+  TransferFunction.cxx
+  VolumeHeaders.cxx)
 add_library(PrecisionDVR::Base ALIAS PrecisionDVRBase)
 target_include_directories(PrecisionDVRBase PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"

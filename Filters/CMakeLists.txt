@@ -4,6 +4,7 @@ vtk_module_add_module(PrecisionDVR::Filters
     vtkFixedPointQuantizer
     vtkImageFidelity
     vtkMarschnerLobbSource
-    vtkSheppLoganSource)
+    vtkSheppLoganSource
+    vtkVolumeFileCheck)
 vtk_module_link(PrecisionDVR::Filters PRIVATE PrecisionDVR::Base)
 vtk_module_compile_options(PrecisionDVR::Filters PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})

@@ -46,9 +46,10 @@ set_tests_properties(Sanitizers.base PROPERTIES LABELS "sanitize" TIMEOUT 1200
   ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR};PRECISIONDVR_SANITIZE_BUILD=${CMAKE_BINARY_DIR}/sanitize")
 
 # Bounded libFuzzer runs (clang) of the rounding kernels against MPFR and of
-# the JSON readers, on the corpora kept in Testing/Fuzz/corpus (copied).
+# the JSON readers and volume headers, on the corpora kept in
+# Testing/Fuzz/corpus (copied).
 add_test(NAME Fuzz.readers_and_kernels
-  COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/fuzz.sh" 60)
+  COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/fuzz.sh" 40)
 set_tests_properties(Fuzz.readers_and_kernels PROPERTIES LABELS "fuzz" TIMEOUT 600
   ENVIRONMENT "PRECISIONDVR_FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz")
 

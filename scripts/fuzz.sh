@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, with ASan and UBSan) and runs each for
-# a bounded time (default 60 s each; first argument) on its corpus kept in
+# a bounded time (default 40 s each; first argument) on its corpus kept in
 # Testing/Fuzz/corpus/<name>, copied to a scratch folder so that a run never
 # changes the repository:
 #   kernels  the rounding kernels against MPFR (FuzzRoundingKernels.cxx)
 #   json     the colour-map and error-model JSON readers (FuzzJsonReaders.cxx)
+#   headers  the volume-file header checks (FuzzVolumeHeaders.cxx)
 # Prints libFuzzer's figures; exits non-zero on any mismatch, broken
 # invariant or sanitizer finding. `scripts/fuzz.sh 600 --update-corpus`
 # merges what a run found back into the kept corpora (minimized).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-seconds="${1:-60}"
+seconds="${1:-40}"
 build="${PRECISIONDVR_FUZZ_BUILD:-$here/build/fuzz}"
 mkdir -p "$build"
 command -v clang++ > /dev/null || { echo "fuzz: clang++ is missing (scripts/setup.sh installs clang)"; exit 1; }
@@ -21,8 +22,10 @@ clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRoundingKernels.cxx" \
   -lmpfr -lgmp -o "$build/FuzzRoundingKernels"
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzJsonReaders.cxx" "$here/Base/ColourMapJson.cxx" \
   "$here/Base/ErrorModel.cxx" "$here/Base/Json.cxx" "$here/Base/LandscapeFeatures.cxx" -o "$build/FuzzJsonReaders"
+clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzVolumeHeaders.cxx" "$here/Base/VolumeHeaders.cxx" \
+  -o "$build/FuzzVolumeHeaders"
 status=0
-for target in kernels:FuzzRoundingKernels:64 json:FuzzJsonReaders:4096; do
+for target in kernels:FuzzRoundingKernels:64 json:FuzzJsonReaders:4096 headers:FuzzVolumeHeaders:4096; do
   IFS=: read -r name binary maxlen <<< "$target"
   work="$(mktemp -d)"
   cp -r "$here/Testing/Fuzz/corpus/$name/." "$work/"

@@ -111,9 +111,22 @@ def _head_mr():
     path = os.path.join(shared_data_dir(), "head_mr_vtk", "HeadMRVolume.mhd")
     _require(path)
     _require(os.path.join(os.path.dirname(path), "HeadMRVolume.raw"), 48 * 62 * 42)
+    _check_header(path)
     r = vtkMetaImageReader()
     r.SetFileName(path)
     return _finish(r, "head-mr")
+
+
+def _check_header(path):
+    """The header against the payload, before a VTK reader trusts it."""
+    from precisiondvr_vtk.PrecisionDVRFilters import vtkVolumeFileCheck
+    c = vtkVolumeFileCheck()
+    c.SetFileName(path)
+    limit = os.environ.get("PRECISIONDVR_MEMORY_LIMIT_MIB")
+    if limit:
+        c.SetMemoryLimitMiB(float(limit))
+    if not c.Check():
+        raise DataError(c.GetLastError())
 
 
 def _shared(*parts):
@@ -123,6 +136,7 @@ def _shared(*parts):
 def _slc(path):
     from vtkmodules.vtkIOImage import vtkSLCReader
     _require(path)
+    _check_header(path)
     r = vtkSLCReader()
     r.SetFileName(path)
     return _finish(r, os.path.basename(path))
@@ -131,6 +145,7 @@ def _slc(path):
 def _legacy_vtk(path):
     from vtkmodules.vtkIOLegacy import vtkStructuredPointsReader
     _require(path)
+    _check_header(path)
     r = vtkStructuredPointsReader()
     r.SetFileName(path)
     return _finish(r, os.path.basename(path))
@@ -190,6 +205,7 @@ def load(name):
     if lower.endswith(".mhd") or lower.endswith(".mha"):
         from vtkmodules.vtkIOImage import vtkMetaImageReader
         _require(name)
+        _check_header(name)
         r = vtkMetaImageReader()
         r.SetFileName(name)
         return _finish(r, name)

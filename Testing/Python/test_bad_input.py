@@ -1,5 +1,6 @@
 """Bad input to the mapper gives a clear error naming the problem, a zeroed
 (never stale) image, and no crash."""
+import os
 import math
 
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkFloatArray
@@ -104,5 +105,47 @@ for bad, needle in (({"Points": [0, 0, 0.5, 0]}, "RGBPoints"),
         check(False, "malformed TF %s refused" % bad)
     except TF.TransferFunctionError as e:
         check(needle in str(e), "malformed TF refused: %s" % e)
+
+# Volume files whose headers lie: each refused by name and numbers before a
+# VTK reader trusts them (no crash, no huge allocation, no garbage volume).
+import tempfile
+from precisiondvr import data as D
+with tempfile.TemporaryDirectory() as tmp:
+    def write(name, text, payload=b""):
+        path = os.path.join(tmp, name)
+        with open(path, "wb") as f:
+            f.write(text.encode() + payload)
+        return path
+
+    cases = [
+        (write("trunc.mhd", "NDims = 3\nDimSize = 8 8 8\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n",
+               b"x" * 300), "promises 512 bytes of voxels but the file holds 300 (truncated)"),
+        (write("huge.mhd", "NDims = 3\nDimSize = 4294967296 4294967296 4294967296\nElementType = MET_UCHAR\n"
+               "ElementDataFile = LOCAL\n"), "overflows 64-bit arithmetic"),
+        (write("big.mhd", "NDims = 3\nDimSize = 100000 100000 1000\nElementType = MET_UCHAR\n"
+               "ElementDataFile = LOCAL\n"), "MiB allowed"),
+        (write("gone.mhd", "NDims = 3\nDimSize = 8 8 8\nElementType = MET_UCHAR\nElementDataFile = gone.raw\n"),
+         "gone.raw does not exist"),
+        (write("type.mhd", "NDims = 3\nDimSize = 8 8 8\nElementType = MET_FLOAT16\nElementDataFile = LOCAL\n"),
+         "MET_FLOAT16"),
+        (write("trunc.vtk", "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 8 8 8\n"
+               "SPACING 1 1 1\nORIGIN 0 0 0\nPOINT_DATA 512\nSCALARS s unsigned_char 1\nLOOKUP_TABLE default\n",
+               b"x" * 100), "truncated"),
+        (write("count.vtk", "# vtk DataFile Version 3.0\nt\nBINARY\nDATASET STRUCTURED_POINTS\nDIMENSIONS 8 8 8\n"
+               "POINT_DATA 500\nSCALARS s unsigned_char 1\nLOOKUP_TABLE default\n", b"x" * 512), "differs from"),
+        (write("bad.slc", "11111\n-4 66 66 8\n1 1 1\n1 0 1 0\n"), "'-4' is not a positive integer"),
+        (write("empty.mhd", ""), "no DimSize"),
+    ]
+    for path, needle in cases:
+        try:
+            img = D.load(path)
+            check(False, "%s refused (it loaded %s)" % (os.path.basename(path), img.GetDimensions()))
+        except D.DataError as e:
+            check(needle in str(e) and os.path.basename(path) in str(e), "%s: %s" % (os.path.basename(path), e))
+    ok = write("ok.mhd", "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n",
+               bytes(range(64)))
+    img = D.load(ok)
+    check(img.GetDimensions() == (4, 4, 4) and img.GetPointData().GetScalars().GetRange() == (0.0, 63.0),
+          "a valid LOCAL .mhd loads (%s)" % (img.GetDimensions(),))
 
 finish("test_bad_input")

@@ -1,0 +1,42 @@
+// Checks of volume files before a VTK reader sees them. VTK's readers trust
+// their headers: a header whose dimensions overflow size_t, or promise more
+// voxels than the file holds or the machine can keep, makes them allocate
+// absurdly, read past the end, or leave garbage. These parsers read the
+// headers of the formats the CLI takes (MetaImage .mhd/.mha, legacy VTK
+// structured points, SLC) and compare what they promise with what is there,
+// in overflow-safe arithmetic, naming the first problem.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+namespace pdvr
+{
+
+struct VolumeHeader
+{
+  long long Dims[3] = { 0, 0, 0 };
+  int ScalarBytes = 0;       // bytes per component
+  int Components = 1;
+  bool Binary = true;        // false: ASCII payload (sizes not checkable exactly)
+  bool Compressed = false;   // zlib (MetaImage) or RLE (SLC): payload size not known
+  std::string DataFile;      // MetaImage: ElementDataFile ("LOCAL": same file)
+  std::uint64_t HeaderBytes = 0; // where the payload starts in the header's file
+};
+
+std::string ParseMetaImageHeader(const std::string& text, VolumeHeader* h);
+std::string ParseLegacyVtkHeader(const std::string& text, VolumeHeader* h);
+std::string ParseSlcHeader(const std::string& text, VolumeHeader* h);
+
+// Voxels x components x bytes must not overflow, must fit memoryLimit
+// (bytes, as the doubles the renderer keeps: 8 per voxel), and, for an
+// uncompressed binary payload, must equal (or, for legacy VTK and SLC, not
+// exceed) availableBytes.
+std::string CheckPayload(const VolumeHeader& h, std::uint64_t availableBytes, std::uint64_t memoryLimit,
+  bool exact);
+
+// By extension: .mhd/.mha, .vtk, .slc (others: empty string, not checked).
+// memoryLimit 0: half the physical memory.
+std::string CheckVolumeFile(const std::string& path, std::uint64_t memoryLimit = 0);
+
+} // namespace pdvr

@@ -1,0 +1,34 @@
+// libFuzzer target of the volume-file header checks (MetaImage, legacy VTK,
+// SLC): any text gives a message or a header whose payload check then runs
+// without overflow; crashes, hangs and UB are findings (ASan + UBSan).
+#include "VolumeHeaders.h"
+
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  pdvr::VolumeHeader h;
+  std::string (*parsers[3])(const std::string&, pdvr::VolumeHeader*) = { pdvr::ParseMetaImageHeader,
+    pdvr::ParseLegacyVtkHeader, pdvr::ParseSlcHeader };
+  for (auto parse : parsers)
+  {
+    if (parse(text, &h).empty())
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        if (h.Dims[k] <= 0)
+        {
+          std::fprintf(stderr, "INVARIANT BROKEN: a header accepted with size %lld\n", h.Dims[k]);
+          std::abort();
+        }
+      }
+      (void)pdvr::CheckPayload(h, size, 1ull << 30, true);
+      (void)pdvr::CheckPayload(h, 0, 0, false);
+    }
+  }
+  return 0;
+}
