@@ -52,7 +52,8 @@ def _finish(reader, name):
     image = reader.GetOutput()
     scalars = image.GetPointData().GetScalars()
     if scalars is None or image.GetNumberOfPoints() == 0:
-        raise DataError("%s: the reader produced no point scalars" % name)
+        raise DataError("%s: the reader produced no point scalars (the file is truncated, damaged or not a "
+                        "volume in this format)" % name)
     if not scalars.GetName():
         scalars.SetName("scalars")
     out = image.NewInstance()

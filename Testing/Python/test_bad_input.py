@@ -136,6 +136,13 @@ with tempfile.TemporaryDirectory() as tmp:
         (write("bad.slc", "11111\n-4 66 66 8\n1 1 1\n1 0 1 0\n"), "'-4' is not a positive integer"),
         (write("empty.mhd", ""), "no DimSize"),
     ]
+    # A .vti cut in the middle of its payload.
+    whole = D.marschner_lobb(8)
+    vti = os.path.join(tmp, "whole.vti")
+    R.write_vti(whole, vti)
+    with open(vti, "rb") as f:
+        head = f.read()
+    cases.append((write("cut.vti", "", head[: len(head) // 2]), "truncated, damaged"))
     for path, needle in cases:
         try:
             img = D.load(path)
