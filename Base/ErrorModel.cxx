@@ -1,6 +1,7 @@
 #include "ErrorModel.h"
 
 #include "Json.h"
+#include "NumberFormat.h"
 
 #include <algorithm>
 #include <cmath>
@@ -236,6 +237,38 @@ ModelParameters ParametersFromFeatures(const LandscapeFeatures* pq, const Landsc
     note("VI (k3, k4, m3) not fitted: needs a p-s landscape against a converged reference; kept from the base model");
   }
   return m;
+}
+
+PrecisionAdvice AdvisePrecision(const ModelParameters& m, double s, double l, double targetSNR, double uncertainty)
+{
+  PrecisionAdvice a;
+  for (int p = 2; p <= 53; ++p)
+  {
+    if (PredictPS(m, p, s, l) - uncertainty >= targetSNR)
+    {
+      a.SmallestP = p;
+      break;
+    }
+  }
+  a.Ridge = RidgeIV(m, s, l);
+  int best = 1 << 30;
+  for (int i = 0; FormatNameAt(i); ++i)
+  {
+    NumberFormat f;
+    FormatByName(FormatNameAt(i), &f);
+    FormatAdvice fa;
+    fa.Name = FormatNameAt(i);
+    fa.P = f.Precision;
+    fa.PredictedSNR = PredictPS(m, f.Precision, s, l);
+    fa.Meets = fa.PredictedSNR - uncertainty >= targetSNR;
+    if (fa.Meets && fa.P <= best) // ties: the later, narrower format (fp16 over tf32)
+    {
+      best = fa.P;
+      a.Cheapest = fa.Name;
+    }
+    a.Formats.push_back(fa);
+  }
+  return a;
 }
 
 } // namespace pdvr

@@ -63,4 +63,26 @@ std::string ModelFromJson(const std::string& text, ErrorModel* m);
 ModelParameters ParametersFromFeatures(const LandscapeFeatures* pq, const LandscapeFeatures* ps,
   const ModelParameters& base, std::vector<std::string>* notes);
 
+// What the model says for one sampling rate: the smallest pipeline
+// precision whose predicted SNR, less the uncertainty, reaches the target
+// (0: none up to 53 bits), ridge IV (beyond it more precision buys
+// nothing), and each named format's prediction (p only: a format's exponent
+// range is not in the model). Cheapest: the named format of smallest p that
+// meets the target ("" if none).
+struct FormatAdvice
+{
+  std::string Name;
+  int P = 0;
+  double PredictedSNR = 0.0;
+  bool Meets = false;
+};
+struct PrecisionAdvice
+{
+  int SmallestP = 0;
+  double Ridge = 0.0;
+  std::vector<FormatAdvice> Formats;
+  std::string Cheapest;
+};
+PrecisionAdvice AdvisePrecision(const ModelParameters& m, double s, double l, double targetSNR, double uncertainty);
+
 } // namespace pdvr

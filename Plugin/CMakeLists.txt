@@ -10,8 +10,18 @@ if (PARAVIEW_USE_QT)
     INTERFACES autostart_interface
     SOURCES autostart_sources)
   list(APPEND precisiondvr_gui_interfaces ${autostart_interface})
+  # The precision advisor: the error model's suggestion for the active data.
+  paraview_plugin_add_dock_window(
+    CLASS_NAME pqPrecisionAdvisorDock
+    DOCK_AREA Right
+    INTERFACES dock_interface
+    SOURCES dock_sources)
+  list(APPEND precisiondvr_gui_interfaces ${dock_interface})
   list(APPEND precisiondvr_gui_sources
     ${autostart_sources}
+    ${dock_sources}
+    pqPrecisionAdvisorDock.cxx
+    pqPrecisionAdvisorDock.h
     pqPrecisionVolumeBehavior.cxx
     pqPrecisionVolumeBehavior.h)
 endif ()
@@ -26,5 +36,5 @@ paraview_add_plugin(PrecisionDVR
 
 if (PARAVIEW_USE_QT)
   target_link_libraries(PrecisionDVR PRIVATE
-    ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews)
+    ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews PrecisionDVR::Landscape)
 endif ()

@@ -22,6 +22,7 @@ vtkStandardNewMacro(vtkPrecisionErrorModel);
 struct vtkPrecisionErrorModel::Internals
 {
   pdvr::InstanceSettings Plan;
+  pdvr::PrecisionAdvice Advice;
   pdvr::ErrorModel Model;
   vtkNew<vtkSNRLandscape> Landscape;
   std::vector<std::array<double, 4>> Images;
@@ -326,6 +327,64 @@ double vtkPrecisionErrorModel::GetFitImage(int i, int component)
     return std::numeric_limits<double>::quiet_NaN();
   }
   return this->Internal->Images[static_cast<size_t>(i)][static_cast<size_t>(component)];
+}
+
+void vtkPrecisionErrorModel::Advise(double s, double targetSNR, double uncertainty)
+{
+  this->Internal->Advice =
+    pdvr::AdvisePrecision(this->Internal->Model.Parameters, s, this->RayLength, targetSNR, uncertainty);
+}
+
+int vtkPrecisionErrorModel::GetAdvisedSmallestPrecision()
+{
+  return this->Internal->Advice.SmallestP;
+}
+
+double vtkPrecisionErrorModel::GetAdvisedRidge()
+{
+  return this->Internal->Advice.Ridge;
+}
+
+const char* vtkPrecisionErrorModel::GetAdvisedCheapestFormat()
+{
+  return this->Internal->Advice.Cheapest.c_str();
+}
+
+int vtkPrecisionErrorModel::GetNumberOfAdvisedFormats()
+{
+  return static_cast<int>(this->Internal->Advice.Formats.size());
+}
+
+namespace
+{
+const pdvr::FormatAdvice* AdviceAt(const pdvr::PrecisionAdvice& a, int i)
+{
+  return i >= 0 && i < static_cast<int>(a.Formats.size()) ? &a.Formats[static_cast<size_t>(i)] : nullptr;
+}
+}
+
+const char* vtkPrecisionErrorModel::GetAdvisedFormatName(int i)
+{
+  const pdvr::FormatAdvice* f = AdviceAt(this->Internal->Advice, i);
+  return f ? f->Name.c_str() : "";
+}
+
+int vtkPrecisionErrorModel::GetAdvisedFormatPrecision(int i)
+{
+  const pdvr::FormatAdvice* f = AdviceAt(this->Internal->Advice, i);
+  return f ? f->P : 0;
+}
+
+double vtkPrecisionErrorModel::GetAdvisedFormatSNR(int i)
+{
+  const pdvr::FormatAdvice* f = AdviceAt(this->Internal->Advice, i);
+  return f ? f->PredictedSNR : std::numeric_limits<double>::quiet_NaN();
+}
+
+bool vtkPrecisionErrorModel::GetAdvisedFormatMeetsTarget(int i)
+{
+  const pdvr::FormatAdvice* f = AdviceAt(this->Internal->Advice, i);
+  return f && f->Meets;
 }
 
 const char* vtkPrecisionErrorModel::GetKind()

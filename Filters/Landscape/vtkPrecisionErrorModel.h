@@ -90,6 +90,24 @@ public:
   int GetNumberOfFitImages();
   double GetFitImage(int i, int component);
 
+  ///@{
+  /**
+   * The advice for sampling rate s and a target SNR (dB), predictions less
+   * the uncertainty (dB): the smallest p that reaches it (0: none up to 53),
+   * ridge IV, and each named format's predicted SNR; the cheapest named
+   * format that meets it ("" if none).
+   */
+  void Advise(double s, double targetSNR, double uncertainty);
+  int GetAdvisedSmallestPrecision();
+  double GetAdvisedRidge();
+  const char* GetAdvisedCheapestFormat();
+  int GetNumberOfAdvisedFormats();
+  const char* GetAdvisedFormatName(int i);
+  int GetAdvisedFormatPrecision(int i);
+  double GetAdvisedFormatSNR(int i);
+  bool GetAdvisedFormatMeetsTarget(int i);
+  ///@}
+
   const char* GetKind();
   const char* GetLastError() const { return this->LastError.c_str(); }
 

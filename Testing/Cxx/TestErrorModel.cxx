@@ -132,5 +132,21 @@ int main()
   PDVR_CHECK(ModelFromJson(text, &back).find("'k3'") != std::string::npos);
   PDVR_CHECK(ModelFromJson("{\"kind\": \"best\"}", &back).find("kind") != std::string::npos);
   PDVR_CHECK(ModelFromJson("[1, 2", &back).find("not valid JSON") != std::string::npos);
+
+  // The advice: the smallest p reaching the target, and the named formats.
+  const PrecisionAdvice adv = AdvisePrecision(paper, 2, 128, 30.0, 1.0);
+  PDVR_CHECK(adv.SmallestP > 0 && PredictPS(paper, adv.SmallestP, 2, 128) - 1.0 >= 30.0);
+  PDVR_CHECK(PredictPS(paper, adv.SmallestP - 1, 2, 128) - 1.0 < 30.0);
+  PDVR_CHECK_NEAR(adv.Ridge, RidgeIV(paper, 2, 128), 0);
+  PDVR_CHECK_EQ(adv.Formats.size(), 7);
+  for (const FormatAdvice& f : adv.Formats)
+  {
+    PDVR_CHECK(f.Meets == (f.P >= adv.SmallestP));
+  }
+  std::printf("advice at s = 2, l = 128, 30 dB: p >= %d, cheapest %s, ridge %.1f\n", adv.SmallestP,
+    adv.Cheapest.c_str(), adv.Ridge);
+  PDVR_CHECK(adv.Cheapest == "fp16");
+  PDVR_CHECK(AdvisePrecision(paper, 2, 128, 500.0, 1.0).SmallestP == 0);
+  PDVR_CHECK(AdvisePrecision(paper, 2, 128, 500.0, 1.0).Cheapest.empty());
   return PDVR_TEST_RESULT();
 }

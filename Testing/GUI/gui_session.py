@@ -15,6 +15,7 @@ try:
     rep = simple.Show(src, view)
     rep.SetRepresentationType("Precision Volume")
     rep.Precision = 10
+    rep.SamplesPerVoxel = 4.0  # the advisor dock follows it
     simple.ResetCamera(view)
     simple.Render(view)
     lut = rep.LookupTable

@@ -25,6 +25,7 @@ cleanup() {
 trap cleanup EXIT
 sleep 2
 export DISPLAY="$display" PV_PLUGIN_PATH="$plugin_dir" PDVR_GUI_RESULT="$work/result.json"
+export PDVR_ADVISOR_STATE="$work/advisor.json"
 paraview --script="$here/gui_session.py" > "$work/paraview.log" 2>&1 &
 gui=$!
 for _ in $(seq 1 120); do
@@ -38,8 +39,9 @@ xwd -root -display "$display" -silent > "$work/screen.xwd"
 convert "xwd:$work/screen.xwd" "$shot"
 echo "screenshot: $shot"
 cat "$work/result.json"; echo
-PYTHONPATH="$here/../Python" python3 - "$work/result.json" "$shot" <<'PY'
-import json, subprocess, sys
+cat "$work/advisor.json" 2>/dev/null; echo
+PYTHONPATH="$here/../Python" python3 - "$work/result.json" "$shot" "$work/advisor.json" <<'PY'
+import json, os, subprocess, sys
 from harness import check, finish
 r = json.load(open(sys.argv[1]))
 if "error" in r:
@@ -48,6 +50,14 @@ check(r["representation"] == "Precision Volume", "representation is Precision Vo
 check(r["color_array"][1] == "MarschnerLobb", "GUI behaviour coloured by MarschnerLobb (%s)" % r["color_array"])
 check(r["scalar_bar"], "GUI behaviour showed the scalar bar")
 check(r["precision"] == 10, "Precision property set")
+# The Precision Advisor dock followed the active representation.
+a = json.load(open(sys.argv[3])) if os.path.exists(sys.argv[3]) else {}
+check(a.get("samples_per_voxel") == 4.0 and a.get("ray_length") == 40, "advisor dock sees s = 4, l = 40 (%s)"
+      % {k: a.get(k) for k in ("samples_per_voxel", "ray_length")})
+check(a.get("model") == "mean" and a.get("formats") == 7, "advisor dock lists the 7 named formats (mean model)")
+check("At s = 4" in a.get("suggestion", ""), "advisor dock suggests: %s" % a.get("suggestion"))
+check((a.get("smallest_p") == 0) == (a.get("cheapest") == "") and a.get("apply_enabled") == (a.get("cheapest") != ""),
+      "advisor dock's suggestion and Apply button agree")
 # The screen is not blank: many distinct colours (window, panels, volume).
 colours = int(subprocess.run(["identify", "-format", "%k", sys.argv[2]], capture_output=True, text=True).stdout or 0)
 check(colours > 200, "screenshot has %d distinct colours (a real window)" % colours)
