@@ -6,7 +6,8 @@
 # instance (p-s and p-q) and hybrid (p-s, fp32 images) models with as few
 # images as they need, and compares every model with every landscape point.
 # The mean model is Table 3's over the training landscapes of
-# scripts/reproduce.sh (TRAINING, default ./reproduction).
+# scripts/reproduce.sh (TRAINING, default ./reproduction); every fit starts
+# from it (the hybrid model takes its V).
 #
 #   scripts/validate_models.sh [OUT] [--training DIR] [--size N]
 # (about 40 minutes on 2 cores cold; seconds from the render cache)
@@ -25,6 +26,8 @@ while [ $# -gt 0 ]; do
 done
 mkdir -p "$out"
 cli="$here/bin/precision-dvr"
+# Our mean model (Table 3) first: the base of every fit (the hybrid model's V).
+"$cli" fit --fit mean --training "$training" --out "$out/mean-model.json" --overwrite | tee "$out/table3.md"
 # head-mr is 8-bit: p-s only (the paper leaves q < 8 out of p-q validation).
 for data in head-mr headsq walnut; do
   for tf in transparent iso; do
@@ -35,15 +38,13 @@ for data in head-mr headsq walnut; do
     if [ "$data" != head-mr ]; then
       "$cli" landscape "${common[@]}" --kind pq --s 2 --quiet --overwrite --out "$out/$name-pq"
     fi
-    "$cli" fit "${common[@]}" --fit instance --landscape ps --overwrite --out "$out/$name-instance-ps.json"
+    "$cli" fit "${common[@]}" --base "$out/mean-model.json" --fit instance --landscape ps --overwrite --out "$out/$name-instance-ps.json"
     if [ "$data" != head-mr ]; then
-      "$cli" fit "${common[@]}" --fit instance --landscape pq --s 2 --overwrite --out "$out/$name-instance-pq.json"
+      "$cli" fit "${common[@]}" --base "$out/mean-model.json" --fit instance --landscape pq --s 2 --overwrite --out "$out/$name-instance-pq.json"
     fi
-    "$cli" fit "${common[@]}" --fit hybrid --hybrid-format fp32 --overwrite --out "$out/$name-hybrid-ps.json"
+    "$cli" fit "${common[@]}" --base "$out/mean-model.json" --fit hybrid --hybrid-format fp32 --overwrite --out "$out/$name-hybrid-ps.json"
   done
 done
-# The mean model last: its training landscapes may still be rendering.
-"$cli" fit --fit mean --training "$training" --out "$out/mean-model.json" --overwrite | tee "$out/table3.md"
 PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python${PYTHONPATH:+:$PYTHONPATH}" \
   xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --no-mpi "$here/scripts/validation_table.py" "$out" \
   | tee "$out/table4.md"

@@ -415,7 +415,7 @@ def _fitted_model(args):
     image = datasets.load(args.data)
     tf_json, normalized = _tf_json(args)
     cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
-    m = M.fitting_model(image, tf_json, normalized, _landscape_settings(args, cache))
+    m = M.fitting_model(image, tf_json, normalized, _landscape_settings(args, cache), base=args.base)
     hybrid_p = M.FORMAT_P[args.hybrid_format]
     M.fit(m, args.fit, args.landscape, fixed_s=args.s, hybrid_p=hybrid_p)
     m.SetScenario("%s, %s TF, camera %s, %dx%d" % (args.data, args.tf, ",".join("%g" % c for c in args.camera),
@@ -637,6 +637,9 @@ def parser():
         q.add_argument("--reference-s", type=_rate, default=100.0)
         q.add_argument("--cache", default=None, help="render cache folder (default ~/.cache/precisiondvr/renders)")
         q.add_argument("--no-cache", action="store_true")
+        q.add_argument("--base", default=None,
+                       help="a model file (e.g. the mean model from --fit mean) the fit starts from and keeps where "
+                            "it fits nothing: the hybrid model's V (default: the paper's Table 3)")
     fi = sub.add_parser("fit", help="fit an error model and save it as JSON")
     model_options(fi, ("instance", "hybrid", "mean"))
     fi.add_argument("--training", help="with --fit mean: a folder of training landscapes (scripts/reproduce.sh)")

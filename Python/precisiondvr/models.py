@@ -19,7 +19,7 @@ PAPER_TABLE3 = {  # mean, std, max, min (Table 3; READING-NOTES pairing)
 # The mean |model - rendered| of each kind of p-s model on held-out real
 # scenarios (our Table 4, scripts/validate_models.sh, docs/models.md): the
 # advisor's uncertainty when the fit itself does not show a larger one.
-VALIDATED_ERROR_DB = {"instance": 1.96, "hybrid": 9.49, "mean": 9.93}
+VALIDATED_ERROR_DB = {"instance": 1.96, "hybrid": 4.82, "mean": 9.93}
 # The pipeline precision p of each named format (significand bits, the
 # leading one included), as the model sees it.
 FORMAT_P = {"fp8-e5m2": 3, "fp8-e4m3": 4, "bf16": 8, "fp16": 11, "tf32": 11, "fp32": 24, "fp64": 53}
@@ -37,11 +37,15 @@ def parameters_of(model):
     return {k: model.GetParameter(k) for k in PARAMETERS}
 
 
-def fitting_model(image, tf_json, normalized, settings):
+def fitting_model(image, tf_json, normalized, settings, base=None):
     """A model whose landscape filter renders the scenario (settings:
     Set<Name> values of vtkSNRLandscape: ImageSize, CameraDirection,
-    CacheDirectory, Greyscale, NumberOfThreads...)."""
+    CacheDirectory, Greyscale, NumberOfThreads...). base: a model file whose
+    parameters the fit starts from and keeps where it fits nothing (the
+    hybrid model's V; default the paper's mean)."""
     m = new_model()
+    if base and not m.Load(base):
+        raise R.RenderError(m.GetLastError())
     m.SetInputData(image)
     f = m.GetLandscapeFilter()
     f.SetTransferFunctionJSON(tf_json)
