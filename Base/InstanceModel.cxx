@@ -104,6 +104,27 @@ std::vector<double> TraceRise(Images& img, int q, double s, const InstanceSettin
   return { f.Coefficients[0], f.Coefficients[1] };
 }
 
+// Feature VI: SNR_VI(s) = k3 s^2 + k4 s + m3 through images at precision p
+// for the plan's s values (at least three); false when it cannot be fitted.
+bool FitVI(Images& img, int p, const InstanceSettings& st, ModelParameters& m)
+{
+  std::vector<double> vs, vy;
+  for (double s : st.S)
+  {
+    vs.push_back(s);
+    vy.push_back(img.At(p, 0, s));
+  }
+  const LineFit vi = FitPolynomial(vs, vy, 2);
+  if (!vi.Valid)
+  {
+    return false;
+  }
+  m.K3 = vi.Coefficients[0];
+  m.K4 = vi.Coefficients[1];
+  m.M3 = vi.Coefficients[2];
+  return true;
+}
+
 double GuessStart(const ModelParameters& m, double s, double l)
 {
   const double k = SlopeK2(m, s, l);
@@ -125,20 +146,7 @@ InstanceResult FitInstancePS(const SnrFunction& snr, const InstanceSettings& st,
   Images img(snr, r);
   ModelParameters m = base;
   // VI at high p.
-  std::vector<double> vs, vy;
-  for (double s : st.S)
-  {
-    vs.push_back(s);
-    vy.push_back(img.At(st.HighP, 0, s));
-  }
-  const LineFit vi = FitPolynomial(vs, vy, vs.size() >= 3 ? 2 : 1);
-  if (vi.Valid)
-  {
-    m.K3 = vs.size() >= 3 ? vi.Coefficients[0] : 0.0;
-    m.K4 = vi.Coefficients[vs.size() >= 3 ? 1 : 0];
-    m.M3 = vi.Coefficients.back();
-  }
-  else
+  if (!FitVI(img, st.HighP, st, m))
   {
     r.Error = "feature VI needs images at three s";
   }
@@ -222,20 +230,7 @@ InstanceResult FitHybridPS(const SnrFunction& snr, int p, const InstanceSettings
   InstanceResult r;
   Images img(snr, r);
   ModelParameters m = base;
-  std::vector<double> vs, vy;
-  for (double s : st.S)
-  {
-    vs.push_back(s);
-    vy.push_back(img.At(p, 0, s));
-  }
-  const LineFit vi = FitPolynomial(vs, vy, vs.size() >= 3 ? 2 : 1);
-  if (vi.Valid && vs.size() >= 3)
-  {
-    m.K3 = vi.Coefficients[0];
-    m.K4 = vi.Coefficients[1];
-    m.M3 = vi.Coefficients[2];
-  }
-  else
+  if (!FitVI(img, p, st, m))
   {
     r.Error = "the hybrid model needs images at three s";
   }

@@ -199,7 +199,11 @@ struct PointRenderer
 };
 }
 
-bool vtkPrecisionErrorModel::FitInstancePS()
+// The steps every fit shares: an input, the reference kind, the sampling
+// plan, then the procedure, its errors, and the model it fitted (the
+// scenario text and code version set by the caller survive).
+bool vtkPrecisionErrorModel::RunFit(int referenceKind, int sweep,
+  const std::function<pdvr::InstanceResult(const pdvr::SnrFunction&, pdvr::InstanceSettings&)>& procedure)
 {
   this->LastError.clear();
   vtkSNRLandscape* L = this->Internal->Landscape;
@@ -208,14 +212,13 @@ bool vtkPrecisionErrorModel::FitInstancePS()
     this->LastError = "no input volume to fit to";
     return false;
   }
-  L->SetReferenceKind(vtkSNRLandscape::REFERENCE_CONVERGED);
+  L->SetReferenceKind(referenceKind);
   PointRenderer r{ L, &this->LastError };
   pdvr::InstanceSettings st = this->Internal->Plan;
   st.RisePoints = this->RisePoints;
   st.RayLength = this->RayLength;
-  const pdvr::InstanceResult res = pdvr::FitInstancePS(
-    [&](int p, int q, double s) { return r(p, q, s, vtkSNRLandscape::SWEEP_PS); }, st,
-    this->Internal->Model.Parameters);
+  const pdvr::InstanceResult res =
+    procedure([&](int p, int q, double s) { return r(p, q, s, sweep); }, st);
   if (!this->LastError.empty() || !res.Error.empty())
   {
     this->LastError = this->LastError.empty() ? res.Error : this->LastError;
@@ -230,84 +233,49 @@ bool vtkPrecisionErrorModel::FitInstancePS()
   return true;
 }
 
+bool vtkPrecisionErrorModel::FitInstancePS()
+{
+  const pdvr::ModelParameters base = this->Internal->Model.Parameters;
+  return this->RunFit(vtkSNRLandscape::REFERENCE_CONVERGED, vtkSNRLandscape::SWEEP_PS,
+    [&](const pdvr::SnrFunction& snr, pdvr::InstanceSettings& st) { return pdvr::FitInstancePS(snr, st, base); });
+}
+
 bool vtkPrecisionErrorModel::FitInstancePQ(double fixedS)
 {
-  this->LastError.clear();
-  vtkSNRLandscape* L = this->Internal->Landscape;
-  if (!L->GetInputDataObject(0, 0))
-  {
-    this->LastError = "no input volume to fit to";
-    return false;
-  }
-  L->SetReferenceKind(vtkSNRLandscape::REFERENCE_SAME);
-  PointRenderer r{ L, &this->LastError };
-  pdvr::InstanceSettings st = this->Internal->Plan;
-  st.RisePoints = this->RisePoints;
-  st.RayLength = this->RayLength;
-  st.FixedS = fixedS;
   // III at two q >= 8 (the paper: q below 8 is masked) that stay below the
   // data's own resolution (the reference's q).
-  vtkImageData* volume = vtkImageData::SafeDownCast(L->GetInputDataObject(0, 0));
+  vtkImageData* volume = vtkImageData::SafeDownCast(this->Internal->Landscape->GetInputDataObject(0, 0));
   vtkDataArray* scalars = volume ? volume->GetPointData()->GetScalars() : nullptr;
   const int bits = scalars ? vtkFixedPointQuantizer::ResolutionBits(scalars->GetDataType()) : 0;
-  if (bits - 2 < 9)
+  if (volume && bits - 2 < 9)
   {
     this->LastError = "the p-q model needs data with at least 11 bits of resolution (feature III at two q >= 8 "
                       "below the data's own); this data has " + std::to_string(bits);
     return false;
   }
-  st.Q = { 8, std::min(12, bits - 2) };
-  st.RiseQ = st.Q.back();
-  const pdvr::InstanceResult res = pdvr::FitInstancePQ(
-    [&](int p, int q, double s) { return r(p, q, s, vtkSNRLandscape::SWEEP_PQ); }, st,
-    this->Internal->Model.Parameters);
-  if (!this->LastError.empty() || !res.Error.empty())
-  {
-    this->LastError = this->LastError.empty() ? res.Error : this->LastError;
-    return false;
-  }
-  const std::string scenario = this->Internal->Model.Scenario, version = this->Internal->Model.CodeVersion;
-  this->Internal->Model = res.Model;
-  this->Internal->Model.Scenario = scenario;
-  this->Internal->Model.CodeVersion = version;
-  this->Internal->Images = res.Images;
-  this->Modified();
-  return true;
+  const pdvr::ModelParameters base = this->Internal->Model.Parameters;
+  return this->RunFit(vtkSNRLandscape::REFERENCE_SAME, vtkSNRLandscape::SWEEP_PQ,
+    [&](const pdvr::SnrFunction& snr, pdvr::InstanceSettings& st) {
+      st.FixedS = fixedS;
+      st.Q = { 8, std::min(12, bits - 2) };
+      st.RiseQ = st.Q.back();
+      return pdvr::FitInstancePQ(snr, st, base);
+    });
 }
 
 bool vtkPrecisionErrorModel::FitHybridPS(int precision)
 {
-  this->LastError.clear();
-  vtkSNRLandscape* L = this->Internal->Landscape;
-  if (!L->GetInputDataObject(0, 0))
-  {
-    this->LastError = "no input volume to fit to";
-    return false;
-  }
   // The reference: high s at the same (standard) precision; no MPFR.
-  L->SetReferenceKind(vtkSNRLandscape::REFERENCE_CONVERGED);
+  vtkSNRLandscape* L = this->Internal->Landscape;
   const int savedP = L->GetReferencePrecision();
   L->SetReferencePrecision(precision);
-  PointRenderer r{ L, &this->LastError };
-  pdvr::InstanceSettings st = this->Internal->Plan;
-  st.RisePoints = this->RisePoints;
-  st.RayLength = this->RayLength;
-  const pdvr::InstanceResult res = pdvr::FitHybridPS(
-    [&](int p, int q, double s) { return r(p, q, s, vtkSNRLandscape::SWEEP_PS); }, precision, st,
-    this->Internal->Model.Parameters);
+  const pdvr::ModelParameters base = this->Internal->Model.Parameters;
+  const bool ok = this->RunFit(vtkSNRLandscape::REFERENCE_CONVERGED, vtkSNRLandscape::SWEEP_PS,
+    [&](const pdvr::SnrFunction& snr, pdvr::InstanceSettings& st) {
+      return pdvr::FitHybridPS(snr, precision, st, base);
+    });
   L->SetReferencePrecision(savedP);
-  if (!this->LastError.empty() || !res.Error.empty())
-  {
-    this->LastError = this->LastError.empty() ? res.Error : this->LastError;
-    return false;
-  }
-  const std::string scenario = this->Internal->Model.Scenario, version = this->Internal->Model.CodeVersion;
-  this->Internal->Model = res.Model;
-  this->Internal->Model.Scenario = scenario;
-  this->Internal->Model.CodeVersion = version;
-  this->Internal->Images = res.Images;
-  this->Modified();
-  return true;
+  return ok;
 }
 
 int vtkPrecisionErrorModel::GetImagesUsed()

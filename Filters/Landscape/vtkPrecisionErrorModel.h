@@ -19,11 +19,18 @@
 #include "PrecisionDVRLandscapeModule.h"
 #include "vtkObject.h"
 
+#include <functional>
 #include <memory>
 #include <string>
 
 class vtkImageData;
 class vtkSNRLandscape;
+namespace pdvr
+{
+struct InstanceResult;
+struct InstanceSettings;
+using SnrFunction = std::function<double(int p, int q, double s)>;
+}
 
 class PRECISIONDVRLANDSCAPE_EXPORT vtkPrecisionErrorModel : public vtkObject
 {
@@ -133,6 +140,10 @@ protected:
   std::string LastError;
 
 private:
+#ifndef __VTK_WRAP__
+  bool RunFit(int referenceKind, int sweep,
+    const std::function<pdvr::InstanceResult(const pdvr::SnrFunction&, pdvr::InstanceSettings&)>& procedure);
+#endif
   vtkPrecisionErrorModel(const vtkPrecisionErrorModel&) = delete;
   void operator=(const vtkPrecisionErrorModel&) = delete;
   struct Internals;
