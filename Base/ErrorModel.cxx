@@ -180,7 +180,17 @@ std::string ModelFromJson(const std::string& text, ErrorModel* m)
   number("ray_length", m->RayLength);
   number("images_used", images);
   number("fit_residual_db", m->FitResidual);
+  // A count: converting an out-of-range double to int is undefined (the
+  // JSON fuzzer found 1e300 here).
+  if (!(images >= 0 && images <= 1e9) || images != std::floor(images))
+  {
+    return "'images_used' must be a whole number of images between 0 and 10^9";
+  }
   m->ImagesUsed = static_cast<int>(images);
+  if (!(m->RayLength >= 0))
+  {
+    return "'ray_length' must not be negative";
+  }
   text_("scenario", m->Scenario);
   text_("code_version", m->CodeVersion);
   if (const json::Value* notes = doc.Find("notes"))

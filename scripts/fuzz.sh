@@ -21,7 +21,8 @@ clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRoundingKernels.cxx" \
   "$here/Base/FastArithmetic.cxx" "$here/Base/MpfrArithmetic.cxx" "$here/Base/NumberFormat.cxx" \
   -lmpfr -lgmp -o "$build/FuzzRoundingKernels"
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzJsonReaders.cxx" "$here/Base/ColourMapJson.cxx" \
-  "$here/Base/ErrorModel.cxx" "$here/Base/Json.cxx" "$here/Base/LandscapeFeatures.cxx" -o "$build/FuzzJsonReaders"
+  "$here/Base/ErrorModel.cxx" "$here/Base/Json.cxx" "$here/Base/LandscapeFeatures.cxx" "$here/Base/NumberFormat.cxx" \
+  -lmpfr -lgmp -o "$build/FuzzJsonReaders"
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzVolumeHeaders.cxx" "$here/Base/VolumeHeaders.cxx" \
   -o "$build/FuzzVolumeHeaders"
 status=0

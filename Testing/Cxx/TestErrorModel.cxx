@@ -132,6 +132,13 @@ int main()
   PDVR_CHECK(ModelFromJson(text, &back).find("'k3'") != std::string::npos);
   PDVR_CHECK(ModelFromJson("{\"kind\": \"best\"}", &back).find("kind") != std::string::npos);
   PDVR_CHECK(ModelFromJson("[1, 2", &back).find("not valid JSON") != std::string::npos);
+  // Found by the JSON fuzzer: a count out of int's range was converted anyway.
+  text = ModelToJson(m);
+  text.replace(text.find("\"images_used\": 12"), 17, "\"images_used\": 1e300");
+  PDVR_CHECK(ModelFromJson(text, &back).find("images_used") != std::string::npos);
+  text = ModelToJson(m);
+  text.replace(text.find("\"images_used\": 12"), 17, "\"images_used\": 2.5");
+  PDVR_CHECK(ModelFromJson(text, &back).find("images_used") != std::string::npos);
 
   // The advice: the smallest p reaching the target, and the named formats.
   const PrecisionAdvice adv = AdvisePrecision(paper, 2, 128, 30.0, 1.0);
