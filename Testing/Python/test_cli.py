@@ -107,6 +107,14 @@ with tempfile.TemporaryDirectory() as tmp:
     rec = json.load(open(os.path.join(ls, "landscape.json"))) if rc == 0 else {}
     check(rc == 0 and rec.get("images_rendered") == 0 and rec.get("cache_hits") == 20,
           "re-run with the cache renders nothing (%s)" % so.strip()[-200:])
+    # The full p-q-s volume: a 3-D landscape, panels per s, no 2-D features.
+    lqs = os.path.join(tmp, "pqs")
+    rc, so, se = run("landscape", "--kind", "pqs", "--p-range", "4:8:2", "--q-range", "6:10:4", "--s-range", "1:2",
+                     "--size", "12", "--cache", cache, "--quiet", "--out", lqs)
+    rec = json.load(open(os.path.join(lqs, "landscape.json"))) if rc == 0 else {}
+    feats = json.load(open(os.path.join(lqs, "features.json"))) if rc == 0 else {}
+    check(rc == 0 and rec.get("points") == 3 * 2 * 2 and os.path.isfile(os.path.join(lqs, "landscape.png"))
+          and feats.get("kind") == "p-q-s", "p-q-s landscape: 12 points, panels, features note (%s)" % se.strip()[-300:])
     rc, so, se = run("landscape", "--p-range", "9:3", "--out", os.path.join(tmp, "bad"))
     check(rc == 2 and "9:3" in se, "reversed p range: clear error")
     rc, so, se = run("landscape", "--s-range", "0:2", "--out", os.path.join(tmp, "bad"))
