@@ -332,16 +332,17 @@ def cmd_landscape(args):
     from . import landscape as L
     me, ranks = L.rank()
     out = args.out
-    if me == 0:
-        if os.path.exists(os.path.join(out, "landscape.json")) and not args.overwrite:
-            raise UsageError("%s already holds a landscape: pass --overwrite to replace it (earlier results are "
-                             "kept otherwise)" % out)
-        try:
-            os.makedirs(out, exist_ok=True)
-        except OSError as e:
-            raise UsageError("cannot create output folder %s: %s" % (out, e.strerror))
-        if not os.access(out, os.W_OK):
-            raise UsageError("output folder %s is not writable" % out)
+    # Every rank checks (read-only, the same answer everywhere), so that all
+    # fail together instead of some waiting in a collective for ever.
+    if os.path.exists(os.path.join(out, "landscape.json")) and not args.overwrite:
+        raise UsageError("%s already holds a landscape: pass --overwrite to replace it (earlier results are "
+                         "kept otherwise)" % out)
+    try:
+        os.makedirs(out, exist_ok=True)
+    except OSError as e:
+        raise UsageError("cannot create output folder %s: %s" % (out, e.strerror))
+    if not os.access(out, os.W_OK):
+        raise UsageError("output folder %s is not writable" % out)
     image = datasets.load(args.data)
     tf_json, normalized = _tf_json(args)
     cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
@@ -671,6 +672,22 @@ def main(argv=None):
     except (UsageError, datasets.DataError, TF.TransferFunctionError, R.RenderError) as e:
         print("precision-dvr: error: %s" % e, file=sys.stderr)
         return 2
+    finally:
+        _finish_mpi()
+
+
+def _finish_mpi():
+    """Under mpiexec pvbatch --symmetric: wait until rank 0 has written its
+    files, then finalize MPI (mpiexec counts a rank that exits without it as
+    failed and kills the others)."""
+    try:
+        from vtkmodules.vtkParallelCore import vtkMultiProcessController
+    except ImportError:
+        return
+    c = vtkMultiProcessController.GetGlobalController()
+    if c is not None and c.GetNumberOfProcesses() > 1:
+        c.Barrier()
+        c.Finalize(0)
 
 
 if __name__ == "__main__":

@@ -115,6 +115,18 @@ with tempfile.TemporaryDirectory() as tmp:
     feats = json.load(open(os.path.join(lqs, "features.json"))) if rc == 0 else {}
     check(rc == 0 and rec.get("points") == 3 * 2 * 2 and os.path.isfile(os.path.join(lqs, "landscape.png"))
           and feats.get("kind") == "p-q-s", "p-q-s landscape: 12 points, panels, features note (%s)" % se.strip()[-300:])
+    # The same on 2 MPI ranks (mpiexec pvbatch --symmetric): rank 0 writes, the
+    # numbers equal the serial run's.
+    lmpi = os.path.join(tmp, "mpi")
+    rc, so, se = run("--ranks", "2", "landscape", "--kind", "ps", "--p-range", "3:12", "--s-range", "1:2",
+                     "--size", "20", "--no-cache", "--quiet", "--out", lmpi)
+    rec = json.load(open(os.path.join(lmpi, "landscape.json"))) if rc == 0 else {}
+    serial_csv = open(os.path.join(ls, "landscape.csv")).read().splitlines()
+    mpi_csv = open(os.path.join(lmpi, "landscape.csv")).read().splitlines() if rc == 0 else []
+    column = serial_csv[0].split(",").index("SNR_raw_dB")
+    check(rc == 0 and rec.get("mpi_ranks") == 2 and rec.get("images_rendered") == 22 and
+          [r.split(",")[column] for r in mpi_csv] == [r.split(",")[column] for r in serial_csv],
+          "--ranks 2: the landscape equals the serial one, no reference twice (%s)" % (se.strip()[-300:]))
     rc, so, se = run("landscape", "--p-range", "9:3", "--out", os.path.join(tmp, "bad"))
     check(rc == 2 and "9:3" in se, "reversed p range: clear error")
     rc, so, se = run("landscape", "--s-range", "0:2", "--out", os.path.join(tmp, "bad"))
