@@ -10,7 +10,8 @@
 # from it (the hybrid model takes its V).
 #
 #   scripts/validate_models.sh [OUT] [--training DIR] [--size N]
-# (about 40 minutes on 2 cores cold; seconds from the render cache)
+# (about 15 minutes on 2 cores cold, measured while another job shared them;
+# seconds from the render cache)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="validation"
