@@ -335,10 +335,6 @@ std::string LandscapeRunner::Run(const LandscapePlan& plan, const std::vector<si
     row.FromCache = hit;
     row.Backend = out.Backend;
     rows.push_back(row);
-    if (this->Observe)
-    {
-      this->Observe(i, image, reference);
-    }
     if (this->Progress)
     {
       this->Progress(static_cast<double>(n + 1) / static_cast<double>(points.size()));

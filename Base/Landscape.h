@@ -103,10 +103,6 @@ struct LandscapeRunner
   std::function<void(double)> Progress; // fraction of this rank's points done
   std::function<bool()> Abort;          // true stops between renders
   std::function<void(const std::string&)> Warn;
-  // Optional: sees each point's image after it was compared (banding
-  // series, difference images).
-  std::function<void(size_t point, const std::vector<double>& image,
-    const std::vector<double>& reference)> Observe;
 
   // Renders (or loads) the references and points listed, in order. Returns
   // an empty string, "aborted", or the first render error.

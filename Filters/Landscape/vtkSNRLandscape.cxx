@@ -44,6 +44,10 @@ struct vtkSNRLandscape::Internals
 {
   std::vector<std::array<double, 2>> OpacityNodes;
   std::vector<std::array<double, 4>> ColourNodes;
+  // The hash of the last input's voxel values, and what it was taken of.
+  std::string ScalarsHash;
+  const vtkDataArray* HashedScalars = nullptr;
+  vtkMTimeType HashedScalarsTime = 0;
 };
 
 namespace
@@ -180,7 +184,8 @@ namespace
 {
 // The swept axes; q capped at the data's own resolution (dataBits; 0 when
 // unknown).
-std::string BuildSpec(const vtkSNRLandscape* self, int kind, int dataBits, pdvr::LandscapeSpec& spec)
+std::string BuildSpec(
+  const vtkSNRLandscape* self, int kind, int dataBits, pdvr::LandscapeSpec& spec, pdvr::LandscapePlan& plan)
 {
   spec = pdvr::LandscapeSpec();
   spec.Kind = static_cast<pdvr::SweepKind>(kind);
@@ -235,7 +240,6 @@ std::string BuildSpec(const vtkSNRLandscape* self, int kind, int dataBits, pdvr:
   spec.ReferenceP = s->GetReferencePrecision();
   spec.ReferenceQ = 0;
   spec.ReferenceS = s->GetReferenceSamplesPerVoxel();
-  pdvr::LandscapePlan plan;
   return pdvr::PlanLandscape(spec, &plan);
 }
 
@@ -251,10 +255,9 @@ int DataBitsOf(vtkInformation* inInfo)
   return 0;
 }
 
-void Geometry(const pdvr::LandscapeSpec& spec, int extent[6], double origin[3], double spacing[3])
+void Geometry(const pdvr::LandscapeSpec& spec, const pdvr::LandscapePlan& plan, int extent[6], double origin[3],
+  double spacing[3])
 {
-  pdvr::LandscapePlan plan;
-  pdvr::PlanLandscape(spec, &plan);
   for (int k = 0; k < 3; ++k)
   {
     extent[2 * k] = 0;
@@ -285,16 +288,19 @@ void Geometry(const pdvr::LandscapeSpec& spec, int extent[6], double origin[3], 
 int vtkSNRLandscape::RequestInformation(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out)
 {
   pdvr::LandscapeSpec spec;
+  pdvr::LandscapePlan plan;
   const int bits = DataBitsOf(in[0]->GetInformationObject(0));
-  if (!BuildSpec(this, this->SweepKind, bits, spec).empty())
+  if (!BuildSpec(this, this->SweepKind, bits, spec, plan).empty())
   {
+    // A one-point placeholder; RequestData reports the error.
     spec.P = { 2 };
     spec.Q = { 2 };
     spec.S = { 1 };
+    pdvr::PlanLandscape(spec, &plan);
   }
   int extent[6];
   double origin[3], spacing[3];
-  Geometry(spec, extent, origin, spacing);
+  Geometry(spec, plan, extent, origin, spacing);
   vtkInformation* info = out->GetInformationObject(0);
   info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   info->Set(vtkDataObject::ORIGIN(), origin, 3);
@@ -340,7 +346,8 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   vtkDataArray* scalars = volumeIn->GetPointData()->GetScalars();
   const int dataBits = vtkFixedPointQuantizer::ResolutionBits(scalars->GetDataType());
   pdvr::LandscapeSpec spec;
-  std::string err = BuildSpec(this, this->SweepKind, dataBits, spec);
+  pdvr::LandscapePlan plan;
+  std::string err = BuildSpec(this, this->SweepKind, dataBits, spec, plan);
   if (!err.empty())
   {
     return this->Fail(err) ? 1 : 0;
@@ -352,8 +359,6 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
     msg << "image size " << this->ImageSize[0] << "x" << this->ImageSize[1] << " must be 1..16384 pixels a side";
     return this->Fail(msg.str()) ? 1 : 0;
   }
-  pdvr::LandscapePlan plan;
-  pdvr::PlanLandscape(spec, &plan);
 
   // The volume as the mapper sees it (a shallow copy: the pipeline's data is
   // never modified).
@@ -529,6 +534,20 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
 
   // The cache key: everything but p, q, s that decides the bits. Threads,
   // back-end and skipping are left out: they never change a bit.
+  // The voxels are hashed once per change of the scalars (a model fit
+  // updates this filter once per image); the geometry every time.
+  Internals& state = *this->Internal;
+  if (state.HashedScalars != scalars || state.HashedScalarsTime != scalars->GetMTime())
+  {
+    pdvr::ContentHash values;
+    values.Add(static_cast<long long>(scalars->GetDataType()));
+    values.Add(static_cast<long long>(scalars->GetNumberOfComponents()));
+    values.Add(scalars->GetVoidPointer(0),
+      static_cast<size_t>(scalars->GetNumberOfValues()) * scalars->GetDataTypeSize());
+    state.ScalarsHash = values.Hex();
+    state.HashedScalars = scalars;
+    state.HashedScalarsTime = scalars->GetMTime();
+  }
   pdvr::ContentHash dataHash;
   {
     int dims[3];
@@ -540,10 +559,7 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
     dataHash.Add(spacing, sizeof spacing);
     dataHash.Add(origin, sizeof origin);
     dataHash.Add(volumeData->GetDirectionMatrix()->GetData(), 9 * sizeof(double));
-    dataHash.Add(static_cast<long long>(scalars->GetDataType()));
-    dataHash.Add(static_cast<long long>(scalars->GetNumberOfComponents()));
-    dataHash.Add(scalars->GetVoidPointer(0),
-      static_cast<size_t>(scalars->GetNumberOfValues()) * scalars->GetDataTypeSize());
+    dataHash.Add(state.ScalarsHash);
   }
   std::ostringstream key;
   key << pdvr::NumericsRevision << "|data=" << dataHash.Hex() << "|grey=" << greyscale
@@ -696,7 +712,7 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   }
   int extent[6];
   double origin[3], spacing[3];
-  Geometry(spec, extent, origin, spacing);
+  Geometry(spec, plan, extent, origin, spacing);
   landscape->SetExtent(extent);
   landscape->SetOrigin(origin);
   landscape->SetSpacing(spacing);
