@@ -16,6 +16,7 @@ add_library(PrecisionDVRBase
   RayGeometry.cxx
   RayIntegrator.cxx
   RenderCache.cxx
+  RootPow.cxx
   TransferFunction.cxx
   VolumeHeaders.cxx)
 add_library(PrecisionDVR::Base ALIAS PrecisionDVRBase)

@@ -5,6 +5,7 @@
 #pragma once
 
 #include "NumberFormat.h"
+#include "RootPow.h"
 
 #include <mpfr.h>
 
@@ -112,6 +113,18 @@ public:
     if (mpfr_regular_p(a.get()) && mpfr_sgn(a.get()) > 0 && mpfr_cmp_ui_2exp(b.get(), 1, -1) == 0)
     {
       this->Fix(r, mpfr_sqrt(r.get(), a.get(), MPFR_RNDN));
+      return;
+    }
+    // Exponents 1/s above 53 bits (the landscapes' p = 100 references):
+    // RootPow gives mpfr_pow's value, ternary and inexact flag at a tenth of
+    // its cost, or declines. It is called only where the result lies in the
+    // format's normal range, so that Fix changes nothing.
+    int t = 0;
+    if (r.Precision() > 53 &&
+      RootPow(r.get(), a.get(), b.get(), this->Subnormals ? this->EMin + r.Precision() : this->EMin,
+        this->EMax, &t))
+    {
+      this->Fix(r, t);
       return;
     }
     this->Fix(r, mpfr_pow(r.get(), a.get(), b.get(), MPFR_RNDN));

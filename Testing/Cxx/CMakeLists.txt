@@ -1,5 +1,5 @@
 # Unit tests of the VTK-free numerics (no VTK, no display).
-foreach (test IN ITEMS TestMpfrRounding TestFastArithmetic TestBackendsAgree TestHardCases TestLandscape TestErrorModel TestInstanceModel TestVolumeHeaders TestConvergenceAlongP TestImageFidelity TestQuantizer TestRayGeometry TestSlabConvergence)
+foreach (test IN ITEMS TestMpfrRounding TestRootPow TestFastArithmetic TestBackendsAgree TestHardCases TestLandscape TestErrorModel TestInstanceModel TestVolumeHeaders TestConvergenceAlongP TestImageFidelity TestQuantizer TestRayGeometry TestSlabConvergence)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE PrecisionDVR::Base)
   target_compile_options(${test} PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})
@@ -10,4 +10,5 @@ endforeach ()
 # Longer randomized differential runs (fresh seed, printed): ctest -L long.
 add_test(NAME Base.TestFastArithmeticLong COMMAND TestFastArithmetic 200000 20261215)
 add_test(NAME Base.TestBackendsAgreeLong COMMAND TestBackendsAgree 30000 random)
-set_tests_properties(Base.TestFastArithmeticLong Base.TestBackendsAgreeLong PROPERTIES LABELS "long")
+add_test(NAME Base.TestRootPowLong COMMAND TestRootPow 100000 20261215)
+set_tests_properties(Base.TestFastArithmeticLong Base.TestBackendsAgreeLong Base.TestRootPowLong PROPERTIES LABELS "long")
