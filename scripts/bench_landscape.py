@@ -15,6 +15,7 @@ of a 256^3 volume on 2010 hardware) is quoted for scale, not measured.
                              [--skip-baseline] [--json FILE]
 """
 import argparse
+import csv
 import json
 import os
 import shutil
@@ -56,8 +57,13 @@ try:
                 raise SystemExit("landscape %s %s failed" % (kind, phase))
             with open(os.path.join(out, "landscape.json")) as f:
                 rec = json.load(f)
+            # The points' own render times (the CSV's render_seconds); the rest
+            # of the wall time is the references and the bookkeeping.
+            with open(os.path.join(out, "landscape.csv")) as f:
+                table = list(csv.DictReader(f))
+            points_s = sum(float(r["render_seconds"]) for r in table if int(float(r["from_cache"])) == 0)
             figures[phase] = {"wall_s": wall, "images_rendered": rec["images_rendered"],
-                              "cache_hits": rec["cache_hits"], "points": rec["points"]}
+                              "cache_hits": rec["cache_hits"], "points": rec["points"], "points_s": points_s}
         baseline = None
         if not args.skip_baseline:
             # One MPFR image at p = 24 per s value used, same scene and size.
@@ -77,6 +83,10 @@ try:
 finally:
     shutil.rmtree(work, ignore_errors=True)
 
+print()
+for r in rows:
+    print("%s cold: %.1f s rendering the points, %.1f s for the references and the rest" % (
+        r["kind"], r["cold_points_s"], r["cold_wall_s"] - r["cold_points_s"]))
 print()
 print("| landscape | points | images rendered (cold) | cold wall | warm wall (renders) | all-MPFR estimate | "
       "cold vs all-MPFR | paper (150 s/image) |")
