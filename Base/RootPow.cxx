@@ -119,6 +119,15 @@ void Split(mpfr_srcptr x, double& hi, double& lo)
 }
 
 std::atomic<bool> Enabled{ true };
+
+// The error-free products need a correctly rounded fma. Checked once, on
+// values whose exact product is known (an emulator such as valgrind may
+// compute fma in plain double precision); without one, RootPow declines.
+bool FmaIsExact()
+{
+  volatile double a = 1.0 + 0x1p-30, c = -(1.0 + 0x1p-29);
+  return std::fma(a, a, c) == 0x1p-60;
+}
 thread_local long long Answered = 0;
 
 bool Usable(mpfr_srcptr v)
@@ -241,7 +250,8 @@ bool RootPow(mpfr_ptr r, mpfr_srcptr x, mpfr_srcptr e, mpfr_exp_t minExp, mpfr_e
   int* ternary)
 {
   const mpfr_prec_t p = mpfr_get_prec(r);
-  if (!Enabled.load(std::memory_order_relaxed) || p < 54 || p > 106 || !Usable(x) || !Usable(e))
+  static const bool fmaExact = FmaIsExact();
+  if (!fmaExact || !Enabled.load(std::memory_order_relaxed) || p < 54 || p > 106 || !Usable(x) || !Usable(e))
   {
     return false;
   }

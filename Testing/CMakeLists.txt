@@ -45,7 +45,7 @@ add_test(NAME Sanitizers.base
 set_tests_properties(Sanitizers.base PROPERTIES LABELS "sanitize" TIMEOUT 1200
   ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR};PRECISIONDVR_SANITIZE_BUILD=${CMAKE_BINARY_DIR}/sanitize")
 
-# Bounded libFuzzer runs (clang) of the rounding kernels against MPFR and of
+# Bounded libFuzzer runs (clang) of the rounding kernels and RootPow against MPFR and of
 # the JSON readers and volume headers, on the corpora kept in
 # Testing/Fuzz/corpus (copied).
 add_test(NAME Fuzz.readers_and_kernels

@@ -6,6 +6,7 @@
 #   kernels  the rounding kernels against MPFR (FuzzRoundingKernels.cxx)
 #   json     the colour-map and error-model JSON readers (FuzzJsonReaders.cxx)
 #   headers  the volume-file header checks (FuzzVolumeHeaders.cxx)
+#   rootpow  RootPow, the pow above 53 bits, against mpfr_pow (FuzzRootPow.cxx)
 # Prints libFuzzer's figures; exits non-zero on any mismatch, broken
 # invariant or sanitizer finding. `scripts/fuzz.sh 600 --update-corpus`
 # merges what a run found back into the kept corpora (minimized).
@@ -19,14 +20,16 @@ flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -ffp-contract=off -fno-fast-mat
   -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I"$here/Base")
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRoundingKernels.cxx" \
   "$here/Base/FastArithmetic.cxx" "$here/Base/MpfrArithmetic.cxx" "$here/Base/NumberFormat.cxx" \
-  -lmpfr -lgmp -o "$build/FuzzRoundingKernels"
+  "$here/Base/RootPow.cxx" -lmpfr -lgmp -o "$build/FuzzRoundingKernels"
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzJsonReaders.cxx" "$here/Base/ColourMapJson.cxx" \
   "$here/Base/ErrorModel.cxx" "$here/Base/Json.cxx" "$here/Base/LandscapeFeatures.cxx" "$here/Base/NumberFormat.cxx" \
   -lmpfr -lgmp -o "$build/FuzzJsonReaders"
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzVolumeHeaders.cxx" "$here/Base/VolumeHeaders.cxx" \
   -o "$build/FuzzVolumeHeaders"
+clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRootPow.cxx" "$here/Base/RootPow.cxx" -lmpfr -lgmp \
+  -o "$build/FuzzRootPow"
 status=0
-for target in kernels:FuzzRoundingKernels:64 json:FuzzJsonReaders:4096 headers:FuzzVolumeHeaders:4096; do
+for target in kernels:FuzzRoundingKernels:64 json:FuzzJsonReaders:4096 headers:FuzzVolumeHeaders:4096 rootpow:FuzzRootPow:32; do
   IFS=: read -r name binary maxlen <<< "$target"
   work="$(mktemp -d)"
   cp -r "$here/Testing/Fuzz/corpus/$name/." "$work/"
