@@ -12,6 +12,16 @@ foreach (src IN LISTS precisiondvr_python_sources)
     DEPENDS "${src}")
   list(APPEND precisiondvr_python_outputs "${dst}")
 endforeach ()
+# The transfer-function presets (ParaView preset files in Data/).
+file(GLOB precisiondvr_presets CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/Data/TransferFunctions/*.json")
+foreach (src IN LISTS precisiondvr_presets)
+  get_filename_component(name "${src}" NAME)
+  set(dst "${PRECISIONDVR_PYTHON_DIR}/precisiondvr/presets/${name}")
+  add_custom_command(OUTPUT "${dst}"
+    COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${src}" "${dst}"
+    DEPENDS "${src}")
+  list(APPEND precisiondvr_python_outputs "${dst}")
+endforeach ()
 add_custom_target(precisiondvr_python ALL DEPENDS ${precisiondvr_python_outputs})
 
 # Where the package finds the build's plugin and data presets.

@@ -7,33 +7,28 @@ function from the GUI with no conversion.
 """
 import json
 import math
+import os
 
 # Presets on a normalized [0, 1] data range, scaled to the data on use. The
 # paper's two kinds: a wide low-opacity envelope ("transparent") and a narrow
-# high-opacity one ("iso-surface-like").
-PRESETS = {
-    "transparent": {
-        "Name": "transparent",
-        "ColorSpace": "RGB",
-        "RGBPoints": [0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
-        "Points": [0.0, 0.0, 0.5, 0.0, 0.15, 0.0, 0.5, 0.0, 0.5, 0.05, 0.5, 0.0,
-                   0.85, 0.0, 0.5, 0.0, 1.0, 0.0, 0.5, 0.0],
-    },
-    "iso": {
-        "Name": "iso",
-        "ColorSpace": "RGB",
-        "RGBPoints": [0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
-        "Points": [0.0, 0.0, 0.5, 0.0, 0.45, 0.0, 0.5, 0.0, 0.5, 0.9, 0.5, 0.0,
-                   0.55, 0.0, 0.5, 0.0, 1.0, 0.0, 0.5, 0.0],
-    },
-    "colour": {
-        "Name": "colour",
-        "ColorSpace": "RGB",
-        "RGBPoints": [0.0, 0.23, 0.30, 0.75, 0.5, 0.87, 0.87, 0.87, 1.0, 0.71, 0.02, 0.15],
-        "Points": [0.0, 0.0, 0.5, 0.0, 0.3, 0.0, 0.5, 0.0, 0.6, 0.3, 0.5, 0.0,
-                   1.0, 0.1, 0.5, 0.0],
-    },
-}
+# high-opacity one ("iso-surface-like"), plus a coloured one. They live in
+# Data/TransferFunctions as ParaView preset files (the colour-map editor's
+# "Import Presets" reads them), copied next to this module by the build.
+_PRESET_DIR = os.path.join(os.path.dirname(os.path.abspath(__file__)), "presets")
+
+
+def _load_presets():
+    out = {}
+    for name in sorted(os.listdir(_PRESET_DIR)) if os.path.isdir(_PRESET_DIR) else []:
+        if name.endswith(".json"):
+            with open(os.path.join(_PRESET_DIR, name)) as f:
+                out[name[:-5]] = json.load(f)[0]
+    if not out:
+        raise ImportError("precisiondvr: no transfer-function presets in %s (a broken build tree?)" % _PRESET_DIR)
+    return out
+
+
+PRESETS = _load_presets()
 
 
 class TransferFunctionError(ValueError):

@@ -67,4 +67,21 @@ fid.UpdatePipeline()
 snr = sm.Fetch(fid).GetColumnByName("SNR_dB").GetValue(0)
 check(math.isinf(snr) and snr > 0, "ImageFidelity of identical inputs is +inf (%s)" % snr)
 
+# The shipped transfer-function presets (Data/TransferFunctions) import into
+# ParaView's colour-map editor and give the opacity nodes the CLI uses.
+import json
+import os
+from precisiondvr import transfer_function as TF
+for name, preset in sorted(TF.PRESETS.items()):
+    path = os.path.join(os.path.dirname(TF.__file__), "presets", name + ".json")
+    check(simple.ImportPresets(path) is not False, "ParaView imports preset file %s" % path)
+    lut = simple.GetColorTransferFunction("preset_check_" + name)
+    pwf = simple.GetOpacityTransferFunction("preset_check_" + name)
+    lut.ApplyPreset(preset["Name"], True)
+    pwf.ApplyPreset(preset["Name"], True)
+    check(list(pwf.Points) == [float(v) for v in preset["Points"]],
+          "preset %s: ParaView's opacity nodes equal the file's (%s)" % (name, list(pwf.Points)[:8]))
+    check(list(lut.RGBPoints) == [float(v) for v in preset["RGBPoints"]],
+          "preset %s: ParaView's colour nodes equal the file's" % name)
+
 finish("test_plugin")
