@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <tuple>
@@ -43,6 +44,13 @@ private:
   InstanceResult& R;
   std::map<std::tuple<int, int, double>, double> Memo;
 };
+
+double Median(std::vector<double> v)
+{
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 // Traces one rise (feature II or V) at a fixed q, s. The start (the first
 // p whose SNR leaves 0 dB) is searched from a guess (the base model's),
@@ -87,7 +95,8 @@ std::vector<double> TraceRise(Images& img, int q, double s, const InstanceSettin
   const int n = std::max(2, st.RisePoints);
   for (int i = 0; i < n; ++i)
   {
-    const double at = 0.8 * span * i / (n - 1);
+    const double first = std::min(st.RiseFirst, st.RiseEnd * span);
+    const double at = first + (st.RiseEnd * span - first) * i / (n - 1);
     const int pi = std::min(st.MaxP, start + static_cast<int>(std::lround(at)));
     if (!px.empty() && pi <= px.back())
     {
@@ -95,6 +104,30 @@ std::vector<double> TraceRise(Images& img, int q, double s, const InstanceSettin
     }
     px.push_back(pi);
     py.push_back(img.At(pi, q, s));
+  }
+  if (st.RobustRise && px.size() >= 3)
+  {
+    // Theil-Sen: the median of the pairwise slopes, then the median
+    // intercept. The rise starts on a staircase; a least-squares line through
+    // its first step tilts towards it, the median line follows the rise.
+    std::vector<double> slopes, intercepts;
+    for (size_t i = 0; i < px.size(); ++i)
+    {
+      for (size_t j = i + 1; j < px.size(); ++j)
+      {
+        slopes.push_back((py[j] - py[i]) / (px[j] - px[i]));
+      }
+    }
+    const double k = Median(slopes);
+    for (size_t i = 0; i < px.size(); ++i)
+    {
+      intercepts.push_back(py[i] - k * px[i]);
+    }
+    if (!(k > 0))
+    {
+      return {};
+    }
+    return { k, Median(intercepts) };
   }
   const LineFit f = FitPolynomial(px, py, 1);
   if (!f.Valid || !(f.Coefficients[0] > 0))
@@ -188,6 +221,16 @@ InstanceResult FitInstancePS(const SnrFunction& snr, const InstanceSettings& st,
   return r;
 }
 
+void PlanInstancePQ(InstanceSettings& st, int dataBits, int maxQ, double fixedS)
+{
+  st.FixedS = fixedS;
+  st.Q = { 8, std::min(12, dataBits - 2) };
+  st.RiseQ = std::min(dataBits, maxQ);
+  st.DataBits = dataBits;
+  st.RisePoints = 5;
+  st.RobustRise = true;
+}
+
 InstanceResult FitInstancePQ(const SnrFunction& snr, const InstanceSettings& st, const ModelParameters& base)
 {
   InstanceResult r;
@@ -210,7 +253,8 @@ InstanceResult FitInstancePQ(const SnrFunction& snr, const InstanceSettings& st,
     r.Error = "feature III needs images at two q";
   }
   const std::vector<double> km =
-    TraceRise(img, st.RiseQ, st.FixedS, st, SnrIII(m, st.RiseQ), GuessStart(base, st.FixedS, st.RayLength));
+    TraceRise(img, st.RiseQ, st.FixedS, st,
+      st.RiseQ >= st.DataBits ? std::numeric_limits<double>::infinity() : SnrIII(m, st.RiseQ), GuessStart(base, st.FixedS, st.RayLength));
   if (km.size() == 2)
   {
     const double sl = st.FixedS * st.RayLength;

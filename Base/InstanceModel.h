@@ -41,10 +41,18 @@ struct InstanceSettings
   std::vector<double> RiseS = { 2, 14 };   // s whose V is traced (p-s)
   std::vector<int> Q = { 8, 16 };          // q for III (p-q)
   int RiseQ = 16;                          // q whose II is traced (p-q)
+  // The data's own resolution: at q >= DataBits the image has no
+  // quantization error, so the traced rise has no III plateau.
+  int DataBits = 1000;
   double FixedS = 2.0;                     // s of a p-q model
   double RayLength = 40.0;                 // l of the scenario
   double StartThreshold = 0.5;             // dB: "a change is detected"
   int RisePoints = 2;                      // images on each rise
+  // Where the rise images go: from RiseFirst bits after the start to
+  // RiseEnd of the way to the ridge (the plateau's level at 6 dB/bit).
+  double RiseFirst = 0.0;
+  double RiseEnd = 0.8;
+  bool RobustRise = false; // Theil-Sen line through the rise images (three or more)
 };
 
 struct InstanceResult
@@ -53,6 +61,14 @@ struct InstanceResult
   std::vector<std::array<double, 4>> Images; // p, q, s, SNR of every image used
   std::string Error;
 };
+
+// The p-q procedure's plan for data of dataBits bits of resolution, swept
+// up to q = maxQ, at rate fixedS: III from images at q = 8 and
+// min(12, dataBits - 2) (the paper: below 8, q is masked); the rise traced at
+// the top of the q axis (where it is longest, uncapped by III) with five
+// images and a Theil-Sen line. Chosen on the training landscapes with
+// ReplayInstanceFit (docs/models.md), never on the validation ones.
+void PlanInstancePQ(InstanceSettings& st, int dataBits, int maxQ, double fixedS);
 
 // p-s instance model (V and VI fitted; III kept from base).
 InstanceResult FitInstancePS(const SnrFunction& snr, const InstanceSettings& settings, const ModelParameters& base);

@@ -256,9 +256,7 @@ bool vtkPrecisionErrorModel::FitInstancePQ(double fixedS)
   const pdvr::ModelParameters base = this->Internal->Model.Parameters;
   return this->RunFit(vtkSNRLandscape::REFERENCE_SAME, vtkSNRLandscape::SWEEP_PQ,
     [&](const pdvr::SnrFunction& snr, pdvr::InstanceSettings& st) {
-      st.FixedS = fixedS;
-      st.Q = { 8, std::min(12, bits - 2) };
-      st.RiseQ = st.Q.back();
+      pdvr::PlanInstancePQ(st, bits, this->Internal->Landscape->GetQuantizationRange()[1], fixedS);
       return pdvr::FitInstancePQ(snr, st, base);
     });
 }

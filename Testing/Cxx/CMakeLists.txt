@@ -7,6 +7,11 @@ foreach (test IN ITEMS TestMpfrRounding TestRootPow TestFastArithmetic TestBacke
   set_tests_properties(Base.${test} PROPERTIES LABELS "base")
 endforeach ()
 
+# Not a test: replays a fitting procedure on a rendered landscape
+# (scripts/tune_instance.sh), to judge a change to it on training data.
+add_executable(ReplayInstanceFit ReplayInstanceFit.cxx)
+target_link_libraries(ReplayInstanceFit PRIVATE PrecisionDVR::Base)
+
 # Longer randomized differential runs (fresh seed, printed): ctest -L long.
 add_test(NAME Base.TestFastArithmeticLong COMMAND TestFastArithmetic 200000 20261215)
 add_test(NAME Base.TestBackendsAgreeLong COMMAND TestBackendsAgree 30000 random)

@@ -89,6 +89,32 @@ int main()
     PDVR_CHECK(r.Model.ImagesUsed <= 10);
     PDVR_CHECK(epq <= 1.0);
 
+    // The p-q plan (PlanInstancePQ) on a scene like real data: the rise
+    // starts on a staircase (its first three bits lag the line by half) and
+    // at the data's own resolution (q = 16) III is infinite. The rise traced
+    // there with a Theil-Sen line follows the line, not the staircase.
+    {
+      InstanceSettings pst = st;
+      PlanInstancePQ(pst, 16, 16, sf);
+      const double start = -InterceptM2(truth, sf, l) / SlopeK2(truth, sf, l);
+      auto pqToe = [&](int p, int q, double s) {
+        const double line = SnrIIV(truth, p, s, l);
+        const double rise = p > start && p < start + 3 ? 0.5 * line : line;
+        const double iii = q >= 16 ? INFINITY : SnrIII(truth, q);
+        return std::max(0.0, std::min(iii, rise) + Noise(p, q, s));
+      };
+      const InstanceResult rt = FitInstancePQ(pqToe, pst, mean);
+      PDVR_CHECK(rt.Error.empty());
+      const ModelParameters& f = rt.Model.Parameters;
+      std::printf("scenario %d p-q plan on a staircase start: %d images, rise %.3f p %+.2f (truth %.3f p %+.2f)\n",
+        scenario, rt.Model.ImagesUsed, SlopeK2(f, sf, l), InterceptM2(f, sf, l), SlopeK2(truth, sf, l),
+        InterceptM2(truth, sf, l));
+      PDVR_CHECK(rt.Model.ImagesUsed <= 10);
+      PDVR_CHECK_NEAR(SlopeK2(f, sf, l), SlopeK2(truth, sf, l), 0.25);
+      PDVR_CHECK_NEAR(InterceptM2(f, sf, l), InterceptM2(truth, sf, l), 3.0);
+      PDVR_CHECK_NEAR(f.K1, truth.K1, 0.2);
+    }
+
     // Hybrid: VI from images at p = 24 (the precision does not mask VI
     // here), V from the mean model.
     r = FitHybridPS(ps, 24, st, mean);
