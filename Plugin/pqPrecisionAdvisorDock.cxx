@@ -14,10 +14,13 @@
 #include "vtkEventQtSlotConnect.h"
 #include "vtkImageData.h"
 #include "vtkPVDataInformation.h"
+#include "vtkSMEnumerationDomain.h"
+#include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMSourceProxy.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QCursor>
 #include <QDir>
@@ -86,8 +89,10 @@ pqPrecisionAdvisorDock::~pqPrecisionAdvisorDock()
 void pqPrecisionAdvisorDock::build()
 {
   this->setObjectName("pqPrecisionAdvisorDock");
+  this->toggleViewAction()->setObjectName("actionPrecisionAdvisor"); // View > Precision Advisor
   this->ModelName = tr("paper's mean model (Table 3)");
   QWidget* body = new QWidget(this);
+  body->setObjectName("AdvisorBody"); // object names: the GUI test clicks the buttons by path
   QVBoxLayout* v = new QVBoxLayout(body);
   this->Scene = new QLabel(body);
   this->Scene->setWordWrap(true);
@@ -129,6 +134,11 @@ void pqPrecisionAdvisorDock::build()
                      "of 32x32 pixels, one a converged reference in MPFR; cached)"));
   this->Apply = new QPushButton(tr("Apply"), body);
   this->Apply->setToolTip(tr("Set the cheapest format that meets the target on the representation"));
+  mean->setObjectName("MeanButton");
+  load->setObjectName("LoadButton");
+  fit->setObjectName("FitButton");
+  this->Apply->setObjectName("ApplyButton");
+  this->Target->setObjectName("TargetSNR");
   for (QPushButton* b : { mean, load, fit, this->Apply })
   {
     buttons->addWidget(b);
@@ -272,6 +282,8 @@ void pqPrecisionAdvisorDock::writeState()
   QJsonObject o;
   o["scene"] = this->Scene->text();
   o["model"] = QString(this->Model->GetKind());
+  o["model_label"] = this->ModelLabel->text();
+  o["images_used"] = this->Model->GetImagesUsed();
   o["samples_per_voxel"] = this->SamplesPerVoxel;
   o["ray_length"] = this->Model->GetRayLength();
   o["target_db"] = this->Target->value();
@@ -281,6 +293,24 @@ void pqPrecisionAdvisorDock::writeState()
   o["formats"] = this->Table->rowCount();
   o["suggestion"] = this->Suggestion->text();
   o["apply_enabled"] = this->Apply->isEnabled();
+  // What Apply changed: the representation's format, as its enumeration reads.
+  o["representation_format"] = QString();
+  if (IsPrecisionVolume(this->Representation))
+  {
+    vtkSMProperty* prop = this->Representation->getProxy()->GetProperty("Format");
+    auto* domain = prop ? prop->FindDomain<vtkSMEnumerationDomain>() : nullptr;
+    const int value = vtkSMPropertyHelper(this->Representation->getProxy(), "Format").GetAsInt();
+    if (domain)
+    {
+      for (unsigned int i = 0; i < domain->GetNumberOfEntries(); ++i)
+      {
+        if (domain->GetEntryValue(i) == value)
+        {
+          o["representation_format"] = QString(domain->GetEntryText(i));
+        }
+      }
+    }
+  }
   QFile f(QString(path) + ".tmp");
   if (f.open(QIODevice::WriteOnly))
   {

@@ -55,6 +55,8 @@ a = json.load(open(sys.argv[3])) if os.path.exists(sys.argv[3]) else {}
 check(a.get("samples_per_voxel") == 4.0 and a.get("ray_length") == 40, "advisor dock sees s = 4, l = 40 (%s)"
       % {k: a.get(k) for k in ("samples_per_voxel", "ray_length")})
 check(a.get("model") == "mean" and a.get("formats") == 7, "advisor dock lists the 7 named formats (mean model)")
+check(a.get("representation_format") == "custom", "advisor dock reads the representation's format (%s)"
+      % a.get("representation_format"))
 check("At s = 4" in a.get("suggestion", ""), "advisor dock suggests: %s" % a.get("suggestion"))
 check((a.get("smallest_p") == 0) == (a.get("cheapest") == "") and a.get("apply_enabled") == (a.get("cheapest") != ""),
       "advisor dock's suggestion and Apply button agree")
