@@ -200,6 +200,28 @@ for folder in args.folders:
         print("instance p-s floor, mean over scenes: %.2f dB" % np.mean(inst_ps))
     if hyb_ps:
         print("hybrid p-s floor (V from %s), mean over scenes: %.2f dB" % (mean_path, np.mean(hyb_ps)))
+    if len(ps) > 1 and hyb_ps:
+        # Any mean model's V: V shared by every scene, each scene's VI fitted
+        # to it (nested: Nelder-Mead over V, VI refitted per scene inside).
+        ds = [(d, feat) for d, feat in ps]
+        v_keys = ("k_k2", "k_m2", "m_k2", "m_m2")
+
+        def best_vi(v, d, feat):
+            def e(vi, residuals):
+                r = predict_ps(list(v) + list(vi), d) - d.snr
+                return r if residuals else float(np.abs(r).mean())
+            x0 = [feat.get("k3", mean.get("k3", -0.106)), feat.get("k4", mean.get("k4", 3.5)),
+                  feat.get("m3", mean.get("m3", 34.0))]
+            nm = so.minimize(lambda vi: e(vi, False), x0, method="Nelder-Mead",
+                             options={"maxiter": 600, "xatol": 1e-4, "fatol": 1e-4})
+            return nm.fun
+
+        def shared_v(v):
+            return float(np.mean([best_vi(v, d, feat) for d, feat in ds]))
+        nm = so.minimize(shared_v, [mean[k] for k in v_keys], method="Nelder-Mead",
+                         options={"maxiter": 400, "xatol": 1e-4, "fatol": 1e-3})
+        print("hybrid p-s floor with the best V any mean model could give (shared by all %d scenes): %.2f dB"
+              % (len(ds), nm.fun))
     if len(ps) > 1:
         ds = [d for d, _ in ps]
         joint = lowest(ps_error(ds), start_points({}, mean, "ps"))
