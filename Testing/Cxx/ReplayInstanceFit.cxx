@@ -25,7 +25,7 @@ int main(int argc, char** argv)
 {
   if (argc < 4)
   {
-    std::fprintf(stderr, "usage: %s ps|pq LANDSCAPE.csv RAY_LENGTH [--bits B] [--base MODEL.json] [--rise-points N]\n",
+    std::fprintf(stderr, "usage: %s ps|pq LANDSCAPE.csv RAY_LENGTH [--bits B] [--base MODEL.json] [--rise-points N] [--vi-s LIST] [--rise-s LIST]\n",
       argv[0]);
     return 2;
   }
@@ -34,6 +34,17 @@ int main(int argc, char** argv)
   int bits = 16, risePoints = 2, riseQ = 0;
   double riseFirst = 0.0, riseEnd = 0.8;
   bool robust = false;
+  std::vector<double> viS, riseS;
+  auto parseList = [](const char* text) {
+    std::vector<double> v;
+    std::stringstream in(text);
+    std::string item;
+    while (std::getline(in, item, ','))
+    {
+      v.push_back(std::atof(item.c_str()));
+    }
+    return v;
+  };
   bool pqPlanOverride = false; // any of the rise options given: they replace the p-q plan's
   ModelParameters base;
   for (int i = 4; i + 1 < argc; i += 2)
@@ -42,6 +53,14 @@ int main(int argc, char** argv)
     if (opt == "--bits")
     {
       bits = std::atoi(argv[i + 1]);
+    }
+    else if (opt == "--vi-s")
+    {
+      viS = parseList(argv[i + 1]);
+    }
+    else if (opt == "--rise-s")
+    {
+      riseS = parseList(argv[i + 1]);
     }
     else if (opt == "--robust")
     {
@@ -152,6 +171,14 @@ int main(int argc, char** argv)
   st.RisePoints = risePoints;
   st.RiseFirst = riseFirst;
   st.RobustRise = robust;
+  if (!viS.empty())
+  {
+    st.S = viS;
+  }
+  if (!riseS.empty())
+  {
+    st.RiseS = riseS;
+  }
   st.RiseEnd = riseEnd;
   st.RayLength = l;
   InstanceResult res;
