@@ -3,7 +3,7 @@
 # training (three real data sets from ../shared/data, two transfer functions
 # each). For each scenario it renders the full p-s landscape (converged
 # reference) and p-q landscape (same-s reference) as ground truth, fits the
-# instance (p-s and p-q) and hybrid (p-s, fp32 images) models with as few
+# instance (p-s and p-q) and hybrid (p-s, fp64 images) models with as few
 # images as they need, and compares every model with every landscape point.
 # The mean model is Table 3's over the training landscapes of
 # scripts/reproduce.sh (TRAINING, default ./reproduction); every fit starts
@@ -43,7 +43,7 @@ for data in head-mr headsq walnut; do
     if [ "$data" != head-mr ]; then
       "$cli" fit "${common[@]}" --base "$out/mean-model.json" --fit instance --landscape pq --s 2 --overwrite --out "$out/$name-instance-pq.json"
     fi
-    "$cli" fit "${common[@]}" --base "$out/mean-model.json" --fit hybrid --hybrid-format fp32 --overwrite --out "$out/$name-hybrid-ps.json"
+    "$cli" fit "${common[@]}" --base "$out/mean-model.json" --fit hybrid --hybrid-format fp64 --overwrite --out "$out/$name-hybrid-ps.json"
   done
 done
 PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python${PYTHONPATH:+:$PYTHONPATH}" \

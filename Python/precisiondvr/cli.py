@@ -633,7 +633,8 @@ def parser():
                        "images at one standard format only (VI), V from the mean model" + ("; mean: Table 3 over --training landscapes"
                        if "mean" in kinds else ""))
         q.add_argument("--landscape", choices=("ps", "pq"), default="ps", help="the landscape the model predicts")
-        q.add_argument("--hybrid-format", type=_format, default="fp32", help="the standard format of a hybrid fit")
+        q.add_argument("--hybrid-format", type=_format, default="fp64",
+                       help="the standard format of a hybrid fit (default fp64: at fp32 the reference itself is limited by precision at high s)")
         q.add_argument("--reference-p", type=_precision, default=100)
         q.add_argument("--reference-s", type=_rate, default=100.0)
         q.add_argument("--cache", default=None, help="render cache folder (default ~/.cache/precisiondvr/renders)")

@@ -19,7 +19,7 @@ PAPER_TABLE3 = {  # mean, std, max, min (Table 3; READING-NOTES pairing)
 # The mean |model - rendered| of each kind of p-s model on held-out real
 # scenarios (our Table 4, scripts/validate_models.sh, docs/models.md): the
 # advisor's uncertainty when the fit itself does not show a larger one.
-VALIDATED_ERROR_DB = {"instance": 1.96, "hybrid": 4.82, "mean": 9.93}
+VALIDATED_ERROR_DB = {"instance": 1.96, "hybrid": 2.70, "mean": 9.93}
 # The pipeline precision p of each named format (significand bits, the
 # leading one included), as the model sees it.
 FORMAT_P = {"fp8-e5m2": 3, "fp8-e4m3": 4, "bf16": 8, "fp16": 11, "tf32": 11, "fp32": 24, "fp64": 53}
@@ -56,7 +56,7 @@ def fitting_model(image, tf_json, normalized, settings, base=None):
     return m
 
 
-def fit(model, kind, landscape_kind="ps", fixed_s=2.0, hybrid_p=24):
+def fit(model, kind, landscape_kind="ps", fixed_s=2.0, hybrid_p=53):
     ok = {"instance": lambda: model.FitInstancePS() if landscape_kind == "ps" else model.FitInstancePQ(fixed_s),
           "hybrid": lambda: model.FitHybridPS(hybrid_p)}[kind]()
     if not ok:
