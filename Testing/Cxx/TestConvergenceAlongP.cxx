@@ -7,6 +7,7 @@
 #include "ImageFidelity.h"
 #include "RayCastRenderer.h"
 #include "TestHarness.h"
+#include "TestScenes.h"
 
 #include <cmath>
 #include <cstdio>
@@ -36,15 +37,7 @@ std::vector<double> RenderAt(const std::vector<double>& values, int n, const Tra
     cam.Position[k] = c + dist * d[k] / len;
   }
   RayGenerator rays(cam, g, size, size);
-  RenderJob job;
-  job.Rays = &rays;
-  job.Volume.Values = values.data();
-  job.Volume.Dimensions[0] = job.Volume.Dimensions[1] = job.Volume.Dimensions[2] = n;
-  job.Functions = &tf;
-  job.Settings.Formats = StageFormats::Uniform({ p, -1000, 1000, false });
-  job.Settings.CorrectionNumerator = 1.0;
-  job.Settings.CorrectionDenominator = 2.0;
-  job.Width = job.Height = size;
+  RenderJob job = LatticeJob(rays, values, n, tf, StageFormats::Uniform({ p, -1000, 1000, false }), 2.0, size);
   std::vector<double> img(4 * static_cast<size_t>(size) * size);
   RenderStatistics st;
   const std::string err = RenderImage(job, img.data(), &st);

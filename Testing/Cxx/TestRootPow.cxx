@@ -8,6 +8,7 @@
 #include "RayCastRenderer.h"
 #include "RootPow.h"
 #include "TestHarness.h"
+#include "TestScenes.h"
 
 #include <cstdlib>
 #include <string>
@@ -286,16 +287,8 @@ int main(int argc, char** argv)
     {
       g.StepWorld = 1.0 / c.S;
       RayGenerator rays(cam, g, size, size);
-      RenderJob job;
-      job.Rays = &rays;
-      job.Volume.Values = values.data();
-      job.Volume.Dimensions[0] = job.Volume.Dimensions[1] = job.Volume.Dimensions[2] = n;
-      job.Functions = &tf;
-      job.Settings.Formats = c.Formats;
+      RenderJob job = LatticeJob(rays, values, n, tf, c.Formats, c.S, size);
       job.Settings.Arithmetic = Backend::Mpfr;
-      job.Settings.CorrectionNumerator = 1.0;
-      job.Settings.CorrectionDenominator = c.S;
-      job.Width = job.Height = size;
       job.Threads = 1; // on this thread, so that its counter sees the calls
       std::vector<double> with(4 * size * size), without(4 * size * size);
       RenderStatistics st;
