@@ -95,8 +95,7 @@ std::vector<double> TraceRise(Images& img, int q, double s, const InstanceSettin
   const int n = std::max(2, st.RisePoints);
   for (int i = 0; i < n; ++i)
   {
-    const double first = std::min(st.RiseFirst, st.RiseEnd * span);
-    const double at = first + (st.RiseEnd * span - first) * i / (n - 1);
+    const double at = st.RiseEnd * span * i / (n - 1);
     const int pi = std::min(st.MaxP, start + static_cast<int>(std::lround(at)));
     if (!px.empty() && pi <= px.back())
     {

@@ -48,9 +48,8 @@ struct InstanceSettings
   double RayLength = 40.0;                 // l of the scenario
   double StartThreshold = 0.5;             // dB: "a change is detected"
   int RisePoints = 2;                      // images on each rise
-  // Where the rise images go: from RiseFirst bits after the start to
-  // RiseEnd of the way to the ridge (the plateau's level at 6 dB/bit).
-  double RiseFirst = 0.0;
+  // Where the rise images go: from the start to RiseEnd of the way to the
+  // ridge (the plateau's level at 6 dB/bit).
   double RiseEnd = 0.8;
   bool RobustRise = false; // Theil-Sen line through the rise images (three or more)
 };

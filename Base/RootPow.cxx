@@ -128,12 +128,21 @@ bool FmaIsExact()
   volatile double a = 1.0 + 0x1p-30, c = -(1.0 + 0x1p-29);
   return std::fma(a, a, c) == 0x1p-60;
 }
+const bool FmaExact = FmaIsExact();
 thread_local long long Answered = 0;
 
 bool Usable(mpfr_srcptr v)
 {
   return mpfr_regular_p(v) && mpfr_sgn(v) > 0 && mpfr_get_prec(v) <= 106 &&
     mpfr_get_exp(v) > -900 && mpfr_get_exp(v) < 900;
+}
+
+// Every e that can pass the s and sigma checks below (1/s for 3 <= s <= 1024,
+// to 90 bits) lies in [2^-11, 2^-1): MPFR exponents -10..-1. The
+// test rejects exponent 1 (s = 1) and 1/2 before any splitting.
+bool PossibleRootExponent(mpfr_srcptr e)
+{
+  return mpfr_get_exp(e) >= -10 && mpfr_get_exp(e) <= -1;
 }
 
 // Error bounds, relative to the result (docs/numerics.md section 5.4).
@@ -145,11 +154,6 @@ constexpr double MaxSigma = 0x1p-90;     // |e*s - 1|
 void SetRootPowEnabled(bool enabled)
 {
   Enabled.store(enabled);
-}
-
-bool RootPowEnabled()
-{
-  return Enabled.load();
 }
 
 long long RootPowAnsweredOnThisThread()
@@ -250,8 +254,8 @@ bool RootPow(mpfr_ptr r, mpfr_srcptr x, mpfr_srcptr e, mpfr_exp_t minExp, mpfr_e
   int* ternary)
 {
   const mpfr_prec_t p = mpfr_get_prec(r);
-  static const bool fmaExact = FmaIsExact();
-  if (!fmaExact || !Enabled.load(std::memory_order_relaxed) || p < 54 || p > 106 || !Usable(x) || !Usable(e))
+  if (!FmaExact || !Enabled.load(std::memory_order_relaxed) || p < 54 || p > 106 || !Usable(e) ||
+    !PossibleRootExponent(e) || !Usable(x))
   {
     return false;
   }

@@ -40,7 +40,6 @@ bool RootPow(mpfr_ptr r, mpfr_srcptr x, mpfr_srcptr e, mpfr_exp_t minExp, mpfr_e
 // can compare renders and times against plain mpfr_pow in one run. On by
 // default; process-wide.
 void SetRootPowEnabled(bool enabled);
-bool RootPowEnabled();
 // How many calls RootPow answered on the calling thread (tests: to see that
 // a render took this path).
 long long RootPowAnsweredOnThisThread();

@@ -92,7 +92,7 @@ void pqPrecisionAdvisorDock::build()
   this->toggleViewAction()->setObjectName("actionPrecisionAdvisor"); // View > Precision Advisor
   this->ModelName = tr("paper's mean model (Table 3)");
   QWidget* body = new QWidget(this);
-  body->setObjectName("AdvisorBody"); // object names: the GUI test clicks the buttons by path
+  body->setObjectName("AdvisorBody"); // object names: stable paths for recorded ParaView tests
   QVBoxLayout* v = new QVBoxLayout(body);
   this->Scene = new QLabel(body);
   this->Scene->setWordWrap(true);
@@ -307,6 +307,7 @@ void pqPrecisionAdvisorDock::writeState()
         if (domain->GetEntryValue(i) == value)
         {
           o["representation_format"] = QString(domain->GetEntryText(i));
+          break;
         }
       }
     }

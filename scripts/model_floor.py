@@ -118,15 +118,12 @@ def pq_error(ds):
     return joint_error(ds, lambda v, d: predict_pq(*v, d))
 
 
-def start_points(feat, mean, kind):
-    ps_keys = ("k_k2", "k_m2", "m_k2", "m_m2", "k3", "k4", "m3")
-    starts = []
-    for src in (feat, mean):
-        if src and all(src.get(k) is not None for k in ps_keys) and kind == "ps":
-            starts.append([src[k] for k in ps_keys])
-    if kind == "ps":
-        starts.append([0.0007, 4.9, -0.011, -19.8, -0.106, 3.5, 34.0])  # the paper's Table 3
-    return starts
+def ps_starts(feat, mean):
+    """Starts for the seven p-s parameters: the landscape's own features, the
+    mean model, the paper's Table 3."""
+    keys = ("k_k2", "k_m2", "m_k2", "m_m2", "k3", "k4", "m3")
+    starts = [[src[k] for k in keys] for src in (feat, mean) if src and all(src.get(k) is not None for k in keys)]
+    return starts + [[0.0007, 4.9, -0.011, -19.8, -0.106, 3.5, 34.0]]
 
 
 def features_parameters(d):
@@ -172,7 +169,7 @@ for folder in args.folders:
     print("|---|---|---|---|")
     inst_ps, hyb_ps, inst_pq = [], [], []
     for d, feat in ps:
-        inst = lowest(ps_error([d]), start_points(feat, mean, "ps"))
+        inst = lowest(ps_error([d]), ps_starts(feat, mean))
         hyb = None
         if mean and all(mean.get(k) is not None for k in ("k_k2", "k_m2", "m_k2", "m_m2")):
             v_mean = [mean[k] for k in ("k_k2", "k_m2", "m_k2", "m_m2")]
@@ -224,7 +221,7 @@ for folder in args.folders:
               % (len(ds), nm.fun))
     if len(ps) > 1:
         ds = [d for d, _ in ps]
-        joint = lowest(ps_error(ds), start_points({}, mean, "ps"))
+        joint = lowest(ps_error(ds), ps_starts({}, mean))
         print("mean-model p-s floor (one parameter set for all %d scenes): %.2f dB" % (len(ds), joint))
     if pq:
         ds = [d for d, _ in pq]

@@ -5,7 +5,9 @@
 // Prints the mean |model - landscape| over the points the validation uses
 // (p-q: q >= 8; at the reference's q the model is the rise alone), the
 // images the procedure used, and the parameters.
-//   ReplayInstanceFit ps|pq LANDSCAPE.csv RAY_LENGTH [--bits B] [--base MODEL.json] [--rise-points N]
+//   ReplayInstanceFit ps|pq LANDSCAPE.csv RAY_LENGTH [--bits B] [--base MODEL.json] [plan options]
+// Plan options replace one field of the procedure's plan each: --vi-s,
+// --rise-s (lists), --rise-q, --rise-points, --rise-end, --robust.
 #include "ErrorModel.h"
 #include "InstanceModel.h"
 
@@ -13,6 +15,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <string>
@@ -25,16 +28,13 @@ int main(int argc, char** argv)
 {
   if (argc < 4)
   {
-    std::fprintf(stderr, "usage: %s ps|pq LANDSCAPE.csv RAY_LENGTH [--bits B] [--base MODEL.json] [--rise-points N] [--vi-s LIST] [--rise-s LIST]\n",
+    std::fprintf(stderr, "usage: %s ps|pq LANDSCAPE.csv RAY_LENGTH [--bits B] [--base MODEL.json] [--vi-s LIST] [--rise-s LIST] [--rise-q Q] [--rise-points N] [--rise-end F] [--robust 0|1]\n",
       argv[0]);
     return 2;
   }
   const std::string kind = argv[1];
   const double l = std::atof(argv[3]);
-  int bits = 16, risePoints = 2, riseQ = 0;
-  double riseFirst = 0.0, riseEnd = 0.8;
-  bool robust = false;
-  std::vector<double> viS, riseS;
+  int bits = 16;
   auto parseList = [](const char* text) {
     std::vector<double> v;
     std::stringstream in(text);
@@ -45,46 +45,40 @@ int main(int argc, char** argv)
     }
     return v;
   };
-  bool pqPlanOverride = false; // any of the rise options given: they replace the p-q plan's
+  // Plan options, applied over the procedure's own plan in the order given.
+  std::vector<std::function<void(InstanceSettings&)>> overrides;
   ModelParameters base;
   for (int i = 4; i + 1 < argc; i += 2)
   {
     const std::string opt = argv[i];
+    const char* value = argv[i + 1];
     if (opt == "--bits")
     {
-      bits = std::atoi(argv[i + 1]);
+      bits = std::atoi(value);
     }
     else if (opt == "--vi-s")
     {
-      viS = parseList(argv[i + 1]);
+      overrides.push_back([v = parseList(value)](InstanceSettings& st) { st.S = v; });
     }
     else if (opt == "--rise-s")
     {
-      riseS = parseList(argv[i + 1]);
+      overrides.push_back([v = parseList(value)](InstanceSettings& st) { st.RiseS = v; });
     }
     else if (opt == "--robust")
     {
-      pqPlanOverride = true;
-      robust = std::atoi(argv[i + 1]) != 0;
-    }
-    else if (opt == "--rise-first")
-    {
-      pqPlanOverride = true;
-      riseFirst = std::atof(argv[i + 1]);
+      overrides.push_back([v = std::atoi(value) != 0](InstanceSettings& st) { st.RobustRise = v; });
     }
     else if (opt == "--rise-end")
     {
-      pqPlanOverride = true;
-      riseEnd = std::atof(argv[i + 1]);
+      overrides.push_back([v = std::atof(value)](InstanceSettings& st) { st.RiseEnd = v; });
     }
     else if (opt == "--rise-q")
     {
-      riseQ = std::atoi(argv[i + 1]);
+      overrides.push_back([v = std::atoi(value)](InstanceSettings& st) { st.RiseQ = v; });
     }
     else if (opt == "--rise-points")
     {
-      pqPlanOverride = true;
-      risePoints = std::atoi(argv[i + 1]);
+      overrides.push_back([v = std::atoi(value)](InstanceSettings& st) { st.RisePoints = v; });
     }
     else if (opt == "--base")
     {
@@ -168,40 +162,16 @@ int main(int argc, char** argv)
     return it->second;
   };
   InstanceSettings st;
-  st.RisePoints = risePoints;
-  st.RiseFirst = riseFirst;
-  st.RobustRise = robust;
-  if (!viS.empty())
-  {
-    st.S = viS;
-  }
-  if (!riseS.empty())
-  {
-    st.RiseS = riseS;
-  }
-  st.RiseEnd = riseEnd;
   st.RayLength = l;
-  InstanceResult res;
-  if (kind == "ps")
-  {
-    res = FitInstancePS(snr, st, base);
-  }
-  else
+  if (kind == "pq")
   {
     PlanInstancePQ(st, bits, static_cast<int>(qMax), fixedS);
-    if (riseQ > 0)
-    {
-      st.RiseQ = riseQ;
-    }
-    if (pqPlanOverride)
-    {
-      st.RisePoints = risePoints;
-      st.RiseFirst = riseFirst;
-      st.RiseEnd = riseEnd;
-      st.RobustRise = robust;
-    }
-    res = FitInstancePQ(snr, st, base);
   }
+  for (const auto& apply : overrides)
+  {
+    apply(st);
+  }
+  const InstanceResult res = kind == "ps" ? FitInstancePS(snr, st, base) : FitInstancePQ(snr, st, base);
   if (!res.Error.empty() || missing)
   {
     std::printf("fit failed: %s (%d images not in the landscape)\n", res.Error.c_str(), missing);
