@@ -15,6 +15,7 @@ add_library(PrecisionDVRBase
   RayCastRenderer.cxx
   RayGeometry.cxx
   RayIntegrator.cxx
+  RayIntegratorSimd.cxx
   RenderCache.cxx
   RootPow.cxx
   TransferFunction.cxx

@@ -77,6 +77,20 @@ public:
   // Operations that fell outside the fast kernel's proven range.
   long long Fallbacks() const { return this->FallbackCount; }
 
+  // The bit patterns the inline rounding uses, for kernels that apply the
+  // same rounding to several values at once (RayIntegratorSimd.cxx).
+  struct RoundingBits
+  {
+    std::uint64_t Mask, Half, HalfMinusOne, KeepMask; // as in RoundBits
+    std::uint64_t LoBits, HiBits; // the fast range [LoBits, HiBits) of magnitudes
+    int Shift;                    // 53 - p: the kept lsb is bit Shift
+  };
+  RoundingBits RoundingConstants() const
+  {
+    return { this->Mask, this->Half, this->HalfMinusOne, this->KeepMask, this->LoBits,
+      this->HiBits, 53 - this->P };
+  }
+
 private:
   enum class Op
   {

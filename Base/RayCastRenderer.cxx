@@ -117,6 +117,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   std::atomic<int> rowsDone(0);
   std::atomic<bool> stop(false);
   std::atomic<long long> samples(0), skipped(0), fallbacks(0), hits(0);
+  std::atomic<bool> vectorized(false);
   std::mutex errorMutex;
   std::string rayError;
 
@@ -173,6 +174,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
     samples += integrator->SamplesTaken();
     skipped += integrator->SamplesSkipped();
     fallbacks += integrator->Fallbacks();
+    vectorized = vectorized || integrator->Vectorized();
     hits += myHits;
   };
 
@@ -194,6 +196,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   st.Samples = samples;
   st.SamplesSkipped = skipped;
   st.Fallbacks = fallbacks;
+  st.Vectorized = vectorized;
   st.RaysHit = hits;
   if (!rayError.empty())
   {

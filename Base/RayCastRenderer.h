@@ -30,6 +30,7 @@ struct RenderStatistics
   bool Aborted = false;
   Backend Chosen = Backend::Mpfr;
   std::array<Kernel, NumberOfStages> Kernels{};
+  bool Vectorized = false; // the AVX2 integrator ran (RayIntegratorSimd.h)
 };
 
 // The prepared scene of the last render, kept by a caller that renders the

@@ -1,6 +1,7 @@
 #include "RayIntegrator.h"
 
 #include "MpfrArithmetic.h"
+#include "RayIntegratorSimd.h"
 
 #include <algorithm>
 #include <atomic>
@@ -1112,6 +1113,13 @@ std::unique_ptr<RayIntegrator> MakeRayIntegrator(
 {
   if (scene.Chosen == Backend::Fast)
   {
+    if (settings.Vectorized)
+    {
+      if (auto simd = MakeSimdRayIntegrator(scene, tf, settings))
+      {
+        return simd;
+      }
+    }
     // One compiled kernel when all stages share it (the common case), else
     // a per-operation switch.
     const Kernel k = scene.Kernels[0];

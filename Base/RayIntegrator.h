@@ -50,6 +50,10 @@ struct IntegrationSettings
   // would add RN(T * (c * 0)) = +-0).
   bool EmptySpaceSkipping = true;
   Backend Arithmetic = Backend::Automatic;
+  // On processors with AVX2, integrate four rays per register where every
+  // stage has the rounded-double or error-free-double kernel (the same bits;
+  // off only to compare the two integrators).
+  bool Vectorized = true;
 };
 
 // Everything shared read-only by the threads of one render: the back-end
@@ -97,6 +101,7 @@ public:
   long long SamplesTaken() const { return this->Samples; }   // composited
   long long SamplesSkipped() const { return this->Skipped; } // provably without effect
   virtual long long Fallbacks() const { return 0; }           // fast ops redone in MPFR
+  virtual bool Vectorized() const { return false; }           // RayIntegratorSimd.h
 
 protected:
   long long Samples = 0;

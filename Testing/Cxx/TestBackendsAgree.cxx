@@ -168,7 +168,7 @@ Scene RandomScene(std::mt19937_64& rng)
 }
 
 bool Render(const Scene& s, Backend b, bool skipping, int threads, std::vector<double>& out,
-  RenderStatistics* stats)
+  RenderStatistics* stats, bool vectorized = true)
 {
   RayGenerator rays(s.Camera, s.Grid, s.Width, s.Height);
   RenderJob job;
@@ -178,6 +178,7 @@ bool Render(const Scene& s, Backend b, bool skipping, int threads, std::vector<d
   job.Settings = s.Settings;
   job.Settings.Arithmetic = b;
   job.Settings.EmptySpaceSkipping = skipping;
+  job.Settings.Vectorized = vectorized;
   job.Width = s.Width;
   job.Height = s.Height;
   job.Threads = threads;
@@ -208,7 +209,7 @@ int main(int argc, char** argv)
   const long debugScene = std::getenv("PDVR_DEBUG_SCENE") ? std::atol(std::getenv("PDVR_DEBUG_SCENE")) : -1;
   std::mt19937_64 rng(seed);
   long fastScenes = 0, skippedScenes = 0, mismatches = 0;
-  long long samples = 0, skipped = 0, fallbacks = 0;
+  long long samples = 0, skipped = 0, fallbacks = 0, vectorRenders = 0;
   for (long n = 0; n < scenes; ++n)
   {
     const Scene s = RandomScene(rng);
@@ -246,11 +247,15 @@ int main(int argc, char** argv)
       Backend B;
       bool Skip;
       int Threads;
+      bool Vectorized;
     };
-    for (const Variant v : { Variant{ Backend::Mpfr, true, 2 }, Variant{ Backend::Automatic, false, 1 },
-           Variant{ Backend::Automatic, true, 2 } })
+    // The fast back-end with the vector integrator where it applies and with
+    // the scalar one.
+    for (const Variant v : { Variant{ Backend::Mpfr, true, 2, true },
+           Variant{ Backend::Automatic, false, 1, true }, Variant{ Backend::Automatic, true, 2, true },
+           Variant{ Backend::Automatic, true, 1, false } })
     {
-      if (!Render(s, v.B, v.Skip, v.Threads, img, &st))
+      if (!Render(s, v.B, v.Skip, v.Threads, img, &st, v.Vectorized))
       {
         ++mismatches;
         continue;
@@ -259,6 +264,7 @@ int main(int argc, char** argv)
       {
         ++fastScenes;
         fallbacks += st.Fallbacks;
+        vectorRenders += st.Vectorized;
       }
       if (v.Skip && st.SamplesSkipped > 0)
       {
@@ -270,8 +276,9 @@ int main(int argc, char** argv)
         ++mismatches;
         if (mismatches <= 10)
         {
-          std::printf("MISMATCH scene %ld (%s) backend %s skip %d threads %d\n", n,
-            s.Description.c_str(), BackendName(st.Chosen), v.Skip ? 1 : 0, v.Threads);
+          std::printf("MISMATCH scene %ld (%s) backend %s%s skip %d threads %d\n", n,
+            s.Description.c_str(), BackendName(st.Chosen), st.Vectorized ? " (vector)" : "",
+            v.Skip ? 1 : 0, v.Threads);
           for (size_t i = 0; i < ref.size(); ++i)
           {
             if (std::memcmp(&ref[i], &img[i], sizeof(double)) != 0)
@@ -284,15 +291,19 @@ int main(int argc, char** argv)
       }
     }
   }
-  std::printf("%ld scenes (%lld reference samples), %ld renders on the fast back-end, %ld with "
-              "skipping active (%lld samples skipped), %lld fast operations redone in MPFR, %ld "
-              "mismatches\n",
-    scenes, samples, fastScenes / 2, skippedScenes, skipped, fallbacks, mismatches);
+  std::printf("%ld scenes (%lld reference samples), %ld renders on the fast back-end (%lld with "
+              "the vector integrator), %ld with skipping active (%lld samples skipped), %lld fast "
+              "operations redone in MPFR, %ld mismatches\n",
+    scenes, samples, fastScenes, vectorRenders, skippedScenes, skipped, fallbacks, mismatches);
   PDVR_CHECK(mismatches == 0);
   if (debugScene < 0)
   {
     // The run must exercise what it claims to compare.
     PDVR_CHECK(fastScenes > 0);
+    // Where the processor has AVX2 the vector integrator must have run.
+#if defined(__x86_64__)
+    PDVR_CHECK(!__builtin_cpu_supports("avx2") || vectorRenders > 0);
+#endif
     PDVR_CHECK(skippedScenes > 0);
   }
   return PDVR_TEST_RESULT();
