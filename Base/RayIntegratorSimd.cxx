@@ -74,6 +74,16 @@ PDVR_AVX2_INLINE int LaneBits(__m256d m)
   return _mm256_movemask_pd(m);
 }
 
+// The lanes set in bits (bit i: lane i) as a mask register.
+PDVR_AVX2_INLINE __m256i LaneMask(int bits)
+{
+  alignas(32) static const std::int64_t masks[16][W] = { { 0, 0, 0, 0 }, { -1, 0, 0, 0 }, { 0, -1, 0, 0 },
+    { -1, -1, 0, 0 }, { 0, 0, -1, 0 }, { -1, 0, -1, 0 }, { 0, -1, -1, 0 }, { -1, -1, -1, 0 }, { 0, 0, 0, -1 },
+    { -1, 0, 0, -1 }, { 0, -1, 0, -1 }, { -1, -1, 0, -1 }, { 0, 0, -1, -1 }, { -1, 0, -1, -1 },
+    { 0, -1, -1, -1 }, { -1, -1, -1, -1 } };
+  return _mm256_load_si256(reinterpret_cast<const __m256i*>(masks[bits & 0xF]));
+}
+
 // Lane i of a register (the vector kernels' fallbacks are per lane).
 struct Lanes
 {
@@ -85,57 +95,78 @@ struct Lanes
 // One stage's format: the rounding of FastFormat::RoundBits with t = 0 on four
 // values at once. A lane is kept only where the scalar kernel would round the
 // same binary64 result with t = 0: inside the fast range and, for the
-// error-free kernel, not on a p-bit midpoint (there the scalar kernel needs
-// the exact error's sign). Every other live lane is redone by the scalar
-// kernel, which also counts its own fallbacks to MPFR.
+// error-free kernel (ErrorFree), not on a p-bit midpoint (there the scalar
+// kernel needs the exact error's sign). Every other live lane is redone by the
+// scalar kernel, which also counts its own fallbacks to MPFR. The constants
+// live in the object so that the instructions read them from memory.
+template <bool ErrorFree>
 class SimdFormat
 {
 public:
   explicit SimdFormat(const NumberFormat& f)
     : Scalar(f)
-    , B(Scalar.RoundingConstants())
-    , ErrorFree(Scalar.Kind() == Kernel::ErrorFreeDouble)
   {
+    const FastFormat::RoundingBits b = this->Scalar.RoundingConstants();
+    const std::uint64_t sign = 1ull << 63;
+    // [Lo, Hi) as one signed comparison: |x| + (2^63 - Lo) < (Hi - Lo) - 2^63.
+    const std::uint64_t v[][2] = { { 0x7FFFFFFFFFFFFFFFull, 0 }, { sign - b.LoBits, 0 },
+      { (b.HiBits - b.LoBits) ^ sign, 0 }, { b.Mask, 0 }, { b.Half, 0 }, { b.HalfMinusOne, 0 },
+      { b.KeepMask, 0 }, { 1, 0 } };
+    std::uint64_t* dest[] = { this->AbsMask, this->RangeShift, this->RangeEnd, this->Mask, this->Half,
+      this->HalfMinusOne, this->Keep, this->One };
+    for (int j = 0; j < 8; ++j)
+    {
+      for (int i = 0; i < W; ++i)
+      {
+        dest[j][i] = v[j][0];
+      }
+    }
+    this->Shift[0] = static_cast<std::uint64_t>(b.Shift);
+    this->Shift[1] = 0;
   }
 
   FastFormat Scalar;
 
-  PDVR_AVX2_INLINE __m256d Set(__m256d x, int live)
+  PDVR_AVX2_INLINE __m256d Set(__m256d x, __m256i live)
   {
-    const __m256i ok = _mm256_or_si256(this->InFast(x), IsZero(x));
+    // A conversion takes t = 0 at a midpoint too (the double is the exact value).
+    const __m256i m = this->Mag(x);
+    const __m256i ok = _mm256_or_si256(this->InFast(m), Zero(m));
     return this->Patch(this->Round(x), ok, live, x, x, [this](double a, double) { return this->Scalar.Set(a); });
   }
 
-  PDVR_AVX2_INLINE __m256d Add(__m256d a, __m256d b, int live)
+  PDVR_AVX2_INLINE __m256d Add(__m256d a, __m256d b, __m256i live)
   {
     const __m256d s = _mm256_add_pd(a, b);
     return this->Patch(this->Round(s), this->SumOk(s), live, a, b,
       [this](double x, double y) { return this->Scalar.Add(x, y); });
   }
 
-  PDVR_AVX2_INLINE __m256d Sub(__m256d a, __m256d b, int live)
+  PDVR_AVX2_INLINE __m256d Sub(__m256d a, __m256d b, __m256i live)
   {
     const __m256d s = _mm256_sub_pd(a, b);
     return this->Patch(this->Round(s), this->SumOk(s), live, a, b,
       [this](double x, double y) { return this->Scalar.Sub(x, y); });
   }
 
-  PDVR_AVX2_INLINE __m256d Mul(__m256d a, __m256d b, int live)
+  PDVR_AVX2_INLINE __m256d Mul(__m256d a, __m256d b, __m256i live)
   {
     const __m256d m = _mm256_mul_pd(a, b);
-    // An exact zero (a or b zero) is the scalar kernel's result as is.
+    const __m256i mm = this->Mag(m);
+    // An exact zero (a or b zero) is the scalar kernel's result as is; a
+    // zero from underflow is not.
     const __m256d zero = _mm256_setzero_pd();
-    const __m256i exactZero = _mm256_and_si256(IsZero(m),
+    const __m256i exactZero = _mm256_and_si256(Zero(mm),
       AsInt(_mm256_or_pd(_mm256_cmp_pd(a, zero, _CMP_EQ_OQ), _mm256_cmp_pd(b, zero, _CMP_EQ_OQ))));
-    return this->Patch(this->Round(m), _mm256_or_si256(this->Rounded(m), exactZero), live, a, b,
+    return this->Patch(this->Round(m), _mm256_or_si256(this->Rounded(m, mm), exactZero), live, a, b,
       [this](double x, double y) { return this->Scalar.Mul(x, y); });
   }
 
-  PDVR_AVX2_INLINE __m256d Div(__m256d a, __m256d b, int live)
+  PDVR_AVX2_INLINE __m256d Div(__m256d a, __m256d b, __m256i live)
   {
     const __m256d q = _mm256_div_pd(a, b);
-    __m256i ok = this->Rounded(q);
-    if (this->ErrorFree)
+    __m256i ok = this->Rounded(q, this->Mag(q));
+    if (ErrorFree)
     {
       ok = _mm256_and_si256(ok, _mm256_and_si256(Moderate(a), Moderate(b)));
     }
@@ -143,27 +174,27 @@ public:
       [this](double x, double y) { return this->Scalar.Div(x, y); });
   }
 
-  PDVR_AVX2_INLINE __m256d Sqrt(__m256d a, int live)
+  PDVR_AVX2_INLINE __m256d Sqrt(__m256d a, __m256i live)
   {
     const __m256d r = _mm256_sqrt_pd(a);
     const __m256i positive = AsInt(_mm256_cmp_pd(a, _mm256_setzero_pd(), _CMP_GT_OQ));
-    const __m256i ok = _mm256_and_si256(_mm256_and_si256(Moderate(a), positive), this->Rounded(r));
+    const __m256i ok = _mm256_and_si256(_mm256_and_si256(Moderate(a), positive), this->Rounded(r, this->Mag(r)));
     return this->Patch(this->Round(r), ok, live, a, a, [this](double x, double) { return this->Scalar.Sqrt(x); });
   }
 
   // a - c for an integer c (a cell index): the scalar kernel always takes the
   // exact error's sign there, since c need not be a p-bit number.
-  PDVR_AVX2_INLINE __m256d SubInt(__m256d a, __m256d c, int live)
+  PDVR_AVX2_INLINE __m256d SubInt(__m256d a, __m256d c, __m256i live)
   {
     const __m256d s = _mm256_sub_pd(a, c);
-    const __m256i ok =
-      _mm256_or_si256(_mm256_andnot_si256(this->Midpoint(s), this->InFast(s)), IsZero(s));
+    const __m256i m = this->Mag(s);
+    const __m256i ok = _mm256_or_si256(_mm256_andnot_si256(this->Midpoint(s), this->InFast(m)), Zero(m));
     return this->Patch(this->Round(s), ok, live, a, c,
       [this](double x, double y) { return this->Scalar.SubInt(x, static_cast<long>(y)); });
   }
 
   // FastFormat::Pow for one exponent on every lane.
-  PDVR_AVX2_INLINE __m256d Pow(__m256d x, double e, int live)
+  PDVR_AVX2_INLINE __m256d Pow(__m256d x, double e, __m256i live)
   {
     if (e == 1.0)
     {
@@ -173,63 +204,83 @@ public:
     {
       // sqrt for x > 0, +0 for +-0, the scalar rules for the rest.
       const __m256d zero = _mm256_setzero_pd();
-      const int positive = LaneBits(_mm256_cmp_pd(x, zero, _CMP_GT_OQ));
-      const int zeros = LaneBits(_mm256_cmp_pd(x, zero, _CMP_EQ_OQ));
-      __m256d r = _mm256_blendv_pd(this->Sqrt(x, live & positive), zero, _mm256_cmp_pd(x, zero, _CMP_EQ_OQ));
-      const int rest = live & ~positive & ~zeros & 0xF;
+      const __m256i positive = AsInt(_mm256_cmp_pd(x, zero, _CMP_GT_OQ));
+      const __m256d zeros = _mm256_cmp_pd(x, zero, _CMP_EQ_OQ);
+      __m256d r = _mm256_blendv_pd(this->Sqrt(x, _mm256_and_si256(live, positive)), zero, zeros);
+      const int rest = LaneBits(_mm256_andnot_si256(_mm256_or_si256(positive, AsInt(zeros)), live));
       if (rest != 0)
       {
         r = this->PatchLanes(r, rest, x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
       }
       return r;
     }
-    return this->PatchLanes(x, live, x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
+    return this->PatchLanes(x, LaneBits(live), x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
   }
 
 private:
-  FastFormat::RoundingBits B;
-  bool ErrorFree;
+  alignas(32) std::uint64_t AbsMask[W], RangeShift[W], RangeEnd[W], Mask[W], Half[W], HalfMinusOne[W],
+    Keep[W], One[W];
+  alignas(16) std::uint64_t Shift[2];
 
-  PDVR_AVX2_INLINE __m256i InFast(__m256d x) const
+  static PDVR_AVX2_INLINE __m256i Load(const std::uint64_t* v)
   {
-    return InBits(Magnitude(x), this->B.LoBits, this->B.HiBits);
+    return _mm256_load_si256(reinterpret_cast<const __m256i*>(v));
+  }
+
+  PDVR_AVX2_INLINE __m256i Mag(__m256d x) const
+  {
+    return _mm256_and_si256(AsInt(x), Load(this->AbsMask));
+  }
+
+  static PDVR_AVX2_INLINE __m256i Zero(__m256i magnitude)
+  {
+    return _mm256_cmpeq_epi64(magnitude, _mm256_setzero_si256());
+  }
+
+  PDVR_AVX2_INLINE __m256i InFast(__m256i magnitude) const
+  {
+    return _mm256_cmpgt_epi64(Load(this->RangeEnd), _mm256_add_epi64(magnitude, Load(this->RangeShift)));
   }
 
   PDVR_AVX2_INLINE __m256i Midpoint(__m256d x) const
   {
-    return _mm256_cmpeq_epi64(_mm256_and_si256(AsInt(x), Broadcast(this->B.Mask)), Broadcast(this->B.Half));
+    return _mm256_cmpeq_epi64(_mm256_and_si256(AsInt(x), Load(this->Mask)), Load(this->Half));
   }
 
   // In the fast range, and where the kernel would ask for the error's sign,
   // not on a midpoint.
-  PDVR_AVX2_INLINE __m256i Rounded(__m256d r) const
+  PDVR_AVX2_INLINE __m256i Rounded(__m256d r, __m256i magnitude) const
   {
-    const __m256i in = this->InFast(r);
-    return this->ErrorFree ? _mm256_andnot_si256(this->Midpoint(r), in) : in;
+    const __m256i in = this->InFast(magnitude);
+    return ErrorFree ? _mm256_andnot_si256(this->Midpoint(r), in) : in;
   }
 
   // A sum that is zero is exact (and Round keeps +-0).
   PDVR_AVX2_INLINE __m256i SumOk(__m256d s) const
   {
-    return _mm256_or_si256(this->Rounded(s), IsZero(s));
+    const __m256i m = this->Mag(s);
+    return _mm256_or_si256(this->Rounded(s, m), Zero(m));
   }
 
   // RoundBits(bits, 0): add half - 1 + lsb, truncate.
   PDVR_AVX2_INLINE __m256d Round(__m256d r) const
   {
     const __m256i b = AsInt(r);
-    const __m256i kept = _mm256_and_si256(
-      _mm256_srl_epi64(b, _mm_cvtsi32_si128(this->B.Shift)), Broadcast(1));
+    const __m256i lsb = _mm256_and_si256(
+      _mm256_srl_epi64(b, _mm_load_si128(reinterpret_cast<const __m128i*>(this->Shift))), Load(this->One));
     return AsDouble(_mm256_and_si256(
-      _mm256_add_epi64(_mm256_add_epi64(b, Broadcast(this->B.HalfMinusOne)), kept),
-      Broadcast(this->B.KeepMask)));
+      _mm256_add_epi64(_mm256_add_epi64(b, Load(this->HalfMinusOne)), lsb), Load(this->Keep)));
   }
 
   template <class F>
-  PDVR_AVX2_INLINE __m256d Patch(__m256d r, __m256i ok, int live, __m256d a, __m256d b, F&& scalar)
+  PDVR_AVX2_INLINE __m256d Patch(__m256d r, __m256i ok, __m256i live, __m256d a, __m256d b, F&& scalar)
   {
-    const int bad = live & ~LaneBits(ok) & 0xF;
-    return bad == 0 ? r : this->PatchLanes(r, bad, a, b, scalar);
+    // testc: every live lane ok.
+    if (_mm256_testc_si256(ok, live))
+    {
+      return r;
+    }
+    return this->PatchLanes(r, LaneBits(_mm256_andnot_si256(ok, live)), a, b, scalar);
   }
 
   template <class F>
@@ -267,6 +318,9 @@ struct SimdFunction
   bool Constant = false;
 };
 
+// EF: every stage has the error-free kernel (else every stage has the
+// rounded-double kernel).
+template <bool EF>
 class SimdIntegrator final : public RayIntegrator
 {
   static constexpr int Groups = 2; // registers of rays in flight
@@ -446,7 +500,7 @@ private:
     alignas(16) int CellIndex[3][W];
   };
 
-  PDVR_AVX2_INLINE void Locate(const Group& g, int live, Location& at)
+  PDVR_AVX2_INLINE void Locate(const Group& g, __m256i live, Location& at)
   {
     for (int k = 0; k < 3; ++k)
     {
@@ -492,12 +546,12 @@ private:
       for (int k = 0; k < 3; ++k)
       {
         const __m256d pos = _mm256_load_pd(g.Pos[k]);
-        const __m256d next = this->FPos.Add(pos, _mm256_load_pd(g.Step[k]), liveLanes & moving);
+        const __m256d next = this->FPos.Add(pos, _mm256_load_pd(g.Step[k]), LaneMask(liveLanes & moving));
         _mm256_store_pd(g.Pos[k], Blend(pos, next, move));
       }
     }
     Location at;
-    this->Locate(g, liveLanes, at);
+    this->Locate(g, LaneMask(liveLanes), at);
     bool skip = this->Skipping;
     for (int i = 0; i < W && skip; ++i)
     {
@@ -529,8 +583,9 @@ private:
 
   // Integrator::Shade on a group: interpolation, classification, correction
   // and compositing; true when every live lane's compositing was a no-op.
-  PDVR_AVX2_INLINE bool Shade(Group& g, int live, const Location& at)
+  PDVR_AVX2_INLINE bool Shade(Group& g, int liveLanes, const Location& at)
   {
+    const __m256i live = LaneMask(liveLanes);
     const __m256d sample = this->Interpolate(live, at);
     const __m256d opacity = this->Classify(this->Functions[0], sample, live);
     // a_d = 1 - (1 - a)^(d/d_r)
@@ -548,18 +603,18 @@ private:
       const __m256d finite = _mm256_cmp_pd(_mm256_andnot_pd(sign, accAlpha), Splat(std::numeric_limits<double>::infinity()), _CMP_LT_OQ);
       const __m256d small = _mm256_cmp_pd(_mm256_andnot_pd(sign, sample), Splat(this->ColourSampleLimit), _CMP_LT_OQ);
       noop = LaneBits(_mm256_and_pd(_mm256_and_pd(AsDouble(IsZero(alphaD)), finite), small));
-      if ((live & ~noop) == 0)
+      if ((liveLanes & ~noop) == 0)
       {
         return true;
       }
     }
-    const __m256d noopMask = AsDouble(_mm256_cmpgt_epi64(
-      _mm256_and_si256(_mm256_set1_epi64x(noop), _mm256_setr_epi64x(1, 2, 4, 8)), _mm256_setzero_si256()));
+    const __m256d noopMask = AsDouble(LaneMask(noop));
+    const __m256i colourLive = LaneMask(liveLanes & ~noop);
     const __m256d transparency = this->FCmp.Sub(one, accAlpha, live);
     for (int c = 0; c < this->Channels; ++c)
     {
       // Lanes whose update is a no-op composite c = 0, as the scalar path does.
-      const __m256d classified = Blend(this->Classify(this->Functions[c + 1], sample, live & ~noop), _mm256_setzero_pd(), noopMask);
+      const __m256d classified = Blend(this->Classify(this->Functions[c + 1], sample, colourLive), _mm256_setzero_pd(), noopMask);
       const __m256d colour = this->SameClsCmp ? classified : this->FCmp.Set(classified, live);
       const __m256d associated = this->FCmp.Mul(colour, alphaD, live);
       const __m256d product = this->FCmp.Mul(transparency, associated, live);
@@ -573,7 +628,7 @@ private:
 
   // Integrator::Classify: the clamped ends, constant functions, merged nodes,
   // else y_j + RN(RN(RN(v - x_j) / dx_j) * dy_j) with j the last node <= v.
-  PDVR_AVX2_INLINE __m256d Classify(const SimdFunction& f, __m256d v, int live)
+  PDVR_AVX2_INLINE __m256d Classify(const SimdFunction& f, __m256d v, __m256i live)
   {
     const size_t n = f.X.size();
     // Counting the nodes at or below v (FastArith's Cmp(x_j, v) <= 0 is
@@ -597,10 +652,10 @@ private:
     {
       constant = _mm256_cmp_pd(_mm256_andnot_pd(Splat(-0.0), v), Splat(this->SampleLimit), _CMP_LT_OQ);
     }
-    const int interior =
-      live & ~LaneBits(_mm256_or_pd(_mm256_or_pd(below, above), _mm256_or_pd(merged, constant))) & 0xF;
+    const __m256i interior =
+      _mm256_andnot_si256(AsInt(_mm256_or_pd(_mm256_or_pd(below, above), _mm256_or_pd(merged, constant))), live);
     __m256d out = ylo;
-    if (interior != 0)
+    if (!_mm256_testz_si256(interior, interior))
     {
       const __m256d diff = this->FCls.Sub(v, xlo, interior);
       const __m256d t = this->FCls.Div(diff, dx, interior);
@@ -617,8 +672,14 @@ private:
     return Blend(out, Splat(f.Y[0]), constant);
   }
 
+  // RN(a + RN(f * RN(b - a)))
+  PDVR_AVX2_INLINE __m256d Lerp(__m256d a, __m256d b, __m256d f, __m256i live)
+  {
+    return this->FInt.Add(a, this->FInt.Mul(f, this->FInt.Sub(b, a, live), live), live);
+  }
+
   // Integrator::Interpolate: fractions, the eight corners, seven lerps.
-  PDVR_AVX2_INLINE __m256d Interpolate(int live, const Location& at)
+  PDVR_AVX2_INLINE __m256d Interpolate(__m256i live, const Location& at)
   {
     __m256d frac[3];
     __m256d offset = _mm256_setzero_pd();
@@ -630,8 +691,8 @@ private:
       // X - floor(X) is a format number in [0, 1) there (exact, no clamp).
       const __m256d exact = _mm256_sub_pd(at.X[k], cell);
       __m256d f = exact;
-      const int rounded = live & ~LaneBits(exactLanes) & 0xF;
-      if (rounded != 0)
+      const __m256i rounded = _mm256_andnot_si256(AsInt(exactLanes), live);
+      if (!_mm256_testz_si256(rounded, rounded))
       {
         __m256d r = this->FInt.SubInt(at.X[k], cell, rounded);
         r = Blend(r, _mm256_setzero_pd(), _mm256_cmp_pd(r, _mm256_setzero_pd(), _CMP_LT_OQ));
@@ -667,20 +728,19 @@ private:
       }
     }
     // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
-    const int pairs[7][3] = { { 0, 1, 0 }, { 2, 3, 0 }, { 4, 5, 0 }, { 6, 7, 0 }, { 0, 2, 1 }, { 4, 6, 1 },
-      { 0, 4, 2 } };
-    for (const auto& p : pairs)
-    {
-      const __m256d diff = this->FInt.Sub(c[p[1]], c[p[0]], live);
-      const __m256d prod = this->FInt.Mul(frac[p[2]], diff, live);
-      c[p[0]] = this->FInt.Add(c[p[0]], prod, live);
-    }
+    c[0] = this->Lerp(c[0], c[1], frac[0], live);
+    c[2] = this->Lerp(c[2], c[3], frac[0], live);
+    c[4] = this->Lerp(c[4], c[5], frac[0], live);
+    c[6] = this->Lerp(c[6], c[7], frac[0], live);
+    c[0] = this->Lerp(c[0], c[2], frac[1], live);
+    c[4] = this->Lerp(c[4], c[6], frac[1], live);
+    c[0] = this->Lerp(c[0], c[4], frac[2], live);
     return this->SameIntCls ? c[0] : this->FCls.Set(c[0], live);
   }
 
   const PreparedScene& Scene;
   IntegrationSettings Settings;
-  SimdFormat FPos, FInt, FCls, FCor, FCmp;
+  SimdFormat<EF> FPos, FInt, FCls, FCor, FCmp;
   long Dim[3];
   double DimMinus1[3], DimMinus2[3], Stride[3];
   int Channels = 1;
@@ -699,9 +759,11 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   {
     return nullptr;
   }
-  for (Kernel k : scene.Kernels)
+  // One kernel for all stages (mixes take the scalar integrator).
+  const Kernel k = scene.Kernels[0];
+  for (Kernel other : scene.Kernels)
   {
-    if (k != Kernel::RoundedDouble && k != Kernel::ErrorFreeDouble)
+    if (other != k || (k != Kernel::RoundedDouble && k != Kernel::ErrorFreeDouble))
     {
       return nullptr;
     }
@@ -723,7 +785,11 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
       return nullptr;
     }
   }
-  return std::unique_ptr<RayIntegrator>(new SimdIntegrator(scene, tf, settings));
+  if (k == Kernel::ErrorFreeDouble)
+  {
+    return std::unique_ptr<RayIntegrator>(new SimdIntegrator<true>(scene, tf, settings));
+  }
+  return std::unique_ptr<RayIntegrator>(new SimdIntegrator<false>(scene, tf, settings));
 }
 #else
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
