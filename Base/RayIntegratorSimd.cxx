@@ -92,6 +92,14 @@ struct Lanes
   double operator[](int i) const { return this->V[i]; }
 };
 
+// NG registers of four rays each, processed together so that their chains of
+// rounded operations interleave.
+template <int NG>
+using VD = std::array<__m256d, NG>;
+template <int NG>
+using VI = std::array<__m256i, NG>;
+#define PDVR_EACH _Pragma("GCC unroll 4") for (int j = 0; j < NG; ++j)
+
 // One stage's format: the rounding of FastFormat::RoundBits with t = 0 on four
 // values at once. A lane is kept only where the scalar kernel would round the
 // same binary64 result with t = 0: inside the fast range and, for the
@@ -215,6 +223,35 @@ public:
       return r;
     }
     return this->PatchLanes(x, LaneBits(live), x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
+  }
+
+  // The same on NG registers.
+  template <int NG>
+  PDVR_AVX2_INLINE VD<NG> Set(const VD<NG>& x, const VI<NG>& live)
+  {
+    VD<NG> r;
+    PDVR_EACH r[j] = this->Set(x[j], live[j]);
+    return r;
+  }
+#define PDVR_BINARY_PACK(Op)                                                                        \
+  template <int NG>                                                                                 \
+  PDVR_AVX2_INLINE VD<NG> Op(const VD<NG>& a, const VD<NG>& b, const VI<NG>& live)                  \
+  {                                                                                                 \
+    VD<NG> r;                                                                                       \
+    PDVR_EACH r[j] = this->Op(a[j], b[j], live[j]);                                                 \
+    return r;                                                                                       \
+  }
+  PDVR_BINARY_PACK(Add)
+  PDVR_BINARY_PACK(Sub)
+  PDVR_BINARY_PACK(Mul)
+  PDVR_BINARY_PACK(Div)
+#undef PDVR_BINARY_PACK
+  template <int NG>
+  PDVR_AVX2_INLINE VD<NG> Pow(const VD<NG>& x, double e, const VI<NG>& live)
+  {
+    VD<NG> r;
+    PDVR_EACH r[j] = this->Pow(x[j], e, live[j]);
+    return r;
   }
 
 private:
@@ -416,10 +453,7 @@ public:
     }
     while (live > 0)
     {
-      for (Group& g : this->G)
-      {
-        this->SampleGroup(g, rays, count, next, rgba, live);
-      }
+      this->SampleAll(rays, count, next, rgba, live);
     }
   }
 
@@ -528,214 +562,281 @@ private:
     return s.Transparent[b] != 0;
   }
 
-  PDVR_AVX2 void SampleGroup(Group& g, const RaySetup* rays, int count, int& next, double* rgba, int& live)
+  // Integrator::SampleAll on every group: one sample per live lane; the groups
+  // that are not skipped are shaded together.
+  PDVR_AVX2 void SampleAll(const RaySetup* rays, int count, int& next, double* rgba, int& live)
   {
-    int liveLanes = 0, moving = 0;
-    for (int i = 0; i < W; ++i)
+    int liveLanes[Groups];
+    Location at[Groups];
+    bool skip[Groups];
+    int shaded[Groups];
+    int nShaded = 0;
+    for (int j = 0; j < Groups; ++j)
     {
-      liveLanes |= (g.Pixel[i] >= 0) << i;
-      moving |= (g.N[i] > 0) << i;
-    }
-    if (liveLanes == 0)
-    {
-      return;
-    }
-    if (moving != 0)
-    {
-      const __m256d move = AsDouble(_mm256_cmpgt_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(g.N)), _mm256_setzero_si256()));
-      for (int k = 0; k < 3; ++k)
+      Group& g = this->G[j];
+      int moving = 0;
+      liveLanes[j] = 0;
+      for (int i = 0; i < W; ++i)
       {
-        const __m256d pos = _mm256_load_pd(g.Pos[k]);
-        const __m256d next = this->FPos.Add(pos, _mm256_load_pd(g.Step[k]), LaneMask(liveLanes & moving));
-        _mm256_store_pd(g.Pos[k], Blend(pos, next, move));
+        liveLanes[j] |= (g.Pixel[i] >= 0) << i;
+        moving |= (g.N[i] > 0) << i;
       }
-    }
-    Location at;
-    this->Locate(g, LaneMask(liveLanes), at);
-    bool skip = this->Skipping;
-    for (int i = 0; i < W && skip; ++i)
-    {
-      skip = g.Pixel[i] < 0 || this->InTransparentBlock(at, i);
-    }
-    if (!skip)
-    {
-      skip = this->Shade(g, liveLanes, at);
-    }
-    const __m256d alpha = _mm256_load_pd(g.AccAlpha);
-    const int opaque = this->Settings.EarlyTermination && !skip
-      ? LaneBits(_mm256_cmp_pd(alpha, Splat(1.0), _CMP_EQ_OQ))
-      : 0;
-    for (int i = 0; i < W; ++i)
-    {
-      if (g.Pixel[i] < 0)
+      skip[j] = true;
+      if (liveLanes[j] == 0)
       {
         continue;
       }
-      ++g.N[i];
-      ++(skip ? this->Skipped : this->Samples);
-      if (g.N[i] >= g.Total[i] || (opaque & (1 << i)))
+      if (moving != 0)
       {
-        this->Finish(g, i, rgba);
-        live -= !this->Start(g, i, rays, count, next, rgba);
+        const __m256d move = AsDouble(LaneMask(moving));
+        for (int k = 0; k < 3; ++k)
+        {
+          const __m256d pos = _mm256_load_pd(g.Pos[k]);
+          const __m256d stepped = this->FPos.Add(pos, _mm256_load_pd(g.Step[k]), LaneMask(liveLanes[j] & moving));
+          _mm256_store_pd(g.Pos[k], Blend(pos, stepped, move));
+        }
+      }
+      this->Locate(g, LaneMask(liveLanes[j]), at[j]);
+      bool transparent = this->Skipping;
+      for (int i = 0; i < W && transparent; ++i)
+      {
+        transparent = g.Pixel[i] < 0 || this->InTransparentBlock(at[j], i);
+      }
+      skip[j] = transparent;
+      if (!transparent)
+      {
+        shaded[nShaded++] = j;
+      }
+    }
+    static_assert(Groups == 2, "the dispatch below pairs two groups");
+    if (nShaded == 2)
+    {
+      this->Shade<2>(shaded, liveLanes, at, skip);
+    }
+    else if (nShaded == 1)
+    {
+      this->Shade<1>(shaded, liveLanes, at, skip);
+    }
+    for (int j = 0; j < Groups; ++j)
+    {
+      Group& g = this->G[j];
+      const int opaque = this->Settings.EarlyTermination && !skip[j]
+        ? LaneBits(_mm256_cmp_pd(_mm256_load_pd(g.AccAlpha), Splat(1.0), _CMP_EQ_OQ))
+        : 0;
+      for (int i = 0; i < W; ++i)
+      {
+        if (g.Pixel[i] < 0)
+        {
+          continue;
+        }
+        ++g.N[i];
+        ++(skip[j] ? this->Skipped : this->Samples);
+        if (g.N[i] >= g.Total[i] || (opaque & (1 << i)))
+        {
+          this->Finish(g, i, rgba);
+          live -= !this->Start(g, i, rays, count, next, rgba);
+        }
       }
     }
   }
 
-  // Integrator::Shade on a group: interpolation, classification, correction
-  // and compositing; true when every live lane's compositing was a no-op.
-  PDVR_AVX2_INLINE bool Shade(Group& g, int liveLanes, const Location& at)
+  // Integrator::Shade on NG groups at once (the groups listed in which):
+  // interpolation, classification, correction and compositing. skip[group]
+  // becomes true where every live lane's compositing was a no-op.
+  template <int NG>
+  PDVR_AVX2_INLINE void Shade(const int* which, const int* liveLanes, const Location* at, bool* skip)
   {
-    const __m256i live = LaneMask(liveLanes);
-    const __m256d sample = this->Interpolate(live, at);
-    const __m256d opacity = this->Classify(this->Functions[0], sample, live);
+    VI<NG> live;
+    PDVR_EACH live[j] = LaneMask(liveLanes[which[j]]);
+    const VD<NG> sample = this->Interpolate<NG>(which, at, live);
+    const VD<NG> opacity = this->Classify<NG>(this->Functions[0], sample, live);
     // a_d = 1 - (1 - a)^(d/d_r)
-    const __m256d one = Splat(1.0);
-    const __m256d alpha = this->SameClsCor ? opacity : this->FCor.Set(opacity, live);
-    const __m256d oneMinus = this->FCor.Sub(one, alpha, live);
-    const __m256d powered = this->FCor.Pow(oneMinus, this->Exponent, live);
-    const __m256d corrected = this->FCor.Sub(one, powered, live);
-    const __m256d alphaD = this->SameCorCmp ? corrected : this->FCmp.Set(corrected, live);
-    __m256d accAlpha = _mm256_load_pd(g.AccAlpha);
-    int noop = 0;
-    if (this->ZeroSkipping)
+    VD<NG> one;
+    PDVR_EACH one[j] = Splat(1.0);
+    const VD<NG> alpha = this->SameClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
+    const VD<NG> oneMinus = this->FCor.template Sub<NG>(one, alpha, live);
+    const VD<NG> powered = this->FCor.template Pow<NG>(oneMinus, this->Exponent, live);
+    const VD<NG> corrected = this->FCor.template Sub<NG>(one, powered, live);
+    const VD<NG> alphaD = this->SameCorCmp ? corrected : this->FCmp.template Set<NG>(corrected, live);
+    VD<NG> accAlpha, noopMask;
+    VI<NG> colourLive;
+    PDVR_EACH
     {
-      const __m256d sign = Splat(-0.0);
-      const __m256d finite = _mm256_cmp_pd(_mm256_andnot_pd(sign, accAlpha), Splat(std::numeric_limits<double>::infinity()), _CMP_LT_OQ);
-      const __m256d small = _mm256_cmp_pd(_mm256_andnot_pd(sign, sample), Splat(this->ColourSampleLimit), _CMP_LT_OQ);
-      noop = LaneBits(_mm256_and_pd(_mm256_and_pd(AsDouble(IsZero(alphaD)), finite), small));
-      if ((liveLanes & ~noop) == 0)
+      accAlpha[j] = _mm256_load_pd(this->G[which[j]].AccAlpha);
+      int noop = 0;
+      if (this->ZeroSkipping)
       {
-        return true;
+        const __m256d sign = Splat(-0.0);
+        const __m256d finite = _mm256_cmp_pd(
+          _mm256_andnot_pd(sign, accAlpha[j]), Splat(std::numeric_limits<double>::infinity()), _CMP_LT_OQ);
+        const __m256d small =
+          _mm256_cmp_pd(_mm256_andnot_pd(sign, sample[j]), Splat(this->ColourSampleLimit), _CMP_LT_OQ);
+        noop = LaneBits(_mm256_and_pd(_mm256_and_pd(AsDouble(IsZero(alphaD[j])), finite), small));
       }
+      const int lanes = liveLanes[which[j]];
+      // Every live lane a no-op: the scalar integrator skips the compositing
+      // (this group computes along with the others, with no lane live, and
+      // keeps nothing).
+      skip[which[j]] = (lanes & ~noop) == 0;
+      if (skip[which[j]])
+      {
+        live[j] = _mm256_setzero_si256();
+      }
+      noopMask[j] = AsDouble(LaneMask(noop));
+      colourLive[j] = _mm256_andnot_si256(AsInt(noopMask[j]), live[j]);
     }
-    const __m256d noopMask = AsDouble(LaneMask(noop));
-    const __m256i colourLive = LaneMask(liveLanes & ~noop);
-    const __m256d transparency = this->FCmp.Sub(one, accAlpha, live);
+    const VD<NG> transparency = this->FCmp.template Sub<NG>(one, accAlpha, live);
     for (int c = 0; c < this->Channels; ++c)
     {
       // Lanes whose update is a no-op composite c = 0, as the scalar path does.
-      const __m256d classified = Blend(this->Classify(this->Functions[c + 1], sample, colourLive), _mm256_setzero_pd(), noopMask);
-      const __m256d colour = this->SameClsCmp ? classified : this->FCmp.Set(classified, live);
-      const __m256d associated = this->FCmp.Mul(colour, alphaD, live);
-      const __m256d product = this->FCmp.Mul(transparency, associated, live);
-      _mm256_store_pd(g.AccColour[c], this->FCmp.Add(_mm256_load_pd(g.AccColour[c]), product, live));
+      VD<NG> classified = this->Classify<NG>(this->Functions[c + 1], sample, colourLive);
+      PDVR_EACH classified[j] = Blend(classified[j], _mm256_setzero_pd(), noopMask[j]);
+      const VD<NG> colour = this->SameClsCmp ? classified : this->FCmp.template Set<NG>(classified, live);
+      const VD<NG> associated = this->FCmp.template Mul<NG>(colour, alphaD, live);
+      const VD<NG> product = this->FCmp.template Mul<NG>(transparency, associated, live);
+      VD<NG> acc;
+      PDVR_EACH acc[j] = _mm256_load_pd(this->G[which[j]].AccColour[c]);
+      acc = this->FCmp.template Add<NG>(acc, product, live);
+      PDVR_EACH
+      {
+        if (!skip[which[j]])
+        {
+          _mm256_store_pd(this->G[which[j]].AccColour[c], acc[j]);
+        }
+      }
     }
-    const __m256d product = this->FCmp.Mul(transparency, alphaD, live);
-    accAlpha = this->FCmp.Add(accAlpha, product, live);
-    _mm256_store_pd(g.AccAlpha, accAlpha);
-    return false;
+    const VD<NG> product = this->FCmp.template Mul<NG>(transparency, alphaD, live);
+    accAlpha = this->FCmp.template Add<NG>(accAlpha, product, live);
+    PDVR_EACH
+    {
+      if (!skip[which[j]])
+      {
+        _mm256_store_pd(this->G[which[j]].AccAlpha, accAlpha[j]);
+      }
+    }
   }
 
   // Integrator::Classify: the clamped ends, constant functions, merged nodes,
   // else y_j + RN(RN(RN(v - x_j) / dx_j) * dy_j) with j the last node <= v.
-  PDVR_AVX2_INLINE __m256d Classify(const SimdFunction& f, __m256d v, __m256i live)
+  template <int NG>
+  PDVR_AVX2_INLINE VD<NG> Classify(const SimdFunction& f, const VD<NG>& v, const VI<NG>& live)
   {
     const size_t n = f.X.size();
-    // Counting the nodes at or below v (FastArith's Cmp(x_j, v) <= 0 is
-    // "not greater", NaN included).
-    __m256d count = _mm256_setzero_pd();
     const __m256d one = Splat(1.0);
-    for (size_t j = 1; j + 1 < n; ++j)
+    VD<NG> xlo, dx, dy, ylo, below, above, merged, constant;
+    std::array<__m128i, NG> lo;
+    VI<NG> interior;
+    bool anyInterior = false, anyMerged = false;
+    PDVR_EACH
     {
-      count = _mm256_add_pd(count, _mm256_and_pd(_mm256_cmp_pd(Splat(f.X[j]), v, _CMP_NGT_UQ), one));
+      // Counting the nodes at or below v (FastArith's Cmp(x_j, v) <= 0 is
+      // "not greater", NaN included).
+      __m256d count = _mm256_setzero_pd();
+      for (size_t k = 1; k + 1 < n; ++k)
+      {
+        count = _mm256_add_pd(count, _mm256_and_pd(_mm256_cmp_pd(Splat(f.X[k]), v[j], _CMP_NGT_UQ), one));
+      }
+      lo[j] = _mm256_cvttpd_epi32(count);
+      xlo[j] = _mm256_i32gather_pd(f.X.data(), lo[j], 8);
+      dx[j] = _mm256_i32gather_pd(f.DX.data(), lo[j], 8);
+      dy[j] = _mm256_i32gather_pd(f.DY.data(), lo[j], 8);
+      ylo[j] = _mm256_i32gather_pd(f.Y.data(), lo[j], 8);
+      below[j] = _mm256_cmp_pd(v[j], Splat(f.X[0]), _CMP_NGT_UQ);
+      above[j] = _mm256_cmp_pd(v[j], Splat(f.X[n - 1]), _CMP_NLT_UQ);
+      merged[j] = _mm256_cmp_pd(dx[j], _mm256_setzero_pd(), _CMP_EQ_OQ);
+      constant[j] = f.Constant
+        ? _mm256_cmp_pd(_mm256_andnot_pd(Splat(-0.0), v[j]), Splat(this->SampleLimit), _CMP_LT_OQ)
+        : _mm256_setzero_pd();
+      interior[j] = _mm256_andnot_si256(
+        AsInt(_mm256_or_pd(_mm256_or_pd(below[j], above[j]), _mm256_or_pd(merged[j], constant[j]))), live[j]);
+      anyInterior = anyInterior || !_mm256_testz_si256(interior[j], interior[j]);
+      anyMerged = anyMerged || LaneBits(merged[j]) != 0;
     }
-    const __m128i lo = _mm256_cvttpd_epi32(count);
-    const __m256d xlo = _mm256_i32gather_pd(f.X.data(), lo, 8);
-    const __m256d dx = _mm256_i32gather_pd(f.DX.data(), lo, 8);
-    const __m256d dy = _mm256_i32gather_pd(f.DY.data(), lo, 8);
-    const __m256d ylo = _mm256_i32gather_pd(f.Y.data(), lo, 8);
-    const __m256d below = _mm256_cmp_pd(v, Splat(f.X[0]), _CMP_NGT_UQ);
-    const __m256d above = _mm256_cmp_pd(v, Splat(f.X[n - 1]), _CMP_NLT_UQ);
-    const __m256d merged = _mm256_cmp_pd(dx, _mm256_setzero_pd(), _CMP_EQ_OQ);
-    __m256d constant = _mm256_setzero_pd();
-    if (f.Constant)
+    VD<NG> out = ylo;
+    if (anyInterior)
     {
-      constant = _mm256_cmp_pd(_mm256_andnot_pd(Splat(-0.0), v), Splat(this->SampleLimit), _CMP_LT_OQ);
+      const VD<NG> diff = this->FCls.template Sub<NG>(v, xlo, interior);
+      const VD<NG> t = this->FCls.template Div<NG>(diff, dx, interior);
+      const VD<NG> prod = this->FCls.template Mul<NG>(t, dy, interior);
+      out = this->FCls.template Add<NG>(ylo, prod, interior);
     }
-    const __m256i interior =
-      _mm256_andnot_si256(AsInt(_mm256_or_pd(_mm256_or_pd(below, above), _mm256_or_pd(merged, constant))), live);
-    __m256d out = ylo;
-    if (!_mm256_testz_si256(interior, interior))
+    PDVR_EACH
     {
-      const __m256d diff = this->FCls.Sub(v, xlo, interior);
-      const __m256d t = this->FCls.Div(diff, dx, interior);
-      const __m256d prod = this->FCls.Mul(t, dy, interior);
-      out = this->FCls.Add(ylo, prod, interior);
+      if (anyMerged)
+      {
+        out[j] = Blend(out[j], _mm256_i32gather_pd(f.Y.data() + 1, lo[j], 8), merged[j]);
+      }
+      out[j] = Blend(out[j], Splat(f.Y[n - 1]), above[j]);
+      out[j] = Blend(out[j], Splat(f.Y[0]), below[j]);
+      out[j] = Blend(out[j], Splat(f.Y[0]), constant[j]);
     }
-    if (LaneBits(merged) != 0)
-    {
-      const __m256d yhi = _mm256_i32gather_pd(f.Y.data() + 1, lo, 8);
-      out = Blend(out, yhi, merged);
-    }
-    out = Blend(out, Splat(f.Y[n - 1]), above);
-    out = Blend(out, Splat(f.Y[0]), below);
-    return Blend(out, Splat(f.Y[0]), constant);
+    return out;
   }
 
   // RN(a + RN(f * RN(b - a)))
-  PDVR_AVX2_INLINE __m256d Lerp(__m256d a, __m256d b, __m256d f, __m256i live)
+  template <int NG>
+  PDVR_AVX2_INLINE VD<NG> Lerp(const VD<NG>& a, const VD<NG>& b, const VD<NG>& f, const VI<NG>& live)
   {
-    return this->FInt.Add(a, this->FInt.Mul(f, this->FInt.Sub(b, a, live), live), live);
+    return this->FInt.template Add<NG>(
+      a, this->FInt.template Mul<NG>(f, this->FInt.template Sub<NG>(b, a, live), live), live);
   }
 
   // Integrator::Interpolate: fractions, the eight corners, seven lerps.
-  PDVR_AVX2_INLINE __m256d Interpolate(__m256i live, const Location& at)
+  template <int NG>
+  PDVR_AVX2_INLINE VD<NG> Interpolate(const int* which, const Location* locations, const VI<NG>& live)
   {
-    __m256d frac[3];
-    __m256d offset = _mm256_setzero_pd();
-    __m256d delta[3];
-    for (int k = 0; k < 3; ++k)
+    std::array<VD<NG>, 3> frac;
+    std::array<VD<NG>, 8> c;
+    PDVR_EACH
     {
-      const __m256d cell = at.Cell[k];
-      const __m256d exactLanes = this->FracExact ? at.Inside[k] : _mm256_setzero_pd();
-      // X - floor(X) is a format number in [0, 1) there (exact, no clamp).
-      const __m256d exact = _mm256_sub_pd(at.X[k], cell);
-      __m256d f = exact;
-      const __m256i rounded = _mm256_andnot_si256(AsInt(exactLanes), live);
-      if (!_mm256_testz_si256(rounded, rounded))
+      const Location& at = locations[which[j]];
+      __m256d offset = _mm256_setzero_pd();
+      __m256d delta[3];
+      for (int k = 0; k < 3; ++k)
       {
-        __m256d r = this->FInt.SubInt(at.X[k], cell, rounded);
-        r = Blend(r, _mm256_setzero_pd(), _mm256_cmp_pd(r, _mm256_setzero_pd(), _CMP_LT_OQ));
-        r = Blend(r, Splat(1.0), _mm256_cmp_pd(r, Splat(1.0), _CMP_GT_OQ));
-        f = Blend(r, exact, exactLanes);
+        const __m256d cell = at.Cell[k];
+        const __m256d exactLanes = this->FracExact ? at.Inside[k] : _mm256_setzero_pd();
+        // X - floor(X) is a format number in [0, 1) there (exact, no clamp).
+        const __m256d exact = _mm256_sub_pd(at.X[k], cell);
+        __m256d f = exact;
+        const __m256i rounded = _mm256_andnot_si256(AsInt(exactLanes), live[j]);
+        if (!_mm256_testz_si256(rounded, rounded))
+        {
+          __m256d r = this->FInt.SubInt(at.X[k], cell, rounded);
+          r = Blend(r, _mm256_setzero_pd(), _mm256_cmp_pd(r, _mm256_setzero_pd(), _CMP_LT_OQ));
+          r = Blend(r, Splat(1.0), _mm256_cmp_pd(r, Splat(1.0), _CMP_GT_OQ));
+          f = Blend(r, exact, exactLanes);
+        }
+        frac[k][j] = f;
+        const __m256d stride = Splat(this->Stride[k]);
+        offset = _mm256_add_pd(offset, _mm256_mul_pd(cell, stride));
+        delta[k] = _mm256_mul_pd(
+          _mm256_sub_pd(_mm256_min_pd(_mm256_add_pd(cell, Splat(1.0)), Splat(this->DimMinus1[k])), cell), stride);
       }
-      frac[k] = f;
-      const __m256d stride = Splat(this->Stride[k]);
-      offset = _mm256_add_pd(offset, _mm256_mul_pd(cell, stride));
-      delta[k] = _mm256_mul_pd(_mm256_sub_pd(_mm256_min_pd(_mm256_add_pd(cell, Splat(1.0)), Splat(this->DimMinus1[k])), cell), stride);
-    }
-    // Offsets are below 2^31 (checked when the integrator is chosen).
-    const __m128i o = _mm256_cvttpd_epi32(offset);
-    const __m128i dx = _mm256_cvttpd_epi32(delta[0]);
-    const __m128i dy = _mm256_cvttpd_epi32(delta[1]);
-    const __m128i dz = _mm256_cvttpd_epi32(delta[2]);
-    const __m128i idx[8] = { o, _mm_add_epi32(o, dx), _mm_add_epi32(o, dy),
-      _mm_add_epi32(o, _mm_add_epi32(dx, dy)), _mm_add_epi32(o, dz), _mm_add_epi32(o, _mm_add_epi32(dx, dz)),
-      _mm_add_epi32(o, _mm_add_epi32(dy, dz)), _mm_add_epi32(_mm_add_epi32(o, dx), _mm_add_epi32(dy, dz)) };
-    __m256d c[8];
-    if (this->Scene.VoxelsFloat)
-    {
-      for (int j = 0; j < 8; ++j)
+      // Offsets are below 2^31 (checked when the integrator is chosen).
+      const __m128i o = _mm256_cvttpd_epi32(offset);
+      const __m128i dx = _mm256_cvttpd_epi32(delta[0]);
+      const __m128i dy = _mm256_cvttpd_epi32(delta[1]);
+      const __m128i dz = _mm256_cvttpd_epi32(delta[2]);
+      const __m128i idx[8] = { o, _mm_add_epi32(o, dx), _mm_add_epi32(o, dy),
+        _mm_add_epi32(o, _mm_add_epi32(dx, dy)), _mm_add_epi32(o, dz), _mm_add_epi32(o, _mm_add_epi32(dx, dz)),
+        _mm_add_epi32(o, _mm_add_epi32(dy, dz)), _mm_add_epi32(_mm_add_epi32(o, dx), _mm_add_epi32(dy, dz)) };
+      for (int corner = 0; corner < 8; ++corner)
       {
-        c[j] = _mm256_cvtps_pd(_mm_i32gather_ps(this->Scene.VoxelsFloat, idx[j], 4));
-      }
-    }
-    else
-    {
-      for (int j = 0; j < 8; ++j)
-      {
-        c[j] = _mm256_i32gather_pd(this->Scene.Voxels, idx[j], 8);
+        c[corner][j] = this->Scene.VoxelsFloat
+          ? _mm256_cvtps_pd(_mm_i32gather_ps(this->Scene.VoxelsFloat, idx[corner], 4))
+          : _mm256_i32gather_pd(this->Scene.Voxels, idx[corner], 8);
       }
     }
     // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
-    c[0] = this->Lerp(c[0], c[1], frac[0], live);
-    c[2] = this->Lerp(c[2], c[3], frac[0], live);
-    c[4] = this->Lerp(c[4], c[5], frac[0], live);
-    c[6] = this->Lerp(c[6], c[7], frac[0], live);
-    c[0] = this->Lerp(c[0], c[2], frac[1], live);
-    c[4] = this->Lerp(c[4], c[6], frac[1], live);
-    c[0] = this->Lerp(c[0], c[4], frac[2], live);
-    return this->SameIntCls ? c[0] : this->FCls.Set(c[0], live);
+    c[0] = this->Lerp<NG>(c[0], c[1], frac[0], live);
+    c[2] = this->Lerp<NG>(c[2], c[3], frac[0], live);
+    c[4] = this->Lerp<NG>(c[4], c[5], frac[0], live);
+    c[6] = this->Lerp<NG>(c[6], c[7], frac[0], live);
+    c[0] = this->Lerp<NG>(c[0], c[2], frac[1], live);
+    c[4] = this->Lerp<NG>(c[4], c[6], frac[1], live);
+    c[0] = this->Lerp<NG>(c[0], c[4], frac[2], live);
+    return this->SameIntCls ? c[0] : this->FCls.template Set<NG>(c[0], live);
   }
 
   const PreparedScene& Scene;
