@@ -6,7 +6,9 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
+#include <type_traits>
 #include <vector>
 
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -24,185 +26,320 @@ namespace
 #define PDVR_AVX2 __attribute__((target("avx2")))
 #define PDVR_AVX2_INLINE __attribute__((target("avx2"), always_inline)) inline
 
-constexpr int W = 4; // lanes per register
-
-PDVR_AVX2_INLINE __m256i Broadcast(std::uint64_t v)
+// Lane types: the registers the integrator runs on and the few instructions it
+// needs, for four doubles or eight floats per AVX2 register.
+struct Double4
 {
-  return _mm256_set1_epi64x(static_cast<long long>(v));
-}
+  using T = double;
+  using R = __m256d;            // values
+  using I = __m256i;            // bit patterns and lane masks
+  using Index = __m128i;        // 32-bit indices, one per lane
+  using Bits = std::uint64_t;
+  static constexpr int W = 4;
+  static constexpr int Precision = 53;
 
-PDVR_AVX2_INLINE __m256i AsInt(__m256d x)
-{
-  return _mm256_castpd_si256(x);
-}
+  static PDVR_AVX2_INLINE R Splat(T x) { return _mm256_set1_pd(x); }
+  static PDVR_AVX2_INLINE R Zero() { return _mm256_setzero_pd(); }
+  static PDVR_AVX2_INLINE R Load(const T* p) { return _mm256_load_pd(p); }
+  static PDVR_AVX2_INLINE void Store(T* p, R x) { _mm256_store_pd(p, x); }
+  static PDVR_AVX2_INLINE R Add(R a, R b) { return _mm256_add_pd(a, b); }
+  static PDVR_AVX2_INLINE R Sub(R a, R b) { return _mm256_sub_pd(a, b); }
+  static PDVR_AVX2_INLINE R Mul(R a, R b) { return _mm256_mul_pd(a, b); }
+  static PDVR_AVX2_INLINE R Div(R a, R b) { return _mm256_div_pd(a, b); }
+  static PDVR_AVX2_INLINE R Sqrt(R a) { return _mm256_sqrt_pd(a); }
+  static PDVR_AVX2_INLINE R Min(R a, R b) { return _mm256_min_pd(a, b); }
+  static PDVR_AVX2_INLINE R Max(R a, R b) { return _mm256_max_pd(a, b); }
+  static PDVR_AVX2_INLINE R Floor(R a) { return _mm256_floor_pd(a); }
+  static PDVR_AVX2_INLINE R And(R a, R b) { return _mm256_and_pd(a, b); }
+  static PDVR_AVX2_INLINE R AndNot(R a, R b) { return _mm256_andnot_pd(a, b); }
+  static PDVR_AVX2_INLINE R Or(R a, R b) { return _mm256_or_pd(a, b); }
+  template <int Predicate>
+  static PDVR_AVX2_INLINE R Cmp(R a, R b)
+  {
+    return _mm256_cmp_pd(a, b, Predicate);
+  }
+  static PDVR_AVX2_INLINE R Blend(R a, R b, R takeB) { return _mm256_blendv_pd(a, b, takeB); }
+  static PDVR_AVX2_INLINE I AsI(R x) { return _mm256_castpd_si256(x); }
+  static PDVR_AVX2_INLINE R AsR(I x) { return _mm256_castsi256_pd(x); }
+  static PDVR_AVX2_INLINE int LaneBits(R m) { return _mm256_movemask_pd(m); }
+  static PDVR_AVX2_INLINE int LaneBits(I m) { return _mm256_movemask_pd(AsR(m)); }
 
-PDVR_AVX2_INLINE __m256d AsDouble(__m256i x)
-{
-  return _mm256_castsi256_pd(x);
-}
+  static PDVR_AVX2_INLINE I ISplat(Bits v) { return _mm256_set1_epi64x(static_cast<long long>(v)); }
+  static PDVR_AVX2_INLINE I ILoad(const Bits* v) { return _mm256_load_si256(reinterpret_cast<const __m256i*>(v)); }
+  static PDVR_AVX2_INLINE I IAdd(I a, I b) { return _mm256_add_epi64(a, b); }
+  static PDVR_AVX2_INLINE I ICmpGt(I a, I b) { return _mm256_cmpgt_epi64(a, b); }
+  static PDVR_AVX2_INLINE I ICmpEq(I a, I b) { return _mm256_cmpeq_epi64(a, b); }
+  static PDVR_AVX2_INLINE I ISrl(I a, __m128i count) { return _mm256_srl_epi64(a, count); }
 
-PDVR_AVX2_INLINE __m256i Magnitude(__m256d x)
-{
-  return _mm256_and_si256(AsInt(x), Broadcast(0x7FFFFFFFFFFFFFFFull));
-}
+  // The lanes set in bits (bit i: lane i) as a mask.
+  static PDVR_AVX2_INLINE I LaneMask(int bits)
+  {
+    alignas(32) static const std::int64_t masks[16][W] = { { 0, 0, 0, 0 }, { -1, 0, 0, 0 },
+      { 0, -1, 0, 0 }, { -1, -1, 0, 0 }, { 0, 0, -1, 0 }, { -1, 0, -1, 0 }, { 0, -1, -1, 0 },
+      { -1, -1, -1, 0 }, { 0, 0, 0, -1 }, { -1, 0, 0, -1 }, { 0, -1, 0, -1 }, { -1, -1, 0, -1 },
+      { 0, 0, -1, -1 }, { -1, 0, -1, -1 }, { 0, -1, -1, -1 }, { -1, -1, -1, -1 } };
+    return _mm256_load_si256(reinterpret_cast<const __m256i*>(masks[bits & 0xF]));
+  }
 
-// Lanes whose magnitude bits lie in [lo, hi) (both below 2^63, lo >= 1).
-PDVR_AVX2_INLINE __m256i InBits(__m256i magnitude, std::uint64_t lo, std::uint64_t hi)
-{
-  return _mm256_and_si256(_mm256_cmpgt_epi64(magnitude, Broadcast(lo - 1)),
-    _mm256_cmpgt_epi64(Broadcast(hi), magnitude));
-}
-
-// fast_detail::Moderate: |x| in [2^-960, 2^961).
-PDVR_AVX2_INLINE __m256i Moderate(__m256d x)
-{
-  return InBits(Magnitude(x), 63ull << 52, 1984ull << 52);
-}
-
-PDVR_AVX2_INLINE __m256i IsZero(__m256d x)
-{
-  return _mm256_cmpeq_epi64(Magnitude(x), _mm256_setzero_si256());
-}
-
-PDVR_AVX2_INLINE int LaneBits(__m256i m)
-{
-  return _mm256_movemask_pd(AsDouble(m));
-}
-
-PDVR_AVX2_INLINE int LaneBits(__m256d m)
-{
-  return _mm256_movemask_pd(m);
-}
-
-// The lanes set in bits (bit i: lane i) as a mask register.
-PDVR_AVX2_INLINE __m256i LaneMask(int bits)
-{
-  alignas(32) static const std::int64_t masks[16][W] = { { 0, 0, 0, 0 }, { -1, 0, 0, 0 }, { 0, -1, 0, 0 },
-    { -1, -1, 0, 0 }, { 0, 0, -1, 0 }, { -1, 0, -1, 0 }, { 0, -1, -1, 0 }, { -1, -1, -1, 0 }, { 0, 0, 0, -1 },
-    { -1, 0, 0, -1 }, { 0, -1, 0, -1 }, { -1, -1, 0, -1 }, { 0, 0, -1, -1 }, { -1, 0, -1, -1 },
-    { 0, -1, -1, -1 }, { -1, -1, -1, -1 } };
-  return _mm256_load_si256(reinterpret_cast<const __m256i*>(masks[bits & 0xF]));
-}
-
-// Lane i of a register (the vector kernels' fallbacks are per lane).
-struct Lanes
-{
-  alignas(32) double V[W];
-  PDVR_AVX2_INLINE explicit Lanes(__m256d x) { _mm256_store_pd(this->V, x); }
-  double operator[](int i) const { return this->V[i]; }
+  // Values that are exact integers in [0, 2^31).
+  static PDVR_AVX2_INLINE Index ToIndex(R x) { return _mm256_cvttpd_epi32(x); }
+  static PDVR_AVX2_INLINE Index IndexSplat(int v) { return _mm_set1_epi32(v); }
+  static PDVR_AVX2_INLINE Index IndexAdd(Index a, Index b) { return _mm_add_epi32(a, b); }
+  static PDVR_AVX2_INLINE Index IndexSub(Index a, Index b) { return _mm_sub_epi32(a, b); }
+  static PDVR_AVX2_INLINE Index IndexMul(Index a, Index b) { return _mm_mullo_epi32(a, b); }
+  static PDVR_AVX2_INLINE Index IndexMin(Index a, Index b) { return _mm_min_epi32(a, b); }
+  static PDVR_AVX2_INLINE void IndexStore(int* p, Index x) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), x); }
+  static PDVR_AVX2_INLINE R Gather(const T* base, Index i) { return _mm256_i32gather_pd(base, i, 8); }
+  static PDVR_AVX2_INLINE R GatherFloat(const float* base, Index i)
+  {
+    return _mm256_cvtps_pd(_mm_i32gather_ps(base, i, 4));
+  }
 };
 
-// NG registers of four rays each, processed together so that their chains of
-// rounded operations interleave.
-template <int NG>
-using VD = std::array<__m256d, NG>;
-template <int NG>
-using VI = std::array<__m256i, NG>;
+struct Float8
+{
+  using T = float;
+  using R = __m256;
+  using I = __m256i;
+  using Index = __m256i;
+  using Bits = std::uint32_t;
+  static constexpr int W = 8;
+  static constexpr int Precision = 24;
+
+  static PDVR_AVX2_INLINE R Splat(T x) { return _mm256_set1_ps(x); }
+  static PDVR_AVX2_INLINE R Zero() { return _mm256_setzero_ps(); }
+  static PDVR_AVX2_INLINE R Load(const T* p) { return _mm256_load_ps(p); }
+  static PDVR_AVX2_INLINE void Store(T* p, R x) { _mm256_store_ps(p, x); }
+  static PDVR_AVX2_INLINE R Add(R a, R b) { return _mm256_add_ps(a, b); }
+  static PDVR_AVX2_INLINE R Sub(R a, R b) { return _mm256_sub_ps(a, b); }
+  static PDVR_AVX2_INLINE R Mul(R a, R b) { return _mm256_mul_ps(a, b); }
+  static PDVR_AVX2_INLINE R Div(R a, R b) { return _mm256_div_ps(a, b); }
+  static PDVR_AVX2_INLINE R Sqrt(R a) { return _mm256_sqrt_ps(a); }
+  static PDVR_AVX2_INLINE R Min(R a, R b) { return _mm256_min_ps(a, b); }
+  static PDVR_AVX2_INLINE R Max(R a, R b) { return _mm256_max_ps(a, b); }
+  static PDVR_AVX2_INLINE R Floor(R a) { return _mm256_floor_ps(a); }
+  static PDVR_AVX2_INLINE R And(R a, R b) { return _mm256_and_ps(a, b); }
+  static PDVR_AVX2_INLINE R AndNot(R a, R b) { return _mm256_andnot_ps(a, b); }
+  static PDVR_AVX2_INLINE R Or(R a, R b) { return _mm256_or_ps(a, b); }
+  template <int Predicate>
+  static PDVR_AVX2_INLINE R Cmp(R a, R b)
+  {
+    return _mm256_cmp_ps(a, b, Predicate);
+  }
+  static PDVR_AVX2_INLINE R Blend(R a, R b, R takeB) { return _mm256_blendv_ps(a, b, takeB); }
+  static PDVR_AVX2_INLINE I AsI(R x) { return _mm256_castps_si256(x); }
+  static PDVR_AVX2_INLINE R AsR(I x) { return _mm256_castsi256_ps(x); }
+  static PDVR_AVX2_INLINE int LaneBits(R m) { return _mm256_movemask_ps(m); }
+  static PDVR_AVX2_INLINE int LaneBits(I m) { return _mm256_movemask_ps(AsR(m)); }
+
+  static PDVR_AVX2_INLINE I ISplat(Bits v) { return _mm256_set1_epi32(static_cast<int>(v)); }
+  static PDVR_AVX2_INLINE I ILoad(const Bits* v) { return _mm256_load_si256(reinterpret_cast<const __m256i*>(v)); }
+  static PDVR_AVX2_INLINE I IAdd(I a, I b) { return _mm256_add_epi32(a, b); }
+  static PDVR_AVX2_INLINE I ICmpGt(I a, I b) { return _mm256_cmpgt_epi32(a, b); }
+  static PDVR_AVX2_INLINE I ICmpEq(I a, I b) { return _mm256_cmpeq_epi32(a, b); }
+  static PDVR_AVX2_INLINE I ISrl(I a, __m128i count) { return _mm256_srl_epi32(a, count); }
+
+  static PDVR_AVX2_INLINE I LaneMask(int bits)
+  {
+    // Lane i is all ones where bit i is set.
+    const __m256i bit = _mm256_setr_epi32(1, 2, 4, 8, 16, 32, 64, 128);
+    return _mm256_cmpeq_epi32(_mm256_and_si256(_mm256_set1_epi32(bits), bit), bit);
+  }
+
+  // Values that are exact integers in [0, 2^24).
+  static PDVR_AVX2_INLINE Index ToIndex(R x) { return _mm256_cvttps_epi32(x); }
+  static PDVR_AVX2_INLINE Index IndexSplat(int v) { return _mm256_set1_epi32(v); }
+  static PDVR_AVX2_INLINE Index IndexAdd(Index a, Index b) { return _mm256_add_epi32(a, b); }
+  static PDVR_AVX2_INLINE Index IndexSub(Index a, Index b) { return _mm256_sub_epi32(a, b); }
+  static PDVR_AVX2_INLINE Index IndexMul(Index a, Index b) { return _mm256_mullo_epi32(a, b); }
+  static PDVR_AVX2_INLINE Index IndexMin(Index a, Index b) { return _mm256_min_epi32(a, b); }
+  static PDVR_AVX2_INLINE void IndexStore(int* p, Index x) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), x); }
+  static PDVR_AVX2_INLINE R Gather(const T* base, Index i) { return _mm256_i32gather_ps(base, i, 4); }
+  static PDVR_AVX2_INLINE R GatherFloat(const float* base, Index i) { return _mm256_i32gather_ps(base, i, 4); }
+};
+
+// NG registers processed together so that their chains of rounded operations
+// interleave.
+template <class V, int NG>
+using Pack = std::array<typename V::R, NG>;
+template <class V, int NG>
+using Masks = std::array<typename V::I, NG>;
 #define PDVR_EACH _Pragma("GCC unroll 4") for (int j = 0; j < NG; ++j)
 
-// One stage's format: the rounding of FastFormat::RoundBits with t = 0 on four
-// values at once. A lane is kept only where the scalar kernel would round the
-// same binary64 result with t = 0: inside the fast range and, for the
-// error-free kernel (ErrorFree), not on a p-bit midpoint (there the scalar
-// kernel needs the exact error's sign). Every other live lane is redone by the
-// scalar kernel, which also counts its own fallbacks to MPFR. The constants
-// live in the object so that the instructions read them from memory.
-template <bool ErrorFree>
+// How a stage's lanes round. With lane precision q (53 for doubles, 24 for
+// floats), each operation is done in the lanes' arithmetic and its result then
+// rounded to p: innocuous double rounding (RN_p(RN_q(x)) = RN_p(x) for
+// operands with p bits and q >= 2p + 2, Figueroa 1995) gives the scalar
+// kernel's value wherever the lane result lies in the fast range.
+enum class LaneRounding
+{
+  Rounded,   // RN_p of the lane result (doubles: p <= 25; floats: p <= 11)
+  ErrorFree, // doubles, 26 <= p <= 52: the same except at p-bit midpoints
+  Identity,  // floats, p = 24 over a wider exponent range: the float result itself
+  Native     // floats, exactly binary32: every float result, unchecked
+};
+
+// Vector lanes to doubles for the scalar kernel, and back.
+template <class V>
+struct Lanes
+{
+  alignas(32) typename V::T X[V::W];
+  PDVR_AVX2_INLINE explicit Lanes(typename V::R x) { V::Store(this->X, x); }
+};
+
+// One stage's format on V's lanes: the rounding of FastFormat::RoundBits with
+// t = 0, on every lane at once. A lane is kept only where the scalar kernel
+// would give the same value: its result inside the fast range (for floats also
+// inside [2^-100, 2^100], so that the float operation neither underflowed nor
+// overflowed) and, for the error-free kernel, not on a p-bit midpoint (there
+// the scalar kernel needs the exact error's sign). Every other live lane is
+// redone by the scalar kernel, which also counts its own fallbacks to MPFR. A
+// result the lanes cannot hold (float lanes: not a float, or NaN) sets
+// Escaped; the caller then redoes the rays another way. The constants live in
+// the object so that the instructions read them from memory.
+template <class V, LaneRounding Mode>
 class SimdFormat
 {
+  using R = typename V::R;
+  using I = typename V::I;
+  using T = typename V::T;
+  using Bits = typename V::Bits;
+  static constexpr int W = V::W;
+  static constexpr bool Checked = Mode != LaneRounding::Native;
+  static constexpr bool Rounds = Mode == LaneRounding::Rounded || Mode == LaneRounding::ErrorFree;
+
 public:
   explicit SimdFormat(const NumberFormat& f)
     : Scalar(f)
   {
     const FastFormat::RoundingBits b = this->Scalar.RoundingConstants();
-    const std::uint64_t sign = 1ull << 63;
-    // [Lo, Hi) as one signed comparison: |x| + (2^63 - Lo) < (Hi - Lo) - 2^63.
-    const std::uint64_t v[][2] = { { 0x7FFFFFFFFFFFFFFFull, 0 }, { sign - b.LoBits, 0 },
-      { (b.HiBits - b.LoBits) ^ sign, 0 }, { b.Mask, 0 }, { b.Half, 0 }, { b.HalfMinusOne, 0 },
-      { b.KeepMask, 0 }, { 1, 0 } };
-    std::uint64_t* dest[] = { this->AbsMask, this->RangeShift, this->RangeEnd, this->Mask, this->Half,
+    const int bits = 8 * static_cast<int>(sizeof(Bits));
+    const Bits sign = static_cast<Bits>(Bits(1) << (bits - 1));
+    Bits lo = static_cast<Bits>(b.LoBits), hi = static_cast<Bits>(b.HiBits);
+    int shift = b.Shift;
+    if constexpr (V::Precision == 24)
+    {
+      // The fast range in floats: [max(lo, 2^-100), min(hi, 2^100)), each
+      // end the smallest float at or above it.
+      const double dlo = std::max(fast_detail::FromBits(b.LoBits), 0x1p-100);
+      const double dhi = std::min(fast_detail::FromBits(b.HiBits), 0x1p100);
+      lo = FloatBits(RoundUpToFloat(dlo));
+      hi = std::max(lo, FloatBits(RoundUpToFloat(dhi)));
+      shift = 24 - f.Precision;
+    }
+    const Bits one = static_cast<Bits>(Bits(1) << shift);
+    const Bits mask = one - 1, half = one >> 1;
+    const Bits v[] = { static_cast<Bits>(sign - 1), static_cast<Bits>(sign - lo),
+      static_cast<Bits>((hi - lo) ^ sign), mask, half, static_cast<Bits>(half - (half != 0)),
+      static_cast<Bits>(~mask), 1 };
+    Bits* dest[] = { this->AbsMask, this->RangeShift, this->RangeEnd, this->Mask, this->Half,
       this->HalfMinusOne, this->Keep, this->One };
     for (int j = 0; j < 8; ++j)
     {
       for (int i = 0; i < W; ++i)
       {
-        dest[j][i] = v[j][0];
+        dest[j][i] = v[j];
       }
     }
-    this->Shift[0] = static_cast<std::uint64_t>(b.Shift);
+    this->Shift[0] = static_cast<std::uint64_t>(shift);
     this->Shift[1] = 0;
   }
 
   FastFormat Scalar;
+  bool Escaped = false;
 
-  PDVR_AVX2_INLINE __m256d Set(__m256d x, __m256i live)
+  PDVR_AVX2_INLINE R Set(R x, I live)
   {
-    // A conversion takes t = 0 at a midpoint too (the double is the exact value).
-    const __m256i m = this->Mag(x);
-    const __m256i ok = _mm256_or_si256(this->InFast(m), Zero(m));
+    if constexpr (!Checked)
+    {
+      return x; // a float is a binary32 number
+    }
+    // A conversion takes t = 0 at a midpoint too (the value is exact).
+    const I m = this->Mag(x);
+    const I ok = _mm256_or_si256(this->InFast(m), Zero(m));
     return this->Patch(this->Round(x), ok, live, x, x, [this](double a, double) { return this->Scalar.Set(a); });
   }
 
-  PDVR_AVX2_INLINE __m256d Add(__m256d a, __m256d b, __m256i live)
+  PDVR_AVX2_INLINE R Add(R a, R b, I live)
   {
-    const __m256d s = _mm256_add_pd(a, b);
+    const R s = V::Add(a, b);
     return this->Patch(this->Round(s), this->SumOk(s), live, a, b,
       [this](double x, double y) { return this->Scalar.Add(x, y); });
   }
 
-  PDVR_AVX2_INLINE __m256d Sub(__m256d a, __m256d b, __m256i live)
+  PDVR_AVX2_INLINE R Sub(R a, R b, I live)
   {
-    const __m256d s = _mm256_sub_pd(a, b);
+    const R s = V::Sub(a, b);
     return this->Patch(this->Round(s), this->SumOk(s), live, a, b,
       [this](double x, double y) { return this->Scalar.Sub(x, y); });
   }
 
-  PDVR_AVX2_INLINE __m256d Mul(__m256d a, __m256d b, __m256i live)
+  PDVR_AVX2_INLINE R Mul(R a, R b, I live)
   {
-    const __m256d m = _mm256_mul_pd(a, b);
-    const __m256i mm = this->Mag(m);
+    const R m = V::Mul(a, b);
+    if constexpr (!Checked)
+    {
+      return m;
+    }
+    const I mm = this->Mag(m);
     // An exact zero (a or b zero) is the scalar kernel's result as is; a
     // zero from underflow is not.
-    const __m256d zero = _mm256_setzero_pd();
-    const __m256i exactZero = _mm256_and_si256(Zero(mm),
-      AsInt(_mm256_or_pd(_mm256_cmp_pd(a, zero, _CMP_EQ_OQ), _mm256_cmp_pd(b, zero, _CMP_EQ_OQ))));
+    const R zero = V::Zero();
+    const I exactZero =
+      _mm256_and_si256(Zero(mm), V::AsI(V::Or(V::template Cmp<_CMP_EQ_OQ>(a, zero), V::template Cmp<_CMP_EQ_OQ>(b, zero))));
     return this->Patch(this->Round(m), _mm256_or_si256(this->Rounded(m, mm), exactZero), live, a, b,
       [this](double x, double y) { return this->Scalar.Mul(x, y); });
   }
 
-  PDVR_AVX2_INLINE __m256d Div(__m256d a, __m256d b, __m256i live)
+  PDVR_AVX2_INLINE R Div(R a, R b, I live)
   {
-    const __m256d q = _mm256_div_pd(a, b);
-    __m256i ok = this->Rounded(q, this->Mag(q));
-    if (ErrorFree)
+    const R q = V::Div(a, b);
+    if constexpr (!Checked)
+    {
+      return q;
+    }
+    I ok = this->Rounded(q, this->Mag(q));
+    if constexpr (Mode == LaneRounding::ErrorFree)
     {
       ok = _mm256_and_si256(ok, _mm256_and_si256(Moderate(a), Moderate(b)));
     }
-    return this->Patch(this->Round(q), ok, live, a, b,
-      [this](double x, double y) { return this->Scalar.Div(x, y); });
+    return this->Patch(this->Round(q), ok, live, a, b, [this](double x, double y) { return this->Scalar.Div(x, y); });
   }
 
-  PDVR_AVX2_INLINE __m256d Sqrt(__m256d a, __m256i live)
+  PDVR_AVX2_INLINE R Sqrt(R a, I live)
   {
-    const __m256d r = _mm256_sqrt_pd(a);
-    const __m256i positive = AsInt(_mm256_cmp_pd(a, _mm256_setzero_pd(), _CMP_GT_OQ));
-    const __m256i ok = _mm256_and_si256(_mm256_and_si256(Moderate(a), positive), this->Rounded(r, this->Mag(r)));
+    const R r = V::Sqrt(a);
+    if constexpr (!Checked)
+    {
+      return r;
+    }
+    // Float lanes hold only moderate numbers (every float is one).
+    I ok = _mm256_and_si256(V::AsI(V::template Cmp<_CMP_GT_OQ>(a, V::Zero())), this->Rounded(r, this->Mag(r)));
+    if constexpr (V::Precision == 53)
+    {
+      ok = _mm256_and_si256(ok, Moderate(a));
+    }
     return this->Patch(this->Round(r), ok, live, a, a, [this](double x, double) { return this->Scalar.Sqrt(x); });
   }
 
   // a - c for an integer c (a cell index): the scalar kernel always takes the
-  // exact error's sign there, since c need not be a p-bit number.
-  PDVR_AVX2_INLINE __m256d SubInt(__m256d a, __m256d c, __m256i live)
+  // exact error's sign there, since c need not be a p-bit number; lanes that
+  // do not round (p equal to the lane precision) have no midpoints.
+  PDVR_AVX2_INLINE R SubInt(R a, R c, I live)
   {
-    const __m256d s = _mm256_sub_pd(a, c);
-    const __m256i m = this->Mag(s);
-    const __m256i ok = _mm256_or_si256(_mm256_andnot_si256(this->Midpoint(s), this->InFast(m)), Zero(m));
-    return this->Patch(this->Round(s), ok, live, a, c,
+    const R s = V::Sub(a, c);
+    const I m = this->Mag(s);
+    I in = this->InFast(m);
+    if constexpr (Rounds)
+    {
+      in = _mm256_andnot_si256(this->Midpoint(s), in);
+    }
+    return this->Patch(this->Round(s), _mm256_or_si256(in, Zero(m)), live, a, c,
       [this](double x, double y) { return this->Scalar.SubInt(x, static_cast<long>(y)); });
   }
 
   // FastFormat::Pow for one exponent on every lane.
-  PDVR_AVX2_INLINE __m256d Pow(__m256d x, double e, __m256i live)
+  PDVR_AVX2_INLINE R Pow(R x, double e, I live)
   {
     if (e == 1.0)
     {
@@ -211,33 +348,33 @@ public:
     if (e == 0.5)
     {
       // sqrt for x > 0, +0 for +-0, the scalar rules for the rest.
-      const __m256d zero = _mm256_setzero_pd();
-      const __m256i positive = AsInt(_mm256_cmp_pd(x, zero, _CMP_GT_OQ));
-      const __m256d zeros = _mm256_cmp_pd(x, zero, _CMP_EQ_OQ);
-      __m256d r = _mm256_blendv_pd(this->Sqrt(x, _mm256_and_si256(live, positive)), zero, zeros);
-      const int rest = LaneBits(_mm256_andnot_si256(_mm256_or_si256(positive, AsInt(zeros)), live));
+      const R zero = V::Zero();
+      const I positive = V::AsI(V::template Cmp<_CMP_GT_OQ>(x, zero));
+      const R zeros = V::template Cmp<_CMP_EQ_OQ>(x, zero);
+      R r = V::Blend(this->Sqrt(x, _mm256_and_si256(live, positive)), zero, zeros);
+      const int rest = V::LaneBits(_mm256_andnot_si256(_mm256_or_si256(positive, V::AsI(zeros)), live));
       if (rest != 0)
       {
         r = this->PatchLanes(r, rest, x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
       }
       return r;
     }
-    return this->PatchLanes(x, LaneBits(live), x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
+    return this->PatchLanes(x, V::LaneBits(live), x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
   }
 
   // The same on NG registers.
   template <int NG>
-  PDVR_AVX2_INLINE VD<NG> Set(const VD<NG>& x, const VI<NG>& live)
+  PDVR_AVX2_INLINE Pack<V, NG> Set(const Pack<V, NG>& x, const Masks<V, NG>& live)
   {
-    VD<NG> r;
+    Pack<V, NG> r;
     PDVR_EACH r[j] = this->Set(x[j], live[j]);
     return r;
   }
 #define PDVR_BINARY_PACK(Op)                                                                        \
   template <int NG>                                                                                 \
-  PDVR_AVX2_INLINE VD<NG> Op(const VD<NG>& a, const VD<NG>& b, const VI<NG>& live)                  \
+  PDVR_AVX2_INLINE Pack<V, NG> Op(const Pack<V, NG>& a, const Pack<V, NG>& b, const Masks<V, NG>& live) \
   {                                                                                                 \
-    VD<NG> r;                                                                                       \
+    Pack<V, NG> r;                                                                                  \
     PDVR_EACH r[j] = this->Op(a[j], b[j], live[j]);                                                 \
     return r;                                                                                       \
   }
@@ -247,137 +384,190 @@ public:
   PDVR_BINARY_PACK(Div)
 #undef PDVR_BINARY_PACK
   template <int NG>
-  PDVR_AVX2_INLINE VD<NG> Pow(const VD<NG>& x, double e, const VI<NG>& live)
+  PDVR_AVX2_INLINE Pack<V, NG> Pow(const Pack<V, NG>& x, double e, const Masks<V, NG>& live)
   {
-    VD<NG> r;
+    Pack<V, NG> r;
     PDVR_EACH r[j] = this->Pow(x[j], e, live[j]);
     return r;
   }
 
 private:
-  alignas(32) std::uint64_t AbsMask[W], RangeShift[W], RangeEnd[W], Mask[W], Half[W], HalfMinusOne[W],
-    Keep[W], One[W];
+  alignas(32) Bits AbsMask[W], RangeShift[W], RangeEnd[W], Mask[W], Half[W], HalfMinusOne[W], Keep[W], One[W];
   alignas(16) std::uint64_t Shift[2];
 
-  static PDVR_AVX2_INLINE __m256i Load(const std::uint64_t* v)
+  static float RoundUpToFloat(double x)
   {
-    return _mm256_load_si256(reinterpret_cast<const __m256i*>(v));
+    float f = static_cast<float>(x);
+    if (static_cast<double>(f) < x)
+    {
+      f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    }
+    return f;
   }
 
-  PDVR_AVX2_INLINE __m256i Mag(__m256d x) const
+  static Bits FloatBits(float f)
   {
-    return _mm256_and_si256(AsInt(x), Load(this->AbsMask));
+    std::uint32_t b;
+    std::memcpy(&b, &f, sizeof b);
+    return static_cast<Bits>(b);
   }
 
-  static PDVR_AVX2_INLINE __m256i Zero(__m256i magnitude)
+  PDVR_AVX2_INLINE I Mag(R x) const { return _mm256_and_si256(V::AsI(x), V::ILoad(this->AbsMask)); }
+
+  static PDVR_AVX2_INLINE I Zero(I magnitude) { return V::ICmpEq(magnitude, _mm256_setzero_si256()); }
+
+  // fast_detail::Moderate, for double lanes: |x| in [2^-960, 2^961).
+  static PDVR_AVX2_INLINE I Moderate(R x)
   {
-    return _mm256_cmpeq_epi64(magnitude, _mm256_setzero_si256());
+    const I m = _mm256_and_si256(V::AsI(x), V::ISplat(static_cast<Bits>(~(Bits(1) << (8 * sizeof(Bits) - 1)))));
+    return _mm256_and_si256(V::ICmpGt(m, V::ISplat(static_cast<Bits>((63ull << 52) - 1))),
+      V::ICmpGt(V::ISplat(static_cast<Bits>(1984ull << 52)), m));
   }
 
-  PDVR_AVX2_INLINE __m256i InFast(__m256i magnitude) const
+  // [Lo, Hi) as one signed comparison: |x| + (2^(n-1) - Lo) < (Hi - Lo) - 2^(n-1).
+  PDVR_AVX2_INLINE I InFast(I magnitude) const
   {
-    return _mm256_cmpgt_epi64(Load(this->RangeEnd), _mm256_add_epi64(magnitude, Load(this->RangeShift)));
+    return V::ICmpGt(V::ILoad(this->RangeEnd), V::IAdd(magnitude, V::ILoad(this->RangeShift)));
   }
 
-  PDVR_AVX2_INLINE __m256i Midpoint(__m256d x) const
+  PDVR_AVX2_INLINE I Midpoint(R x) const
   {
-    return _mm256_cmpeq_epi64(_mm256_and_si256(AsInt(x), Load(this->Mask)), Load(this->Half));
+    return V::ICmpEq(_mm256_and_si256(V::AsI(x), V::ILoad(this->Mask)), V::ILoad(this->Half));
   }
 
   // In the fast range, and where the kernel would ask for the error's sign,
   // not on a midpoint.
-  PDVR_AVX2_INLINE __m256i Rounded(__m256d r, __m256i magnitude) const
+  PDVR_AVX2_INLINE I Rounded(R r, I magnitude) const
   {
-    const __m256i in = this->InFast(magnitude);
-    return ErrorFree ? _mm256_andnot_si256(this->Midpoint(r), in) : in;
+    const I in = this->InFast(magnitude);
+    return Mode == LaneRounding::ErrorFree ? _mm256_andnot_si256(this->Midpoint(r), in) : in;
   }
 
   // A sum that is zero is exact (and Round keeps +-0).
-  PDVR_AVX2_INLINE __m256i SumOk(__m256d s) const
+  PDVR_AVX2_INLINE I SumOk(R s) const
   {
-    const __m256i m = this->Mag(s);
+    const I m = this->Mag(s);
     return _mm256_or_si256(this->Rounded(s, m), Zero(m));
   }
 
   // RoundBits(bits, 0): add half - 1 + lsb, truncate.
-  PDVR_AVX2_INLINE __m256d Round(__m256d r) const
+  PDVR_AVX2_INLINE R Round(R r) const
   {
-    const __m256i b = AsInt(r);
-    const __m256i lsb = _mm256_and_si256(
-      _mm256_srl_epi64(b, _mm_load_si128(reinterpret_cast<const __m128i*>(this->Shift))), Load(this->One));
-    return AsDouble(_mm256_and_si256(
-      _mm256_add_epi64(_mm256_add_epi64(b, Load(this->HalfMinusOne)), lsb), Load(this->Keep)));
+    if constexpr (!Rounds)
+    {
+      return r;
+    }
+    const I b = V::AsI(r);
+    const I lsb = _mm256_and_si256(
+      V::ISrl(b, _mm_load_si128(reinterpret_cast<const __m128i*>(this->Shift))), V::ILoad(this->One));
+    return V::AsR(_mm256_and_si256(V::IAdd(V::IAdd(b, V::ILoad(this->HalfMinusOne)), lsb), V::ILoad(this->Keep)));
   }
 
   template <class F>
-  PDVR_AVX2_INLINE __m256d Patch(__m256d r, __m256i ok, __m256i live, __m256d a, __m256d b, F&& scalar)
+  PDVR_AVX2_INLINE R Patch(R r, I ok, I live, R a, R b, F&& scalar)
   {
     // testc: every live lane ok.
+    if constexpr (!Checked)
+    {
+      return r;
+    }
     if (_mm256_testc_si256(ok, live))
     {
       return r;
     }
-    return this->PatchLanes(r, LaneBits(_mm256_andnot_si256(ok, live)), a, b, scalar);
+    return this->PatchLanes(r, V::LaneBits(_mm256_andnot_si256(ok, live)), a, b, scalar);
   }
 
   template <class F>
-  PDVR_AVX2 __m256d PatchLanes(__m256d r, int lanes, __m256d a, __m256d b, F&& scalar)
+  PDVR_AVX2 R PatchLanes(R r, int lanes, R a, R b, F&& scalar)
   {
-    Lanes out(r);
-    const Lanes la(a), lb(b);
+    Lanes<V> out(r);
+    const Lanes<V> la(a), lb(b);
     for (int i = 0; i < W; ++i)
     {
       if (lanes & (1 << i))
       {
-        out.V[i] = scalar(la[i], lb[i]);
+        const double x = scalar(static_cast<double>(la.X[i]), static_cast<double>(lb.X[i]));
+        const T held = static_cast<T>(x);
+        if constexpr (V::Precision == 24)
+        {
+          this->Escaped = this->Escaped || !(static_cast<double>(held) == x);
+        }
+        out.X[i] = held;
       }
     }
-    return _mm256_load_pd(out.V);
+    return V::Load(out.X);
   }
 };
-
-PDVR_AVX2_INLINE __m256d Blend(__m256d a, __m256d b, __m256d takeB)
-{
-  return _mm256_blendv_pd(a, b, takeB);
-}
-
-PDVR_AVX2_INLINE __m256d Splat(double x)
-{
-  return _mm256_set1_pd(x);
-}
 
 // A classification function with its nodes in the classification format,
 // as in Integrator::RoundedFunction; DX and DY carry one extra entry so that a
 // gather at the last node stays inside.
+template <class T>
 struct SimdFunction
 {
-  std::vector<double> X, Y, DX, DY;
+  std::vector<T> X, Y, DX, DY;
   bool Constant = false;
 };
 
-// EF: every stage has the error-free kernel (else every stage has the
-// rounded-double kernel).
-template <bool EF>
+// The smallest T at or above x: for a T value v, v < x exactly when v < it.
+template <class T>
+T LimitIn(double x)
+{
+  if constexpr (std::is_same<T, float>::value)
+  {
+    float f = static_cast<float>(x);
+    if (static_cast<double>(f) < x)
+    {
+      f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    }
+    return f;
+  }
+  return x;
+}
+
+template <class T>
+bool Holds(double x)
+{
+  return static_cast<double>(static_cast<T>(x)) == x;
+}
+
+// Integrator (RayIntegrator.cxx) on V's lanes, every stage rounding in Mode.
+template <class V, LaneRounding Mode>
 class SimdIntegrator final : public RayIntegrator
 {
+  using T = typename V::T;
+  using R = typename V::R;
+  using I = typename V::I;
+  using Index = typename V::Index;
+  static constexpr int W = V::W;
   static constexpr int Groups = 2; // registers of rays in flight
 
-  // Four rays, structure of arrays. Idle lanes (Pixel -1) keep their last
+  // W rays, structure of arrays. Idle lanes (Pixel -1) keep their last
   // values; their results are never used and never sent to the scalar kernel.
   struct Group
   {
-    alignas(32) double Pos[3][W];
-    alignas(32) double Step[3][W];
-    alignas(32) double AccColour[3][W];
-    alignas(32) double AccAlpha[W];
-    long long N[W] = { 0, 0, 0, 0 };
-    long long Total[W] = { 0, 0, 0, 0 };
-    int Pixel[W] = { -1, -1, -1, -1 };
+    alignas(32) T Pos[3][W];
+    alignas(32) T Step[3][W];
+    alignas(32) T AccColour[3][W];
+    alignas(32) T AccAlpha[W];
+    long long N[W];
+    long long Total[W];
+    int Pixel[W];
+  };
+
+  // Where the current samples of a group lie (Integrator::Locate).
+  struct Location
+  {
+    R X[3], Cell[3], Inside[3];
+    Index CellIndex[3];
+    int CellLane[3][W];
   };
 
 public:
   SimdIntegrator(const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& s)
     : Scene(scene)
+    , Functions(tf)
     , Settings(s)
     , FPos(s.Formats[Stage::Position])
     , FInt(s.Formats[Stage::Interpolation])
@@ -387,32 +577,30 @@ public:
   {
     for (Group& g : this->G)
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        for (int i = 0; i < W; ++i)
-        {
-          g.Pos[k][i] = g.Step[k][i] = g.AccColour[k][i] = 0.0;
-        }
-      }
       for (int i = 0; i < W; ++i)
       {
-        g.AccAlpha[i] = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          g.Pos[k][i] = g.Step[k][i] = g.AccColour[k][i] = 0;
+        }
+        g.AccAlpha[i] = 0;
+        g.N[i] = g.Total[i] = 0;
+        g.Pixel[i] = -1;
       }
     }
     for (int k = 0; k < 3; ++k)
     {
-      const long d = std::max(scene.Volume.Dimensions[k], 1);
-      this->DimMinus1[k] = static_cast<double>(d - 1);
-      this->DimMinus2[k] = static_cast<double>(std::max(d - 2, 0L));
-      this->Dim[k] = d;
+      const int d = std::max(scene.Volume.Dimensions[k], 1);
+      this->DimMinus1[k] = d - 1;
+      this->DimMinus2[k] = std::max(d - 2, 0);
     }
-    this->Stride[0] = 1.0;
-    this->Stride[1] = static_cast<double>(this->Dim[0]);
-    this->Stride[2] = static_cast<double>(this->Dim[0] * this->Dim[1]);
-    this->Functions.push_back(this->Round(tf.Opacity));
+    this->Stride[0] = 1;
+    this->Stride[1] = std::max(scene.Volume.Dimensions[0], 1);
+    this->Stride[2] = this->Stride[1] * std::max(scene.Volume.Dimensions[1], 1);
+    this->Nodes.push_back(this->Round(tf.Opacity));
     for (const auto& c : tf.Colour)
     {
-      this->Functions.push_back(this->Round(c));
+      this->Nodes.push_back(this->Round(c));
     }
     this->Channels = static_cast<int>(tf.Colour.size());
     // The correction exponent d/d_r, rounded once, by the MPFR path's routine.
@@ -421,8 +609,8 @@ public:
     this->Exponent = e.ToDouble();
     this->Skipping = s.EmptySpaceSkipping && !scene.Transparent.empty();
     this->ZeroSkipping = s.EmptySpaceSkipping && scene.ColoursBounded;
-    this->ColourSampleLimit = 0.5 * scene.ColourSampleLimit;
-    this->SampleLimit = 0.5 * scene.ConstantSampleLimit;
+    this->ColourSampleLimit = LimitIn<T>(0.5 * scene.ColourSampleLimit);
+    this->SampleLimit = LimitIn<T>(0.5 * scene.ConstantSampleLimit);
     const auto& F = s.Formats;
     this->SamePosInt = F[Stage::Position] == F[Stage::Interpolation];
     this->FracExact = F[Stage::Interpolation].EMin <= 2 - F[Stage::Interpolation].Precision;
@@ -432,16 +620,21 @@ public:
     this->SameClsCmp = F[Stage::Classification] == F[Stage::Compositing];
   }
 
+  // Float lanes need every node value to be a float.
+  bool NodesFit() const { return this->NodesHeld; }
+
   long long Fallbacks() const override
   {
     return this->FPos.Scalar.Fallbacks() + this->FInt.Scalar.Fallbacks() + this->FCls.Scalar.Fallbacks() +
-      this->FCor.Scalar.Fallbacks() + this->FCmp.Scalar.Fallbacks();
+      this->FCor.Scalar.Fallbacks() + this->FCmp.Scalar.Fallbacks() +
+      (this->Redo ? this->Redo->Fallbacks() : 0);
   }
 
   bool Vectorized() const override { return true; }
 
   PDVR_AVX2 void IntegrateRays(const RaySetup* rays, int count, double* rgba) override
   {
+    const long long samples = this->Samples, skipped = this->Skipped;
     int next = 0;
     int live = 0;
     for (Group& g : this->G)
@@ -455,32 +648,82 @@ public:
     {
       this->SampleAll(rays, count, next, rgba, live);
     }
+    if (this->Escaped())
+    {
+      // A value the lanes cannot hold: the whole row again on the scalar
+      // integrator (the same bits by construction), counted once.
+      this->Samples = samples;
+      this->Skipped = skipped;
+      for (auto* f : { &this->FPos, &this->FInt, &this->FCls, &this->FCor, &this->FCmp })
+      {
+        f->Escaped = false;
+      }
+      this->StartEscaped = false;
+      if (!this->Redo)
+      {
+        IntegrationSettings scalar = this->Settings;
+        scalar.Vectorized = false;
+        this->Redo = MakeRayIntegrator(this->Scene, this->Functions, scalar);
+      }
+      const long long s0 = this->Redo->SamplesTaken(), k0 = this->Redo->SamplesSkipped();
+      this->Redo->IntegrateRays(rays, count, rgba);
+      this->Samples += this->Redo->SamplesTaken() - s0;
+      this->Skipped += this->Redo->SamplesSkipped() - k0;
+    }
   }
 
 private:
-  SimdFunction Round(const PiecewiseLinear& f)
+  bool Escaped() const
   {
-    SimdFunction r;
-    const size_t n = f.X.size();
-    for (size_t j = 0; j < n; ++j)
+    return this->StartEscaped || this->FPos.Escaped || this->FInt.Escaped || this->FCls.Escaped ||
+      this->FCor.Escaped || this->FCmp.Escaped;
+  }
+
+  // Stores a scalar kernel's result in a lane.
+  T Hold(double x)
+  {
+    if constexpr (std::is_same<T, float>::value)
     {
-      r.X.push_back(this->FCls.Scalar.Set(f.X[j]));
-      r.Y.push_back(this->FCls.Scalar.Set(f.Y[j]));
+      this->StartEscaped = this->StartEscaped || !Holds<T>(x);
     }
+    return static_cast<T>(x);
+  }
+
+  SimdFunction<T> Round(const PiecewiseLinear& f)
+  {
+    SimdFunction<T> r;
+    std::vector<double> x, y;
+    for (size_t j = 0; j < f.X.size(); ++j)
+    {
+      x.push_back(this->FCls.Scalar.Set(f.X[j]));
+      y.push_back(this->FCls.Scalar.Set(f.Y[j]));
+    }
+    const size_t n = x.size();
     // As the scalar integrator decides it, with FastArith's comparison.
-    r.Constant = n > 0 && std::isfinite(r.Y[0]) && !(r.Y[0] == 0.0 && std::signbit(r.Y[0]));
+    r.Constant = n > 0 && std::isfinite(y[0]) && !(y[0] == 0.0 && std::signbit(y[0]));
     for (size_t j = 1; j < n; ++j)
     {
-      r.Constant = r.Constant && !(r.Y[j] > r.Y[0]) && !(r.Y[j] < r.Y[0]) &&
-        std::signbit(r.Y[j]) == std::signbit(r.Y[0]);
+      r.Constant = r.Constant && !(y[j] > y[0]) && !(y[j] < y[0]) && std::signbit(y[j]) == std::signbit(y[0]);
     }
+    std::vector<double> dx, dy;
     for (size_t j = 0; j + 1 < n; ++j)
     {
-      r.DX.push_back(this->FCls.Scalar.Sub(r.X[j + 1], r.X[j]));
-      r.DY.push_back(this->FCls.Scalar.Sub(r.Y[j + 1], r.Y[j]));
+      dx.push_back(this->FCls.Scalar.Sub(x[j + 1], x[j]));
+      dy.push_back(this->FCls.Scalar.Sub(y[j + 1], y[j]));
     }
-    r.DX.push_back(0.0);
-    r.DY.push_back(0.0);
+    dx.push_back(0.0);
+    dy.push_back(0.0);
+    for (const auto* v : { &x, &y, &dx, &dy })
+    {
+      for (double d : *v)
+      {
+        this->NodesHeld = this->NodesHeld && Holds<T>(d) && !std::isnan(d);
+      }
+    }
+    r.X.assign(x.begin(), x.end());
+    r.Y.assign(y.begin(), y.end());
+    r.DX.assign(dx.begin(), dx.end());
+    r.DY.assign(dy.begin(), dy.end());
     return r;
   }
 
@@ -500,13 +743,13 @@ private:
       }
       for (int c = 0; c < 3; ++c)
       {
-        g.AccColour[c][i] = 0.0;
+        g.AccColour[c][i] = 0;
       }
-      g.AccAlpha[i] = 0.0;
+      g.AccAlpha[i] = 0;
       for (int k = 0; k < 3; ++k)
       {
-        g.Pos[k][i] = this->FPos.Scalar.Set(ray.Entry[k]);
-        g.Step[k][i] = this->FPos.Scalar.Set(ray.Step[k]);
+        g.Pos[k][i] = this->Hold(this->FPos.Scalar.Set(ray.Entry[k]));
+        g.Step[k][i] = this->Hold(this->FPos.Scalar.Set(ray.Step[k]));
       }
       g.N[i] = 0;
       g.Total[i] = ray.Samples;
@@ -522,48 +765,88 @@ private:
     double* out = rgba + 4 * g.Pixel[i];
     for (int c = 0; c < 3; ++c)
     {
-      out[c] = g.AccColour[this->Channels == 1 ? 0 : c][i];
+      out[c] = static_cast<double>(g.AccColour[this->Channels == 1 ? 0 : c][i]);
     }
-    out[3] = g.AccAlpha[i];
+    out[3] = static_cast<double>(g.AccAlpha[i]);
   }
 
-  // Where the current samples of a group lie (Integrator::Locate).
-  struct Location
-  {
-    __m256d X[3], Cell[3], Inside[3];
-    alignas(16) int CellIndex[3][W];
-  };
-
-  PDVR_AVX2_INLINE void Locate(const Group& g, __m256i live, Location& at)
+  PDVR_AVX2_INLINE void Locate(const Group& g, I live, Location& at)
   {
     for (int k = 0; k < 3; ++k)
     {
-      const __m256d pos = _mm256_load_pd(g.Pos[k]);
+      const R pos = V::Load(g.Pos[k]);
       at.X[k] = this->SamePosInt ? pos : this->FInt.Set(pos, live);
       // floor, with NaN as 0 (mpfr_get_si); beyond the cells the clamp below
       // gives what saturating the integer would.
-      const __m256d x = at.X[k];
-      const __m256d fl = _mm256_blendv_pd(_mm256_floor_pd(x), _mm256_setzero_pd(), _mm256_cmp_pd(x, x, _CMP_UNORD_Q));
-      const __m256d cell = _mm256_min_pd(_mm256_max_pd(fl, _mm256_setzero_pd()), Splat(this->DimMinus2[k]));
+      const R x = at.X[k];
+      const R fl = V::Blend(V::Floor(x), V::Zero(), V::template Cmp<_CMP_UNORD_Q>(x, x));
+      const R cell = V::Min(V::Max(fl, V::Zero()), V::Splat(static_cast<T>(this->DimMinus2[k])));
       at.Cell[k] = cell;
-      at.Inside[k] = _mm256_cmp_pd(fl, cell, _CMP_EQ_OQ);
-      _mm_store_si128(reinterpret_cast<__m128i*>(at.CellIndex[k]), _mm256_cvttpd_epi32(cell));
+      at.Inside[k] = V::template Cmp<_CMP_EQ_OQ>(fl, cell);
+      at.CellIndex[k] = V::ToIndex(cell);
+      V::IndexStore(at.CellLane[k], at.CellIndex[k]);
     }
+  }
+
+  bool InTransparentBlock(const int cell[3]) const
+  {
+    const PreparedScene& s = this->Scene;
+    const int sh = s.BlockShift;
+    const size_t b = static_cast<size_t>(cell[0] >> sh) +
+      static_cast<size_t>(s.Blocks[0]) *
+        (static_cast<size_t>(cell[1] >> sh) + static_cast<size_t>(s.Blocks[1]) * static_cast<size_t>(cell[2] >> sh));
+    return s.Transparent[b] != 0;
   }
 
   bool InTransparentBlock(const Location& at, int i) const
   {
-    const PreparedScene& s = this->Scene;
-    const int sh = s.BlockShift;
-    const size_t b = static_cast<size_t>(at.CellIndex[0][i] >> sh) +
-      static_cast<size_t>(s.Blocks[0]) *
-        (static_cast<size_t>(at.CellIndex[1][i] >> sh) +
-          static_cast<size_t>(s.Blocks[1]) * static_cast<size_t>(at.CellIndex[2][i] >> sh));
-    return s.Transparent[b] != 0;
+    const int cell[3] = { at.CellLane[0][i], at.CellLane[1][i], at.CellLane[2][i] };
+    return this->InTransparentBlock(cell);
+  }
+
+  // Lane i is at a sample in a transparent block: counts it as skipped and
+  // steps on (taking the next ray when this one ends) to the first sample
+  // outside such blocks, or idles when no ray is left. Positions and cells as
+  // the vector code computes them (the same scalar kernels).
+  PDVR_AVX2 void SkipLane(Group& g, int i, const RaySetup* rays, int count, int& next, double* rgba, int& live)
+  {
+    for (;;)
+    {
+      ++g.N[i];
+      ++this->Skipped;
+      if (g.N[i] >= g.Total[i])
+      {
+        this->Finish(g, i, rgba);
+        if (!this->Start(g, i, rays, count, next, rgba))
+        {
+          --live;
+          return;
+        }
+      }
+      else
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          g.Pos[k][i] = this->Hold(this->FPos.Scalar.Add(g.Pos[k][i], g.Step[k][i]));
+        }
+      }
+      int cell[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const double p = g.Pos[k][i];
+        const double x = this->SamePosInt ? p : this->FInt.Scalar.Set(p);
+        const double fl = std::isnan(x) ? 0.0 : std::floor(x);
+        cell[k] = static_cast<int>(std::min(std::max(fl, 0.0), static_cast<double>(this->DimMinus2[k])));
+      }
+      if (!this->InTransparentBlock(cell))
+      {
+        return;
+      }
+    }
   }
 
   // Integrator::SampleAll on every group: one sample per live lane; the groups
-  // that are not skipped are shaded together.
+  // with a lane to shade are shaded together.
   PDVR_AVX2 void SampleAll(const RaySetup* rays, int count, int& next, double* rgba, int& live)
   {
     int liveLanes[Groups];
@@ -588,40 +871,61 @@ private:
       }
       if (moving != 0)
       {
-        const __m256d move = AsDouble(LaneMask(moving));
+        const R move = V::AsR(V::LaneMask(moving));
+        const I movingLive = V::LaneMask(liveLanes[j] & moving);
         for (int k = 0; k < 3; ++k)
         {
-          const __m256d pos = _mm256_load_pd(g.Pos[k]);
-          const __m256d stepped = this->FPos.Add(pos, _mm256_load_pd(g.Step[k]), LaneMask(liveLanes[j] & moving));
-          _mm256_store_pd(g.Pos[k], Blend(pos, stepped, move));
+          const R pos = V::Load(g.Pos[k]);
+          const R stepped = this->FPos.Add(pos, V::Load(g.Step[k]), movingLive);
+          V::Store(g.Pos[k], V::Blend(pos, stepped, move));
         }
       }
-      this->Locate(g, LaneMask(liveLanes[j]), at[j]);
-      bool transparent = this->Skipping;
-      for (int i = 0; i < W && transparent; ++i)
+      this->Locate(g, V::LaneMask(liveLanes[j]), at[j]);
+      if (this->Skipping)
       {
-        transparent = g.Pixel[i] < 0 || this->InTransparentBlock(at[j], i);
+        // A lane in a transparent block runs on alone through the skipped
+        // samples (positions only) to its next sample that needs shading;
+        // the register then shades only such samples.
+        int moved = 0;
+        for (int i = 0; i < W; ++i)
+        {
+          if (g.Pixel[i] >= 0 && this->InTransparentBlock(at[j], i))
+          {
+            this->SkipLane(g, i, rays, count, next, rgba, live);
+            moved |= 1 << i;
+          }
+        }
+        if (moved != 0)
+        {
+          liveLanes[j] = 0;
+          for (int i = 0; i < W; ++i)
+          {
+            liveLanes[j] |= (g.Pixel[i] >= 0) << i;
+          }
+          if (liveLanes[j] == 0)
+          {
+            continue;
+          }
+          this->Locate(g, V::LaneMask(liveLanes[j]), at[j]);
+        }
       }
-      skip[j] = transparent;
-      if (!transparent)
-      {
-        shaded[nShaded++] = j;
-      }
+      skip[j] = false;
+      shaded[nShaded++] = j;
     }
     static_assert(Groups == 2, "the dispatch below pairs two groups");
     if (nShaded == 2)
     {
-      this->Shade<2>(shaded, liveLanes, at, skip);
+      this->template Shade<2>(shaded, liveLanes, at, skip);
     }
     else if (nShaded == 1)
     {
-      this->Shade<1>(shaded, liveLanes, at, skip);
+      this->template Shade<1>(shaded, liveLanes, at, skip);
     }
     for (int j = 0; j < Groups; ++j)
     {
       Group& g = this->G[j];
       const int opaque = this->Settings.EarlyTermination && !skip[j]
-        ? LaneBits(_mm256_cmp_pd(_mm256_load_pd(g.AccAlpha), Splat(1.0), _CMP_EQ_OQ))
+        ? V::LaneBits(V::template Cmp<_CMP_EQ_OQ>(V::Load(g.AccAlpha), V::Splat(1)))
         : 0;
       for (int i = 0; i < W; ++i)
       {
@@ -646,32 +950,33 @@ private:
   template <int NG>
   PDVR_AVX2_INLINE void Shade(const int* which, const int* liveLanes, const Location* at, bool* skip)
   {
-    VI<NG> live;
-    PDVR_EACH live[j] = LaneMask(liveLanes[which[j]]);
-    const VD<NG> sample = this->Interpolate<NG>(which, at, live);
-    const VD<NG> opacity = this->Classify<NG>(this->Functions[0], sample, live);
+    using P = Pack<V, NG>;
+    Masks<V, NG> live;
+    PDVR_EACH live[j] = V::LaneMask(liveLanes[which[j]]);
+    const P sample = this->template Interpolate<NG>(which, at, live);
+    const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live);
     // a_d = 1 - (1 - a)^(d/d_r)
-    VD<NG> one;
-    PDVR_EACH one[j] = Splat(1.0);
-    const VD<NG> alpha = this->SameClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
-    const VD<NG> oneMinus = this->FCor.template Sub<NG>(one, alpha, live);
-    const VD<NG> powered = this->FCor.template Pow<NG>(oneMinus, this->Exponent, live);
-    const VD<NG> corrected = this->FCor.template Sub<NG>(one, powered, live);
-    const VD<NG> alphaD = this->SameCorCmp ? corrected : this->FCmp.template Set<NG>(corrected, live);
-    VD<NG> accAlpha, noopMask;
-    VI<NG> colourLive;
+    P one;
+    PDVR_EACH one[j] = V::Splat(1);
+    const P alpha = this->SameClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
+    const P oneMinus = this->FCor.template Sub<NG>(one, alpha, live);
+    const P powered = this->FCor.template Pow<NG>(oneMinus, this->Exponent, live);
+    const P corrected = this->FCor.template Sub<NG>(one, powered, live);
+    const P alphaD = this->SameCorCmp ? corrected : this->FCmp.template Set<NG>(corrected, live);
+    P accAlpha, noopMask;
+    Masks<V, NG> colourLive;
     PDVR_EACH
     {
-      accAlpha[j] = _mm256_load_pd(this->G[which[j]].AccAlpha);
+      accAlpha[j] = V::Load(this->G[which[j]].AccAlpha);
       int noop = 0;
       if (this->ZeroSkipping)
       {
-        const __m256d sign = Splat(-0.0);
-        const __m256d finite = _mm256_cmp_pd(
-          _mm256_andnot_pd(sign, accAlpha[j]), Splat(std::numeric_limits<double>::infinity()), _CMP_LT_OQ);
-        const __m256d small =
-          _mm256_cmp_pd(_mm256_andnot_pd(sign, sample[j]), Splat(this->ColourSampleLimit), _CMP_LT_OQ);
-        noop = LaneBits(_mm256_and_pd(_mm256_and_pd(AsDouble(IsZero(alphaD[j])), finite), small));
+        const R sign = V::Splat(-0.0f);
+        const R finite = V::template Cmp<_CMP_LT_OQ>(
+          V::AndNot(sign, accAlpha[j]), V::Splat(std::numeric_limits<T>::infinity()));
+        const R small = V::template Cmp<_CMP_LT_OQ>(V::AndNot(sign, sample[j]), V::Splat(this->ColourSampleLimit));
+        const R zeroAlpha = V::template Cmp<_CMP_EQ_OQ>(alphaD[j], V::Zero());
+        noop = V::LaneBits(V::And(V::And(zeroAlpha, finite), small));
       }
       const int lanes = liveLanes[which[j]];
       // Every live lane a no-op: the scalar integrator skips the compositing
@@ -682,36 +987,36 @@ private:
       {
         live[j] = _mm256_setzero_si256();
       }
-      noopMask[j] = AsDouble(LaneMask(noop));
-      colourLive[j] = _mm256_andnot_si256(AsInt(noopMask[j]), live[j]);
+      noopMask[j] = V::AsR(V::LaneMask(noop));
+      colourLive[j] = _mm256_andnot_si256(V::AsI(noopMask[j]), live[j]);
     }
-    const VD<NG> transparency = this->FCmp.template Sub<NG>(one, accAlpha, live);
+    const P transparency = this->FCmp.template Sub<NG>(one, accAlpha, live);
     for (int c = 0; c < this->Channels; ++c)
     {
       // Lanes whose update is a no-op composite c = 0, as the scalar path does.
-      VD<NG> classified = this->Classify<NG>(this->Functions[c + 1], sample, colourLive);
-      PDVR_EACH classified[j] = Blend(classified[j], _mm256_setzero_pd(), noopMask[j]);
-      const VD<NG> colour = this->SameClsCmp ? classified : this->FCmp.template Set<NG>(classified, live);
-      const VD<NG> associated = this->FCmp.template Mul<NG>(colour, alphaD, live);
-      const VD<NG> product = this->FCmp.template Mul<NG>(transparency, associated, live);
-      VD<NG> acc;
-      PDVR_EACH acc[j] = _mm256_load_pd(this->G[which[j]].AccColour[c]);
+      P classified = this->template Classify<NG>(this->Nodes[c + 1], sample, colourLive);
+      PDVR_EACH classified[j] = V::Blend(classified[j], V::Zero(), noopMask[j]);
+      const P colour = this->SameClsCmp ? classified : this->FCmp.template Set<NG>(classified, live);
+      const P associated = this->FCmp.template Mul<NG>(colour, alphaD, live);
+      const P product = this->FCmp.template Mul<NG>(transparency, associated, live);
+      P acc;
+      PDVR_EACH acc[j] = V::Load(this->G[which[j]].AccColour[c]);
       acc = this->FCmp.template Add<NG>(acc, product, live);
       PDVR_EACH
       {
         if (!skip[which[j]])
         {
-          _mm256_store_pd(this->G[which[j]].AccColour[c], acc[j]);
+          V::Store(this->G[which[j]].AccColour[c], acc[j]);
         }
       }
     }
-    const VD<NG> product = this->FCmp.template Mul<NG>(transparency, alphaD, live);
+    const P product = this->FCmp.template Mul<NG>(transparency, alphaD, live);
     accAlpha = this->FCmp.template Add<NG>(accAlpha, product, live);
     PDVR_EACH
     {
       if (!skip[which[j]])
       {
-        _mm256_store_pd(this->G[which[j]].AccAlpha, accAlpha[j]);
+        V::Store(this->G[which[j]].AccAlpha, accAlpha[j]);
       }
     }
   }
@@ -719,137 +1024,143 @@ private:
   // Integrator::Classify: the clamped ends, constant functions, merged nodes,
   // else y_j + RN(RN(RN(v - x_j) / dx_j) * dy_j) with j the last node <= v.
   template <int NG>
-  PDVR_AVX2_INLINE VD<NG> Classify(const SimdFunction& f, const VD<NG>& v, const VI<NG>& live)
+  PDVR_AVX2_INLINE Pack<V, NG> Classify(const SimdFunction<T>& f, const Pack<V, NG>& v, const Masks<V, NG>& live)
   {
+    using P = Pack<V, NG>;
     const size_t n = f.X.size();
-    const __m256d one = Splat(1.0);
-    VD<NG> xlo, dx, dy, ylo, below, above, merged, constant;
-    std::array<__m128i, NG> lo;
-    VI<NG> interior;
+    const R one = V::Splat(1);
+    P xlo, dx, dy, ylo, below, above, merged, constant;
+    std::array<Index, NG> lo;
+    Masks<V, NG> interior;
     bool anyInterior = false, anyMerged = false;
     PDVR_EACH
     {
       // Counting the nodes at or below v (FastArith's Cmp(x_j, v) <= 0 is
       // "not greater", NaN included).
-      __m256d count = _mm256_setzero_pd();
+      R count = V::Zero();
       for (size_t k = 1; k + 1 < n; ++k)
       {
-        count = _mm256_add_pd(count, _mm256_and_pd(_mm256_cmp_pd(Splat(f.X[k]), v[j], _CMP_NGT_UQ), one));
+        count = V::Add(count, V::And(V::template Cmp<_CMP_NGT_UQ>(V::Splat(f.X[k]), v[j]), one));
       }
-      lo[j] = _mm256_cvttpd_epi32(count);
-      xlo[j] = _mm256_i32gather_pd(f.X.data(), lo[j], 8);
-      dx[j] = _mm256_i32gather_pd(f.DX.data(), lo[j], 8);
-      dy[j] = _mm256_i32gather_pd(f.DY.data(), lo[j], 8);
-      ylo[j] = _mm256_i32gather_pd(f.Y.data(), lo[j], 8);
-      below[j] = _mm256_cmp_pd(v[j], Splat(f.X[0]), _CMP_NGT_UQ);
-      above[j] = _mm256_cmp_pd(v[j], Splat(f.X[n - 1]), _CMP_NLT_UQ);
-      merged[j] = _mm256_cmp_pd(dx[j], _mm256_setzero_pd(), _CMP_EQ_OQ);
+      lo[j] = V::ToIndex(count);
+      xlo[j] = V::Gather(f.X.data(), lo[j]);
+      dx[j] = V::Gather(f.DX.data(), lo[j]);
+      dy[j] = V::Gather(f.DY.data(), lo[j]);
+      ylo[j] = V::Gather(f.Y.data(), lo[j]);
+      below[j] = V::template Cmp<_CMP_NGT_UQ>(v[j], V::Splat(f.X[0]));
+      above[j] = V::template Cmp<_CMP_NLT_UQ>(v[j], V::Splat(f.X[n - 1]));
+      merged[j] = V::template Cmp<_CMP_EQ_OQ>(dx[j], V::Zero());
       constant[j] = f.Constant
-        ? _mm256_cmp_pd(_mm256_andnot_pd(Splat(-0.0), v[j]), Splat(this->SampleLimit), _CMP_LT_OQ)
-        : _mm256_setzero_pd();
-      interior[j] = _mm256_andnot_si256(
-        AsInt(_mm256_or_pd(_mm256_or_pd(below[j], above[j]), _mm256_or_pd(merged[j], constant[j]))), live[j]);
+        ? V::template Cmp<_CMP_LT_OQ>(V::AndNot(V::Splat(-0.0f), v[j]), V::Splat(this->SampleLimit))
+        : V::Zero();
+      interior[j] = _mm256_andnot_si256(V::AsI(V::Or(V::Or(below[j], above[j]), V::Or(merged[j], constant[j]))), live[j]);
       anyInterior = anyInterior || !_mm256_testz_si256(interior[j], interior[j]);
-      anyMerged = anyMerged || LaneBits(merged[j]) != 0;
+      anyMerged = anyMerged || V::LaneBits(merged[j]) != 0;
     }
-    VD<NG> out = ylo;
+    P out = ylo;
     if (anyInterior)
     {
-      const VD<NG> diff = this->FCls.template Sub<NG>(v, xlo, interior);
-      const VD<NG> t = this->FCls.template Div<NG>(diff, dx, interior);
-      const VD<NG> prod = this->FCls.template Mul<NG>(t, dy, interior);
+      const P diff = this->FCls.template Sub<NG>(v, xlo, interior);
+      const P t = this->FCls.template Div<NG>(diff, dx, interior);
+      const P prod = this->FCls.template Mul<NG>(t, dy, interior);
       out = this->FCls.template Add<NG>(ylo, prod, interior);
     }
     PDVR_EACH
     {
       if (anyMerged)
       {
-        out[j] = Blend(out[j], _mm256_i32gather_pd(f.Y.data() + 1, lo[j], 8), merged[j]);
+        out[j] = V::Blend(out[j], V::Gather(f.Y.data() + 1, lo[j]), merged[j]);
       }
-      out[j] = Blend(out[j], Splat(f.Y[n - 1]), above[j]);
-      out[j] = Blend(out[j], Splat(f.Y[0]), below[j]);
-      out[j] = Blend(out[j], Splat(f.Y[0]), constant[j]);
+      out[j] = V::Blend(out[j], V::Splat(f.Y[n - 1]), above[j]);
+      out[j] = V::Blend(out[j], V::Splat(f.Y[0]), below[j]);
+      out[j] = V::Blend(out[j], V::Splat(f.Y[0]), constant[j]);
     }
     return out;
   }
 
   // RN(a + RN(f * RN(b - a)))
   template <int NG>
-  PDVR_AVX2_INLINE VD<NG> Lerp(const VD<NG>& a, const VD<NG>& b, const VD<NG>& f, const VI<NG>& live)
+  PDVR_AVX2_INLINE Pack<V, NG> Lerp(const Pack<V, NG>& a, const Pack<V, NG>& b, const Pack<V, NG>& f, const Masks<V, NG>& live)
   {
-    return this->FInt.template Add<NG>(
-      a, this->FInt.template Mul<NG>(f, this->FInt.template Sub<NG>(b, a, live), live), live);
+    return this->FInt.template Add<NG>(a, this->FInt.template Mul<NG>(f, this->FInt.template Sub<NG>(b, a, live), live), live);
   }
 
   // Integrator::Interpolate: fractions, the eight corners, seven lerps.
   template <int NG>
-  PDVR_AVX2_INLINE VD<NG> Interpolate(const int* which, const Location* locations, const VI<NG>& live)
+  PDVR_AVX2_INLINE Pack<V, NG> Interpolate(const int* which, const Location* locations, const Masks<V, NG>& live)
   {
-    std::array<VD<NG>, 3> frac;
-    std::array<VD<NG>, 8> c;
+    std::array<Pack<V, NG>, 3> frac;
+    std::array<Pack<V, NG>, 8> c;
     PDVR_EACH
     {
       const Location& at = locations[which[j]];
-      __m256d offset = _mm256_setzero_pd();
-      __m256d delta[3];
+      Index offset = V::IndexSplat(0);
+      Index delta[3];
       for (int k = 0; k < 3; ++k)
       {
-        const __m256d cell = at.Cell[k];
-        const __m256d exactLanes = this->FracExact ? at.Inside[k] : _mm256_setzero_pd();
+        const R cell = at.Cell[k];
+        const R exactLanes = this->FracExact ? at.Inside[k] : V::Zero();
         // X - floor(X) is a format number in [0, 1) there (exact, no clamp).
-        const __m256d exact = _mm256_sub_pd(at.X[k], cell);
-        __m256d f = exact;
-        const __m256i rounded = _mm256_andnot_si256(AsInt(exactLanes), live[j]);
+        const R exact = V::Sub(at.X[k], cell);
+        R f = exact;
+        const I rounded = _mm256_andnot_si256(V::AsI(exactLanes), live[j]);
         if (!_mm256_testz_si256(rounded, rounded))
         {
-          __m256d r = this->FInt.SubInt(at.X[k], cell, rounded);
-          r = Blend(r, _mm256_setzero_pd(), _mm256_cmp_pd(r, _mm256_setzero_pd(), _CMP_LT_OQ));
-          r = Blend(r, Splat(1.0), _mm256_cmp_pd(r, Splat(1.0), _CMP_GT_OQ));
-          f = Blend(r, exact, exactLanes);
+          R r = this->FInt.SubInt(at.X[k], cell, rounded);
+          r = V::Blend(r, V::Zero(), V::template Cmp<_CMP_LT_OQ>(r, V::Zero()));
+          r = V::Blend(r, V::Splat(1), V::template Cmp<_CMP_GT_OQ>(r, V::Splat(1)));
+          f = V::Blend(r, exact, exactLanes);
         }
         frac[k][j] = f;
-        const __m256d stride = Splat(this->Stride[k]);
-        offset = _mm256_add_pd(offset, _mm256_mul_pd(cell, stride));
-        delta[k] = _mm256_mul_pd(
-          _mm256_sub_pd(_mm256_min_pd(_mm256_add_pd(cell, Splat(1.0)), Splat(this->DimMinus1[k])), cell), stride);
+        const Index stride = V::IndexSplat(this->Stride[k]);
+        const Index ci = at.CellIndex[k];
+        offset = V::IndexAdd(offset, V::IndexMul(ci, stride));
+        const Index i1 = V::IndexMin(V::IndexAdd(ci, V::IndexSplat(1)), V::IndexSplat(this->DimMinus1[k]));
+        delta[k] = V::IndexMul(V::IndexSub(i1, ci), stride);
       }
       // Offsets are below 2^31 (checked when the integrator is chosen).
-      const __m128i o = _mm256_cvttpd_epi32(offset);
-      const __m128i dx = _mm256_cvttpd_epi32(delta[0]);
-      const __m128i dy = _mm256_cvttpd_epi32(delta[1]);
-      const __m128i dz = _mm256_cvttpd_epi32(delta[2]);
-      const __m128i idx[8] = { o, _mm_add_epi32(o, dx), _mm_add_epi32(o, dy),
-        _mm_add_epi32(o, _mm_add_epi32(dx, dy)), _mm_add_epi32(o, dz), _mm_add_epi32(o, _mm_add_epi32(dx, dz)),
-        _mm_add_epi32(o, _mm_add_epi32(dy, dz)), _mm_add_epi32(_mm_add_epi32(o, dx), _mm_add_epi32(dy, dz)) };
+      const Index o = offset, dx = delta[0], dy = delta[1], dz = delta[2];
+      const Index idx[8] = { o, V::IndexAdd(o, dx), V::IndexAdd(o, dy), V::IndexAdd(o, V::IndexAdd(dx, dy)),
+        V::IndexAdd(o, dz), V::IndexAdd(o, V::IndexAdd(dx, dz)), V::IndexAdd(o, V::IndexAdd(dy, dz)),
+        V::IndexAdd(V::IndexAdd(o, dx), V::IndexAdd(dy, dz)) };
       for (int corner = 0; corner < 8; ++corner)
       {
-        c[corner][j] = this->Scene.VoxelsFloat
-          ? _mm256_cvtps_pd(_mm_i32gather_ps(this->Scene.VoxelsFloat, idx[corner], 4))
-          : _mm256_i32gather_pd(this->Scene.Voxels, idx[corner], 8);
+        if constexpr (std::is_same<T, float>::value)
+        {
+          c[corner][j] = V::GatherFloat(this->Scene.VoxelsFloat, idx[corner]);
+        }
+        else
+        {
+          c[corner][j] = this->Scene.VoxelsFloat ? V::GatherFloat(this->Scene.VoxelsFloat, idx[corner])
+                                                 : V::Gather(this->Scene.Voxels, idx[corner]);
+        }
       }
     }
     // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
-    c[0] = this->Lerp<NG>(c[0], c[1], frac[0], live);
-    c[2] = this->Lerp<NG>(c[2], c[3], frac[0], live);
-    c[4] = this->Lerp<NG>(c[4], c[5], frac[0], live);
-    c[6] = this->Lerp<NG>(c[6], c[7], frac[0], live);
-    c[0] = this->Lerp<NG>(c[0], c[2], frac[1], live);
-    c[4] = this->Lerp<NG>(c[4], c[6], frac[1], live);
-    c[0] = this->Lerp<NG>(c[0], c[4], frac[2], live);
+    c[0] = this->template Lerp<NG>(c[0], c[1], frac[0], live);
+    c[2] = this->template Lerp<NG>(c[2], c[3], frac[0], live);
+    c[4] = this->template Lerp<NG>(c[4], c[5], frac[0], live);
+    c[6] = this->template Lerp<NG>(c[6], c[7], frac[0], live);
+    c[0] = this->template Lerp<NG>(c[0], c[2], frac[1], live);
+    c[4] = this->template Lerp<NG>(c[4], c[6], frac[1], live);
+    c[0] = this->template Lerp<NG>(c[0], c[4], frac[2], live);
     return this->SameIntCls ? c[0] : this->FCls.template Set<NG>(c[0], live);
   }
 
   const PreparedScene& Scene;
+  TransferFunctions Functions;
   IntegrationSettings Settings;
-  SimdFormat<EF> FPos, FInt, FCls, FCor, FCmp;
-  long Dim[3];
-  double DimMinus1[3], DimMinus2[3], Stride[3];
+  SimdFormat<V, Mode> FPos, FInt, FCls, FCor, FCmp;
+  int DimMinus1[3], DimMinus2[3], Stride[3];
   int Channels = 1;
   bool Skipping = false, ZeroSkipping = false, FracExact = false;
-  double ColourSampleLimit = 0.0, SampleLimit = 0.0, Exponent = 1.0;
+  T ColourSampleLimit = 0, SampleLimit = 0;
+  double Exponent = 1.0;
   bool SamePosInt, SameIntCls, SameClsCor, SameCorCmp, SameClsCmp;
-  std::vector<SimdFunction> Functions;
+  bool NodesHeld = true, StartEscaped = false;
+  std::vector<SimdFunction<T>> Nodes;
   std::array<Group, Groups> G;
+  std::unique_ptr<RayIntegrator> Redo; // rows the lanes could not hold
 };
 } // namespace
 
@@ -860,20 +1171,14 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   {
     return nullptr;
   }
-  // One kernel for all stages (mixes take the scalar integrator).
-  const Kernel k = scene.Kernels[0];
-  for (Kernel other : scene.Kernels)
-  {
-    if (other != k || (k != Kernel::RoundedDouble && k != Kernel::ErrorFreeDouble))
-    {
-      return nullptr;
-    }
-  }
-  // Voxel offsets in 32-bit gathers; functions with nodes to clamp to.
+  // Voxel offsets in 32-bit gathers (and cells exact in floats); functions
+  // with nodes to clamp to.
   double voxels = 1.0;
+  int largest = 1;
   for (int k = 0; k < 3; ++k)
   {
     voxels *= std::max(scene.Volume.Dimensions[k], 1);
+    largest = std::max(largest, scene.Volume.Dimensions[k]);
   }
   if (voxels >= 0x1p31 || tf.Opacity.X.empty() || (!scene.Voxels && !scene.VoxelsFloat))
   {
@@ -886,11 +1191,56 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
       return nullptr;
     }
   }
-  if (k == Kernel::ErrorFreeDouble)
+  // One lane rounding for all stages (mixes take the scalar integrator).
+  // Floats where double rounding through binary32 is innocuous (p <= 11),
+  // where p = 24, and for binary32 itself.
+  bool allNative = true, allRounded = true, allErrorFree = true, allSmall = true, all24 = true;
+  for (int s = 0; s < NumberOfStages; ++s)
   {
-    return std::unique_ptr<RayIntegrator>(new SimdIntegrator<true>(scene, tf, settings));
+    const Kernel k = scene.Kernels[s];
+    const int p = settings.Formats.Formats[s].Precision;
+    allNative = allNative && k == Kernel::NativeFloat;
+    allRounded = allRounded && k == Kernel::RoundedDouble;
+    allErrorFree = allErrorFree && k == Kernel::ErrorFreeDouble;
+    allSmall = allSmall && p <= 11;
+    all24 = all24 && p == 24;
   }
-  return std::unique_ptr<RayIntegrator>(new SimdIntegrator<false>(scene, tf, settings));
+  const bool floats = scene.VoxelsFloat && largest < (1 << 24);
+  auto tryFloats = [&](auto* tag) -> std::unique_ptr<RayIntegrator> {
+    using Integrator = std::remove_pointer_t<decltype(tag)>;
+    std::unique_ptr<Integrator> p(new Integrator(scene, tf, settings));
+    if (!p->NodesFit())
+    {
+      return nullptr;
+    }
+    return p;
+  };
+  std::unique_ptr<RayIntegrator> r;
+  if (floats && allNative)
+  {
+    r = tryFloats(static_cast<SimdIntegrator<Float8, LaneRounding::Native>*>(nullptr));
+  }
+  else if (floats && allRounded && allSmall)
+  {
+    r = tryFloats(static_cast<SimdIntegrator<Float8, LaneRounding::Rounded>*>(nullptr));
+  }
+  else if (floats && allRounded && all24)
+  {
+    r = tryFloats(static_cast<SimdIntegrator<Float8, LaneRounding::Identity>*>(nullptr));
+  }
+  if (r)
+  {
+    return r;
+  }
+  if (allRounded)
+  {
+    return std::unique_ptr<RayIntegrator>(new SimdIntegrator<Double4, LaneRounding::Rounded>(scene, tf, settings));
+  }
+  if (allErrorFree)
+  {
+    return std::unique_ptr<RayIntegrator>(new SimdIntegrator<Double4, LaneRounding::ErrorFree>(scene, tf, settings));
+  }
+  return nullptr;
 }
 #else
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
