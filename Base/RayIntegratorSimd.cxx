@@ -23,8 +23,8 @@ namespace
 {
 // Everything below runs only after the processor was found to have AVX2; the
 // rest of the library is built for baseline x86-64.
-#define PDVR_AVX2 __attribute__((target("avx2")))
-#define PDVR_AVX2_INLINE __attribute__((target("avx2"), always_inline)) inline
+#define PDVR_AVX2 __attribute__((target("avx2,fma")))
+#define PDVR_AVX2_INLINE __attribute__((target("avx2,fma"), always_inline)) inline
 
 // Lane types: the registers the integrator runs on and the few instructions it
 // needs, for four doubles or eight floats per AVX2 register.
@@ -53,6 +53,11 @@ struct Double4
   static PDVR_AVX2_INLINE R And(R a, R b) { return _mm256_and_pd(a, b); }
   static PDVR_AVX2_INLINE R AndNot(R a, R b) { return _mm256_andnot_pd(a, b); }
   static PDVR_AVX2_INLINE R Or(R a, R b) { return _mm256_or_pd(a, b); }
+  static PDVR_AVX2_INLINE R Xor(R a, R b) { return _mm256_xor_pd(a, b); }
+  // The exact errors the error-free kernel takes the sign of (one fma each).
+  static PDVR_AVX2_INLINE R MulError(R a, R b, R m) { return _mm256_fmsub_pd(a, b, m); }
+  static PDVR_AVX2_INLINE R DivError(R q, R b, R a) { return _mm256_fnmadd_pd(q, b, a); }
+  static PDVR_AVX2_INLINE R SqrtError(R r, R a) { return _mm256_fnmadd_pd(r, r, a); }
   template <int Predicate>
   static PDVR_AVX2_INLINE R Cmp(R a, R b)
   {
@@ -121,6 +126,10 @@ struct Float8
   static PDVR_AVX2_INLINE R And(R a, R b) { return _mm256_and_ps(a, b); }
   static PDVR_AVX2_INLINE R AndNot(R a, R b) { return _mm256_andnot_ps(a, b); }
   static PDVR_AVX2_INLINE R Or(R a, R b) { return _mm256_or_ps(a, b); }
+  static PDVR_AVX2_INLINE R Xor(R a, R b) { return _mm256_xor_ps(a, b); }
+  static PDVR_AVX2_INLINE R MulError(R a, R b, R m) { return _mm256_fmsub_ps(a, b, m); }
+  static PDVR_AVX2_INLINE R DivError(R q, R b, R a) { return _mm256_fnmadd_ps(q, b, a); }
+  static PDVR_AVX2_INLINE R SqrtError(R r, R a) { return _mm256_fnmadd_ps(r, r, a); }
   template <int Predicate>
   static PDVR_AVX2_INLINE R Cmp(R a, R b)
   {
@@ -176,7 +185,8 @@ enum class LaneRounding
   Rounded,   // RN_p of the lane result (doubles: p <= 25; floats: p <= 11)
   ErrorFree, // doubles, 26 <= p <= 52: the same except at p-bit midpoints
   Identity,  // floats, p = 24 over a wider exponent range: the float result itself
-  Native     // floats, exactly binary32: every float result, unchecked
+  Native,    // floats, exactly binary32: every float result, unchecked
+  Double     // doubles, p = 53 (the native-double kernel): results in its guard range
 };
 
 // Vector lanes to doubles for the scalar kernel, and back.
@@ -207,6 +217,7 @@ class SimdFormat
   static constexpr int W = V::W;
   static constexpr bool Checked = Mode != LaneRounding::Native;
   static constexpr bool Rounds = Mode == LaneRounding::Rounded || Mode == LaneRounding::ErrorFree;
+  static_assert(Mode != LaneRounding::Double || V::Precision == 53, "native-double lanes are doubles");
 
 public:
   explicit SimdFormat(const NumberFormat& f)
@@ -217,6 +228,12 @@ public:
     const Bits sign = static_cast<Bits>(Bits(1) << (bits - 1));
     Bits lo = static_cast<Bits>(b.LoBits), hi = static_cast<Bits>(b.HiBits);
     int shift = b.Shift;
+    if constexpr (Mode == LaneRounding::Double)
+    {
+      // The native-double kernel's range: fast_detail::Moderate.
+      lo = 63ull << 52;
+      hi = 1984ull << 52;
+    }
     if constexpr (V::Precision == 24)
     {
       // The fast range in floats: [max(lo, 2^-100), min(hi, 2^100)), each
@@ -263,14 +280,19 @@ public:
   PDVR_AVX2_INLINE R Add(R a, R b, I live)
   {
     const R s = V::Add(a, b);
-    return this->Patch(this->Round(s), this->SumOk(s), live, a, b,
-      [this](double x, double y) { return this->Scalar.Add(x, y); });
+    const I m = this->Mag(s);
+    const I in = this->InFast(m);
+    return this->Patch(this->template RoundAtMidpoints<ErrorOf::Sum>(s, in, live, a, b), _mm256_or_si256(in, Zero(m)),
+      live, a, b, [this](double x, double y) { return this->Scalar.Add(x, y); });
   }
 
   PDVR_AVX2_INLINE R Sub(R a, R b, I live)
   {
     const R s = V::Sub(a, b);
-    return this->Patch(this->Round(s), this->SumOk(s), live, a, b,
+    const I m = this->Mag(s);
+    const I in = this->InFast(m);
+    const R r = this->template RoundAtMidpoints<ErrorOf::Sum>(s, in, live, a, V::Xor(b, V::Splat(-0.0f)));
+    return this->Patch(r, _mm256_or_si256(in, Zero(m)), live, a, b,
       [this](double x, double y) { return this->Scalar.Sub(x, y); });
   }
 
@@ -282,13 +304,14 @@ public:
       return m;
     }
     const I mm = this->Mag(m);
+    const I in = this->InFast(mm);
     // An exact zero (a or b zero) is the scalar kernel's result as is; a
     // zero from underflow is not.
     const R zero = V::Zero();
     const I exactZero =
       _mm256_and_si256(Zero(mm), V::AsI(V::Or(V::template Cmp<_CMP_EQ_OQ>(a, zero), V::template Cmp<_CMP_EQ_OQ>(b, zero))));
-    return this->Patch(this->Round(m), _mm256_or_si256(this->Rounded(m, mm), exactZero), live, a, b,
-      [this](double x, double y) { return this->Scalar.Mul(x, y); });
+    return this->Patch(this->template RoundAtMidpoints<ErrorOf::Product>(m, in, live, a, b),
+      _mm256_or_si256(in, exactZero), live, a, b, [this](double x, double y) { return this->Scalar.Mul(x, y); });
   }
 
   PDVR_AVX2_INLINE R Div(R a, R b, I live)
@@ -298,12 +321,13 @@ public:
     {
       return q;
     }
-    I ok = this->Rounded(q, this->Mag(q));
-    if constexpr (Mode == LaneRounding::ErrorFree)
+    I ok = this->InFast(this->Mag(q));
+    if constexpr (Mode == LaneRounding::ErrorFree || Mode == LaneRounding::Double)
     {
       ok = _mm256_and_si256(ok, _mm256_and_si256(Moderate(a), Moderate(b)));
     }
-    return this->Patch(this->Round(q), ok, live, a, b, [this](double x, double y) { return this->Scalar.Div(x, y); });
+    return this->Patch(this->template RoundAtMidpoints<ErrorOf::Quotient>(q, ok, live, a, b), ok, live, a, b,
+      [this](double x, double y) { return this->Scalar.Div(x, y); });
   }
 
   PDVR_AVX2_INLINE R Sqrt(R a, I live)
@@ -314,12 +338,13 @@ public:
       return r;
     }
     // Float lanes hold only moderate numbers (every float is one).
-    I ok = _mm256_and_si256(V::AsI(V::template Cmp<_CMP_GT_OQ>(a, V::Zero())), this->Rounded(r, this->Mag(r)));
+    I ok = _mm256_and_si256(V::AsI(V::template Cmp<_CMP_GT_OQ>(a, V::Zero())), this->InFast(this->Mag(r)));
     if constexpr (V::Precision == 53)
     {
       ok = _mm256_and_si256(ok, Moderate(a));
     }
-    return this->Patch(this->Round(r), ok, live, a, a, [this](double x, double) { return this->Scalar.Sqrt(x); });
+    return this->Patch(this->template RoundAtMidpoints<ErrorOf::Root>(r, ok, live, a, a), ok, live, a, a,
+      [this](double x, double) { return this->Scalar.Sqrt(x); });
   }
 
   // a - c for an integer c (a cell index): the scalar kernel always takes the
@@ -435,19 +460,68 @@ private:
     return V::ICmpEq(_mm256_and_si256(V::AsI(x), V::ILoad(this->Mask)), V::ILoad(this->Half));
   }
 
-  // In the fast range, and where the kernel would ask for the error's sign,
-  // not on a midpoint.
-  PDVR_AVX2_INLINE I Rounded(R r, I magnitude) const
+  enum class ErrorOf
   {
-    const I in = this->InFast(magnitude);
-    return Mode == LaneRounding::ErrorFree ? _mm256_andnot_si256(this->Midpoint(r), in) : in;
+    Sum,      // a + b (Sub passes -b)
+    Product,  // a * b
+    Quotient, // a / b
+    Root      // sqrt(a)
+  };
+
+  // Round(r), except that the error-free kernel's lanes on a p-bit midpoint
+  // take the exact error's sign as the sticky bit, computed as the scalar
+  // kernel computes it (TwoSum, or one fma) and only when a live lane needs it.
+  template <ErrorOf E>
+  PDVR_AVX2_INLINE R RoundAtMidpoints(R r, I in, I live, R a, R b) const
+  {
+    if constexpr (Mode != LaneRounding::ErrorFree)
+    {
+      return this->Round(r);
+    }
+    else
+    {
+      const I mid = _mm256_and_si256(_mm256_and_si256(this->Midpoint(r), in), live);
+      // Sums land on midpoints often (operands a few binades apart): there
+      // a branch would mispredict, so sums always take the sign.
+      if (E != ErrorOf::Sum && _mm256_testz_si256(mid, mid))
+      {
+        return this->Round(r);
+      }
+      R err;
+      if constexpr (E == ErrorOf::Sum)
+      {
+        const R bb = V::Sub(r, a);
+        err = V::Add(V::Sub(a, V::Sub(r, bb)), V::Sub(b, bb));
+      }
+      else if constexpr (E == ErrorOf::Product)
+      {
+        err = V::MulError(a, b, r);
+      }
+      else if constexpr (E == ErrorOf::Quotient)
+      {
+        err = V::Xor(V::DivError(r, b, a), V::And(b, V::Splat(-0.0f)));
+      }
+      else
+      {
+        err = V::SqrtError(r, a);
+      }
+      return this->RoundSigned(r, err, mid);
+    }
   }
 
-  // A sum that is zero is exact (and Round keeps +-0).
-  PDVR_AVX2_INLINE I SumOk(R s) const
+  // RoundBits(bits, t) with t the sign of err on the lanes in mid, else 0.
+  PDVR_AVX2_INLINE R RoundSigned(R r, R err, I mid) const
   {
-    const I m = this->Mag(s);
-    return _mm256_or_si256(this->Rounded(s, m), Zero(m));
+    const I b = V::AsI(r);
+    const I one = V::ILoad(this->One);
+    const I lsb = _mm256_and_si256(V::ISrl(b, _mm_load_si128(reinterpret_cast<const __m128i*>(this->Shift))), one);
+    const R tpos = V::template Cmp<_CMP_GT_OQ>(err, V::Zero());
+    const R tneg = V::template Cmp<_CMP_LT_OQ>(err, V::Zero());
+    // Up in magnitude: t > 0 for a positive r, t < 0 for a negative one.
+    const R up = V::Blend(tpos, tneg, V::AsR(V::ICmpGt(_mm256_setzero_si256(), b)));
+    const I decided = _mm256_and_si256(mid, V::AsI(V::Or(tpos, tneg)));
+    const I d = _mm256_blendv_epi8(lsb, _mm256_and_si256(V::AsI(up), one), decided);
+    return V::AsR(_mm256_and_si256(V::IAdd(V::IAdd(b, V::ILoad(this->HalfMinusOne)), d), V::ILoad(this->Keep)));
   }
 
   // RoundBits(bits, 0): add half - 1 + lsb, truncate.
@@ -1167,7 +1241,7 @@ private:
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings)
 {
-  if (scene.Chosen != Backend::Fast || !__builtin_cpu_supports("avx2"))
+  if (scene.Chosen != Backend::Fast || !__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))
   {
     return nullptr;
   }
@@ -1194,7 +1268,7 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   // One lane rounding for all stages (mixes take the scalar integrator).
   // Floats where double rounding through binary32 is innocuous (p <= 11),
   // where p = 24, and for binary32 itself.
-  bool allNative = true, allRounded = true, allErrorFree = true, allSmall = true, all24 = true;
+  bool allNative = true, allRounded = true, allErrorFree = true, allDouble = true, allSmall = true, all24 = true;
   for (int s = 0; s < NumberOfStages; ++s)
   {
     const Kernel k = scene.Kernels[s];
@@ -1202,6 +1276,7 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
     allNative = allNative && k == Kernel::NativeFloat;
     allRounded = allRounded && k == Kernel::RoundedDouble;
     allErrorFree = allErrorFree && k == Kernel::ErrorFreeDouble;
+    allDouble = allDouble && k == Kernel::NativeDouble;
     allSmall = allSmall && p <= 11;
     all24 = all24 && p == 24;
   }
@@ -1239,6 +1314,10 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   if (allErrorFree)
   {
     return std::unique_ptr<RayIntegrator>(new SimdIntegrator<Double4, LaneRounding::ErrorFree>(scene, tf, settings));
+  }
+  if (allDouble)
+  {
+    return std::unique_ptr<RayIntegrator>(new SimdIntegrator<Double4, LaneRounding::Double>(scene, tf, settings));
   }
   return nullptr;
 }
