@@ -1048,8 +1048,9 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
         cells[k] = dims[k] > 1 ? dims[k] - 1 : 1;
         s.Blocks[k] = static_cast<int>((cells[k] + B - 1) / B);
       }
+      // Three bytes of padding: the vector integrator reads 32 bits per block.
       s.Transparent.assign(
-        static_cast<size_t>(s.Blocks[0]) * s.Blocks[1] * s.Blocks[2], 0);
+        static_cast<size_t>(s.Blocks[0]) * s.Blocks[1] * s.Blocks[2] + 3, 0);
       std::atomic<long long> transparent(0);
       const NumberFormat fcls = settings.Formats[Stage::Classification];
       ParallelRanges(static_cast<size_t>(s.Blocks[2]), threads, settings.Formats,

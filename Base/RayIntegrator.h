@@ -70,7 +70,7 @@ struct PreparedScene
   const float* VoxelsFloat = nullptr;  // ... unless this is set
   int BlockShift = 2;                  // 2^BlockShift cells per block edge
   int Blocks[3] = { 0, 0, 0 };
-  std::vector<std::uint8_t> Transparent; // per block: opacity provably 0
+  std::vector<std::uint8_t> Transparent; // per block: opacity provably 0 (and 3 bytes of padding)
   long long TransparentBlocks = 0;
   // Every classified colour is finite, so c * 0 = +-0 (what both skips need).
   bool ColoursBounded = false;

@@ -94,6 +94,23 @@ struct Double4
   static PDVR_AVX2_INLINE Index IndexMul(Index a, Index b) { return _mm_mullo_epi32(a, b); }
   static PDVR_AVX2_INLINE Index IndexMin(Index a, Index b) { return _mm_min_epi32(a, b); }
   static PDVR_AVX2_INLINE void IndexStore(int* p, Index x) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), x); }
+  static PDVR_AVX2_INLINE Index IndexLoad(const int* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
+  static PDVR_AVX2_INLINE Index IndexShiftRight(Index x, int n) { return _mm_srai_epi32(x, n); }
+  static PDVR_AVX2_INLINE int IndexNonzero(Index x)
+  {
+    return 0xF & ~_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(x, _mm_setzero_si128())));
+  }
+  // -1 in the lanes set in bits.
+  static PDVR_AVX2_INLINE Index IndexLaneMask(int bits)
+  {
+    const __m128i bit = _mm_setr_epi32(1, 2, 4, 8);
+    return _mm_cmpeq_epi32(_mm_and_si128(_mm_set1_epi32(bits), bit), bit);
+  }
+  // The low byte of the 32 bits at bytes + i, per lane.
+  static PDVR_AVX2_INLINE Index GatherBytes(const std::uint8_t* bytes, Index i)
+  {
+    return _mm_and_si128(_mm_i32gather_epi32(reinterpret_cast<const int*>(bytes), i, 1), _mm_set1_epi32(0xFF));
+  }
   static PDVR_AVX2_INLINE R Gather(const T* base, Index i) { return _mm256_i32gather_pd(base, i, 8); }
   static PDVR_AVX2_INLINE R GatherFloat(const float* base, Index i)
   {
@@ -163,6 +180,17 @@ struct Float8
   static PDVR_AVX2_INLINE Index IndexMul(Index a, Index b) { return _mm256_mullo_epi32(a, b); }
   static PDVR_AVX2_INLINE Index IndexMin(Index a, Index b) { return _mm256_min_epi32(a, b); }
   static PDVR_AVX2_INLINE void IndexStore(int* p, Index x) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), x); }
+  static PDVR_AVX2_INLINE Index IndexLoad(const int* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
+  static PDVR_AVX2_INLINE Index IndexShiftRight(Index x, int n) { return _mm256_srai_epi32(x, n); }
+  static PDVR_AVX2_INLINE int IndexNonzero(Index x)
+  {
+    return 0xFF & ~_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(x, _mm256_setzero_si256())));
+  }
+  static PDVR_AVX2_INLINE Index IndexLaneMask(int bits) { return LaneMask(bits); }
+  static PDVR_AVX2_INLINE Index GatherBytes(const std::uint8_t* bytes, Index i)
+  {
+    return _mm256_and_si256(_mm256_i32gather_epi32(reinterpret_cast<const int*>(bytes), i, 1), _mm256_set1_epi32(0xFF));
+  }
   static PDVR_AVX2_INLINE R Gather(const T* base, Index i) { return _mm256_i32gather_ps(base, i, 4); }
   static PDVR_AVX2_INLINE R GatherFloat(const float* base, Index i) { return _mm256_i32gather_ps(base, i, 4); }
 };
@@ -625,9 +653,10 @@ class SimdIntegrator final : public RayIntegrator
     alignas(32) T Step[3][W];
     alignas(32) T AccColour[3][W];
     alignas(32) T AccAlpha[W];
-    long long N[W];
-    long long Total[W];
-    int Pixel[W];
+    int Left[W];     // samples still to take on the lane's ray
+    int Pixel[W];    // index into the caller's rays; -1: idle
+    int Live = 0;    // lanes with a ray (bit i: lane i)
+    int Moving = 0;  // lanes past their ray's first sample
   };
 
   // Where the current samples of a group lie (Integrator::Locate).
@@ -635,7 +664,6 @@ class SimdIntegrator final : public RayIntegrator
   {
     R X[3], Cell[3], Inside[3];
     Index CellIndex[3];
-    int CellLane[3][W];
   };
 
 public:
@@ -658,7 +686,7 @@ public:
           g.Pos[k][i] = g.Step[k][i] = g.AccColour[k][i] = 0;
         }
         g.AccAlpha[i] = 0;
-        g.N[i] = g.Total[i] = 0;
+        g.Left[i] = 0;
         g.Pixel[i] = -1;
       }
     }
@@ -825,12 +853,14 @@ private:
         g.Pos[k][i] = this->Hold(this->FPos.Scalar.Set(ray.Entry[k]));
         g.Step[k][i] = this->Hold(this->FPos.Scalar.Set(ray.Step[k]));
       }
-      g.N[i] = 0;
-      g.Total[i] = ray.Samples;
+      g.Left[i] = static_cast<int>(ray.Samples); // at most MaxSamplesPerRay
       g.Pixel[i] = p;
+      g.Live |= 1 << i;
+      g.Moving &= ~(1 << i);
       return true;
     }
     g.Pixel[i] = -1;
+    g.Live &= ~(1 << i);
     return false;
   }
 
@@ -858,7 +888,6 @@ private:
       at.Cell[k] = cell;
       at.Inside[k] = V::template Cmp<_CMP_EQ_OQ>(fl, cell);
       at.CellIndex[k] = V::ToIndex(cell);
-      V::IndexStore(at.CellLane[k], at.CellIndex[k]);
     }
   }
 
@@ -872,12 +901,6 @@ private:
     return s.Transparent[b] != 0;
   }
 
-  bool InTransparentBlock(const Location& at, int i) const
-  {
-    const int cell[3] = { at.CellLane[0][i], at.CellLane[1][i], at.CellLane[2][i] };
-    return this->InTransparentBlock(cell);
-  }
-
   // Lane i is at a sample in a transparent block: counts it as skipped and
   // steps on (taking the next ray when this one ends) to the first sample
   // outside such blocks, or idles when no ray is left. Positions and cells as
@@ -886,9 +909,8 @@ private:
   {
     for (;;)
     {
-      ++g.N[i];
       ++this->Skipped;
-      if (g.N[i] >= g.Total[i])
+      if (--g.Left[i] == 0)
       {
         this->Finish(g, i, rgba);
         if (!this->Start(g, i, rays, count, next, rgba))
@@ -919,11 +941,22 @@ private:
     }
   }
 
+  // The lanes of a group whose samples lie in transparent blocks.
+  PDVR_AVX2_INLINE int TransparentLanes(const Location& at) const
+  {
+    const PreparedScene& s = this->Scene;
+    const int sh = s.BlockShift;
+    const Index block = V::IndexAdd(V::IndexShiftRight(at.CellIndex[0], sh),
+      V::IndexMul(V::IndexSplat(s.Blocks[0]),
+        V::IndexAdd(V::IndexShiftRight(at.CellIndex[1], sh),
+          V::IndexMul(V::IndexSplat(s.Blocks[1]), V::IndexShiftRight(at.CellIndex[2], sh)))));
+    return V::IndexNonzero(V::GatherBytes(s.Transparent.data(), block));
+  }
+
   // Integrator::SampleAll on every group: one sample per live lane; the groups
   // with a lane to shade are shaded together.
   PDVR_AVX2 void SampleAll(const RaySetup* rays, int count, int& next, double* rgba, int& live)
   {
-    int liveLanes[Groups];
     Location at[Groups];
     bool skip[Groups];
     int shaded[Groups];
@@ -931,22 +964,15 @@ private:
     for (int j = 0; j < Groups; ++j)
     {
       Group& g = this->G[j];
-      int moving = 0;
-      liveLanes[j] = 0;
-      for (int i = 0; i < W; ++i)
-      {
-        liveLanes[j] |= (g.Pixel[i] >= 0) << i;
-        moving |= (g.N[i] > 0) << i;
-      }
       skip[j] = true;
-      if (liveLanes[j] == 0)
+      if (g.Live == 0)
       {
         continue;
       }
-      if (moving != 0)
+      if (g.Moving != 0)
       {
-        const R move = V::AsR(V::LaneMask(moving));
-        const I movingLive = V::LaneMask(liveLanes[j] & moving);
+        const R move = V::AsR(V::LaneMask(g.Moving));
+        const I movingLive = V::LaneMask(g.Live & g.Moving);
         for (int k = 0; k < 3; ++k)
         {
           const R pos = V::Load(g.Pos[k]);
@@ -954,33 +980,27 @@ private:
           V::Store(g.Pos[k], V::Blend(pos, stepped, move));
         }
       }
-      this->Locate(g, V::LaneMask(liveLanes[j]), at[j]);
+      this->Locate(g, V::LaneMask(g.Live), at[j]);
       if (this->Skipping)
       {
         // A lane in a transparent block runs on alone through the skipped
         // samples (positions only) to its next sample that needs shading;
         // the register then shades only such samples.
-        int moved = 0;
-        for (int i = 0; i < W; ++i)
-        {
-          if (g.Pixel[i] >= 0 && this->InTransparentBlock(at[j], i))
-          {
-            this->SkipLane(g, i, rays, count, next, rgba, live);
-            moved |= 1 << i;
-          }
-        }
+        int moved = this->TransparentLanes(at[j]) & g.Live;
         if (moved != 0)
         {
-          liveLanes[j] = 0;
           for (int i = 0; i < W; ++i)
           {
-            liveLanes[j] |= (g.Pixel[i] >= 0) << i;
+            if (moved & (1 << i))
+            {
+              this->SkipLane(g, i, rays, count, next, rgba, live);
+            }
           }
-          if (liveLanes[j] == 0)
+          if (g.Live == 0)
           {
             continue;
           }
-          this->Locate(g, V::LaneMask(liveLanes[j]), at[j]);
+          this->Locate(g, V::LaneMask(g.Live), at[j]);
         }
       }
       skip[j] = false;
@@ -989,31 +1009,34 @@ private:
     static_assert(Groups == 2, "the dispatch below pairs two groups");
     if (nShaded == 2)
     {
-      this->template Shade<2>(shaded, liveLanes, at, skip);
+      this->template Shade<2>(shaded, at, skip);
     }
     else if (nShaded == 1)
     {
-      this->template Shade<1>(shaded, liveLanes, at, skip);
+      this->template Shade<1>(shaded, at, skip);
     }
     for (int j = 0; j < Groups; ++j)
     {
       Group& g = this->G[j];
+      const int lanes = g.Live;
+      if (lanes == 0)
+      {
+        continue;
+      }
+      (skip[j] ? this->Skipped : this->Samples) += __builtin_popcount(static_cast<unsigned>(lanes));
+      const Index left = V::IndexAdd(V::IndexLoad(g.Left), V::IndexLaneMask(lanes));
+      V::IndexStore(g.Left, left);
+      g.Moving |= lanes;
       const int opaque = this->Settings.EarlyTermination && !skip[j]
         ? V::LaneBits(V::template Cmp<_CMP_EQ_OQ>(V::Load(g.AccAlpha), V::Splat(1)))
         : 0;
-      for (int i = 0; i < W; ++i)
+      int done = (~V::IndexNonzero(left) | opaque) & lanes;
+      while (done != 0)
       {
-        if (g.Pixel[i] < 0)
-        {
-          continue;
-        }
-        ++g.N[i];
-        ++(skip[j] ? this->Skipped : this->Samples);
-        if (g.N[i] >= g.Total[i] || (opaque & (1 << i)))
-        {
-          this->Finish(g, i, rgba);
-          live -= !this->Start(g, i, rays, count, next, rgba);
-        }
+        const int i = __builtin_ctz(static_cast<unsigned>(done));
+        done &= done - 1;
+        this->Finish(g, i, rgba);
+        live -= !this->Start(g, i, rays, count, next, rgba);
       }
     }
   }
@@ -1022,11 +1045,11 @@ private:
   // interpolation, classification, correction and compositing. skip[group]
   // becomes true where every live lane's compositing was a no-op.
   template <int NG>
-  PDVR_AVX2_INLINE void Shade(const int* which, const int* liveLanes, const Location* at, bool* skip)
+  PDVR_AVX2_INLINE void Shade(const int* which, const Location* at, bool* skip)
   {
     using P = Pack<V, NG>;
     Masks<V, NG> live;
-    PDVR_EACH live[j] = V::LaneMask(liveLanes[which[j]]);
+    PDVR_EACH live[j] = V::LaneMask(this->G[which[j]].Live);
     const P sample = this->template Interpolate<NG>(which, at, live);
     const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live);
     // a_d = 1 - (1 - a)^(d/d_r)
@@ -1052,7 +1075,7 @@ private:
         const R zeroAlpha = V::template Cmp<_CMP_EQ_OQ>(alphaD[j], V::Zero());
         noop = V::LaneBits(V::And(V::And(zeroAlpha, finite), small));
       }
-      const int lanes = liveLanes[which[j]];
+      const int lanes = this->G[which[j]].Live;
       // Every live lane a no-op: the scalar integrator skips the compositing
       // (this group computes along with the others, with no lane live, and
       // keeps nothing).
