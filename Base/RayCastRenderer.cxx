@@ -113,6 +113,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
 
   st.Threads = threads;
 
+  constexpr int RowsPerBand = 8;
   std::atomic<int> nextRow(0);
   std::atomic<int> rowsDone(0);
   std::atomic<bool> stop(false);
@@ -129,9 +130,17 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
       MakeRayIntegrator(scene, *job.Functions, job.Settings);
     long long myHits = 0;
     std::vector<RaySetup> row(static_cast<size_t>(job.Width));
+    // Rows are taken in bands of consecutive rows, so that each thread's
+    // caches hold the voxels its next row reads (the rays of adjacent rows
+    // pass through nearly the same cells).
+    int j = 0, bandEnd = 0;
     while (!stop.load(std::memory_order_relaxed))
     {
-      const int j = nextRow.fetch_add(1);
+      if (++j >= bandEnd)
+      {
+        j = nextRow.fetch_add(RowsPerBand);
+        bandEnd = std::min(j + RowsPerBand, job.Height);
+      }
       if (j >= job.Height)
       {
         break;
