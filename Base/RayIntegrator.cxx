@@ -878,6 +878,11 @@ bool BlockIsTransparent(const T* rounded, const size_t dims[3], const size_t blo
   return false;
 }
 
+// PreparedScene's bricked copy of the voxels (see there).
+template <class T>
+void BuildBricks(const T* voxels, const size_t dims[3], int threads, const StageFormats& formats,
+  int bricks[3], std::vector<T>& out);
+
 // Runs f(begin, end) over [0, n) in contiguous parts on up to `threads`
 // threads (the caller's included); each other thread opens its own MPFR
 // exponent scope (MPFR's range is per thread).
@@ -901,6 +906,44 @@ void ParallelRanges(size_t n, int threads, const StageFormats& formats, F&& f)
   {
     th.join();
   }
+}
+template <class T>
+void BuildBricks(const T* voxels, const size_t dims[3], int threads, const StageFormats& formats,
+  int bricks[3], std::vector<T>& out)
+{
+  constexpr int S = PreparedScene::BrickShift, E = PreparedScene::BrickEdge;
+  for (int k = 0; k < 3; ++k)
+  {
+    // Cells are clamped to [0, max(d - 2, 0)].
+    bricks[k] = static_cast<int>((std::max<size_t>(dims[k], 2) - 2) >> S) + 1;
+  }
+  const size_t perBrick = static_cast<size_t>(E) * E * E;
+  out.resize(perBrick * bricks[0] * bricks[1] * bricks[2]);
+  ParallelRanges(static_cast<size_t>(bricks[2]), threads, formats, [&](size_t zBegin, size_t zEnd) {
+    for (size_t bz = zBegin; bz < zEnd; ++bz)
+    {
+      for (int by = 0; by < bricks[1]; ++by)
+      {
+        for (int bx = 0; bx < bricks[0]; ++bx)
+        {
+          T* brick = out.data() + perBrick * (bx + static_cast<size_t>(bricks[0]) * (by + static_cast<size_t>(bricks[1]) * bz));
+          for (int lz = 0; lz < E; ++lz)
+          {
+            const size_t z = std::min((bz << S) + lz, dims[2] - 1);
+            for (int ly = 0; ly < E; ++ly)
+            {
+              const size_t y = std::min((static_cast<size_t>(by) << S) + ly, dims[1] - 1);
+              for (int lx = 0; lx < E; ++lx)
+              {
+                const size_t x = std::min((static_cast<size_t>(bx) << S) + lx, dims[0] - 1);
+                brick[lx + E * (ly + E * lz)] = voxels[x + dims[0] * (y + dims[1] * z)];
+              }
+            }
+          }
+        }
+      }
+    }
+  });
 }
 } // namespace
 
@@ -1101,6 +1144,19 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
     s.Voxels = volume.Values;
     std::vector<double>().swap(s.RoundedStorage);
     std::vector<float>().swap(s.RoundedFloat);
+  }
+  // 9^3 / 8^3 of the voxels again; 32-bit offsets.
+  const double bricked = 1.5 * static_cast<double>(count) + 4096.0;
+  if (s.Chosen == Backend::Fast && settings.Vectorized && SimdIntegratorAvailable() && bricked < 0x1p31)
+  {
+    if (s.VoxelsFloat)
+    {
+      BuildBricks(s.VoxelsFloat, dims, threads, settings.Formats, s.Bricks, s.BrickedFloat);
+    }
+    else
+    {
+      BuildBricks(s.Voxels, dims, threads, settings.Formats, s.Bricks, s.BrickedDouble);
+    }
   }
   return std::string();
 }

@@ -72,6 +72,16 @@ struct PreparedScene
   int Blocks[3] = { 0, 0, 0 };
   std::vector<std::uint8_t> Transparent; // per block: opacity provably 0 (and 3 bytes of padding)
   long long TransparentBlocks = 0;
+  // For the vector integrator (RayIntegratorSimd.h): the voxels the fast
+  // back-end loads, again in bricks of 9^3 (8^3 cells plus the layer shared
+  // with the next brick, filled as the clamped lookup would), so that a cell's
+  // eight corners lie in one brick at fixed offsets and nearby samples read
+  // nearby memory. Empty when that integrator will not run.
+  static constexpr int BrickShift = 3;
+  static constexpr int BrickEdge = (1 << BrickShift) + 1;
+  std::vector<float> BrickedFloat;
+  std::vector<double> BrickedDouble;
+  int Bricks[3] = { 0, 0, 0 };
   // Every classified colour is finite, so c * 0 = +-0 (what both skips need).
   bool ColoursBounded = false;
   double ColourSampleLimit = 0.0; // ... for samples below this magnitude

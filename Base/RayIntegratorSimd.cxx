@@ -96,6 +96,7 @@ struct Double4
   static PDVR_AVX2_INLINE void IndexStore(int* p, Index x) { _mm_storeu_si128(reinterpret_cast<__m128i*>(p), x); }
   static PDVR_AVX2_INLINE Index IndexLoad(const int* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); }
   static PDVR_AVX2_INLINE Index IndexShiftRight(Index x, int n) { return _mm_srai_epi32(x, n); }
+  static PDVR_AVX2_INLINE Index IndexAnd(Index a, Index b) { return _mm_and_si128(a, b); }
   static PDVR_AVX2_INLINE int IndexNonzero(Index x)
   {
     return 0xF & ~_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(x, _mm_setzero_si128())));
@@ -182,6 +183,7 @@ struct Float8
   static PDVR_AVX2_INLINE void IndexStore(int* p, Index x) { _mm256_storeu_si256(reinterpret_cast<__m256i*>(p), x); }
   static PDVR_AVX2_INLINE Index IndexLoad(const int* p) { return _mm256_loadu_si256(reinterpret_cast<const __m256i*>(p)); }
   static PDVR_AVX2_INLINE Index IndexShiftRight(Index x, int n) { return _mm256_srai_epi32(x, n); }
+  static PDVR_AVX2_INLINE Index IndexAnd(Index a, Index b) { return _mm256_and_si256(a, b); }
   static PDVR_AVX2_INLINE int IndexNonzero(Index x)
   {
     return 0xFF & ~_mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(x, _mm256_setzero_si256())));
@@ -711,6 +713,7 @@ public:
     this->Exponent = e.ToDouble();
     this->Skipping = s.EmptySpaceSkipping && !scene.Transparent.empty();
     this->ZeroSkipping = s.EmptySpaceSkipping && scene.ColoursBounded;
+    this->Bricked = !scene.BrickedFloat.empty() || (!std::is_same<T, float>::value && !scene.BrickedDouble.empty());
     this->ColourSampleLimit = LimitIn<T>(0.5 * scene.ColourSampleLimit);
     this->SampleLimit = LimitIn<T>(0.5 * scene.ConstantSampleLimit);
     const auto& F = s.Formats;
@@ -1182,6 +1185,68 @@ private:
     return this->FInt.template Add<NG>(a, this->FInt.template Mul<NG>(f, this->FInt.template Sub<NG>(b, a, live), live), live);
   }
 
+  // The eight corners of every lane's cell, into c[corner][j]: from the
+  // bricks at fixed offsets, else from the voxel array (corners i and i + 1
+  // per axis, i + 1 clamped).
+  template <size_t NG>
+  PDVR_AVX2_INLINE void LoadCorners(const Location& at, std::array<Pack<V, NG>, 8>& c, int j) const
+  {
+    const PreparedScene& s = this->Scene;
+    if (this->Bricked)
+    {
+      constexpr int S = PreparedScene::BrickShift, E = PreparedScene::BrickEdge;
+      const Index low = V::IndexSplat((1 << S) - 1);
+      Index brick = V::IndexShiftRight(at.CellIndex[2], S);
+      brick = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(s.Bricks[1])), V::IndexShiftRight(at.CellIndex[1], S));
+      brick = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(s.Bricks[0])), V::IndexShiftRight(at.CellIndex[0], S));
+      Index local = V::IndexAnd(at.CellIndex[2], low);
+      local = V::IndexAdd(V::IndexMul(local, V::IndexSplat(E)), V::IndexAnd(at.CellIndex[1], low));
+      local = V::IndexAdd(V::IndexMul(local, V::IndexSplat(E)), V::IndexAnd(at.CellIndex[0], low));
+      const Index o = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(E * E * E)), local);
+      const int offsets[8] = { 0, 1, E, E + 1, E * E, E * E + 1, E * E + E, E * E + E + 1 };
+      for (int corner = 0; corner < 8; ++corner)
+      {
+        const Index idx = V::IndexAdd(o, V::IndexSplat(offsets[corner]));
+        if constexpr (std::is_same<T, float>::value)
+        {
+          c[corner][j] = V::GatherFloat(s.BrickedFloat.data(), idx);
+        }
+        else
+        {
+          c[corner][j] = s.BrickedFloat.empty() ? V::Gather(s.BrickedDouble.data(), idx)
+                                                : V::GatherFloat(s.BrickedFloat.data(), idx);
+        }
+      }
+      return;
+    }
+    Index offset = V::IndexSplat(0);
+    Index delta[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const Index stride = V::IndexSplat(this->Stride[k]);
+      const Index ci = at.CellIndex[k];
+      offset = V::IndexAdd(offset, V::IndexMul(ci, stride));
+      const Index i1 = V::IndexMin(V::IndexAdd(ci, V::IndexSplat(1)), V::IndexSplat(this->DimMinus1[k]));
+      delta[k] = V::IndexMul(V::IndexSub(i1, ci), stride);
+    }
+    // Offsets are below 2^31 (checked when the integrator is chosen).
+    const Index o = offset, dx = delta[0], dy = delta[1], dz = delta[2];
+    const Index idx[8] = { o, V::IndexAdd(o, dx), V::IndexAdd(o, dy), V::IndexAdd(o, V::IndexAdd(dx, dy)),
+      V::IndexAdd(o, dz), V::IndexAdd(o, V::IndexAdd(dx, dz)), V::IndexAdd(o, V::IndexAdd(dy, dz)),
+      V::IndexAdd(V::IndexAdd(o, dx), V::IndexAdd(dy, dz)) };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      if constexpr (std::is_same<T, float>::value)
+      {
+        c[corner][j] = V::GatherFloat(s.VoxelsFloat, idx[corner]);
+      }
+      else
+      {
+        c[corner][j] = s.VoxelsFloat ? V::GatherFloat(s.VoxelsFloat, idx[corner]) : V::Gather(s.Voxels, idx[corner]);
+      }
+    }
+  }
+
   // Integrator::Interpolate: fractions, the eight corners, seven lerps.
   template <int NG>
   PDVR_AVX2_INLINE Pack<V, NG> Interpolate(const int* which, const Location* locations, const Masks<V, NG>& live)
@@ -1191,8 +1256,6 @@ private:
     PDVR_EACH
     {
       const Location& at = locations[which[j]];
-      Index offset = V::IndexSplat(0);
-      Index delta[3];
       for (int k = 0; k < 3; ++k)
       {
         const R cell = at.Cell[k];
@@ -1209,29 +1272,8 @@ private:
           f = V::Blend(r, exact, exactLanes);
         }
         frac[k][j] = f;
-        const Index stride = V::IndexSplat(this->Stride[k]);
-        const Index ci = at.CellIndex[k];
-        offset = V::IndexAdd(offset, V::IndexMul(ci, stride));
-        const Index i1 = V::IndexMin(V::IndexAdd(ci, V::IndexSplat(1)), V::IndexSplat(this->DimMinus1[k]));
-        delta[k] = V::IndexMul(V::IndexSub(i1, ci), stride);
       }
-      // Offsets are below 2^31 (checked when the integrator is chosen).
-      const Index o = offset, dx = delta[0], dy = delta[1], dz = delta[2];
-      const Index idx[8] = { o, V::IndexAdd(o, dx), V::IndexAdd(o, dy), V::IndexAdd(o, V::IndexAdd(dx, dy)),
-        V::IndexAdd(o, dz), V::IndexAdd(o, V::IndexAdd(dx, dz)), V::IndexAdd(o, V::IndexAdd(dy, dz)),
-        V::IndexAdd(V::IndexAdd(o, dx), V::IndexAdd(dy, dz)) };
-      for (int corner = 0; corner < 8; ++corner)
-      {
-        if constexpr (std::is_same<T, float>::value)
-        {
-          c[corner][j] = V::GatherFloat(this->Scene.VoxelsFloat, idx[corner]);
-        }
-        else
-        {
-          c[corner][j] = this->Scene.VoxelsFloat ? V::GatherFloat(this->Scene.VoxelsFloat, idx[corner])
-                                                 : V::Gather(this->Scene.Voxels, idx[corner]);
-        }
-      }
+      this->LoadCorners(at, c, j);
     }
     // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
     c[0] = this->template Lerp<NG>(c[0], c[1], frac[0], live);
@@ -1255,16 +1297,22 @@ private:
   double Exponent = 1.0;
   bool SamePosInt, SameIntCls, SameClsCor, SameCorCmp, SameClsCmp;
   bool NodesHeld = true, StartEscaped = false;
+  bool Bricked = false; // the scene's bricks hold the voxels this integrator loads
   std::vector<SimdFunction<T>> Nodes;
   std::array<Group, Groups> G;
   std::unique_ptr<RayIntegrator> Redo; // rows the lanes could not hold
 };
 } // namespace
 
+bool SimdIntegratorAvailable()
+{
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+}
+
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings)
 {
-  if (scene.Chosen != Backend::Fast || !__builtin_cpu_supports("avx2") || !__builtin_cpu_supports("fma"))
+  if (scene.Chosen != Backend::Fast || !SimdIntegratorAvailable())
   {
     return nullptr;
   }
@@ -1345,6 +1393,11 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   return nullptr;
 }
 #else
+bool SimdIntegratorAvailable()
+{
+  return false;
+}
+
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene&, const TransferFunctions&, const IntegrationSettings&)
 {

@@ -14,6 +14,9 @@ namespace pdvr
 {
 // nullptr when the processor lacks AVX2 or the scene lies outside what the
 // vector integrator covers; the caller then uses the scalar integrator.
+// Whether this processor runs the vector integrator (AVX2 and FMA).
+bool SimdIntegratorAvailable();
+
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings);
 } // namespace pdvr
