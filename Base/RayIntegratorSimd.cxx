@@ -723,6 +723,14 @@ public:
     this->SameClsCor = F[Stage::Classification] == F[Stage::Correction];
     this->SameCorCmp = F[Stage::Correction] == F[Stage::Compositing];
     this->SameClsCmp = F[Stage::Classification] == F[Stage::Compositing];
+    const int pc = F[Stage::Classification].Precision;
+    this->MemoStride = 1 + this->Channels;
+    const size_t entries = (size_t(1) << (8 + pc)) * this->MemoStride;
+    if (W == 8 && Mode == LaneRounding::Rounded && entries * sizeof(T) <= (size_t(4) << 20))
+    {
+      this->MemoShift = 24 - pc;
+      this->Memo.assign(entries, std::numeric_limits<T>::quiet_NaN());
+    }
   }
 
   // Float lanes need every node value to be a float.
@@ -764,6 +772,7 @@ public:
         f->Escaped = false;
       }
       this->StartEscaped = false;
+      std::fill(this->Memo.begin(), this->Memo.end(), std::numeric_limits<T>::quiet_NaN());
       if (!this->Redo)
       {
         IntegrationSettings scalar = this->Settings;
@@ -1054,15 +1063,39 @@ private:
     Masks<V, NG> live;
     PDVR_EACH live[j] = V::LaneMask(this->G[which[j]].Live);
     const P sample = this->template Interpolate<NG>(which, at, live);
-    const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live);
-    // a_d = 1 - (1 - a)^(d/d_r)
     P one;
     PDVR_EACH one[j] = V::Splat(1);
-    const P alpha = this->SameClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
-    const P oneMinus = this->FCor.template Sub<NG>(one, alpha, live);
-    const P powered = this->FCor.template Pow<NG>(oneMinus, this->Exponent, live);
-    const P corrected = this->FCor.template Sub<NG>(one, powered, live);
-    const P alphaD = this->SameCorCmp ? corrected : this->FCmp.template Set<NG>(corrected, live);
+    // Classification and correction depend on the sample alone: looked up
+    // where the memo has the sample's entry (see Memo).
+    std::array<Index, NG> key;
+    int missing[NG];
+    const bool memo = this->Memo.data() != nullptr;
+    bool computed = !memo;
+    P alphaD;
+    if (memo)
+    {
+      PDVR_EACH
+      {
+        key[j] = this->MemoKey(sample[j]);
+        alphaD[j] = V::Gather(this->Memo.data(), key[j]);
+        missing[j] = V::LaneBits(V::template Cmp<_CMP_UNORD_Q>(alphaD[j], alphaD[j])) & this->G[which[j]].Live;
+        computed = computed || missing[j] != 0;
+      }
+    }
+    if (computed)
+    {
+      const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live);
+      // a_d = 1 - (1 - a)^(d/d_r)
+      const P alpha = this->SameClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
+      const P oneMinus = this->FCor.template Sub<NG>(one, alpha, live);
+      const P powered = this->FCor.template Pow<NG>(oneMinus, this->Exponent, live);
+      const P corrected = this->FCor.template Sub<NG>(one, powered, live);
+      alphaD = this->SameCorCmp ? corrected : this->FCmp.template Set<NG>(corrected, live);
+      if (memo)
+      {
+        PDVR_EACH this->Remember(alphaD[j], key[j], 0, missing[j]);
+      }
+    }
     P accAlpha, noopMask;
     Masks<V, NG> colourLive;
     PDVR_EACH
@@ -1094,7 +1127,25 @@ private:
     for (int c = 0; c < this->Channels; ++c)
     {
       // Lanes whose update is a no-op composite c = 0, as the scalar path does.
-      P classified = this->template Classify<NG>(this->Nodes[c + 1], sample, colourLive);
+      P classified;
+      if (computed)
+      {
+        // Entries still missing take the colour too (no-op lanes included).
+        Masks<V, NG> classify = colourLive;
+        if (memo)
+        {
+          PDVR_EACH classify[j] = _mm256_or_si256(classify[j], V::LaneMask(missing[j]));
+        }
+        classified = this->template Classify<NG>(this->Nodes[c + 1], sample, classify);
+        if (memo)
+        {
+          PDVR_EACH this->Remember(classified[j], key[j], c + 1, missing[j]);
+        }
+      }
+      else
+      {
+        PDVR_EACH classified[j] = V::Gather(this->Memo.data() + c + 1, key[j]);
+      }
       PDVR_EACH classified[j] = V::Blend(classified[j], V::Zero(), noopMask[j]);
       const P colour = this->SameClsCmp ? classified : this->FCmp.template Set<NG>(classified, live);
       const P associated = this->FCmp.template Mul<NG>(colour, alphaD, live);
@@ -1117,6 +1168,42 @@ private:
       if (!skip[which[j]])
       {
         V::Store(this->G[which[j]].AccAlpha, accAlpha[j]);
+      }
+    }
+  }
+
+  // The memo entry of a sample: its float bits without the bits a p-bit
+  // number leaves zero, times the entry size.
+  PDVR_AVX2_INLINE Index MemoKey(R sample) const
+  {
+    if constexpr (W == 8)
+    {
+      return V::IndexMul(_mm256_srl_epi32(V::AsI(sample), _mm_cvtsi32_si128(this->MemoShift)),
+        V::IndexSplat(this->MemoStride));
+    }
+    else
+    {
+      return V::IndexSplat(0); // float lanes only (Memo is empty otherwise)
+    }
+  }
+
+  // Stores value's lanes in `lanes` as part k of their memo entries (not
+  // once a lane's value could not be held: the row is redone and the memo
+  // cleared).
+  PDVR_AVX2_INLINE void Remember(R value, Index key, int k, int lanes)
+  {
+    if (lanes == 0 || this->Escaped())
+    {
+      return;
+    }
+    const Lanes<V> v(value);
+    alignas(32) int keys[W];
+    V::IndexStore(keys, key);
+    for (int i = 0; i < W; ++i)
+    {
+      if (lanes & (1 << i))
+      {
+        this->Memo[static_cast<size_t>(keys[i]) + k] = v.X[i];
       }
     }
   }
@@ -1301,6 +1388,11 @@ private:
   std::vector<SimdFunction<T>> Nodes;
   std::array<Group, Groups> G;
   std::unique_ptr<RayIntegrator> Redo; // rows the lanes could not hold
+  // Float lanes at p <= 11 in classification: a_d and the classified colours
+  // of each sample value seen, NaN until computed (a NaN result is never
+  // kept, so it is computed each time). Entry i holds 1 + Channels values.
+  std::vector<T> Memo;
+  int MemoShift = 0, MemoStride = 1;
 };
 } // namespace
 
