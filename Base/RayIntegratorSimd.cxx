@@ -499,8 +499,10 @@ private:
   };
 
   // Round(r), except that the error-free kernel's lanes on a p-bit midpoint
-  // take the exact error's sign as the sticky bit, computed as the scalar
-  // kernel computes it (TwoSum, or one fma) and only when a live lane needs it.
+  // whose exact value is not r take the exact error's sign as the sticky bit,
+  // computed as the scalar kernel computes it (TwoSum, or one fma). At a
+  // midpoint that is exact (a true tie, frequent for sums of nearby numbers)
+  // t = 0 and Round is already right; the rest are rare, so they branch.
   template <ErrorOf E>
   PDVR_AVX2_INLINE R RoundAtMidpoints(R r, I in, I live, R a, R b) const
   {
@@ -510,30 +512,39 @@ private:
     }
     else
     {
-      const I mid = _mm256_and_si256(_mm256_and_si256(this->Midpoint(r), in), live);
-      // Sums land on midpoints often (operands a few binades apart): there
-      // a branch would mispredict, so sums always take the sign.
-      if (E != ErrorOf::Sum && _mm256_testz_si256(mid, mid))
+      R err;
+      I inexact;
+      if constexpr (E == ErrorOf::Sum)
+      {
+        // Exact iff r - a == b and r - b == a: the subtraction from the
+        // larger operand is exact (Sterbenz) and shows any error.
+        inexact = V::AsI(V::Or(V::template Cmp<_CMP_NEQ_UQ>(V::Sub(r, a), b), V::template Cmp<_CMP_NEQ_UQ>(V::Sub(r, b), a)));
+      }
+      else
+      {
+        if constexpr (E == ErrorOf::Product)
+        {
+          err = V::MulError(a, b, r);
+        }
+        else if constexpr (E == ErrorOf::Quotient)
+        {
+          err = V::Xor(V::DivError(r, b, a), V::And(b, V::Splat(-0.0f)));
+        }
+        else
+        {
+          err = V::SqrtError(r, a);
+        }
+        inexact = V::AsI(V::template Cmp<_CMP_NEQ_UQ>(err, V::Zero()));
+      }
+      const I mid = _mm256_and_si256(_mm256_and_si256(this->Midpoint(r), inexact), _mm256_and_si256(in, live));
+      if (_mm256_testz_si256(mid, mid))
       {
         return this->Round(r);
       }
-      R err;
       if constexpr (E == ErrorOf::Sum)
       {
         const R bb = V::Sub(r, a);
         err = V::Add(V::Sub(a, V::Sub(r, bb)), V::Sub(b, bb));
-      }
-      else if constexpr (E == ErrorOf::Product)
-      {
-        err = V::MulError(a, b, r);
-      }
-      else if constexpr (E == ErrorOf::Quotient)
-      {
-        err = V::Xor(V::DivError(r, b, a), V::And(b, V::Splat(-0.0f)));
-      }
-      else
-      {
-        err = V::SqrtError(r, a);
       }
       return this->RoundSigned(r, err, mid);
     }
