@@ -118,7 +118,8 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   std::atomic<int> rowsDone(0);
   std::atomic<bool> stop(false);
   std::atomic<long long> samples(0), skipped(0), fallbacks(0), hits(0);
-  std::atomic<bool> vectorized(false);
+  std::atomic<long long> rowsRedone(0);
+  std::atomic<const char*> lanes(nullptr);
   std::mutex errorMutex;
   std::string rayError;
 
@@ -183,7 +184,11 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
     samples += integrator->SamplesTaken();
     skipped += integrator->SamplesSkipped();
     fallbacks += integrator->Fallbacks();
-    vectorized = vectorized || integrator->Vectorized();
+    rowsRedone += integrator->RowsRedone();
+    if (integrator->Lanes())
+    {
+      lanes = integrator->Lanes(); // every thread's integrator is the same kind
+    }
     hits += myHits;
   };
 
@@ -205,7 +210,9 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   st.Samples = samples;
   st.SamplesSkipped = skipped;
   st.Fallbacks = fallbacks;
-  st.Vectorized = vectorized;
+  st.Lanes = lanes;
+  st.Vectorized = st.Lanes != nullptr;
+  st.RowsRedone = rowsRedone;
   st.RaysHit = hits;
   if (!rayError.empty())
   {

@@ -30,7 +30,9 @@ struct RenderStatistics
   bool Aborted = false;
   Backend Chosen = Backend::Mpfr;
   std::array<Kernel, NumberOfStages> Kernels{};
-  bool Vectorized = false; // the AVX2 integrator ran (RayIntegratorSimd.h)
+  bool Vectorized = false;      // the vector integrator ran (RayIntegratorSimd.h)...
+  const char* Lanes = nullptr;  // ... on these lanes (a static string)
+  long long RowsRedone = 0;     // rows it handed to the scalar integrator
 };
 
 // The prepared scene of the last render, kept by a caller that renders the

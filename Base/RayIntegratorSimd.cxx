@@ -221,10 +221,10 @@ enum class LaneRounding
 
 // Vector lanes to doubles for the scalar kernel, and back.
 template <class V>
-struct Lanes
+struct LaneValues
 {
   alignas(32) typename V::T X[V::W];
-  PDVR_AVX2_INLINE explicit Lanes(typename V::R x) { V::Store(this->X, x); }
+  PDVR_AVX2_INLINE explicit LaneValues(typename V::R x) { V::Store(this->X, x); }
 };
 
 // One stage's format on V's lanes: the rounding of FastFormat::RoundBits with
@@ -596,8 +596,8 @@ private:
   template <class F>
   PDVR_AVX2 R PatchLanes(R r, int lanes, R a, R b, F&& scalar)
   {
-    Lanes<V> out(r);
-    const Lanes<V> la(a), lb(b);
+    LaneValues<V> out(r);
+    const LaneValues<V> la(a), lb(b);
     for (int i = 0; i < W; ++i)
     {
       if (lanes & (1 << i))
@@ -754,7 +754,25 @@ public:
       (this->Redo ? this->Redo->Fallbacks() : 0);
   }
 
-  bool Vectorized() const override { return true; }
+  const char* Lanes() const override
+  {
+    switch (Mode)
+    {
+      case LaneRounding::Rounded:
+        return W == 8 ? "8 x float, rounded to p" : "4 x double, rounded to p";
+      case LaneRounding::ErrorFree:
+        return "4 x double, error-free";
+      case LaneRounding::Identity:
+        return "8 x float, p = 24";
+      case LaneRounding::Native:
+        return "8 x binary32";
+      case LaneRounding::Double:
+        return "4 x double, native";
+    }
+    return "";
+  }
+
+  long long RowsRedone() const override { return this->Redone; }
 
   PDVR_AVX2 void IntegrateRays(const RaySetup* rays, int count, double* rgba) override
   {
@@ -790,6 +808,7 @@ public:
         scalar.Vectorized = false;
         this->Redo = MakeRayIntegrator(this->Scene, this->Functions, scalar);
       }
+      ++this->Redone;
       const long long s0 = this->Redo->SamplesTaken(), k0 = this->Redo->SamplesSkipped();
       this->Redo->IntegrateRays(rays, count, rgba);
       this->Samples += this->Redo->SamplesTaken() - s0;
@@ -1207,7 +1226,7 @@ private:
     {
       return;
     }
-    const Lanes<V> v(value);
+    const LaneValues<V> v(value);
     alignas(32) int keys[W];
     V::IndexStore(keys, key);
     for (int i = 0; i < W; ++i)
@@ -1399,6 +1418,7 @@ private:
   std::vector<SimdFunction<T>> Nodes;
   std::array<Group, Groups> G;
   std::unique_ptr<RayIntegrator> Redo; // rows the lanes could not hold
+  long long Redone = 0;
   // Float lanes at p <= 11 in classification: a_d and the classified colours
   // of each sample value seen, NaN until computed (a NaN result is never
   // kept, so it is computed each time). Entry i holds 1 + Channels values.

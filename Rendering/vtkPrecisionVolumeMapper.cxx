@@ -287,6 +287,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   settings.Formats = pdvr::StageFormats::Uniform(base);
   settings.Arithmetic = static_cast<pdvr::Backend>(this->Backend);
   settings.EmptySpaceSkipping = this->EmptySpaceSkipping;
+  settings.Vectorized = this->Vectorized;
   const int overrides[5] = { this->PositionPrecision, this->InterpolationPrecision,
     this->ClassificationPrecision, this->CorrectionPrecision, this->CompositingPrecision };
   for (int k = 0; k < 5; ++k)
@@ -479,6 +480,8 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   this->LastAborted = stats.Aborted;
   this->LastSamplesSkipped = stats.SamplesSkipped;
   this->LastFallbacks = stats.Fallbacks;
+  this->LastLanes = stats.Lanes ? stats.Lanes : "scalar";
+  this->LastRowsRedone = stats.RowsRedone;
   this->LastPrepareSeconds = stats.PrepareSeconds;
   this->LastPreparedFromCache = stats.PreparedFromCache;
   this->LastNonFinitePixels = stats.NonFinitePixels;
@@ -587,6 +590,7 @@ void vtkPrecisionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Format: " << (this->Format.empty() ? "custom" : this->Format) << "\n";
   os << indent << "Backend: " << this->Backend << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
+  os << indent << "Vectorized: " << this->Vectorized << "\n";
   os << indent << "Precision: " << this->Precision << "\n";
   os << indent << "Stage overrides: " << this->PositionPrecision << " "
      << this->InterpolationPrecision << " " << this->ClassificationPrecision << " "

@@ -128,6 +128,16 @@ public:
 
   ///@{
   /**
+   * Let the fast back-end integrate several rays per instruction (AVX2 and
+   * FMA processors; default on). The image is bit-identical either way.
+   */
+  vtkSetMacro(Vectorized, bool);
+  vtkGetMacro(Vectorized, bool);
+  vtkBooleanMacro(Vectorized, bool);
+  ///@}
+
+  ///@{
+  /**
    * Input quantization q in bits; 0 (default) keeps the data as it is. Must
    * not exceed the data's own resolution (8 for 8-bit integers, 24 for float,
    * 53 for double, ...): asking for more is an error.
@@ -233,6 +243,10 @@ public:
    */
   const char* GetLastBackend() const { return this->LastBackend.c_str(); }
   const char* GetLastKernel(int stage) const;
+  // The vector integrator's lanes in the last render ("8 x float, rounded to
+  // p", ...), or "scalar"; and the rows it handed to the scalar integrator.
+  const char* GetLastLanes() const { return this->LastLanes.c_str(); }
+  vtkGetMacro(LastRowsRedone, long long);
 
   /**
    * The data's own resolution in bits for the current input scalars (the
@@ -267,7 +281,10 @@ protected:
     CompositingFormat;
   int Backend = 0;
   bool EmptySpaceSkipping = true;
+  bool Vectorized = true;
   std::function<bool()> AbortCallback;
+  std::string LastLanes = "scalar";
+  long long LastRowsRedone = 0;
 
   std::string LastError;
   std::string LastBackend;

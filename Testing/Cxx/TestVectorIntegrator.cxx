@@ -1,0 +1,219 @@
+// The vector integrator (RayIntegratorSimd.cxx) against the MPFR path and the
+// scalar fast integrator: for every lane kind, the formats that select it give
+// MPFR's bits, on a volume whose dimensions cross the 8-cell bricks unevenly,
+// with 1 and 2 threads and skipping on and off; a scene whose values leave the
+// float range hands its rows to the scalar integrator with the same bits; a
+// stage mix takes the scalar integrator. TestBackendsAgree adds random scenes.
+#include "AnalyticVolumes.h"
+#include "RayCastRenderer.h"
+#include "RayIntegratorSimd.h"
+#include "TestHarness.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace pdvr;
+
+namespace
+{
+struct Scene
+{
+  std::vector<double> Values;
+  int Dims[3] = { 19, 10, 33 }; // 2-5 bricks per axis, none full at the end
+  TransferFunctions Functions;
+};
+
+Scene MarschnerLobbScene()
+{
+  Scene s;
+  for (int z = 0; z < s.Dims[2]; ++z)
+  {
+    for (int y = 0; y < s.Dims[1]; ++y)
+    {
+      for (int x = 0; x < s.Dims[0]; ++x)
+      {
+        s.Values.push_back(MarschnerLobb(2.0 * x / (s.Dims[0] - 1) - 1, 2.0 * y / (s.Dims[1] - 1) - 1,
+          2.0 * z / (s.Dims[2] - 1) - 1));
+      }
+    }
+  }
+  // The "transparent" preset's opacity (zero runs: skipping) and a colour
+  // that is not constant (its classification is computed, and remembered).
+  s.Functions.Opacity.X = { 0, 0.15, 0.5, 0.85, 1 };
+  s.Functions.Opacity.Y = { 0, 0, 0.05, 0, 0 };
+  s.Functions.Colour.resize(3);
+  s.Functions.Colour[0].X = { 0, 1 };
+  s.Functions.Colour[0].Y = { 0.2, 1 };
+  s.Functions.Colour[1].X = { 0, 0.5, 1 };
+  s.Functions.Colour[1].Y = { 1, 0.3, 0.6 };
+  s.Functions.Colour[2].X = { 0, 1 };
+  s.Functions.Colour[2].Y = { 0.9, 0.9 };
+  return s;
+}
+
+struct Result
+{
+  std::vector<double> Image;
+  RenderStatistics Stats;
+  bool Ok = false;
+};
+
+Result Render(const Scene& s, const StageFormats& formats, Backend backend, bool vectorized, bool skipping,
+  int threads, double sv = 2.0)
+{
+  GridGeometry g;
+  for (int k = 0; k < 3; ++k)
+  {
+    g.Dimensions[k] = s.Dims[k];
+  }
+  g.StepWorld = 1.0 / sv;
+  CameraModel cam;
+  const double d[3] = { 1, 1, 2 }, len = std::sqrt(6.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    cam.FocalPoint[k] = 0.5 * (s.Dims[k] - 1);
+    cam.Position[k] = cam.FocalPoint[k] + 90.0 * d[k] / len;
+  }
+  const int size = 48;
+  RayGenerator rays(cam, g, size, size);
+  RenderJob job;
+  job.Rays = &rays;
+  job.Volume.Values = s.Values.data();
+  for (int k = 0; k < 3; ++k)
+  {
+    job.Volume.Dimensions[k] = s.Dims[k];
+  }
+  job.Functions = &s.Functions;
+  job.Settings.Formats = formats;
+  job.Settings.CorrectionNumerator = 1.0;
+  job.Settings.CorrectionDenominator = sv;
+  job.Settings.Arithmetic = backend;
+  job.Settings.Vectorized = vectorized;
+  job.Settings.EmptySpaceSkipping = skipping;
+  job.Width = job.Height = size;
+  job.Threads = threads;
+  Result r;
+  r.Image.assign(4 * static_cast<size_t>(size) * size, 0.0);
+  const std::string err = RenderImage(job, r.Image.data(), &r.Stats);
+  if (!err.empty())
+  {
+    std::printf("render failed: %s\n", err.c_str());
+  }
+  r.Ok = err.empty();
+  return r;
+}
+
+NumberFormat Named(const char* name)
+{
+  NumberFormat f;
+  FormatByName(name, &f);
+  return f;
+}
+
+// Renders with MPFR (no skipping) as the reference, then the fast back-end
+// vectorized (1 and 2 threads, skipping on and off) and scalar: every image
+// equal; the vector renders on the expected lanes (when the processor has
+// the instructions).
+void CheckLanes(const Scene& s, const StageFormats& formats, const char* expected, const char* what)
+{
+  const Result ref = Render(s, formats, Backend::Mpfr, false, false, 2);
+  PDVR_CHECK(ref.Ok);
+  struct Variant
+  {
+    bool Vectorized, Skipping;
+    int Threads;
+  };
+  for (const Variant v : { Variant{ true, true, 2 }, Variant{ true, true, 1 }, Variant{ true, false, 2 },
+         Variant{ false, true, 2 } })
+  {
+    const Result r = Render(s, formats, Backend::Automatic, v.Vectorized, v.Skipping, v.Threads);
+    PDVR_CHECK(r.Ok);
+    const bool same = PdvrSameBits(ref.Image, r.Image);
+    if (!same)
+    {
+      std::printf("MISMATCH %s (vectorized %d, skipping %d, threads %d)\n", what, v.Vectorized, v.Skipping,
+        v.Threads);
+    }
+    PDVR_CHECK(same);
+    PDVR_CHECK(r.Stats.Chosen == Backend::Fast);
+    const char* lanes = r.Stats.Lanes ? r.Stats.Lanes : "scalar";
+    if (v.Vectorized && SimdIntegratorAvailable())
+    {
+      if (std::strcmp(lanes, expected) != 0)
+      {
+        std::printf("%s: lanes '%s', expected '%s'\n", what, lanes, expected);
+      }
+      PDVR_CHECK(std::strcmp(lanes, expected) == 0);
+    }
+    else
+    {
+      PDVR_CHECK(!r.Stats.Vectorized);
+    }
+    if (v.Skipping && v.Vectorized && v.Threads == 2)
+    {
+      std::printf("%-28s %-26s %lld samples, %lld skipped, identical\n", what, lanes, r.Stats.Samples,
+        r.Stats.SamplesSkipped);
+    }
+  }
+}
+} // namespace
+
+int main()
+{
+  if (!SimdIntegratorAvailable())
+  {
+    std::printf("no AVX2/FMA here: the vector integrator is not used (its checks below are skipped)\n");
+  }
+  const Scene ml = MarschnerLobbScene();
+  const NumberFormat wide8{ 8, -1000, 1000, false }, wide11{ 11, -1000, 1000, false };
+  const NumberFormat wide16{ 16, -1000, 1000, false }, wide24{ 24, -1000, 1000, false };
+  const NumberFormat wide40{ 40, -1000, 1000, false }, wide53{ 53, -1000, 1000, false };
+  CheckLanes(ml, StageFormats::Uniform(wide8), "8 x float, rounded to p", "p = 8");
+  CheckLanes(ml, StageFormats::Uniform(wide11), "8 x float, rounded to p", "p = 11");
+  CheckLanes(ml, StageFormats::Uniform(Named("fp16")), "8 x float, rounded to p", "fp16 (subnormals)");
+  CheckLanes(ml, StageFormats::Uniform(Named("bf16")), "8 x float, rounded to p", "bf16");
+  CheckLanes(ml, StageFormats::Uniform(Named("fp8-e4m3")), "8 x float, rounded to p", "fp8-e4m3");
+  CheckLanes(ml, StageFormats::Uniform(wide24), "8 x float, p = 24", "p = 24");
+  CheckLanes(ml, StageFormats::Uniform(Named("fp32")), "8 x binary32", "fp32");
+  CheckLanes(ml, StageFormats::Uniform(wide16), "4 x double, rounded to p", "p = 16");
+  CheckLanes(ml, StageFormats::Uniform(Named("tf32")), "8 x float, rounded to p", "tf32");
+  CheckLanes(ml, StageFormats::Uniform(wide40), "4 x double, error-free", "p = 40");
+  CheckLanes(ml, StageFormats::Uniform(wide53), "4 x double, native", "p = 53");
+  CheckLanes(ml, StageFormats::Uniform(Named("fp64")), "4 x double, native", "fp64");
+  // Per-stage formats of one lane kind share the lanes (conversions between
+  // stages); a mix of kinds takes the scalar integrator.
+  StageFormats small = StageFormats::Uniform(wide8);
+  small.Formats[2] = wide11;
+  small.Formats[4] = NumberFormat{ 5, -1000, 1000, false };
+  CheckLanes(ml, small, "8 x float, rounded to p", "p = 8/11/5 by stage");
+  StageFormats mixed = StageFormats::Uniform(wide24);
+  mixed.Formats[3] = wide40;
+  CheckLanes(ml, mixed, "scalar", "p = 24 with p = 40 correction");
+
+  // Colours of float subnormal size: c * a_d lies below the float lanes'
+  // range, and the scalar kernel's 11-bit result there is not a float: those
+  // rows go to the scalar integrator, with the same bits.
+  Scene tiny = ml;
+  tiny.Functions.Opacity.X = { 0, 1 };
+  tiny.Functions.Opacity.Y = { 0.999, 0.999 };
+  for (auto& c : tiny.Functions.Colour)
+  {
+    c.X = { 0, 1 };
+    c.Y = { 0x1p-140, 0x1.8p-140 };
+  }
+  const StageFormats tinyFormats = StageFormats::Uniform(wide11);
+  const Result ref = Render(tiny, tinyFormats, Backend::Mpfr, false, false, 2, 1.0);
+  const Result fast = Render(tiny, tinyFormats, Backend::Automatic, true, true, 2, 1.0);
+  PDVR_CHECK(ref.Ok && fast.Ok);
+  PDVR_CHECK(PdvrSameBits(ref.Image, fast.Image));
+  std::printf("tiny colours at p = 11: %lld rows redone by the scalar integrator, identical\n",
+    fast.Stats.RowsRedone);
+  PDVR_CHECK(!SimdIntegratorAvailable() || fast.Stats.RowsRedone > 0);
+  // The samples a redone row took are counted once.
+  const Result scalar = Render(tiny, tinyFormats, Backend::Automatic, false, true, 2, 1.0);
+  PDVR_CHECK_EQ(fast.Stats.Samples + fast.Stats.SamplesSkipped, scalar.Stats.Samples + scalar.Stats.SamplesSkipped);
+  return PDVR_TEST_RESULT();
+}
