@@ -74,7 +74,7 @@ struct Double4
   static PDVR_AVX2_INLINE I IAdd(I a, I b) { return _mm256_add_epi64(a, b); }
   static PDVR_AVX2_INLINE I ICmpGt(I a, I b) { return _mm256_cmpgt_epi64(a, b); }
   static PDVR_AVX2_INLINE I ICmpEq(I a, I b) { return _mm256_cmpeq_epi64(a, b); }
-  static PDVR_AVX2_INLINE I ISrl(I a, __m128i count) { return _mm256_srl_epi64(a, count); }
+  static PDVR_AVX2_INLINE I ISrl(I a, I counts) { return _mm256_srlv_epi64(a, counts); }
 
   // The lanes set in bits (bit i: lane i) as a mask.
   static PDVR_AVX2_INLINE I LaneMask(int bits)
@@ -164,7 +164,7 @@ struct Float8
   static PDVR_AVX2_INLINE I IAdd(I a, I b) { return _mm256_add_epi32(a, b); }
   static PDVR_AVX2_INLINE I ICmpGt(I a, I b) { return _mm256_cmpgt_epi32(a, b); }
   static PDVR_AVX2_INLINE I ICmpEq(I a, I b) { return _mm256_cmpeq_epi32(a, b); }
-  static PDVR_AVX2_INLINE I ISrl(I a, __m128i count) { return _mm256_srl_epi32(a, count); }
+  static PDVR_AVX2_INLINE I ISrl(I a, I counts) { return _mm256_srlv_epi32(a, counts); }
 
   static PDVR_AVX2_INLINE I LaneMask(int bits)
   {
@@ -288,8 +288,10 @@ public:
         dest[j][i] = v[j];
       }
     }
-    this->Shift[0] = static_cast<std::uint64_t>(shift);
-    this->Shift[1] = 0;
+    for (int i = 0; i < W; ++i)
+    {
+      this->Shift[i] = static_cast<Bits>(shift); // per lane: one operand from memory
+    }
   }
 
   FastFormat Scalar;
@@ -448,7 +450,7 @@ public:
 
 private:
   alignas(32) Bits AbsMask[W], RangeShift[W], RangeEnd[W], Mask[W], Half[W], HalfMinusOne[W], Keep[W], One[W];
-  alignas(16) std::uint64_t Shift[2];
+  alignas(32) Bits Shift[W];
 
   static float RoundUpToFloat(double x)
   {
@@ -555,7 +557,7 @@ private:
   {
     const I b = V::AsI(r);
     const I one = V::ILoad(this->One);
-    const I lsb = _mm256_and_si256(V::ISrl(b, _mm_load_si128(reinterpret_cast<const __m128i*>(this->Shift))), one);
+    const I lsb = _mm256_and_si256(V::ISrl(b, V::ILoad(this->Shift)), one);
     const R tpos = V::template Cmp<_CMP_GT_OQ>(err, V::Zero());
     const R tneg = V::template Cmp<_CMP_LT_OQ>(err, V::Zero());
     // Up in magnitude: t > 0 for a positive r, t < 0 for a negative one.
@@ -574,7 +576,7 @@ private:
     }
     const I b = V::AsI(r);
     const I lsb = _mm256_and_si256(
-      V::ISrl(b, _mm_load_si128(reinterpret_cast<const __m128i*>(this->Shift))), V::ILoad(this->One));
+      V::ISrl(b, V::ILoad(this->Shift)), V::ILoad(this->One));
     return V::AsR(_mm256_and_si256(V::IAdd(V::IAdd(b, V::ILoad(this->HalfMinusOne)), lsb), V::ILoad(this->Keep)));
   }
 

@@ -8,7 +8,8 @@ space blocks) is reused by the later ones, for MPFR and fast alike; the
 For each scene (Marschner-Lobb at 40^3 and at 256^3 by default; s = 2,
 250x250 pixels, the paper's timing configuration) and each precision p it
 renders the same image with the MPFR back-end, with the exact fast back-end
-(checking that the two are bit-identical), with our renderer's native-double
+(vectorized, and one ray per instruction; checking that all are
+bit-identical), with our renderer's native-double
 kernel (fp64), and with VTK's vtkFixedPointVolumeRayCastMapper on the same
 scene and sampling; all in this run, on this machine's cores. Ratios are
 against figures measured in the same run. Peak memory is the process's
@@ -63,7 +64,8 @@ def ours(image, op, col, cam, settings):
     out = R.to_numpy(mapper.GetOutputImage()).copy()
     return {"seconds": best, "prepare": prepare, "samples": mapper.GetLastSamples(),
             "skipped": mapper.GetLastSamplesSkipped(), "fallbacks": mapper.GetLastFallbacks(),
-            "backend": mapper.GetLastBackend(), "kernel": mapper.GetLastKernel(4), "image": out}
+            "backend": mapper.GetLastBackend(), "kernel": mapper.GetLastKernel(4), "lanes": mapper.GetLastLanes(),
+            "image": out}
 
 
 def fixed_point(image, op, col, cam):
@@ -114,23 +116,28 @@ for res in args.resolutions:
         res, args.s, args.size, args.size, args.tf, args.threads or "all", args.repeat))
     print("vtkFixedPointVolumeRayCastMapper: %.3f s;  ours native double (fp64): %.3f s "
           "(%d samples, %d skipped)" % (fixed, native["seconds"], native["samples"], native["skipped"]))
-    print("%4s  %-18s %10s %10s %9s %12s %10s %9s %10s %10s" % (
-        "p", "fast kernel", "MPFR s", "fast s", "MPFR/fast", "fast/fixedpt", "ns/sample", "fallbacks",
-        "identical", "prepare s"))
+    print("%4s  %-18s %-25s %8s %8s %8s %9s %11s %12s %9s %9s %9s %9s" % (
+        "p", "fast kernel", "lanes", "MPFR s", "scalar s", "fast s", "MPFR/fast", "scalar/fast",
+        "fast/fixedpt", "ns/sample", "fallbacks", "identical", "prepare s"))
     for p in args.p:
         base = {"Precision": p, "SamplesPerVoxel": args.s}
         fast = ours(image, op, col, cam, dict(base, Backend=0))
+        # The same fast kernels one ray per instruction (the vector integrator off).
+        scalar = ours(image, op, col, cam, dict(base, Backend=0, Vectorized=0))
         mp = ours(image, op, col, cam, dict(base, Backend=1))
-        same = bool((fast["image"].view("u8") == mp["image"].view("u8")).all())
-        row = {"resolution": res, "p": p, "kernel": fast["kernel"], "mpfr_seconds": mp["seconds"],
+        same = bool((fast["image"].view("u8") == mp["image"].view("u8")).all() and
+                    (scalar["image"].view("u8") == mp["image"].view("u8")).all())
+        row = {"resolution": res, "p": p, "kernel": fast["kernel"], "lanes": fast["lanes"],
+               "mpfr_seconds": mp["seconds"], "scalar_fast_seconds": scalar["seconds"],
                "fast_seconds": fast["seconds"], "native_double_seconds": native["seconds"],
                "fixed_point_seconds": fixed, "samples": fast["samples"], "skipped": fast["skipped"],
                "fallbacks": fast["fallbacks"], "identical": same,
                "speedup": mp["seconds"] / fast["seconds"], "vs_fixed_point": fast["seconds"] / fixed}
         results.append(row)
         row["fast_prepare_seconds"] = fast["prepare"]
-        print("%4d  %-18s %10.3f %10.3f %8.1fx %11.2fx %10.1f %9d %10s %10.3f" % (
-            p, fast["kernel"], mp["seconds"], fast["seconds"], row["speedup"], row["vs_fixed_point"],
+        print("%4d  %-18s %-25s %8.3f %8.3f %8.3f %8.1fx %10.1fx %11.2fx %9.1f %9d %9s %9.3f" % (
+            p, fast["kernel"], fast["lanes"], mp["seconds"], scalar["seconds"], fast["seconds"], row["speedup"],
+            scalar["seconds"] / fast["seconds"], row["vs_fixed_point"],
             1e9 * fast["seconds"] / max(fast["samples"], 1), fast["fallbacks"], "yes" if same else "NO",
             fast["prepare"]))
     print("peak resident memory so far: %.0f MiB (volume as doubles: %.0f MiB)" % (
@@ -143,4 +150,4 @@ if args.json:
     with open(args.json, "w") as f:
         json.dump({"rows": results, "peak_mib": peak_mib(), "size": args.size, "s": args.s}, f, indent=1)
 if not all(r["identical"] for r in results):
-    raise SystemExit("fast and MPFR images differ: a bug")
+    raise SystemExit("fast (vector or scalar) and MPFR images differ: a bug")
