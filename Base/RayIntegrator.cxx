@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <mutex>
 #include <thread>
 #include <type_traits>
 
@@ -1023,10 +1024,13 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   bool useFloat = needRounded && fint.Precision <= 24;
   auto roundInto = [&](auto* out, bool& same, bool& exact) {
     std::atomic<bool> allSame(true), allExact(true);
+    std::mutex magnitudeMutex;
+    double magnitude = 0.0;
     ParallelRanges(count, threads, settings.Formats, [&](size_t begin, size_t end) {
       using T = std::remove_pointer_t<decltype(out)>;
       DoubleRounder round(fint);
       bool mySame = true, myExact = true;
+      double myMagnitude = 0.0;
       for (size_t i = begin; i < end; ++i)
       {
         const double v = volume.Values[i];
@@ -1034,13 +1038,18 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
         const T stored = static_cast<T>(r);
         mySame = mySame && (r == v || (std::isnan(r) && std::isnan(v)));
         myExact = myExact && (static_cast<double>(stored) == r || std::isnan(r));
+        // NaN counts as unbounded (!(a <= b) is true for it).
+        myMagnitude = !(std::fabs(r) <= myMagnitude) ? std::fabs(r) : myMagnitude;
         out[i] = stored;
       }
       allSame = allSame && mySame;
       allExact = allExact && myExact;
+      std::lock_guard<std::mutex> lock(magnitudeMutex);
+      magnitude = !(myMagnitude <= magnitude) ? myMagnitude : magnitude;
     });
     same = allSame;
     exact = allExact;
+    s.VoxelMagnitude = std::isnan(magnitude) ? std::numeric_limits<double>::infinity() : magnitude;
   };
   if (useFloat)
   {

@@ -12,6 +12,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -68,6 +69,9 @@ struct PreparedScene
   std::vector<float> RoundedFloat;     // the same when every value is a float
   const double* Voxels = nullptr;      // what the integrator loads...
   const float* VoxelsFloat = nullptr;  // ... unless this is set
+  // The largest |value| among the voxels the fast back-end loads (infinity
+  // if unknown or NaN).
+  double VoxelMagnitude = std::numeric_limits<double>::infinity();
   int BlockShift = 2;                  // 2^BlockShift cells per block edge
   int Blocks[3] = { 0, 0, 0 };
   std::vector<std::uint8_t> Transparent; // per block: opacity provably 0 (and 3 bytes of padding)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <initializer_list>
 #include <limits>
 #include <type_traits>
 #include <vector>
@@ -644,6 +645,12 @@ T LimitIn(double x)
 }
 
 template <class T>
+bool SameBits(const std::vector<T>& a, const std::vector<T>& b)
+{
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+template <class T>
 bool Holds(double x)
 {
   return static_cast<double>(static_cast<T>(x)) == x;
@@ -720,12 +727,28 @@ public:
       this->Nodes.push_back(this->Round(c));
     }
     this->Channels = static_cast<int>(tf.Colour.size());
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      // A grey map's channels are one function three times.
+      this->ColourSource[c] = c;
+      for (int d = 0; d < c; ++d)
+      {
+        const SimdFunction<T>& a = this->Nodes[c + 1];
+        const SimdFunction<T>& b = this->Nodes[d + 1];
+        if (this->ColourSource[c] == c && a.Constant == b.Constant && SameBits(a.X, b.X) && SameBits(a.Y, b.Y))
+        {
+          this->ColourSource[c] = d;
+        }
+      }
+    }
     // The correction exponent d/d_r, rounded once, by the MPFR path's routine.
     MpfrReal e(s.Formats[Stage::Correction].Precision);
     Rounding(s.Formats[Stage::Correction]).DivDoubles(e, s.CorrectionNumerator, s.CorrectionDenominator);
     this->Exponent = e.ToDouble();
     this->Skipping = s.EmptySpaceSkipping && !scene.Transparent.empty();
     this->ZeroSkipping = s.EmptySpaceSkipping && scene.ColoursBounded;
+    this->LerpShortcut = 4.0 * scene.VoxelMagnitude <
+      std::ldexp(1.0, static_cast<int>(std::min(s.Formats[Stage::Interpolation].EMax - 1, 1000L)));
     this->Bricked = !scene.BrickedFloat.empty() || (!std::is_same<T, float>::value && !scene.BrickedDouble.empty());
     this->ColourSampleLimit = LimitIn<T>(0.5 * scene.ColourSampleLimit);
     this->SampleLimit = LimitIn<T>(0.5 * scene.ConstantSampleLimit);
@@ -1158,6 +1181,20 @@ private:
     const P transparency = this->FCmp.template Sub<NG>(one, accAlpha, live);
     for (int c = 0; c < this->Channels; ++c)
     {
+      const int source = this->ColourSource[c];
+      if (source != c)
+      {
+        // The same function as an earlier channel: the same updates of an
+        // accumulator that started equal, so the same value.
+        PDVR_EACH
+        {
+          if (!skip[which[j]])
+          {
+            V::Store(this->G[which[j]].AccColour[c], V::Load(this->G[which[j]].AccColour[source]));
+          }
+        }
+        continue;
+      }
       // Lanes whose update is a no-op composite c = 0, as the scalar path does.
       P classified;
       if (computed)
@@ -1297,6 +1334,31 @@ private:
     return out;
   }
 
+  // Whether the lerps of one level leave their a corners (listed) unchanged:
+  // f is +0 on every live lane and every such a is nonzero.
+  template <size_t NG>
+  PDVR_AVX2_INLINE bool LeavesCorners(const Pack<V, NG>& f, const Masks<V, NG>& live,
+    const std::array<Pack<V, NG>, 8>& c, std::initializer_list<int> corners) const
+  {
+    if (!this->LerpShortcut)
+    {
+      return false;
+    }
+    for (size_t j = 0; j < NG; ++j)
+    {
+      I ok = V::ICmpEq(V::AsI(f[j]), _mm256_setzero_si256());
+      for (int a : corners)
+      {
+        ok = _mm256_andnot_si256(V::AsI(V::template Cmp<_CMP_EQ_OQ>(c[a][j], V::Zero())), ok);
+      }
+      if (!_mm256_testc_si256(ok, live[j]))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
   // RN(a + RN(f * RN(b - a)))
   template <int NG>
   PDVR_AVX2_INLINE Pack<V, NG> Lerp(const Pack<V, NG>& a, const Pack<V, NG>& b, const Pack<V, NG>& f, const Masks<V, NG>& live)
@@ -1394,14 +1456,27 @@ private:
       }
       this->LoadCorners(at, c, j);
     }
-    // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
-    c[0] = this->template Lerp<NG>(c[0], c[1], frac[0], live);
-    c[2] = this->template Lerp<NG>(c[2], c[3], frac[0], live);
-    c[4] = this->template Lerp<NG>(c[4], c[5], frac[0], live);
-    c[6] = this->template Lerp<NG>(c[6], c[7], frac[0], live);
-    c[0] = this->template Lerp<NG>(c[0], c[2], frac[1], live);
-    c[4] = this->template Lerp<NG>(c[4], c[6], frac[1], live);
-    c[0] = this->template Lerp<NG>(c[0], c[4], frac[2], live);
+    // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z. A level
+    // whose fraction is +0 on every live lane leaves each nonzero a as it is:
+    // RN(a + RN(+0 * RN(b - a))) = a + (+-0) = a, with b - a finite (see
+    // LerpShortcut). At low p in a large volume positions are often
+    // integers (p = 8: every coordinate from 128 up).
+    if (!this->template LeavesCorners<NG>(frac[0], live, c, { 0, 2, 4, 6 }))
+    {
+      c[0] = this->template Lerp<NG>(c[0], c[1], frac[0], live);
+      c[2] = this->template Lerp<NG>(c[2], c[3], frac[0], live);
+      c[4] = this->template Lerp<NG>(c[4], c[5], frac[0], live);
+      c[6] = this->template Lerp<NG>(c[6], c[7], frac[0], live);
+    }
+    if (!this->template LeavesCorners<NG>(frac[1], live, c, { 0, 4 }))
+    {
+      c[0] = this->template Lerp<NG>(c[0], c[2], frac[1], live);
+      c[4] = this->template Lerp<NG>(c[4], c[6], frac[1], live);
+    }
+    if (!this->template LeavesCorners<NG>(frac[2], live, c, { 0 }))
+    {
+      c[0] = this->template Lerp<NG>(c[0], c[4], frac[2], live);
+    }
     return this->SameIntCls ? c[0] : this->FCls.template Set<NG>(c[0], live);
   }
 
@@ -1411,12 +1486,17 @@ private:
   SimdFormat<V, Mode> FPos, FInt, FCls, FCor, FCmp;
   int DimMinus1[3], DimMinus2[3], Stride[3];
   int Channels = 1;
+  int ColourSource[3] = { 0, 1, 2 }; // the first channel with the same function
   bool Skipping = false, ZeroSkipping = false, FracExact = false;
   T ColourSampleLimit = 0, SampleLimit = 0;
   double Exponent = 1.0;
   bool SamePosInt, SameIntCls, SameClsCor, SameCorCmp, SameClsCmp;
   bool NodesHeld = true, StartEscaped = false;
   bool Bricked = false; // the scene's bricks hold the voxels this integrator loads
+  // Every b - a of the interpolation is finite: interpolated values stay
+  // within the voxels' magnitude M (plus rounding), and 4M is below the
+  // interpolation format's overflow threshold.
+  bool LerpShortcut = false;
   std::vector<SimdFunction<T>> Nodes;
   std::array<Group, Groups> G;
   std::unique_ptr<RayIntegrator> Redo; // rows the lanes could not hold

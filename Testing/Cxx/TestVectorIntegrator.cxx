@@ -193,6 +193,13 @@ int main()
   mixed.Formats[3] = wide40;
   CheckLanes(ml, mixed, "scalar", "p = 24 with p = 40 correction");
 
+  // A grey map: three channels with one function (computed once, copied).
+  Scene grey = ml;
+  grey.Functions.Colour[1] = grey.Functions.Colour[0];
+  grey.Functions.Colour[2] = grey.Functions.Colour[0];
+  CheckLanes(grey, StageFormats::Uniform(wide8), "8 x float, rounded to p", "grey map, p = 8");
+  CheckLanes(grey, StageFormats::Uniform(wide40), "4 x double, error-free", "grey map, p = 40");
+
   // Colours of float subnormal size: c * a_d lies below the float lanes'
   // range, and the scalar kernel's 11-bit result there is not a float: those
   // rows go to the scalar integrator, with the same bits.
