@@ -977,20 +977,32 @@ private:
     for (;;)
     {
       ++this->Skipped;
-      if (--g.Left[i] == 0)
+      bool ended = --g.Left[i] == 0;
+      if (!ended)
+      {
+        bool moved = false;
+        for (int k = 0; k < 3; ++k)
+        {
+          const T p = this->Hold(this->FPos.Scalar.Add(g.Pos[k][i], g.Step[k][i]));
+          moved = moved || std::memcmp(&p, &g.Pos[k][i], sizeof p) != 0;
+          g.Pos[k][i] = p;
+        }
+        if (!moved)
+        {
+          // RN(x + step) = x on every axis: the ray stays at this sample, in
+          // this transparent block, to its end.
+          this->Skipped += g.Left[i];
+          g.Left[i] = 0;
+          ended = true;
+        }
+      }
+      if (ended)
       {
         this->Finish(g, i, rgba);
         if (!this->Start(g, i, rays, count, next, rgba))
         {
           --live;
           return;
-        }
-      }
-      else
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          g.Pos[k][i] = this->Hold(this->FPos.Scalar.Add(g.Pos[k][i], g.Step[k][i]));
         }
       }
       int cell[3];
@@ -1028,10 +1040,17 @@ private:
     bool skip[Groups];
     int shaded[Groups];
     int nShaded = 0;
+    // Lanes whose position did not move this step, and their accumulators
+    // before it: if those do not change either, every later sample of the
+    // ray repeats this one with the same result (the state it starts from is
+    // the same), so the ray ends here, bits unchanged.
+    int stalled[Groups];
+    alignas(32) T before[Groups][4][W];
     for (int j = 0; j < Groups; ++j)
     {
       Group& g = this->G[j];
       skip[j] = true;
+      stalled[j] = 0;
       if (g.Live == 0)
       {
         continue;
@@ -1040,12 +1059,15 @@ private:
       {
         const R move = V::AsR(V::LaneMask(g.Moving));
         const I movingLive = V::LaneMask(g.Live & g.Moving);
+        I same = V::ICmpEq(_mm256_setzero_si256(), _mm256_setzero_si256());
         for (int k = 0; k < 3; ++k)
         {
           const R pos = V::Load(g.Pos[k]);
           const R stepped = this->FPos.Add(pos, V::Load(g.Step[k]), movingLive);
+          same = _mm256_and_si256(same, V::ICmpEq(V::AsI(stepped), V::AsI(pos)));
           V::Store(g.Pos[k], V::Blend(pos, stepped, move));
         }
+        stalled[j] = V::LaneBits(same) & g.Live & g.Moving;
       }
       this->Locate(g, V::LaneMask(g.Live), at[j]);
       if (this->Skipping)
@@ -1063,6 +1085,7 @@ private:
               this->SkipLane(g, i, rays, count, next, rgba, live);
             }
           }
+          stalled[j] &= ~moved;
           if (g.Live == 0)
           {
             continue;
@@ -1072,6 +1095,14 @@ private:
       }
       skip[j] = false;
       shaded[nShaded++] = j;
+      if (stalled[j] != 0)
+      {
+        for (int c = 0; c < this->Channels; ++c)
+        {
+          V::Store(before[j][c], V::Load(g.AccColour[c]));
+        }
+        V::Store(before[j][3], V::Load(g.AccAlpha));
+      }
     }
     static_assert(Groups == 2, "the dispatch below pairs two groups");
     if (nShaded == 2)
@@ -1098,6 +1129,23 @@ private:
         ? V::LaneBits(V::template Cmp<_CMP_EQ_OQ>(V::Load(g.AccAlpha), V::Splat(1)))
         : 0;
       int done = (~V::IndexNonzero(left) | opaque) & lanes;
+      if (stalled[j] != 0)
+      {
+        I same = V::ICmpEq(V::AsI(V::Load(g.AccAlpha)), V::AsI(V::Load(before[j][3])));
+        for (int c = 0; c < this->Channels; ++c)
+        {
+          same = _mm256_and_si256(same, V::ICmpEq(V::AsI(V::Load(g.AccColour[c])), V::AsI(V::Load(before[j][c]))));
+        }
+        int fixed = V::LaneBits(same) & stalled[j] & ~done;
+        done |= fixed;
+        while (fixed != 0)
+        {
+          const int i = __builtin_ctz(static_cast<unsigned>(fixed));
+          fixed &= fixed - 1;
+          this->Skipped += g.Left[i];
+          g.Left[i] = 0;
+        }
+      }
       while (done != 0)
       {
         const int i = __builtin_ctz(static_cast<unsigned>(done));
