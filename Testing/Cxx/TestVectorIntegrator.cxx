@@ -193,6 +193,19 @@ int main()
   mixed.Formats[3] = wide40;
   CheckLanes(ml, mixed, "scalar", "p = 24 with p = 40 correction");
 
+  // At p = 4 the step is below half an ulp from coordinate 16 up: positions
+  // stop moving, and rays end once their accumulators stop changing too.
+  const NumberFormat wide4{ 4, -1000, 1000, false };
+  CheckLanes(ml, StageFormats::Uniform(wide4), "8 x float, rounded to p", "p = 4");
+  {
+    const Result vector = Render(ml, StageFormats::Uniform(wide4), Backend::Automatic, true, true, 2);
+    const Result scalar = Render(ml, StageFormats::Uniform(wide4), Backend::Automatic, false, true, 2);
+    std::printf("p = 4: %lld samples shaded by the vector integrator, %lld by the scalar one, of %lld\n",
+      vector.Stats.Samples, scalar.Stats.Samples, scalar.Stats.Samples + scalar.Stats.SamplesSkipped);
+    PDVR_CHECK_EQ(vector.Stats.Samples + vector.Stats.SamplesSkipped, scalar.Stats.Samples + scalar.Stats.SamplesSkipped);
+    PDVR_CHECK(!SimdIntegratorAvailable() || vector.Stats.Samples < scalar.Stats.Samples / 2);
+  }
+
   // A grey map: three channels with one function (computed once, copied).
   Scene grey = ml;
   grey.Functions.Colour[1] = grey.Functions.Colour[0];
