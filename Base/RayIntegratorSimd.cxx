@@ -315,8 +315,8 @@ public:
     const R s = V::Add(a, b);
     const I m = this->Mag(s);
     const I in = this->InFast(m);
-    return this->Patch(this->template RoundAtMidpoints<ErrorOf::Sum>(s, in, live, a, b), _mm256_or_si256(in, Zero(m)),
-      live, a, b, [this](double x, double y) { return this->Scalar.Add(x, y); });
+    return this->template Result<ErrorOf::Sum>(s, in, _mm256_or_si256(in, Zero(m)), live, a, b, a, b,
+      [this](double x, double y) { return this->Scalar.Add(x, y); });
   }
 
   PDVR_AVX2_INLINE R Sub(R a, R b, I live)
@@ -324,9 +324,8 @@ public:
     const R s = V::Sub(a, b);
     const I m = this->Mag(s);
     const I in = this->InFast(m);
-    const R r = this->template RoundAtMidpoints<ErrorOf::Sum>(s, in, live, a, V::Xor(b, V::Splat(-0.0f)));
-    return this->Patch(r, _mm256_or_si256(in, Zero(m)), live, a, b,
-      [this](double x, double y) { return this->Scalar.Sub(x, y); });
+    return this->template Result<ErrorOf::Sum>(s, in, _mm256_or_si256(in, Zero(m)), live, a,
+      V::Xor(b, V::Splat(-0.0f)), a, b, [this](double x, double y) { return this->Scalar.Sub(x, y); });
   }
 
   PDVR_AVX2_INLINE R Mul(R a, R b, I live)
@@ -343,8 +342,8 @@ public:
     const R zero = V::Zero();
     const I exactZero =
       _mm256_and_si256(Zero(mm), V::AsI(V::Or(V::template Cmp<_CMP_EQ_OQ>(a, zero), V::template Cmp<_CMP_EQ_OQ>(b, zero))));
-    return this->Patch(this->template RoundAtMidpoints<ErrorOf::Product>(m, in, live, a, b),
-      _mm256_or_si256(in, exactZero), live, a, b, [this](double x, double y) { return this->Scalar.Mul(x, y); });
+    return this->template Result<ErrorOf::Product>(m, in, _mm256_or_si256(in, exactZero), live, a, b, a, b,
+      [this](double x, double y) { return this->Scalar.Mul(x, y); });
   }
 
   PDVR_AVX2_INLINE R Div(R a, R b, I live)
@@ -359,7 +358,7 @@ public:
     {
       ok = _mm256_and_si256(ok, _mm256_and_si256(Moderate(a), Moderate(b)));
     }
-    return this->Patch(this->template RoundAtMidpoints<ErrorOf::Quotient>(q, ok, live, a, b), ok, live, a, b,
+    return this->template Result<ErrorOf::Quotient>(q, ok, ok, live, a, b, a, b,
       [this](double x, double y) { return this->Scalar.Div(x, y); });
   }
 
@@ -376,7 +375,7 @@ public:
     {
       ok = _mm256_and_si256(ok, Moderate(a));
     }
-    return this->Patch(this->template RoundAtMidpoints<ErrorOf::Root>(r, ok, live, a, a), ok, live, a, a,
+    return this->template Result<ErrorOf::Root>(r, ok, ok, live, a, a, a, a,
       [this](double x, double) { return this->Scalar.Sqrt(x); });
   }
 
@@ -501,17 +500,19 @@ private:
     Root      // sqrt(a)
   };
 
-  // Round(r), except that the error-free kernel's lanes on a p-bit midpoint
-  // whose exact value is not r take the exact error's sign as the sticky bit,
-  // computed as the scalar kernel computes it (TwoSum, or one fma). At a
-  // midpoint that is exact (a true tie, frequent for sums of nearby numbers)
-  // t = 0 and Round is already right; the rest are rare, so they branch.
-  template <ErrorOf E>
-  PDVR_AVX2_INLINE R RoundAtMidpoints(R r, I in, I live, R a, R b) const
+  // The operation's result r (binary64 or float), rounded: the live lanes
+  // outside ok are redone by the scalar kernel. For the error-free kernel a
+  // lane on a p-bit midpoint whose exact value is not r (x = ea op eb) takes
+  // the exact error's sign as the sticky bit, computed as the scalar kernel
+  // computes it (TwoSum, or one fma). At a midpoint that is exact (a true
+  // tie, frequent for sums of nearby numbers) t = 0 and Round is already
+  // right; the rest are rare, and share one branch with the range test.
+  template <ErrorOf E, class F>
+  PDVR_AVX2_INLINE R Result(R r, I in, I ok, I live, R ea, R eb, R a, R b, F&& scalar)
   {
     if constexpr (Mode != LaneRounding::ErrorFree)
     {
-      return this->Round(r);
+      return this->Patch(this->Round(r), ok, live, a, b, scalar);
     }
     else
     {
@@ -521,35 +522,45 @@ private:
       {
         // Exact iff r - a == b and r - b == a: the subtraction from the
         // larger operand is exact (Sterbenz) and shows any error.
-        inexact = V::AsI(V::Or(V::template Cmp<_CMP_NEQ_UQ>(V::Sub(r, a), b), V::template Cmp<_CMP_NEQ_UQ>(V::Sub(r, b), a)));
+        inexact = V::AsI(V::Or(V::template Cmp<_CMP_NEQ_UQ>(V::Sub(r, ea), eb), V::template Cmp<_CMP_NEQ_UQ>(V::Sub(r, eb), ea)));
       }
       else
       {
         if constexpr (E == ErrorOf::Product)
         {
-          err = V::MulError(a, b, r);
+          err = V::MulError(ea, eb, r);
         }
         else if constexpr (E == ErrorOf::Quotient)
         {
-          err = V::Xor(V::DivError(r, b, a), V::And(b, V::Splat(-0.0f)));
+          err = V::Xor(V::DivError(r, eb, ea), V::And(eb, V::Splat(-0.0f)));
         }
         else
         {
-          err = V::SqrtError(r, a);
+          err = V::SqrtError(r, ea);
         }
         inexact = V::AsI(V::template Cmp<_CMP_NEQ_UQ>(err, V::Zero()));
       }
       const I mid = _mm256_and_si256(_mm256_and_si256(this->Midpoint(r), inexact), _mm256_and_si256(in, live));
-      if (_mm256_testz_si256(mid, mid))
+      const I special = _mm256_or_si256(mid, _mm256_andnot_si256(ok, live));
+      if (_mm256_testz_si256(special, special))
       {
         return this->Round(r);
       }
-      if constexpr (E == ErrorOf::Sum)
+      R rounded;
+      if (_mm256_testz_si256(mid, mid))
       {
-        const R bb = V::Sub(r, a);
-        err = V::Add(V::Sub(a, V::Sub(r, bb)), V::Sub(b, bb));
+        rounded = this->Round(r);
       }
-      return this->RoundSigned(r, err, mid);
+      else
+      {
+        if constexpr (E == ErrorOf::Sum)
+        {
+          const R bb = V::Sub(r, ea);
+          err = V::Add(V::Sub(ea, V::Sub(r, bb)), V::Sub(eb, bb));
+        }
+        rounded = this->RoundSigned(r, err, mid);
+      }
+      return this->Patch(rounded, ok, live, a, b, scalar);
     }
   }
 
