@@ -1,9 +1,9 @@
-// The ray integrator of RayIntegrator.cxx, four rays per AVX2 register, for
-// scenes whose every stage rounds with the rounded-double or error-free-double
-// kernel (p <= 52). Each lane gives the bits the scalar integrator gives: the
-// vector code covers only the cases in which the scalar kernels round the
-// binary64 result with the sticky bit 0 (docs/numerics.md section 5.6); every
-// other lane of an operation is redone by the scalar kernel.
+// The ray integrator of RayIntegrator.cxx on 8 float or 4 double lanes per
+// AVX2 register, for scenes whose every stage has one lane kind (p <= 11 or
+// p = 24 or fp32 in floats; other p <= 53 in doubles). Each lane gives the
+// bits the scalar integrator gives: the vector code covers only the cases in
+// which the lane result provably equals the scalar kernel's; every other lane
+// of an operation is redone by the scalar kernel (docs/numerics.md 5.5).
 #pragma once
 
 #include "RayIntegrator.h"
