@@ -276,18 +276,10 @@ private:
   // values, so computing it along with the others stays on ordinary numbers.
   bool Start(Lane& l, const RaySetup* rays, int count, int& next, double* rgba)
   {
-    while (next < count)
+    const int i = NextRayToIntegrate(rays, count, next, rgba);
+    if (i >= 0)
     {
-      const int i = next++;
       const RaySetup& ray = rays[i];
-      if (ray.Samples <= 0)
-      {
-        for (int c = 0; c < 4; ++c)
-        {
-          rgba[4 * i + c] = 0.0;
-        }
-        continue;
-      }
       for (int c = 0; c < 3; ++c)
       {
         Arith::SetZero(l.AccColour[c]);

@@ -128,4 +128,23 @@ protected:
 std::unique_ptr<RayIntegrator> MakeRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings);
 
+// For the integrators: the index of the next of count rays from next on that
+// meets the volume, or -1; rays that miss on the way are left black in rgba.
+inline int NextRayToIntegrate(const RaySetup* rays, int count, int& next, double* rgba)
+{
+  while (next < count)
+  {
+    const int i = next++;
+    if (rays[i].Samples > 0)
+    {
+      return i;
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      rgba[4 * i + c] = 0.0;
+    }
+  }
+  return -1;
+}
+
 } // namespace pdvr

@@ -909,18 +909,10 @@ private:
 
   bool Start(Group& g, int i, const RaySetup* rays, int count, int& next, double* rgba)
   {
-    while (next < count)
+    const int p = NextRayToIntegrate(rays, count, next, rgba);
+    if (p >= 0)
     {
-      const int p = next++;
       const RaySetup& ray = rays[p];
-      if (ray.Samples <= 0)
-      {
-        for (int c = 0; c < 4; ++c)
-        {
-          rgba[4 * p + c] = 0.0;
-        }
-        continue;
-      }
       for (int c = 0; c < 3; ++c)
       {
         g.AccColour[c][i] = 0;

@@ -18,7 +18,7 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # the sanitized binaries cannot run under valgrind, so use the main build's.
 main="${PRECISIONDVR_BUILD:-$here/build}/bin"
 if command -v valgrind > /dev/null && [ -x "$main/TestMpfrRounding" ]; then
-  for t in "TestMpfrRounding" "TestBackendsAgree 60 7" "TestFastArithmetic 200 3" "TestRootPow 30"; do
+  for t in "TestMpfrRounding" "TestBackendsAgree 60 7" "TestVectorIntegrator" "TestFastArithmetic 200 3" "TestRootPow 30"; do
     echo "valgrind $t"
     valgrind --quiet --leak-check=full --show-leak-kinds=definite,indirect --errors-for-leak-kinds=definite,indirect \
       --error-exitcode=3 $main/$t > /dev/null

@@ -19,7 +19,7 @@ target_compile_options(base PRIVATE ${flags})
 target_link_libraries(base PUBLIC PkgConfig::MPFR PkgConfig::GMP Threads::Threads ZLIB::ZLIB)
 target_link_options(base PUBLIC -fsanitize=address,undefined)
 enable_testing()
-foreach (test IN ITEMS TestMpfrRounding TestFastArithmetic TestBackendsAgree TestHardCases TestConvergenceAlongP TestImageFidelity
+foreach (test IN ITEMS TestMpfrRounding TestFastArithmetic TestBackendsAgree TestVectorIntegrator TestHardCases TestConvergenceAlongP TestImageFidelity
     TestQuantizer TestRayGeometry TestSlabConvergence TestLandscape TestErrorModel TestInstanceModel TestVolumeHeaders TestRootPow)
   add_executable(${test} "${root}/Testing/Cxx/${test}.cxx")
   target_compile_options(${test} PRIVATE ${flags})
