@@ -113,12 +113,19 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
 
   st.Threads = threads;
 
-  constexpr int RowsPerBand = 8;
-  std::atomic<int> nextRow(0);
-  std::atomic<int> rowsDone(0);
+  // The image is integrated in tiles of TileEdge^2 pixels: a tile's rays
+  // pass through a narrow beam of the volume, whose voxels stay in the
+  // thread's caches for all of them (a row's rays would cross the whole
+  // volume). Pixels are independent, so the tiling does not change a bit.
+  constexpr int TileEdge = 16;
+  const int tilesX = (job.Width + TileEdge - 1) / TileEdge;
+  const int tilesY = (job.Height + TileEdge - 1) / TileEdge;
+  const int tiles = tilesX * tilesY;
+  std::atomic<int> nextTile(0);
+  std::atomic<int> tilesDone(0);
   std::atomic<bool> stop(false);
   std::atomic<long long> samples(0), skipped(0), fallbacks(0), hits(0);
-  std::atomic<long long> rowsRedone(0);
+  std::atomic<long long> batchesRedone(0);
   std::atomic<const char*> lanes(nullptr);
   std::mutex errorMutex;
   std::string rayError;
@@ -130,45 +137,49 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
     std::unique_ptr<RayIntegrator> integrator =
       MakeRayIntegrator(scene, *job.Functions, job.Settings);
     long long myHits = 0;
-    std::vector<RaySetup> row(static_cast<size_t>(job.Width));
-    // Rows are taken in bands of consecutive rows, so that each thread's
-    // caches hold the voxels its next row reads (the rays of adjacent rows
-    // pass through nearly the same cells).
-    int j = 0, bandEnd = 0;
+    std::vector<RaySetup> tileRays(TileEdge * TileEdge);
+    std::vector<double> tileRgba(4 * TileEdge * TileEdge);
     while (!stop.load(std::memory_order_relaxed))
     {
-      if (++j >= bandEnd)
-      {
-        j = nextRow.fetch_add(RowsPerBand);
-        bandEnd = std::min(j + RowsPerBand, job.Height);
-      }
-      if (j >= job.Height)
+      const int t = nextTile.fetch_add(1);
+      if (t >= tiles)
       {
         break;
       }
-      bool rowOk = true;
-      for (int i = 0; i < job.Width; ++i)
+      const int i0 = (t % tilesX) * TileEdge, j0 = (t / tilesX) * TileEdge;
+      const int w = std::min(TileEdge, job.Width - i0), h = std::min(TileEdge, job.Height - j0);
+      bool tileOk = true;
+      for (int jj = 0; jj < h && tileOk; ++jj)
       {
-        row[i] = job.Rays->Ray(i, j);
-        if (row[i].Samples < 0)
+        for (int ii = 0; ii < w; ++ii)
         {
-          std::lock_guard<std::mutex> lock(errorMutex);
-          std::ostringstream msg;
-          msg << "ray through pixel (" << i << ", " << j << ") needs more than "
-              << MaxSamplesPerRay << " samples: move the camera closer or lower s";
-          rayError = msg.str();
-          stop = true;
-          rowOk = false;
-          break;
+          RaySetup& ray = tileRays[jj * w + ii];
+          ray = job.Rays->Ray(i0 + ii, j0 + jj);
+          if (ray.Samples < 0)
+          {
+            std::lock_guard<std::mutex> lock(errorMutex);
+            std::ostringstream msg;
+            msg << "ray through pixel (" << i0 + ii << ", " << j0 + jj << ") needs more than "
+                << MaxSamplesPerRay << " samples: move the camera closer or lower s";
+            rayError = msg.str();
+            stop = true;
+            tileOk = false;
+            break;
+          }
+          myHits += ray.Samples > 0;
         }
-        myHits += row[i].Samples > 0;
       }
-      if (!rowOk)
+      if (!tileOk)
       {
         break;
       }
-      integrator->IntegrateRays(row.data(), job.Width, rgba + 4 * static_cast<size_t>(j) * job.Width);
-      const int done = rowsDone.fetch_add(1) + 1;
+      integrator->IntegrateRays(tileRays.data(), w * h, tileRgba.data());
+      for (int jj = 0; jj < h; ++jj)
+      {
+        std::copy(tileRgba.begin() + 4 * jj * w, tileRgba.begin() + 4 * (jj + 1) * w,
+          rgba + 4 * (static_cast<size_t>(j0 + jj) * job.Width + i0));
+      }
+      const int done = tilesDone.fetch_add(1) + 1;
       if (caller)
       {
         if (job.AbortCheck && job.AbortCheck())
@@ -177,14 +188,14 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
         }
         if (job.Progress)
         {
-          job.Progress(static_cast<double>(done) / job.Height);
+          job.Progress(static_cast<double>(done) / tiles);
         }
       }
     }
     samples += integrator->SamplesTaken();
     skipped += integrator->SamplesSkipped();
     fallbacks += integrator->Fallbacks();
-    rowsRedone += integrator->RowsRedone();
+    batchesRedone += integrator->BatchesRedone();
     if (integrator->Lanes())
     {
       lanes = integrator->Lanes(); // every thread's integrator is the same kind
@@ -212,14 +223,14 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   st.Fallbacks = fallbacks;
   st.Lanes = lanes;
   st.Vectorized = st.Lanes != nullptr;
-  st.RowsRedone = rowsRedone;
+  st.BatchesRedone = batchesRedone;
   st.RaysHit = hits;
   if (!rayError.empty())
   {
     std::fill(rgba, rgba + 4 * pixels, 0.0);
     return rayError;
   }
-  st.Aborted = stop.load() && rowsDone.load() < job.Height;
+  st.Aborted = stop.load() && tilesDone.load() < tiles;
   for (size_t i = 0; i < pixels; ++i)
   {
     const double* px = rgba + 4 * i;

@@ -32,7 +32,7 @@ struct RenderStatistics
   std::array<Kernel, NumberOfStages> Kernels{};
   bool Vectorized = false;      // the vector integrator ran (RayIntegratorSimd.h)...
   const char* Lanes = nullptr;  // ... on these lanes (a static string)
-  long long RowsRedone = 0;     // rows it handed to the scalar integrator
+  long long BatchesRedone = 0;  // ray batches (tiles) it handed to the scalar integrator
 };
 
 // The prepared scene of the last render, kept by a caller that renders the
@@ -54,9 +54,9 @@ struct RenderJob
   int Width = 0;
   int Height = 0;
   int Threads = 0; // 0: hardware concurrency
-  // Called on the calling thread between its rows; returning true aborts.
+  // Called on the calling thread between its tiles; returning true aborts.
   std::function<bool()> AbortCheck;
-  // Called on the calling thread with the fraction of rows done.
+  // Called on the calling thread with the fraction of tiles done.
   std::function<void(double)> Progress;
   // Optional: reuse the preparation when nothing it depends on changed.
   // VolumeVersion must change whenever the voxel values change.

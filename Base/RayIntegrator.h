@@ -116,9 +116,10 @@ public:
   long long SamplesSkipped() const { return this->Skipped; } // provably without effect
   virtual long long Fallbacks() const { return 0; }           // fast ops redone in MPFR
   // The vector integrator's lanes (RayIntegratorSimd.h), nullptr for the
-  // scalar one; rows it handed back to the scalar integrator.
+  // scalar one; batches of rays (IntegrateRays calls) it handed back to the
+  // scalar integrator.
   virtual const char* Lanes() const { return nullptr; }
-  virtual long long RowsRedone() const { return 0; }
+  virtual long long BatchesRedone() const { return 0; }
 
 protected:
   long long Samples = 0;

@@ -808,7 +808,7 @@ public:
     return "";
   }
 
-  long long RowsRedone() const override { return this->Redone; }
+  long long BatchesRedone() const override { return this->Redone; }
 
   PDVR_AVX2 void IntegrateRays(const RaySetup* rays, int count, double* rgba) override
   {
@@ -828,7 +828,7 @@ public:
     }
     if (this->Escaped())
     {
-      // A value the lanes cannot hold: the whole row again on the scalar
+      // A value the lanes cannot hold: the whole batch again on the scalar
       // integrator (the same bits by construction), counted once.
       this->Samples = samples;
       this->Skipped = skipped;
@@ -1308,7 +1308,7 @@ private:
   }
 
   // Stores value's lanes in `lanes` as part k of their memo entries (not
-  // once a lane's value could not be held: the row is redone and the memo
+  // once a lane's value could not be held: the batch is redone and the memo
   // cleared).
   PDVR_AVX2_INLINE void Remember(R value, Index key, int k, int lanes)
   {
@@ -1550,7 +1550,7 @@ private:
   bool LerpShortcut = false;
   std::vector<SimdFunction<T>> Nodes;
   std::array<Group, Groups> G;
-  std::unique_ptr<RayIntegrator> Redo; // rows the lanes could not hold
+  std::unique_ptr<RayIntegrator> Redo; // batches the lanes could not hold
   long long Redone = 0;
   // Float lanes at p <= 11 in classification: a_d and the classified colours
   // of each sample value seen, NaN until computed (a NaN result is never

@@ -481,7 +481,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   this->LastSamplesSkipped = stats.SamplesSkipped;
   this->LastFallbacks = stats.Fallbacks;
   this->LastLanes = stats.Lanes ? stats.Lanes : "scalar";
-  this->LastRowsRedone = stats.RowsRedone;
+  this->LastBatchesRedone = stats.BatchesRedone;
   this->LastPrepareSeconds = stats.PrepareSeconds;
   this->LastPreparedFromCache = stats.PreparedFromCache;
   this->LastNonFinitePixels = stats.NonFinitePixels;

@@ -200,7 +200,7 @@ public:
 
 #ifndef __VTK_WRAP__
   /**
-   * Polled between image rows when no render window asks (ComputeImage from
+   * Polled between image tiles when no render window asks (ComputeImage from
    * a filter): returning true aborts the render. C++ only.
    */
   void SetAbortCallback(std::function<bool()> callback) { this->AbortCallback = std::move(callback); }
@@ -244,9 +244,10 @@ public:
   const char* GetLastBackend() const { return this->LastBackend.c_str(); }
   const char* GetLastKernel(int stage) const;
   // The vector integrator's lanes in the last render ("8 x float, rounded to
-  // p", ...), or "scalar"; and the rows it handed to the scalar integrator.
+  // p", ...), or "scalar"; and the ray batches (16x16-pixel tiles) it
+  // handed to the scalar integrator.
   const char* GetLastLanes() const { return this->LastLanes.c_str(); }
-  vtkGetMacro(LastRowsRedone, long long);
+  vtkGetMacro(LastBatchesRedone, long long);
 
   /**
    * The data's own resolution in bits for the current input scalars (the
@@ -284,7 +285,7 @@ protected:
   bool Vectorized = true;
   std::function<bool()> AbortCallback;
   std::string LastLanes = "scalar";
-  long long LastRowsRedone = 0;
+  long long LastBatchesRedone = 0;
 
   std::string LastError;
   std::string LastBackend;

@@ -12,6 +12,12 @@ endforeach ()
 add_executable(ReplayInstanceFit ReplayInstanceFit.cxx)
 target_link_libraries(ReplayInstanceFit PRIVATE PrecisionDVR::Base)
 
+# Not a test: times one render configuration of the C++ renderer
+# (docs/bench.md's before/after figures of kernel changes).
+add_executable(BenchRender BenchRender.cxx)
+target_link_libraries(BenchRender PRIVATE PrecisionDVR::Base)
+target_compile_options(BenchRender PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})
+
 # Longer randomized differential runs (fresh seed, printed): ctest -L long.
 add_test(NAME Base.TestFastArithmeticLong COMMAND TestFastArithmetic 200000 20261215)
 add_test(NAME Base.TestBackendsAgreeLong COMMAND TestBackendsAgree 30000 random)

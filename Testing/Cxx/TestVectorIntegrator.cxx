@@ -2,7 +2,7 @@
 // scalar fast integrator: for every lane kind, the formats that select it give
 // MPFR's bits, on a volume whose dimensions cross the 8-cell bricks unevenly,
 // with 1 and 2 threads and skipping on and off; a scene whose values leave the
-// float range hands its rows to the scalar integrator with the same bits; a
+// float range hands its tiles to the scalar integrator with the same bits; a
 // stage mix takes the scalar integrator. TestBackendsAgree adds random scenes.
 #include "AnalyticVolumes.h"
 #include "RayCastRenderer.h"
@@ -215,7 +215,7 @@ int main()
 
   // Colours of float subnormal size: c * a_d lies below the float lanes'
   // range, and the scalar kernel's 11-bit result there is not a float: those
-  // rows go to the scalar integrator, with the same bits.
+  // tiles go to the scalar integrator, with the same bits.
   Scene tiny = ml;
   tiny.Functions.Opacity.X = { 0, 1 };
   tiny.Functions.Opacity.Y = { 0.999, 0.999 };
@@ -229,10 +229,10 @@ int main()
   const Result fast = Render(tiny, tinyFormats, Backend::Automatic, true, true, 2, 1.0);
   PDVR_CHECK(ref.Ok && fast.Ok);
   PDVR_CHECK(PdvrSameBits(ref.Image, fast.Image));
-  std::printf("tiny colours at p = 11: %lld rows redone by the scalar integrator, identical\n",
-    fast.Stats.RowsRedone);
-  PDVR_CHECK(!SimdIntegratorAvailable() || fast.Stats.RowsRedone > 0);
-  // The samples a redone row took are counted once.
+  std::printf("tiny colours at p = 11: %lld tiles redone by the scalar integrator, identical\n",
+    fast.Stats.BatchesRedone);
+  PDVR_CHECK(!SimdIntegratorAvailable() || fast.Stats.BatchesRedone > 0);
+  // The samples a redone tile took are counted once.
   const Result scalar = Render(tiny, tinyFormats, Backend::Automatic, false, true, 2, 1.0);
   PDVR_CHECK_EQ(fast.Stats.Samples + fast.Stats.SamplesSkipped, scalar.Stats.Samples + scalar.Stats.SamplesSkipped);
   return PDVR_TEST_RESULT();

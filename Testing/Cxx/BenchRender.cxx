@@ -1,0 +1,86 @@
+// Not a test: times one render configuration of the C++ renderer directly
+// (no VTK), for quick before/after figures of a kernel change. The scene is
+// scripts/bench.sh's: Marschner-Lobb n^3, s = 2, 250x250, camera (1, 1, 2),
+// the transparent preset's opacity, with one white colour channel.
+//
+// Usage: BenchRender [n=40] [p=8] [repeats=5] [backend=0 automatic|1 mpfr|2 fast]
+//                    [threads=2] [vectorized=1]
+// Prints the best time of the repeats and the render's statistics.
+#include "AnalyticVolumes.h"
+#include "RayCastRenderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+using namespace pdvr;
+
+int main(int argc, char** argv)
+{
+  auto arg = [&](int i, int fallback) { return argc > i ? std::atoi(argv[i]) : fallback; };
+  const int n = arg(1, 40), p = arg(2, 8), repeats = std::max(arg(3, 5), 1), backend = arg(4, 0);
+  const int threads = arg(5, 2);
+  const bool vectorized = arg(6, 1) != 0;
+  if (n < 2 || n > 1024 || p < 2 || p > 200 || backend < 0 || backend > 2 || threads < 1)
+  {
+    std::fprintf(stderr, "usage: BenchRender [n 2..1024] [p 2..200] [repeats] [backend 0|1|2] [threads] [vectorized 0|1]\n");
+    return 2;
+  }
+  const std::vector<double> values = SampleLattice(n, [](double x, double y, double z) { return MarschnerLobb(x, y, z); });
+  TransferFunctions tf;
+  tf.Opacity.X = { 0, 0.15, 0.5, 0.85, 1 };
+  tf.Opacity.Y = { 0, 0, 0.05, 0, 0 };
+  tf.Colour.resize(1);
+  tf.Colour[0].X = { 0, 1 };
+  tf.Colour[0].Y = { 1, 1 };
+  GridGeometry g;
+  g.Dimensions[0] = g.Dimensions[1] = g.Dimensions[2] = n;
+  g.StepWorld = 0.5;
+  CameraModel cam;
+  const double c = 0.5 * (n - 1), d[3] = { 1, 1, 2 }, len = std::sqrt(6.0);
+  const double dist = 0.5 * std::sqrt(3.0) * (n - 1) / std::sin(15.0 * 3.14159265358979323846 / 180.0);
+  for (int k = 0; k < 3; ++k)
+  {
+    cam.FocalPoint[k] = c;
+    cam.Position[k] = c + dist * d[k] / len;
+  }
+  const int size = 250;
+  RayGenerator rays(cam, g, size, size);
+  RenderJob job;
+  job.Rays = &rays;
+  job.Volume.Values = values.data();
+  job.Volume.Dimensions[0] = job.Volume.Dimensions[1] = job.Volume.Dimensions[2] = n;
+  job.Functions = &tf;
+  job.Settings.Formats = StageFormats::Uniform(p == 53 ? NumberFormat{ 53, -1021, 1024, true } : NumberFormat{ p, -1000, 1000, false });
+  job.Settings.CorrectionNumerator = 1.0;
+  job.Settings.CorrectionDenominator = 2.0;
+  job.Settings.Arithmetic = static_cast<Backend>(backend);
+  job.Settings.Vectorized = vectorized;
+  job.Width = job.Height = size;
+  job.Threads = threads;
+  PreparedSceneCache cache;
+  job.Cache = &cache;
+  job.VolumeVersion = 1;
+  std::vector<double> rgba(4 * static_cast<size_t>(size) * size);
+  RenderStatistics st;
+  double best = 1e300;
+  for (int r = 0; r < repeats; ++r)
+  {
+    const auto t0 = std::chrono::steady_clock::now();
+    const std::string err = RenderImage(job, rgba.data(), &st);
+    if (!err.empty())
+    {
+      std::fprintf(stderr, "%s\n", err.c_str());
+      return 1;
+    }
+    best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::printf("n=%d p=%d %s (%s, %s): best of %d %.4f s, %lld samples, %lld skipped, %lld fallbacks\n", n, p,
+    BackendName(st.Chosen), KernelName(st.Kernels[0]), st.Lanes ? st.Lanes : "scalar", repeats, best, st.Samples,
+    st.SamplesSkipped, st.Fallbacks);
+  return 0;
+}
