@@ -174,6 +174,7 @@ public:
   Integrator(const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& s)
     : Scene(scene)
     , Settings(s)
+    , Same(s.Formats)
     , APos(s.Formats[Stage::Position])
     , AInt(s.Formats[Stage::Interpolation])
     , ACls(s.Formats[Stage::Classification])
@@ -203,13 +204,6 @@ public:
     this->ColourSampleLimit = 0.5 * scene.ColourSampleLimit;
     // For constant functions: v - x_j must not overflow (opacity included).
     this->SampleLimit = 0.5 * scene.ConstantSampleLimit;
-    const auto& F = s.Formats;
-    this->SamePosInt = F[Stage::Position] == F[Stage::Interpolation];
-    this->FracExact = F[Stage::Interpolation].EMin <= 2 - F[Stage::Interpolation].Precision;
-    this->SameIntCls = F[Stage::Interpolation] == F[Stage::Classification];
-    this->SameClsCor = F[Stage::Classification] == F[Stage::Correction];
-    this->SameCorCmp = F[Stage::Correction] == F[Stage::Compositing];
-    this->SameClsCmp = F[Stage::Classification] == F[Stage::Compositing];
   }
 
   long long Fallbacks() const override
@@ -371,7 +365,7 @@ private:
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
-      Convert(this->ACor, this->SameClsCor, l.Alpha, l.Classified[0]);
+      Convert(this->ACor, this->Same.ClsCor, l.Alpha, l.Classified[0]);
     }
     for (int i = 0; i < L; ++i)
     {
@@ -391,7 +385,7 @@ private:
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
-      Convert(this->ACmp, this->SameCorCmp, l.AlphaD, l.Corrected);
+      Convert(this->ACmp, this->Same.CorCmp, l.AlphaD, l.Corrected);
     }
     // With a_d exactly 0, finite A (so finite T) and bounded colours, every
     // update below adds RN(T * (c * 0)) = +-0: skip it, bits unchanged.
@@ -447,7 +441,7 @@ private:
       for (int i = 0; i < L; ++i)
       {
         Lane& l = this->Lanes[i];
-        Convert(this->ACmp, this->SameClsCmp, l.Colour[c], l.Classified[c + 1]);
+        Convert(this->ACmp, this->Same.ClsCmp, l.Colour[c], l.Classified[c + 1]);
       }
       for (int i = 0; i < L; ++i)
       {
@@ -578,7 +572,7 @@ private:
   {
     for (int k = 0; k < 3; ++k)
     {
-      Convert(this->AInt, this->SamePosInt, l.X[k], l.Pos[k]);
+      Convert(this->AInt, this->Same.PosInt, l.X[k], l.Pos[k]);
       const long c = Arith::Floor(l.X[k]);
       l.Cell[k] = std::min(std::max(c, 0L), std::max(this->Dim[k] - 2, 0L));
       l.Inside[k] = c == l.Cell[k];
@@ -639,7 +633,7 @@ private:
       for (int k = 0; k < 3; ++k)
       {
         i1[k] = std::min(l.Cell[k] + 1, this->Dim[k] - 1);
-        if (this->FracExact && l.Inside[k])
+        if (this->Same.FracExact && l.Inside[k])
         {
           // X - floor(X) for X >= 0 keeps a subset of X's bits, all at or
           // above 2^(1-p) >= 2^(emin-1): a format number in [0, 1), so the
@@ -687,12 +681,13 @@ private:
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
-      Convert(this->ACls, this->SameIntCls, l.Sample, l.Corner[0]);
+      Convert(this->ACls, this->Same.IntCls, l.Sample, l.Corner[0]);
     }
   }
 
   const PreparedScene& Scene;
   IntegrationSettings Settings;
+  StageCopies Same;
   Arith APos, AInt, ACls, ACor, ACmp;
   long Dim[3];
   int Channels = 1;
@@ -700,8 +695,6 @@ private:
   bool ZeroSkipping = false;
   double ColourSampleLimit = 0.0;
   double SampleLimit = 0.0;
-  bool FracExact = false;
-  bool SamePosInt, SameIntCls, SameClsCor, SameCorCmp, SameClsCmp;
   std::vector<RoundedFunction> Functions;
   V Exponent;
   std::array<Lane, L> Lanes;

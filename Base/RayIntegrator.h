@@ -57,6 +57,23 @@ struct IntegrationSettings
   bool Vectorized = true;
 };
 
+// For the integrators: which conversions between stages are plain copies
+// (the two stages' formats are equal), and whether x - floor(x) of a
+// position inside the volume is exact in the interpolation format.
+struct StageCopies
+{
+  explicit StageCopies(const StageFormats& f)
+    : PosInt(f[Stage::Position] == f[Stage::Interpolation])
+    , IntCls(f[Stage::Interpolation] == f[Stage::Classification])
+    , ClsCor(f[Stage::Classification] == f[Stage::Correction])
+    , CorCmp(f[Stage::Correction] == f[Stage::Compositing])
+    , ClsCmp(f[Stage::Classification] == f[Stage::Compositing])
+    , FracExact(f[Stage::Interpolation].EMin <= 2 - f[Stage::Interpolation].Precision)
+  {
+  }
+  bool PosInt, IntCls, ClsCor, CorCmp, ClsCmp, FracExact;
+};
+
 // Everything shared read-only by the threads of one render: the back-end
 // chosen, the voxels rounded into the interpolation format (fast back-end),
 // and the empty-space blocks.

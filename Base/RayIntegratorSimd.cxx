@@ -15,6 +15,9 @@
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define PDVR_HAVE_AVX2_INTEGRATOR 1
 #include <immintrin.h>
+// std::array of __m256 drops only the intrinsic types' may_alias attribute
+// (alignment is kept); the arrays are never accessed through other types.
+#pragma GCC diagnostic ignored "-Wignored-attributes"
 #endif
 
 namespace pdvr
@@ -704,6 +707,7 @@ public:
     : Scene(scene)
     , Functions(tf)
     , Settings(s)
+    , Same(s.Formats)
     , FPos(s.Formats[Stage::Position])
     , FInt(s.Formats[Stage::Interpolation])
     , FCls(s.Formats[Stage::Classification])
@@ -763,14 +767,7 @@ public:
     this->Bricked = !scene.BrickedFloat.empty() || (!std::is_same<T, float>::value && !scene.BrickedDouble.empty());
     this->ColourSampleLimit = LimitIn<T>(0.5 * scene.ColourSampleLimit);
     this->SampleLimit = LimitIn<T>(0.5 * scene.ConstantSampleLimit);
-    const auto& F = s.Formats;
-    this->SamePosInt = F[Stage::Position] == F[Stage::Interpolation];
-    this->FracExact = F[Stage::Interpolation].EMin <= 2 - F[Stage::Interpolation].Precision;
-    this->SameIntCls = F[Stage::Interpolation] == F[Stage::Classification];
-    this->SameClsCor = F[Stage::Classification] == F[Stage::Correction];
-    this->SameCorCmp = F[Stage::Correction] == F[Stage::Compositing];
-    this->SameClsCmp = F[Stage::Classification] == F[Stage::Compositing];
-    const int pc = F[Stage::Classification].Precision;
+    const int pc = s.Formats[Stage::Classification].Precision;
     this->MemoStride = 1 + this->Channels;
     const size_t entries = (size_t(1) << (8 + pc)) * this->MemoStride;
     if (W == 8 && Mode == LaneRounding::Rounded && entries * sizeof(T) <= (size_t(4) << 20))
@@ -949,7 +946,7 @@ private:
     for (int k = 0; k < 3; ++k)
     {
       const R pos = V::Load(g.Pos[k]);
-      at.X[k] = this->SamePosInt ? pos : this->FInt.Set(pos, live);
+      at.X[k] = this->Same.PosInt ? pos : this->FInt.Set(pos, live);
       // floor, with NaN as 0 (mpfr_get_si); beyond the cells the clamp below
       // gives what saturating the integer would.
       const R x = at.X[k];
@@ -1012,7 +1009,7 @@ private:
       for (int k = 0; k < 3; ++k)
       {
         const double p = g.Pos[k][i];
-        const double x = this->SamePosInt ? p : this->FInt.Scalar.Set(p);
+        const double x = this->Same.PosInt ? p : this->FInt.Scalar.Set(p);
         const double fl = std::isnan(x) ? 0.0 : std::floor(x);
         cell[k] = static_cast<int>(std::min(std::max(fl, 0.0), static_cast<double>(this->DimMinus2[k])));
       }
@@ -1192,11 +1189,11 @@ private:
     {
       const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live);
       // a_d = 1 - (1 - a)^(d/d_r)
-      const P alpha = this->SameClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
+      const P alpha = this->Same.ClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
       const P oneMinus = this->FCor.template Sub<NG>(one, alpha, live);
       const P powered = this->FCor.template Pow<NG>(oneMinus, this->Exponent, live);
       const P corrected = this->FCor.template Sub<NG>(one, powered, live);
-      alphaD = this->SameCorCmp ? corrected : this->FCmp.template Set<NG>(corrected, live);
+      alphaD = this->Same.CorCmp ? corrected : this->FCmp.template Set<NG>(corrected, live);
       if (memo)
       {
         PDVR_EACH this->Remember(alphaD[j], key[j], 0, missing[j]);
@@ -1267,7 +1264,7 @@ private:
         PDVR_EACH classified[j] = V::Gather(this->Memo.data() + c + 1, key[j]);
       }
       PDVR_EACH classified[j] = V::Blend(classified[j], V::Zero(), noopMask[j]);
-      const P colour = this->SameClsCmp ? classified : this->FCmp.template Set<NG>(classified, live);
+      const P colour = this->Same.ClsCmp ? classified : this->FCmp.template Set<NG>(classified, live);
       const P associated = this->FCmp.template Mul<NG>(colour, alphaD, live);
       const P product = this->FCmp.template Mul<NG>(transparency, associated, live);
       P acc;
@@ -1491,7 +1488,7 @@ private:
       for (int k = 0; k < 3; ++k)
       {
         const R cell = at.Cell[k];
-        const R exactLanes = this->FracExact ? at.Inside[k] : V::Zero();
+        const R exactLanes = this->Same.FracExact ? at.Inside[k] : V::Zero();
         // X - floor(X) is a format number in [0, 1) there (exact, no clamp).
         const R exact = V::Sub(at.X[k], cell);
         R f = exact;
@@ -1528,20 +1525,20 @@ private:
     {
       c[0] = this->template Lerp<NG>(c[0], c[4], frac[2], live);
     }
-    return this->SameIntCls ? c[0] : this->FCls.template Set<NG>(c[0], live);
+    return this->Same.IntCls ? c[0] : this->FCls.template Set<NG>(c[0], live);
   }
 
   const PreparedScene& Scene;
   TransferFunctions Functions;
   IntegrationSettings Settings;
+  StageCopies Same;
   SimdFormat<V, Mode> FPos, FInt, FCls, FCor, FCmp;
   int DimMinus1[3], DimMinus2[3], Stride[3];
   int Channels = 1;
   int ColourSource[3] = { 0, 1, 2 }; // the first channel with the same function
-  bool Skipping = false, ZeroSkipping = false, FracExact = false;
+  bool Skipping = false, ZeroSkipping = false;
   T ColourSampleLimit = 0, SampleLimit = 0;
   double Exponent = 1.0;
-  bool SamePosInt, SameIntCls, SameClsCor, SameCorCmp, SameClsCmp;
   bool NodesHeld = true, StartEscaped = false;
   bool Bricked = false; // the scene's bricks hold the voxels this integrator loads
   // Every b - a of the interpolation is finite: interpolated values stay
