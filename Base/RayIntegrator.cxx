@@ -1141,7 +1141,8 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   }
   // 9^3 / 8^3 of the voxels again; 32-bit offsets.
   const double bricked = 1.5 * static_cast<double>(count) + 4096.0;
-  if (s.Chosen == Backend::Fast && settings.Vectorized && SimdIntegratorAvailable() && bricked < 0x1p31)
+  if (s.Chosen == Backend::Fast && settings.Vectorized && SimdIntegratorCovers(s.Kernels, settings.Formats) &&
+    bricked < 0x1p31)
   {
     if (s.VoxelsFloat)
     {

@@ -223,6 +223,29 @@ enum class LaneRounding
   Double     // doubles, p = 53 (the native-double kernel): results in its guard range
 };
 
+// The smallest T at or above x: for a T value v, v < x exactly when v < it.
+template <class T>
+T LimitIn(double x)
+{
+  if constexpr (std::is_same<T, float>::value)
+  {
+    float f = static_cast<float>(x);
+    if (static_cast<double>(f) < x)
+    {
+      f = std::nextafter(f, std::numeric_limits<float>::infinity());
+    }
+    return f;
+  }
+  return x;
+}
+
+// Whether a T holds x exactly (NaN: no).
+template <class T>
+bool Holds(double x)
+{
+  return static_cast<double>(static_cast<T>(x)) == x;
+}
+
 // Vector lanes to doubles for the scalar kernel, and back.
 template <class V>
 struct LaneValues
@@ -274,8 +297,8 @@ public:
       // end the smallest float at or above it.
       const double dlo = std::max(fast_detail::FromBits(b.LoBits), 0x1p-100);
       const double dhi = std::min(fast_detail::FromBits(b.HiBits), 0x1p100);
-      lo = FloatBits(RoundUpToFloat(dlo));
-      hi = std::max(lo, FloatBits(RoundUpToFloat(dhi)));
+      lo = FloatBits(LimitIn<float>(dlo));
+      hi = std::max(lo, FloatBits(LimitIn<float>(dhi)));
       shift = 24 - f.Precision;
     }
     const Bits one = static_cast<Bits>(Bits(1) << shift);
@@ -455,16 +478,6 @@ private:
   alignas(32) Bits AbsMask[W], RangeShift[W], RangeEnd[W], Mask[W], Half[W], HalfMinusOne[W], Keep[W], One[W];
   alignas(32) Bits Shift[W];
 
-  static float RoundUpToFloat(double x)
-  {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) < x)
-    {
-      f = std::nextafter(f, std::numeric_limits<float>::infinity());
-    }
-    return f;
-  }
-
   static Bits FloatBits(float f)
   {
     std::uint32_t b;
@@ -572,13 +585,24 @@ private:
   {
     const I b = V::AsI(r);
     const I one = V::ILoad(this->One);
-    const I lsb = _mm256_and_si256(V::ISrl(b, V::ILoad(this->Shift)), one);
+    const I lsb = this->KeptLsb(b);
     const R tpos = V::template Cmp<_CMP_GT_OQ>(err, V::Zero());
     const R tneg = V::template Cmp<_CMP_LT_OQ>(err, V::Zero());
     // Up in magnitude: t > 0 for a positive r, t < 0 for a negative one.
     const R up = V::Blend(tpos, tneg, V::AsR(V::ICmpGt(_mm256_setzero_si256(), b)));
     const I decided = _mm256_and_si256(mid, V::AsI(V::Or(tpos, tneg)));
-    const I d = _mm256_blendv_epi8(lsb, _mm256_and_si256(V::AsI(up), one), decided);
+    return this->Truncate(b, _mm256_blendv_epi8(lsb, _mm256_and_si256(V::AsI(up), one), decided));
+  }
+
+  // The kept lsb (0 or 1) of each lane's bits.
+  PDVR_AVX2_INLINE I KeptLsb(I b) const
+  {
+    return _mm256_and_si256(V::ISrl(b, V::ILoad(this->Shift)), V::ILoad(this->One));
+  }
+
+  // RoundBits' last step: add half - 1 + d (d 0 or 1), clear the dropped bits.
+  PDVR_AVX2_INLINE R Truncate(I b, I d) const
+  {
     return V::AsR(_mm256_and_si256(V::IAdd(V::IAdd(b, V::ILoad(this->HalfMinusOne)), d), V::ILoad(this->Keep)));
   }
 
@@ -590,9 +614,7 @@ private:
       return r;
     }
     const I b = V::AsI(r);
-    const I lsb = _mm256_and_si256(
-      V::ISrl(b, V::ILoad(this->Shift)), V::ILoad(this->One));
-    return V::AsR(_mm256_and_si256(V::IAdd(V::IAdd(b, V::ILoad(this->HalfMinusOne)), lsb), V::ILoad(this->Keep)));
+    return this->Truncate(b, this->KeptLsb(b));
   }
 
   template <class F>
@@ -620,12 +642,11 @@ private:
       if (lanes & (1 << i))
       {
         const double x = scalar(static_cast<double>(la.X[i]), static_cast<double>(lb.X[i]));
-        const T held = static_cast<T>(x);
         if constexpr (V::Precision == 24)
         {
-          this->Escaped = this->Escaped || !(static_cast<double>(held) == x);
+          this->Escaped = this->Escaped || !Holds<T>(x);
         }
-        out.X[i] = held;
+        out.X[i] = static_cast<T>(x);
       }
     }
     return V::Load(out.X);
@@ -642,32 +663,10 @@ struct SimdFunction
   bool Constant = false;
 };
 
-// The smallest T at or above x: for a T value v, v < x exactly when v < it.
-template <class T>
-T LimitIn(double x)
-{
-  if constexpr (std::is_same<T, float>::value)
-  {
-    float f = static_cast<float>(x);
-    if (static_cast<double>(f) < x)
-    {
-      f = std::nextafter(f, std::numeric_limits<float>::infinity());
-    }
-    return f;
-  }
-  return x;
-}
-
 template <class T>
 bool SameBits(const std::vector<T>& a, const std::vector<T>& b)
 {
   return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
-}
-
-template <class T>
-bool Holds(double x)
-{
-  return static_cast<double>(static_cast<T>(x)) == x;
 }
 
 // Integrator (RayIntegrator.cxx) on V's lanes, every stage rounding in Mode.
@@ -894,7 +893,7 @@ private:
     {
       for (double d : *v)
       {
-        this->NodesHeld = this->NodesHeld && Holds<T>(d) && !std::isnan(d);
+        this->NodesHeld = this->NodesHeld && Holds<T>(d);
       }
     }
     r.X.assign(x.begin(), x.end());
@@ -1562,6 +1561,44 @@ bool SimdIntegratorAvailable()
   return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
 }
 
+namespace
+{
+// One lane kind for all stages (mixes take the scalar integrator). Floats
+// where rounding through binary32 is innocuous (p <= 11), where p = 24, and
+// for binary32 itself.
+struct StageLanes
+{
+  StageLanes(const std::array<Kernel, NumberOfStages>& kernels, const StageFormats& formats)
+  {
+    for (int s = 0; s < NumberOfStages; ++s)
+    {
+      const Kernel k = kernels[s];
+      const int p = formats.Formats[s].Precision;
+      this->Native = this->Native && k == Kernel::NativeFloat;
+      this->Rounded = this->Rounded && k == Kernel::RoundedDouble;
+      this->ErrorFree = this->ErrorFree && k == Kernel::ErrorFreeDouble;
+      this->Double = this->Double && k == Kernel::NativeDouble;
+      this->Small = this->Small && p <= 11;
+      this->All24 = this->All24 && p == 24;
+    }
+  }
+  bool Native = true, Rounded = true, ErrorFree = true, Double = true, Small = true, All24 = true;
+};
+
+// Float lanes need every transfer-function node value to be a float.
+template <class Integrator>
+std::unique_ptr<RayIntegrator> MakeIfNodesFit(
+  const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings)
+{
+  std::unique_ptr<Integrator> p(new Integrator(scene, tf, settings));
+  if (!p->NodesFit())
+  {
+    return nullptr;
+  }
+  return p;
+}
+} // namespace
+
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings)
 {
@@ -1589,64 +1626,54 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
       return nullptr;
     }
   }
-  // One lane rounding for all stages (mixes take the scalar integrator).
-  // Floats where double rounding through binary32 is innocuous (p <= 11),
-  // where p = 24, and for binary32 itself.
-  bool allNative = true, allRounded = true, allErrorFree = true, allDouble = true, allSmall = true, all24 = true;
-  for (int s = 0; s < NumberOfStages; ++s)
+  const StageLanes lanes(scene.Kernels, settings.Formats);
+  if (scene.VoxelsFloat && largest < (1 << 24))
   {
-    const Kernel k = scene.Kernels[s];
-    const int p = settings.Formats.Formats[s].Precision;
-    allNative = allNative && k == Kernel::NativeFloat;
-    allRounded = allRounded && k == Kernel::RoundedDouble;
-    allErrorFree = allErrorFree && k == Kernel::ErrorFreeDouble;
-    allDouble = allDouble && k == Kernel::NativeDouble;
-    allSmall = allSmall && p <= 11;
-    all24 = all24 && p == 24;
-  }
-  const bool floats = scene.VoxelsFloat && largest < (1 << 24);
-  auto tryFloats = [&](auto* tag) -> std::unique_ptr<RayIntegrator> {
-    using Integrator = std::remove_pointer_t<decltype(tag)>;
-    std::unique_ptr<Integrator> p(new Integrator(scene, tf, settings));
-    if (!p->NodesFit())
+    std::unique_ptr<RayIntegrator> r;
+    if (lanes.Native)
     {
-      return nullptr;
+      r = MakeIfNodesFit<SimdIntegrator<Float8, LaneRounding::Native>>(scene, tf, settings);
     }
-    return p;
-  };
-  std::unique_ptr<RayIntegrator> r;
-  if (floats && allNative)
-  {
-    r = tryFloats(static_cast<SimdIntegrator<Float8, LaneRounding::Native>*>(nullptr));
+    else if (lanes.Rounded && lanes.Small)
+    {
+      r = MakeIfNodesFit<SimdIntegrator<Float8, LaneRounding::Rounded>>(scene, tf, settings);
+    }
+    else if (lanes.Rounded && lanes.All24)
+    {
+      r = MakeIfNodesFit<SimdIntegrator<Float8, LaneRounding::Identity>>(scene, tf, settings);
+    }
+    if (r)
+    {
+      return r;
+    }
   }
-  else if (floats && allRounded && allSmall)
-  {
-    r = tryFloats(static_cast<SimdIntegrator<Float8, LaneRounding::Rounded>*>(nullptr));
-  }
-  else if (floats && allRounded && all24)
-  {
-    r = tryFloats(static_cast<SimdIntegrator<Float8, LaneRounding::Identity>*>(nullptr));
-  }
-  if (r)
-  {
-    return r;
-  }
-  if (allRounded)
+  if (lanes.Rounded)
   {
     return std::unique_ptr<RayIntegrator>(new SimdIntegrator<Double4, LaneRounding::Rounded>(scene, tf, settings));
   }
-  if (allErrorFree)
+  if (lanes.ErrorFree)
   {
     return std::unique_ptr<RayIntegrator>(new SimdIntegrator<Double4, LaneRounding::ErrorFree>(scene, tf, settings));
   }
-  if (allDouble)
+  if (lanes.Double)
   {
     return std::unique_ptr<RayIntegrator>(new SimdIntegrator<Double4, LaneRounding::Double>(scene, tf, settings));
   }
   return nullptr;
 }
+
+bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, const StageFormats& formats)
+{
+  const StageLanes lanes(kernels, formats);
+  return SimdIntegratorAvailable() && (lanes.Native || lanes.Rounded || lanes.ErrorFree || lanes.Double);
+}
 #else
 bool SimdIntegratorAvailable()
+{
+  return false;
+}
+
+bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>&, const StageFormats&)
 {
   return false;
 }
