@@ -39,7 +39,10 @@ if (NOT PARAVIEW_USE_QT)
   message(STATUS "ParaView was built without Qt: the GUI parts are skipped")
 endif ()
 
-# VTK-free numerics: rounded arithmetic, ray integration, SNR, quantization.
+# VTK-free numerics: rounded arithmetic, ray integration, SNR, quantization;
+# one library per room of Base/ (Base/CMakeLists.txt), exported with the VTK
+# modules that link them.
+set(PRECISIONDVR_INSTALL_BASE ON)
 add_subdirectory(Base)
 
 # VTK modules (thin classes over Base), built once and shared by the

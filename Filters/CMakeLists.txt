@@ -6,5 +6,5 @@ vtk_module_add_module(PrecisionDVR::Filters
     vtkMarschnerLobbSource
     vtkSheppLoganSource
     vtkVolumeFileCheck)
-vtk_module_link(PrecisionDVR::Filters PRIVATE PrecisionDVR::Base)
+vtk_module_link(PrecisionDVR::Filters PRIVATE PrecisionDVR::BaseText PrecisionDVR::BaseVolume PrecisionDVR::BaseStudy PrecisionDVR::BaseIO)
 vtk_module_compile_options(PrecisionDVR::Filters PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})

@@ -1,5 +1,6 @@
 #include "vtkImageFidelity.h"
 
+#include "NumberText.h"
 #include "ImageFidelity.h"
 
 #include "vtkDataArray.h"
@@ -51,14 +52,14 @@ int vtkImageFidelity::RequestData(
   test->GetDimensions(dy);
   if (dx[0] != dy[0] || dx[1] != dy[1] || dx[2] != dy[2])
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "image sizes differ: reference " << dx[0] << "x" << dx[1] << "x" << dx[2] << ", test "
         << dy[0] << "x" << dy[1] << "x" << dy[2];
     return fail(msg.str());
   }
   if (x->GetNumberOfComponents() != y->GetNumberOfComponents())
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "component counts differ: reference " << x->GetNumberOfComponents() << ", test "
         << y->GetNumberOfComponents();
     return fail(msg.str());

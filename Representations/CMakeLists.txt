@@ -1,3 +1,3 @@
 vtk_module_add_module(PrecisionDVR::Representations
   CLASSES vtkPrecisionVolumeRepresentation)
-vtk_module_link(PrecisionDVR::Representations PRIVATE PrecisionDVR::Base)
+vtk_module_link(PrecisionDVR::Representations PRIVATE PrecisionDVR::BaseArithmetic)

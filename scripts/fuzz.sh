@@ -17,16 +17,18 @@ build="${PRECISIONDVR_FUZZ_BUILD:-$here/build/fuzz}"
 mkdir -p "$build"
 command -v clang++ > /dev/null || { echo "fuzz: clang++ is missing (scripts/setup.sh installs clang)"; exit 1; }
 flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -ffp-contract=off -fno-fast-math
-  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -I"$here/Base")
+  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
+for room in Text Arithmetic IO Study; do flags+=(-I"$here/Base/$room"); done
+b="$here/Base"
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRoundingKernels.cxx" \
-  "$here/Base/FastArithmetic.cxx" "$here/Base/MpfrArithmetic.cxx" "$here/Base/NumberFormat.cxx" \
-  "$here/Base/RootPow.cxx" -lmpfr -lgmp -o "$build/FuzzRoundingKernels"
-clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzJsonReaders.cxx" "$here/Base/ColourMapJson.cxx" \
-  "$here/Base/ErrorModel.cxx" "$here/Base/Json.cxx" "$here/Base/LandscapeFeatures.cxx" "$here/Base/NumberFormat.cxx" \
+  "$b/Arithmetic/FastArithmetic.cxx" "$b/Arithmetic/MpfrArithmetic.cxx" "$b/Arithmetic/NumberFormat.cxx" \
+  "$b/Arithmetic/RootPow.cxx" "$b/Text/NumberText.cxx" -lmpfr -lgmp -o "$build/FuzzRoundingKernels"
+clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzJsonReaders.cxx" "$b/IO/ColourMapJson.cxx" "$b/Text/NumberText.cxx" \
+  "$b/Study/ErrorModel.cxx" "$b/IO/Json.cxx" "$b/Study/LandscapeFeatures.cxx" "$b/Arithmetic/NumberFormat.cxx" \
   -lmpfr -lgmp -o "$build/FuzzJsonReaders"
-clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzVolumeHeaders.cxx" "$here/Base/VolumeHeaders.cxx" \
+clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzVolumeHeaders.cxx" "$b/IO/VolumeHeaders.cxx" "$b/Text/NumberText.cxx" \
   -o "$build/FuzzVolumeHeaders"
-clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRootPow.cxx" "$here/Base/RootPow.cxx" -lmpfr -lgmp \
+clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRootPow.cxx" "$b/Arithmetic/RootPow.cxx" -lmpfr -lgmp \
   -o "$build/FuzzRootPow"
 status=0
 for target in kernels:FuzzRoundingKernels:64 json:FuzzJsonReaders:4096 headers:FuzzVolumeHeaders:4096 rootpow:FuzzRootPow:32; do

@@ -8,7 +8,7 @@ foreach (test IN ITEMS TestMpfrRounding TestRootPow TestFastArithmetic TestBacke
 endforeach ()
 
 # Not a test: replays a fitting procedure on a rendered landscape
-# (scripts/tune_instance.sh), to judge a change to it on training data.
+# (ReplayInstanceFit --help; docs/models.md), to judge a change to it on training data.
 add_executable(ReplayInstanceFit ReplayInstanceFit.cxx)
 target_link_libraries(ReplayInstanceFit PRIVATE PrecisionDVR::Base)
 

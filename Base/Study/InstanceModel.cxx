@@ -1,4 +1,5 @@
 #include "InstanceModel.h"
+#include "NumberText.h"
 
 #include <algorithm>
 #include <array>
@@ -32,7 +33,7 @@ public:
     this->R.Images.push_back({ static_cast<double>(p), static_cast<double>(q), s, v });
     if (!std::isfinite(v) && this->R.Error.empty())
     {
-      std::ostringstream msg;
+      TextStream msg;
       msg << "the image at p=" << p << " q=" << q << " s=" << s << " has no finite SNR";
       this->R.Error = msg.str();
     }

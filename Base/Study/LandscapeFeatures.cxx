@@ -1,4 +1,5 @@
 #include "LandscapeFeatures.h"
+#include "NumberText.h"
 
 #include <cmath>
 #include <cstdio>
@@ -66,7 +67,7 @@ std::string Number(double v)
 
 std::string FitJson(const LineFit& f)
 {
-  std::ostringstream o;
+  TextStream o;
   o << "{\"valid\": " << (f.Valid ? "true" : "false") << ", \"coefficients\": [";
   for (size_t i = 0; i < f.Coefficients.size(); ++i)
   {
@@ -309,7 +310,7 @@ LandscapeFeatures ExtractFeatures(const std::vector<double>& snr, const std::vec
 
 std::string FeaturesToJson(const LandscapeFeatures& f)
 {
-  std::ostringstream o;
+  TextStream o;
   o << "{\n  \"kind\": \"" << (f.PQ ? "p-q" : "p-s") << "\",\n";
   o << "  \"mean_rise_slope_db_per_bit\": " << Number(f.MeanRiseSlope) << ",\n";
   o << "  \"rise_slope_std\": " << Number(f.RiseSlopeStd) << ",\n";

@@ -1,4 +1,5 @@
 #include "Landscape.h"
+#include "NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -72,7 +73,7 @@ std::string CheckAxis(const std::vector<int>& v, const char* name, int lo, int h
   {
     if (x < lo || x > hi)
     {
-      std::ostringstream msg;
+      TextStream msg;
       msg << name << " = " << x << " is outside " << lo << ".." << hi;
       return msg.str();
     }
@@ -103,7 +104,7 @@ std::string PlanLandscape(const LandscapeSpec& spec, LandscapePlan* plan)
   {
     if (sweepS && !goodRate(s))
     {
-      std::ostringstream msg;
+      TextStream msg;
       msg << "sampling rate s = " << s << " must be positive, finite and at most 1e6";
       return msg.str();
     }
@@ -324,7 +325,7 @@ std::string LandscapeRunner::Run(const LandscapePlan& plan, const std::vector<si
     if (!err.empty())
     {
       const RenderParameters& r = plan.Points[i];
-      std::ostringstream msg;
+      TextStream msg;
       msg << "point p=" << r.P << " q=" << r.Q << " s=" << r.S << ": " << err;
       return msg.str();
     }

@@ -1,4 +1,5 @@
 #include "ErrorModel.h"
+#include "NumberText.h"
 
 #include "Json.h"
 #include "NumberFormat.h"
@@ -110,7 +111,7 @@ std::string Exact(double v)
 
 std::string ModelToJson(const ErrorModel& m)
 {
-  std::ostringstream o;
+  TextStream o;
   o << "{\n  \"format\": \"precisiondvr-error-model-1\",\n  \"kind\": " << Quote(m.Kind) << ",\n";
   o << "  \"parameters\": {";
   for (size_t i = 0; i < sizeof Fields / sizeof Fields[0]; ++i)

@@ -1,4 +1,5 @@
 #include "TransferFunction.h"
+#include "NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,7 +26,7 @@ double PiecewiseLinear::Evaluate(double x) const
 
 std::string Validate(const PiecewiseLinear& f, const char* what)
 {
-  std::ostringstream msg;
+  TextStream msg;
   if (f.X.empty() || f.X.size() != f.Y.size())
   {
     msg << what << " transfer function needs at least one node with one value each (got "

@@ -1,4 +1,5 @@
 #include "FixedPointQuantizer.h"
+#include "NumberText.h"
 
 #include <cmath>
 #include <sstream>
@@ -9,7 +10,7 @@ namespace pdvr
 std::string QuantizeFixedPoint(
   const double* in, size_t n, double lo, double hi, int q, int dataBits, double* out)
 {
-  std::ostringstream msg;
+  TextStream msg;
   if (q < MinQuantizationBits || q > MaxQuantizationBits)
   {
     msg << "quantization q=" << q << " is outside " << MinQuantizationBits << ".."

@@ -1,4 +1,5 @@
 #include "ImageFidelity.h"
+#include "NumberText.h"
 
 #include <cmath>
 #include <limits>
@@ -26,7 +27,7 @@ Fidelity CompareImages(const double* x, const double* y, size_t n)
   {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i]))
     {
-      std::ostringstream msg;
+      TextStream msg;
       msg << "value " << i << " is not finite (reference " << x[i] << ", test " << y[i] << ")";
       f.Defined = false;
       f.Message = msg.str();

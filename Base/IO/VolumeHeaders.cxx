@@ -1,4 +1,5 @@
 #include "VolumeHeaders.h"
+#include "NumberText.h"
 
 #include <algorithm>
 #include <cctype>
@@ -363,14 +364,14 @@ std::string CheckPayload(const VolumeHeader& h, std::uint64_t available, std::ui
   if (!Mul(h.Dims[0], h.Dims[1], xy) || !Mul(xy, h.Dims[2], voxels) || !Mul(voxels, h.Components, values) ||
     !Mul(values, h.ScalarBytes, bytes) || !Mul(voxels, 8, asDoubles))
   {
-    std::ostringstream msg;
+    TextStream msg;
     msg << "the header's size " << h.Dims[0] << " x " << h.Dims[1] << " x " << h.Dims[2]
         << " overflows 64-bit arithmetic";
     return msg.str();
   }
   if (memoryLimit && asDoubles > memoryLimit)
   {
-    std::ostringstream msg;
+    TextStream msg;
     msg << "the header's " << h.Dims[0] << " x " << h.Dims[1] << " x " << h.Dims[2] << " voxels need "
         << asDoubles / (1024 * 1024) << " MiB as doubles, more than the " << memoryLimit / (1024 * 1024)
         << " MiB allowed";
@@ -382,7 +383,7 @@ std::string CheckPayload(const VolumeHeader& h, std::uint64_t available, std::ui
   }
   if (available < bytes || (exact && available != bytes))
   {
-    std::ostringstream msg;
+    TextStream msg;
     msg << "the header promises " << bytes << " bytes of voxels but the file holds " << available
         << (available < bytes ? " (truncated)" : " (not this header's data)");
     return msg.str();

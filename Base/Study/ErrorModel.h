@@ -1,5 +1,5 @@
 // The error model of Sec. 5 (eqs. 4-6, with the reading in
-// shared/paper/READING-NOTES.md): a landscape predicted from nine parameters.
+// docs/models.md): a landscape predicted from nine parameters.
 //
 //   SNR_III(q)       = k1 q + m1                       (quantization)
 //   SNR_VI(s)        = k3 s^2 + k4 s + m3              (sampling, converged reference)

@@ -1,4 +1,5 @@
 #include "RayGeometry.h"
+#include "NumberText.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,7 +49,7 @@ RayGenerator::RayGenerator(
   , Width(width)
   , Height(height)
 {
-  std::ostringstream msg;
+  TextStream msg;
   if (width < 1 || height < 1)
   {
     msg << "image size " << width << "x" << height << " must be at least 1x1";

@@ -1,4 +1,5 @@
 #include "ColourMapJson.h"
+#include "NumberText.h"
 
 #include "Json.h"
 
@@ -14,7 +15,7 @@ using json::Value;
 
 std::string Quadruples(const Value* v, const char* key, std::vector<std::array<double, 4>>& out)
 {
-  std::ostringstream msg;
+  TextStream msg;
   if (v->T != Value::Array || v->A.empty() || v->A.size() % 4 != 0)
   {
     msg << "'" << key << "' must be a non-empty list of 4-tuples (got "
@@ -99,7 +100,7 @@ std::string ParseColourMapJson(const std::string& text, ColourMapPreset* preset)
     {
       if (!(preset->Points[j][1] >= 0.0 && preset->Points[j][1] <= 1.0))
       {
-        std::ostringstream msg;
+        TextStream msg;
         msg << "opacity node " << j << " is " << preset->Points[j][1] << ", outside [0, 1]";
         return msg.str();
       }

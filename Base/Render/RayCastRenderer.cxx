@@ -1,6 +1,8 @@
 #include "RayCastRenderer.h"
+#include "NumberText.h"
 
 #include "MpfrArithmetic.h"
+#include "WorkerThreads.h"
 
 #include <algorithm>
 #include <cmath>
@@ -19,7 +21,7 @@ namespace
 // Everything PrepareScene's result depends on, exactly (doubles in hex).
 std::string PreparationKey(const RenderJob& job)
 {
-  std::ostringstream k;
+  TextStream k;
   k << std::hexfloat << static_cast<const void*>(job.Volume.Values) << ' ' << job.VolumeVersion;
   for (int d : job.Volume.Dimensions)
   {
@@ -79,8 +81,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   const size_t pixels = static_cast<size_t>(job.Width) * static_cast<size_t>(job.Height);
   std::fill(rgba, rgba + 4 * pixels, 0.0);
 
-  int threads = job.Threads > 0 ? job.Threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::max(1, std::min(threads, job.Height));
+  const int threads = std::max(1, std::min(ResolveThreadCount(job.Threads), job.Height));
 
   const auto t0 = std::chrono::steady_clock::now();
   std::shared_ptr<PreparedScene> prepared;
@@ -158,7 +159,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
           if (ray.Samples < 0)
           {
             std::lock_guard<std::mutex> lock(errorMutex);
-            std::ostringstream msg;
+            TextStream msg;
             msg << "ray through pixel (" << i0 + ii << ", " << j0 + jj << ") needs more than "
                 << MaxSamplesPerRay << " samples: move the camera closer or lower s";
             rayError = msg.str();
@@ -203,19 +204,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
     hits += myHits;
   };
 
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t)
-  {
-    pool.emplace_back([&work]() {
-      work(false);
-      ReleaseThreadCaches();
-    });
-  }
-  work(true);
-  for (auto& t : pool)
-  {
-    t.join();
-  }
+  RunOnThreads(threads, [&work](int index) { work(index == 0); });
   const auto t1 = std::chrono::steady_clock::now();
   st.Seconds = std::chrono::duration<double>(t1 - t0).count();
   st.Samples = samples;

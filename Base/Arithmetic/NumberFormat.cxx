@@ -1,4 +1,5 @@
 #include "NumberFormat.h"
+#include "NumberText.h"
 
 #include <mpfr.h>
 
@@ -101,7 +102,7 @@ StageFormats StageFormats::Uniform(const NumberFormat& f)
 
 std::string Validate(const NumberFormat& f)
 {
-  std::ostringstream msg;
+  TextStream msg;
   if (f.Precision < MinPrecision || f.Precision > MaxPrecision)
   {
     msg << "precision p=" << f.Precision << " is outside the supported range " << MinPrecision

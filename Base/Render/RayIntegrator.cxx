@@ -2,6 +2,7 @@
 
 #include "MpfrArithmetic.h"
 #include "RayIntegratorSimd.h"
+#include "WorkerThreads.h"
 
 #include <algorithm>
 #include <atomic>
@@ -876,22 +877,16 @@ template <class F>
 void ParallelRanges(size_t n, int threads, const StageFormats& formats, F&& f)
 {
   const size_t parts = std::max<size_t>(1, std::min<size_t>(n, static_cast<size_t>(std::max(threads, 1))));
-  std::vector<std::thread> pool;
-  for (size_t t = 1; t < parts; ++t)
-  {
-    pool.emplace_back([&, t]() {
-      {
-        MpfrExponentScope scope(formats);
-        f(n * t / parts, n * (t + 1) / parts);
-      }
-      ReleaseThreadCaches();
-    });
-  }
-  f(0, n / parts);
-  for (auto& th : pool)
-  {
-    th.join();
-  }
+  RunOnThreads(static_cast<int>(parts), [&](int index) {
+    const size_t t = static_cast<size_t>(index);
+    if (t == 0)
+    {
+      f(0, n / parts);
+      return;
+    }
+    MpfrExponentScope scope(formats);
+    f(n * t / parts, n * (t + 1) / parts);
+  });
 }
 template <class T>
 void BuildBricks(const T* voxels, const size_t dims[3], int threads, const StageFormats& formats,

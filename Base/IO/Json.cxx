@@ -1,4 +1,5 @@
 #include "Json.h"
+#include "NumberText.h"
 
 #include <cstdlib>
 #include <sstream>
@@ -36,7 +37,7 @@ private:
 
   bool Fail(const std::string& what)
   {
-    std::ostringstream msg;
+    TextStream msg;
     msg << "not valid JSON at character " << this->Pos << ": " << what;
     this->Error = msg.str();
     return false;

@@ -1,0 +1,5 @@
+precisiondvr_base_room(Arithmetic
+  SOURCES FastArithmetic.cxx MpfrArithmetic.cxx NumberFormat.cxx RootPow.cxx
+  DEPENDS Text
+  LIBRARIES PkgConfig::MPFR PkgConfig::GMP)
+set(precisiondvr_base_rooms ${precisiondvr_base_rooms} PARENT_SCOPE)

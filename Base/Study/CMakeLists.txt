@@ -1,0 +1,6 @@
+precisiondvr_base_room(Study
+  SOURCES ContentHash.cxx ErrorModel.cxx ImageFidelity.cxx InstanceModel.cxx Landscape.cxx LandscapeFeatures.cxx
+    RenderCache.cxx
+  DEPENDS Text Arithmetic IO
+  PRIVATE_LIBRARIES ZLIB::ZLIB)
+set(precisiondvr_base_rooms ${precisiondvr_base_rooms} PARENT_SCOPE)
