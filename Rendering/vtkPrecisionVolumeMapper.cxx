@@ -1,5 +1,6 @@
 #include "vtkPrecisionVolumeMapper.h"
 
+#include "NumberText.h"
 #include "FixedPointQuantizer.h"
 #include "vtkFixedPointQuantizer.h"
 #include "RayCastRenderer.h"
@@ -68,7 +69,7 @@ std::string ToPiecewise(vtkPiecewiseFunction* f, const char* what, pdvr::Piecewi
     f->GetNodeValue(i, node);
     if (node[2] != 0.5 || node[3] != 0.0)
     {
-      std::ostringstream msg;
+      pdvr::TextStream msg;
       msg << what << " transfer function node " << i << " has midpoint " << node[2]
           << " and sharpness " << node[3]
           << ": only linear segments (midpoint 0.5, sharpness 0) are supported";
@@ -147,7 +148,7 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
   }
   if (scalars->GetNumberOfComponents() != 1)
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "array '" << (scalars->GetName() ? scalars->GetName() : "") << "' has "
         << scalars->GetNumberOfComponents()
         << " components: only single-component scalars are supported";
@@ -158,7 +159,7 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
   const vtkIdType n = static_cast<vtkIdType>(dims[0]) * dims[1] * dims[2];
   if (n <= 0 || scalars->GetNumberOfTuples() != n)
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "the volume is empty or inconsistent: dimensions " << dims[0] << "x" << dims[1] << "x"
         << dims[2] << " but " << scalars->GetNumberOfTuples() << " scalars";
     return this->Fail(msg.str());
@@ -179,7 +180,7 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
   in.Prepared = false;
   if (this->Quantization != 0 && this->Quantization > bits)
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "quantization q=" << this->Quantization << " exceeds the data's own resolution: "
         << scalars->GetDataTypeAsString() << " data resolves " << bits << " bits";
     return this->Fail(msg.str());
@@ -197,7 +198,7 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
     {
       int ijk[3] = { static_cast<int>(i % dims[0]), static_cast<int>((i / dims[0]) % dims[1]),
         static_cast<int>(i / (static_cast<vtkIdType>(dims[0]) * dims[1])) };
-      std::ostringstream msg;
+      pdvr::TextStream msg;
       msg << "voxel (" << ijk[0] << ", " << ijk[1] << ", " << ijk[2] << ") of array '"
           << arrayName << "' is " << v << ": non-finite data is rejected";
       in.Values.clear();
@@ -256,13 +257,13 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   }
   if (width < 1 || height < 1)
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "image size " << width << "x" << height << " must be at least 1x1";
     return this->Fail(msg.str());
   }
   if (!(this->SamplesPerVoxel > 0.0) || !std::isfinite(this->SamplesPerVoxel))
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "sampling rate s=" << this->SamplesPerVoxel << " must be a positive number";
     return this->Fail(msg.str());
   }
@@ -421,7 +422,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   }
   if (!(voxel > 0.0) || !std::isfinite(voxel))
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "spacing (" << spacing[0] << ", " << spacing[1] << ", " << spacing[2]
         << ") must be non-zero and finite";
     return this->Fail(msg.str());

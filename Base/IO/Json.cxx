@@ -233,8 +233,11 @@ private:
         return this->Fail("bad exponent");
       }
     }
-    const std::string s = this->Text.substr(start, this->Pos - start);
-    out = std::strtod(s.c_str(), nullptr); // overflow gives inf: rejected later
+    // Overflow gives inf (rejected later by the readers), underflow 0.
+    if (!ParseDouble(std::string_view(this->Text).substr(start, this->Pos - start), out))
+    {
+      return this->Fail("bad number");
+    }
     return true;
   }
 

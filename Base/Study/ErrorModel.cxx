@@ -89,9 +89,10 @@ std::string Quote(const std::string& s)
     }
     else if (static_cast<unsigned char>(c) < 0x20)
     {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
+      static const char hex[] = "0123456789abcdef";
+      o += "\\u00";
+      o += hex[(c >> 4) & 0xf];
+      o += hex[c & 0xf];
     }
     else
     {
@@ -101,11 +102,12 @@ std::string Quote(const std::string& s)
   return o + "\"";
 }
 
+// 17 significant digits read back as the same double, in any locale; a
+// non-finite value (no JSON number) is written as null, which the reader
+// refuses by name.
 std::string Exact(double v)
 {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  return std::isfinite(v) ? FormatDouble(v, 17) : std::string("null");
 }
 }
 

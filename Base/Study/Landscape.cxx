@@ -111,7 +111,7 @@ std::string PlanLandscape(const LandscapeSpec& spec, LandscapePlan* plan)
   }
   if (!sweepS && !goodRate(spec.FixedS))
   {
-    return "the fixed sampling rate s = " + std::to_string(spec.FixedS) + " must be positive";
+    return "the fixed sampling rate s = " + FormatDouble(spec.FixedS) + " must be positive";
   }
   if (spec.Kind == SweepKind::PS && spec.FixedQ != 0 && (spec.FixedQ < 2 || spec.FixedQ > 53))
   {
@@ -127,7 +127,7 @@ std::string PlanLandscape(const LandscapeSpec& spec, LandscapePlan* plan)
   }
   if (spec.Reference == ReferenceKind::Converged && !goodRate(spec.ReferenceS))
   {
-    return "reference sampling rate " + std::to_string(spec.ReferenceS) + " must be positive";
+    return "reference sampling rate " + FormatDouble(spec.ReferenceS) + " must be positive";
   }
 
   const std::vector<int> qs = spec.Kind == SweepKind::PS ? std::vector<int>{ spec.FixedQ } : spec.Q;
@@ -235,9 +235,7 @@ double ClampedSNR(const Fidelity& f)
 
 std::string LandscapeRunner::KeyOf(const RenderParameters& r) const
 {
-  char buf[96];
-  std::snprintf(buf, sizeof buf, "|p=%d|q=%d|s=%.17g", r.P, r.Q, r.S);
-  return this->SceneKey + buf;
+  return this->SceneKey + "|p=" + std::to_string(r.P) + "|q=" + std::to_string(r.Q) + "|s=" + FormatDouble(r.S, 17);
 }
 
 std::string LandscapeRunner::Obtain(const RenderParameters& r, std::vector<double>& image,

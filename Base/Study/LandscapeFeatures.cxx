@@ -60,9 +60,7 @@ std::string Number(double v)
   {
     return std::isnan(v) ? "null" : (v > 0 ? "\"inf\"" : "\"-inf\"");
   }
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
+  return FormatDouble(v, 10);
 }
 
 std::string FitJson(const LineFit& f)

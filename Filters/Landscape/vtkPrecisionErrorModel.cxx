@@ -2,6 +2,7 @@
 
 #include "ErrorModel.h"
 #include "InstanceModel.h"
+#include "NumberText.h"
 #include "vtkFixedPointQuantizer.h"
 #include "vtkSNRLandscape.h"
 
@@ -11,6 +12,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -54,21 +56,39 @@ namespace
 {
 bool ParseRates(const char* list, std::vector<double>& out, std::string& err)
 {
+  // Whitespace-separated decimals, read the same in every locale.
   std::vector<double> v;
-  std::istringstream in(list ? list : "");
-  double x;
-  while (in >> x)
+  const std::string text = list ? list : "";
+  size_t i = 0;
+  bool bad = false;
+  while (!bad)
   {
-    if (!(x > 0) || !std::isfinite(x))
+    while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
+    {
+      ++i;
+    }
+    if (i == text.size())
+    {
+      break;
+    }
+    size_t end = i;
+    while (end < text.size() && !std::isspace(static_cast<unsigned char>(text[end])))
+    {
+      ++end;
+    }
+    double x = 0.0;
+    bad = !pdvr::ParseDouble(std::string_view(text).substr(i, end - i), x);
+    if (!bad && (!(x > 0) || !std::isfinite(x)))
     {
       err = "sampling rates must be positive numbers";
       return false;
     }
     v.push_back(x);
+    i = end;
   }
-  if (!in.eof() || v.empty())
+  if (bad || v.empty())
   {
-    err = std::string("'") + (list ? list : "") + "' is not a list of sampling rates";
+    err = "'" + text + "' is not a list of sampling rates";
     return false;
   }
   out = v;

@@ -5,6 +5,7 @@
 #include "LandscapeFeatures.h"
 #include "ColourMapJson.h"
 #include "NumericsRevision.h"
+#include "NumberText.h"
 #include "RenderCache.h"
 #include "vtkFixedPointQuantizer.h"
 #include "vtkPrecisionVolumeMapper.h"
@@ -89,9 +90,7 @@ const char* NoteText(int code)
 
 std::string Exact(double v)
 {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  return pdvr::FormatDouble(v, 17);
 }
 }
 
@@ -195,7 +194,7 @@ std::string BuildSpec(
   spec.P = pdvr::IntegerRange(pr[0], pr[1], s->GetPrecisionStep());
   if (spec.P.empty())
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "precision range " << pr[0] << ".." << pr[1] << " step " << s->GetPrecisionStep() << " is empty";
     return msg.str();
   }
@@ -210,7 +209,7 @@ std::string BuildSpec(
     spec.Q = pdvr::IntegerRange(qr[0], hi, s->GetQuantizationStep());
     if (spec.Q.empty())
     {
-      std::ostringstream msg;
+      pdvr::TextStream msg;
       msg << "quantization range " << qr[0] << ".." << qr[1] << " (capped at the data's " << dataBits
           << " bits) step " << s->GetQuantizationStep() << " is empty";
       return msg.str();
@@ -222,7 +221,7 @@ std::string BuildSpec(
     spec.S = pdvr::RealRange(sr[0], sr[1], s->GetSamplesPerVoxelStep());
     if (spec.S.empty())
     {
-      std::ostringstream msg;
+      pdvr::TextStream msg;
       msg << "sampling-rate range " << sr[0] << ".." << sr[1] << " step " << s->GetSamplesPerVoxelStep()
           << " is empty";
       return msg.str();
@@ -231,7 +230,7 @@ std::string BuildSpec(
   spec.FixedQ = s->GetFixedQuantization();
   if (dataBits > 0 && spec.FixedQ > dataBits)
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "fixed quantization q=" << spec.FixedQ << " exceeds the data's own resolution of " << dataBits
         << " bits";
     return msg.str();
@@ -355,7 +354,7 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   if (this->ImageSize[0] < 1 || this->ImageSize[1] < 1 || this->ImageSize[0] > 16384 ||
     this->ImageSize[1] > 16384)
   {
-    std::ostringstream msg;
+    pdvr::TextStream msg;
     msg << "image size " << this->ImageSize[0] << "x" << this->ImageSize[1] << " must be 1..16384 pixels a side";
     return this->Fail(msg.str()) ? 1 : 0;
   }
@@ -561,7 +560,7 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
     dataHash.Add(volumeData->GetDirectionMatrix()->GetData(), 9 * sizeof(double));
     dataHash.Add(state.ScalarsHash);
   }
-  std::ostringstream key;
+  pdvr::TextStream key;
   key << pdvr::NumericsRevision << "|data=" << dataHash.Hex() << "|grey=" << greyscale
       << "|space=" << (greyscale ? "-" : colorSpace) << "|opacity=";
   for (const auto& n : opacityNodes)
