@@ -1,6 +1,7 @@
 // libFuzzer target of the volume-file header checks (MetaImage, legacy VTK,
 // SLC): any text gives a message or a header whose payload check then runs
-// without overflow; crashes, hangs and UB are findings (ASan + UBSan).
+// without overflow, and a MetaImage layout MetaIO can read (HeaderSize,
+// compression); crashes, hangs and UB are findings (ASan + UBSan).
 #include "VolumeHeaders.h"
 
 #include <cstdint>
@@ -26,7 +27,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
           std::abort();
         }
       }
+      // MetaImage layout as MetaIO reads it: HeaderSize is -1 or an int
+      // byte count, never both; ASCII is never inflated.
+      if ((h.PayloadAtEnd && h.SkipBytes) || h.SkipBytes > 2147483647ull || (h.Compressed && !h.Binary))
+      {
+        std::fprintf(stderr, "INVARIANT BROKEN: MetaImage layout skip %llu at-end %d compressed %d binary %d\n",
+          static_cast<unsigned long long>(h.SkipBytes), h.PayloadAtEnd, h.Compressed, h.Binary);
+        std::abort();
+      }
       (void)pdvr::CheckPayload(h, size, 1ull << 30, true);
+      (void)pdvr::CheckPayload(h, h.CompressedBytes, 1ull << 30, true);
       (void)pdvr::CheckPayload(h, 0, 0, false);
     }
   }

@@ -155,4 +155,75 @@ with tempfile.TemporaryDirectory() as tmp:
     check(img.GetDimensions() == (4, 4, 4) and img.GetPointData().GetScalars().GetRange() == (0.0, 63.0),
           "a valid LOCAL .mhd loads (%s)" % (img.GetDimensions(),))
 
+    # MetaImage layouts MetaIO honours (issue 17) pass the header check and
+    # vtkMetaImageReader then reads the right voxels: HeaderSize 16 and -1 on
+    # a .raw, HeaderSize on a LOCAL .mha, one big-endian channel, CRLF lines
+    # with ':' and MetaIO's synonyms, zlib data with its CompressedDataSize,
+    # ASCII values, a LIST of slice files.
+    import struct
+    import zlib
+    meta = "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\n"
+    ramp = bytes(range(64))
+
+    def voxels(path):
+        img = D.load(path)
+        a = img.GetPointData().GetScalars()
+        return img.GetDimensions(), [a.GetValue(i) for i in range(a.GetNumberOfValues())]
+
+    write("skip.raw", "", b"\xff" * 16 + ramp)
+    write("end.raw", "", b"junk" * 10 + ramp)
+    for z in range(4):
+        write("slice%d.raw" % z, "", ramp[16 * z:16 * z + 16])
+    local = meta + "HeaderSize = 256\nElementDataFile = LOCAL\n"
+    msb = ("NDims = 3\nDimSize = 4 4 4\nElementNumberOfChannels = 1\nElementByteOrderMSB = True\n"
+           "ElementType = MET_USHORT\nElementDataFile = LOCAL\n")
+    crlf = ("ObjectType = Image\r\nNDims = 3\r\nBinaryData = True\r\nBinaryDataByteOrderMSB = False\r\n"
+            "CompressedData = False\r\nTransformMatrix = 1 0 0 0 1 0 0 0 1\r\nOffset = 0 0 0\r\n"
+            "AnatomicalOrientation = RAI\r\nElementSpacing: 1 1 1\r\nDimSize: 4 4 4\r\n"
+            "ElementType = MET_UCHAR\r\nElementDataFile = LOCAL\r\n")
+    packed = zlib.compress(ramp)
+    valid = [
+        (write("skip.mhd", meta + "HeaderSize = 16\nElementDataFile = skip.raw\n"), list(range(64))),
+        (write("end.mhd", meta + "HeaderSize = -1\nElementDataFile = end.raw\n"), list(range(64))),
+        (write("local.mha", local.ljust(256), ramp), list(range(64))),
+        (write("msb.mha", msb, struct.pack(">64H", *[1000 * i for i in range(64)])), [1000 * i for i in range(64)]),
+        (write("crlf.mha", crlf, ramp), list(range(64))),
+        (write("zlib.mha", meta + "CompressedData = True\nCompressedDataSize = %d\nElementDataFile = LOCAL\n"
+               % len(packed), packed), list(range(64))),
+        (write("ascii.mha", meta + "BinaryData = False\nElementDataFile = LOCAL\n" +
+               " ".join(str(v) for v in range(64)) + "\n"), list(range(64))),
+        (write("list.mhd", meta + "ElementDataFile = LIST\n" + "".join("slice%d.raw\n" % z for z in range(4))),
+         list(range(64))),
+    ]
+    for path, expected in valid:
+        try:
+            dims, values = voxels(path)
+            check(dims == (4, 4, 4) and values == expected,
+                  "%s loads its voxels through vtkMetaImageReader (%s, %s...)"
+                  % (os.path.basename(path), dims, values[:4]))
+        except D.DataError as e:
+            check(False, "%s is a valid MetaImage file: %s" % (os.path.basename(path), e))
+    # Still refused, by name: a short payload after HeaderSize, HeaderSize
+    # past the end of the file or negative other than -1, zlib data without
+    # its size in a LOCAL file, absurd sizes.
+    write("short.raw", "", b"\xff" * 16 + ramp[:50])
+    write("tiny.raw", "", b"\xff" * 10)
+    refused = [
+        (write("short.mhd", meta + "HeaderSize = 16\nElementDataFile = short.raw\n"),
+         "promises 64 bytes of voxels but the file holds 50 (truncated)"),
+        (write("past.mhd", meta + "HeaderSize = 16\nElementDataFile = tiny.raw\n"), "HeaderSize 16 is larger than"),
+        (write("shortend.mhd", meta + "HeaderSize = -1\nElementDataFile = tiny.raw\n"), "holds 10 (truncated)"),
+        (write("minus.mhd", meta + "HeaderSize = -2\nElementDataFile = skip.raw\n"), "HeaderSize '-2' must be -1"),
+        (write("nosize.mha", meta + "CompressedData = True\nElementDataFile = LOCAL\n", packed),
+         "needs CompressedDataSize"),
+        (write("absurd.mhd", "NDims = 3\nDimSize = 4294967296 4294967296 4294967296\nElementType = MET_UCHAR\n"
+               "HeaderSize = -1\nElementDataFile = end.raw\n"), "overflows 64-bit arithmetic"),
+    ]
+    for path, needle in refused:
+        try:
+            img = D.load(path)
+            check(False, "%s refused (it loaded %s)" % (os.path.basename(path), img.GetDimensions()))
+        except D.DataError as e:
+            check(needle in str(e) and os.path.basename(path) in str(e), "%s: %s" % (os.path.basename(path), e))
+
 finish("test_bad_input")
