@@ -6,7 +6,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PRECISIONDVR_BUILD:-$here/build}"
 
 # ParaView 5.11 (with its bundled VTK 9.2), MPFR/GMP, Qt 5.15, the build tools
-# and Xvfb; plus the -dev packages ParaView's CMake package looks for when a
+# and Xvfb; OpenSSL (SHA-256 of the render-cache keys), the locale sources
+# (Base.TestLocale builds a comma-decimal locale with localedef); plus the -dev packages ParaView's CMake package looks for when a
 # plugin calls find_package(ParaView).
 packages=(
   paraview paraview-dev python3-paraview
@@ -21,6 +22,7 @@ packages=(
   libogg-dev libxml2-dev libdouble-conversion-dev libutfcpp-dev libx11-dev libgl-dev
   zlib1g-dev libjsoncpp-dev libxt-dev libprotobuf-dev libpugixml-dev libcgns-dev
   libproj-dev libsqlite3-dev libfmt-dev nlohmann-json3-dev
+  libssl-dev locales
 )
 missing=()
 for p in "${packages[@]}"; do

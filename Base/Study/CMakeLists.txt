@@ -2,5 +2,5 @@ precisiondvr_base_room(Study
   SOURCES ContentHash.cxx ErrorModel.cxx ImageFidelity.cxx InstanceModel.cxx Landscape.cxx LandscapeFeatures.cxx
     RenderCache.cxx
   DEPENDS Text Arithmetic IO
-  PRIVATE_LIBRARIES ZLIB::ZLIB)
+  PRIVATE_LIBRARIES ZLIB::ZLIB OpenSSL::Crypto)
 set(precisiondvr_base_rooms ${precisiondvr_base_rooms} PARENT_SCOPE)

@@ -1,11 +1,14 @@
-// A 128-bit content hash for cache keys (not cryptographic): two independent
-// 64-bit lanes over 8-byte words, so hashing a 256^3 volume takes
-// milliseconds. Cache files also store their full key text, so a collision
-// would be detected, not served.
+// SHA-256 over a sequence of fields, for cache keys. Each Add is one field,
+// framed by its length, so ("ab", "c") and ("a", "bc") differ. A voxel hash
+// is part of a render-cache key: a collision would serve another volume's
+// image, so the hash is a standard one (OpenSSL's SHA-256, about 0.5-2 GB/s
+// here) rather than a home-made mix; the cache files also keep the whole
+// key text and compare it on every load.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 namespace pdvr
@@ -14,17 +17,26 @@ namespace pdvr
 class ContentHash
 {
 public:
+  ContentHash();
+  ~ContentHash();
+  ContentHash(const ContentHash& other);
+  ContentHash& operator=(const ContentHash& other);
+
   void Add(const void* data, size_t bytes);
   void Add(const std::string& text);
   void Add(double v) { this->Add(&v, sizeof v); }
   void Add(long long v) { this->Add(&v, sizeof v); }
-  // 32 hex digits.
+  // The SHA-256 of everything added so far, as 64 lower-case hex digits
+  // (more may be added afterwards).
   std::string Hex() const;
 
 private:
-  uint64_t A = 0x9e3779b97f4a7c15ULL;
-  uint64_t B = 0xc2b2ae3d27d4eb4fULL;
-  uint64_t Length = 0;
+  struct Context;
+  std::unique_ptr<Context> State;
 };
+
+// SHA-256 of bytes as 64 hex digits (no framing): for checks against the
+// standard's test vectors.
+std::string Sha256Hex(const void* data, size_t bytes);
 
 } // namespace pdvr

@@ -18,7 +18,7 @@ add_library(base INTERFACE)
 target_link_libraries(base INTERFACE PrecisionDVR::Base)
 target_link_options(base INTERFACE -fsanitize=address,undefined)
 enable_testing()
-foreach (test IN ITEMS TestLocale TestMpfrRounding TestFastArithmetic TestBackendsAgree TestVectorIntegrator TestHardCases TestConvergenceAlongP TestImageFidelity
+foreach (test IN ITEMS TestLocale TestContentHash TestMpfrRounding TestFastArithmetic TestBackendsAgree TestVectorIntegrator TestHardCases TestConvergenceAlongP TestImageFidelity
     TestQuantizer TestRayGeometry TestSlabConvergence TestLandscape TestErrorModel TestInstanceModel TestVolumeHeaders TestRootPow)
   add_executable(${test} "${root}/Testing/Cxx/${test}.cxx")
   target_compile_options(${test} PRIVATE ${flags})
