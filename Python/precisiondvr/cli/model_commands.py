@@ -1,0 +1,249 @@
+"""The error-model commands: fit (an instance, hybrid or mean model, saved
+as JSON) and advise (the cheapest format and s that reach a target SNR, with
+its Pareto plot)."""
+import json
+import math
+import os
+
+from .. import data as datasets
+from .. import render as R
+from .. import transfer_function as TF
+from .arguments import UsageError, _format, _precision, _rate, add_render_options
+from .scene import scene_record, tf_json
+
+
+def _landscape_settings(args, cache):
+    return {"ImageSize": args.size, "CameraDirection": args.camera, "ParallelProjection": bool(args.parallel),
+            "Greyscale": not args.rgb, "NumberOfThreads": args.threads, "CacheDirectory": cache,
+            "ReferencePrecision": args.reference_p, "ReferenceSamplesPerVoxel": args.reference_s}
+
+
+def _fitted_model(args):
+    """The model --model names, or one fitted now (--fit instance/hybrid) on
+    the scene; with its fit record."""
+    from .. import models as M
+    from .. import landscape as L
+    if getattr(args, "model", None):
+        m = M.new_model()
+        if not m.Load(args.model):
+            raise UsageError(m.GetLastError())
+        return m, {"model_file": args.model}
+    image = datasets.load(args.data)
+    tf_text, normalized = tf_json(args)
+    cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
+    m = M.fitting_model(image, tf_text, normalized, _landscape_settings(args, cache), base=args.base)
+    hybrid_p = M.FORMAT_P[args.hybrid_format]
+    M.fit(m, args.fit, args.landscape, fixed_s=args.s, hybrid_p=hybrid_p)
+    m.SetScenario("%s, %s TF, camera %s, %dx%d" % (args.data, args.tf, ",".join("%g" % c for c in args.camera),
+                                                  args.size[0], args.size[1]))
+    m.SetCodeVersion(R.code_version())
+    images = M.fit_images(m)
+    return m, {"images": images}
+
+
+def _model_residual(m, images, kind, fixed_s):
+    """rms of model - rendered SNR over the fit's own images (dB)."""
+    if not images:
+        return None
+    d = [(m.PredictPS(p, s) if kind == "ps" else m.PredictPQ(p, q, fixed_s)) - v for p, q, s, v in images
+         if math.isfinite(v)]
+    return math.sqrt(sum(x * x for x in d) / len(d)) if d else None
+
+
+def _training_parameters(training):
+    """The model parameters of each training scenario in the folder (its
+    NAME-pq-same and NAME-ps-converged landscapes), with the names used."""
+    from .. import models as M
+    sets, used = [], []
+    for name in sorted(os.listdir(training)):
+        if not name.endswith("-ps-converged"):
+            continue
+        stem = name[: -len("-ps-converged")]
+
+        def features(n):
+            path = os.path.join(training, n, "features.json")
+            return json.load(open(path)) if os.path.exists(path) else None
+        params = M.parameters_from_features(features(stem + "-pq-same"), features(name))
+        if params:
+            sets.append(params)
+            used.append(stem)
+    return sets, used
+
+
+def _print_table3(t3):
+    """Ours against the paper's Table 3, as a Markdown table."""
+    from .. import models as M
+    print("| parameter | ours: mean | std | max | min | scenarios | paper: mean | std | max | min |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for k in M.PARAMETERS:
+        r, pp = t3[k], M.PAPER_TABLE3[k]
+
+        def g(v):
+            return "-" if v is None else "%.3g" % v
+        print("| %s | %s | %s | %s | %s | %d | %s | %s | %s | %s |" % (k, g(r["mean"]), g(r["std"]), g(r["max"]),
+                                                                 g(r["min"]), r["scenarios"], *map(g, pp)))
+
+
+def _fit_mean(args):
+    """--fit mean: Table 3 over the --training landscapes; (model, record)."""
+    from .. import models as M
+    if not args.training:
+        raise UsageError("--fit mean needs --training DIR (landscapes from scripts/reproduce.sh)")
+    sets, used = _training_parameters(args.training)
+    if not sets:
+        raise UsageError("no training landscapes (NAME-ps-converged, NAME-pq-same) in %s" % args.training)
+    t3 = M.table3(sets)
+    m = M.new_model({k: v["mean"] for k, v in t3.items() if v["mean"] is not None})
+    m.SetScenario("mean over %d training scenarios: %s" % (len(used), ", ".join(used)))
+    m.SetCodeVersion(R.code_version())
+    _print_table3(t3)
+    return m, {"table3": t3, "training": used}
+
+
+def _fit_scene(args):
+    """--fit instance/hybrid: a model fitted on this scene; (model, record)."""
+    from .. import models as M
+    m, record = _fitted_model(args)
+    record["residual_db"] = _model_residual(m, record.get("images"), args.landscape, args.s)
+    print("%s model of %s (%s landscape): %d images; rms at its images %.2f dB" % (
+        args.fit, m.GetScenario(), args.landscape, m.GetImagesUsed(), record["residual_db"] or 0.0))
+    print("  " + ", ".join("%s = %.4g" % (k, m.GetParameter(k)) for k in M.PARAMETERS))
+    return m, record
+
+
+def cmd_fit(args):
+    if os.path.exists(args.out) and not args.overwrite:
+        raise UsageError("%s exists: pass --overwrite to replace it" % args.out)
+    m, record = _fit_mean(args) if args.fit == "mean" else _fit_scene(args)
+    if not m.Save(args.out):
+        raise UsageError(m.GetLastError())
+    side = os.path.splitext(args.out)[0] + ".fit.json"
+    R.write_json(R.json_safe(record), side)
+    print("wrote %s and %s" % (args.out, side))
+    return 0
+
+
+def _measure_scene_costs(args):
+    """Seconds per frame of each --formats on this scene (M.measure_costs)."""
+    from .. import models as M
+    image = datasets.load(args.data)
+    opacity, colour = TF.build(TF.load(args.tf), image.GetPointData().GetScalars().GetRange(0), grey=not args.rgb,
+                               source=args.tf)
+    camera = R.default_camera(image, args.camera)
+    return M.measure_costs(image, opacity, colour, camera, args.size, args.formats, args.threads)
+
+
+def _print_advice(args, m, uncertainty, costs, rows, best, smallest):
+    print("advice for %s, %s TF, %dx%d, target %.0f dB (model: %s, uncertainty +-%.1f dB)" % (
+        args.data, args.tf, args.size[0], args.size[1], args.target_snr, m.GetKind(), uncertainty))
+    print("| format | p | s | predicted SNR (dB) | predicted time (s) | meets target | Pareto |")
+    print("|---|---|---|---|---|---|---|")
+    for r in sorted(rows, key=lambda r: (r["s"], r["p"])):
+        print("| %s%s | %d | %g | %.1f | %.3f | %s | %s |" % (
+            r["format"], " (cheapest)" if r["cheapest"] else "", r["p"], r["s"], r["predicted_snr_db"],
+            r["predicted_seconds"], "yes" if r["meets_target"] else "no", "yes" if r["pareto"] else ""))
+    for name, c in costs.items():
+        print("  cost of %s here: %.3f s per frame at s = 1, +%.3f s per unit of s; %.0f ns per sample" % (
+            name, c["seconds_at_s1"], c["seconds_per_unit_s"], c["ns_per_sample"] or 0))
+    for s in args.rates:
+        print("  s = %g: smallest p for %.0f dB: %s; ridge IV (more precision buys nothing) at p = %.1f" % (
+            s, args.target_snr, smallest[s], m.RidgeIV(s)))
+    if best:
+        print("cheapest meeting the target: %s at s = %g, %.1f dB predicted, %.3f s per frame" % (
+            best["format"], best["s"], best["predicted_snr_db"], best["predicted_seconds"]))
+    else:
+        print("no candidate meets %.0f dB (with the uncertainty margin)" % args.target_snr)
+
+
+def cmd_advise(args):
+    from .. import models as M
+    os.makedirs(args.out, exist_ok=True)
+    m, record = _fitted_model(args)
+    residual = _model_residual(m, record.get("images"), "ps", args.s)
+    # The larger of the fit's own rms and the validated error of its kind.
+    kind = m.GetKind()
+    uncertainty = args.uncertainty if args.uncertainty is not None else max(
+        M.VALIDATED_ERROR_DB.get(kind, 10.0), residual or 0.0)
+    costs = _measure_scene_costs(args)
+    rows, best, smallest = M.advise(m, costs, args.target_snr, args.rates, uncertainty)
+    _print_advice(args, m, uncertainty, costs, rows, best, smallest)
+    advice = {"command": "advise", "scene": scene_record(args), "target_snr_db": args.target_snr,
+              "uncertainty_db": uncertainty, "model": json.loads(m.ToJSON()), "costs": costs, "candidates": rows,
+              "cheapest": best, "smallest_p": {str(k): v for k, v in smallest.items()},
+              "code_version": R.code_version(), "created": R.now(), **record}
+    R.write_json(R.json_safe(advice), os.path.join(args.out, "advice.json"))
+    _pareto_plot(rows, args, os.path.join(args.out, "advice.png"))
+    print("wrote %s and %s" % (os.path.join(args.out, "advice.json"), os.path.join(args.out, "advice.png")))
+    return 0
+
+
+def _pareto_plot(rows, args, path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.4, 4.4))
+    for name in args.formats:
+        rs = [r for r in rows if r["format"] == name]
+        ax.plot([r["predicted_seconds"] for r in rs], [r["predicted_snr_db"] for r in rs], "o-", markersize=3,
+                linewidth=0.8, label=name)
+    front = sorted([r for r in rows if r["pareto"]], key=lambda r: r["predicted_seconds"])
+    ax.step([r["predicted_seconds"] for r in front], [r["predicted_snr_db"] for r in front], "k--", where="post",
+            linewidth=0.8, label="Pareto front")
+    best = [r for r in rows if r["cheapest"]]
+    if best:
+        ax.plot([best[0]["predicted_seconds"]], [best[0]["predicted_snr_db"]], "r*", markersize=12,
+                label="cheapest >= %.0f dB" % args.target_snr)
+    ax.axhline(args.target_snr, color="red", linewidth=0.6)
+    ax.set_xlabel("predicted time per frame (s, this machine)")
+    ax.set_ylabel("predicted SNR (dB)")
+    ax.set_title("%s, %s TF: SNR against time (s = %s)" % (args.data, args.tf, ", ".join("%g" % s for s in args.rates)),
+                 fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+
+    def write(tmp):
+        fig.savefig(tmp, dpi=110, format="png")
+    R._atomic(path, write)
+    plt.close(fig)
+
+
+def _add_model_options(q, kinds):
+    """The options fit and advise share: the scene, the kind of fit, its landscape and reference."""
+    add_render_options(q)
+    q.add_argument("--fit", choices=kinds, default="instance",
+                   help="instance: a few arbitrary-precision images of this scene; hybrid: images at one standard "
+                        "format only (VI), V from the mean model"
+                        + ("; mean: Table 3 over --training landscapes" if "mean" in kinds else ""))
+    q.add_argument("--landscape", choices=("ps", "pq"), default="ps", help="the landscape the model predicts")
+    q.add_argument("--hybrid-format", type=_format, default="fp64",
+                   help="the standard format of a hybrid fit (default fp64: at fp32 the reference itself is "
+                        "limited by precision at high s)")
+    q.add_argument("--reference-p", type=_precision, default=100)
+    q.add_argument("--reference-s", type=_rate, default=100.0)
+    q.add_argument("--cache", default=None, help="render cache folder (default ~/.cache/precisiondvr/renders)")
+    q.add_argument("--no-cache", action="store_true")
+    q.add_argument("--base", default=None,
+                   help="a model file (e.g. the mean model from --fit mean) the fit starts from and keeps where "
+                        "it fits nothing: the hybrid model's V (default: the paper's Table 3)")
+
+
+def add_parsers(sub):
+    """fit and advise, in the order --help lists them."""
+    fi = sub.add_parser("fit", help="fit an error model and save it as JSON")
+    _add_model_options(fi, ("instance", "hybrid", "mean"))
+    fi.add_argument("--training", help="with --fit mean: a folder of training landscapes (scripts/reproduce.sh)")
+    fi.add_argument("--out", default="model.json", help="the model file (default model.json)")
+    fi.add_argument("--overwrite", action="store_true")
+    fi.set_defaults(func=cmd_fit)
+    ad = sub.add_parser("advise", help="the cheapest format and s that reach a target SNR")
+    _add_model_options(ad, ("instance", "hybrid"))
+    ad.add_argument("--model", help="a model file from 'precision-dvr fit' (default: fit one on this scene now)")
+    ad.add_argument("--target-snr", type=float, default=40.0)
+    ad.add_argument("--uncertainty", type=float, default=None,
+                    help="dB subtracted from predictions before comparing with the target (default: the larger of "
+                         "the fit's rms and the validated error of its kind, docs/models.md)")
+    ad.add_argument("--rates", type=_rate, nargs="+", default=[1.0, 2.0, 4.0, 8.0, 16.0])
+    ad.add_argument("--formats", type=_format, nargs="+", default=["bf16", "fp16", "fp32", "fp64"])
+    ad.add_argument("--out", default="precision-dvr-advice", help="output folder")
+    ad.set_defaults(func=cmd_advise)
