@@ -36,5 +36,5 @@ paraview_add_plugin(PrecisionDVR
 
 if (PARAVIEW_USE_QT)
   target_link_libraries(PrecisionDVR PRIVATE
-    ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews PrecisionDVR::Landscape)
+    ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews VTK::jsoncpp PrecisionDVR::Landscape)
 endif ()

@@ -87,7 +87,7 @@
                             default_values="">
         <Documentation>
           The transfer function as ParaView colour-map JSON (Color Map Editor, Save to
-          preset / Export). Empty: the Opacity and Colour nodes below.
+          preset / Export). Empty: the Opacity and Color nodes below.
         </Documentation>
         <Hints><Widget type="multi_line"/></Hints>
       </StringVectorProperty>
@@ -101,12 +101,12 @@
                             number_of_elements="8" default_values="0 0 0.3 0 0.5 0.05 1 0">
         <Documentation>Opacity nodes (x, a) in data units (or normalized).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="ColourNodes" command="AddColourNode" clean_command="RemoveAllColourNodes"
+      <DoubleVectorProperty name="ColorNodes" command="AddColorNode" clean_command="RemoveAllColorNodes"
                             repeat_command="1" number_of_elements_per_command="4" use_index="0"
                             number_of_elements="8" default_values="0 1 1 1 1 1 1 1">
-        <Documentation>Colour nodes (x, r, g, b).</Documentation>
+        <Documentation>Color nodes (x, r, g, b).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Greyscale" command="SetGreyscale" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="Grayscale" command="SetGrayscale" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Render the luminance of the colours, as the paper.</Documentation>
       </IntVectorProperty>

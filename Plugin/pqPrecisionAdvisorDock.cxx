@@ -19,6 +19,8 @@
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 #include "vtkSMSourceProxy.h"
+#include "vtkSMTransferFunctionProxy.h"
+#include "vtk_jsoncpp.h"
 
 #include <QAction>
 #include <QApplication>
@@ -52,19 +54,6 @@ bool IsPrecisionVolume(pqDataRepresentation* repr)
     QString(vtkSMPropertyHelper(p, "Representation").GetAsString()) == PrecisionVolume;
 }
 
-QJsonArray Values(vtkSMProxy* proxy, const char* name)
-{
-  QJsonArray out;
-  if (proxy && proxy->GetProperty(name))
-  {
-    vtkSMPropertyHelper h(proxy, name);
-    for (unsigned int i = 0; i < h.GetNumberOfElements(); ++i)
-    {
-      out.append(h.GetAsDouble(i));
-    }
-  }
-  return out;
-}
 }
 
 pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(const QString& title, QWidget* parent)
@@ -187,15 +176,29 @@ QString pqPrecisionAdvisorDock::transferFunctionJSON() const
   {
     return QString();
   }
-  QJsonObject preset;
-  preset["Name"] = "from ParaView";
-  preset["ColorSpace"] = "RGB";
-  preset["RGBPoints"] = Values(lut, "RGBPoints");
+  // ParaView's own preset of the colour map (its real colour space, HSV
+  // wrap, log scale) with the opacity function's points: what the colour-map
+  // editor's Save would write, so the fit sees the representation's
+  // transfer function exactly.
+  Json::Value preset = vtkSMTransferFunctionProxy::GetStateAsPreset(lut);
+  if (preset.isNull() || !preset.isObject())
+  {
+    return QString();
+  }
   if (opacity)
   {
-    preset["Points"] = Values(opacity, "Points");
+    const Json::Value points = vtkSMTransferFunctionProxy::GetStateAsPreset(opacity);
+    if (points.isObject() && points.isMember("Points"))
+    {
+      preset["Points"] = points["Points"];
+    }
   }
-  return QString::fromUtf8(QJsonDocument(QJsonArray{ preset }).toJson(QJsonDocument::Compact));
+  preset["Name"] = "from ParaView";
+  Json::Value list(Json::arrayValue);
+  list.append(preset);
+  Json::StreamWriterBuilder writer;
+  writer["indentation"] = "";
+  return QString::fromStdString(Json::writeString(writer, list));
 }
 
 void pqPrecisionAdvisorDock::refresh()
@@ -293,6 +296,7 @@ void pqPrecisionAdvisorDock::writeState()
   o["formats"] = this->Table->rowCount();
   o["suggestion"] = this->Suggestion->text();
   o["apply_enabled"] = this->Apply->isEnabled();
+  o["transfer_function_json"] = this->transferFunctionJSON();
   // What Apply changed: the representation's format, as its enumeration reads.
   o["representation_format"] = QString();
   if (IsPrecisionVolume(this->Representation))

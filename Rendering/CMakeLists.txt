@@ -1,4 +1,4 @@
 vtk_module_add_module(PrecisionDVR::Rendering
-  CLASSES vtkPrecisionVolumeMapper)
-vtk_module_link(PrecisionDVR::Rendering PRIVATE PrecisionDVR::BaseRender PrecisionDVR::BaseVolume)
+  CLASSES vtkPrecisionTransferFunction vtkPrecisionVolumeMapper)
+vtk_module_link(PrecisionDVR::Rendering PRIVATE PrecisionDVR::BaseRender PrecisionDVR::BaseVolume PrecisionDVR::BaseIO)
 vtk_module_compile_options(PrecisionDVR::Rendering PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})

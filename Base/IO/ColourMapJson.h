@@ -15,15 +15,35 @@ namespace pdvr
 struct ColourMapPreset
 {
   std::string Name;
-  std::string ColorSpace = "RGB";
+  std::string ColorSpace = "RGB"; // RGB, HSV, Lab, Lab/CIEDE2000, Diverging, Step
+  bool HSVWrap = false;
   std::vector<std::array<double, 4>> RGBPoints; // x, r, g, b
   std::vector<std::array<double, 4>> Points;    // x, a, midpoint, sharpness (may be empty)
 };
 
-// Parses the first preset of text (a list of presets, or one preset object).
-// Returns an empty string or the problem: not JSON, missing "RGBPoints",
-// counts not a multiple of 4, non-numeric or non-finite values, unsorted x,
-// colours or opacities outside [0, 1], nesting deeper than 64.
+// The one validator of a transfer function, whatever it came from (a JSON
+// file, ParaView's colour-map editor, nodes set one by one): at least one
+// colour node; finite values; x strictly increasing; colours, opacities,
+// midpoints and sharpnesses in [0, 1]; a colour space VTK knows. Returns an
+// empty string or the first problem.
+std::string ValidateColourMap(const ColourMapPreset& preset);
+
+// Parses the first preset of text (a list of presets, or one preset object)
+// and validates it. Returns an empty string or the problem: not JSON,
+// missing "RGBPoints", counts not a multiple of 4, non-numeric values,
+// "UseLogScale" true (log-scale mapping is not emulated, so it would give
+// other pixels than ParaView shows), nesting deeper than 64, or what
+// ValidateColourMap finds.
 std::string ParseColourMapJson(const std::string& text, ColourMapPreset* preset);
+
+// The opacity nodes a preset stands for: its "Points", or, when it has
+// none (ParaView saves colour maps without opacity), ParaView's default
+// linear ramp from 0 at the first colour node to 1 at the last.
+std::vector<std::array<double, 4>> OpacityNodesOf(const ColourMapPreset& preset);
+
+// The grey value of a colour node when a greyscale image is rendered (as
+// the paper does): Rec. 709 luminance 0.2126 r + 0.7152 g + 0.0722 b in
+// double, clamped to [0, 1].
+double GrayOf(double r, double g, double b);
 
 } // namespace pdvr

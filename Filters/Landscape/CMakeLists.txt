@@ -1,6 +1,10 @@
 vtk_module_add_module(PrecisionDVR::Landscape
   CLASSES
     vtkPrecisionErrorModel
-    vtkSNRLandscape)
-vtk_module_link(PrecisionDVR::Landscape PRIVATE PrecisionDVR::Base)
+    vtkSNRLandscape
+  SOURCES
+    vtkSNRLandscapeOutputs.cxx
+  PRIVATE_HEADERS
+    vtkSNRLandscapeOutputs.h)
+vtk_module_link(PrecisionDVR::Landscape PRIVATE PrecisionDVR::BaseStudy PrecisionDVR::BaseRender PrecisionDVR::BaseIO)
 vtk_module_compile_options(PrecisionDVR::Landscape PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})

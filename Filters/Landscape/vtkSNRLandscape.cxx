@@ -3,11 +3,12 @@
 #include "ContentHash.h"
 #include "Landscape.h"
 #include "LandscapeFeatures.h"
-#include "ColourMapJson.h"
 #include "NumericsRevision.h"
 #include "NumberText.h"
 #include "RenderCache.h"
 #include "vtkFixedPointQuantizer.h"
+#include "vtkPrecisionTransferFunction.h"
+#include "vtkSNRLandscapeOutputs.h"
 #include "vtkPrecisionVolumeMapper.h"
 
 #include "vtkCamera.h"
@@ -44,7 +45,7 @@ vtkStandardNewMacro(vtkSNRLandscape);
 struct vtkSNRLandscape::Internals
 {
   std::vector<std::array<double, 2>> OpacityNodes;
-  std::vector<std::array<double, 4>> ColourNodes;
+  std::vector<std::array<double, 4>> ColorNodes;
   // The hash of the last input's voxel values, and what it was taken of.
   std::string ScalarsHash;
   const vtkDataArray* HashedScalars = nullptr;
@@ -53,41 +54,6 @@ struct vtkSNRLandscape::Internals
 
 namespace
 {
-// Backend codes of the landscape's Backend array.
-int BackendCode(const std::string& name)
-{
-  return name == "mpfr" ? 0 : name == "fast" ? 1 : name == "cache" ? 2 : -1;
-}
-const char* BackendNameOf(int code)
-{
-  return code == 0 ? "mpfr" : code == 1 ? "fast" : code == 2 ? "cache" : "?";
-}
-
-// Why an SNR is undefined, carried across ranks as a number.
-int NoteCode(const pdvr::Fidelity& f)
-{
-  if (f.Defined)
-  {
-    return 0;
-  }
-  return f.Message.find("all zero") != std::string::npos ? 1
-    : f.Message.find("not finite") != std::string::npos  ? 2
-                                                          : 3;
-}
-const char* NoteText(int code)
-{
-  switch (code)
-  {
-    case 1:
-      return "SNR undefined: the reference image is all zero";
-    case 2:
-      return "SNR undefined: the image has NaN or infinite pixels (the format overflowed)";
-    case 3:
-      return "SNR undefined";
-  }
-  return "";
-}
-
 std::string Exact(double v)
 {
   return pdvr::FormatDouble(v, 17);
@@ -115,15 +81,15 @@ void vtkSNRLandscape::RemoveAllOpacityNodes()
   this->Modified();
 }
 
-void vtkSNRLandscape::AddColourNode(double x, double r, double g, double b)
+void vtkSNRLandscape::AddColorNode(double x, double r, double g, double b)
 {
-  this->Internal->ColourNodes.push_back({ x, r, g, b });
+  this->Internal->ColorNodes.push_back({ x, r, g, b });
   this->Modified();
 }
 
-void vtkSNRLandscape::RemoveAllColourNodes()
+void vtkSNRLandscape::RemoveAllColorNodes()
 {
-  this->Internal->ColourNodes.clear();
+  this->Internal->ColorNodes.clear();
   this->Modified();
 }
 
@@ -323,166 +289,165 @@ int vtkSNRLandscape::RequestUpdateExtent(vtkInformation*, vtkInformationVector**
   return 1;
 }
 
+// Everything one run renders with, built by RequestData's phases in turn.
+struct vtkSNRLandscape::Scene
+{
+  pdvr::LandscapeSpec Spec;
+  pdvr::LandscapePlan Plan;
+  vtkDataArray* Scalars = nullptr;
+  double Range[2] = { 0, 1 };
+  vtkNew<vtkImageData> Volume; // a shallow copy: the pipeline's data is never modified
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkNew<vtkPiecewiseFunction> Gray;
+  vtkNew<vtkColorTransferFunction> Color;
+  vtkNew<vtkVolumeProperty> Property;
+  std::string TransferFunctionKey;
+  vtkNew<vtkCamera> Camera;
+  double Radius = 1.0;
+  vtkNew<vtkPrecisionVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Actor;
+  int Width = 0, Height = 0;
+  std::chrono::steady_clock::time_point Start;
+};
+
 int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtkInformationVector* out)
 {
-  const auto t0 = std::chrono::steady_clock::now();
+  Scene scene;
+  scene.Start = std::chrono::steady_clock::now();
   this->LastError.clear();
   this->LastWarnings.clear();
   this->FeaturesJSON.clear();
   this->LastImagesRendered = 0;
   this->LastCacheHits = 0;
+  vtkImageData::GetData(out, 0)->Initialize();
+  vtkTable::GetData(out, 1)->Initialize();
+  vtkTable::GetData(out, 2)->Initialize();
+
+  // Input and plan.
   vtkImageData* volumeIn = vtkImageData::GetData(in[0]);
-  vtkImageData* landscape = vtkImageData::GetData(out, 0);
-  vtkTable* table = vtkTable::GetData(out, 1);
-  vtkTable* features = vtkTable::GetData(out, 2);
-  landscape->Initialize();
-  table->Initialize();
-  features->Initialize();
   if (!volumeIn || volumeIn->GetNumberOfPoints() == 0 || !volumeIn->GetPointData()->GetScalars())
   {
     return this->Fail("the input must be a non-empty vtkImageData with point scalars") ? 1 : 0;
   }
-  vtkDataArray* scalars = volumeIn->GetPointData()->GetScalars();
-  const int dataBits = vtkFixedPointQuantizer::ResolutionBits(scalars->GetDataType());
-  pdvr::LandscapeSpec spec;
-  pdvr::LandscapePlan plan;
-  std::string err = BuildSpec(this, this->SweepKind, dataBits, spec, plan);
+  scene.Scalars = volumeIn->GetPointData()->GetScalars();
+  const int dataBits = vtkFixedPointQuantizer::ResolutionBits(scene.Scalars->GetDataType());
+  std::string err = BuildSpec(this, this->SweepKind, dataBits, scene.Spec, scene.Plan);
+  if (err.empty() &&
+    (this->ImageSize[0] < 1 || this->ImageSize[1] < 1 || this->ImageSize[0] > 16384 || this->ImageSize[1] > 16384))
+  {
+    pdvr::TextStream msg;
+    msg << "image size " << this->ImageSize[0] << "x" << this->ImageSize[1] << " must be 1..16384 pixels a side";
+    err = msg.str();
+  }
   if (!err.empty())
   {
     return this->Fail(err) ? 1 : 0;
   }
-  if (this->ImageSize[0] < 1 || this->ImageSize[1] < 1 || this->ImageSize[0] > 16384 ||
-    this->ImageSize[1] > 16384)
+  scene.Width = this->ImageSize[0];
+  scene.Height = this->ImageSize[1];
+  scene.Volume->ShallowCopy(volumeIn);
+  scene.Scalars->GetRange(scene.Range, 0);
+
+  // Scene, key, renders on this rank's share, outputs on rank 0.
+  err = this->PrepareTransferFunction(scene);
+  if (err.empty())
   {
-    pdvr::TextStream msg;
-    msg << "image size " << this->ImageSize[0] << "x" << this->ImageSize[1] << " must be 1..16384 pixels a side";
-    return this->Fail(msg.str()) ? 1 : 0;
+    err = this->PlaceCamera(scene);
   }
+  if (!err.empty())
+  {
+    return this->Fail(err) ? 1 : 0;
+  }
+  this->ConfigureMapper(scene);
+  this->LastSceneKey = this->ComposeSceneKey(scene);
+  std::vector<double> gathered;
+  bool holdsResult = false;
+  err = this->RenderShare(scene, gathered, holdsResult);
+  this->LastSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - scene.Start).count();
+  if (err == "aborted")
+  {
+    this->LastError = "landscape aborted; completed renders are in the cache";
+    return 1;
+  }
+  if (!err.empty())
+  {
+    return this->Fail("landscape: " + err) ? 1 : 0;
+  }
+  if (!holdsResult)
+  {
+    return 1; // rank 0 holds the gathered landscape
+  }
+  err = this->WriteOutputs(scene, gathered, out);
+  if (!err.empty())
+  {
+    return this->Fail(err) ? 1 : 0;
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
 
-  // The volume as the mapper sees it (a shallow copy: the pipeline's data is
-  // never modified).
-  vtkNew<vtkImageData> volumeData;
-  volumeData->ShallowCopy(volumeIn);
-  double range[2];
-  scalars->GetRange(range, 0);
-
-  // Transfer function.
-  vtkNew<vtkPiecewiseFunction> opacity;
-  vtkNew<vtkPiecewiseFunction> grey;
-  vtkNew<vtkColorTransferFunction> colour;
-  std::vector<std::array<double, 4>> opacityNodes, colourNodes; // x, a, mid, sharp / x, r, g, b
-  std::string colorSpace = "RGB";
+std::string vtkSNRLandscape::PrepareTransferFunction(Scene& scene)
+{
+  // One parser and validator for every transfer function (JSON or nodes).
+  vtkNew<vtkPrecisionTransferFunction> tf;
   if (!this->TransferFunctionJSON.empty())
   {
-    pdvr::ColourMapPreset preset;
-    err = pdvr::ParseColourMapJson(this->TransferFunctionJSON, &preset);
-    if (!err.empty())
+    if (!tf->SetFromJSON(this->TransferFunctionJSON.c_str()))
     {
-      return this->Fail("transfer function JSON: " + err) ? 1 : 0;
-    }
-    colourNodes = preset.RGBPoints;
-    opacityNodes = preset.Points;
-    colorSpace = preset.ColorSpace;
-    if (opacityNodes.empty())
-    {
-      // ParaView saves colour maps without opacity: a linear ramp, its default.
-      opacityNodes.push_back({ colourNodes.front()[0], 0.0, 0.5, 0.0 });
-      opacityNodes.push_back({ colourNodes.back()[0], 1.0, 0.5, 0.0 });
+      return std::string("transfer function JSON: ") + tf->GetLastError();
     }
   }
   else
   {
+    if (this->Internal->OpacityNodes.empty() || this->Internal->ColorNodes.empty())
+    {
+      return "no transfer function: set TransferFunctionJSON or add opacity and color nodes";
+    }
     for (const auto& n : this->Internal->OpacityNodes)
     {
-      opacityNodes.push_back({ n[0], n[1], 0.5, 0.0 });
+      tf->AddOpacityNode(n[0], n[1]);
     }
-    colourNodes = this->Internal->ColourNodes;
-    if (opacityNodes.empty() || colourNodes.empty())
+    for (const auto& n : this->Internal->ColorNodes)
     {
-      return this->Fail("no transfer function: set TransferFunctionJSON or add opacity and colour nodes") ? 1 : 0;
+      tf->AddColorNode(n[0], n[1], n[2], n[3]);
     }
   }
-  for (size_t j = 1; j < opacityNodes.size(); ++j)
+  const bool normalized = this->NormalizedTransferFunction;
+  if (!tf->Build(scene.Range[0], scene.Range[1], normalized, this->Grayscale, scene.Opacity, scene.Gray,
+        scene.Color))
   {
-    if (!(opacityNodes[j][0] > opacityNodes[j - 1][0]))
-    {
-      return this->Fail("opacity nodes must be sorted by increasing x (node " + std::to_string(j) + ")") ? 1 : 0;
-    }
+    return std::string("transfer function: ") + tf->GetLastError();
   }
-  for (size_t j = 1; j < colourNodes.size(); ++j)
+  scene.TransferFunctionKey = "|grey=" + std::string(this->Grayscale ? "1" : "0") +
+    tf->NodesKeyText(scene.Range[0], scene.Range[1], normalized, this->Grayscale);
+  scene.Property->SetScalarOpacity(scene.Opacity);
+  if (this->Grayscale)
   {
-    if (!(colourNodes[j][0] > colourNodes[j - 1][0]))
-    {
-      return this->Fail("colour nodes must be sorted by increasing x (node " + std::to_string(j) + ")") ? 1 : 0;
-    }
-  }
-  auto xOf = [&](double v) { return this->NormalizedTransferFunction ? range[0] + v * (range[1] - range[0]) : v; };
-  for (const auto& n : opacityNodes)
-  {
-    if (!std::isfinite(n[0]) || !(n[1] >= 0.0 && n[1] <= 1.0))
-    {
-      return this->Fail("opacity node (" + Exact(n[0]) + ", " + Exact(n[1]) + ") must have a finite x and a in [0, 1]")
-        ? 1 : 0;
-    }
-    opacity->AddPoint(xOf(n[0]), n[1], n[2], n[3]);
-  }
-  const bool greyscale = this->Greyscale;
-  for (const auto& n : colourNodes)
-  {
-    for (int k = 1; k < 4; ++k)
-    {
-      if (!std::isfinite(n[0]) || !(n[k] >= 0.0 && n[k] <= 1.0))
-      {
-        return this->Fail("colour node at x=" + Exact(n[0]) + " must have a finite x and r, g, b in [0, 1]") ? 1 : 0;
-      }
-    }
-    // Luminance of the colour: the paper renders greyscale.
-    grey->AddPoint(xOf(n[0]), std::min(1.0, std::max(0.0, 0.2126 * n[1] + 0.7152 * n[2] + 0.0722 * n[3])));
-    colour->AddRGBPoint(xOf(n[0]), n[1], n[2], n[3]);
-  }
-  if (colorSpace == "Lab" || colorSpace == "lab")
-  {
-    colour->SetColorSpaceToLab();
-  }
-  else if (colorSpace == "Diverging" || colorSpace == "diverging")
-  {
-    colour->SetColorSpaceToDiverging();
-  }
-  else if (colorSpace == "HSV" || colorSpace == "hsv")
-  {
-    colour->SetColorSpaceToHSV();
+    scene.Property->SetColor(scene.Gray);
   }
   else
   {
-    colour->SetColorSpaceToRGB();
+    scene.Property->SetColor(scene.Color);
   }
+  scene.Property->SetInterpolationTypeToLinear();
+  return std::string();
+}
 
-  vtkNew<vtkVolumeProperty> property;
-  property->SetScalarOpacity(opacity);
-  if (greyscale)
-  {
-    property->SetColor(grey);
-  }
-  else
-  {
-    property->SetColor(colour);
-  }
-  property->SetInterpolationTypeToLinear();
-
-  // Camera.
-  vtkNew<vtkCamera> camera;
+std::string vtkSNRLandscape::PlaceCamera(Scene& scene)
+{
+  vtkCamera* camera = scene.Camera;
   double b[6];
-  volumeData->GetBounds(b);
+  scene.Volume->GetBounds(b);
   const double centre[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
-  double radius = 0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                          (b[5] - b[4]) * (b[5] - b[4]));
-  if (!(radius > 0))
+  scene.Radius = 0.5 *
+    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
+  if (!(scene.Radius > 0))
   {
-    radius = 1.0;
+    scene.Radius = 1.0;
   }
   if (!(this->ViewAngle > 0 && this->ViewAngle < 180))
   {
-    return this->Fail("view angle " + Exact(this->ViewAngle) + " must be between 0 and 180 degrees") ? 1 : 0;
+    return "view angle " + Exact(this->ViewAngle) + " must be between 0 and 180 degrees";
   }
   if (this->UseExplicitCamera)
   {
@@ -492,13 +457,14 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   }
   else
   {
+    // On the direction, at the distance where the bounding sphere fills the view angle.
     const double* d = this->CameraDirection;
     const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     if (!(n > 0) || !std::isfinite(n))
     {
-      return this->Fail("camera direction must be finite and not zero") ? 1 : 0;
+      return "camera direction must be finite and not zero";
     }
-    const double dist = radius / std::sin(this->ViewAngle * M_PI / 180.0 / 2);
+    const double dist = scene.Radius / std::sin(this->ViewAngle * M_PI / 180.0 / 2);
     camera->SetFocalPoint(centre[0], centre[1], centre[2]);
     camera->SetPosition(centre[0] + dist * d[0] / n, centre[1] + dist * d[1] / n, centre[2] + dist * d[2] / n);
     if (std::fabs(d[1]) > 0.99 * n)
@@ -515,97 +481,94 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   if (this->ParallelProjection)
   {
     camera->ParallelProjectionOn();
-    camera->SetParallelScale(radius);
+    camera->SetParallelScale(scene.Radius);
   }
+  return std::string();
+}
 
-  vtkNew<vtkPrecisionVolumeMapper> mapper;
-  mapper->SetInputData(volumeData);
+void vtkSNRLandscape::ConfigureMapper(Scene& scene)
+{
+  vtkPrecisionVolumeMapper* mapper = scene.Mapper;
+  mapper->SetInputData(scene.Volume);
   mapper->SetExponentMin(this->ExponentMin);
   mapper->SetExponentMax(this->ExponentMax);
   mapper->SetSubnormals(this->Subnormals);
   mapper->SetBackend(this->Backend);
   mapper->SetNumberOfThreads(this->NumberOfThreads);
   mapper->SetAbortCallback([this]() { return this->GetAbortExecute() != 0; });
-  vtkNew<vtkVolume> volume;
-  volume->SetMapper(mapper);
-  volume->SetProperty(property);
-  const int width = this->ImageSize[0], height = this->ImageSize[1];
+  scene.Actor->SetMapper(mapper);
+  scene.Actor->SetProperty(scene.Property);
+}
 
-  // The cache key: everything but p, q, s that decides the bits. Threads,
-  // back-end and skipping are left out: they never change a bit.
-  // The voxels are hashed once per change of the scalars (a model fit
-  // updates this filter once per image); the geometry every time.
+std::string vtkSNRLandscape::ComposeSceneKey(Scene& scene)
+{
+  // Everything but p, q, s that decides the bits. Threads, back-end and
+  // skipping are left out: they never change a bit. The voxels are hashed
+  // once per change of the scalars (a model fit updates this filter once
+  // per image); the geometry every time.
   Internals& state = *this->Internal;
+  vtkDataArray* scalars = scene.Scalars;
   if (state.HashedScalars != scalars || state.HashedScalarsTime != scalars->GetMTime())
   {
     pdvr::ContentHash values;
     values.Add(static_cast<long long>(scalars->GetDataType()));
     values.Add(static_cast<long long>(scalars->GetNumberOfComponents()));
-    values.Add(scalars->GetVoidPointer(0),
-      static_cast<size_t>(scalars->GetNumberOfValues()) * scalars->GetDataTypeSize());
+    values.Add(scalars->GetVoidPointer(0), static_cast<size_t>(scalars->GetNumberOfValues()) * scalars->GetDataTypeSize());
     state.ScalarsHash = values.Hex();
     state.HashedScalars = scalars;
     state.HashedScalarsTime = scalars->GetMTime();
   }
   pdvr::ContentHash dataHash;
-  {
-    int dims[3];
-    double spacing[3], origin[3];
-    volumeData->GetDimensions(dims);
-    volumeData->GetSpacing(spacing);
-    volumeData->GetOrigin(origin);
-    dataHash.Add(dims, sizeof dims);
-    dataHash.Add(spacing, sizeof spacing);
-    dataHash.Add(origin, sizeof origin);
-    dataHash.Add(volumeData->GetDirectionMatrix()->GetData(), 9 * sizeof(double));
-    dataHash.Add(state.ScalarsHash);
-  }
-  pdvr::TextStream key;
-  key << pdvr::NumericsRevision << "|data=" << dataHash.Hex() << "|grey=" << greyscale
-      << "|space=" << (greyscale ? "-" : colorSpace) << "|opacity=";
-  for (const auto& n : opacityNodes)
-  {
-    key << Exact(xOf(n[0])) << ":" << Exact(n[1]) << ":" << Exact(n[2]) << ":" << Exact(n[3]) << ",";
-  }
-  key << "|colour=";
-  for (const auto& n : colourNodes)
-  {
-    key << Exact(xOf(n[0])) << ":" << Exact(n[1]) << ":" << Exact(n[2]) << ":" << Exact(n[3]) << ",";
-  }
-  {
-    const double* pos = camera->GetPosition();
-    const double* fp = camera->GetFocalPoint();
-    const double* up = camera->GetViewUp();
-    key << "|camera=" << Exact(pos[0]) << "," << Exact(pos[1]) << "," << Exact(pos[2]) << ";" << Exact(fp[0])
-        << "," << Exact(fp[1]) << "," << Exact(fp[2]) << ";" << Exact(up[0]) << "," << Exact(up[1]) << ","
-        << Exact(up[2]) << ";" << Exact(camera->GetViewAngle()) << ";" << camera->GetParallelProjection()
-        << ";" << Exact(camera->GetParallelScale());
-  }
-  key << "|size=" << width << "x" << height << "|emin=" << this->ExponentMin << "|emax=" << this->ExponentMax
-      << "|sub=" << this->Subnormals << "|rgb-over-black";
-  this->LastSceneKey = key.str();
+  int dims[3];
+  double spacing[3], origin[3];
+  scene.Volume->GetDimensions(dims);
+  scene.Volume->GetSpacing(spacing);
+  scene.Volume->GetOrigin(origin);
+  dataHash.Add(dims, sizeof dims);
+  dataHash.Add(spacing, sizeof spacing);
+  dataHash.Add(origin, sizeof origin);
+  dataHash.Add(scene.Volume->GetDirectionMatrix()->GetData(), 9 * sizeof(double));
+  dataHash.Add(state.ScalarsHash);
 
+  vtkCamera* camera = scene.Camera;
+  const double* pos = camera->GetPosition();
+  const double* fp = camera->GetFocalPoint();
+  const double* up = camera->GetViewUp();
+  pdvr::TextStream key;
+  key << pdvr::NumericsRevision << "|data=" << dataHash.Hex() << scene.TransferFunctionKey;
+  key << "|camera=" << Exact(pos[0]) << "," << Exact(pos[1]) << "," << Exact(pos[2]) << ";" << Exact(fp[0]) << ","
+      << Exact(fp[1]) << "," << Exact(fp[2]) << ";" << Exact(up[0]) << "," << Exact(up[1]) << "," << Exact(up[2])
+      << ";" << Exact(camera->GetViewAngle()) << ";" << camera->GetParallelProjection() << ";"
+      << Exact(camera->GetParallelScale());
+  key << "|size=" << scene.Width << "x" << scene.Height << "|emin=" << this->ExponentMin
+      << "|emax=" << this->ExponentMax << "|sub=" << this->Subnormals << "|rgb-over-black";
+  return key.str();
+}
+
+std::string vtkSNRLandscape::RenderShare(Scene& scene, std::vector<double>& gathered, bool& holdsResult)
+{
   pdvr::RenderCache cache;
-  err = cache.Open(this->CacheDirectory);
+  std::string err = cache.Open(this->CacheDirectory);
   if (!err.empty())
   {
-    return this->Fail(err) ? 1 : 0;
+    return err;
   }
-
+  const int width = scene.Width, height = scene.Height;
   pdvr::LandscapeRunner runner;
   runner.ImageValues = static_cast<size_t>(width) * height * 3;
   runner.Cache = cache.Enabled() ? &cache : nullptr;
   runner.SceneKey = this->LastSceneKey;
   runner.Render = [&](const pdvr::RenderParameters& r, std::vector<double>& rgb, pdvr::RenderOutcome& outcome) {
+    vtkPrecisionVolumeMapper* mapper = scene.Mapper;
     mapper->SetPrecision(r.P);
     mapper->SetQuantization(r.Q);
     mapper->SetSamplesPerVoxel(r.S);
-    if (!mapper->ComputeImage(volume, camera, width, height))
+    if (!mapper->ComputeImage(scene.Actor, scene.Camera, width, height))
     {
       return std::string(mapper->GetLastError());
     }
-    vtkDataArray* rgba = mapper->GetOutputImage()->GetPointData()->GetScalars();
-    const double* src = static_cast<vtkDoubleArray*>(rgba)->GetPointer(0);
+    const double* src =
+      static_cast<vtkDoubleArray*>(mapper->GetOutputImage()->GetPointData()->GetScalars())->GetPointer(0);
     for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)
     {
       rgb[3 * i] = src[4 * i];
@@ -623,37 +586,29 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
     vtkWarningMacro(<< w);
   };
 
-  // Partition over MPI ranks (whole reference groups), run, gather on rank 0.
+  // Whole reference groups per MPI rank; the rows gathered on rank 0.
   vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
   const int ranks = (this->DistributeOverRanks && controller) ? controller->GetNumberOfProcesses() : 1;
   const int rank = ranks > 1 ? controller->GetLocalProcessId() : 0;
-  const std::vector<std::vector<size_t>> parts = pdvr::PartitionPlan(plan, ranks);
+  const std::vector<std::vector<size_t>> parts = pdvr::PartitionPlan(scene.Plan, ranks);
   std::vector<pdvr::LandscapeRow> rows;
   int rendered = 0;
-  err = runner.Run(plan, parts[static_cast<size_t>(rank)], rows, &rendered);
-
-  constexpr int Fields = 7; // point, raw SNR, note, identical, seconds, from cache, backend
-  std::vector<double> mine;
-  for (const auto& row : rows)
-  {
-    mine.insert(mine.end(), { static_cast<double>(row.Point), row.Fid.SNRdB, static_cast<double>(NoteCode(row.Fid)),
-                              row.Fid.Identical ? 1.0 : 0.0, row.Seconds, row.FromCache ? 1.0 : 0.0,
-                              static_cast<double>(BackendCode(row.Backend)) });
-  }
-  std::vector<double> all = mine;
+  err = runner.Run(scene.Plan, parts[static_cast<size_t>(rank)], rows, &rendered);
+  const std::vector<double> mine = vtkSNRLandscapeOutputs::PackRows(rows);
   int failed = err.empty() ? 0 : 1;
-  int totalRendered = rendered;
+  this->LastImagesRendered = rendered;
+  holdsResult = rank == 0;
+  gathered = mine;
   if (ranks > 1)
   {
-    int flags[2] = { failed, rendered }, maxFlags[2] = { 0, 0 }, sums[2] = { 0, 0 };
-    controller->AllReduce(flags, maxFlags, 1, vtkCommunicator::MAX_OP);
-    controller->AllReduce(flags + 1, sums + 1, 1, vtkCommunicator::SUM_OP);
-    if (maxFlags[0] && !failed)
+    int anyFailed = 0, totalRendered = 0;
+    controller->AllReduce(&failed, &anyFailed, 1, vtkCommunicator::MAX_OP);
+    controller->AllReduce(&rendered, &totalRendered, 1, vtkCommunicator::SUM_OP);
+    if (anyFailed && !failed)
     {
       err = "another MPI rank failed (see its error)";
     }
-    failed = maxFlags[0];
-    totalRendered = sums[1];
+    this->LastImagesRendered = totalRendered;
     vtkIdType length = static_cast<vtkIdType>(mine.size());
     std::vector<vtkIdType> lengths(static_cast<size_t>(ranks)), offsets(static_cast<size_t>(ranks));
     controller->Gather(&length, lengths.data(), 1, 0);
@@ -663,174 +618,42 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
       offsets[r] = total;
       total += lengths[r];
     }
-    all.assign(rank == 0 ? static_cast<size_t>(total) : 0, 0.0);
-    controller->GatherV(mine.data(), all.data(), length, lengths.data(), offsets.data(), 0);
+    gathered.assign(rank == 0 ? static_cast<size_t>(total) : 0, 0.0);
+    controller->GatherV(mine.data(), gathered.data(), length, lengths.data(), offsets.data(), 0);
   }
-  this->LastImagesRendered = totalRendered;
-  this->LastSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  if (failed)
-  {
-    if (err == "aborted")
-    {
-      this->LastError = "landscape aborted; completed renders are in the cache";
-      return 1;
-    }
-    return this->Fail("landscape: " + err) ? 1 : 0;
-  }
-  if (rank != 0)
-  {
-    return 1; // rank 0 holds the gathered landscape
-  }
+  return err;
+}
 
-  // Assemble the outputs on rank 0.
-  const size_t n = plan.Points.size();
-  std::vector<double> raw(n, std::numeric_limits<double>::quiet_NaN()), clamped(raw), seconds(n, 0.0);
-  std::vector<int> notes(n, 3), fromCache(n, 0), backends(n, -1);
-  std::vector<char> seen(n, 0);
-  for (size_t i = 0; i + Fields <= all.size(); i += Fields)
+std::string vtkSNRLandscape::WriteOutputs(Scene& scene, const std::vector<double>& gathered, vtkInformationVector* out)
+{
+  vtkSNRLandscapeOutputs::Columns columns;
+  std::string err = vtkSNRLandscapeOutputs::UnpackRows(scene.Plan, gathered, columns);
+  if (!err.empty())
   {
-    const size_t p = static_cast<size_t>(all[i]);
-    if (p >= n)
-    {
-      continue;
-    }
-    seen[p] = 1;
-    raw[p] = all[i + 1];
-    notes[p] = static_cast<int>(all[i + 2]);
-    clamped[p] = notes[p] ? raw[p] : std::max(0.0, raw[p]);
-    seconds[p] = all[i + 4];
-    fromCache[p] = static_cast<int>(all[i + 5]);
-    backends[p] = static_cast<int>(all[i + 6]);
+    return err;
   }
-  for (size_t p = 0; p < n; ++p)
-  {
-    if (!seen[p])
-    {
-      return this->Fail("landscape point " + std::to_string(p) + " was not computed by any rank") ? 1 : 0;
-    }
-  }
+  vtkImageData* landscape = vtkImageData::GetData(out, 0);
   int extent[6];
   double origin[3], spacing[3];
-  Geometry(spec, plan, extent, origin, spacing);
+  Geometry(scene.Spec, scene.Plan, extent, origin, spacing);
   landscape->SetExtent(extent);
   landscape->SetOrigin(origin);
   landscape->SetSpacing(spacing);
-  auto doubles = [&](const char* name, const std::vector<double>& v) {
-    vtkNew<vtkDoubleArray> a;
-    a->SetName(name);
-    a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
-    for (size_t i = 0; i < v.size(); ++i)
-    {
-      a->SetValue(static_cast<vtkIdType>(i), v[i]);
-    }
-    return a;
-  };
-  auto ints = [&](const char* name, const std::vector<int>& v) {
-    vtkNew<vtkIntArray> a;
-    a->SetName(name);
-    a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
-    for (size_t i = 0; i < v.size(); ++i)
-    {
-      a->SetValue(static_cast<vtkIdType>(i), v[i]);
-    }
-    return a;
-  };
-  {
-    auto snr = doubles("SNR_dB", clamped);
-    landscape->GetPointData()->SetScalars(snr);
-    landscape->GetPointData()->AddArray(doubles("SNR_raw_dB", raw));
-    landscape->GetPointData()->AddArray(doubles("RenderSeconds", seconds));
-    landscape->GetPointData()->AddArray(ints("FromCache", fromCache));
-    landscape->GetPointData()->AddArray(ints("Backend", backends));
-    vtkNew<vtkStringArray> names;
-    names->SetName("BackendNames");
-    names->InsertNextValue("0 mpfr, 1 fast, 2 cache");
-    landscape->GetFieldData()->AddArray(names);
-  }
-  {
-    std::vector<double> pv(n), qv(n), sv(n), rp(n), rq(n), rs(n);
-    for (size_t i = 0; i < n; ++i)
-    {
-      pv[i] = plan.Points[i].P;
-      qv[i] = plan.Points[i].Q;
-      sv[i] = plan.Points[i].S;
-      const pdvr::RenderParameters& r = plan.References[plan.ReferenceOf[i]];
-      rp[i] = r.P;
-      rq[i] = r.Q;
-      rs[i] = r.S;
-    }
-    table->AddColumn(doubles("p", pv));
-    table->AddColumn(doubles("q", qv));
-    table->AddColumn(doubles("s", sv));
-    table->AddColumn(doubles("SNR_dB", clamped));
-    table->AddColumn(doubles("SNR_raw_dB", raw));
-    table->AddColumn(doubles("render_seconds", seconds));
-    vtkNew<vtkStringArray> backendColumn, noteColumn;
-    backendColumn->SetName("backend");
-    noteColumn->SetName("note");
-    for (size_t i = 0; i < n; ++i)
-    {
-      backendColumn->InsertNextValue(BackendNameOf(backends[i]));
-      noteColumn->InsertNextValue(NoteText(notes[i]));
-    }
-    table->AddColumn(backendColumn);
-    table->AddColumn(ints("from_cache", fromCache));
-    table->AddColumn(doubles("reference_p", rp));
-    table->AddColumn(doubles("reference_q", rq));
-    table->AddColumn(doubles("reference_s", rs));
-    table->AddColumn(noteColumn);
-  }
-  for (int v : fromCache)
+  vtkSNRLandscapeOutputs::FillLandscape(columns, landscape);
+  vtkSNRLandscapeOutputs::FillTable(scene.Plan, columns, vtkTable::GetData(out, 1));
+  for (int v : columns.FromCache)
   {
     this->LastCacheHits += v;
   }
-
-  // Features of a 2-D landscape.
-  if (spec.Kind != pdvr::SweepKind::PQS)
+  if (scene.Spec.Kind != pdvr::SweepKind::PQS)
   {
-    const bool pq = spec.Kind == pdvr::SweepKind::PQ;
-    std::vector<double> pAxis(spec.P.begin(), spec.P.end()), xAxis;
-    if (pq)
-    {
-      xAxis.assign(spec.Q.begin(), spec.Q.end());
-    }
-    else
-    {
-      xAxis = spec.S;
-    }
     // l: the lattice resolution along the view, as the paper's s*l.
     int dims[3];
-    volumeData->GetDimensions(dims);
+    scene.Volume->GetDimensions(dims);
     const double l = std::max(dims[0], std::max(dims[1], dims[2]));
-    const pdvr::LandscapeFeatures f = pdvr::ExtractFeatures(clamped, pAxis, xAxis, pq, l);
-    this->FeaturesJSON = pdvr::FeaturesToJson(f);
-    std::vector<double> x, flat, start, k, m, res, plateau, ridge;
-    for (const auto& c : f.Columns)
-    {
-      x.push_back(c.X);
-      flat.push_back(c.FlatEnd);
-      start.push_back(c.Start);
-      k.push_back(c.Rise.Valid ? c.Rise.Coefficients[0] : std::numeric_limits<double>::quiet_NaN());
-      m.push_back(c.Rise.Valid ? c.Rise.Coefficients[1] : std::numeric_limits<double>::quiet_NaN());
-      res.push_back(c.Rise.Valid ? c.Rise.Residual : std::numeric_limits<double>::quiet_NaN());
-      plateau.push_back(c.Plateau);
-      ridge.push_back(c.Ridge);
-    }
-    features->AddColumn(doubles(pq ? "q" : "s", x));
-    features->AddColumn(doubles("flat_end_p", flat));
-    features->AddColumn(doubles("start_p", start));
-    features->AddColumn(doubles(pq ? "II_slope_db_per_bit" : "V_slope_db_per_bit", k));
-    features->AddColumn(doubles(pq ? "II_intercept_db" : "V_intercept_db", m));
-    features->AddColumn(doubles("rise_residual_db", res));
-    features->AddColumn(doubles("plateau_db", plateau));
-    features->AddColumn(doubles("ridge_p", ridge));
-    vtkNew<vtkStringArray> json;
-    json->SetName("FeaturesJSON");
-    json->InsertNextValue(this->FeaturesJSON);
-    features->GetFieldData()->AddArray(json);
+    this->FeaturesJSON = vtkSNRLandscapeOutputs::FillFeatures(scene.Spec, columns, l, vtkTable::GetData(out, 2));
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  return std::string();
 }
 
 void vtkSNRLandscape::PrintSelf(ostream& os, vtkIndent indent)

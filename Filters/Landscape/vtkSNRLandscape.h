@@ -6,7 +6,7 @@
  *
  * Input: a vtkImageData volume (active point scalars). The transfer function
  * is ParaView's colour-map JSON (SetTransferFunctionJSON) or flat nodes
- * (AddOpacityNode / AddColourNode); in ParaView 5.11 only representations
+ * (AddOpacityNode / AddColorNode); in ParaView 5.11 only representations
  * take transfer-function proxies, so a filter takes them as values.
  *
  * Outputs:
@@ -135,26 +135,27 @@ public:
    * The transfer function as ParaView colour-map JSON (its first preset).
    * With NormalizedTransferFunction its node positions are on [0, 1] and
    * scaled to the data range (the CLI's built-in presets); else in data
-   * units as ParaView saves them. Greyscale (default on, as the paper):
-   * colour is the luminance of the RGB nodes.
+   * units as ParaView saves them. Grayscale (default on, as the paper):
+   * colour is the luminance of the RGB nodes. Parsed and validated by
+   * vtkPrecisionTransferFunction, as everywhere else.
    */
   vtkSetStdStringFromCharMacro(TransferFunctionJSON);
   vtkGetCharFromStdStringMacro(TransferFunctionJSON);
   vtkSetMacro(NormalizedTransferFunction, bool);
   vtkGetMacro(NormalizedTransferFunction, bool);
-  vtkSetMacro(Greyscale, bool);
-  vtkGetMacro(Greyscale, bool);
+  vtkSetMacro(Grayscale, bool);
+  vtkGetMacro(Grayscale, bool);
   ///@}
 
   ///@{
   /**
    * Flat transfer-function nodes, used when TransferFunctionJSON is empty:
-   * opacity (x, a) and colour (x, r, g, b; grey when r = g = b or Greyscale).
+   * opacity (x, a) and colour (x, r, g, b; gray when r = g = b or Grayscale).
    */
   void AddOpacityNode(double x, double a);
   void RemoveAllOpacityNodes();
-  void AddColourNode(double x, double r, double g, double b);
-  void RemoveAllColourNodes();
+  void AddColorNode(double x, double r, double g, double b);
+  void RemoveAllColorNodes();
   ///@}
 
   ///@{
@@ -238,7 +239,7 @@ protected:
   double CameraViewUp[3] = { 0, 1, 0 };
   std::string TransferFunctionJSON;
   bool NormalizedTransferFunction = false;
-  bool Greyscale = true;
+  bool Grayscale = true;
   long ExponentMin = -1000;
   long ExponentMax = 1000;
   bool Subnormals = false;
@@ -261,6 +262,15 @@ private:
   struct Internals;
   std::unique_ptr<Internals> Internal;
   bool Fail(const std::string& message);
+
+  // RequestData's phases (vtkSNRLandscape.cxx), over what one run renders.
+  struct Scene;
+  std::string PrepareTransferFunction(Scene& scene);
+  std::string PlaceCamera(Scene& scene);
+  void ConfigureMapper(Scene& scene);
+  std::string ComposeSceneKey(Scene& scene);
+  std::string RenderShare(Scene& scene, std::vector<double>& gathered, bool& holdsResult);
+  std::string WriteOutputs(Scene& scene, const std::vector<double>& gathered, vtkInformationVector* out);
 };
 
 #endif

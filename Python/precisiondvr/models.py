@@ -40,7 +40,7 @@ def parameters_of(model):
 def fitting_model(image, tf_json, normalized, settings, base=None):
     """A model whose landscape filter renders the scenario (settings:
     Set<Name> values of vtkSNRLandscape: ImageSize, CameraDirection,
-    CacheDirectory, Greyscale, NumberOfThreads...). base: a model file whose
+    CacheDirectory, Grayscale, NumberOfThreads...). base: a model file whose
     parameters the fit starts from and keeps where it fits nothing (the
     hybrid model's V; default the paper's mean)."""
     m = new_model()

@@ -6,7 +6,6 @@ midpoint, sharpness quadruples) and "ColorSpace". A user can bring a transfer
 function from the GUI with no conversion.
 """
 import json
-import math
 import os
 
 # Presets on a normalized [0, 1] data range, scaled to the data on use. The
@@ -35,44 +34,36 @@ class TransferFunctionError(ValueError):
     """A transfer function that cannot be used, with the reason."""
 
 
-def _quads(values, width, key, source):
-    if not isinstance(values, list) or len(values) == 0 or len(values) % width:
-        raise TransferFunctionError(
-            "%s: '%s' must be a non-empty list of %d-tuples (got %s values)"
-            % (source, key, width, len(values) if isinstance(values, list) else type(values).__name__))
-    out = []
-    for i in range(0, len(values), width):
-        row = values[i:i + width]
-        for v in row:
-            if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
-                raise TransferFunctionError("%s: '%s' node %d has a non-finite or non-numeric value %r"
-                                            % (source, key, i // width, v))
-        out.append([float(v) for v in row])
-    for j in range(1, len(out)):
-        if not out[j][0] > out[j - 1][0]:
-            raise TransferFunctionError("%s: '%s' nodes must be sorted by increasing x: node %d at %g follows %g"
-                                        % (source, key, j, out[j][0], out[j - 1][0]))
-    return out
+def _checked(text, source):
+    """The C++ reader of ParaView colour-map JSON (vtkPrecisionTransferFunction,
+    over Base/IO/ColourMapJson): the one parser and validator the CLI, the
+    landscape filter and the advisor share."""
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionTransferFunction
+    tf = vtkPrecisionTransferFunction()
+    if not tf.SetFromJSON(text):
+        raise TransferFunctionError("%s: %s" % (source, tf.GetLastError()))
+    return tf
+
+
+def _text_of(preset, source):
+    if not isinstance(preset, dict):
+        raise TransferFunctionError("%s: a preset must be a JSON object" % source)
+    # allow_nan=False: the C++ reader refuses NaN and infinities by name
+    # instead of Python writing tokens that are not JSON.
+    try:
+        return json.dumps({k: v for k, v in preset.items() if not k.startswith("_")}, allow_nan=False)
+    except ValueError:
+        raise TransferFunctionError("%s: a node has a non-finite value" % source)
 
 
 def parse(preset, source="transfer function"):
     """Validate one preset dict; returns (rgb_nodes, opacity_nodes, colour_space)."""
-    if not isinstance(preset, dict):
-        raise TransferFunctionError("%s: a preset must be a JSON object" % source)
-    if "RGBPoints" not in preset:
-        raise TransferFunctionError("%s: missing key 'RGBPoints' (ParaView colour-map JSON)" % source)
-    rgb = _quads(preset["RGBPoints"], 4, "RGBPoints", source)
-    for j, n in enumerate(rgb):
-        if not all(0.0 <= c <= 1.0 for c in n[1:]):
-            raise TransferFunctionError("%s: RGBPoints node %d has a colour outside [0, 1]" % (source, j))
+    _checked(_text_of(preset, source), source)
+    rgb = [list(map(float, preset["RGBPoints"][i:i + 4])) for i in range(0, len(preset["RGBPoints"]), 4)]
     opacity = None
     if "Points" in preset:
-        opacity = _quads(preset["Points"], 4, "Points", source)
-        for j, n in enumerate(opacity):
-            if not 0.0 <= n[1] <= 1.0:
-                raise TransferFunctionError("%s: opacity node %d is %g, outside [0, 1]" % (source, j, n[1]))
-    space = preset.get("ColorSpace", "RGB")
-    return rgb, opacity, space
+        opacity = [list(map(float, preset["Points"][i:i + 4])) for i in range(0, len(preset["Points"]), 4)]
+    return rgb, opacity, preset.get("ColorSpace", "RGB")
 
 
 def load(path_or_name):
@@ -80,19 +71,18 @@ def load(path_or_name):
     if path_or_name in PRESETS:
         return dict(PRESETS[path_or_name])
     try:
-        with open(path_or_name) as f:
-            doc = json.load(f)
+        with open(path_or_name, "rb") as f:
+            raw = f.read()
     except FileNotFoundError:
         raise TransferFunctionError("transfer function '%s' is neither a preset (%s) nor an existing file"
                                     % (path_or_name, ", ".join(sorted(PRESETS))))
-    except json.JSONDecodeError as e:
-        raise TransferFunctionError("%s: not valid JSON (%s)" % (path_or_name, e))
-    if isinstance(doc, list):
-        if not doc:
-            raise TransferFunctionError("%s: the preset list is empty" % path_or_name)
-        doc = doc[0]
-    parse(doc, path_or_name)
-    doc = dict(doc)
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise TransferFunctionError("%s: not UTF-8 text (%s)" % (path_or_name, e))
+    _checked(text, path_or_name)  # every message comes from the C++ reader
+    doc = json.loads(text)
+    doc = dict(doc[0] if isinstance(doc, list) else doc)
     doc["_absolute"] = True  # saved by ParaView in data units
     return doc
 
@@ -101,40 +91,18 @@ def build(preset, data_range, grey=True, source="transfer function"):
     """vtkPiecewiseFunction opacity and grey or RGB colour function.
 
     Built-in presets (absolute=False) are on [0, 1] and scaled to data_range;
-    a user's JSON is taken in data units as saved by ParaView.
+    a user's JSON is taken in data units as saved by ParaView. Built by
+    vtkPrecisionTransferFunction, exactly as the landscape filter builds it.
     """
     from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
     from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
 
-    rgb, opacity, space = parse(preset, source)
-    absolute = preset.get("_absolute", False)
+    tf = _checked(_text_of(preset, source), source)
     lo, hi = data_range
-
-    def x_of(v):
-        return v if absolute else lo + v * (hi - lo)
-
     op = vtkPiecewiseFunction()
-    if opacity is None:
-        # ParaView saves colour maps without opacity: a linear ramp, as its default.
-        op.AddPoint(x_of(rgb[0][0]), 0.0)
-        op.AddPoint(x_of(rgb[-1][0]), 1.0)
-    else:
-        for x, a, mid, sharp in opacity:
-            op.AddPoint(x_of(x), a, mid, sharp)
-    if grey:
-        colour = vtkPiecewiseFunction()
-        for x, r, g, b in rgb:
-            # Luminance of the colour: the paper renders greyscale.
-            colour.AddPoint(x_of(x), min(1.0, max(0.0, 0.2126 * r + 0.7152 * g + 0.0722 * b)))
-    else:
-        colour = vtkColorTransferFunction()
-        colour.SetColorSpaceToRGB()
-        if space.lower() == "lab":
-            colour.SetColorSpaceToLab()
-        elif space.lower() == "diverging":
-            colour.SetColorSpaceToDiverging()
-        elif space.lower() == "hsv":
-            colour.SetColorSpaceToHSV()
-        for x, r, g, b in rgb:
-            colour.AddRGBPoint(x_of(x), r, g, b)
+    colour = vtkPiecewiseFunction() if grey else vtkColorTransferFunction()
+    ok = tf.Build(float(lo), float(hi), not preset.get("_absolute", False), bool(grey), op,
+                  colour if grey else None, None if grey else colour)
+    if not ok:
+        raise TransferFunctionError("%s: %s" % (source, tf.GetLastError()))
     return op, colour

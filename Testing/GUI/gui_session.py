@@ -10,6 +10,12 @@ from paraview import simple
 import traceback
 
 try:
+    # ParaView 5.11's client keeps LC_NUMERIC at "C" itself, but any Qt
+    # component or plugin that calls setlocale(LC_ALL, "") gives the whole
+    # process the user's locale: do that here (LANG is de_DE.UTF-8, see
+    # test_gui.sh) so that everything the plugin does below runs under it.
+    import locale
+    locale.setlocale(locale.LC_ALL, "")
     src = simple.MarschnerLobb()
     view = simple.GetActiveViewOrCreate("RenderView")
     rep = simple.Show(src, view)
@@ -24,6 +30,7 @@ try:
         "color_array": [str(x) for x in rep.ColorArrayName],
         "scalar_bar": bool(lut is not None and simple.GetScalarBar(lut, view).Visibility),
         "precision": int(rep.Precision),
+        "decimal_point": locale.localeconv()["decimal_point"],
     }
 except Exception:
     result = {"error": traceback.format_exc()}

@@ -25,6 +25,12 @@ cleanup() {
 trap cleanup EXIT
 sleep 2
 export DISPLAY="$display" PV_PLUGIN_PATH="$plugin_dir" PDVR_GUI_RESULT="$work/result.json"
+# The GUI runs under a comma-decimal locale, as a German user's does (Qt sets
+# it for the whole process): what the plugin writes must not follow it.
+mkdir -p "$work/locales"
+localedef -i de_DE -f UTF-8 "$work/locales/de_DE.UTF-8" > /dev/null 2>&1 || {
+  echo "localedef -i de_DE -f UTF-8 failed (Debian's 'locales' package is missing)"; exit 1; }
+export LOCPATH="$work/locales" LANG=de_DE.UTF-8 LC_ALL=de_DE.UTF-8
 export PDVR_ADVISOR_STATE="$work/advisor.json"
 paraview --script="$here/gui_session.py" > "$work/paraview.log" 2>&1 &
 gui=$!
@@ -50,6 +56,7 @@ check(r["representation"] == "Precision Volume", "representation is Precision Vo
 check(r["color_array"][1] == "MarschnerLobb", "GUI behaviour coloured by MarschnerLobb (%s)" % r["color_array"])
 check(r["scalar_bar"], "GUI behaviour showed the scalar bar")
 check(r["precision"] == 10, "Precision property set")
+check(r.get("decimal_point") == ",", "the GUI ran under a comma-decimal locale (%r)" % r.get("decimal_point"))
 # The Precision Advisor dock followed the active representation.
 a = json.load(open(sys.argv[3])) if os.path.exists(sys.argv[3]) else {}
 check(a.get("samples_per_voxel") == 4.0 and a.get("ray_length") == 40, "advisor dock sees s = 4, l = 40 (%s)"
@@ -60,6 +67,17 @@ check(a.get("representation_format") == "custom", "advisor dock reads the repres
 check("At s = 4" in a.get("suggestion", ""), "advisor dock suggests: %s" % a.get("suggestion"))
 check((a.get("smallest_p") == 0) == (a.get("cheapest") == "") and a.get("apply_enabled") == (a.get("cheapest") != ""),
       "advisor dock's suggestion and Apply button agree")
+# The transfer function the dock fits with is ParaView's own preset of the
+# representation's colour map and opacity function (its real colour space),
+# valid JSON with '.' decimals under the comma locale.
+try:
+    tf = json.loads(a.get("transfer_function_json", ""))[0]
+except (ValueError, IndexError, KeyError) as e:
+    tf = {"error": str(e)}
+check(tf.get("ColorSpace") == "Diverging" and len(tf.get("RGBPoints", [])) >= 8 and len(tf.get("Points", [])) >= 8,
+      "advisor dock's transfer function is ParaView's preset (%s)" % {k: tf.get(k) for k in ("ColorSpace", "error")})
+check(any(isinstance(v, float) and v != int(v) for v in tf.get("RGBPoints", [])),
+      "its numbers keep their fractions under de_DE")
 # The screen is not blank: many distinct colours (window, panels, volume).
 colours = int(subprocess.run(["identify", "-format", "%k", sys.argv[2]], capture_output=True, text=True).stdout or 0)
 check(colours > 200, "screenshot has %d distinct colours (a real window)" % colours)

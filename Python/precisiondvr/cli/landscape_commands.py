@@ -36,7 +36,7 @@ def _filter_settings(args, cache):
             "FixedQuantization": args.q, "FixedSamplesPerVoxel": args.s,
             "ReferencePrecision": args.reference_p, "ReferenceSamplesPerVoxel": args.reference_s,
             "ImageSize": args.size, "CameraDirection": args.camera, "ParallelProjection": bool(args.parallel),
-            "Greyscale": not args.rgb, "ExponentMin": args.emin, "ExponentMax": args.emax,
+            "Grayscale": not args.rgb, "ExponentMin": args.emin, "ExponentMax": args.emax,
             "Subnormals": bool(args.subnormals), "Backend": BACKENDS[args.backend],
             "NumberOfThreads": args.threads, "CacheDirectory": cache}
 

@@ -14,7 +14,7 @@ from .scene import scene_record, tf_json
 
 def _landscape_settings(args, cache):
     return {"ImageSize": args.size, "CameraDirection": args.camera, "ParallelProjection": bool(args.parallel),
-            "Greyscale": not args.rgb, "NumberOfThreads": args.threads, "CacheDirectory": cache,
+            "Grayscale": not args.rgb, "NumberOfThreads": args.threads, "CacheDirectory": cache,
             "ReferencePrecision": args.reference_p, "ReferenceSamplesPerVoxel": args.reference_s}
 
 

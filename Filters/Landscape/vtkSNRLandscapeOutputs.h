@@ -1,0 +1,36 @@
+// Private to vtkSNRLandscape: its rows as they travel between MPI ranks
+// (a flat array of doubles, seven per point) and the three outputs rank 0
+// makes of them (the landscape image, the table, the features).
+#pragma once
+
+#include "Landscape.h"
+
+#include <string>
+#include <vector>
+
+class vtkImageData;
+class vtkTable;
+
+namespace vtkSNRLandscapeOutputs
+{
+
+// One rank's rows, flat: point, raw SNR, note, identical, seconds, from
+// cache, back-end.
+std::vector<double> PackRows(const std::vector<pdvr::LandscapeRow>& rows);
+
+// Per plan point, from the rows of all ranks.
+struct Columns
+{
+  std::vector<double> Raw, Clamped, Seconds;
+  std::vector<int> Notes, FromCache, Backends;
+};
+
+// Empty string, or which point no rank computed.
+std::string UnpackRows(const pdvr::LandscapePlan& plan, const std::vector<double>& gathered, Columns& out);
+
+void FillLandscape(const Columns& c, vtkImageData* landscape);
+void FillTable(const pdvr::LandscapePlan& plan, const Columns& c, vtkTable* table);
+// The features of a 2-D landscape into the table; returns them as JSON.
+std::string FillFeatures(const pdvr::LandscapeSpec& spec, const Columns& c, double rayLength, vtkTable* features);
+
+} // namespace vtkSNRLandscapeOutputs
