@@ -57,13 +57,19 @@ vtk_module_scan(
   REQUEST_MODULES PrecisionDVR::Filters PrecisionDVR::Rendering PrecisionDVR::Landscape
     PrecisionDVR::Representations
   PROVIDES_MODULES precisiondvr_modules
-  HIDE_MODULES_FROM_CACHE ON)
+  HIDE_MODULES_FROM_CACHE ON
+  # Each module's Testing/ (C++ tests through vtk_add_test_cxx) and its
+  # vtk.module TEST_DEPENDS follow BUILD_TESTING.
+  ENABLE_TESTS "${BUILD_TESTING}")
 vtk_module_build(
   MODULES ${precisiondvr_modules}
   INSTALL_EXPORT PrecisionDVR
   HEADERS_DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/PrecisionDVR"
   CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PrecisionDVR"
-  VERSION "${PROJECT_VERSION}")
+  VERSION "${PROJECT_VERSION}"
+  # <module>/Testing is added for each module with tests; they write to
+  # build/Testing/Temporary (-T).
+  TEST_DIRECTORY_NAME "Testing")
 
 # Python wrapping so pvpython scripts, the CLI and tests drive the classes.
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)

@@ -15,7 +15,7 @@ foreach (test IN ITEMS plugin bad_input backends landscape models transfer_funct
 endforeach ()
 add_test(NAME Python.regression
   COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_regression.py" "${CMAKE_CURRENT_SOURCE_DIR}/Baseline")
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_regression.py" "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
 add_test(NAME Python.cli
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli.py"
     "${CMAKE_SOURCE_DIR}/bin/precision-dvr")

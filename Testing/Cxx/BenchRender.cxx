@@ -8,6 +8,7 @@
 // Prints the best time of the repeats and the render's statistics.
 #include "AnalyticVolumes.h"
 #include "RayCastRenderer.h"
+#include "TestScenes.h"
 
 #include <algorithm>
 #include <chrono>
@@ -32,8 +33,7 @@ int main(int argc, char** argv)
   }
   const std::vector<double> values = SampleLattice(n, [](double x, double y, double z) { return MarschnerLobb(x, y, z); });
   TransferFunctions tf;
-  tf.Opacity.X = { 0, 0.15, 0.5, 0.85, 1 };
-  tf.Opacity.Y = { 0, 0, 0.05, 0, 0 };
+  tf.Opacity = TransparentOpacity();
   tf.Colour.resize(1);
   tf.Colour[0].X = { 0, 1 };
   tf.Colour[0].Y = { 1, 1 };

@@ -7,6 +7,7 @@
 // Usage: TestBackendsAgree [scenes] [seed]   (the seed is printed)
 #include "RayCastRenderer.h"
 #include "TestHarness.h"
+#include "TestScenes.h"
 
 #include <cinttypes>
 #include <cstdint>
@@ -20,18 +21,6 @@ using namespace pdvr;
 
 namespace
 {
-struct Scene
-{
-  std::vector<double> Values;
-  VolumeSamples Volume;
-  GridGeometry Grid;
-  CameraModel Camera;
-  TransferFunctions Functions;
-  IntegrationSettings Settings;
-  int Width = 7, Height = 6;
-  std::string Description;
-};
-
 double Uniform(std::mt19937_64& rng, double lo, double hi)
 {
   return lo + (hi - lo) * std::ldexp(static_cast<double>(rng() >> 11), -53);
@@ -84,6 +73,8 @@ PiecewiseLinear RandomFunction(std::mt19937_64& rng, double lo, double hi, bool 
 Scene RandomScene(std::mt19937_64& rng)
 {
   Scene s;
+  s.Width = 7;
+  s.Height = 6;
   int* d = s.Grid.Dimensions;
   for (int k = 0; k < 3; ++k)
   {
@@ -105,11 +96,6 @@ Scene RandomScene(std::mt19937_64& rng)
       v = lo; // runs of empty space
     }
     s.Values[i] = integers ? std::floor(v) : v;
-  }
-  s.Volume.Values = s.Values.data();
-  for (int k = 0; k < 3; ++k)
-  {
-    s.Volume.Dimensions[k] = d[k];
   }
   // Index space = world space with a random anisotropic scale; step by s.
   double spacing[3];
@@ -171,16 +157,10 @@ bool Render(const Scene& s, Backend b, bool skipping, int threads, std::vector<d
   RenderStatistics* stats, bool vectorized = true)
 {
   RayGenerator rays(s.Camera, s.Grid, s.Width, s.Height);
-  RenderJob job;
-  job.Rays = &rays;
-  job.Volume = s.Volume;
-  job.Functions = &s.Functions;
-  job.Settings = s.Settings;
+  RenderJob job = SceneJob(s, rays);
   job.Settings.Arithmetic = b;
   job.Settings.EmptySpaceSkipping = skipping;
   job.Settings.Vectorized = vectorized;
-  job.Width = s.Width;
-  job.Height = s.Height;
   job.Threads = threads;
   out.assign(4 * s.Width * s.Height, 0.0);
   const std::string err = RenderImage(job, out.data(), stats);

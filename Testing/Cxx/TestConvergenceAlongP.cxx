@@ -95,8 +95,7 @@ int main()
 {
   // The paper's wide low-opacity envelope, on the data range [0, 1].
   TransferFunctions tf;
-  tf.Opacity.X = { 0.0, 0.15, 0.5, 0.85, 1.0 };
-  tf.Opacity.Y = { 0.0, 0.0, 0.05, 0.0, 0.0 };
+  tf.Opacity = TransparentOpacity();
   tf.Colour.resize(1);
   tf.Colour[0].X = { 0.0, 1.0 };
   tf.Colour[0].Y = { 0.2, 1.0 };

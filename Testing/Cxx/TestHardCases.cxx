@@ -8,6 +8,7 @@
 // must be free of NaN; and where a closed form exists the image matches it.
 #include "RayCastRenderer.h"
 #include "TestHarness.h"
+#include "TestScenes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,26 +21,12 @@ using namespace pdvr;
 
 namespace
 {
-struct Scene
-{
-  std::vector<double> Values;
-  VolumeSamples Volume;
-  GridGeometry Grid;
-  CameraModel Camera;
-  TransferFunctions Functions;
-  IntegrationSettings Settings;
-  int Width = 1, Height = 1;
-};
-
 // A 1 x 1 x n column seen along -z in parallel projection: the centre ray
 // crosses n - 1 voxel lengths, (n - 1) s + 1 samples.
 Scene Column(int n, double value, double s)
 {
   Scene sc;
   sc.Values.assign(static_cast<size_t>(n), value);
-  sc.Volume.Values = sc.Values.data();
-  sc.Volume.Dimensions[0] = sc.Volume.Dimensions[1] = 1;
-  sc.Volume.Dimensions[2] = n;
   sc.Grid.Dimensions[0] = sc.Grid.Dimensions[1] = 1;
   sc.Grid.Dimensions[2] = n;
   sc.Grid.StepWorld = 1.0 / s;
@@ -65,14 +52,8 @@ std::string Render(const Scene& sc, Backend b, int threads, std::vector<double>&
   RenderStatistics* st = nullptr)
 {
   RayGenerator rays(sc.Camera, sc.Grid, sc.Width, sc.Height);
-  RenderJob job;
-  job.Rays = &rays;
-  job.Volume = sc.Volume;
-  job.Functions = &sc.Functions;
-  job.Settings = sc.Settings;
+  RenderJob job = SceneJob(sc, rays);
   job.Settings.Arithmetic = b;
-  job.Width = sc.Width;
-  job.Height = sc.Height;
   job.Threads = threads;
   out.assign(4 * static_cast<size_t>(sc.Width) * sc.Height, -1.0);
   RenderStatistics local;
@@ -264,10 +245,9 @@ int main()
       {
         sc.Values.push_back(static_cast<double>(i % 3) / 2.0);
       }
-      sc.Volume.Values = sc.Values.data();
       for (int k = 0; k < 3; ++k)
       {
-        sc.Volume.Dimensions[k] = sc.Grid.Dimensions[k] = d[k];
+        sc.Grid.Dimensions[k] = d[k];
       }
       sc.Grid.StepWorld = 0.25;
       sc.Camera.Position[0] = 0.4;
@@ -311,31 +291,26 @@ int main()
     base.Settings.Formats = StageFormats::Uniform({ 16, -1000, 1000, false });
     const std::vector<double> front = Both("gradient column, seen from +z", base);
     Scene flipped = base;
-    flipped.Volume.Values = flipped.Values.data();
     flipped.Grid.WorldToIndex[2][2] = -1.0; // negative spacing: z runs the other way
     flipped.Grid.WorldToIndex[2][3] = 0.0;
     flipped.Camera.Position[2] = -40.0;
     const std::vector<double> back = Both("negative z spacing, seen from -z", flipped);
     PDVR_CHECK(PdvrSameBits(front, back));
     Scene aniso = base;
-    aniso.Volume.Values = aniso.Values.data();
     aniso.Grid.WorldToIndex[2][2] = 1.0 / 7.5; // 7.5 world units per voxel in z
     aniso.Grid.StepWorld = 0.5;                // still s = 2 along the 0.5-unit x and y axes
     aniso.Camera.Position[2] = 400.0;
     Both("anisotropic spacing (z 15x coarser)", aniso);
     Scene offset = base;
-    offset.Volume.Values = offset.Values.data();
     offset.Grid.WorldToIndex[2][3] = -100.0; // extent starting at 100
     offset.Camera.Position[2] = 250.0;
     const std::vector<double> off = Both("extent starting at z=100", offset);
     PDVR_CHECK(PdvrSameBits(front, off));
     Scene inside = base;
-    inside.Volume.Values = inside.Values.data();
     inside.Camera.Parallel = false;
     inside.Camera.Position[2] = 15.0;
     Both("perspective camera inside the volume", inside);
     Scene miss = base;
-    miss.Volume.Values = miss.Values.data();
     miss.Camera.Position[0] = miss.Camera.FocalPoint[0] = 50.0;
     const std::vector<double> m = Both("a ray that misses", miss);
     PDVR_CHECK_EQ(m[3], 0.0);

@@ -14,6 +14,7 @@
 #include "RayCastRenderer.h"
 #include "RenderCache.h"
 #include "TestHarness.h"
+#include "TestScenes.h"
 
 #include <cmath>
 #include <cstdio>
@@ -32,19 +33,19 @@ namespace
 const int N = 10;     // lattice points per axis
 const int Size = 24;  // image pixels per side
 
-struct Scene
+// Marschner-Lobb on N^3 under one opacity bump (denser than the
+// "transparent" preset, so few samples already give a non-flat landscape).
+Scene LandscapeScene()
 {
-  std::vector<double> Values = SampleLattice(N, [](double x, double y, double z) { return MarschnerLobb(x, y, z); });
-  TransferFunctions TF;
-  Scene()
-  {
-    TF.Opacity.X = { 0.0, 0.3, 0.5, 1.0 };
-    TF.Opacity.Y = { 0.0, 0.0, 0.3, 0.0 };
-    TF.Colour.resize(1);
-    TF.Colour[0].X = { 0.0, 1.0 };
-    TF.Colour[0].Y = { 0.2, 1.0 };
-  }
-};
+  Scene scene;
+  scene.Values = SampleLattice(N, [](double x, double y, double z) { return MarschnerLobb(x, y, z); });
+  scene.Functions.Opacity.X = { 0.0, 0.3, 0.5, 1.0 };
+  scene.Functions.Opacity.Y = { 0.0, 0.0, 0.3, 0.0 };
+  scene.Functions.Colour.resize(1);
+  scene.Functions.Colour[0].X = { 0.0, 1.0 };
+  scene.Functions.Colour[0].Y = { 0.2, 1.0 };
+  return scene;
+}
 
 // One render (RGB over black) at p, q, s with the CLI's default camera.
 std::string RenderRGB(const Scene& scene, const RenderParameters& r, std::vector<double>& rgb)
@@ -71,15 +72,7 @@ std::string RenderRGB(const Scene& scene, const RenderParameters& r, std::vector
     cam.Position[k] = c + dist * d[k] / len;
   }
   RayGenerator rays(cam, g, Size, Size);
-  RenderJob job;
-  job.Rays = &rays;
-  job.Volume.Values = values.data();
-  job.Volume.Dimensions[0] = job.Volume.Dimensions[1] = job.Volume.Dimensions[2] = N;
-  job.Functions = &scene.TF;
-  job.Settings.Formats = StageFormats::Uniform({ r.P, -1000, 1000, false });
-  job.Settings.CorrectionNumerator = 1.0;
-  job.Settings.CorrectionDenominator = r.S;
-  job.Width = job.Height = Size;
+  RenderJob job = LatticeJob(rays, values, N, scene.Functions, StageFormats::Uniform({ r.P, -1000, 1000, false }), r.S, Size);
   job.Threads = 2;
   std::vector<double> rgba(4 * Size * Size);
   RenderStatistics st;
@@ -181,7 +174,7 @@ void TestPlan()
 
 void TestRunnerAndCache()
 {
-  Scene scene;
+  const Scene scene = LandscapeScene();
   LandscapeSpec spec;
   spec.Kind = SweepKind::PQ;
   spec.P = IntegerRange(3, 14, 1);

@@ -8,6 +8,7 @@
 #include "RayCastRenderer.h"
 #include "RayIntegratorSimd.h"
 #include "TestHarness.h"
+#include "TestScenes.h"
 
 #include <cmath>
 #include <cstdio>
@@ -19,31 +20,28 @@ using namespace pdvr;
 
 namespace
 {
-struct Scene
-{
-  std::vector<double> Values;
-  int Dims[3] = { 19, 10, 33 }; // 2-5 bricks per axis, none full at the end
-  TransferFunctions Functions;
-};
-
+// Marschner-Lobb on 19 x 10 x 33 points: 2-5 bricks per axis, none full at the end.
 Scene MarschnerLobbScene()
 {
   Scene s;
-  for (int z = 0; z < s.Dims[2]; ++z)
+  const int* d = s.Grid.Dimensions;
+  s.Grid.Dimensions[0] = 19;
+  s.Grid.Dimensions[1] = 10;
+  s.Grid.Dimensions[2] = 33;
+  for (int z = 0; z < d[2]; ++z)
   {
-    for (int y = 0; y < s.Dims[1]; ++y)
+    for (int y = 0; y < d[1]; ++y)
     {
-      for (int x = 0; x < s.Dims[0]; ++x)
+      for (int x = 0; x < d[0]; ++x)
       {
-        s.Values.push_back(MarschnerLobb(2.0 * x / (s.Dims[0] - 1) - 1, 2.0 * y / (s.Dims[1] - 1) - 1,
-          2.0 * z / (s.Dims[2] - 1) - 1));
+        s.Values.push_back(MarschnerLobb(2.0 * x / (d[0] - 1) - 1, 2.0 * y / (d[1] - 1) - 1,
+          2.0 * z / (d[2] - 1) - 1));
       }
     }
   }
   // The "transparent" preset's opacity (zero runs: skipping) and a colour
   // that is not constant (its classification is computed, and remembered).
-  s.Functions.Opacity.X = { 0, 0.15, 0.5, 0.85, 1 };
-  s.Functions.Opacity.Y = { 0, 0, 0.05, 0, 0 };
+  s.Functions.Opacity = TransparentOpacity();
   s.Functions.Colour.resize(3);
   s.Functions.Colour[0].X = { 0, 1 };
   s.Functions.Colour[0].Y = { 0.2, 1 };
@@ -64,29 +62,18 @@ struct Result
 Result Render(const Scene& s, const StageFormats& formats, Backend backend, bool vectorized, bool skipping,
   int threads, double sv = 2.0)
 {
-  GridGeometry g;
-  for (int k = 0; k < 3; ++k)
-  {
-    g.Dimensions[k] = s.Dims[k];
-  }
+  GridGeometry g = s.Grid;
   g.StepWorld = 1.0 / sv;
   CameraModel cam;
   const double d[3] = { 1, 1, 2 }, len = std::sqrt(6.0);
   for (int k = 0; k < 3; ++k)
   {
-    cam.FocalPoint[k] = 0.5 * (s.Dims[k] - 1);
+    cam.FocalPoint[k] = 0.5 * (s.Grid.Dimensions[k] - 1);
     cam.Position[k] = cam.FocalPoint[k] + 90.0 * d[k] / len;
   }
   const int size = 48;
   RayGenerator rays(cam, g, size, size);
-  RenderJob job;
-  job.Rays = &rays;
-  job.Volume.Values = s.Values.data();
-  for (int k = 0; k < 3; ++k)
-  {
-    job.Volume.Dimensions[k] = s.Dims[k];
-  }
-  job.Functions = &s.Functions;
+  RenderJob job = SceneJob(s, rays);
   job.Settings.Formats = formats;
   job.Settings.CorrectionNumerator = 1.0;
   job.Settings.CorrectionDenominator = sv;

@@ -1,0 +1,9 @@
+# The filters against known values (no display, no baseline images).
+vtk_add_test_cxx(PrecisionDVRFiltersCxxTests tests
+  NO_DATA NO_VALID NO_OUTPUT
+  TestFixedPointQuantizer.cxx
+  TestImageFidelity.cxx)
+vtk_test_cxx_executable(PrecisionDVRFiltersCxxTests tests)
+
+set_property(TEST PrecisionDVR::FiltersCxx-TestFixedPointQuantizer PrecisionDVR::FiltersCxx-TestImageFidelity
+  APPEND PROPERTY LABELS "vtk")
