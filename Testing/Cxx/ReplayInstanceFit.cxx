@@ -1,7 +1,7 @@
 // Replays the instance (or hybrid-VI) fitting procedure on a landscape that
 // was already rendered: the procedure's images are looked up in the
 // landscape's CSV instead of rendered, so a change to the procedure can be
-// judged on the training landscapes in seconds (scripts/tune_instance.sh).
+// judged on the training landscapes in seconds (docs/models.md).
 // Prints the mean |model - landscape| over the points the validation uses
 // (p-q: q >= 8; at the reference's q the model is the rise alone), the
 // images the procedure used, and the parameters.
