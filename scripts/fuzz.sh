@@ -26,7 +26,7 @@ clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRoundingKernels.cxx" \
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzJsonReaders.cxx" "$b/IO/ColourMapJson.cxx" "$b/Text/NumberText.cxx" \
   "$b/Study/ErrorModel.cxx" "$b/IO/Json.cxx" "$b/Study/LandscapeFeatures.cxx" "$b/Arithmetic/NumberFormat.cxx" \
   -lmpfr -lgmp -o "$build/FuzzJsonReaders"
-clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzVolumeHeaders.cxx" "$b/IO/VolumeHeaders.cxx" "$b/Text/NumberText.cxx" \
+clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzVolumeHeaders.cxx" "$b/IO/VolumeHeaders.cxx" "$b/IO/MetaImageHeader.cxx" "$b/Text/NumberText.cxx" \
   -o "$build/FuzzVolumeHeaders"
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRootPow.cxx" "$b/Arithmetic/RootPow.cxx" -lmpfr -lgmp \
   -o "$build/FuzzRootPow"

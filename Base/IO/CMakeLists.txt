@@ -1,5 +1,5 @@
 precisiondvr_base_room(IO
-  SOURCES ColourMapJson.cxx Json.cxx VolumeHeaders.cxx
+  SOURCES ColourMapJson.cxx Json.cxx MetaImageHeader.cxx VolumeHeaders.cxx
   DEPENDS Text
   PRIVATE_LIBRARIES ZLIB::ZLIB)
 set(precisiondvr_base_rooms ${precisiondvr_base_rooms} PARENT_SCOPE)
