@@ -4,7 +4,9 @@ vtk_module_add_module(PrecisionDVR::Landscape
     vtkSNRLandscape
   SOURCES
     vtkSNRLandscapeOutputs.cxx
+    vtkSNRLandscapePlan.cxx
   PRIVATE_HEADERS
-    vtkSNRLandscapeOutputs.h)
+    vtkSNRLandscapeOutputs.h
+    vtkSNRLandscapePlan.h)
 vtk_module_link(PrecisionDVR::Landscape PRIVATE PrecisionDVR::BaseStudy PrecisionDVR::BaseRender PrecisionDVR::BaseIO)
 vtk_module_compile_options(PrecisionDVR::Landscape PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})
