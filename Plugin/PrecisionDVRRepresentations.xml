@@ -171,6 +171,7 @@
       <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Worker threads per process. 0: this MPI rank's share of the node's cores (every hardware thread divided by the ranks on this node, from OMPI_COMM_WORLD_LOCAL_SIZE, MPI_LOCALNRANKS or SLURM_NTASKS_PER_NODE; at least 1), so without MPI every core. The image does not depend on it.</Documentation>
       </IntVectorProperty>
     </RepresentationProxy>
 

@@ -22,8 +22,12 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <sstream>
+#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkPrecisionVolumeMapper);
@@ -97,6 +101,63 @@ bool IsLinearRGB(vtkColorTransferFunction* ctf)
     }
   }
   return true;
+}
+
+// A linear-RGB colour function's nodes as three piecewise-linear functions.
+void LinearRGBNodes(vtkColorTransferFunction* ctf, pdvr::TransferFunctions& tf)
+{
+  double node[6];
+  for (int i = 0; i < ctf->GetSize(); ++i)
+  {
+    ctf->GetNodeValue(i, node);
+    for (int c = 0; c < 3; ++c)
+    {
+      tf.Colour[c].X.push_back(node[0]);
+      tf.Colour[c].Y.push_back(node[1 + c]);
+    }
+  }
+}
+
+// Any other colour function sampled in binary64 at 257 points of its range.
+void ResampledRGBNodes(vtkColorTransferFunction* ctf, pdvr::TransferFunctions& tf)
+{
+  double range[2];
+  ctf->GetRange(range);
+  const int samples = range[1] > range[0] ? 257 : 1;
+  for (int i = 0; i < samples; ++i)
+  {
+    const double x = samples == 1 ? range[0] : range[0] + (range[1] - range[0]) * i / 256.0;
+    double rgb[3];
+    ctf->GetColor(x, rgb);
+    for (int c = 0; c < 3; ++c)
+    {
+      tf.Colour[c].X.push_back(x);
+      tf.Colour[c].Y.push_back(std::min(1.0, std::max(0.0, rgb[c])));
+    }
+  }
+}
+
+// MPI ranks on this node, from the launcher's environment (see
+// ThreadsForThisRank); 1 when no launcher set a positive count.
+int RanksOnThisNode()
+{
+  for (const char* name : { "OMPI_COMM_WORLD_LOCAL_SIZE", "MPI_LOCALNRANKS", "SLURM_NTASKS_PER_NODE" })
+  {
+    const char* text = std::getenv(name);
+    if (!text)
+    {
+      continue;
+    }
+    int ranks = 0;
+    const char* end = text + std::strlen(text);
+    // Locale-free; a trailing part (Slurm's "2(x3)") is ignored.
+    const std::from_chars_result r = std::from_chars(text, end, ranks);
+    if (r.ec == std::errc() && ranks > 0)
+    {
+      return ranks;
+    }
+  }
+  return 1;
 }
 } // namespace
 
@@ -234,13 +295,46 @@ bool vtkPrecisionVolumeMapper::ComputeImage(
   return this->RenderInternal(volume, camera, width, height, nullptr);
 }
 
+// What the phases of RenderInternal build for the render job.
+struct vtkPrecisionVolumeMapper::RenderInputs
+{
+  pdvr::IntegrationSettings Settings;
+  pdvr::TransferFunctions Functions;
+  pdvr::GridGeometry Grid;
+  pdvr::CameraModel Camera;
+};
+
+int vtkPrecisionVolumeMapper::ThreadsForThisRank(int requested)
+{
+  if (requested > 0)
+  {
+    return requested;
+  }
+  const unsigned hardware = std::thread::hardware_concurrency();
+  const int cores = hardware > 0 ? static_cast<int>(hardware) : 1;
+  return std::max(1, cores / RanksOnThisNode());
+}
+
 bool vtkPrecisionVolumeMapper::RenderInternal(
   vtkVolume* vol, vtkCamera* camera, int width, int height, vtkRenderer* ren)
 {
-  Internals& in = *this->Internal;
   this->LastError.clear();
   this->LastAborted = false;
-  vtkImageData* out = in.Output;
+  vtkDoubleArray* rgba = this->ResetOutputImage(width, height);
+  if (!this->CheckRequest(vol, camera, width, height) || !this->PrepareVolume())
+  {
+    return false;
+  }
+  RenderInputs inputs;
+  return this->ConvertStageFormats(inputs) &&
+    this->ConvertTransferFunctions(vol->GetProperty(), inputs) &&
+    this->ComputeGeometry(vol, camera, inputs) &&
+    this->RunRenderJob(inputs, width, height, ren, rgba);
+}
+
+vtkDoubleArray* vtkPrecisionVolumeMapper::ResetOutputImage(int width, int height)
+{
+  vtkImageData* out = this->Internal->Output;
   // Never leave a stale image behind: size and zero it first.
   out->Initialize();
   out->SetDimensions(std::max(width, 1), std::max(height, 1), 1);
@@ -250,7 +344,12 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   rgba->SetNumberOfTuples(static_cast<vtkIdType>(std::max(width, 1)) * std::max(height, 1));
   rgba->Fill(0.0);
   out->GetPointData()->SetScalars(rgba);
+  return rgba; // held by the output image
+}
 
+bool vtkPrecisionVolumeMapper::CheckRequest(
+  vtkVolume* vol, vtkCamera* camera, int width, int height)
+{
   if (!vol || !camera || !vol->GetProperty())
   {
     return this->Fail("a volume with a property and a camera are required");
@@ -267,12 +366,13 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     msg << "sampling rate s=" << this->SamplesPerVoxel << " must be a positive number";
     return this->Fail(msg.str());
   }
-  if (!this->PrepareVolume())
-  {
-    return false;
-  }
+  return true;
+}
 
-  // Numeric formats per stage.
+// Numeric formats per stage: the base format (named, or precision and
+// exponent range), then each stage's precision override and named format.
+bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
+{
   pdvr::NumberFormat base;
   base.Precision = this->Precision;
   base.EMin = this->ExponentMin;
@@ -284,7 +384,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     return this->Fail("unknown format '" + this->Format + "' (known: " + pdvr::FormatNames() +
       ", custom)");
   }
-  pdvr::IntegrationSettings settings;
+  pdvr::IntegrationSettings& settings = inputs.Settings;
   settings.Formats = pdvr::StageFormats::Uniform(base);
   settings.Arithmetic = static_cast<pdvr::Backend>(this->Backend);
   settings.EmptySpaceSkipping = this->EmptySpaceSkipping;
@@ -315,17 +415,16 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     }
   }
   settings.EarlyTermination = this->EarlyRayTermination;
-  {
-    const std::string bad = pdvr::Validate(settings.Formats);
-    if (!bad.empty())
-    {
-      return this->Fail(bad);
-    }
-  }
+  const std::string bad = pdvr::Validate(settings.Formats);
+  return bad.empty() || this->Fail(bad);
+}
 
-  // Transfer functions from the property (component 0).
-  vtkVolumeProperty* property = vol->GetProperty();
-  pdvr::TransferFunctions tf;
+// Transfer functions from the property (component 0): opacity, then grey or
+// RGB colour (linear RGB as is, any other colour space resampled).
+bool vtkPrecisionVolumeMapper::ConvertTransferFunctions(
+  vtkVolumeProperty* property, RenderInputs& inputs)
+{
+  pdvr::TransferFunctions& tf = inputs.Functions;
   std::string err = ToPiecewise(property->GetScalarOpacity(0), "opacity", tf.Opacity);
   if (!err.empty())
   {
@@ -335,65 +434,44 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   {
     tf.Colour.resize(1);
     err = ToPiecewise(property->GetGrayTransferFunction(0), "grey", tf.Colour[0]);
+    return err.empty() || this->Fail(err);
+  }
+  vtkColorTransferFunction* ctf = property->GetRGBTransferFunction(0);
+  tf.Colour.resize(3);
+  if (!ctf || ctf->GetSize() == 0)
+  {
+    return this->Fail("the volume property has no colour transfer function nodes");
+  }
+  if (IsLinearRGB(ctf))
+  {
+    LinearRGBNodes(ctf, tf);
   }
   else
   {
-    vtkColorTransferFunction* ctf = property->GetRGBTransferFunction(0);
-    tf.Colour.resize(3);
-    if (!ctf || ctf->GetSize() == 0)
+    // Lab/diverging/HSV or curved segments are not linear in RGB: resample
+    // in binary64 into 256 linear RGB segments (documented approximation).
+    if (!this->Internal->WarnedColourSpace)
     {
-      err = "the volume property has no colour transfer function nodes";
+      vtkWarningMacro("colour transfer function is not linear RGB; it is resampled into "
+                      "256 linear RGB segments before rounding");
+      this->Internal->WarnedColourSpace = true;
     }
-    else if (IsLinearRGB(ctf))
-    {
-      double node[6];
-      for (int i = 0; i < ctf->GetSize(); ++i)
-      {
-        ctf->GetNodeValue(i, node);
-        for (int c = 0; c < 3; ++c)
-        {
-          tf.Colour[c].X.push_back(node[0]);
-          tf.Colour[c].Y.push_back(node[1 + c]);
-        }
-      }
-    }
-    else
-    {
-      // Lab/diverging/HSV or curved segments are not linear in RGB: resample
-      // in binary64 into 256 linear RGB segments (documented approximation).
-      if (!in.WarnedColourSpace)
-      {
-        vtkWarningMacro("colour transfer function is not linear RGB; it is resampled into "
-                        "256 linear RGB segments before rounding");
-        in.WarnedColourSpace = true;
-      }
-      double range[2];
-      ctf->GetRange(range);
-      const int samples = range[1] > range[0] ? 257 : 1;
-      for (int i = 0; i < samples; ++i)
-      {
-        const double x = samples == 1 ? range[0] : range[0] + (range[1] - range[0]) * i / 256.0;
-        double rgb[3];
-        ctf->GetColor(x, rgb);
-        for (int c = 0; c < 3; ++c)
-        {
-          tf.Colour[c].X.push_back(x);
-          tf.Colour[c].Y.push_back(std::min(1.0, std::max(0.0, rgb[c])));
-        }
-      }
-    }
-    for (int c = 0; c < 3 && err.empty(); ++c)
-    {
-      err = pdvr::Validate(tf.Colour[c], "colour");
-    }
+    ResampledRGBNodes(ctf, tf);
   }
-  if (!err.empty())
+  for (int c = 0; c < 3 && err.empty(); ++c)
   {
-    return this->Fail(err);
+    err = pdvr::Validate(tf.Colour[c], "colour");
   }
+  return err.empty() || this->Fail(err);
+}
 
-  // Geometry: world -> data (inverse actor matrix) -> physical-to-index,
-  // minus the extent start.
+// Geometry: world -> data (inverse actor matrix) -> physical-to-index, minus
+// the extent start; the step (the smallest spacing over s), the
+// opacity-correction exponent and the camera.
+bool vtkPrecisionVolumeMapper::ComputeGeometry(
+  vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs)
+{
+  const Internals& in = *this->Internal;
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   vtkNew<vtkMatrix4x4> worldToData;
   vtkMatrix4x4::Invert(vol->GetMatrix(), worldToData);
@@ -401,7 +479,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   vtkMatrix4x4::Multiply4x4(input->GetPhysicalToIndexMatrix(), worldToData, worldToIndex);
   int extent[6];
   input->GetExtent(extent);
-  pdvr::GridGeometry grid;
+  pdvr::GridGeometry& grid = inputs.Grid;
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 4; ++c)
@@ -428,6 +506,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     return this->Fail(msg.str());
   }
   grid.StepWorld = voxel / this->SamplesPerVoxel;
+  pdvr::IntegrationSettings& settings = inputs.Settings;
   if (this->VoxelOpacityUnitDistance)
   {
     settings.CorrectionNumerator = 1.0;
@@ -436,10 +515,10 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   else
   {
     settings.CorrectionNumerator = grid.StepWorld;
-    settings.CorrectionDenominator = property->GetScalarOpacityUnitDistance(0);
+    settings.CorrectionDenominator = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
   }
 
-  pdvr::CameraModel cam;
+  pdvr::CameraModel& cam = inputs.Camera;
   camera->GetPosition(cam.Position);
   camera->GetFocalPoint(cam.FocalPoint);
   camera->GetViewUp(cam.ViewUp);
@@ -450,17 +529,24 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   {
     return this->Fail("cameras with a horizontal view angle are not supported");
   }
-  pdvr::RayGenerator rays(cam, grid, width, height);
+  return true;
+}
 
+// The render job on this rank's threads, and its statistics.
+bool vtkPrecisionVolumeMapper::RunRenderJob(
+  RenderInputs& inputs, int width, int height, vtkRenderer* ren, vtkDoubleArray* rgba)
+{
+  Internals& in = *this->Internal;
+  const pdvr::RayGenerator rays(inputs.Camera, inputs.Grid, width, height);
   pdvr::RenderJob job;
   job.Rays = &rays;
   job.Volume.Values = in.Values.data();
   std::copy(in.Dimensions, in.Dimensions + 3, job.Volume.Dimensions);
-  job.Functions = &tf;
-  job.Settings = settings;
+  job.Functions = &inputs.Functions;
+  job.Settings = inputs.Settings;
   job.Width = width;
   job.Height = height;
-  job.Threads = this->NumberOfThreads;
+  job.Threads = ThreadsForThisRank(this->NumberOfThreads);
   if (ren && ren->GetRenderWindow())
   {
     vtkRenderWindow* win = ren->GetRenderWindow();
@@ -475,7 +561,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   job.VolumeVersion = in.ValuesVersion;
 
   pdvr::RenderStatistics stats;
-  err = pdvr::RenderImage(job, rgba->GetPointer(0), &stats);
+  const std::string err = pdvr::RenderImage(job, rgba->GetPointer(0), &stats);
   this->LastRenderSeconds = stats.Seconds;
   this->LastSamples = stats.Samples;
   this->LastAborted = stats.Aborted;
@@ -486,6 +572,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   this->LastPrepareSeconds = stats.PrepareSeconds;
   this->LastPreparedFromCache = stats.PreparedFromCache;
   this->LastNonFinitePixels = stats.NonFinitePixels;
+  this->LastThreads = stats.Threads;
   if (stats.NonFinitePixels > 0 && !stats.Aborted && err.empty())
   {
     vtkWarningMacro(<< stats.NonFinitePixels << " of " << width * height
@@ -509,7 +596,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
     return false;
   }
   rgba->Modified();
-  out->Modified();
+  in.Output->Modified();
   return true;
 }
 
@@ -544,29 +631,41 @@ void vtkPrecisionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
       return; // error already reported; nothing stale is drawn
     }
     in.ImageKey = key;
-    // 8-bit copy for display only; the double image keeps full precision.
-    vtkDoubleArray* rgba = vtkDoubleArray::SafeDownCast(in.Output->GetPointData()->GetScalars());
-    in.Display.resize(static_cast<size_t>(w) * h * 4);
-    const double* src = rgba->GetPointer(0);
-    for (size_t i = 0; i < in.Display.size(); ++i)
-    {
-      const double v = std::min(1.0, std::max(0.0, src[i]));
-      in.Display[i] = static_cast<unsigned char>(std::lround(v * 255.0));
-    }
+    this->UpdateDisplayImage(w, h);
   }
   if (in.ImageKey.empty())
   {
     return;
   }
+  this->DrawImage(ren, vol, w, h);
+}
+
+// 8-bit copy for display only; the double image keeps full precision.
+void vtkPrecisionVolumeMapper::UpdateDisplayImage(int width, int height)
+{
+  Internals& in = *this->Internal;
+  vtkDoubleArray* rgba = vtkDoubleArray::SafeDownCast(in.Output->GetPointData()->GetScalars());
+  in.Display.resize(static_cast<size_t>(width) * height * 4);
+  const double* src = rgba->GetPointer(0);
+  for (size_t i = 0; i < in.Display.size(); ++i)
+  {
+    const double v = std::min(1.0, std::max(0.0, src[i]));
+    in.Display[i] = static_cast<unsigned char>(std::lround(v * 255.0));
+  }
+}
+
+void vtkPrecisionVolumeMapper::DrawImage(vtkRenderer* ren, vtkVolume* vol, int width, int height)
+{
+  Internals& in = *this->Internal;
   if (!in.Helper)
   {
     in.Helper = vtkSmartPointer<vtkOpenGLRayCastImageDisplayHelper>::New();
     in.Helper->PreMultipliedColorsOn();
     in.Helper->SetPixelScale(1.0);
   }
-  int memory[2] = { w, h };
-  int viewport[2] = { w, h };
-  int inUse[2] = { w, h };
+  int memory[2] = { width, height };
+  int viewport[2] = { width, height };
+  int inUse[2] = { width, height };
   int origin[2] = { 0, 0 };
   in.Helper->RenderTexture(vol, ren, memory, viewport, inUse, origin, -1.0f, in.Display.data());
 }

@@ -23,6 +23,7 @@
 #include <string>
 
 class vtkCamera;
+class vtkDoubleArray;
 class vtkImageData;
 class vtkRayCastImageDisplayHelper;
 class vtkVolumeProperty;
@@ -176,11 +177,26 @@ public:
 
   ///@{
   /**
-   * Worker threads; 0 uses every core. The image does not depend on it.
+   * Worker threads of this process; 0 (the default) means this MPI rank's
+   * share of the node's cores: every hardware thread divided by the number
+   * of ranks on this node, at least 1 (see ThreadsForThisRank). Without MPI
+   * that is every core. The image does not depend on it.
    */
   vtkSetClampMacro(NumberOfThreads, int, 0, 1024);
   vtkGetMacro(NumberOfThreads, int);
   ///@}
+
+  /**
+   * The threads a render with NumberOfThreads = requested runs on (before
+   * the cap at one thread per image row): requested itself when positive;
+   * for 0, std::thread::hardware_concurrency() divided by the ranks on this
+   * node, at least 1. Ranks per node come from the MPI launcher's
+   * environment: OMPI_COMM_WORLD_LOCAL_SIZE (Open MPI), MPI_LOCALNRANKS
+   * (MPICH / Hydra), SLURM_NTASKS_PER_NODE (Slurm), in that order; 1 when
+   * none is set. So mpiexec -np 4 on a 2-core machine runs 4 x 1 threads,
+   * not 4 x 2.
+   */
+  static int ThreadsForThisRank(int requested);
 
   ///@{
   /**
@@ -234,6 +250,8 @@ public:
   // Pixels of the last image with a NaN or infinite component (the emulated
   // format overflowed); a warning is issued whenever this is not 0.
   vtkGetMacro(LastNonFinitePixels, long long);
+  // Threads the last render ran on.
+  vtkGetMacro(LastThreads, int);
   ///@}
 
   /**
@@ -295,6 +313,7 @@ protected:
   double LastPrepareSeconds = 0.0;
   bool LastPreparedFromCache = false;
   long long LastNonFinitePixels = 0;
+  int LastThreads = 0;
   double LastRenderSeconds = 0.0;
   long long LastSamples = 0;
   bool LastAborted = false;
@@ -307,6 +326,20 @@ private:
   bool PrepareVolume();
   bool RenderInternal(vtkVolume* vol, vtkCamera* camera, int width, int height,
     vtkRenderer* renForAbort);
+
+  // The phases of RenderInternal, in order; each returns false after Fail.
+  // RenderInputs (defined in the .cxx) carries what they build for the job.
+  struct RenderInputs;
+  vtkDoubleArray* ResetOutputImage(int width, int height);
+  bool CheckRequest(vtkVolume* vol, vtkCamera* camera, int width, int height);
+  bool ConvertStageFormats(RenderInputs& inputs);
+  bool ConvertTransferFunctions(vtkVolumeProperty* property, RenderInputs& inputs);
+  bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
+  bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,
+    vtkDoubleArray* rgba);
+  // Render's display phase: the 8-bit copy of the image and its drawing.
+  void UpdateDisplayImage(int width, int height);
+  void DrawImage(vtkRenderer* ren, vtkVolume* vol, int width, int height);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

@@ -22,6 +22,12 @@ add_test(NAME Python.cli
 set_tests_properties(Python.plugin Python.bad_input Python.backends Python.landscape Python.models Python.transfer_function Python.numerics_from_docs Python.regression Python.cli PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 900)
 set_tests_properties(Python.cli PROPERTIES ENVIRONMENT "${precisiondvr_test_env};DISPLAY=")
+# NumberOfThreads = 0 is this MPI rank's share of the node's cores.
+add_test(NAME Python.threads_per_rank
+  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_threads_per_rank.py")
+set_tests_properties(Python.threads_per_rank PROPERTIES LABELS "paraview" TIMEOUT 300
+  ENVIRONMENT "${precisiondvr_test_env};OMPI_COMM_WORLD_LOCAL_SIZE=2")
 
 # The real volumes of ../shared/data (skipped, visibly, where that folder is absent).
 add_test(NAME Python.real_data

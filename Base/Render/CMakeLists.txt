@@ -1,6 +1,6 @@
 precisiondvr_base_room(Render
-  SOURCES RayCastRenderer.cxx RayGeometry.cxx RayIntegrator.cxx RayIntegratorSimd.cxx TransferFunction.cxx
-    WorkerThreads.cxx
+  SOURCES RayCastRenderer.cxx RayGeometry.cxx RayIntegrator.cxx RayIntegratorSimd.cxx ScenePreparation.cxx
+    TransferFunction.cxx WorkerThreads.cxx
   DEPENDS Text Arithmetic
   LIBRARIES Threads::Threads)
 set(precisiondvr_base_rooms ${precisiondvr_base_rooms} PARENT_SCOPE)

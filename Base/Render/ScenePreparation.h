@@ -1,0 +1,99 @@
+// Scene preparation: what the threads of one render share read-only, built
+// once before any ray: the back-end chosen, the voxels rounded into the
+// interpolation format, the empty-space blocks (blocks whose every sample
+// provably classifies to opacity 0) and the vector integrator's bricks.
+// Everything here changes work, never bits (docs/numerics.md).
+#pragma once
+
+#include "FastArithmetic.h"
+#include "NumberFormat.h"
+#include "TransferFunction.h"
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace pdvr
+{
+
+// Voxel values in data units (already quantized), x fastest.
+struct VolumeSamples
+{
+  const double* Values = nullptr;
+  int Dimensions[3] = { 0, 0, 0 };
+};
+
+enum class Backend : int
+{
+  Automatic = 0, // fast kernels where every stage has one, else MPFR
+  Mpfr = 1,      // MPFR for every operation (the reference)
+  Fast = 2       // fast kernels; an error if a stage has none
+};
+const char* BackendName(Backend b);
+
+struct IntegrationSettings
+{
+  StageFormats Formats = StageFormats::Uniform(NumberFormat());
+  // Opacity-correction exponent d / d_r, given as a quotient of two doubles and
+  // rounded once to the correction format: (1, s) when d_r is one voxel.
+  double CorrectionNumerator = 1.0;
+  double CorrectionDenominator = 1.0;
+  // Stop a ray once accumulated opacity is exactly 1: every later update adds
+  // RN(0 * x) = +0, so the bits cannot change.
+  bool EarlyTermination = true;
+  // Skip work that provably changes no bit: samples in blocks whose values
+  // classify to opacity exactly 0, and the colour classification and
+  // compositing of any sample whose corrected opacity is exactly 0 (each
+  // would add RN(T * (c * 0)) = +-0).
+  bool EmptySpaceSkipping = true;
+  Backend Arithmetic = Backend::Automatic;
+  // On processors with AVX2, integrate four rays per register where every
+  // stage has the rounded-double or error-free-double kernel (the same bits;
+  // off only to compare the two integrators).
+  bool Vectorized = true;
+};
+
+// Everything shared read-only by the threads of one render: the back-end
+// chosen, the voxels rounded into the interpolation format (fast back-end),
+// and the empty-space blocks.
+struct PreparedScene
+{
+  VolumeSamples Volume;
+  Backend Chosen = Backend::Mpfr;
+  std::array<Kernel, NumberOfStages> Kernels{};
+  std::vector<double> RoundedStorage;  // empty when Volume.Values serve as is
+  std::vector<float> RoundedFloat;     // the same when every value is a float
+  const double* Voxels = nullptr;      // what the integrator loads...
+  const float* VoxelsFloat = nullptr;  // ... unless this is set
+  // The largest |value| among the voxels the fast back-end loads (infinity
+  // if unknown or NaN).
+  double VoxelMagnitude = std::numeric_limits<double>::infinity();
+  int BlockShift = 2;                  // 2^BlockShift cells per block edge
+  int Blocks[3] = { 0, 0, 0 };
+  std::vector<std::uint8_t> Transparent; // per block: opacity provably 0 (and 3 bytes of padding)
+  long long TransparentBlocks = 0;
+  // For the vector integrator (RayIntegratorSimd.h): the voxels the fast
+  // back-end loads, again in bricks of 9^3 (8^3 cells plus the layer shared
+  // with the next brick, filled as the clamped lookup would), so that a cell's
+  // eight corners lie in one brick at fixed offsets and nearby samples read
+  // nearby memory. Empty when that integrator will not run.
+  static constexpr int BrickShift = 3;
+  static constexpr int BrickEdge = (1 << BrickShift) + 1;
+  std::vector<float> BrickedFloat;
+  std::vector<double> BrickedDouble;
+  int Bricks[3] = { 0, 0, 0 };
+  // Every classified colour is finite, so c * 0 = +-0 (what both skips need).
+  bool ColoursBounded = false;
+  double ColourSampleLimit = 0.0; // ... for samples below this magnitude
+  // Below this sample magnitude no v - x_j overflows in classification.
+  double ConstantSampleLimit = 0.0;
+};
+
+// Returns an empty string on success, else a message naming the problem.
+// Opens its own MPFR exponent scope; uses up to `threads` threads.
+std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& tf,
+  const IntegrationSettings& settings, PreparedScene* scene, int threads = 1);
+
+} // namespace pdvr

@@ -1,0 +1,581 @@
+// Private to the vector integrator: only RayIntegratorSimd*.cxx include this.
+// SimdIntegrator: the scalar Integrator of RayIntegrator.cxx on the lanes of
+// SimdLanes.h, every stage rounding through a SimdFormat (SimdFormat.h). This
+// file holds its set-up and the stepping of rays from sample to sample; the
+// shading of the samples (interpolation, classification, correction,
+// compositing) is in SimdShading.h, included at the end: it is inlined into
+// the sampling loop, so the two halves are one translation unit.
+#pragma once
+
+#include "MpfrArithmetic.h"
+#include "RayIntegrator.h"
+#include "SimdFormat.h"
+#include "SimdLanes.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <initializer_list>
+#include <limits>
+#include <memory>
+#include <type_traits>
+#include <vector>
+
+#if PDVR_HAVE_AVX2_INTEGRATOR
+namespace pdvr
+{
+namespace
+{
+// A classification function with its nodes in the classification format,
+// as in Integrator::RoundedFunction; DX and DY carry one extra entry so that a
+// gather at the last node stays inside.
+template <class T>
+struct SimdFunction
+{
+  std::vector<T> X, Y, DX, DY;
+  bool Constant = false;
+};
+
+template <class T>
+bool SameBits(const std::vector<T>& a, const std::vector<T>& b)
+{
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+// Integrator (RayIntegrator.cxx) on V's lanes, every stage rounding in Mode.
+template <class V, LaneRounding Mode>
+class SimdIntegrator final : public RayIntegrator
+{
+  using T = typename V::T;
+  using R = typename V::R;
+  using I = typename V::I;
+  using Index = typename V::Index;
+  static constexpr int W = V::W;
+  static constexpr int Groups = 2; // registers of rays in flight
+
+  // W rays, structure of arrays. Idle lanes (Pixel -1) keep their last
+  // values; their results are never used and never sent to the scalar kernel.
+  struct Group
+  {
+    alignas(32) T Pos[3][W];
+    alignas(32) T Step[3][W];
+    alignas(32) T AccColour[3][W];
+    alignas(32) T AccAlpha[W];
+    int Left[W];     // samples still to take on the lane's ray
+    int Pixel[W];    // index into the caller's rays; -1: idle
+    int Live = 0;    // lanes with a ray (bit i: lane i)
+    int Moving = 0;  // lanes past their ray's first sample
+  };
+
+  // Where the current samples of a group lie (Integrator::Locate).
+  struct Location
+  {
+    R X[3], Cell[3], Inside[3];
+    Index CellIndex[3];
+  };
+
+public:
+  SimdIntegrator(const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& s)
+    : Scene(scene)
+    , Functions(tf)
+    , Settings(s)
+    , Same(s.Formats)
+    , FPos(s.Formats[Stage::Position])
+    , FInt(s.Formats[Stage::Interpolation])
+    , FCls(s.Formats[Stage::Classification])
+    , FCor(s.Formats[Stage::Correction])
+    , FCmp(s.Formats[Stage::Compositing])
+  {
+    for (Group& g : this->G)
+    {
+      for (int i = 0; i < W; ++i)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          g.Pos[k][i] = g.Step[k][i] = g.AccColour[k][i] = 0;
+        }
+        g.AccAlpha[i] = 0;
+        g.Left[i] = 0;
+        g.Pixel[i] = -1;
+      }
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const int d = std::max(scene.Volume.Dimensions[k], 1);
+      this->DimMinus1[k] = d - 1;
+      this->DimMinus2[k] = std::max(d - 2, 0);
+    }
+    this->Stride[0] = 1;
+    this->Stride[1] = std::max(scene.Volume.Dimensions[0], 1);
+    this->Stride[2] = this->Stride[1] * std::max(scene.Volume.Dimensions[1], 1);
+    this->Nodes.push_back(this->Round(tf.Opacity));
+    for (const auto& c : tf.Colour)
+    {
+      this->Nodes.push_back(this->Round(c));
+    }
+    this->Channels = static_cast<int>(tf.Colour.size());
+    for (int c = 0; c < this->Channels; ++c)
+    {
+      // A grey map's channels are one function three times.
+      this->ColourSource[c] = c;
+      for (int d = 0; d < c; ++d)
+      {
+        const SimdFunction<T>& a = this->Nodes[c + 1];
+        const SimdFunction<T>& b = this->Nodes[d + 1];
+        if (this->ColourSource[c] == c && a.Constant == b.Constant && SameBits(a.X, b.X) && SameBits(a.Y, b.Y))
+        {
+          this->ColourSource[c] = d;
+        }
+      }
+    }
+    // The correction exponent d/d_r, rounded once, by the MPFR path's routine.
+    MpfrReal e(s.Formats[Stage::Correction].Precision);
+    Rounding(s.Formats[Stage::Correction]).DivDoubles(e, s.CorrectionNumerator, s.CorrectionDenominator);
+    this->Exponent = e.ToDouble();
+    this->Skipping = s.EmptySpaceSkipping && !scene.Transparent.empty();
+    this->ZeroSkipping = s.EmptySpaceSkipping && scene.ColoursBounded;
+    this->LerpShortcut = 4.0 * scene.VoxelMagnitude <
+      std::ldexp(1.0, static_cast<int>(std::min(s.Formats[Stage::Interpolation].EMax - 1, 1000L)));
+    this->Bricked = !scene.BrickedFloat.empty() || (!std::is_same<T, float>::value && !scene.BrickedDouble.empty());
+    this->ColourSampleLimit = LimitIn<T>(0.5 * scene.ColourSampleLimit);
+    this->SampleLimit = LimitIn<T>(0.5 * scene.ConstantSampleLimit);
+    const int pc = s.Formats[Stage::Classification].Precision;
+    this->MemoStride = 1 + this->Channels;
+    const size_t entries = (size_t(1) << (8 + pc)) * this->MemoStride;
+    if (W == 8 && Mode == LaneRounding::Rounded && entries * sizeof(T) <= (size_t(4) << 20))
+    {
+      this->MemoShift = 24 - pc;
+      this->Memo.assign(entries, std::numeric_limits<T>::quiet_NaN());
+    }
+  }
+
+  // Float lanes need every node value to be a float.
+  bool NodesFit() const { return this->NodesHeld; }
+
+  long long Fallbacks() const override
+  {
+    return this->FPos.Scalar.Fallbacks() + this->FInt.Scalar.Fallbacks() + this->FCls.Scalar.Fallbacks() +
+      this->FCor.Scalar.Fallbacks() + this->FCmp.Scalar.Fallbacks() +
+      (this->Redo ? this->Redo->Fallbacks() : 0);
+  }
+
+  const char* Lanes() const override
+  {
+    switch (Mode)
+    {
+      case LaneRounding::Rounded:
+        return W == 8 ? "8 x float, rounded to p" : "4 x double, rounded to p";
+      case LaneRounding::ErrorFree:
+        return "4 x double, error-free";
+      case LaneRounding::Identity:
+        return "8 x float, p = 24";
+      case LaneRounding::Native:
+        return "8 x binary32";
+      case LaneRounding::Double:
+        return "4 x double, native";
+    }
+    return "";
+  }
+
+  long long BatchesRedone() const override { return this->Redone; }
+
+  PDVR_AVX2 void IntegrateRays(const RaySetup* rays, int count, double* rgba) override
+  {
+    const long long samples = this->Samples, skipped = this->Skipped;
+    int next = 0;
+    int live = 0;
+    for (Group& g : this->G)
+    {
+      for (int i = 0; i < W; ++i)
+      {
+        live += this->Start(g, i, rays, count, next, rgba);
+      }
+    }
+    while (live > 0)
+    {
+      this->SampleAll(rays, count, next, rgba, live);
+    }
+    if (this->Escaped())
+    {
+      // A value the lanes cannot hold: the whole batch again on the scalar
+      // integrator (the same bits by construction), counted once.
+      this->Samples = samples;
+      this->Skipped = skipped;
+      for (auto* f : { &this->FPos, &this->FInt, &this->FCls, &this->FCor, &this->FCmp })
+      {
+        f->Escaped = false;
+      }
+      this->StartEscaped = false;
+      std::fill(this->Memo.begin(), this->Memo.end(), std::numeric_limits<T>::quiet_NaN());
+      if (!this->Redo)
+      {
+        IntegrationSettings scalar = this->Settings;
+        scalar.Vectorized = false;
+        this->Redo = MakeRayIntegrator(this->Scene, this->Functions, scalar);
+      }
+      ++this->Redone;
+      const long long s0 = this->Redo->SamplesTaken(), k0 = this->Redo->SamplesSkipped();
+      this->Redo->IntegrateRays(rays, count, rgba);
+      this->Samples += this->Redo->SamplesTaken() - s0;
+      this->Skipped += this->Redo->SamplesSkipped() - k0;
+    }
+  }
+
+private:
+  bool Escaped() const
+  {
+    return this->StartEscaped || this->FPos.Escaped || this->FInt.Escaped || this->FCls.Escaped ||
+      this->FCor.Escaped || this->FCmp.Escaped;
+  }
+
+  // Stores a scalar kernel's result in a lane.
+  T Hold(double x)
+  {
+    if constexpr (std::is_same<T, float>::value)
+    {
+      this->StartEscaped = this->StartEscaped || !Holds<T>(x);
+    }
+    return static_cast<T>(x);
+  }
+
+  SimdFunction<T> Round(const PiecewiseLinear& f)
+  {
+    SimdFunction<T> r;
+    std::vector<double> x, y;
+    for (size_t j = 0; j < f.X.size(); ++j)
+    {
+      x.push_back(this->FCls.Scalar.Set(f.X[j]));
+      y.push_back(this->FCls.Scalar.Set(f.Y[j]));
+    }
+    const size_t n = x.size();
+    // As the scalar integrator decides it, with FastArith's comparison.
+    r.Constant = n > 0 && std::isfinite(y[0]) && !(y[0] == 0.0 && std::signbit(y[0]));
+    for (size_t j = 1; j < n; ++j)
+    {
+      r.Constant = r.Constant && !(y[j] > y[0]) && !(y[j] < y[0]) && std::signbit(y[j]) == std::signbit(y[0]);
+    }
+    std::vector<double> dx, dy;
+    for (size_t j = 0; j + 1 < n; ++j)
+    {
+      dx.push_back(this->FCls.Scalar.Sub(x[j + 1], x[j]));
+      dy.push_back(this->FCls.Scalar.Sub(y[j + 1], y[j]));
+    }
+    dx.push_back(0.0);
+    dy.push_back(0.0);
+    for (const auto* v : { &x, &y, &dx, &dy })
+    {
+      for (double d : *v)
+      {
+        this->NodesHeld = this->NodesHeld && Holds<T>(d);
+      }
+    }
+    r.X.assign(x.begin(), x.end());
+    r.Y.assign(y.begin(), y.end());
+    r.DX.assign(dx.begin(), dx.end());
+    r.DY.assign(dy.begin(), dy.end());
+    return r;
+  }
+
+  bool Start(Group& g, int i, const RaySetup* rays, int count, int& next, double* rgba)
+  {
+    const int p = NextRayToIntegrate(rays, count, next, rgba);
+    if (p >= 0)
+    {
+      const RaySetup& ray = rays[p];
+      for (int c = 0; c < 3; ++c)
+      {
+        g.AccColour[c][i] = 0;
+      }
+      g.AccAlpha[i] = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        g.Pos[k][i] = this->Hold(this->FPos.Scalar.Set(ray.Entry[k]));
+        g.Step[k][i] = this->Hold(this->FPos.Scalar.Set(ray.Step[k]));
+      }
+      g.Left[i] = static_cast<int>(ray.Samples); // at most MaxSamplesPerRay
+      g.Pixel[i] = p;
+      g.Live |= 1 << i;
+      g.Moving &= ~(1 << i);
+      return true;
+    }
+    g.Pixel[i] = -1;
+    g.Live &= ~(1 << i);
+    return false;
+  }
+
+  void Finish(const Group& g, int i, double* rgba) const
+  {
+    double* out = rgba + 4 * g.Pixel[i];
+    for (int c = 0; c < 3; ++c)
+    {
+      out[c] = static_cast<double>(g.AccColour[this->Channels == 1 ? 0 : c][i]);
+    }
+    out[3] = static_cast<double>(g.AccAlpha[i]);
+  }
+
+  PDVR_AVX2_INLINE void Locate(const Group& g, I live, Location& at)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const R pos = V::Load(g.Pos[k]);
+      at.X[k] = this->Same.PosInt ? pos : this->FInt.Set(pos, live);
+      // floor, with NaN as 0 (mpfr_get_si); beyond the cells the clamp below
+      // gives what saturating the integer would.
+      const R x = at.X[k];
+      const R fl = V::Blend(V::Floor(x), V::Zero(), V::template Cmp<_CMP_UNORD_Q>(x, x));
+      const R cell = V::Min(V::Max(fl, V::Zero()), V::Splat(static_cast<T>(this->DimMinus2[k])));
+      at.Cell[k] = cell;
+      at.Inside[k] = V::template Cmp<_CMP_EQ_OQ>(fl, cell);
+      at.CellIndex[k] = V::ToIndex(cell);
+    }
+  }
+
+  bool InTransparentBlock(const int cell[3]) const
+  {
+    const PreparedScene& s = this->Scene;
+    const int sh = s.BlockShift;
+    const size_t b = static_cast<size_t>(cell[0] >> sh) +
+      static_cast<size_t>(s.Blocks[0]) *
+        (static_cast<size_t>(cell[1] >> sh) + static_cast<size_t>(s.Blocks[1]) * static_cast<size_t>(cell[2] >> sh));
+    return s.Transparent[b] != 0;
+  }
+
+  // Lane i is at a sample in a transparent block: counts it as skipped and
+  // steps on (taking the next ray when this one ends) to the first sample
+  // outside such blocks, or idles when no ray is left. Positions and cells as
+  // the vector code computes them (the same scalar kernels).
+  PDVR_AVX2 void SkipLane(Group& g, int i, const RaySetup* rays, int count, int& next, double* rgba, int& live)
+  {
+    for (;;)
+    {
+      ++this->Skipped;
+      bool ended = --g.Left[i] == 0;
+      if (!ended)
+      {
+        bool moved = false;
+        for (int k = 0; k < 3; ++k)
+        {
+          const T p = this->Hold(this->FPos.Scalar.Add(g.Pos[k][i], g.Step[k][i]));
+          moved = moved || std::memcmp(&p, &g.Pos[k][i], sizeof p) != 0;
+          g.Pos[k][i] = p;
+        }
+        if (!moved)
+        {
+          // RN(x + step) = x on every axis: the ray stays at this sample, in
+          // this transparent block, to its end.
+          this->Skipped += g.Left[i];
+          g.Left[i] = 0;
+          ended = true;
+        }
+      }
+      if (ended)
+      {
+        this->Finish(g, i, rgba);
+        if (!this->Start(g, i, rays, count, next, rgba))
+        {
+          --live;
+          return;
+        }
+      }
+      int cell[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        const double p = g.Pos[k][i];
+        const double x = this->Same.PosInt ? p : this->FInt.Scalar.Set(p);
+        const double fl = std::isnan(x) ? 0.0 : std::floor(x);
+        cell[k] = static_cast<int>(std::min(std::max(fl, 0.0), static_cast<double>(this->DimMinus2[k])));
+      }
+      if (!this->InTransparentBlock(cell))
+      {
+        return;
+      }
+    }
+  }
+
+  // The lanes of a group whose samples lie in transparent blocks.
+  PDVR_AVX2_INLINE int TransparentLanes(const Location& at) const
+  {
+    const PreparedScene& s = this->Scene;
+    const int sh = s.BlockShift;
+    const Index block = V::IndexAdd(V::IndexShiftRight(at.CellIndex[0], sh),
+      V::IndexMul(V::IndexSplat(s.Blocks[0]),
+        V::IndexAdd(V::IndexShiftRight(at.CellIndex[1], sh),
+          V::IndexMul(V::IndexSplat(s.Blocks[1]), V::IndexShiftRight(at.CellIndex[2], sh)))));
+    return V::IndexNonzero(V::GatherBytes(s.Transparent.data(), block));
+  }
+
+  // Integrator::SampleAll on every group: one sample per live lane; the groups
+  // with a lane to shade are shaded together.
+  PDVR_AVX2 void SampleAll(const RaySetup* rays, int count, int& next, double* rgba, int& live)
+  {
+    Location at[Groups];
+    bool skip[Groups];
+    int shaded[Groups];
+    int nShaded = 0;
+    // Lanes whose position did not move this step, and their accumulators
+    // before it: if those do not change either, every later sample of the
+    // ray repeats this one with the same result (the state it starts from is
+    // the same), so the ray ends here, bits unchanged.
+    int stalled[Groups];
+    alignas(32) T before[Groups][4][W];
+    for (int j = 0; j < Groups; ++j)
+    {
+      Group& g = this->G[j];
+      skip[j] = true;
+      stalled[j] = 0;
+      if (g.Live == 0)
+      {
+        continue;
+      }
+      if (g.Moving != 0)
+      {
+        const R move = V::AsR(V::LaneMask(g.Moving));
+        const I movingLive = V::LaneMask(g.Live & g.Moving);
+        I same = V::ICmpEq(_mm256_setzero_si256(), _mm256_setzero_si256());
+        for (int k = 0; k < 3; ++k)
+        {
+          const R pos = V::Load(g.Pos[k]);
+          const R stepped = this->FPos.Add(pos, V::Load(g.Step[k]), movingLive);
+          same = _mm256_and_si256(same, V::ICmpEq(V::AsI(stepped), V::AsI(pos)));
+          V::Store(g.Pos[k], V::Blend(pos, stepped, move));
+        }
+        stalled[j] = V::LaneBits(same) & g.Live & g.Moving;
+      }
+      this->Locate(g, V::LaneMask(g.Live), at[j]);
+      if (this->Skipping)
+      {
+        // A lane in a transparent block runs on alone through the skipped
+        // samples (positions only) to its next sample that needs shading;
+        // the register then shades only such samples.
+        int moved = this->TransparentLanes(at[j]) & g.Live;
+        if (moved != 0)
+        {
+          for (int i = 0; i < W; ++i)
+          {
+            if (moved & (1 << i))
+            {
+              this->SkipLane(g, i, rays, count, next, rgba, live);
+            }
+          }
+          stalled[j] &= ~moved;
+          if (g.Live == 0)
+          {
+            continue;
+          }
+          this->Locate(g, V::LaneMask(g.Live), at[j]);
+        }
+      }
+      skip[j] = false;
+      shaded[nShaded++] = j;
+      if (stalled[j] != 0)
+      {
+        for (int c = 0; c < this->Channels; ++c)
+        {
+          V::Store(before[j][c], V::Load(g.AccColour[c]));
+        }
+        V::Store(before[j][3], V::Load(g.AccAlpha));
+      }
+    }
+    static_assert(Groups == 2, "the dispatch below pairs two groups");
+    if (nShaded == 2)
+    {
+      this->template Shade<2>(shaded, at, skip);
+    }
+    else if (nShaded == 1)
+    {
+      this->template Shade<1>(shaded, at, skip);
+    }
+    for (int j = 0; j < Groups; ++j)
+    {
+      Group& g = this->G[j];
+      const int lanes = g.Live;
+      if (lanes == 0)
+      {
+        continue;
+      }
+      (skip[j] ? this->Skipped : this->Samples) += __builtin_popcount(static_cast<unsigned>(lanes));
+      const Index left = V::IndexAdd(V::IndexLoad(g.Left), V::IndexLaneMask(lanes));
+      V::IndexStore(g.Left, left);
+      g.Moving |= lanes;
+      const int opaque = this->Settings.EarlyTermination && !skip[j]
+        ? V::LaneBits(V::template Cmp<_CMP_EQ_OQ>(V::Load(g.AccAlpha), V::Splat(1)))
+        : 0;
+      int done = (~V::IndexNonzero(left) | opaque) & lanes;
+      if (stalled[j] != 0)
+      {
+        I same = V::ICmpEq(V::AsI(V::Load(g.AccAlpha)), V::AsI(V::Load(before[j][3])));
+        for (int c = 0; c < this->Channels; ++c)
+        {
+          same = _mm256_and_si256(same, V::ICmpEq(V::AsI(V::Load(g.AccColour[c])), V::AsI(V::Load(before[j][c]))));
+        }
+        int fixed = V::LaneBits(same) & stalled[j] & ~done;
+        done |= fixed;
+        while (fixed != 0)
+        {
+          const int i = __builtin_ctz(static_cast<unsigned>(fixed));
+          fixed &= fixed - 1;
+          this->Skipped += g.Left[i];
+          g.Left[i] = 0;
+        }
+      }
+      while (done != 0)
+      {
+        const int i = __builtin_ctz(static_cast<unsigned>(done));
+        done &= done - 1;
+        this->Finish(g, i, rgba);
+        live -= !this->Start(g, i, rays, count, next, rgba);
+      }
+    }
+  }
+
+  // The shading phase (SimdShading.h).
+  template <int NG>
+  PDVR_AVX2_INLINE void Shade(const int* which, const Location* at, bool* skip);
+  PDVR_AVX2_INLINE Index MemoKey(R sample) const;
+  PDVR_AVX2_INLINE void Remember(R value, Index key, int k, int lanes);
+  template <int NG>
+  PDVR_AVX2_INLINE Pack<V, NG> Classify(const SimdFunction<T>& f, const Pack<V, NG>& v, const Masks<V, NG>& live);
+  template <size_t NG>
+  PDVR_AVX2_INLINE bool LeavesCorners(const Pack<V, NG>& f, const Masks<V, NG>& live,
+    const std::array<Pack<V, NG>, 8>& c, std::initializer_list<int> corners) const;
+  template <int NG>
+  PDVR_AVX2_INLINE Pack<V, NG> Lerp(const Pack<V, NG>& a, const Pack<V, NG>& b, const Pack<V, NG>& f, const Masks<V, NG>& live);
+  template <size_t NG>
+  PDVR_AVX2_INLINE void LoadCorners(const Location& at, std::array<Pack<V, NG>, 8>& c, int j) const;
+  template <int NG>
+  PDVR_AVX2_INLINE Pack<V, NG> Interpolate(const int* which, const Location* locations, const Masks<V, NG>& live);
+
+  const PreparedScene& Scene;
+  TransferFunctions Functions;
+  IntegrationSettings Settings;
+  StageCopies Same;
+  SimdFormat<V, Mode> FPos, FInt, FCls, FCor, FCmp;
+  int DimMinus1[3], DimMinus2[3], Stride[3];
+  int Channels = 1;
+  int ColourSource[3] = { 0, 1, 2 }; // the first channel with the same function
+  bool Skipping = false, ZeroSkipping = false;
+  T ColourSampleLimit = 0, SampleLimit = 0;
+  double Exponent = 1.0;
+  bool NodesHeld = true, StartEscaped = false;
+  bool Bricked = false; // the scene's bricks hold the voxels this integrator loads
+  // Every b - a of the interpolation is finite: interpolated values stay
+  // within the voxels' magnitude M (plus rounding), and 4M is below the
+  // interpolation format's overflow threshold.
+  bool LerpShortcut = false;
+  std::vector<SimdFunction<T>> Nodes;
+  std::array<Group, Groups> G;
+  std::unique_ptr<RayIntegrator> Redo; // batches the lanes could not hold
+  long long Redone = 0;
+  // Float lanes at p <= 11 in classification: a_d and the classified colours
+  // of each sample value seen, NaN until computed (a NaN result is never
+  // kept, so it is computed each time). Entry i holds 1 + Channels values.
+  std::vector<T> Memo;
+  int MemoShift = 0, MemoStride = 1;
+};
+} // namespace
+} // namespace pdvr
+#endif
+
+#include "SimdShading.h"

@@ -1,0 +1,395 @@
+// Private to the vector integrator: only RayIntegratorSimd*.cxx include this,
+// through SimdIntegrator.h, whose second half it is: the shading phase of
+// SimdIntegrator (Integrator::Shade, Classify and Interpolate of
+// RayIntegrator.cxx on the lanes).
+#pragma once
+
+#include "SimdIntegrator.h"
+
+#if PDVR_HAVE_AVX2_INTEGRATOR
+namespace pdvr
+{
+namespace
+{
+// Integrator::Shade on NG groups at once (the groups listed in which):
+// interpolation, classification, correction and compositing. skip[group]
+// becomes true where every live lane's compositing was a no-op.
+template <class V, LaneRounding Mode>
+template <int NG>
+PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Location* at, bool* skip)
+{
+  using P = Pack<V, NG>;
+  Masks<V, NG> live;
+  PDVR_EACH live[j] = V::LaneMask(this->G[which[j]].Live);
+  const P sample = this->template Interpolate<NG>(which, at, live);
+  P one;
+  PDVR_EACH one[j] = V::Splat(1);
+  // Classification and correction depend on the sample alone: looked up
+  // where the memo has the sample's entry (see Memo).
+  std::array<Index, NG> key;
+  int missing[NG];
+  const bool memo = this->Memo.data() != nullptr;
+  bool computed = !memo;
+  P alphaD;
+  if (memo)
+  {
+    PDVR_EACH
+    {
+      key[j] = this->MemoKey(sample[j]);
+      alphaD[j] = V::Gather(this->Memo.data(), key[j]);
+      missing[j] = V::LaneBits(V::template Cmp<_CMP_UNORD_Q>(alphaD[j], alphaD[j])) & this->G[which[j]].Live;
+      computed = computed || missing[j] != 0;
+    }
+  }
+  if (computed)
+  {
+    const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live);
+    // a_d = 1 - (1 - a)^(d/d_r)
+    const P alpha = this->Same.ClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
+    const P oneMinus = this->FCor.template Sub<NG>(one, alpha, live);
+    const P powered = this->FCor.template Pow<NG>(oneMinus, this->Exponent, live);
+    const P corrected = this->FCor.template Sub<NG>(one, powered, live);
+    alphaD = this->Same.CorCmp ? corrected : this->FCmp.template Set<NG>(corrected, live);
+    if (memo)
+    {
+      PDVR_EACH this->Remember(alphaD[j], key[j], 0, missing[j]);
+    }
+  }
+  P accAlpha, noopMask;
+  Masks<V, NG> colourLive;
+  PDVR_EACH
+  {
+    accAlpha[j] = V::Load(this->G[which[j]].AccAlpha);
+    int noop = 0;
+    if (this->ZeroSkipping)
+    {
+      const R sign = V::Splat(-0.0f);
+      const R finite = V::template Cmp<_CMP_LT_OQ>(
+        V::AndNot(sign, accAlpha[j]), V::Splat(std::numeric_limits<T>::infinity()));
+      const R small = V::template Cmp<_CMP_LT_OQ>(V::AndNot(sign, sample[j]), V::Splat(this->ColourSampleLimit));
+      const R zeroAlpha = V::template Cmp<_CMP_EQ_OQ>(alphaD[j], V::Zero());
+      noop = V::LaneBits(V::And(V::And(zeroAlpha, finite), small));
+    }
+    const int lanes = this->G[which[j]].Live;
+    // Every live lane a no-op: the scalar integrator skips the compositing
+    // (this group computes along with the others, with no lane live, and
+    // keeps nothing).
+    skip[which[j]] = (lanes & ~noop) == 0;
+    if (skip[which[j]])
+    {
+      live[j] = _mm256_setzero_si256();
+    }
+    noopMask[j] = V::AsR(V::LaneMask(noop));
+    colourLive[j] = _mm256_andnot_si256(V::AsI(noopMask[j]), live[j]);
+  }
+  const P transparency = this->FCmp.template Sub<NG>(one, accAlpha, live);
+  for (int c = 0; c < this->Channels; ++c)
+  {
+    const int source = this->ColourSource[c];
+    if (source != c)
+    {
+      // The same function as an earlier channel: the same updates of an
+      // accumulator that started equal, so the same value.
+      PDVR_EACH
+      {
+        if (!skip[which[j]])
+        {
+          V::Store(this->G[which[j]].AccColour[c], V::Load(this->G[which[j]].AccColour[source]));
+        }
+      }
+      continue;
+    }
+    // Lanes whose update is a no-op composite c = 0, as the scalar path does.
+    P classified;
+    if (computed)
+    {
+      // Entries still missing take the colour too (no-op lanes included).
+      Masks<V, NG> classify = colourLive;
+      if (memo)
+      {
+        PDVR_EACH classify[j] = _mm256_or_si256(classify[j], V::LaneMask(missing[j]));
+      }
+      classified = this->template Classify<NG>(this->Nodes[c + 1], sample, classify);
+      if (memo)
+      {
+        PDVR_EACH this->Remember(classified[j], key[j], c + 1, missing[j]);
+      }
+    }
+    else
+    {
+      PDVR_EACH classified[j] = V::Gather(this->Memo.data() + c + 1, key[j]);
+    }
+    PDVR_EACH classified[j] = V::Blend(classified[j], V::Zero(), noopMask[j]);
+    const P colour = this->Same.ClsCmp ? classified : this->FCmp.template Set<NG>(classified, live);
+    const P associated = this->FCmp.template Mul<NG>(colour, alphaD, live);
+    const P product = this->FCmp.template Mul<NG>(transparency, associated, live);
+    P acc;
+    PDVR_EACH acc[j] = V::Load(this->G[which[j]].AccColour[c]);
+    acc = this->FCmp.template Add<NG>(acc, product, live);
+    PDVR_EACH
+    {
+      if (!skip[which[j]])
+      {
+        V::Store(this->G[which[j]].AccColour[c], acc[j]);
+      }
+    }
+  }
+  const P product = this->FCmp.template Mul<NG>(transparency, alphaD, live);
+  accAlpha = this->FCmp.template Add<NG>(accAlpha, product, live);
+  PDVR_EACH
+  {
+    if (!skip[which[j]])
+    {
+      V::Store(this->G[which[j]].AccAlpha, accAlpha[j]);
+    }
+  }
+}
+
+// The memo entry of a sample: its float bits without the bits a p-bit
+// number leaves zero, times the entry size.
+template <class V, LaneRounding Mode>
+PDVR_AVX2_INLINE typename V::Index SimdIntegrator<V, Mode>::MemoKey(R sample) const
+{
+  if constexpr (W == 8)
+  {
+    return V::IndexMul(_mm256_srl_epi32(V::AsI(sample), _mm_cvtsi32_si128(this->MemoShift)),
+      V::IndexSplat(this->MemoStride));
+  }
+  else
+  {
+    return V::IndexSplat(0); // float lanes only (Memo is empty otherwise)
+  }
+}
+
+// Stores value's lanes in `lanes` as part k of their memo entries (not
+// once a lane's value could not be held: the batch is redone and the memo
+// cleared).
+template <class V, LaneRounding Mode>
+PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Remember(R value, Index key, int k, int lanes)
+{
+  if (lanes == 0 || this->Escaped())
+  {
+    return;
+  }
+  const LaneValues<V> v(value);
+  alignas(32) int keys[W];
+  V::IndexStore(keys, key);
+  for (int i = 0; i < W; ++i)
+  {
+    if (lanes & (1 << i))
+    {
+      this->Memo[static_cast<size_t>(keys[i]) + k] = v.X[i];
+    }
+  }
+}
+
+// Integrator::Classify: the clamped ends, constant functions, merged nodes,
+// else y_j + RN(RN(RN(v - x_j) / dx_j) * dy_j) with j the last node <= v.
+template <class V, LaneRounding Mode>
+template <int NG>
+PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Classify(const SimdFunction<T>& f, const Pack<V, NG>& v, const Masks<V, NG>& live)
+{
+  using P = Pack<V, NG>;
+  const size_t n = f.X.size();
+  const R one = V::Splat(1);
+  P xlo, dx, dy, ylo, below, above, merged, constant;
+  std::array<Index, NG> lo;
+  Masks<V, NG> interior;
+  bool anyInterior = false, anyMerged = false;
+  PDVR_EACH
+  {
+    // Counting the nodes at or below v (FastArith's Cmp(x_j, v) <= 0 is
+    // "not greater", NaN included).
+    R count = V::Zero();
+    for (size_t k = 1; k + 1 < n; ++k)
+    {
+      count = V::Add(count, V::And(V::template Cmp<_CMP_NGT_UQ>(V::Splat(f.X[k]), v[j]), one));
+    }
+    lo[j] = V::ToIndex(count);
+    xlo[j] = V::Gather(f.X.data(), lo[j]);
+    dx[j] = V::Gather(f.DX.data(), lo[j]);
+    dy[j] = V::Gather(f.DY.data(), lo[j]);
+    ylo[j] = V::Gather(f.Y.data(), lo[j]);
+    below[j] = V::template Cmp<_CMP_NGT_UQ>(v[j], V::Splat(f.X[0]));
+    above[j] = V::template Cmp<_CMP_NLT_UQ>(v[j], V::Splat(f.X[n - 1]));
+    merged[j] = V::template Cmp<_CMP_EQ_OQ>(dx[j], V::Zero());
+    constant[j] = f.Constant
+      ? V::template Cmp<_CMP_LT_OQ>(V::AndNot(V::Splat(-0.0f), v[j]), V::Splat(this->SampleLimit))
+      : V::Zero();
+    interior[j] = _mm256_andnot_si256(V::AsI(V::Or(V::Or(below[j], above[j]), V::Or(merged[j], constant[j]))), live[j]);
+    anyInterior = anyInterior || !_mm256_testz_si256(interior[j], interior[j]);
+    anyMerged = anyMerged || V::LaneBits(merged[j]) != 0;
+  }
+  P out = ylo;
+  if (anyInterior)
+  {
+    const P diff = this->FCls.template Sub<NG>(v, xlo, interior);
+    const P t = this->FCls.template Div<NG>(diff, dx, interior);
+    const P prod = this->FCls.template Mul<NG>(t, dy, interior);
+    out = this->FCls.template Add<NG>(ylo, prod, interior);
+  }
+  PDVR_EACH
+  {
+    if (anyMerged)
+    {
+      out[j] = V::Blend(out[j], V::Gather(f.Y.data() + 1, lo[j]), merged[j]);
+    }
+    out[j] = V::Blend(out[j], V::Splat(f.Y[n - 1]), above[j]);
+    out[j] = V::Blend(out[j], V::Splat(f.Y[0]), below[j]);
+    out[j] = V::Blend(out[j], V::Splat(f.Y[0]), constant[j]);
+  }
+  return out;
+}
+
+// Whether the lerps of one level leave their a corners (listed) unchanged:
+// f is +0 on every live lane and every such a is nonzero.
+template <class V, LaneRounding Mode>
+template <size_t NG>
+PDVR_AVX2_INLINE bool SimdIntegrator<V, Mode>::LeavesCorners(const Pack<V, NG>& f, const Masks<V, NG>& live,
+  const std::array<Pack<V, NG>, 8>& c, std::initializer_list<int> corners) const
+{
+  if (!this->LerpShortcut)
+  {
+    return false;
+  }
+  for (size_t j = 0; j < NG; ++j)
+  {
+    I ok = V::ICmpEq(V::AsI(f[j]), _mm256_setzero_si256());
+    for (int a : corners)
+    {
+      ok = _mm256_andnot_si256(V::AsI(V::template Cmp<_CMP_EQ_OQ>(c[a][j], V::Zero())), ok);
+    }
+    if (!_mm256_testc_si256(ok, live[j]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// RN(a + RN(f * RN(b - a)))
+template <class V, LaneRounding Mode>
+template <int NG>
+PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Lerp(const Pack<V, NG>& a, const Pack<V, NG>& b, const Pack<V, NG>& f, const Masks<V, NG>& live)
+{
+  return this->FInt.template Add<NG>(a, this->FInt.template Mul<NG>(f, this->FInt.template Sub<NG>(b, a, live), live), live);
+}
+
+// The eight corners of every lane's cell, into c[corner][j]: from the
+// bricks at fixed offsets, else from the voxel array (corners i and i + 1
+// per axis, i + 1 clamped).
+template <class V, LaneRounding Mode>
+template <size_t NG>
+PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::LoadCorners(const Location& at, std::array<Pack<V, NG>, 8>& c, int j) const
+{
+  const PreparedScene& s = this->Scene;
+  if (this->Bricked)
+  {
+    constexpr int S = PreparedScene::BrickShift, E = PreparedScene::BrickEdge;
+    const Index low = V::IndexSplat((1 << S) - 1);
+    Index brick = V::IndexShiftRight(at.CellIndex[2], S);
+    brick = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(s.Bricks[1])), V::IndexShiftRight(at.CellIndex[1], S));
+    brick = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(s.Bricks[0])), V::IndexShiftRight(at.CellIndex[0], S));
+    Index local = V::IndexAnd(at.CellIndex[2], low);
+    local = V::IndexAdd(V::IndexMul(local, V::IndexSplat(E)), V::IndexAnd(at.CellIndex[1], low));
+    local = V::IndexAdd(V::IndexMul(local, V::IndexSplat(E)), V::IndexAnd(at.CellIndex[0], low));
+    const Index o = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(E * E * E)), local);
+    const int offsets[8] = { 0, 1, E, E + 1, E * E, E * E + 1, E * E + E, E * E + E + 1 };
+    for (int corner = 0; corner < 8; ++corner)
+    {
+      const Index idx = V::IndexAdd(o, V::IndexSplat(offsets[corner]));
+      if constexpr (std::is_same<T, float>::value)
+      {
+        c[corner][j] = V::GatherFloat(s.BrickedFloat.data(), idx);
+      }
+      else
+      {
+        c[corner][j] = s.BrickedFloat.empty() ? V::Gather(s.BrickedDouble.data(), idx)
+                                              : V::GatherFloat(s.BrickedFloat.data(), idx);
+      }
+    }
+    return;
+  }
+  Index offset = V::IndexSplat(0);
+  Index delta[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const Index stride = V::IndexSplat(this->Stride[k]);
+    const Index ci = at.CellIndex[k];
+    offset = V::IndexAdd(offset, V::IndexMul(ci, stride));
+    const Index i1 = V::IndexMin(V::IndexAdd(ci, V::IndexSplat(1)), V::IndexSplat(this->DimMinus1[k]));
+    delta[k] = V::IndexMul(V::IndexSub(i1, ci), stride);
+  }
+  // Offsets are below 2^31 (checked when the integrator is chosen).
+  const Index o = offset, dx = delta[0], dy = delta[1], dz = delta[2];
+  const Index idx[8] = { o, V::IndexAdd(o, dx), V::IndexAdd(o, dy), V::IndexAdd(o, V::IndexAdd(dx, dy)),
+    V::IndexAdd(o, dz), V::IndexAdd(o, V::IndexAdd(dx, dz)), V::IndexAdd(o, V::IndexAdd(dy, dz)),
+    V::IndexAdd(V::IndexAdd(o, dx), V::IndexAdd(dy, dz)) };
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    if constexpr (std::is_same<T, float>::value)
+    {
+      c[corner][j] = V::GatherFloat(s.VoxelsFloat, idx[corner]);
+    }
+    else
+    {
+      c[corner][j] = s.VoxelsFloat ? V::GatherFloat(s.VoxelsFloat, idx[corner]) : V::Gather(s.Voxels, idx[corner]);
+    }
+  }
+}
+
+// Integrator::Interpolate: fractions, the eight corners, seven lerps.
+template <class V, LaneRounding Mode>
+template <int NG>
+PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Interpolate(const int* which, const Location* locations, const Masks<V, NG>& live)
+{
+  std::array<Pack<V, NG>, 3> frac;
+  std::array<Pack<V, NG>, 8> c;
+  PDVR_EACH
+  {
+    const Location& at = locations[which[j]];
+    for (int k = 0; k < 3; ++k)
+    {
+      const R cell = at.Cell[k];
+      const R exactLanes = this->Same.FracExact ? at.Inside[k] : V::Zero();
+      // X - floor(X) is a format number in [0, 1) there (exact, no clamp).
+      const R exact = V::Sub(at.X[k], cell);
+      R f = exact;
+      const I rounded = _mm256_andnot_si256(V::AsI(exactLanes), live[j]);
+      if (!_mm256_testz_si256(rounded, rounded))
+      {
+        R r = this->FInt.SubInt(at.X[k], cell, rounded);
+        r = V::Blend(r, V::Zero(), V::template Cmp<_CMP_LT_OQ>(r, V::Zero()));
+        r = V::Blend(r, V::Splat(1), V::template Cmp<_CMP_GT_OQ>(r, V::Splat(1)));
+        f = V::Blend(r, exact, exactLanes);
+      }
+      frac[k][j] = f;
+    }
+    this->LoadCorners(at, c, j);
+  }
+  // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z. A level
+  // whose fraction is +0 on every live lane leaves each nonzero a as it is:
+  // RN(a + RN(+0 * RN(b - a))) = a + (+-0) = a, with b - a finite (see
+  // LerpShortcut). At low p in a large volume positions are often
+  // integers (p = 8: every coordinate from 128 up).
+  if (!this->template LeavesCorners<NG>(frac[0], live, c, { 0, 2, 4, 6 }))
+  {
+    c[0] = this->template Lerp<NG>(c[0], c[1], frac[0], live);
+    c[2] = this->template Lerp<NG>(c[2], c[3], frac[0], live);
+    c[4] = this->template Lerp<NG>(c[4], c[5], frac[0], live);
+    c[6] = this->template Lerp<NG>(c[6], c[7], frac[0], live);
+  }
+  if (!this->template LeavesCorners<NG>(frac[1], live, c, { 0, 4 }))
+  {
+    c[0] = this->template Lerp<NG>(c[0], c[2], frac[1], live);
+    c[4] = this->template Lerp<NG>(c[4], c[6], frac[1], live);
+  }
+  if (!this->template LeavesCorners<NG>(frac[2], live, c, { 0 }))
+  {
+    c[0] = this->template Lerp<NG>(c[0], c[4], frac[2], live);
+  }
+  return this->Same.IntCls ? c[0] : this->FCls.template Set<NG>(c[0], live);
+}
+} // namespace
+} // namespace pdvr
+#endif
