@@ -12,6 +12,7 @@ cmake -S "$here/Testing/Sanitizers" -B "$build" -G Ninja > "$build/configure.log
   cat "$build/configure.log"; exit 1; }
 ninja -C "$build" > "$build/build.log" 2>&1 || { tail -50 "$build/build.log"; exit 1; }
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export LSAN_OPTIONS="suppressions=$here/Testing/Sanitizers/lsan.supp"
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 (cd "$build" && ctest --output-on-failure)
 # valgrind on an unsanitized build of the same tests would double the build;

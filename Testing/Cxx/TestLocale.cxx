@@ -193,5 +193,8 @@ int main()
   CheckNumberText();
   CheckJsonReaders();
   CheckWriters();
+  // Back to the classic locale, so that the de_DE facets are freed (LeakSanitizer).
+  std::locale::global(std::locale::classic());
+  std::setlocale(LC_ALL, "C");
   return PDVR_TEST_RESULT();
 }
