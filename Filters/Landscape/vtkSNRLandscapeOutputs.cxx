@@ -59,9 +59,10 @@ const char* NoteText(int code)
   return "";
 }
 
-vtkSmartPointer<vtkDoubleArray> Doubles(const char* name, const std::vector<double>& v)
+template <class ArrayT, class T>
+vtkSmartPointer<ArrayT> Column(const char* name, const std::vector<T>& v)
 {
-  auto a = vtkSmartPointer<vtkDoubleArray>::New();
+  auto a = vtkSmartPointer<ArrayT>::New();
   a->SetName(name);
   a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
   for (size_t i = 0; i < v.size(); ++i)
@@ -71,16 +72,14 @@ vtkSmartPointer<vtkDoubleArray> Doubles(const char* name, const std::vector<doub
   return a;
 }
 
+vtkSmartPointer<vtkDoubleArray> Doubles(const char* name, const std::vector<double>& v)
+{
+  return Column<vtkDoubleArray>(name, v);
+}
+
 vtkSmartPointer<vtkIntArray> Ints(const char* name, const std::vector<int>& v)
 {
-  auto a = vtkSmartPointer<vtkIntArray>::New();
-  a->SetName(name);
-  a->SetNumberOfTuples(static_cast<vtkIdType>(v.size()));
-  for (size_t i = 0; i < v.size(); ++i)
-  {
-    a->SetValue(static_cast<vtkIdType>(i), v[i]);
-  }
-  return a;
+  return Column<vtkIntArray>(name, v);
 }
 }
 
