@@ -17,9 +17,20 @@ if (PARAVIEW_USE_QT)
     INTERFACES dock_interface
     SOURCES dock_sources)
   list(APPEND precisiondvr_gui_interfaces ${dock_interface})
+  # The effective p of every stage, read-only in the properties panel.
+  paraview_plugin_add_property_widget(
+    KIND WIDGET
+    TYPE "precision_dvr_effective_precisions"
+    CLASS_NAME pqEffectivePrecisionsWidget
+    INTERFACES effective_precisions_interface
+    SOURCES effective_precisions_sources)
+  list(APPEND precisiondvr_gui_interfaces ${effective_precisions_interface})
   list(APPEND precisiondvr_gui_sources
     ${autostart_sources}
     ${dock_sources}
+    ${effective_precisions_sources}
+    pqEffectivePrecisionsWidget.cxx
+    pqEffectivePrecisionsWidget.h
     pqPrecisionAdvisorDock.cxx
     pqPrecisionAdvisorDock.h
     pqPrecisionVolumeBehavior.cxx

@@ -12,8 +12,21 @@
       <IntVectorProperty name="Precision" command="SetPrecision" number_of_elements="1"
                          default_values="24">
         <IntRangeDomain name="range" min="2" max="256"/>
-        <Documentation>Pipeline precision p in bits (11 = half, 24 = single, 53 = double).</Documentation>
+        <Documentation>Pipeline precision p in bits (11 = half, 24 = single, 53 = double).
+          Used when Format is custom.</Documentation>
+        <!-- Disabled while a named Format replaces it. -->
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="Format" value="0"/>
+        </Hints>
       </IntVectorProperty>
+      <StringVectorProperty name="EffectivePrecisions" command="GetEffectivePrecisions"
+                            information_only="1" number_of_elements="1"
+                            panel_visibility="default"
+                            panel_widget="precision_dvr_effective_precisions">
+        <Documentation>The precision p each stage computes in for the current Format,
+          Precision and per-stage settings, with the named format in parentheses.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Quantization" command="SetQuantization" number_of_elements="1"
                          default_values="0">
         <IntRangeDomain name="range" min="0" max="53"/>
@@ -27,41 +40,84 @@
       <IntVectorProperty name="PositionPrecision" command="SetPositionPrecision"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Override for sample positions (0: use Precision).</Documentation>
+        <Documentation>Override for the position stage (sample positions; 0: use
+          Precision). Disabled while PositionFormat names a format.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="PositionFormat" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="InterpolationPrecision" command="SetInterpolationPrecision"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Override for the interpolation stage (0: use Precision).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="InterpolationFormat" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="ClassificationPrecision" command="SetClassificationPrecision"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Override for the classification stage (0: use Precision).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="ClassificationFormat" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="CorrectionPrecision" command="SetCorrectionPrecision"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Override for the correction stage (0: use Precision).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="CorrectionFormat" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="CompositingPrecision" command="SetCompositingPrecision"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Override for the compositing stage (0: use Precision).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="CompositingFormat" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="ExponentMin" command="SetExponentMin" number_of_elements="1"
                          default_values="-1000" panel_visibility="advanced">
-        <Documentation>Smallest exponent (MPFR convention).</Documentation>
+        <Documentation>Smallest exponent (MPFR convention); used when Format is custom.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="Format" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="ExponentMax" command="SetExponentMax" number_of_elements="1"
                          default_values="1000" panel_visibility="advanced">
-        <Documentation>Largest exponent (MPFR convention).</Documentation>
+        <Documentation>Largest exponent (MPFR convention); used when Format is custom.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="Format" value="0"/>
+        </Hints>
       </IntVectorProperty>
       <IntVectorProperty name="Subnormals" command="SetSubnormals" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
+        <Documentation>Gradual underflow; used when Format is custom.</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+                                   property="Format" value="0"/>
+        </Hints>
       </IntVectorProperty>
+      <!-- Off by default so that the same properties give the stock Volume's
+           image; the CLI and the landscape filter keep the mapper's default (on). -->
       <IntVectorProperty name="VoxelOpacityUnitDistance" command="SetVoxelOpacityUnitDistance"
-                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+                         number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>Opacity reference distance d_r of one voxel (the paper's); off uses
-          ScalarOpacityUnitDistance.</Documentation>
+        <Documentation>Which distance the opacity function refers to. Off (ParaView's
+          convention, the stock Volume's): the representation's Scalar Opacity Unit
+          Distance, so the image matches the stock Volume for the same properties. On (the paper's, and the
+          command line's and the SNR Error Landscape's default): one voxel, so the
+          correction exponent is exactly 1/s.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="ImageSampleDistance" command="SetImageSampleDistance"
                          number_of_elements="1" default_values="1">
@@ -188,6 +244,7 @@
           <PropertyGroup label="Precision Volume">
             <Property name="Format"/>
             <Property name="Precision"/>
+            <Property name="EffectivePrecisions"/>
             <Property name="Quantization"/>
             <Property name="SamplesPerVoxel"/>
             <Property name="ImageSampleDistance"/>

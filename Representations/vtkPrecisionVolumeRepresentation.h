@@ -10,6 +10,8 @@
 #include "vtkImageVolumeRepresentation.h"
 #include "PrecisionDVRRepresentationsModule.h"
 
+#include <string>
+
 class vtkPrecisionVolumeMapper;
 
 class PRECISIONDVRREPRESENTATIONS_EXPORT vtkPrecisionVolumeRepresentation
@@ -51,6 +53,18 @@ public:
   void SetCompositingFormat(int index);
   ///@}
 
+  /**
+   * The precision p each stage computes in for the current settings, by the
+   * mapper's rules (a named Format replaces Precision; a per-stage precision
+   * override replaces p; a per-stage named format replaces both), e.g.
+   * "position 11, interpolation 11, classification 11, correction 11,
+   * compositing 11 (fp16)". A named format is given in parentheses: once when
+   * every stage has the same, else after each stage that has one. Settings
+   * the mapper would reject give "not valid: " and the reason. For the
+   * properties panel (an information-only property).
+   */
+  const char* GetEffectivePrecisions();
+
   /** The mapper, e.g. for its float image (GetOutputImage) in scripts. */
   vtkPrecisionVolumeMapper* GetPrecisionMapper();
 
@@ -59,6 +73,8 @@ protected:
   ~vtkPrecisionVolumeRepresentation() override = default;
 
 private:
+  std::string EffectivePrecisions;
+
   vtkPrecisionVolumeRepresentation(const vtkPrecisionVolumeRepresentation&) = delete;
   void operator=(const vtkPrecisionVolumeRepresentation&) = delete;
 };

@@ -22,6 +22,14 @@ add_test(NAME Python.cli
 set_tests_properties(Python.plugin Python.bad_input Python.backends Python.landscape Python.models Python.transfer_function Python.numerics_from_docs Python.regression Python.cli PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 900)
 set_tests_properties(Python.cli PROPERTIES ENVIRONMENT "${precisiondvr_test_env};DISPLAY=")
+# Precision Volume at fp64 gives the stock Volume's image for the same
+# properties (built-in source always; the real MRI skips, visibly, without
+# shared/data: exit code 77).
+add_test(NAME Python.matches_stock_volume
+  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_matches_stock_volume.py")
+set_tests_properties(Python.matches_stock_volume PROPERTIES
+  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77)
 # NumberOfThreads = 0 is this MPI rank's share of the node's cores.
 add_test(NAME Python.threads_per_rank
   COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi

@@ -34,6 +34,17 @@ try:
     }
 except Exception:
     result = {"error": traceback.format_exc()}
+# The panel session of test_gui.sh (PDVR_GUI_PANEL set): a named format for
+# every stage, so that the panel disables Precision and shows p = 11 for
+# each stage (the plugin writes what the panel shows to PDVR_PANEL_STATE).
+if os.environ.get("PDVR_GUI_PANEL") and "error" not in result:
+    try:
+        rep.Format = "fp16"
+        rep.CompositingFormat = "fp16"  # a stage format: disables CompositingPrecision
+        simple.Render(view)
+        result["format"] = rep.SMProxy.GetProperty("Format").GetElement(0)
+    except Exception:
+        result = {"error": traceback.format_exc()}
 with open(os.environ["PDVR_GUI_RESULT"] + ".tmp", "w") as f:
     json.dump(result, f)
 os.replace(os.environ["PDVR_GUI_RESULT"] + ".tmp", os.environ["PDVR_GUI_RESULT"])

@@ -83,3 +83,56 @@ colours = int(subprocess.run(["identify", "-format", "%k", sys.argv[2]], capture
 check(colours > 200, "screenshot has %d distinct colours (a real window)" % colours)
 finish("test_gui")
 PY
+
+# Panel hints: a second session with Format = fp16. The panel must disable the
+# fields a named format replaces and show the effective p of every stage;
+# a screenshot of it is kept beside the first one.
+kill "$gui" 2>/dev/null || true
+wait "$gui" 2>/dev/null || true
+rm -f "$work/result.json"
+panel_shot="${shot%.png}_panel.png"
+PDVR_GUI_PANEL=1 PDVR_PANEL_STATE="$work/panel.json" \
+  paraview --script="$here/gui_session.py" > "$work/paraview_panel.log" 2>&1 &
+gui=$!
+for _ in $(seq 1 120); do
+  [ -f "$work/result.json" ] && break
+  kill -0 "$gui" 2>/dev/null || { echo "paraview exited early:"; cat "$work/paraview_panel.log"; exit 1; }
+  sleep 1
+done
+[ -f "$work/result.json" ] || { echo "the panel session did not finish in 120 s"; cat "$work/paraview_panel.log"; exit 1; }
+# The panel state is written twice a second once the event loop has updated it.
+for _ in $(seq 1 30); do
+  grep -q '"format": 4' "$work/panel.json" 2>/dev/null && break
+  sleep 1
+done
+sleep 2
+xwd -root -display "$display" -silent > "$work/screen_panel.xwd"
+convert "xwd:$work/screen_panel.xwd" "$panel_shot"
+echo "panel screenshot: $panel_shot"
+grep '"effective_precisions"' "$work/panel.json" 2>/dev/null || echo "no panel state written"
+PYTHONPATH="$here/../Python" python3 - "$work/result.json" "$work/panel.json" <<'PY'
+import json, os, sys
+from harness import check, finish
+r = json.load(open(sys.argv[1]))
+if "error" in r:
+    print("the panel session failed:\n" + r["error"]); sys.exit(1)
+check(r.get("format") == 4, "panel session set Format = fp16 (%s)" % r.get("format"))
+s = json.load(open(sys.argv[2])) if os.path.exists(sys.argv[2]) else {}
+check(s.get("format") == 4, "the panel state was written with Format = fp16 (%s)" % s.get("format"))
+w = s.get("widgets", {})
+for name in ("Precision", "ExponentMin", "ExponentMax", "Subnormals"):
+    check(name in w and not w[name]["decorators_enable"], "%s is disabled by its decorator under fp16" % name)
+check("Precision" in w and w["Precision"]["visible"] and not w["Precision"]["enabled"],
+      "the Precision field is shown disabled in the panel (%s)" % w.get("Precision"))
+check("Format" in w and w["Format"]["enabled"], "the Format field stays enabled")
+for stage in ("Position", "Interpolation", "Classification", "Correction"):
+    check(stage + "Precision" in w and w[stage + "Precision"]["decorators_enable"],
+          "%sPrecision stays enabled (its stage has no named format)" % stage)
+check("CompositingPrecision" in w and not w["CompositingPrecision"]["decorators_enable"],
+      "CompositingPrecision is disabled by CompositingFormat = fp16")
+text = s.get("effective_precisions", "")
+expected = ("position 11, interpolation 11, classification 11, correction 11, compositing 11 (fp16)")
+check(text == expected, "the panel shows the effective p of each stage: %r" % text)
+check("EffectivePrecisions" in w and w["EffectivePrecisions"]["visible"], "the effective-p line is shown")
+finish("test_gui panel")
+PY

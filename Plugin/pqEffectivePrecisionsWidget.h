@@ -1,0 +1,42 @@
+/**
+ * @class pqEffectivePrecisionsWidget
+ * @brief Read-only panel line with the precision p each of the five stages
+ * of a "Precision Volume" computes in ("position 11, ..., compositing 11
+ * (fp16)"), from the representation's information-only property
+ * EffectivePrecisions, refreshed whenever a property reaches the server.
+ *
+ * With PDVR_PANEL_STATE set, the text and the enabled state of every
+ * property widget of the same panel (as the panel shows it, and as its
+ * decorators decide it, which also covers hidden advanced widgets) are
+ * written there as JSON twice a second when they change, and the panel is
+ * scrolled to this line (for the GUI test and its screenshot).
+ */
+#ifndef pqEffectivePrecisionsWidget_h
+#define pqEffectivePrecisionsWidget_h
+
+#include "pqPropertyWidget.h"
+
+class QLabel;
+class QTimer;
+
+class pqEffectivePrecisionsWidget : public pqPropertyWidget
+{
+  Q_OBJECT
+  typedef pqPropertyWidget Superclass;
+
+public:
+  pqEffectivePrecisionsWidget(vtkSMProxy* proxy, vtkSMProperty* property, QWidget* parent = nullptr);
+  ~pqEffectivePrecisionsWidget() override;
+
+private Q_SLOTS:
+  void scheduleRefresh();
+  void refresh();
+  void writeState();
+
+private:
+  QLabel* Text = nullptr;
+  QTimer* RefreshTimer = nullptr;
+  QByteArray LastState;
+};
+
+#endif
