@@ -122,7 +122,20 @@
       <IntVectorProperty name="ImageSampleDistance" command="SetImageSampleDistance"
                          number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="16"/>
-        <Documentation>Pixels per ray in each direction (higher is faster, coarser).</Documentation>
+        <Documentation>Pixels per ray in each direction of still frames (1: every pixel, the exact
+          image; higher is faster and coarser).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="AutoAdjustSampleDistances" command="SetAutoAdjustSampleDistances"
+                         number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Level of detail while interacting: while the camera moves, cast one ray per
+          several pixels so that the frame keeps ParaView's interactive rate; when it stops, one
+          still frame at ImageSampleDistance (the exact image). Screenshots are still frames.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaximumImageSampleDistance" command="SetMaximumImageSampleDistance"
+                         number_of_elements="1" default_values="16" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="1" max="64"/>
+        <Documentation>Coarsest image sample distance of an interactive frame.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Format" command="SetFormat" number_of_elements="1"
                          default_values="0">
@@ -248,6 +261,8 @@
             <Property name="Quantization"/>
             <Property name="SamplesPerVoxel"/>
             <Property name="ImageSampleDistance"/>
+            <Property name="AutoAdjustSampleDistances"/>
+            <Property name="MaximumImageSampleDistance"/>
             <Property name="PositionPrecision"/>
             <Property name="InterpolationPrecision"/>
             <Property name="ClassificationPrecision"/>

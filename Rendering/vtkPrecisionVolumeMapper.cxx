@@ -1,4 +1,5 @@
 #include "vtkPrecisionVolumeMapper.h"
+#include "vtkPrecisionVolumeMapperInternals.h"
 
 #include "NumberText.h"
 #include "FixedPointQuantizer.h"
@@ -13,7 +14,6 @@
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLRayCastImageDisplayHelper.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
@@ -32,28 +32,6 @@
 
 vtkStandardNewMacro(vtkPrecisionVolumeMapper);
 
-struct vtkPrecisionVolumeMapper::Internals
-{
-  // Voxel values in data units after quantization, x fastest.
-  std::vector<double> Values;
-  int Dimensions[3] = { 0, 0, 0 };
-  int DataBits = 0;
-  vtkMTimeType PreparedInput = 0;
-  vtkMTimeType PreparedScalars = 0;
-  int PreparedQuantization = -1;
-  std::string PreparedArray;
-  bool Prepared = false;
-
-  vtkNew<vtkImageData> Output;
-  // What the displayed image was computed from, to redraw without re-casting.
-  std::vector<vtkMTimeType> ImageKey;
-  std::vector<unsigned char> Display;
-  vtkSmartPointer<vtkRayCastImageDisplayHelper> Helper;
-  bool WarnedColourSpace = false;
-  // The last render's preparation, reused while data and formats stay.
-  pdvr::PreparedSceneCache PreparedScene;
-  unsigned long long ValuesVersion = 0; // bumped whenever Values is rebuilt
-};
 
 namespace
 {
@@ -118,15 +96,22 @@ void LinearRGBNodes(vtkColorTransferFunction* ctf, pdvr::TransferFunctions& tf)
   }
 }
 
-// Any other colour function sampled in binary64 at 257 points of its range.
-void ResampledRGBNodes(vtkColorTransferFunction* ctf, pdvr::TransferFunctions& tf)
+// Any other colour function (Lab, CIEDE2000, diverging, HSV or step
+// interpolation, curved segments: ParaView's default colour map among them)
+// tabulated in binary64 at ColorTableSegments + 1 points of its range, as
+// VTK's own mappers tabulate colour functions before they render. The table
+// is an input of the renderer, not an emulated stage (docs/numerics.md 2.5).
+constexpr int ColorTableSegments = 1024;
+
+void TabulatedRGBNodes(vtkColorTransferFunction* ctf, pdvr::TransferFunctions& tf)
 {
   double range[2];
   ctf->GetRange(range);
-  const int samples = range[1] > range[0] ? 257 : 1;
+  const int samples = range[1] > range[0] ? ColorTableSegments + 1 : 1;
   for (int i = 0; i < samples; ++i)
   {
-    const double x = samples == 1 ? range[0] : range[0] + (range[1] - range[0]) * i / 256.0;
+    const double x =
+      samples == 1 ? range[0] : range[0] + (range[1] - range[0]) * i / static_cast<double>(ColorTableSegments);
     double rgb[3];
     ctf->GetColor(x, rgb);
     for (int c = 0; c < 3; ++c)
@@ -171,7 +156,7 @@ vtkPrecisionVolumeMapper::~vtkPrecisionVolumeMapper() = default;
 bool vtkPrecisionVolumeMapper::Fail(const std::string& message)
 {
   this->LastError = message;
-  this->Internal->ImageKey.clear();
+  this->Internal->FrameKey.clear();
   vtkErrorMacro(<< message);
   return false;
 }
@@ -295,14 +280,6 @@ bool vtkPrecisionVolumeMapper::ComputeImage(
   return this->RenderInternal(volume, camera, width, height, nullptr);
 }
 
-// What the phases of RenderInternal build for the render job.
-struct vtkPrecisionVolumeMapper::RenderInputs
-{
-  pdvr::IntegrationSettings Settings;
-  pdvr::TransferFunctions Functions;
-  pdvr::GridGeometry Grid;
-  pdvr::CameraModel Camera;
-};
 
 int vtkPrecisionVolumeMapper::ThreadsForThisRank(int requested)
 {
@@ -315,26 +292,38 @@ int vtkPrecisionVolumeMapper::ThreadsForThisRank(int requested)
   return std::max(1, cores / RanksOnThisNode());
 }
 
+// ComputeImage's render: the image is zero after any failure or abort,
+// never stale.
 bool vtkPrecisionVolumeMapper::RenderInternal(
   vtkVolume* vol, vtkCamera* camera, int width, int height, vtkRenderer* ren)
 {
-  this->LastError.clear();
-  this->LastAborted = false;
-  vtkDoubleArray* rgba = this->ResetOutputImage(width, height);
-  if (!this->CheckRequest(vol, camera, width, height) || !this->PrepareVolume())
+  vtkDoubleArray* rgba = ResetImage(this->Internal->Output, width, height);
+  RenderInputs inputs;
+  if (!this->GatherInputs(vol, camera, width, height, inputs))
   {
     return false;
   }
-  RenderInputs inputs;
-  return this->ConvertStageFormats(inputs) &&
-    this->ConvertTransferFunctions(vol->GetProperty(), inputs) &&
-    this->ComputeGeometry(vol, camera, inputs) &&
-    this->RunRenderJob(inputs, width, height, ren, rgba);
+  if (!this->RunRenderJob(inputs, width, height, ren, rgba))
+  {
+    rgba->Fill(0.0); // partially cast tiles are not an image
+    return false;
+  }
+  this->Internal->Output->Modified();
+  return true;
 }
 
-vtkDoubleArray* vtkPrecisionVolumeMapper::ResetOutputImage(int width, int height)
+bool vtkPrecisionVolumeMapper::GatherInputs(
+  vtkVolume* vol, vtkCamera* camera, int width, int height, RenderInputs& inputs)
 {
-  vtkImageData* out = this->Internal->Output;
+  this->LastError.clear();
+  this->LastAborted = false;
+  return this->CheckRequest(vol, camera, width, height) && this->PrepareVolume() &&
+    this->ConvertStageFormats(inputs) && this->ConvertTransferFunctions(vol->GetProperty(), inputs) &&
+    this->ComputeGeometry(vol, camera, inputs);
+}
+
+vtkDoubleArray* vtkPrecisionVolumeMapper::ResetImage(vtkImageData* out, int width, int height)
+{
   // Never leave a stale image behind: size and zero it first.
   out->Initialize();
   out->SetDimensions(std::max(width, 1), std::max(height, 1), 1);
@@ -448,15 +437,7 @@ bool vtkPrecisionVolumeMapper::ConvertTransferFunctions(
   }
   else
   {
-    // Lab/diverging/HSV or curved segments are not linear in RGB: resample
-    // in binary64 into 256 linear RGB segments (documented approximation).
-    if (!this->Internal->WarnedColourSpace)
-    {
-      vtkWarningMacro("colour transfer function is not linear RGB; it is resampled into "
-                      "256 linear RGB segments before rounding");
-      this->Internal->WarnedColourSpace = true;
-    }
-    ResampledRGBNodes(ctf, tf);
+    TabulatedRGBNodes(ctf, tf);
   }
   for (int c = 0; c < 3 && err.empty(); ++c)
   {
@@ -525,9 +506,15 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
   cam.ViewAngleDegrees = camera->GetViewAngle();
   cam.Parallel = camera->GetParallelProjection() != 0;
   cam.ParallelScale = camera->GetParallelScale();
+  camera->GetWindowCenter(cam.WindowCenter);
+  cam.Aspect = inputs.ViewAspect;
   if (camera->GetUseHorizontalViewAngle())
   {
     return this->Fail("cameras with a horizontal view angle are not supported");
+  }
+  if (camera->GetUseOffAxisProjection() || camera->GetViewShear()[0] != 0.0 || camera->GetViewShear()[1] != 0.0)
+  {
+    return this->Fail("off-axis and sheared camera projections are not supported");
   }
   return true;
 }
@@ -590,13 +577,11 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   }
   if (stats.Aborted)
   {
-    rgba->Fill(0.0); // partially cast rows are not an image
     this->LastError = "render aborted";
-    in.ImageKey.clear();
     return false;
   }
   rgba->Modified();
-  in.Output->Modified();
+  this->UpdateProgress(1.0); // the last tile may have been another thread's
   return true;
 }
 
@@ -605,78 +590,9 @@ vtkImageData* vtkPrecisionVolumeMapper::GetOutputImage()
   return this->Internal->Output;
 }
 
-void vtkPrecisionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
-{
-  Internals& in = *this->Internal;
-  int* size = ren->GetSize();
-  const int vpW = size[0], vpH = size[1];
-  if (vpW < 1 || vpH < 1)
-  {
-    return;
-  }
-  const int w = std::max(1, (vpW + this->ImageSampleDistance - 1) / this->ImageSampleDistance);
-  const int h = std::max(1, (vpH + this->ImageSampleDistance - 1) / this->ImageSampleDistance);
-  vtkCamera* camera = ren->GetActiveCamera();
-  vtkDataSet* input = this->GetInput();
-
-  // Re-cast only when something that affects the bits changed.
-  std::vector<vtkMTimeType> key = { this->GetMTime(), vol->GetMTime(),
-    vol->GetProperty() ? vol->GetProperty()->GetMTime() : 0, camera->GetMTime(),
-    input ? input->GetMTime() : 0, static_cast<vtkMTimeType>(w),
-    static_cast<vtkMTimeType>(h) };
-  if (key != in.ImageKey)
-  {
-    if (!this->RenderInternal(vol, camera, w, h, ren))
-    {
-      return; // error already reported; nothing stale is drawn
-    }
-    in.ImageKey = key;
-    this->UpdateDisplayImage(w, h);
-  }
-  if (in.ImageKey.empty())
-  {
-    return;
-  }
-  this->DrawImage(ren, vol, w, h);
-}
-
-// 8-bit copy for display only; the double image keeps full precision.
-void vtkPrecisionVolumeMapper::UpdateDisplayImage(int width, int height)
-{
-  Internals& in = *this->Internal;
-  vtkDoubleArray* rgba = vtkDoubleArray::SafeDownCast(in.Output->GetPointData()->GetScalars());
-  in.Display.resize(static_cast<size_t>(width) * height * 4);
-  const double* src = rgba->GetPointer(0);
-  for (size_t i = 0; i < in.Display.size(); ++i)
-  {
-    const double v = std::min(1.0, std::max(0.0, src[i]));
-    in.Display[i] = static_cast<unsigned char>(std::lround(v * 255.0));
-  }
-}
-
-void vtkPrecisionVolumeMapper::DrawImage(vtkRenderer* ren, vtkVolume* vol, int width, int height)
-{
-  Internals& in = *this->Internal;
-  if (!in.Helper)
-  {
-    in.Helper = vtkSmartPointer<vtkOpenGLRayCastImageDisplayHelper>::New();
-    in.Helper->PreMultipliedColorsOn();
-    in.Helper->SetPixelScale(1.0);
-  }
-  int memory[2] = { width, height };
-  int viewport[2] = { width, height };
-  int inUse[2] = { width, height };
-  int origin[2] = { 0, 0 };
-  in.Helper->RenderTexture(vol, ren, memory, viewport, inUse, origin, -1.0f, in.Display.data());
-}
-
 void vtkPrecisionVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
-  if (this->Internal->Helper)
-  {
-    this->Internal->Helper->ReleaseGraphicsResources(win);
-  }
-  this->Superclass::ReleaseGraphicsResources(win);
+  this->Internal->Screen.ReleaseGraphicsResources(win);
 }
 
 const char* vtkPrecisionVolumeMapper::GetLastKernel(int stage) const
@@ -703,5 +619,8 @@ void vtkPrecisionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";
+  os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
+  os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
+  os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

@@ -200,11 +200,33 @@ public:
 
   ///@{
   /**
-   * Pixels per ray in each direction when drawing into a window (1 = every
-   * pixel). ComputeImage ignores it.
+   * Pixels per ray in each direction of still frames in a window (1, the
+   * default: every pixel, the exact image). ComputeImage ignores it.
    */
   vtkSetClampMacro(ImageSampleDistance, int, 1, 64);
   vtkGetMacro(ImageSampleDistance, int);
+  ///@}
+
+  ///@{
+  /**
+   * Level of detail while interacting, as vtkFixedPointVolumeRayCastMapper
+   * does it. A frame is interactive when the render window's desired update
+   * rate is at least InteractiveUpdateRate (default 1 frame per second;
+   * ParaView asks 5 while the mouse moves and 0.002 for still frames). With
+   * AutoAdjustSampleDistances on (default), an interactive frame casts one
+   * ray per ImageSampleDistance^2 pixels or fewer, the distance chosen from
+   * the seconds per ray of the last casts so that the frame fits the
+   * volume's allocated render time, up to MaximumImageSampleDistance
+   * (default 16). Still frames always use ImageSampleDistance: screenshots
+   * and GetOutputImage after a still render are the exact image.
+   */
+  vtkSetMacro(AutoAdjustSampleDistances, bool);
+  vtkGetMacro(AutoAdjustSampleDistances, bool);
+  vtkBooleanMacro(AutoAdjustSampleDistances, bool);
+  vtkSetClampMacro(MaximumImageSampleDistance, int, 1, 64);
+  vtkGetMacro(MaximumImageSampleDistance, int);
+  vtkSetMacro(InteractiveUpdateRate, double);
+  vtkGetMacro(InteractiveUpdateRate, double);
   ///@}
 
   /**
@@ -252,6 +274,13 @@ public:
   vtkGetMacro(LastNonFinitePixels, long long);
   // Threads the last render ran on.
   vtkGetMacro(LastThreads, int);
+  // The last frame drawn into a window: interactive (coarse) or still, and
+  // its image sample distance.
+  vtkGetMacro(LastInteractive, bool);
+  vtkGetMacro(LastImageSampleDistance, int);
+  // Images cast into windows since this mapper was made; a frame whose
+  // inputs did not change redraws the last image and does not count.
+  vtkGetMacro(NumberOfCasts, long long);
   ///@}
 
   /**
@@ -295,6 +324,12 @@ protected:
   bool EarlyRayTermination = true;
   int NumberOfThreads = 0;
   int ImageSampleDistance = 1;
+  bool AutoAdjustSampleDistances = true;
+  int MaximumImageSampleDistance = 16;
+  double InteractiveUpdateRate = 1.0;
+  bool LastInteractive = false;
+  int LastImageSampleDistance = 1;
+  long long NumberOfCasts = 0;
   std::string Format;
   std::string PositionFormat, InterpolationFormat, ClassificationFormat, CorrectionFormat,
     CompositingFormat;
@@ -328,18 +363,27 @@ private:
     vtkRenderer* renForAbort);
 
   // The phases of RenderInternal, in order; each returns false after Fail.
-  // RenderInputs (defined in the .cxx) carries what they build for the job.
+  // RenderInputs (vtkPrecisionVolumeMapperInternals.h) carries what they
+  // build for the job.
   struct RenderInputs;
-  vtkDoubleArray* ResetOutputImage(int width, int height);
+  static vtkDoubleArray* ResetImage(vtkImageData* image, int width, int height);
+  bool GatherInputs(vtkVolume* vol, vtkCamera* camera, int width, int height, RenderInputs& inputs);
   bool CheckRequest(vtkVolume* vol, vtkCamera* camera, int width, int height);
   bool ConvertStageFormats(RenderInputs& inputs);
   bool ConvertTransferFunctions(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
   bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,
     vtkDoubleArray* rgba);
-  // Render's display phase: the 8-bit copy of the image and its drawing.
-  void UpdateDisplayImage(int width, int height);
-  void DrawImage(vtkRenderer* ren, vtkVolume* vol, int width, int height);
+  // Render's phases (vtkPrecisionVolumeMapperFrames.cxx): the frame's plan
+  // (tile size, interactive or still, image sample distance), the cast into
+  // the scratch image (kept only when complete), the 8-bit copy and its
+  // drawing.
+  struct FramePlan;
+  bool PlanFrame(vtkRenderer* ren, vtkVolume* vol, FramePlan& plan);
+  bool CastFrame(RenderInputs& inputs, const FramePlan& plan, vtkRenderer* ren);
+  std::string FrameKeyOf(const RenderInputs& inputs, const FramePlan& plan) const;
+  void UpdateDisplayImage(vtkImageData* image);
+  void DrawImage(vtkRenderer* ren, vtkVolume* vol);
 
   struct Internals;
   std::unique_ptr<Internals> Internal;

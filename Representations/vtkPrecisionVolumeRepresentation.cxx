@@ -2,6 +2,7 @@
 
 #include "NumberFormat.h"
 
+#include "vtkCommand.h"
 #include "vtkObjectFactory.h"
 #include "vtkPrecisionVolumeMapper.h"
 
@@ -12,6 +13,19 @@ vtkPrecisionVolumeRepresentation::vtkPrecisionVolumeRepresentation()
   // The superclass owns the mapper through a smart pointer and drives it
   // (input, scalar array, property); only the mapper differs.
   this->VolumeMapper = vtkSmartPointer<vtkPrecisionVolumeMapper>::New();
+  // ParaView's progress bar listens to the representation (a proxy's VTK
+  // object), not to the mapper inside it: a slow still frame reports its
+  // progress through the representation.
+  this->VolumeMapper->AddObserver(
+    vtkCommand::ProgressEvent, this, &vtkPrecisionVolumeRepresentation::ForwardMapperProgress);
+}
+
+void vtkPrecisionVolumeRepresentation::ForwardMapperProgress(vtkObject*, unsigned long, void* data)
+{
+  if (data)
+  {
+    this->UpdateProgress(*static_cast<double*>(data));
+  }
 }
 
 vtkPrecisionVolumeMapper* vtkPrecisionVolumeRepresentation::GetPrecisionMapper()
@@ -37,6 +51,8 @@ PDVR_FORWARD(Quantization, int)
 PDVR_FORWARD(SamplesPerVoxel, double)
 PDVR_FORWARD(VoxelOpacityUnitDistance, bool)
 PDVR_FORWARD(ImageSampleDistance, int)
+PDVR_FORWARD(AutoAdjustSampleDistances, bool)
+PDVR_FORWARD(MaximumImageSampleDistance, int)
 PDVR_FORWARD(NumberOfThreads, int)
 PDVR_FORWARD(ExponentMin, int)
 PDVR_FORWARD(ExponentMax, int)

@@ -35,6 +35,8 @@ public:
   void SetSamplesPerVoxel(double s);
   void SetVoxelOpacityUnitDistance(bool on);
   void SetImageSampleDistance(int d);
+  void SetAutoAdjustSampleDistances(bool on);
+  void SetMaximumImageSampleDistance(int d);
   void SetNumberOfThreads(int n);
   void SetBackend(int b);
   void SetEmptySpaceSkipping(bool on);
@@ -74,6 +76,7 @@ protected:
 
 private:
   std::string EffectivePrecisions;
+  void ForwardMapperProgress(vtkObject* caller, unsigned long event, void* data);
 
   vtkPrecisionVolumeRepresentation(const vtkPrecisionVolumeRepresentation&) = delete;
   void operator=(const vtkPrecisionVolumeRepresentation&) = delete;

@@ -59,7 +59,8 @@ RayGenerator::RayGenerator(
     msg << "sample step " << grid.StepWorld << " must be a positive finite distance";
   }
   else if (!AllFinite(camera.Position, 3) || !AllFinite(camera.FocalPoint, 3) ||
-    !AllFinite(camera.ViewUp, 3) || !AllFinite(&grid.WorldToIndex[0][0], 12))
+    !AllFinite(camera.ViewUp, 3) || !AllFinite(&grid.WorldToIndex[0][0], 12) ||
+    !AllFinite(camera.WindowCenter, 2) || !std::isfinite(camera.Aspect) || camera.Aspect < 0.0)
   {
     msg << "camera or volume geometry is not finite";
   }
@@ -132,10 +133,12 @@ RaySetup RayGenerator::Ray(int i, int j) const
   {
     return ray;
   }
-  // Pixel centre in normalized device coordinates, [-1, 1].
-  const double ndcX = (2.0 * i + 1.0) / this->Width - 1.0;
-  const double ndcY = (2.0 * j + 1.0) / this->Height - 1.0;
-  const double aspect = static_cast<double>(this->Width) / this->Height;
+  // Pixel centre in normalized device coordinates, [-1, 1], shifted by the
+  // window centre as vtkCamera's frustum is (adding +0 changes no bit).
+  const double ndcX = ((2.0 * i + 1.0) / this->Width - 1.0) + this->Camera.WindowCenter[0];
+  const double ndcY = ((2.0 * j + 1.0) / this->Height - 1.0) + this->Camera.WindowCenter[1];
+  const double aspect =
+    this->Camera.Aspect > 0.0 ? this->Camera.Aspect : static_cast<double>(this->Width) / this->Height;
 
   double origin[3], dir[3];
   if (this->Camera.Parallel)

@@ -16,6 +16,14 @@ struct CameraModel
   double ViewAngleDegrees = 30.0; // vertical full angle, as vtkCamera
   bool Parallel = false;
   double ParallelScale = 1.0; // half the view height in world units, as vtkCamera
+  // vtkCamera's window centre, in normalized device units: the offset of
+  // the image centre that tiled rendering (screenshots larger than the view,
+  // vtkWindowToImageFilter) sets per tile. (0, 0) leaves every bit as it is.
+  double WindowCenter[2] = { 0.0, 0.0 };
+  // Width / height of the view the image covers; 0: the image's own
+  // width / height. A coarse interactive image whose size does not divide
+  // the view's keeps the view's aspect through this.
+  double Aspect = 0.0;
 };
 
 struct GridGeometry

@@ -1,0 +1,218 @@
+// vtkPrecisionVolumeMapper in a render window: which image a frame casts
+// (the tile's size, interactive or still, the image sample distance),
+// whether the last image can be drawn again, and drawing it.
+#include "vtkPrecisionVolumeMapper.h"
+#include "vtkPrecisionVolumeMapperInternals.h"
+
+#include "vtkCamera.h"
+#include "vtkDoubleArray.h"
+#include "vtkPointData.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkVolume.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+// Everything a cast image's bits depend on, as bytes: the stage formats,
+// the opacity correction and early termination, the transfer functions,
+// the grid, the camera, the image size and the voxels' version. A frame
+// whose key equals the last one's draws the last image again. Values, not
+// modification times: ParaView touches the camera (clipping range) and the
+// volume property on every render without changing what is cast.
+class FrameKeyWriter
+{
+public:
+  template <class T>
+  void Add(const T& v)
+  {
+    this->Text.append(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void Add(const std::vector<double>& v)
+  {
+    this->Add(v.size());
+    this->Text.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(double));
+  }
+  void Add(const pdvr::PiecewiseLinear& f)
+  {
+    this->Add(f.X);
+    this->Add(f.Y);
+  }
+  std::string Text;
+};
+}
+
+std::string vtkPrecisionVolumeMapper::FrameKeyOf(const RenderInputs& inputs, const FramePlan& plan) const
+{
+  FrameKeyWriter key;
+  const pdvr::IntegrationSettings& s = inputs.Settings;
+  for (const pdvr::NumberFormat& f : s.Formats.Formats)
+  {
+    key.Add(f.Precision);
+    key.Add(f.EMin);
+    key.Add(f.EMax);
+    key.Add(f.Subnormals);
+  }
+  key.Add(s.CorrectionNumerator);
+  key.Add(s.CorrectionDenominator);
+  key.Add(s.EarlyTermination);
+  key.Add(s.EmptySpaceSkipping);
+  key.Add(s.Arithmetic);
+  key.Add(s.Vectorized);
+  key.Add(inputs.Functions.Opacity);
+  key.Add(inputs.Functions.Colour.size());
+  for (const pdvr::PiecewiseLinear& c : inputs.Functions.Colour)
+  {
+    key.Add(c);
+  }
+  const pdvr::GridGeometry& g = inputs.Grid;
+  key.Add(g.Dimensions);
+  key.Add(g.WorldToIndex);
+  key.Add(g.StepWorld);
+  const pdvr::CameraModel& c = inputs.Camera;
+  key.Add(c.Position);
+  key.Add(c.FocalPoint);
+  key.Add(c.ViewUp);
+  key.Add(c.ViewAngleDegrees);
+  key.Add(c.Parallel);
+  key.Add(c.ParallelScale);
+  key.Add(c.WindowCenter);
+  key.Add(c.Aspect);
+  key.Add(plan.ImageSize);
+  key.Add(this->Internal->ValuesVersion);
+  return key.Text;
+}
+
+void vtkPrecisionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& in = *this->Internal;
+  FramePlan plan;
+  if (!this->PlanFrame(ren, vol, plan))
+  {
+    return;
+  }
+  RenderInputs inputs;
+  // A coarse image whose size does not divide the view's keeps the view's
+  // aspect; at distance 1 the image is the view (its bits as ComputeImage's).
+  inputs.ViewAspect =
+    plan.ImageSampleDistance > 1 ? static_cast<double>(plan.ViewSize[0]) / plan.ViewSize[1] : 0.0;
+  if (!this->GatherInputs(vol, ren->GetActiveCamera(), plan.ImageSize[0], plan.ImageSize[1], inputs))
+  {
+    in.FrameKey.clear();
+    in.Display.clear(); // the error is reported; nothing stale is drawn
+    return;
+  }
+  const std::string key = this->FrameKeyOf(inputs, plan);
+  if (key != in.FrameKey)
+  {
+    if (this->CastFrame(inputs, plan, ren))
+    {
+      in.FrameKey = key;
+      this->LastInteractive = plan.Interactive;
+      this->LastImageSampleDistance = plan.ImageSampleDistance;
+    }
+    else if (!this->LastAborted)
+    {
+      in.FrameKey.clear();
+      in.Display.clear();
+      return;
+    }
+    // Aborted: the previous image stays and is drawn; never half an image.
+  }
+  if (!in.Display.empty())
+  {
+    this->DrawImage(ren, vol);
+  }
+}
+
+bool vtkPrecisionVolumeMapper::PlanFrame(vtkRenderer* ren, vtkVolume* vol, FramePlan& plan)
+{
+  // The part of the renderer's viewport in the window's current tile: a
+  // screenshot larger than the view renders tile by tile, each with its own
+  // camera window centre and view angle (vtkWindowToImageFilter).
+  int lowerLeft[2];
+  ren->GetTiledSizeAndOrigin(&plan.ViewSize[0], &plan.ViewSize[1], lowerLeft, lowerLeft + 1);
+  if (plan.ViewSize[0] < 1 || plan.ViewSize[1] < 1)
+  {
+    return false;
+  }
+  vtkRenderWindow* win = ren->GetRenderWindow();
+  const double rate = win ? win->GetDesiredUpdateRate() : 0.0;
+  plan.Interactive = this->AutoAdjustSampleDistances && rate > 0.0 && rate >= this->InteractiveUpdateRate;
+  int distance = this->ImageSampleDistance;
+  if (plan.Interactive)
+  {
+    // The frame's share of the time the renderer allocated (at most one
+    // frame at the desired rate), over the measured cost of a ray.
+    double budget = vol->GetAllocatedRenderTime();
+    if (!(budget > 0.0) || budget > 1.0 / rate)
+    {
+      budget = 1.0 / rate;
+    }
+    int interactive = 4; // before any cast was measured
+    const double secondsPerRay = this->Internal->SecondsPerRay;
+    if (secondsPerRay > 0.0)
+    {
+      const double pixels = static_cast<double>(plan.ViewSize[0]) * plan.ViewSize[1];
+      const double rays = std::max(1.0, budget / secondsPerRay);
+      interactive = static_cast<int>(std::ceil(std::sqrt(pixels / rays)));
+    }
+    distance = std::min(std::max(distance, interactive), std::max(this->MaximumImageSampleDistance, 1));
+  }
+  plan.ImageSampleDistance = std::max(distance, 1);
+  for (int k = 0; k < 2; ++k)
+  {
+    plan.ImageSize[k] = std::max(1, (plan.ViewSize[k] + plan.ImageSampleDistance - 1) / plan.ImageSampleDistance);
+  }
+  return true;
+}
+
+bool vtkPrecisionVolumeMapper::CastFrame(RenderInputs& inputs, const FramePlan& plan, vtkRenderer* ren)
+{
+  Internals& in = *this->Internal;
+  const int w = plan.ImageSize[0], h = plan.ImageSize[1];
+  vtkDoubleArray* rgba = ResetImage(in.Scratch, w, h);
+  if (!this->RunRenderJob(inputs, w, h, ren, rgba))
+  {
+    return false;
+  }
+  // The complete image becomes the output (ResetImage gives the scratch
+  // image a new array next time, so the two never share one).
+  in.Output->ShallowCopy(in.Scratch);
+  in.Output->Modified();
+  ++this->NumberOfCasts;
+  const double castSeconds = this->LastRenderSeconds - this->LastPrepareSeconds;
+  if (castSeconds > 0.0)
+  {
+    const double perRay = castSeconds / (static_cast<double>(w) * h);
+    in.SecondsPerRay = in.SecondsPerRay > 0.0 ? 0.5 * (in.SecondsPerRay + perRay) : perRay;
+  }
+  this->UpdateDisplayImage(in.Output);
+  return true;
+}
+
+// 8-bit copy for display only; the double image keeps full precision.
+void vtkPrecisionVolumeMapper::UpdateDisplayImage(vtkImageData* image)
+{
+  Internals& in = *this->Internal;
+  int dims[3];
+  image->GetDimensions(dims);
+  const double* src = vtkDoubleArray::SafeDownCast(image->GetPointData()->GetScalars())->GetPointer(0);
+  in.Display.resize(static_cast<size_t>(dims[0]) * dims[1] * 4);
+  for (size_t i = 0; i < in.Display.size(); ++i)
+  {
+    const double v = std::min(1.0, std::max(0.0, src[i]));
+    in.Display[i] = static_cast<unsigned char>(std::lround(v * 255.0));
+  }
+  in.DisplaySize[0] = dims[0];
+  in.DisplaySize[1] = dims[1];
+}
+
+// The image over the renderer's (tiled) viewport, blended premultiplied.
+void vtkPrecisionVolumeMapper::DrawImage(vtkRenderer* ren, vtkVolume* vol)
+{
+  Internals& in = *this->Internal;
+  in.Screen.Draw(ren, vol, in.DisplaySize[0], in.DisplaySize[1], in.Display.data());
+}

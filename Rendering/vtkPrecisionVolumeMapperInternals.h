@@ -1,0 +1,66 @@
+// Private to vtkPrecisionVolumeMapper (vtkPrecisionVolumeMapper.cxx, the
+// numerics of one image, and vtkPrecisionVolumeMapperFrames.cxx, what the
+// render window sees: frame plan, image reuse, level of detail, display).
+#pragma once
+
+#include "vtkPrecisionVolumeMapper.h"
+
+#include "RayCastRenderer.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "PrecisionImageDisplay.h"
+
+#include <string>
+#include <vector>
+
+struct vtkPrecisionVolumeMapper::Internals
+{
+  // Voxel values in data units after quantization, x fastest.
+  std::vector<double> Values;
+  int Dimensions[3] = { 0, 0, 0 };
+  int DataBits = 0;
+  vtkMTimeType PreparedInput = 0;
+  vtkMTimeType PreparedScalars = 0;
+  int PreparedQuantization = -1;
+  std::string PreparedArray;
+  bool Prepared = false;
+
+  // The last complete image (GetOutputImage), and the one being cast into:
+  // they swap when a cast completes, so an aborted frame never replaces it.
+  vtkNew<vtkImageData> Output;
+  vtkNew<vtkImageData> Scratch;
+  // Everything the displayed image was cast from (FrameKey), to redraw it
+  // without re-casting; empty when there is nothing valid to draw.
+  std::string FrameKey;
+  std::vector<unsigned char> Display;
+  int DisplaySize[2] = { 0, 0 };
+  PrecisionImageDisplay Screen;
+  // Seconds per ray of the last casts (preparation left out), for the image
+  // sample distance of interactive frames; 0 until a frame was cast.
+  double SecondsPerRay = 0.0;
+  // The last render's preparation, reused while data and formats stay.
+  pdvr::PreparedSceneCache PreparedScene;
+  unsigned long long ValuesVersion = 0; // bumped whenever Values is rebuilt
+};
+
+// What the phases of RenderInternal build for the render job.
+struct vtkPrecisionVolumeMapper::RenderInputs
+{
+  pdvr::IntegrationSettings Settings;
+  pdvr::TransferFunctions Functions;
+  pdvr::GridGeometry Grid;
+  pdvr::CameraModel Camera;
+  // Width / height of the view the image covers (0: the image's own).
+  double ViewAspect = 0.0;
+};
+
+// How one frame in a render window is cast: the view's (tile's) size, and
+// the image sample distance this frame uses.
+struct vtkPrecisionVolumeMapper::FramePlan
+{
+  int ViewSize[2] = { 0, 0 };
+  int ImageSampleDistance = 1;
+  int ImageSize[2] = { 0, 0 };
+  bool Interactive = false;
+};
