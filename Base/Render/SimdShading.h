@@ -198,12 +198,39 @@ PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Classify(const SimdFunctio
   bool anyInterior = false, anyMerged = false;
   PDVR_EACH
   {
-    // Counting the nodes at or below v (FastArith's Cmp(x_j, v) <= 0 is
-    // "not greater", NaN included).
+    // The last node at or below v among 0 .. n-2 (FastArith's
+    // Cmp(x_j, v) <= 0 is "not greater", NaN included, so a NaN sample
+    // lands on n - 2, as in Integrator::Classify).
     R count = V::Zero();
-    for (size_t k = 1; k + 1 < n; ++k)
+    if (n <= 17)
     {
-      count = V::Add(count, V::And(V::template Cmp<_CMP_NGT_UQ>(V::Splat(f.X[k]), v[j]), one));
+      // Few nodes: count those at or below v, without gathers.
+      for (size_t k = 1; k + 1 < n; ++k)
+      {
+        count = V::Add(count, V::And(V::template Cmp<_CMP_NGT_UQ>(V::Splat(f.X[k]), v[j]), one));
+      }
+    }
+    else
+    {
+      // Many (a tabulated colour map has 1025): a branch-free binary search.
+      // The rounded nodes are non-decreasing, so "x_k not greater than v"
+      // holds for a prefix of 1 .. n-2 and the search lands where the count
+      // would (O(log n) gathers instead of n compares).
+      const int last = static_cast<int>(n - 2);
+      const R lastR = V::Splat(static_cast<T>(last));
+      int step = 1;
+      while (step * 2 <= last)
+      {
+        step *= 2;
+      }
+      for (; step > 0; step /= 2)
+      {
+        const R candidate = V::Add(count, V::Splat(static_cast<T>(step)));
+        const R x = V::Gather(f.X.data(), V::IndexMin(V::ToIndex(candidate), V::IndexSplat(last)));
+        const R take =
+          V::And(V::template Cmp<_CMP_LE_OQ>(candidate, lastR), V::template Cmp<_CMP_NGT_UQ>(x, v[j]));
+        count = V::Blend(count, candidate, take);
+      }
     }
     lo[j] = V::ToIndex(count);
     xlo[j] = V::Gather(f.X.data(), lo[j]);

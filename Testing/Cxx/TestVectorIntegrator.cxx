@@ -200,6 +200,35 @@ int main()
   CheckLanes(grey, StageFormats::Uniform(wide8), "8 x float, rounded to p", "grey map, p = 8");
   CheckLanes(grey, StageFormats::Uniform(wide40), "4 x double, error-free", "grey map, p = 40");
 
+  // A tabulated colour map, as the mapper makes of ParaView's default map
+  // (1025 nodes per channel), and an opacity of 40 nodes: the vector
+  // integrator searches its segments by bisection, and must land where the
+  // scalar one does, also at p = 4, where rounding merges most nodes.
+  Scene table = ml;
+  for (int c = 0; c < 3; ++c)
+  {
+    PiecewiseLinear& f = table.Functions.Colour[c];
+    f.X.clear();
+    f.Y.clear();
+    for (int i = 0; i <= 1024; ++i)
+    {
+      f.X.push_back(i / 1024.0);
+      f.Y.push_back(0.5 + 0.5 * std::sin(7.0 * i / 1024.0 + c));
+    }
+  }
+  table.Functions.Opacity.X.clear();
+  table.Functions.Opacity.Y.clear();
+  for (int i = 0; i < 40; ++i)
+  {
+    const double x = i / 39.0;
+    table.Functions.Opacity.X.push_back(x);
+    table.Functions.Opacity.Y.push_back(0.08 * std::sin(3.0 * x) * std::sin(3.0 * x));
+  }
+  CheckLanes(table, StageFormats::Uniform(wide8), "8 x float, rounded to p", "1025-node table, p = 8");
+  CheckLanes(table, StageFormats::Uniform(wide4), "8 x float, rounded to p", "1025-node table, p = 4");
+  CheckLanes(table, StageFormats::Uniform(wide24), "8 x float, p = 24", "1025-node table, p = 24");
+  CheckLanes(table, StageFormats::Uniform(wide40), "4 x double, error-free", "1025-node table, p = 40");
+
   // Colours of float subnormal size: c * a_d lies below the float lanes'
   // range, and the scalar kernel's 11-bit result there is not a float: those
   // tiles go to the scalar integrator, with the same bits.
