@@ -362,50 +362,97 @@ bool vtkPrecisionVolumeMapper::CheckRequest(
 // exponent range), then each stage's precision override and named format.
 bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
 {
+  std::string bad;
+  if (!this->ResolveStageFormats(inputs, bad))
+  {
+    return this->Fail(bad);
+  }
+  pdvr::IntegrationSettings& settings = inputs.Settings;
+  settings.Arithmetic = static_cast<pdvr::Backend>(this->Backend);
+  settings.EmptySpaceSkipping = this->EmptySpaceSkipping;
+  settings.Vectorized = this->Vectorized;
+  settings.EarlyTermination = this->EarlyRayTermination;
+  return true;
+}
+
+// The one place the properties become stage formats (rendering and
+// DescribeStagePrecisions): the base format (named, or precision and
+// exponent range), then each stage's precision override and named format.
+bool vtkPrecisionVolumeMapper::ResolveStageFormats(RenderInputs& inputs, std::string& error) const
+{
   pdvr::NumberFormat base;
   base.Precision = this->Precision;
   base.EMin = this->ExponentMin;
   base.EMax = this->ExponentMax;
   base.Subnormals = this->Subnormals;
-  if (!this->Format.empty() && this->Format != "custom" &&
-    !pdvr::FormatByName(this->Format, &base))
+  if (!this->Format.empty() && this->Format != "custom" && !pdvr::FormatByName(this->Format, &base))
   {
-    return this->Fail("unknown format '" + this->Format + "' (known: " + pdvr::FormatNames() +
-      ", custom)");
+    error = "unknown format '" + this->Format + "' (known: " + pdvr::FormatNames() + ", custom)";
+    return false;
   }
-  pdvr::IntegrationSettings& settings = inputs.Settings;
-  settings.Formats = pdvr::StageFormats::Uniform(base);
-  settings.Arithmetic = static_cast<pdvr::Backend>(this->Backend);
-  settings.EmptySpaceSkipping = this->EmptySpaceSkipping;
-  settings.Vectorized = this->Vectorized;
+  pdvr::StageFormats& formats = inputs.Settings.Formats;
+  formats = pdvr::StageFormats::Uniform(base);
   const int overrides[5] = { this->PositionPrecision, this->InterpolationPrecision,
     this->ClassificationPrecision, this->CorrectionPrecision, this->CompositingPrecision };
-  for (int k = 0; k < 5; ++k)
-  {
-    if (overrides[k] < 0)
-    {
-      return this->Fail(std::string(pdvr::StageName(static_cast<pdvr::Stage>(k))) +
-        " precision override " + std::to_string(overrides[k]) + " is negative (0 means none)");
-    }
-    if (overrides[k] > 0)
-    {
-      settings.Formats.Formats[k].Precision = overrides[k];
-    }
-  }
   const std::string* stageFormats[5] = { &this->PositionFormat, &this->InterpolationFormat,
     &this->ClassificationFormat, &this->CorrectionFormat, &this->CompositingFormat };
   for (int k = 0; k < 5; ++k)
   {
-    const std::string& name = *stageFormats[k];
-    if (!name.empty() && !pdvr::FormatByName(name, &settings.Formats.Formats[k]))
+    const char* stage = pdvr::StageName(static_cast<pdvr::Stage>(k));
+    if (overrides[k] < 0)
     {
-      return this->Fail(std::string("unknown ") + pdvr::StageName(static_cast<pdvr::Stage>(k)) +
-        " format '" + name + "' (known: " + pdvr::FormatNames() + ")");
+      error = std::string(stage) + " precision override " + std::to_string(overrides[k]) +
+        " is negative (0 means none)";
+      return false;
+    }
+    if (overrides[k] > 0)
+    {
+      formats.Formats[k].Precision = overrides[k];
+    }
+    const std::string& name = *stageFormats[k];
+    if (!name.empty() && !pdvr::FormatByName(name, &formats.Formats[k]))
+    {
+      error = std::string("unknown ") + stage + " format '" + name + "' (known: " + pdvr::FormatNames() + ")";
+      return false;
     }
   }
-  settings.EarlyTermination = this->EarlyRayTermination;
-  const std::string bad = pdvr::Validate(settings.Formats);
-  return bad.empty() || this->Fail(bad);
+  error = pdvr::Validate(formats);
+  return error.empty();
+}
+
+const char* vtkPrecisionVolumeMapper::DescribeStagePrecisions()
+{
+  RenderInputs inputs;
+  std::string bad;
+  if (!this->ResolveStageFormats(inputs, bad))
+  {
+    this->StagePrecisionsText = "not valid: " + bad;
+    return this->StagePrecisionsText.c_str();
+  }
+  const pdvr::StageFormats& stages = inputs.Settings.Formats;
+  std::string names[pdvr::NumberOfStages];
+  bool uniform = true;
+  for (int k = 0; k < pdvr::NumberOfStages; ++k)
+  {
+    names[k] = pdvr::FormatName(stages.Formats[k]);
+    uniform = uniform && names[k] == names[0];
+  }
+  std::string text;
+  for (int k = 0; k < pdvr::NumberOfStages; ++k)
+  {
+    text += std::string(k ? ", " : "") + pdvr::StageName(static_cast<pdvr::Stage>(k)) + " " +
+      std::to_string(stages.Formats[k].Precision);
+    if (!uniform && names[k] != "custom")
+    {
+      text += " (" + names[k] + ")";
+    }
+  }
+  if (uniform && names[0] != "custom")
+  {
+    text += " (" + names[0] + ")";
+  }
+  this->StagePrecisionsText = text;
+  return this->StagePrecisionsText.c_str();
 }
 
 // Transfer functions from the property (component 0): opacity, then grey or

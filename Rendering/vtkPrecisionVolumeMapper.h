@@ -284,6 +284,16 @@ public:
   ///@}
 
   /**
+   * The precision p each stage computes in for the current settings (a
+   * named Format replaces Precision; a per-stage precision override
+   * replaces p; a per-stage named format replaces both), e.g. "position 11,
+   * interpolation 11, classification 11, correction 11, compositing 11
+   * (fp16)"; a named format in parentheses, once when every stage has the
+   * same. Settings a render would reject give "not valid: " and the reason.
+   */
+  const char* DescribeStagePrecisions();
+
+  /**
    * The back-end the last render used ("mpfr" or "fast") and the kernel of
    * each stage (0 position .. 4 compositing): native-double, native-float,
    * rounded-double, error-free-double or mpfr.
@@ -370,6 +380,8 @@ private:
   bool GatherInputs(vtkVolume* vol, vtkCamera* camera, int width, int height, RenderInputs& inputs);
   bool CheckRequest(vtkVolume* vol, vtkCamera* camera, int width, int height);
   bool ConvertStageFormats(RenderInputs& inputs);
+  bool ResolveStageFormats(RenderInputs& inputs, std::string& error) const;
+  std::string StagePrecisionsText;
   bool ConvertTransferFunctions(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
   bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,

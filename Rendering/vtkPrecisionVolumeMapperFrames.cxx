@@ -13,6 +13,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
 namespace
 {
@@ -42,6 +44,25 @@ public:
   }
   std::string Text;
 };
+
+// With PDVR_FRAME_LOG set (GUI tests), one line per cast image: whether it
+// was interactive, its image sample distance and size. The GUI's own
+// process is the only place a test driving it with real input events can
+// see which frames were coarse.
+void LogFrame(bool interactive, int distance, int width, int height)
+{
+  const char* path = std::getenv("PDVR_FRAME_LOG");
+  if (!path || !*path)
+  {
+    return;
+  }
+  if (FILE* f = std::fopen(path, "a"))
+  {
+    std::fprintf(f, "{\"interactive\": %s, \"image_sample_distance\": %d, \"width\": %d, \"height\": %d}\n",
+      interactive ? "true" : "false", distance, width, height);
+    std::fclose(f);
+  }
+}
 }
 
 std::string vtkPrecisionVolumeMapper::FrameKeyOf(const RenderInputs& inputs, const FramePlan& plan) const
@@ -190,6 +211,7 @@ bool vtkPrecisionVolumeMapper::CastFrame(RenderInputs& inputs, const FramePlan& 
     in.SecondsPerRay = in.SecondsPerRay > 0.0 ? 0.5 * (in.SecondsPerRay + perRay) : perRay;
   }
   this->UpdateDisplayImage(in.Output);
+  LogFrame(plan.Interactive, plan.ImageSampleDistance, w, h);
   return true;
 }
 

@@ -92,84 +92,9 @@ PDVR_FORWARD_FORMAT(CorrectionFormat)
 PDVR_FORWARD_FORMAT(CompositingFormat)
 #undef PDVR_FORWARD_FORMAT
 
-namespace
-{
-// The per-stage formats the mapper renders with, as in
-// vtkPrecisionVolumeMapper::ConvertStageFormats (keep the two in step);
-// returns the reason instead when the mapper would reject the settings.
-std::string StageFormatsOf(vtkPrecisionVolumeMapper* mapper, pdvr::StageFormats* stages)
-{
-  pdvr::NumberFormat base;
-  base.Precision = mapper->GetPrecision();
-  base.EMin = mapper->GetExponentMin();
-  base.EMax = mapper->GetExponentMax();
-  base.Subnormals = mapper->GetSubnormals();
-  const std::string format = mapper->GetFormat() ? mapper->GetFormat() : "";
-  if (!format.empty() && format != "custom" && !pdvr::FormatByName(format, &base))
-  {
-    return "unknown format '" + format + "'";
-  }
-  *stages = pdvr::StageFormats::Uniform(base);
-  const int overrides[pdvr::NumberOfStages] = { mapper->GetPositionPrecision(),
-    mapper->GetInterpolationPrecision(), mapper->GetClassificationPrecision(),
-    mapper->GetCorrectionPrecision(), mapper->GetCompositingPrecision() };
-  const char* stageFormats[pdvr::NumberOfStages] = { mapper->GetPositionFormat(),
-    mapper->GetInterpolationFormat(), mapper->GetClassificationFormat(),
-    mapper->GetCorrectionFormat(), mapper->GetCompositingFormat() };
-  for (int k = 0; k < pdvr::NumberOfStages; ++k)
-  {
-    const char* stage = pdvr::StageName(static_cast<pdvr::Stage>(k));
-    if (overrides[k] < 0)
-    {
-      return std::string(stage) + " precision override " + std::to_string(overrides[k]) +
-        " is negative";
-    }
-    if (overrides[k] > 0)
-    {
-      stages->Formats[k].Precision = overrides[k];
-    }
-    const std::string name = stageFormats[k] ? stageFormats[k] : "";
-    if (!name.empty() && !pdvr::FormatByName(name, &stages->Formats[k]))
-    {
-      return "unknown " + std::string(stage) + " format '" + name + "'";
-    }
-  }
-  return pdvr::Validate(*stages);
-}
-} // namespace
-
 const char* vtkPrecisionVolumeRepresentation::GetEffectivePrecisions()
 {
-  pdvr::StageFormats stages;
-  const std::string bad = StageFormatsOf(this->GetPrecisionMapper(), &stages);
-  if (!bad.empty())
-  {
-    this->EffectivePrecisions = "not valid: " + bad;
-    return this->EffectivePrecisions.c_str();
-  }
-  std::string names[pdvr::NumberOfStages];
-  bool uniform = true;
-  for (int k = 0; k < pdvr::NumberOfStages; ++k)
-  {
-    names[k] = pdvr::FormatName(stages.Formats[k]);
-    uniform = uniform && names[k] == names[0];
-  }
-  std::string text;
-  for (int k = 0; k < pdvr::NumberOfStages; ++k)
-  {
-    text += std::string(k ? ", " : "") + pdvr::StageName(static_cast<pdvr::Stage>(k)) + " " +
-      std::to_string(stages.Formats[k].Precision);
-    if (!uniform && names[k] != "custom")
-    {
-      text += " (" + names[k] + ")";
-    }
-  }
-  if (uniform && names[0] != "custom")
-  {
-    text += " (" + names[0] + ")";
-  }
-  this->EffectivePrecisions = text;
-  return this->EffectivePrecisions.c_str();
+  return this->GetPrecisionMapper()->DescribeStagePrecisions();
 }
 
 void vtkPrecisionVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
