@@ -144,7 +144,10 @@ public:
     const int pc = s.Formats[Stage::Classification].Precision;
     this->MemoStride = 1 + this->Channels;
     const size_t entries = (size_t(1) << (8 + pc)) * this->MemoStride;
-    if (W == 8 && Mode == LaneRounding::Rounded && entries * sizeof(T) <= (size_t(4) << 20))
+    // Up to 8 MiB per thread: an RGB map at p = 11 (fp16) needs exactly that
+    // (2^19 keys x 4 floats); at 4 MiB it went without the memo and fp16
+    // cost more than p = 24.
+    if (W == 8 && Mode == LaneRounding::Rounded && entries * sizeof(T) <= (size_t(8) << 20))
     {
       this->MemoShift = 24 - pc;
       this->Memo.assign(entries, std::numeric_limits<T>::quiet_NaN());
