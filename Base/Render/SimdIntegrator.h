@@ -129,6 +129,9 @@ public:
           this->ColourSource[c] = d;
         }
       }
+      // A tabulated map's channels share their node positions: a sample's
+      // segment is then searched once for all of them.
+      this->SameNodesAsPrevious[c] = c > 0 && SameBits(this->Nodes[c + 1].X, this->Nodes[c].X);
     }
     // The correction exponent d/d_r, rounded once, by the MPFR path's routine.
     MpfrReal e(s.Formats[Stage::Correction].Precision);
@@ -538,8 +541,12 @@ private:
   PDVR_AVX2_INLINE void Shade(const int* which, const Location* at, bool* skip);
   PDVR_AVX2_INLINE Index MemoKey(R sample) const;
   PDVR_AVX2_INLINE void Remember(R value, Index key, int k, int lanes);
+  // segment: the index of the last node at or below each lane's v, written
+  // by the search; with segmentKnown it is the one an earlier call found for
+  // the same samples over the same node positions, and no search is done.
   template <int NG>
-  PDVR_AVX2_INLINE Pack<V, NG> Classify(const SimdFunction<T>& f, const Pack<V, NG>& v, const Masks<V, NG>& live);
+  PDVR_AVX2_INLINE Pack<V, NG> Classify(const SimdFunction<T>& f, const Pack<V, NG>& v, const Masks<V, NG>& live,
+    std::array<Index, NG>& segment, bool segmentKnown);
   template <size_t NG>
   PDVR_AVX2_INLINE bool LeavesCorners(const Pack<V, NG>& f, const Masks<V, NG>& live,
     const std::array<Pack<V, NG>, 8>& c, std::initializer_list<int> corners) const;
@@ -558,6 +565,7 @@ private:
   int DimMinus1[3], DimMinus2[3], Stride[3];
   int Channels = 1;
   int ColourSource[3] = { 0, 1, 2 }; // the first channel with the same function
+  bool SameNodesAsPrevious[3] = { false, false, false }; // channel c's x equal channel c-1's
   bool Skipping = false, ZeroSkipping = false;
   T ColourSampleLimit = 0, SampleLimit = 0;
   double Exponent = 1.0;

@@ -43,7 +43,8 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Loc
   }
   if (computed)
   {
-    const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live);
+    std::array<Index, NG> opacitySegment;
+    const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live, opacitySegment, false);
     // a_d = 1 - (1 - a)^(d/d_r)
     const P alpha = this->Same.ClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
     const P oneMinus = this->FCor.template Sub<NG>(one, alpha, live);
@@ -83,6 +84,8 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Loc
     colourLive[j] = _mm256_andnot_si256(V::AsI(noopMask[j]), live[j]);
   }
   const P transparency = this->FCmp.template Sub<NG>(one, accAlpha, live);
+  std::array<Index, NG> segment;
+  int searched = -1; // the channel whose search filled segment
   for (int c = 0; c < this->Channels; ++c)
   {
     const int source = this->ColourSource[c];
@@ -109,7 +112,9 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Loc
       {
         PDVR_EACH classify[j] = _mm256_or_si256(classify[j], V::LaneMask(missing[j]));
       }
-      classified = this->template Classify<NG>(this->Nodes[c + 1], sample, classify);
+      const bool known = searched >= 0 && searched == c - 1 && this->SameNodesAsPrevious[c];
+      classified = this->template Classify<NG>(this->Nodes[c + 1], sample, classify, segment, known);
+      searched = c;
       if (memo)
       {
         PDVR_EACH this->Remember(classified[j], key[j], c + 1, missing[j]);
@@ -187,7 +192,8 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Remember(R value, Index key, int 
 // else y_j + RN(RN(RN(v - x_j) / dx_j) * dy_j) with j the last node <= v.
 template <class V, LaneRounding Mode>
 template <int NG>
-PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Classify(const SimdFunction<T>& f, const Pack<V, NG>& v, const Masks<V, NG>& live)
+PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Classify(const SimdFunction<T>& f, const Pack<V, NG>& v, const Masks<V, NG>& live,
+  std::array<Index, NG>& segment, bool segmentKnown)
 {
   using P = Pack<V, NG>;
   const size_t n = f.X.size();
@@ -202,7 +208,11 @@ PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Classify(const SimdFunctio
     // Cmp(x_j, v) <= 0 is "not greater", NaN included, so a NaN sample
     // lands on n - 2, as in Integrator::Classify).
     R count = V::Zero();
-    if (n <= 17)
+    if (segmentKnown)
+    {
+      lo[j] = segment[j];
+    }
+    else if (n <= 17)
     {
       // Few nodes: count those at or below v, without gathers.
       for (size_t k = 1; k + 1 < n; ++k)
@@ -232,7 +242,11 @@ PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Classify(const SimdFunctio
         count = V::Blend(count, candidate, take);
       }
     }
-    lo[j] = V::ToIndex(count);
+    if (!segmentKnown)
+    {
+      lo[j] = V::ToIndex(count);
+      segment[j] = lo[j];
+    }
     xlo[j] = V::Gather(f.X.data(), lo[j]);
     dx[j] = V::Gather(f.DX.data(), lo[j]);
     dy[j] = V::Gather(f.DY.data(), lo[j]);
