@@ -45,6 +45,9 @@ public:
   std::string Text;
 };
 
+// Casts with fewer rays do not update the measured cost of a ray.
+constexpr double MinimumRaysForCost = 16384.0;
+
 // With PDVR_FRAME_LOG set (GUI tests), one line per cast image: whether it
 // was interactive, its image sample distance and size. The GUI's own
 // process is the only place a test driving it with real input events can
@@ -204,8 +207,12 @@ bool vtkPrecisionVolumeMapper::CastFrame(RenderInputs& inputs, const FramePlan& 
   in.Output->ShallowCopy(in.Scratch);
   in.Output->Modified();
   ++this->NumberOfCasts;
+  // The cost of a ray, from casts large enough that a frame's fixed cost
+  // (threads, tiles, the display copy) is small beside it: counted from the
+  // coarse frames of a drag, that fixed cost made rays look dearer with
+  // every frame and the distance climb to the maximum.
   const double castSeconds = this->LastRenderSeconds - this->LastPrepareSeconds;
-  if (castSeconds > 0.0)
+  if (castSeconds > 0.0 && static_cast<double>(w) * h >= MinimumRaysForCost)
   {
     const double perRay = castSeconds / (static_cast<double>(w) * h);
     in.SecondsPerRay = in.SecondsPerRay > 0.0 ? 0.5 * (in.SecondsPerRay + perRay) : perRay;
