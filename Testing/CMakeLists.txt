@@ -52,6 +52,14 @@ add_test(NAME GUI.precision_volume
     "${CMAKE_BINARY_DIR}/Testing/gui_precision_volume.png")
 set_tests_properties(GUI.precision_volume PROPERTIES LABELS "paraview;gui" TIMEOUT 300)
 
+# Level of detail under a real mouse drag (xdotool, openbox on the Xvfb
+# server): coarse interactive frames, then one still frame of every pixel.
+add_test(NAME GUI.drag
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_drag.sh"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
+    "${CMAKE_BINARY_DIR}/Testing/gui_drag.png")
+set_tests_properties(GUI.drag PROPERTIES LABELS "paraview;gui" TIMEOUT 300)
+
 # The numerics and their C++ tests under AddressSanitizer + UBSan, and the
 # MPFR paths under valgrind (no errors, no leaks): a separate build.
 add_test(NAME Sanitizers.base

@@ -6,7 +6,8 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${PRECISIONDVR_BUILD:-$here/build}"
 
 # ParaView 5.11 (with its bundled VTK 9.2), MPFR/GMP, Qt 5.15, the build tools
-# and Xvfb; OpenSSL (SHA-256 of the render-cache keys), the locale sources
+# and Xvfb, with openbox and xdotool (GUI tests with real input events);
+# OpenSSL (SHA-256 of the render-cache keys), the locale sources
 # (Base.TestLocale builds a comma-decimal locale with localedef); plus the -dev packages ParaView's CMake package looks for when a
 # plugin calls find_package(ParaView).
 packages=(
@@ -14,7 +15,7 @@ packages=(
   libmpfr-dev libgmp-dev
   qtbase5-dev libqt5svg5-dev qttools5-dev libqt5x11extras5-dev libqt5opengl5-dev
   qtxmlpatterns5-dev-tools libqt5xmlpatterns5-dev qtmultimedia5-dev libqt5webkit5-dev
-  cmake ninja-build g++ pkg-config git xvfb xauth x11-apps imagemagick valgrind clang libclang-rt-14-dev
+  cmake ninja-build g++ pkg-config git xvfb xauth x11-apps openbox xdotool imagemagick valgrind clang libclang-rt-14-dev
   python3-dev python3-numpy python3-matplotlib python3-mpi4py openmpi-bin libopenmpi-dev
   libhdf5-dev libnetcdf-dev libgdal-dev libboost-dev libeigen3-dev libexpat1-dev
   libfreetype-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libgl2ps-dev

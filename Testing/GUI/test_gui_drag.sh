@@ -1,0 +1,208 @@
+#!/usr/bin/env bash
+# Level of detail under a real mouse drag: ParaView on its own Xvfb server
+# with a window manager (openbox), a Precision Volume set up by
+# drag_session.py, and a left-button drag in the render view by xdotool
+# (real X input events, as a user's). The mapper logs every cast image to
+# PDVR_FRAME_LOG; the frames cast during the drag must be interactive and
+# coarse (image sample distance > 1), the last one a still frame casting
+# every pixel of the view. A screenshot of the screen after the drag is kept.
+#   test_gui_drag.sh PLUGIN_DIR OUTPUT_PNG
+# Every wait polls against a deadline, so that a ParaView that does not come
+# up fails the test with its log instead of hanging it.
+set -euo pipefail
+plugin_dir="$1"
+shot="$2"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+for tool in Xvfb openbox xdotool xwd convert; do
+  command -v "$tool" > /dev/null || { echo "$tool is missing (scripts/setup.sh installs it)"; exit 1; }
+done
+work="$(mktemp -d)"
+# Xvfb picks a free display itself and writes its number to fd 3: no race
+# with another test (GUI.precision_volume, say) starting at the same time.
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$work/display" > "$work/xvfb.log" 2>&1 &
+xvfb=$!
+wm=""
+gui=""
+cleanup() {
+  [ -n "$gui" ] && kill "$gui" 2>/dev/null || true
+  [ -n "$wm" ] && kill "$wm" 2>/dev/null || true
+  kill "$xvfb" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+# wait_for SECONDS WHAT COMMAND...: polls COMMAND twice a second.
+wait_for() {
+  local seconds="$1" what="$2"
+  shift 2
+  local deadline=$((SECONDS + seconds))
+  until "$@"; do
+    [ "$SECONDS" -lt "$deadline" ] || { echo "timed out after $seconds s waiting for $what"; return 1; }
+    sleep 0.5
+  done
+}
+display_chosen() { kill -0 "$xvfb" 2>/dev/null && grep -q '^[0-9]' "$work/display"; }
+wait_for 30 "Xvfb to choose a display" display_chosen || { cat "$work/xvfb.log"; exit 1; }
+display=":$(head -n 1 "$work/display")"
+export DISPLAY="$display"
+xserver_up() { kill -0 "$xvfb" 2>/dev/null && xdotool getmouselocation > /dev/null 2>&1; }
+wait_for 30 "Xvfb on $display" xserver_up || { cat "$work/xvfb.log"; exit 1; }
+echo "Xvfb on $display"
+
+openbox --sm-disable > "$work/openbox.log" 2>&1 &
+wm=$!
+# Only a running (EWMH) window manager sets the number of desktops.
+wm_running() { kill -0 "$wm" 2>/dev/null && xdotool get_num_desktops > /dev/null 2>&1; }
+wait_for 30 "openbox" wm_running || { cat "$work/openbox.log"; exit 1; }
+
+# --dr: ParaView's defaults, not the settings of whoever runs the test.
+log="$work/frames.jsonl"
+PV_PLUGIN_PATH="$plugin_dir" PDVR_FRAME_LOG="$log" PDVR_DRAG_READY="$work/ready.json" \
+  paraview --dr --script="$here/drag_session.py" > "$work/paraview.log" 2>&1 &
+gui=$!
+gui_alive() {
+  kill -0 "$gui" 2>/dev/null && return 0
+  echo "paraview exited early:"; cat "$work/paraview.log"; exit 1
+}
+session_ready() { gui_alive && [ -f "$work/ready.json" ]; }
+wait_for 180 "the session script" session_ready || { cat "$work/paraview.log"; exit 1; }
+cat "$work/ready.json"; echo
+if grep -q '"error"' "$work/ready.json"; then echo "the session script failed"; exit 1; fi
+
+# The main window, shown and raised (the pointer's events go to it).
+window="$(timeout 60 xdotool search --sync --onlyvisible --class "paraview" | head -n 1)" || true
+[ -n "$window" ] || { echo "no visible ParaView window within 60 s"; cat "$work/paraview.log"; exit 1; }
+timeout 30 xdotool windowactivate --sync "$window" || echo "(windowactivate did not confirm; going on)"
+xdotool getwindowgeometry "$window"
+
+# The GUI is idle: the last image cast was a still frame, and the frame log
+# has not grown for 3 s since (a still frame can take many seconds here).
+lines() { [ -f "$log" ] && wc -l < "$log" || echo 0; }
+settled_count=-1
+settled_since=$SECONDS
+log_settled() {
+  gui_alive
+  local n
+  n="$(lines)"
+  if [ "$n" != "$settled_count" ]; then settled_count="$n"; settled_since=$SECONDS; fi
+  [ "$n" -gt 0 ] && [ $((SECONDS - settled_since)) -ge 3 ] && tail -n 1 "$log" | grep -q '"interactive": false'
+}
+
+# rect PNG: the render view's rectangle "x y width height", the bounding box
+# of the session's background colour (it shows at every edge of the view).
+background="$(python3 -c 'import json,sys; print(" ".join(map(str, json.load(open(sys.argv[1]))["background"])))' \
+  "$work/ready.json")"
+screenshot() {
+  xwd -root -display "$display" -silent > "$work/screen.xwd"
+  convert "xwd:$work/screen.xwd" "$1"
+}
+rect() {
+  convert "$1" -strip -depth 8 ppm:- | python3 -c '
+import sys
+data = sys.stdin.buffer.read()
+# P6 header: magic, width, height, maxval, then the pixels.
+fields, pos = [], 0
+while len(fields) < 4:
+    while data[pos:pos + 1].isspace() or data[pos:pos + 1] == b"#":
+        if data[pos:pos + 1] == b"#":  # a comment, to the end of its line
+            pos = data.index(b"\n", pos)
+        pos += 1
+    end = pos
+    while not data[end:end + 1].isspace():
+        end += 1
+    fields.append(data[pos:end])
+    pos = end
+pos += 1
+w, h = int(fields[1]), int(fields[2])
+pixel = bytes(int(c) for c in sys.argv[1:4])
+box = None
+for y in range(h):
+    row = data[pos + 3 * w * y: pos + 3 * w * (y + 1)]
+    first = row.find(pixel)
+    while first != -1 and first % 3:
+        first = row.find(pixel, first + 1)
+    if first == -1:
+        continue
+    last = row.rfind(pixel)
+    while last % 3:
+        last = row.rfind(pixel, 0, last + 2)
+    x0, x1 = first // 3, last // 3
+    box = [x0, y, x1, y] if box is None else [min(box[0], x0), box[1], max(box[2], x1), y]
+if box:
+    print(box[0], box[1], box[2] - box[0] + 1, box[3] - box[1] + 1)
+' $background
+}
+view_shown() { log_settled && screenshot "$work/before.png" && [ -n "$(rect "$work/before.png")" ]; }
+wait_for 120 "the render view on the screen (and an idle GUI)" view_shown || {
+  cp "$work/before.png" "${shot%.png}_failed.png" 2>/dev/null || true
+  cat "$work/paraview.log"; exit 1; }
+read -r vx vy vw vh <<< "$(rect "$work/before.png")"
+echo "render view on the screen: ${vw}x${vh} at ($vx, $vy)"
+before="$(lines)"
+
+# The drag: press left of the centre, move right in small steps (ParaView
+# rotates about the vertical axis), release. The sleeps only pace the
+# events; what follows waits on the frame log.
+cx=$((vx + vw / 2))
+cy=$((vy + vh / 2))
+step=$((vw / 40))
+xdotool mousemove "$((cx - 8 * step))" "$cy"
+sleep 0.2
+xdotool mousedown 1
+for i in $(seq -7 8); do
+  sleep 0.15
+  xdotool mousemove "$((cx + i * step))" "$((cy + i))"
+done
+sleep 0.2
+xdotool mouseup 1
+xdotool mousemove "$((vx + vw + 40))" "$((vy + vh / 2))" # off the view
+
+released=$SECONDS
+
+# Settled again after the still frame (a loaded 2-core machine: up to 2 min).
+# Without one the checks below say what was cast instead.
+settled_count=-1
+drag_settled() { log_settled && [ "$(lines)" -gt "$before" ]; }
+if wait_for 120 "a still frame after the drag" drag_settled; then
+  echo "settled $((SECONDS - released)) s after the release"
+fi
+screenshot "$shot"
+echo "screenshot: $shot"
+after_rect="$(rect "$shot")"
+echo "render view after the drag: $after_rect"
+echo "frames cast by the drag:"
+tail -n "+$((before + 1))" "$log"
+
+PYTHONPATH="$here/../Python" python3 - "$log" "$before" "$after_rect" "$work/before.png" "$shot" \
+  "$work/ready.json" <<'PY'
+import json, subprocess, sys
+from harness import check, finish
+log, before, after_rect, before_png, after_png, ready = sys.argv[1:7]
+frames = [json.loads(line) for line in open(log).read().splitlines()[int(before):]]
+session = json.load(open(ready))
+print("session: AutoAdjustSampleDistances = %d" % session["auto_adjust"])
+check(len(frames) >= 2, "the drag cast %d images (at least one while moving, one after)" % len(frames))
+coarse = [f for f in frames if f["interactive"] and f["image_sample_distance"] > 1]
+check(len(coarse) >= 1, "%d of them interactive with image sample distance > 1 (%s)"
+      % (len(coarse), sorted({f["image_sample_distance"] for f in coarse})))
+last = frames[-1] if frames else {}
+check(last.get("interactive") is False and last.get("image_sample_distance") == 1,
+      "the last cast is a still frame at image sample distance 1 (%s)" % last)
+rect = [int(v) for v in after_rect.split()] if after_rect else []
+check(len(rect) == 4 and [last.get("width"), last.get("height")] == rect[2:],
+      "the last cast has the view's full size on the screen (%s, view %s)"
+      % ([last.get("width"), last.get("height")], rect[2:]))
+if coarse:
+    c = coarse[0]
+    check(c["width"] < last.get("width", 0) and c["height"] < last.get("height", 0),
+          "a coarse frame casts fewer pixels (%dx%d)" % (c["width"], c["height"]))
+# The drag rotated the volume: the view's pixels changed.
+if len(rect) == 4:
+    crop = "%dx%d+%d+%d" % (rect[2], rect[3], rect[0], rect[1])
+    diff = subprocess.run(["compare", "-metric", "AE", "-fuzz", "2%",
+                           before_png + "[" + crop + "]", after_png + "[" + crop + "]", "null:"],
+                          capture_output=True, text=True).stderr.split()
+    changed = float(diff[0]) if diff else 0.0
+    check(changed > 0.02 * rect[2] * rect[3], "the drag rotated the view (%d pixels changed)" % changed)
+finish("test_gui_drag")
+PY
