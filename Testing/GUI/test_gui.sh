@@ -32,14 +32,19 @@ localedef -i de_DE -f UTF-8 "$work/locales/de_DE.UTF-8" > /dev/null 2>&1 || {
   echo "localedef -i de_DE -f UTF-8 failed (Debian's 'locales' package is missing)"; exit 1; }
 export LOCPATH="$work/locales" LANG=de_DE.UTF-8 LC_ALL=de_DE.UTF-8
 export PDVR_ADVISOR_STATE="$work/advisor.json"
-paraview --script="$here/gui_session.py" > "$work/paraview.log" 2>&1 &
-gui=$!
-for _ in $(seq 1 120); do
-  [ -f "$work/result.json" ] && break
-  kill -0 "$gui" 2>/dev/null || { echo "paraview exited early:"; cat "$work/paraview.log"; exit 1; }
-  sleep 1
-done
-[ -f "$work/result.json" ] || { echo "the GUI script did not finish in 120 s"; cat "$work/paraview.log"; exit 1; }
+# Starts ParaView on gui_session.py (logging to $1) and waits up to 120 s for
+# the session's result file; extra environment comes before the call.
+start_session() {
+  paraview --script="$here/gui_session.py" > "$1" 2>&1 &
+  gui=$!
+  for _ in $(seq 1 120); do
+    [ -f "$work/result.json" ] && return 0
+    kill -0 "$gui" 2>/dev/null || { echo "paraview exited early:"; cat "$1"; exit 1; }
+    sleep 1
+  done
+  echo "the GUI script did not finish in 120 s"; cat "$1"; exit 1
+}
+start_session "$work/paraview.log"
 sleep 3 # let the window repaint
 xwd -root -display "$display" -silent > "$work/screen.xwd"
 convert "xwd:$work/screen.xwd" "$shot"
@@ -91,15 +96,8 @@ kill "$gui" 2>/dev/null || true
 wait "$gui" 2>/dev/null || true
 rm -f "$work/result.json"
 panel_shot="${shot%.png}_panel.png"
-PDVR_GUI_PANEL=1 PDVR_PANEL_STATE="$work/panel.json" \
-  paraview --script="$here/gui_session.py" > "$work/paraview_panel.log" 2>&1 &
-gui=$!
-for _ in $(seq 1 120); do
-  [ -f "$work/result.json" ] && break
-  kill -0 "$gui" 2>/dev/null || { echo "paraview exited early:"; cat "$work/paraview_panel.log"; exit 1; }
-  sleep 1
-done
-[ -f "$work/result.json" ] || { echo "the panel session did not finish in 120 s"; cat "$work/paraview_panel.log"; exit 1; }
+export PDVR_GUI_PANEL=1 PDVR_PANEL_STATE="$work/panel.json"
+start_session "$work/paraview_panel.log"
 # The panel state is written twice a second once the event loop has updated it.
 for _ in $(seq 1 30); do
   grep -q '"format": 4' "$work/panel.json" 2>/dev/null && break

@@ -12,20 +12,13 @@
 #include <cstring>
 #include <iostream>
 #include <string>
+
+#include "ModuleTestCheck.h"
 #include <vector>
 
 namespace
 {
-int failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "ERROR: " << what << "\n";
-    ++failures;
-  }
-}
+using moduletest::Check;
 
 template <class Array>
 vtkSmartPointer<vtkImageData> Line(const std::vector<double>& values)
@@ -120,5 +113,5 @@ int TestFixedPointQuantizer(int, char*[])
   Check(vtkFixedPointQuantizer::ResolutionBits(VTK_UNSIGNED_CHAR) == 8, "uint8 resolves 8 bits");
   Check(vtkFixedPointQuantizer::ResolutionBits(VTK_FLOAT) == 24, "float resolves 24 bits");
   Check(vtkFixedPointQuantizer::ResolutionBits(VTK_DOUBLE) == 53, "double resolves 53 bits");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return moduletest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -13,20 +13,13 @@
 #include <iostream>
 #include <limits>
 #include <string>
+
+#include "ModuleTestCheck.h"
 #include <vector>
 
 namespace
 {
-int failures = 0;
-
-void Check(bool ok, const std::string& what)
-{
-  if (!ok)
-  {
-    std::cerr << "ERROR: " << what << "\n";
-    ++failures;
-  }
-}
+using moduletest::Check;
 
 vtkSmartPointer<vtkImageData> Image(int width, int components, const std::vector<double>& values)
 {
@@ -92,5 +85,5 @@ int TestImageFidelity(int, char*[])
   vtkObject::GlobalWarningDisplayOn();
   std::cout << "3 vs 2 pixels: " << fidelity->GetLastError() << "\n";
   Check(*fidelity->GetLastError() != '\0', "images of different size are refused");
-  return failures == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  return moduletest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
 }
