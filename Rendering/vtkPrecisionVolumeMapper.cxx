@@ -533,12 +533,15 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
         << ") must be non-zero and finite";
     return this->Fail(msg.str());
   }
-  grid.StepWorld = voxel / this->SamplesPerVoxel;
+  // An interactive frame may sample more sparsely (FramePlan); every other
+  // render at the property's s.
+  const double s = inputs.SamplesPerVoxel > 0.0 ? inputs.SamplesPerVoxel : this->SamplesPerVoxel;
+  grid.StepWorld = voxel / s;
   pdvr::IntegrationSettings& settings = inputs.Settings;
   if (this->VoxelOpacityUnitDistance)
   {
     settings.CorrectionNumerator = 1.0;
-    settings.CorrectionDenominator = this->SamplesPerVoxel;
+    settings.CorrectionDenominator = s;
   }
   else
   {

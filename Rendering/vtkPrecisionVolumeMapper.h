@@ -217,7 +217,10 @@ public:
    * ray per ImageSampleDistance^2 pixels or fewer, the distance chosen from
    * the seconds per ray of the last casts so that the frame fits the
    * volume's allocated render time, up to MaximumImageSampleDistance
-   * (default 16). Still frames always use ImageSampleDistance: screenshots
+   * (default 16); when even that does not fit, the frame also takes fewer
+   * samples per voxel (down to an eighth of SamplesPerVoxel), as
+   * vtkFixedPointVolumeRayCastMapper raises its interactive sample
+   * distance. Still frames always use ImageSampleDistance: screenshots
    * and GetOutputImage after a still render are the exact image.
    */
   vtkSetMacro(AutoAdjustSampleDistances, bool);

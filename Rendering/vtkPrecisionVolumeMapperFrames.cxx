@@ -52,7 +52,7 @@ constexpr double MinimumRaysForCost = 16384.0;
 // was interactive, its image sample distance and size. The GUI's own
 // process is the only place a test driving it with real input events can
 // see which frames were coarse.
-void LogFrame(bool interactive, int distance, int width, int height)
+void LogFrame(bool interactive, int distance, int width, int height, double sampleFraction)
 {
   const char* path = std::getenv("PDVR_FRAME_LOG");
   if (!path || !*path)
@@ -61,8 +61,10 @@ void LogFrame(bool interactive, int distance, int width, int height)
   }
   if (FILE* f = std::fopen(path, "a"))
   {
-    std::fprintf(f, "{\"interactive\": %s, \"image_sample_distance\": %d, \"width\": %d, \"height\": %d}\n",
-      interactive ? "true" : "false", distance, width, height);
+    std::fprintf(f,
+      "{\"interactive\": %s, \"image_sample_distance\": %d, \"width\": %d, \"height\": %d, "
+      "\"sample_fraction_x1000\": %d}\n",
+      interactive ? "true" : "false", distance, width, height, static_cast<int>(std::lround(1000 * sampleFraction)));
     std::fclose(f);
   }
 }
@@ -122,6 +124,10 @@ void vtkPrecisionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
   // aspect; at distance 1 the image is the view (its bits as ComputeImage's).
   inputs.ViewAspect =
     plan.ImageSampleDistance > 1 ? static_cast<double>(plan.ViewSize[0]) / plan.ViewSize[1] : 0.0;
+  if (plan.SampleFraction < 1.0)
+  {
+    inputs.SamplesPerVoxel = this->SamplesPerVoxel * plan.SampleFraction;
+  }
   if (!this->GatherInputs(vol, ren->GetActiveCamera(), plan.ImageSize[0], plan.ImageSize[1], inputs))
   {
     in.FrameKey.clear();
@@ -176,14 +182,24 @@ bool vtkPrecisionVolumeMapper::PlanFrame(vtkRenderer* ren, vtkVolume* vol, Frame
       budget = 1.0 / rate;
     }
     int interactive = 4; // before any cast was measured
+    const int maximum = std::max(this->MaximumImageSampleDistance, 1);
     const double secondsPerRay = this->Internal->SecondsPerRay;
     if (secondsPerRay > 0.0)
     {
       const double pixels = static_cast<double>(plan.ViewSize[0]) * plan.ViewSize[1];
       const double rays = std::max(1.0, budget / secondsPerRay);
-      interactive = static_cast<int>(std::ceil(std::sqrt(pixels / rays)));
+      const double wanted = std::sqrt(pixels / rays);
+      interactive = static_cast<int>(std::ceil(wanted));
+      if (wanted > maximum)
+      {
+        // Not even the coarsest image fits: fewer samples along each ray as
+        // well (a ray's cost is about proportional to them), down to an
+        // eighth, as VTK's CPU mapper raises its interactive sample distance.
+        const double m = static_cast<double>(maximum);
+        plan.SampleFraction = std::max(0.125, (m * m) / (wanted * wanted));
+      }
     }
-    distance = std::min(std::max(distance, interactive), std::max(this->MaximumImageSampleDistance, 1));
+    distance = std::min(std::max(distance, interactive), maximum);
   }
   plan.ImageSampleDistance = std::max(distance, 1);
   for (int k = 0; k < 2; ++k)
@@ -218,7 +234,7 @@ bool vtkPrecisionVolumeMapper::CastFrame(RenderInputs& inputs, const FramePlan& 
     in.SecondsPerRay = in.SecondsPerRay > 0.0 ? 0.5 * (in.SecondsPerRay + perRay) : perRay;
   }
   this->UpdateDisplayImage(in.Output);
-  LogFrame(plan.Interactive, plan.ImageSampleDistance, w, h);
+  LogFrame(plan.Interactive, plan.ImageSampleDistance, w, h, plan.SampleFraction);
   return true;
 }
 

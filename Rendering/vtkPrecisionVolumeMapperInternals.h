@@ -53,6 +53,8 @@ struct vtkPrecisionVolumeMapper::RenderInputs
   pdvr::CameraModel Camera;
   // Width / height of the view the image covers (0: the image's own).
   double ViewAspect = 0.0;
+  // Samples per voxel of this image (0: the SamplesPerVoxel property).
+  double SamplesPerVoxel = 0.0;
 };
 
 // How one frame in a render window is cast: the view's (tile's) size, and
@@ -63,4 +65,8 @@ struct vtkPrecisionVolumeMapper::FramePlan
   int ImageSampleDistance = 1;
   int ImageSize[2] = { 0, 0 };
   bool Interactive = false;
+  // The share of the property's samples per voxel an interactive frame
+  // takes when even MaximumImageSampleDistance would not fit its time (1:
+  // all of them).
+  double SampleFraction = 1.0;
 };
