@@ -164,16 +164,6 @@ std::string vtkPrecisionTransferFunction::NodesKeyText(double lo, double hi, boo
   return key;
 }
 
-int vtkPrecisionTransferFunction::GetNumberOfOpacityNodes()
-{
-  return static_cast<int>(pdvr::OpacityNodesOf(this->Internal->Preset).size());
-}
-
-int vtkPrecisionTransferFunction::GetNumberOfColorNodes()
-{
-  return static_cast<int>(this->Internal->Preset.RGBPoints.size());
-}
-
 const char* vtkPrecisionTransferFunction::GetColorSpace()
 {
   return this->Internal->Preset.ColorSpace.c_str();

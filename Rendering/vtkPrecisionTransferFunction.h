@@ -74,8 +74,6 @@ public:
    */
   std::string NodesKeyText(double lo, double hi, bool normalized, bool gray);
 
-  int GetNumberOfOpacityNodes();
-  int GetNumberOfColorNodes();
   const char* GetColorSpace();
   const char* GetLastError() { return this->LastError.c_str(); }
 

@@ -5,6 +5,7 @@
 #include "FixedPointQuantizer.h"
 #include "vtkFixedPointQuantizer.h"
 #include "RayCastRenderer.h"
+#include "WorkerThreads.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -27,7 +28,6 @@
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
-#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkPrecisionVolumeMapper);
@@ -287,9 +287,8 @@ int vtkPrecisionVolumeMapper::ThreadsForThisRank(int requested)
   {
     return requested;
   }
-  const unsigned hardware = std::thread::hardware_concurrency();
-  const int cores = hardware > 0 ? static_cast<int>(hardware) : 1;
-  return std::max(1, cores / RanksOnThisNode());
+  // Base's count for "every core", shared among this node's ranks.
+  return std::max(1, pdvr::ResolveThreadCount(0) / RanksOnThisNode());
 }
 
 // ComputeImage's render: the image is zero after any failure or abort,

@@ -49,8 +49,7 @@ bool PositiveInt(const std::string& t, long long& v)
   {
     return false;
   }
-  v = std::stoll(t);
-  return v > 0;
+  return ParseInteger(t, v) && v > 0;
 }
 
 std::string ReadDims(std::istringstream& in, long long dims[3], const char* what)

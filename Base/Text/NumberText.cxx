@@ -23,18 +23,6 @@ std::string FormatDouble(double v, int significant)
   return std::string(buf, r.ptr);
 }
 
-std::string FormatFixed(double v, int decimals)
-{
-  // Fixed notation of a large double needs up to 309 digits before the point.
-  char buf[512];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed, decimals);
-  if (r.ec != std::errc())
-  {
-    return FormatDouble(v, 17);
-  }
-  return std::string(buf, r.ptr);
-}
-
 namespace
 {
 bool IsDigit(char c)

@@ -20,9 +20,6 @@ std::string FormatDouble(double v);
 // printf("%.<significant>g", v) as in the "C" locale; 17 digits round-trip.
 std::string FormatDouble(double v, int significant);
 
-// printf("%.<decimals>f", v) as in the "C" locale.
-std::string FormatFixed(double v, int decimals);
-
 // The whole of text as a decimal number in JSON's grammar, optionally with a
 // leading '+' (nothing else before or after). A magnitude too large for a
 // double reads as +-inf, too small as +-0, as strtod would; false when text

@@ -138,12 +138,6 @@ def heat_map(ax, p, x, snr, ylabel, title, vmax=None):
     return mesh
 
 
-def _save(fig, path):
-    def write(tmp):
-        fig.savefig(tmp, dpi=110, format="png")
-    R._atomic(path, write)
-
-
 def figures(landscape, kind, title, out_dir):
     """landscape.png (heat map) and snr_vs_p.png; returns their paths."""
     import matplotlib
@@ -169,7 +163,7 @@ def figures(landscape, kind, title, out_dir):
         fig.colorbar(mesh, ax=ax, label="SNR (dB)")
         fig.tight_layout()
     path = os.path.join(out_dir, "landscape.png")
-    _save(fig, path)
+    R.write_figure(fig, path)
     plt.close(fig)
     paths.append(path)
 
@@ -193,7 +187,7 @@ def figures(landscape, kind, title, out_dir):
         ax.legend(fontsize=6, ncol=2)
     fig.tight_layout()
     path = os.path.join(out_dir, "snr_vs_p.png")
-    _save(fig, path)
+    R.write_figure(fig, path)
     plt.close(fig)
     paths.append(path)
     return paths

@@ -154,6 +154,13 @@ def write_vti(image, path):
     _atomic(path, write)
 
 
+def write_figure(fig, path, dpi=110):
+    """A matplotlib figure as PNG, written atomically like every output."""
+    def write(tmp):
+        fig.savefig(tmp, dpi=dpi, format="png")
+    _atomic(path, write)
+
+
 def write_json(record, path):
     def write(tmp):
         with open(tmp, "w") as f:

@@ -71,7 +71,6 @@ void CheckNumberText()
   PDVR_CHECK(pdvr::FormatDouble(0.1, 17) == "0.10000000000000001");
   PDVR_CHECK(pdvr::FormatDouble(1234.5, 10) == "1234.5");
   PDVR_CHECK(pdvr::FormatDouble(1e300, 17) == "1.0000000000000001e+300");
-  PDVR_CHECK(pdvr::FormatFixed(2.25, 1) == "2.2");
   double v = -1;
   PDVR_CHECK(pdvr::ParseDouble("0.5", v) && v == 0.5);
   PDVR_CHECK(pdvr::ParseDouble("-1.5e-3", v) && v == -1.5e-3);

@@ -110,6 +110,18 @@ for bad, needle in (({"Points": [0, 0, 0.5, 0]}, "RGBPoints"),
 # VTK reader trusts them (no crash, no huge allocation, no garbage volume).
 import tempfile
 from precisiondvr import data as D
+
+
+def check_refused(cases):
+    """Each (path, needle): loading is refused with a message naming the file and the problem."""
+    for path, needle in cases:
+        try:
+            img = D.load(path)
+            check(False, "%s refused (it loaded %s)" % (os.path.basename(path), img.GetDimensions()))
+        except D.DataError as e:
+            check(needle in str(e) and os.path.basename(path) in str(e), "%s: %s" % (os.path.basename(path), e))
+
+
 with tempfile.TemporaryDirectory() as tmp:
     def write(name, text, payload=b""):
         path = os.path.join(tmp, name)
@@ -143,12 +155,7 @@ with tempfile.TemporaryDirectory() as tmp:
     with open(vti, "rb") as f:
         head = f.read()
     cases.append((write("cut.vti", "", head[: len(head) // 2]), "truncated, damaged"))
-    for path, needle in cases:
-        try:
-            img = D.load(path)
-            check(False, "%s refused (it loaded %s)" % (os.path.basename(path), img.GetDimensions()))
-        except D.DataError as e:
-            check(needle in str(e) and os.path.basename(path) in str(e), "%s: %s" % (os.path.basename(path), e))
+    check_refused(cases)
     ok = write("ok.mhd", "NDims = 3\nDimSize = 4 4 4\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n",
                bytes(range(64)))
     img = D.load(ok)
@@ -219,11 +226,6 @@ with tempfile.TemporaryDirectory() as tmp:
         (write("absurd.mhd", "NDims = 3\nDimSize = 4294967296 4294967296 4294967296\nElementType = MET_UCHAR\n"
                "HeaderSize = -1\nElementDataFile = end.raw\n"), "overflows 64-bit arithmetic"),
     ]
-    for path, needle in refused:
-        try:
-            img = D.load(path)
-            check(False, "%s refused (it loaded %s)" % (os.path.basename(path), img.GetDimensions()))
-        except D.DataError as e:
-            check(needle in str(e) and os.path.basename(path) in str(e), "%s: %s" % (os.path.basename(path), e))
+    check_refused(refused)
 
 finish("test_bad_input")

@@ -24,9 +24,7 @@ def contact_sheet(tiles, path, title, cols=5):
     fig.suptitle(title, fontsize=10)
     fig.tight_layout()
 
-    def write(tmp):
-        fig.savefig(tmp, dpi=100, format="png")
-    R._atomic(path, write)
+    R.write_figure(fig, path, dpi=100)
     plt.close(fig)
 
 

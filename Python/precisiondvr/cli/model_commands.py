@@ -202,9 +202,7 @@ def _pareto_plot(rows, args, path):
     ax.legend(fontsize=7)
     fig.tight_layout()
 
-    def write(tmp):
-        fig.savefig(tmp, dpi=110, format="png")
-    R._atomic(path, write)
+    R.write_figure(fig, path)
     plt.close(fig)
 
 
