@@ -40,8 +40,8 @@ PrecisionImageDisplay::~PrecisionImageDisplay()
   delete this->Shader;
 }
 
-void PrecisionImageDisplay::Draw(
-  vtkRenderer* ren, vtkVolume* vol, int width, int height, const unsigned char* rgba)
+void PrecisionImageDisplay::Draw(vtkRenderer* ren, vtkVolume* vol, int width, int height,
+  const unsigned char* rgba, unsigned long long version)
 {
   vtkOpenGLRenderWindow* ctx = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
   if (!ctx || width < 1 || height < 1)
@@ -49,12 +49,19 @@ void PrecisionImageDisplay::Draw(
     return;
   }
   vtkOpenGLClearErrorMacro();
-  this->Texture->SetContext(ctx);
-  this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
-  this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
-  this->Texture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba));
+  if (!this->Uploaded || this->UploadedContext != ctx || this->UploadedVersion != version ||
+    this->Texture->GetHandle() == 0)
+  {
+    this->Texture->SetContext(ctx);
+    this->Texture->SetMinificationFilter(vtkTextureObject::Linear);
+    this->Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+    this->Texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    this->Texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    this->Texture->Create2DFromRaw(width, height, 4, VTK_UNSIGNED_CHAR, const_cast<unsigned char*>(rgba));
+    this->UploadedContext = ctx;
+    this->UploadedVersion = version;
+    this->Uploaded = true;
+  }
 
   // The depth of the volume's centre, so geometry in front hides it.
   ren->SetWorldPoint(vol->GetCenter()[0], vol->GetCenter()[1], vol->GetCenter()[2], 1.0);
@@ -96,6 +103,7 @@ void PrecisionImageDisplay::Draw(
 
 void PrecisionImageDisplay::ReleaseGraphicsResources(vtkWindow* win)
 {
+  this->Uploaded = false;
   this->Texture->ReleaseGraphicsResources(win);
   if (this->Shader)
   {

@@ -25,11 +25,16 @@ public:
 
   // rgba: width x height x 4 bytes, rows from the bottom. An image smaller
   // than the viewport (a coarse interactive frame) is stretched over it,
-  // linearly interpolated.
-  void Draw(vtkRenderer* ren, vtkVolume* vol, int width, int height, const unsigned char* rgba);
+  // linearly interpolated. version names the image's contents: a redraw of
+  // the same version in the same context reuses the uploaded texture.
+  void Draw(vtkRenderer* ren, vtkVolume* vol, int width, int height, const unsigned char* rgba,
+    unsigned long long version);
   void ReleaseGraphicsResources(vtkWindow* win);
 
 private:
   vtkNew<vtkTextureObject> Texture;
   vtkOpenGLHelper* Shader = nullptr;
+  const void* UploadedContext = nullptr;
+  unsigned long long UploadedVersion = 0;
+  bool Uploaded = false;
 };

@@ -253,11 +253,12 @@ void vtkPrecisionVolumeMapper::UpdateDisplayImage(vtkImageData* image)
   }
   in.DisplaySize[0] = dims[0];
   in.DisplaySize[1] = dims[1];
+  ++in.DisplayVersion;
 }
 
 // The image over the renderer's (tiled) viewport, blended premultiplied.
 void vtkPrecisionVolumeMapper::DrawImage(vtkRenderer* ren, vtkVolume* vol)
 {
   Internals& in = *this->Internal;
-  in.Screen.Draw(ren, vol, in.DisplaySize[0], in.DisplaySize[1], in.Display.data());
+  in.Screen.Draw(ren, vol, in.DisplaySize[0], in.DisplaySize[1], in.Display.data(), in.DisplayVersion);
 }

@@ -35,6 +35,7 @@ struct vtkPrecisionVolumeMapper::Internals
   std::string FrameKey;
   std::vector<unsigned char> Display;
   int DisplaySize[2] = { 0, 0 };
+  unsigned long long DisplayVersion = 0; // bumped whenever Display changes
   PrecisionImageDisplay Screen;
   // Seconds per ray of the last casts (preparation left out), for the image
   // sample distance of interactive frames; 0 until a frame was cast.
