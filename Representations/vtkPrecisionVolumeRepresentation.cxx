@@ -2,7 +2,6 @@
 
 #include "NumberFormat.h"
 
-#include "vtkCommand.h"
 #include "vtkObjectFactory.h"
 #include "vtkPrecisionVolumeMapper.h"
 
@@ -13,19 +12,12 @@ vtkPrecisionVolumeRepresentation::vtkPrecisionVolumeRepresentation()
   // The superclass owns the mapper through a smart pointer and drives it
   // (input, scalar array, property); only the mapper differs.
   this->VolumeMapper = vtkSmartPointer<vtkPrecisionVolumeMapper>::New();
-  // ParaView's progress bar listens to the representation (a proxy's VTK
-  // object), not to the mapper inside it: a slow still frame reports its
-  // progress through the representation.
-  this->VolumeMapper->AddObserver(
-    vtkCommand::ProgressEvent, this, &vtkPrecisionVolumeRepresentation::ForwardMapperProgress);
-}
-
-void vtkPrecisionVolumeRepresentation::ForwardMapperProgress(vtkObject*, unsigned long, void* data)
-{
-  if (data)
-  {
-    this->UpdateProgress(*static_cast<double*>(data));
-  }
+  // The mapper's progress is deliberately not forwarded to the
+  // representation (the proxy object ParaView's progress bar observes): in
+  // the GUI a progress event repaints Qt's widgets in the middle of the
+  // view's render, which changes the view's OpenGL state (framebuffer,
+  // viewport, blending) behind VTK's state cache, and the frame is then
+  // drawn nowhere. Scripts observe the mapper's ProgressEvent directly.
 }
 
 vtkPrecisionVolumeMapper* vtkPrecisionVolumeRepresentation::GetPrecisionMapper()

@@ -75,7 +75,6 @@ protected:
   ~vtkPrecisionVolumeRepresentation() override = default;
 
 private:
-  void ForwardMapperProgress(vtkObject* caller, unsigned long event, void* data);
 
   vtkPrecisionVolumeRepresentation(const vtkPrecisionVolumeRepresentation&) = delete;
   void operator=(const vtkPrecisionVolumeRepresentation&) = delete;

@@ -174,10 +174,10 @@ echo "frames cast by the drag:"
 tail -n "+$((before + 1))" "$log"
 
 PYTHONPATH="$here/../Python" python3 - "$log" "$before" "$after_rect" "$work/before.png" "$shot" \
-  "$work/ready.json" <<'PY'
+  "$work/ready.json" "$work/paraview.log" <<'PY'
 import json, subprocess, sys
 from harness import check, finish
-log, before, after_rect, before_png, after_png, ready = sys.argv[1:7]
+log, before, after_rect, before_png, after_png, ready, paraview_log = sys.argv[1:8]
 frames = [json.loads(line) for line in open(log).read().splitlines()[int(before):]]
 session = json.load(open(ready))
 print("session: AutoAdjustSampleDistances = %d" % session["auto_adjust"])
@@ -204,5 +204,19 @@ if len(rect) == 4:
                           capture_output=True, text=True).stderr.split()
     changed = float(diff[0]) if diff else 0.0
     check(changed > 0.02 * rect[2] * rect[3], "the drag rotated the view (%d pixels changed)" % changed)
+    # The still frame is on the screen: many pixels of the view are not its
+    # plain background (a frame drawn into a framebuffer Qt had bound
+    # mid-render left only the background, the axes and the colour bar).
+    bg = "rgb(%s)" % ",".join(map(str, session["background"]))
+    volume = subprocess.run(["compare", "-metric", "AE", "-fuzz", "6%", after_png + "[" + crop + "]",
+                             "(", "-size", "%dx%d" % (rect[2], rect[3]), "xc:" + bg, ")", "null:"],
+                            capture_output=True, text=True).stderr.split()
+    shown = float(volume[0]) if volume else 0.0
+    check(shown > 0.10 * rect[2] * rect[3], "the volume is on the screen after the drag (%d of %d pixels)"
+          % (shown, rect[2] * rect[3]))
+# No OpenGL state changed behind VTK's back during the frames.
+text = open(paraview_log, errors="replace").read()
+check("Error in cache state" not in text and "vtkOpenGLState" not in text,
+      "ParaView logged no OpenGL state errors (%d)" % text.count("Error in cache state"))
 finish("test_gui_drag")
 PY

@@ -68,16 +68,17 @@ check(casts >= 1, "the first render cast an image (%d)" % casts)
 for _ in range(3):
     simple.Render(view)
 check(mapper.GetNumberOfCasts() == casts, "three unchanged renders cast nothing (%d casts)" % (mapper.GetNumberOfCasts() - casts))
-# Progress reaches ParaView through the representation (a proxy's object).
+# The mapper reports a cast's progress (not through the representation: in
+# the GUI that repaints Qt mid-render and loses the frame, see
+# vtkPrecisionVolumeRepresentation's constructor; GUI.drag checks it).
 progress = []
-representation = rep.GetClientSideObject().GetActiveRepresentation()
-representation.AddObserver("ProgressEvent", lambda obj, event: progress.append(obj.GetProgress()))
+mapper.AddObserver("ProgressEvent", lambda obj, event: progress.append(obj.GetProgress()))
 simple.Render(view)
 check(not progress, "a repeat render reports no progress (%d events)" % len(progress))
 view.GetActiveCamera().Elevation(5)
 simple.Render(view)
 check(len(progress) > 1 and max(progress) == 1.0,
-      "a cast reports its progress through the representation (%d events, up to %s)"
+      "a cast reports its progress (%d events, up to %s)"
       % (len(progress), max(progress) if progress else None))
 casts = mapper.GetNumberOfCasts()
 changes = [("camera azimuth", lambda: view.GetActiveCamera().Azimuth(10)),
