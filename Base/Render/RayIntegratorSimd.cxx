@@ -4,10 +4,26 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <memory>
 
 namespace pdvr
 {
+namespace
+{
+std::atomic<bool> VectorPow{ true };
+}
+
+void SetVectorPowEnabled(bool enabled)
+{
+  VectorPow = enabled;
+}
+
+bool VectorPowEnabled()
+{
+  return VectorPow;
+}
+
 #if PDVR_HAVE_AVX2_INTEGRATOR
 bool SimdIntegratorAvailable()
 {
@@ -120,6 +136,128 @@ bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, con
   const StageLanes lanes(kernels, formats);
   return SimdIntegratorAvailable() && (lanes.Native || lanes.Rounded || lanes.ErrorFree || lanes.Double);
 }
+
+namespace
+{
+PDVR_AVX2 void ApproximateAll(const double* x, int n, double e, double* y, double* bound, bool* covered)
+{
+  for (int i = 0; i < n; i += 4)
+  {
+    alignas(32) double in[4] = { 1.0, 1.0, 1.0, 1.0 }, v[4], b[4], c[4];
+    std::copy(x + i, x + std::min(n, i + 4), in);
+    const PowApproximation a = ApproximatePow(_mm256_load_pd(in), e);
+    _mm256_store_pd(v, a.Value);
+    _mm256_store_pd(b, a.Bound);
+    _mm256_store_pd(c, a.Valid);
+    for (int j = 0; j < 4 && i + j < n; ++j)
+    {
+      y[i + j] = v[j];
+      bound[i + j] = b[j];
+      covered[i + j] = c[j] != 0.0;
+    }
+  }
+}
+} // namespace
+
+bool ApproximatePowOnLanes(const double* x, int n, double e, double* y, double* bound, bool* covered)
+{
+  if (!SimdIntegratorAvailable())
+  {
+    return false;
+  }
+  ApproximateAll(x, n, e, y, bound, covered);
+  return true;
+}
+
+namespace
+{
+template <class V, LaneRounding Mode>
+PDVR_AVX2 void PowThroughFormat(const NumberFormat& f, const double* x, int n, double e, double* y, bool* answered)
+{
+  MpfrExponentScope scope(f);
+  SimdFormat<V, Mode> format(f);
+  using T = typename V::T;
+  for (int i = 0; i < n; i += V::W)
+  {
+    alignas(32) T in[V::W];
+    const int count = std::min(V::W, n - i);
+    for (int j = 0; j < V::W; ++j)
+    {
+      in[j] = static_cast<T>(j < count ? x[i + j] : 1.0);
+    }
+    int ok = 0;
+    if (format.PowLanes.Answers(e))
+    {
+      // Which lanes the vector pow answers (the rest go to the scalar kernel in Pow).
+      if constexpr (V::Precision == 24)
+      {
+        int lo = 0, hi = 0;
+        const typename V::R r = V::Load(in);
+        format.PowLanes.Round(_mm256_cvtps_pd(_mm256_castps256_ps128(r)), e, lo);
+        format.PowLanes.Round(_mm256_cvtps_pd(_mm256_extractf128_ps(r, 1)), e, hi);
+        ok = lo | (hi << 4);
+      }
+      else
+      {
+        format.PowLanes.Round(V::Load(in), e, ok);
+      }
+    }
+    alignas(32) T out[V::W];
+    V::Store(out, format.Pow(V::Load(in), e, V::LaneMask(count == V::W ? (1 << V::W) - 1 : (1 << count) - 1)));
+    for (int j = 0; j < count; ++j)
+    {
+      y[i + j] = static_cast<double>(out[j]);
+      answered[i + j] = (ok >> j) & 1;
+    }
+  }
+}
+} // namespace
+
+bool PowOnLanes(const NumberFormat& f, bool floatLanes, const double* x, int n, double e, double* y, bool* answered)
+{
+  if (!SimdIntegratorAvailable())
+  {
+    return false;
+  }
+  const Kernel k = ChooseKernel(f);
+  if (floatLanes)
+  {
+    if (k == Kernel::NativeFloat)
+    {
+      PowThroughFormat<Float8, LaneRounding::Native>(f, x, n, e, y, answered);
+    }
+    else if (k == Kernel::RoundedDouble && f.Precision <= 11)
+    {
+      PowThroughFormat<Float8, LaneRounding::Rounded>(f, x, n, e, y, answered);
+    }
+    else if (k == Kernel::RoundedDouble && f.Precision == 24)
+    {
+      PowThroughFormat<Float8, LaneRounding::Identity>(f, x, n, e, y, answered);
+    }
+    else
+    {
+      return false;
+    }
+    return true;
+  }
+  if (k == Kernel::RoundedDouble)
+  {
+    PowThroughFormat<Double4, LaneRounding::Rounded>(f, x, n, e, y, answered);
+  }
+  else if (k == Kernel::ErrorFreeDouble)
+  {
+    PowThroughFormat<Double4, LaneRounding::ErrorFree>(f, x, n, e, y, answered);
+  }
+  else if (k == Kernel::NativeDouble)
+  {
+    PowThroughFormat<Double4, LaneRounding::Double>(f, x, n, e, y, answered);
+  }
+  else
+  {
+    return false;
+  }
+  return true;
+}
 #else
 bool SimdIntegratorAvailable()
 {
@@ -135,6 +273,16 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene&, const TransferFunctions&, const IntegrationSettings&)
 {
   return nullptr;
+}
+
+bool ApproximatePowOnLanes(const double*, int, double, double*, double*, bool*)
+{
+  return false;
+}
+
+bool PowOnLanes(const NumberFormat&, bool, const double*, int, double, double*, bool*)
+{
+  return false;
 }
 #endif
 } // namespace pdvr

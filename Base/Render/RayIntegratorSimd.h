@@ -24,4 +24,19 @@ bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, con
 
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings);
+
+// Turns the vector pow of the opacity correction (SimdPow.h) off or on for
+// integrators made from now on (off: glibc's pow per lane, as before), so
+// that BenchRender can show what it buys; on by default.
+void SetVectorPowEnabled(bool enabled);
+bool VectorPowEnabled();
+
+// For tests of the vector pow (SimdPow.h), on n values; false without AVX2.
+// The approximation: y ~ x^e, its relative error bound, and the lanes it
+// covers.
+bool ApproximatePowOnLanes(const double* x, int n, double e, double* y, double* bound, bool* covered);
+// RN(x^e) in f as the vector integrator's correction stage computes it, on
+// float lanes or double lanes as the integrator would pick for f (every
+// stage in f); answered[i]: the vector pow gave it (else the scalar kernel).
+bool PowOnLanes(const NumberFormat& f, bool floatLanes, const double* x, int n, double e, double* y, bool* answered);
 } // namespace pdvr

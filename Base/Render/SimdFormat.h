@@ -8,6 +8,7 @@
 #include "FastArithmetic.h"
 #include "NumberFormat.h"
 #include "SimdLanes.h"
+#include "SimdPow.h"
 
 #include <algorithm>
 #include <cmath>
@@ -83,6 +84,7 @@ class SimdFormat
 public:
   explicit SimdFormat(const NumberFormat& f)
     : Scalar(f)
+    , PowLanes(Scalar, V::Precision == 24)
   {
     const FastFormat::RoundingBits b = this->Scalar.RoundingConstants();
     const int bits = 8 * static_cast<int>(sizeof(Bits));
@@ -126,6 +128,7 @@ public:
   }
 
   FastFormat Scalar;
+  SimdPow PowLanes;
   bool Escaped = false;
 
   PDVR_AVX2_INLINE R Set(R x, I live)
@@ -246,7 +249,35 @@ public:
       }
       return r;
     }
-    return this->PatchLanes(x, V::LaneBits(live), x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
+    const int lanes = V::LaneBits(live);
+    if (!this->PowLanes.Answers(e))
+    {
+      return this->PatchLanes(x, lanes, x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
+    }
+    // +0^e is one number for the render (the scalar rules); other lanes the
+    // vector pow answers are RN_p(x^e) already.
+    int ok = 0;
+    R r;
+    if constexpr (V::Precision == 24)
+    {
+      int okLow = 0, okHigh = 0;
+      const __m256d low = this->PowLanes.Round(_mm256_cvtps_pd(_mm256_castps256_ps128(x)), e, okLow);
+      const __m256d high = this->PowLanes.Round(_mm256_cvtps_pd(_mm256_extractf128_ps(x, 1)), e, okHigh);
+      r = _mm256_set_m128(_mm256_cvtpd_ps(high), _mm256_cvtpd_ps(low));
+      ok = okLow | (okHigh << 4);
+    }
+    else
+    {
+      r = this->PowLanes.Round(x, e, ok);
+    }
+    const int zeros = V::LaneBits(V::ICmpEq(V::AsI(x), _mm256_setzero_si256())) & lanes & ~ok;
+    if (zeros != 0)
+    {
+      r = V::Blend(r, V::Splat(static_cast<T>(this->ZeroPow(e))), V::AsR(V::LaneMask(zeros)));
+      ok |= zeros;
+    }
+    const int rest = lanes & ~ok;
+    return rest == 0 ? r : this->PatchLanes(r, rest, x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
   }
 
   // The same on NG registers.
@@ -279,6 +310,18 @@ public:
   }
 
 private:
+  // The scalar kernel's +0^e, computed once per exponent.
+  double ZeroPow(double e)
+  {
+    if (!(this->ZeroPowExponent == e))
+    {
+      this->ZeroPowExponent = e;
+      this->ZeroPowValue = this->Scalar.Pow(0.0, e);
+    }
+    return this->ZeroPowValue;
+  }
+  double ZeroPowExponent = std::numeric_limits<double>::quiet_NaN(), ZeroPowValue = 0.0;
+
   alignas(32) Bits AbsMask[W], RangeShift[W], RangeEnd[W], Mask[W], Half[W], HalfMinusOne[W], Keep[W], One[W];
   alignas(32) Bits Shift[W];
 

@@ -4,10 +4,13 @@
 // the transparent preset's opacity, with one white colour channel.
 //
 // Usage: BenchRender [n=40] [p=8] [repeats=5] [backend=0 automatic|1 mpfr|2 fast]
-//                    [threads=2] [vectorized=1]
+//                    [threads=2] [vectorized=1] [correction s=2] [vector pow=1]
+// (correction s: the opacity exponent is 1/s; s = 2 is a square root, any
+// other s a pow, as with ParaView's ScalarOpacityUnitDistance.)
 // Prints the best time of the repeats and the render's statistics.
 #include "AnalyticVolumes.h"
 #include "RayCastRenderer.h"
+#include "RayIntegratorSimd.h"
 #include "TestScenes.h"
 
 #include <algorithm>
@@ -26,9 +29,12 @@ int main(int argc, char** argv)
   const int n = arg(1, 40), p = arg(2, 8), repeats = std::max(arg(3, 5), 1), backend = arg(4, 0);
   const int threads = arg(5, 2);
   const bool vectorized = arg(6, 1) != 0;
-  if (n < 2 || n > 1024 || p < 2 || p > 200 || backend < 0 || backend > 2 || threads < 1)
+  const double correction = argc > 7 ? std::atof(argv[7]) : 2.0;
+  SetVectorPowEnabled(arg(8, 1) != 0);
+  if (n < 2 || n > 1024 || p < 2 || p > 200 || backend < 0 || backend > 2 || threads < 1 || !(correction > 0.0))
   {
-    std::fprintf(stderr, "usage: BenchRender [n 2..1024] [p 2..200] [repeats] [backend 0|1|2] [threads] [vectorized 0|1]\n");
+    std::fprintf(stderr, "usage: BenchRender [n 2..1024] [p 2..200] [repeats] [backend 0|1|2] [threads] [vectorized 0|1] "
+                         "[correction s > 0] [vector pow 0|1]\n");
     return 2;
   }
   const std::vector<double> values = SampleLattice(n, [](double x, double y, double z) { return MarschnerLobb(x, y, z); });
@@ -57,7 +63,7 @@ int main(int argc, char** argv)
   job.Functions = &tf;
   job.Settings.Formats = StageFormats::Uniform(p == 53 ? NumberFormat{ 53, -1021, 1024, true } : NumberFormat{ p, -1000, 1000, false });
   job.Settings.CorrectionNumerator = 1.0;
-  job.Settings.CorrectionDenominator = 2.0;
+  job.Settings.CorrectionDenominator = correction;
   job.Settings.Arithmetic = static_cast<Backend>(backend);
   job.Settings.Vectorized = vectorized;
   job.Width = job.Height = size;

@@ -104,9 +104,10 @@ NumberFormat Named(const char* name)
 // vectorized (1 and 2 threads, skipping on and off) and scalar: every image
 // equal; the vector renders on the expected lanes (when the processor has
 // the instructions).
-void CheckLanes(const Scene& s, const StageFormats& formats, const char* expected, const char* what)
+void CheckLanes(const Scene& s, const StageFormats& formats, const char* expected, const char* what,
+  double sv = 2.0)
 {
-  const Result ref = Render(s, formats, Backend::Mpfr, false, false, 2);
+  const Result ref = Render(s, formats, Backend::Mpfr, false, false, 2, sv);
   PDVR_CHECK(ref.Ok);
   struct Variant
   {
@@ -116,7 +117,7 @@ void CheckLanes(const Scene& s, const StageFormats& formats, const char* expecte
   for (const Variant v : { Variant{ true, true, 2 }, Variant{ true, true, 1 }, Variant{ true, false, 2 },
          Variant{ false, true, 2 } })
   {
-    const Result r = Render(s, formats, Backend::Automatic, v.Vectorized, v.Skipping, v.Threads);
+    const Result r = Render(s, formats, Backend::Automatic, v.Vectorized, v.Skipping, v.Threads, sv);
     PDVR_CHECK(r.Ok);
     const bool same = PdvrSameBits(ref.Image, r.Image);
     if (!same)
@@ -170,6 +171,15 @@ int main()
   CheckLanes(ml, StageFormats::Uniform(wide40), "4 x double, error-free", "p = 40");
   CheckLanes(ml, StageFormats::Uniform(wide53), "4 x double, native", "p = 53");
   CheckLanes(ml, StageFormats::Uniform(Named("fp64")), "4 x double, native", "fp64");
+  // Other opacity exponents 1/s than 1/2 (a sqrt): the vector pow
+  // (SimdPow.h) on every lane kind that has it, and 1/s = 2.
+  CheckLanes(ml, StageFormats::Uniform(wide8), "8 x float, rounded to p", "p = 8, s = 1.745", 1.745);
+  CheckLanes(ml, StageFormats::Uniform(Named("fp16")), "8 x float, rounded to p", "fp16, s = 3", 3.0);
+  CheckLanes(ml, StageFormats::Uniform(wide24), "8 x float, p = 24", "p = 24, s = 1.745", 1.745);
+  CheckLanes(ml, StageFormats::Uniform(Named("fp32")), "8 x binary32", "fp32, s = 0.5", 0.5);
+  CheckLanes(ml, StageFormats::Uniform(wide16), "4 x double, rounded to p", "p = 16, s = 1.745", 1.745);
+  CheckLanes(ml, StageFormats::Uniform(wide40), "4 x double, error-free", "p = 40, s = 1.745", 1.745);
+  CheckLanes(ml, StageFormats::Uniform(wide53), "4 x double, native", "p = 53, s = 3", 3.0);
   // Per-stage formats of one lane kind share the lanes (conversions between
   // stages); a mix of kinds takes the scalar integrator.
   StageFormats small = StageFormats::Uniform(wide8);

@@ -1,0 +1,260 @@
+// The vector pow of the opacity correction (Base/Render/SimdPow.h) against
+// mpfr_pow. First its approximation: on every input it claims to cover, the
+// actual relative error must stay below an eighth of the bound it states
+// (the bound claims a factor 16 over the error analysis of docs/numerics.md
+// 5.6), and it must cover what it promises. Then the rounded powers as the
+// vector integrator's correction stage computes them, on double and float
+// lanes: MPFR's bits for every input, and most inputs answered by the vector
+// code itself (so that the comparison is not the scalar kernel's alone).
+//   TestSimdPow [inputs per group] [seed]
+#include "MpfrArithmetic.h"
+#include "NumberFormat.h"
+#include "RayIntegratorSimd.h"
+#include "TestHarness.h"
+
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+using namespace pdvr;
+
+namespace
+{
+std::uint64_t State = 0x9E3779B97F4A7C15ull;
+std::uint64_t Next()
+{
+  State ^= State << 13;
+  State ^= State >> 7;
+  State ^= State << 17;
+  return State;
+}
+double Uniform() // [0, 1)
+{
+  return static_cast<double>(Next() >> 11) * 0x1p-53;
+}
+// 2^u, u uniform in [lo, hi): a random double spread over binades.
+double LogUniform(double lo, double hi)
+{
+  return std::exp2(lo + (hi - lo) * Uniform()) * (1.0 + 0x1p-30 * Uniform());
+}
+
+double RoundTo(const NumberFormat& f, double x)
+{
+  MpfrExponentScope scope(f);
+  MpfrReal r(f.Precision);
+  Rounding(f).SetDouble(r, x);
+  return r.ToDouble();
+}
+
+// Opacity-correction inputs in f: 1 - a for opacities a spread from 2^-40
+// to 1 (uniform and per binade), as the correction stage rounds them, plus
+// 0, 1 and a few values above 1.
+std::vector<double> CorrectionInputs(const NumberFormat& f, int count)
+{
+  std::vector<double> x = { 0.0, 1.0, 0.5, 0.25, 0.125, 2.0, 1.5 };
+  while (static_cast<int>(x.size()) < count)
+  {
+    const double a = (Next() & 1) ? Uniform() : LogUniform(-40, 0);
+    x.push_back(RoundTo(f, RoundTo(f, 1.0) - RoundTo(f, a)));
+  }
+  return x;
+}
+
+// Exponents d/d_r as the integrator rounds them: the samples-per-voxel
+// rates, typical ParaView unit distances, and random ones.
+std::vector<double> Exponents(const NumberFormat& f)
+{
+  std::vector<double> e = { 1.0 / 3, 1.0 / 7, 2.0 / 3, 0.25, 1.0 / 1.745, 1.745, 3.0, 0.01, 100.5, 137.1, 222.0, -0.5,
+    -2.25, -90.3 };
+  for (int i = 0; i < 4; ++i)
+  {
+    e.push_back(LogUniform(-8, 8));
+  }
+  for (double& v : e)
+  {
+    v = RoundTo(f, v);
+  }
+  return e;
+}
+
+void CheckApproximation(int count)
+{
+  double worstUse = 0.0, worstError = 0.0;
+  long long covered = 0, promised = 0, checked = 0;
+  MpfrReal x(53), e(53), t(200), y(200), err(200);
+  for (int group = 0; group < 3; ++group)
+  {
+    NumberFormat wide;
+    for (double ev : Exponents(wide))
+    {
+      std::vector<double> in(count);
+      for (double& v : in)
+      {
+        v = group == 0 ? 1.0 - LogUniform(-50, 0) * 0.999 // near 1 (small opacities)
+          : group == 1 ? LogUniform(-30, 0)               // the rest of (0, 1]
+                       : LogUniform(-1000, 1000);         // everything covered
+      }
+      std::vector<double> out(count), bound(count);
+      std::vector<char> ok(count);
+      bool* okp = reinterpret_cast<bool*>(ok.data());
+      if (!ApproximatePowOnLanes(in.data(), count, ev, out.data(), bound.data(), okp))
+      {
+        std::printf("no AVX2 here: nothing to check\n");
+        return;
+      }
+      for (int i = 0; i < count; ++i)
+      {
+        const double u = ev * std::log(in[i]);
+        const bool promisedHere = std::fabs(u) < 699.0;
+        promised += promisedHere;
+        if (promisedHere && !ok[i])
+        {
+          std::printf("not covered: x = %a, e = %a\n", in[i], ev);
+          PDVR_CHECK(ok[i]);
+        }
+        if (!ok[i])
+        {
+          continue;
+        }
+        ++covered;
+        mpfr_set_d(x.get(), in[i], MPFR_RNDN);
+        mpfr_set_d(e.get(), ev, MPFR_RNDN);
+        mpfr_pow(t.get(), x.get(), e.get(), MPFR_RNDN);
+        mpfr_set_d(y.get(), out[i], MPFR_RNDN);
+        mpfr_sub(err.get(), y.get(), t.get(), MPFR_RNDN);
+        mpfr_div(err.get(), err.get(), t.get(), MPFR_RNDN);
+        const double rel = std::fabs(mpfr_get_d(err.get(), MPFR_RNDN));
+        ++checked;
+        worstError = std::max(worstError, rel);
+        worstUse = std::max(worstUse, rel / bound[i]);
+        if (!(rel <= bound[i] / 8))
+        {
+          std::printf("bound: x = %a, e = %a: error %g, bound %g\n", in[i], ev, rel, bound[i]);
+          PDVR_CHECK(rel <= bound[i] / 8);
+        }
+      }
+    }
+  }
+  std::printf("approximation: %lld checked (%lld promised), worst error %.3g = 2^%.1f, worst use of the "
+              "bound %.4f\n",
+    checked, promised, worstError, std::log2(worstError), worstUse);
+  PDVR_CHECK(checked >= promised && promised > 0);
+}
+
+struct LaneCase
+{
+  const char* Name;
+  NumberFormat Format;
+  bool Floats;
+  double LeastAnswered; // the share of inputs the vector pow must answer
+};
+
+void CheckRounded(int count)
+{
+  std::vector<LaneCase> cases;
+  auto custom = [](int p) {
+    NumberFormat f;
+    f.Precision = p;
+    return f;
+  };
+  for (int p : { 2, 3, 5, 8, 11, 16, 24, 25 })
+  {
+    cases.push_back({ "doubles, rounded", custom(p), false, p < 5 ? 0.5 : 0.99 });
+  }
+  for (int p : { 26, 30, 36, 40 })
+  {
+    cases.push_back({ "doubles, error-free", custom(p), false, p <= 30 ? 0.99 : p <= 36 ? 0.95 : 0.8 });
+  }
+  cases.push_back({ "doubles, p = 41 (scalar)", custom(41), false, 0.0 });
+  cases.push_back({ "doubles, p = 53 (scalar)", custom(53), false, 0.0 });
+  for (int p : { 4, 8, 11, 24 })
+  {
+    cases.push_back({ "floats", custom(p), true, p < 5 ? 0.5 : 0.99 });
+  }
+  for (const char* name : { "fp16", "bf16", "fp32", "tf32", "fp8-e4m3" })
+  {
+    NumberFormat f;
+    FormatByName(name, &f);
+    cases.push_back({ name, f, false, 0.5 });
+    if (f.Precision <= 11 || f.Precision == 24)
+    {
+      cases.push_back({ name, f, true, 0.5 });
+    }
+  }
+  for (const LaneCase& c : cases)
+  {
+    const NumberFormat& f = c.Format;
+    long long answered = 0, total = 0, wrong = 0, typical = 0, typicalAnswered = 0;
+    for (double ev : Exponents(f))
+    {
+      const std::vector<double> in = CorrectionInputs(f, count);
+      std::vector<double> out(in.size());
+      std::vector<char> ok(in.size());
+      if (!PowOnLanes(f, c.Floats, in.data(), static_cast<int>(in.size()), ev, out.data(),
+            reinterpret_cast<bool*>(ok.data())))
+      {
+        continue; // this lane kind does not run f (or no AVX2)
+      }
+      MpfrExponentScope scope(f);
+      const Rounding rnd(f);
+      MpfrReal x(f.Precision), e(f.Precision), r(f.Precision);
+      for (std::size_t i = 0; i < in.size(); ++i)
+      {
+        mpfr_set_d(x.get(), in[i], MPFR_RNDN);
+        mpfr_set_d(e.get(), ev, MPFR_RNDN);
+        rnd.Pow(r, x, e);
+        const double want = r.ToDouble();
+        if (c.Floats && static_cast<double>(static_cast<float>(want)) != want)
+        {
+          continue; // not a float: the integrator hands such rays to double lanes
+        }
+        ++total;
+        answered += ok[i] != 0;
+        // The share that must be answered: powers inside the float range,
+        // of positive inputs (zero has its own constant).
+        if (in[i] > 0.0 && want >= 0x1p-100 && want <= 0x1p100)
+        {
+          ++typical;
+          typicalAnswered += ok[i] != 0;
+        }
+        if (std::memcmp(&want, &out[i], sizeof want) != 0)
+        {
+          if (++wrong <= 5)
+          {
+            std::printf("%s p = %d: %a^%a = %a, lanes gave %a (%s)\n", c.Name, f.Precision, in[i], ev, want,
+              out[i], ok[i] ? "vector" : "scalar");
+          }
+        }
+      }
+    }
+    if (total == 0)
+    {
+      std::printf("%-26s p = %2d: not run on these lanes\n", c.Name, f.Precision);
+      continue;
+    }
+    const double share = static_cast<double>(typicalAnswered) / static_cast<double>(std::max(typical, 1ll));
+    std::printf("%-26s p = %2d: %lld powers, %lld wrong, %.4f of those in range answered by the vector pow\n",
+      c.Name, f.Precision, total, wrong, share);
+    PDVR_CHECK(wrong == 0);
+    PDVR_CHECK(share >= c.LeastAnswered);
+    if (f.Precision > 40)
+    {
+      PDVR_CHECK(answered == 0);
+    }
+  }
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const int count = argc > 1 ? std::atoi(argv[1]) : 4000;
+  if (argc > 2)
+  {
+    State = std::strtoull(argv[2], nullptr, 10) | 1;
+  }
+  CheckApproximation(count);
+  CheckRounded(count);
+  return PDVR_TEST_RESULT();
+}
