@@ -84,5 +84,15 @@ if (PRECISIONDVR_MPIEXEC AND PRECISIONDVR_PVBATCH)
     COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_MPIEXEC}" -np 2 "${PRECISIONDVR_PVBATCH}" --symmetric
       "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_landscape_mpi.py")
   set_tests_properties(Python.landscape_mpi PROPERTIES LABELS "paraview;mpi" TIMEOUT 600
-    ENVIRONMENT "${precisiondvr_test_env};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
+    ENVIRONMENT "${precisiondvr_test_env};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
+    RESOURCE_LOCK x_display)
 endif ()
+
+# Tests that start an X server (xvfb-run -a, or their own Xvfb and openbox)
+# pick a free display number and then start the server: two at once can
+# pick the same one (ctest -j). One at a time.
+foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
+    Python.transfer_function Python.numerics_from_docs Python.frames Python.regression
+    Python.matches_stock_volume Python.threads_per_rank GUI.precision_volume GUI.drag)
+  set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
+endforeach ()
