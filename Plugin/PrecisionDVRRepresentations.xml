@@ -137,6 +137,13 @@
         <IntRangeDomain name="range" min="1" max="64"/>
         <Documentation>Coarsest image sample distance of an interactive frame.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="InteractiveFrameRate" command="SetInteractiveFrameRate"
+                            number_of_elements="1" default_values="10" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0.01" max="1000"/>
+        <Documentation>Frames per second interactive frames aim at (or ParaView's interactive
+          rate when higher; it asks 5). The frame's share is what remains after the rest of the
+          view's frame, measured during the drag.</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Format" command="SetFormat" number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">
@@ -263,6 +270,7 @@
             <Property name="ImageSampleDistance"/>
             <Property name="AutoAdjustSampleDistances"/>
             <Property name="MaximumImageSampleDistance"/>
+            <Property name="InteractiveFrameRate"/>
             <Property name="PositionPrecision"/>
             <Property name="InterpolationPrecision"/>
             <Property name="ClassificationPrecision"/>

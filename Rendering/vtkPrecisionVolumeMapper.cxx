@@ -671,5 +671,6 @@ void vtkPrecisionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AutoAdjustSampleDistances: " << this->AutoAdjustSampleDistances << "\n";
   os << indent << "MaximumImageSampleDistance: " << this->MaximumImageSampleDistance << "\n";
   os << indent << "InteractiveUpdateRate: " << this->InteractiveUpdateRate << "\n";
+  os << indent << "InteractiveFrameRate: " << this->InteractiveFrameRate << "\n";
   os << indent << "LastError: " << this->LastError << "\n";
 }

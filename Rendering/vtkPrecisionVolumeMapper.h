@@ -222,6 +222,13 @@ public:
    * vtkFixedPointVolumeRayCastMapper raises its interactive sample
    * distance. Still frames always use ImageSampleDistance: screenshots
    * and GetOutputImage after a still render are the exact image.
+   *
+   * InteractiveFrameRate (default 10) is the rate interactive frames aim
+   * at, or the window's desired rate when that is higher: ParaView asks 5,
+   * at which a drag feels sluggish. The frame's time is what remains of
+   * 1/rate after the rest of the window's frame (the other props, the
+   * swap), measured as the shortest gap between the end of one interactive
+   * frame of this mapper and the start of the next over the last 8 frames.
    */
   vtkSetMacro(AutoAdjustSampleDistances, bool);
   vtkGetMacro(AutoAdjustSampleDistances, bool);
@@ -230,6 +237,8 @@ public:
   vtkGetMacro(MaximumImageSampleDistance, int);
   vtkSetMacro(InteractiveUpdateRate, double);
   vtkGetMacro(InteractiveUpdateRate, double);
+  vtkSetClampMacro(InteractiveFrameRate, double, 0.01, 1000.0);
+  vtkGetMacro(InteractiveFrameRate, double);
   ///@}
 
   /**
@@ -340,6 +349,7 @@ protected:
   bool AutoAdjustSampleDistances = true;
   int MaximumImageSampleDistance = 16;
   double InteractiveUpdateRate = 1.0;
+  double InteractiveFrameRate = 10.0;
   bool LastInteractive = false;
   int LastImageSampleDistance = 1;
   long long NumberOfCasts = 0;
@@ -395,6 +405,7 @@ private:
   // drawing.
   struct FramePlan;
   bool PlanFrame(vtkRenderer* ren, vtkVolume* vol, FramePlan& plan);
+  void RenderPlannedFrame(vtkRenderer* ren, vtkVolume* vol, const FramePlan& plan);
   bool CastFrame(RenderInputs& inputs, const FramePlan& plan, vtkRenderer* ren);
   std::string FrameKeyOf(const RenderInputs& inputs, const FramePlan& plan) const;
   void UpdateDisplayImage(vtkImageData* image);

@@ -12,6 +12,7 @@
 #include "vtkVolume.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -111,14 +112,53 @@ std::string vtkPrecisionVolumeMapper::FrameKeyOf(const RenderInputs& inputs, con
   return key.Text;
 }
 
+namespace
+{
+double NowSeconds()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// The shortest of the recorded gaps between interactive frames: the time
+// the rest of the window's frame takes (a slow mouse only lengthens gaps).
+double FrameOverhead(const double* gaps, int count)
+{
+  double shortest = 0.0;
+  for (int i = 0; i < std::min(count, 8); ++i)
+  {
+    shortest = i == 0 ? gaps[i] : std::min(shortest, gaps[i]);
+  }
+  return shortest;
+}
+} // namespace
+
 void vtkPrecisionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   Internals& in = *this->Internal;
+  const double start = NowSeconds();
   FramePlan plan;
   if (!this->PlanFrame(ren, vol, plan))
   {
     return;
   }
+  // Between two interactive frames of a drag the window did the rest of
+  // its frame (PlanFrame takes it off the next frame's time).
+  if (plan.Interactive && in.LastRenderWasInteractive && in.LastRenderEnd > 0.0)
+  {
+    const double gap = start - in.LastRenderEnd;
+    if (gap >= 0.0 && gap < 1.0)
+    {
+      in.OverheadGaps[in.OverheadGapCount++ % 8] = gap;
+    }
+  }
+  this->RenderPlannedFrame(ren, vol, plan);
+  in.LastRenderWasInteractive = plan.Interactive;
+  in.LastRenderEnd = NowSeconds();
+}
+
+void vtkPrecisionVolumeMapper::RenderPlannedFrame(vtkRenderer* ren, vtkVolume* vol, const FramePlan& plan)
+{
+  Internals& in = *this->Internal;
   RenderInputs inputs;
   // A coarse image whose size does not divide the view's keeps the view's
   // aspect; at distance 1 the image is the view (its bits as ComputeImage's).
@@ -174,12 +214,17 @@ bool vtkPrecisionVolumeMapper::PlanFrame(vtkRenderer* ren, vtkVolume* vol, Frame
   int distance = this->ImageSampleDistance;
   if (plan.Interactive)
   {
-    // The frame's share of the time the renderer allocated (at most one
-    // frame at the desired rate), over the measured cost of a ray.
-    double budget = vol->GetAllocatedRenderTime();
-    if (!(budget > 0.0) || budget > 1.0 / rate)
+    // The frame's time: one frame at the target rate (InteractiveFrameRate
+    // or the window's, the higher) less the rest of the window's frame, at
+    // most what the renderer allocated to this volume, at least a quarter
+    // of a frame; over the measured cost of a ray.
+    const double frame = 1.0 / std::max(rate, this->InteractiveFrameRate);
+    const Internals& in = *this->Internal;
+    double budget = std::max(frame - FrameOverhead(in.OverheadGaps, in.OverheadGapCount), 0.25 * frame);
+    const double allocated = vol->GetAllocatedRenderTime();
+    if (allocated > 0.0 && allocated < budget)
     {
-      budget = 1.0 / rate;
+      budget = allocated;
     }
     int interactive = 4; // before any cast was measured
     const int maximum = std::max(this->MaximumImageSampleDistance, 1);

@@ -12,6 +12,7 @@
 #include "PrecisionImageDisplay.h"
 
 #include <string>
+#include <chrono>
 #include <vector>
 
 struct vtkPrecisionVolumeMapper::Internals
@@ -40,6 +41,13 @@ struct vtkPrecisionVolumeMapper::Internals
   // Seconds per ray of the last casts (preparation left out), for the image
   // sample distance of interactive frames; 0 until a frame was cast.
   double SecondsPerRay = 0.0;
+  // The rest of an interactive frame of the window (FrameOverhead): when
+  // this mapper's last Render ended and whether it was interactive, and the
+  // last gaps from the end of one interactive Render to the next one.
+  double LastRenderEnd = -1.0;
+  bool LastRenderWasInteractive = false;
+  double OverheadGaps[8] = { 0, 0, 0, 0, 0, 0, 0, 0 };
+  int OverheadGapCount = 0;
   // The last render's preparation, reused while data and formats stay.
   pdvr::PreparedSceneCache PreparedScene;
   unsigned long long ValuesVersion = 0; // bumped whenever Values is rebuilt

@@ -37,6 +37,7 @@ public:
   void SetImageSampleDistance(int d);
   void SetAutoAdjustSampleDistances(bool on);
   void SetMaximumImageSampleDistance(int d);
+  void SetInteractiveFrameRate(double rate);
   void SetNumberOfThreads(int n);
   void SetBackend(int b);
   void SetEmptySpaceSkipping(bool on);

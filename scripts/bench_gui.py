@@ -65,6 +65,8 @@ W, H = 876, 740
 TARGETS = [  # key, text, test on the figures
     ("still", "still frame at p = 24 no slower than the stock Volume",
      lambda f: (f["still_p24"], f["still_p24"] <= f["stock_still"])),
+    ("still_s1", "the same at the stock Volume's sampling (1 per voxel) no slower than it",
+     lambda f: (f["p24_s1"]["wall"], f["p24_s1"]["wall"] <= f["stock_still"])),
     ("interactive", "interactive frames >= 10 per second",
      lambda f: (f["interactive_fps"], f["interactive_fps"] >= 10.0)),
     ("repeat", "repeat render <= 10% of a still frame",
@@ -279,6 +281,12 @@ def bench(name):
     f["prepare"] = [dict(f["fp16"]["first"], label="Format custom (p = 24) -> fp16"),
                     dict(f["fp64"]["first"], label="Format fp16 -> fp64"),
                     prepare_after_change(scene, "Format fp64 -> custom (p = 24)", {"Format": "custom"})]
+    # The stock Volume's GPU mapper samples once per cell (its
+    # AutoAdjustSampleDistances: the smallest world spacing); ours defaults
+    # to the paper's s = 2.
+    f["p24_s1"] = bench_ours_still(scene, "Precision Volume p=24, s=1", Format="custom", Precision=24,
+                                   SamplesPerVoxel=1.0)
+    scene.rep.SamplesPerVoxel = 2.0
 
     m = scene.mapper()
     c = m.GetNumberOfCasts()
@@ -328,7 +336,8 @@ def print_tables(figures):
         d, stock, still = f["data"], f["stock_still"], f["still_p24"]
         flush("| %s | stock Volume still | %.3f | %.2f | 1.00x | %.2fx | %s |"
               % (d, stock, f["stock_still_cpu"], stock / still, f["stock_mapper"]))
-        for key, text in (("p24", "p = 24 still"), ("fp16", "fp16 still"), ("fp64", "fp64 still")):
+        for key, text in (("p24", "p = 24 still"), ("fp16", "fp16 still"), ("fp64", "fp64 still"),
+                          ("p24_s1", "p = 24 still, s = 1")):
             r = f[key]
             flush("| %s | %s | %.3f | %.2f | %.2fx | %.2fx | %s, %d threads, best of %d |"
                   % (d, text, r["wall"], r["cpu"], r["wall"] / stock, r["wall"] / still, r["stats"]["lanes"],
@@ -350,7 +359,7 @@ def print_tables(figures):
     for f in figures:
         for key, text, test in TARGETS:
             value, ok = test(f)
-            if key == "still":
+            if key in ("still", "still_s1"):
                 shown = "%.3f s vs %.3f s" % (value, f["stock_still"])
             elif key == "interactive":
                 shown = "%.1f frames/s (stock Volume %.1f)" % (value, 1.0 / f["stock_interactive"])

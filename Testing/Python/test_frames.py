@@ -120,20 +120,28 @@ for kind in ("Precision Volume", "Volume"):
           % (kind, value, quadrants))
 
 # 3. Level of detail: an interactive render is coarse; the still render after
-# it has the bits of a still render that never saw interaction.
+# it has the bits of a still render that never saw interaction. The frame
+# rate interactive frames aim at (InteractiveFrameRate, default 10) decides
+# how coarse: at 1000 frames per second a frame has a quarter of a
+# millisecond, far below what every pixel of this view costs.
 view = make_view([300, 240])
 rep, mapper = show(view)
 simple.Render(view)
 reference, ref_size = image_of(mapper)
 check(mapper.GetLastImageSampleDistance() == 1 and not mapper.GetLastInteractive(), "a still render casts every pixel")
+check(abs(float(rep.InteractiveFrameRate) - 10.0) < 1e-12, "InteractiveFrameRate defaults to 10")
 view.GetActiveCamera().Azimuth(5)
 view.SMProxy.InteractiveRender()
-coarse_size = image_of(mapper)[1]
-check(mapper.GetLastInteractive() and mapper.GetLastImageSampleDistance() > 1 and coarse_size[0] < 300,
-      "an interactive render is coarse: image sample distance %d, image %s"
-      % (mapper.GetLastImageSampleDistance(), coarse_size))
+distance_at_10 = mapper.GetLastImageSampleDistance()
+rep.InteractiveFrameRate = 1000.0
 view.GetActiveCamera().Azimuth(-5)
 view.SMProxy.InteractiveRender()
+coarse_size = image_of(mapper)[1]
+check(mapper.GetLastInteractive() and mapper.GetLastImageSampleDistance() > 1
+      and coarse_size[0] < 300 and distance_at_10 <= mapper.GetLastImageSampleDistance(),
+      "an interactive render at 1000 frames/s is coarse: image sample distance %d (%d at 10 "
+      "frames/s), image %s" % (mapper.GetLastImageSampleDistance(), distance_at_10, coarse_size))
+rep.InteractiveFrameRate = 10.0
 simple.Render(view)
 still, still_size = image_of(mapper)
 check(not mapper.GetLastInteractive() and still_size == ref_size and np.array_equal(still.view(np.uint64), reference.view(np.uint64)),
