@@ -229,11 +229,27 @@ bool vtkPrecisionVolumeMapper::PlanFrame(vtkRenderer* ren, vtkVolume* vol, Frame
     int interactive = 4; // before any cast was measured
     const int maximum = std::max(this->MaximumImageSampleDistance, 1);
     const double secondsPerRay = this->Internal->SecondsPerRay;
-    if (secondsPerRay > 0.0)
+    double wanted = 0.0;
+    if (in.LastInteractiveSeconds > 0.0 && in.LastInteractiveView[0] == plan.ViewSize[0] &&
+      in.LastInteractiveView[1] == plan.ViewSize[1])
+    {
+      // During a drag: the last interactive frame's cost scaled to the
+      // budget (a frame's cost is about proportional to its rays times its
+      // samples), at most a factor 2 per frame each way.
+      // A frame that fits and uses most of the budget keeps its distance:
+      // a frame's cost jumps between neighbouring distances (tiles,
+      // threads), and chasing the budget exactly would alternate them.
+      const double ratio = std::min(4.0, std::max(0.25, in.LastInteractiveSeconds / budget));
+      wanted = in.LastInteractiveDistance * (ratio >= 0.6 && ratio <= 1.0 ? 1.0 : std::sqrt(ratio));
+    }
+    else if (secondsPerRay > 0.0)
     {
       const double pixels = static_cast<double>(plan.ViewSize[0]) * plan.ViewSize[1];
       const double rays = std::max(1.0, budget / secondsPerRay);
-      const double wanted = std::sqrt(pixels / rays);
+      wanted = std::sqrt(pixels / rays);
+    }
+    if (wanted > 0.0)
+    {
       interactive = static_cast<int>(std::ceil(wanted));
       if (wanted > maximum)
       {
@@ -273,6 +289,13 @@ bool vtkPrecisionVolumeMapper::CastFrame(RenderInputs& inputs, const FramePlan& 
   // coarse frames of a drag, that fixed cost made rays look dearer with
   // every frame and the distance climb to the maximum.
   const double castSeconds = this->LastRenderSeconds - this->LastPrepareSeconds;
+  if (plan.Interactive)
+  {
+    in.LastInteractiveView[0] = plan.ViewSize[0];
+    in.LastInteractiveView[1] = plan.ViewSize[1];
+    in.LastInteractiveDistance = plan.ImageSampleDistance / std::sqrt(plan.SampleFraction);
+    in.LastInteractiveSeconds = this->LastRenderSeconds;
+  }
   if (castSeconds > 0.0 && static_cast<double>(w) * h >= MinimumRaysForCost)
   {
     const double perRay = castSeconds / (static_cast<double>(w) * h);

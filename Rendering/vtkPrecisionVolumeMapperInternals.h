@@ -41,6 +41,14 @@ struct vtkPrecisionVolumeMapper::Internals
   // Seconds per ray of the last casts (preparation left out), for the image
   // sample distance of interactive frames; 0 until a frame was cast.
   double SecondsPerRay = 0.0;
+  // The last interactive cast, for the next one's distance (feedback: a
+  // sparse ray costs more than a ray of a full image, up to 2x at distance
+  // 16, so the still frames' cost per ray alone makes drags too slow): its
+  // view size, its effective distance (distance / sqrt(sample fraction))
+  // and the seconds it took.
+  int LastInteractiveView[2] = { 0, 0 };
+  double LastInteractiveDistance = 0.0;
+  double LastInteractiveSeconds = 0.0;
   // The rest of an interactive frame of the window (FrameOverhead): when
   // this mapper's last Render ended and whether it was interactive, and the
   // last gaps from the end of one interactive Render to the next one.
