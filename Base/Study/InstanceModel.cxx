@@ -145,7 +145,7 @@ bool FitVI(Images& img, int p, const InstanceSettings& st, ModelParameters& m)
   for (double s : st.S)
   {
     vs.push_back(s);
-    vy.push_back(img.At(p, 0, s));
+    vy.push_back(img.At(p, st.FixedQ, s));
   }
   const LineFit vi = FitPolynomial(vs, vy, 2);
   if (!vi.Valid)
@@ -189,7 +189,7 @@ InstanceResult FitInstancePS(const SnrFunction& snr, const InstanceSettings& st,
   for (double s : st.RiseS)
   {
     const double guess = GuessStart(base, s, st.RayLength) + shift;
-    const std::vector<double> km = TraceRise(img, 0, s, st, SnrVI(m, s), guess);
+    const std::vector<double> km = TraceRise(img, st.FixedQ, s, st, SnrVI(m, s), guess);
     if (km.size() == 2)
     {
       sl.push_back(s * st.RayLength);

@@ -45,6 +45,7 @@ struct InstanceSettings
   // quantization error, so the traced rise has no III plateau.
   int DataBits = 1000;
   double FixedS = 2.0;                     // s of a p-q model
+  int FixedQ = 0;                          // q of a p-s model (0: the data as it is)
   double RayLength = 40.0;                 // l of the scenario
   double StartThreshold = 0.5;             // dB: "a change is detected"
   int RisePoints = 2;                      // images on each rise

@@ -1,5 +1,6 @@
 vtk_module_add_module(PrecisionDVR::Landscape
   CLASSES
+    vtkPrecisionAdvisor
     vtkPrecisionErrorModel
     vtkSNRLandscape
   SOURCES

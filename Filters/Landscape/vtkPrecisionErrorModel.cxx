@@ -12,6 +12,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 
+#include <atomic>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +29,8 @@ struct vtkPrecisionErrorModel::Internals
   pdvr::ErrorModel Model;
   vtkNew<vtkSNRLandscape> Landscape;
   std::vector<std::array<double, 4>> Images;
+  std::atomic<bool> Cancel{ false };
+  std::atomic<int> PointsDone{ 0 };
 };
 
 namespace
@@ -50,6 +53,29 @@ double* Field(pdvr::ModelParameters& m, const std::string& name)
 vtkPrecisionErrorModel::vtkPrecisionErrorModel()
   : Internal(new Internals)
 {
+  // A cancel reaches the render in progress: the filter's mapper checks
+  // the flag between tiles.
+  this->Internal->Landscape->SetCancelFlag(&this->Internal->Cancel);
+}
+
+void vtkPrecisionErrorModel::RequestCancel()
+{
+  this->Internal->Cancel = true;
+}
+
+void vtkPrecisionErrorModel::ClearCancel()
+{
+  this->Internal->Cancel = false;
+}
+
+bool vtkPrecisionErrorModel::GetCancelRequested() const
+{
+  return this->Internal->Cancel;
+}
+
+int vtkPrecisionErrorModel::GetPointsDone() const
+{
+  return this->Internal->PointsDone;
 }
 
 namespace
@@ -189,8 +215,24 @@ struct PointRenderer
 {
   vtkSNRLandscape* L;
   std::string* Error;
+  const std::atomic<bool>* Cancel;
+  std::atomic<int>* Done;
+  // NaN and the error "cancelled" once a cancel was requested (before the
+  // render, or during it: an aborted render's result is not used).
+  bool Cancelled() const
+  {
+    if (*Cancel && Error->empty())
+    {
+      *Error = "the fit was cancelled";
+    }
+    return *Cancel;
+  }
   double operator()(int p, int q, double s, int kind) const
   {
+    if (this->Cancelled())
+    {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
     L->SetSweepKind(kind);
     L->SetPrecisionRange(p, p);
     L->SetPrecisionStep(1);
@@ -205,6 +247,11 @@ struct PointRenderer
       L->SetFixedSamplesPerVoxel(s);
     }
     L->Update();
+    if (this->Cancelled())
+    {
+      return std::numeric_limits<double>::quiet_NaN();
+    }
+    ++*Done;
     if (*L->GetLastError())
     {
       if (Error->empty())
@@ -233,9 +280,10 @@ bool vtkPrecisionErrorModel::RunFit(int referenceKind, int sweep,
     return false;
   }
   L->SetReferenceKind(referenceKind);
-  PointRenderer r{ L, &this->LastError };
+  PointRenderer r{ L, &this->LastError, &this->Internal->Cancel, &this->Internal->PointsDone };
   pdvr::InstanceSettings st = this->Internal->Plan;
   st.RisePoints = this->RisePoints;
+  st.FixedQ = this->FitQuantization;
   st.RayLength = this->RayLength;
   const pdvr::InstanceResult res =
     procedure([&](int p, int q, double s) { return r(p, q, s, sweep); }, st);

@@ -74,6 +74,21 @@ public:
    * GetLastError). The model's other parameters start from the current
    * ones (by default the paper's mean model).
    */
+  /**
+   * Cancels a fit running on another thread (vtkPrecisionAdvisor): the
+   * render in progress stops at its next abort check (within a tile), no
+   * further image starts, and the fit returns false with "the fit was
+   * cancelled". The images already rendered stay in the render cache. The
+   * request lasts until ClearCancel (a fit does not clear it itself, so a
+   * cancel that comes before the fit starts is not lost).
+   */
+  void RequestCancel();
+  void ClearCancel();
+  bool GetCancelRequested() const;
+  /** Landscape points (images) the fits of this object have rendered or
+   * found in the cache, counted as they finish (any thread may read it). */
+  int GetPointsDone() const;
+
   bool FitInstancePS();
   bool FitInstancePQ(double fixedS);
   bool FitHybridPS(int precision);
@@ -89,6 +104,10 @@ public:
   void SetTracedRates(const char* list);
   vtkSetClampMacro(RisePoints, int, 2, 10);
   vtkGetMacro(RisePoints, int);
+  /** The quantization q of the images of a p-s fit (0, the default: the
+   * data as it is), as the representation's Quantization. */
+  vtkSetClampMacro(FitQuantization, int, 0, 53);
+  vtkGetMacro(FitQuantization, int);
   ///@}
 
   /** Images rendered (or found in the cache) by the last fit. */
@@ -147,6 +166,7 @@ private:
   vtkPrecisionErrorModel(const vtkPrecisionErrorModel&) = delete;
   void operator=(const vtkPrecisionErrorModel&) = delete;
   struct Internals;
+  int FitQuantization = 0;
   std::unique_ptr<Internals> Internal;
 };
 

@@ -396,7 +396,7 @@ void vtkSNRLandscape::ConfigureMapper(Scene& scene)
   mapper->SetSubnormals(this->Subnormals);
   mapper->SetBackend(this->Backend);
   mapper->SetNumberOfThreads(this->NumberOfThreads);
-  mapper->SetAbortCallback([this]() { return this->GetAbortExecute() != 0; });
+  mapper->SetAbortCallback([this]() { return this->Stopping(); });
   scene.Actor->SetMapper(mapper);
   scene.Actor->SetProperty(scene.Property);
 }
@@ -480,7 +480,7 @@ std::string vtkSNRLandscape::RenderShare(Scene& scene, std::vector<double>& gath
     outcome.Backend = mapper->GetLastBackend();
     return std::string();
   };
-  runner.Abort = [this]() { return this->GetAbortExecute() != 0; };
+  runner.Abort = [this]() { return this->Stopping(); };
   runner.Progress = [this](double f) { this->UpdateProgress(f); };
   runner.Warn = [this](const std::string& w) {
     this->LastWarnings += w + "\n";

@@ -31,6 +31,7 @@
 #include "PrecisionDVRLandscapeModule.h"
 #include "vtkAlgorithm.h"
 
+#include <atomic>
 #include <memory>
 #include <string>
 
@@ -207,6 +208,16 @@ public:
 
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
+#ifndef __VTK_WRAP__
+  /**
+   * A flag another thread may set to stop the run as the abort flag does
+   * (between tiles of a render, and before the next point): the abort
+   * flag itself is neither atomic nor kept across Update.
+   * (vtkPrecisionErrorModel's RequestCancel.) nullptr: none.
+   */
+  void SetCancelFlag(const std::atomic<bool>* flag) { this->CancelFlag = flag; }
+#endif
+
 protected:
   vtkSNRLandscape();
   ~vtkSNRLandscape() override;
@@ -257,6 +268,9 @@ protected:
   double LastSeconds = 0.0;
 
 private:
+  bool Stopping() { return this->GetAbortExecute() != 0 || (this->CancelFlag && *this->CancelFlag); }
+  const std::atomic<bool>* CancelFlag = nullptr;
+
   vtkSNRLandscape(const vtkSNRLandscape&) = delete;
   void operator=(const vtkSNRLandscape&) = delete;
   struct Internals;

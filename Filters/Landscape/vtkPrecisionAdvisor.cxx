@@ -1,0 +1,385 @@
+#include "vtkPrecisionAdvisor.h"
+
+#include "vtkPrecisionErrorModel.h"
+#include "vtkSNRLandscape.h"
+
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkSmartPointer.h"
+
+#include <atomic>
+#include <chrono>
+#include <map>
+#include <string>
+#include <thread>
+#include <vector>
+
+vtkStandardNewMacro(vtkPrecisionAdvisor);
+
+namespace
+{
+// What a fit depends on besides the voxels: a fit made for one of these is
+// not a model of another.
+struct SceneKey
+{
+  std::string Identity, Name, Array, TransferFunction;
+  int Quantization = 0;
+  bool Parallel = false;
+};
+
+// What differs between the scene a fit was made for and the current one,
+// as a phrase for the dock ("" when nothing does).
+std::string Differences(const SceneKey& fitted, const SceneKey& now)
+{
+  std::vector<std::string> what;
+  if (fitted.Array != now.Array)
+  {
+    what.push_back("the scalar array (" + fitted.Array + " -> " + now.Array + ")");
+  }
+  if (fitted.TransferFunction != now.TransferFunction)
+  {
+    what.push_back("the transfer function");
+  }
+  if (fitted.Quantization != now.Quantization)
+  {
+    what.push_back("the quantization q (" + std::to_string(fitted.Quantization) + " -> " +
+      std::to_string(now.Quantization) + ")");
+  }
+  if (fitted.Parallel != now.Parallel)
+  {
+    what.push_back(now.Parallel ? "the camera (now parallel projection)" : "the camera (now perspective)");
+  }
+  std::string text;
+  for (size_t i = 0; i < what.size(); ++i)
+  {
+    text += (i == 0 ? "" : i + 1 == what.size() ? " and " : ", ") + what[i];
+  }
+  return text;
+}
+
+struct FittedModel
+{
+  SceneKey Scene;
+  std::string ModelJSON;
+  int Images = 0;
+};
+
+// One background fit: its inputs (copied), its thread and its result.
+struct FitJob
+{
+  SceneKey Scene;
+  vtkSmartPointer<vtkImageData> Volume;
+  vtkNew<vtkPrecisionErrorModel> Model;
+  std::thread Worker;
+  std::atomic<bool> Finished{ false };
+  bool Ok = false;
+  std::string Error, ModelJSON;
+  int Images = 0;
+  double Seconds = 0.0;
+
+  ~FitJob()
+  {
+    if (this->Worker.joinable())
+    {
+      this->Model->RequestCancel();
+      this->Worker.join();
+    }
+  }
+};
+} // namespace
+
+struct vtkPrecisionAdvisor::Internals
+{
+  SceneKey Now;
+  std::map<std::string, FittedModel> Fits; // by data identity
+  bool Loaded = false;
+  std::string LoadedPath, LoadedJSON;
+  vtkNew<vtkPrecisionErrorModel> Active;
+  std::string ActiveSource = "mean"; // what Active holds now: "mean", "loaded" or a fit's JSON
+  std::string Description, StaleReason, LastError;
+  std::unique_ptr<FitJob> Job;
+  std::string JobDataName;
+  int LastPoints = 0;
+  double LastFitSeconds = 0.0;
+
+  const FittedModel* FitForNow() const
+  {
+    const auto it = this->Fits.find(this->Now.Identity);
+    return it == this->Fits.end() ? nullptr : &it->second;
+  }
+};
+
+vtkPrecisionAdvisor::vtkPrecisionAdvisor()
+  : Internal(new Internals)
+{
+}
+
+vtkPrecisionAdvisor::~vtkPrecisionAdvisor() = default;
+
+void vtkPrecisionAdvisor::SetScene(const char* dataIdentity, const char* dataName, const char* arrayName,
+  const char* transferFunctionJSON, int quantization, bool parallelProjection)
+{
+  SceneKey k;
+  k.Identity = dataIdentity ? dataIdentity : "";
+  k.Name = dataName ? dataName : "";
+  k.Array = arrayName ? arrayName : "";
+  k.TransferFunction = transferFunctionJSON ? transferFunctionJSON : "";
+  k.Quantization = quantization;
+  k.Parallel = parallelProjection;
+  this->Internal->Now = k;
+  this->Modified();
+}
+
+int vtkPrecisionAdvisor::GetModelState()
+{
+  Internals& in = *this->Internal;
+  if (in.Loaded)
+  {
+    return LOADED;
+  }
+  const FittedModel* f = in.FitForNow();
+  if (!f)
+  {
+    return MEAN;
+  }
+  return Differences(f->Scene, in.Now).empty() ? FITTED : STALE;
+}
+
+const char* vtkPrecisionAdvisor::GetStaleReason()
+{
+  Internals& in = *this->Internal;
+  const FittedModel* f = in.FitForNow();
+  in.StaleReason = (!in.Loaded && f) ? Differences(f->Scene, in.Now) : std::string();
+  if (!in.StaleReason.empty())
+  {
+    in.StaleReason += " changed since the fit";
+  }
+  return in.StaleReason.c_str();
+}
+
+vtkPrecisionErrorModel* vtkPrecisionAdvisor::GetModel()
+{
+  Internals& in = *this->Internal;
+  const int state = this->GetModelState();
+  // Reloaded only when what it should hold changed (the dock asks often).
+  std::string want = "mean";
+  if (state == LOADED)
+  {
+    want = "loaded:" + in.LoadedJSON;
+  }
+  else if (state == FITTED)
+  {
+    want = in.FitForNow()->ModelJSON;
+  }
+  if (want != in.ActiveSource)
+  {
+    const double l = in.Active->GetRayLength();
+    if (want == "mean")
+    {
+      in.Active->ResetToPaperMean();
+    }
+    else
+    {
+      in.Active->FromJSON(state == LOADED ? in.LoadedJSON.c_str() : want.c_str());
+    }
+    in.Active->SetRayLength(l); // the scene's l, set by the caller
+    in.ActiveSource = want;
+  }
+  return in.Active;
+}
+
+const char* vtkPrecisionAdvisor::GetModelDescription()
+{
+  Internals& in = *this->Internal;
+  switch (this->GetModelState())
+  {
+    case LOADED:
+      in.Description = "model loaded from " + in.LoadedPath;
+      break;
+    case FITTED:
+      in.Description = "instance model of " + in.Now.Name + " (" + std::to_string(in.FitForNow()->Images) +
+        " images)";
+      break;
+    case STALE:
+      in.Description = "paper's mean model (Table 3); the instance model of " + in.Now.Name + " is stale";
+      break;
+    default:
+      in.Description = "paper's mean model (Table 3)";
+  }
+  return in.Description.c_str();
+}
+
+void vtkPrecisionAdvisor::UseMeanModel()
+{
+  // Also leaves this data set's fit: "Mean" means the mean model here.
+  this->Internal->Loaded = false;
+  this->Internal->Fits.erase(this->Internal->Now.Identity);
+  this->Modified();
+}
+
+bool vtkPrecisionAdvisor::LoadModel(const char* path)
+{
+  Internals& in = *this->Internal;
+  vtkNew<vtkPrecisionErrorModel> m;
+  if (!path || !m->Load(path))
+  {
+    in.LastError = std::string("could not load ") + (path ? path : "(no file)") + ": " + m->GetLastError();
+    return false;
+  }
+  in.Loaded = true;
+  in.LoadedPath = path;
+  in.LoadedJSON = m->ToJSON();
+  this->Modified();
+  return true;
+}
+
+bool vtkPrecisionAdvisor::StartFit(vtkImageData* volume, int imageSize, const char* cacheDirectory)
+{
+  Internals& in = *this->Internal;
+  if (in.Job)
+  {
+    in.LastError = "a fit is already running (for " + in.JobDataName + ")";
+    return false;
+  }
+  if (!volume || volume->GetNumberOfPoints() == 0 || in.Now.TransferFunction.empty())
+  {
+    in.LastError = "the fit needs image data and a transfer function";
+    return false;
+  }
+  auto job = std::make_unique<FitJob>();
+  job->Scene = in.Now;
+  // A copy: the pipeline may replace or modify its data while the fit runs.
+  job->Volume = vtkSmartPointer<vtkImageData>::New();
+  job->Volume->DeepCopy(volume);
+  vtkPrecisionErrorModel* m = job->Model;
+  m->SetInputData(job->Volume);
+  m->SetFitQuantization(in.Now.Quantization);
+  vtkSNRLandscape* L = m->GetLandscapeFilter();
+  L->SetTransferFunctionJSON(in.Now.TransferFunction.c_str());
+  L->SetNormalizedTransferFunction(false);
+  L->SetImageSize(imageSize, imageSize);
+  L->SetParallelProjection(in.Now.Parallel);
+  L->SetCacheDirectory(cacheDirectory ? cacheDirectory : "");
+  FitJob* j = job.get();
+  job->Worker = std::thread([j]() {
+    const auto t0 = std::chrono::steady_clock::now();
+    j->Ok = j->Model->FitInstancePS();
+    j->Error = j->Ok ? std::string() : j->Model->GetLastError();
+    if (j->Ok)
+    {
+      j->ModelJSON = j->Model->ToJSON();
+      j->Images = j->Model->GetImagesUsed();
+    }
+    j->Seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    j->Finished = true;
+  });
+  in.JobDataName = in.Now.Name;
+  in.Job = std::move(job);
+  in.LastError.clear();
+  return true;
+}
+
+int vtkPrecisionAdvisor::PollFit()
+{
+  Internals& in = *this->Internal;
+  if (!in.Job)
+  {
+    return FIT_IDLE;
+  }
+  if (!in.Job->Finished)
+  {
+    return FIT_RUNNING;
+  }
+  in.Job->Worker.join();
+  std::unique_ptr<FitJob> job = std::move(in.Job);
+  in.LastPoints = job->Model->GetPointsDone();
+  in.LastFitSeconds = job->Seconds;
+  if (job->Model->GetCancelRequested())
+  {
+    in.LastError = "the fit was cancelled";
+    return FIT_CANCELLED;
+  }
+  if (!job->Ok)
+  {
+    in.LastError = job->Error;
+    return FIT_FAILED;
+  }
+  FittedModel f;
+  f.Scene = job->Scene;
+  f.ModelJSON = job->ModelJSON;
+  f.Images = job->Images;
+  in.Fits[f.Scene.Identity] = f;
+  in.Loaded = false; // a fit replaces a loaded model
+  this->Modified();
+  return FIT_DONE;
+}
+
+void vtkPrecisionAdvisor::CancelFit()
+{
+  if (this->Internal->Job)
+  {
+    this->Internal->Job->Model->RequestCancel();
+  }
+}
+
+int vtkPrecisionAdvisor::WaitForFit()
+{
+  Internals& in = *this->Internal;
+  if (in.Job && in.Job->Worker.joinable())
+  {
+    while (!in.Job->Finished)
+    {
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  }
+  return this->PollFit();
+}
+
+bool vtkPrecisionAdvisor::IsFitting()
+{
+  return this->Internal->Job != nullptr;
+}
+
+int vtkPrecisionAdvisor::GetFitPointsDone()
+{
+  Internals& in = *this->Internal;
+  return in.Job ? in.Job->Model->GetPointsDone() : in.LastPoints;
+}
+
+const char* vtkPrecisionAdvisor::GetFitDataName()
+{
+  return this->Internal->JobDataName.c_str();
+}
+
+double vtkPrecisionAdvisor::GetLastFitSeconds()
+{
+  return this->Internal->LastFitSeconds;
+}
+
+const char* vtkPrecisionAdvisor::GetLastError()
+{
+  return this->Internal->LastError.c_str();
+}
+
+void vtkPrecisionAdvisor::Forget(const char* dataIdentity)
+{
+  this->Internal->Fits.erase(dataIdentity ? dataIdentity : "");
+  this->Modified();
+}
+
+void vtkPrecisionAdvisor::ForgetAll()
+{
+  this->Internal->Fits.clear();
+  this->Internal->Loaded = false;
+  this->Modified();
+}
+
+void vtkPrecisionAdvisor::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Scene: " << this->Internal->Now.Name << " (" << this->Internal->Now.Identity << ")\n";
+  os << indent << "ModelState: " << this->GetModelState() << "\n";
+  os << indent << "Fits: " << this->Internal->Fits.size() << "\n";
+  os << indent << "Fitting: " << (this->Internal->Job ? "yes" : "no") << "\n";
+}

@@ -1,0 +1,111 @@
+/**
+ * @class vtkPrecisionAdvisor
+ * @brief What the Precision Advisor dock advises with: the error model that
+ * fits the current scene, fits of instance models run in the background,
+ * and whether a fitted model still describes the scene.
+ *
+ * A fitted model is tied to the scene it was fitted on: the data set (an
+ * identity the caller chooses, e.g. the source proxy's global id, and a
+ * name for messages), the scalar array, the transfer function (its JSON
+ * text), the quantization q and the camera kind. SetScene gives the current
+ * scene; GetModelState then says whether the model for this data set is
+ * fitted to exactly this scene (FITTED), was fitted to it before something
+ * changed (STALE, with GetStaleReason), or whether there is none (MEAN). A
+ * stale model is never used: GetModel() then is the paper's mean model, as
+ * for a data set that never had a fit, so another data set's or another
+ * transfer function's fit never shows. Each data set keeps its own fit, so
+ * returning to it (or undoing the change) restores it. A model loaded from
+ * a file (LoadModel) applies to every scene until UseMeanModel or a fit: it
+ * was fitted elsewhere and cannot be checked against this one (LOADED).
+ *
+ * StartFit fits an instance model (vtkPrecisionErrorModel::FitInstancePS) to
+ * a copy of the volume on a worker thread; the caller polls PollFit from
+ * its own thread (the GUI's event loop), which also installs the result.
+ * CancelFit stops it within one render. Not thread-safe otherwise: call
+ * everything from one thread.
+ */
+#ifndef vtkPrecisionAdvisor_h
+#define vtkPrecisionAdvisor_h
+
+#include "PrecisionDVRLandscapeModule.h"
+#include "vtkObject.h"
+
+#include <memory>
+
+class vtkImageData;
+class vtkPrecisionErrorModel;
+
+class PRECISIONDVRLANDSCAPE_EXPORT vtkPrecisionAdvisor : public vtkObject
+{
+public:
+  static vtkPrecisionAdvisor* New();
+  vtkTypeMacro(vtkPrecisionAdvisor, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /** The scene advice is for (identity: what tells data sets apart). */
+  void SetScene(const char* dataIdentity, const char* dataName, const char* arrayName,
+    const char* transferFunctionJSON, int quantization, bool parallelProjection);
+
+  enum ModelStates
+  {
+    MEAN = 0,   // the paper's mean model: no fit for this data set
+    FITTED = 1, // an instance model fitted to exactly this scene
+    STALE = 2,  // a fit of this data set before its scene changed (not used)
+    LOADED = 3  // a model from a file, for every scene
+  };
+  int GetModelState();
+  /** What changed since the fit, when STALE ("" otherwise). */
+  const char* GetStaleReason();
+  /** The model in use, described for the dock ("instance model of ..."). */
+  const char* GetModelDescription();
+  /** The model predictions use now (the fitted, loaded or mean one). */
+  vtkPrecisionErrorModel* GetModel();
+
+  void UseMeanModel();
+  bool LoadModel(const char* path);
+
+  /**
+   * Fits an instance model to volume (copied) with the transfer function
+   * of the current scene, imageSize^2 pixels per render, through the render
+   * cache in cacheDirectory ("" for none). False (GetLastError) when a fit
+   * is running or the inputs are unusable.
+   */
+  bool StartFit(vtkImageData* volume, int imageSize, const char* cacheDirectory);
+  enum FitStates
+  {
+    FIT_IDLE = 0,
+    FIT_RUNNING = 1,
+    FIT_DONE = 2,      // reported once; the model is installed for its scene
+    FIT_FAILED = 3,    // reported once; GetLastError says why
+    FIT_CANCELLED = 4  // reported once
+  };
+  /** Where the fit stands; installs a finished fit's model. */
+  int PollFit();
+  void CancelFit();
+  /** Blocks until the running fit ends (scripts and tests); then PollFit. */
+  int WaitForFit();
+  bool IsFitting();
+  /** Images the running (or last) fit rendered or took from the cache. */
+  int GetFitPointsDone();
+  /** The data set the running (or last) fit is for. */
+  const char* GetFitDataName();
+  /** Wall seconds of the last finished fit. */
+  double GetLastFitSeconds();
+  const char* GetLastError();
+
+  /** Drops the fits of one data set (it was deleted), or of all. */
+  void Forget(const char* dataIdentity);
+  void ForgetAll();
+
+protected:
+  vtkPrecisionAdvisor();
+  ~vtkPrecisionAdvisor() override;
+
+private:
+  vtkPrecisionAdvisor(const vtkPrecisionAdvisor&) = delete;
+  void operator=(const vtkPrecisionAdvisor&) = delete;
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

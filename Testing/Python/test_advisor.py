@@ -1,0 +1,113 @@
+"""pvpython: vtkPrecisionAdvisor, what the Precision Advisor dock advises
+with (issue 14, items 1 and 2).
+
+A fit runs in the background (StartFit returns at once; the caller polls)
+and reports its progress; a fitted model is used only for the scene it was
+fitted on: another transfer function, array, q or camera kind makes it
+stale (the mean model is used, with the reason), another data set never
+sees it, and returning to the fitted scene restores it. A cancel stops the
+fit within one render and keeps what was rendered in the cache.
+"""
+import json
+import os
+import shutil
+import tempfile
+import time
+
+from precisiondvr import transfer_function as TF
+from precisiondvr_vtk.PrecisionDVRFilters import vtkMarschnerLobbSource
+from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionAdvisor
+
+from harness import check, finish
+
+work = tempfile.mkdtemp(prefix="pdvr-test-advisor-")
+cache = os.path.join(work, "cache")
+src = vtkMarschnerLobbSource()
+src.SetResolution(24)
+src.Update()
+volume = src.GetOutput()
+tf = json.dumps(TF.PRESETS["transparent"])
+other_tf = json.dumps(TF.PRESETS["opaque"]) if "opaque" in TF.PRESETS else tf.replace("0.05", "0.06")
+check(other_tf != tf, "a second transfer function for the stale checks")
+
+a = vtkPrecisionAdvisor()
+a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", tf, 0, False)
+check(a.GetModelState() == a.MEAN and a.GetModel().GetKind() == "mean" and a.GetStaleReason() == "",
+      "before any fit: the mean model (%s)" % a.GetModelDescription())
+
+# 1. A background fit with progress.
+t0 = time.perf_counter()
+started = a.StartFit(volume, 24, cache)
+start_seconds = time.perf_counter() - t0
+check(started and start_seconds < 0.5, "StartFit returns at once (%.3f s)" % start_seconds)
+check(not a.StartFit(volume, 24, cache) and "already running" in a.GetLastError(),
+      "a second fit is refused while one runs: %s" % a.GetLastError())
+states, points = set(), []
+while True:
+    s = a.PollFit()
+    states.add(s)
+    points.append(a.GetFitPointsDone())
+    if s != a.FIT_RUNNING:
+        break
+    time.sleep(0.01)
+fit_seconds = time.perf_counter() - t0
+check(a.FIT_RUNNING in states and s == a.FIT_DONE, "the fit ran in the background and finished (%.2f s)" % fit_seconds)
+check(len(set(points)) >= 3 and points == sorted(points) and points[-1] >= 5,
+      "its progress counts the images as they finish (%d distinct counts, %d images)" % (len(set(points)), points[-1]))
+check(a.GetModelState() == a.FITTED and a.GetModel().GetKind() == "instance"
+      and "instance model of MarschnerLobb1" in a.GetModelDescription(),
+      "the fitted scene uses the instance model: %s" % a.GetModelDescription())
+check(a.PollFit() == a.FIT_IDLE, "a finished fit is reported once")
+fitted_k1 = a.GetModel().GetParameter("k1")
+
+# 2. Stale: each thing the fit depends on.
+for args, what in (((tf.replace("0.05", "0.07"), 0, False), "the transfer function"),
+                   ((tf, 8, False), "the quantization q (0 -> 8)"),
+                   ((tf, 0, True), "the camera (now parallel projection)")):
+    a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", *args)
+    check(a.GetModelState() == a.STALE and a.GetStaleReason().startswith(what)
+          and a.GetModel().GetKind() == "mean",
+          "changing %s makes the fit stale and the mean model is used: %s" % (what, a.GetStaleReason()))
+a.SetScene("7", "MarschnerLobb1", "Other", tf, 0, False)
+check(a.GetModelState() == a.STALE and "scalar array (MarschnerLobb -> Other)" in a.GetStaleReason(),
+      "another array: %s" % a.GetStaleReason())
+a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", tf, 0, False)
+check(a.GetModelState() == a.FITTED and a.GetModel().GetParameter("k1") == fitted_k1,
+      "back to the fitted scene: the same instance model again")
+
+# 3. Another data set never sees it; the first keeps its own.
+a.SetScene("9", "Wavelet1", "RTData", tf, 0, False)
+check(a.GetModelState() == a.MEAN and a.GetModel().GetKind() == "mean"
+      and a.GetModelDescription() == "paper's mean model (Table 3)",
+      "another data set gets the mean model: %s" % a.GetModelDescription())
+a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", tf, 0, False)
+check(a.GetModelState() == a.FITTED, "the first data set keeps its fit")
+
+# 4. Cancel within one render, without a cache (every image renders).
+a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", other_tf, 0, False)
+check(a.StartFit(volume, 64, ""), "a second fit starts")
+while a.GetFitPointsDone() < 1 and a.PollFit() == a.FIT_RUNNING:
+    time.sleep(0.005)
+t0 = time.perf_counter()
+a.CancelFit()
+result = a.WaitForFit()
+cancel_seconds = time.perf_counter() - t0
+check(result == a.FIT_CANCELLED and "cancelled" in a.GetLastError(),
+      "CancelFit stops the fit (%s, %.3f s after the request)" % (a.GetLastError(), cancel_seconds))
+check(cancel_seconds < 2.0, "within one render (%.3f s)" % cancel_seconds)
+check(a.GetModelState() == a.MEAN or a.GetModelState() == a.STALE,
+      "a cancelled fit installs nothing (state %d)" % a.GetModelState())
+
+# 5. Forget (the source was deleted) and a loaded model.
+a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", tf, 0, False)
+a.Forget("7")
+check(a.GetModelState() == a.MEAN, "a forgotten data set has no fit")
+path = os.path.join(work, "model.json")
+with open(path, "w") as f:
+    f.write('{"kind": "mean"}')
+loaded = a.LoadModel(path)
+check(loaded or "could not load" in a.GetLastError(), "LoadModel reads a file or says why: %s" % a.GetLastError())
+check(not a.LoadModel(os.path.join(work, "missing.json")) and "could not load" in a.GetLastError(),
+      "a missing model file is refused: %s" % a.GetLastError())
+shutil.rmtree(work, ignore_errors=True)
+finish("test_advisor")
