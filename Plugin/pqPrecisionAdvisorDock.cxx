@@ -1,13 +1,15 @@
 #include "pqPrecisionAdvisorDock.h"
 
+#include "vtkPrecisionAdvisor.h"
 #include "vtkPrecisionErrorModel.h"
-#include "vtkSNRLandscape.h"
 
 #include "pqActiveObjects.h"
 #include "pqDataRepresentation.h"
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
+#include "pqApplicationCore.h"
 #include "pqServer.h"
+#include "pqServerManagerModel.h"
 #include "pqView.h"
 #include "vtkAlgorithm.h"
 #include "vtkCommand.h"
@@ -36,10 +38,12 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -58,7 +62,7 @@ bool IsPrecisionVolume(pqDataRepresentation* repr)
 
 pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(const QString& title, QWidget* parent)
   : QDockWidget(title, parent)
-  , Model(vtkPrecisionErrorModel::New())
+  , Advisor(vtkPrecisionAdvisor::New())
   , Links(vtkEventQtSlotConnect::New())
 {
   this->build();
@@ -72,14 +76,13 @@ pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(QWidget* parent)
 pqPrecisionAdvisorDock::~pqPrecisionAdvisorDock()
 {
   this->Links->Delete();
-  this->Model->Delete();
+  this->Advisor->Delete(); // cancels and joins a running fit
 }
 
 void pqPrecisionAdvisorDock::build()
 {
   this->setObjectName("pqPrecisionAdvisorDock");
   this->toggleViewAction()->setObjectName("actionPrecisionAdvisor"); // View > Precision Advisor
-  this->ModelName = tr("paper's mean model (Table 3)");
   QWidget* body = new QWidget(this);
   body->setObjectName("AdvisorBody"); // object names: stable paths for recorded ParaView tests
   QVBoxLayout* v = new QVBoxLayout(body);
@@ -87,8 +90,13 @@ void pqPrecisionAdvisorDock::build()
   this->Scene->setWordWrap(true);
   this->ModelLabel = new QLabel(body);
   this->ModelLabel->setWordWrap(true);
+  this->Stale = new QLabel(body);
+  this->Stale->setWordWrap(true);
+  this->Stale->setStyleSheet("color: #a04000;");
+  this->Stale->setObjectName("StaleNotice");
   v->addWidget(this->Scene);
   v->addWidget(this->ModelLabel);
+  v->addWidget(this->Stale);
   QFormLayout* form = new QFormLayout();
   this->Target = new QDoubleSpinBox(body);
   this->Target->setRange(0, 300);
@@ -119,8 +127,19 @@ void pqPrecisionAdvisorDock::build()
   QPushButton* load = new QPushButton(tr("Load..."), body);
   load->setToolTip(tr("Load a model saved by 'precision-dvr fit'"));
   QPushButton* fit = new QPushButton(tr("Fit"), body);
-  fit->setToolTip(tr("Fit an instance model to the active data and transfer function (about 15 renders "
-                     "of 32x32 pixels, one a converged reference in MPFR; cached)"));
+  fit->setToolTip(tr("Fit an instance model to the active data and transfer function in the background "
+                     "(about 15 renders of 32x32 pixels, one a converged reference in MPFR; cached)"));
+  this->Fit = fit;
+  this->Cancel = new QPushButton(tr("Cancel"), body);
+  this->Cancel->setObjectName("CancelFitButton");
+  this->Cancel->setToolTip(tr("Stop the fit (within one render; the images rendered stay in the cache)"));
+  this->Cancel->setEnabled(false);
+  this->FitStatus = new QLabel(body);
+  this->FitStatus->setWordWrap(true);
+  this->FitProgress = new QProgressBar(body);
+  this->FitProgress->setRange(0, 1); // busy (0, 0) while a fit runs: its image count is known at the end
+  this->FitProgress->setValue(0);
+  this->FitProgress->setTextVisible(false);
   this->Apply = new QPushButton(tr("Apply"), body);
   this->Apply->setToolTip(tr("Set the cheapest format that meets the target on the representation"));
   mean->setObjectName("MeanButton");
@@ -133,12 +152,34 @@ void pqPrecisionAdvisorDock::build()
     buttons->addWidget(b);
   }
   v->addLayout(buttons);
+  QHBoxLayout* progress = new QHBoxLayout();
+  progress->addWidget(this->FitProgress, 1);
+  progress->addWidget(this->Cancel);
+  v->addLayout(progress);
+  v->addWidget(this->FitStatus);
   v->addStretch(1);
   this->setWidget(body);
 
   QObject::connect(mean, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::useMeanModel);
   QObject::connect(load, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::loadModel);
   QObject::connect(fit, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::fitModel);
+  QObject::connect(this->Cancel, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::cancelFit);
+  this->Poll.setInterval(100);
+  QObject::connect(&this->Poll, &QTimer::timeout, this, &pqPrecisionAdvisorDock::pollFit);
+  this->Heartbeat.setInterval(10);
+  QObject::connect(&this->Heartbeat, &QTimer::timeout, this, &pqPrecisionAdvisorDock::heartbeat);
+  if (std::getenv("PDVR_ADVISOR_STATE"))
+  {
+    // The state file also follows the layout (where the buttons are on the
+    // screen), not only the advice.
+    QTimer* layout = new QTimer(this);
+    layout->setInterval(500);
+    QObject::connect(layout, &QTimer::timeout, this, &pqPrecisionAdvisorDock::writeState);
+    layout->start();
+  }
+  pqServerManagerModel* smModel = pqApplicationCore::instance()->getServerManagerModel();
+  QObject::connect(smModel, &pqServerManagerModel::sourceRemoved, this, &pqPrecisionAdvisorDock::forgetSource);
+  QObject::connect(smModel, &pqServerManagerModel::serverRemoved, this, &pqPrecisionAdvisorDock::forgetAll);
   QObject::connect(this->Apply, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::applyCheapest);
   QObject::connect(this->Target, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
     &pqPrecisionAdvisorDock::refresh);
@@ -152,14 +193,64 @@ void pqPrecisionAdvisorDock::build()
 
 void pqPrecisionAdvisorDock::setRepresentation(pqDataRepresentation* repr)
 {
-  this->Links->Disconnect();
   this->Representation = repr;
-  if (repr && repr->getProxy())
-  {
-    // Any property change (s, format, the representation type) re-advises.
-    this->Links->Connect(repr->getProxy(), vtkCommand::PropertyModifiedEvent, this, SLOT(refresh()));
-  }
   this->refresh();
+}
+
+// Re-advise on any change of the representation (s, format, array, q), its
+// colour map and opacity function (the transfer function) and its view
+// (the camera kind).
+void pqPrecisionAdvisorDock::linkProxies()
+{
+  vtkSMProxy* want[4] = { nullptr, nullptr, nullptr, nullptr };
+  if (this->Representation && this->Representation->getProxy())
+  {
+    vtkSMProxy* p = this->Representation->getProxy();
+    want[0] = p;
+    want[1] = p->GetProperty("LookupTable") ? vtkSMPropertyHelper(p, "LookupTable").GetAsProxy() : nullptr;
+    want[2] =
+      p->GetProperty("ScalarOpacityFunction") ? vtkSMPropertyHelper(p, "ScalarOpacityFunction").GetAsProxy() : nullptr;
+    want[3] = this->Representation->getView() ? this->Representation->getView()->getProxy() : nullptr;
+  }
+  if (std::equal(want, want + 4, this->Linked))
+  {
+    return;
+  }
+  this->Links->Disconnect();
+  for (int i = 0; i < 4; ++i)
+  {
+    this->Linked[i] = want[i];
+    if (want[i])
+    {
+      this->Links->Connect(want[i], vtkCommand::PropertyModifiedEvent, this, SLOT(refresh()));
+    }
+  }
+}
+
+// The scene the advice is for, as vtkPrecisionAdvisor compares it with a
+// fit's: the data set (its source proxy and port), array, transfer
+// function, q and camera kind.
+void pqPrecisionAdvisorDock::updateScene()
+{
+  pqDataRepresentation* repr = this->Representation;
+  pqOutputPort* port = repr ? repr->getOutputPortFromInput() : nullptr;
+  if (!port || !port->getSource())
+  {
+    this->Advisor->SetScene("", "", "", "", 0, false);
+    return;
+  }
+  vtkSMProxy* p = repr->getProxy();
+  const QString identity =
+    QString("%1:%2").arg(port->getSource()->getProxy()->GetGlobalIDAsString()).arg(port->getPortNumber());
+  const QString array = p->GetProperty("ColorArrayName")
+    ? QString(vtkSMPropertyHelper(p, "ColorArrayName").GetInputArrayNameToProcess())
+    : QString();
+  const int q = p->GetProperty("Quantization") ? vtkSMPropertyHelper(p, "Quantization").GetAsInt() : 0;
+  vtkSMProxy* view = repr->getView() ? repr->getView()->getProxy() : nullptr;
+  const bool parallel = view && view->GetProperty("CameraParallelProjection") &&
+    vtkSMPropertyHelper(view, "CameraParallelProjection").GetAsInt() != 0;
+  this->Advisor->SetScene(identity.toUtf8().constData(), port->getSource()->getSMName().toUtf8().constData(),
+    array.toUtf8().constData(), this->transferFunctionJSON().toUtf8().constData(), q, parallel);
 }
 
 QString pqPrecisionAdvisorDock::transferFunctionJSON() const
@@ -204,7 +295,10 @@ QString pqPrecisionAdvisorDock::transferFunctionJSON() const
 void pqPrecisionAdvisorDock::refresh()
 {
   pqDataRepresentation* repr = this->Representation;
-  double l = this->Model->GetRayLength();
+  this->linkProxies();
+  this->updateScene();
+  vtkPrecisionErrorModel* model = this->Advisor->GetModel();
+  double l = model->GetRayLength();
   QString scene = tr("No active representation.");
   if (repr)
   {
@@ -223,7 +317,7 @@ void pqPrecisionAdvisorDock::refresh()
     if (dims[0] > 0 && dims[1] > 0 && dims[2] > 0)
     {
       l = std::max(dims[0], std::max(dims[1], dims[2]));
-      this->Model->SetRayLength(l);
+      model->SetRayLength(l);
     }
     scene = tr("%1: %2 x %3 x %4 voxels (l = %5), s = %6%7")
               .arg(repr->getInput() ? repr->getInput()->getSMName() : QString("?"))
@@ -235,17 +329,34 @@ void pqPrecisionAdvisorDock::refresh()
               .arg(IsPrecisionVolume(repr) ? QString() : tr(" (s is the Precision Volume's; here the default)"));
   }
   this->Scene->setText(scene);
-  this->ModelLabel->setText(tr("Model: %1 (%2)").arg(this->ModelName).arg(this->Model->GetKind()));
-  this->Model->Advise(this->SamplesPerVoxel, this->Target->value(), this->Uncertainty->value());
-  const int n = this->Model->GetNumberOfAdvisedFormats();
+  // The uncertainty follows the kind of model in use (docs/models.md):
+  // 2 dB for an instance model, 10 dB for the mean model.
+  const int state = this->Advisor->GetModelState();
+  if (state != this->LastState)
+  {
+    this->Uncertainty->blockSignals(true);
+    this->Uncertainty->setValue(QString(model->GetKind()) == "instance" ? 2.0 : 10.0);
+    this->Uncertainty->blockSignals(false);
+    this->LastState = state;
+  }
+  this->ModelLabel->setText(tr("Model: %1 (%2)").arg(this->Advisor->GetModelDescription()).arg(model->GetKind()));
+  const QString stale = this->Advisor->GetStaleReason();
+  this->Stale->setText(stale.isEmpty() ? QString()
+                                       : tr("The instance model is stale: %1. The advice below is the paper's "
+                                            "mean model's; Re-fit fits again.")
+                                           .arg(stale));
+  this->Stale->setVisible(!stale.isEmpty());
+  this->Fit->setText(state == vtkPrecisionAdvisor::STALE ? tr("Re-fit") : tr("Fit"));
+  model->Advise(this->SamplesPerVoxel, this->Target->value(), this->Uncertainty->value());
+  const int n = model->GetNumberOfAdvisedFormats();
   this->Table->setRowCount(n);
   for (int i = 0; i < n; ++i)
   {
-    const bool meets = this->Model->GetAdvisedFormatMeetsTarget(i);
-    auto* name = new QTableWidgetItem(this->Model->GetAdvisedFormatName(i));
-    auto* p = new QTableWidgetItem(QString::number(this->Model->GetAdvisedFormatPrecision(i)));
+    const bool meets = model->GetAdvisedFormatMeetsTarget(i);
+    auto* name = new QTableWidgetItem(model->GetAdvisedFormatName(i));
+    auto* p = new QTableWidgetItem(QString::number(model->GetAdvisedFormatPrecision(i)));
     auto* snr = new QTableWidgetItem(
-      QString("%1 dB%2").arg(this->Model->GetAdvisedFormatSNR(i), 0, 'f', 1).arg(meets ? tr("  (meets)") : QString()));
+      QString("%1 dB%2").arg(model->GetAdvisedFormatSNR(i), 0, 'f', 1).arg(meets ? tr("  (meets)") : QString()));
     for (QTableWidgetItem* it : { name, p, snr })
     {
       it->setForeground(meets ? QBrush(Qt::darkGreen) : QBrush(Qt::darkRed));
@@ -254,8 +365,8 @@ void pqPrecisionAdvisorDock::refresh()
     this->Table->setItem(i, 1, p);
     this->Table->setItem(i, 2, snr);
   }
-  const int smallest = this->Model->GetAdvisedSmallestPrecision();
-  const QString cheapest = this->Model->GetAdvisedCheapestFormat();
+  const int smallest = model->GetAdvisedSmallestPrecision();
+  const QString cheapest = model->GetAdvisedCheapestFormat();
   QString text = smallest > 0
     ? tr("At s = %1: p >= %2 bits reaches %3 dB; the cheapest named format is %4.")
         .arg(this->SamplesPerVoxel)
@@ -265,7 +376,7 @@ void pqPrecisionAdvisorDock::refresh()
     : tr("At s = %1 no precision up to 53 bits reaches %2 dB (sampling limits it: raise s).")
         .arg(this->SamplesPerVoxel)
         .arg(this->Target->value());
-  const double ridge = this->Model->GetAdvisedRidge();
+  const double ridge = model->GetAdvisedRidge();
   if (std::isfinite(ridge))
   {
     text += tr(" Beyond p = %1 more precision buys nothing (ridge IV).").arg(ridge, 0, 'f', 1);
@@ -282,17 +393,34 @@ void pqPrecisionAdvisorDock::writeState()
   {
     return;
   }
+  vtkPrecisionErrorModel* model = this->Advisor->GetModel();
   QJsonObject o;
   o["scene"] = this->Scene->text();
-  o["model"] = QString(this->Model->GetKind());
+  o["model_state"] = this->Advisor->GetModelState();
+  o["stale_reason"] = QString(this->Advisor->GetStaleReason());
+  o["fit_running"] = this->Advisor->IsFitting();
+  o["fit_points"] = this->Advisor->GetFitPointsDone();
+  o["fit_message"] = this->FitMessage;
+  o["fit_button"] = this->Fit->text();
+  o["last_fit_seconds"] = this->Advisor->GetLastFitSeconds();
+  o["longest_stall_ms"] = this->LongestStallMs;
+  // Screen rectangles of the buttons, for tests that click them.
+  QJsonObject rects;
+  for (QPushButton* b : { this->Fit, this->Cancel, this->Apply })
+  {
+    const QPoint at = b->mapToGlobal(QPoint(0, 0));
+    rects[b->objectName()] = QJsonArray{ at.x(), at.y(), b->width(), b->height(), b->isVisible() && b->isEnabled() };
+  }
+  o["buttons"] = rects;
+  o["model"] = QString(model->GetKind());
   o["model_label"] = this->ModelLabel->text();
-  o["images_used"] = this->Model->GetImagesUsed();
+  o["images_used"] = model->GetImagesUsed();
   o["samples_per_voxel"] = this->SamplesPerVoxel;
-  o["ray_length"] = this->Model->GetRayLength();
+  o["ray_length"] = model->GetRayLength();
   o["target_db"] = this->Target->value();
-  o["smallest_p"] = this->Model->GetAdvisedSmallestPrecision();
-  o["cheapest"] = QString(this->Model->GetAdvisedCheapestFormat());
-  o["ridge_p"] = this->Model->GetAdvisedRidge();
+  o["smallest_p"] = model->GetAdvisedSmallestPrecision();
+  o["cheapest"] = QString(model->GetAdvisedCheapestFormat());
+  o["ridge_p"] = model->GetAdvisedRidge();
   o["formats"] = this->Table->rowCount();
   o["suggestion"] = this->Suggestion->text();
   o["apply_enabled"] = this->Apply->isEnabled();
@@ -328,9 +456,7 @@ void pqPrecisionAdvisorDock::writeState()
 
 void pqPrecisionAdvisorDock::useMeanModel()
 {
-  this->Model->ResetToPaperMean();
-  this->ModelName = tr("paper's mean model (Table 3)");
-  this->Uncertainty->setValue(10);
+  this->Advisor->UseMeanModel();
   this->refresh();
 }
 
@@ -342,13 +468,11 @@ void pqPrecisionAdvisorDock::loadModel()
   {
     return;
   }
-  if (!this->Model->Load(file.toUtf8().constData()))
+  if (!this->Advisor->LoadModel(file.toUtf8().constData()))
   {
-    this->Suggestion->setText(tr("Could not load %1: %2").arg(file).arg(this->Model->GetLastError()));
+    this->Suggestion->setText(this->Advisor->GetLastError());
     return;
   }
-  this->ModelName = file;
-  this->Uncertainty->setValue(QString(this->Model->GetKind()) == "instance" ? 2.0 : 10.0);
   this->refresh();
 }
 
@@ -370,48 +494,106 @@ void pqPrecisionAdvisorDock::fitModel()
   pqOutputPort* port = repr->getOutputPortFromInput();
   vtkAlgorithm* alg = vtkAlgorithm::SafeDownCast(port->getSource()->getProxy()->GetClientSideObject());
   vtkImageData* image = alg ? vtkImageData::SafeDownCast(alg->GetOutputDataObject(port->getPortNumber())) : nullptr;
-  const QString tf = this->transferFunctionJSON();
-  if (!image || tf.isEmpty())
+  this->updateScene();
+  if (!image || this->transferFunctionJSON().isEmpty())
   {
     this->Suggestion->setText(tr("Fit: the active data is not image data with a transfer function."));
     return;
   }
-  QApplication::setOverrideCursor(QCursor(Qt::WaitCursor));
-  this->Model->SetInputData(image);
-  vtkSNRLandscape* L = this->Model->GetLandscapeFilter();
-  L->SetTransferFunctionJSON(tf.toUtf8().constData());
-  L->SetNormalizedTransferFunction(false);
-  L->SetImageSize(32, 32);
   const QString cache = QDir::homePath() + "/.cache/precisiondvr/renders";
-  L->SetCacheDirectory(cache.toUtf8().constData());
-  const bool ok = this->Model->FitInstancePS();
-  QApplication::restoreOverrideCursor();
-  if (!ok)
+  if (!this->Advisor->StartFit(image, 32, cache.toUtf8().constData()))
   {
-    this->Suggestion->setText(tr("Fit failed: %1").arg(this->Model->GetLastError()));
-    this->Model->ResetToPaperMean();
+    this->Suggestion->setText(tr("Fit: %1").arg(this->Advisor->GetLastError()));
     return;
   }
-  this->ModelName = tr("instance model of %1 (%2 images)")
-                      .arg(port->getSource()->getSMName())
-                      .arg(this->Model->GetImagesUsed());
-  this->Uncertainty->setValue(2.0);
+  this->FitMessage = tr("Fitting an instance model of %1...").arg(this->Advisor->GetFitDataName());
+  this->LongestStallMs = 0.0;
+  this->SinceBeat.start();
+  this->Heartbeat.start();
+  this->Poll.start();
+  this->pollFit();
+}
+
+void pqPrecisionAdvisorDock::cancelFit()
+{
+  this->Advisor->CancelFit();
+  this->FitMessage = tr("Cancelling the fit...");
+  this->pollFit();
+}
+
+// The event loop's longest gap between two 10 ms beats while a fit runs:
+// what a user would feel as a frozen GUI (written to the state file).
+void pqPrecisionAdvisorDock::heartbeat()
+{
+  const double gap = static_cast<double>(this->SinceBeat.restart());
+  this->LongestStallMs = std::max(this->LongestStallMs, gap - this->Heartbeat.interval());
+}
+
+void pqPrecisionAdvisorDock::pollFit()
+{
+  const int state = this->Advisor->PollFit();
+  const bool running = state == vtkPrecisionAdvisor::FIT_RUNNING;
+  this->FitProgress->setRange(0, running ? 0 : 1);
+  this->Cancel->setEnabled(running);
+  this->Fit->setEnabled(!running);
+  const int points = this->Advisor->GetFitPointsDone();
+  if (running)
+  {
+    this->FitStatus->setText(tr("%1 %2 images so far.").arg(this->FitMessage).arg(points));
+    this->writeState();
+    return;
+  }
+  this->Poll.stop();
+  this->Heartbeat.stop();
+  const QString seconds = QString::number(this->Advisor->GetLastFitSeconds(), 'f', 1);
+  if (state == vtkPrecisionAdvisor::FIT_DONE)
+  {
+    this->FitMessage = tr("Fitted in %1 s (%2 images).").arg(seconds).arg(points);
+  }
+  else if (state == vtkPrecisionAdvisor::FIT_CANCELLED)
+  {
+    this->FitMessage = tr("Fit cancelled after %1 images; they stay in the render cache.").arg(points);
+  }
+  else if (state == vtkPrecisionAdvisor::FIT_FAILED)
+  {
+    this->FitMessage = tr("Fit failed: %1").arg(this->Advisor->GetLastError());
+  }
+  this->FitStatus->setText(this->FitMessage);
+  this->refresh();
+}
+
+void pqPrecisionAdvisorDock::forgetSource(pqPipelineSource* source)
+{
+  for (int port = 0; source && port < source->getNumberOfOutputPorts(); ++port)
+  {
+    const QString identity = QString("%1:%2").arg(source->getProxy()->GetGlobalIDAsString()).arg(port);
+    this->Advisor->Forget(identity.toUtf8().constData());
+  }
+}
+
+void pqPrecisionAdvisorDock::forgetAll()
+{
+  // Edit > Reset Session and disconnects: the new session's proxies may
+  // reuse the old global ids.
+  this->Advisor->CancelFit();
+  this->Advisor->ForgetAll();
   this->refresh();
 }
 
 void pqPrecisionAdvisorDock::applyCheapest()
 {
   pqDataRepresentation* repr = this->Representation;
-  const QString cheapest = this->Model->GetAdvisedCheapestFormat();
+  vtkPrecisionErrorModel* model = this->Advisor->GetModel();
+  const QString cheapest = model->GetAdvisedCheapestFormat();
   if (!IsPrecisionVolume(repr) || cheapest.isEmpty())
   {
     return;
   }
   vtkSMProxy* p = repr->getProxy();
   // The Format enumeration: 0 custom, then the named formats in order.
-  for (int i = 0; i < this->Model->GetNumberOfAdvisedFormats(); ++i)
+  for (int i = 0; i < model->GetNumberOfAdvisedFormats(); ++i)
   {
-    if (cheapest == this->Model->GetAdvisedFormatName(i))
+    if (cheapest == model->GetAdvisedFormatName(i))
     {
       vtkSMPropertyHelper(p, "Format").Set(i + 1);
       p->UpdateVTKObjects();

@@ -7,10 +7,18 @@
  *
  * The model is the paper's mean (Table 3) until the user loads one from a
  * file (`precision-dvr fit`) or fits an instance model to the active data
- * (a few small renders, through the render cache). "Apply" sets the
- * cheapest format that meets the target on a "Precision Volume"
- * representation. With PDVR_ADVISOR_STATE set, every update is also written
- * there as JSON (what the panel shows; used by the GUI test).
+ * (a few small renders, through the render cache). The fit runs in the
+ * background (vtkPrecisionAdvisor) with its progress and a Cancel button in
+ * the dock; the GUI stays usable. A fitted model is used only while the
+ * scene is the one it was fitted on (data set, array, transfer function,
+ * q, camera kind): after a change the dock says what changed, shows the
+ * mean model's advice, and Fit (now "Re-fit") fits again on one click;
+ * there is no automatic re-fit, since editing a colour map changes the
+ * scene many times a second. "Apply" sets the cheapest format that meets
+ * the target on a "Precision Volume" representation. With
+ * PDVR_ADVISOR_STATE set, every update is also written there as JSON (what
+ * the panel shows, the fit's progress, the longest event-loop stall during a
+ * fit and the buttons' screen rectangles; used by the GUI tests).
  */
 #ifndef pqPrecisionAdvisorDock_h
 #define pqPrecisionAdvisorDock_h
@@ -18,13 +26,20 @@
 #include <QDockWidget>
 #include <QPointer>
 
+#include <QElapsedTimer>
+#include <QTimer>
+
 class QDoubleSpinBox;
 class QLabel;
+class QProgressBar;
 class QPushButton;
 class QTableWidget;
 class pqDataRepresentation;
+class pqPipelineSource;
+class pqServer;
 class vtkEventQtSlotConnect;
-class vtkPrecisionErrorModel;
+class vtkPrecisionAdvisor;
+class vtkSMProxy;
 
 class pqPrecisionAdvisorDock : public QDockWidget
 {
@@ -39,18 +54,33 @@ private Q_SLOTS:
   void refresh();
   void loadModel();
   void fitModel();
+  void cancelFit();
+  void pollFit();
+  void heartbeat();
   void useMeanModel();
   void applyCheapest();
+  void forgetSource(pqPipelineSource* source);
+  void forgetAll();
 
 private:
   void build();
   void writeState();
+  void updateScene();
+  void linkProxies();
   QString transferFunctionJSON() const;
 
   QPointer<pqDataRepresentation> Representation;
-  vtkPrecisionErrorModel* Model;
+  vtkPrecisionAdvisor* Advisor;
   vtkEventQtSlotConnect* Links;
-  QString ModelName;
+  // The proxies whose changes re-advise (representation, colour map,
+  // opacity function, view): re-linked when one of them is replaced.
+  vtkSMProxy* Linked[4] = { nullptr, nullptr, nullptr, nullptr };
+  int LastState = -1;
+  QString FitMessage;
+  QTimer Poll;      // while a fit runs: its progress, and its end
+  QTimer Heartbeat; // while a fit runs: the event loop's longest stall
+  QElapsedTimer SinceBeat;
+  double LongestStallMs = 0.0;
   double SamplesPerVoxel = 2.0;
   QLabel* Scene = nullptr;
   QLabel* ModelLabel = nullptr;
@@ -58,6 +88,11 @@ private:
   QDoubleSpinBox* Target = nullptr;
   QDoubleSpinBox* Uncertainty = nullptr;
   QTableWidget* Table = nullptr;
+  QLabel* Stale = nullptr;
+  QLabel* FitStatus = nullptr;
+  QProgressBar* FitProgress = nullptr;
+  QPushButton* Fit = nullptr;
+  QPushButton* Cancel = nullptr;
   QPushButton* Apply = nullptr;
 };
 

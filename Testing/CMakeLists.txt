@@ -60,6 +60,14 @@ add_test(NAME GUI.drag
     "${CMAKE_BINARY_DIR}/Testing/gui_drag.png")
 set_tests_properties(GUI.drag PROPERTIES LABELS "paraview;gui" TIMEOUT 300)
 
+# The advisor dock under real clicks: a background fit with Cancel, no
+# event-loop stall, stale after a colour-map change, per data set.
+add_test(NAME GUI.advisor
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_advisor.sh"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
+    "${CMAKE_BINARY_DIR}/Testing/gui_advisor.png")
+set_tests_properties(GUI.advisor PROPERTIES LABELS "paraview;gui" TIMEOUT 600)
+
 # The numerics and their C++ tests under AddressSanitizer + UBSan, and the
 # MPFR paths under valgrind (no errors, no leaks): a separate build.
 add_test(NAME Sanitizers.base
@@ -93,6 +101,6 @@ endif ()
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
     Python.transfer_function Python.numerics_from_docs Python.frames Python.advisor Python.regression
-    Python.matches_stock_volume Python.threads_per_rank GUI.precision_volume GUI.drag)
+    Python.matches_stock_volume Python.threads_per_rank GUI.precision_volume GUI.drag GUI.advisor)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()

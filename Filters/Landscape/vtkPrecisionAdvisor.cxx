@@ -3,6 +3,9 @@
 #include "vtkPrecisionErrorModel.h"
 #include "vtkSNRLandscape.h"
 
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -261,6 +264,16 @@ bool vtkPrecisionAdvisor::StartFit(vtkImageData* volume, int imageSize, const ch
   L->SetImageSize(imageSize, imageSize);
   L->SetParallelProjection(in.Now.Parallel);
   L->SetCacheDirectory(cacheDirectory ? cacheDirectory : "");
+  // The worker thread must not print: in the GUI, VTK's messages go to
+  // ParaView's Output Messages window, a Qt widget of the GUI thread (a
+  // message from the worker left the GUI deaf to clicks). The fit's own
+  // error (GetLastError) says what went wrong.
+  vtkNew<vtkCallbackCommand> quiet;
+  for (vtkObject* o : { static_cast<vtkObject*>(L), static_cast<vtkObject*>(L->GetExecutive()) })
+  {
+    o->AddObserver(vtkCommand::ErrorEvent, quiet);
+    o->AddObserver(vtkCommand::WarningEvent, quiet);
+  }
   FitJob* j = job.get();
   job->Worker = std::thread([j]() {
     const auto t0 = std::chrono::steady_clock::now();

@@ -97,6 +97,12 @@ void vtkSNRLandscape::RemoveAllColorNodes()
 bool vtkSNRLandscape::Fail(const std::string& message)
 {
   this->LastError = message;
+  if (this->CancelFlag && *this->CancelFlag)
+  {
+    // A cancelled run is not an error: nothing is reported, and the
+    // request succeeds (the caller asked for the stop and checks its flag).
+    return true;
+  }
   vtkErrorMacro(<< message);
   return false;
 }

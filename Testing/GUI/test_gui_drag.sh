@@ -13,67 +13,11 @@ set -euo pipefail
 plugin_dir="$1"
 shot="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-for tool in Xvfb openbox xdotool xwd convert; do
-  command -v "$tool" > /dev/null || { echo "$tool is missing (scripts/setup.sh installs it)"; exit 1; }
-done
-work="$(mktemp -d)"
-# Xvfb picks a free display itself and writes its number to fd 3: no race
-# with another test (GUI.precision_volume, say) starting at the same time.
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$work/display" > "$work/xvfb.log" 2>&1 &
-xvfb=$!
-wm=""
-gui=""
-cleanup() {
-  [ -n "$gui" ] && kill "$gui" 2>/dev/null || true
-  [ -n "$wm" ] && kill "$wm" 2>/dev/null || true
-  kill "$xvfb" 2>/dev/null || true
-  rm -rf "$work"
-}
-trap cleanup EXIT
+source "$here/gui_common.sh"
 
-# wait_for SECONDS WHAT COMMAND...: polls COMMAND twice a second.
-wait_for() {
-  local seconds="$1" what="$2"
-  shift 2
-  local deadline=$((SECONDS + seconds))
-  until "$@"; do
-    [ "$SECONDS" -lt "$deadline" ] || { echo "timed out after $seconds s waiting for $what"; return 1; }
-    sleep 0.5
-  done
-}
-display_chosen() { kill -0 "$xvfb" 2>/dev/null && grep -q '^[0-9]' "$work/display"; }
-wait_for 30 "Xvfb to choose a display" display_chosen || { cat "$work/xvfb.log"; exit 1; }
-display=":$(head -n 1 "$work/display")"
-export DISPLAY="$display"
-xserver_up() { kill -0 "$xvfb" 2>/dev/null && xdotool getmouselocation > /dev/null 2>&1; }
-wait_for 30 "Xvfb on $display" xserver_up || { cat "$work/xvfb.log"; exit 1; }
-echo "Xvfb on $display"
-
-openbox --sm-disable > "$work/openbox.log" 2>&1 &
-wm=$!
-# Only a running (EWMH) window manager sets the number of desktops.
-wm_running() { kill -0 "$wm" 2>/dev/null && xdotool get_num_desktops > /dev/null 2>&1; }
-wait_for 30 "openbox" wm_running || { cat "$work/openbox.log"; exit 1; }
-
-# --dr: ParaView's defaults, not the settings of whoever runs the test.
 log="$work/frames.jsonl"
-PV_PLUGIN_PATH="$plugin_dir" PDVR_FRAME_LOG="$log" PDVR_DRAG_READY="$work/ready.json" \
-  paraview --dr --script="$here/drag_session.py" > "$work/paraview.log" 2>&1 &
-gui=$!
-gui_alive() {
-  kill -0 "$gui" 2>/dev/null && return 0
-  echo "paraview exited early:"; cat "$work/paraview.log"; exit 1
-}
-session_ready() { gui_alive && [ -f "$work/ready.json" ]; }
-wait_for 180 "the session script" session_ready || { cat "$work/paraview.log"; exit 1; }
-cat "$work/ready.json"; echo
-if grep -q '"error"' "$work/ready.json"; then echo "the session script failed"; exit 1; fi
-
-# The main window, shown and raised (the pointer's events go to it).
-window="$(timeout 60 xdotool search --sync --onlyvisible --class "paraview" | head -n 1)" || true
-[ -n "$window" ] || { echo "no visible ParaView window within 60 s"; cat "$work/paraview.log"; exit 1; }
-timeout 30 xdotool windowactivate --sync "$window" || echo "(windowactivate did not confirm; going on)"
-xdotool getwindowgeometry "$window"
+export PV_PLUGIN_PATH="$plugin_dir" PDVR_FRAME_LOG="$log" PDVR_DRAG_READY="$work/ready.json"
+start_paraview "$here/drag_session.py" "$work/ready.json"
 
 # The GUI is idle: the last image cast was a still frame, and the frame log
 # has not grown for 3 s since (a still frame can take many seconds here).
@@ -92,10 +36,6 @@ log_settled() {
 # of the session's background colour (it shows at every edge of the view).
 background="$(python3 -c 'import json,sys; print(" ".join(map(str, json.load(open(sys.argv[1]))["background"])))' \
   "$work/ready.json")"
-screenshot() {
-  xwd -root -display "$display" -silent > "$work/screen.xwd"
-  convert "xwd:$work/screen.xwd" "$1"
-}
 rect() {
   convert "$1" -strip -depth 8 ppm:- | python3 -c '
 import sys

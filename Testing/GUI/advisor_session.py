@@ -1,0 +1,54 @@
+"""Runs inside the ParaView GUI (paraview --script) for test_gui_advisor.sh:
+two sources, a Marschner-Lobb volume shown as "Precision Volume" (active)
+and a second one, then $PDVR_ADVISOR_READY. The clicks on Fit and Cancel
+are real input events from xdotool once this script has returned to the
+event loop. What a test cannot click without knowing the layout of the
+colour-map editor and the pipeline browser, it asks for through files that
+a repeating timer of the render view's interactor (run by Qt's event loop,
+on the GUI thread) looks for: $PDVR_ADVISOR_COMMANDS/edit-tf (apply another
+colour preset to the active colour map), /select-other (make the second
+source active), /select-first."""
+import json
+import os
+import traceback
+
+from paraview import simple
+
+commands = os.environ["PDVR_ADVISOR_COMMANDS"]
+try:
+    other = simple.MarschnerLobb(registrationName="SecondVolume")
+    other.Resolution = 24
+    src = simple.MarschnerLobb(registrationName="FittedVolume")
+    src.Resolution = 40
+    view = simple.GetActiveViewOrCreate("RenderView")
+    rep = simple.Show(src, view)
+    rep.SetRepresentationType("Precision Volume")
+    simple.ColorBy(rep, ("POINTS", "MarschnerLobb"))
+    rep.SamplesPerVoxel = 2.0
+    simple.Show(other, view).SetRepresentationType("Outline")
+    simple.SetActiveSource(src)
+    simple.ResetCamera(view)
+    simple.Render(view)
+
+    def on_timer(obj, event):
+        for name in sorted(os.listdir(commands)):
+            path = os.path.join(commands, name)
+            os.remove(path)
+            if name == "edit-tf":
+                simple.GetColorTransferFunction("MarschnerLobb").ApplyPreset("Viridis (matplotlib)", True)
+            elif name == "select-other":
+                simple.SetActiveSource(other)
+            elif name == "select-first":
+                simple.SetActiveSource(src)
+            simple.Render(view)
+
+    interactor = view.GetRenderWindow().GetInteractor()
+    interactor.AddObserver("TimerEvent", on_timer)
+    interactor.CreateRepeatingTimer(200)
+    result = {"sources": ["FittedVolume", "SecondVolume"]}
+except Exception:
+    result = {"error": traceback.format_exc()}
+ready = os.environ["PDVR_ADVISOR_READY"]
+with open(ready + ".tmp", "w") as f:
+    json.dump(result, f)
+os.replace(ready + ".tmp", ready)

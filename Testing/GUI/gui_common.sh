@@ -1,0 +1,75 @@
+# Sourced by the GUI tests: an Xvfb server of their own (it picks a free
+# display itself and writes its number to fd 3: no race with another test
+# starting one), a window manager (openbox: xdotool's window commands need
+# one), polling waits against deadlines, and a cleanup on exit. Sets
+# $work (a temporary directory), $display, DISPLAY, and runs "cleanup" on
+# exit (kills $gui, $wm and $xvfb).
+for tool in Xvfb openbox xdotool xwd convert; do
+  command -v "$tool" > /dev/null || { echo "$tool is missing (scripts/setup.sh installs it)"; exit 1; }
+done
+work="$(mktemp -d)"
+Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$work/display" > "$work/xvfb.log" 2>&1 &
+xvfb=$!
+wm=""
+gui=""
+cleanup() {
+  [ -n "$gui" ] && kill "$gui" 2>/dev/null || true
+  [ -n "$wm" ] && kill "$wm" 2>/dev/null || true
+  kill "$xvfb" 2>/dev/null || true
+  rm -rf "$work"
+}
+trap cleanup EXIT
+
+# wait_for SECONDS WHAT COMMAND...: polls COMMAND twice a second.
+wait_for() {
+  local seconds="$1" what="$2"
+  shift 2
+  local deadline=$((SECONDS + seconds))
+  until "$@"; do
+    [ "$SECONDS" -lt "$deadline" ] || { echo "timed out after $seconds s waiting for $what"; return 1; }
+    sleep 0.5
+  done
+}
+display_chosen() { kill -0 "$xvfb" 2>/dev/null && grep -q '^[0-9]' "$work/display"; }
+wait_for 30 "Xvfb to choose a display" display_chosen || { cat "$work/xvfb.log"; exit 1; }
+display=":$(head -n 1 "$work/display")"
+export DISPLAY="$display"
+xserver_up() { kill -0 "$xvfb" 2>/dev/null && xdotool getmouselocation > /dev/null 2>&1; }
+wait_for 30 "Xvfb on $display" xserver_up || { cat "$work/xvfb.log"; exit 1; }
+echo "Xvfb on $display"
+
+openbox --sm-disable > "$work/openbox.log" 2>&1 &
+wm=$!
+# Only a running (EWMH) window manager sets the number of desktops.
+wm_running() { kill -0 "$wm" 2>/dev/null && xdotool get_num_desktops > /dev/null 2>&1; }
+wait_for 30 "openbox" wm_running || { cat "$work/openbox.log"; exit 1; }
+
+# screenshot PNG: the whole screen.
+screenshot() {
+  xwd -root -display "$display" -silent > "$work/screen.xwd"
+  convert "xwd:$work/screen.xwd" "$1"
+}
+
+# start_paraview SCRIPT READY_FILE: ParaView (--dr: its defaults, not the
+# settings of whoever runs the test) on SCRIPT, logging to
+# $work/paraview.log, with the environment the caller exported; waits for
+# the script's READY_FILE (no "error" in it) and for the main window,
+# shown and raised (the pointer's events go to it): $window.
+gui_alive() {
+  kill -0 "$gui" 2>/dev/null && return 0
+  echo "paraview exited early:"; cat "$work/paraview.log"; exit 1
+}
+start_paraview() {
+  local script="$1"
+  ready_file="$2"
+  paraview --dr --script="$script" > "$work/paraview.log" 2>&1 &
+  gui=$!
+  session_ready() { gui_alive && [ -f "$ready_file" ]; }
+  wait_for 180 "the session script" session_ready || { cat "$work/paraview.log"; exit 1; }
+  cat "$ready_file"; echo
+  if grep -q '"error"' "$ready_file"; then echo "the session script failed"; exit 1; fi
+  window="$(timeout 60 xdotool search --sync --onlyvisible --class "paraview" | head -n 1)" || true
+  [ -n "$window" ] || { echo "no visible ParaView window within 60 s"; cat "$work/paraview.log"; exit 1; }
+  timeout 30 xdotool windowactivate --sync "$window" || echo "(windowactivate did not confirm; going on)"
+  xdotool getwindowgeometry "$window"
+}

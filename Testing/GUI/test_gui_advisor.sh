@@ -1,0 +1,121 @@
+#!/usr/bin/env bash
+# The Precision Advisor dock in the real ParaView GUI (issue 14, items 1-2):
+# ParaView on its own Xvfb with openbox, advisor_session.py's two sources,
+# and real clicks (xdotool) on the dock's Fit and Cancel buttons, whose
+# screen rectangles the dock writes to PDVR_ADVISOR_STATE. A fit runs in
+# the background: the GUI's event loop never stalls for 100 ms while it
+# runs (the dock measures it); Cancel stops it; a fit finishes and is used;
+# another colour preset makes it stale ("Re-fit"), and a click re-fits;
+# the other data set never shows it, and going back restores it.
+# Screenshots of the dock are kept next to OUTPUT_PNG.
+#   test_gui_advisor.sh PLUGIN_DIR OUTPUT_PNG
+set -euo pipefail
+plugin_dir="$1"
+shot="$2"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+source "$here/gui_common.sh"
+
+mkdir -p "$work/home" "$work/commands"
+# An empty render cache (the fits must render), and the dock's state file.
+export HOME="$work/home" PV_PLUGIN_PATH="$plugin_dir" PDVR_ADVISOR_STATE="$work/advisor.json" \
+  PDVR_ADVISOR_COMMANDS="$work/commands" PDVR_ADVISOR_READY="$work/ready.json"
+start_paraview "$here/advisor_session.py" "$work/ready.json"
+
+PYTHONPATH="$here/../Python" python3 - "$work" "$shot" <<'PY'
+import json, os, subprocess, sys, time
+from harness import check, finish
+work, shot = sys.argv[1:3]
+state_path = os.path.join(work, "advisor.json")
+
+def state():
+    try:
+        with open(state_path) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return {}
+
+def wait(what, test, seconds=120):
+    deadline = time.time() + seconds
+    while time.time() < deadline:
+        s = state()
+        if s and test(s):
+            return s
+        time.sleep(0.1)
+    print("timed out waiting for %s; the dock's state: %s" % (what, json.dumps(state(), indent=1)))
+    return state()
+
+def click(name, settle=1.0):
+    time.sleep(settle)  # the dock rewrites its buttons' places every 0.5 s (they move as it changes)
+    s = state()
+    x, y, w, h, visible = s["buttons"][name]
+    print("click %s at (%d, %d) %dx%d, visible %s" % (name, x + w // 2, y + h // 2, w, h, visible))
+    # Move, let Qt see the pointer over the button, press, release, then
+    # leave (a button hidden under a resting pointer keeps Qt's hover state).
+    subprocess.run(["xdotool", "mousemove", str(x + w // 2), str(y + h // 2), "sleep", "0.3", "mousedown", "1",
+                    "sleep", "0.1", "mouseup", "1", "sleep", "0.2", "mousemove", "5", "5"], check=True)
+    return visible
+
+def command(name):
+    open(os.path.join(work, "commands", name), "w").close()
+
+def screenshot(suffix):
+    time.sleep(1.0)  # the dock repaints after its state was written
+    path = shot[:-4] + suffix + ".png"
+    subprocess.run("xwd -root -silent | convert xwd:- '%s'" % path, shell=True, check=True)
+    print("screenshot: %s" % path)
+
+s = wait("the dock", lambda s: "FittedVolume" in s.get("scene", "") and s["buttons"]["FitButton"][4])
+time.sleep(2)  # the window laid out; the dock rewrites its buttons' places twice a second
+s = state()
+check(s.get("model_state") == 0, "before a fit: the mean model (%s)" % s.get("model_label"))
+
+# Fit, then Cancel while it renders.
+check(click("FitButton"), "the Fit button is on the screen and was clicked")
+s = wait("the fit to start", lambda s: s.get("fit_running") and s["buttons"]["CancelFitButton"][4])
+check(s.get("fit_running") and s["buttons"]["CancelFitButton"][4], "the fit runs in the background, with a Cancel button")
+t0 = time.time()
+click("CancelFitButton", 0.2)
+s = wait("the cancel", lambda s: not s.get("fit_running"))
+check("cancelled" in s.get("fit_message", "") and s.get("model_state") == 0,
+      "Cancel stopped the fit %.1f s after the click: %s" % (time.time() - t0, s.get("fit_message")))
+
+# Fit to the end; the event loop stays responsive.
+click("FitButton")
+s = wait("the fit", lambda s: s.get("fit_running") or s.get("model_state") == 1, 30)
+s = wait("the fit to finish", lambda s: not s.get("fit_running"), 300)
+check(s.get("model_state") == 1 and "instance model of FittedVolume" in s.get("model_label", ""),
+      "the fit finished and is used: %s (%s)" % (s.get("model_label"), s.get("fit_message")))
+check(s.get("longest_stall_ms", 1e9) < 100,
+      "the GUI's event loop never stalled 100 ms during the fit (longest %.0f ms, fit %.1f s)"
+      % (s.get("longest_stall_ms", -1), s.get("last_fit_seconds", -1)))
+screenshot("_fitted")
+
+# Another colour preset: stale, with the reason; Re-fit on one click.
+command("edit-tf")
+s = wait("the stale notice", lambda s: s.get("model_state") == 2, 30)
+check(s.get("model_state") == 2 and "transfer function" in s.get("stale_reason", "")
+      and s.get("model") == "mean" and s.get("fit_button") == "Re-fit",
+      "a new colour map makes the fit stale: '%s'; the mean model advises; the button says %s"
+      % (s.get("stale_reason"), s.get("fit_button")))
+screenshot("_stale")
+click("FitButton")
+s = wait("the re-fit", lambda s: not s.get("fit_running") and s.get("model_state") == 1, 300)
+check(s.get("model_state") == 1, "Re-fit fitted the new transfer function (%s)" % s.get("fit_message"))
+
+# The other data set never shows this fit; back, and it is there.
+command("select-other")
+s = wait("the other data set", lambda s: "SecondVolume" in s.get("scene", ""), 30)
+check(s.get("model_state") == 0 and "instance" not in s.get("model_label", ""),
+      "the other data set gets the mean model: %s" % s.get("model_label"))
+command("select-first")
+s = wait("the fitted data set", lambda s: "FittedVolume" in s.get("scene", ""), 30)
+check(s.get("model_state") == 1, "back on the fitted data set, its model again: %s" % s.get("model_label"))
+screenshot("")
+log = open(os.path.join(work, "paraview.log"), errors="replace").read()
+check("Traceback" not in log, "the session script raised nothing")
+# Nothing the fit thread did reached ParaView's output window (a message
+# from it once left the GUI deaf to clicks).
+check("vtkSNRLandscape" not in log and "render aborted" not in log,
+      "the fits reported nothing to ParaView's output (a cancel is not an error)")
+finish("test_gui_advisor")
+PY
