@@ -11,6 +11,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkSmartPointer.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <map>
@@ -264,6 +265,9 @@ bool vtkPrecisionAdvisor::StartFit(vtkImageData* volume, int imageSize, const ch
   L->SetImageSize(imageSize, imageSize);
   L->SetParallelProjection(in.Now.Parallel);
   L->SetCacheDirectory(cacheDirectory ? cacheDirectory : "");
+  // One core is left to the caller (the GUI's event loop): with every core
+  // rendering, the loop stalled up to 120 ms on 2 cores under load.
+  L->SetNumberOfThreads(std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1));
   // The worker thread must not print: in the GUI, VTK's messages go to
   // ParaView's Output Messages window, a Qt widget of the GUI thread (a
   // message from the worker left the GUI deaf to clicks). The fit's own
