@@ -33,6 +33,7 @@ if (PARAVIEW_USE_QT)
     pqEffectivePrecisionsWidget.h
     pqPrecisionAdvisorDock.cxx
     pqPrecisionAdvisorDock.h
+    pqPrecisionAdvisorDockState.cxx
     pqPrecisionVolumeBehavior.cxx
     pqPrecisionVolumeBehavior.h)
 endif ()

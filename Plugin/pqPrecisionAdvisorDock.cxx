@@ -16,7 +16,6 @@
 #include "vtkEventQtSlotConnect.h"
 #include "vtkImageData.h"
 #include "vtkPVDataInformation.h"
-#include "vtkSMEnumerationDomain.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
@@ -29,14 +28,10 @@
 #include <QCursor>
 #include <QDir>
 #include <QDoubleSpinBox>
-#include <QFile>
 #include <QFileDialog>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QHeaderView>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
@@ -50,14 +45,13 @@
 namespace
 {
 const char* const PrecisionVolume = "Precision Volume";
+}
 
-bool IsPrecisionVolume(pqDataRepresentation* repr)
+bool pqPrecisionAdvisorDock::isPrecisionVolume(pqDataRepresentation* repr)
 {
   vtkSMProxy* p = repr ? repr->getProxy() : nullptr;
   return p && p->GetProperty("Representation") &&
     QString(vtkSMPropertyHelper(p, "Representation").GetAsString()) == PrecisionVolume;
-}
-
 }
 
 pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(const QString& title, QWidget* parent)
@@ -326,7 +320,7 @@ void pqPrecisionAdvisorDock::refresh()
               .arg(dims[2])
               .arg(l)
               .arg(this->SamplesPerVoxel)
-              .arg(IsPrecisionVolume(repr) ? QString() : tr(" (s is the Precision Volume's; here the default)"));
+              .arg(isPrecisionVolume(repr) ? QString() : tr(" (s is the Precision Volume's; here the default)"));
   }
   this->Scene->setText(scene);
   // The uncertainty follows the kind of model in use (docs/models.md):
@@ -382,76 +376,8 @@ void pqPrecisionAdvisorDock::refresh()
     text += tr(" Beyond p = %1 more precision buys nothing (ridge IV).").arg(ridge, 0, 'f', 1);
   }
   this->Suggestion->setText(text);
-  this->Apply->setEnabled(IsPrecisionVolume(repr) && !cheapest.isEmpty());
+  this->Apply->setEnabled(isPrecisionVolume(repr) && !cheapest.isEmpty());
   this->writeState();
-}
-
-void pqPrecisionAdvisorDock::writeState()
-{
-  const char* path = std::getenv("PDVR_ADVISOR_STATE");
-  if (!path || !*path)
-  {
-    return;
-  }
-  vtkPrecisionErrorModel* model = this->Advisor->GetModel();
-  QJsonObject o;
-  o["scene"] = this->Scene->text();
-  o["model_state"] = this->Advisor->GetModelState();
-  o["stale_reason"] = QString(this->Advisor->GetStaleReason());
-  o["fit_running"] = this->Advisor->IsFitting();
-  o["fit_points"] = this->Advisor->GetFitPointsDone();
-  o["fit_message"] = this->FitMessage;
-  o["fit_button"] = this->Fit->text();
-  o["last_fit_seconds"] = this->Advisor->GetLastFitSeconds();
-  o["longest_stall_ms"] = this->LongestStallMs;
-  // Screen rectangles of the buttons, for tests that click them.
-  QJsonObject rects;
-  for (QPushButton* b : { this->Fit, this->Cancel, this->Apply })
-  {
-    const QPoint at = b->mapToGlobal(QPoint(0, 0));
-    rects[b->objectName()] = QJsonArray{ at.x(), at.y(), b->width(), b->height(), b->isVisible() && b->isEnabled() };
-  }
-  o["buttons"] = rects;
-  o["model"] = QString(model->GetKind());
-  o["model_label"] = this->ModelLabel->text();
-  o["images_used"] = model->GetImagesUsed();
-  o["samples_per_voxel"] = this->SamplesPerVoxel;
-  o["ray_length"] = model->GetRayLength();
-  o["target_db"] = this->Target->value();
-  o["smallest_p"] = model->GetAdvisedSmallestPrecision();
-  o["cheapest"] = QString(model->GetAdvisedCheapestFormat());
-  o["ridge_p"] = model->GetAdvisedRidge();
-  o["formats"] = this->Table->rowCount();
-  o["suggestion"] = this->Suggestion->text();
-  o["apply_enabled"] = this->Apply->isEnabled();
-  o["transfer_function_json"] = this->transferFunctionJSON();
-  // What Apply changed: the representation's format, as its enumeration reads.
-  o["representation_format"] = QString();
-  if (IsPrecisionVolume(this->Representation))
-  {
-    vtkSMProperty* prop = this->Representation->getProxy()->GetProperty("Format");
-    auto* domain = prop ? prop->FindDomain<vtkSMEnumerationDomain>() : nullptr;
-    const int value = vtkSMPropertyHelper(this->Representation->getProxy(), "Format").GetAsInt();
-    if (domain)
-    {
-      for (unsigned int i = 0; i < domain->GetNumberOfEntries(); ++i)
-      {
-        if (domain->GetEntryValue(i) == value)
-        {
-          o["representation_format"] = QString(domain->GetEntryText(i));
-          break;
-        }
-      }
-    }
-  }
-  QFile f(QString(path) + ".tmp");
-  if (f.open(QIODevice::WriteOnly))
-  {
-    f.write(QJsonDocument(o).toJson());
-    f.close();
-    QFile::remove(path);
-    QFile::rename(QString(path) + ".tmp", path);
-  }
 }
 
 void pqPrecisionAdvisorDock::useMeanModel()
@@ -585,7 +511,7 @@ void pqPrecisionAdvisorDock::applyCheapest()
   pqDataRepresentation* repr = this->Representation;
   vtkPrecisionErrorModel* model = this->Advisor->GetModel();
   const QString cheapest = model->GetAdvisedCheapestFormat();
-  if (!IsPrecisionVolume(repr) || cheapest.isEmpty())
+  if (!isPrecisionVolume(repr) || cheapest.isEmpty())
   {
     return;
   }

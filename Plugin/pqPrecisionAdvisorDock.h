@@ -63,8 +63,9 @@ private Q_SLOTS:
   void forgetAll();
 
 private:
+  static bool isPrecisionVolume(pqDataRepresentation* repr);
   void build();
-  void writeState();
+  void writeState(); // pqPrecisionAdvisorDockState.cxx
   void updateScene();
   void linkProxies();
   QString transferFunctionJSON() const;

@@ -1,0 +1,93 @@
+// pqPrecisionAdvisorDock's state file (PDVR_ADVISOR_STATE): what the dock
+// shows, the fit's progress, the longest event-loop stall during a fit and
+// where its buttons are on the screen, as JSON, for the GUI tests
+// (Testing/GUI/test_gui.sh, test_gui_advisor.sh). Written atomically.
+#include "pqPrecisionAdvisorDock.h"
+
+#include "vtkPrecisionAdvisor.h"
+#include "vtkPrecisionErrorModel.h"
+
+#include "pqDataRepresentation.h"
+#include "vtkSMEnumerationDomain.h"
+#include "vtkSMProperty.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMProxy.h"
+
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QPushButton>
+#include <QTableWidget>
+
+#include <cstdlib>
+
+void pqPrecisionAdvisorDock::writeState()
+{
+  const char* path = std::getenv("PDVR_ADVISOR_STATE");
+  if (!path || !*path)
+  {
+    return;
+  }
+  vtkPrecisionErrorModel* model = this->Advisor->GetModel();
+  QJsonObject o;
+  o["scene"] = this->Scene->text();
+  o["model_state"] = this->Advisor->GetModelState();
+  o["stale_reason"] = QString(this->Advisor->GetStaleReason());
+  o["fit_running"] = this->Advisor->IsFitting();
+  o["fit_points"] = this->Advisor->GetFitPointsDone();
+  o["fit_message"] = this->FitMessage;
+  o["fit_button"] = this->Fit->text();
+  o["last_fit_seconds"] = this->Advisor->GetLastFitSeconds();
+  o["longest_stall_ms"] = this->LongestStallMs;
+  // Screen rectangles of the buttons, for tests that click them.
+  QJsonObject rects;
+  for (QPushButton* b : { this->Fit, this->Cancel, this->Apply })
+  {
+    const QPoint at = b->mapToGlobal(QPoint(0, 0));
+    rects[b->objectName()] = QJsonArray{ at.x(), at.y(), b->width(), b->height(), b->isVisible() && b->isEnabled() };
+  }
+  o["buttons"] = rects;
+  o["model"] = QString(model->GetKind());
+  o["model_label"] = this->ModelLabel->text();
+  o["images_used"] = model->GetImagesUsed();
+  o["samples_per_voxel"] = this->SamplesPerVoxel;
+  o["ray_length"] = model->GetRayLength();
+  o["target_db"] = this->Target->value();
+  o["smallest_p"] = model->GetAdvisedSmallestPrecision();
+  o["cheapest"] = QString(model->GetAdvisedCheapestFormat());
+  o["ridge_p"] = model->GetAdvisedRidge();
+  o["formats"] = this->Table->rowCount();
+  o["suggestion"] = this->Suggestion->text();
+  o["apply_enabled"] = this->Apply->isEnabled();
+  o["transfer_function_json"] = this->transferFunctionJSON();
+  // What Apply changed: the representation's format, as its enumeration reads.
+  o["representation_format"] = QString();
+  if (isPrecisionVolume(this->Representation))
+  {
+    vtkSMProperty* prop = this->Representation->getProxy()->GetProperty("Format");
+    auto* domain = prop ? prop->FindDomain<vtkSMEnumerationDomain>() : nullptr;
+    const int value = vtkSMPropertyHelper(this->Representation->getProxy(), "Format").GetAsInt();
+    if (domain)
+    {
+      for (unsigned int i = 0; i < domain->GetNumberOfEntries(); ++i)
+      {
+        if (domain->GetEntryValue(i) == value)
+        {
+          o["representation_format"] = QString(domain->GetEntryText(i));
+          break;
+        }
+      }
+    }
+  }
+  QFile f(QString(path) + ".tmp");
+  if (f.open(QIODevice::WriteOnly))
+  {
+    f.write(QJsonDocument(o).toJson());
+    f.close();
+    QFile::remove(path);
+    QFile::rename(QString(path) + ".tmp", path);
+  }
+}
