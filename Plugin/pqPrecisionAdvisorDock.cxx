@@ -223,15 +223,15 @@ void pqPrecisionAdvisorDock::linkProxies()
 
 // The scene the advice is for, as vtkPrecisionAdvisor compares it with a
 // fit's: the data set (its source proxy and port), array, transfer
-// function, q and camera kind.
-void pqPrecisionAdvisorDock::updateScene()
+// function, q and camera kind. Returns the transfer function's JSON.
+QString pqPrecisionAdvisorDock::updateScene()
 {
   pqDataRepresentation* repr = this->Representation;
   pqOutputPort* port = repr ? repr->getOutputPortFromInput() : nullptr;
   if (!port || !port->getSource())
   {
     this->Advisor->SetScene("", "", "", "", 0, false);
-    return;
+    return QString();
   }
   vtkSMProxy* p = repr->getProxy();
   const QString identity =
@@ -243,8 +243,10 @@ void pqPrecisionAdvisorDock::updateScene()
   vtkSMProxy* view = repr->getView() ? repr->getView()->getProxy() : nullptr;
   const bool parallel = view && view->GetProperty("CameraParallelProjection") &&
     vtkSMPropertyHelper(view, "CameraParallelProjection").GetAsInt() != 0;
+  const QString tf = this->transferFunctionJSON();
   this->Advisor->SetScene(identity.toUtf8().constData(), port->getSource()->getSMName().toUtf8().constData(),
-    array.toUtf8().constData(), this->transferFunctionJSON().toUtf8().constData(), q, parallel);
+    array.toUtf8().constData(), tf.toUtf8().constData(), q, parallel);
+  return tf;
 }
 
 QString pqPrecisionAdvisorDock::transferFunctionJSON() const
@@ -420,8 +422,8 @@ void pqPrecisionAdvisorDock::fitModel()
   pqOutputPort* port = repr->getOutputPortFromInput();
   vtkAlgorithm* alg = vtkAlgorithm::SafeDownCast(port->getSource()->getProxy()->GetClientSideObject());
   vtkImageData* image = alg ? vtkImageData::SafeDownCast(alg->GetOutputDataObject(port->getPortNumber())) : nullptr;
-  this->updateScene();
-  if (!image || this->transferFunctionJSON().isEmpty())
+  const QString tf = this->updateScene();
+  if (!image || tf.isEmpty())
   {
     this->Suggestion->setText(tr("Fit: the active data is not image data with a transfer function."));
     return;

@@ -66,7 +66,7 @@ private:
   static bool isPrecisionVolume(pqDataRepresentation* repr);
   void build();
   void writeState(); // pqPrecisionAdvisorDockState.cxx
-  void updateScene();
+  QString updateScene();
   void linkProxies();
   QString transferFunctionJSON() const;
 

@@ -185,22 +185,11 @@ PDVR_AVX2 void PowThroughFormat(const NumberFormat& f, const double* x, int n, d
     {
       in[j] = static_cast<T>(j < count ? x[i + j] : 1.0);
     }
+    // Which lanes the vector pow answers (the rest go to the scalar kernel in Pow).
     int ok = 0;
     if (format.PowLanes.Answers(e))
     {
-      // Which lanes the vector pow answers (the rest go to the scalar kernel in Pow).
-      if constexpr (V::Precision == 24)
-      {
-        int lo = 0, hi = 0;
-        const typename V::R r = V::Load(in);
-        format.PowLanes.Round(_mm256_cvtps_pd(_mm256_castps256_ps128(r)), e, lo);
-        format.PowLanes.Round(_mm256_cvtps_pd(_mm256_extractf128_ps(r, 1)), e, hi);
-        ok = lo | (hi << 4);
-      }
-      else
-      {
-        format.PowLanes.Round(V::Load(in), e, ok);
-      }
+      format.VectorPow(V::Load(in), e, ok);
     }
     alignas(32) T out[V::W];
     V::Store(out, format.Pow(V::Load(in), e, V::LaneMask(count == V::W ? (1 << V::W) - 1 : (1 << count) - 1)));

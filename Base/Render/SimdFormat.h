@@ -257,19 +257,7 @@ public:
     // +0^e is one number for the render (the scalar rules); other lanes the
     // vector pow answers are RN_p(x^e) already.
     int ok = 0;
-    R r;
-    if constexpr (V::Precision == 24)
-    {
-      int okLow = 0, okHigh = 0;
-      const __m256d low = this->PowLanes.Round(_mm256_cvtps_pd(_mm256_castps256_ps128(x)), e, okLow);
-      const __m256d high = this->PowLanes.Round(_mm256_cvtps_pd(_mm256_extractf128_ps(x, 1)), e, okHigh);
-      r = _mm256_set_m128(_mm256_cvtpd_ps(high), _mm256_cvtpd_ps(low));
-      ok = okLow | (okHigh << 4);
-    }
-    else
-    {
-      r = this->PowLanes.Round(x, e, ok);
-    }
+    R r = this->VectorPow(x, e, ok);
     const int zeros = V::LaneBits(V::ICmpEq(V::AsI(x), _mm256_setzero_si256())) & lanes & ~ok;
     if (zeros != 0)
     {
@@ -278,6 +266,24 @@ public:
     }
     const int rest = lanes & ~ok;
     return rest == 0 ? r : this->PatchLanes(r, rest, x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
+  }
+
+  // SimdPow on these lanes (floats through two halves of doubles): ok gets
+  // the lanes it answered, the rest of the result is undefined.
+  PDVR_AVX2_INLINE R VectorPow(R x, double e, int& ok) const
+  {
+    if constexpr (V::Precision == 24)
+    {
+      int okLow = 0, okHigh = 0;
+      const __m256d low = this->PowLanes.Round(_mm256_cvtps_pd(_mm256_castps256_ps128(x)), e, okLow);
+      const __m256d high = this->PowLanes.Round(_mm256_cvtps_pd(_mm256_extractf128_ps(x, 1)), e, okHigh);
+      ok = okLow | (okHigh << 4);
+      return _mm256_set_m128(_mm256_cvtpd_ps(high), _mm256_cvtpd_ps(low));
+    }
+    else
+    {
+      return this->PowLanes.Round(x, e, ok);
+    }
   }
 
   // The same on NG registers.

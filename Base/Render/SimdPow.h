@@ -78,15 +78,10 @@ PDVR_AVX2_INLINE PowApproximation ApproximatePow(__m256d x, double exponent)
   // rest is below 2^-60 |f|.
   const __m256d w = _mm256_mul_pd(q, q);
   __m256d series = _mm256_set1_pd(1.0 / 21.0);
-  series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / 19.0));
-  series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / 17.0));
-  series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / 15.0));
-  series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / 13.0));
-  series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / 11.0));
-  series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / 9.0));
-  series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / 7.0));
-  series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / 5.0));
-  series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / 3.0));
+  for (int j = 19; j >= 3; j -= 2)
+  {
+    series = _mm256_fmadd_pd(series, w, _mm256_set1_pd(1.0 / j));
+  }
   // ln m = H + L: H = 2q exactly, L = 2 (f_lo (1 + w) + q w series).
   const __m256d h = _mm256_add_pd(q, q);
   const __m256d l = _mm256_mul_pd(_mm256_set1_pd(2.0),
@@ -116,20 +111,14 @@ PDVR_AVX2_INLINE PowApproximation ApproximatePow(__m256d x, double exponent)
   const __m256d rHi = _mm256_fnmadd_pd(n, ln2Hi, uHi);
   const __m256d r = _mm256_add_pd(rHi, _mm256_fnmadd_pd(n, ln2Lo, uLo));
   // exp(r) to degree 13: the rest is below 2^-57 exp(r).
-  __m256d p = _mm256_set1_pd(1.0 / 6227020800.0);
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 479001600.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 39916800.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 3628800.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 362880.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 40320.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 5040.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 720.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 120.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 24.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / 6.0));
-  p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(0.5));
-  p = _mm256_fmadd_pd(p, r, one);
-  p = _mm256_fmadd_pd(p, r, one);
+  // Coefficients 1/j!, j = 13 down to 0 (the factorials are exact doubles).
+  double factorial = 6227020800.0; // 13!
+  __m256d p = _mm256_set1_pd(1.0 / factorial);
+  for (int j = 13; j >= 1; --j)
+  {
+    factorial /= j;
+    p = _mm256_fmadd_pd(p, r, _mm256_set1_pd(1.0 / factorial));
+  }
   // 2^n for |n| <= 1010 from its exponent field (n + 1023 held exactly in
   // the low bits of n + 1023 + 2^52).
   const __m256i biased = _mm256_sub_epi64(

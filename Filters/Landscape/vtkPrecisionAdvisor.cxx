@@ -308,7 +308,10 @@ int vtkPrecisionAdvisor::PollFit()
   {
     return FIT_RUNNING;
   }
-  in.Job->Worker.join();
+  if (in.Job->Worker.joinable())
+  {
+    in.Job->Worker.join();
+  }
   std::unique_ptr<FitJob> job = std::move(in.Job);
   in.LastPoints = job->Model->GetPointsDone();
   in.LastFitSeconds = job->Seconds;
@@ -342,13 +345,9 @@ void vtkPrecisionAdvisor::CancelFit()
 
 int vtkPrecisionAdvisor::WaitForFit()
 {
-  Internals& in = *this->Internal;
-  if (in.Job && in.Job->Worker.joinable())
+  if (this->Internal->Job)
   {
-    while (!in.Job->Finished)
-    {
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
-    }
+    this->Internal->Job->Worker.join(); // PollFit then finds it finished
   }
   return this->PollFit();
 }

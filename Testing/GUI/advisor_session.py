@@ -8,11 +8,11 @@ a repeating timer of the render view's interactor (run by Qt's event loop,
 on the GUI thread) looks for: $PDVR_ADVISOR_COMMANDS/edit-tf (apply another
 colour preset to the active colour map), /select-other (make the second
 source active), /select-first."""
-import json
 import os
 import traceback
 
 from paraview import simple
+from session_io import write_result
 
 commands = os.environ["PDVR_ADVISOR_COMMANDS"]
 try:
@@ -48,7 +48,4 @@ try:
     result = {"sources": ["FittedVolume", "SecondVolume"]}
 except Exception:
     result = {"error": traceback.format_exc()}
-ready = os.environ["PDVR_ADVISOR_READY"]
-with open(ready + ".tmp", "w") as f:
-    json.dump(result, f)
-os.replace(ready + ".tmp", ready)
+write_result(os.environ["PDVR_ADVISOR_READY"], result)

@@ -5,11 +5,11 @@ still render, then $PDVR_DRAG_READY with the view's size. The drag itself is
 real mouse input from xdotool once this script has returned to the event loop.
 PDVR_DRAG_LOD=0 turns the level of detail off (AutoAdjustSampleDistances = 0),
 to show that the test's checks fail without it."""
-import json
 import os
 import traceback
 
 from paraview import simple
+from session_io import write_result
 
 # 8-bit exact (k / 255), and not a colour of ParaView's widgets.
 BACKGROUND = [40 / 255.0, 48 / 255.0, 64 / 255.0]
@@ -37,7 +37,4 @@ try:
     }
 except Exception:
     result = {"error": traceback.format_exc()}
-ready = os.environ["PDVR_DRAG_READY"]
-with open(ready + ".tmp", "w") as f:
-    json.dump(result, f)
-os.replace(ready + ".tmp", ready)
+write_result(os.environ["PDVR_DRAG_READY"], result)

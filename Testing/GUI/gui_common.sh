@@ -34,6 +34,8 @@ display_chosen() { kill -0 "$xvfb" 2>/dev/null && grep -q '^[0-9]' "$work/displa
 wait_for 30 "Xvfb to choose a display" display_chosen || { cat "$work/xvfb.log"; exit 1; }
 display=":$(head -n 1 "$work/display")"
 export DISPLAY="$display"
+# session_io.py, for the session scripts run inside ParaView.
+export PYTHONPATH="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)${PYTHONPATH:+:$PYTHONPATH}"
 xserver_up() { kill -0 "$xvfb" 2>/dev/null && xdotool getmouselocation > /dev/null 2>&1; }
 wait_for 30 "Xvfb on $display" xserver_up || { cat "$work/xvfb.log"; exit 1; }
 echo "Xvfb on $display"

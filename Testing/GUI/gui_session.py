@@ -2,10 +2,10 @@
 from PV_PLUGIN_PATH; switch a Marschner-Lobb source to "Precision Volume"
 exactly as a user does, without choosing a colour array, and record what the
 plugin's GUI behaviour did. Writes $PDVR_GUI_RESULT when done."""
-import json
 import os
 
 from paraview import simple
+from session_io import write_result
 
 import traceback
 
@@ -45,6 +45,4 @@ if os.environ.get("PDVR_GUI_PANEL") and "error" not in result:
         result["format"] = rep.SMProxy.GetProperty("Format").GetElement(0)
     except Exception:
         result = {"error": traceback.format_exc()}
-with open(os.environ["PDVR_GUI_RESULT"] + ".tmp", "w") as f:
-    json.dump(result, f)
-os.replace(os.environ["PDVR_GUI_RESULT"] + ".tmp", os.environ["PDVR_GUI_RESULT"])
+write_result(os.environ["PDVR_GUI_RESULT"], result)

@@ -24,6 +24,7 @@ cleanup() {
 }
 trap cleanup EXIT
 sleep 2
+export PYTHONPATH="$here${PYTHONPATH:+:$PYTHONPATH}"  # session_io.py
 export DISPLAY="$display" PV_PLUGIN_PATH="$plugin_dir" PDVR_GUI_RESULT="$work/result.json"
 # The GUI runs under a comma-decimal locale, as a German user's does (Qt sets
 # it for the whole process): what the plugin writes must not follow it.

@@ -13,6 +13,20 @@ def check(cond, what):
     return cond
 
 
+def small_scene(name):
+    """A work directory with its render-cache path, Marschner-Lobb 24^3 and the
+    transparent preset's JSON: the small scene the model tests fit to."""
+    import json
+    import tempfile
+    from precisiondvr import transfer_function as TF
+    from precisiondvr_vtk.PrecisionDVRFilters import vtkMarschnerLobbSource
+    work = tempfile.mkdtemp(prefix="pdvr-test-%s-" % name)
+    src = vtkMarschnerLobbSource()
+    src.SetResolution(24)
+    src.Update()
+    return work, os.path.join(work, "cache"), src.GetOutput(), json.dumps(TF.PRESETS["transparent"])
+
+
 def finish(name, mpi_controller=None):
     print("%s: %d checks failed" % (name, len(_failures)))
     sys.stdout.flush()

@@ -11,22 +11,14 @@ fit within one render and keeps what was rendered in the cache.
 import json
 import os
 import shutil
-import tempfile
 import time
 
 from precisiondvr import transfer_function as TF
-from precisiondvr_vtk.PrecisionDVRFilters import vtkMarschnerLobbSource
 from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionAdvisor
 
-from harness import check, finish
+from harness import check, finish, small_scene
 
-work = tempfile.mkdtemp(prefix="pdvr-test-advisor-")
-cache = os.path.join(work, "cache")
-src = vtkMarschnerLobbSource()
-src.SetResolution(24)
-src.Update()
-volume = src.GetOutput()
-tf = json.dumps(TF.PRESETS["transparent"])
+work, cache, volume, tf = small_scene("advisor")
 other_tf = json.dumps(TF.PRESETS["opaque"]) if "opaque" in TF.PRESETS else tf.replace("0.05", "0.06")
 check(other_tf != tf, "a second transfer function for the stale checks")
 

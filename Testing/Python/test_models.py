@@ -9,23 +9,15 @@ reaches the target SNR; bad model files are refused with their problem.
 import json
 import os
 import shutil
-import tempfile
 
 from precisiondvr import landscape as L
 from precisiondvr import models as M
 from precisiondvr import render as R
 from precisiondvr import transfer_function as TF
-from precisiondvr_vtk.PrecisionDVRFilters import vtkMarschnerLobbSource
 
-from harness import check, finish
+from harness import check, finish, small_scene
 
-work = tempfile.mkdtemp(prefix="pdvr-test-models-")
-cache = os.path.join(work, "cache")
-src = vtkMarschnerLobbSource()
-src.SetResolution(24)
-src.Update()
-volume = src.GetOutput()
-tf = json.dumps(TF.PRESETS["transparent"])
+work, cache, volume, tf = small_scene("models")
 scene = {"ImageSize": [20, 20], "CacheDirectory": cache, "NumberOfThreads": 2}
 
 model = M.fitting_model(volume, tf, True, scene)
