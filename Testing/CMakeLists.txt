@@ -30,6 +30,13 @@ add_test(NAME Python.matches_stock_volume
     "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_matches_stock_volume.py")
 set_tests_properties(Python.matches_stock_volume PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77)
+# ParaView opens every volume the CLI opens (the plugin's readers; the
+# shared/data part skips, visibly, without that folder).
+add_test(NAME Python.readers
+  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_readers.py")
+set_tests_properties(Python.readers PROPERTIES
+  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview;data" TIMEOUT 600 SKIP_RETURN_CODE 77)
 # NumberOfThreads = 0 is this MPI rank's share of the node's cores.
 add_test(NAME Python.threads_per_rank
   COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
@@ -101,6 +108,6 @@ endif ()
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
     Python.transfer_function Python.numerics_from_docs Python.frames Python.advisor Python.regression
-    Python.matches_stock_volume Python.threads_per_rank GUI.precision_volume GUI.drag GUI.advisor)
+    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.advisor)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()

@@ -1,5 +1,6 @@
 #include "VolumeHeaders.h"
 #include "NumberText.h"
+#include "RawVolume.h"
 #include "VolumeHeadersInternal.h"
 
 #include <algorithm>
@@ -372,6 +373,11 @@ std::string CheckVolumeFile(const std::string& path, std::uint64_t memoryLimit)
     {
       err = CheckPayload(h, size >= h.HeaderBytes ? size - h.HeaderBytes : 0, memoryLimit, false);
     }
+  }
+  else if (EndsWith(lower, ".dat") || EndsWith(lower, ".raw") || EndsWith(lower, ".raw.gz"))
+  {
+    RawVolumeLayout layout;
+    return DescribeRawVolume(path, memoryLimit, &layout);
   }
   else if (EndsWith(lower, ".slc"))
   {

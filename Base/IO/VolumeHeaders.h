@@ -49,7 +49,8 @@ std::string ParseSlcHeader(const std::string& text, VolumeHeader* h);
 std::string CheckPayload(const VolumeHeader& h, std::uint64_t availableBytes, std::uint64_t memoryLimit,
   bool exact);
 
-// By extension: .mhd/.mha, .vtk, .slc (others: empty string, not checked).
+// By extension: .mhd/.mha, .vtk, .slc, and the raw volumes of RawVolume.h
+// (.dat descriptors, named .raw / .raw.gz); others: empty string, not checked.
 // memoryLimit 0: half the physical memory.
 std::string CheckVolumeFile(const std::string& path, std::uint64_t memoryLimit = 0);
 

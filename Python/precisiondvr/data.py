@@ -3,7 +3,6 @@
 Every loader returns a vtkImageData with single-component point scalars, or
 raises DataError naming the problem (missing file, wrong size, bad header).
 """
-import gzip
 import os
 
 from . import _build_paths
@@ -27,24 +26,6 @@ def _require(path, size=None):
     if size is not None and os.path.getsize(path) != size:
         raise DataError("%s has %d bytes, expected %d: truncated or not this data set"
                         % (path, os.path.getsize(path), size))
-
-
-def _raw(path, dims, scalar_type, spacing=(1, 1, 1), little_endian=True):
-    from vtkmodules.vtkIOImage import vtkImageReader2
-    from vtkmodules.util import vtkConstants as C
-    sizes = {C.VTK_UNSIGNED_CHAR: 1, C.VTK_SHORT: 2, C.VTK_UNSIGNED_SHORT: 2}
-    _require(path, dims[0] * dims[1] * dims[2] * sizes[scalar_type])
-    r = vtkImageReader2()
-    r.SetFileName(path)
-    r.SetFileDimensionality(3)
-    r.SetDataExtent(0, dims[0] - 1, 0, dims[1] - 1, 0, dims[2] - 1)
-    r.SetDataScalarType(scalar_type)
-    r.SetDataSpacing(*spacing)
-    if little_endian:
-        r.SetDataByteOrderToLittleEndian()
-    else:
-        r.SetDataByteOrderToBigEndian()
-    return _finish(r, os.path.basename(path))
 
 
 def _finish(reader, name):
@@ -76,16 +57,12 @@ def shepp_logan(resolution=128):
 
 
 def _hydrogen_atom():
-    from vtkmodules.util import vtkConstants as C
-    return _raw(os.path.join(shared_data_dir(), "hydrogen_atom", "hydrogen_atom_128x128x128_uint8.raw"),
-                (128, 128, 128), C.VTK_UNSIGNED_CHAR)
+    return _raw_volume(_shared("hydrogen_atom", "hydrogen_atom_128x128x128_uint8.raw"))
 
 
 def _walnut():
-    from vtkmodules.util import vtkConstants as C
-    # walnut.dat: Resolution 128 96 114, SliceThickness 1 1 1, Format USHORT
-    # (Voreen's raw layout: little-endian, x fastest).
-    return _raw(os.path.join(shared_data_dir(), "walnut_ct", "walnut.raw"), (128, 96, 114), C.VTK_UNSIGNED_SHORT)
+    # walnut.dat: Resolution 128 96 114, SliceThickness 1 1 1, Format USHORT.
+    return _raw_volume(_shared("walnut_ct", "walnut.dat"))
 
 
 def _headsq():
@@ -143,6 +120,26 @@ def _slc(path):
     return _finish(r, os.path.basename(path))
 
 
+def _raw_volume(path, spacing=None):
+    """A Voreen/Inviwo .dat or a name_WxHxD_type.raw[.gz], read as the plugin's
+    reader reads it in ParaView: voxel (i, j, k) at offset i + W (j + H k),
+    no row flip (vtkImageReader2's default would mirror y)."""
+    from precisiondvr_vtk.PrecisionDVRIO import vtkRawVolumeReader
+    _require(path)
+    _check_header(path)
+    r = vtkRawVolumeReader()
+    r.SetFileName(path)
+    if spacing:
+        r.SetDataSpacing(*spacing)
+    limit = os.environ.get("PRECISIONDVR_MEMORY_LIMIT_MIB")
+    if limit:
+        r.SetMemoryLimitMiB(float(limit))
+    r.Update()
+    if r.GetLastError():
+        raise DataError(r.GetLastError())
+    return _finish(r, os.path.basename(path))
+
+
 def _legacy_vtk(path):
     from vtkmodules.vtkIOLegacy import vtkStructuredPointsReader
     _require(path)
@@ -161,23 +158,8 @@ def _vti(path):
 
 
 def _lidc2():
-    # gzip raw, 256x256x133 uint8, spacing 1.40625 x 1.40625 x 2.5.
-    import numpy as np
-    from vtkmodules.util.numpy_support import numpy_to_vtk
-    from vtkmodules.vtkCommonDataModel import vtkImageData
-    path = os.path.join(shared_data_dir(), "lidc2_ct", "LIDC2_256x256x133_uint8.raw.gz")
-    _require(path)
-    with gzip.open(path) as f:
-        payload = f.read()
-    if len(payload) != 256 * 256 * 133:
-        raise DataError("%s unpacks to %d bytes, expected %d" % (path, len(payload), 256 * 256 * 133))
-    image = vtkImageData()
-    image.SetDimensions(256, 256, 133)
-    image.SetSpacing(1.40625, 1.40625, 2.5)
-    scalars = numpy_to_vtk(np.frombuffer(payload, dtype=np.uint8), deep=True)
-    scalars.SetName("ImageScalars")
-    image.GetPointData().SetScalars(scalars)
-    return image
+    # gzip raw, 256x256x133 uint8; the spacing is in the vtk-js index.json beside it.
+    return _raw_volume(_shared("lidc2_ct", "LIDC2_256x256x133_uint8.raw.gz"), spacing=(1.40625, 1.40625, 2.5))
 
 
 CATALOGUE = {
@@ -197,7 +179,7 @@ CATALOGUE = {
 
 
 def load(name):
-    """A catalogue name or a path to a .vti / .mhd / .vtk / .slc file."""
+    """A catalogue name or a path to a .vti / .mhd / .vtk / .slc / .dat / .raw[.gz] file."""
     if name in CATALOGUE:
         return CATALOGUE[name][0]()
     lower = name.lower()
@@ -214,5 +196,7 @@ def load(name):
         return _legacy_vtk(name)
     if lower.endswith(".slc"):
         return _slc(name)
-    raise DataError("unknown data '%s': use one of %s or a .vti/.mhd/.vtk/.slc file"
+    if lower.endswith(".dat") or lower.endswith(".raw") or lower.endswith(".raw.gz"):
+        return _raw_volume(name)
+    raise DataError("unknown data '%s': use one of %s or a .vti/.mhd/.vtk/.slc/.dat/.raw[.gz] file"
                     % (name, ", ".join(sorted(CATALOGUE))))

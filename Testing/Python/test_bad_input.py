@@ -147,6 +147,10 @@ with tempfile.TemporaryDirectory() as tmp:
                "POINT_DATA 500\nSCALARS s unsigned_char 1\nLOOKUP_TABLE default\n", b"x" * 512), "differs from"),
         (write("bad.slc", "11111\n-4 66 66 8\n1 1 1\n1 0 1 0\n"), "'-4' is not a positive integer"),
         (write("empty.mhd", ""), "no DimSize"),
+        (write("cut_8x8x8_uint16.raw", "", b"x" * 1000), "promises 1024 bytes of voxels but the file holds 1000"),
+        (write("lost.dat", "ObjectFileName: lost.raw\nResolution: 8 8 8\nFormat: UCHAR\n"),
+         "lost.raw it names does not exist"),
+        (write("plain_8x8x8_uint8.raw.gz", "", b"x" * 512), "is named .gz but is not gzip-compressed"),
     ]
     # A .vti cut in the middle of its payload.
     whole = D.marschner_lobb(8)

@@ -19,10 +19,10 @@ target_link_libraries(base INTERFACE PrecisionDVR::Base)
 target_link_options(base INTERFACE -fsanitize=address,undefined)
 enable_testing()
 foreach (test IN ITEMS TestLocale TestContentHash TestMpfrRounding TestFastArithmetic TestBackendsAgree TestVectorIntegrator TestHardCases TestConvergenceAlongP TestImageFidelity
-    TestQuantizer TestRayGeometry TestSlabConvergence TestLandscape TestErrorModel TestInstanceModel TestVolumeHeaders TestRootPow
+    TestQuantizer TestRayGeometry TestSlabConvergence TestLandscape TestErrorModel TestInstanceModel TestVolumeHeaders TestRawVolume TestRootPow
     TestSimdPow)
   add_executable(${test} "${root}/Testing/Cxx/${test}.cxx")
   target_compile_options(${test} PRIVATE ${flags})
-  target_link_libraries(${test} PRIVATE base)
+  target_link_libraries(${test} PRIVATE base ZLIB::ZLIB)
   add_test(NAME ${test} COMMAND ${test})
 endforeach ()

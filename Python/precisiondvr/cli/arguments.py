@@ -106,7 +106,7 @@ STAGES = ("position", "interpolation", "classification", "correction", "composit
 
 def add_render_options(p):
     p.add_argument("--data", default="marschner-lobb",
-                   help="catalogue name (see 'precision-dvr data') or a .vti/.mhd/.vtk/.slc file")
+                   help="catalogue name (see 'precision-dvr data') or a .vti/.mhd/.vtk/.slc/.dat/.raw[.gz] file")
     p.add_argument("--tf", default="transparent",
                    help="transfer function: preset (%s) or a ParaView colour-map JSON file"
                         % ", ".join(sorted(TF.PRESETS)))
