@@ -103,11 +103,20 @@ if (PRECISIONDVR_MPIEXEC AND PRECISIONDVR_PVBATCH)
     RESOURCE_LOCK x_display)
 endif ()
 
+# File > Open with real keystrokes opens the volumes ParaView has no reader
+# for (the plugin's readers; skipped, visibly, without shared/data).
+add_test(NAME GUI.open
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_open.sh"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
+    "${CMAKE_SOURCE_DIR}/../shared/data"
+    "${CMAKE_BINARY_DIR}/Testing/gui_open.png")
+set_tests_properties(GUI.open PROPERTIES LABELS "paraview;gui;data" TIMEOUT 300 SKIP_RETURN_CODE 77)
+
 # Tests that start an X server (xvfb-run -a, or their own Xvfb and openbox)
 # pick a free display number and then start the server: two at once can
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
     Python.transfer_function Python.numerics_from_docs Python.frames Python.advisor Python.regression
-    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.advisor)
+    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.advisor GUI.open)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()
