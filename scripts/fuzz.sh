@@ -5,7 +5,7 @@
 # changes the repository:
 #   kernels  the rounding kernels against MPFR (FuzzRoundingKernels.cxx)
 #   json     the colour-map and error-model JSON readers (FuzzJsonReaders.cxx)
-#   headers  the volume-file header checks (FuzzVolumeHeaders.cxx)
+#   headers  the volume-file header checks and raw-volume layouts (FuzzVolumeHeaders.cxx)
 #   rootpow  RootPow, the pow above 53 bits, against mpfr_pow (FuzzRootPow.cxx)
 # Prints libFuzzer's figures; exits non-zero on any mismatch, broken
 # invariant or sanitizer finding. `scripts/fuzz.sh 600 --update-corpus`
@@ -27,7 +27,7 @@ clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzJsonReaders.cxx" "$b/IO/ColourMapJ
   "$b/Study/ErrorModel.cxx" "$b/IO/Json.cxx" "$b/Study/LandscapeFeatures.cxx" "$b/Arithmetic/NumberFormat.cxx" \
   -lmpfr -lgmp -o "$build/FuzzJsonReaders"
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzVolumeHeaders.cxx" "$b/IO/VolumeHeaders.cxx" "$b/IO/MetaImageHeader.cxx" "$b/Text/NumberText.cxx" \
-  -o "$build/FuzzVolumeHeaders"
+  "$b/IO/RawVolume.cxx" -lz -o "$build/FuzzVolumeHeaders"
 clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRootPow.cxx" "$b/Arithmetic/RootPow.cxx" -lmpfr -lgmp \
   -o "$build/FuzzRootPow"
 status=0

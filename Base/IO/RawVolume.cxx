@@ -354,6 +354,10 @@ std::string ParseRawFileName(const std::string& path, RawVolumeLayout* layout)
   *layout = RawVolumeLayout();
   const size_t slash = path.find_last_of('/');
   const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  if (name.size() > 255)
+  {
+    return "the file name is longer than 255 bytes";
+  }
   static const std::regex pattern("_([0-9]{1,18})x([0-9]{1,18})x([0-9]{1,18})_(u?int(8|16|32)|float(32|64)?|double)"
                                   "(le|be)?\\.raw(\\.gz)?$",
     std::regex::icase);
