@@ -31,14 +31,14 @@
         </EnumerationDomain>
       </IntVectorProperty>
       <IntVectorProperty name="PrecisionRange" command="SetPrecisionRange" number_of_elements="2"
-                         default_values="2 40">
+                         default_values="2 32">
         <Documentation>First and last pipeline precision p (bits, the leading one included).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="PrecisionStep" command="SetPrecisionStep" number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="64"/>
       </IntVectorProperty>
       <IntVectorProperty name="QuantizationRange" command="SetQuantizationRange" number_of_elements="2"
-                         default_values="2 40">
+                         default_values="2 16">
         <Documentation>First and last input quantization q (capped at the data's own resolution).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SweepKind" value="1" inverse="1"/></Hints>
       </IntVectorProperty>
@@ -47,7 +47,7 @@
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SweepKind" value="1" inverse="1"/></Hints>
       </IntVectorProperty>
       <DoubleVectorProperty name="SamplesPerVoxelRange" command="SetSamplesPerVoxelRange" number_of_elements="2"
-                            default_values="1 20">
+                            default_values="1 8">
         <Documentation>First and last sampling rate s (samples per voxel).</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="SweepKind" value="0" inverse="1"/></Hints>
       </DoubleVectorProperty>
@@ -70,7 +70,7 @@
         <Documentation>s of the converged reference.</Documentation>
         <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="ReferenceKind" value="1"/></Hints>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="2" default_values="250 250">
+      <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="2" default_values="128 128">
         <IntRangeDomain name="range" min="1 1" max="16384 16384"/>
       </IntVectorProperty>
       <DoubleVectorProperty name="CameraDirection" command="SetCameraDirection" number_of_elements="3"
@@ -130,9 +130,20 @@
                          panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="1024"/>
       </IntVectorProperty>
+      <IntVectorProperty name="UseDefaultCache" command="SetUseDefaultCache" number_of_elements="1"
+                         default_values="1" label="Cache Renders">
+        <BooleanDomain name="bool"/>
+        <Documentation>
+          Keep every render on disk, so that re-applying, extending a range,
+          reloading a state or going on after an abort renders only new points:
+          in Cache Directory, or when that is empty in the CLI's folder
+          ($XDG_CACHE_HOME/precisiondvr/renders, else ~/.cache/precisiondvr/renders).
+          Off with an empty Cache Directory: nothing is read or written.
+        </Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
-        <Documentation>Keep every render here (empty: no cache).</Documentation>
+        <Documentation>Keep every render here (empty: the CLI's folder when Cache Renders is on).</Documentation>
         <Hints><UseDirectoryName/><AcceptAnyFile/></Hints>
       </StringVectorProperty>
       <IntVectorProperty name="DistributeOverRanks" command="SetDistributeOverRanks" number_of_elements="1"

@@ -167,6 +167,9 @@ ColumnFeatures Column(const std::vector<double>& y, const std::vector<double>& p
   }
   if (end - first < 2)
   {
+    c.Note = first == n ? "0 dB at every p: no rise, plateau or ridge in range (raise the last p)"
+                        : "fewer than two finite SNRs after the 0 dB region (identical images give +inf): "
+                          "no rise to fit (add precisions between the flat region and the exact ones)";
     return c;
   }
   // The pure rise over every point, then the best hinge (rise, then a
@@ -213,6 +216,11 @@ ColumnFeatures Column(const std::vector<double>& y, const std::vector<double>& p
       c.PlateauPoints = static_cast<int>(end - split);
     }
   }
+  std::string why;
+  if (std::isnan(c.FlatEnd))
+  {
+    why = "no 0 dB region: the SNR is above 0 dB already at the first p";
+  }
   if (c.Rise.Valid)
   {
     const double k = c.Rise.Coefficients[0], m = c.Rise.Coefficients[1];
@@ -221,7 +229,17 @@ ColumnFeatures Column(const std::vector<double>& y, const std::vector<double>& p
     {
       c.Ridge = (c.Plateau - m) / k;
     }
+    else
+    {
+      why += std::string(why.empty() ? "" : "; ") +
+        "no plateau: the SNR still rises at the last p (a plateau needs two points past the ridge; raise the last p)";
+    }
   }
+  else
+  {
+    why += std::string(why.empty() ? "" : "; ") + "the SNR does not rise with p: no rise, plateau or ridge";
+  }
+  c.Note = why;
   return c;
 }
 }
@@ -332,7 +350,8 @@ std::string FeaturesToJson(const LandscapeFeatures& f)
     o << (i ? ",\n" : "\n") << "    {\"" << (f.PQ ? "q" : "s") << "\": " << Number(c.X)
       << ", \"flat_end_p\": " << Number(c.FlatEnd) << ", \"start_p\": " << Number(c.Start)
       << ", \"rise\": " << FitJson(c.Rise) << ", \"plateau_db\": " << Number(c.Plateau)
-      << ", \"plateau_points\": " << c.PlateauPoints << ", \"ridge_p\": " << Number(c.Ridge) << "}";
+      << ", \"plateau_points\": " << c.PlateauPoints << ", \"ridge_p\": " << Number(c.Ridge)
+      << ", \"note\": \"" << c.Note << "\"}";
   }
   o << "\n  ],\n  \"notes\": [";
   for (size_t i = 0; i < f.Notes.size(); ++i)

@@ -36,6 +36,7 @@ struct ColumnFeatures
   double Plateau = 0.0;     // mean SNR past the ridge (NaN: no plateau in range)
   double Ridge = 0.0;       // (Plateau - m) / k (NaN: no plateau in range)
   int PlateauPoints = 0;
+  std::string Note;         // why a feature of this column is missing (empty: all found)
 };
 
 struct LandscapeFeatures

@@ -222,6 +222,9 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   Scene scene;
   scene.Start = std::chrono::steady_clock::now();
   this->LastError.clear();
+  // ParaView's abort button sets AbortExecute and nothing clears it: an
+  // abort stops the run it was pressed in, not the next Apply.
+  this->SetAbortExecute(0);
   this->LastWarnings.clear();
   this->FeaturesJSON.clear();
   this->LastImagesRendered = 0;
@@ -271,12 +274,18 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   bool holdsResult = false;
   err = this->RenderShare(scene, gathered, holdsResult);
   this->LastSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - scene.Start).count();
-  if (err == "aborted")
+  const bool aborted = err == "aborted";
+  if (aborted && (this->CancelFlag && *this->CancelFlag))
   {
-    this->LastError = "landscape aborted; completed renders are in the cache";
+    this->LastError = "landscape cancelled";
+    return 1; // a model fit's cancel: its caller discards the outputs
+  }
+  if (aborted && !holdsResult)
+  {
+    this->LastError = "landscape aborted";
     return 1;
   }
-  if (!err.empty())
+  if (!err.empty() && !aborted)
   {
     return this->Fail("landscape: " + err) ? 1 : 0;
   }
@@ -284,10 +293,22 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   {
     return 1; // rank 0 holds the gathered landscape
   }
-  err = this->WriteOutputs(scene, gathered, out);
+  err = this->WriteOutputs(scene, gathered, out, aborted);
   if (!err.empty())
   {
     return this->Fail(err) ? 1 : 0;
+  }
+  if (aborted)
+  {
+    // What was rendered is kept: in the outputs (the rest NaN, noted) and,
+    // with a cache, on disk, so that Apply goes on from there.
+    pdvr::TextStream msg;
+    msg << "landscape aborted after " << this->LastImagesRendered << " renders and " << this->LastCacheHits
+        << " cache hits; the points not reached are NaN (note \"not rendered\")"
+        << (this->LastCacheDirectory.empty() ? "" : "; Apply again to go on: the cache keeps the renders done");
+    this->LastError = msg.str();
+    this->LastWarnings += this->LastError + "\n";
+    vtkWarningMacro(<< this->LastError);
   }
   this->UpdateProgress(1.0);
   return 1;
@@ -455,7 +476,8 @@ std::string vtkSNRLandscape::ComposeSceneKey(Scene& scene)
 std::string vtkSNRLandscape::RenderShare(Scene& scene, std::vector<double>& gathered, bool& holdsResult)
 {
   pdvr::RenderCache cache;
-  std::string err = cache.Open(this->CacheDirectory);
+  this->LastCacheDirectory = this->EffectiveCacheDirectory();
+  std::string err = cache.Open(this->LastCacheDirectory);
   if (!err.empty())
   {
     return err;
@@ -531,10 +553,11 @@ std::string vtkSNRLandscape::RenderShare(Scene& scene, std::vector<double>& gath
   return err;
 }
 
-std::string vtkSNRLandscape::WriteOutputs(Scene& scene, const std::vector<double>& gathered, vtkInformationVector* out)
+std::string vtkSNRLandscape::WriteOutputs(
+  Scene& scene, const std::vector<double>& gathered, vtkInformationVector* out, bool partial)
 {
   vtkSNRLandscapeOutputs::Columns columns;
-  std::string err = vtkSNRLandscapeOutputs::UnpackRows(scene.Plan, gathered, columns);
+  std::string err = vtkSNRLandscapeOutputs::UnpackRows(scene.Plan, gathered, columns, partial);
   if (!err.empty())
   {
     return err;
@@ -563,6 +586,19 @@ std::string vtkSNRLandscape::WriteOutputs(Scene& scene, const std::vector<double
   return std::string();
 }
 
+std::string vtkSNRLandscape::EffectiveCacheDirectory() const
+{
+  if (!this->CacheDirectory.empty() || !this->UseDefaultCache)
+  {
+    return this->CacheDirectory;
+  }
+  // The CLI's (precisiondvr.landscape.default_cache_dir): one cache for both.
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  const std::string base = xdg && *xdg ? std::string(xdg) : home && *home ? std::string(home) + "/.cache" : "";
+  return base.empty() ? std::string() : base + "/precisiondvr/renders";
+}
+
 void vtkSNRLandscape::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
@@ -574,4 +610,5 @@ void vtkSNRLandscape::PrintSelf(ostream& os, vtkIndent indent)
      << this->SamplesPerVoxelRange[1] << " step " << this->SamplesPerVoxelStep << "\n";
   os << indent << "ImageSize: " << this->ImageSize[0] << "x" << this->ImageSize[1] << "\n";
   os << indent << "CacheDirectory: " << this->CacheDirectory << "\n";
+  os << indent << "UseDefaultCache: " << this->UseDefaultCache << "\n";
 }

@@ -178,9 +178,17 @@ public:
   ///@}
 
   ///@{
-  /** On-disk render cache (empty: none). */
+  /**
+   * On-disk render cache. Empty: none, unless UseDefaultCache is on (off by
+   * default here, on in ParaView's panel): then the CLI's folder,
+   * $XDG_CACHE_HOME/precisiondvr/renders or ~/.cache/precisiondvr/renders.
+   */
   vtkSetStdStringFromCharMacro(CacheDirectory);
   vtkGetCharFromStdStringMacro(CacheDirectory);
+  vtkSetMacro(UseDefaultCache, bool);
+  vtkGetMacro(UseDefaultCache, bool);
+  /** The folder the last run cached in (empty: no cache). */
+  const char* GetLastCacheDirectory() const { return this->LastCacheDirectory.c_str(); }
   ///@}
 
   ///@{
@@ -257,6 +265,9 @@ protected:
   int Backend = 0;
   int NumberOfThreads = 0;
   std::string CacheDirectory;
+  bool UseDefaultCache = false;
+  std::string LastCacheDirectory;
+  std::string EffectiveCacheDirectory() const;
   bool DistributeOverRanks = true;
 
   std::string LastError;
@@ -284,7 +295,7 @@ private:
   void ConfigureMapper(Scene& scene);
   std::string ComposeSceneKey(Scene& scene);
   std::string RenderShare(Scene& scene, std::vector<double>& gathered, bool& holdsResult);
-  std::string WriteOutputs(Scene& scene, const std::vector<double>& gathered, vtkInformationVector* out);
+  std::string WriteOutputs(Scene& scene, const std::vector<double>& gathered, vtkInformationVector* out, bool partial);
 };
 
 #endif

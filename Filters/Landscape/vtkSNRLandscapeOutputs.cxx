@@ -55,6 +55,8 @@ const char* NoteText(int code)
       return "SNR undefined: the image has NaN or infinite pixels (the format overflowed)";
     case 3:
       return "SNR undefined";
+    case 4:
+      return "not rendered: the run was aborted (Apply again: the cache keeps the renders done)";
   }
   return "";
 }
@@ -96,7 +98,7 @@ std::vector<double> PackRows(const std::vector<pdvr::LandscapeRow>& rows)
   return out;
 }
 
-std::string UnpackRows(const pdvr::LandscapePlan& plan, const std::vector<double>& all, Columns& c)
+std::string UnpackRows(const pdvr::LandscapePlan& plan, const std::vector<double>& all, Columns& c, bool allowMissing)
 {
   const size_t n = plan.Points.size();
   c.Raw.assign(n, std::numeric_limits<double>::quiet_NaN());
@@ -123,7 +125,11 @@ std::string UnpackRows(const pdvr::LandscapePlan& plan, const std::vector<double
   }
   for (size_t p = 0; p < n; ++p)
   {
-    if (!seen[p])
+    if (!seen[p] && allowMissing)
+    {
+      c.Notes[p] = 4;
+    }
+    else if (!seen[p])
     {
       return "landscape point " + std::to_string(p) + " was not computed by any rank";
     }
@@ -208,6 +214,14 @@ std::string FillFeatures(const pdvr::LandscapeSpec& spec, const Columns& c, doub
   features->AddColumn(Doubles("rise_residual_db", res));
   features->AddColumn(Doubles("plateau_db", plateau));
   features->AddColumn(Doubles("ridge_p", ridge));
+  // Where a value is NaN, why: the feature is not in the landscape's range.
+  vtkNew<vtkStringArray> notes;
+  notes->SetName("note");
+  for (const auto& col : f.Columns)
+  {
+    notes->InsertNextValue(col.Note);
+  }
+  features->AddColumn(notes);
   vtkNew<vtkStringArray> text;
   text->SetName("FeaturesJSON");
   text->InsertNextValue(json);

@@ -25,8 +25,10 @@ struct Columns
   std::vector<int> Notes, FromCache, Backends;
 };
 
-// Empty string, or which point no rank computed.
-std::string UnpackRows(const pdvr::LandscapePlan& plan, const std::vector<double>& gathered, Columns& out);
+// Empty string, or which point no rank computed. With allowMissing (a run
+// stopped by an abort) such points are NaN with the note "not rendered".
+std::string UnpackRows(
+  const pdvr::LandscapePlan& plan, const std::vector<double>& gathered, Columns& out, bool allowMissing = false);
 
 void FillLandscape(const Columns& c, vtkImageData* landscape);
 void FillTable(const pdvr::LandscapePlan& plan, const Columns& c, vtkTable* table);

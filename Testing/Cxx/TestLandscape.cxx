@@ -391,6 +391,7 @@ void TestFeaturesRecoverModel()
     const double k2 = 6.96e-4 * c.X * l + 4.92, m2 = -1.13e-2 * c.X * l - 19.8;
     const double ridge = (-0.106 * c.X * c.X + 3.5 * c.X + 34.0 - m2) / k2;
     PDVR_CHECK_NEAR(c.Ridge, ridge, 1.0);
+    PDVR_CHECK(c.Note.empty());
   }
   // A column that only rises (no plateau in range) has no ridge.
   std::vector<double> rise;
@@ -400,7 +401,12 @@ void TestFeaturesRecoverModel()
   }
   f = ExtractFeatures(rise, p, { 2.0 }, false);
   PDVR_CHECK(std::isnan(f.Columns[0].Ridge));
+  PDVR_CHECK(f.Columns[0].Note.find("no plateau: the SNR still rises at the last p") != std::string::npos);
   PDVR_CHECK(!f.VI.Valid && !f.Notes.empty());
+  // A column at 0 dB throughout: nothing but the flat region, and why.
+  f = ExtractFeatures(std::vector<double>(p.size(), 0.0), p, { 2.0 }, false);
+  PDVR_CHECK(std::isnan(f.Columns[0].Plateau) && f.Columns[0].Note.find("0 dB at every p") == 0);
+  PDVR_CHECK(FeaturesToJson(f).find("\"note\": \"0 dB at every p") != std::string::npos);
   PDVR_CHECK(FeaturesToJson(f).find("\"ridge_p\": null") != std::string::npos);
 }
 

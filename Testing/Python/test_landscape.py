@@ -12,6 +12,8 @@ import os
 import shutil
 import tempfile
 
+import numpy as np
+
 from vtkmodules.util.numpy_support import vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkCommand
 
@@ -96,20 +98,35 @@ m = L.run(landscape(CacheDirectory=cache, CameraDirection=[1, 0.5, 2]), progress
 check(m.GetLastImagesRendered() == 39, "changed camera: every point re-rendered")
 check(not glob.glob(os.path.join(cache, "*tmp*")), "no temporary files in the cache")
 
-# 3. Abort during the run: an error naming it, no half-written entries, and
-# the next run keeps what was finished.
+# 3. Abort during the run (ParaView's abort button sets AbortExecute): a
+# warning naming it, the points done in the outputs and the rest NaN and
+# noted, no half-written cache entries, and the next run keeps what was
+# finished.
 abort_cache = os.path.join(work, "abort")
 a = landscape(CacheDirectory=abort_cache)
 a.AddObserver(vtkCommand.ProgressEvent, lambda obj, ev: obj.SetAbortExecute(1) if obj.GetProgress() > 0.3 else None)
 a.Update()
-check("aborted" in a.GetLastError(), "abort reported: %r" % a.GetLastError())
-check(a.GetLandscape().GetNumberOfPoints() == 0, "an aborted landscape is empty, not partial")
+check("aborted after" in a.GetLastError() and "Apply again" in a.GetLastWarnings(),
+      "abort reported: %r" % a.GetLastError())
+partial = snr(a)
+notes = [a.GetTable().GetColumnByName("note").GetValue(i) for i in range(a.GetTable().GetNumberOfRows())]
+reached = ~np.isnan(partial)
+check(a.GetLandscape().GetNumberOfPoints() == len(values) and 0 < reached.sum() < len(values)
+      and partial[reached].tobytes() == values[reached].tobytes()
+      and all(("not rendered" in n) == (not r) for n, r in zip(notes, reached)),
+      "an aborted landscape keeps its %d points done (bit for bit), the rest NaN and noted" % reached.sum())
 done = len(glob.glob(os.path.join(abort_cache, "*.pdvrimg")))
 check(0 < done < 39 and not glob.glob(os.path.join(abort_cache, "*tmp*")),
       "%d complete entries kept, no temporary files" % done)
 b = L.run(landscape(CacheDirectory=abort_cache), progress=False)
 check(b.GetLastImagesRendered() == 39 - done and snr(b).tobytes() == values.tobytes(),
       "resumed run renders only the rest (%d) and equals the first" % b.GetLastImagesRendered())
+# The abort flag ParaView set does not stop the next run of the same filter.
+a.RemoveAllObservers()
+a.Modified()
+a.Update()
+check(a.GetLastError() == "" and a.GetLastImagesRendered() == 0 and snr(a).tobytes() == values.tobytes(),
+      "the aborted filter's next run completes (from the cache): %r" % a.GetLastError())
 
 # 4. p-q and converged references.
 pq = L.run(landscape(SweepKind=0, QuantizationRange=[4, 10], QuantizationStep=3, FixedSamplesPerVoxel=1.5),
