@@ -25,17 +25,41 @@ if (PARAVIEW_USE_QT)
     INTERFACES effective_precisions_interface
     SOURCES effective_precisions_sources)
   list(APPEND precisiondvr_gui_interfaces ${effective_precisions_interface})
+  # A new SNR Error Landscape takes its input's transfer function.
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqSNRLandscapeBehavior
+    STARTUP onStartup
+    SHUTDOWN onShutdown
+    INTERFACES landscape_autostart_interface
+    SOURCES landscape_autostart_sources)
+  list(APPEND precisiondvr_gui_interfaces ${landscape_autostart_interface})
+  # The landscape's planned renders and time, before Apply.
+  paraview_plugin_add_property_widget(
+    KIND WIDGET
+    TYPE "precision_dvr_landscape_plan"
+    CLASS_NAME pqLandscapePlanWidget
+    INTERFACES landscape_plan_interface
+    SOURCES landscape_plan_sources)
+  list(APPEND precisiondvr_gui_interfaces ${landscape_plan_interface})
   list(APPEND precisiondvr_gui_sources
     ${autostart_sources}
     ${dock_sources}
     ${effective_precisions_sources}
+    ${landscape_autostart_sources}
+    ${landscape_plan_sources}
     pqEffectivePrecisionsWidget.cxx
     pqEffectivePrecisionsWidget.h
     pqPrecisionAdvisorDock.cxx
     pqPrecisionAdvisorDock.h
     pqPrecisionAdvisorDockState.cxx
+    pqLandscapePlanWidget.cxx
+    pqLandscapePlanWidget.h
+    pqPrecisionTransferFunction.cxx
+    pqPrecisionTransferFunction.h
     pqPrecisionVolumeBehavior.cxx
-    pqPrecisionVolumeBehavior.h)
+    pqPrecisionVolumeBehavior.h
+    pqSNRLandscapeBehavior.cxx
+    pqSNRLandscapeBehavior.h)
 endif ()
 
 paraview_add_plugin(PrecisionDVR
@@ -48,5 +72,6 @@ paraview_add_plugin(PrecisionDVR
 
 if (PARAVIEW_USE_QT)
   target_link_libraries(PrecisionDVR PRIVATE
-    ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews VTK::jsoncpp PrecisionDVR::Landscape)
+    ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews VTK::jsoncpp PrecisionDVR::Landscape
+    PrecisionDVR::Filters)
 endif ()

@@ -17,6 +17,14 @@
         <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
         <Documentation>The volume (its active point scalars).</Documentation>
       </InputProperty>
+      <StringVectorProperty name="PlanSummary" command="GetPlanError" information_only="1"
+                            number_of_elements="1" panel_visibility="default"
+                            panel_widget="precision_dvr_landscape_plan">
+        <Documentation>
+          How many renders the settings shown plan, and about how long they take
+          on this machine, before Apply.
+        </Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="SweepKind" command="SetSweepKind" number_of_elements="1" default_values="1">
         <EnumerationDomain name="enum">
           <Entry value="0" text="p-q (fixed s)"/>
@@ -87,7 +95,9 @@
                             default_values="">
         <Documentation>
           The transfer function as ParaView colour-map JSON (Color Map Editor, Save to
-          preset / Export). Empty: the Opacity and Color nodes below.
+          preset / Export). A new landscape made in the GUI starts with its input's
+          colour map and opacity function here (a snapshot, saved with the state).
+          Empty: the Opacity and Color nodes below.
         </Documentation>
         <Hints><Widget type="multi_line"/></Hints>
       </StringVectorProperty>

@@ -1,4 +1,5 @@
 #include "pqPrecisionAdvisorDock.h"
+#include "pqPrecisionTransferFunction.h"
 
 #include "vtkPrecisionAdvisor.h"
 #include "vtkPrecisionErrorModel.h"
@@ -256,36 +257,11 @@ QString pqPrecisionAdvisorDock::transferFunctionJSON() const
   {
     return QString();
   }
-  vtkSMProxy* lut = vtkSMPropertyHelper(p, "LookupTable").GetAsProxy();
+  // The colour map as the colour-map editor's Save would write it, so the
+  // fit sees the representation's transfer function exactly.
   vtkSMProxy* opacity =
     p->GetProperty("ScalarOpacityFunction") ? vtkSMPropertyHelper(p, "ScalarOpacityFunction").GetAsProxy() : nullptr;
-  if (!lut)
-  {
-    return QString();
-  }
-  // ParaView's own preset of the colour map (its real colour space, HSV
-  // wrap, log scale) with the opacity function's points: what the colour-map
-  // editor's Save would write, so the fit sees the representation's
-  // transfer function exactly.
-  Json::Value preset = vtkSMTransferFunctionProxy::GetStateAsPreset(lut);
-  if (preset.isNull() || !preset.isObject())
-  {
-    return QString();
-  }
-  if (opacity)
-  {
-    const Json::Value points = vtkSMTransferFunctionProxy::GetStateAsPreset(opacity);
-    if (points.isObject() && points.isMember("Points"))
-    {
-      preset["Points"] = points["Points"];
-    }
-  }
-  preset["Name"] = "from ParaView";
-  Json::Value list(Json::arrayValue);
-  list.append(preset);
-  Json::StreamWriterBuilder writer;
-  writer["indentation"] = "";
-  return QString::fromStdString(Json::writeString(writer, list));
+  return pqPrecisionTransferFunctionJSON(vtkSMPropertyHelper(p, "LookupTable").GetAsProxy(), opacity);
 }
 
 void pqPrecisionAdvisorDock::refresh()

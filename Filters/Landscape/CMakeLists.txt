@@ -4,6 +4,7 @@ vtk_module_add_module(PrecisionDVR::Landscape
     vtkPrecisionErrorModel
     vtkSNRLandscape
   SOURCES
+    vtkSNRLandscapeCharts.cxx
     vtkSNRLandscapeOutputs.cxx
     vtkSNRLandscapePlan.cxx
   PRIVATE_HEADERS

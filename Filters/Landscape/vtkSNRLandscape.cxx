@@ -19,6 +19,7 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkPolyData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -65,7 +66,7 @@ vtkSNRLandscape::vtkSNRLandscape()
   : Internal(new Internals)
 {
   this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(3);
+  this->SetNumberOfOutputPorts(5);
 }
 
 vtkSNRLandscape::~vtkSNRLandscape() = default;
@@ -115,7 +116,7 @@ int vtkSNRLandscape::FillInputPortInformation(int, vtkInformation* info)
 
 int vtkSNRLandscape::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkTable");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : port == 4 ? "vtkPolyData" : "vtkTable");
   return 1;
 }
 
@@ -132,6 +133,16 @@ vtkTable* vtkSNRLandscape::GetTable()
 vtkTable* vtkSNRLandscape::GetFeatures()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(2));
+}
+
+vtkTable* vtkSNRLandscape::GetCurves()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(3));
+}
+
+vtkPolyData* vtkSNRLandscape::GetContours()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(4));
 }
 
 vtkTypeBool vtkSNRLandscape::ProcessRequest(
@@ -232,6 +243,8 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   vtkImageData::GetData(out, 0)->Initialize();
   vtkTable::GetData(out, 1)->Initialize();
   vtkTable::GetData(out, 2)->Initialize();
+  vtkTable::GetData(out, 3)->Initialize();
+  vtkPolyData::GetData(out, 4)->Initialize();
 
   // Input and plan.
   vtkImageData* volumeIn = vtkImageData::GetData(in[0]);
@@ -571,6 +584,8 @@ std::string vtkSNRLandscape::WriteOutputs(
   landscape->SetSpacing(spacing);
   vtkSNRLandscapeOutputs::FillLandscape(columns, landscape);
   vtkSNRLandscapeOutputs::FillTable(scene.Plan, columns, vtkTable::GetData(out, 1));
+  vtkSNRLandscapeOutputs::FillCurves(scene.Spec, columns, vtkTable::GetData(out, 3));
+  vtkSNRLandscapeOutputs::FillContours(scene.Spec, landscape, vtkPolyData::GetData(out, 4));
   for (int v : columns.FromCache)
   {
     this->LastCacheHits += v;

@@ -15,8 +15,11 @@
  *    FromCache and Backend (0 mpfr, 1 fast, 2 cache);
  *  - port 1: vtkTable of the same rows (p, q, s, the reference, SNR, time,
  *    back-end, a note where the SNR is undefined);
- *  - port 2: vtkTable of the features per column (p-q and p-s sweeps), and
- *    GetFeaturesJSON() with the global fits.
+ *  - port 2: vtkTable of the features per column (p-q and p-s sweeps), with
+ *    a note where one is missing, and GetFeaturesJSON() with the global fits;
+ *  - port 3: vtkTable for a line chart, SNR against p, one column per s or q;
+ *  - port 4: vtkPolyData over the landscape image, its 10 dB iso-lines and
+ *    the lines p = 11 and p = 24.
  *
  * Renders run through vtkPrecisionVolumeMapper; references are rendered
  * once per group of points that share them. With a cache directory every
@@ -36,6 +39,7 @@
 #include <string>
 
 class vtkImageData;
+class vtkPolyData;
 class vtkTable;
 
 class PRECISIONDVRLANDSCAPE_EXPORT vtkSNRLandscape : public vtkAlgorithm
@@ -213,6 +217,35 @@ public:
   vtkImageData* GetLandscape();
   vtkTable* GetTable();
   vtkTable* GetFeatures();
+  /** Port 3: SNR against p, a column per s (or q). Port 4: 10 dB iso-lines and the p = 11 / 24 lines. */
+  vtkTable* GetCurves();
+  vtkPolyData* GetContours();
+
+  ///@{
+  /**
+   * The plan of the current settings for a volume of nx x ny x nz voxels
+   * whose scalars resolve dataBits bits (0: unknown), without rendering
+   * (vtkSNRLandscapePlan.cxx): the points, the reference renders, and the
+   * samples they cast at most (every ray of the image through the volume's
+   * longest axis), split into those the exact fast path renders and those
+   * MPFR renders (p > 53, or Backend MPFR). False when the settings are
+   * invalid; GetPlanError says why. For the panel's count and estimate.
+   */
+  bool PlanRenders(int nx, int ny, int nz, int dataBits);
+  int GetPlannedPoints() const { return this->PlannedPoints; }
+  int GetPlannedReferences() const { return this->PlannedReferences; }
+  double GetPlannedFastSamples() const { return this->PlannedFastSamples; }
+  double GetPlannedMpfrSamples() const { return this->PlannedMpfrSamples; }
+  const char* GetPlanError() const { return this->PlanError.c_str(); }
+  /**
+   * Seconds per planned sample of a fast-path (p = 24) and an MPFR
+   * (p = 100) render on this machine with all its cores, measured once per
+   * process by a 32 x 32 landscape of a 24^3 Marschner-Lobb volume (about a
+   * tenth of a second), then remembered.
+   */
+  static double GetFastSecondsPerSample();
+  static double GetMpfrSecondsPerSample();
+  ///@}
 
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
@@ -265,6 +298,9 @@ protected:
   int Backend = 0;
   int NumberOfThreads = 0;
   std::string CacheDirectory;
+  int PlannedPoints = 0, PlannedReferences = 0;
+  double PlannedFastSamples = 0.0, PlannedMpfrSamples = 0.0;
+  std::string PlanError;
   bool UseDefaultCache = false;
   std::string LastCacheDirectory;
   std::string EffectiveCacheDirectory() const;

@@ -9,6 +9,7 @@
 #include <vector>
 
 class vtkImageData;
+class vtkPolyData;
 class vtkTable;
 
 namespace vtkSNRLandscapeOutputs
@@ -34,5 +35,12 @@ void FillLandscape(const Columns& c, vtkImageData* landscape);
 void FillTable(const pdvr::LandscapePlan& plan, const Columns& c, vtkTable* table);
 // The features of a 2-D landscape into the table; returns them as JSON.
 std::string FillFeatures(const pdvr::LandscapeSpec& spec, const Columns& c, double rayLength, vtkTable* features);
+
+// vtkSNRLandscapeCharts.cxx: port 3, SNR against p (column "p", then one
+// column per s or q, +inf as NaN); port 4, the 10 dB iso-lines of SNR_dB
+// over the landscape image and the lines p = 11 and p = 24 (cell array
+// mark_p: 0 for an iso-line, else the p marked). Empty for a p-q-s volume.
+void FillCurves(const pdvr::LandscapeSpec& spec, const Columns& c, vtkTable* curves);
+void FillContours(const pdvr::LandscapeSpec& spec, vtkImageData* landscape, vtkPolyData* contours);
 
 } // namespace vtkSNRLandscapeOutputs

@@ -6,9 +6,14 @@
 
 #include "vtkDataObject.h"
 #include "vtkDataSetAttributes.h"
+#include "vtkDoubleArray.h"
 #include "vtkInformation.h"
+#include "vtkMarschnerLobbSource.h"
+#include "vtkNew.h"
+#include "vtkTable.h"
 
 #include <algorithm>
+#include <mutex>
 
 namespace vtkSNRLandscapePlan
 {
@@ -114,3 +119,92 @@ void Geometry(const pdvr::LandscapeSpec& spec, const pdvr::LandscapePlan& plan, 
 }
 
 } // namespace vtkSNRLandscapePlan
+
+bool vtkSNRLandscape::PlanRenders(int nx, int ny, int nz, int dataBits)
+{
+  this->PlannedPoints = this->PlannedReferences = 0;
+  this->PlannedFastSamples = this->PlannedMpfrSamples = 0.0;
+  pdvr::LandscapeSpec spec;
+  pdvr::LandscapePlan plan;
+  this->PlanError = vtkSNRLandscapePlan::BuildSpec(this, this->SweepKind, dataBits, spec, plan);
+  if (!this->PlanError.empty())
+  {
+    return false;
+  }
+  this->PlannedPoints = static_cast<int>(plan.Points.size());
+  this->PlannedReferences = static_cast<int>(plan.References.size());
+  const double rays = static_cast<double>(this->ImageSize[0]) * this->ImageSize[1];
+  const double l = std::max(1, std::max(nx, std::max(ny, nz)));
+  auto add = [&](const pdvr::RenderParameters& r) {
+    const double samples = rays * r.S * l;
+    const bool mpfr = this->Backend == 1 || r.P > 53;
+    (mpfr ? this->PlannedMpfrSamples : this->PlannedFastSamples) += samples;
+  };
+  for (const auto& r : plan.Points)
+  {
+    add(r);
+  }
+  for (const auto& r : plan.References)
+  {
+    add(r);
+  }
+  return true;
+}
+
+namespace
+{
+std::once_flag calibrated;
+double fastSecondsPerSample = 0.0, mpfrSecondsPerSample = 0.0;
+
+// Points at p = 24 and their references at p = 100, at s = 1 and 2, of a
+// 32^3 volume in a 64 x 64 image. The fast cost is the s = 2 point's (the
+// first render also starts the threads); the references take the rest of
+// the run's time.
+void Calibrate()
+{
+  const int n = 32, size = 64;
+  vtkNew<vtkMarschnerLobbSource> volume;
+  volume->SetResolution(n);
+  vtkNew<vtkSNRLandscape> run;
+  run->SetInputConnection(volume->GetOutputPort());
+  run->SetSweepKind(vtkSNRLandscape::SWEEP_PS);
+  run->SetPrecisionRange(24, 24);
+  run->SetSamplesPerVoxelRange(1.0, 2.0);
+  run->SetSamplesPerVoxelStep(1.0);
+  run->SetImageSize(size, size);
+  // The panel's default transfer function: a thin translucent shell.
+  run->SetNormalizedTransferFunction(true);
+  const double nodes[4][2] = { { 0, 0 }, { 0.3, 0 }, { 0.5, 0.05 }, { 1, 0 } };
+  for (const auto& node : nodes)
+  {
+    run->AddOpacityNode(node[0], node[1]);
+  }
+  run->AddColorNode(0, 1, 1, 1);
+  run->AddColorNode(1, 1, 1, 1);
+  run->SetCacheDirectory("");
+  run->SetUseDefaultCache(false);
+  run->Update();
+  vtkTable* table = run->GetTable();
+  vtkDoubleArray* seconds =
+    table ? vtkDoubleArray::SafeDownCast(table->GetColumnByName("render_seconds")) : nullptr;
+  const double perS = static_cast<double>(size) * size * n; // planned samples per unit of s
+  if (seconds && seconds->GetNumberOfTuples() == 2)
+  {
+    const double points = seconds->GetValue(0) + seconds->GetValue(1);
+    fastSecondsPerSample = seconds->GetValue(1) / (2 * perS);
+    mpfrSecondsPerSample = std::max(run->GetLastSeconds() - points, points) / (3 * perS);
+  }
+}
+}
+
+double vtkSNRLandscape::GetFastSecondsPerSample()
+{
+  std::call_once(calibrated, Calibrate);
+  return fastSecondsPerSample;
+}
+
+double vtkSNRLandscape::GetMpfrSecondsPerSample()
+{
+  std::call_once(calibrated, Calibrate);
+  return mpfrSecondsPerSample;
+}

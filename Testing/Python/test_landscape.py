@@ -138,6 +138,29 @@ cs = snr(conv).reshape(3, 5)
 check(conv.GetLastImagesRendered() == 16, "converged: one reference for all (%d)" % conv.GetLastImagesRendered())
 check(cs[2, -1] > cs[0, -1], "converged reference: higher s is closer (%.1f > %.1f dB)" % (cs[2, -1], cs[0, -1]))
 
+# 4b. The chart outputs: SNR against p, a column per s, +inf as NaN; the
+# 10 dB iso-lines and the p = 11 (and, in range, 24) lines.
+curves = f.GetCurves()
+names = [curves.GetColumnName(i) for i in range(curves.GetNumberOfColumns())]
+clamped = snr(f, "SNR_dB").reshape(3, 12)
+ok = names == ["p", "SNR_dB s=1", "SNR_dB s=2", "SNR_dB s=3"] and curves.GetNumberOfRows() == 12
+for k in range(3):
+    col = vtk_to_numpy(curves.GetColumn(k + 1)) if ok else np.zeros(0)
+    want = np.where(np.isfinite(clamped[k]), clamped[k], np.nan)
+    ok = ok and np.array_equal(col, want, equal_nan=True)
+check(ok and list(vtk_to_numpy(curves.GetColumn(0))) == list(range(3, 15)),
+      "curves: p 3..14 and one SNR column per s equal to the landscape's (%s)" % names)
+contours = f.GetContours()
+marks = vtk_to_numpy(contours.GetCellData().GetArray("mark_p"))
+levels = vtk_to_numpy(contours.GetPointData().GetArray("SNR_dB"))
+iso = levels[np.isfinite(levels)]
+finite = clamped[np.isfinite(clamped)]
+check(sorted(set(marks.tolist()) - {0}) == [11] and (marks == 0).sum() > 0
+      and set(np.round(iso, 9).tolist()) == set(range(10, int(finite.max() // 10) * 10 + 1, 10)),
+      "contours: 10 dB iso-lines at %s and the p = 11 line (p = 24 is out of range)" % sorted(set(iso.tolist())))
+feature_notes = [f.GetFeatures().GetColumnByName("note").GetValue(i) for i in range(3)]
+check(len(feature_notes) == 3, "features: a note column, one per s (%s)" % feature_notes)
+
 # 5. Bad parameters: clear errors, no output.
 from vtkmodules.vtkImagingCore import vtkImageShiftScale
 to8 = vtkImageShiftScale()
@@ -169,10 +192,12 @@ for settings, expect in (({"tf": "{\"RGBPoints\": [0, 0, 0]}"}, "4-tuples"),
     err, points = error_of(**settings)
     check(expect in err and points == 0, "%s -> %r" % (settings, err))
 
-# 6. The ParaView proxy, its three outputs.
+# 6. The ParaView proxy, its outputs, the panel's defaults and its plan.
 from paraview import simple, servermanager as sm
 from precisiondvr import paraview_support
 paraview_support.load_plugin()
+# The proxies cache by default, in the CLI's folder: this test's own.
+os.environ["XDG_CACHE_HOME"] = os.path.join(work, "xdg")
 ml = simple.MarschnerLobb(Resolution=10)
 pv = simple.SNRErrorLandscape(Input=ml, SweepKind=1, PrecisionRange=[4, 8], SamplesPerVoxelRange=[1, 2],
                          ImageSize=[16, 16], TransferFunctionJSON=json.dumps(preset), NormalizedTransferFunction=1)
@@ -184,5 +209,32 @@ tab = sm.Fetch(pv, idx=1)
 check(tab.GetNumberOfRows() == 10, "proxy output 1: table of 10 rows (%d)" % tab.GetNumberOfRows())
 feats = sm.Fetch(pv, idx=2)
 check(feats.GetNumberOfRows() == 2, "proxy output 2: features, one row per s")
+check(sm.Fetch(pv, idx=3).GetNumberOfColumns() == 3 and sm.Fetch(pv, idx=4).GetNumberOfCells() > 0,
+      "proxy outputs 3 and 4: the curves (p + 2 columns) and the contour lines")
+# The panel's defaults: a first try, cached in the CLI's folder.
+first = simple.SNRErrorLandscape(Input=ml)
+check(list(first.PrecisionRange) == [2, 32] and list(first.SamplesPerVoxelRange) == [1, 8]
+      and list(first.ImageSize) == [128, 128] and first.CacheRenders == 1,
+      "panel defaults: p 2..32, s 1..8, 128 x 128, cache on (%s %s %s %s)"
+      % (list(first.PrecisionRange), list(first.SamplesPerVoxelRange), list(first.ImageSize), first.CacheRenders))
+small = simple.SNRErrorLandscape(Input=ml, PrecisionRange=[4, 6], SamplesPerVoxelRange=[1, 1], ImageSize=[8, 8],
+                                 TransferFunctionJSON=json.dumps(preset), NormalizedTransferFunction=1)
+small.UpdatePipeline()
+cached = os.path.join(work, "xdg", "precisiondvr", "renders")
+check(small.GetClientSideObject().GetLastCacheDirectory() == cached
+      and len(glob.glob(os.path.join(cached, "*.pdvrimg"))) == 4 + 12,
+      "with an empty Cache Directory the renders go to $XDG_CACHE_HOME/precisiondvr/renders, as the CLI's")
+# The plan the panel shows before Apply (vtkSNRLandscape::PlanRenders).
+planner = first.GetClientSideObject()
+check(planner.PlanRenders(10, 10, 10, 53) and planner.GetPlannedPoints() == 31 * 8
+      and planner.GetPlannedReferences() == 8
+      and planner.GetPlannedFastSamples() == 128 * 128 * 10 * sum(range(1, 9)) * 31
+      and planner.GetPlannedMpfrSamples() == 128 * 128 * 10 * sum(range(1, 9)),
+      "plan: 248 points and 8 references; samples split fast / MPFR")
+planner.SetPrecisionRange(9, 3)
+check(not planner.PlanRenders(10, 10, 10, 53) and "precision range 9..3" in planner.GetPlanError(),
+      "an empty plan says why (%s)" % planner.GetPlanError())
+fast, mpfr = planner.GetFastSecondsPerSample(), planner.GetMpfrSecondsPerSample()
+check(0 < fast < mpfr, "this machine's costs per sample: %.1f ns fast, %.0f ns MPFR" % (fast * 1e9, mpfr * 1e9))
 shutil.rmtree(work, ignore_errors=True)
 finish("test_landscape")
