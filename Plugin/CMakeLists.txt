@@ -52,6 +52,8 @@ if (PARAVIEW_USE_QT)
     pqPrecisionAdvisorDock.cxx
     pqPrecisionAdvisorDock.h
     pqPrecisionAdvisorDockState.cxx
+    pqLandscapeAbortGate.cxx
+    pqLandscapeAbortGate.h
     pqLandscapePlanWidget.cxx
     pqLandscapePlanWidget.h
     pqPrecisionTransferFunction.cxx

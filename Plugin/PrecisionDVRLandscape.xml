@@ -160,12 +160,33 @@
                          default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
       </IntVectorProperty>
+      <IntVectorProperty name="RunToken" command="SetRunToken" number_of_elements="1" default_values="0"
+                         panel_visibility="never">
+        <Documentation>
+          Changed by the GUI after an aborted run, so that Apply goes on (from
+          the cache) although no setting changed.
+        </Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="LastError" command="GetLastError" information_only="1"
+                            number_of_elements="1" panel_visibility="never">
+        <Documentation>Empty after a complete run; what stopped it otherwise.</Documentation>
+      </StringVectorProperty>
       <OutputPort name="Landscape" index="0"/>
       <OutputPort name="Table" index="1"/>
       <OutputPort name="Features" index="2"/>
+      <OutputPort name="SNR against p" index="3"/>
+      <OutputPort name="Contours" index="4"/>
       <Hints>
         <ShowInMenu category="PrecisionDVR"/>
-        <View type="SpreadSheetView" port="1"/>
+        <!-- The heat map (port 0, with the contours of port 4 over it) in
+             the render view, the curves in a line chart; the GUI's
+             pqSNRLandscapeBehavior labels them as the CLI's figures. The
+             two tables open from the pipeline browser's eye (four views at
+             once left each too small to read). -->
+        <RepresentationType view="RenderView" type="Slice" port="0"/>
+        <View type="None" port="1"/>
+        <View type="None" port="2"/>
+        <View type="XYChartView" port="3"/>
       </Hints>
     </SourceProxy>
   </ProxyGroup>

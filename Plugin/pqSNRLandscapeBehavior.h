@@ -8,13 +8,30 @@
  * A snapshot, not a link: later edits of the colour map do not re-run a
  * landscape of hundreds of renders. Not while a state file loads (the state
  * holds the landscape's own transfer function).
+ *
+ * Its outputs open as the CLI's figures: the heat map (port 0) coloured by
+ * SNR_dB in a 2-D render view with the p and s (or q) axes labelled and the
+ * contours (port 4: 10 dB iso-lines, p = 11 / 24) drawn over it; the curves
+ * (port 3) in a line chart of SNR against p. After an aborted run it
+ * changes the hidden RunToken, so that Apply lights up and goes on from the
+ * cache. pqLandscapeAbortGate makes the status bar's abort button work on
+ * its runs.
+ *
+ * With PDVR_WIDGET_STATE set, the screen rectangle, enabled state and text
+ * of the widgets named in PDVR_WIDGET_NAMES (comma-separated object names:
+ * ParaView's Apply button "Accept", the status bar's "AbortButton", the
+ * plan's "LandscapePlanText") are written there as JSON four times a second,
+ * for the GUI tests that click them.
  */
 #ifndef pqSNRLandscapeBehavior_h
 #define pqSNRLandscapeBehavior_h
 
 #include <QObject>
 
+class pqDataRepresentation;
+class pqLandscapeAbortGate;
 class pqPipelineSource;
+class pqRepresentation;
 
 class pqSNRLandscapeBehavior : public QObject
 {
@@ -31,6 +48,13 @@ public:
 
 private Q_SLOTS:
   void onSourceAdded(pqPipelineSource* source);
+  void onLandscapeUpdated(pqPipelineSource* source);
+  void onRepresentationAdded(pqRepresentation* repr);
+  void labelLandscapeOutput(pqDataRepresentation* repr);
+  void writeWidgetState();
+
+private:
+  pqLandscapeAbortGate* AbortGate = nullptr;
 };
 
 #endif

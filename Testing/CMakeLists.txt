@@ -112,11 +112,20 @@ add_test(NAME GUI.open
     "${CMAKE_BINARY_DIR}/Testing/gui_open.png")
 set_tests_properties(GUI.open PROPERTIES LABELS "paraview;gui;data" TIMEOUT 300 SKIP_RETURN_CODE 77)
 
+# The landscape filter from the quick launch: its input's transfer function,
+# the plan before Apply, abort from the status bar, Apply again from the
+# cache, and the charts it opens (real clicks and keys).
+add_test(NAME GUI.landscape
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_landscape.sh"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
+    "${CMAKE_BINARY_DIR}/Testing/gui_landscape.png")
+set_tests_properties(GUI.landscape PROPERTIES LABELS "paraview;gui" TIMEOUT 600)
+
 # Tests that start an X server (xvfb-run -a, or their own Xvfb and openbox)
 # pick a free display number and then start the server: two at once can
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
     Python.transfer_function Python.numerics_from_docs Python.frames Python.advisor Python.regression
-    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.advisor GUI.open)
+    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.advisor GUI.open GUI.landscape)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()

@@ -318,7 +318,8 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
     pdvr::TextStream msg;
     msg << "landscape aborted after " << this->LastImagesRendered << " renders and " << this->LastCacheHits
         << " cache hits; the points not reached are NaN (note \"not rendered\")"
-        << (this->LastCacheDirectory.empty() ? "" : "; Apply again to go on: the cache keeps the renders done");
+        << (this->LastCacheDirectory.empty() ? "; no cache: a new run renders them all again"
+                                             : "; Apply again to go on: the cache keeps the renders done");
     this->LastError = msg.str();
     this->LastWarnings += this->LastError + "\n";
     vtkWarningMacro(<< this->LastError);

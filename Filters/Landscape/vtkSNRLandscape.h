@@ -191,6 +191,12 @@ public:
   vtkGetCharFromStdStringMacro(CacheDirectory);
   vtkSetMacro(UseDefaultCache, bool);
   vtkGetMacro(UseDefaultCache, bool);
+  /**
+   * Any new value makes the next update run again (after an abort, when no
+   * setting changed: the GUI sets it so that Apply goes on from the cache).
+   */
+  vtkSetMacro(RunToken, int);
+  vtkGetMacro(RunToken, int);
   /** The folder the last run cached in (empty: no cache). */
   const char* GetLastCacheDirectory() const { return this->LastCacheDirectory.c_str(); }
   ///@}
@@ -302,6 +308,7 @@ protected:
   double PlannedFastSamples = 0.0, PlannedMpfrSamples = 0.0;
   std::string PlanError;
   bool UseDefaultCache = false;
+  int RunToken = 0;
   std::string LastCacheDirectory;
   std::string EffectiveCacheDirectory() const;
   bool DistributeOverRanks = true;

@@ -16,6 +16,9 @@ cleanup() {
   [ -n "$gui" ] && kill "$gui" 2>/dev/null || true
   [ -n "$wm" ] && kill "$wm" 2>/dev/null || true
   kill "$xvfb" 2>/dev/null || true
+  # Until the server is gone: the next test's Xvfb may take the same display
+  # number, and its clients must not reach this one while it dies.
+  wait "$xvfb" 2>/dev/null || true
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -40,11 +43,21 @@ xserver_up() { kill -0 "$xvfb" 2>/dev/null && xdotool getmouselocation > /dev/nu
 wait_for 30 "Xvfb on $display" xserver_up || { cat "$work/xvfb.log"; exit 1; }
 echo "Xvfb on $display"
 
-openbox --sm-disable > "$work/openbox.log" 2>&1 &
-wm=$!
-# Only a running (EWMH) window manager sets the number of desktops.
+# openbox, started again (three times at most) when it exits at once: now
+# and then it fails to open a display that a test just before this one had
+# used, although xdotool reaches the new server.
 wm_running() { kill -0 "$wm" 2>/dev/null && xdotool get_num_desktops > /dev/null 2>&1; }
-wait_for 30 "openbox" wm_running || { cat "$work/openbox.log"; exit 1; }
+for attempt in 1 2 3; do
+  openbox --sm-disable > "$work/openbox.log" 2>&1 &
+  wm=$!
+  # Only a running (EWMH) window manager sets the number of desktops.
+  wm_up_or_gone() { wm_running || ! kill -0 "$wm" 2>/dev/null; }
+  wait_for 30 "openbox" wm_up_or_gone || true
+  wm_running && break
+  echo "openbox exited (attempt $attempt): $(cat "$work/openbox.log")"
+  sleep 1
+done
+wm_running || { echo "no window manager"; cat "$work/openbox.log"; exit 1; }
 
 # screenshot PNG: the whole screen.
 screenshot() {
