@@ -12,6 +12,9 @@ set(flags -O1 -g -fno-omit-frame-pointer -ffp-contract=off -fno-fast-math
 # as static libraries with the sanitizer flags. No VTK is found here, so a
 # VTK header in Base/ fails this build.
 set(BUILD_SHARED_LIBS OFF)
+# Base/ finds zlib in its own directory scope; the tests here link it too
+# (TestRawVolume writes gzip files).
+find_package(ZLIB REQUIRED)
 set(PRECISIONDVR_NUMERIC_FLAGS ${flags})
 add_subdirectory("${root}/Base" base)
 add_library(base INTERFACE)
