@@ -287,7 +287,13 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   bool holdsResult = false;
   err = this->RenderShare(scene, gathered, holdsResult);
   this->LastSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - scene.Start).count();
-  const bool aborted = err == "aborted";
+  return this->FinishRun(scene, err, gathered, holdsResult, out);
+}
+
+int vtkSNRLandscape::FinishRun(Scene& scene, const std::string& renderError, const std::vector<double>& gathered,
+  bool holdsResult, vtkInformationVector* out)
+{
+  const bool aborted = renderError == "aborted";
   if (aborted && (this->CancelFlag && *this->CancelFlag))
   {
     this->LastError = "landscape cancelled";
@@ -298,15 +304,15 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
     this->LastError = "landscape aborted";
     return 1;
   }
-  if (!err.empty() && !aborted)
+  if (!renderError.empty() && !aborted)
   {
-    return this->Fail("landscape: " + err) ? 1 : 0;
+    return this->Fail("landscape: " + renderError) ? 1 : 0;
   }
   if (!holdsResult)
   {
     return 1; // rank 0 holds the gathered landscape
   }
-  err = this->WriteOutputs(scene, gathered, out, aborted);
+  const std::string err = this->WriteOutputs(scene, gathered, out, aborted);
   if (!err.empty())
   {
     return this->Fail(err) ? 1 : 0;

@@ -338,6 +338,10 @@ private:
   void ConfigureMapper(Scene& scene);
   std::string ComposeSceneKey(Scene& scene);
   std::string RenderShare(Scene& scene, std::vector<double>& gathered, bool& holdsResult);
+  // After the renders: a cancel, an abort (partial outputs and a warning),
+  // an error, or the outputs.
+  int FinishRun(Scene& scene, const std::string& renderError, const std::vector<double>& gathered, bool holdsResult,
+    vtkInformationVector* out);
   std::string WriteOutputs(Scene& scene, const std::vector<double>& gathered, vtkInformationVector* out, bool partial);
 };
 
