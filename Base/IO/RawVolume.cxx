@@ -11,7 +11,6 @@
 #include <memory>
 #include <regex>
 #include <sstream>
-#include <unistd.h>
 #include <vector>
 
 namespace pdvr
@@ -209,12 +208,6 @@ std::string ApplyBasis(const DescriptorFields& f, RawVolumeLayout* layout)
   return std::string();
 }
 
-std::uint64_t DefaultMemoryLimit()
-{
-  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
-  return pages > 0 && pageSize > 0 ? static_cast<std::uint64_t>(pages) * pageSize / 2 : (1ull << 34);
-}
-
 void SwapToHost(unsigned char* p, std::uint64_t bytes, int width, bool little)
 {
   const std::uint16_t probe = 1;
@@ -232,6 +225,15 @@ void SwapToHost(unsigned char* p, std::uint64_t bytes, int width, bool little)
       std::swap(p[i + a], p[i + b]);
     }
   }
+}
+
+// A payload of `done` bytes (more when `longer`) where `bytes` were promised.
+std::string WrongSize(const std::string& path, const char* verb, std::uint64_t done, std::uint64_t bytes, bool longer)
+{
+  TextStream msg;
+  msg << path << " " << verb << " " << (longer ? "more than " : "") << done << " bytes, expected " << bytes
+      << (longer ? " (not this volume's data)" : " (truncated)");
+  return msg.str();
 }
 
 std::string ReadGzip(const std::string& path, unsigned char* out, std::uint64_t bytes)
@@ -264,14 +266,7 @@ std::string ReadGzip(const std::string& path, unsigned char* out, std::uint64_t 
   }
   unsigned char extra;
   const bool longer = done == bytes && gzread(gz.get(), &extra, 1) > 0;
-  if (done != bytes || longer)
-  {
-    TextStream msg;
-    msg << path << " unpacks to " << (longer ? "more than " : "") << done << " bytes, expected " << bytes
-        << (longer ? " (not this volume's data)" : " (truncated)");
-    return msg.str();
-  }
-  return std::string();
+  return done != bytes || longer ? WrongSize(path, "unpacks to", done, bytes, longer) : std::string();
 }
 
 std::string ReadPlain(const std::string& path, unsigned char* out, std::uint64_t bytes)
@@ -293,14 +288,7 @@ std::string ReadPlain(const std::string& path, unsigned char* out, std::uint64_t
     done += n;
   }
   const bool longer = done == bytes && std::fgetc(file.get()) != EOF;
-  if (done != bytes || longer)
-  {
-    TextStream msg;
-    msg << path << " holds " << (longer ? "more than " : "") << done << " bytes, expected " << bytes
-        << (longer ? " (not this volume's data)" : " (truncated)");
-    return msg.str();
-  }
-  return std::string();
+  return done != bytes || longer ? WrongSize(path, "holds", done, bytes, longer) : std::string();
 }
 
 } // namespace

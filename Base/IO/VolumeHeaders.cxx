@@ -101,6 +101,12 @@ std::string Head(const std::string& path, size_t limit)
   return text;
 }
 
+std::uint64_t DefaultMemoryLimit()
+{
+  const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
+  return pages > 0 && pageSize > 0 ? static_cast<std::uint64_t>(pages) * pageSize / 2 : (1ull << 34);
+}
+
 std::string Lower(std::string s)
 {
   for (char& c : s)
@@ -351,8 +357,7 @@ std::string CheckVolumeFile(const std::string& path, std::uint64_t memoryLimit)
 {
   if (memoryLimit == 0)
   {
-    const long pages = ::sysconf(_SC_PHYS_PAGES), pageSize = ::sysconf(_SC_PAGESIZE);
-    memoryLimit = pages > 0 && pageSize > 0 ? static_cast<std::uint64_t>(pages) * pageSize / 2 : (1ull << 34);
+    memoryLimit = DefaultMemoryLimit();
   }
   std::uint64_t size = 0;
   if (!FileSize(path, size))

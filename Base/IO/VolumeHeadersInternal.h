@@ -24,6 +24,9 @@ std::string ReadDims(std::istringstream& in, long long dims[3], const char* what
 // a * b, false on overflow past 2^63.
 bool Mul(std::uint64_t a, std::uint64_t b, std::uint64_t& r);
 bool FileSize(const std::string& path, std::uint64_t& size);
+// Half the physical memory (16 GiB when it cannot be read): the limit a
+// check applies when its caller gives none.
+std::uint64_t DefaultMemoryLimit();
 // The first `limit` bytes of a file.
 std::string Head(const std::string& path, size_t limit);
 

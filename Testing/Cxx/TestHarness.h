@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 static int pdvrFailures = 0;
@@ -42,6 +43,18 @@ static int pdvrFailures = 0;
       ++pdvrFailures;                                                                              \
     }                                                                                              \
   } while (0)
+
+// True when the message s contains what; else prints both (for checks of
+// error texts).
+inline bool PdvrHas(const std::string& s, const char* what)
+{
+  if (s.find(what) == std::string::npos)
+  {
+    std::printf("expected '%s' in: '%s'\n", what, s.c_str());
+    return false;
+  }
+  return true;
+}
 
 #define PDVR_TEST_RESULT()                                                                        \
   (std::printf("%s\n", pdvrFailures ? "FAILED" : "passed"), pdvrFailures ? 1 : 0)

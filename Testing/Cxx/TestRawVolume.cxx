@@ -19,15 +19,6 @@ using namespace pdvr;
 
 namespace
 {
-bool Has(const std::string& s, const char* what)
-{
-  if (s.find(what) == std::string::npos)
-  {
-    std::printf("expected '%s' in: '%s'\n", what, s.c_str());
-    return false;
-  }
-  return true;
-}
 
 void Write(const std::string& path, const std::string& bytes)
 {
@@ -97,19 +88,19 @@ void DescriptorsParse()
   PDVR_CHECK_EQ(l.Origin[0], -3.95);
   PDVR_CHECK_EQ(l.Origin[2], -1.9);
   // What is refused, with the line and the reason.
-  PDVR_CHECK(Has(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2\nFormat: UCHAR\n", "", &l),
+  PDVR_CHECK(PdvrHas(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2\nFormat: UCHAR\n", "", &l),
     "line 2: Resolution needs three sizes"));
-  PDVR_CHECK(Has(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2 2\nFormat: HALF\n", "", &l),
+  PDVR_CHECK(PdvrHas(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2 2\nFormat: HALF\n", "", &l),
     "Format 'HALF' is not a scalar format"));
-  PDVR_CHECK(Has(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2 0\nFormat: UCHAR\n", "", &l),
+  PDVR_CHECK(PdvrHas(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2 0\nFormat: UCHAR\n", "", &l),
     "'0' is not a positive integer"));
-  PDVR_CHECK(Has(ParseVolumeDescriptor("Resolution: 2 2 2\nFormat: UCHAR\n", "", &l), "needs ObjectFileName"));
-  PDVR_CHECK(Has(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2 2\nFormat: UCHAR\n"
+  PDVR_CHECK(PdvrHas(ParseVolumeDescriptor("Resolution: 2 2 2\nFormat: UCHAR\n", "", &l), "needs ObjectFileName"));
+  PDVR_CHECK(PdvrHas(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2 2\nFormat: UCHAR\n"
                                        "BasisVector1: 1 1 0\nBasisVector2: 0 1 0\nBasisVector3: 0 0 1\n",
     "", &l), "axis-aligned"));
-  PDVR_CHECK(Has(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2 2\nFormat: UCHAR\n"
+  PDVR_CHECK(PdvrHas(ParseVolumeDescriptor("ObjectFileName: a\nResolution: 2 2 2\nFormat: UCHAR\n"
                                        "SliceThickness: 1 nan 1\n", "", &l), "three finite numbers"));
-  PDVR_CHECK(Has(ParseVolumeDescriptor("ZONE T=\"tecplot\"\n", "", &l), "has no 'Key: value'"));
+  PDVR_CHECK(PdvrHas(ParseVolumeDescriptor("ZONE T=\"tecplot\"\n", "", &l), "has no 'Key: value'"));
 }
 
 void FileNamesParse()
@@ -122,9 +113,9 @@ void FileNamesParse()
   PDVR_CHECK(ParseRawFileName("x_3x4x5_FLOAT64BE.RAW", &l).empty());
   PDVR_CHECK(l.Type == RawScalar::Float64 && !l.LittleEndian && !l.SpacingGiven);
   PDVR_CHECK(ParseRawFileName("x_3x4x5_float.raw", &l).empty() && l.Type == RawScalar::Float32);
-  PDVR_CHECK(Has(ParseRawFileName("/d/walnut.raw", &l), "does not say the volume's layout"));
-  PDVR_CHECK(Has(ParseRawFileName("a_3x4_uint8.raw", &l), "does not say"));
-  PDVR_CHECK(Has(ParseRawFileName("a_3x4x5_uint12.raw", &l), "does not say"));
+  PDVR_CHECK(PdvrHas(ParseRawFileName("/d/walnut.raw", &l), "does not say the volume's layout"));
+  PDVR_CHECK(PdvrHas(ParseRawFileName("a_3x4_uint8.raw", &l), "does not say"));
+  PDVR_CHECK(PdvrHas(ParseRawFileName("a_3x4x5_uint12.raw", &l), "does not say"));
 }
 
 void PayloadsRead(const std::string& dir)
@@ -144,24 +135,24 @@ void PayloadsRead(const std::string& dir)
   PDVR_CHECK(CheckVolumeFile(dir + "/v.dat").empty());
   // Sizes that do not match: refused before reading, or while unpacking.
   Write(dir + "/t_2x3x2_uint16.raw", Voxels16(true).substr(0, 23));
-  PDVR_CHECK(Has(DescribeRawVolume(dir + "/t_2x3x2_uint16.raw", 0, &l), "promises 24 bytes of voxels but the "
+  PDVR_CHECK(PdvrHas(DescribeRawVolume(dir + "/t_2x3x2_uint16.raw", 0, &l), "promises 24 bytes of voxels but the "
                                                                       "file holds 23 (truncated)"));
-  PDVR_CHECK(Has(CheckVolumeFile(dir + "/t_2x3x2_uint16.raw"), "(truncated)"));
+  PDVR_CHECK(PdvrHas(CheckVolumeFile(dir + "/t_2x3x2_uint16.raw"), "(truncated)"));
   WriteGzip(dir + "/s_2x3x2_uint16.raw.gz", Voxels16(true).substr(0, 20));
   PDVR_CHECK(DescribeRawVolume(dir + "/s_2x3x2_uint16.raw.gz", 0, &l).empty());
   std::vector<std::uint16_t> v(12);
-  PDVR_CHECK(Has(ReadRawVolume(l, v.data(), 24), "unpacks to 20 bytes, expected 24 (truncated)"));
+  PDVR_CHECK(PdvrHas(ReadRawVolume(l, v.data(), 24), "unpacks to 20 bytes, expected 24 (truncated)"));
   WriteGzip(dir + "/g_2x3x2_uint16.raw.gz", Voxels16(true) + "xx");
   PDVR_CHECK(DescribeRawVolume(dir + "/g_2x3x2_uint16.raw.gz", 0, &l).empty());
-  PDVR_CHECK(Has(ReadRawVolume(l, v.data(), 24), "unpacks to more than 24 bytes"));
+  PDVR_CHECK(PdvrHas(ReadRawVolume(l, v.data(), 24), "unpacks to more than 24 bytes"));
   Write(dir + "/n_2x3x2_uint16.raw.gz", "not gzip at all, and long enough to be read as such");
   PDVR_CHECK(DescribeRawVolume(dir + "/n_2x3x2_uint16.raw.gz", 0, &l).empty());
-  PDVR_CHECK(Has(ReadRawVolume(l, v.data(), 24), "is named .gz but is not gzip-compressed"));
+  PDVR_CHECK(PdvrHas(ReadRawVolume(l, v.data(), 24), "is named .gz but is not gzip-compressed"));
   Write(dir + "/m.dat", "ObjectFileName: missing.raw\nResolution: 2 3 2\nFormat: USHORT\n");
-  PDVR_CHECK(Has(DescribeRawVolume(dir + "/m.dat", 0, &l), "missing.raw it names does not exist"));
+  PDVR_CHECK(PdvrHas(DescribeRawVolume(dir + "/m.dat", 0, &l), "missing.raw it names does not exist"));
   Write(dir + "/h.dat", "ObjectFileName: v_2x3x2_uint16.raw\nResolution: 2000 3000 2000\nFormat: USHORT\n");
-  PDVR_CHECK(Has(DescribeRawVolume(dir + "/h.dat", 1 << 20, &l), "more than the 1 MiB allowed"));
-  PDVR_CHECK(Has(DescribeRawVolume(dir + "/nothing.dat", 0, &l), "does not exist"));
+  PDVR_CHECK(PdvrHas(DescribeRawVolume(dir + "/h.dat", 1 << 20, &l), "more than the 1 MiB allowed"));
+  PDVR_CHECK(PdvrHas(DescribeRawVolume(dir + "/nothing.dat", 0, &l), "does not exist"));
 }
 }
 
