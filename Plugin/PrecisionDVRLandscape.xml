@@ -189,5 +189,231 @@
         <View type="XYChartView" port="3"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="PrecisionReferenceComparison" class="vtkPrecisionReferenceComparison"
+                 label="Precision Reference Comparison">
+      <Documentation short_help="One view at the precision under test against the reference (p = 100): measured and predicted SNR, and the difference image.">
+        Renders the input volume as the Precision Volume representation does (the
+        same numeric properties, transfer function and camera) and again at the
+        reference precision (p = 100 in MPFR, the data as it is, the same s or a
+        converged s), and outputs the difference image (Rendered, Reference,
+        Difference, Error, Log10Error) with the measured SNR beside the error
+        model's prediction. The Precision Advisor's Compare button makes one for
+        the active view; change Format or Precision here to try another format
+        (the reference is kept, so only one image is rendered).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"/>
+        <Documentation>The volume.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SelectInputScalars" command="SetInputArrayToProcess" number_of_elements="5"
+                            element_types="0 0 0 0 2" label="Scalars">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array">
+          <RequiredProperties><Property name="Input" function="Input"/></RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>The point array rendered.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastSummary" command="GetLastSummary" information_only="1"
+                            number_of_elements="1" panel_visibility="never">
+        <Documentation>Measured and predicted SNR of the last run, as text.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="LastError" command="GetLastError" information_only="1"
+                            number_of_elements="1" panel_visibility="never">
+        <Documentation>Empty after a complete run; what stopped it otherwise.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Format" command="SetFormat" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="custom"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+        <Documentation>The named format under test for every stage; custom uses Precision and the exponent range.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Precision" command="SetPrecision" number_of_elements="1" default_values="24">
+        <IntRangeDomain name="range" min="2" max="256"/>
+        <Documentation>Precision p under test (bits), when Format is custom.</Documentation>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Format" value="0"/></Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="Quantization" command="SetQuantization" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="53"/>
+        <Documentation>Input quantization q under test (0: the data as it is); the reference never quantizes.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SamplesPerVoxel" command="SetSamplesPerVoxel" number_of_elements="1" default_values="2">
+        <DoubleRangeDomain name="range" min="0.1" max="100"/>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ReferencePrecision" command="SetReferencePrecision" number_of_elements="1" default_values="100">
+        <IntRangeDomain name="range" min="2" max="4096"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ReferenceSamplesPerVoxel" command="SetReferenceSamplesPerVoxel" number_of_elements="1"
+                            default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>s of the reference; 0: the same s (only the arithmetic differs). A larger s
+          compares with a converged image and adds the sampling error.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="2" default_values="256 256">
+        <IntRangeDomain name="range" min="1 1" max="16384 16384"/>
+        <Documentation>Pixels of both renders (the Compare button: the view's aspect, at most 400 a side).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CameraPosition" command="SetCameraPosition" number_of_elements="3" default_values="0 0 0">
+        <Documentation>The camera; equal position and focal point: the landscape's default view (from 1 1 2).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="CameraFocalPoint" command="SetCameraFocalPoint" number_of_elements="3" default_values="0 0 0"/>
+      <DoubleVectorProperty name="CameraViewUp" command="SetCameraViewUp" number_of_elements="3" default_values="0 1 0"/>
+      <DoubleVectorProperty name="CameraViewAngle" command="SetCameraViewAngle" number_of_elements="1" default_values="30">
+        <DoubleRangeDomain name="range" min="1" max="179"/>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CameraParallelProjection" command="SetCameraParallelProjection" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CameraParallelScale" command="SetCameraParallelScale" number_of_elements="1"
+                            default_values="1"/>
+      <StringVectorProperty name="TransferFunctionJSON" command="SetTransferFunctionJSON" number_of_elements="1"
+                            default_values="">
+        <Documentation>ParaView colour-map JSON in data units (a new comparison takes its input's colour map and opacity).</Documentation>
+        <Hints><Widget type="multi_line"/></Hints>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="ScalarOpacityUnitDistance" command="SetScalarOpacityUnitDistance"
+                            number_of_elements="1" default_values="1">
+        <Documentation>The representation's: the distance the opacity refers to when VoxelOpacityUnitDistance is off.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="VoxelOpacityUnitDistance" command="SetVoxelOpacityUnitDistance" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>As the Precision Volume's: on, the opacity refers to one voxel (the paper's 1/s).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Grayscale" command="SetGrayscale" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Render the colours' luminance (as the paper and the advisor's fit) instead of what the view shows.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="ModelJSON" command="SetModelJSON" number_of_elements="1" default_values=""
+                            panel_visibility="advanced">
+        <Documentation>The error model that predicts (the advisor's, as JSON); empty: the paper's mean model.</Documentation>
+        <Hints><Widget type="multi_line"/></Hints>
+      </StringVectorProperty>
+      <IntVectorProperty name="PositionPrecision" command="SetPositionPrecision" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="PositionFormat" value="0"/></Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="PositionFormat" command="SetPositionFormat" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="InterpolationPrecision" command="SetInterpolationPrecision" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="InterpolationFormat" value="0"/></Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="InterpolationFormat" command="SetInterpolationFormat" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="ClassificationPrecision" command="SetClassificationPrecision" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="ClassificationFormat" value="0"/></Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="ClassificationFormat" command="SetClassificationFormat" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="CorrectionPrecision" command="SetCorrectionPrecision" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="CorrectionFormat" value="0"/></Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="CorrectionFormat" command="SetCorrectionFormat" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="CompositingPrecision" command="SetCompositingPrecision" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="CompositingFormat" value="0"/></Hints>
+      </IntVectorProperty>
+      <IntVectorProperty name="CompositingFormat" command="SetCompositingFormat" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="ExponentMin" command="SetExponentMin" number_of_elements="1" default_values="-1000"
+                         panel_visibility="advanced"/>
+      <IntVectorProperty name="ExponentMax" command="SetExponentMax" number_of_elements="1" default_values="1000"
+                         panel_visibility="advanced"/>
+      <IntVectorProperty name="Subnormals" command="SetSubnormals" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <IntVectorProperty name="Backend" command="SetBackend" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="MPFR"/>
+          <Entry value="2" text="Fast (exact)"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfThreads" command="SetNumberOfThreads" number_of_elements="1" default_values="0"
+                         panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1024"/>
+      </IntVectorProperty>
+      <OutputPort name="Difference" index="0"/>
+      <OutputPort name="Summary" index="1"/>
+      <Hints>
+        <ShowInMenu category="PrecisionDVR"/>
+        <RepresentationType view="RenderView" type="Slice" port="0"/>
+        <View type="SpreadSheetView" port="1"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -41,6 +41,15 @@ QString pqPrecisionTransferFunctionJSON(vtkSMProxy* lut, vtkSMProxy* opacity)
       preset["Points"] = points["Points"];
     }
   }
+  // What the view colours with: ParaView's lookup table steps (Discretize,
+  // NumberOfTableValues) are not in its presets (vtkPrecisionTransferFunction).
+  for (const char* key : { "Discretize", "NumberOfTableValues" })
+  {
+    if (lut->GetProperty(key))
+    {
+      preset[key] = vtkSMPropertyHelper(lut, key).GetAsInt();
+    }
+  }
   preset["Name"] = "from ParaView";
   Json::Value list(Json::arrayValue);
   list.append(preset);

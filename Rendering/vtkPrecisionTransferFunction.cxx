@@ -4,6 +4,7 @@
 #include "NumberText.h"
 
 #include "vtkColorTransferFunction.h"
+#include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 
@@ -135,6 +136,18 @@ bool vtkPrecisionTransferFunction::Build(double lo, double hi, bool normalized, 
   }
   if (!gray && color)
   {
+    auto* discretizable = vtkDiscretizableColorTransferFunction::SafeDownCast(color);
+    if (preset.Discretize && !discretizable)
+    {
+      this->LastError = "the colour map is discretized ('Discretize'): it needs a "
+                        "vtkDiscretizableColorTransferFunction to be built into";
+      return false;
+    }
+    if (discretizable)
+    {
+      discretizable->SetDiscretize(preset.Discretize);
+      discretizable->SetNumberOfValues(preset.NumberOfTableValues);
+    }
     color->RemoveAllPoints();
     ApplyColorSpace(color, preset);
     for (const auto& n : preset.RGBPoints)
@@ -160,6 +173,10 @@ std::string vtkPrecisionTransferFunction::NodesKeyText(double lo, double hi, boo
   for (const auto& n : preset.RGBPoints)
   {
     key += exact(xOf(n[0])) + ":" + exact(n[1]) + ":" + exact(n[2]) + ":" + exact(n[3]) + ",";
+  }
+  if (preset.Discretize && !gray)
+  {
+    key += "|steps=" + std::to_string(preset.NumberOfTableValues); // ramp keys stay as they were
   }
   return key;
 }

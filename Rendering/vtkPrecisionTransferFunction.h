@@ -61,7 +61,9 @@ public:
    * are data units already (as ParaView saves them). Gray: colour is the
    * luminance of the colour nodes, into grayColor; else the colour nodes
    * into color in the preset's colour space. Either output may be null.
-   * Returns false and sets LastError when the transfer function is not
+   * A vtkDiscretizableColorTransferFunction color gets the preset's
+   * Discretize and NumberOfTableValues (ParaView's lookup table steps); a
+   * discretized preset needs one. Returns false and sets LastError when the transfer function is not
    * valid.
    */
   bool Build(double lo, double hi, bool normalized, bool gray, vtkPiecewiseFunction* opacity,

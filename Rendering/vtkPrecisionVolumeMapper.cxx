@@ -454,6 +454,22 @@ const char* vtkPrecisionVolumeMapper::DescribeStagePrecisions()
   return this->StagePrecisionsText.c_str();
 }
 
+int vtkPrecisionVolumeMapper::GetLowestStagePrecision()
+{
+  RenderInputs inputs;
+  std::string bad;
+  if (!this->ResolveStageFormats(inputs, bad))
+  {
+    return 0;
+  }
+  int lowest = inputs.Settings.Formats.Formats[0].Precision;
+  for (int k = 1; k < pdvr::NumberOfStages; ++k)
+  {
+    lowest = std::min(lowest, inputs.Settings.Formats.Formats[k].Precision);
+  }
+  return lowest;
+}
+
 // Transfer functions from the property (component 0): opacity, then grey or
 // RGB colour (linear RGB as is, any other colour space resampled).
 bool vtkPrecisionVolumeMapper::ConvertTransferFunctions(

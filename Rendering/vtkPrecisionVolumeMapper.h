@@ -306,6 +306,12 @@ public:
   const char* DescribeStagePrecisions();
 
   /**
+   * The lowest precision of the five stages for the current settings (what
+   * the error models predict with), or 0 when the settings are not valid.
+   */
+  int GetLowestStagePrecision();
+
+  /**
    * The back-end the last render used ("mpfr" or "fast") and the kernel of
    * each stage (0 position .. 4 compositing): native-double, native-float,
    * rounded-double, error-free-double or mpfr.

@@ -200,9 +200,18 @@ std::string ParseColourMapJson(const std::string& text, ColourMapPreset* preset)
     return false;
   };
   bool logScale = false;
-  if (!flag("HSVWrap", preset->HSVWrap) || !flag("UseLogScale", logScale))
+  if (!flag("HSVWrap", preset->HSVWrap) || !flag("UseLogScale", logScale) ||
+    !flag("Discretize", preset->Discretize))
   {
-    return "'HSVWrap' and 'UseLogScale' must be true/false or 0/1";
+    return "'HSVWrap', 'UseLogScale' and 'Discretize' must be true/false or 0/1";
+  }
+  if (const Value* n = p->Find("NumberOfTableValues"))
+  {
+    if (n->T != Value::Number || !(n->N >= 1 && n->N <= 65536) || n->N != std::floor(n->N))
+    {
+      return "'NumberOfTableValues' must be an integer from 1 to 65536";
+    }
+    preset->NumberOfTableValues = static_cast<int>(n->N);
   }
   if (logScale)
   {

@@ -19,6 +19,12 @@ struct ColourMapPreset
   bool HSVWrap = false;
   std::vector<std::array<double, 4>> RGBPoints; // x, r, g, b
   std::vector<std::array<double, 4>> Points;    // x, a, midpoint, sharpness (may be empty)
+  // ParaView's colour maps are discretized by default (the lookup table's
+  // Discretize, NumberOfTableValues): volumes are then coloured by 256
+  // steps, not by the ramp. The keys are not in ParaView's presets; the
+  // plugin writes them when it takes a representation's colour map.
+  bool Discretize = false;
+  int NumberOfTableValues = 256;
 };
 
 // The one validator of a transfer function, whatever it came from (a JSON
@@ -31,7 +37,8 @@ std::string ValidateColourMap(const ColourMapPreset& preset);
 // Parses the first preset of text (a list of presets, or one preset object)
 // and validates it. Returns an empty string or the problem: not JSON,
 // missing "RGBPoints", counts not a multiple of 4, non-numeric values,
-// "UseLogScale" true (log-scale mapping is not emulated, so it would give
+// "Discretize" not a flag, "NumberOfTableValues" not an integer in
+// 1..65536, "UseLogScale" true (log-scale mapping is not emulated, so it would give
 // other pixels than ParaView shows), nesting deeper than 64, or what
 // ValidateColourMap finds.
 std::string ParseColourMapJson(const std::string& text, ColourMapPreset* preset);

@@ -13,7 +13,7 @@
 #include "vtkPrecisionVolumeMapper.h"
 
 #include "vtkCamera.h"
-#include "vtkColorTransferFunction.h"
+#include "vtkDiscretizableColorTransferFunction.h"
 #include "vtkCommunicator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -217,7 +217,7 @@ struct vtkSNRLandscape::Scene
   vtkNew<vtkImageData> Volume; // a shallow copy: the pipeline's data is never modified
   vtkNew<vtkPiecewiseFunction> Opacity;
   vtkNew<vtkPiecewiseFunction> Gray;
-  vtkNew<vtkColorTransferFunction> Color;
+  vtkNew<vtkDiscretizableColorTransferFunction> Color; // ParaView's colour maps step
   vtkNew<vtkVolumeProperty> Property;
   std::string TransferFunctionKey;
   vtkNew<vtkCamera> Camera;

@@ -37,3 +37,73 @@ def show_precision_volume(source, view=None, **properties):
     for key, value in properties.items():
         setattr(rep, key, value)
     return rep
+
+
+# The Precision Volume's numeric properties a Precision Reference Comparison
+# takes under the same names (the advisor dock copies the same list).
+COMPARED_PROPERTIES = (
+    "Format", "Precision", "Quantization", "SamplesPerVoxel",
+    "PositionFormat", "InterpolationFormat", "ClassificationFormat", "CorrectionFormat", "CompositingFormat",
+    "PositionPrecision", "InterpolationPrecision", "ClassificationPrecision", "CorrectionPrecision",
+    "CompositingPrecision", "ExponentMin", "ExponentMax", "Subnormals", "VoxelOpacityUnitDistance",
+    "ScalarOpacityUnitDistance", "Backend", "NumberOfThreads")
+
+
+def transfer_function_json(rep):
+    """The representation's colour map and opacity function as ParaView
+    colour-map JSON (what the colour-map editor's Export writes)."""
+    import os
+    import tempfile
+    from paraview import servermanager as sm
+    fd, path = tempfile.mkstemp(suffix=".json")
+    os.close(fd)
+    try:
+        if not sm.vtkSMTransferFunctionProxy.ExportTransferFunction(
+                rep.LookupTable.SMProxy, rep.ScalarOpacityFunction.SMProxy, "from ParaView", path):
+            raise RuntimeError("the representation's transfer function could not be exported")
+        import json
+        with open(path, encoding="utf-8") as f:
+            presets = json.load(f)
+        # What the view colours with: the lookup table's steps are not in
+        # ParaView's presets (the plugin's colour-map JSON takes them).
+        presets[0]["Discretize"] = int(rep.LookupTable.Discretize)
+        presets[0]["NumberOfTableValues"] = int(rep.LookupTable.NumberOfTableValues)
+        return json.dumps(presets)
+    finally:
+        os.remove(path)
+
+
+def comparison_size(view_size, longest=400):
+    """The view's aspect with at most `longest` pixels a side (the reference
+    renders in MPFR: its cost grows with the pixels)."""
+    w, h = int(view_size[0]), int(view_size[1])
+    scale = min(1.0, float(longest) / max(w, h, 1))
+    return [max(1, int(round(w * scale))), max(1, int(round(h * scale)))]
+
+
+def compare_with_reference(source, view=None, longest=400, model_json="", **properties):
+    """A Precision Reference Comparison of `source` as its Precision Volume
+    shows it in `view`: the same numerics, array, transfer function and
+    camera, at the view's aspect (at most `longest` pixels a side; None: the
+    view's size). Returns the filter proxy, not yet updated."""
+    from paraview import simple
+    view = view or simple.GetActiveView()
+    rep = simple.GetDisplayProperties(source, view)
+    comparison = simple.PrecisionReferenceComparison(Input=source)
+    for name in COMPARED_PROPERTIES:
+        setattr(comparison, name, getattr(rep, name))
+    comparison.Scalars = ["POINTS", rep.ColorArrayName[1]]
+    comparison.TransferFunctionJSON = transfer_function_json(rep)
+    comparison.ModelJSON = model_json
+    camera = view.GetActiveCamera()
+    comparison.CameraPosition = list(camera.GetPosition())
+    comparison.CameraFocalPoint = list(camera.GetFocalPoint())
+    comparison.CameraViewUp = list(camera.GetViewUp())
+    comparison.CameraViewAngle = camera.GetViewAngle()
+    comparison.CameraParallelProjection = camera.GetParallelProjection()
+    comparison.CameraParallelScale = camera.GetParallelScale()
+    size = list(view.ViewSize)
+    comparison.ImageSize = size if longest is None else comparison_size(size, longest)
+    for key, value in properties.items():
+        setattr(comparison, key, value)
+    return comparison

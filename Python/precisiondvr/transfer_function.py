@@ -95,12 +95,12 @@ def build(preset, data_range, grey=True, source="transfer function"):
     vtkPrecisionTransferFunction, exactly as the landscape filter builds it.
     """
     from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
+    from vtkmodules.vtkRenderingCore import vtkDiscretizableColorTransferFunction
 
     tf = _checked(_text_of(preset, source), source)
     lo, hi = data_range
     op = vtkPiecewiseFunction()
-    colour = vtkPiecewiseFunction() if grey else vtkColorTransferFunction()
+    colour = vtkPiecewiseFunction() if grey else vtkDiscretizableColorTransferFunction()
     ok = tf.Build(float(lo), float(hi), not preset.get("_absolute", False), bool(grey), op,
                   colour if grey else None, None if grey else colour)
     if not ok:

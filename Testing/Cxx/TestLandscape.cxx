@@ -418,6 +418,11 @@ void TestColourMapJson()
     " \"Points\": [0, 0, 0.5, 0, 1, 1e-1, 0.5, 0]}]", &p).empty());
   PDVR_CHECK(p.RGBPoints.size() == 2 && p.Points.size() == 2 && p.ColorSpace == "Lab" && p.Name == "x");
   PDVR_CHECK_EQ(p.Points[1][1], 0.1);
+  PDVR_CHECK(!p.Discretize && p.NumberOfTableValues == 256);
+  // The steps of a ParaView lookup table, as the plugin writes them.
+  PDVR_CHECK(ParseColourMapJson(
+    "{\"RGBPoints\": [0, 0, 0, 0, 1, 1, 1, 1], \"Discretize\": 1, \"NumberOfTableValues\": 16}", &p).empty());
+  PDVR_CHECK(p.Discretize && p.NumberOfTableValues == 16);
   struct Case
   {
     const char* Text;
@@ -425,6 +430,10 @@ void TestColourMapJson()
   } cases[] = {
     { "", "unexpected end" },
     { "[]", "empty" },
+    { "{\"RGBPoints\": [0,0,0,0], \"Discretize\": 2}", "'Discretize' must be" },
+    { "{\"RGBPoints\": [0,0,0,0], \"NumberOfTableValues\": 0}", "'NumberOfTableValues' must be" },
+    { "{\"RGBPoints\": [0,0,0,0], \"NumberOfTableValues\": 2.5}", "'NumberOfTableValues' must be" },
+    { "{\"RGBPoints\": [0,0,0,0], \"NumberOfTableValues\": \"8\"}", "'NumberOfTableValues' must be" },
     { "{\"Points\": [0,0,0.5,0]}", "missing key 'RGBPoints'" },
     { "{\"RGBPoints\": [0, 0, 0]}", "4-tuples" },
     { "{\"RGBPoints\": [1, 0, 0, 0, 0, 1, 1, 1]}", "sorted" },

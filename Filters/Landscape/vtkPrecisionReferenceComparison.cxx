@@ -1,0 +1,639 @@
+#include "vtkPrecisionReferenceComparison.h"
+
+#include "ImageFidelity.h"
+#include "Landscape.h"
+#include "NumberFormat.h"
+#include "NumberText.h"
+#include "vtkPrecisionErrorModel.h"
+#include "vtkPrecisionTransferFunction.h"
+#include "vtkPrecisionVolumeMapper.h"
+
+#include "vtkCallbackCommand.h"
+#include "vtkCamera.h"
+#include "vtkDiscretizableColorTransferFunction.h"
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMatrix3x3.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+vtkStandardNewMacro(vtkPrecisionReferenceComparison);
+
+namespace
+{
+const double NaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string Exact(double v)
+{
+  return pdvr::FormatDouble(v, 17);
+}
+
+const char* FormatForIndex(int index)
+{
+  if (index == 0)
+  {
+    return "";
+  }
+  const char* name = pdvr::FormatNameAt(index - 1);
+  return name ? name : "unknown-format-index"; // the mapper reports it
+}
+} // namespace
+
+// The reference image of the last run and what it was rendered from: a new
+// run that changes only the numerics under test reuses it.
+struct vtkPrecisionReferenceComparison::Internals
+{
+  std::string ReferenceKey;
+  std::vector<double> ReferenceRGB;
+  std::string ReferenceBackend;
+};
+
+// Everything one run renders with, built by RequestData's phases in turn.
+struct vtkPrecisionReferenceComparison::Scene
+{
+  vtkNew<vtkImageData> Volume; // a shallow copy with the chosen array active
+  std::string ArrayName;
+  double Range[2] = { 0, 1 };
+  double RayLength = 1.0;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkNew<vtkPiecewiseFunction> Gray;
+  vtkNew<vtkDiscretizableColorTransferFunction> Color; // ParaView's colour maps step
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkCamera> Camera;
+  vtkNew<vtkPrecisionVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Actor;
+  int Width = 0, Height = 0;
+  double ReferenceS = 2.0;
+  int LowestPrecision = 0;
+  std::string StagePrecisions;
+  std::string Backend;
+  std::string ReferenceKey;
+  std::vector<double> TestRGB;
+  std::string ModelKind;
+  pdvr::Fidelity Fid;
+};
+
+vtkPrecisionReferenceComparison::vtkPrecisionReferenceComparison()
+  : MeasuredSNR(NaN)
+  , PredictedSNR(NaN)
+  , Internal(new Internals)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+  this->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+}
+
+vtkPrecisionReferenceComparison::~vtkPrecisionReferenceComparison() = default;
+
+void vtkPrecisionReferenceComparison::SetStageFormat(int stage, int index)
+{
+  const std::string name = FormatForIndex(index);
+  if (this->StageFormat[stage] != name)
+  {
+    this->StageFormat[stage] = name;
+    this->Modified();
+  }
+}
+
+void vtkPrecisionReferenceComparison::SetFormat(int index)
+{
+  this->SetStageFormat(0, index);
+}
+void vtkPrecisionReferenceComparison::SetPositionFormat(int index)
+{
+  this->SetStageFormat(1, index);
+}
+void vtkPrecisionReferenceComparison::SetInterpolationFormat(int index)
+{
+  this->SetStageFormat(2, index);
+}
+void vtkPrecisionReferenceComparison::SetClassificationFormat(int index)
+{
+  this->SetStageFormat(3, index);
+}
+void vtkPrecisionReferenceComparison::SetCorrectionFormat(int index)
+{
+  this->SetStageFormat(4, index);
+}
+void vtkPrecisionReferenceComparison::SetCompositingFormat(int index)
+{
+  this->SetStageFormat(5, index);
+}
+
+void vtkPrecisionReferenceComparison::SetFormatName(const char* name)
+{
+  const std::string text = name ? name : "";
+  if (this->StageFormat[0] != text)
+  {
+    this->StageFormat[0] = text;
+    this->Modified();
+  }
+}
+
+bool vtkPrecisionReferenceComparison::Fail(const std::string& message)
+{
+  this->LastError = message;
+  vtkErrorMacro(<< message);
+  return false;
+}
+
+int vtkPrecisionReferenceComparison::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkImageData");
+  return 1;
+}
+
+int vtkPrecisionReferenceComparison::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkTable");
+  return 1;
+}
+
+vtkImageData* vtkPrecisionReferenceComparison::GetDifference()
+{
+  return vtkImageData::SafeDownCast(this->GetOutputDataObject(0));
+}
+
+vtkTable* vtkPrecisionReferenceComparison::GetSummary()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(1));
+}
+
+vtkTypeBool vtkPrecisionReferenceComparison::ProcessRequest(
+  vtkInformation* request, vtkInformationVector** in, vtkInformationVector* out)
+{
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_INFORMATION()))
+  {
+    return this->RequestInformation(request, in, out);
+  }
+  if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
+  {
+    return this->RequestUpdateExtent(request, in, out);
+  }
+  if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
+  {
+    return this->RequestData(request, in, out);
+  }
+  return this->Superclass::ProcessRequest(request, in, out);
+}
+
+int vtkPrecisionReferenceComparison::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* out)
+{
+  const int w = std::max(1, this->ImageSize[0]), h = std::max(1, this->ImageSize[1]);
+  const int extent[6] = { 0, w - 1, 0, h - 1, 0, 0 };
+  const double origin[3] = { 0, 0, 0 }, spacing[3] = { 1, 1, 1 };
+  vtkInformation* info = out->GetInformationObject(0);
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  info->Set(vtkDataObject::ORIGIN(), origin, 3);
+  info->Set(vtkDataObject::SPACING(), spacing, 3);
+  info->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 0);
+  return 1;
+}
+
+int vtkPrecisionReferenceComparison::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** in, vtkInformationVector*)
+{
+  // Whole images of the whole volume.
+  vtkInformation* inInfo = in[0]->GetInformationObject(0);
+  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
+  {
+    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
+      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
+  }
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  inInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+  return 1;
+}
+
+int vtkPrecisionReferenceComparison::RequestData(
+  vtkInformation*, vtkInformationVector** in, vtkInformationVector* out)
+{
+  // ParaView's abort button sets AbortExecute and nothing clears it.
+  this->SetAbortExecute(0);
+  this->LastError.clear();
+  this->LastSummary.clear();
+  this->MeasuredSNR = NaN;
+  this->PredictedSNR = NaN;
+  vtkImageData::GetData(out, 0)->Initialize();
+  vtkTable::GetData(out, 1)->Initialize();
+
+  Scene scene;
+  std::string err = this->PrepareScene(vtkImageData::GetData(in[0]), in, scene);
+  if (err.empty())
+  {
+    err = this->RenderBoth(scene);
+  }
+  if (err == "aborted")
+  {
+    this->LastError = "comparison aborted: nothing is output (Apply again to render it)";
+    vtkWarningMacro(<< this->LastError);
+    return 1;
+  }
+  if (err.empty())
+  {
+    err = this->Predict(scene);
+  }
+  if (!err.empty())
+  {
+    return this->Fail(err) ? 1 : 0;
+  }
+  this->WriteOutputs(scene, out);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+std::string vtkPrecisionReferenceComparison::PrepareScene(
+  vtkImageData* input, vtkInformationVector** in, Scene& scene)
+{
+  // Input and the array rendered.
+  vtkDataArray* scalars = input ? this->GetInputArrayToProcess(0, in) : nullptr;
+  if (!scalars && input)
+  {
+    scalars = input->GetPointData()->GetScalars();
+  }
+  if (!input || input->GetNumberOfPoints() == 0 || !scalars)
+  {
+    return "the input must be a non-empty vtkImageData with a point array to render";
+  }
+  if (scalars->GetNumberOfComponents() != 1 || !input->GetPointData()->HasArray(scalars->GetName()))
+  {
+    return std::string("array '") + (scalars->GetName() ? scalars->GetName() : "") +
+      "' is not a one-component point array of the input";
+  }
+  if (this->ImageSize[0] < 1 || this->ImageSize[1] < 1 || this->ImageSize[0] > 16384 || this->ImageSize[1] > 16384)
+  {
+    pdvr::TextStream msg;
+    msg << "image size " << this->ImageSize[0] << "x" << this->ImageSize[1] << " must be 1..16384 pixels a side";
+    return msg.str();
+  }
+  if (!(this->SamplesPerVoxel > 0) || !(this->ReferenceSamplesPerVoxel >= 0))
+  {
+    return "samples per voxel must be positive (reference: positive, or 0 for the same s)";
+  }
+  scene.Width = this->ImageSize[0];
+  scene.Height = this->ImageSize[1];
+  scene.Volume->ShallowCopy(input);
+  scene.Volume->GetPointData()->SetActiveScalars(scalars->GetName());
+  scene.ArrayName = scalars->GetName() ? scalars->GetName() : "";
+  scalars->GetRange(scene.Range, 0);
+  int dims[3];
+  input->GetDimensions(dims);
+  scene.RayLength = std::max(dims[0], std::max(dims[1], dims[2]));
+  scene.ReferenceS = this->ReferenceSamplesPerVoxel > 0 ? this->ReferenceSamplesPerVoxel : this->SamplesPerVoxel;
+
+  // Transfer function.
+  vtkNew<vtkPrecisionTransferFunction> tf;
+  if (this->TransferFunctionJSON.empty())
+  {
+    return "no transfer function: set TransferFunctionJSON (ParaView colour-map JSON)";
+  }
+  if (!tf->SetFromJSON(this->TransferFunctionJSON.c_str()) ||
+    !tf->Build(scene.Range[0], scene.Range[1], false, this->Grayscale, scene.Opacity, scene.Gray, scene.Color))
+  {
+    return std::string("transfer function: ") + tf->GetLastError();
+  }
+  scene.Property->SetScalarOpacity(scene.Opacity);
+  if (this->Grayscale)
+  {
+    scene.Property->SetColor(scene.Gray);
+  }
+  else
+  {
+    scene.Property->SetColor(scene.Color);
+  }
+  scene.Property->SetInterpolationTypeToLinear();
+  if (!(this->ScalarOpacityUnitDistance > 0))
+  {
+    return "scalar opacity unit distance must be positive";
+  }
+  scene.Property->SetScalarOpacityUnitDistance(this->ScalarOpacityUnitDistance);
+
+  // Camera: the view's, or the landscape's default view of the volume.
+  if (!(this->CameraViewAngle > 0 && this->CameraViewAngle < 180) ||
+    (this->CameraParallelProjection && !(this->CameraParallelScale > 0)))
+  {
+    return "camera: the view angle must be in (0, 180) degrees and a parallel scale positive";
+  }
+  vtkCamera* camera = scene.Camera;
+  double b[6];
+  scene.Volume->GetBounds(b);
+  const double centre[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
+  const double radius = std::max(1e-300,
+    0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4])));
+  const double* p = this->CameraPosition;
+  const double* f = this->CameraFocalPoint;
+  if (p[0] == f[0] && p[1] == f[1] && p[2] == f[2])
+  {
+    const double dist = radius / std::sin(this->CameraViewAngle * M_PI / 360.0);
+    const double n = std::sqrt(6.0);
+    camera->SetFocalPoint(centre[0], centre[1], centre[2]);
+    camera->SetPosition(centre[0] + dist / n, centre[1] + dist / n, centre[2] + 2 * dist / n);
+    camera->SetViewUp(0, 1, 0);
+    camera->OrthogonalizeViewUp();
+    camera->SetParallelScale(radius);
+  }
+  else
+  {
+    camera->SetPosition(p[0], p[1], p[2]);
+    camera->SetFocalPoint(f[0], f[1], f[2]);
+    camera->SetViewUp(this->CameraViewUp);
+    // As given (not orthogonalized): the view's camera to the last bit.
+    camera->SetParallelScale(this->CameraParallelScale);
+  }
+  camera->SetViewAngle(this->CameraViewAngle);
+  camera->SetParallelProjection(this->CameraParallelProjection);
+
+  // The mapper with the numerics under test.
+  vtkPrecisionVolumeMapper* mapper = scene.Mapper;
+  mapper->SetInputData(scene.Volume);
+  mapper->SetBackend(this->Backend);
+  mapper->SetNumberOfThreads(this->NumberOfThreads);
+  mapper->SetVoxelOpacityUnitDistance(this->VoxelOpacityUnitDistance);
+  mapper->SetAbortCallback([this]() { return this->GetAbortExecute() != 0; });
+  scene.Actor->SetMapper(mapper);
+  scene.Actor->SetProperty(scene.Property);
+
+  // What the reference is rendered from (the numerics under test are not in it).
+  const double* pos = camera->GetPosition();
+  const double* fp = camera->GetFocalPoint();
+  const double* up = camera->GetViewUp();
+  pdvr::TextStream key;
+  // The voxels by their array and its modification time (the data object's
+  // own time moves on every pipeline pass), the lattice by value.
+  double spacing[3], origin[3];
+  input->GetSpacing(spacing);
+  input->GetOrigin(origin);
+  key << scalars << ":" << scalars->GetMTime() << "|" << dims[0] << "x" << dims[1] << "x" << dims[2];
+  for (double v : { spacing[0], spacing[1], spacing[2], origin[0], origin[1], origin[2] })
+  {
+    key << "," << Exact(v);
+  }
+  for (int i = 0; i < 9; ++i)
+  {
+    key << "," << Exact(input->GetDirectionMatrix()->GetData()[i]);
+  }
+  key << "|" << scene.ArrayName << "|"
+      << this->TransferFunctionJSON << "|grey=" << this->Grayscale << "|vud=" << this->VoxelOpacityUnitDistance << ","
+      << Exact(this->ScalarOpacityUnitDistance);
+  for (const double* v : { pos, fp, up })
+  {
+    key << "|" << Exact(v[0]) << "," << Exact(v[1]) << "," << Exact(v[2]);
+  }
+  key << "|" << Exact(camera->GetViewAngle()) << ";" << camera->GetParallelProjection() << ";"
+      << Exact(camera->GetParallelScale()) << "|" << scene.Width << "x" << scene.Height
+      << "|p=" << this->ReferencePrecision << "|s=" << Exact(scene.ReferenceS);
+  scene.ReferenceKey = key.str();
+  return std::string();
+}
+
+namespace
+{
+// The numerics of one render: the base format and its stage overrides.
+struct Numerics
+{
+  int Precision, Stage[5];
+  long EMin, EMax;
+  bool Subnormals;
+  int Quantization;
+  double S;
+  const std::string* Formats; // six: base, then the stages
+};
+
+void Configure(vtkPrecisionVolumeMapper* m, const Numerics& n)
+{
+  static const std::string none[6];
+  const std::string* f = n.Formats ? n.Formats : none;
+  m->SetPrecision(n.Precision);
+  m->SetExponentMin(n.EMin);
+  m->SetExponentMax(n.EMax);
+  m->SetSubnormals(n.Subnormals);
+  m->SetQuantization(n.Quantization);
+  m->SetSamplesPerVoxel(n.S);
+  m->SetFormat(f[0].c_str());
+  m->SetPositionPrecision(n.Stage[0]);
+  m->SetInterpolationPrecision(n.Stage[1]);
+  m->SetClassificationPrecision(n.Stage[2]);
+  m->SetCorrectionPrecision(n.Stage[3]);
+  m->SetCompositingPrecision(n.Stage[4]);
+  m->SetPositionFormat(f[1].c_str());
+  m->SetInterpolationFormat(f[2].c_str());
+  m->SetClassificationFormat(f[3].c_str());
+  m->SetCorrectionFormat(f[4].c_str());
+  m->SetCompositingFormat(f[5].c_str());
+}
+
+// The RGB of the mapper's last image (premultiplied, over black), as the
+// landscapes compare.
+std::vector<double> RGBOf(vtkPrecisionVolumeMapper* m, int width, int height)
+{
+  const double* src = static_cast<vtkDoubleArray*>(m->GetOutputImage()->GetPointData()->GetScalars())->GetPointer(0);
+  std::vector<double> rgb(static_cast<size_t>(width) * height * 3);
+  for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)
+  {
+    rgb[3 * i] = src[4 * i];
+    rgb[3 * i + 1] = src[4 * i + 1];
+    rgb[3 * i + 2] = src[4 * i + 2];
+  }
+  return rgb;
+}
+} // namespace
+
+std::string vtkPrecisionReferenceComparison::RenderBoth(Scene& scene)
+{
+  vtkPrecisionVolumeMapper* mapper = scene.Mapper;
+  Internals& kept = *this->Internal;
+  this->LastReferenceReused = kept.ReferenceKey == scene.ReferenceKey && !kept.ReferenceRGB.empty();
+  // Progress: the reference (MPFR at p = 100) costs most of a run.
+  const double share = this->LastReferenceReused ? 1.0 : 0.1;
+  this->ProgressBase = 0.0;
+  this->ProgressShare = share;
+  vtkNew<vtkCallbackCommand> progress;
+  progress->SetClientData(this);
+  progress->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
+    auto* me = static_cast<vtkPrecisionReferenceComparison*>(self);
+    me->UpdateProgress(me->ProgressBase + me->ProgressShare * static_cast<vtkAlgorithm*>(caller)->GetProgress());
+  });
+  const unsigned long tag = mapper->AddObserver(vtkCommand::ProgressEvent, progress);
+
+  const Numerics test = { this->Precision,
+    { this->PositionPrecision, this->InterpolationPrecision, this->ClassificationPrecision, this->CorrectionPrecision,
+      this->CompositingPrecision },
+    this->ExponentMin, this->ExponentMax, this->Subnormals, this->Quantization, this->SamplesPerVoxel,
+    this->StageFormat };
+  Configure(mapper, test);
+  scene.LowestPrecision = mapper->GetLowestStagePrecision();
+  scene.StagePrecisions = mapper->DescribeStagePrecisions();
+  std::string err;
+  if (!mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
+  {
+    err = mapper->GetLastAborted() ? "aborted" : std::string("render under test: ") + mapper->GetLastError();
+  }
+  else
+  {
+    this->LastRenderSeconds = mapper->GetLastRenderSeconds();
+    scene.Backend = mapper->GetLastBackend();
+    scene.TestRGB = RGBOf(mapper, scene.Width, scene.Height);
+  }
+  if (err.empty() && !this->LastReferenceReused)
+  {
+    this->ProgressBase = share;
+    this->ProgressShare = 1.0 - share;
+    const Numerics reference = { this->ReferencePrecision, { 0, 0, 0, 0, 0 }, -1000, 1000, false, 0, scene.ReferenceS,
+      nullptr };
+    Configure(mapper, reference);
+    kept.ReferenceKey.clear();
+    if (!mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
+    {
+      err = mapper->GetLastAborted() ? "aborted" : std::string("reference render: ") + mapper->GetLastError();
+    }
+    else
+    {
+      this->LastReferenceSeconds = mapper->GetLastRenderSeconds();
+      kept.ReferenceRGB = RGBOf(mapper, scene.Width, scene.Height);
+      kept.ReferenceBackend = mapper->GetLastBackend();
+      kept.ReferenceKey = scene.ReferenceKey;
+    }
+  }
+  mapper->RemoveObserver(tag);
+  if (err.empty())
+  {
+    scene.Fid = pdvr::CompareImages(kept.ReferenceRGB.data(), scene.TestRGB.data(), scene.TestRGB.size());
+    if (!scene.Fid.Defined)
+    {
+      err = "the SNR is undefined: " + scene.Fid.Message;
+    }
+  }
+  return err;
+}
+
+std::string vtkPrecisionReferenceComparison::Predict(Scene& scene)
+{
+  vtkNew<vtkPrecisionErrorModel> model;
+  if (!this->ModelJSON.empty() && !model->FromJSON(this->ModelJSON.c_str()))
+  {
+    return std::string("model JSON: ") + model->GetLastError();
+  }
+  model->SetRayLength(scene.RayLength);
+  const double p = scene.LowestPrecision;
+  this->PredictedSNR = this->Quantization > 0 ? model->PredictPQS(p, this->Quantization, this->SamplesPerVoxel)
+                                              : model->PredictPS(p, this->SamplesPerVoxel);
+  scene.ModelKind = model->GetKind();
+  this->MeasuredSNR = pdvr::ClampedSNR(scene.Fid);
+  return std::string();
+}
+
+void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationVector* out)
+{
+  const Internals& kept = *this->Internal;
+  const vtkIdType n = static_cast<vtkIdType>(scene.Width) * scene.Height;
+  vtkImageData* image = vtkImageData::GetData(out, 0);
+  image->SetExtent(0, scene.Width - 1, 0, scene.Height - 1, 0, 0);
+  image->SetOrigin(0, 0, 0);
+  image->SetSpacing(1, 1, 1);
+  auto rgbArray = [n](const char* name) {
+    vtkNew<vtkDoubleArray> a;
+    a->SetName(name);
+    a->SetNumberOfComponents(3);
+    a->SetNumberOfTuples(n);
+    return a;
+  };
+  auto rendered = rgbArray("Rendered");
+  auto reference = rgbArray("Reference");
+  auto difference = rgbArray("Difference");
+  vtkNew<vtkDoubleArray> error, logError;
+  error->SetName("Error");
+  error->SetNumberOfTuples(n);
+  logError->SetName("Log10Error");
+  logError->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double e2 = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double t = scene.TestRGB[3 * i + c], r = kept.ReferenceRGB[3 * i + c];
+      rendered->SetComponent(i, c, t);
+      reference->SetComponent(i, c, r);
+      difference->SetComponent(i, c, t - r);
+      e2 += (t - r) * (t - r);
+    }
+    const double e = std::sqrt(e2);
+    error->SetValue(i, e);
+    logError->SetValue(i, e > 0 ? std::max(-20.0, std::log10(e)) : -20.0);
+  }
+  vtkPointData* pd = image->GetPointData();
+  pd->AddArray(rendered);
+  pd->AddArray(reference);
+  pd->AddArray(difference);
+  pd->AddArray(logError);
+  pd->SetScalars(error);
+
+  struct Number
+  {
+    const char* Name;
+    double Value;
+  };
+  const Number numbers[] = { { "MeasuredSNR_dB", this->MeasuredSNR }, { "PredictedSNR_dB", this->PredictedSNR },
+    { "Precision", static_cast<double>(scene.LowestPrecision) }, { "SamplesPerVoxel", this->SamplesPerVoxel },
+    { "Quantization", static_cast<double>(this->Quantization) },
+    { "ReferencePrecision", static_cast<double>(this->ReferencePrecision) },
+    { "ReferenceSamplesPerVoxel", scene.ReferenceS }, { "MaxAbsError", scene.Fid.MaxAbs },
+    { "RenderSeconds", this->LastRenderSeconds }, { "ReferenceSeconds", this->LastReferenceSeconds } };
+  vtkTable* table = vtkTable::GetData(out, 1);
+  for (const Number& v : numbers)
+  {
+    vtkNew<vtkDoubleArray> field;
+    field->SetName(v.Name);
+    field->InsertNextValue(v.Value);
+    image->GetFieldData()->AddArray(field);
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(v.Name);
+    column->InsertNextValue(v.Value);
+    table->AddColumn(column);
+  }
+  const std::string model = this->ModelJSON.empty() ? "mean (paper, Table 3)" : scene.ModelKind;
+  const std::pair<const char*, std::string> texts[] = { { "Stages", scene.StagePrecisions }, { "Model", model },
+    { "Backend", scene.Backend }, { "ReferenceBackend", kept.ReferenceBackend },
+    { "ReferenceReused", this->LastReferenceReused ? "yes" : "no" }, { "Array", scene.ArrayName } };
+  for (const auto& t : texts)
+  {
+    vtkNew<vtkStringArray> column;
+    column->SetName(t.first);
+    column->InsertNextValue(t.second);
+    table->AddColumn(column);
+  }
+  pdvr::TextStream summary;
+  summary << "measured " << pdvr::FormatDouble(this->MeasuredSNR, 4) << " dB, predicted "
+          << pdvr::FormatDouble(this->PredictedSNR, 4) << " dB (" << model << ") at p = " << scene.LowestPrecision
+          << ", s = " << pdvr::FormatDouble(this->SamplesPerVoxel, 6) << " against p = " << this->ReferencePrecision
+          << ", s = " << pdvr::FormatDouble(scene.ReferenceS, 6);
+  this->LastSummary = summary.str();
+}
+
+void vtkPrecisionReferenceComparison::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Precision: " << this->Precision << " Format: " << this->StageFormat[0] << "\n";
+  os << indent << "SamplesPerVoxel: " << this->SamplesPerVoxel << " Quantization: " << this->Quantization << "\n";
+  os << indent << "ReferencePrecision: " << this->ReferencePrecision
+     << " ReferenceSamplesPerVoxel: " << this->ReferenceSamplesPerVoxel << "\n";
+  os << indent << "ImageSize: " << this->ImageSize[0] << "x" << this->ImageSize[1] << "\n";
+}

@@ -1,0 +1,166 @@
+"""pvpython: the Precision Reference Comparison (issue 14, item 4).
+
+For a Precision Volume in a render view: the comparison's Rendered image has
+the bits the representation drew at the view's size, and its Reference the
+bits of an independent p = 100 render; the measured SNR is the SNR of the
+two (numpy), the prediction the error model's at the lowest stage precision;
+another format re-renders only the image under test; a converged reference
+costs more SNR; the abort button's flag stops it with nothing half-written
+and the next run works; bad settings give clear errors.
+"""
+import json
+import math
+
+import numpy as np
+from paraview import simple
+from paraview import servermanager as sm
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkRenderingCore import vtkCamera, vtkVolume
+
+from precisiondvr import paraview_support
+from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionErrorModel, vtkPrecisionReferenceComparison
+from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
+from harness import check, finish
+
+paraview_support.load_plugin()
+
+view = simple.CreateRenderView()
+view.ViewSize = [150, 120]
+view.OrientationAxesVisibility = 0
+src = simple.MarschnerLobb(Resolution=28)
+rep = paraview_support.show_precision_volume(src, view, Format=4)  # fp16
+rep.SetScalarBarVisibility(view, False)
+simple.ResetCamera(view)
+view.GetActiveCamera().Azimuth(30)
+view.GetActiveCamera().Elevation(20)
+simple.Render(view)
+mapper = rep.GetClientSideObject().GetActiveRepresentation().GetActor().GetMapper()
+drawn = vtk_to_numpy(mapper.GetOutputImage().GetPointData().GetScalars()).copy()
+
+
+def arrays(proxy):
+    out = sm.Fetch(proxy, arg2=0)
+    pd = out.GetPointData()
+    get = lambda name: vtk_to_numpy(pd.GetArray(name)).copy()
+    field = lambda name: out.GetFieldData().GetArray(name).GetValue(0)
+    return out, get, field
+
+
+# 1. The image under test is the representation's; the reference and SNR are independent.
+cmp = paraview_support.compare_with_reference(src, view, longest=None)
+cmp.UpdatePipeline()
+out, get, field = arrays(cmp)
+check(out.GetDimensions()[:2] == (150, 120), "the comparison has the view's size (%s)" % (out.GetDimensions(),))
+rendered = get("Rendered")
+check(np.array_equal(rendered, drawn[:, :3]), "Rendered has the bits the Precision Volume drew (fp16)")
+# An independent reference: the same volume, transfer function and camera at p = 100.
+alg = cmp.GetClientSideObject()
+ref_mapper = vtkPrecisionVolumeMapper()
+vtk_rep = rep.GetClientSideObject().GetActiveRepresentation()
+actor = vtk_rep.GetActor()
+ref_mapper.SetInputData(src.GetClientSideObject().GetOutput())
+ref_mapper.SetPrecision(100)
+ref_mapper.SetSamplesPerVoxel(rep.SamplesPerVoxel)
+ref_mapper.SetVoxelOpacityUnitDistance(rep.VoxelOpacityUnitDistance)
+volume = vtkVolume()
+volume.SetMapper(ref_mapper)
+volume.SetProperty(actor.GetProperty())
+view_camera = view.GetActiveCamera()  # a ParaView wrapper: copy it into a vtkCamera
+camera = vtkCamera()
+camera.SetPosition(view_camera.GetPosition())
+camera.SetFocalPoint(view_camera.GetFocalPoint())
+camera.SetViewUp(view_camera.GetViewUp())
+camera.SetViewAngle(view_camera.GetViewAngle())
+ok = ref_mapper.ComputeImage(volume, camera, 150, 120)
+reference = vtk_to_numpy(ref_mapper.GetOutputImage().GetPointData().GetScalars())[:, :3].copy()
+check(ok and np.array_equal(get("Reference"), reference), "Reference has the bits of an independent p = 100 render")
+noise = float(np.sum((reference - rendered) ** 2))
+measured = 10 * math.log10(float(np.sum(reference ** 2)) / noise)
+check(abs(field("MeasuredSNR_dB") - measured) < 1e-9,
+      "measured SNR %.6f dB = numpy's %.6f dB" % (field("MeasuredSNR_dB"), measured))
+check(np.allclose(get("Difference"), rendered - reference, rtol=0, atol=0), "Difference = rendered - reference")
+check(np.allclose(get("Error"), np.sqrt(np.sum((rendered - reference) ** 2, axis=1))), "Error is its length per pixel")
+mean = vtkPrecisionErrorModel()
+mean.SetRayLength(28)
+check(abs(field("PredictedSNR_dB") - mean.PredictPS(11, rep.SamplesPerVoxel)) < 1e-12 and field("Precision") == 11,
+      "predicted %.2f dB: the mean model at fp16's p = 11" % field("PredictedSNR_dB"))
+summary = sm.Fetch(cmp, idx=1)
+check(summary.GetNumberOfRows() == 1 and summary.GetColumnByName("Stages").GetValue(0).endswith("(fp16)"),
+      "the summary row names the stages (%s)" % summary.GetColumnByName("Stages").GetValue(0))
+print("   ", alg.GetLastSummary())
+fp16_snr = field("MeasuredSNR_dB")
+
+# 2. Another format reuses the reference; fp32 is closer to it than fp16.
+ref_seconds = alg.GetLastReferenceSeconds()
+cmp.Format = 2  # fp32
+cmp.UpdatePipeline()
+out, get, field = arrays(cmp)
+check(alg.GetLastReferenceReused(), "changing the format kept the reference")
+check(field("MeasuredSNR_dB") > fp16_snr + 20, "fp32 %.1f dB > fp16 %.1f dB + 20" % (field("MeasuredSNR_dB"), fp16_snr))
+check(field("Precision") == 24, "fp32 predicts at p = 24")
+cmp.SamplesPerVoxel = 3.0
+cmp.UpdatePipeline()
+check(not alg.GetLastReferenceReused(), "a new s renders a new reference (same-s reference)")
+
+# 3. A converged reference adds the sampling error: lower SNR.
+cmp.SamplesPerVoxel = 1.0
+cmp.UpdatePipeline()
+same_s = arrays(cmp)[2]("MeasuredSNR_dB")
+cmp.ReferenceSamplesPerVoxel = 8.0
+cmp.UpdatePipeline()
+converged = arrays(cmp)[2]("MeasuredSNR_dB")
+check(converged < same_s, "against a converged reference (s = 8) %.1f dB < same s %.1f dB" % (converged, same_s))
+
+# 4. A model as JSON predicts instead of the mean model.
+model = vtkPrecisionErrorModel()
+model.SetParameter("m_m2", model.GetParameter("m_m2") + 7.0)
+cmp.ModelJSON = model.ToJSON()
+cmp.UpdatePipeline()
+model.SetRayLength(28)
+check(abs(arrays(cmp)[2]("PredictedSNR_dB") - model.PredictPS(24, 1.0)) < 1e-12, "ModelJSON's model predicts")
+
+# 5. Abort (ParaView's abort button sets AbortExecute): no output, no error; the next run works.
+direct = vtkPrecisionReferenceComparison()
+direct.SetInputDataObject(src.GetClientSideObject().GetOutput())
+direct.SetTransferFunctionJSON(cmp.TransferFunctionJSON)
+direct.SetImageSize(96, 96)
+direct.SetNumberOfThreads(1)
+events = []
+
+
+def abort_soon(obj, event):
+    events.append(obj.GetProgress())
+    if obj.GetProgress() > 0.15:
+        obj.SetAbortExecute(1)
+
+
+tag = direct.AddObserver("ProgressEvent", abort_soon)
+direct.Update()
+check(direct.GetDifference().GetNumberOfPoints() == 0 and "aborted" in direct.GetLastError(),
+      "an aborted comparison outputs nothing and says so (%s)" % direct.GetLastError())
+direct.RemoveObserver(tag)
+direct.Modified()
+direct.Update()
+check(direct.GetDifference().GetNumberOfPoints() == 96 * 96 and direct.GetLastError() == "",
+      "the next run completes")
+check(math.isfinite(direct.GetMeasuredSNR()), "default camera and format: %.1f dB" % direct.GetMeasuredSNR())
+
+# 6. Bad settings: clear errors, never a crash or stale pixels.
+for what, setter, needle in [
+        ("no transfer function", lambda f: f.SetTransferFunctionJSON(""), "transfer function"),
+        ("broken JSON", lambda f: f.SetTransferFunctionJSON("[{"), "transfer function"),
+        ("zero image size", lambda f: f.SetImageSize(0, 10), "image size"),
+        ("p = 1", lambda f: f.SetPrecision(1), "precision"),
+        ("bad model", lambda f: f.SetModelJSON("{}"), "model json"),
+        ("s = 0", lambda f: f.SetSamplesPerVoxel(0), "samples per voxel")]:
+    f = vtkPrecisionReferenceComparison()
+    f.SetInputDataObject(src.GetClientSideObject().GetOutput())
+    f.SetTransferFunctionJSON(cmp.TransferFunctionJSON)
+    f.SetImageSize(16, 16)
+    setter(f)
+    f.GetExecutive().SetGlobalWarningDisplay(0)
+    f.Update()
+    check(f.GetDifference().GetNumberOfPoints() == 0 and needle in f.GetLastError().lower(),
+          "%s: %s" % (what, f.GetLastError()))
+
+finish("test_reference_comparison")
