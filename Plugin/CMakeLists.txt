@@ -60,6 +60,8 @@ if (PARAVIEW_USE_QT)
     pqPrecisionTransferFunction.h
     pqPrecisionVolumeBehavior.cxx
     pqPrecisionVolumeBehavior.h
+    pqReferenceComparison.cxx
+    pqReferenceComparison.h
     pqSNRLandscapeBehavior.cxx
     pqSNRLandscapeBehavior.h)
 endif ()

@@ -1,5 +1,6 @@
 #include "pqPrecisionAdvisorDock.h"
 #include "pqPrecisionTransferFunction.h"
+#include "pqReferenceComparison.h"
 
 #include "vtkPrecisionAdvisor.h"
 #include "vtkPrecisionErrorModel.h"
@@ -9,6 +10,7 @@
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqApplicationCore.h"
+#include "pqObjectBuilder.h"
 #include "pqServer.h"
 #include "pqServerManagerModel.h"
 #include "pqView.h"
@@ -16,10 +18,13 @@
 #include "vtkCommand.h"
 #include "vtkEventQtSlotConnect.h"
 #include "vtkImageData.h"
+#include "vtkNew.h"
 #include "vtkPVDataInformation.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
+#include "vtkSMParaViewPipelineControllerWithRendering.h"
+#include "vtkSMViewLayoutProxy.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMTransferFunctionProxy.h"
 #include "vtk_jsoncpp.h"
@@ -147,6 +152,16 @@ void pqPrecisionAdvisorDock::build()
     buttons->addWidget(b);
   }
   v->addLayout(buttons);
+  this->Compare = new QPushButton(tr("Compare with Reference"), body);
+  this->Compare->setObjectName("CompareButton");
+  this->Compare->setToolTip(tr("Render this view at its format and at p = 100 (MPFR, same s) and show the difference "
+                               "image beside it, with the measured SNR next to the prediction (a Precision Reference "
+                               "Comparison in the pipeline: keep it, or change its Format to try another)"));
+  this->ComparisonResult = new QLabel(body);
+  this->ComparisonResult->setWordWrap(true);
+  this->ComparisonResult->setObjectName("ComparisonResult");
+  v->addWidget(this->Compare);
+  v->addWidget(this->ComparisonResult);
   QHBoxLayout* progress = new QHBoxLayout();
   progress->addWidget(this->FitProgress, 1);
   progress->addWidget(this->Cancel);
@@ -176,6 +191,7 @@ void pqPrecisionAdvisorDock::build()
   QObject::connect(smModel, &pqServerManagerModel::sourceRemoved, this, &pqPrecisionAdvisorDock::forgetSource);
   QObject::connect(smModel, &pqServerManagerModel::serverRemoved, this, &pqPrecisionAdvisorDock::forgetAll);
   QObject::connect(this->Apply, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::applyCheapest);
+  QObject::connect(this->Compare, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::compareWithReference);
   QObject::connect(this->Target, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
     &pqPrecisionAdvisorDock::refresh);
   QObject::connect(this->Uncertainty, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
@@ -355,6 +371,7 @@ void pqPrecisionAdvisorDock::refresh()
   }
   this->Suggestion->setText(text);
   this->Apply->setEnabled(isPrecisionVolume(repr) && !cheapest.isEmpty());
+  this->Compare->setEnabled(isPrecisionVolume(repr));
   this->writeState();
 }
 
@@ -505,4 +522,86 @@ void pqPrecisionAdvisorDock::applyCheapest()
       break;
     }
   }
+}
+
+void pqPrecisionAdvisorDock::compareWithReference()
+{
+  pqDataRepresentation* repr = this->Representation;
+  pqOutputPort* port = repr ? repr->getOutputPortFromInput() : nullptr;
+  pqView* volumeView = repr ? repr->getView() : nullptr;
+  if (!isPrecisionVolume(repr) || !port || !volumeView)
+  {
+    this->ComparisonResult->setText(tr("Compare: show the volume as Precision Volume first."));
+    return;
+  }
+  // The advice's model predicts (the mean model while a fit is stale); taken
+  // now: the new filter becomes the active source, and the dock follows it.
+  const std::string model = this->Advisor->GetModel()->ToJSON();
+  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
+  pqPipelineSource* comparison =
+    builder->createFilter("filters", pqReferenceComparisonXMLName, port->getSource(), port->getPortNumber());
+  const QString why = comparison ? pqConfigureReferenceComparison(comparison->getProxy(), repr) : tr("not created");
+  if (!why.isEmpty())
+  {
+    this->ComparisonResult->setText(tr("Compare: %1.").arg(why));
+    if (comparison)
+    {
+      builder->destroy(comparison);
+    }
+    return;
+  }
+  vtkSMPropertyHelper(comparison->getProxy(), "ModelJSON").Set(model.c_str());
+  comparison->getProxy()->UpdateVTKObjects();
+  comparison->setModifiedState(pqProxy::UNMODIFIED);
+  this->Comparison = comparison;
+  QObject::connect(comparison, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
+    &pqPrecisionAdvisorDock::showComparison, Qt::UniqueConnection);
+  this->ComparisonResult->setText(tr("Rendering the view at p = 100 for %1...").arg(comparison->getSMName()));
+
+  // A render view beside the volume's for the difference image.
+  pqView* view = builder->createView("RenderView", port->getServer());
+  vtkSMViewLayoutProxy* layout = vtkSMViewLayoutProxy::FindLayout(volumeView->getViewProxy());
+  const int at = layout ? layout->GetViewLocation(volumeView->getViewProxy()) : -1;
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  if (at >= 0)
+  {
+    const int first = layout->SplitHorizontal(at, 0.5);
+    layout->AssignView(first + 1, view->getViewProxy());
+  }
+  else
+  {
+    controller->AssignViewToLayout(view->getViewProxy());
+  }
+  controller->Show(vtkSMSourceProxy::SafeDownCast(comparison->getProxy()), 0, view->getViewProxy());
+  view->render();
+  // The dock goes on advising on the volume.
+  pqActiveObjects::instance().setActiveView(volumeView);
+  pqActiveObjects::instance().setActivePort(port);
+  this->showComparison();
+}
+
+void pqPrecisionAdvisorDock::showComparison()
+{
+  pqPipelineSource* comparison = this->Comparison;
+  double measured = 0.0, predicted = 0.0;
+  if (!comparison || !pqReferenceComparisonResult(comparison, &measured, &predicted))
+  {
+    if (comparison)
+    {
+      vtkSMProxy* proxy = comparison->getProxy();
+      proxy->UpdatePropertyInformation(proxy->GetProperty("LastError"));
+      const QString error = vtkSMPropertyHelper(proxy, "LastError").GetAsString();
+      if (!error.isEmpty())
+      {
+        this->ComparisonResult->setText(tr("%1: %2").arg(comparison->getSMName()).arg(error));
+      }
+    }
+    this->writeState();
+    return;
+  }
+  vtkSMProxy* proxy = comparison->getProxy();
+  proxy->UpdatePropertyInformation(proxy->GetProperty("LastSummary"));
+  this->ComparisonResult->setText(
+    tr("%1: %2.").arg(comparison->getSMName()).arg(vtkSMPropertyHelper(proxy, "LastSummary").GetAsString()));
+  this->writeState();
 }

@@ -15,7 +15,10 @@
  * mean model's advice, and Fit (now "Re-fit") fits again on one click;
  * there is no automatic re-fit, since editing a colour map changes the
  * scene many times a second. "Apply" sets the cheapest format that meets
- * the target on a "Precision Volume" representation. With
+ * the target on a "Precision Volume" representation. "Compare" renders the
+ * active view at its format and at the reference (a Precision Reference
+ * Comparison, kept in the pipeline, shown beside the view) and puts the
+ * measured SNR beside the predicted one. With
  * PDVR_ADVISOR_STATE set, every update is also written there as JSON (what
  * the panel shows, the fit's progress, the longest event-loop stall during a
  * fit and the buttons' screen rectangles; used by the GUI tests).
@@ -60,6 +63,8 @@ private Q_SLOTS:
   void useMeanModel();
   void applyCheapest();
   void forgetSource(pqPipelineSource* source);
+  void compareWithReference();
+  void showComparison();
   void forgetAll();
 
 private:
@@ -95,6 +100,9 @@ private:
   QPushButton* Fit = nullptr;
   QPushButton* Cancel = nullptr;
   QPushButton* Apply = nullptr;
+  QPushButton* Compare = nullptr;
+  QLabel* ComparisonResult = nullptr;
+  QPointer<pqPipelineSource> Comparison; // the last one Compare made
 };
 
 #endif

@@ -8,6 +8,7 @@
 #include "vtkPrecisionErrorModel.h"
 
 #include "pqDataRepresentation.h"
+#include "pqPipelineSource.h"
 #include "vtkSMEnumerationDomain.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
@@ -44,7 +45,7 @@ void pqPrecisionAdvisorDock::writeState()
   o["longest_stall_ms"] = this->LongestStallMs;
   // Screen rectangles of the buttons, for tests that click them.
   QJsonObject rects;
-  for (QPushButton* b : { this->Fit, this->Cancel, this->Apply })
+  for (QPushButton* b : { this->Fit, this->Cancel, this->Apply, this->Compare })
   {
     const QPoint at = b->mapToGlobal(QPoint(0, 0));
     rects[b->objectName()] = QJsonArray{ at.x(), at.y(), b->width(), b->height(), b->isVisible() && b->isEnabled() };
@@ -63,6 +64,8 @@ void pqPrecisionAdvisorDock::writeState()
   o["suggestion"] = this->Suggestion->text();
   o["apply_enabled"] = this->Apply->isEnabled();
   o["transfer_function_json"] = this->transferFunctionJSON();
+  o["comparison_result"] = this->ComparisonResult->text();
+  o["comparison"] = this->Comparison ? this->Comparison->getSMName() : QString();
   // What Apply changed: the representation's format, as its enumeration reads.
   o["representation_format"] = QString();
   if (isPrecisionVolume(this->Representation))

@@ -1,8 +1,10 @@
 #include "pqSNRLandscapeBehavior.h"
+#include "pqReferenceComparison.h"
 
 #include "pqLandscapeAbortGate.h"
 #include "pqPrecisionTransferFunction.h"
 
+#include "pqActiveObjects.h"
 #include "pqApplicationCore.h"
 #include "pqCoreUtilities.h"
 #include "pqDataRepresentation.h"
@@ -65,6 +67,11 @@ void pqSNRLandscapeBehavior::onShutdown() {}
 
 void pqSNRLandscapeBehavior::onSourceAdded(pqPipelineSource* source)
 {
+  if (source && std::strcmp(source->getProxy()->GetXMLName(), pqReferenceComparisonXMLName) == 0)
+  {
+    this->onComparisonAdded(source);
+    return;
+  }
   if (!source || std::strcmp(source->getProxy()->GetXMLName(), "SNRLandscape") != 0)
   {
     return;
@@ -75,6 +82,46 @@ void pqSNRLandscapeBehavior::onSourceAdded(pqPipelineSource* source)
   }
   QObject::connect(source, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
     &pqSNRLandscapeBehavior::onLandscapeUpdated);
+  this->watchForAbort(source);
+}
+
+void pqSNRLandscapeBehavior::onComparisonAdded(pqPipelineSource* comparison)
+{
+  // Made from the Filters menu (the dock's Compare does the same): the scene
+  // of the input's Precision Volume in the active view, else at least the
+  // input's transfer function.
+  if (!pqApplicationCore::instance()->isLoadingState())
+  {
+    vtkSMProxy* proxy = comparison->getProxy();
+    auto* input = vtkSMInputProperty::SafeDownCast(proxy->GetProperty("Input"));
+    vtkSMProxy* inputProxy = input && input->GetNumberOfProxies() > 0 ? input->GetProxy(0) : nullptr;
+    pqPipelineSource* upstream =
+      pqApplicationCore::instance()->getServerManagerModel()->findItem<pqPipelineSource*>(inputProxy);
+    pqOutputPort* port = upstream
+      ? upstream->getOutputPort(static_cast<int>(input->GetOutputPortForConnection(0)))
+      : nullptr;
+    pqDataRepresentation* shown = port ? port->getRepresentation(pqActiveObjects::instance().activeView()) : nullptr;
+    if (!pqConfigureReferenceComparison(proxy, shown).isEmpty())
+    {
+      const QString json = pqPrecisionTransferFunctionOf(port);
+      if (!json.isEmpty())
+      {
+        vtkSMPropertyHelper(proxy, "TransferFunctionJSON").Set(json.toUtf8().constData());
+      }
+    }
+  }
+  QObject::connect(comparison, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
+    [](pqPipelineSource* updated) {
+      for (pqDataRepresentation* shown : updated->getOutputPort(0)->getRepresentations(nullptr))
+      {
+        pqLabelReferenceComparison(shown, false);
+      }
+    });
+  this->watchForAbort(comparison);
+}
+
+void pqSNRLandscapeBehavior::watchForAbort(pqPipelineSource* source)
+{
   // The abort button, for runs in this process (builtin session).
   if (auto* local = vtkAlgorithm::SafeDownCast(source->getProxy()->GetClientSideObject()))
   {
@@ -172,6 +219,11 @@ void pqSNRLandscapeBehavior::labelLandscapeOutput(pqDataRepresentation* data)
 {
   pqOutputPort* port = data ? data->getOutputPortFromInput() : nullptr;
   vtkSMProxy* producer = port && port->getSource() ? port->getSource()->getProxy() : nullptr;
+  if (producer && std::strcmp(producer->GetXMLName(), pqReferenceComparisonXMLName) == 0)
+  {
+    pqLabelReferenceComparison(data, true);
+    return;
+  }
   if (!producer || std::strcmp(producer->GetXMLName(), "SNRLandscape") != 0 || !data->getView())
   {
     return;

@@ -17,6 +17,10 @@
  * cache. pqLandscapeAbortGate makes the status bar's abort button work on
  * its runs.
  *
+ * A new Precision Reference Comparison takes the scene of its input's
+ * Precision Volume in the active view (pqReferenceComparison.h), its
+ * difference image opens labelled, and the abort button stops it too.
+ *
  * With PDVR_WIDGET_STATE set, the screen rectangle, enabled state and text
  * of the widgets named in PDVR_WIDGET_NAMES (comma-separated object names:
  * ParaView's Apply button "Accept", the status bar's "AbortButton", the
@@ -49,11 +53,13 @@ public:
 private Q_SLOTS:
   void onSourceAdded(pqPipelineSource* source);
   void onLandscapeUpdated(pqPipelineSource* source);
+  void onComparisonAdded(pqPipelineSource* comparison);
   void onRepresentationAdded(pqRepresentation* repr);
   void labelLandscapeOutput(pqDataRepresentation* repr);
   void writeWidgetState();
 
 private:
+  void watchForAbort(pqPipelineSource* source);
   pqLandscapeAbortGate* AbortGate = nullptr;
 };
 

@@ -53,6 +53,12 @@ double PredictPQS(const ModelParameters& m, double p, double q, double s, double
   return std::max(0.0, std::min(std::min(SnrIII(m, q), SnrVI(m, s)), SnrIIV(m, p, s, l)));
 }
 
+double PredictSameS(const ModelParameters& m, double p, double q, double s, double l)
+{
+  const double precision = SnrIIV(m, p, s, l);
+  return std::max(0.0, q > 0 ? std::min(SnrIII(m, q), precision) : precision);
+}
+
 double RidgeI(const ModelParameters& m, double q, double s, double l)
 {
   const double k2 = SlopeK2(m, s, l);

@@ -35,6 +35,9 @@ double SnrIIV(const ModelParameters& m, double p, double s, double l);
 double PredictPQ(const ModelParameters& m, double p, double q, double s, double l);
 double PredictPS(const ModelParameters& m, double p, double s, double l);
 double PredictPQS(const ModelParameters& m, double p, double q, double s, double l);
+// Against a reference at the same s (no truncation, Fig. 1b): the sampling
+// term VI drops out; q <= 0 (the data as is) drops III too.
+double PredictSameS(const ModelParameters& m, double p, double q, double s, double l);
 // p of ridge I at q (fixed s, l) and of ridge IV at s: where the rise meets
 // the plateau. NaN where k2 <= 0 (no rise).
 double RidgeI(const ModelParameters& m, double q, double s, double l);

@@ -181,6 +181,11 @@ double vtkPrecisionErrorModel::PredictPQS(double p, double q, double s)
   return pdvr::PredictPQS(this->Internal->Model.Parameters, p, q, s, this->RayLength);
 }
 
+double vtkPrecisionErrorModel::PredictSameS(double p, double q, double s)
+{
+  return pdvr::PredictSameS(this->Internal->Model.Parameters, p, q, s, this->RayLength);
+}
+
 double vtkPrecisionErrorModel::RidgeI(double q, double s)
 {
   return pdvr::RidgeI(this->Internal->Model.Parameters, q, s, this->RayLength);

@@ -58,6 +58,9 @@ public:
   double PredictPQ(double p, double q, double s);
   double PredictPS(double p, double s);
   double PredictPQS(double p, double q, double s);
+  // Against a reference at the same s: no sampling term (q <= 0: no
+  // quantization term either).
+  double PredictSameS(double p, double q, double s);
   double RidgeI(double q, double s);
   double RidgeIV(double s);
   ///@}

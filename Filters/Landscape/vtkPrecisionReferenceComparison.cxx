@@ -534,8 +534,19 @@ std::string vtkPrecisionReferenceComparison::Predict(Scene& scene)
   }
   model->SetRayLength(scene.RayLength);
   const double p = scene.LowestPrecision;
-  this->PredictedSNR = this->Quantization > 0 ? model->PredictPQS(p, this->Quantization, this->SamplesPerVoxel)
-                                              : model->PredictPS(p, this->SamplesPerVoxel);
+  // Like with like: a same-s reference measures the arithmetic (and q),
+  // a converged one the sampling error as well.
+  const double s = this->SamplesPerVoxel;
+  const bool converged = this->ReferenceSamplesPerVoxel > 0 && this->ReferenceSamplesPerVoxel != s;
+  if (converged)
+  {
+    this->PredictedSNR =
+      this->Quantization > 0 ? model->PredictPQS(p, this->Quantization, s) : model->PredictPS(p, s);
+  }
+  else
+  {
+    this->PredictedSNR = model->PredictSameS(p, this->Quantization, s);
+  }
   scene.ModelKind = model->GetKind();
   this->MeasuredSNR = pdvr::ClampedSNR(scene.Fid);
   return std::string();

@@ -24,7 +24,9 @@
  * The SNR is the landscapes' (RGB premultiplied over black, 20 log10 of
  * ||reference|| / ||difference||); the prediction is the error model given
  * as JSON (ModelJSON; empty: the paper's mean model) at the lowest stage
- * precision, s, q and the volume's largest dimension as ray length.
+ * precision, s, q and the volume's largest dimension as ray length: its
+ * precision (and quantization) terms against a same-s reference, the whole
+ * model (with the sampling term VI) against a converged one.
  *
  * Outputs:
  *  - port 0: vtkImageData of ImageSize x 1 with point arrays Rendered and

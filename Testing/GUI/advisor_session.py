@@ -7,7 +7,8 @@ colour-map editor and the pipeline browser, it asks for through files that
 a repeating timer of the render view's interactor (run by Qt's event loop,
 on the GUI thread) looks for: $PDVR_ADVISOR_COMMANDS/edit-tf (apply another
 colour preset to the active colour map), /select-other (make the second
-source active), /select-first."""
+source active), /select-first, /report-views (write the views, their
+visible representations and colour arrays to $PDVR_ADVISOR_COMMANDS/../views.json)."""
 import os
 import traceback
 
@@ -40,6 +41,17 @@ try:
                 simple.SetActiveSource(other)
             elif name == "select-first":
                 simple.SetActiveSource(src)
+            elif name == "report-views":
+                views = []
+                for v in simple.GetViews():
+                    shown = []
+                    for r in v.Representations:
+                        if getattr(r, "Visibility", 0) and hasattr(r, "ColorArrayName"):
+                            producer = r.Input.SMProxy.GetXMLName()
+                            shown.append({"producer": producer, "representation": str(r.Representation).strip("'"),
+                                          "array": str(r.ColorArrayName[1])})
+                    views.append({"type": v.GetXMLName(), "size": list(v.ViewSize), "shown": shown})
+                write_result(os.path.join(commands, "..", "views.json"), {"views": views})
             simple.Render(view)
 
     interactor = view.GetRenderWindow().GetInteractor()

@@ -6,7 +6,8 @@
 # the background: the GUI's event loop never stalls for 100 ms while it
 # runs (the dock measures it); Cancel stops it; a fit finishes and is used;
 # another colour preset makes it stale ("Re-fit"), and a click re-fits;
-# the other data set never shows it, and going back restores it.
+# the other data set never shows it, and going back restores it; Compare
+# renders the view against p = 100 and shows the difference image beside it.
 # Screenshots of the dock are kept next to OUTPUT_PNG.
 #   test_gui_advisor.sh PLUGIN_DIR OUTPUT_PNG
 set -euo pipefail
@@ -111,6 +112,30 @@ command("select-first")
 s = wait("the fitted data set", lambda s: "FittedVolume" in s.get("scene", ""), 30)
 check(s.get("model_state") == 1, "back on the fitted data set, its model again: %s" % s.get("model_label"))
 screenshot("")
+
+# Compare with the reference: the view at its format against p = 100, the
+# difference image in a new view beside it, measured beside predicted.
+check(click("CompareButton"), "the Compare button is on the screen and was clicked")
+s = wait("the comparison", lambda s: "measured" in s.get("comparison_result", ""), 120)
+result = s.get("comparison_result", "")
+check("measured" in result and "predicted" in result and "instance" in result,
+      "the dock shows the measured SNR beside the instance model's prediction: %s" % result)
+command("report-views")
+views_path = os.path.join(work, "views.json")
+deadline = time.time() + 30
+while not os.path.exists(views_path) and time.time() < deadline:
+    time.sleep(0.2)
+time.sleep(0.5)
+if not os.path.exists(views_path):
+    print(open(os.path.join(work, "paraview.log"), errors="replace").read()[-3000:])
+views = json.load(open(views_path)).get("views", []) if os.path.exists(views_path) else []
+difference = [v for v in views if any(r["producer"] == "PrecisionReferenceComparison" for r in v["shown"])]
+check(len(views) == 2 and len(difference) == 1 and difference[0]["shown"][0]["array"] == "Log10Error"
+      and difference[0]["shown"][0]["representation"] == "Slice",
+      "a second view shows the difference image as a slice coloured by Log10Error (%s)" % json.dumps(views))
+s = state()
+check("FittedVolume" in s.get("scene", ""), "the dock still advises on the volume after Compare")
+screenshot("_compared")
 log = open(os.path.join(work, "paraview.log"), errors="replace").read()
 check("Traceback" not in log, "the session script raised nothing")
 # Nothing the fit thread did reached ParaView's output window (a message

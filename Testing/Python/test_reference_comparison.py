@@ -82,8 +82,8 @@ check(np.allclose(get("Difference"), rendered - reference, rtol=0, atol=0), "Dif
 check(np.allclose(get("Error"), np.sqrt(np.sum((rendered - reference) ** 2, axis=1))), "Error is its length per pixel")
 mean = vtkPrecisionErrorModel()
 mean.SetRayLength(28)
-check(abs(field("PredictedSNR_dB") - mean.PredictPS(11, rep.SamplesPerVoxel)) < 1e-12 and field("Precision") == 11,
-      "predicted %.2f dB: the mean model at fp16's p = 11" % field("PredictedSNR_dB"))
+check(abs(field("PredictedSNR_dB") - mean.PredictSameS(11, 0, rep.SamplesPerVoxel)) < 1e-12 and field("Precision") == 11,
+      "predicted %.2f dB: the mean model's precision term at fp16's p = 11 (same-s reference)" % field("PredictedSNR_dB"))
 summary = sm.Fetch(cmp, idx=1)
 check(summary.GetNumberOfRows() == 1 and summary.GetColumnByName("Stages").GetValue(0).endswith("(fp16)"),
       "the summary row names the stages (%s)" % summary.GetColumnByName("Stages").GetValue(0))
@@ -110,14 +110,20 @@ cmp.ReferenceSamplesPerVoxel = 8.0
 cmp.UpdatePipeline()
 converged = arrays(cmp)[2]("MeasuredSNR_dB")
 check(converged < same_s, "against a converged reference (s = 8) %.1f dB < same s %.1f dB" % (converged, same_s))
+mean.SetRayLength(28)
+check(abs(arrays(cmp)[2]("PredictedSNR_dB") - mean.PredictPS(24, 1.0)) < 1e-12,
+      "against a converged reference the whole model predicts, with its sampling term (%.1f dB)"
+      % arrays(cmp)[2]("PredictedSNR_dB"))
 
 # 4. A model as JSON predicts instead of the mean model.
 model = vtkPrecisionErrorModel()
 model.SetParameter("m_m2", model.GetParameter("m_m2") + 7.0)
 cmp.ModelJSON = model.ToJSON()
+cmp.ReferenceSamplesPerVoxel = 0.0
 cmp.UpdatePipeline()
 model.SetRayLength(28)
-check(abs(arrays(cmp)[2]("PredictedSNR_dB") - model.PredictPS(24, 1.0)) < 1e-12, "ModelJSON's model predicts")
+check(abs(arrays(cmp)[2]("PredictedSNR_dB") - model.PredictSameS(24, 0, 1.0)) < 1e-12
+      and abs(model.PredictSameS(24, 0, 1.0) - mean.PredictSameS(24, 0, 1.0)) > 1, "ModelJSON's model predicts")
 
 # 5. Abort (ParaView's abort button sets AbortExecute): no output, no error; the next run works.
 direct = vtkPrecisionReferenceComparison()
