@@ -51,6 +51,10 @@ if (PARAVIEW_USE_QT)
     pqEffectivePrecisionsWidget.h
     pqPrecisionAdvisorDock.cxx
     pqPrecisionAdvisorDock.h
+    pqPrecisionAdvisorChart.cxx
+    pqPrecisionAdvisorChart.h
+    pqPrecisionAdvisorDockChart.cxx
+    pqPrecisionAdvisorDockCompare.cxx
     pqPrecisionAdvisorDockState.cxx
     pqLandscapeAbortGate.cxx
     pqLandscapeAbortGate.h
@@ -77,5 +81,6 @@ paraview_add_plugin(PrecisionDVR
 if (PARAVIEW_USE_QT)
   target_link_libraries(PrecisionDVR PRIVATE
     ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews VTK::jsoncpp PrecisionDVR::Landscape
+    VTK::ChartsCore VTK::GUISupportQt VTK::RenderingContext2D VTK::ViewsContext2D
     PrecisionDVR::Filters)
 endif ()

@@ -27,6 +27,14 @@
         <Documentation>The precision p each stage computes in for the current Format,
           Precision and per-stage settings, with the named format in parentheses.</Documentation>
       </StringVectorProperty>
+      <IntVectorProperty name="LowestPrecision" command="GetLowestPrecision" information_only="1"
+                         number_of_elements="1" default_values="0" panel_visibility="never">
+        <Documentation>The lowest stage precision (the advisor's operating point).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LastStillFrameSeconds" command="GetLastStillFrameSeconds" information_only="1"
+                            number_of_elements="1" default_values="0" panel_visibility="never">
+        <Documentation>Seconds of the last exact still frame (the advisor's frame times).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="Quantization" command="SetQuantization" number_of_elements="1"
                          default_values="0">
         <IntRangeDomain name="range" min="0" max="53"/>
@@ -265,6 +273,8 @@
             <Property name="Format"/>
             <Property name="Precision"/>
             <Property name="EffectivePrecisions"/>
+            <Property name="LowestPrecision"/>
+            <Property name="LastStillFrameSeconds"/>
             <Property name="Quantization"/>
             <Property name="SamplesPerVoxel"/>
             <Property name="ImageSampleDistance"/>

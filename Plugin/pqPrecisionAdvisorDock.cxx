@@ -1,5 +1,6 @@
 #include "pqPrecisionAdvisorDock.h"
 #include "pqPrecisionTransferFunction.h"
+#include "pqPrecisionAdvisorChart.h"
 #include "pqReferenceComparison.h"
 
 #include "vtkPrecisionAdvisor.h"
@@ -41,6 +42,8 @@
 #include <QLabel>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScrollArea>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -117,7 +120,11 @@ void pqPrecisionAdvisorDock::build()
   this->Table->horizontalHeader()->setStretchLastSection(true);
   this->Table->verticalHeader()->setVisible(false);
   this->Table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  v->addWidget(this->Table);
+  QTabWidget* tabs = new QTabWidget(body);
+  tabs->setObjectName("AdvisorTabs");
+  this->Chart = new pqPrecisionAdvisorChart(tabs);
+  tabs->addTab(this->Chart, tr("Chart"));
+  tabs->addTab(this->Table, tr("Formats"));
   this->Suggestion = new QLabel(body);
   this->Suggestion->setWordWrap(true);
   v->addWidget(this->Suggestion);
@@ -167,8 +174,16 @@ void pqPrecisionAdvisorDock::build()
   progress->addWidget(this->Cancel);
   v->addLayout(progress);
   v->addWidget(this->FitStatus);
-  v->addStretch(1);
-  this->setWidget(body);
+  // The controls first, then the chart with the rest of the height.
+  v->addWidget(tabs, 1);
+  // Scrolls rather than squeezes when the window is short: the chart (at
+  // the bottom) keeps its height and nothing is drawn over it.
+  QScrollArea* scroll = new QScrollArea(this);
+  scroll->setObjectName("AdvisorScroll");
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(body);
+  this->setWidget(scroll);
 
   QObject::connect(mean, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::useMeanModel);
   QObject::connect(load, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::loadModel);
@@ -178,6 +193,8 @@ void pqPrecisionAdvisorDock::build()
   QObject::connect(&this->Poll, &QTimer::timeout, this, &pqPrecisionAdvisorDock::pollFit);
   this->Heartbeat.setInterval(10);
   QObject::connect(&this->Heartbeat, &QTimer::timeout, this, &pqPrecisionAdvisorDock::heartbeat);
+  this->CostPoll.setInterval(200);
+  QObject::connect(&this->CostPoll, &QTimer::timeout, this, &pqPrecisionAdvisorDock::pollCosts);
   if (std::getenv("PDVR_ADVISOR_STATE"))
   {
     // The state file also follows the layout (where the buttons are on the
@@ -282,6 +299,11 @@ QString pqPrecisionAdvisorDock::transferFunctionJSON() const
 
 void pqPrecisionAdvisorDock::refresh()
 {
+  if (this->Refreshing)
+  {
+    return; // reading the representation's information properties modifies them
+  }
+  this->Refreshing = true;
   pqDataRepresentation* repr = this->Representation;
   this->linkProxies();
   this->updateScene();
@@ -372,7 +394,9 @@ void pqPrecisionAdvisorDock::refresh()
   this->Suggestion->setText(text);
   this->Apply->setEnabled(isPrecisionVolume(repr) && !cheapest.isEmpty());
   this->Compare->setEnabled(isPrecisionVolume(repr));
+  this->updateChart();
   this->writeState();
+  this->Refreshing = false;
 }
 
 void pqPrecisionAdvisorDock::useMeanModel()
@@ -522,86 +546,4 @@ void pqPrecisionAdvisorDock::applyCheapest()
       break;
     }
   }
-}
-
-void pqPrecisionAdvisorDock::compareWithReference()
-{
-  pqDataRepresentation* repr = this->Representation;
-  pqOutputPort* port = repr ? repr->getOutputPortFromInput() : nullptr;
-  pqView* volumeView = repr ? repr->getView() : nullptr;
-  if (!isPrecisionVolume(repr) || !port || !volumeView)
-  {
-    this->ComparisonResult->setText(tr("Compare: show the volume as Precision Volume first."));
-    return;
-  }
-  // The advice's model predicts (the mean model while a fit is stale); taken
-  // now: the new filter becomes the active source, and the dock follows it.
-  const std::string model = this->Advisor->GetModel()->ToJSON();
-  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
-  pqPipelineSource* comparison =
-    builder->createFilter("filters", pqReferenceComparisonXMLName, port->getSource(), port->getPortNumber());
-  const QString why = comparison ? pqConfigureReferenceComparison(comparison->getProxy(), repr) : tr("not created");
-  if (!why.isEmpty())
-  {
-    this->ComparisonResult->setText(tr("Compare: %1.").arg(why));
-    if (comparison)
-    {
-      builder->destroy(comparison);
-    }
-    return;
-  }
-  vtkSMPropertyHelper(comparison->getProxy(), "ModelJSON").Set(model.c_str());
-  comparison->getProxy()->UpdateVTKObjects();
-  comparison->setModifiedState(pqProxy::UNMODIFIED);
-  this->Comparison = comparison;
-  QObject::connect(comparison, QOverload<pqPipelineSource*>::of(&pqPipelineSource::dataUpdated), this,
-    &pqPrecisionAdvisorDock::showComparison, Qt::UniqueConnection);
-  this->ComparisonResult->setText(tr("Rendering the view at p = 100 for %1...").arg(comparison->getSMName()));
-
-  // A render view beside the volume's for the difference image.
-  pqView* view = builder->createView("RenderView", port->getServer());
-  vtkSMViewLayoutProxy* layout = vtkSMViewLayoutProxy::FindLayout(volumeView->getViewProxy());
-  const int at = layout ? layout->GetViewLocation(volumeView->getViewProxy()) : -1;
-  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
-  if (at >= 0)
-  {
-    const int first = layout->SplitHorizontal(at, 0.5);
-    layout->AssignView(first + 1, view->getViewProxy());
-  }
-  else
-  {
-    controller->AssignViewToLayout(view->getViewProxy());
-  }
-  controller->Show(vtkSMSourceProxy::SafeDownCast(comparison->getProxy()), 0, view->getViewProxy());
-  view->render();
-  // The dock goes on advising on the volume.
-  pqActiveObjects::instance().setActiveView(volumeView);
-  pqActiveObjects::instance().setActivePort(port);
-  this->showComparison();
-}
-
-void pqPrecisionAdvisorDock::showComparison()
-{
-  pqPipelineSource* comparison = this->Comparison;
-  double measured = 0.0, predicted = 0.0;
-  if (!comparison || !pqReferenceComparisonResult(comparison, &measured, &predicted))
-  {
-    if (comparison)
-    {
-      vtkSMProxy* proxy = comparison->getProxy();
-      proxy->UpdatePropertyInformation(proxy->GetProperty("LastError"));
-      const QString error = vtkSMPropertyHelper(proxy, "LastError").GetAsString();
-      if (!error.isEmpty())
-      {
-        this->ComparisonResult->setText(tr("%1: %2").arg(comparison->getSMName()).arg(error));
-      }
-    }
-    this->writeState();
-    return;
-  }
-  vtkSMProxy* proxy = comparison->getProxy();
-  proxy->UpdatePropertyInformation(proxy->GetProperty("LastSummary"));
-  this->ComparisonResult->setText(
-    tr("%1: %2.").arg(comparison->getSMName()).arg(vtkSMPropertyHelper(proxy, "LastSummary").GetAsString()));
-  this->writeState();
 }

@@ -18,7 +18,9 @@
  * the target on a "Precision Volume" representation. "Compare" renders the
  * active view at its format and at the reference (a Precision Reference
  * Comparison, kept in the pipeline, shown beside the view) and puts the
- * measured SNR beside the predicted one. With
+ * measured SNR beside the predicted one. The Chart tab draws the model
+ * against p, against s, and the formats' SNR against their predicted frame
+ * times (pqPrecisionAdvisorChart). With
  * PDVR_ADVISOR_STATE set, every update is also written there as JSON (what
  * the panel shows, the fit's progress, the longest event-loop stall during a
  * fit and the buttons' screen rectangles; used by the GUI tests).
@@ -32,11 +34,17 @@
 #include <QElapsedTimer>
 #include <QTimer>
 
+#include <future>
+#include <map>
+#include <string>
+
 class QDoubleSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
 class QTableWidget;
+class pqPrecisionAdvisorChart;
+class pqView;
 class pqDataRepresentation;
 class pqPipelineSource;
 class pqServer;
@@ -63,8 +71,11 @@ private Q_SLOTS:
   void useMeanModel();
   void applyCheapest();
   void forgetSource(pqPipelineSource* source);
-  void compareWithReference();
+  void compareWithReference(); // pqPrecisionAdvisorDockCompare.cxx
   void showComparison();
+  void updateChart(); // pqPrecisionAdvisorDockChart.cxx
+  void frameRendered();
+  void pollCosts();
   void forgetAll();
 
 private:
@@ -74,6 +85,8 @@ private:
   QString updateScene();
   void linkProxies();
   QString transferFunctionJSON() const;
+  static QString representationFormat(pqDataRepresentation* repr); // "fp16", "custom" or ""
+  void measureCosts(const QString& format, int p);
 
   QPointer<pqDataRepresentation> Representation;
   vtkPrecisionAdvisor* Advisor;
@@ -103,6 +116,13 @@ private:
   QPushButton* Compare = nullptr;
   QLabel* ComparisonResult = nullptr;
   QPointer<pqPipelineSource> Comparison; // the last one Compare made
+  pqPrecisionAdvisorChart* Chart = nullptr;
+  QPointer<pqView> FrameView;     // whose still frames give the frame times
+  double FrameSeconds = 0.0;
+  std::map<std::string, double> Costs; // seconds per sample, per format (vtkPrecisionFrameCost)
+  std::future<std::map<std::string, double>> CostJob;
+  QTimer CostPoll;
+  bool Refreshing = false;
 };
 
 #endif

@@ -7,12 +7,9 @@
 #include "vtkPrecisionAdvisor.h"
 #include "vtkPrecisionErrorModel.h"
 
+#include "pqPrecisionAdvisorChart.h"
 #include "pqDataRepresentation.h"
 #include "pqPipelineSource.h"
-#include "vtkSMEnumerationDomain.h"
-#include "vtkSMProperty.h"
-#include "vtkSMPropertyHelper.h"
-#include "vtkSMProxy.h"
 
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -48,7 +45,16 @@ void pqPrecisionAdvisorDock::writeState()
   for (QPushButton* b : { this->Fit, this->Cancel, this->Apply, this->Compare })
   {
     const QPoint at = b->mapToGlobal(QPoint(0, 0));
-    rects[b->objectName()] = QJsonArray{ at.x(), at.y(), b->width(), b->height(), b->isVisible() && b->isEnabled() };
+    // Visible: shown, enabled and not scrolled out of the dock.
+    const bool shown = b->isVisible() && b->isEnabled() && !b->visibleRegion().isEmpty();
+    rects[b->objectName()] = QJsonArray{ at.x(), at.y(), b->width(), b->height(), shown };
+  }
+  // The chart's page chooser (a combo box), for tests that switch pages.
+  if (QWidget* page = this->Chart->findChild<QWidget*>("ChartPage"))
+  {
+    const QPoint at = page->mapToGlobal(QPoint(0, 0));
+    rects["ChartPage"] =
+      QJsonArray{ at.x(), at.y(), page->width(), page->height(), page->isVisible() && !page->visibleRegion().isEmpty() };
   }
   o["buttons"] = rects;
   o["model"] = QString(model->GetKind());
@@ -67,24 +73,15 @@ void pqPrecisionAdvisorDock::writeState()
   o["comparison_result"] = this->ComparisonResult->text();
   o["comparison"] = this->Comparison ? this->Comparison->getSMName() : QString();
   // What Apply changed: the representation's format, as its enumeration reads.
-  o["representation_format"] = QString();
-  if (isPrecisionVolume(this->Representation))
+  o["representation_format"] = representationFormat(this->Representation);
+  o["chart"] = this->Chart->describe();
+  QJsonObject costs;
+  for (const auto& c : this->Costs)
   {
-    vtkSMProperty* prop = this->Representation->getProxy()->GetProperty("Format");
-    auto* domain = prop ? prop->FindDomain<vtkSMEnumerationDomain>() : nullptr;
-    const int value = vtkSMPropertyHelper(this->Representation->getProxy(), "Format").GetAsInt();
-    if (domain)
-    {
-      for (unsigned int i = 0; i < domain->GetNumberOfEntries(); ++i)
-      {
-        if (domain->GetEntryValue(i) == value)
-        {
-          o["representation_format"] = QString(domain->GetEntryText(i));
-          break;
-        }
-      }
-    }
+    costs[QString::fromStdString(c.first)] = c.second;
   }
+  o["seconds_per_sample"] = costs;
+  o["frame_seconds"] = this->FrameSeconds;
   QFile f(QString(path) + ".tmp");
   if (f.open(QIODevice::WriteOnly))
   {

@@ -97,11 +97,13 @@ QString pqConfigureReferenceComparison(vtkSMProxy* comparison, pqDataRepresentat
   return QString();
 }
 
-bool pqReferenceComparisonResult(pqPipelineSource* comparison, double* measured, double* predicted)
+bool pqReferenceComparisonResult(pqPipelineSource* comparison, pqReferenceComparisonNumbers* n)
 {
   pqOutputPort* port = comparison ? comparison->getOutputPort(0) : nullptr;
   vtkPVDataInformation* info = port ? port->getDataInformation() : nullptr;
-  return FieldValue(info, "MeasuredSNR_dB", measured) && FieldValue(info, "PredictedSNR_dB", predicted);
+  return FieldValue(info, "MeasuredSNR_dB", &n->Measured) && FieldValue(info, "PredictedSNR_dB", &n->Predicted) &&
+    FieldValue(info, "Precision", &n->P) && FieldValue(info, "SamplesPerVoxel", &n->S) &&
+    FieldValue(info, "ReferenceSamplesPerVoxel", &n->ReferenceS);
 }
 
 void pqLabelReferenceComparison(pqDataRepresentation* difference, bool firstShown)
@@ -118,7 +120,7 @@ void pqLabelReferenceComparison(pqDataRepresentation* difference, bool firstShow
     vtkSMPVRepresentationProxy::SetScalarColoring(proxy, "Log10Error", vtkDataObject::POINT);
   }
   vtkSMProxy* lut = vtkSMPropertyHelper(proxy, "LookupTable", true).GetAsProxy();
-  double measured = 0.0, predicted = 0.0;
+  pqReferenceComparisonNumbers n;
   if (lut && firstShown)
   {
     vtkSMTransferFunctionProxy::ApplyPreset(lut, "Inferno (matplotlib)", true);
@@ -136,8 +138,8 @@ void pqLabelReferenceComparison(pqDataRepresentation* difference, bool firstShow
   {
     if (vtkSMProxy* bar = vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view))
     {
-      const QString title = pqReferenceComparisonResult(port->getSource(), &measured, &predicted)
-        ? QObject::tr("log10 |error|: %1 dB measured, %2 dB predicted").arg(Decibels(measured)).arg(Decibels(predicted))
+      const QString title = pqReferenceComparisonResult(port->getSource(), &n)
+        ? QObject::tr("log10 |error|: %1 dB measured, %2 dB predicted").arg(Decibels(n.Measured)).arg(Decibels(n.Predicted))
         : QObject::tr("log10 |error| against the reference");
       vtkSMPropertyHelper(bar, "Title").Set(title.toUtf8().constData());
       vtkSMPropertyHelper(bar, "ComponentTitle").Set("");

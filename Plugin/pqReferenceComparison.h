@@ -37,7 +37,14 @@ QString pqConfigureReferenceComparison(vtkSMProxy* comparison, pqDataRepresentat
  */
 void pqLabelReferenceComparison(pqDataRepresentation* difference, bool firstShown);
 
+/** What a comparison measured (its output's field data). */
+struct pqReferenceComparisonNumbers
+{
+  double Measured = 0.0, Predicted = 0.0; // SNR (dB)
+  double P = 0.0, S = 0.0, ReferenceS = 0.0;
+};
+
 /** False until the comparison has a result. */
-bool pqReferenceComparisonResult(pqPipelineSource* comparison, double* measured, double* predicted);
+bool pqReferenceComparisonResult(pqPipelineSource* comparison, pqReferenceComparisonNumbers* numbers);
 
 #endif

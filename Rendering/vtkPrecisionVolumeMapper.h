@@ -290,6 +290,9 @@ public:
   // its image sample distance.
   vtkGetMacro(LastInteractive, bool);
   vtkGetMacro(LastImageSampleDistance, int);
+  // Seconds of the last exact still frame cast into a window (every pixel;
+  // 0 before one): what a frame of this scene costs at these settings.
+  vtkGetMacro(LastStillFrameSeconds, double);
   // Images cast into windows since this mapper was made; a frame whose
   // inputs did not change redraws the last image and does not count.
   vtkGetMacro(NumberOfCasts, long long);
@@ -349,6 +352,7 @@ protected:
   int Quantization = 0;
   double SamplesPerVoxel = 2.0;
   bool VoxelOpacityUnitDistance = true;
+  double LastStillFrameSeconds = 0.0;
   bool EarlyRayTermination = true;
   int NumberOfThreads = 0;
   int ImageSampleDistance = 1;

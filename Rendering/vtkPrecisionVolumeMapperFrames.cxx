@@ -182,6 +182,10 @@ void vtkPrecisionVolumeMapper::RenderPlannedFrame(vtkRenderer* ren, vtkVolume* v
       in.FrameKey = key;
       this->LastInteractive = plan.Interactive;
       this->LastImageSampleDistance = plan.ImageSampleDistance;
+      if (!plan.Interactive && plan.ImageSampleDistance == 1)
+      {
+        this->LastStillFrameSeconds = this->LastRenderSeconds;
+      }
     }
     else if (!this->LastAborted)
     {

@@ -90,6 +90,16 @@ const char* vtkPrecisionVolumeRepresentation::GetEffectivePrecisions()
   return this->GetPrecisionMapper()->DescribeStagePrecisions();
 }
 
+int vtkPrecisionVolumeRepresentation::GetLowestPrecision()
+{
+  return this->GetPrecisionMapper()->GetLowestStagePrecision();
+}
+
+double vtkPrecisionVolumeRepresentation::GetLastStillFrameSeconds()
+{
+  return this->GetPrecisionMapper()->GetLastStillFrameSeconds();
+}
+
 void vtkPrecisionVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

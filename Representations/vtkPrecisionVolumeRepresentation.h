@@ -68,6 +68,12 @@ public:
    */
   const char* GetEffectivePrecisions();
 
+  /** The lowest stage precision (what error models predict with); 0 when not valid. */
+  int GetLowestPrecision();
+
+  /** Seconds of the mapper's last exact still frame (0 before one). */
+  double GetLastStillFrameSeconds();
+
   /** The mapper, e.g. for its float image (GetOutputImage) in scripts. */
   vtkPrecisionVolumeMapper* GetPrecisionMapper();
 

@@ -2,6 +2,7 @@ vtk_module_add_module(PrecisionDVR::Landscape
   CLASSES
     vtkPrecisionAdvisor
     vtkPrecisionErrorModel
+    vtkPrecisionFrameCost
     vtkPrecisionReferenceComparison
     vtkSNRLandscape
   SOURCES

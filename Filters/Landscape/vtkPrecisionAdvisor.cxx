@@ -15,6 +15,8 @@
 #include <atomic>
 #include <chrono>
 #include <map>
+#include <limits>
+#include <array>
 #include <string>
 #include <thread>
 #include <vector>
@@ -67,6 +69,7 @@ struct FittedModel
   SceneKey Scene;
   std::string ModelJSON;
   int Images = 0;
+  std::vector<std::array<double, 4>> Rendered; // p, q, s, SNR of each image the fit used
 };
 
 // One background fit: its inputs (copied), its thread and its result.
@@ -329,10 +332,31 @@ int vtkPrecisionAdvisor::PollFit()
   f.Scene = job->Scene;
   f.ModelJSON = job->ModelJSON;
   f.Images = job->Images;
+  for (int i = 0; i < job->Model->GetNumberOfFitImages(); ++i)
+  {
+    f.Rendered.push_back({ job->Model->GetFitImage(i, 0), job->Model->GetFitImage(i, 1),
+      job->Model->GetFitImage(i, 2), job->Model->GetFitImage(i, 3) });
+  }
   in.Fits[f.Scene.Identity] = f;
   in.Loaded = false; // a fit replaces a loaded model
   this->Modified();
   return FIT_DONE;
+}
+
+int vtkPrecisionAdvisor::GetNumberOfFitImages()
+{
+  const FittedModel* f = this->GetModelState() == FITTED ? this->Internal->FitForNow() : nullptr;
+  return f ? static_cast<int>(f->Rendered.size()) : 0;
+}
+
+double vtkPrecisionAdvisor::GetFitImage(int i, int component)
+{
+  const FittedModel* f = this->GetModelState() == FITTED ? this->Internal->FitForNow() : nullptr;
+  if (!f || i < 0 || i >= static_cast<int>(f->Rendered.size()) || component < 0 || component > 3)
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return f->Rendered[static_cast<size_t>(i)][static_cast<size_t>(component)];
 }
 
 void vtkPrecisionAdvisor::CancelFit()

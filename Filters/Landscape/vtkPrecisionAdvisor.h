@@ -87,6 +87,13 @@ public:
   bool IsFitting();
   /** Images the running (or last) fit rendered or took from the cache. */
   int GetFitPointsDone();
+
+  /**
+   * The images the fit in use rendered (p, q, s and measured SNR of each;
+   * component 0..3): none unless the model in use is a current fit.
+   */
+  int GetNumberOfFitImages();
+  double GetFitImage(int i, int component);
   /** The data set the running (or last) fit is for. */
   const char* GetFitDataName();
   /** Wall seconds of the last finished fit. */

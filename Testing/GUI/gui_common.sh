@@ -3,12 +3,14 @@
 # starting one), a window manager (openbox: xdotool's window commands need
 # one), polling waits against deadlines, and a cleanup on exit. Sets
 # $work (a temporary directory), $display, DISPLAY, and runs "cleanup" on
-# exit (kills $gui, $wm and $xvfb).
+# exit (kills $gui, $wm and $xvfb). PDVR_GUI_SCREEN sets the screen
+# (default 1280x1024); PDVR_GUI_FILL=1 makes ParaView's window fill it.
 for tool in Xvfb openbox xdotool xwd convert; do
   command -v "$tool" > /dev/null || { echo "$tool is missing (scripts/setup.sh installs it)"; exit 1; }
 done
 work="$(mktemp -d)"
-Xvfb -displayfd 3 -screen 0 1280x1024x24 -nolisten tcp 3> "$work/display" > "$work/xvfb.log" 2>&1 &
+screen_size="${PDVR_GUI_SCREEN:-1280x1024}"
+Xvfb -displayfd 3 -screen 0 "${screen_size}x24" -nolisten tcp 3> "$work/display" > "$work/xvfb.log" 2>&1 &
 xvfb=$!
 wm=""
 gui=""
@@ -86,5 +88,9 @@ start_paraview() {
   window="$(timeout 60 xdotool search --sync --onlyvisible --class "paraview" | head -n 1)" || true
   [ -n "$window" ] || { echo "no visible ParaView window within 60 s"; cat "$work/paraview.log"; exit 1; }
   timeout 30 xdotool windowactivate --sync "$window" || echo "(windowactivate did not confirm; going on)"
+  if [ "${PDVR_GUI_FILL:-0}" = 1 ]; then
+    xdotool windowmove "$window" 0 0 windowsize "$window" "${screen_size%x*}" "${screen_size#*x}"
+    sleep 1
+  fi
   xdotool getwindowgeometry "$window"
 }

@@ -14,6 +14,8 @@ set -euo pipefail
 plugin_dir="$1"
 shot="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+# A screen large enough to show the dock's chart below its controls.
+export PDVR_GUI_SCREEN=1600x1200 PDVR_GUI_FILL=1
 source "$here/gui_common.sh"
 
 mkdir -p "$work/home" "$work/commands"
@@ -46,9 +48,18 @@ def wait(what, test, seconds=120):
     return state()
 
 def click(name, settle=1.0):
-    time.sleep(settle)  # the dock rewrites its buttons' places every 0.5 s (they move as it changes)
-    s = state()
-    x, y, w, h, visible = s["buttons"][name]
+    # The dock rewrites its buttons' places every 0.5 s, and they move as it
+    # changes (a chart note appears, a label wraps): click where the button
+    # has stayed for two rewrites.
+    time.sleep(settle)
+    place = state()["buttons"][name]
+    for _ in range(20):
+        time.sleep(0.6)
+        now = state()["buttons"][name]
+        if now == place:
+            break
+        place = now
+    x, y, w, h, visible = place
     print("click %s at (%d, %d) %dx%d, visible %s" % (name, x + w // 2, y + h // 2, w, h, visible))
     # Move, let Qt see the pointer over the button, press, release, then
     # leave (a button hidden under a resting pointer keeps Qt's hover state).
@@ -136,6 +147,28 @@ check(len(views) == 2 and len(difference) == 1 and difference[0]["shown"][0]["ar
 s = state()
 check("FittedVolume" in s.get("scene", ""), "the dock still advises on the volume after Compare")
 screenshot("_compared")
+
+# The chart: the model against p at the view's s with the fit's images, the
+# operating point and the comparison's measured SNR; then, chosen with real
+# clicks and keys, every format against its predicted frame time.
+chart = s.get("chart", {})
+check(chart.get("page") == 0 and chart.get("fit_points_shown", 0) >= 3 and chart.get("operating_p") == 24
+      and chart.get("measured_shown") and chart.get("plots", 0) >= 8,
+      "the chart draws the model, %d fit images, ridge IV at p = %.1f, the operating point p = %s and the measured SNR"
+      % (chart.get("fit_points_shown", -1), chart.get("ridge_p", -1), chart.get("operating_p")))
+click("ChartPage")
+subprocess.run(["xdotool", "key", "--delay", "200", "Down", "Down", "Return"], check=True)
+s = wait("the frame-time page", lambda s: s.get("chart", {}).get("page") == 2
+         and len(s.get("chart", {}).get("pareto", [])) >= 5 and s.get("frame_seconds", 0) > 0, 60)
+pareto = s.get("chart", {}).get("pareto", [])
+front = [p["format"] for p in pareto if p["front"]]
+check(len(pareto) >= 5 and s.get("frame_seconds", 0) > 0 and front,
+      "the frame-time page: %d formats at the view's still frame of %.3f s scaled by their measured costs; "
+      "Pareto front %s" % (len(pareto), s.get("frame_seconds", 0), ", ".join(front)))
+times = {p["format"]: p["time"] for p in pareto}
+check(all(t > 0 for t in times.values()) and times.get("fp32", 0) < times.get("fp64", 0),
+      "measured costs: fp32 %.3g s < fp64 %.3g s a frame" % (times.get("fp32", 0), times.get("fp64", 0)))
+screenshot("_chart_time")
 log = open(os.path.join(work, "paraview.log"), errors="replace").read()
 check("Traceback" not in log, "the session script raised nothing")
 # Nothing the fit thread did reached ParaView's output window (a message

@@ -9,12 +9,13 @@ sees it, and returning to the fitted scene restores it. A cancel stops the
 fit within one render and keeps what was rendered in the cache.
 """
 import json
+import math
 import os
 import shutil
 import time
 
 from precisiondvr import transfer_function as TF
-from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionAdvisor
+from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionAdvisor, vtkPrecisionFrameCost
 
 from harness import check, finish, small_scene
 
@@ -51,6 +52,11 @@ check(a.GetModelState() == a.FITTED and a.GetModel().GetKind() == "instance"
       "the fitted scene uses the instance model: %s" % a.GetModelDescription())
 check(a.PollFit() == a.FIT_IDLE, "a finished fit is reported once")
 fitted_k1 = a.GetModel().GetParameter("k1")
+# The images the fit used, for the dock's chart: p, q, s and their SNR.
+images = [[a.GetFitImage(i, c) for c in range(4)] for i in range(a.GetNumberOfFitImages())]
+check(len(images) == a.GetModel().GetImagesUsed() and all(2 <= im[0] <= 100 and im[2] > 0 for im in images)
+      and any(math.isfinite(im[3]) for im in images),
+      "the fit keeps its %d images (p, q, s, SNR) for the chart" % len(images))
 
 # 2. Stale: each thing the fit depends on.
 for args, what in (((tf.replace("0.05", "0.07"), 0, False), "the transfer function"),
@@ -58,7 +64,7 @@ for args, what in (((tf.replace("0.05", "0.07"), 0, False), "the transfer functi
                    ((tf, 0, True), "the camera (now parallel projection)")):
     a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", *args)
     check(a.GetModelState() == a.STALE and a.GetStaleReason().startswith(what)
-          and a.GetModel().GetKind() == "mean",
+          and a.GetModel().GetKind() == "mean" and a.GetNumberOfFitImages() == 0,
           "changing %s makes the fit stale and the mean model is used: %s" % (what, a.GetStaleReason()))
 a.SetScene("7", "MarschnerLobb1", "Other", tf, 0, False)
 check(a.GetModelState() == a.STALE and "scalar array (MarschnerLobb -> Other)" in a.GetStaleReason(),
@@ -101,5 +107,19 @@ loaded = a.LoadModel(path)
 check(loaded or "could not load" in a.GetLastError(), "LoadModel reads a file or says why: %s" % a.GetLastError())
 check(not a.LoadModel(os.path.join(work, "missing.json")) and "could not load" in a.GetLastError(),
       "a missing model file is refused: %s" % a.GetLastError())
+
+# 6. What a format costs per sample on this machine (the dock's frame times).
+measure = vtkPrecisionFrameCost.MeasureSecondsPerSample
+costs = {f: measure(f, 24, 1) for f in ("fp64", "fp32", "fp16")}
+check(all(0 < c < 1e-5 for c in costs.values()), "costs per sample measured: %s ns"
+      % ", ".join("%s %.1f" % (f, c * 1e9) for f, c in costs.items()))
+mpfr = vtkPrecisionFrameCost.MeasureSecondsPerSample("custom", 100, 1)
+check(mpfr > 5 * costs["fp64"], "p = 100 (MPFR) costs more than 5x fp64 (%.0f ns)" % (mpfr * 1e9))
+check(math.isnan(vtkPrecisionFrameCost.MeasureSecondsPerSample("fp7", 24, 1)), "an unknown format has no cost")
+fp8 = vtkPrecisionFrameCost.MeasureSecondsPerSample("fp8-e4m3", 24, 1)
+check(0 < fp8 < 1e-5, "fp8 takes every sample too (no skipping of its zero opacities): %.1f ns" % (fp8 * 1e9))
+check(vtkPrecisionFrameCost.PredictFrameSeconds(0.5, 2e-8, 4e-8) == 1.0
+      and math.isnan(vtkPrecisionFrameCost.PredictFrameSeconds(0.0, 2e-8, 4e-8)),
+      "a frame of 0.5 s at cost 20 ns takes 1 s at 40 ns; no frame, no prediction")
 shutil.rmtree(work, ignore_errors=True)
 finish("test_advisor")

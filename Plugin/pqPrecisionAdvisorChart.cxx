@@ -1,0 +1,403 @@
+#include "pqPrecisionAdvisorChart.h"
+
+#include "vtkPrecisionErrorModel.h"
+#include "vtkPrecisionFrameCost.h"
+
+#include "QVTKOpenGLNativeWidget.h"
+#include "vtkAxis.h"
+#include "vtkChartLegend.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDoubleArray.h"
+#include "vtkGenericOpenGLRenderWindow.h"
+#include "vtkNew.h"
+#include "vtkPen.h"
+#include "vtkPlot.h"
+#include "vtkPlotPoints.h"
+#include "vtkRenderer.h"
+#include "vtkSmartPointer.h"
+#include "vtkTable.h"
+#include "vtkTextProperty.h"
+
+#include <QComboBox>
+#include <QJsonArray>
+#include <QLabel>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace
+{
+struct Colour
+{
+  unsigned char R, G, B;
+};
+const Colour Model{ 31, 119, 180 }, Target{ 214, 39, 40 }, Ridge{ 255, 127, 14 }, Operating{ 44, 160, 44 },
+  Measured{ 227, 119, 194 }, Fit{ 20, 20, 20 }, Arithmetic{ 127, 127, 127 };
+const Colour FormatColours[] = { { 31, 119, 180 }, { 255, 127, 14 }, { 44, 160, 44 }, { 214, 39, 40 },
+  { 148, 103, 189 }, { 140, 86, 75 }, { 227, 119, 194 }, { 127, 127, 127 } };
+
+vtkSmartPointer<vtkTable> Columns(const char* x, const char* y, const std::vector<double>& xs,
+  const std::vector<double>& ys)
+{
+  auto table = vtkSmartPointer<vtkTable>::New();
+  for (const char* name : { x, y })
+  {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(name);
+    table->AddColumn(column);
+  }
+  table->SetNumberOfRows(static_cast<vtkIdType>(xs.size()));
+  for (size_t i = 0; i < xs.size(); ++i)
+  {
+    table->SetValue(static_cast<vtkIdType>(i), 0, xs[i]);
+    table->SetValue(static_cast<vtkIdType>(i), 1, ys[i]);
+  }
+  return table;
+}
+
+// A line (or, with a marker, points) labelled for the legend; the table
+// lives as long as the plot.
+vtkPlot* Add(vtkChartXY* chart, const QString& label, const std::vector<double>& xs, const std::vector<double>& ys,
+  const Colour& c, float width, int lineType, int marker = VTK_MARKER_NONE, float markerSize = 0)
+{
+  if (xs.empty())
+  {
+    return nullptr;
+  }
+  vtkPlot* plot = chart->AddPlot(marker == VTK_MARKER_NONE ? vtkChart::LINE : vtkChart::POINTS);
+  plot->SetInputData(Columns("x", "y", xs, ys), 0, 1);
+  plot->SetColor(c.R, c.G, c.B, 255);
+  plot->SetWidth(width);
+  plot->GetPen()->SetLineType(lineType);
+  plot->SetLabel(label.toStdString());
+  if (auto* points = vtkPlotPoints::SafeDownCast(plot))
+  {
+    points->SetMarkerStyle(marker);
+    points->SetMarkerSize(markerSize);
+  }
+  return plot;
+}
+
+QString Db(double v)
+{
+  return std::isfinite(v) ? QString::number(v, 'f', 1) : QString(v > 0 ? "+inf" : "n/a");
+}
+
+double Top(std::initializer_list<double> values)
+{
+  double top = 20.0;
+  for (double v : values)
+  {
+    if (std::isfinite(v))
+    {
+      top = std::max(top, v);
+    }
+  }
+  // Headroom above the data for the legend (top left).
+  return std::min(400.0, std::ceil(top / 0.7 / 10.0) * 10.0);
+}
+} // namespace
+
+pqPrecisionAdvisorChart::pqPrecisionAdvisorChart(QWidget* parent)
+  : QWidget(parent)
+  , View(vtkContextView::New())
+  , Chart(vtkChartXY::New())
+{
+  this->setObjectName("AdvisorChart");
+  QVBoxLayout* v = new QVBoxLayout(this);
+  v->setContentsMargins(0, 0, 0, 0);
+  this->Page = new QComboBox(this);
+  this->Page->setObjectName("ChartPage");
+  this->Page->addItems({ tr("SNR against p (at the view's s)"), tr("SNR against s (at the view's p)"),
+    tr("SNR against frame time (each format)") });
+  this->Widget = new QVTKOpenGLNativeWidget(this);
+  this->Widget->setObjectName("AdvisorChartView");
+  this->Widget->setMinimumHeight(260);
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  this->Widget->setRenderWindow(window);
+  this->View->SetRenderWindow(window);
+  this->View->SetInteractor(this->Widget->interactor());
+  this->View->GetRenderer()->SetBackground(1, 1, 1);
+  this->View->GetScene()->AddItem(this->Chart);
+  this->Chart->SetShowLegend(true);
+  // Top left: the curves rise from the bottom left to a plateau on the right.
+  this->Chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  this->Chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
+  this->Chart->GetLegend()->GetLabelProperties()->SetFontSize(9);
+  this->Note = new QLabel(this);
+  this->Note->setWordWrap(true);
+  this->Note->setObjectName("ChartNote");
+  v->addWidget(this->Page);
+  v->addWidget(this->Widget, 1);
+  v->addWidget(this->Note);
+  QObject::connect(
+    this->Page, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &pqPrecisionAdvisorChart::redraw);
+}
+
+pqPrecisionAdvisorChart::~pqPrecisionAdvisorChart()
+{
+  this->Chart->Delete();
+  this->View->Delete();
+}
+
+std::string pqPrecisionAdvisorChart::CostKey(const QString& format, int p)
+{
+  return format.isEmpty() || format == "custom" ? "custom-" + std::to_string(p) : format.toStdString();
+}
+
+void pqPrecisionAdvisorChart::setInputs(const pqPrecisionAdvisorChartInputs& inputs)
+{
+  this->Inputs = inputs;
+  this->redraw();
+}
+
+void pqPrecisionAdvisorChart::redraw()
+{
+  this->Chart->ClearPlots();
+  QJsonObject d;
+  d["page"] = this->Page->currentIndex();
+  if (this->Inputs.Model)
+  {
+    switch (this->Page->currentIndex())
+    {
+      case 0:
+        this->drawAgainstP(d);
+        break;
+      case 1:
+        this->drawAgainstS(d);
+        break;
+      default:
+        this->drawAgainstTime(d);
+        break;
+    }
+  }
+  this->Description = d;
+  this->Chart->GetTitleProperties()->SetFontSize(11);
+  this->Widget->renderWindow()->Render();
+  this->Widget->update();
+}
+
+void pqPrecisionAdvisorChart::drawAgainstP(QJsonObject& d)
+{
+  const pqPrecisionAdvisorChartInputs& in = this->Inputs;
+  vtkPrecisionErrorModel* m = in.Model;
+  std::vector<double> ps, model, lower, arithmetic;
+  for (int p = 2; p <= 53; ++p)
+  {
+    ps.push_back(p);
+    model.push_back(m->PredictPS(p, in.S));
+    lower.push_back(std::max(0.0, model.back() - in.Uncertainty));
+    arithmetic.push_back(m->PredictSameS(p, 0, in.S));
+  }
+  std::vector<double> fitP, fitSNR;
+  for (const auto& image : in.FitImages)
+  {
+    if (std::fabs(image[2] - in.S) < 1e-9 && std::isfinite(image[3]))
+    {
+      fitP.push_back(image[0]);
+      fitSNR.push_back(image[3]);
+    }
+  }
+  const double ridge = m->RidgeIV(in.S);
+  const double operating = in.P > 0 ? m->PredictPS(in.P, in.S) : NAN;
+  const bool measured = in.HasMeasured && std::fabs(in.MeasuredS - in.S) < 1e-9;
+  const double top = Top({ *std::max_element(model.begin(), model.end()), in.Target,
+    fitSNR.empty() ? 0.0 : *std::max_element(fitSNR.begin(), fitSNR.end()), measured ? in.MeasuredSNR : 0.0 });
+  Add(this->Chart, tr("model"), ps, model, Model, 2.5f, vtkPen::SOLID_LINE);
+  Add(this->Chart, tr("model - %1 dB").arg(in.Uncertainty), ps, lower, Model, 1.0f, vtkPen::DASH_LINE);
+  Add(this->Chart, tr("model, same-s reference"), ps, arithmetic, Arithmetic, 1.0f, vtkPen::DOT_LINE);
+  Add(this->Chart, tr("fit images"), fitP, fitSNR, Fit, 1.0f, vtkPen::NO_PEN, VTK_MARKER_CIRCLE, 6.0f);
+  Add(this->Chart, tr("target %1 dB").arg(in.Target), { 2.0, 53.0 }, { in.Target, in.Target }, Target, 1.5f,
+    vtkPen::DASH_LINE);
+  if (std::isfinite(ridge))
+  {
+    Add(this->Chart, tr("ridge IV, p = %1").arg(ridge, 0, 'f', 1), { ridge, ridge }, { 0.0, top }, Ridge, 1.5f,
+      vtkPen::DASH_DOT_LINE);
+  }
+  if (in.P > 0)
+  {
+    Add(this->Chart, tr("%1: p = %2, %3 dB").arg(in.Format).arg(in.P).arg(Db(operating)), { double(in.P) },
+      { operating }, Operating, 1.0f, vtkPen::NO_PEN, VTK_MARKER_DIAMOND, 12.0f);
+  }
+  if (measured)
+  {
+    Add(this->Chart, tr("measured %1 dB (%2)").arg(Db(in.MeasuredSNR)).arg(in.MeasuredConverged ? tr("converged") : tr("same s")),
+      { in.MeasuredP }, { std::min(in.MeasuredSNR, top) }, Measured, 1.0f, vtkPen::NO_PEN, VTK_MARKER_CROSS, 12.0f);
+  }
+  this->Chart->SetTitle(tr("Predicted SNR against p at s = %1").arg(in.S).toStdString());
+  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("p (bits)");
+  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetRange(2, 53);
+  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(false);
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetTitle("SNR (dB)");
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetRange(0, top);
+  this->Note->setText(fitP.empty() && !in.FitImages.empty()
+      ? tr("The fit rendered no image at s = %1: its points are on the s page.").arg(in.S)
+      : QString());
+  d["fit_points_shown"] = static_cast<int>(fitP.size());
+  d["ridge_p"] = ridge;
+  d["operating_p"] = in.P;
+  d["operating_snr"] = operating;
+  d["measured_shown"] = measured;
+  d["plots"] = static_cast<int>(this->Chart->GetNumberOfPlots());
+}
+
+void pqPrecisionAdvisorChart::drawAgainstS(QJsonObject& d)
+{
+  const pqPrecisionAdvisorChartInputs& in = this->Inputs;
+  vtkPrecisionErrorModel* m = in.Model;
+  const int p = in.P > 0 ? in.P : 24;
+  const double last = std::max(8.0, 2.0 * in.S);
+  std::vector<double> ss, model, lower, arithmetic;
+  for (double s = 0.25; s <= last + 1e-9; s += 0.25)
+  {
+    ss.push_back(s);
+    model.push_back(m->PredictPS(p, s));
+    lower.push_back(std::max(0.0, model.back() - in.Uncertainty));
+    arithmetic.push_back(m->PredictSameS(p, 0, s));
+  }
+  std::vector<double> fitS, fitSNR;
+  for (const auto& image : in.FitImages)
+  {
+    if (static_cast<int>(image[0]) == p && std::isfinite(image[3]))
+    {
+      fitS.push_back(image[2]);
+      fitSNR.push_back(image[3]);
+    }
+  }
+  const double operating = m->PredictPS(p, in.S);
+  const bool measured = in.HasMeasured && static_cast<int>(in.MeasuredP) == p;
+  const double top = Top({ *std::max_element(model.begin(), model.end()), in.Target,
+    fitSNR.empty() ? 0.0 : *std::max_element(fitSNR.begin(), fitSNR.end()), measured ? in.MeasuredSNR : 0.0 });
+  Add(this->Chart, tr("model"), ss, model, Model, 2.5f, vtkPen::SOLID_LINE);
+  Add(this->Chart, tr("model - %1 dB").arg(in.Uncertainty), ss, lower, Model, 1.0f, vtkPen::DASH_LINE);
+  Add(this->Chart, tr("model, same-s reference"), ss, arithmetic, Arithmetic, 1.0f, vtkPen::DOT_LINE);
+  Add(this->Chart, tr("fit images"), fitS, fitSNR, Fit, 1.0f, vtkPen::NO_PEN, VTK_MARKER_CIRCLE, 6.0f);
+  Add(this->Chart, tr("target %1 dB").arg(in.Target), { 0.25, last }, { in.Target, in.Target }, Target, 1.5f,
+    vtkPen::DASH_LINE);
+  Add(this->Chart, tr("%1: s = %2, %3 dB").arg(in.Format).arg(in.S).arg(Db(operating)), { in.S }, { operating },
+    Operating, 1.0f, vtkPen::NO_PEN, VTK_MARKER_DIAMOND, 12.0f);
+  if (measured)
+  {
+    Add(this->Chart, tr("measured %1 dB").arg(Db(in.MeasuredSNR)), { in.MeasuredS },
+      { std::min(in.MeasuredSNR, top) }, Measured, 1.0f, vtkPen::NO_PEN, VTK_MARKER_CROSS, 12.0f);
+  }
+  this->Chart->SetTitle(tr("Predicted SNR against s at p = %1").arg(p).toStdString());
+  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("s (samples per voxel)");
+  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
+  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(false);
+  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetRange(0, last);
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetTitle("SNR (dB)");
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetRange(0, top);
+  this->Note->setText(QString());
+  d["fit_points_shown"] = static_cast<int>(fitS.size());
+  d["operating_p"] = p;
+  d["operating_snr"] = operating;
+  d["measured_shown"] = measured;
+  d["plots"] = static_cast<int>(this->Chart->GetNumberOfPlots());
+}
+
+void pqPrecisionAdvisorChart::drawAgainstTime(QJsonObject& d)
+{
+  const pqPrecisionAdvisorChartInputs& in = this->Inputs;
+  vtkPrecisionErrorModel* m = in.Model;
+  // The advice (the dock's Advise) lists the formats; the SNRs drawn are
+  // the model's own, as on the other pages.
+  const auto own = in.SecondsPerSample.find(CostKey(in.Format, in.P));
+  const double ownCost = own == in.SecondsPerSample.end() ? NAN : own->second;
+  const bool seconds = in.FrameSeconds > 0 && std::isfinite(ownCost);
+  struct Candidate
+  {
+    QString Name;
+    int P;
+    double Time, SNR;
+    bool Front = false;
+  };
+  std::vector<Candidate> candidates;
+  QStringList unmeasured;
+  for (int i = 0; i < m->GetNumberOfAdvisedFormats(); ++i)
+  {
+    const QString name = m->GetAdvisedFormatName(i);
+    const auto cost = in.SecondsPerSample.find(name.toStdString());
+    if (cost == in.SecondsPerSample.end() || !std::isfinite(cost->second))
+    {
+      unmeasured << name;
+      continue;
+    }
+    const double t = seconds ? vtkPrecisionFrameCost::PredictFrameSeconds(in.FrameSeconds, ownCost, cost->second)
+                             : cost->second * 1e9;
+    const int p = m->GetAdvisedFormatPrecision(i);
+    candidates.push_back({ name, p, t, m->PredictPS(p, in.S) });
+  }
+  // The front: no other format is at least as good in SNR and cheaper.
+  std::vector<double> frontT, frontSNR;
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.Time < b.Time; });
+  double best = -1.0;
+  for (Candidate& c : candidates)
+  {
+    if (c.SNR > best)
+    {
+      c.Front = true;
+      best = c.SNR;
+      frontT.push_back(c.Time);
+      frontSNR.push_back(c.SNR);
+    }
+  }
+  Add(this->Chart, tr("Pareto front"), frontT, frontSNR, Arithmetic, 1.5f, vtkPen::SOLID_LINE);
+  QJsonArray list;
+  double top = in.Target;
+  size_t k = 0;
+  for (const Candidate& c : candidates)
+  {
+    const Colour& colour = FormatColours[k++ % (sizeof(FormatColours) / sizeof(FormatColours[0]))];
+    const bool mine = c.Name == in.Format;
+    Add(this->Chart,
+      tr("%1%2: %3 dB, %4").arg(c.Name).arg(mine ? tr(" (view)") : QString()).arg(Db(c.SNR))
+        .arg(seconds ? tr("%1 s").arg(c.Time, 0, 'g', 2) : tr("%1 ns/sample").arg(c.Time, 0, 'g', 2)),
+      { c.Time }, { c.SNR }, colour, 1.0f, vtkPen::NO_PEN, mine ? VTK_MARKER_DIAMOND : VTK_MARKER_CIRCLE,
+      mine ? 12.0f : 8.0f);
+    top = std::max(top, c.SNR);
+    list.append(QJsonObject{ { "format", c.Name }, { "p", c.P }, { "time", c.Time }, { "snr", c.SNR },
+      { "front", c.Front } });
+  }
+  double tmin = 1e300, tmax = 0.0;
+  for (const Candidate& c : candidates)
+  {
+    tmin = std::min(tmin, c.Time);
+    tmax = std::max(tmax, c.Time);
+  }
+  if (!candidates.empty())
+  {
+    Add(this->Chart, tr("target %1 dB").arg(in.Target), { tmin / 1.5, tmax * 1.5 }, { in.Target, in.Target }, Target,
+      1.5f, vtkPen::DASH_LINE);
+  }
+  this->Chart->SetTitle(tr("Predicted SNR against frame time at s = %1").arg(in.S).toStdString());
+  vtkAxis* x = this->Chart->GetAxis(vtkAxis::BOTTOM);
+  x->SetTitle(seconds ? "predicted frame time (s)" : "cost (ns per sample)");
+  x->SetBehavior(vtkAxis::FIXED);
+  x->SetLogScale(true);
+  if (!candidates.empty())
+  {
+    x->SetUnscaledRange(tmin / 1.5, tmax * 1.5);
+  }
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetTitle("SNR (dB)");
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
+  this->Chart->GetAxis(vtkAxis::LEFT)->SetRange(0, Top({ top }));
+  QString note = seconds ? tr("The view's still frame (%1 s) times each format's measured cost per sample.")
+                             .arg(in.FrameSeconds, 0, 'g', 3)
+                         : tr("No still frame yet: each format's measured cost per sample.");
+  if (!unmeasured.isEmpty())
+  {
+    note += tr(" Not measured: %1.").arg(unmeasured.join(", "));
+  }
+  this->Note->setText(note);
+  d["pareto"] = list;
+  d["frame_seconds"] = in.FrameSeconds;
+  d["unmeasured"] = unmeasured.join(",");
+  d["plots"] = static_cast<int>(this->Chart->GetNumberOfPlots());
+}
