@@ -371,7 +371,21 @@ void pqPrecisionAdvisorChart::drawAgainstTime(QJsonObject& d)
     tmin = std::min(tmin, c.Time);
     tmax = std::max(tmax, c.Time);
   }
-  if (!candidates.empty())
+  // A custom precision is not among the named formats: the view's own point.
+  const bool named = std::any_of(candidates.begin(), candidates.end(),
+    [&in](const Candidate& c) { return c.Name == in.Format; });
+  if (!named && in.P > 0 && std::isfinite(ownCost))
+  {
+    const double t = seconds ? in.FrameSeconds : ownCost * 1e9;
+    const double snr = m->PredictPS(in.P, in.S);
+    Add(this->Chart, tr("%1 p = %2 (view): %3 dB, %4").arg(in.Format).arg(in.P).arg(Db(snr))
+        .arg(seconds ? tr("%1 s").arg(t, 0, 'g', 2) : tr("%1 ns/sample").arg(t, 0, 'g', 2)),
+      { t }, { snr }, Operating, 1.0f, vtkPen::NO_PEN, VTK_MARKER_DIAMOND, 12.0f);
+    tmin = std::min(tmin, t);
+    tmax = std::max(tmax, t);
+    d["view_time"] = t;
+  }
+  if (tmax > 0)
   {
     Add(this->Chart, tr("target %1 dB").arg(in.Target), { tmin / 1.5, tmax * 1.5 }, { in.Target, in.Target }, Target,
       1.5f, vtkPen::DASH_LINE);
@@ -381,7 +395,7 @@ void pqPrecisionAdvisorChart::drawAgainstTime(QJsonObject& d)
   x->SetTitle(seconds ? "predicted frame time (s)" : "cost (ns per sample)");
   x->SetBehavior(vtkAxis::FIXED);
   x->SetLogScale(true);
-  if (!candidates.empty())
+  if (tmax > 0)
   {
     x->SetUnscaledRange(tmin / 1.5, tmax * 1.5);
   }

@@ -168,6 +168,8 @@ check(len(pareto) >= 5 and s.get("frame_seconds", 0) > 0 and front,
 times = {p["format"]: p["time"] for p in pareto}
 check(all(t > 0 for t in times.values()) and times.get("fp32", 0) < times.get("fp64", 0),
       "measured costs: fp32 %.3g s < fp64 %.3g s a frame" % (times.get("fp32", 0), times.get("fp64", 0)))
+check(abs(s.get("chart", {}).get("view_time", 0) - s.get("frame_seconds", -1)) < 1e-12,
+      "the view's own point (custom p = 24) sits at its measured still frame (%.3f s)" % s.get("frame_seconds", 0))
 screenshot("_chart_time")
 log = open(os.path.join(work, "paraview.log"), errors="replace").read()
 check("Traceback" not in log, "the session script raised nothing")
