@@ -55,6 +55,7 @@ if (PARAVIEW_USE_QT)
     pqPrecisionAdvisorChart.h
     pqPrecisionAdvisorDockChart.cxx
     pqPrecisionAdvisorDockCompare.cxx
+    pqPrecisionAdvisorDockFit.cxx
     pqPrecisionAdvisorDockState.cxx
     pqLandscapeAbortGate.cxx
     pqLandscapeAbortGate.h

@@ -416,4 +416,35 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <!-- Not in any menu: the advisor dock's Fit on a remote server. -->
+  <ProxyGroup name="precision_dvr_helpers">
+    <SourceProxy name="RemoteFit" class="vtkPrecisionRemoteFit">
+      <Documentation>The Precision Advisor's Fit where the data is (vtkPrecisionRemoteFit).</Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="TransferFunctionJSON" command="SetTransferFunctionJSON" number_of_elements="1"
+                            default_values=""/>
+      <IntVectorProperty name="Quantization" command="SetQuantization" number_of_elements="1" default_values="0"/>
+      <IntVectorProperty name="ParallelProjection" command="SetParallelProjection" number_of_elements="1"
+                         default_values="0"/>
+      <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="1" default_values="32"/>
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1"
+                            default_values=""/>
+      <Property name="StartFit" command="StartFit"/>
+      <Property name="CancelFit" command="CancelFit"/>
+      <IntVectorProperty name="FitState" command="GetFitState" information_only="1" number_of_elements="1"
+                         default_values="0"/>
+      <IntVectorProperty name="FitPointsDone" command="GetFitPointsDone" information_only="1"
+                         number_of_elements="1" default_values="0"/>
+      <IntVectorProperty name="ImagesUsed" command="GetImagesUsed" information_only="1" number_of_elements="1"
+                         default_values="0"/>
+      <DoubleVectorProperty name="FitSeconds" command="GetFitSeconds" information_only="1"
+                            number_of_elements="1" default_values="0"/>
+      <StringVectorProperty name="ModelJSON" command="GetModelJSON" information_only="1" number_of_elements="1"/>
+      <StringVectorProperty name="FitImagesText" command="GetFitImagesText" information_only="1"
+                            number_of_elements="1"/>
+      <StringVectorProperty name="LastError" command="GetLastError" information_only="1" number_of_elements="1"/>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -278,6 +278,8 @@ QString pqPrecisionAdvisorDock::updateScene()
   const bool parallel = view && view->GetProperty("CameraParallelProjection") &&
     vtkSMPropertyHelper(view, "CameraParallelProjection").GetAsInt() != 0;
   const QString tf = this->transferFunctionJSON();
+  this->SceneQuantization = q;
+  this->SceneParallel = parallel;
   this->Advisor->SetScene(identity.toUtf8().constData(), port->getSource()->getSMName().toUtf8().constData(),
     array.toUtf8().constData(), tf.toUtf8().constData(), q, parallel);
   return tf;
@@ -418,92 +420,6 @@ void pqPrecisionAdvisorDock::loadModel()
     this->Suggestion->setText(this->Advisor->GetLastError());
     return;
   }
-  this->refresh();
-}
-
-void pqPrecisionAdvisorDock::fitModel()
-{
-  pqDataRepresentation* repr = this->Representation;
-  pqServer* server = pqActiveObjects::instance().activeServer();
-  if (!repr || !repr->getOutputPortFromInput())
-  {
-    this->Suggestion->setText(tr("Fit: select a representation of volume data first."));
-    return;
-  }
-  if (server && server->isRemote())
-  {
-    this->Suggestion->setText(tr("Fit needs the data in this process (built-in server); with a remote server use "
-                                 "'precision-dvr fit' there and Load the model."));
-    return;
-  }
-  pqOutputPort* port = repr->getOutputPortFromInput();
-  vtkAlgorithm* alg = vtkAlgorithm::SafeDownCast(port->getSource()->getProxy()->GetClientSideObject());
-  vtkImageData* image = alg ? vtkImageData::SafeDownCast(alg->GetOutputDataObject(port->getPortNumber())) : nullptr;
-  const QString tf = this->updateScene();
-  if (!image || tf.isEmpty())
-  {
-    this->Suggestion->setText(tr("Fit: the active data is not image data with a transfer function."));
-    return;
-  }
-  const QString cache = QDir::homePath() + "/.cache/precisiondvr/renders";
-  if (!this->Advisor->StartFit(image, 32, cache.toUtf8().constData()))
-  {
-    this->Suggestion->setText(tr("Fit: %1").arg(this->Advisor->GetLastError()));
-    return;
-  }
-  this->FitMessage = tr("Fitting an instance model of %1...").arg(this->Advisor->GetFitDataName());
-  this->LongestStallMs = 0.0;
-  this->SinceBeat.start();
-  this->Heartbeat.start();
-  this->Poll.start();
-  this->pollFit();
-}
-
-void pqPrecisionAdvisorDock::cancelFit()
-{
-  this->Advisor->CancelFit();
-  this->FitMessage = tr("Cancelling the fit...");
-  this->pollFit();
-}
-
-// The event loop's longest gap between two 10 ms beats while a fit runs:
-// what a user would feel as a frozen GUI (written to the state file).
-void pqPrecisionAdvisorDock::heartbeat()
-{
-  const double gap = static_cast<double>(this->SinceBeat.restart());
-  this->LongestStallMs = std::max(this->LongestStallMs, gap - this->Heartbeat.interval());
-}
-
-void pqPrecisionAdvisorDock::pollFit()
-{
-  const int state = this->Advisor->PollFit();
-  const bool running = state == vtkPrecisionAdvisor::FIT_RUNNING;
-  this->FitProgress->setRange(0, running ? 0 : 1);
-  this->Cancel->setEnabled(running);
-  this->Fit->setEnabled(!running);
-  const int points = this->Advisor->GetFitPointsDone();
-  if (running)
-  {
-    this->FitStatus->setText(tr("%1 %2 images so far.").arg(this->FitMessage).arg(points));
-    this->writeState();
-    return;
-  }
-  this->Poll.stop();
-  this->Heartbeat.stop();
-  const QString seconds = QString::number(this->Advisor->GetLastFitSeconds(), 'f', 1);
-  if (state == vtkPrecisionAdvisor::FIT_DONE)
-  {
-    this->FitMessage = tr("Fitted in %1 s (%2 images).").arg(seconds).arg(points);
-  }
-  else if (state == vtkPrecisionAdvisor::FIT_CANCELLED)
-  {
-    this->FitMessage = tr("Fit cancelled after %1 images; they stay in the render cache.").arg(points);
-  }
-  else if (state == vtkPrecisionAdvisor::FIT_FAILED)
-  {
-    this->FitMessage = tr("Fit failed: %1").arg(this->Advisor->GetLastError());
-  }
-  this->FitStatus->setText(this->FitMessage);
   this->refresh();
 }
 

@@ -9,7 +9,8 @@
  * file (`precision-dvr fit`) or fits an instance model to the active data
  * (a few small renders, through the render cache). The fit runs in the
  * background (vtkPrecisionAdvisor) with its progress and a Cancel button in
- * the dock; the GUI stays usable. A fitted model is used only while the
+ * the dock; the GUI stays usable. With a remote server it runs there
+ * (vtkPrecisionRemoteFit through a proxy, polled), where the data is. A fitted model is used only while the
  * scene is the one it was fitted on (data set, array, transfer function,
  * q, camera kind): after a change the dock says what changed, shows the
  * mean model's advice, and Fit (now "Re-fit") fits again on one click;
@@ -31,6 +32,8 @@
 #include <QDockWidget>
 #include <QPointer>
 
+#include "vtkSmartPointer.h"
+
 #include <QElapsedTimer>
 #include <QTimer>
 
@@ -46,11 +49,13 @@ class QTableWidget;
 class pqPrecisionAdvisorChart;
 class pqView;
 class pqDataRepresentation;
+class pqOutputPort;
 class pqPipelineSource;
 class pqServer;
 class vtkEventQtSlotConnect;
 class vtkPrecisionAdvisor;
 class vtkSMProxy;
+class vtkSMSourceProxy;
 
 class pqPrecisionAdvisorDock : public QDockWidget
 {
@@ -84,6 +89,8 @@ private:
   void writeState(); // pqPrecisionAdvisorDockState.cxx
   QString updateScene();
   void linkProxies();
+  bool startRemoteFit(pqOutputPort* port, const QString& tf); // pqPrecisionAdvisorDockFit.cxx
+  int pollRemoteFit();
   QString transferFunctionJSON() const;
   static QString representationFormat(pqDataRepresentation* repr); // "fp16", "custom" or ""
   void measureCosts(const QString& format, int p);
@@ -123,6 +130,11 @@ private:
   std::future<std::map<std::string, double>> CostJob;
   QTimer CostPoll;
   bool Refreshing = false;
+  int SceneQuantization = 0; // of the scene, as updateScene found it
+  bool SceneParallel = false;
+  vtkSmartPointer<vtkSMSourceProxy> RemoteFit; // a fit running on a remote server
+  int RemotePoints = 0;
+  QString RemoteError;
 };
 
 #endif

@@ -10,6 +10,7 @@
 #include "pqPrecisionAdvisorChart.h"
 #include "pqDataRepresentation.h"
 #include "pqPipelineSource.h"
+#include "vtkSMSourceProxy.h"
 
 #include <QDoubleSpinBox>
 #include <QFile>
@@ -34,8 +35,9 @@ void pqPrecisionAdvisorDock::writeState()
   o["scene"] = this->Scene->text();
   o["model_state"] = this->Advisor->GetModelState();
   o["stale_reason"] = QString(this->Advisor->GetStaleReason());
-  o["fit_running"] = this->Advisor->IsFitting();
-  o["fit_points"] = this->Advisor->GetFitPointsDone();
+  o["fit_running"] = this->Advisor->IsFitting() || this->RemoteFit != nullptr;
+  o["fit_remote"] = this->RemoteFit != nullptr;
+  o["fit_points"] = this->RemoteFit ? this->RemotePoints : this->Advisor->GetFitPointsDone();
   o["fit_message"] = this->FitMessage;
   o["fit_button"] = this->Fit->text();
   o["last_fit_seconds"] = this->Advisor->GetLastFitSeconds();

@@ -122,11 +122,19 @@ add_test(NAME GUI.landscape
     "${CMAKE_BINARY_DIR}/Testing/gui_landscape.png")
 set_tests_properties(GUI.landscape PROPERTIES LABELS "paraview;gui" TIMEOUT 600)
 
+# The advisor's Fit, Compare and a landscape against a pvserver of 2 MPI
+# ranks on localhost, with real clicks.
+add_test(NAME GUI.client_server
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_client_server.sh"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
+    "${CMAKE_BINARY_DIR}/Testing/gui_client_server.png")
+set_tests_properties(GUI.client_server PROPERTIES LABELS "paraview;gui;mpi" TIMEOUT 600)
+
 # Tests that start an X server (xvfb-run -a, or their own Xvfb and openbox)
 # pick a free display number and then start the server: two at once can
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
-    Python.transfer_function Python.numerics_from_docs Python.frames Python.advisor Python.regression
-    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.advisor GUI.open GUI.landscape)
+    Python.transfer_function Python.numerics_from_docs Python.frames Python.advisor Python.reference_comparison Python.regression
+    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.advisor GUI.open GUI.landscape GUI.client_server)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()

@@ -4,6 +4,7 @@ vtk_module_add_module(PrecisionDVR::Landscape
     vtkPrecisionErrorModel
     vtkPrecisionFrameCost
     vtkPrecisionReferenceComparison
+    vtkPrecisionRemoteFit
     vtkSNRLandscape
   SOURCES
     vtkSNRLandscapeCharts.cxx

@@ -1,5 +1,7 @@
 #include "vtkPrecisionAdvisor.h"
 
+#include "NumberText.h"
+
 #include "vtkPrecisionErrorModel.h"
 #include "vtkSNRLandscape.h"
 
@@ -12,11 +14,12 @@
 #include "vtkSmartPointer.h"
 
 #include <algorithm>
+#include <array>
 #include <atomic>
 #include <chrono>
-#include <map>
 #include <limits>
-#include <array>
+#include <map>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -109,6 +112,7 @@ struct vtkPrecisionAdvisor::Internals
   std::string JobDataName;
   int LastPoints = 0;
   double LastFitSeconds = 0.0;
+  std::unique_ptr<SceneKey> External; // the scene a fit run elsewhere is for
 
   const FittedModel* FitForNow() const
   {
@@ -268,6 +272,9 @@ bool vtkPrecisionAdvisor::StartFit(vtkImageData* volume, int imageSize, const ch
   L->SetImageSize(imageSize, imageSize);
   L->SetParallelProjection(in.Now.Parallel);
   L->SetCacheDirectory(cacheDirectory ? cacheDirectory : "");
+  // One process fits (rank 0 of a pvserver): sharing the renders out over
+  // the ranks would wait for ranks that do not take part.
+  L->SetDistributeOverRanks(false);
   // One core is left to the caller (the GUI's event loop): with every core
   // rendering, the loop stalled up to 120 ms on 2 cores under load.
   L->SetNumberOfThreads(std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1));
@@ -385,6 +392,60 @@ int vtkPrecisionAdvisor::GetFitPointsDone()
 {
   Internals& in = *this->Internal;
   return in.Job ? in.Job->Model->GetPointsDone() : in.LastPoints;
+}
+
+void vtkPrecisionAdvisor::BeginExternalFit()
+{
+  Internals& in = *this->Internal;
+  in.External = std::make_unique<SceneKey>(in.Now);
+  in.JobDataName = in.Now.Name;
+}
+
+bool vtkPrecisionAdvisor::InstallExternalFit(
+  const char* modelJSON, int images, double seconds, const char* imagesText)
+{
+  Internals& in = *this->Internal;
+  vtkNew<vtkPrecisionErrorModel> check;
+  if (!in.External)
+  {
+    in.LastError = "no fit was begun elsewhere";
+    return false;
+  }
+  if (!modelJSON || !check->FromJSON(modelJSON))
+  {
+    in.LastError = std::string("the fit's model does not parse: ") + check->GetLastError();
+    in.External.reset();
+    return false;
+  }
+  FittedModel f;
+  f.Scene = *in.External;
+  f.ModelJSON = modelJSON;
+  f.Images = images;
+  std::istringstream lines(imagesText ? imagesText : "");
+  std::string line;
+  while (std::getline(lines, line))
+  {
+    // "p q s snr", each number as pdvr::FormatDouble writes it (locale-free).
+    std::array<double, 4> v{};
+    std::istringstream fields(line);
+    std::string field;
+    int n = 0;
+    while (n < 4 && fields >> field && pdvr::ParseDouble(field, v[static_cast<size_t>(n)]))
+    {
+      ++n;
+    }
+    if (n == 4)
+    {
+      f.Rendered.push_back(v);
+    }
+  }
+  in.Fits[f.Scene.Identity] = f;
+  in.External.reset();
+  in.Loaded = false;
+  in.LastPoints = images;
+  in.LastFitSeconds = seconds;
+  this->Modified();
+  return true;
 }
 
 const char* vtkPrecisionAdvisor::GetFitDataName()

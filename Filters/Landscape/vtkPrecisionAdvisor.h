@@ -94,6 +94,17 @@ public:
    */
   int GetNumberOfFitImages();
   double GetFitImage(int i, int component);
+  ///@{
+  /**
+   * A fit run elsewhere (on a pvserver, vtkPrecisionRemoteFit): Begin
+   * remembers the current scene as the one it is for; Install puts its
+   * model there (with the fit's images as text, "p q s snr" per line), as
+   * PollFit does for a local fit. Install returns false (GetLastError) for
+   * a model that does not parse or without a Begin.
+   */
+  void BeginExternalFit();
+  bool InstallExternalFit(const char* modelJSON, int images, double seconds, const char* imagesText);
+  ///@}
   /** The data set the running (or last) fit is for. */
   const char* GetFitDataName();
   /** Wall seconds of the last finished fit. */

@@ -18,6 +18,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkMatrix3x3.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -236,6 +237,13 @@ int vtkPrecisionReferenceComparison::RequestData(
   vtkImageData::GetData(out, 0)->Initialize();
   vtkTable::GetData(out, 1)->Initialize();
 
+  // Under MPI (pvserver, pvbatch) rank 0 renders and holds the images; the
+  // other ranks output nothing, so ParaView shows one image, not one per rank.
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (controller && controller->GetNumberOfProcesses() > 1 && controller->GetLocalProcessId() != 0)
+  {
+    return 1;
+  }
   Scene scene;
   std::string err = this->PrepareScene(vtkImageData::GetData(in[0]), in, scene);
   if (err.empty())

@@ -28,6 +28,8 @@
  * precision (and quantization) terms against a same-s reference, the whole
  * model (with the sampling term VI) against a converged one.
  *
+ * Under MPI rank 0 renders and outputs; the other ranks output nothing.
+ *
  * Outputs:
  *  - port 0: vtkImageData of ImageSize x 1 with point arrays Rendered and
  *    Reference (RGB), Difference (rendered - reference, RGB), Error (its

@@ -8,7 +8,9 @@ a repeating timer of the render view's interactor (run by Qt's event loop,
 on the GUI thread) looks for: $PDVR_ADVISOR_COMMANDS/edit-tf (apply another
 colour preset to the active colour map), /select-other (make the second
 source active), /select-first, /report-views (write the views, their
-visible representations and colour arrays to $PDVR_ADVISOR_COMMANDS/../views.json)."""
+visible representations and colour arrays to $PDVR_ADVISOR_COMMANDS/../views.json),
+/landscape (a small SNR Error Landscape of the fitted volume, its points and
+the server's ranks to ../landscape.json)."""
 import os
 import traceback
 
@@ -41,6 +43,15 @@ try:
                 simple.SetActiveSource(other)
             elif name == "select-first":
                 simple.SetActiveSource(src)
+            elif name == "landscape":
+                landscape = simple.SNRErrorLandscape(Input=src, PrecisionRange=[4, 10], SamplesPerVoxelRange=[1, 2],
+                                                     ImageSize=[16, 16], CacheRenders=0)
+                landscape.UpdatePipeline()
+                info = landscape.GetDataInformation().DataInformation
+                ranks = simple.servermanager.ActiveConnection.GetNumberOfDataPartitions()
+                write_result(os.path.join(commands, "..", "landscape.json"),
+                             {"points": info.GetNumberOfPoints(), "ranks": ranks,
+                              "remote": simple.servermanager.ActiveConnection.IsRemote()})
             elif name == "report-views":
                 views = []
                 for v in simple.GetViews():

@@ -16,6 +16,8 @@ wm=""
 gui=""
 cleanup() {
   [ -n "$gui" ] && kill "$gui" 2>/dev/null || true
+  # A test's own servers (pvserver): PIDs in $extra_pids.
+  for pid in ${extra_pids:-}; do kill "$pid" 2>/dev/null || true; done
   [ -n "$wm" ] && kill "$wm" 2>/dev/null || true
   kill "$xvfb" 2>/dev/null || true
   # Until the server is gone: the next test's Xvfb may take the same display
@@ -79,7 +81,8 @@ gui_alive() {
 start_paraview() {
   local script="$1"
   ready_file="$2"
-  paraview --dr --script="$script" > "$work/paraview.log" 2>&1 &
+  # PDVR_PARAVIEW_ARGS: more arguments (--server-url=... for a pvserver).
+  paraview --dr ${PDVR_PARAVIEW_ARGS:-} --script="$script" > "$work/paraview.log" 2>&1 &
   gui=$!
   session_ready() { gui_alive && [ -f "$ready_file" ]; }
   wait_for 180 "the session script" session_ready || { cat "$work/paraview.log"; exit 1; }

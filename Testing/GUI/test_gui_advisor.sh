@@ -24,57 +24,13 @@ export HOME="$work/home" PV_PLUGIN_PATH="$plugin_dir" PDVR_ADVISOR_STATE="$work/
   PDVR_ADVISOR_COMMANDS="$work/commands" PDVR_ADVISOR_READY="$work/ready.json"
 start_paraview "$here/advisor_session.py" "$work/ready.json"
 
-PYTHONPATH="$here/../Python" python3 - "$work" "$shot" <<'PY'
+PYTHONPATH="$here/../Python:$here" python3 - "$work" "$shot" <<'PY'
 import json, os, subprocess, sys, time
 from harness import check, finish
+from gui_clicks import Dock
 work, shot = sys.argv[1:3]
-state_path = os.path.join(work, "advisor.json")
-
-def state():
-    try:
-        with open(state_path) as f:
-            return json.load(f)
-    except (OSError, ValueError):
-        return {}
-
-def wait(what, test, seconds=120):
-    deadline = time.time() + seconds
-    while time.time() < deadline:
-        s = state()
-        if s and test(s):
-            return s
-        time.sleep(0.1)
-    print("timed out waiting for %s; the dock's state: %s" % (what, json.dumps(state(), indent=1)))
-    return state()
-
-def click(name, settle=1.0):
-    # The dock rewrites its buttons' places every 0.5 s, and they move as it
-    # changes (a chart note appears, a label wraps): click where the button
-    # has stayed for two rewrites.
-    time.sleep(settle)
-    place = state()["buttons"][name]
-    for _ in range(20):
-        time.sleep(0.6)
-        now = state()["buttons"][name]
-        if now == place:
-            break
-        place = now
-    x, y, w, h, visible = place
-    print("click %s at (%d, %d) %dx%d, visible %s" % (name, x + w // 2, y + h // 2, w, h, visible))
-    # Move, let Qt see the pointer over the button, press, release, then
-    # leave (a button hidden under a resting pointer keeps Qt's hover state).
-    subprocess.run(["xdotool", "mousemove", str(x + w // 2), str(y + h // 2), "sleep", "0.3", "mousedown", "1",
-                    "sleep", "0.1", "mouseup", "1", "sleep", "0.2", "mousemove", "5", "5"], check=True)
-    return visible
-
-def command(name):
-    open(os.path.join(work, "commands", name), "w").close()
-
-def screenshot(suffix):
-    time.sleep(1.0)  # the dock repaints after its state was written
-    path = shot[:-4] + suffix + ".png"
-    subprocess.run("xwd -root -silent | convert xwd:- '%s'" % path, shell=True, check=True)
-    print("screenshot: %s" % path)
+dock = Dock(work, shot)
+state, wait, click, command, screenshot = dock.state, dock.wait, dock.click, dock.command, dock.screenshot
 
 s = wait("the dock", lambda s: "FittedVolume" in s.get("scene", "") and s["buttons"]["FitButton"][4])
 time.sleep(2)  # the window laid out; the dock rewrites its buttons' places twice a second
@@ -131,15 +87,7 @@ s = wait("the comparison", lambda s: "measured" in s.get("comparison_result", ""
 result = s.get("comparison_result", "")
 check("measured" in result and "predicted" in result and "instance" in result,
       "the dock shows the measured SNR beside the instance model's prediction: %s" % result)
-command("report-views")
-views_path = os.path.join(work, "views.json")
-deadline = time.time() + 30
-while not os.path.exists(views_path) and time.time() < deadline:
-    time.sleep(0.2)
-time.sleep(0.5)
-if not os.path.exists(views_path):
-    print(open(os.path.join(work, "paraview.log"), errors="replace").read()[-3000:])
-views = json.load(open(views_path)).get("views", []) if os.path.exists(views_path) else []
+views = dock.command_result("report-views", "views.json").get("views", [])
 difference = [v for v in views if any(r["producer"] == "PrecisionReferenceComparison" for r in v["shown"])]
 check(len(views) == 2 and len(difference) == 1 and difference[0]["shown"][0]["array"] == "Log10Error"
       and difference[0]["shown"][0]["representation"] == "Slice",
