@@ -5,6 +5,7 @@
 
 #include "vtkPrecisionAdvisor.h"
 #include "vtkPrecisionErrorModel.h"
+#include "vtkPrecisionReferenceComparison.h"
 
 #include "pqActiveObjects.h"
 #include "pqDataRepresentation.h"
@@ -78,6 +79,11 @@ pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(QWidget* parent)
 
 pqPrecisionAdvisorDock::~pqPrecisionAdvisorDock()
 {
+  if (this->CompareJob.valid())
+  {
+    this->Prerender->SetAbortExecute(1);
+    this->CompareJob.wait();
+  }
   this->Links->Delete();
   this->Advisor->Delete(); // cancels and joins a running fit
 }
@@ -193,6 +199,8 @@ void pqPrecisionAdvisorDock::build()
   QObject::connect(&this->Poll, &QTimer::timeout, this, &pqPrecisionAdvisorDock::pollFit);
   this->Heartbeat.setInterval(10);
   QObject::connect(&this->Heartbeat, &QTimer::timeout, this, &pqPrecisionAdvisorDock::heartbeat);
+  this->ComparePoll.setInterval(100);
+  QObject::connect(&this->ComparePoll, &QTimer::timeout, this, &pqPrecisionAdvisorDock::pollCompare);
   this->CostPoll.setInterval(200);
   QObject::connect(&this->CostPoll, &QTimer::timeout, this, &pqPrecisionAdvisorDock::pollCosts);
   if (std::getenv("PDVR_ADVISOR_STATE"))
@@ -395,7 +403,7 @@ void pqPrecisionAdvisorDock::refresh()
   }
   this->Suggestion->setText(text);
   this->Apply->setEnabled(isPrecisionVolume(repr) && !cheapest.isEmpty());
-  this->Compare->setEnabled(isPrecisionVolume(repr));
+  this->Compare->setEnabled(isPrecisionVolume(repr) && !this->CompareJob.valid());
   this->updateChart();
   this->writeState();
   this->Refreshing = false;

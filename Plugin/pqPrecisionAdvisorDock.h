@@ -24,7 +24,9 @@
  * times (pqPrecisionAdvisorChart). With
  * PDVR_ADVISOR_STATE set, every update is also written there as JSON (what
  * the panel shows, the fit's progress, the longest event-loop stall during a
- * fit and the buttons' screen rectangles; used by the GUI tests).
+ * fit and the buttons' screen rectangles; used by the GUI tests); with
+ * PDVR_STALL_LOG set, every event-loop stall over 50 ms while a fit or
+ * compare runs is printed.
  */
 #ifndef pqPrecisionAdvisorDock_h
 #define pqPrecisionAdvisorDock_h
@@ -56,6 +58,8 @@ class vtkEventQtSlotConnect;
 class vtkPrecisionAdvisor;
 class vtkSMProxy;
 class vtkSMSourceProxy;
+class vtkImageData;
+class vtkPrecisionReferenceComparison;
 
 class pqPrecisionAdvisorDock : public QDockWidget
 {
@@ -77,6 +81,7 @@ private Q_SLOTS:
   void applyCheapest();
   void forgetSource(pqPipelineSource* source);
   void compareWithReference(); // pqPrecisionAdvisorDockCompare.cxx
+  void pollCompare();
   void showComparison();
   void updateChart(); // pqPrecisionAdvisorDockChart.cxx
   void frameRendered();
@@ -90,6 +95,7 @@ private:
   QString updateScene();
   void linkProxies();
   bool startRemoteFit(pqOutputPort* port, const QString& tf); // pqPrecisionAdvisorDockFit.cxx
+  void showComparisonView(); // pqPrecisionAdvisorDockCompare.cxx
   int pollRemoteFit();
   QString transferFunctionJSON() const;
   static QString representationFormat(pqDataRepresentation* repr); // "fp16", "custom" or ""
@@ -135,6 +141,15 @@ private:
   vtkSmartPointer<vtkSMSourceProxy> RemoteFit; // a fit running on a remote server
   int RemotePoints = 0;
   QString RemoteError;
+  // Compare's background renders (built-in server) and what they are for.
+  vtkSmartPointer<vtkPrecisionReferenceComparison> Prerender;
+  vtkSmartPointer<vtkImageData> PrerenderVolume;
+  std::future<std::string> CompareJob;
+  QTimer ComparePoll;
+  QPointer<pqPipelineSource> PendingComparison;
+  QPointer<pqView> PendingVolumeView;
+  QPointer<pqOutputPort> PendingPort;
+  double CompareStallMs = -1.0; // the event loop's longest stall during the last background compare
 };
 
 #endif

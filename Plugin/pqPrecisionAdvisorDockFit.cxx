@@ -4,6 +4,7 @@
 #include "pqPrecisionAdvisorDock.h"
 
 #include "vtkPrecisionAdvisor.h"
+#include "vtkPrecisionReferenceComparison.h"
 
 #include "pqActiveObjects.h"
 #include "pqDataRepresentation.h"
@@ -23,6 +24,9 @@
 #include <QPushButton>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <QDateTime>
 
 namespace
 {
@@ -131,6 +135,11 @@ int pqPrecisionAdvisorDock::pollRemoteFit()
 
 void pqPrecisionAdvisorDock::cancelFit()
 {
+  if (this->CompareJob.valid())
+  {
+    this->Prerender->SetAbortExecute(1); // Cancel stops a background Compare too
+    return;
+  }
   if (this->RemoteFit)
   {
     this->RemoteFit->InvokeCommand("CancelFit");
@@ -145,6 +154,12 @@ void pqPrecisionAdvisorDock::cancelFit()
 void pqPrecisionAdvisorDock::heartbeat()
 {
   const double gap = static_cast<double>(this->SinceBeat.restart());
+  if (std::getenv("PDVR_STALL_LOG") && gap > 50)
+  {
+    // For a test that fails on a stall: when, to line up with the log.
+    std::fprintf(stderr, "PDVR stall %.0f ms at %lld ms\n", gap,
+      static_cast<long long>(QDateTime::currentMSecsSinceEpoch() % 100000));
+  }
   this->LongestStallMs = std::max(this->LongestStallMs, gap - this->Heartbeat.interval());
 }
 

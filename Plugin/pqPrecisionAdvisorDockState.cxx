@@ -73,6 +73,8 @@ void pqPrecisionAdvisorDock::writeState()
   o["apply_enabled"] = this->Apply->isEnabled();
   o["transfer_function_json"] = this->transferFunctionJSON();
   o["comparison_result"] = this->ComparisonResult->text();
+  o["compare_running"] = this->CompareJob.valid();
+  o["compare_stall_ms"] = this->CompareStallMs;
   o["comparison"] = this->Comparison ? this->Comparison->getSMName() : QString();
   // What Apply changed: the representation's format, as its enumeration reads.
   o["representation_format"] = representationFormat(this->Representation);

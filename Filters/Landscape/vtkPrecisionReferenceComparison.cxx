@@ -1,9 +1,11 @@
 #include "vtkPrecisionReferenceComparison.h"
 
+#include "ContentHash.h"
 #include "ImageFidelity.h"
 #include "Landscape.h"
 #include "NumberFormat.h"
 #include "NumberText.h"
+#include "NumericsRevision.h"
 #include "vtkPrecisionErrorModel.h"
 #include "vtkPrecisionTransferFunction.h"
 #include "vtkPrecisionVolumeMapper.h"
@@ -32,6 +34,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <list>
+#include <mutex>
 #include <vector>
 
 vtkStandardNewMacro(vtkPrecisionReferenceComparison);
@@ -56,13 +60,73 @@ const char* FormatForIndex(int index)
 }
 } // namespace
 
-// The reference image of the last run and what it was rendered from: a new
-// run that changes only the numerics under test reuses it.
+// Renders of this process, by content key (the voxels' hash, the scene, the
+// numerics): a new run that changes only the format renders one image, and
+// the advisor dock's background pre-render (another instance, on a copy of
+// the volume) leaves its images here for the pipeline's comparison. Least
+// recently used first out, within a memory budget.
+namespace
+{
+struct CachedImage
+{
+  std::vector<double> RGB;
+  std::string Backend;
+  double Seconds = 0.0;
+};
+
+class ImageCache
+{
+public:
+  bool Find(const std::string& key, CachedImage& out)
+  {
+    std::lock_guard<std::mutex> hold(this->Lock);
+    for (auto it = this->Entries.begin(); it != this->Entries.end(); ++it)
+    {
+      if (it->first == key)
+      {
+        this->Entries.splice(this->Entries.begin(), this->Entries, it);
+        out = it->second;
+        return true;
+      }
+    }
+    return false;
+  }
+  void Store(const std::string& key, const CachedImage& image)
+  {
+    const size_t bytes = image.RGB.size() * sizeof(double);
+    if (bytes > Budget)
+    {
+      return;
+    }
+    std::lock_guard<std::mutex> hold(this->Lock);
+    this->Entries.emplace_front(key, image);
+    size_t total = 0;
+    for (auto it = this->Entries.begin(); it != this->Entries.end();)
+    {
+      total += it->second.RGB.size() * sizeof(double);
+      it = total > Budget ? this->Entries.erase(it) : std::next(it);
+    }
+  }
+
+private:
+  static constexpr size_t Budget = size_t(256) << 20;
+  std::mutex Lock;
+  std::list<std::pair<std::string, CachedImage>> Entries;
+};
+
+ImageCache& Renders()
+{
+  static ImageCache cache;
+  return cache;
+}
+} // namespace
+
+// The hash of the last input's voxels, and what it was taken of.
 struct vtkPrecisionReferenceComparison::Internals
 {
-  std::string ReferenceKey;
-  std::vector<double> ReferenceRGB;
-  std::string ReferenceBackend;
+  std::string ScalarsHash;
+  const vtkDataArray* HashedScalars = nullptr;
+  vtkMTimeType HashedScalarsTime = 0;
 };
 
 // Everything one run renders with, built by RequestData's phases in turn.
@@ -84,8 +148,9 @@ struct vtkPrecisionReferenceComparison::Scene
   int LowestPrecision = 0;
   std::string StagePrecisions;
   std::string Backend;
-  std::string ReferenceKey;
+  std::string ReferenceKey, TestKey;
   std::vector<double> TestRGB;
+  CachedImage Reference;
   std::string ModelKind;
   pdvr::Fidelity Fid;
 };
@@ -146,6 +211,50 @@ void vtkPrecisionReferenceComparison::SetFormatName(const char* name)
     this->StageFormat[0] = text;
     this->Modified();
   }
+}
+
+void vtkPrecisionReferenceComparison::CopySettings(vtkPrecisionReferenceComparison* from)
+{
+  if (!from || from == this)
+  {
+    return;
+  }
+  this->Precision = from->Precision;
+  this->PositionPrecision = from->PositionPrecision;
+  this->InterpolationPrecision = from->InterpolationPrecision;
+  this->ClassificationPrecision = from->ClassificationPrecision;
+  this->CorrectionPrecision = from->CorrectionPrecision;
+  this->CompositingPrecision = from->CompositingPrecision;
+  this->ExponentMin = from->ExponentMin;
+  this->ExponentMax = from->ExponentMax;
+  this->Subnormals = from->Subnormals;
+  this->Quantization = from->Quantization;
+  this->SamplesPerVoxel = from->SamplesPerVoxel;
+  this->VoxelOpacityUnitDistance = from->VoxelOpacityUnitDistance;
+  this->ScalarOpacityUnitDistance = from->ScalarOpacityUnitDistance;
+  for (int k = 0; k < 6; ++k)
+  {
+    this->StageFormat[k] = from->StageFormat[k];
+  }
+  this->ReferencePrecision = from->ReferencePrecision;
+  this->ReferenceSamplesPerVoxel = from->ReferenceSamplesPerVoxel;
+  for (int k = 0; k < 3; ++k)
+  {
+    this->CameraPosition[k] = from->CameraPosition[k];
+    this->CameraFocalPoint[k] = from->CameraFocalPoint[k];
+    this->CameraViewUp[k] = from->CameraViewUp[k];
+  }
+  this->CameraViewAngle = from->CameraViewAngle;
+  this->CameraParallelProjection = from->CameraParallelProjection;
+  this->CameraParallelScale = from->CameraParallelScale;
+  this->ImageSize[0] = from->ImageSize[0];
+  this->ImageSize[1] = from->ImageSize[1];
+  this->TransferFunctionJSON = from->TransferFunctionJSON;
+  this->Grayscale = from->Grayscale;
+  this->ModelJSON = from->ModelJSON;
+  this->Backend = from->Backend;
+  this->NumberOfThreads = from->NumberOfThreads;
+  this->Modified();
 }
 
 bool vtkPrecisionReferenceComparison::Fail(const std::string& message)
@@ -385,12 +494,22 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
   const double* fp = camera->GetFocalPoint();
   const double* up = camera->GetViewUp();
   pdvr::TextStream key;
-  // The voxels by their array and its modification time (the data object's
-  // own time moves on every pipeline pass), the lattice by value.
+  // The voxels by the hash of their values (taken once per change of the
+  // array), the lattice by value.
+  Internals& state = *this->Internal;
+  if (state.HashedScalars != scalars || state.HashedScalarsTime != scalars->GetMTime())
+  {
+    pdvr::ContentHash values;
+    values.Add(static_cast<long long>(scalars->GetDataType()));
+    values.Add(scalars->GetVoidPointer(0), static_cast<size_t>(scalars->GetNumberOfValues()) * scalars->GetDataTypeSize());
+    state.ScalarsHash = values.Hex();
+    state.HashedScalars = scalars;
+    state.HashedScalarsTime = scalars->GetMTime();
+  }
   double spacing[3], origin[3];
   input->GetSpacing(spacing);
   input->GetOrigin(origin);
-  key << scalars << ":" << scalars->GetMTime() << "|" << dims[0] << "x" << dims[1] << "x" << dims[2];
+  key << pdvr::NumericsRevision << "|" << state.ScalarsHash << "|" << dims[0] << "x" << dims[1] << "x" << dims[2];
   for (double v : { spacing[0], spacing[1], spacing[2], origin[0], origin[1], origin[2] })
   {
     key << "," << Exact(v);
@@ -407,9 +526,23 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
     key << "|" << Exact(v[0]) << "," << Exact(v[1]) << "," << Exact(v[2]);
   }
   key << "|" << Exact(camera->GetViewAngle()) << ";" << camera->GetParallelProjection() << ";"
-      << Exact(camera->GetParallelScale()) << "|" << scene.Width << "x" << scene.Height
-      << "|p=" << this->ReferencePrecision << "|s=" << Exact(scene.ReferenceS);
-  scene.ReferenceKey = key.str();
+      << Exact(camera->GetParallelScale()) << "|" << scene.Width << "x" << scene.Height;
+  const std::string base = key.str();
+  scene.ReferenceKey = base + "|reference p=" + std::to_string(this->ReferencePrecision) + " s=" + Exact(scene.ReferenceS);
+  pdvr::TextStream test;
+  test << base << "|test p=" << this->Precision << " q=" << this->Quantization << " s=" << Exact(this->SamplesPerVoxel)
+       << " e=" << this->ExponentMin << "," << this->ExponentMax << "," << this->Subnormals;
+  for (int k = 0; k < 5; ++k)
+  {
+    const int stage[5] = { this->PositionPrecision, this->InterpolationPrecision, this->ClassificationPrecision,
+      this->CorrectionPrecision, this->CompositingPrecision };
+    test << " " << stage[k];
+  }
+  for (const std::string& f : this->StageFormat)
+  {
+    test << " [" << f << "]";
+  }
+  scene.TestKey = test.str();
   return std::string();
 }
 
@@ -468,8 +601,9 @@ std::vector<double> RGBOf(vtkPrecisionVolumeMapper* m, int width, int height)
 std::string vtkPrecisionReferenceComparison::RenderBoth(Scene& scene)
 {
   vtkPrecisionVolumeMapper* mapper = scene.Mapper;
-  Internals& kept = *this->Internal;
-  this->LastReferenceReused = kept.ReferenceKey == scene.ReferenceKey && !kept.ReferenceRGB.empty();
+  this->LastReferenceReused = Renders().Find(scene.ReferenceKey, scene.Reference);
+  CachedImage test;
+  const bool testCached = Renders().Find(scene.TestKey, test);
   // Progress: the reference (MPFR at p = 100) costs most of a run.
   const double share = this->LastReferenceReused ? 1.0 : 0.1;
   this->ProgressBase = 0.0;
@@ -482,25 +616,29 @@ std::string vtkPrecisionReferenceComparison::RenderBoth(Scene& scene)
   });
   const unsigned long tag = mapper->AddObserver(vtkCommand::ProgressEvent, progress);
 
-  const Numerics test = { this->Precision,
+  const Numerics numerics = { this->Precision,
     { this->PositionPrecision, this->InterpolationPrecision, this->ClassificationPrecision, this->CorrectionPrecision,
       this->CompositingPrecision },
     this->ExponentMin, this->ExponentMax, this->Subnormals, this->Quantization, this->SamplesPerVoxel,
     this->StageFormat };
-  Configure(mapper, test);
+  Configure(mapper, numerics);
   scene.LowestPrecision = mapper->GetLowestStagePrecision();
   scene.StagePrecisions = mapper->DescribeStagePrecisions();
   std::string err;
-  if (!mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
+  if (!testCached && !mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
   {
     err = mapper->GetLastAborted() ? "aborted" : std::string("render under test: ") + mapper->GetLastError();
   }
-  else
+  else if (!testCached)
   {
-    this->LastRenderSeconds = mapper->GetLastRenderSeconds();
-    scene.Backend = mapper->GetLastBackend();
-    scene.TestRGB = RGBOf(mapper, scene.Width, scene.Height);
+    test.RGB = RGBOf(mapper, scene.Width, scene.Height);
+    test.Backend = mapper->GetLastBackend();
+    test.Seconds = mapper->GetLastRenderSeconds();
+    Renders().Store(scene.TestKey, test);
   }
+  this->LastRenderSeconds = test.Seconds;
+  scene.Backend = test.Backend;
+  scene.TestRGB = test.RGB;
   if (err.empty() && !this->LastReferenceReused)
   {
     this->ProgressBase = share;
@@ -508,23 +646,23 @@ std::string vtkPrecisionReferenceComparison::RenderBoth(Scene& scene)
     const Numerics reference = { this->ReferencePrecision, { 0, 0, 0, 0, 0 }, -1000, 1000, false, 0, scene.ReferenceS,
       nullptr };
     Configure(mapper, reference);
-    kept.ReferenceKey.clear();
     if (!mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
     {
       err = mapper->GetLastAborted() ? "aborted" : std::string("reference render: ") + mapper->GetLastError();
     }
     else
     {
-      this->LastReferenceSeconds = mapper->GetLastRenderSeconds();
-      kept.ReferenceRGB = RGBOf(mapper, scene.Width, scene.Height);
-      kept.ReferenceBackend = mapper->GetLastBackend();
-      kept.ReferenceKey = scene.ReferenceKey;
+      scene.Reference.RGB = RGBOf(mapper, scene.Width, scene.Height);
+      scene.Reference.Backend = mapper->GetLastBackend();
+      scene.Reference.Seconds = mapper->GetLastRenderSeconds();
+      Renders().Store(scene.ReferenceKey, scene.Reference);
     }
   }
+  this->LastReferenceSeconds = scene.Reference.Seconds;
   mapper->RemoveObserver(tag);
   if (err.empty())
   {
-    scene.Fid = pdvr::CompareImages(kept.ReferenceRGB.data(), scene.TestRGB.data(), scene.TestRGB.size());
+    scene.Fid = pdvr::CompareImages(scene.Reference.RGB.data(), scene.TestRGB.data(), scene.TestRGB.size());
     if (!scene.Fid.Defined)
     {
       err = "the SNR is undefined: " + scene.Fid.Message;
@@ -562,7 +700,7 @@ std::string vtkPrecisionReferenceComparison::Predict(Scene& scene)
 
 void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationVector* out)
 {
-  const Internals& kept = *this->Internal;
+  const std::vector<double>& referenceRGB = scene.Reference.RGB;
   const vtkIdType n = static_cast<vtkIdType>(scene.Width) * scene.Height;
   vtkImageData* image = vtkImageData::GetData(out, 0);
   image->SetExtent(0, scene.Width - 1, 0, scene.Height - 1, 0, 0);
@@ -588,7 +726,7 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
     double e2 = 0.0;
     for (int c = 0; c < 3; ++c)
     {
-      const double t = scene.TestRGB[3 * i + c], r = kept.ReferenceRGB[3 * i + c];
+      const double t = scene.TestRGB[3 * i + c], r = referenceRGB[3 * i + c];
       rendered->SetComponent(i, c, t);
       reference->SetComponent(i, c, r);
       difference->SetComponent(i, c, t - r);
@@ -630,7 +768,7 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
   }
   const std::string model = this->ModelJSON.empty() ? "mean (paper, Table 3)" : scene.ModelKind;
   const std::pair<const char*, std::string> texts[] = { { "Stages", scene.StagePrecisions }, { "Model", model },
-    { "Backend", scene.Backend }, { "ReferenceBackend", kept.ReferenceBackend },
+    { "Backend", scene.Backend }, { "ReferenceBackend", scene.Reference.Backend },
     { "ReferenceReused", this->LastReferenceReused ? "yes" : "no" }, { "Array", scene.ArrayName } };
   for (const auto& t : texts)
   {

@@ -18,8 +18,9 @@
  * at this size. The reference is p = ReferencePrecision (default 100, MPFR)
  * on the data as it is, at the same s, or at ReferenceSamplesPerVoxel when
  * that is positive (a converged reference, which adds the sampling error).
- * The reference is kept between runs while only the numerics under test
- * change, so trying another format renders one image.
+ * Renders are kept in a cache of this process (by the hash of the voxels
+ * and everything else that decides their bits, 256 MiB at most): while only
+ * the numerics under test change, trying another format renders one image.
  *
  * The SNR is the landscapes' (RGB premultiplied over black, 20 log10 of
  * ||reference|| / ||difference||); the prediction is the error model given
@@ -165,6 +166,14 @@ public:
   const char* GetLastError() const { return this->LastError.c_str(); }
   const char* GetLastSummary() const { return this->LastSummary.c_str(); }
   ///@}
+
+  /**
+   * Every setting of another comparison (not its input or array): the
+   * advisor dock pre-renders a pipeline comparison's images in the
+   * background with a copy, and the pipeline's run then finds them in this
+   * process's render cache.
+   */
+  void CopySettings(vtkPrecisionReferenceComparison* from);
 
   vtkImageData* GetDifference();
   vtkTable* GetSummary();

@@ -15,7 +15,7 @@ plugin_dir="$1"
 shot="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 # A screen large enough to show the dock's chart below its controls.
-export PDVR_GUI_SCREEN=1600x1200 PDVR_GUI_FILL=1
+export PDVR_GUI_SCREEN=1600x1200 PDVR_GUI_FILL=1 PDVR_STALL_LOG=1
 source "$here/gui_common.sh"
 
 mkdir -p "$work/home" "$work/commands"
@@ -87,6 +87,11 @@ s = wait("the comparison", lambda s: "measured" in s.get("comparison_result", ""
 result = s.get("comparison_result", "")
 check("measured" in result and "predicted" in result and "instance" in result,
       "the dock shows the measured SNR beside the instance model's prediction: %s" % result)
+if not 0 <= s.get("compare_stall_ms", -1) < 100:
+    print("".join(l for l in open(os.path.join(work, "paraview.log"), errors="replace") if "PDVR" in l)[-4000:])
+check(0 <= s.get("compare_stall_ms", -1) < 100,
+      "the comparison rendered in the background: the event loop's longest stall %.0f ms"
+      % s.get("compare_stall_ms", -1))
 views = dock.command_result("report-views", "views.json").get("views", [])
 difference = [v for v in views if any(r["producer"] == "PrecisionReferenceComparison" for r in v["shown"])]
 check(len(views) == 2 and len(difference) == 1 and difference[0]["shown"][0]["array"] == "Log10Error"
