@@ -7,10 +7,12 @@ vtk_module_add_module(PrecisionDVR::Landscape
     vtkPrecisionRemoteFit
     vtkSNRLandscape
   SOURCES
+    vtkPrecisionReferenceComparisonRenders.cxx
     vtkSNRLandscapeCharts.cxx
     vtkSNRLandscapeOutputs.cxx
     vtkSNRLandscapePlan.cxx
   PRIVATE_HEADERS
+    vtkPrecisionReferenceComparisonScene.h
     vtkSNRLandscapeOutputs.h
     vtkSNRLandscapePlan.h)
 vtk_module_link(PrecisionDVR::Landscape PRIVATE PrecisionDVR::BaseStudy PrecisionDVR::BaseRender PrecisionDVR::BaseIO)

@@ -1,4 +1,5 @@
 #include "vtkPrecisionReferenceComparison.h"
+#include "vtkPrecisionReferenceComparisonScene.h"
 
 #include "ContentHash.h"
 #include "ImageFidelity.h"
@@ -60,100 +61,6 @@ const char* FormatForIndex(int index)
 }
 } // namespace
 
-// Renders of this process, by content key (the voxels' hash, the scene, the
-// numerics): a new run that changes only the format renders one image, and
-// the advisor dock's background pre-render (another instance, on a copy of
-// the volume) leaves its images here for the pipeline's comparison. Least
-// recently used first out, within a memory budget.
-namespace
-{
-struct CachedImage
-{
-  std::vector<double> RGB;
-  std::string Backend;
-  double Seconds = 0.0;
-};
-
-class ImageCache
-{
-public:
-  bool Find(const std::string& key, CachedImage& out)
-  {
-    std::lock_guard<std::mutex> hold(this->Lock);
-    for (auto it = this->Entries.begin(); it != this->Entries.end(); ++it)
-    {
-      if (it->first == key)
-      {
-        this->Entries.splice(this->Entries.begin(), this->Entries, it);
-        out = it->second;
-        return true;
-      }
-    }
-    return false;
-  }
-  void Store(const std::string& key, const CachedImage& image)
-  {
-    const size_t bytes = image.RGB.size() * sizeof(double);
-    if (bytes > Budget)
-    {
-      return;
-    }
-    std::lock_guard<std::mutex> hold(this->Lock);
-    this->Entries.emplace_front(key, image);
-    size_t total = 0;
-    for (auto it = this->Entries.begin(); it != this->Entries.end();)
-    {
-      total += it->second.RGB.size() * sizeof(double);
-      it = total > Budget ? this->Entries.erase(it) : std::next(it);
-    }
-  }
-
-private:
-  static constexpr size_t Budget = size_t(256) << 20;
-  std::mutex Lock;
-  std::list<std::pair<std::string, CachedImage>> Entries;
-};
-
-ImageCache& Renders()
-{
-  static ImageCache cache;
-  return cache;
-}
-} // namespace
-
-// The hash of the last input's voxels, and what it was taken of.
-struct vtkPrecisionReferenceComparison::Internals
-{
-  std::string ScalarsHash;
-  const vtkDataArray* HashedScalars = nullptr;
-  vtkMTimeType HashedScalarsTime = 0;
-};
-
-// Everything one run renders with, built by RequestData's phases in turn.
-struct vtkPrecisionReferenceComparison::Scene
-{
-  vtkNew<vtkImageData> Volume; // a shallow copy with the chosen array active
-  std::string ArrayName;
-  double Range[2] = { 0, 1 };
-  double RayLength = 1.0;
-  vtkNew<vtkPiecewiseFunction> Opacity;
-  vtkNew<vtkPiecewiseFunction> Gray;
-  vtkNew<vtkDiscretizableColorTransferFunction> Color; // ParaView's colour maps step
-  vtkNew<vtkVolumeProperty> Property;
-  vtkNew<vtkCamera> Camera;
-  vtkNew<vtkPrecisionVolumeMapper> Mapper;
-  vtkNew<vtkVolume> Actor;
-  int Width = 0, Height = 0;
-  double ReferenceS = 2.0;
-  int LowestPrecision = 0;
-  std::string StagePrecisions;
-  std::string Backend;
-  std::string ReferenceKey, TestKey;
-  std::vector<double> TestRGB;
-  CachedImage Reference;
-  std::string ModelKind;
-  pdvr::Fidelity Fid;
-};
 
 vtkPrecisionReferenceComparison::vtkPrecisionReferenceComparison()
   : MeasuredSNR(NaN)
@@ -444,40 +351,11 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
   }
   scene.Property->SetScalarOpacityUnitDistance(this->ScalarOpacityUnitDistance);
 
-  // Camera: the view's, or the landscape's default view of the volume.
-  if (!(this->CameraViewAngle > 0 && this->CameraViewAngle < 180) ||
-    (this->CameraParallelProjection && !(this->CameraParallelScale > 0)))
+  const std::string err = this->PlaceCamera(scene);
+  if (!err.empty())
   {
-    return "camera: the view angle must be in (0, 180) degrees and a parallel scale positive";
+    return err;
   }
-  vtkCamera* camera = scene.Camera;
-  double b[6];
-  scene.Volume->GetBounds(b);
-  const double centre[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
-  const double radius = std::max(1e-300,
-    0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4])));
-  const double* p = this->CameraPosition;
-  const double* f = this->CameraFocalPoint;
-  if (p[0] == f[0] && p[1] == f[1] && p[2] == f[2])
-  {
-    const double dist = radius / std::sin(this->CameraViewAngle * M_PI / 360.0);
-    const double n = std::sqrt(6.0);
-    camera->SetFocalPoint(centre[0], centre[1], centre[2]);
-    camera->SetPosition(centre[0] + dist / n, centre[1] + dist / n, centre[2] + 2 * dist / n);
-    camera->SetViewUp(0, 1, 0);
-    camera->OrthogonalizeViewUp();
-    camera->SetParallelScale(radius);
-  }
-  else
-  {
-    camera->SetPosition(p[0], p[1], p[2]);
-    camera->SetFocalPoint(f[0], f[1], f[2]);
-    camera->SetViewUp(this->CameraViewUp);
-    // As given (not orthogonalized): the view's camera to the last bit.
-    camera->SetParallelScale(this->CameraParallelScale);
-  }
-  camera->SetViewAngle(this->CameraViewAngle);
-  camera->SetParallelProjection(this->CameraParallelProjection);
 
   // The mapper with the numerics under test.
   vtkPrecisionVolumeMapper* mapper = scene.Mapper;
@@ -489,186 +367,8 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
   scene.Actor->SetMapper(mapper);
   scene.Actor->SetProperty(scene.Property);
 
-  // What the reference is rendered from (the numerics under test are not in it).
-  const double* pos = camera->GetPosition();
-  const double* fp = camera->GetFocalPoint();
-  const double* up = camera->GetViewUp();
-  pdvr::TextStream key;
-  // The voxels by the hash of their values (taken once per change of the
-  // array), the lattice by value.
-  Internals& state = *this->Internal;
-  if (state.HashedScalars != scalars || state.HashedScalarsTime != scalars->GetMTime())
-  {
-    pdvr::ContentHash values;
-    values.Add(static_cast<long long>(scalars->GetDataType()));
-    values.Add(scalars->GetVoidPointer(0), static_cast<size_t>(scalars->GetNumberOfValues()) * scalars->GetDataTypeSize());
-    state.ScalarsHash = values.Hex();
-    state.HashedScalars = scalars;
-    state.HashedScalarsTime = scalars->GetMTime();
-  }
-  double spacing[3], origin[3];
-  input->GetSpacing(spacing);
-  input->GetOrigin(origin);
-  key << pdvr::NumericsRevision << "|" << state.ScalarsHash << "|" << dims[0] << "x" << dims[1] << "x" << dims[2];
-  for (double v : { spacing[0], spacing[1], spacing[2], origin[0], origin[1], origin[2] })
-  {
-    key << "," << Exact(v);
-  }
-  for (int i = 0; i < 9; ++i)
-  {
-    key << "," << Exact(input->GetDirectionMatrix()->GetData()[i]);
-  }
-  key << "|" << scene.ArrayName << "|"
-      << this->TransferFunctionJSON << "|grey=" << this->Grayscale << "|vud=" << this->VoxelOpacityUnitDistance << ","
-      << Exact(this->ScalarOpacityUnitDistance);
-  for (const double* v : { pos, fp, up })
-  {
-    key << "|" << Exact(v[0]) << "," << Exact(v[1]) << "," << Exact(v[2]);
-  }
-  key << "|" << Exact(camera->GetViewAngle()) << ";" << camera->GetParallelProjection() << ";"
-      << Exact(camera->GetParallelScale()) << "|" << scene.Width << "x" << scene.Height;
-  const std::string base = key.str();
-  scene.ReferenceKey = base + "|reference p=" + std::to_string(this->ReferencePrecision) + " s=" + Exact(scene.ReferenceS);
-  pdvr::TextStream test;
-  test << base << "|test p=" << this->Precision << " q=" << this->Quantization << " s=" << Exact(this->SamplesPerVoxel)
-       << " e=" << this->ExponentMin << "," << this->ExponentMax << "," << this->Subnormals;
-  for (int k = 0; k < 5; ++k)
-  {
-    const int stage[5] = { this->PositionPrecision, this->InterpolationPrecision, this->ClassificationPrecision,
-      this->CorrectionPrecision, this->CompositingPrecision };
-    test << " " << stage[k];
-  }
-  for (const std::string& f : this->StageFormat)
-  {
-    test << " [" << f << "]";
-  }
-  scene.TestKey = test.str();
+  this->ComposeKeys(input, scalars, scene);
   return std::string();
-}
-
-namespace
-{
-// The numerics of one render: the base format and its stage overrides.
-struct Numerics
-{
-  int Precision, Stage[5];
-  long EMin, EMax;
-  bool Subnormals;
-  int Quantization;
-  double S;
-  const std::string* Formats; // six: base, then the stages
-};
-
-void Configure(vtkPrecisionVolumeMapper* m, const Numerics& n)
-{
-  static const std::string none[6];
-  const std::string* f = n.Formats ? n.Formats : none;
-  m->SetPrecision(n.Precision);
-  m->SetExponentMin(n.EMin);
-  m->SetExponentMax(n.EMax);
-  m->SetSubnormals(n.Subnormals);
-  m->SetQuantization(n.Quantization);
-  m->SetSamplesPerVoxel(n.S);
-  m->SetFormat(f[0].c_str());
-  m->SetPositionPrecision(n.Stage[0]);
-  m->SetInterpolationPrecision(n.Stage[1]);
-  m->SetClassificationPrecision(n.Stage[2]);
-  m->SetCorrectionPrecision(n.Stage[3]);
-  m->SetCompositingPrecision(n.Stage[4]);
-  m->SetPositionFormat(f[1].c_str());
-  m->SetInterpolationFormat(f[2].c_str());
-  m->SetClassificationFormat(f[3].c_str());
-  m->SetCorrectionFormat(f[4].c_str());
-  m->SetCompositingFormat(f[5].c_str());
-}
-
-// The RGB of the mapper's last image (premultiplied, over black), as the
-// landscapes compare.
-std::vector<double> RGBOf(vtkPrecisionVolumeMapper* m, int width, int height)
-{
-  const double* src = static_cast<vtkDoubleArray*>(m->GetOutputImage()->GetPointData()->GetScalars())->GetPointer(0);
-  std::vector<double> rgb(static_cast<size_t>(width) * height * 3);
-  for (size_t i = 0; i < static_cast<size_t>(width) * height; ++i)
-  {
-    rgb[3 * i] = src[4 * i];
-    rgb[3 * i + 1] = src[4 * i + 1];
-    rgb[3 * i + 2] = src[4 * i + 2];
-  }
-  return rgb;
-}
-} // namespace
-
-std::string vtkPrecisionReferenceComparison::RenderBoth(Scene& scene)
-{
-  vtkPrecisionVolumeMapper* mapper = scene.Mapper;
-  this->LastReferenceReused = Renders().Find(scene.ReferenceKey, scene.Reference);
-  CachedImage test;
-  const bool testCached = Renders().Find(scene.TestKey, test);
-  // Progress: the reference (MPFR at p = 100) costs most of a run.
-  const double share = this->LastReferenceReused ? 1.0 : 0.1;
-  this->ProgressBase = 0.0;
-  this->ProgressShare = share;
-  vtkNew<vtkCallbackCommand> progress;
-  progress->SetClientData(this);
-  progress->SetCallback([](vtkObject* caller, unsigned long, void* self, void*) {
-    auto* me = static_cast<vtkPrecisionReferenceComparison*>(self);
-    me->UpdateProgress(me->ProgressBase + me->ProgressShare * static_cast<vtkAlgorithm*>(caller)->GetProgress());
-  });
-  const unsigned long tag = mapper->AddObserver(vtkCommand::ProgressEvent, progress);
-
-  const Numerics numerics = { this->Precision,
-    { this->PositionPrecision, this->InterpolationPrecision, this->ClassificationPrecision, this->CorrectionPrecision,
-      this->CompositingPrecision },
-    this->ExponentMin, this->ExponentMax, this->Subnormals, this->Quantization, this->SamplesPerVoxel,
-    this->StageFormat };
-  Configure(mapper, numerics);
-  scene.LowestPrecision = mapper->GetLowestStagePrecision();
-  scene.StagePrecisions = mapper->DescribeStagePrecisions();
-  std::string err;
-  if (!testCached && !mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
-  {
-    err = mapper->GetLastAborted() ? "aborted" : std::string("render under test: ") + mapper->GetLastError();
-  }
-  else if (!testCached)
-  {
-    test.RGB = RGBOf(mapper, scene.Width, scene.Height);
-    test.Backend = mapper->GetLastBackend();
-    test.Seconds = mapper->GetLastRenderSeconds();
-    Renders().Store(scene.TestKey, test);
-  }
-  this->LastRenderSeconds = test.Seconds;
-  scene.Backend = test.Backend;
-  scene.TestRGB = test.RGB;
-  if (err.empty() && !this->LastReferenceReused)
-  {
-    this->ProgressBase = share;
-    this->ProgressShare = 1.0 - share;
-    const Numerics reference = { this->ReferencePrecision, { 0, 0, 0, 0, 0 }, -1000, 1000, false, 0, scene.ReferenceS,
-      nullptr };
-    Configure(mapper, reference);
-    if (!mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
-    {
-      err = mapper->GetLastAborted() ? "aborted" : std::string("reference render: ") + mapper->GetLastError();
-    }
-    else
-    {
-      scene.Reference.RGB = RGBOf(mapper, scene.Width, scene.Height);
-      scene.Reference.Backend = mapper->GetLastBackend();
-      scene.Reference.Seconds = mapper->GetLastRenderSeconds();
-      Renders().Store(scene.ReferenceKey, scene.Reference);
-    }
-  }
-  this->LastReferenceSeconds = scene.Reference.Seconds;
-  mapper->RemoveObserver(tag);
-  if (err.empty())
-  {
-    scene.Fid = pdvr::CompareImages(scene.Reference.RGB.data(), scene.TestRGB.data(), scene.TestRGB.size());
-    if (!scene.Fid.Defined)
-    {
-      err = "the SNR is undefined: " + scene.Fid.Message;
-    }
-  }
-  return err;
 }
 
 std::string vtkPrecisionReferenceComparison::Predict(Scene& scene)

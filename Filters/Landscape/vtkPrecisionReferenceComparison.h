@@ -49,6 +49,7 @@
 #include <memory>
 #include <string>
 
+class vtkDataArray;
 class vtkImageData;
 class vtkTable;
 
@@ -237,6 +238,9 @@ private:
   // RequestData's phases (vtkPrecisionReferenceComparison.cxx).
   struct Scene;
   std::string PrepareScene(vtkImageData* input, vtkInformationVector** in, Scene& scene);
+  // vtkPrecisionReferenceComparisonRenders.cxx: the camera, the renders' cache keys, the renders.
+  std::string PlaceCamera(Scene& scene);
+  void ComposeKeys(vtkImageData* input, vtkDataArray* scalars, Scene& scene);
   std::string RenderBoth(Scene& scene);
   std::string Predict(Scene& scene);
   void WriteOutputs(Scene& scene, vtkInformationVector* out);

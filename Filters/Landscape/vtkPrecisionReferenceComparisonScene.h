@@ -1,0 +1,68 @@
+// vtkPrecisionReferenceComparison's private parts shared by its two
+// sources: what one run renders with (Scene) and a cached render.
+// vtkPrecisionReferenceComparison.cxx: settings, the pipeline, the scene,
+// the prediction and the outputs; vtkPrecisionReferenceComparisonRenders.cxx:
+// the renders and this process's cache of them.
+#ifndef vtkPrecisionReferenceComparisonScene_h
+#define vtkPrecisionReferenceComparisonScene_h
+
+#include "ImageFidelity.h"
+#include "vtkPrecisionReferenceComparison.h"
+#include "vtkPrecisionVolumeMapper.h"
+
+#include "vtkCamera.h"
+#include "vtkDiscretizableColorTransferFunction.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkPiecewiseFunction.h"
+#include "vtkVolume.h"
+#include "vtkVolumeProperty.h"
+
+#include <string>
+#include <vector>
+
+namespace vtkPrecisionReferenceComparisonCache
+{
+struct CachedImage
+{
+  std::vector<double> RGB;
+  std::string Backend;
+  double Seconds = 0.0;
+};
+} // namespace vtkPrecisionReferenceComparisonCache
+
+// Everything one run renders with, built by RequestData's phases in turn.
+struct vtkPrecisionReferenceComparison::Scene
+{
+  vtkNew<vtkImageData> Volume; // a shallow copy with the chosen array active
+  std::string ArrayName;
+  double Range[2] = { 0, 1 };
+  double RayLength = 1.0;
+  vtkNew<vtkPiecewiseFunction> Opacity;
+  vtkNew<vtkPiecewiseFunction> Gray;
+  vtkNew<vtkDiscretizableColorTransferFunction> Color; // ParaView's colour maps step
+  vtkNew<vtkVolumeProperty> Property;
+  vtkNew<vtkCamera> Camera;
+  vtkNew<vtkPrecisionVolumeMapper> Mapper;
+  vtkNew<vtkVolume> Actor;
+  int Width = 0, Height = 0;
+  double ReferenceS = 2.0;
+  int LowestPrecision = 0;
+  std::string StagePrecisions;
+  std::string Backend;
+  std::string ReferenceKey, TestKey;
+  std::vector<double> TestRGB;
+  vtkPrecisionReferenceComparisonCache::CachedImage Reference;
+  std::string ModelKind;
+  pdvr::Fidelity Fid;
+};
+
+// The hash of the last input's voxels, and what it was taken of.
+struct vtkPrecisionReferenceComparison::Internals
+{
+  std::string ScalarsHash;
+  const vtkDataArray* HashedScalars = nullptr;
+  vtkMTimeType HashedScalarsTime = 0;
+};
+
+#endif
