@@ -14,8 +14,10 @@
  * The render under test takes the Precision Volume representation's
  * numerics under the same names (Precision, Format, per-stage precisions
  * and formats, exponent range, subnormals, Quantization, SamplesPerVoxel,
- * VoxelOpacityUnitDistance, ScalarOpacityUnitDistance), so it is the image that representation draws
- * at this size. The reference is p = ReferencePrecision (default 100, MPFR)
+ * VoxelOpacityUnitDistance, ScalarOpacityUnitDistance), so it is the image
+ * that representation draws at this size. (VoxelOpacityUnitDistance is on
+ * by default here, as in the mapper; the server-manager XML defaults it
+ * off, as the representation.) The reference is p = ReferencePrecision (default 100, MPFR)
  * on the data as it is, at the same s, or at ReferenceSamplesPerVoxel when
  * that is positive (a converged reference, which adds the sampling error).
  * Renders are kept in a cache of this process (by the hash of the voxels
