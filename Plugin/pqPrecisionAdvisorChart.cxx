@@ -99,6 +99,20 @@ double Top(std::initializer_list<double> values)
   // Headroom above the data for the legend (top left).
   return std::min(400.0, std::ceil(top / 0.7 / 10.0) * 10.0);
 }
+
+// Both axes fixed: x over [x0, x1] (log or linear), SNR over [0, top].
+void SetAxes(vtkChartXY* chart, const char* xTitle, double x0, double x1, bool logX, double top)
+{
+  vtkAxis* x = chart->GetAxis(vtkAxis::BOTTOM);
+  x->SetTitle(xTitle);
+  x->SetBehavior(vtkAxis::FIXED);
+  x->SetLogScale(logX);
+  x->SetUnscaledRange(x0, x1);
+  vtkAxis* y = chart->GetAxis(vtkAxis::LEFT);
+  y->SetTitle("SNR (dB)");
+  y->SetBehavior(vtkAxis::FIXED);
+  y->SetRange(0, top);
+}
 } // namespace
 
 pqPrecisionAdvisorChart::pqPrecisionAdvisorChart(QWidget* parent)
@@ -228,13 +242,7 @@ void pqPrecisionAdvisorChart::drawAgainstP(QJsonObject& d)
       { in.MeasuredP }, { std::min(in.MeasuredSNR, top) }, Measured, 1.0f, vtkPen::NO_PEN, VTK_MARKER_CROSS, 12.0f);
   }
   this->Chart->SetTitle(tr("Predicted SNR against p at s = %1").arg(in.S).toStdString());
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("p (bits)");
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetRange(2, 53);
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(false);
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetTitle("SNR (dB)");
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetRange(0, top);
+  SetAxes(this->Chart, "p (bits)", 2, 53, false, top);
   this->Note->setText(fitP.empty() && !in.FitImages.empty()
       ? tr("The fit rendered no image at s = %1: its points are on the s page.").arg(in.S)
       : QString());
@@ -287,13 +295,7 @@ void pqPrecisionAdvisorChart::drawAgainstS(QJsonObject& d)
       { std::min(in.MeasuredSNR, top) }, Measured, 1.0f, vtkPen::NO_PEN, VTK_MARKER_CROSS, 12.0f);
   }
   this->Chart->SetTitle(tr("Predicted SNR against s at p = %1").arg(p).toStdString());
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetTitle("s (samples per voxel)");
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetBehavior(vtkAxis::FIXED);
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetLogScale(false);
-  this->Chart->GetAxis(vtkAxis::BOTTOM)->SetRange(0, last);
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetTitle("SNR (dB)");
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetRange(0, top);
+  SetAxes(this->Chart, "s (samples per voxel)", 0, last, false, top);
   this->Note->setText(QString());
   d["fit_points_shown"] = static_cast<int>(fitS.size());
   d["operating_p"] = p;
@@ -391,17 +393,8 @@ void pqPrecisionAdvisorChart::drawAgainstTime(QJsonObject& d)
       1.5f, vtkPen::DASH_LINE);
   }
   this->Chart->SetTitle(tr("Predicted SNR against frame time at s = %1").arg(in.S).toStdString());
-  vtkAxis* x = this->Chart->GetAxis(vtkAxis::BOTTOM);
-  x->SetTitle(seconds ? "predicted frame time (s)" : "cost (ns per sample)");
-  x->SetBehavior(vtkAxis::FIXED);
-  x->SetLogScale(true);
-  if (tmax > 0)
-  {
-    x->SetUnscaledRange(tmin / 1.5, tmax * 1.5);
-  }
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetTitle("SNR (dB)");
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetBehavior(vtkAxis::FIXED);
-  this->Chart->GetAxis(vtkAxis::LEFT)->SetRange(0, Top({ top }));
+  SetAxes(this->Chart, seconds ? "predicted frame time (s)" : "cost (ns per sample)", tmax > 0 ? tmin / 1.5 : 0.1,
+    tmax > 0 ? tmax * 1.5 : 1.0, true, Top({ top }));
   QString note = seconds ? tr("The view's still frame (%1 s) times each format's measured cost per sample.")
                              .arg(in.FrameSeconds, 0, 'g', 3)
                          : tr("No still frame yet: each format's measured cost per sample.");

@@ -454,6 +454,16 @@ const char* vtkPrecisionVolumeMapper::DescribeStagePrecisions()
   return this->StagePrecisionsText.c_str();
 }
 
+const char* vtkPrecisionVolumeMapper::FormatNameOfIndex(int index)
+{
+  if (index == 0)
+  {
+    return "";
+  }
+  const char* name = pdvr::FormatNameAt(index - 1);
+  return name ? name : "unknown-format-index";
+}
+
 int vtkPrecisionVolumeMapper::GetLowestStagePrecision()
 {
   RenderInputs inputs;

@@ -86,6 +86,13 @@ public:
   vtkGetCharFromStdStringMacro(Format);
   ///@}
 
+  /**
+   * The format of an index of the server-manager XML's enumerations: 0 ""
+   * (none), then the named formats in order (1 fp64, 2 fp32, ...); an index
+   * they do not offer gives a name the mapper reports as unknown.
+   */
+  static const char* FormatNameOfIndex(int index);
+
   ///@{
   /**
    * Per-stage named formats (empty = none); they take precedence over the

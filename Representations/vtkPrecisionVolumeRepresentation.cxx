@@ -1,6 +1,5 @@
 #include "vtkPrecisionVolumeRepresentation.h"
 
-#include "NumberFormat.h"
 
 #include "vtkObjectFactory.h"
 #include "vtkPrecisionVolumeMapper.h"
@@ -53,27 +52,10 @@ PDVR_FORWARD(Backend, int)
 PDVR_FORWARD(EmptySpaceSkipping, bool)
 #undef PDVR_FORWARD
 
-namespace
-{
-// The XML enumerations list "none" (0) and then pdvr's named formats in
-// their order (1 = fp64, ...).
-const char* FormatForIndex(int index)
-{
-  if (index == 0)
-  {
-    return "";
-  }
-  const char* name = pdvr::FormatNameAt(index - 1);
-  // An index the XML does not offer reaches the mapper as a bad name, which
-  // it reports.
-  return name ? name : "unknown-format-index";
-}
-} // namespace
-
 #define PDVR_FORWARD_FORMAT(name)                                                                  \
   void vtkPrecisionVolumeRepresentation::Set##name(int index)                                      \
   {                                                                                                \
-    this->GetPrecisionMapper()->Set##name(FormatForIndex(index));                                   \
+    this->GetPrecisionMapper()->Set##name(vtkPrecisionVolumeMapper::FormatNameOfIndex(index));                                   \
     this->Modified();                                                                              \
   }
 

@@ -27,6 +27,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkWholeVolumeRequest.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkVolume.h"
@@ -44,23 +45,7 @@ vtkStandardNewMacro(vtkPrecisionReferenceComparison);
 namespace
 {
 const double NaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string Exact(double v)
-{
-  return pdvr::FormatDouble(v, 17);
-}
-
-const char* FormatForIndex(int index)
-{
-  if (index == 0)
-  {
-    return "";
-  }
-  const char* name = pdvr::FormatNameAt(index - 1);
-  return name ? name : "unknown-format-index"; // the mapper reports it
-}
 } // namespace
-
 
 vtkPrecisionReferenceComparison::vtkPrecisionReferenceComparison()
   : MeasuredSNR(NaN)
@@ -77,7 +62,7 @@ vtkPrecisionReferenceComparison::~vtkPrecisionReferenceComparison() = default;
 
 void vtkPrecisionReferenceComparison::SetStageFormat(int stage, int index)
 {
-  const std::string name = FormatForIndex(index);
+  const std::string name = vtkPrecisionVolumeMapper::FormatNameOfIndex(index);
   if (this->StageFormat[stage] != name)
   {
     this->StageFormat[stage] = name;
@@ -229,15 +214,7 @@ int vtkPrecisionReferenceComparison::RequestUpdateExtent(
   vtkInformation*, vtkInformationVector** in, vtkInformationVector*)
 {
   // Whole images of the whole volume.
-  vtkInformation* inInfo = in[0]->GetInformationObject(0);
-  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-  }
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+  vtkRequestWholeVolume(in[0]->GetInformationObject(0));
   return 1;
 }
 

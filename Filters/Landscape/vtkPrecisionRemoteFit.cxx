@@ -3,6 +3,7 @@
 #include "NumberText.h"
 #include "vtkPrecisionAdvisor.h"
 #include "vtkPrecisionErrorModel.h"
+#include "vtkSNRLandscape.h"
 
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -12,8 +13,8 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkWholeVolumeRequest.h"
 
-#include <cstdlib>
 
 vtkStandardNewMacro(vtkPrecisionRemoteFit);
 
@@ -72,15 +73,7 @@ vtkTypeBool vtkPrecisionRemoteFit::ProcessRequest(
   if (request->Has(vtkStreamingDemandDrivenPipeline::REQUEST_UPDATE_EXTENT()))
   {
     // The fit renders whole images of the whole volume.
-    vtkInformation* inInfo = in[0]->GetInformationObject(0);
-    if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-    {
-      inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-        inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-    }
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+    vtkRequestWholeVolume(in[0]->GetInformationObject(0));
     return 1;
   }
   if (request->Has(vtkDemandDrivenPipeline::REQUEST_DATA()))
@@ -98,15 +91,9 @@ vtkTypeBool vtkPrecisionRemoteFit::ProcessRequest(
     vtkDataArray* scalars = volume ? volume->GetPointData()->GetScalars() : nullptr;
     this->Advisor->SetScene("remote", "remote", scalars && scalars->GetName() ? scalars->GetName() : "",
       this->TransferFunctionJSON.c_str(), this->Quantization, this->ParallelProjection);
-    std::string cache = this->CacheDirectory;
-    if (cache.empty())
-    {
-      // The CLI's and the landscape filter's cache, on the server.
-      const char* xdg = std::getenv("XDG_CACHE_HOME");
-      const char* home = std::getenv("HOME");
-      const std::string base = xdg && *xdg ? std::string(xdg) : home && *home ? std::string(home) + "/.cache" : "";
-      cache = base.empty() ? std::string() : base + "/precisiondvr/renders";
-    }
+    // The CLI's and the landscape filter's cache, on the server.
+    const std::string cache =
+      this->CacheDirectory.empty() ? vtkSNRLandscape::DefaultCacheDirectory() : this->CacheDirectory;
     if (!this->Advisor->StartFit(volume, this->ImageSize, cache.c_str()))
     {
       this->LastError = this->Advisor->GetLastError();

@@ -30,6 +30,7 @@
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkWholeVolumeRequest.h"
 #include "vtkStringArray.h"
 #include "vtkTable.h"
 #include "vtkVolume.h"
@@ -195,15 +196,7 @@ int vtkSNRLandscape::RequestInformation(vtkInformation*, vtkInformationVector** 
 int vtkSNRLandscape::RequestUpdateExtent(vtkInformation*, vtkInformationVector** in, vtkInformationVector*)
 {
   // Every rank renders whole images, so every rank needs the whole volume.
-  vtkInformation* inInfo = in[0]->GetInformationObject(0);
-  if (inInfo->Has(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()))
-  {
-    inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(),
-      inInfo->Get(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT()), 6);
-  }
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
-  inInfo->Set(vtkStreamingDemandDrivenPipeline::EXACT_EXTENT(), 1);
+  vtkRequestWholeVolume(in[0]->GetInformationObject(0));
   return 1;
 }
 
@@ -614,6 +607,11 @@ std::string vtkSNRLandscape::EffectiveCacheDirectory() const
   {
     return this->CacheDirectory;
   }
+  return DefaultCacheDirectory();
+}
+
+std::string vtkSNRLandscape::DefaultCacheDirectory()
+{
   // The CLI's (precisiondvr.landscape.default_cache_dir): one cache for both.
   const char* xdg = std::getenv("XDG_CACHE_HOME");
   const char* home = std::getenv("HOME");

@@ -311,6 +311,11 @@ protected:
   int RunToken = 0;
   std::string LastCacheDirectory;
   std::string EffectiveCacheDirectory() const;
+public:
+  /** The CLI's render cache: $XDG_CACHE_HOME or ~/.cache, then precisiondvr/renders ("" without either). */
+  static std::string DefaultCacheDirectory();
+
+protected:
   bool DistributeOverRanks = true;
 
   std::string LastError;
