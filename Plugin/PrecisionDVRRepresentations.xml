@@ -14,9 +14,10 @@
         <IntRangeDomain name="range" min="2" max="256"/>
         <Documentation>Pipeline precision p in bits (11 = half, 24 = single, 53 = double).
           Used when Format is custom.</Documentation>
-        <!-- Disabled while a named Format replaces it. -->
+        <!-- Hidden while a named Format replaces it: a greyed field would show a
+             value that is not used (EffectivePrecisions shows what is). -->
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="Format" value="0"/>
         </Hints>
       </IntVectorProperty>
@@ -35,6 +36,28 @@
                             number_of_elements="1" default_values="0" panel_visibility="never">
         <Documentation>Seconds of the last exact still frame (the advisor's frame times).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="BackgroundStillFrames" command="SetBackgroundStillFrames"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Cast slow still frames (predicted over 0.3 s, or of unknown cost) on a
+          worker thread: a coarse preview is drawn at once, then the exact image replaces it;
+          the view stays interactive and any change cancels the frame. The GUI turns this on
+          for the representations it shows; scripts keep it off, so that Render() returns the
+          exact image. Screenshots always wait for the exact image.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="StillFrameState" command="GetStillFrameState" information_only="1"
+                         number_of_elements="1" default_values="0" panel_visibility="never">
+        <Documentation>0 nothing pending, 1 a still frame is being cast in the background,
+          2 a finished level waits to be drawn (render the view).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="StillFrameProgress" command="GetStillFrameProgress"
+                            information_only="1" number_of_elements="1" default_values="1"
+                            panel_visibility="never">
+        <Documentation>The background still frame's progress, 0..1.</Documentation>
+      </DoubleVectorProperty>
+      <Property name="CancelStillFrame" command="CancelStillFrame" panel_visibility="never">
+        <Documentation>Stop the background still frame; the image on screen stays.</Documentation>
+      </Property>
       <IntVectorProperty name="Quantization" command="SetQuantization" number_of_elements="1"
                          default_values="0">
         <IntRangeDomain name="range" min="0" max="53"/>
@@ -49,9 +72,9 @@
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Override for the position stage (sample positions; 0: use
-          Precision). Disabled while PositionFormat names a format.</Documentation>
+          Precision). Hidden while PositionFormat names a format.</Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="PositionFormat" value="0"/>
         </Hints>
       </IntVectorProperty>
@@ -60,7 +83,7 @@
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Override for the interpolation stage (0: use Precision).</Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="InterpolationFormat" value="0"/>
         </Hints>
       </IntVectorProperty>
@@ -69,7 +92,7 @@
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Override for the classification stage (0: use Precision).</Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="ClassificationFormat" value="0"/>
         </Hints>
       </IntVectorProperty>
@@ -78,7 +101,7 @@
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Override for the correction stage (0: use Precision).</Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="CorrectionFormat" value="0"/>
         </Hints>
       </IntVectorProperty>
@@ -87,7 +110,7 @@
         <IntRangeDomain name="range" min="0" max="256"/>
         <Documentation>Override for the compositing stage (0: use Precision).</Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="CompositingFormat" value="0"/>
         </Hints>
       </IntVectorProperty>
@@ -95,7 +118,7 @@
                          default_values="-1000" panel_visibility="advanced">
         <Documentation>Smallest exponent (MPFR convention); used when Format is custom.</Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="Format" value="0"/>
         </Hints>
       </IntVectorProperty>
@@ -103,7 +126,7 @@
                          default_values="1000" panel_visibility="advanced">
         <Documentation>Largest exponent (MPFR convention); used when Format is custom.</Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="Format" value="0"/>
         </Hints>
       </IntVectorProperty>
@@ -112,7 +135,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Gradual underflow; used when Format is custom.</Documentation>
         <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state"
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                    property="Format" value="0"/>
         </Hints>
       </IntVectorProperty>
@@ -275,6 +298,10 @@
             <Property name="EffectivePrecisions"/>
             <Property name="LowestPrecision"/>
             <Property name="LastStillFrameSeconds"/>
+            <Property name="BackgroundStillFrames"/>
+            <Property name="StillFrameState"/>
+            <Property name="StillFrameProgress"/>
+            <Property name="CancelStillFrame"/>
             <Property name="Quantization"/>
             <Property name="SamplesPerVoxel"/>
             <Property name="ImageSampleDistance"/>

@@ -93,14 +93,17 @@ void pqEffectivePrecisionsWidget::writeState()
   for (pqPropertyWidget* w : siblings)
   {
     bool decoratorsEnable = true;
+    bool decoratorsShow = true;
     for (const pqPropertyWidgetDecorator* d : w->decorators())
     {
       decoratorsEnable = decoratorsEnable && (!d || d->enableWidget());
+      decoratorsShow = decoratorsShow && (!d || d->canShowWidget(true));
     }
     QJsonObject o;
     o["enabled"] = w->isEnabled();
     o["visible"] = w->isVisible();
     o["decorators_enable"] = decoratorsEnable;
+    o["decorators_show"] = decoratorsShow;
     widgets[w->objectName()] = o;
   }
   QJsonObject state;

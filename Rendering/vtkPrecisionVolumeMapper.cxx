@@ -151,7 +151,10 @@ vtkPrecisionVolumeMapper::vtkPrecisionVolumeMapper()
 {
 }
 
-vtkPrecisionVolumeMapper::~vtkPrecisionVolumeMapper() = default;
+vtkPrecisionVolumeMapper::~vtkPrecisionVolumeMapper()
+{
+  this->StopBackgroundFrame(); // its thread reads the voxels
+}
 
 bool vtkPrecisionVolumeMapper::Fail(const std::string& message)
 {
@@ -223,6 +226,7 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
   {
     return true;
   }
+  this->StopBackgroundFrame(); // it reads the voxels about to be rebuilt
   in.Prepared = false;
   if (this->Quantization != 0 && this->Quantization > bits)
   {
@@ -296,6 +300,7 @@ int vtkPrecisionVolumeMapper::ThreadsForThisRank(int requested)
 bool vtkPrecisionVolumeMapper::RenderInternal(
   vtkVolume* vol, vtkCamera* camera, int width, int height, vtkRenderer* ren)
 {
+  this->StopBackgroundFrame(); // one cast at a time uses the preparation cache
   vtkDoubleArray* rgba = ResetImage(this->Internal->Output, width, height);
   RenderInputs inputs;
   if (!this->GatherInputs(vol, camera, width, height, inputs))
@@ -624,27 +629,12 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
 
   pdvr::RenderStatistics stats;
   const std::string err = pdvr::RenderImage(job, rgba->GetPointer(0), &stats);
-  this->LastRenderSeconds = stats.Seconds;
-  this->LastSamples = stats.Samples;
-  this->LastAborted = stats.Aborted;
-  this->LastSamplesSkipped = stats.SamplesSkipped;
-  this->LastFallbacks = stats.Fallbacks;
-  this->LastLanes = stats.Lanes ? stats.Lanes : "scalar";
-  this->LastBatchesRedone = stats.BatchesRedone;
-  this->LastPrepareSeconds = stats.PrepareSeconds;
-  this->LastPreparedFromCache = stats.PreparedFromCache;
-  this->LastNonFinitePixels = stats.NonFinitePixels;
-  this->LastThreads = stats.Threads;
+  this->ApplyStatistics(stats);
   if (stats.NonFinitePixels > 0 && !stats.Aborted && err.empty())
   {
     vtkWarningMacro(<< stats.NonFinitePixels << " of " << width * height
                     << " pixels are NaN or infinite: the format overflowed (data or transfer-function "
                        "nodes beyond its range; see GetLastKernel and the stage formats)");
-  }
-  this->LastBackend = pdvr::BackendName(stats.Chosen);
-  for (int k = 0; k < 5; ++k)
-  {
-    this->LastKernels[k] = pdvr::KernelName(stats.Kernels[k]);
   }
   if (!err.empty())
   {
@@ -658,6 +648,26 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   rgba->Modified();
   this->UpdateProgress(1.0); // the last tile may have been another thread's
   return true;
+}
+
+void vtkPrecisionVolumeMapper::ApplyStatistics(const pdvr::RenderStatistics& stats)
+{
+  this->LastRenderSeconds = stats.Seconds;
+  this->LastSamples = stats.Samples;
+  this->LastAborted = stats.Aborted;
+  this->LastSamplesSkipped = stats.SamplesSkipped;
+  this->LastFallbacks = stats.Fallbacks;
+  this->LastLanes = stats.Lanes ? stats.Lanes : "scalar";
+  this->LastBatchesRedone = stats.BatchesRedone;
+  this->LastPrepareSeconds = stats.PrepareSeconds;
+  this->LastPreparedFromCache = stats.PreparedFromCache;
+  this->LastNonFinitePixels = stats.NonFinitePixels;
+  this->LastThreads = stats.Threads;
+  this->LastBackend = pdvr::BackendName(stats.Chosen);
+  for (int k = 0; k < 5; ++k)
+  {
+    this->LastKernels[k] = pdvr::KernelName(stats.Kernels[k]);
+  }
 }
 
 vtkImageData* vtkPrecisionVolumeMapper::GetOutputImage()

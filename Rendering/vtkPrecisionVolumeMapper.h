@@ -27,6 +27,10 @@ class vtkDoubleArray;
 class vtkImageData;
 class vtkRayCastImageDisplayHelper;
 class vtkVolumeProperty;
+namespace pdvr
+{
+struct RenderStatistics;
+}
 
 class PRECISIONDVRRENDERING_EXPORT vtkPrecisionVolumeMapper : public vtkVolumeMapper
 {
@@ -248,6 +252,50 @@ public:
   vtkGetMacro(InteractiveFrameRate, double);
   ///@}
 
+  ///@{
+  /**
+   * Still frames in the background (default off; ParaView's GUI turns it
+   * on for the representations it shows). With it on, a still frame in a
+   * window whose cast is predicted to take longer than
+   * BackgroundStillFrameSeconds (default 0.3), or whose cost is not known
+   * yet (new formats, back-end, s or data), is cast on a worker thread at
+   * a lower scheduling priority, in levels: a coarse preview sized to one
+   * interactive frame (unless the last image drawn already shows the same
+   * scene), an intermediate one when the frame is long, then the exact
+   * image. Render draws the best finished level meanwhile and returns
+   * at once; GetStillFrameState says when a level waits to be drawn
+   * (render the window again to draw it). Any change (camera, property,
+   * data) cancels the work within one tile per thread. Only the exact
+   * level becomes the output image and LastStillFrameSeconds: a preview is
+   * never an output.
+   *
+   * WaitForStillFrames (set per render by the ParaView representation while
+   * a screenshot is taken) makes the render wait for the exact image.
+   */
+  vtkSetMacro(BackgroundStillFrames, bool);
+  vtkGetMacro(BackgroundStillFrames, bool);
+  vtkBooleanMacro(BackgroundStillFrames, bool);
+  vtkSetClampMacro(BackgroundStillFrameSeconds, double, 0.0, 1.0e9);
+  vtkGetMacro(BackgroundStillFrameSeconds, double);
+  vtkSetMacro(WaitForStillFrames, bool);
+  vtkGetMacro(WaitForStillFrames, bool);
+  ///@}
+
+  /**
+   * The background still frame: 0 nothing pending (the last still frame is
+   * drawn, or was cancelled), 1 being cast, 2 a finished level waits to be
+   * drawn (render the window).
+   */
+  int GetStillFrameState();
+  /** The fraction of the exact level's tiles done (0..1), 1 when none pending. */
+  double GetStillFrameProgress();
+  /**
+   * Stops the background still frame (within one tile per thread); the
+   * image on screen stays, and the same scene is not cast again until
+   * something changes.
+   */
+  void CancelStillFrame();
+
   /**
    * Renders the volume as seen by the camera into an image of the given size,
    * with no window. Returns false on error (see GetLastError); the output
@@ -369,6 +417,9 @@ protected:
   double InteractiveFrameRate = 10.0;
   bool LastInteractive = false;
   int LastImageSampleDistance = 1;
+  bool BackgroundStillFrames = false;
+  double BackgroundStillFrameSeconds = 0.3;
+  bool WaitForStillFrames = false;
   long long NumberOfCasts = 0;
   std::string Format;
   std::string PositionFormat, InterpolationFormat, ClassificationFormat, CorrectionFormat,
@@ -425,9 +476,27 @@ private:
   void RenderPlannedFrame(vtkRenderer* ren, vtkVolume* vol, const FramePlan& plan);
   bool CastFrame(RenderInputs& inputs, const FramePlan& plan, vtkRenderer* ren);
   std::string FrameKeyOf(const RenderInputs& inputs, const FramePlan& plan) const;
+  std::string SceneKeyOf(const RenderInputs& inputs) const;
+  std::string CostKeyOf(vtkVolume* vol) const;
+  bool GatherPlannedInputs(vtkVolume* vol, vtkCamera* camera, const FramePlan& plan, RenderInputs& inputs);
+  void RecordCast(const FramePlan& plan, int width, int height);
+  static void SizeImage(FramePlan& plan);
+  void CoarsenTo(double wanted, FramePlan& plan) const;
+  // The Last* statistics of a finished cast (this thread or the worker's).
+  void ApplyStatistics(const pdvr::RenderStatistics& stats);
+  // Still frames on a worker thread (vtkPrecisionVolumeMapperBackground.cxx):
+  // whether this frame goes there (and starting it), installing what it
+  // finished, and stopping it (joined) before anything it reads changes.
+  bool CastInBackground(vtkVolume* vol, vtkCamera* camera, const RenderInputs& inputs,
+    const FramePlan& plan, const std::string& key);
+  void InstallBackgroundLevels();
+  void StopBackgroundFrame();
+  void PlanCoarseFrame(double seconds, FramePlan& plan) const;
   void UpdateDisplayImage(vtkImageData* image);
   void DrawImage(vtkRenderer* ren, vtkVolume* vol);
 
+  struct BackgroundLevel;
+  struct BackgroundStillFrame;
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };

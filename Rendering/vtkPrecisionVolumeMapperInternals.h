@@ -11,8 +11,12 @@
 #include "vtkNew.h"
 #include "PrecisionImageDisplay.h"
 
-#include <string>
+#include <atomic>
 #include <chrono>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
 #include <vector>
 
 struct vtkPrecisionVolumeMapper::Internals
@@ -59,6 +63,18 @@ struct vtkPrecisionVolumeMapper::Internals
   // The last render's preparation, reused while data and formats stay.
   pdvr::PreparedSceneCache PreparedScene;
   unsigned long long ValuesVersion = 0; // bumped whenever Values is rebuilt
+  // What SecondsPerRay was measured for (CostKeyOf: formats, back-end, s,
+  // the data's size): another cost key makes it unknown, so a switch to MPFR is not
+  // planned with the fast path's cost.
+  std::string CostKey;
+  // The scene of the image on screen without its size or sampling
+  // (SceneKeyOf): a background still frame of the same scene needs no
+  // preview.
+  std::string DisplaySceneKey;
+  // The still frame on a worker thread (BackgroundStillFrames), and the
+  // key of one the user cancelled (not cast again until something changes).
+  std::unique_ptr<BackgroundStillFrame> Background;
+  std::string CancelledKey;
 };
 
 // What the phases of RenderInternal build for the render job.
@@ -87,3 +103,41 @@ struct vtkPrecisionVolumeMapper::FramePlan
   // all of them).
   double SampleFraction = 1.0;
 };
+
+// One level of a background still frame (a preview or the exact image) and,
+// once cast, its pixels. Owned by the worker until it hands it over.
+struct vtkPrecisionVolumeMapper::BackgroundLevel
+{
+  FramePlan Plan;
+  std::string Key;
+  std::string SceneKey;
+  bool Exact = false;
+  RenderInputs Inputs;
+  std::vector<double> Rgba;
+  pdvr::RenderStatistics Stats;
+  std::string Error;
+};
+
+// The worker thread of a background still frame: it casts its levels in
+// order and hands each finished one over (Finished, under Mutex); the
+// render thread installs them. It reads the mapper's voxels and preparation
+// cache, so the mapper joins it (StopBackgroundFrame) before changing them.
+struct vtkPrecisionVolumeMapper::BackgroundStillFrame
+{
+  std::thread Thread;
+  std::string Key; // the exact level's frame key
+  std::atomic<bool> Cancel{ false };
+  std::atomic<bool> Running{ false };
+  std::atomic<double> Progress{ 0.0 };
+  bool Failed = false; // a level's cast reported an error (render thread only)
+  std::mutex Mutex;
+  std::vector<BackgroundLevel> Finished;
+};
+
+namespace vtkPrecisionVolumeMapperFrameLog
+{
+// With PDVR_FRAME_LOG set (GUI tests), one line per image cast into a
+// window: interactive or not, cast in the background or not, its image
+// sample distance, size and share of samples.
+void LogFrame(bool interactive, bool background, int distance, int width, int height, double sampleFraction);
+}

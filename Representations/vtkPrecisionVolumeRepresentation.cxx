@@ -2,6 +2,7 @@
 
 
 #include "vtkObjectFactory.h"
+#include "vtkPVView.h"
 #include "vtkPrecisionVolumeMapper.h"
 
 vtkStandardNewMacro(vtkPrecisionVolumeRepresentation);
@@ -80,6 +81,54 @@ int vtkPrecisionVolumeRepresentation::GetLowestPrecision()
 double vtkPrecisionVolumeRepresentation::GetLastStillFrameSeconds()
 {
   return this->GetPrecisionMapper()->GetLastStillFrameSeconds();
+}
+
+void vtkPrecisionVolumeRepresentation::SetBackgroundStillFrames(bool on)
+{
+  // Not Modified(): how a frame is scheduled changes no data or pixel.
+  this->GetPrecisionMapper()->SetBackgroundStillFrames(on);
+}
+
+int vtkPrecisionVolumeRepresentation::GetStillFrameState()
+{
+  return this->GetPrecisionMapper()->GetStillFrameState();
+}
+
+double vtkPrecisionVolumeRepresentation::GetStillFrameProgress()
+{
+  return this->GetPrecisionMapper()->GetStillFrameProgress();
+}
+
+void vtkPrecisionVolumeRepresentation::CancelStillFrame()
+{
+  this->GetPrecisionMapper()->CancelStillFrame();
+}
+
+namespace
+{
+// vtkPVView's InCaptureScreenshot flag (set between PrepareForScreenshot
+// and CleanupAfterScreenshot) has a protected getter in ParaView 5.11; a
+// pointer to it formed in a subclass reads it on any view.
+struct ScreenshotFlag : vtkPVView
+{
+  static bool Of(vtkPVView* view)
+  {
+    bool (vtkPVView::*get)() = &ScreenshotFlag::GetInCaptureScreenshot;
+    return view && (view->*get)();
+  }
+};
+} // namespace
+
+int vtkPrecisionVolumeRepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    // A screenshot (also tiled, also from pvbatch) is the exact image.
+    this->GetPrecisionMapper()->SetWaitForStillFrames(
+      ScreenshotFlag::Of(vtkPVView::SafeDownCast(this->GetView())));
+  }
+  return this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
 }
 
 void vtkPrecisionVolumeRepresentation::PrintSelf(ostream& os, vtkIndent indent)

@@ -74,6 +74,26 @@ public:
   /** Seconds of the mapper's last exact still frame (0 before one). */
   double GetLastStillFrameSeconds();
 
+  ///@{
+  /**
+   * Still frames in the background (the mapper's BackgroundStillFrames):
+   * the GUI turns it on for the representations it shows, so that a slow
+   * still frame (MPFR, a large view) leaves the GUI responsive and shows a
+   * preview first. While a screenshot is taken (vtkPVView's
+   * InCaptureScreenshot) every render waits for the exact image.
+   */
+  void SetBackgroundStillFrames(bool on);
+  /** 0 nothing pending, 1 being cast, 2 a finished level waits to be drawn. */
+  int GetStillFrameState();
+  /** The exact level's progress, 0..1 (1 when none pending). */
+  double GetStillFrameProgress();
+  /** Stops the background still frame; the image on screen stays. */
+  void CancelStillFrame();
+  ///@}
+
+  int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
+    vtkInformation* outInfo) override;
+
   /** The mapper, e.g. for its float image (GetOutputImage) in scripts. */
   vtkPrecisionVolumeMapper* GetPrecisionMapper();
 

@@ -119,16 +119,17 @@ check(r.get("format") == 4, "panel session set Format = fp16 (%s)" % r.get("form
 s = json.load(open(sys.argv[2])) if os.path.exists(sys.argv[2]) else {}
 check(s.get("format") == 4, "the panel state was written with Format = fp16 (%s)" % s.get("format"))
 w = s.get("widgets", {})
+# A named format hides the fields it replaces: greyed out, they showed the
+# custom values (Precision 24 under fp16), which are not used.
 for name in ("Precision", "ExponentMin", "ExponentMax", "Subnormals"):
-    check(name in w and not w[name]["decorators_enable"], "%s is disabled by its decorator under fp16" % name)
-check("Precision" in w and w["Precision"]["visible"] and not w["Precision"]["enabled"],
-      "the Precision field is shown disabled in the panel (%s)" % w.get("Precision"))
-check("Format" in w and w["Format"]["enabled"], "the Format field stays enabled")
+    check(name in w and not w[name]["decorators_show"] and not w[name]["visible"],
+          "%s is hidden by its decorator under fp16 (%s)" % (name, w.get(name)))
+check("Format" in w and w["Format"]["enabled"] and w["Format"]["visible"], "the Format field stays shown")
 for stage in ("Position", "Interpolation", "Classification", "Correction"):
-    check(stage + "Precision" in w and w[stage + "Precision"]["decorators_enable"],
-          "%sPrecision stays enabled (its stage has no named format)" % stage)
-check("CompositingPrecision" in w and not w["CompositingPrecision"]["decorators_enable"],
-      "CompositingPrecision is disabled by CompositingFormat = fp16")
+    check(stage + "Precision" in w and w[stage + "Precision"]["decorators_show"],
+          "%sPrecision can be shown (its stage has no named format)" % stage)
+check("CompositingPrecision" in w and not w["CompositingPrecision"]["decorators_show"],
+      "CompositingPrecision is hidden by CompositingFormat = fp16")
 text = s.get("effective_precisions", "")
 expected = ("position 11, interpolation 11, classification 11, correction 11, compositing 11 (fp16)")
 check(text == expected, "the panel shows the effective p of each stage: %r" % text)
