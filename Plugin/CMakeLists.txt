@@ -10,6 +10,14 @@ if (PARAVIEW_USE_QT)
     INTERFACES autostart_interface
     SOURCES autostart_sources)
   list(APPEND precisiondvr_gui_interfaces ${autostart_interface})
+  # Slow still frames in the background: poll, draw, progress and Cancel.
+  paraview_plugin_add_auto_start(
+    CLASS_NAME pqBackgroundStillFrames
+    STARTUP onStartup
+    SHUTDOWN onShutdown
+    INTERFACES still_frames_interface
+    SOURCES still_frames_sources)
+  list(APPEND precisiondvr_gui_interfaces ${still_frames_interface})
   # The precision advisor: the error model's suggestion for the active data.
   paraview_plugin_add_dock_window(
     CLASS_NAME pqPrecisionAdvisorDock
@@ -43,6 +51,9 @@ if (PARAVIEW_USE_QT)
   list(APPEND precisiondvr_gui_interfaces ${landscape_plan_interface})
   list(APPEND precisiondvr_gui_sources
     ${autostart_sources}
+    ${still_frames_sources}
+    pqBackgroundStillFrames.cxx
+    pqBackgroundStillFrames.h
     ${dock_sources}
     ${effective_precisions_sources}
     ${landscape_autostart_sources}

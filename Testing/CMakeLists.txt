@@ -68,6 +68,15 @@ add_test(NAME GUI.drag
     "${CMAKE_BINARY_DIR}/Testing/gui_drag.png")
 set_tests_properties(GUI.drag PROPERTIES LABELS "paraview;gui" TIMEOUT 300)
 
+# A slow (MPFR) still frame in the background under real input: preview,
+# progress in the status bar, a drag mid-frame, a click on Cancel, and the
+# exact frame of the next change; the event loop answers throughout.
+add_test(NAME GUI.background
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_background.sh"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
+    "${CMAKE_BINARY_DIR}/Testing/gui_background.png")
+set_tests_properties(GUI.background PROPERTIES LABELS "paraview;gui" TIMEOUT 420)
+
 # The advisor dock under real clicks: a background fit with Cancel, no
 # event-loop stall, stale after a colour-map change, per data set.
 add_test(NAME GUI.advisor
@@ -135,6 +144,6 @@ set_tests_properties(GUI.client_server PROPERTIES LABELS "paraview;gui;mpi" TIME
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
     Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.reference_comparison Python.regression
-    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.advisor GUI.open GUI.landscape GUI.client_server)
+    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.background GUI.advisor GUI.open GUI.landscape GUI.client_server)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()

@@ -69,6 +69,48 @@ screenshot() {
   convert "xwd:$work/screen.xwd" "$1"
 }
 
+# background_rect PNG R G B: the rectangle "x y width height" of a render
+# view whose background is the colour R G B (a session script sets one exact
+# 8-bit colour; it shows at every edge of the view): its bounding box.
+background_rect() {
+  local png="$1"
+  shift
+  convert "$png" -strip -depth 8 ppm:- | python3 -c '
+import sys
+data = sys.stdin.buffer.read()
+# P6 header: magic, width, height, maxval, then the pixels.
+fields, pos = [], 0
+while len(fields) < 4:
+    while data[pos:pos + 1].isspace() or data[pos:pos + 1] == b"#":
+        if data[pos:pos + 1] == b"#":  # a comment, to the end of its line
+            pos = data.index(b"\n", pos)
+        pos += 1
+    end = pos
+    while not data[end:end + 1].isspace():
+        end += 1
+    fields.append(data[pos:end])
+    pos = end
+pos += 1
+w, h = int(fields[1]), int(fields[2])
+pixel = bytes(int(c) for c in sys.argv[1:4])
+box = None
+for y in range(h):
+    row = data[pos + 3 * w * y: pos + 3 * w * (y + 1)]
+    first = row.find(pixel)
+    while first != -1 and first % 3:
+        first = row.find(pixel, first + 1)
+    if first == -1:
+        continue
+    last = row.rfind(pixel)
+    while last % 3:
+        last = row.rfind(pixel, 0, last + 2)
+    x0, x1 = first // 3, last // 3
+    box = [x0, y, x1, y] if box is None else [min(box[0], x0), box[1], max(box[2], x1), y]
+if box:
+    print(box[0], box[1], box[2] - box[0] + 1, box[3] - box[1] + 1)
+' "$@"
+}
+
 # start_paraview SCRIPT READY_FILE: ParaView (--dr: its defaults, not the
 # settings of whoever runs the test) on SCRIPT, logging to
 # $work/paraview.log, with the environment the caller exported; waits for

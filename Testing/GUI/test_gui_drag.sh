@@ -32,46 +32,9 @@ log_settled() {
   [ "$n" -gt 0 ] && [ $((SECONDS - settled_since)) -ge 3 ] && tail -n 1 "$log" | grep -q '"interactive": false'
 }
 
-# rect PNG: the render view's rectangle "x y width height", the bounding box
-# of the session's background colour (it shows at every edge of the view).
 background="$(python3 -c 'import json,sys; print(" ".join(map(str, json.load(open(sys.argv[1]))["background"])))' \
   "$work/ready.json")"
-rect() {
-  convert "$1" -strip -depth 8 ppm:- | python3 -c '
-import sys
-data = sys.stdin.buffer.read()
-# P6 header: magic, width, height, maxval, then the pixels.
-fields, pos = [], 0
-while len(fields) < 4:
-    while data[pos:pos + 1].isspace() or data[pos:pos + 1] == b"#":
-        if data[pos:pos + 1] == b"#":  # a comment, to the end of its line
-            pos = data.index(b"\n", pos)
-        pos += 1
-    end = pos
-    while not data[end:end + 1].isspace():
-        end += 1
-    fields.append(data[pos:end])
-    pos = end
-pos += 1
-w, h = int(fields[1]), int(fields[2])
-pixel = bytes(int(c) for c in sys.argv[1:4])
-box = None
-for y in range(h):
-    row = data[pos + 3 * w * y: pos + 3 * w * (y + 1)]
-    first = row.find(pixel)
-    while first != -1 and first % 3:
-        first = row.find(pixel, first + 1)
-    if first == -1:
-        continue
-    last = row.rfind(pixel)
-    while last % 3:
-        last = row.rfind(pixel, 0, last + 2)
-    x0, x1 = first // 3, last // 3
-    box = [x0, y, x1, y] if box is None else [min(box[0], x0), box[1], max(box[2], x1), y]
-if box:
-    print(box[0], box[1], box[2] - box[0] + 1, box[3] - box[1] + 1)
-' $background
-}
+rect() { background_rect "$1" $background; }
 view_shown() { log_settled && screenshot "$work/before.png" && [ -n "$(rect "$work/before.png")" ]; }
 wait_for 120 "the render view on the screen (and an idle GUI)" view_shown || {
   cp "$work/before.png" "${shot%.png}_failed.png" 2>/dev/null || true
