@@ -12,6 +12,17 @@ namespace pdvr
 namespace
 {
 std::atomic<bool> VectorPow{ true };
+std::atomic<bool> GuessedSegments{ true };
+}
+
+void SetGuessedSegmentsEnabled(bool enabled)
+{
+  GuessedSegments = enabled;
+}
+
+bool GuessedSegmentsEnabled()
+{
+  return GuessedSegments;
 }
 
 void SetVectorPowEnabled(bool enabled)

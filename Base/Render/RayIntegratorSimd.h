@@ -31,6 +31,11 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
 void SetVectorPowEnabled(bool enabled);
 bool VectorPowEnabled();
 
+// The same for the guessed segment search of evenly spaced nodes
+// (SimdFunction::Even; off: the binary search, as before). On by default.
+void SetGuessedSegmentsEnabled(bool enabled);
+bool GuessedSegmentsEnabled();
+
 // For tests of the vector pow (SimdPow.h), on n values; false without AVX2.
 // The approximation: y ~ x^e, its relative error bound, and the lanes it
 // covers.

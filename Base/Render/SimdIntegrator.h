@@ -36,7 +36,17 @@ struct SimdFunction
 {
   std::vector<T> X, Y, DX, DY;
   bool Constant = false;
+  // Nodes close to evenly spaced (a tabulated colour map): the segment of v
+  // is guessed as (v - X0) * InvStep and corrected against its two nodes
+  // (Classify), instead of a binary search. Only where every rounded node
+  // lies within GuessSlack segments of its even place.
+  bool Even = false;
+  T X0 = 0, InvStep = 0;
 };
+
+// How far (in segments) a rounded node may lie from its even place for the
+// guessed segment search; its correction takes up to GuessSlack + 1 steps.
+constexpr double GuessSlack = 2.0;
 
 template <class T>
 bool SameBits(const std::vector<T>& a, const std::vector<T>& b)
@@ -276,6 +286,17 @@ private:
       {
         this->NodesHeld = this->NodesHeld && Holds<T>(d);
       }
+    }
+    if (n > 17 && x[n - 1] > x[0] && GuessedSegmentsEnabled())
+    {
+      const double inv = static_cast<double>(n - 1) / (x[n - 1] - x[0]);
+      r.Even = std::isfinite(inv);
+      for (size_t k = 0; k < n && r.Even; ++k)
+      {
+        r.Even = std::fabs((x[k] - x[0]) * inv - static_cast<double>(k)) <= GuessSlack;
+      }
+      r.X0 = static_cast<T>(x[0]);
+      r.InvStep = static_cast<T>(inv);
     }
     r.X.assign(x.begin(), x.end());
     r.Y.assign(y.begin(), y.end());
@@ -535,18 +556,37 @@ private:
       }
     }
   }
+  // The segment of v among evenly spaced nodes, or false (SimdShading.h).
+  PDVR_AVX2_INLINE bool GuessSegment(const SimdFunction<T>& f, R v, I live, R& count) const;
 
   // The shading phase (SimdShading.h).
   template <int NG>
   PDVR_AVX2_INLINE void Shade(const int* which, const Location* at, bool* skip);
   PDVR_AVX2_INLINE Index MemoKey(R sample) const;
   PDVR_AVX2_INLINE void Remember(R value, Index key, int k, int lanes);
-  // segment: the index of the last node at or below each lane's v, written
-  // by the search; with segmentKnown it is the one an earlier call found for
-  // the same samples over the same node positions, and no search is done.
+  // What one Classify of some samples leaves for the next over the same
+  // node positions (the colour channels of a map): the segment of each lane
+  // and, unless either function is constant, the rounded position t =
+  // RN(RN(v - x_j) / dx_j) in it with the lanes it holds for, since t
+  // depends on the nodes' x alone.
+  template <int NG>
+  struct Segments
+  {
+    std::array<Index, NG> Lo;
+    Pack<V, NG> T, Below, Above, Merged;
+    Masks<V, NG> Interior;
+    bool AnyInterior = false, AnyMerged = false;
+    bool HasT = false;
+  };
+  // known: seg holds an earlier call's answers for the same samples over
+  // the same node positions (and live lanes); no search is done, nor t
+  // computed again where seg has it.
   template <int NG>
   PDVR_AVX2_INLINE Pack<V, NG> Classify(const SimdFunction<T>& f, const Pack<V, NG>& v, const Masks<V, NG>& live,
-    std::array<Index, NG>& segment, bool segmentKnown);
+    Segments<NG>& seg, bool known);
+  template <int NG>
+  PDVR_AVX2_INLINE Pack<V, NG> ClassifyEnds(
+    const SimdFunction<T>& f, const Segments<NG>& seg, Pack<V, NG> out, const Pack<V, NG>& constant) const;
   template <size_t NG>
   PDVR_AVX2_INLINE bool LeavesCorners(const Pack<V, NG>& f, const Masks<V, NG>& live,
     const std::array<Pack<V, NG>, 8>& c, std::initializer_list<int> corners) const;

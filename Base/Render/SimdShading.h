@@ -43,8 +43,8 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Loc
   }
   if (computed)
   {
-    std::array<Index, NG> opacitySegment;
-    const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live, opacitySegment, false);
+    Segments<NG> opacitySegments;
+    const P opacity = this->template Classify<NG>(this->Nodes[0], sample, live, opacitySegments, false);
     // a_d = 1 - (1 - a)^(d/d_r)
     const P alpha = this->Same.ClsCor ? opacity : this->FCor.template Set<NG>(opacity, live);
     const P oneMinus = this->FCor.template Sub<NG>(one, alpha, live);
@@ -84,8 +84,8 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Loc
     colourLive[j] = _mm256_andnot_si256(V::AsI(noopMask[j]), live[j]);
   }
   const P transparency = this->FCmp.template Sub<NG>(one, accAlpha, live);
-  std::array<Index, NG> segment;
-  int searched = -1; // the channel whose search filled segment
+  Segments<NG> segments;
+  int searched = -1; // the channel whose search filled segments
   for (int c = 0; c < this->Channels; ++c)
   {
     const int source = this->ColourSource[c];
@@ -113,7 +113,7 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Loc
         PDVR_EACH classify[j] = _mm256_or_si256(classify[j], V::LaneMask(missing[j]));
       }
       const bool known = searched >= 0 && searched == c - 1 && this->SameNodesAsPrevious[c];
-      classified = this->template Classify<NG>(this->Nodes[c + 1], sample, classify, segment, known);
+      classified = this->template Classify<NG>(this->Nodes[c + 1], sample, classify, segments, known);
       searched = c;
       if (memo)
       {
@@ -193,24 +193,41 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Remember(R value, Index key, int 
 template <class V, LaneRounding Mode>
 template <int NG>
 PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Classify(const SimdFunction<T>& f, const Pack<V, NG>& v, const Masks<V, NG>& live,
-  std::array<Index, NG>& segment, bool segmentKnown)
+  Segments<NG>& seg, bool known)
 {
   using P = Pack<V, NG>;
   const size_t n = f.X.size();
+  P ylo, constant;
+  if (known && seg.HasT && !f.Constant)
+  {
+    // The same nodes' x as the last call, neither function constant: its
+    // segments and t, this function's y.
+    P out;
+    PDVR_EACH
+    {
+      ylo[j] = V::Gather(f.Y.data(), seg.Lo[j]);
+      out[j] = ylo[j];
+    }
+    if (seg.AnyInterior)
+    {
+      P dy;
+      PDVR_EACH dy[j] = V::Gather(f.DY.data(), seg.Lo[j]);
+      out = this->FCls.template Add<NG>(ylo, this->FCls.template Mul<NG>(seg.T, dy, seg.Interior), seg.Interior);
+    }
+    PDVR_EACH constant[j] = V::Zero();
+    return this->ClassifyEnds<NG>(f, seg, out, constant);
+  }
   const R one = V::Splat(1);
-  P xlo, dx, dy, ylo, below, above, merged, constant;
-  std::array<Index, NG> lo;
-  Masks<V, NG> interior;
-  bool anyInterior = false, anyMerged = false;
+  P xlo, dx, dy;
   PDVR_EACH
   {
     // The last node at or below v among 0 .. n-2 (FastArith's
     // Cmp(x_j, v) <= 0 is "not greater", NaN included, so a NaN sample
     // lands on n - 2, as in Integrator::Classify).
     R count = V::Zero();
-    if (segmentKnown)
+    if (known)
     {
-      lo[j] = segment[j];
+      // lo comes from seg
     }
     else if (n <= 17)
     {
@@ -219,6 +236,10 @@ PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Classify(const SimdFunctio
       {
         count = V::Add(count, V::And(V::template Cmp<_CMP_NGT_UQ>(V::Splat(f.X[k]), v[j]), one));
       }
+    }
+    else if (f.Even && this->GuessSegment(f, v[j], live[j], count))
+    {
+      // Evenly spaced (a tabulated colour map): the guess, corrected.
     }
     else
     {
@@ -242,44 +263,96 @@ PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Classify(const SimdFunctio
         count = V::Blend(count, candidate, take);
       }
     }
-    if (!segmentKnown)
+    if (!known)
     {
-      lo[j] = V::ToIndex(count);
-      segment[j] = lo[j];
+      seg.Lo[j] = V::ToIndex(count);
     }
-    xlo[j] = V::Gather(f.X.data(), lo[j]);
-    dx[j] = V::Gather(f.DX.data(), lo[j]);
-    dy[j] = V::Gather(f.DY.data(), lo[j]);
-    ylo[j] = V::Gather(f.Y.data(), lo[j]);
-    below[j] = V::template Cmp<_CMP_NGT_UQ>(v[j], V::Splat(f.X[0]));
-    above[j] = V::template Cmp<_CMP_NLT_UQ>(v[j], V::Splat(f.X[n - 1]));
-    merged[j] = V::template Cmp<_CMP_EQ_OQ>(dx[j], V::Zero());
+    const Index lo = seg.Lo[j];
+    xlo[j] = V::Gather(f.X.data(), lo);
+    dx[j] = V::Gather(f.DX.data(), lo);
+    dy[j] = V::Gather(f.DY.data(), lo);
+    ylo[j] = V::Gather(f.Y.data(), lo);
+    seg.Below[j] = V::template Cmp<_CMP_NGT_UQ>(v[j], V::Splat(f.X[0]));
+    seg.Above[j] = V::template Cmp<_CMP_NLT_UQ>(v[j], V::Splat(f.X[n - 1]));
+    seg.Merged[j] = V::template Cmp<_CMP_EQ_OQ>(dx[j], V::Zero());
     constant[j] = f.Constant
       ? V::template Cmp<_CMP_LT_OQ>(V::AndNot(V::Splat(-0.0f), v[j]), V::Splat(this->SampleLimit))
       : V::Zero();
-    interior[j] = _mm256_andnot_si256(V::AsI(V::Or(V::Or(below[j], above[j]), V::Or(merged[j], constant[j]))), live[j]);
-    anyInterior = anyInterior || !_mm256_testz_si256(interior[j], interior[j]);
-    anyMerged = anyMerged || V::LaneBits(merged[j]) != 0;
+    seg.Interior[j] = _mm256_andnot_si256(
+      V::AsI(V::Or(V::Or(seg.Below[j], seg.Above[j]), V::Or(seg.Merged[j], constant[j]))), live[j]);
   }
-  P out = ylo;
-  if (anyInterior)
-  {
-    const P diff = this->FCls.template Sub<NG>(v, xlo, interior);
-    const P t = this->FCls.template Div<NG>(diff, dx, interior);
-    const P prod = this->FCls.template Mul<NG>(t, dy, interior);
-    out = this->FCls.template Add<NG>(ylo, prod, interior);
-  }
+  seg.AnyInterior = false;
+  seg.AnyMerged = false;
   PDVR_EACH
   {
-    if (anyMerged)
+    seg.AnyInterior = seg.AnyInterior || !_mm256_testz_si256(seg.Interior[j], seg.Interior[j]);
+    seg.AnyMerged = seg.AnyMerged || V::LaneBits(seg.Merged[j]) != 0;
+  }
+  P out = ylo;
+  if (seg.AnyInterior)
+  {
+    const P diff = this->FCls.template Sub<NG>(v, xlo, seg.Interior);
+    seg.T = this->FCls.template Div<NG>(diff, dx, seg.Interior);
+    const P prod = this->FCls.template Mul<NG>(seg.T, dy, seg.Interior);
+    out = this->FCls.template Add<NG>(ylo, prod, seg.Interior);
+  }
+  // t holds for the next call only where no lane was left out as constant.
+  seg.HasT = !f.Constant;
+  return this->ClassifyEnds<NG>(f, seg, out, constant);
+}
+
+// Classify's lanes outside the segments' interiors: merged nodes take the
+// upper node's y, the clamped ends the end nodes' y, a constant function
+// its y.
+template <class V, LaneRounding Mode>
+template <int NG>
+PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::ClassifyEnds(
+  const SimdFunction<T>& f, const Segments<NG>& seg, Pack<V, NG> out, const Pack<V, NG>& constant) const
+{
+  const size_t n = f.X.size();
+  PDVR_EACH
+  {
+    if (seg.AnyMerged)
     {
-      out[j] = V::Blend(out[j], V::Gather(f.Y.data() + 1, lo[j]), merged[j]);
+      out[j] = V::Blend(out[j], V::Gather(f.Y.data() + 1, seg.Lo[j]), seg.Merged[j]);
     }
-    out[j] = V::Blend(out[j], V::Splat(f.Y[n - 1]), above[j]);
-    out[j] = V::Blend(out[j], V::Splat(f.Y[0]), below[j]);
+    out[j] = V::Blend(out[j], V::Splat(f.Y[n - 1]), seg.Above[j]);
+    out[j] = V::Blend(out[j], V::Splat(f.Y[0]), seg.Below[j]);
     out[j] = V::Blend(out[j], V::Splat(f.Y[0]), constant[j]);
   }
   return out;
+}
+
+// The segment of v among evenly spaced nodes (f.Even): the guess
+// floor((v - X0) * InvStep), clamped to 0 .. n-2 (a NaN sample to n - 2, as
+// the count gives), then moved by one segment at a time until x_lo <= v <
+// x_(lo+1) holds on every live lane (with the count's comparisons: "not
+// greater" up, "greater" down). The guess's own rounding only costs steps;
+// the answer is the count's, since the nodes are non-decreasing. False
+// when GuessSlack + 2 steps did not settle it (the caller then searches).
+template <class V, LaneRounding Mode>
+PDVR_AVX2_INLINE bool SimdIntegrator<V, Mode>::GuessSegment(const SimdFunction<T>& f, R v, I live, R& count) const
+{
+  const R one = V::Splat(1);
+  const R lastR = V::Splat(static_cast<T>(f.X.size() - 2));
+  const R guess = V::Floor(V::Mul(V::Sub(v, V::Splat(f.X0)), V::Splat(f.InvStep)));
+  // min_ps / min_pd return the second operand when the first is NaN.
+  count = V::Max(V::Zero(), V::Min(guess, lastR));
+  const int lanes = V::LaneBits(V::AsR(live));
+  for (int step = 0; step < static_cast<int>(GuessSlack) + 2; ++step)
+  {
+    const Index at = V::ToIndex(count);
+    const R xAt = V::Gather(f.X.data(), at);
+    const R xNext = V::Gather(f.X.data() + 1, at);
+    const R up = V::And(V::template Cmp<_CMP_LT_OQ>(count, lastR), V::template Cmp<_CMP_NGT_UQ>(xNext, v));
+    const R down = V::And(V::template Cmp<_CMP_GT_OQ>(count, V::Zero()), V::template Cmp<_CMP_GT_OQ>(xAt, v));
+    if ((V::LaneBits(V::Or(up, down)) & lanes) == 0)
+    {
+      return true;
+    }
+    count = V::Sub(V::Add(count, V::And(up, one)), V::And(down, one));
+  }
+  return false;
 }
 
 // Whether the lerps of one level leave their a corners (listed) unchanged:

@@ -5,8 +5,11 @@
 //
 // Usage: BenchRender [n=40] [p=8] [repeats=5] [backend=0 automatic|1 mpfr|2 fast]
 //                    [threads=2] [vectorized=1] [correction s=2] [vector pow=1]
+//                    [colour=0 white|1 a 1025-node RGB table] [guessed segments=1]
 // (correction s: the opacity exponent is 1/s; s = 2 is a square root, any
-// other s a pow, as with ParaView's ScalarOpacityUnitDistance.)
+// other s a pow, as with ParaView's ScalarOpacityUnitDistance. colour 1:
+// three channels tabulated at 1025 even nodes, as the mapper tabulates
+// ParaView's default map; guessed segments 0: their binary search.)
 // Prints the best time of the repeats and the render's statistics.
 #include "AnalyticVolumes.h"
 #include "RayCastRenderer.h"
@@ -31,6 +34,8 @@ int main(int argc, char** argv)
   const bool vectorized = arg(6, 1) != 0;
   const double correction = argc > 7 ? std::atof(argv[7]) : 2.0;
   SetVectorPowEnabled(arg(8, 1) != 0);
+  const int colour = arg(9, 0);
+  SetGuessedSegmentsEnabled(arg(10, 1) != 0);
   if (n < 2 || n > 1024 || p < 2 || p > 200 || backend < 0 || backend > 2 || threads < 1 || !(correction > 0.0))
   {
     std::fprintf(stderr, "usage: BenchRender [n 2..1024] [p 2..200] [repeats] [backend 0|1|2] [threads] [vectorized 0|1] "
@@ -40,9 +45,25 @@ int main(int argc, char** argv)
   const std::vector<double> values = SampleLattice(n, [](double x, double y, double z) { return MarschnerLobb(x, y, z); });
   TransferFunctions tf;
   tf.Opacity = TransparentOpacity();
-  tf.Colour.resize(1);
-  tf.Colour[0].X = { 0, 1 };
-  tf.Colour[0].Y = { 1, 1 };
+  if (colour == 1)
+  {
+    // Smooth channels over the data's range [0, 1], 1025 even nodes.
+    tf.Colour.resize(3);
+    for (int ch = 0; ch < 3; ++ch)
+    {
+      for (int i = 0; i <= 1024; ++i)
+      {
+        tf.Colour[ch].X.push_back(i / 1024.0);
+        tf.Colour[ch].Y.push_back(0.5 + 0.45 * std::sin(3.0 * i / 1024.0 + 2.0 * ch));
+      }
+    }
+  }
+  else
+  {
+    tf.Colour.resize(1);
+    tf.Colour[0].X = { 0, 1 };
+    tf.Colour[0].Y = { 1, 1 };
+  }
   GridGeometry g;
   g.Dimensions[0] = g.Dimensions[1] = g.Dimensions[2] = n;
   g.StepWorld = 0.5;

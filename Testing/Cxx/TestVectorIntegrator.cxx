@@ -239,6 +239,20 @@ int main()
   CheckLanes(table, StageFormats::Uniform(wide24), "8 x float, p = 24", "1025-node table, p = 24");
   CheckLanes(table, StageFormats::Uniform(wide40), "4 x double, error-free", "1025-node table, p = 40");
 
+  // The same table over nodes whose even places are not float numbers and
+  // that rounding at p = 11 moves by up to a segment: the guessed segment
+  // (SimdFunction::Even) is off and takes its correction steps.
+  Scene shifted = table;
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int i = 0; i <= 1024; ++i)
+    {
+      shifted.Functions.Colour[c].X[i] = 0.0003 + 0.9991 * i / 1024.0;
+    }
+  }
+  CheckLanes(shifted, StageFormats::Uniform(wide11), "8 x float, rounded to p", "shifted 1025-node table, p = 11");
+  CheckLanes(shifted, StageFormats::Uniform(wide24), "8 x float, p = 24", "shifted 1025-node table, p = 24");
+
   // Colours of float subnormal size: c * a_d lies below the float lanes'
   // range, and the scalar kernel's 11-bit result there is not a float: those
   // tiles go to the scalar integrator, with the same bits.
