@@ -75,6 +75,59 @@ def predict_grid(model, kind, p_axis, x_axis, fixed_s=2.0):
     return [[model.PredictPQ(p, q, fixed_s) for p in p_axis] for q in x_axis]
 
 
+PREDICTION_COLUMNS = ("p", "q", "s", "predicted_snr_db")
+
+
+def load_model(path):
+    """A model file from `precision-dvr fit` (or the dock's Save)."""
+    m = new_model()
+    if not m.Load(path):
+        raise R.RenderError(m.GetLastError())
+    return m
+
+
+def predict(model, kind, p_values, q_values=None, s_values=None, fixed_s=2.0):
+    """The model's SNR (dB, clamped at 0) over a grid, as rows (p, q, s,
+    predicted_snr_db): kind "ps" over p x s (q None: the data as it is),
+    "pq" over p x q at fixed_s, "pqs" over p x q x s. model: a
+    vtkPrecisionErrorModel or the path of a model file."""
+    m = load_model(model) if isinstance(model, str) else model
+    need = {"ps": ("s",), "pq": ("q",), "pqs": ("q", "s")}
+    if kind not in need:
+        raise R.RenderError("unknown prediction kind %r (ps, pq or pqs)" % (kind,))
+    given = {"q": q_values, "s": s_values}
+    for axis in need[kind]:
+        if not given[axis]:
+            raise R.RenderError("a %s prediction needs %s values (--%s-range)" % (kind, axis, axis))
+    if not p_values:
+        raise R.RenderError("a prediction needs p values (--p-range)")
+    rows = []
+    if kind == "ps":
+        for s in s_values:
+            rows += [(p, None, s, m.PredictPS(p, s)) for p in p_values]
+    elif kind == "pq":
+        for q in q_values:
+            rows += [(p, q, fixed_s, m.PredictPQ(p, q, fixed_s)) for p in p_values]
+    else:
+        for s in s_values:
+            for q in q_values:
+                rows += [(p, q, s, m.PredictPQS(p, q, s)) for p in p_values]
+    return rows
+
+
+def write_prediction_csv(rows, path):
+    """rows of predict() as CSV (columns PREDICTION_COLUMNS; q empty for a
+    p-s prediction), written whole or not at all; numbers locale-free, the
+    predictions with every digit."""
+    lines = [",".join(PREDICTION_COLUMNS)]
+    for p, q, s, snr in rows:
+        lines.append("%d,%s,%s,%s" % (p, "" if q is None else "%d" % q, repr(float(s)), repr(float(snr))))
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    os.replace(tmp, path)
+
+
 def validate(model, landscape_vti, kind, fixed_s=2.0):
     """mean and std of |model - rendered| over every point of a rendered
     landscape (.vti from `precision-dvr landscape`); p-q points with q < 8

@@ -174,4 +174,31 @@ with tempfile.TemporaryDirectory() as tmp:
     check("| k1 | 6.5 |" in so, "fit --fit mean prints our Table 3")
     rc, so, se = run("fit", "--fit", "mean", "--training", os.path.join(tmp, "demo"), "--out", mean + "2")
     check(rc == 2 and "no training landscapes" in se, "mean fit without training landscapes: clear error")
+
+    # predict: the fitted model over a grid, as CSV (issue 15 item 4).
+    pred = os.path.join(tmp, "pred.csv")
+    rc, so, se = run("predict", "--model", model, "--kind", "ps", "--p-range", "4:12", "--s-range", "1:4",
+                     "--out", pred)
+    lines = open(pred).read().splitlines() if rc == 0 else []
+    rows = [l.split(",") for l in lines[1:]]
+    check(rc == 0 and lines[:1] == ["p,q,s,predicted_snr_db"] and len(rows) == 9 * 4
+          and all(r[1] == "" and float(r[3]) >= 0 for r in rows),
+          "predict --kind ps writes 36 rows p, q (empty), s, SNR (%s)" % (se.strip()[-300:] or lines[:3]))
+    images_used = json.load(open(model))["images_used"] if os.path.exists(model) else -1
+    check("%d images" % images_used in so, "predict names the images its model's fit rendered (%s)" % so.strip())
+    rc, so, se = run("predict", "--model", model, "--kind", "pqs", "--p-range", "4:8:2", "--q-range", "6:8",
+                     "--s-range", "0.5:1:0.5", "--out", pred)
+    rows = [l.split(",") for l in open(pred).read().splitlines()[1:]] if rc == 0 else []
+    check(rc == 0 and len(rows) == 3 * 3 * 2 and [r[:3] for r in rows[:2]] == [["4", "6", "0.5"], ["6", "6", "0.5"]],
+          "predict --kind pqs sweeps p fastest, then q, then s (%s)" % (rows[:2] or se.strip()[-200:]))
+    for bad, message in ((["--kind", "pq", "--p-range", "4:8"], "needs q values"),
+                         (["--kind", "ps", "--p-range", "8:4", "--s-range", "1:2"], "A <= B"),
+                         (["--kind", "ps", "--p-range", "4:x", "--s-range", "1:2"], "expected A:B"),
+                         (["--kind", "ps", "--p-range", "1:8", "--s-range", "1:2"], "2..4096"),
+                         (["--kind", "ps", "--p-range", "4:8", "--s-range", "0:2"], "positive"),
+                         (["--kind", "ps", "--p-range", "4:8", "--s-range", "1:2", "--q-range", "4:8"], "does not apply")):
+        rc, so, se = run("predict", "--model", model, *bad, "--out", pred)
+        check(rc == 2 and message in se, "predict %s: clear error (%s)" % (" ".join(bad), se.strip()[-200:]))
+    rc, so, se = run("predict", "--model", os.path.join(tmp, "absent.json"), "--p-range", "4:8", "--s-range", "1:2")
+    check(rc == 2 and "does not exist" in se, "predict with a missing model file: clear error")
 finish("test_cli")

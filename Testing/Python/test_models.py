@@ -9,6 +9,7 @@ reaches the target SNR; bad model files are refused with their problem.
 import json
 import os
 import shutil
+import tempfile
 
 from precisiondvr import landscape as L
 from precisiondvr import models as M
@@ -82,4 +83,24 @@ check(worst is not None and worst >= 30.0 - stated,
       % (stated, worst if worst is not None else float("nan")))
 check(all(r["predicted_seconds"] > 0 for r in rows), "every candidate has a positive predicted time")
 shutil.rmtree(work, ignore_errors=True)
+# predict round-trips through the model file: the same bits as the model
+# that was saved, and the CSV's numbers read back to them.
+tmp_predict = tempfile.mkdtemp()
+saved = os.path.join(tmp_predict, "m.json")
+m = M.new_model({"k1": 6.1, "k3": -0.12, "k4": 3.2, "m3": 31.0})
+check(m.Save(saved), "a model saves")
+rows = M.predict(saved, "pqs", list(range(3, 30, 3)), q_values=[6, 10], s_values=[0.5, 2.0, 7.0])
+direct = [m.PredictPQS(p, q, s) for s in (0.5, 2.0, 7.0) for q in (6, 10) for p in range(3, 30, 3)]
+check([r[3] for r in rows] == direct, "predictions from the saved file equal the model's own (%d points)" % len(rows))
+ps = M.predict(saved, "ps", [8, 16, 24], s_values=[1.0, 4.0])
+check([r[3] for r in ps] == [m.PredictPS(p, s) for s in (1.0, 4.0) for p in (8, 16, 24)], "p-s predictions too")
+csv_path = os.path.join(tmp_predict, "pred.csv")
+M.write_prediction_csv(rows, csv_path)
+back = [float(l.split(",")[3]) for l in open(csv_path).read().splitlines()[1:]]
+check(back == direct, "the CSV holds every digit of the predictions")
+try:
+    M.predict(saved, "ps", [8], q_values=None, s_values=None)
+    check(False, "a p-s prediction without s values is refused")
+except R.RenderError as e:
+    check("needs s values" in str(e), "a p-s prediction without s values is refused (%s)" % e)
 finish("test_models")

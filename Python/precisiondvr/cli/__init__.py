@@ -8,10 +8,11 @@
   precision-dvr banding ...           the same view at p = 6..10 with normalized difference images (Fig. 4)
   precision-dvr fit ...               fit an error model (instance, hybrid, or the mean over training landscapes)
   precision-dvr advise ...            which format and s reach a target SNR, and at what cost in time
+  precision-dvr predict ...           a model's predicted SNR over p x s, p x q or p x q x s, as CSV
 """
 # One module per group of commands (render_commands: render, compare, data,
 # demo, formats; landscape_commands: landscape, banding; model_commands: fit,
-# advise), each with the parsers of its commands; arguments.py holds the
+# advise, predict), each with the parsers of its commands; arguments.py holds the
 # argument types and shared render options, scene.py what the commands build
 # from them, contact_sheets.py the sweeps shown as contact sheets.
 import argparse

@@ -1,6 +1,6 @@
 """The error-model commands: fit (an instance, hybrid or mean model, saved
-as JSON) and advise (the cheapest format and s that reach a target SNR, with
-its Pareto plot)."""
+as JSON), advise (the cheapest format and s that reach a target SNR, with
+its Pareto plot) and predict (a model's SNR over a grid, as CSV)."""
 import json
 import math
 import os
@@ -177,6 +177,49 @@ def cmd_advise(args):
     return 0
 
 
+def _range(text, integer, name):
+    """A:B or A:B:STEP (inclusive; STEP default 1) as a list of values."""
+    parts = text.split(":")
+    try:
+        if len(parts) not in (2, 3):
+            raise ValueError
+        a, b = (int(parts[0]), int(parts[1])) if integer else (float(parts[0]), float(parts[1]))
+        step = (int(parts[2]) if integer else float(parts[2])) if len(parts) == 3 else 1
+    except ValueError:
+        raise UsageError("--%s-range %r: expected A:B or A:B:STEP%s" % (
+            name, text, " with integers" if integer else "")) from None
+    if not (math.isfinite(a) and math.isfinite(b) and math.isfinite(step)) or step <= 0 or b < a:
+        raise UsageError("--%s-range %r: needs A <= B and a positive step" % (name, text))
+    count = int(math.floor((b - a) / step + 1e-9)) + 1
+    if count > 100000:
+        raise UsageError("--%s-range %r has %d values (at most 100000)" % (name, text, count))
+    return [a + i * step for i in range(count)]
+
+
+def cmd_predict(args):
+    from .. import models as M
+    if not os.path.exists(args.model):
+        raise UsageError("model file %s does not exist (make one with 'precision-dvr fit')" % args.model)
+    p_values = _range(args.p_range, True, "p")
+    if p_values[0] < 2 or p_values[-1] > 4096:
+        raise UsageError("--p-range %s: p must lie in 2..4096" % args.p_range)
+    q_values = _range(args.q_range, True, "q") if args.q_range else None
+    s_values = _range(args.s_range, False, "s") if args.s_range else None
+    if s_values and s_values[0] <= 0:
+        raise UsageError("--s-range %s: s must be positive" % args.s_range)
+    if q_values and q_values[0] < 1:
+        raise UsageError("--q-range %s: q must be at least 1" % args.q_range)
+    extra = {"ps": ("q", q_values), "pq": ("s", s_values)}.get(args.kind)
+    if extra and extra[1]:
+        raise UsageError("--%s-range does not apply to a %s prediction" % (extra[0], args.kind))
+    model = M.load_model(args.model)
+    rows = M.predict(model, args.kind, p_values, q_values, s_values, fixed_s=args.s)
+    M.write_prediction_csv(rows, args.out)
+    print("%s model (%s; %d images): %d predictions written to %s" % (
+        model.GetKind(), model.GetScenario() or "no scenario", model.GetImagesUsed(), len(rows), args.out))
+    return 0
+
+
 def _pareto_plot(rows, args, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -245,3 +288,13 @@ def add_parsers(sub):
     ad.add_argument("--formats", type=_format, nargs="+", default=["bf16", "fp16", "fp32", "fp64"])
     ad.add_argument("--out", default="precision-dvr-advice", help="output folder")
     ad.set_defaults(func=cmd_advise)
+    pr = sub.add_parser("predict", help="a model's predicted SNR over a grid of p and s or q, as CSV")
+    pr.add_argument("--model", required=True, help="a model file from 'precision-dvr fit'")
+    pr.add_argument("--kind", choices=("ps", "pq", "pqs"), default="ps",
+                    help="ps: p x s (the data as it is); pq: p x q at --s; pqs: p x q x s")
+    pr.add_argument("--p-range", required=True, help="A:B or A:B:STEP, bits (inclusive)")
+    pr.add_argument("--s-range", help="A:B or A:B:STEP, samples per voxel (ps, pqs)")
+    pr.add_argument("--q-range", help="A:B or A:B:STEP, data bits (pq, pqs)")
+    pr.add_argument("--s", type=_rate, default=2.0, help="s of a pq prediction (default 2)")
+    pr.add_argument("--out", default="prediction.csv", help="the CSV file: p, q, s, predicted_snr_db")
+    pr.set_defaults(func=cmd_predict)
