@@ -163,6 +163,69 @@ def validate(model, landscape_vti, kind, fixed_s=2.0):
     return {"mean_db": statistics.fmean(errors), "std_db": statistics.pstdev(errors), "points": len(errors)}
 
 
+ADVICE_TARGETS_DB = (30.0, 40.0, 50.0, 60.0)
+ADVICE_RATES = (1.0, 2.0, 4.0, 8.0)
+
+
+def read_landscape(landscape):
+    """A landscape image, or the path of its .vti."""
+    if not isinstance(landscape, str):
+        return landscape
+    from vtkmodules.vtkIOXML import vtkXMLImageDataReader
+    r = vtkXMLImageDataReader()
+    r.SetFileName(landscape)
+    r.Update()
+    if r.GetOutput().GetPointData().GetArray("SNR_dB") is None:
+        raise R.RenderError("%s is not a landscape (no SNR_dB array)" % landscape)
+    return r.GetOutput()
+
+
+def check_advice(model, landscape, margin_db, targets=ADVICE_TARGETS_DB, rates=ADVICE_RATES):
+    """Whether the advisor's smallest p is right on a rendered p-s landscape
+    (issue 15 item 5). For each target T and s on the landscape's s axis:
+    the advised p is the smallest p whose prediction less margin_db reaches
+    T (vtkPrecisionErrorModel.Advise, p <= 53, 0: none); the true p the
+    smallest p of the landscape whose measured SNR reaches T. A case fails
+    when the advised p, rendered, falls short of T (or is beyond the
+    landscape's p axis); it declines when the advisor names no p although
+    one reaches T. Waste: advised minus true p, over the cases that met T.
+    Returns the cases and the summary."""
+    img = read_landscape(landscape)
+    snr = L.grid(img)
+    p_axis, s_axis, _ = L.axes(img)
+    p_list = [int(round(p)) for p in p_axis]
+    cases = []
+    for s in rates:
+        rows = [j for j, x in enumerate(s_axis) if abs(x - s) < 1e-9]
+        if not rows:
+            continue
+        measured = {p: float(snr[rows[0]][i]) for i, p in enumerate(p_list)}
+        for t in targets:
+            model.Advise(s, t, margin_db)
+            advised = model.GetAdvisedSmallestPrecision()
+            true_p = next((p for p in p_list if measured[p] >= t), 0)
+            case = {"s": s, "target_db": t, "advised_p": advised, "true_p": true_p}
+            if advised == 0:
+                case["outcome"] = "declined" if true_p else "none reaches it"
+            elif advised not in measured or measured[advised] < t:
+                case["outcome"] = "fails"
+                case["measured_db"] = measured.get(advised)
+            else:
+                case["outcome"] = "meets"
+                case["measured_db"] = measured[advised]
+                case["waste_bits"] = advised - true_p
+            cases.append(case)
+    met = [c for c in cases if c["outcome"] == "meets"]
+    advised = [c for c in cases if c["advised_p"]]
+    summary = {"cases": len(cases), "advised": len(advised),
+               "failures": sum(c["outcome"] == "fails" for c in cases),
+               "declined": sum(c["outcome"] == "declined" for c in cases),
+               "failure_rate": (sum(c["outcome"] == "fails" for c in cases) / len(advised)) if advised else 0.0,
+               "mean_waste_bits": statistics.fmean(c["waste_bits"] for c in met) if met else None,
+               "margin_db": margin_db}
+    return cases, summary
+
+
 def table3(parameter_sets):
     """mean, std, max, min of each parameter over training scenarios."""
     rows = {}

@@ -82,6 +82,27 @@ check(worst is not None and worst >= 30.0 - stated,
       "every advised candidate reaches 30 dB within the stated %.2f dB from an unseen view (worst %.1f dB)"
       % (stated, worst if worst is not None else float("nan")))
 check(all(r["predicted_seconds"] > 0 for r in rows), "every candidate has a positive predicted time")
+# The advice check (issue 15 item 5) on the rendered landscape: each case's
+# outcome follows from the landscape, and the summary counts them.
+cases, summary = M.check_advice(model, vti, stated)
+print("advice on the small scene (instance model, margin %.2f dB): %s" % (stated, summary))
+check(summary["cases"] == 16, "16 cases: targets 30..60 dB x s = 1, 2, 4, 8 (%d)" % summary["cases"])
+grid_snr = L.grid(full.GetLandscape())
+p_axis, s_axis, _ = L.axes(full.GetLandscape())
+consistent = True
+for c in cases:
+    row = [j for j, x in enumerate(s_axis) if x == c["s"]][0]
+    at = {int(round(p)): grid_snr[row][i] for i, p in enumerate(p_axis)}
+    true_p = min([p for p, v in at.items() if v >= c["target_db"]], default=0)
+    consistent = consistent and c["true_p"] == true_p
+    if c["outcome"] == "meets":
+        consistent = consistent and at[c["advised_p"]] >= c["target_db"] and c["waste_bits"] == c["advised_p"] - true_p
+    if c["outcome"] == "fails":
+        consistent = consistent and (c["advised_p"] not in at or at[c["advised_p"]] < c["target_db"])
+check(consistent, "every case's outcome, true p and waste follow from the rendered landscape")
+check(summary["failures"] == sum(c["outcome"] == "fails" for c in cases), "the summary counts the failures")
+check(summary["failure_rate"] <= 0.05, "the advice fails in at most 5%% of the advised cases here (%.0f%%)"
+      % (100 * summary["failure_rate"]))
 shutil.rmtree(work, ignore_errors=True)
 # predict round-trips through the model file: the same bits as the model
 # that was saved, and the CSV's numbers read back to them.
