@@ -1,6 +1,7 @@
 #include "vtkPrecisionVolumeRepresentation.h"
 
 
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVView.h"
 #include "vtkPrecisionVolumeMapper.h"
@@ -86,7 +87,12 @@ double vtkPrecisionVolumeRepresentation::GetLastStillFrameSeconds()
 void vtkPrecisionVolumeRepresentation::SetBackgroundStillFrames(bool on)
 {
   // Not Modified(): how a frame is scheduled changes no data or pixel.
-  this->GetPrecisionMapper()->SetBackgroundStillFrames(on);
+  // Several ranks composite one image in each render, and each would
+  // finish its levels at its own time (the GUI polls rank 0 only): there
+  // the still frame is cast in the render, as without the option.
+  vtkMultiProcessController* ranks = vtkMultiProcessController::GetGlobalController();
+  const bool oneRank = !ranks || ranks->GetNumberOfProcesses() <= 1;
+  this->GetPrecisionMapper()->SetBackgroundStillFrames(on && oneRank);
 }
 
 int vtkPrecisionVolumeRepresentation::GetStillFrameState()

@@ -80,7 +80,9 @@ public:
    * the GUI turns it on for the representations it shows, so that a slow
    * still frame (MPFR, a large view) leaves the GUI responsive and shows a
    * preview first. While a screenshot is taken (vtkPVView's
-   * InCaptureScreenshot) every render waits for the exact image.
+   * InCaptureScreenshot) every render waits for the exact image. Under
+   * MPI with several ranks it stays off (the ranks composite one image
+   * per render).
    */
   void SetBackgroundStillFrames(bool on);
   /** 0 nothing pending, 1 being cast, 2 a finished level waits to be drawn. */
