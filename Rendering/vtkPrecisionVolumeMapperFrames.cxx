@@ -55,19 +55,24 @@ constexpr double MinimumRaysForCost = 16384.0;
 
 namespace
 {
-// What a scene is independent of how it is sampled: the stage formats, the
-// transfer functions, the grid, the camera and the voxels' version.
-void AddScene(FrameKeyWriter& key, const pdvr::IntegrationSettings& s,
-  const pdvr::TransferFunctions& functions, const pdvr::GridGeometry& g, const pdvr::CameraModel& c,
-  unsigned long long valuesVersion)
+void AddFormats(FrameKeyWriter& key, const pdvr::StageFormats& formats)
 {
-  for (const pdvr::NumberFormat& f : s.Formats.Formats)
+  for (const pdvr::NumberFormat& f : formats.Formats)
   {
     key.Add(f.Precision);
     key.Add(f.EMin);
     key.Add(f.EMax);
     key.Add(f.Subnormals);
   }
+}
+
+// What a scene is independent of how it is sampled: the stage formats, the
+// transfer functions, the grid, the camera and the voxels' version.
+void AddScene(FrameKeyWriter& key, const pdvr::IntegrationSettings& s,
+  const pdvr::TransferFunctions& functions, const pdvr::GridGeometry& g, const pdvr::CameraModel& c,
+  unsigned long long valuesVersion)
+{
+  AddFormats(key, s.Formats);
   key.Add(functions.Opacity);
   key.Add(functions.Colour.size());
   for (const pdvr::PiecewiseLinear& f : functions.Colour)
@@ -124,13 +129,7 @@ std::string vtkPrecisionVolumeMapper::CostKeyOf(vtkVolume* vol) const
   std::string invalid;
   if (this->ResolveStageFormats(inputs, invalid))
   {
-    for (const pdvr::NumberFormat& f : inputs.Settings.Formats.Formats)
-    {
-      key.Add(f.Precision);
-      key.Add(f.EMin);
-      key.Add(f.EMax);
-      key.Add(f.Subnormals);
-    }
+    AddFormats(key, inputs.Settings.Formats);
   }
   key.Add(this->Backend);
   key.Add(this->Vectorized);

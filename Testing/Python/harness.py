@@ -27,6 +27,38 @@ def small_scene(name):
     return work, os.path.join(work, "cache"), src.GetOutput(), json.dumps(TF.PRESETS["transparent"])
 
 
+def plain_view(size):
+    """A render view of that size on black, without the orientation axes
+    (pvpython image tests)."""
+    from paraview import simple
+    view = simple.CreateRenderView()
+    view.ViewSize = size
+    view.OrientationAxesVisibility = 0
+    view.Background = [0, 0, 0]
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
+    return view
+
+
+def mapper_image(mapper):
+    """A Precision Volume mapper's last image (RGBA doubles) and its size."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    out = mapper.GetOutputImage()
+    return vtk_to_numpy(out.GetPointData().GetScalars()).copy(), out.GetDimensions()[:2]
+
+
+def read_png_rgb(path):
+    """A PNG's RGB as a height x width x 3 array (row 0 at the bottom)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    r = vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    d = r.GetOutput().GetDimensions()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[:, :, :3].astype(np.float64)
+
+
 def finish(name, mpi_controller=None):
     print("%s: %d checks failed" % (name, len(_failures)))
     sys.stdout.flush()

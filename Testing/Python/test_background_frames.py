@@ -15,12 +15,10 @@ import time
 
 import numpy as np
 from paraview import simple
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
 
 from precisiondvr import paraview_support
 import precisiondvr_vtk.PrecisionDVRRendering  # noqa: F401  (wraps the mapper for Python)
-from harness import check, finish
+from harness import check, finish, mapper_image, plain_view, read_png_rgb
 
 paraview_support.load_plugin()
 tmp = tempfile.mkdtemp()
@@ -41,19 +39,6 @@ def state(rep):
             rep.SMProxy.GetProperty("StillFrameProgress").GetElement(0))
 
 
-def image_of(mapper):
-    out = mapper.GetOutputImage()
-    return vtk_to_numpy(out.GetPointData().GetScalars()).copy(), out.GetDimensions()[:2]
-
-
-def png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    d = r.GetOutput().GetDimensions()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[:, :, :3].copy()
-
-
 def wait_until_drawn(view, rep, limit=300.0):
     """What the GUI's poll does: render whenever a level waits, until none is pending."""
     deadline = time.time() + limit
@@ -69,12 +54,7 @@ def wait_until_drawn(view, rep, limit=300.0):
     raise SystemExit("FAIL: the background still frame did not finish in %.0f s" % limit)
 
 
-view = simple.CreateRenderView()
-view.ViewSize = [160, 128]
-view.OrientationAxesVisibility = 0
-view.Background = [0, 0, 0]
-if hasattr(view, "UseColorPaletteForBackground"):
-    view.UseColorPaletteForBackground = 0
+view = plain_view([160, 128])
 src = simple.MarschnerLobb(Resolution=40)
 rep = paraview_support.show_precision_volume(src, view)
 rep.SetScalarBarVisibility(view, False)
@@ -105,7 +85,7 @@ check(last["image_sample_distance"] == 1 and last["width"] == 160 and last["heig
       and last["sample_fraction_x1000"] == 1000, "then the exact frame: every pixel, every sample (%s)" % last)
 check(any(0.0 < p < 1.0 for p in progress), "its progress was reported between 0 and 1 (%d polls)" % len(progress))
 check(mapper.GetLastStillFrameSeconds() > 0.0, "the exact frame's time is recorded (%.2f s)" % mapper.GetLastStillFrameSeconds())
-background_image, size = image_of(mapper)
+background_image, size = mapper_image(mapper)
 check(size == (160, 128), "the output image is the exact frame's size (%s)" % (size,))
 casts = mapper.GetNumberOfCasts()
 simple.Render(view)
@@ -118,7 +98,7 @@ rep.Precision = 29
 simple.Render(view)
 rep.Precision = 30
 simple.Render(view)
-synchronous, _ = image_of(mapper)
+synchronous, _ = mapper_image(mapper)
 check(np.array_equal(background_image.view(np.uint64), synchronous.view(np.uint64)),
       "the exact background frame has the bits of a frame cast in Render()")
 rep.BackgroundStillFrames = 1
@@ -145,13 +125,13 @@ lut = simple.GetColorTransferFunction("Density")
 lut.ApplyPreset("Grayscale", True)
 simple.Render(view)
 wait_until_drawn(view, rep)
-after_change, _ = image_of(mapper)
+after_change, _ = mapper_image(mapper)
 rep.BackgroundStillFrames = 0
 rep.Precision = 29
 simple.Render(view)
 rep.Precision = 30
 simple.Render(view)
-check(np.array_equal(after_change.view(np.uint64), image_of(mapper)[0].view(np.uint64)),
+check(np.array_equal(after_change.view(np.uint64), mapper_image(mapper)[0].view(np.uint64)),
       "after a change mid-frame the exact frame is the new scene's")
 rep.BackgroundStillFrames = 1
 
@@ -162,7 +142,7 @@ simple.Render(view)
 check(state(rep)[0] in (1, 2), "a background frame is being cast before the screenshot")
 shot = os.path.join(tmp, "shot.png")
 simple.SaveScreenshot(shot, view, ImageResolution=[160, 128])
-from_screenshot, _ = image_of(mapper)
+from_screenshot, _ = mapper_image(mapper)
 big = os.path.join(tmp, "shot_2x.png")
 simple.SaveScreenshot(big, view, ImageResolution=[320, 256])
 rep.BackgroundStillFrames = 0
@@ -170,12 +150,12 @@ rep.Precision = 29
 simple.Render(view)
 rep.Precision = 30
 simple.SaveScreenshot(os.path.join(tmp, "sync.png"), view, ImageResolution=[160, 128])
-check(np.array_equal(from_screenshot.view(np.uint64), image_of(mapper)[0].view(np.uint64)),
+check(np.array_equal(from_screenshot.view(np.uint64), mapper_image(mapper)[0].view(np.uint64)),
       "the screenshot waited for the exact frame (its bits)")
-check(np.array_equal(png(shot), png(os.path.join(tmp, "sync.png"))),
+check(np.array_equal(read_png_rgb(shot), read_png_rgb(os.path.join(tmp, "sync.png"))),
       "the screenshot's pixels equal a screenshot without the background")
 simple.SaveScreenshot(os.path.join(tmp, "sync_2x.png"), view, ImageResolution=[320, 256])
-check(np.array_equal(png(big), png(os.path.join(tmp, "sync_2x.png"))),
+check(np.array_equal(read_png_rgb(big), read_png_rgb(os.path.join(tmp, "sync_2x.png"))),
       "a tiled screenshot (2x) taken with the background on equals one without it")
 rep.BackgroundStillFrames = 1
 

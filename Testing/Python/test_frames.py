@@ -11,25 +11,13 @@ import tempfile
 
 import numpy as np
 from paraview import simple
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
 
 from precisiondvr import paraview_support
 import precisiondvr_vtk.PrecisionDVRRendering  # noqa: F401  (wraps the mapper for Python)
-from harness import check, finish
+from harness import check, finish, mapper_image, plain_view, read_png_rgb
 
 paraview_support.load_plugin()
 tmp = tempfile.mkdtemp()
-
-
-def make_view(size):
-    view = simple.CreateRenderView()
-    view.ViewSize = size
-    view.OrientationAxesVisibility = 0
-    view.Background = [0, 0, 0]
-    if hasattr(view, "UseColorPaletteForBackground"):
-        view.UseColorPaletteForBackground = 0
-    return view
 
 
 def show(view, **properties):
@@ -41,26 +29,13 @@ def show(view, **properties):
     return rep, mapper
 
 
-def image_of(mapper):
-    out = mapper.GetOutputImage()
-    return vtk_to_numpy(out.GetPointData().GetScalars()).copy(), out.GetDimensions()[:2]
-
-
-def png(path):
-    r = vtkPNGReader()
-    r.SetFileName(path)
-    r.Update()
-    d = r.GetOutput().GetDimensions()
-    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).astype(np.float64).reshape(d[1], d[0], -1)[:, :, :3]
-
-
 def snr(ref, test):
     noise = float(np.sum((ref - test) ** 2))
     return math.inf if noise == 0 else 10 * math.log10(float(np.sum(ref ** 2)) / noise)
 
 
 # 1. Image reuse: repeat renders draw again, changes cast once each.
-view = make_view([200, 160])
+view = plain_view([200, 160])
 rep, mapper = show(view)
 simple.Render(view)
 casts = mapper.GetNumberOfCasts()
@@ -103,13 +78,13 @@ simple.Delete(view)
 for kind in ("Precision Volume", "Volume"):
     shots = {}
     for name, size in (("view", [400, 320]), ("shot", [200, 160])):
-        view = make_view(size)
+        view = plain_view(size)
         rep, mapper = show(view)
         if kind != "Precision Volume":
             rep.SetRepresentationType(kind)
         path = os.path.join(tmp, "%s-%s.png" % (kind.replace(" ", "_"), name))
         simple.SaveScreenshot(path, view, ImageResolution=[400, 320], TransparentBackground=0)
-        shots[name] = png(path)
+        shots[name] = read_png_rgb(path)
         simple.Delete(rep)
         simple.Delete(view)
     value = snr(shots["view"], shots["shot"])
@@ -124,10 +99,10 @@ for kind in ("Precision Volume", "Volume"):
 # rate interactive frames aim at (InteractiveFrameRate, default 10) decides
 # how coarse: at 1000 frames per second a frame has a quarter of a
 # millisecond, far below what every pixel of this view costs.
-view = make_view([300, 240])
+view = plain_view([300, 240])
 rep, mapper = show(view)
 simple.Render(view)
-reference, ref_size = image_of(mapper)
+reference, ref_size = mapper_image(mapper)
 check(mapper.GetLastImageSampleDistance() == 1 and not mapper.GetLastInteractive(), "a still render casts every pixel")
 check(abs(float(rep.InteractiveFrameRate) - 10.0) < 1e-12, "InteractiveFrameRate defaults to 10")
 view.GetActiveCamera().Azimuth(5)
@@ -136,14 +111,14 @@ distance_at_10 = mapper.GetLastImageSampleDistance()
 rep.InteractiveFrameRate = 1000.0
 view.GetActiveCamera().Azimuth(-5)
 view.SMProxy.InteractiveRender()
-coarse_size = image_of(mapper)[1]
+coarse_size = mapper_image(mapper)[1]
 check(mapper.GetLastInteractive() and mapper.GetLastImageSampleDistance() > 1
       and coarse_size[0] < 300 and distance_at_10 <= mapper.GetLastImageSampleDistance(),
       "an interactive render at 1000 frames/s is coarse: image sample distance %d (%d at 10 "
       "frames/s), image %s" % (mapper.GetLastImageSampleDistance(), distance_at_10, coarse_size))
 rep.InteractiveFrameRate = 10.0
 simple.Render(view)
-still, still_size = image_of(mapper)
+still, still_size = mapper_image(mapper)
 check(not mapper.GetLastInteractive() and still_size == ref_size and np.array_equal(still.view(np.uint64), reference.view(np.uint64)),
       "the still render after interaction is bit-identical to the one before (%s)" % (still_size,))
 simple.Delete(rep)
@@ -151,10 +126,10 @@ simple.Delete(view)
 
 # 4. Abort: a slow still frame (MPFR) aborted from the render window's abort
 # check returns within a tile and keeps the previous image.
-view = make_view([240, 200])
+view = plain_view([240, 200])
 rep, mapper = show(view)
 simple.Render(view)
-previous, previous_size = image_of(mapper)
+previous, previous_size = mapper_image(mapper)
 window = view.GetRenderWindow()
 polls = {"n": 0}
 
@@ -171,7 +146,7 @@ rep.Precision = 30
 casts = mapper.GetNumberOfCasts()
 simple.Render(view)
 window.RemoveObserver(tag)
-kept, kept_size = image_of(mapper)
+kept, kept_size = mapper_image(mapper)
 check(mapper.GetLastAborted() and mapper.GetNumberOfCasts() == casts,
       "the MPFR frame was aborted after %d abort checks" % polls["n"])
 check(kept_size == previous_size and np.array_equal(kept.view(np.uint64), previous.view(np.uint64)),

@@ -17,7 +17,7 @@ from vtkmodules.vtkImagingCore import vtkImageDifference  # noqa: F401 (module m
 from precisiondvr import data, paraview_support
 from precisiondvr import render as R
 from precisiondvr import transfer_function as TF
-from harness import check, finish
+from harness import check, finish, plain_view
 
 baseline_dir = sys.argv[1]
 generate = "--generate" in sys.argv
@@ -45,12 +45,7 @@ check(g["snr_db"] < 60.0, "a p = 9 image is told apart from the p = 8 baseline (
 # (2) ParaView screenshot of the Precision Volume representation.
 paraview_support.load_plugin()
 src = simple.MarschnerLobb()
-view = simple.CreateRenderView()
-view.ViewSize = [200, 200]
-view.OrientationAxesVisibility = 0
-view.Background = [0.0, 0.0, 0.0]
-if hasattr(view, "UseColorPaletteForBackground"):
-    view.UseColorPaletteForBackground = 0
+view = plain_view([200, 200])
 rep = paraview_support.show_precision_volume(src, view, Precision=8, SamplesPerVoxel=2.0)
 rep.SetScalarBarVisibility(view, False)
 view.CameraPosition = [2.0, 2.0, 4.0]
