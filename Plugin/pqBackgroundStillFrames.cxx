@@ -151,6 +151,10 @@ void pqBackgroundStillFrames::cancel()
     if (HasBackgroundFrames(r->getProxy()) && r->getProxy()->GetProperty("CancelStillFrame"))
     {
       r->getProxy()->InvokeCommand("CancelStillFrame");
+      if (r->getView())
+      {
+        r->getView()->render(); // draws the best level the frame finished
+      }
     }
   }
   this->poll();

@@ -122,7 +122,8 @@ void pqPrecisionAdvisorDock::build()
   form->addRow(tr("Uncertainty"), this->Uncertainty);
   v->addLayout(form);
   this->Table = new QTableWidget(0, 3, body);
-  this->Table->setHorizontalHeaderLabels({ tr("format"), tr("p"), tr("predicted SNR") });
+  // "(meets)": the prediction less the uncertainty reaches the target.
+  this->Table->setHorizontalHeaderLabels({ tr("format"), tr("p"), tr("predicted SNR (meets: less the uncertainty)") });
   this->Table->horizontalHeader()->setStretchLastSection(true);
   this->Table->verticalHeader()->setVisible(false);
   this->Table->setEditTriggers(QAbstractItemView::NoEditTriggers);
@@ -387,15 +388,21 @@ void pqPrecisionAdvisorDock::refresh()
   }
   const int smallest = model->GetAdvisedSmallestPrecision();
   const QString cheapest = model->GetAdvisedCheapestFormat();
+  // "Reaches" and "meets" compare the prediction less the uncertainty with
+  // the target: say so, or a prediction above the target reads as a
+  // contradiction.
+  const QString margin = tr("with the %1 dB uncertainty taken off the prediction").arg(this->Uncertainty->value());
   QString text = smallest > 0
-    ? tr("At s = %1: p >= %2 bits reaches %3 dB; the cheapest named format is %4.")
+    ? tr("At s = %1: p >= %2 bits reaches %3 dB %4; the cheapest named format is %5.")
         .arg(this->SamplesPerVoxel)
         .arg(smallest)
         .arg(this->Target->value())
+        .arg(margin)
         .arg(cheapest.isEmpty() ? tr("none") : cheapest)
-    : tr("At s = %1 no precision up to 53 bits reaches %2 dB (sampling limits it: raise s).")
+    : tr("At s = %1 no precision up to 53 bits reaches %2 dB %3 (sampling limits it: raise s).")
         .arg(this->SamplesPerVoxel)
-        .arg(this->Target->value());
+        .arg(this->Target->value())
+        .arg(margin);
   const double ridge = model->GetAdvisedRidge();
   if (std::isfinite(ridge))
   {

@@ -261,8 +261,8 @@ public:
    * yet (new formats, back-end, s or data), is cast on a worker thread at
    * a lower scheduling priority, in levels: a coarse preview sized to one
    * interactive frame (unless the last image drawn already shows the same
-   * scene), an intermediate one when the frame is long, then the exact
-   * image. Render draws the best finished level meanwhile and returns
+   * scene), images of one ray per 8x8 and per 4x4 pixels when the frame is
+   * long (over 4 s predicted, or of unknown cost), then the exact image. Render draws the best finished level meanwhile and returns
    * at once; GetStillFrameState says when a level waits to be drawn
    * (render the window again to draw it). Any change (camera, property,
    * data) cancels the work within one tile per thread. Only the exact
@@ -291,8 +291,8 @@ public:
   double GetStillFrameProgress();
   /**
    * Stops the background still frame (within one tile per thread); the
-   * image on screen stays, and the same scene is not cast again until
-   * something changes.
+   * best level it finished is drawn at the next render, and the same scene
+   * is not cast again until something changes.
    */
   void CancelStillFrame();
 

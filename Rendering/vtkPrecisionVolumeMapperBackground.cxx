@@ -26,10 +26,9 @@
 
 namespace
 {
-// An intermediate level when the exact frame is predicted to take longer
-// than this; it is sized to take about IntermediateSeconds.
+// Intermediate levels when the exact frame is predicted to take longer
+// than this (or its cost is not known).
 constexpr double IntermediateAfterSeconds = 4.0;
-constexpr double IntermediateSeconds = 1.0;
 
 // The worker and the render threads it starts run at a lower priority than
 // the GUI's thread, which then preempts them at once: all cores cast the
@@ -97,20 +96,19 @@ bool vtkPrecisionVolumeMapper::CastInBackground(vtkVolume* vol, vtkCamera* camer
   }
   if (!(in.SecondsPerRay > 0.0) || predicted > IntermediateAfterSeconds)
   {
-    FramePlan middle = plan;
-    if (in.SecondsPerRay > 0.0)
-    {
-      this->PlanCoarseFrame(IntermediateSeconds, middle);
-    }
-    else
-    {
-      this->CoarsenTo(4.0, middle); // a sixteenth of the rays
-    }
+    // Long frames refine: a quarter, then a sixteenth of the pixels per
+    // ray (8 and 4 pixels apart; 8% more rays than the exact frame alone),
+    // where finer than the preview.
     const double previewEffective = preview.ImageSampleDistance / std::sqrt(preview.SampleFraction);
-    if (middle.ImageSampleDistance > 1 && middle.ImageSampleDistance < previewEffective)
+    for (const double distance : { 8.0, 4.0 })
     {
-      levels.emplace_back();
-      levels.back().Plan = middle;
+      FramePlan middle = plan;
+      this->CoarsenTo(distance, middle);
+      if (middle.ImageSampleDistance < previewEffective || !needPreview)
+      {
+        levels.emplace_back();
+        levels.back().Plan = middle;
+      }
     }
   }
   levels.emplace_back();
@@ -281,6 +279,7 @@ void vtkPrecisionVolumeMapper::CancelStillFrame()
   if (in.Background && in.Background->Running.load())
   {
     in.CancelledKey = in.Background->Key;
+    this->InstallBackgroundLevels(); // the best level it finished stays on screen
     this->StopBackgroundFrame();
   }
 }

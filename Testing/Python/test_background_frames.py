@@ -108,8 +108,15 @@ camera = view.GetActiveCamera()
 camera.Azimuth(20)
 simple.Render(view)
 check(state(rep)[0] in (1, 2), "a camera change starts a background frame")
+deadline = time.time() + 60
+while state(rep)[0] != 2 and time.time() < deadline:
+    time.sleep(0.02)  # a coarse level finished and waits to be drawn
+n_log = len(frame_log())
 rep.SMProxy.InvokeCommand("CancelStillFrame")
 check(state(rep)[0] == 0, "CancelStillFrame stops it")
+kept = frame_log()[n_log:]
+check(kept and kept[-1]["background"] and kept[-1]["image_sample_distance"] > 1,
+      "the level it had finished is kept for the screen (%s)" % kept)
 casts = mapper.GetNumberOfCasts()
 n_log = len(frame_log())
 simple.Render(view)
