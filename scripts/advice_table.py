@@ -11,7 +11,7 @@ import sys
 from precisiondvr import models as M
 
 out = sys.argv[1]
-mean = M.load_model(os.path.join(out, "mean-model.json"))
+scenes = []  # (kind, model, landscape) of every row, for the margin sweep
 print("| scenario | model | margin (dB) | advised | fails | declined (a p reaches it) | failure rate | mean waste (bits) |")
 print("|---|---|---|---|---|---|---|---|")
 totals = {}
@@ -23,14 +23,17 @@ for name in sorted(n[:-3] for n in os.listdir(out) if n.endswith("-ps") and os.p
     for kind in ("instance", "hybrid", "mean"):
         path = os.path.join(out, "%s-%s-ps.json" % (name, kind))
         if kind == "mean":
-            model = mean
+            # The mean model at this scenario's ray length l (a copy each).
+            model = M.load_model(os.path.join(out, "mean-model.json"))
             model.SetRayLength(M.load_model(instance_path).GetRayLength())
         elif os.path.exists(path):
             model = M.load_model(path)
         else:
             continue
         margin = M.VALIDATED_ERROR_DB[kind]
-        cases, s = M.check_advice(model, vti, margin)
+        landscape = M.read_landscape(vti)
+        scenes.append((kind, model, landscape))
+        cases, s = M.check_advice(model, landscape, margin)
         t = totals.setdefault(kind, {"advised": 0, "fails": 0, "declined": 0, "waste": []})
         t["advised"] += s["advised"]
         t["fails"] += s["failures"]
@@ -45,3 +48,33 @@ for kind, t in totals.items():
     print("| **all scenarios** | %s | %.2f | %d | %d | %d | %.0f%% | %.2f |" % (
         kind, M.VALIDATED_ERROR_DB[kind], t["advised"], t["fails"], t["declined"], 100 * rate, waste))
 print("| target (issue 15) | | | | | | <= 5% | <= 0.5 |")
+
+# The margin each kind would need: the smallest (0 to 20 dB, 0.25 dB steps)
+# at which at most 5% of the advised cases over these scenarios fail, with
+# the waste and declines it costs. A margin chosen here is a validation
+# figure: it holds for scenes like these, not a fit on them.
+print()
+print("| model | margin for <= 5% failures (dB) | advised | fails | declined | mean waste (bits) |")
+print("|---|---|---|---|---|---|")
+for kind in ("instance", "hybrid", "mean"):
+    rows = [(m, l) for k, m, l in scenes if k == kind]
+    if not rows:
+        continue
+    found = None
+    for step in range(0, 81):
+        margin = 0.25 * step
+        advised = fails = declined = 0
+        waste = []
+        for m, l in rows:
+            cases, s = M.check_advice(m, l, margin)
+            advised += s["advised"]
+            fails += s["failures"]
+            declined += s["declined"]
+            waste += [c["waste_bits"] for c in cases if c["outcome"] == "meets"]
+        if advised and fails <= 0.05 * advised:
+            found = (margin, advised, fails, declined, sum(waste) / len(waste) if waste else float("nan"))
+            break
+    if found:
+        print("| %s | %.2f | %d | %d | %d | %.2f |" % ((kind,) + found))
+    else:
+        print("| %s | none up to 20 dB | | | | |" % kind)
