@@ -35,7 +35,9 @@ bool HasBackgroundFrames(vtkSMProxy* proxy)
 }
 
 // The representation's state (0 none, 1 being cast, 2 a level waits) and
-// progress, fresh from the server.
+// progress, fresh from the server: two requests for one property each
+// (the proxy's update of all its information would ask each of the
+// composite's sub-representations in turn).
 int StateOf(vtkSMProxy* proxy, double* progress)
 {
   proxy->UpdatePropertyInformation(proxy->GetProperty("StillFrameState"));

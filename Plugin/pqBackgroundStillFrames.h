@@ -3,7 +3,7 @@
  * @brief The GUI side of the Precision Volume's background still frames:
  * it turns BackgroundStillFrames on for every representation the GUI
  * shows, polls the views that have one being cast (StillFrameState and
- * StillFrameProgress, one short information request per poll), renders a
+ * StillFrameProgress, two one-property information requests per poll), renders a
  * view when a finished level waits to be drawn, and shows the progress in
  * the status bar with a Cancel button.
  *

@@ -100,6 +100,47 @@ double Top(std::initializer_list<double> values)
   return std::min(400.0, std::ceil(top / 0.7 / 10.0) * 10.0);
 }
 
+// What both model pages draw first, over x (p or s): the model, the model
+// less the uncertainty, the same-s precision term, and the fit's images
+// that lie on the page.
+struct ModelSeries
+{
+  std::vector<double> X, Model, Lower, SameS, FitX, FitSNR;
+  void AddPoint(double x, double model, double sameS, double uncertainty)
+  {
+    this->X.push_back(x);
+    this->Model.push_back(model);
+    this->Lower.push_back(std::max(0.0, model - uncertainty));
+    this->SameS.push_back(sameS);
+  }
+};
+
+// Draws them and the target line over [x0, x1]; returns the top of the SNR
+// axis (above the model, the target, the fit's images and, when shown, the
+// measured SNR).
+double AddModelSeries(vtkChartXY* chart, const pqPrecisionAdvisorChartInputs& in, const ModelSeries& s, double x0,
+  double x1, bool measured)
+{
+  Add(chart, QObject::tr("model"), s.X, s.Model, Model, 2.5f, vtkPen::SOLID_LINE);
+  Add(chart, QObject::tr("model - %1 dB").arg(in.Uncertainty), s.X, s.Lower, Model, 1.0f, vtkPen::DASH_LINE);
+  Add(chart, QObject::tr("model, same-s reference"), s.X, s.SameS, Arithmetic, 1.0f, vtkPen::DOT_LINE);
+  Add(chart, QObject::tr("fit images"), s.FitX, s.FitSNR, Fit, 1.0f, vtkPen::NO_PEN, VTK_MARKER_CIRCLE, 6.0f);
+  Add(chart, QObject::tr("target %1 dB").arg(in.Target), { x0, x1 }, { in.Target, in.Target }, Target, 1.5f,
+    vtkPen::DASH_LINE);
+  return Top({ *std::max_element(s.Model.begin(), s.Model.end()), in.Target,
+    s.FitSNR.empty() ? 0.0 : *std::max_element(s.FitSNR.begin(), s.FitSNR.end()), measured ? in.MeasuredSNR : 0.0 });
+}
+
+// What a model page drew, for the tests' state file.
+void DescribeModelPage(QJsonObject& d, const ModelSeries& s, int p, double snr, bool measured, vtkChartXY* chart)
+{
+  d["fit_points_shown"] = static_cast<int>(s.FitX.size());
+  d["operating_p"] = p;
+  d["operating_snr"] = snr;
+  d["measured_shown"] = measured;
+  d["plots"] = static_cast<int>(chart->GetNumberOfPlots());
+}
+
 // Both axes fixed: x over [x0, x1] (log or linear), SNR over [0, top].
 void SetAxes(vtkChartXY* chart, const char* xTitle, double x0, double x1, bool logX, double top)
 {
@@ -198,34 +239,23 @@ void pqPrecisionAdvisorChart::drawAgainstP(QJsonObject& d)
 {
   const pqPrecisionAdvisorChartInputs& in = this->Inputs;
   vtkPrecisionErrorModel* m = in.Model;
-  std::vector<double> ps, model, lower, arithmetic;
+  ModelSeries series;
   for (int p = 2; p <= 53; ++p)
   {
-    ps.push_back(p);
-    model.push_back(m->PredictPS(p, in.S));
-    lower.push_back(std::max(0.0, model.back() - in.Uncertainty));
-    arithmetic.push_back(m->PredictSameS(p, 0, in.S));
+    series.AddPoint(p, m->PredictPS(p, in.S), m->PredictSameS(p, 0, in.S), in.Uncertainty);
   }
-  std::vector<double> fitP, fitSNR;
   for (const auto& image : in.FitImages)
   {
     if (std::fabs(image[2] - in.S) < 1e-9 && std::isfinite(image[3]))
     {
-      fitP.push_back(image[0]);
-      fitSNR.push_back(image[3]);
+      series.FitX.push_back(image[0]);
+      series.FitSNR.push_back(image[3]);
     }
   }
   const double ridge = m->RidgeIV(in.S);
   const double operating = in.P > 0 ? m->PredictPS(in.P, in.S) : NAN;
   const bool measured = in.HasMeasured && std::fabs(in.MeasuredS - in.S) < 1e-9;
-  const double top = Top({ *std::max_element(model.begin(), model.end()), in.Target,
-    fitSNR.empty() ? 0.0 : *std::max_element(fitSNR.begin(), fitSNR.end()), measured ? in.MeasuredSNR : 0.0 });
-  Add(this->Chart, tr("model"), ps, model, Model, 2.5f, vtkPen::SOLID_LINE);
-  Add(this->Chart, tr("model - %1 dB").arg(in.Uncertainty), ps, lower, Model, 1.0f, vtkPen::DASH_LINE);
-  Add(this->Chart, tr("model, same-s reference"), ps, arithmetic, Arithmetic, 1.0f, vtkPen::DOT_LINE);
-  Add(this->Chart, tr("fit images"), fitP, fitSNR, Fit, 1.0f, vtkPen::NO_PEN, VTK_MARKER_CIRCLE, 6.0f);
-  Add(this->Chart, tr("target %1 dB").arg(in.Target), { 2.0, 53.0 }, { in.Target, in.Target }, Target, 1.5f,
-    vtkPen::DASH_LINE);
+  const double top = AddModelSeries(this->Chart, in, series, 2.0, 53.0, measured);
   if (std::isfinite(ridge))
   {
     Add(this->Chart, tr("ridge IV, p = %1").arg(ridge, 0, 'f', 1), { ridge, ridge }, { 0.0, top }, Ridge, 1.5f,
@@ -243,15 +273,11 @@ void pqPrecisionAdvisorChart::drawAgainstP(QJsonObject& d)
   }
   this->Chart->SetTitle(tr("Predicted SNR against p at s = %1").arg(in.S).toStdString());
   SetAxes(this->Chart, "p (bits)", 2, 53, false, top);
-  this->Note->setText(fitP.empty() && !in.FitImages.empty()
+  this->Note->setText(series.FitX.empty() && !in.FitImages.empty()
       ? tr("The fit rendered no image at s = %1: its points are on the s page.").arg(in.S)
       : QString());
-  d["fit_points_shown"] = static_cast<int>(fitP.size());
   d["ridge_p"] = ridge;
-  d["operating_p"] = in.P;
-  d["operating_snr"] = operating;
-  d["measured_shown"] = measured;
-  d["plots"] = static_cast<int>(this->Chart->GetNumberOfPlots());
+  DescribeModelPage(d, series, in.P, operating, measured, this->Chart);
 }
 
 void pqPrecisionAdvisorChart::drawAgainstS(QJsonObject& d)
@@ -260,33 +286,22 @@ void pqPrecisionAdvisorChart::drawAgainstS(QJsonObject& d)
   vtkPrecisionErrorModel* m = in.Model;
   const int p = in.P > 0 ? in.P : 24;
   const double last = std::max(8.0, 2.0 * in.S);
-  std::vector<double> ss, model, lower, arithmetic;
+  ModelSeries series;
   for (double s = 0.25; s <= last + 1e-9; s += 0.25)
   {
-    ss.push_back(s);
-    model.push_back(m->PredictPS(p, s));
-    lower.push_back(std::max(0.0, model.back() - in.Uncertainty));
-    arithmetic.push_back(m->PredictSameS(p, 0, s));
+    series.AddPoint(s, m->PredictPS(p, s), m->PredictSameS(p, 0, s), in.Uncertainty);
   }
-  std::vector<double> fitS, fitSNR;
   for (const auto& image : in.FitImages)
   {
     if (static_cast<int>(image[0]) == p && std::isfinite(image[3]))
     {
-      fitS.push_back(image[2]);
-      fitSNR.push_back(image[3]);
+      series.FitX.push_back(image[2]);
+      series.FitSNR.push_back(image[3]);
     }
   }
   const double operating = m->PredictPS(p, in.S);
   const bool measured = in.HasMeasured && static_cast<int>(in.MeasuredP) == p;
-  const double top = Top({ *std::max_element(model.begin(), model.end()), in.Target,
-    fitSNR.empty() ? 0.0 : *std::max_element(fitSNR.begin(), fitSNR.end()), measured ? in.MeasuredSNR : 0.0 });
-  Add(this->Chart, tr("model"), ss, model, Model, 2.5f, vtkPen::SOLID_LINE);
-  Add(this->Chart, tr("model - %1 dB").arg(in.Uncertainty), ss, lower, Model, 1.0f, vtkPen::DASH_LINE);
-  Add(this->Chart, tr("model, same-s reference"), ss, arithmetic, Arithmetic, 1.0f, vtkPen::DOT_LINE);
-  Add(this->Chart, tr("fit images"), fitS, fitSNR, Fit, 1.0f, vtkPen::NO_PEN, VTK_MARKER_CIRCLE, 6.0f);
-  Add(this->Chart, tr("target %1 dB").arg(in.Target), { 0.25, last }, { in.Target, in.Target }, Target, 1.5f,
-    vtkPen::DASH_LINE);
+  const double top = AddModelSeries(this->Chart, in, series, 0.25, last, measured);
   Add(this->Chart, tr("%1: s = %2, %3 dB").arg(in.Format).arg(in.S).arg(Db(operating)), { in.S }, { operating },
     Operating, 1.0f, vtkPen::NO_PEN, VTK_MARKER_DIAMOND, 12.0f);
   if (measured)
@@ -297,11 +312,7 @@ void pqPrecisionAdvisorChart::drawAgainstS(QJsonObject& d)
   this->Chart->SetTitle(tr("Predicted SNR against s at p = %1").arg(p).toStdString());
   SetAxes(this->Chart, "s (samples per voxel)", 0, last, false, top);
   this->Note->setText(QString());
-  d["fit_points_shown"] = static_cast<int>(fitS.size());
-  d["operating_p"] = p;
-  d["operating_snr"] = operating;
-  d["measured_shown"] = measured;
-  d["plots"] = static_cast<int>(this->Chart->GetNumberOfPlots());
+  DescribeModelPage(d, series, p, operating, measured, this->Chart);
 }
 
 void pqPrecisionAdvisorChart::drawAgainstTime(QJsonObject& d)

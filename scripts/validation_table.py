@@ -12,14 +12,7 @@ PAPER = {  # READING-NOTES Table 4: mean / std / images
     "pq mean": "1.85-19.2 dB / 1.93-8.64"}
 
 
-def load(path):
-    m = M.new_model()
-    if not m.Load(path):
-        raise SystemExit(m.GetLastError())
-    return m
-
-
-mean = load(os.path.join(out, "mean-model.json"))
+mean = M.load_model(os.path.join(out, "mean-model.json"))
 print("| scenario | p-s instance: mean / std (images) | p-s hybrid: mean / std (images) | p-s mean model | "
       "p-q instance: mean / std (images) | p-q mean model |")
 print("|---|---|---|---|---|---|")
@@ -33,10 +26,10 @@ for name in sorted(n[:-3] for n in os.listdir(out) if n.endswith("-ps") and os.p
         if not os.path.exists(vti) or (path and not os.path.exists(os.path.join(out, "%s-%s.json" % (name, path)))):
             cells.append("- (8-bit data: no p-q)")
             continue
-        model = load(os.path.join(out, "%s-%s.json" % (name, path))) if path else mean
+        model = M.load_model(os.path.join(out, "%s-%s.json" % (name, path))) if path else mean
         if not path:
             # The mean model at this scenario's ray length l.
-            model.SetRayLength(load(os.path.join(out, name + "-instance-ps.json")).GetRayLength())
+            model.SetRayLength(M.load_model(os.path.join(out, name + "-instance-ps.json")).GetRayLength())
         v = M.validate(model, vti, kind)
         label = "%s %s" % (kind, path.split("-")[0] if path else "mean")
         totals.setdefault(label, []).append(v["mean_db"])

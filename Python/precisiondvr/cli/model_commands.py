@@ -24,10 +24,7 @@ def _fitted_model(args):
     from .. import models as M
     from .. import landscape as L
     if getattr(args, "model", None):
-        m = M.new_model()
-        if not m.Load(args.model):
-            raise UsageError(m.GetLastError())
-        return m, {"model_file": args.model}
+        return M.load_model(args.model), {"model_file": args.model}
     image = datasets.load(args.data)
     tf_text, normalized = tf_json(args)
     cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
