@@ -116,8 +116,8 @@ void pqPrecisionAdvisorDock::build()
   this->Uncertainty->setValue(10);
   this->Uncertainty->setSuffix(" dB");
   this->Uncertainty->setToolTip(
-    tr("Subtracted from every prediction: the validated error of the model's kind (docs/models.md): "
-       "about 10 dB for the mean model, 2 dB for an instance model."));
+    tr("Subtracted from every prediction: the validated error of the model's form and kind on held-out "
+       "scenes (docs/models.md): about 10 dB for the mean model, 1 dB for an instance model of the octave form."));
   form->addRow(tr("Target SNR"), this->Target);
   form->addRow(tr("Uncertainty"), this->Uncertainty);
   v->addLayout(form);
@@ -137,7 +137,7 @@ void pqPrecisionAdvisorDock::build()
   v->addWidget(this->Suggestion);
   QHBoxLayout* buttons = new QHBoxLayout();
   QPushButton* mean = new QPushButton(tr("Mean"), body);
-  mean->setToolTip(tr("Use the paper's mean model (Table 3)"));
+  mean->setToolTip(tr("Use the mean model (no images): the octave form's, fitted to our training scenes"));
   QPushButton* load = new QPushButton(tr("Load..."), body);
   load->setToolTip(tr("Load a model saved by 'precision-dvr fit'"));
   QPushButton* fit = new QPushButton(tr("Fit"), body);
@@ -350,21 +350,22 @@ void pqPrecisionAdvisorDock::refresh()
               .arg(isPrecisionVolume(repr) ? QString() : tr(" (s is the Precision Volume's; here the default)"));
   }
   this->Scene->setText(scene);
-  // The uncertainty follows the kind of model in use (docs/models.md):
-  // 2 dB for an instance model, 10 dB for the mean model.
+  // The uncertainty follows the form and kind of model in use: its
+  // validated error on held-out scenes (docs/models.md), rounded up to the
+  // box's step.
   const int state = this->Advisor->GetModelState();
   if (state != this->LastState)
   {
     this->Uncertainty->blockSignals(true);
-    this->Uncertainty->setValue(QString(model->GetKind()) == "instance" ? 2.0 : 10.0);
+    this->Uncertainty->setValue(std::ceil(model->GetValidatedError() * 10.0) / 10.0);
     this->Uncertainty->blockSignals(false);
     this->LastState = state;
   }
   this->ModelLabel->setText(tr("Model: %1 (%2)").arg(this->Advisor->GetModelDescription()).arg(model->GetKind()));
   const QString stale = this->Advisor->GetStaleReason();
   this->Stale->setText(stale.isEmpty() ? QString()
-                                       : tr("The instance model is stale: %1. The advice below is the paper's "
-                                            "mean model's; Re-fit fits again.")
+                                       : tr("The instance model is stale: %1. The advice below is the mean "
+                                            "model's; Re-fit fits again.")
                                            .arg(stale));
   this->Stale->setVisible(!stale.isEmpty());
   this->Fit->setText(state == vtkPrecisionAdvisor::STALE ? tr("Re-fit") : tr("Fit"));

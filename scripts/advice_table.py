@@ -3,8 +3,8 @@ scripts/validate_models.sh's folder: on each held-out scenario's rendered
 p-s landscape, for targets 30, 40, 50 and 60 dB and s = 1, 2, 4, 8, whether
 the advisor's smallest p meets the target when rendered (its failure rate)
 and how many bits it gives beyond the true smallest p (its waste), per
-model kind, each with the margin validated for its kind
-(models.VALIDATED_ERROR_DB)."""
+model form and kind, each with the margin validated for its form and kind
+(models.validated_error_db)."""
 import os
 import sys
 
@@ -20,33 +20,35 @@ for name in sorted(n[:-3] for n in os.listdir(out) if n.endswith("-ps") and os.p
     instance_path = os.path.join(out, name + "-instance-ps.json")
     if not (os.path.exists(vti) and os.path.exists(instance_path)):
         continue
-    for kind in ("instance", "hybrid", "mean"):
-        path = os.path.join(out, "%s-%s-ps.json" % (name, kind))
+    for form, kind in [(f, k) for f in ("paper", "octave") for k in ("instance", "hybrid", "mean")]:
+        prefix = "" if form == "paper" else "-octave"
+        path = os.path.join(out, "%s%s-%s-ps.json" % (name, prefix, kind))
         if kind == "mean":
             # The mean model at this scenario's ray length l (a copy each).
-            model = M.load_model(os.path.join(out, "mean-model.json"))
+            model = M.load_model(os.path.join(out, "mean-model.json" if form == "paper" else "mean-model-octave.json"))
             model.SetRayLength(M.load_model(instance_path).GetRayLength())
         elif os.path.exists(path):
             model = M.load_model(path)
         else:
             continue
-        margin = M.VALIDATED_ERROR_DB[kind]
+        label = "%s %s" % (form, kind)
+        margin = M.validated_error_db(model)
         landscape = M.read_landscape(vti)
-        scenes.append((kind, model, landscape))
+        scenes.append((label, model, landscape))
         cases, s = M.check_advice(model, landscape, margin)
-        t = totals.setdefault(kind, {"advised": 0, "fails": 0, "declined": 0, "waste": []})
+        t = totals.setdefault(label, {"advised": 0, "fails": 0, "declined": 0, "waste": [], "margin": margin})
         t["advised"] += s["advised"]
         t["fails"] += s["failures"]
         t["declined"] += s["declined"]
         t["waste"] += [c["waste_bits"] for c in cases if c["outcome"] == "meets"]
         print("| %s | %s | %.2f | %d | %d | %d | %.0f%% | %s |" % (
-            name, kind, margin, s["advised"], s["failures"], s["declined"], 100 * s["failure_rate"],
+            name, label, margin, s["advised"], s["failures"], s["declined"], 100 * s["failure_rate"],
             "-" if s["mean_waste_bits"] is None else "%.2f" % s["mean_waste_bits"]))
 for kind, t in totals.items():
     rate = t["fails"] / t["advised"] if t["advised"] else 0.0
     waste = sum(t["waste"]) / len(t["waste"]) if t["waste"] else float("nan")
     print("| **all scenarios** | %s | %.2f | %d | %d | %d | %.0f%% | %.2f |" % (
-        kind, M.VALIDATED_ERROR_DB[kind], t["advised"], t["fails"], t["declined"], 100 * rate, waste))
+        kind, t["margin"], t["advised"], t["fails"], t["declined"], 100 * rate, waste))
 print("| target (issue 15) | | | | | | <= 5% | <= 0.5 |")
 
 # The margin each kind would need: the smallest (0 to 20 dB, 0.25 dB steps)
@@ -56,7 +58,7 @@ print("| target (issue 15) | | | | | | <= 5% | <= 0.5 |")
 print()
 print("| model | margin for <= 5% failures (dB) | advised | fails | declined | mean waste (bits) |")
 print("|---|---|---|---|---|---|")
-for kind in ("instance", "hybrid", "mean"):
+for kind in totals:
     rows = [(m, l) for k, m, l in scenes if k == kind]
     if not rows:
         continue

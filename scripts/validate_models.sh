@@ -7,7 +7,9 @@
 # images as they need, and compares every model with every landscape point.
 # The mean model is Table 3's over the training landscapes of
 # scripts/reproduce.sh (TRAINING, default ./reproduction); every fit starts
-# from it (the hybrid model takes its V).
+# from it (the hybrid model takes its V). Both model forms are validated:
+# the paper's (NAME-instance-ps.json, ...) and ours, the octave form
+# (NAME-octave-instance-ps.json, ..., from mean-model-octave.json).
 #
 #   scripts/validate_models.sh [OUT] [--training DIR] [--size N]
 # (about 15 minutes on 2 cores cold, measured while another job shared them;
@@ -28,7 +30,10 @@ done
 mkdir -p "$out"
 cli="$here/bin/precision-dvr"
 # Our mean model (Table 3) first: the base of every fit (the hybrid model's V).
-"$cli" fit --fit mean --training "$training" --out "$out/mean-model.json" --overwrite | tee "$out/table3.md"
+"$cli" fit --fit mean --form paper --training "$training" --out "$out/mean-model.json" --overwrite \
+  | tee "$out/table3.md"
+"$cli" fit --fit mean --form octave --training "$training" --out "$out/mean-model-octave.json" --overwrite \
+  | tee "$out/table3-octave.md"
 # head-mr is 8-bit: p-s only (the paper leaves q < 8 out of p-q validation).
 for data in head-mr headsq walnut; do
   for tf in transparent iso; do
@@ -39,11 +44,16 @@ for data in head-mr headsq walnut; do
     if [ "$data" != head-mr ]; then
       "$cli" landscape "${common[@]}" --kind pq --s 2 --quiet --overwrite --out "$out/$name-pq"
     fi
-    "$cli" fit "${common[@]}" --base "$out/mean-model.json" --fit instance --landscape ps --overwrite --out "$out/$name-instance-ps.json"
-    if [ "$data" != head-mr ]; then
-      "$cli" fit "${common[@]}" --base "$out/mean-model.json" --fit instance --landscape pq --s 2 --overwrite --out "$out/$name-instance-pq.json"
-    fi
-    "$cli" fit "${common[@]}" --base "$out/mean-model.json" --fit hybrid --hybrid-format fp64 --overwrite --out "$out/$name-hybrid-ps.json"
+    for form in paper octave; do
+      if [ "$form" = paper ]; then prefix="$name"; mean="$out/mean-model.json"
+      else prefix="$name-octave"; mean="$out/mean-model-octave.json"; fi
+      fit=("$cli" fit "${common[@]}" --form "$form" --base "$mean" --overwrite)
+      "${fit[@]}" --fit instance --landscape ps --out "$out/$prefix-instance-ps.json"
+      if [ "$data" != head-mr ]; then
+        "${fit[@]}" --fit instance --landscape pq --s 2 --out "$out/$prefix-instance-pq.json"
+      fi
+      "${fit[@]}" --fit hybrid --hybrid-format fp64 --out "$out/$prefix-hybrid-ps.json"
+    done
   done
 done
 PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python${PYTHONPATH:+:$PYTHONPATH}" \

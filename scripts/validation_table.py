@@ -1,4 +1,6 @@
-"""Prints our Table 4 (markdown) from scripts/validate_models.sh's folder."""
+"""Prints our Table 4 (markdown) from scripts/validate_models.sh's folder:
+one table per model form (the paper's, then the octave form), and the two
+forms side by side with the paper's own Table 4."""
 import json
 import os
 import sys
@@ -12,32 +14,56 @@ PAPER = {  # READING-NOTES Table 4: mean / std / images
     "pq mean": "1.85-19.2 dB / 1.93-8.64"}
 
 
-mean = M.load_model(os.path.join(out, "mean-model.json"))
-print("| scenario | p-s instance: mean / std (images) | p-s hybrid: mean / std (images) | p-s mean model | "
-      "p-q instance: mean / std (images) | p-q mean model |")
-print("|---|---|---|---|---|---|")
-totals = {}
-for name in sorted(n[:-3] for n in os.listdir(out) if n.endswith("-ps") and os.path.isdir(os.path.join(out, n))):
-    ps_vti = os.path.join(out, name + "-ps", "landscape.vti")
-    pq_vti = os.path.join(out, name + "-pq", "landscape.vti")
+KINDS = ("ps instance", "ps hybrid", "ps mean", "pq instance", "pq mean")
+
+
+def table(form):
+    """One form's Table 4; returns the mean over scenarios per column and
+    the images each instance fit used."""
+    prefix = "" if form == "paper" else "-octave"
+    mean_path = os.path.join(out, "mean-model.json" if form == "paper" else "mean-model-octave.json")
+    print("### %s form\n" % form)
+    print("| scenario | p-s instance: mean / std (images) | p-s hybrid: mean / std (images) | p-s mean model | "
+          "p-q instance: mean / std (images) | p-q mean model |")
+    print("|---|---|---|---|---|---|")
+    totals, images = {}, {}
+    for name in sorted(n[:-3] for n in os.listdir(out) if n.endswith("-ps") and os.path.isdir(os.path.join(out, n))):
+        ps_vti = os.path.join(out, name + "-ps", "landscape.vti")
+        pq_vti = os.path.join(out, name + "-pq", "landscape.vti")
+        cells = []
+        for kind, path, vti in (("ps", "instance-ps", ps_vti), ("ps", "hybrid-ps", ps_vti), ("ps", None, ps_vti),
+                                ("pq", "instance-pq", pq_vti), ("pq", None, pq_vti)):
+            file = os.path.join(out, "%s%s-%s.json" % (name, prefix, path)) if path else None
+            if not os.path.exists(vti) or (file and not os.path.exists(file)):
+                cells.append("- (8-bit data: no p-q)")
+                continue
+            if file:
+                model = M.load_model(file)
+            else:
+                # The mean model at this scenario's ray length l.
+                model = M.load_model(mean_path)
+                model.SetRayLength(M.load_model(os.path.join(out, name + "-instance-ps.json")).GetRayLength())
+            v = M.validate(model, vti, kind)
+            label = "%s %s" % (kind, path.split("-")[0] if path else "mean")
+            totals.setdefault(label, []).append(v["mean_db"])
+            if file:
+                images.setdefault(label, []).append(model.GetImagesUsed())
+            cells.append("%.2f / %.2f%s" % (v["mean_db"], v["std_db"], (" (%d)" % model.GetImagesUsed()) if file else ""))
+        print("| %s | %s |" % (name, " | ".join(cells)))
+    means = {k: sum(totals[k]) / len(totals[k]) for k in KINDS if totals.get(k)}
+    print("| **mean over scenarios** | %s |" % " | ".join("%.2f" % means[k] if k in means else "-" for k in KINDS))
+    print("| paper (Table 4) | %s |\n" % " | ".join(PAPER[k] for k in KINDS))
+    return means, images
+
+
+results = {form: table(form) for form in ("paper", "octave")}
+print("### the two forms side by side (mean over scenarios; images per instance fit)\n")
+print("| model | paper's form, ours | octave form | the paper (Table 4) |")
+print("|---|---|---|---|")
+for k in KINDS:
     cells = []
-    for kind, path, vti in (("ps", "instance-ps", ps_vti), ("ps", "hybrid-ps", ps_vti), ("ps", None, ps_vti),
-                            ("pq", "instance-pq", pq_vti), ("pq", None, pq_vti)):
-        if not os.path.exists(vti) or (path and not os.path.exists(os.path.join(out, "%s-%s.json" % (name, path)))):
-            cells.append("- (8-bit data: no p-q)")
-            continue
-        model = M.load_model(os.path.join(out, "%s-%s.json" % (name, path))) if path else mean
-        if not path:
-            # The mean model at this scenario's ray length l.
-            model.SetRayLength(M.load_model(os.path.join(out, name + "-instance-ps.json")).GetRayLength())
-        v = M.validate(model, vti, kind)
-        label = "%s %s" % (kind, path.split("-")[0] if path else "mean")
-        totals.setdefault(label, []).append(v["mean_db"])
-        images = (" (%d)" % model.GetImagesUsed()) if path else ""
-        cells.append("%.2f / %.2f%s" % (v["mean_db"], v["std_db"], images))
-    print("| %s | %s |" % (name, " | ".join(cells)))
-print("| **mean over scenarios** | %s |" % " | ".join(
-    "%.2f" % (sum(totals[k]) / len(totals[k])) for k in ("ps instance", "ps hybrid", "ps mean", "pq instance",
-                                                          "pq mean")))
-print("| paper (Table 4) | %s |" % " | ".join(PAPER[k] for k in ("ps instance", "ps hybrid", "ps mean", "pq instance",
-                                                                "pq mean")))
+    for form in ("paper", "octave"):
+        means, images = results[form]
+        n = images.get(k)
+        cells.append(("%.2f dB" % means[k] if k in means else "-") + (" (%d-%d images)" % (min(n), max(n)) if n else ""))
+    print("| %s | %s | %s | %s |" % (k.replace("ps", "p-s").replace("pq", "p-q"), cells[0], cells[1], PAPER[k]))

@@ -1,5 +1,6 @@
 precisiondvr_base_room(Study
   SOURCES ContentHash.cxx ErrorModel.cxx ImageFidelity.cxx InstanceModel.cxx Landscape.cxx LandscapeFeatures.cxx
+    Minimize.cxx OctaveModel.cxx
     RenderCache.cxx
   DEPENDS Text Arithmetic IO
   PRIVATE_LIBRARIES ZLIB::ZLIB OpenSSL::Crypto)

@@ -9,6 +9,17 @@
 //   SNR_ps  = max(0, min(SNR_VI(s),  SNR_II,V(p, s, l_f)))
 //   SNR_pqs = max(0, min(SNR_III(q), SNR_VI(s), SNR_II,V(p, s, l)))
 // and the ridges I and IV where the minimum switches, in closed form.
+//
+// The octave form (ours, docs/models.md; chosen on the training scenes), in
+// octaves of the sampling rate, sigma = log2 s, and bits beyond the octaves
+// of samples along a ray, w = p - log2(s l) - c0:
+//   SNR_III(q)       = k1 q + m1
+//   SNR_VI(s)        = k3 sigma^2 + k4 sigma + m3
+//   SNR_V(p,s,l)     = m2 + k2 w + k5 w^2 while its slope k2 + 2 k5 w is below
+//                      20 log10(2) = 6.02 dB/bit (one more bit halves the
+//                      rounding error), then 6.02 dB/bit; nothing for w < 0
+//   SNR              = 0 for w < 0, else max(0, -10 log10(sum of 10^(-SNR_X/10)))
+// over the terms X that apply: the errors add as noise powers.
 #pragma once
 
 #include "LandscapeFeatures.h"
@@ -19,13 +30,48 @@
 namespace pdvr
 {
 
+enum class ModelForm
+{
+  Paper,  // eqs. 4-6: lines and a quadratic in s, combined by min
+  Octave, // ours: octaves of s and of samples per ray, noise powers added
+};
+
 struct ModelParameters
 {
-  // Table 3's means (the paper's mean model).
+  ModelForm Form = ModelForm::Paper;
+  // III, both forms.
   double K1 = 6.34, M1 = -1.53;
+  // V of the paper's form (Table 3's means: the paper's mean model).
   double KK2 = 6.96e-4, KM2 = 4.92, MK2 = -1.13e-2, MM2 = -19.8;
+  // VI: a quadratic in s (paper) or in sigma = log2 s (octave).
   double K3 = -0.106, K4 = 3.50, M3 = 34.0;
+  // V of the octave form: its start c0 (bits beyond log2 of the samples
+  // along a ray), the SNR m2 and slope k2 at the start, the curvature k5.
+  double C0 = 0.0, M2 = 10.0, K2 = 3.0, K5 = 0.2;
 };
+
+// The mean model of each form: Table 3's means (paper), or the means of
+// the octave form over our training scenes (docs/models.md).
+ModelParameters MeanParameters(ModelForm form);
+const char* FormName(ModelForm form);
+// False for an unknown name.
+bool FormByName(const std::string& name, ModelForm* form);
+// The parameter names of a form, in the JSON's order (nine each).
+std::vector<std::string> ParameterNames(ModelForm form);
+// The field of a named parameter of the form; nullptr if it has none.
+double* ParameterField(ModelParameters& m, const std::string& name);
+
+// The mean |model - rendered| of a form and kind of p-s model on the
+// held-out scenarios (our Table 4, scripts/validate_models.sh,
+// docs/models.md): the advisor's uncertainty margin unless the fit itself
+// shows a larger one. 10 dB for an unknown kind.
+double ValidatedErrorDb(ModelForm form, const std::string& kind);
+
+// The octave form's rise at w bits beyond its start (w >= 0).
+double OctaveRise(const ModelParameters& m, double w);
+// The p below which the octave form predicts 0 dB (a sample's contribution
+// is lost in the accumulator's rounding); NaN for the paper's form.
+double PrecisionStart(const ModelParameters& m, double s, double l);
 
 double SnrIII(const ModelParameters& m, double q);
 double SnrVI(const ModelParameters& m, double s);

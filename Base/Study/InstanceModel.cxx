@@ -1,4 +1,5 @@
 #include "InstanceModel.h"
+#include "InstanceImages.h"
 #include "NumberText.h"
 
 #include <algorithm>
@@ -12,40 +13,31 @@
 namespace pdvr
 {
 
+int TraceStart(Images& img, int q, double s, const InstanceSettings& st, double guess)
+{
+  int p = static_cast<int>(std::lround(std::isfinite(guess) ? guess : 8.0));
+  p = std::max(st.MinP, std::min(st.MaxP, p));
+  if (img.At(p, q, s) > st.StartThreshold)
+  {
+    while (p > st.MinP && img.At(p - 1, q, s) > st.StartThreshold)
+    {
+      --p;
+    }
+    return p;
+  }
+  while (p + 2 <= st.MaxP && img.At(p + 2, q, s) <= st.StartThreshold)
+  {
+    p += 2;
+  }
+  if (p + 2 > st.MaxP)
+  {
+    return -1;
+  }
+  return img.At(p + 1, q, s) > st.StartThreshold ? p + 1 : p + 2;
+}
+
 namespace
 {
-// Memoized SNR lookups: every distinct image is rendered (and counted) once.
-class Images
-{
-public:
-  Images(const SnrFunction& f, InstanceResult& r) : F(f), R(r) {}
-
-  double At(int p, int q, double s)
-  {
-    const auto key = std::make_tuple(p, q, s);
-    auto it = this->Memo.find(key);
-    if (it != this->Memo.end())
-    {
-      return it->second;
-    }
-    const double v = this->F(p, q, s);
-    this->Memo[key] = v;
-    this->R.Images.push_back({ static_cast<double>(p), static_cast<double>(q), s, v });
-    if (!std::isfinite(v) && this->R.Error.empty())
-    {
-      TextStream msg;
-      msg << "the image at p=" << p << " q=" << q << " s=" << s << " has no finite SNR";
-      this->R.Error = msg.str();
-    }
-    return v;
-  }
-
-private:
-  const SnrFunction& F;
-  InstanceResult& R;
-  std::map<std::tuple<int, int, double>, double> Memo;
-};
-
 double Median(std::vector<double> v)
 {
   std::sort(v.begin(), v.end());
@@ -63,28 +55,11 @@ double Median(std::vector<double> v)
 // the SNR never leaves 0 dB.
 std::vector<double> TraceRise(Images& img, int q, double s, const InstanceSettings& st, double plateau, double guess)
 {
-  int p = static_cast<int>(std::lround(std::isfinite(guess) ? guess : 8.0));
-  p = std::max(st.MinP, std::min(st.MaxP, p));
-  if (img.At(p, q, s) > st.StartThreshold)
+  const int start = TraceStart(img, q, s, st, guess);
+  if (start < 0)
   {
-    while (p > st.MinP && img.At(p - 1, q, s) > st.StartThreshold)
-    {
-      --p;
-    }
+    return {};
   }
-  else
-  {
-    while (p + 2 <= st.MaxP && img.At(p + 2, q, s) <= st.StartThreshold)
-    {
-      p += 2;
-    }
-    if (p + 2 > st.MaxP)
-    {
-      return {};
-    }
-    p = img.At(p + 1, q, s) > st.StartThreshold ? p + 1 : p + 2;
-  }
-  const int start = p;
   // The rise ends about (plateau - 3 dB) / 6 dB/bit after the start; the
   // images run from the start (on the first step of the paper's staircase,
   // as the least-squares lines of whole landscapes include it) to 80% of

@@ -53,6 +53,9 @@ struct InstanceSettings
   // ridge (the plateau's level at 6 dB/bit).
   double RiseEnd = 0.8;
   bool RobustRise = false; // Theil-Sen line through the rise images (three or more)
+  // The octave procedures: rise images every RiseStep bits from the start
+  // until one comes within 3 dB of the plateau (at most RisePoints).
+  int RiseStep = 3;
 };
 
 struct InstanceResult

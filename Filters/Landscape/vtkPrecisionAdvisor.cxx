@@ -97,12 +97,17 @@ struct FitJob
     }
   }
 };
+std::string MeanDescription(const std::string& form)
+{
+  return form == "paper" ? "paper's mean model (Table 3)" : "octave form's mean model (our training scenes)";
+}
 } // namespace
 
 struct vtkPrecisionAdvisor::Internals
 {
   SceneKey Now;
-  std::map<std::string, FittedModel> Fits; // by data identity
+  std::map<std::string, FittedModel> Fits; // by model form, then data identity
+  std::string Form = "octave";
   bool Loaded = false;
   std::string LoadedPath, LoadedJSON;
   vtkNew<vtkPrecisionErrorModel> Active;
@@ -116,9 +121,10 @@ struct vtkPrecisionAdvisor::Internals
 
   const FittedModel* FitForNow() const
   {
-    const auto it = this->Fits.find(this->Now.Identity);
+    const auto it = this->Fits.find(this->FitKey(this->Now.Identity));
     return it == this->Fits.end() ? nullptr : &it->second;
   }
+  std::string FitKey(const std::string& identity) const { return this->Form + "|" + identity; }
 };
 
 vtkPrecisionAdvisor::vtkPrecisionAdvisor()
@@ -174,7 +180,7 @@ vtkPrecisionErrorModel* vtkPrecisionAdvisor::GetModel()
   Internals& in = *this->Internal;
   const int state = this->GetModelState();
   // Reloaded only when what it should hold changed (the dock asks often).
-  std::string want = "mean";
+  std::string want = "mean:" + in.Form;
   if (state == LOADED)
   {
     want = "loaded:" + in.LoadedJSON;
@@ -186,9 +192,9 @@ vtkPrecisionErrorModel* vtkPrecisionAdvisor::GetModel()
   if (want != in.ActiveSource)
   {
     const double l = in.Active->GetRayLength();
-    if (want == "mean")
+    if (state == MEAN || state == STALE)
     {
-      in.Active->ResetToPaperMean();
+      in.Active->SetForm(in.Form.c_str());
     }
     else
     {
@@ -213,10 +219,10 @@ const char* vtkPrecisionAdvisor::GetModelDescription()
         " images)";
       break;
     case STALE:
-      in.Description = "paper's mean model (Table 3); the instance model of " + in.Now.Name + " is stale";
+      in.Description = MeanDescription(in.Form) + "; the instance model of " + in.Now.Name + " is stale";
       break;
     default:
-      in.Description = "paper's mean model (Table 3)";
+      in.Description = MeanDescription(in.Form);
   }
   return in.Description.c_str();
 }
@@ -225,8 +231,29 @@ void vtkPrecisionAdvisor::UseMeanModel()
 {
   // Also leaves this data set's fit: "Mean" means the mean model here.
   this->Internal->Loaded = false;
-  this->Internal->Fits.erase(this->Internal->Now.Identity);
+  this->Internal->Fits.erase(this->Internal->FitKey(this->Internal->Now.Identity));
   this->Modified();
+}
+
+bool vtkPrecisionAdvisor::SetModelForm(const char* form)
+{
+  vtkNew<vtkPrecisionErrorModel> check;
+  if (!form || !check->SetForm(form))
+  {
+    this->Internal->LastError = std::string("unknown model form '") + (form ? form : "") + "' (octave or paper)";
+    return false;
+  }
+  if (this->Internal->Form != form)
+  {
+    this->Internal->Form = form;
+    this->Modified();
+  }
+  return true;
+}
+
+const char* vtkPrecisionAdvisor::GetModelForm()
+{
+  return this->Internal->Form.c_str();
 }
 
 bool vtkPrecisionAdvisor::LoadModel(const char* path)
@@ -264,6 +291,7 @@ bool vtkPrecisionAdvisor::StartFit(vtkImageData* volume, int imageSize, const ch
   job->Volume = vtkSmartPointer<vtkImageData>::New();
   job->Volume->DeepCopy(volume);
   vtkPrecisionErrorModel* m = job->Model;
+  m->SetForm(in.Form.c_str());
   m->SetInputData(job->Volume);
   m->SetFitQuantization(in.Now.Quantization);
   vtkSNRLandscape* L = m->GetLandscapeFilter();
@@ -344,7 +372,8 @@ int vtkPrecisionAdvisor::PollFit()
     f.Rendered.push_back({ job->Model->GetFitImage(i, 0), job->Model->GetFitImage(i, 1),
       job->Model->GetFitImage(i, 2), job->Model->GetFitImage(i, 3) });
   }
-  in.Fits[f.Scene.Identity] = f;
+  // Under the form it was fitted in (the form may have changed since).
+  in.Fits[std::string(job->Model->GetForm()) + "|" + f.Scene.Identity] = f;
   in.Loaded = false; // a fit replaces a loaded model
   this->Modified();
   return FIT_DONE;
@@ -439,7 +468,7 @@ bool vtkPrecisionAdvisor::InstallExternalFit(
       f.Rendered.push_back(v);
     }
   }
-  in.Fits[f.Scene.Identity] = f;
+  in.Fits[std::string(check->GetForm()) + "|" + f.Scene.Identity] = f;
   in.External.reset();
   in.Loaded = false;
   in.LastPoints = images;
@@ -465,7 +494,10 @@ const char* vtkPrecisionAdvisor::GetLastError()
 
 void vtkPrecisionAdvisor::Forget(const char* dataIdentity)
 {
-  this->Internal->Fits.erase(dataIdentity ? dataIdentity : "");
+  for (const char* form : { "octave", "paper" })
+  {
+    this->Internal->Fits.erase(std::string(form) + "|" + (dataIdentity ? dataIdentity : ""));
+  }
   this->Modified();
 }
 

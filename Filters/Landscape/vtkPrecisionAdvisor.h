@@ -48,7 +48,7 @@ public:
 
   enum ModelStates
   {
-    MEAN = 0,   // the paper's mean model: no fit for this data set
+    MEAN = 0,   // the form's mean model: no fit for this data set
     FITTED = 1, // an instance model fitted to exactly this scene
     STALE = 2,  // a fit of this data set before its scene changed (not used)
     LOADED = 3  // a model from a file, for every scene
@@ -63,6 +63,15 @@ public:
 
   void UseMeanModel();
   bool LoadModel(const char* path);
+
+  /**
+   * The model form of the mean model and of fits: "octave" (the default:
+   * ours, which beat the paper's on held-out data, docs/models.md) or
+   * "paper" (eqs. 4-6). Fits are kept per form: switching back finds the
+   * earlier form's fit again. False for an unknown name.
+   */
+  bool SetModelForm(const char* form);
+  const char* GetModelForm();
 
   /**
    * Fits an instance model to volume (copied) with the transfer function

@@ -2,6 +2,7 @@
 
 #include "ErrorModel.h"
 #include "InstanceModel.h"
+#include "OctaveModel.h"
 #include "NumberText.h"
 #include "vtkFixedPointQuantizer.h"
 #include "vtkSNRLandscape.h"
@@ -29,26 +30,10 @@ struct vtkPrecisionErrorModel::Internals
   pdvr::ErrorModel Model;
   vtkNew<vtkSNRLandscape> Landscape;
   std::vector<std::array<double, 4>> Images;
+  std::vector<pdvr::LandscapePoint> Points;
   std::atomic<bool> Cancel{ false };
   std::atomic<int> PointsDone{ 0 };
 };
-
-namespace
-{
-double* Field(pdvr::ModelParameters& m, const std::string& name)
-{
-  if (name == "k1") return &m.K1;
-  if (name == "m1") return &m.M1;
-  if (name == "k_k2") return &m.KK2;
-  if (name == "k_m2") return &m.KM2;
-  if (name == "m_k2") return &m.MK2;
-  if (name == "m_m2") return &m.MM2;
-  if (name == "k3") return &m.K3;
-  if (name == "k4") return &m.K4;
-  if (name == "m3") return &m.M3;
-  return nullptr;
-}
-}
 
 vtkPrecisionErrorModel::vtkPrecisionErrorModel()
   : Internal(new Internals)
@@ -144,10 +129,16 @@ vtkPrecisionErrorModel::~vtkPrecisionErrorModel() = default;
 
 void vtkPrecisionErrorModel::SetParameter(const char* name, double value)
 {
-  double* f = Field(this->Internal->Model.Parameters, name ? name : "");
+  double* f = pdvr::ParameterField(this->Internal->Model.Parameters, name ? name : "");
   if (!f)
   {
-    vtkErrorMacro(<< "unknown model parameter '" << (name ? name : "") << "' (k1 m1 k_k2 k_m2 m_k2 m_m2 k3 k4 m3)");
+    std::string names;
+    for (const std::string& n : pdvr::ParameterNames(this->Internal->Model.Parameters.Form))
+    {
+      names += (names.empty() ? "" : " ") + n;
+    }
+    vtkErrorMacro(<< "unknown parameter '" << (name ? name : "") << "' of the " << this->GetForm()
+                  << " form (" << names << ")");
     return;
   }
   *f = value;
@@ -156,14 +147,94 @@ void vtkPrecisionErrorModel::SetParameter(const char* name, double value)
 
 double vtkPrecisionErrorModel::GetParameter(const char* name)
 {
-  double* f = Field(this->Internal->Model.Parameters, name ? name : "");
+  double* f = pdvr::ParameterField(this->Internal->Model.Parameters, name ? name : "");
   return f ? *f : std::numeric_limits<double>::quiet_NaN();
+}
+
+int vtkPrecisionErrorModel::GetNumberOfParameters()
+{
+  return static_cast<int>(pdvr::ParameterNames(this->Internal->Model.Parameters.Form).size());
+}
+
+const char* vtkPrecisionErrorModel::GetParameterName(int i)
+{
+  static const std::vector<std::string> paper = pdvr::ParameterNames(pdvr::ModelForm::Paper),
+                                        octave = pdvr::ParameterNames(pdvr::ModelForm::Octave);
+  const std::vector<std::string>& names =
+    this->Internal->Model.Parameters.Form == pdvr::ModelForm::Octave ? octave : paper;
+  return i >= 0 && i < static_cast<int>(names.size()) ? names[static_cast<size_t>(i)].c_str() : nullptr;
 }
 
 void vtkPrecisionErrorModel::ResetToPaperMean()
 {
   this->Internal->Model = pdvr::ErrorModel();
   this->Modified();
+}
+
+bool vtkPrecisionErrorModel::SetForm(const char* name)
+{
+  pdvr::ModelForm form;
+  if (!pdvr::FormByName(name ? name : "", &form))
+  {
+    // Reported by the caller (GetLastError): the advisor checks names with it.
+    this->LastError = std::string("unknown model form '") + (name ? name : "") + "' (paper or octave)";
+    return false;
+  }
+  this->Internal->Model.Parameters = pdvr::MeanParameters(form);
+  this->Internal->Model.Kind = "mean";
+  this->Modified();
+  return true;
+}
+
+const char* vtkPrecisionErrorModel::GetForm()
+{
+  return pdvr::FormName(this->Internal->Model.Parameters.Form);
+}
+
+double vtkPrecisionErrorModel::GetValidatedError()
+{
+  return pdvr::ValidatedErrorDb(this->Internal->Model.Parameters.Form, this->Internal->Model.Kind);
+}
+
+double vtkPrecisionErrorModel::GetPrecisionStart(double s)
+{
+  return pdvr::PrecisionStart(this->Internal->Model.Parameters, s, this->RayLength);
+}
+
+void vtkPrecisionErrorModel::ClearLandscapePoints()
+{
+  this->Internal->Points.clear();
+}
+
+void vtkPrecisionErrorModel::AddLandscapePoint(double p, double q, double s, double snr)
+{
+  this->Internal->Points.push_back({ p, q, s, snr });
+}
+
+void vtkPrecisionErrorModel::AddSceneLandscapePoint(
+  double p, double q, double s, double snr, double rayLength, double referenceQ)
+{
+  this->Internal->Points.push_back({ p, q, s, snr, rayLength, referenceQ });
+}
+
+double vtkPrecisionErrorModel::FitToLandscapePoints(bool pq, double referenceQ, double fixedS)
+{
+  pdvr::ModelParameters base = this->Internal->Model.Parameters;
+  if (base.Form != pdvr::ModelForm::Octave)
+  {
+    this->LastError = "only the octave form is fitted to whole landscapes (the paper's form uses the features)";
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  double err = 0.0;
+  this->Internal->Model.Parameters =
+    pdvr::FitOctaveToLandscape(this->Internal->Points, pq, this->RayLength, referenceQ, fixedS, base, &err);
+  this->Modified();
+  return err;
+}
+
+bool vtkPrecisionErrorModel::Octave() const
+{
+  return this->Internal->Model.Parameters.Form == pdvr::ModelForm::Octave;
 }
 
 double vtkPrecisionErrorModel::PredictPQ(double p, double q, double s)
@@ -310,7 +381,14 @@ bool vtkPrecisionErrorModel::FitInstancePS()
 {
   const pdvr::ModelParameters base = this->Internal->Model.Parameters;
   return this->RunFit(vtkSNRLandscape::REFERENCE_CONVERGED, vtkSNRLandscape::SWEEP_PS,
-    [&](const pdvr::SnrFunction& snr, pdvr::InstanceSettings& st) { return pdvr::FitInstancePS(snr, st, base); });
+    [&](const pdvr::SnrFunction& snr, pdvr::InstanceSettings& st) {
+      if (this->Octave())
+      {
+        pdvr::PlanInstanceOctavePS(st);
+        return pdvr::FitOctaveInstancePS(snr, st, base);
+      }
+      return pdvr::FitInstancePS(snr, st, base);
+    });
 }
 
 bool vtkPrecisionErrorModel::FitInstancePQ(double fixedS)
@@ -329,7 +407,13 @@ bool vtkPrecisionErrorModel::FitInstancePQ(double fixedS)
   const pdvr::ModelParameters base = this->Internal->Model.Parameters;
   return this->RunFit(vtkSNRLandscape::REFERENCE_SAME, vtkSNRLandscape::SWEEP_PQ,
     [&](const pdvr::SnrFunction& snr, pdvr::InstanceSettings& st) {
-      pdvr::PlanInstancePQ(st, bits, this->Internal->Landscape->GetQuantizationRange()[1], fixedS);
+      const int maxQ = this->Internal->Landscape->GetQuantizationRange()[1];
+      if (this->Octave())
+      {
+        pdvr::PlanInstanceOctavePQ(st, bits, maxQ, fixedS);
+        return pdvr::FitOctaveInstancePQ(snr, st, base);
+      }
+      pdvr::PlanInstancePQ(st, bits, maxQ, fixedS);
       return pdvr::FitInstancePQ(snr, st, base);
     });
 }
@@ -343,6 +427,11 @@ bool vtkPrecisionErrorModel::FitHybridPS(int precision)
   const pdvr::ModelParameters base = this->Internal->Model.Parameters;
   const bool ok = this->RunFit(vtkSNRLandscape::REFERENCE_CONVERGED, vtkSNRLandscape::SWEEP_PS,
     [&](const pdvr::SnrFunction& snr, pdvr::InstanceSettings& st) {
+      if (this->Octave())
+      {
+        pdvr::PlanInstanceOctavePS(st);
+        return pdvr::FitOctaveHybridPS(snr, precision, st, base);
+      }
       return pdvr::FitHybridPS(snr, precision, st, base);
     });
   L->SetReferencePrecision(savedP);

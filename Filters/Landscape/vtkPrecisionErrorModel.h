@@ -3,6 +3,10 @@
  * @brief The error model of Kronander et al. 2010, Sec. 5: predicts an SNR
  * landscape from nine parameters, and fits them to a scenario.
  *
+ * Two forms (docs/models.md): "paper" (eqs. 4-6, the default) and "octave"
+ * (ours: octaves of s and of the samples along a ray, errors added as noise
+ * powers), nine parameters each.
+ *
  * Kinds: "mean" (Table 3's parameters, or any loaded set; no images),
  * "instance" (fitted to a few images of the input volume and transfer
  * function, FitInstancePS / FitInstancePQ) and "hybrid" (VI from images at
@@ -40,11 +44,38 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** The nine parameters (Table 3's names: k1 m1 k_k2 k_m2 m_k2 m_m2 k3 k4 m3). */
+  /** The nine parameters of the form: paper (Table 3's names: k1 m1 k_k2
+   * k_m2 m_k2 m_m2 k3 k4 m3) or octave (k1 m1 c0 m2 k2 k5 k3 k4 m3). */
   void SetParameter(const char* name, double value);
   double GetParameter(const char* name);
-  /** Back to Table 3's means (the paper's mean model). */
+  int GetNumberOfParameters();
+  const char* GetParameterName(int i);
+  /** Back to Table 3's means (the paper's mean model, paper form). */
   void ResetToPaperMean();
+  /** "paper" or "octave": switches to that form's mean model (false, with
+   * GetLastError, for an unknown name). The fits then run the form's own
+   * procedure and plan (SetVIRates, SetTracedRates and RisePoints are the
+   * paper procedure's). */
+  bool SetForm(const char* name);
+  const char* GetForm();
+  /** The octave form's start: the p below which it predicts 0 dB (NaN for
+   * the paper's form). */
+  double GetPrecisionStart(double s);
+  ///@}
+
+  ///@{
+  /**
+   * The octave form fitted to a whole rendered landscape (the mean model's
+   * training): add its points (q = 0 for a p-s landscape), then fit; pq
+   * for a landscape against the same s at fixedS (reference at referenceQ).
+   * Returns the mean |model - landscape| (dB); NaN for the paper's form.
+   */
+  void ClearLandscapePoints();
+  void AddLandscapePoint(double p, double q, double s, double snr);
+  /** A point of one of several scenes, with its l and reference q: the fit
+   * is then the one parameter set for all of them (the mean model). */
+  void AddSceneLandscapePoint(double p, double q, double s, double snr, double rayLength, double referenceQ);
+  double FitToLandscapePoints(bool pq, double referenceQ, double fixedS);
   ///@}
 
   ///@{
@@ -138,6 +169,9 @@ public:
   ///@}
 
   const char* GetKind();
+  /** The validated mean error (dB) of this model's form and kind on
+   * held-out scenarios (docs/models.md): the advisor's default margin. */
+  double GetValidatedError();
   const char* GetLastError() const { return this->LastError.c_str(); }
 
   ///@{
@@ -162,6 +196,7 @@ protected:
   std::string LastError;
 
 private:
+  bool Octave() const;
 #ifndef __VTK_WRAP__
   bool RunFit(int referenceKind, int sweep,
     const std::function<pdvr::InstanceResult(const pdvr::SnrFunction&, pdvr::InstanceSettings&)>& procedure);

@@ -12,40 +12,63 @@ from . import landscape as L
 from . import render as R
 
 PARAMETERS = ("k1", "m1", "k_k2", "k_m2", "m_k2", "m_m2", "k3", "k4", "m3")
+# The octave form (ours, docs/models.md): III as the paper's; V's start c0,
+# its SNR m2 and slope k2 there, its curvature k5; VI in log2 s.
+OCTAVE_PARAMETERS = ("k1", "m1", "c0", "m2", "k2", "k5", "k3", "k4", "m3")
+FORMS = ("paper", "octave")
+# The form the fits and the advisor use unless told otherwise: the octave
+# form beat the paper's on the held-out scenarios (docs/models.md).
+DEFAULT_FORM = "octave"
 PAPER_TABLE3 = {  # mean, std, max, min (Table 3; READING-NOTES pairing)
     "k1": (6.34, 0.59, None, None), "m1": (-1.53, None, None, None), "k_k2": (6.96e-4, None, None, None),
     "k_m2": (4.92, None, None, None), "m_k2": (-1.13e-2, None, None, None), "m_m2": (-19.8, None, None, None),
     "k3": (-0.106, None, None, None), "k4": (3.50, 1.64, 5.86, 0.666), "m3": (34.0, 16.6, 64.5, 3.13)}
-# The mean |model - rendered| of each kind of p-s model on held-out real
-# scenarios (our Table 4, scripts/validate_models.sh, docs/models.md): the
-# advisor's uncertainty when the fit itself does not show a larger one.
-VALIDATED_ERROR_DB = {"instance": 1.96, "hybrid": 2.70, "mean": 9.93}
 # The pipeline precision p of each named format (significand bits, the
 # leading one included), as the model sees it.
 FORMAT_P = {"fp8-e5m2": 3, "fp8-e4m3": 4, "bf16": 8, "fp16": 11, "tf32": 11, "fp32": 24, "fp64": 53}
 
 
-def new_model(parameters=None):
+def validated_error_db(model):
+    """The mean |model - rendered| of the model's form and kind on held-out
+    real scenarios (our Table 4, docs/models.md; the one table is in
+    Base/Study/ErrorModel.cxx): the advisor's uncertainty when the fit
+    itself does not show a larger one."""
+    return model.GetValidatedError()
+
+
+def parameter_names(form):
+    return OCTAVE_PARAMETERS if form == "octave" else PARAMETERS
+
+
+def new_model(parameters=None, form="paper"):
+    """A model of the form, at its mean model, with the given parameters."""
     from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionErrorModel
     m = vtkPrecisionErrorModel()
+    if not m.SetForm(form):
+        raise R.RenderError(m.GetLastError())
     for k, v in (parameters or {}).items():
         m.SetParameter(k, float(v))
     return m
 
 
 def parameters_of(model):
-    return {k: model.GetParameter(k) for k in PARAMETERS}
+    return {k: model.GetParameter(k) for k in parameter_names(model.GetForm())}
 
 
-def fitting_model(image, tf_json, normalized, settings, base=None):
+def fitting_model(image, tf_json, normalized, settings, base=None, form=None):
     """A model whose landscape filter renders the scenario (settings:
     Set<Name> values of vtkSNRLandscape: ImageSize, CameraDirection,
     CacheDirectory, Grayscale, NumberOfThreads...). base: a model file whose
     parameters the fit starts from and keeps where it fits nothing (the
-    hybrid model's V; default the paper's mean)."""
-    m = new_model()
-    if base and not m.Load(base):
-        raise R.RenderError(m.GetLastError())
+    hybrid model's V; default the form's mean model). form: paper or octave
+    (default: the base's, else DEFAULT_FORM); a base of another form is
+    refused."""
+    m = new_model(form=form or DEFAULT_FORM)
+    if base:
+        if not m.Load(base):
+            raise R.RenderError(m.GetLastError())
+        if form and m.GetForm() != form:
+            raise R.RenderError("the base model %s is of the %s form, not %s" % (base, m.GetForm(), form))
     m.SetInputData(image)
     f = m.GetLandscapeFilter()
     f.SetTransferFunctionJSON(tf_json)
@@ -226,10 +249,10 @@ def check_advice(model, landscape, margin_db, targets=ADVICE_TARGETS_DB, rates=A
     return cases, summary
 
 
-def table3(parameter_sets):
+def table3(parameter_sets, names=PARAMETERS):
     """mean, std, max, min of each parameter over training scenarios."""
     rows = {}
-    for k in PARAMETERS:
+    for k in names:
         v = [ps[k] for ps in parameter_sets if ps.get(k) is not None and math.isfinite(ps[k])]
         rows[k] = {"mean": statistics.fmean(v) if v else None, "std": statistics.pstdev(v) if len(v) > 1 else 0.0,
                    "max": max(v) if v else None, "min": min(v) if v else None, "scenarios": len(v)}
@@ -251,6 +274,69 @@ def parameters_from_features(pq_features, ps_features):
     if vi.get("valid"):
         out["k3"], out["k4"], out["m3"] = vi["coefficients"]
     return out
+
+
+def read_landscape_points(folder):
+    """The points of a rendered landscape folder (landscape.csv) as (p, q,
+    s, SNR) tuples, with its l (features.json, else the data's largest
+    dimension is unknown: 40)."""
+    import csv
+    with open(os.path.join(folder, "landscape.csv")) as f:
+        points = [(float(r["p"]), float(r["q"]), float(r["s"]), float(r["SNR_dB"])) for r in csv.DictReader(f)]
+    path = os.path.join(folder, "features.json")
+    l = json.load(open(path)).get("ray_length") if os.path.exists(path) else None
+    return points, float(l or 40.0)
+
+
+def octave_parameters_from_landscapes(pq_folder, ps_folder):
+    """One training scenario's octave parameters, fitted to its whole
+    landscapes: V and VI to the p-s landscape (converged reference), III to
+    the p-q one (same s); with the fits' mean |error| (dB)."""
+    out, errors = {}, {}
+    for folder, pq in ((ps_folder, False), (pq_folder, True)):
+        if not folder or not os.path.exists(os.path.join(folder, "landscape.csv")):
+            continue
+        points, l = read_landscape_points(folder)
+        m = new_model(form="octave")
+        m.SetRayLength(l)
+        for p, q, s, v in points:
+            m.AddLandscapePoint(p, q, s, v)
+        q_ref = max(q for _, q, _, _ in points) if pq else 0.0
+        fixed_s = points[0][2] if pq else 2.0
+        errors["pq" if pq else "ps"] = m.FitToLandscapePoints(pq, q_ref, fixed_s)
+        fitted = parameters_of(m)
+        for k in (("k1", "m1") if pq else ("c0", "m2", "k2", "k5", "k3", "k4", "m3")):
+            out[k] = fitted[k]
+    return out, errors
+
+
+def octave_mean_from_landscapes(scenes):
+    """The octave form's mean model: the one parameter set that fits every
+    training scenario's landscapes best (V and VI over the p-s landscapes,
+    III over the p-q ones), since means of its parameters, which trade off
+    against each other (k2 against k5), would fit none. scenes: (pq_folder,
+    ps_folder) pairs. Returns the parameters and the fits' mean |error|."""
+    out, errors = {}, {}
+    for index, pq in ((1, False), (0, True)):
+        m = new_model(form="octave")
+        fixed_s, used = 2.0, 0
+        for pair in scenes:
+            folder = pair[index]
+            if not folder or not os.path.exists(os.path.join(folder, "landscape.csv")):
+                continue
+            points, l = read_landscape_points(folder)
+            q_ref = max(q for _, q, _, _ in points) if pq else 0.0
+            fixed_s = points[0][2] if pq else fixed_s
+            for p, q, s, v in points:
+                m.AddSceneLandscapePoint(p, q, s, v, l, q_ref)
+            used += 1
+        if not used:
+            continue
+        errors["pq" if pq else "ps"] = m.FitToLandscapePoints(pq, 0.0, fixed_s)
+        fitted = parameters_of(m)
+        for k in (("k1", "m1") if pq else ("c0", "m2", "k2", "k5", "k3", "k4", "m3")):
+            out[k] = fitted[k]
+    return out, errors
 
 
 # --- what accuracy costs in time -------------------------------------------

@@ -7,9 +7,13 @@
 // images the procedure used, and the parameters.
 //   ReplayInstanceFit ps|pq LANDSCAPE.csv RAY_LENGTH [--bits B] [--base MODEL.json] [plan options]
 // Plan options replace one field of the procedure's plan each: --vi-s,
-// --rise-s (lists), --rise-q, --rise-points, --rise-end, --robust.
+// --rise-s (lists), --rise-q, --rise-points, --rise-end, --robust,
+// --threshold. --form octave replays the octave form's procedure (its own
+// plan, base MeanParameters(octave) unless --base); --whole fits the form
+// to the whole landscape instead (the lowest error the form reaches there).
 #include "ErrorModel.h"
 #include "InstanceModel.h"
+#include "OctaveModel.h"
 
 #include <cmath>
 #include <cstdio>
@@ -48,11 +52,37 @@ int main(int argc, char** argv)
   // Plan options, applied over the procedure's own plan in the order given.
   std::vector<std::function<void(InstanceSettings&)>> overrides;
   ModelParameters base;
+  bool octave = false, whole = false, baseGiven = false;
+  for (int i = 4; i < argc; ++i)
+  {
+    if (std::string(argv[i]) == "--whole")
+    {
+      whole = true;
+      for (int j = i; j + 1 < argc; ++j)
+      {
+        argv[j] = argv[j + 1];
+      }
+      --argc;
+      break;
+    }
+  }
   for (int i = 4; i + 1 < argc; i += 2)
   {
     const std::string opt = argv[i];
     const char* value = argv[i + 1];
-    if (opt == "--bits")
+    if (opt == "--form")
+    {
+      octave = std::string(value) == "octave";
+    }
+    else if (opt == "--rise-step")
+    {
+      overrides.push_back([v = std::atoi(value)](InstanceSettings& st) { st.RiseStep = v; });
+    }
+    else if (opt == "--threshold")
+    {
+      overrides.push_back([v = std::atof(value)](InstanceSettings& st) { st.StartThreshold = v; });
+    }
+    else if (opt == "--bits")
     {
       bits = std::atoi(value);
     }
@@ -93,6 +123,7 @@ int main(int argc, char** argv)
         return 1;
       }
       base = m.Parameters;
+      baseGiven = true;
     }
     else
     {
@@ -163,15 +194,42 @@ int main(int argc, char** argv)
   };
   InstanceSettings st;
   st.RayLength = l;
+  if (octave && !baseGiven)
+  {
+    base = MeanParameters(ModelForm::Octave);
+  }
   if (kind == "pq")
   {
-    PlanInstancePQ(st, bits, static_cast<int>(qMax), fixedS);
+    octave ? PlanInstanceOctavePQ(st, bits, static_cast<int>(qMax), fixedS)
+           : PlanInstancePQ(st, bits, static_cast<int>(qMax), fixedS);
+  }
+  else if (octave)
+  {
+    PlanInstanceOctavePS(st);
   }
   for (const auto& apply : overrides)
   {
     apply(st);
   }
-  const InstanceResult res = kind == "ps" ? FitInstancePS(snr, st, base) : FitInstancePQ(snr, st, base);
+  InstanceResult res;
+  if (whole)
+  {
+    std::vector<LandscapePoint> pts;
+    for (const auto& [key, v] : points)
+    {
+      pts.push_back({ double(std::get<0>(key)), double(std::get<1>(key)), std::get<2>(key), v });
+    }
+    double e = 0;
+    res.Model.Parameters = FitOctaveToLandscape(pts, kind == "pq", l, qMax, fixedS, base, &e);
+  }
+  else if (octave)
+  {
+    res = kind == "ps" ? FitOctaveInstancePS(snr, st, base) : FitOctaveInstancePQ(snr, st, base);
+  }
+  else
+  {
+    res = kind == "ps" ? FitInstancePS(snr, st, base) : FitInstancePQ(snr, st, base);
+  }
   if (!res.Error.empty() || missing)
   {
     std::printf("fit failed: %s (%d images not in the landscape)\n", res.Error.c_str(), missing);
@@ -196,10 +254,19 @@ int main(int argc, char** argv)
   std::printf("%s: mean |model - landscape| %.2f dB over %ld points, %zu images; k1 %.3f m1 %.2f k_k2 %.3g k_m2 %.3f "
               "m_k2 %.3g m_m2 %.2f k3 %.4f k4 %.3f m3 %.2f\n",
     argv[2], sum / n, n, res.Images.size(), m.K1, m.M1, m.KK2, m.KM2, m.MK2, m.MM2, m.K3, m.K4, m.M3);
+  if (m.Form == ModelForm::Octave)
+  {
+    std::printf("  octave: c0 %.3f m2 %.2f k2 %.3f k5 %.4f\n", m.C0, m.M2, m.K2, m.K5);
+  }
   std::printf("  images (p q s SNR):");
   for (const auto& im : res.Images)
   {
     std::printf(" (%g %g %g %.1f)", im[0], im[1], im[2], im[3]);
+  }
+  if (m.Form == ModelForm::Octave)
+  {
+    std::printf("\n");
+    return 0;
   }
   std::printf("\n  rise at s=%g, l=%g: %.3f p %+.2f\n", fixedS, l, SlopeK2(m, fixedS, l), InterceptM2(m, fixedS, l));
   return 0;

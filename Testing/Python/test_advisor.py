@@ -75,11 +75,22 @@ check(a.GetModelState() == a.FITTED and a.GetModel().GetParameter("k1") == fitte
 
 # 3. Another data set never sees it; the first keeps its own.
 a.SetScene("9", "Wavelet1", "RTData", tf, 0, False)
-check(a.GetModelState() == a.MEAN and a.GetModel().GetKind() == "mean"
-      and a.GetModelDescription() == "paper's mean model (Table 3)",
+check(a.GetModelState() == a.MEAN and a.GetModel().GetKind() == "mean" and a.GetModel().GetForm() == "octave"
+      and a.GetModelDescription() == "octave form's mean model (our training scenes)",
       "another data set gets the mean model: %s" % a.GetModelDescription())
+check(a.SetModelForm("paper") and a.GetModel().GetForm() == "paper"
+      and a.GetModelDescription() == "paper's mean model (Table 3)", "the paper's form on request: %s"
+      % a.GetModelDescription())
+check(not a.SetModelForm("cubic") and "cubic" in a.GetLastError(), "an unknown form is refused by name")
+check(a.SetModelForm("octave") and a.GetModel().GetForm() == "octave", "back to the octave form")
 a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", tf, 0, False)
 check(a.GetModelState() == a.FITTED, "the first data set keeps its fit")
+check(a.GetModel().GetForm() == "octave", "the fit is of the advisor's form (octave)")
+a.SetModelForm("paper")
+check(a.GetModelState() == a.MEAN, "in the paper's form the octave fit is not used")
+a.SetModelForm("octave")
+check(a.GetModelState() == a.FITTED and a.GetModel().GetParameter("k1") == fitted_k1,
+      "back in the octave form its fit is found again")
 
 # 4. Cancel within one render, without a cache (every image renders).
 a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", other_tf, 0, False)

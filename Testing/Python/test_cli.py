@@ -167,11 +167,41 @@ with tempfile.TemporaryDirectory() as tmp:
             os.makedirs(os.path.join(training, "s%d-%s" % (i, kind)))
             json.dump(feats, open(os.path.join(training, "s%d-%s" % (i, kind), "features.json"), "w"))
     mean = os.path.join(tmp, "mean.json")
-    rc, so, se = run("fit", "--fit", "mean", "--training", training, "--out", mean)
+    rc, so, se = run("fit", "--fit", "mean", "--form", "paper", "--training", training, "--out", mean)
     doc = json.load(open(mean)) if rc == 0 else {"parameters": {}}
     check(rc == 0 and abs(doc["parameters"].get("k1", 0) - 6.5) < 1e-12 and abs(doc["parameters"].get("k3", 0) + 0.15) < 1e-12,
           "mean model averages the training scenarios (k1 6.5, k3 -0.15): %s" % doc["parameters"])
     check("| k1 | 6.5 |" in so, "fit --fit mean prints our Table 3")
+    # The octave form's mean model: one parameter set fitted to every
+    # training landscape; two scenes (l = 40 and 128) rendered by a known
+    # octave model come back as that model.
+    from precisiondvr import models as M
+    truth = M.new_model({"c0": 0.3, "m2": 11.0, "k2": 2.5, "k5": 0.25, "k3": -0.1, "k4": 7.5, "m3": 30.0,
+                         "k1": 6.1, "m1": 2.0}, form="octave")
+    octave_training = os.path.join(tmp, "octave-training")
+    for i, l in enumerate((40, 128)):
+        truth.SetRayLength(l)
+        for kind in ("ps-converged", "pq-same"):
+            d = os.path.join(octave_training, "o%d-%s" % (i, kind))
+            os.makedirs(d)
+            json.dump({"ray_length": l}, open(os.path.join(d, "features.json"), "w"))
+            with open(os.path.join(d, "landscape.csv"), "w") as f:
+                f.write("p,q,s,SNR_dB\n")
+                for p in range(2, 41):
+                    if kind == "ps-converged":
+                        for s_ in range(1, 21):
+                            f.write("%d,0,%d,%r\n" % (p, s_, truth.PredictPS(p, s_)))
+                    else:
+                        for q in range(2, 25):
+                            v = truth.PredictSameS(p, 0 if q == 24 else q, 2.0)
+                            f.write("%d,%d,2,%r\n" % (p, q, v))
+    mean_octave = os.path.join(tmp, "mean-octave.json")
+    rc, so, se = run("fit", "--fit", "mean", "--form", "octave", "--training", octave_training, "--out", mean_octave)
+    doc = json.load(open(mean_octave)) if rc == 0 else {"parameters": {}}
+    got = doc.get("parameters", {})
+    check(rc == 0 and doc.get("form") == "octave" and abs(got.get("m3", 0) - 30.0) < 0.3
+          and abs(got.get("c0", 9) - 0.3) < 0.3 and abs(got.get("k1", 0) - 6.1) < 0.1,
+          "the octave mean model recovers the scenes' model (%s; %s)" % (got, se.strip()[-300:]))
     rc, so, se = run("fit", "--fit", "mean", "--training", os.path.join(tmp, "demo"), "--out", mean + "2")
     check(rc == 2 and "no training landscapes" in se, "mean fit without training landscapes: clear error")
 

@@ -24,6 +24,7 @@ scene = {"ImageSize": [20, 20], "CacheDirectory": cache, "NumberOfThreads": 2}
 model = M.fitting_model(volume, tf, True, scene)
 M.fit(model, "instance", "ps")
 images = M.fit_images(model)
+check(model.GetForm() == "octave", "fits use the octave form by default (%s)" % model.GetForm())
 check(model.GetKind() == "instance" and 5 <= model.GetImagesUsed() <= 15,
       "p-s instance model fitted with %d images (at most 15)" % model.GetImagesUsed())
 rms = (sum((model.PredictPS(p, s) - v) ** 2 for p, q, s, v in images) / len(images)) ** 0.5
@@ -37,6 +38,20 @@ v = M.validate(model, vti, "ps")
 check(v["points"] == 780, "validated over the 780 points of p 2..40 x s 1..20")
 check(v["mean_db"] <= stated + 1.0, "instance model within its stated error: mean |model - rendered| %.2f dB, "
       "stated %.2f dB (+1)" % (v["mean_db"], stated))
+# The paper's form on the same scene (its images also from the cache): the
+# octave form is the more accurate here too, as on the held-out scenes.
+paper = M.fitting_model(volume, tf, True, scene, form="paper")
+M.fit(paper, "instance", "ps")
+vp = M.validate(paper, vti, "ps")
+print("small scene: octave instance %.2f dB (%d images), paper's form %.2f dB (%d images)"
+      % (v["mean_db"], model.GetImagesUsed(), vp["mean_db"], paper.GetImagesUsed()))
+check(paper.GetForm() == "paper" and v["mean_db"] < vp["mean_db"],
+      "the octave form beats the paper's form on the small scene (%.2f < %.2f dB)" % (v["mean_db"], vp["mean_db"]))
+try:
+    M.fitting_model(volume, tf, True, scene, base=None, form="cubic")
+    check(False, "an unknown form is refused")
+except R.RenderError as e:
+    check("cubic" in str(e), "an unknown form is refused by name (%s)" % e)
 mean_model = M.new_model()
 mean_model.SetRayLength(24)
 vm = M.validate(mean_model, vti, "ps")
@@ -48,7 +63,7 @@ path = os.path.join(work, "model.json")
 check(model.Save(path), "model saved")
 again = M.new_model()
 check(again.Load(path), "model loaded")
-check(all(again.GetParameter(k) == model.GetParameter(k) for k in M.PARAMETERS) and
+check(M.parameters_of(again) == M.parameters_of(model) and again.GetForm() == "octave" and
       again.GetRayLength() == model.GetRayLength() and again.GetKind() == "instance", "JSON round trip is exact")
 with open(path) as f:
     doc = json.load(f)
@@ -67,7 +82,7 @@ check(not again.Load(os.path.join(work, "missing.json")) and "cannot read" in ag
 opacity, colour = TF.build(TF.PRESETS["transparent"], volume.GetPointData().GetScalars().GetRange(0))
 camera = R.default_camera(volume)
 costs = M.measure_costs(volume, opacity, colour, camera, [20, 20], ["bf16", "fp16", "fp32"], 2)
-stated = max(stated, M.VALIDATED_ERROR_DB["instance"])
+stated = max(stated, M.validated_error_db(model))
 rows, best, smallest = M.advise(model, costs, 30.0, [1.0, 2.0, 4.0, 8.0], stated)
 check(best is not None and best["meets_target"], "the advisor finds a candidate for 30 dB: %s" % (best,))
 other = R.default_camera(volume, (2.0, -1.0, 1.0))
@@ -119,6 +134,11 @@ csv_path = os.path.join(tmp_predict, "pred.csv")
 M.write_prediction_csv(rows, csv_path)
 back = [float(l.split(",")[3]) for l in open(csv_path).read().splitlines()[1:]]
 check(back == direct, "the CSV holds every digit of the predictions")
+octave = M.new_model({"c0": 0.3, "m2": 9.0, "k2": 2.0, "k5": 0.3}, form="octave")
+check(octave.Save(saved), "an octave model saves")
+rows = M.predict(saved, "pqs", list(range(3, 30, 3)), q_values=[6, 10], s_values=[0.5, 2.0, 7.0])
+check([r[3] for r in rows] == [octave.PredictPQS(p, q, s) for s in (0.5, 2.0, 7.0) for q in (6, 10)
+                                for p in range(3, 30, 3)], "octave predictions from the saved file equal its own")
 try:
     M.predict(saved, "ps", [8], q_values=None, s_values=None)
     check(False, "a p-s prediction without s values is refused")

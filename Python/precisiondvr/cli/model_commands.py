@@ -28,7 +28,8 @@ def _fitted_model(args):
     image = datasets.load(args.data)
     tf_text, normalized = tf_json(args)
     cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
-    m = M.fitting_model(image, tf_text, normalized, _landscape_settings(args, cache), base=args.base)
+    m = M.fitting_model(image, tf_text, normalized, _landscape_settings(args, cache), base=args.base,
+                        form=args.form)
     hybrid_p = M.FORMAT_P[args.hybrid_format]
     M.fit(m, args.fit, args.landscape, fixed_s=args.s, hybrid_p=hybrid_p)
     m.SetScenario("%s, %s TF, camera %s, %dx%d" % (args.data, args.tf, ",".join("%g" % c for c in args.camera),
@@ -47,9 +48,11 @@ def _model_residual(m, images, kind, fixed_s):
     return math.sqrt(sum(x * x for x in d) / len(d)) if d else None
 
 
-def _training_parameters(training):
+def _training_parameters(training, form):
     """The model parameters of each training scenario in the folder (its
-    NAME-pq-same and NAME-ps-converged landscapes), with the names used."""
+    NAME-pq-same and NAME-ps-converged landscapes), with the names used:
+    the paper's form from the landscapes' features, the octave form fitted
+    to the whole landscapes."""
     from .. import models as M
     sets, used = [], []
     for name in sorted(os.listdir(training)):
@@ -60,20 +63,26 @@ def _training_parameters(training):
         def features(n):
             path = os.path.join(training, n, "features.json")
             return json.load(open(path)) if os.path.exists(path) else None
-        params = M.parameters_from_features(features(stem + "-pq-same"), features(name))
+        if form == "octave":
+            params, _ = M.octave_parameters_from_landscapes(os.path.join(training, stem + "-pq-same"),
+                                                            os.path.join(training, name))
+        else:
+            params = M.parameters_from_features(features(stem + "-pq-same"), features(name))
         if params:
             sets.append(params)
             used.append(stem)
     return sets, used
 
 
-def _print_table3(t3):
-    """Ours against the paper's Table 3, as a Markdown table."""
+def _print_table3(t3, form):
+    """Ours against the paper's Table 3, as a Markdown table (the octave
+    form's parameters have no counterpart in the paper)."""
     from .. import models as M
-    print("| parameter | ours: mean | std | max | min | scenarios | paper: mean | std | max | min |")
+    print("| parameter | ours (%s form): mean | std | max | min | scenarios | paper: mean | std | max | min |" % form)
     print("|---|---|---|---|---|---|---|---|---|---|")
-    for k in M.PARAMETERS:
-        r, pp = t3[k], M.PAPER_TABLE3[k]
+    for k in M.parameter_names(form):
+        r = t3[k]
+        pp = M.PAPER_TABLE3[k] if form == "paper" or k in ("k1", "m1") else (None,) * 4
 
         def g(v):
             return "-" if v is None else "%.3g" % v
@@ -86,15 +95,29 @@ def _fit_mean(args):
     from .. import models as M
     if not args.training:
         raise UsageError("--fit mean needs --training DIR (landscapes from scripts/reproduce.sh)")
-    sets, used = _training_parameters(args.training)
+    form = args.form or M.DEFAULT_FORM
+    sets, used = _training_parameters(args.training, form)
     if not sets:
         raise UsageError("no training landscapes (NAME-ps-converged, NAME-pq-same) in %s" % args.training)
-    t3 = M.table3(sets)
-    m = M.new_model({k: v["mean"] for k, v in t3.items() if v["mean"] is not None})
+    t3 = M.table3(sets, M.parameter_names(form))
+    _print_table3(t3, form)
+    record = {"table3": t3, "training": used}
+    if form == "octave":
+        # One parameter set fitted to every training landscape at once (the
+        # table above shows how the scenes' own fits spread).
+        joint, errors = M.octave_mean_from_landscapes(
+            [(os.path.join(args.training, n + "-pq-same"), os.path.join(args.training, n + "-ps-converged"))
+             for n in used])
+        m = M.new_model(joint, form=form)
+        record["joint_fit_mean_error_db"] = errors
+        print("the mean model: one parameter set fitted to all %d scenarios (mean |error| p-s %.2f dB, p-q %.2f dB)"
+              % (len(used), errors.get("ps", float("nan")), errors.get("pq", float("nan"))))
+        print("  " + ", ".join("%s = %.4g" % (k, v) for k, v in M.parameters_of(m).items()))
+    else:
+        m = M.new_model({k: v["mean"] for k, v in t3.items() if v["mean"] is not None}, form=form)
     m.SetScenario("mean over %d training scenarios: %s" % (len(used), ", ".join(used)))
     m.SetCodeVersion(R.code_version())
-    _print_table3(t3)
-    return m, {"table3": t3, "training": used}
+    return m, record
 
 
 def _fit_scene(args):
@@ -104,7 +127,7 @@ def _fit_scene(args):
     record["residual_db"] = _model_residual(m, record.get("images"), args.landscape, args.s)
     print("%s model of %s (%s landscape): %d images; rms at its images %.2f dB" % (
         args.fit, m.GetScenario(), args.landscape, m.GetImagesUsed(), record["residual_db"] or 0.0))
-    print("  " + ", ".join("%s = %.4g" % (k, m.GetParameter(k)) for k in M.PARAMETERS))
+    print("  %s form: " % m.GetForm() + ", ".join("%s = %.4g" % (k, v) for k, v in M.parameters_of(m).items()))
     return m, record
 
 
@@ -158,9 +181,8 @@ def cmd_advise(args):
     m, record = _fitted_model(args)
     residual = _model_residual(m, record.get("images"), "ps", args.s)
     # The larger of the fit's own rms and the validated error of its kind.
-    kind = m.GetKind()
     uncertainty = args.uncertainty if args.uncertainty is not None else max(
-        M.VALIDATED_ERROR_DB.get(kind, 10.0), residual or 0.0)
+        M.validated_error_db(m), residual or 0.0)
     costs = _measure_scene_costs(args)
     rows, best, smallest = M.advise(m, costs, args.target_snr, args.rates, uncertainty)
     _print_advice(args, m, uncertainty, costs, rows, best, smallest)
@@ -254,6 +276,10 @@ def _add_model_options(q, kinds):
                         "format only (VI), V from the mean model"
                         + ("; mean: Table 3 over --training landscapes" if "mean" in kinds else ""))
     q.add_argument("--landscape", choices=("ps", "pq"), default="ps", help="the landscape the model predicts")
+    q.add_argument("--form", choices=("paper", "octave"), default=None,
+                   help="the model's form: octave (ours, the default: octaves of s and of the samples along a "
+                        "ray, errors added as noise powers) or paper (eqs. 4-6); docs/models.md. Default: the "
+                        "--base model's form, else octave")
     q.add_argument("--hybrid-format", type=_format, default="fp64",
                    help="the standard format of a hybrid fit (default fp64: at fp32 the reference itself is "
                         "limited by precision at high s)")
