@@ -19,6 +19,11 @@ points, however it is fitted or however many images it renders:
 The error is the one scripts/validation_table.py reports (p-q points with
 q < 8 left out; at the reference's own q the model is the rise alone).
 
+The same floors of the octave form (ours, docs/models.md) follow, from its
+own whole-landscape fit (vtkPrecisionErrorModel.FitToLandscapePoints):
+instance p-s and p-q per landscape, and the mean model (one parameter set
+for every landscape of the folder).
+
   pvpython scripts/model_floor.py FOLDER [FOLDER...] [--mean mean-model.json]
 """
 import argparse
@@ -30,6 +35,7 @@ import numpy as np
 import scipy.optimize as so
 
 from precisiondvr import landscape as L
+from precisiondvr import models as M
 from vtkmodules.vtkIOXML import vtkXMLImageDataReader
 
 ap = argparse.ArgumentParser()
@@ -230,6 +236,32 @@ for folder in args.folders:
             starts = [[6.3, -1.5, 6.0, -20.0], [6.1, 2.8, 5.0, -40.0]]
             joint = lowest(pq_error(ds), starts)
             print("mean-model p-q floor (one parameter set for all %d scenes): %.2f dB" % (len(ds), joint))
+    print()
+    # The octave form's floors: its whole-landscape fit per landscape, and
+    # jointly over all of them (the best any octave mean model could do).
+    def octave_points(d, model):
+        q_ref = max(d.X) if d.kind == "pq" else 0.0
+        for p, x, v in zip(d.P, d.X, d.snr):
+            q, s = (x, args.fixed_s) if d.kind == "pq" else (0.0, x)
+            model.AddSceneLandscapePoint(float(p), float(q), float(s), float(v), d.l, float(q_ref))
+
+    for kind, group in (("ps", [d for d, _ in ps]), ("pq", [d for d, _ in pq])):
+        if not group:
+            continue
+        floors = []
+        for d in group:
+            m = M.new_model(form="octave")
+            m.SetRayLength(d.l)
+            octave_points(d, m)
+            floors.append(m.FitToLandscapePoints(kind == "pq", 0.0, args.fixed_s))
+            print("octave form, %s: instance floor %.2f dB" % (d.name, floors[-1]))
+        print("octave form: instance %s floor, mean over scenes: %.2f dB" % (kind, np.mean(floors)))
+        if len(group) > 1:
+            m = M.new_model(form="octave")
+            for d in group:
+                octave_points(d, m)
+            print("octave form: mean-model %s floor (one parameter set for all %d scenes): %.2f dB"
+                  % (kind, len(group), m.FitToLandscapePoints(kind == "pq", 0.0, args.fixed_s)))
     print()
 sys.stdout.flush()
 os._exit(0)  # pvpython can hang at exit after VTK readers
