@@ -101,14 +101,14 @@ ModelParameters MeanParameters(ModelForm form)
     // five training scenarios of scripts/reproduce.sh best, at 48x48
     // (bin/precision-dvr fit --fit mean --form octave; docs/models.md).
     m.Form = ModelForm::Octave;
-    m.K1 = 6.234;
-    m.M1 = 8.243;
-    m.C0 = 0.430;
-    m.M2 = 10.40;
-    m.K2 = 0.410;
-    m.K5 = 0.453;
-    m.K3 = -0.1427;
-    m.K4 = 7.304;
+    m.K1 = 5.546;
+    m.M1 = 18.36;
+    m.C0 = 0.03706;
+    m.M2 = 10.28;
+    m.K2 = 0.05584;
+    m.K5 = 0.4531;
+    m.K3 = -0.1405;
+    m.K4 = 7.294;
     m.M3 = 33.05;
   }
   return m;
@@ -120,15 +120,15 @@ double ValidatedErrorDb(ModelForm form, const std::string& kind)
   const bool octave = form == ModelForm::Octave;
   if (kind == "instance")
   {
-    return octave ? 1.01 : 2.07;
+    return octave ? 1.00 : 2.07;
   }
   if (kind == "hybrid")
   {
-    return octave ? 2.44 : 2.73;
+    return octave ? 2.45 : 2.73;
   }
   if (kind == "mean")
   {
-    return octave ? 9.61 : 10.26;
+    return octave ? 9.63 : 10.26;
   }
   return 10.0;
 }

@@ -264,9 +264,12 @@ ModelParameters FitOctaveToLandscape(const std::vector<LandscapePoint>& points, 
     &ModelParameters::M3, &ModelParameters::C0, &ModelParameters::M2, &ModelParameters::K2, &ModelParameters::K5 };
   static double ModelParameters::*const pqFields[] = { &ModelParameters::K1, &ModelParameters::M1,
     &ModelParameters::C0, &ModelParameters::M2, &ModelParameters::K2, &ModelParameters::K5 };
-  fields = pq ? pqFields : psFields;
-  const size_t n = pq ? 6 : 7;
-  if (plateau.Valid)
+  // A p-q landscape with fewer than two q columns below its reference
+  // cannot place III: only V is fitted then, III stays the base's.
+  const bool fitIII = !pq || x.size() >= 2;
+  fields = pq ? (fitIII ? pqFields : pqFields + 2) : psFields;
+  const size_t n = pq ? (fitIII ? 6 : 4) : 7;
+  if (plateau.Valid && fitIII)
   {
     for (size_t i = 0; i < plateau.Coefficients.size(); ++i)
     {
@@ -301,9 +304,10 @@ ModelParameters FitOctaveToLandscape(const std::vector<LandscapePoint>& points, 
     {
       v[i] = m.*fields[i];
     }
-    v[pq ? 2 : 3] = c0;
+    const size_t c0At = pq ? (fitIII ? 2 : 0) : 3;
+    v[c0At] = c0;
     std::vector<double> steps(n, 0.5);
-    steps[pq ? 3 : 4] = 3.0;
+    steps[c0At + 1] = 3.0;
     const double e = MinimizeNelderMead(cost, v, steps, 40000);
     if (e < best)
     {

@@ -16,6 +16,9 @@ PARAMETERS = ("k1", "m1", "k_k2", "k_m2", "m_k2", "m_m2", "k3", "k4", "m3")
 # its SNR m2 and slope k2 there, its curvature k5; VI in log2 s.
 OCTAVE_PARAMETERS = ("k1", "m1", "c0", "m2", "k2", "k5", "k3", "k4", "m3")
 FORMS = ("paper", "octave")
+# Where the octave mean model's joint fit starts.
+OCTAVE_FIT_START = {"k1": 6.02, "m1": 0.0, "c0": 0.0, "m2": 10.0, "k2": 3.0, "k5": 0.2, "k3": 0.0, "k4": 6.0,
+                    "m3": 30.0}
 # The form the fits and the advisor use unless told otherwise: the octave
 # form beat the paper's on the held-out scenarios (docs/models.md).
 DEFAULT_FORM = "octave"
@@ -318,7 +321,9 @@ def octave_mean_from_landscapes(scenes):
     ps_folder) pairs. Returns the parameters and the fits' mean |error|."""
     out, errors = {}, {}
     for index, pq in ((1, False), (0, True)):
-        m = new_model(form="octave")
+        # From a fixed start (the ideal 6.02 dB/bit, a plateau at 30 dB),
+        # not the current mean model: the result must not depend on it.
+        m = new_model(OCTAVE_FIT_START, form="octave")
         fixed_s, used = 2.0, 0
         for pair in scenes:
             folder = pair[index]
