@@ -20,7 +20,11 @@ for name in sorted(n[:-3] for n in os.listdir(out) if n.endswith("-ps") and os.p
     instance_path = os.path.join(out, name + "-instance-ps.json")
     if not (os.path.exists(vti) and os.path.exists(instance_path)):
         continue
-    for form, kind in [(f, k) for f in ("paper", "octave") for k in ("instance", "hybrid", "mean")]:
+    kinds = [(f, k) for f in ("paper", "octave") for k in ("instance", "hybrid", "mean")]
+    # With validate_models.sh --descriptors: the descriptor mean model and
+    # the hybrid with its V.
+    kinds += [("octave", "descriptor"), ("octave", "dhybrid")]
+    for form, kind in kinds:
         prefix = "" if form == "paper" else "-octave"
         path = os.path.join(out, "%s%s-%s-ps.json" % (name, prefix, kind))
         if kind == "mean":

@@ -11,7 +11,11 @@
 # the paper's (NAME-instance-ps.json, ...) and ours, the octave form
 # (NAME-octave-instance-ps.json, ..., from mean-model-octave.json).
 #
-#   scripts/validate_models.sh [OUT] [--training DIR] [--size N]
+# With --descriptors MODEL (scripts/train_descriptor_model.sh), also the
+# octave mean model of each scene from its descriptors, and the hybrid
+# model with that V (NAME-octave-descriptor-ps.json, NAME-octave-dhybrid-ps.json).
+#
+#   scripts/validate_models.sh [OUT] [--training DIR] [--size N] [--descriptors MODEL]
 # (about 15 minutes on 2 cores cold, measured while another job shared them;
 # seconds from the render cache)
 set -euo pipefail
@@ -19,9 +23,11 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 out="validation"
 training="reproduction"
 size=48
+descriptors=""
 while [ $# -gt 0 ]; do
   case "$1" in
     --training) training="$2"; shift 2 ;;
+    --descriptors) descriptors="$2"; shift 2 ;;
     --size) size="$2"; shift 2 ;;
     -*) echo "validate_models: unknown option $1" >&2; exit 2 ;;
     *) out="$1"; shift ;;
@@ -54,6 +60,12 @@ for data in head-mr headsq walnut; do
       fi
       "${fit[@]}" --fit hybrid --hybrid-format fp64 --out "$out/$prefix-hybrid-ps.json"
     done
+    if [ -n "$descriptors" ]; then
+      "$cli" fit "${common[@]}" --fit mean --descriptors "$descriptors" --overwrite \
+        --out "$out/$name-octave-descriptor-ps.json"
+      "$cli" fit "${common[@]}" --form octave --base "$out/$name-octave-descriptor-ps.json" --fit hybrid \
+        --hybrid-format fp64 --overwrite --out "$out/$name-octave-dhybrid-ps.json"
+    fi
   done
 done
 PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python${PYTHONPATH:+:$PYTHONPATH}" \

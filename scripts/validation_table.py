@@ -57,6 +57,41 @@ def table(form):
 
 
 results = {form: table(form) for form in ("paper", "octave")}
+
+
+def descriptor_table():
+    """The octave mean model of each scene from its descriptors, and the
+    hybrid model with that V (validate_models.sh --descriptors)."""
+    names = sorted(n[:-3] for n in os.listdir(out) if n.endswith("-ps") and os.path.isdir(os.path.join(out, n)))
+    if not any(os.path.exists(os.path.join(out, n + "-octave-descriptor-ps.json")) for n in names):
+        return {}
+    print("### octave form, V and VI from the scene's descriptors\n")
+    print("| scenario | p-s descriptor mean model | p-s hybrid, V from the descriptors (images) | p-q descriptor mean model |")
+    print("|---|---|---|---|")
+    totals = {}
+    for name in names:
+        cells = []
+        for label, suffix, kind, vti in (("ps descriptor", "descriptor-ps", "ps", name + "-ps"),
+                                         ("ps dhybrid", "dhybrid-ps", "ps", name + "-ps"),
+                                         ("pq descriptor", "descriptor-ps", "pq", name + "-pq")):
+            file = os.path.join(out, "%s-octave-%s.json" % (name, suffix))
+            vti = os.path.join(out, vti, "landscape.vti")
+            if not (os.path.exists(file) and os.path.exists(vti)):
+                cells.append("-")
+                continue
+            model = M.load_model(file)
+            v = M.validate(model, vti, kind)
+            totals.setdefault(label, []).append(v["mean_db"])
+            cells.append("%.2f / %.2f%s" % (v["mean_db"], v["std_db"],
+                                           " (%d)" % model.GetImagesUsed() if "hybrid" in label else ""))
+        print("| %s | %s |" % (name, " | ".join(cells)))
+    means = {k: sum(v) / len(v) for k, v in totals.items()}
+    print("| **mean over scenarios** | %s |\n" % " | ".join(
+        "%.2f" % means[k] if k in means else "-" for k in ("ps descriptor", "ps dhybrid", "pq descriptor")))
+    return means
+
+
+descriptor_means = descriptor_table()
 print("### the two forms side by side (mean over scenarios; images per instance fit)\n")
 print("| model | paper's form, ours | octave form | the paper (Table 4) |")
 print("|---|---|---|---|")
@@ -66,4 +101,7 @@ for k in KINDS:
         means, images = results[form]
         n = images.get(k)
         cells.append(("%.2f dB" % means[k] if k in means else "-") + (" (%d-%d images)" % (min(n), max(n)) if n else ""))
+    extra = {"ps hybrid": "ps dhybrid", "ps mean": "ps descriptor", "pq mean": "pq descriptor"}.get(k)
+    if extra in descriptor_means:
+        cells[1] += "; from descriptors %.2f dB" % descriptor_means[extra]
     print("| %s | %s | %s | %s |" % (k.replace("ps", "p-s").replace("pq", "p-q"), cells[0], cells[1], PAPER[k]))

@@ -130,6 +130,10 @@ double ValidatedErrorDb(ModelForm form, const std::string& kind)
   {
     return octave ? 9.63 : 10.26;
   }
+  if (kind == "descriptor" && octave)
+  {
+    return 3.66; // the descriptor mean model (docs/models.md)
+  }
   return 10.0;
 }
 
@@ -336,9 +340,9 @@ std::string ModelFromJson(const std::string& text, ErrorModel* m)
   }
   const json::Value* kind = doc.Find("kind");
   if (!kind || kind->T != json::Value::String ||
-    (kind->S != "mean" && kind->S != "instance" && kind->S != "hybrid"))
+    (kind->S != "mean" && kind->S != "instance" && kind->S != "hybrid" && kind->S != "descriptor"))
   {
-    return "'kind' must be \"mean\", \"instance\" or \"hybrid\"";
+    return "'kind' must be \"mean\", \"instance\", \"hybrid\" or \"descriptor\"";
   }
   m->Kind = kind->S;
   // No "form": a file written before the octave form, in the paper's.

@@ -91,7 +91,9 @@ double RidgeIV(const ModelParameters& m, double s, double l);
 
 struct ErrorModel
 {
-  std::string Kind = "mean"; // mean, instance or hybrid
+  // mean, instance, hybrid, or descriptor (a mean model whose parameters
+  // came from the scene's descriptors, docs/models.md)
+  std::string Kind = "mean";
   ModelParameters Parameters;
   std::string Scenario;      // what it was fitted to (data, TF, camera)
   double RayLength = 0.0;    // l of the scenario (largest lattice dimension)

@@ -226,7 +226,7 @@ InstanceResult FitOctaveHybridPS(const SnrFunction& snr, int p, const InstanceSe
 }
 
 ModelParameters FitOctaveToLandscape(const std::vector<LandscapePoint>& points, bool pq, double l, double qRef,
-  double fixedS, const ModelParameters& base, double* meanError)
+  double fixedS, const ModelParameters& base, double* meanError, bool fitRiseShape)
 {
   // The points the validation compares: p-q points with q < 8 are left out
   // (the paper), and at the reference's own q the model is V alone.
@@ -260,6 +260,7 @@ ModelParameters FitOctaveToLandscape(const std::vector<LandscapePoint>& points, 
   }
   const LineFit plateau = FitPolynomial(x, y, pq ? 1 : 2);
   double ModelParameters::*const* fields = nullptr;
+  // The rise's shape (k2, k5) last, so that leaving it out shortens the list.
   static double ModelParameters::*const psFields[] = { &ModelParameters::K3, &ModelParameters::K4,
     &ModelParameters::M3, &ModelParameters::C0, &ModelParameters::M2, &ModelParameters::K2, &ModelParameters::K5 };
   static double ModelParameters::*const pqFields[] = { &ModelParameters::K1, &ModelParameters::M1,
@@ -268,7 +269,7 @@ ModelParameters FitOctaveToLandscape(const std::vector<LandscapePoint>& points, 
   // cannot place III: only V is fitted then, III stays the base's.
   const bool fitIII = !pq || x.size() >= 2;
   fields = pq ? (fitIII ? pqFields : pqFields + 2) : psFields;
-  const size_t n = pq ? (fitIII ? 6 : 4) : 7;
+  const size_t n = (pq ? (fitIII ? 6 : 4) : 7) - (fitRiseShape ? 0 : 2);
   if (plateau.Valid && fitIII)
   {
     for (size_t i = 0; i < plateau.Coefficients.size(); ++i)

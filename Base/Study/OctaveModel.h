@@ -49,7 +49,11 @@ struct LandscapePoint
 // the fit's mean |error| (dB). Points of several scenes (each with its l
 // and reference q) give the one parameter set that fits them all best: the
 // octave form's mean model.
+// With fitRiseShape false, the rise's shape (k2, k5) stays the base's and
+// only its start, level and the plateau are fitted (the descriptor model's
+// per-scene fits: k2 and k5 trade against each other, which would make
+// them noisy to predict).
 ModelParameters FitOctaveToLandscape(const std::vector<LandscapePoint>& points, bool pq, double l, double qRef,
-  double fixedS, const ModelParameters& base, double* meanError);
+  double fixedS, const ModelParameters& base, double* meanError, bool fitRiseShape = true);
 
 } // namespace pdvr

@@ -191,6 +191,19 @@ const char* vtkPrecisionErrorModel::GetForm()
   return pdvr::FormName(this->Internal->Model.Parameters.Form);
 }
 
+bool vtkPrecisionErrorModel::SetKind(const char* kind)
+{
+  const std::string k = kind ? kind : "";
+  if (k != "mean" && k != "instance" && k != "hybrid" && k != "descriptor")
+  {
+    this->LastError = "unknown model kind '" + k + "' (mean, instance, hybrid or descriptor)";
+    return false;
+  }
+  this->Internal->Model.Kind = k;
+  this->Modified();
+  return true;
+}
+
 double vtkPrecisionErrorModel::GetValidatedError()
 {
   return pdvr::ValidatedErrorDb(this->Internal->Model.Parameters.Form, this->Internal->Model.Kind);
@@ -227,7 +240,8 @@ double vtkPrecisionErrorModel::FitToLandscapePoints(bool pq, double referenceQ, 
   }
   double err = 0.0;
   this->Internal->Model.Parameters =
-    pdvr::FitOctaveToLandscape(this->Internal->Points, pq, this->RayLength, referenceQ, fixedS, base, &err);
+    pdvr::FitOctaveToLandscape(this->Internal->Points, pq, this->RayLength, referenceQ, fixedS, base, &err,
+      this->FitRiseShape);
   this->Modified();
   return err;
 }

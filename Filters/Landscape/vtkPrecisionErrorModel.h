@@ -76,6 +76,10 @@ public:
    * is then the one parameter set for all of them (the mean model). */
   void AddSceneLandscapePoint(double p, double q, double s, double snr, double rayLength, double referenceQ);
   double FitToLandscapePoints(bool pq, double referenceQ, double fixedS);
+  /** Off: FitToLandscapePoints keeps the rise's shape (k2, k5) and fits
+   * only its start, level and the plateau (default on). */
+  vtkSetMacro(FitRiseShape, bool);
+  vtkGetMacro(FitRiseShape, bool);
   ///@}
 
   ///@{
@@ -184,6 +188,10 @@ public:
 
   /** Free text kept in the JSON: what the model was fitted to. */
   void SetScenario(const char* text);
+  /** What the parameters came from: mean, instance, hybrid or descriptor
+   * (set by the fits; descriptor for a mean model predicted from the
+   * scene's descriptors). False for another name. */
+  bool SetKind(const char* kind);
   const char* GetScenario();
   void SetCodeVersion(const char* text);
 
@@ -193,6 +201,7 @@ protected:
 
   double RayLength = 40.0;
   int RisePoints = 2;
+  bool FitRiseShape = true;
   std::string LastError;
 
 private:

@@ -285,7 +285,10 @@ def read_landscape_points(folder):
     dimension is unknown: 40)."""
     import csv
     with open(os.path.join(folder, "landscape.csv")) as f:
-        points = [(float(r["p"]), float(r["q"]), float(r["s"]), float(r["SNR_dB"])) for r in csv.DictReader(f)]
+        # An undefined SNR (the CSV's note says why) is an empty field: NaN,
+        # which the fits and the validation leave out.
+        points = [(float(r["p"]), float(r["q"]), float(r["s"]), float(r["SNR_dB"]) if r["SNR_dB"] else math.nan)
+                  for r in csv.DictReader(f)]
     path = os.path.join(folder, "features.json")
     l = json.load(open(path)).get("ray_length") if os.path.exists(path) else None
     return points, float(l or 40.0)

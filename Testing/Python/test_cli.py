@@ -1,6 +1,7 @@
 """The precision-dvr command line, end to end through its launcher (pvpython
 under xvfb-run when there is no display)."""
 import json
+import shutil
 import os
 import subprocess
 import sys
@@ -202,6 +203,64 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 0 and doc.get("form") == "octave" and abs(got.get("m3", 0) - 30.0) < 0.3
           and abs(got.get("c0", 9) - 0.3) < 0.3 and abs(got.get("k1", 0) - 6.1) < 0.1,
           "the octave mean model recovers the scenes' model (%s; %s)" % (got, se.strip()[-300:]))
+    # The descriptor mean model (issue 15 item 2): five scenes of the
+    # Marschner-Lobb volume under five transfer functions, whose landscapes
+    # a known octave model renders with its plateau m3 and start c0 linear
+    # in the scenes' descriptors; trained, it predicts an unseen scene's.
+    from precisiondvr import data as datasets
+    from precisiondvr import descriptors as D
+    from precisiondvr import transfer_function as TF
+    ml = datasets.load("marschner-lobb")
+    dtraining = os.path.join(tmp, "descriptor-training")
+    tfs = ["transparent", "iso", "colour"] + [os.path.join(os.environ.get("PDVR_SOURCE_DIR", os.path.dirname(
+        os.path.dirname(os.path.dirname(os.path.abspath(__file__))))), "Data", "TrainingTransferFunctions", n + ".json")
+        for n in ("iso-low", "ramp", "transparent-dense")]
+    truths = {}
+    for tf_name in tfs:
+        preset = TF.load(tf_name)
+        preset.pop("_absolute", None)
+        desc = D.scene_descriptors(ml, json.dumps(preset), True)
+        truth = {"c0": 0.2 + 0.1 * desc["log2_depth"], "m2": 10.0, "k2": 0.0558, "k5": 0.453, "k3": -0.14,
+                 "k4": 7.3, "m3": 20.0 + 3.0 * desc["sharpness"], "k1": 5.5, "m1": 18.4}
+        m = M.new_model(truth, form="octave")
+        m.SetRayLength(40)
+        name = os.path.basename(tf_name).replace(".json", "")
+        truths[name] = truth
+        d = os.path.join(dtraining, "ml-%s-ps-converged" % name)
+        os.makedirs(d)
+        json.dump({"scene": {"data": "marschner-lobb", "tf": tf_name, "tf_normalized": True}},
+                  open(os.path.join(d, "landscape.json"), "w"))
+        json.dump({"ray_length": 40}, open(os.path.join(d, "features.json"), "w"))
+        with open(os.path.join(d, "landscape.csv"), "w") as f:
+            f.write("p,q,s,SNR_dB\n")
+            for p in range(2, 41):
+                for s_ in range(1, 21):
+                    f.write("%d,0,%d,%r\n" % (p, s_, m.PredictPS(p, s_)))
+    iso_d = D.scene_descriptors(ml, json.dumps(TF.PRESETS["iso"]), True)
+    tr_d = D.scene_descriptors(ml, json.dumps(TF.PRESETS["transparent"]), True)
+    check(0 < iso_d["tf_width"] < tr_d["tf_width"] <= 1 and 0 <= iso_d["coverage"] <= 1 and iso_d["data_bits"] == 24,
+          "descriptors: the iso function is narrower than the transparent one (%.3f < %.3f), the double data "
+          "counts as 24 bits" % (iso_d["tf_width"], tr_d["tf_width"]))
+    held_out = "transparent-dense"
+    shutil.move(os.path.join(dtraining, "ml-%s-ps-converged" % held_out), os.path.join(tmp, "held-out"))
+    dmodel = os.path.join(tmp, "descriptor-model.json")
+    base = os.path.join(tmp, "dbase.json")
+    M.new_model({k: v for k, v in truths["iso"].items() if k not in ("c0", "m3")}, form="octave").Save(base)
+    rc, so, se = run("fit", "--fit", "descriptors", "--training", dtraining, "--base", base, "--out", dmodel)
+    check(rc == 0 and os.path.exists(dmodel) and "scene left out" in so,
+          "fit --fit descriptors trains and prints its leave-one-out errors (%s)" % (so[-400:] + se[-300:]))
+    applied = os.path.join(tmp, "applied.json")
+    rc, so, se = run("fit", "--fit", "mean", "--descriptors", dmodel, "--data", "marschner-lobb", "--tf",
+                     tfs[-1], "--tf-normalized", "--out", applied)
+    got = json.load(open(applied)).get("parameters", {}) if rc == 0 else {}
+    want = truths[held_out]
+    check(rc == 0 and json.load(open(applied)).get("kind") == "descriptor"
+          and abs(got.get("m3", 0) - want["m3"]) < 1.0 and abs(got.get("c0", 9) - want["c0"]) < 0.3,
+          "the descriptor model predicts the held-out scene's m3 %.2f and c0 %.2f (got %s; %s)"
+          % (want["m3"], want["c0"], got, se[-300:]))
+    rc, so, se = run("fit", "--fit", "mean", "--descriptors", os.path.join(tmp, "nothing.json"), "--data",
+                     "marschner-lobb", "--out", applied + "2")
+    check(rc == 2 and "descriptor model" in se, "a missing descriptor model: clear error (%s)" % se.strip()[-200:])
     rc, so, se = run("fit", "--fit", "mean", "--training", os.path.join(tmp, "demo"), "--out", mean + "2")
     check(rc == 2 and "no training landscapes" in se, "mean fit without training landscapes: clear error")
 

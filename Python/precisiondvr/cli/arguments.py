@@ -110,6 +110,9 @@ def add_render_options(p):
     p.add_argument("--tf", default="transparent",
                    help="transfer function: preset (%s) or a ParaView colour-map JSON file"
                         % ", ".join(sorted(TF.PRESETS)))
+    p.add_argument("--tf-normalized", action="store_true",
+                   help="the --tf file's nodes are on [0, 1], scaled to the data's range as the presets are "
+                        "(default for a file: data units, as ParaView saves them)")
     p.add_argument("--rgb", action="store_true", help="colour (RGB) instead of the paper's greyscale")
     p.add_argument("--p", type=_precision, default=24, help="pipeline precision in bits (default 24)")
     for stage in STAGES:

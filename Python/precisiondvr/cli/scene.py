@@ -30,10 +30,18 @@ def mapper_settings(args, precision=None):
     return s
 
 
+def load_tf(args):
+    """--tf as a preset dict; --tf-normalized puts a file's nodes on [0, 1]."""
+    preset = TF.load(args.tf)
+    if getattr(args, "tf_normalized", False):
+        preset.pop("_absolute", None)
+    return preset
+
+
 def prepare_scene(args):
     image = datasets.load(args.data)
     rng = image.GetPointData().GetScalars().GetRange(0)
-    preset = TF.load(args.tf)
+    preset = load_tf(args)
     opacity, colour = TF.build(preset, rng, grey=not args.rgb, source=args.tf)
     camera = R.default_camera(image, args.camera)
     if args.parallel:
@@ -44,12 +52,12 @@ def prepare_scene(args):
 
 
 def scene_record(args):
-    return {"data": args.data, "tf": args.tf, "rgb": bool(args.rgb), "camera_direction": args.camera,
+    return {"data": args.data, "tf": args.tf, "tf_normalized": bool(getattr(args, "tf_normalized", False)), "rgb": bool(args.rgb), "camera_direction": args.camera,
             "parallel": bool(args.parallel), "size": args.size}
 
 
 def tf_json(args):
     """(JSON text, normalized) of --tf for the landscape filter."""
-    preset = TF.load(args.tf)
-    normalized = not preset.pop("_absolute", False)  # built-in presets are on [0, 1]
+    preset = load_tf(args)
+    normalized = not preset.pop("_absolute", False)  # presets are on [0, 1]; a file in data units unless told
     return json.dumps(preset), normalized
