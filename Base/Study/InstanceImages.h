@@ -52,4 +52,9 @@ private:
 // the SNR stays at the threshold up to st.MaxP.
 int TraceStart(Images& img, int q, double s, const InstanceSettings& st, double guess);
 
+// Feature III (k1, m1 of m): a line in q through images at precision
+// st.HighP for the plan's q (st.Q) at st.FixedS; false when it cannot be
+// fitted.
+bool FitIII(Images& img, const InstanceSettings& st, ModelParameters& m);
+
 } // namespace pdvr

@@ -36,6 +36,23 @@ int TraceStart(Images& img, int q, double s, const InstanceSettings& st, double 
   return img.At(p + 1, q, s) > st.StartThreshold ? p + 1 : p + 2;
 }
 
+bool FitIII(Images& img, const InstanceSettings& st, ModelParameters& m)
+{
+  std::vector<double> qx, qy;
+  for (int q : st.Q)
+  {
+    qx.push_back(q);
+    qy.push_back(img.At(st.HighP, q, st.FixedS));
+  }
+  const LineFit iii = FitPolynomial(qx, qy, 1);
+  if (iii.Valid)
+  {
+    m.K1 = iii.Coefficients[0];
+    m.M1 = iii.Coefficients[1];
+  }
+  return iii.Valid;
+}
+
 namespace
 {
 double Median(std::vector<double> v)
@@ -211,19 +228,7 @@ InstanceResult FitInstancePQ(const SnrFunction& snr, const InstanceSettings& st,
   InstanceResult r;
   Images img(snr, r);
   ModelParameters m = base;
-  std::vector<double> qx, qy;
-  for (int q : st.Q)
-  {
-    qx.push_back(q);
-    qy.push_back(img.At(st.HighP, q, st.FixedS));
-  }
-  const LineFit iii = FitPolynomial(qx, qy, 1);
-  if (iii.Valid)
-  {
-    m.K1 = iii.Coefficients[0];
-    m.M1 = iii.Coefficients[1];
-  }
-  else
+  if (!FitIII(img, st, m))
   {
     r.Error = "feature III needs images at two q";
   }

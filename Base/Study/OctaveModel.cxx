@@ -177,19 +177,7 @@ InstanceResult FitOctaveInstancePQ(const SnrFunction& snr, const InstanceSetting
   InstanceResult r;
   Images img(snr, r);
   ModelParameters m = AsOctave(base);
-  std::vector<double> qx, qy;
-  for (int q : st.Q)
-  {
-    qx.push_back(q);
-    qy.push_back(img.At(st.HighP, q, st.FixedS));
-  }
-  const LineFit iii = FitPolynomial(qx, qy, 1);
-  if (iii.Valid)
-  {
-    m.K1 = iii.Coefficients[0];
-    m.M1 = iii.Coefficients[1];
-  }
-  else
+  if (!FitIII(img, st, m))
   {
     r.Error = "feature III needs images at two q";
   }

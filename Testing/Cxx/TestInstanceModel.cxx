@@ -4,6 +4,7 @@
 // 1 dB on average (the target for the instance model).
 #include "ErrorModel.h"
 #include "InstanceModel.h"
+#include "SyntheticNoise.h"
 #include "TestHarness.h"
 
 #include <cmath>
@@ -14,15 +15,9 @@ using namespace pdvr;
 
 namespace
 {
-// Deterministic noise per point, so a re-render gives the same SNR.
 double Noise(int p, int q, double s)
 {
-  uint64_t h = static_cast<uint64_t>(p) * 0x9e3779b97f4a7c15ULL ^ static_cast<uint64_t>(q + 77) * 0xc2b2ae3d27d4eb4fULL ^
-    static_cast<uint64_t>(s * 1000) * 0x165667b19e3779f9ULL;
-  h ^= h >> 29;
-  h *= 0xbf58476d1ce4e5b9ULL;
-  h ^= h >> 32;
-  return (static_cast<double>(h % 10001) / 10000.0 - 0.5) * 0.8; // +-0.4 dB
+  return SyntheticNoise(p, q, s, 0.4); // +-0.4 dB
 }
 
 double MeanError(const ModelParameters& m, const ModelParameters& truth, bool ps, double l, double sf)

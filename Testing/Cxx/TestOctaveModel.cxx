@@ -5,6 +5,7 @@
 // model's training) recovers them from every point.
 #include "ErrorModel.h"
 #include "OctaveModel.h"
+#include "SyntheticNoise.h"
 #include "TestHarness.h"
 
 #include <cmath>
@@ -15,15 +16,9 @@ using namespace pdvr;
 
 namespace
 {
-// Deterministic noise per point (+-0.5 dB), so a re-render gives the same SNR.
 double Noise(int p, int q, double s)
 {
-  uint64_t h = static_cast<uint64_t>(p) * 0x9e3779b97f4a7c15ULL ^ static_cast<uint64_t>(q + 77) * 0xc2b2ae3d27d4eb4fULL ^
-    static_cast<uint64_t>(s * 1000) * 0x165667b19e3779f9ULL;
-  h ^= h >> 29;
-  h *= 0xbf58476d1ce4e5b9ULL;
-  h ^= h >> 32;
-  return (static_cast<double>(h % 10001) / 10000.0 - 0.5);
+  return SyntheticNoise(p, q, s, 0.5); // +-0.5 dB
 }
 
 ModelParameters Truth(int scenario)
