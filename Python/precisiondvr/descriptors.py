@@ -31,6 +31,20 @@ import json
 import math
 import os
 
+def default_model_path():
+    """The descriptor model trained by scripts/train_descriptor_model.sh that
+    ships with the project (Data/descriptor-model.json)."""
+    from . import _build_paths
+    return os.path.join(_build_paths.SOURCE_DIR, "Data", "descriptor-model.json")
+
+
+def scene_parameters(model, image, tf_json, normalized):
+    """The octave parameters of a scene from a descriptor model: its base
+    with the predicted ones; and the scene's descriptors."""
+    desc = scene_descriptors(image, tf_json, normalized)
+    return dict(model["base"], **predict(model, desc)), desc
+
+
 NAMES = ("log2_l", "log2_depth", "coverage", "sharpness", "tf_width", "data_bits")
 PREDICTED = ("c0", "m2", "k3", "k4", "m3")
 FORMAT = "precisiondvr-descriptor-model-1"

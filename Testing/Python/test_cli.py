@@ -159,6 +159,21 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 0 and len(advice.get("candidates", [])) == 4 and os.path.isfile(os.path.join(adv, "advice.png")),
           "advise writes 4 candidates and the Pareto plot (%s)" % se.strip()[-300:])
     check("cheapest" in so or "no candidate" in so, "advise names the cheapest candidate")
+    # Without a fit: the scene's descriptor mean model (no images), with its
+    # validated margin; and a hybrid fit whose V comes from the descriptors.
+    adv_d = os.path.join(tmp, "advice-descriptor")
+    rc, so, se = run("advise", "--fit", "descriptor", "--size", "12", "--target-snr", "30", "--rates", "1",
+                     "--formats", "fp32", "--out", adv_d)
+    advice = json.load(open(os.path.join(adv_d, "advice.json"))) if rc == 0 else {}
+    check(rc == 0 and advice.get("model", {}).get("kind") == "descriptor" and advice.get("uncertainty_db") == 3.66
+          and "descriptors" in advice, "advise --fit descriptor: no images, the descriptor model's 3.66 dB margin (%s)"
+          % (se.strip()[-300:] or advice.get("uncertainty_db")))
+    hybrid = os.path.join(tmp, "hybrid.json")
+    rc, so, se = run("fit", "--fit", "hybrid", "--size", "12", "--cache", cache, "--out", hybrid)
+    side = json.load(open(os.path.join(tmp, "hybrid.fit.json"))) if rc == 0 else {}
+    doc = json.load(open(hybrid)) if rc == 0 else {}
+    check(rc == 0 and doc.get("kind") == "hybrid" and doc.get("form") == "octave" and "v_from_descriptors" in side,
+          "a hybrid fit takes its V from the scene's descriptors by default (%s)" % se.strip()[-300:])
     training = os.path.join(tmp, "training")
     for i, (k1, k3) in enumerate(((6.0, -0.1), (7.0, -0.2))):
         for kind, feats in (("pq-same", {"III": {"valid": True, "coefficients": [k1, -1.0]}}),

@@ -109,25 +109,25 @@ def fit_descriptors(args):
     return model, record
 
 
-def mean_from_descriptors(args):
-    """--fit mean --descriptors FILE: the octave mean model of this scene."""
+def mean_from_descriptors(args, path=None):
+    """--fit mean --descriptors FILE (or the shipped model: --fit descriptor
+    on advise): the octave mean model of this scene, of kind "descriptor"."""
     from .. import descriptors as D
     from .. import models as M
+    path = path or args.descriptors
     try:
-        dm = D.load(args.descriptors)
+        dm = D.load(path)
     except D.DescriptorError as e:
         raise UsageError(str(e))
     image = datasets.load(args.data)
     tf_text, normalized = tf_json(args)
-    desc = D.scene_descriptors(image, tf_text, normalized)
-    params = dict(dm["base"], **D.predict(dm, desc))
+    params, desc = D.scene_parameters(dm, image, tf_text, normalized)
     m = M.new_model(params, form="octave")
     m.SetKind("descriptor")
-    dims = image.GetDimensions()
-    m.SetRayLength(max(dims))
+    m.SetRayLength(max(image.GetDimensions()))
     m.SetScenario("descriptor mean model for %s, %s TF: %s" % (
         args.data, args.tf, ", ".join("%s %.3g" % (k, v) for k, v in desc.items())))
     m.SetCodeVersion(R.code_version())
     print("mean model of %s from its descriptors (%s)" % (args.data, ", ".join("%s %.3g" % kv for kv in desc.items())))
     print("  octave form: " + ", ".join("%s = %.4g" % kv for kv in M.parameters_of(m).items()))
-    return m, {"descriptors": desc, "descriptor_model": args.descriptors}
+    return m, {"descriptors": desc, "descriptor_model": path}

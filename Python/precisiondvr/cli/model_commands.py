@@ -20,24 +20,39 @@ def _landscape_settings(args, cache):
 
 
 def _fitted_model(args):
-    """The model --model names, or one fitted now (--fit instance/hybrid) on
-    the scene; with its fit record."""
+    """The model --model names, the scene's descriptor mean model (--fit
+    descriptor on advise: no images), or one fitted now (--fit
+    instance/hybrid) on the scene; with its fit record."""
+    from .. import descriptors as D
     from .. import models as M
     from .. import landscape as L
     if getattr(args, "model", None):
         return M.load_model(args.model), {"model_file": args.model}
+    if args.fit == "descriptor":
+        return mean_from_descriptors(args, D.default_model_path())
     image = datasets.load(args.data)
     tf_text, normalized = tf_json(args)
     cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
     m = M.fitting_model(image, tf_text, normalized, _landscape_settings(args, cache), base=args.base,
                         form=args.form)
+    record = {}
+    if args.fit == "hybrid" and not args.base and m.GetForm() == "octave":
+        # The hybrid's V from the scene's descriptors (validated at 1.35 dB
+        # against 2.45 with the constant mean model's V, docs/models.md).
+        try:
+            params, desc = D.scene_parameters(D.load(D.default_model_path()), image, tf_text, normalized)
+        except D.DescriptorError as e:
+            raise UsageError("the hybrid's V comes from the descriptor model: %s (or pass --base)" % e)
+        for k, v in params.items():
+            m.SetParameter(k, v)
+        record["v_from_descriptors"] = desc
     hybrid_p = M.FORMAT_P[args.hybrid_format]
     M.fit(m, args.fit, args.landscape, fixed_s=args.s, hybrid_p=hybrid_p)
     m.SetScenario("%s, %s TF, camera %s, %dx%d" % (args.data, args.tf, ",".join("%g" % c for c in args.camera),
                                                   args.size[0], args.size[1]))
     m.SetCodeVersion(R.code_version())
     images = M.fit_images(m)
-    return m, {"images": images}
+    return m, dict(record, images=images)
 
 
 def _model_residual(m, images, kind, fixed_s):
@@ -285,7 +300,9 @@ def _add_model_options(q, kinds):
     add_render_options(q)
     q.add_argument("--fit", choices=kinds, default="instance",
                    help="instance: a few arbitrary-precision images of this scene; hybrid: images at one standard "
-                        "format only (VI), V from the mean model"
+                        "format only (VI), V from the scene's descriptors (octave form, no --base) or the --base "
+                        "model" + ("; descriptor: no images, the scene's descriptor mean model "
+                                   "(Data/descriptor-model.json)" if "descriptor" in kinds else "")
                         + ("; mean: Table 3 over --training landscapes, or this scene's from --descriptors; "
                            "descriptors: the descriptor mean model over --training landscapes" if "mean" in kinds else ""))
     q.add_argument("--landscape", choices=("ps", "pq"), default="ps", help="the landscape the model predicts")
@@ -317,7 +334,7 @@ def add_parsers(sub):
     fi.add_argument("--overwrite", action="store_true")
     fi.set_defaults(func=cmd_fit)
     ad = sub.add_parser("advise", help="the cheapest format and s that reach a target SNR")
-    _add_model_options(ad, ("instance", "hybrid"))
+    _add_model_options(ad, ("instance", "hybrid", "descriptor"))
     ad.add_argument("--model", help="a model file from 'precision-dvr fit' (default: fit one on this scene now)")
     ad.add_argument("--target-snr", type=float, default=40.0)
     ad.add_argument("--uncertainty", type=float, default=None,
