@@ -407,7 +407,7 @@ void pqPrecisionAdvisorDock::refresh()
   const double ridge = model->GetAdvisedRidge();
   if (std::isfinite(ridge))
   {
-    text += tr(" Beyond p = %1 more precision buys nothing (ridge IV).").arg(ridge, 0, 'f', 1);
+    text += tr(" Beyond p = %1 more precision buys at most 3 dB (ridge IV).").arg(ridge, 0, 'f', 1);
   }
   this->Suggestion->setText(text);
   this->Apply->setEnabled(isPrecisionVolume(repr) && !cheapest.isEmpty());

@@ -3,7 +3,8 @@
  * @brief "Precision Advisor" dock: for the active representation's data,
  * transfer function and sampling rate, the error model's predicted SNR of
  * each named format, the smallest precision that reaches a target SNR, and
- * ridge IV, beyond which more precision buys nothing.
+ * ridge IV, beyond which more precision buys at most 3 dB (nothing in the
+ * paper's form, where the terms meet in a corner).
  *
  * The model is the paper's mean (Table 3) until the user loads one from a
  * file (`precision-dvr fit`) or fits an instance model to the active data

@@ -193,7 +193,7 @@ def _print_advice(args, m, uncertainty, costs, rows, best, smallest):
         print("  cost of %s here: %.3f s per frame at s = 1, +%.3f s per unit of s; %.0f ns per sample" % (
             name, c["seconds_at_s1"], c["seconds_per_unit_s"], c["ns_per_sample"] or 0))
     for s in args.rates:
-        print("  s = %g: smallest p for %.0f dB: %s; ridge IV (more precision buys nothing) at p = %.1f" % (
+        print("  s = %g: smallest p for %.0f dB: %s; ridge IV (beyond it more precision buys at most 3 dB) at p = %.1f" % (
             s, args.target_snr, smallest[s], m.RidgeIV(s)))
     if best:
         print("cheapest meeting the target: %s at s = %g, %.1f dB predicted, %.3f s per frame" % (
