@@ -57,4 +57,9 @@ int TraceStart(Images& img, int q, double s, const InstanceSettings& st, double 
 // fitted.
 bool FitIII(Images& img, const InstanceSettings& st, ModelParameters& m);
 
+// Feature VI (k3, k4, m3 of m): a quadratic in s (paper's form) or in
+// log2 s (octave form) through images at precision p for the plan's s
+// (st.S, at least three); false when it cannot be fitted.
+bool FitVI(Images& img, int p, const InstanceSettings& st, ModelParameters& m);
+
 } // namespace pdvr

@@ -53,6 +53,26 @@ bool FitIII(Images& img, const InstanceSettings& st, ModelParameters& m)
   return iii.Valid;
 }
 
+bool FitVI(Images& img, int p, const InstanceSettings& st, ModelParameters& m)
+{
+  std::vector<double> x, y;
+  for (double s : st.S)
+  {
+    // The octave form's VI is a quadratic in log2 s, the paper's in s.
+    x.push_back(m.Form == ModelForm::Octave ? std::log2(s) : s);
+    y.push_back(img.At(p, st.FixedQ, s));
+  }
+  const LineFit vi = FitPolynomial(x, y, 2);
+  if (!vi.Valid)
+  {
+    return false;
+  }
+  m.K3 = vi.Coefficients[0];
+  m.K4 = vi.Coefficients[1];
+  m.M3 = vi.Coefficients[2];
+  return true;
+}
+
 namespace
 {
 double Median(std::vector<double> v)
@@ -127,27 +147,6 @@ std::vector<double> TraceRise(Images& img, int q, double s, const InstanceSettin
     return {};
   }
   return { f.Coefficients[0], f.Coefficients[1] };
-}
-
-// Feature VI: SNR_VI(s) = k3 s^2 + k4 s + m3 through images at precision p
-// for the plan's s values (at least three); false when it cannot be fitted.
-bool FitVI(Images& img, int p, const InstanceSettings& st, ModelParameters& m)
-{
-  std::vector<double> vs, vy;
-  for (double s : st.S)
-  {
-    vs.push_back(s);
-    vy.push_back(img.At(p, st.FixedQ, s));
-  }
-  const LineFit vi = FitPolynomial(vs, vy, 2);
-  if (!vi.Valid)
-  {
-    return false;
-  }
-  m.K3 = vi.Coefficients[0];
-  m.K4 = vi.Coefficients[1];
-  m.M3 = vi.Coefficients[2];
-  return true;
 }
 
 double GuessStart(const ModelParameters& m, double s, double l)

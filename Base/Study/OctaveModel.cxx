@@ -21,26 +21,6 @@ double Huber(double r)
   return a <= HuberDb ? 0.5 * r * r : HuberDb * (a - 0.5 * HuberDb);
 }
 
-// VI: a quadratic in log2 s through images at precision p.
-bool FitOctaveVI(Images& img, int p, const InstanceSettings& st, ModelParameters& m)
-{
-  std::vector<double> x, y;
-  for (double s : st.S)
-  {
-    x.push_back(std::log2(s));
-    y.push_back(img.At(p, st.FixedQ, s));
-  }
-  const LineFit vi = FitPolynomial(x, y, 2);
-  if (!vi.Valid)
-  {
-    return false;
-  }
-  m.K3 = vi.Coefficients[0];
-  m.K4 = vi.Coefficients[1];
-  m.M3 = vi.Coefficients[2];
-  return true;
-}
-
 // Images on the rise at (q, s): from its start (m's), every RiseStep bits
 // (an odd step alternates the phase of the staircase the rise climbs),
 // until one comes within 3 dB of the plateau; at most RisePoints.
@@ -147,7 +127,7 @@ InstanceResult FitOctaveInstancePS(const SnrFunction& snr, const InstanceSetting
   InstanceResult r;
   Images img(snr, r);
   ModelParameters m = AsOctave(base);
-  if (!FitOctaveVI(img, st.HighP, st, m))
+  if (!FitVI(img, st.HighP, st, m))
   {
     r.Error = "feature VI needs images at three s";
   }
@@ -205,7 +185,7 @@ InstanceResult FitOctaveHybridPS(const SnrFunction& snr, int p, const InstanceSe
   InstanceResult r;
   Images img(snr, r);
   ModelParameters m = AsOctave(base);
-  if (!FitOctaveVI(img, p, st, m))
+  if (!FitVI(img, p, st, m))
   {
     r.Error = "the hybrid model needs images at three s";
   }
