@@ -113,11 +113,9 @@ void PlanInstanceOctavePS(InstanceSettings& st)
 
 void PlanInstanceOctavePQ(InstanceSettings& st, int dataBits, int maxQ, double fixedS)
 {
-  st.FixedS = fixedS;
-  st.Q = { 8, std::min(12, dataBits - 2) };
-  st.RiseQ = std::min(dataBits, maxQ);
-  st.DataBits = dataBits;
-  st.RisePoints = 5;
+  // The paper form's choice of q for III and of the traced column; the rise
+  // is then stepped (RobustRise only concerns the paper form's line).
+  PlanInstancePQ(st, dataBits, maxQ, fixedS);
   st.RiseStep = 3;
   st.StartThreshold = 3.0;
 }

@@ -294,39 +294,16 @@ def read_landscape_points(folder):
     return points, float(l or 40.0)
 
 
-def octave_parameters_from_landscapes(pq_folder, ps_folder):
-    """One training scenario's octave parameters, fitted to its whole
-    landscapes: V and VI to the p-s landscape (converged reference), III to
-    the p-q one (same s); with the fits' mean |error| (dB)."""
-    out, errors = {}, {}
-    for folder, pq in ((ps_folder, False), (pq_folder, True)):
-        if not folder or not os.path.exists(os.path.join(folder, "landscape.csv")):
-            continue
-        points, l = read_landscape_points(folder)
-        m = new_model(form="octave")
-        m.SetRayLength(l)
-        for p, q, s, v in points:
-            m.AddLandscapePoint(p, q, s, v)
-        q_ref = max(q for _, q, _, _ in points) if pq else 0.0
-        fixed_s = points[0][2] if pq else 2.0
-        errors["pq" if pq else "ps"] = m.FitToLandscapePoints(pq, q_ref, fixed_s)
-        fitted = parameters_of(m)
-        for k in (("k1", "m1") if pq else ("c0", "m2", "k2", "k5", "k3", "k4", "m3")):
-            out[k] = fitted[k]
-    return out, errors
-
-
-def octave_mean_from_landscapes(scenes):
-    """The octave form's mean model: the one parameter set that fits every
-    training scenario's landscapes best (V and VI over the p-s landscapes,
-    III over the p-q ones), since means of its parameters, which trade off
-    against each other (k2 against k5), would fit none. scenes: (pq_folder,
-    ps_folder) pairs. Returns the parameters and the fits' mean |error|."""
+def _octave_fit(scenes, start=None):
+    """The octave parameters that fit the scenes' whole landscapes best (one
+    set for all of them): V and VI over the p-s landscapes (converged
+    reference), III over the p-q ones (same s), each point with its own
+    scene's l and reference q. scenes: (pq_folder, ps_folder) pairs, either
+    may be None; start: the parameters the fit starts from (default the
+    octave mean model). Returns the parameters and the fits' mean |error|."""
     out, errors = {}, {}
     for index, pq in ((1, False), (0, True)):
-        # From a fixed start (the ideal 6.02 dB/bit, a plateau at 30 dB),
-        # not the current mean model: the result must not depend on it.
-        m = new_model(OCTAVE_FIT_START, form="octave")
+        m = new_model(start, form="octave")
         fixed_s, used = 2.0, 0
         for pair in scenes:
             folder = pair[index]
@@ -345,6 +322,21 @@ def octave_mean_from_landscapes(scenes):
         for k in (("k1", "m1") if pq else ("c0", "m2", "k2", "k5", "k3", "k4", "m3")):
             out[k] = fitted[k]
     return out, errors
+
+
+def octave_parameters_from_landscapes(pq_folder, ps_folder):
+    """One training scenario's octave parameters, fitted to its whole
+    landscapes; with the fits' mean |error| (dB)."""
+    return _octave_fit([(pq_folder, ps_folder)])
+
+
+def octave_mean_from_landscapes(scenes):
+    """The octave form's mean model: the one parameter set that fits every
+    training scenario's landscapes best, since means of its parameters,
+    which trade off against each other (k2 against k5), would fit none.
+    It starts from a fixed point (the ideal 6.02 dB/bit, a plateau at
+    30 dB), not the current mean model: the result must not depend on it."""
+    return _octave_fit(scenes, OCTAVE_FIT_START)
 
 
 # --- what accuracy costs in time -------------------------------------------

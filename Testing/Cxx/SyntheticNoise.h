@@ -1,9 +1,27 @@
-// Deterministic noise for the model tests' synthetic landscapes: the same
-// point always gets the same value (a re-render gives the same SNR), spread
-// evenly over [-amplitude, amplitude] dB.
+// What the model tests share about synthetic landscapes: deterministic
+// noise (the same point always gets the same value, so a re-render gives
+// the same SNR, spread evenly over [-amplitude, amplitude] dB), and the mean
+// |model - truth| over a landscape's grid.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+
+// Mean |model(p, x) - truth(p, x)| over p = 2..40 and x = x0..x1 (s or q).
+template <class Model, class Truth>
+double MeanGridError(const Model& model, const Truth& truth, int x0, int x1)
+{
+  double sum = 0;
+  int n = 0;
+  for (int p = 2; p <= 40; ++p)
+  {
+    for (int x = x0; x <= x1; ++x, ++n)
+    {
+      sum += std::fabs(model(p, x) - truth(p, x));
+    }
+  }
+  return sum / n;
+}
 
 inline double SyntheticNoise(int p, int q, double s, double amplitude)
 {

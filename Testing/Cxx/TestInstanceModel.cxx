@@ -22,26 +22,14 @@ double Noise(int p, int q, double s)
 
 double MeanError(const ModelParameters& m, const ModelParameters& truth, bool ps, double l, double sf)
 {
-  double sum = 0;
-  int n = 0;
-  for (int p = 2; p <= 40; ++p)
+  if (ps)
   {
-    if (ps)
-    {
-      for (int s = 1; s <= 20; ++s, ++n)
-      {
-        sum += std::fabs(PredictPS(m, p, s, l) - PredictPS(truth, p, s, l));
-      }
-    }
-    else
-    {
-      for (int q = 8; q <= 24; ++q, ++n) // the paper leaves q < 8 out
-      {
-        sum += std::fabs(PredictPQ(m, p, q, sf, l) - PredictPQ(truth, p, q, sf, l));
-      }
-    }
+    return MeanGridError([&](int p, int s) { return PredictPS(m, p, s, l); },
+      [&](int p, int s) { return PredictPS(truth, p, s, l); }, 1, 20);
   }
-  return sum / n;
+  // The paper leaves q < 8 out.
+  return MeanGridError([&](int p, int q) { return PredictPQ(m, p, q, sf, l); },
+    [&](int p, int q) { return PredictPQ(truth, p, q, sf, l); }, 8, 24);
 }
 }
 

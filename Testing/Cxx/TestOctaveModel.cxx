@@ -38,27 +38,16 @@ ModelParameters Truth(int scenario)
 
 double MeanError(const ModelParameters& m, const ModelParameters& truth, bool ps, double l, double sf, int qRef)
 {
-  double sum = 0;
-  int n = 0;
-  for (int p = 2; p <= 40; ++p)
+  if (ps)
   {
-    if (ps)
-    {
-      for (int s = 1; s <= 20; ++s, ++n)
-      {
-        sum += std::fabs(PredictPS(m, p, s, l) - PredictPS(truth, p, s, l));
-      }
-    }
-    else
-    {
-      for (int q = 8; q <= qRef; ++q, ++n)
-      {
-        const double qq = q >= qRef ? 0.0 : q;
-        sum += std::fabs(PredictSameS(m, p, qq, sf, l) - PredictSameS(truth, p, qq, sf, l));
-      }
-    }
+    return MeanGridError([&](int p, int s) { return PredictPS(m, p, s, l); },
+      [&](int p, int s) { return PredictPS(truth, p, s, l); }, 1, 20);
   }
-  return sum / n;
+  // At the reference's own q the model is the rise alone.
+  auto at = [&](const ModelParameters& x) {
+    return [&, x](int p, int q) { return PredictSameS(x, p, q >= qRef ? 0.0 : q, sf, l); };
+  };
+  return MeanGridError(at(m), at(truth), 8, qRef);
 }
 
 void TestClosedForms()
