@@ -11,6 +11,8 @@
 #   Render      ray geometry, transfer functions, scene preparation,
 #               integrators (scalar and AVX2 lanes), the threaded renderer
 #   Study       image fidelity, landscapes, features, error models, render cache
+#   Pipeline    profiles of real renderers (VTK's GPU and fixed-point ray
+#               casters, IceT compositing): their own stages and loops
 #
 # This file is also read by Testing/Sanitizers (a separate project) with its
 # own flags in PRECISIONDVR_NUMERIC_FLAGS.
@@ -59,6 +61,7 @@ add_subdirectory(IO)
 add_subdirectory(Volume)
 add_subdirectory(Render)
 add_subdirectory(Study)
+add_subdirectory(Pipeline)
 
 # Every room, for the VTK modules and the tests that use several.
 add_library(PrecisionDVRBase INTERFACE)

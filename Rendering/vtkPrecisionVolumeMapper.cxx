@@ -2,6 +2,7 @@
 #include "vtkPrecisionVolumeMapperInternals.h"
 
 #include "NumberText.h"
+#include "PrecisionFunctionConversion.h"
 #include "FixedPointQuantizer.h"
 #include "vtkFixedPointQuantizer.h"
 #include "RayCastRenderer.h"
@@ -35,93 +36,6 @@ vtkStandardNewMacro(vtkPrecisionVolumeMapper);
 
 namespace
 {
-// Opacity: only linear segments (midpoint 0.5, sharpness 0) are ray cast
-// exactly; anything else is reported rather than silently approximated.
-std::string ToPiecewise(vtkPiecewiseFunction* f, const char* what, pdvr::PiecewiseLinear& out)
-{
-  out.X.clear();
-  out.Y.clear();
-  if (!f || f->GetSize() == 0)
-  {
-    return std::string("the volume property has no ") + what + " transfer function nodes";
-  }
-  double node[4];
-  for (int i = 0; i < f->GetSize(); ++i)
-  {
-    f->GetNodeValue(i, node);
-    if (node[2] != 0.5 || node[3] != 0.0)
-    {
-      pdvr::TextStream msg;
-      msg << what << " transfer function node " << i << " has midpoint " << node[2]
-          << " and sharpness " << node[3]
-          << ": only linear segments (midpoint 0.5, sharpness 0) are supported";
-      return msg.str();
-    }
-    out.X.push_back(node[0]);
-    out.Y.push_back(node[1]);
-  }
-  return pdvr::Validate(out, what);
-}
-
-bool IsLinearRGB(vtkColorTransferFunction* ctf)
-{
-  if (ctf->GetColorSpace() != VTK_CTF_RGB)
-  {
-    return false;
-  }
-  double node[6];
-  for (int i = 0; i < ctf->GetSize(); ++i)
-  {
-    ctf->GetNodeValue(i, node);
-    if (node[4] != 0.5 || node[5] != 0.0)
-    {
-      return false;
-    }
-  }
-  return true;
-}
-
-// A linear-RGB colour function's nodes as three piecewise-linear functions.
-void LinearRGBNodes(vtkColorTransferFunction* ctf, pdvr::TransferFunctions& tf)
-{
-  double node[6];
-  for (int i = 0; i < ctf->GetSize(); ++i)
-  {
-    ctf->GetNodeValue(i, node);
-    for (int c = 0; c < 3; ++c)
-    {
-      tf.Colour[c].X.push_back(node[0]);
-      tf.Colour[c].Y.push_back(node[1 + c]);
-    }
-  }
-}
-
-// Any other colour function (Lab, CIEDE2000, diverging, HSV or step
-// interpolation, curved segments: ParaView's default colour map among them)
-// tabulated in binary64 at ColorTableSegments + 1 points of its range, as
-// VTK's own mappers tabulate colour functions before they render. The table
-// is an input of the renderer, not an emulated stage (docs/numerics.md 2.5).
-constexpr int ColorTableSegments = 1024;
-
-void TabulatedRGBNodes(vtkColorTransferFunction* ctf, pdvr::TransferFunctions& tf)
-{
-  double range[2];
-  ctf->GetRange(range);
-  const int samples = range[1] > range[0] ? ColorTableSegments + 1 : 1;
-  for (int i = 0; i < samples; ++i)
-  {
-    const double x =
-      samples == 1 ? range[0] : range[0] + (range[1] - range[0]) * i / static_cast<double>(ColorTableSegments);
-    double rgb[3];
-    ctf->GetColor(x, rgb);
-    for (int c = 0; c < 3; ++c)
-    {
-      tf.Colour[c].X.push_back(x);
-      tf.Colour[c].Y.push_back(std::min(1.0, std::max(0.0, rgb[c])));
-    }
-  }
-}
-
 // MPI ranks on this node, from the launcher's environment (see
 // ThreadsForThisRank); 1 when no launcher set a positive count.
 int RanksOnThisNode()
@@ -490,36 +404,7 @@ int vtkPrecisionVolumeMapper::GetLowestStagePrecision()
 bool vtkPrecisionVolumeMapper::ConvertTransferFunctions(
   vtkVolumeProperty* property, RenderInputs& inputs)
 {
-  pdvr::TransferFunctions& tf = inputs.Functions;
-  std::string err = ToPiecewise(property->GetScalarOpacity(0), "opacity", tf.Opacity);
-  if (!err.empty())
-  {
-    return this->Fail(err);
-  }
-  if (property->GetColorChannels(0) == 1)
-  {
-    tf.Colour.resize(1);
-    err = ToPiecewise(property->GetGrayTransferFunction(0), "grey", tf.Colour[0]);
-    return err.empty() || this->Fail(err);
-  }
-  vtkColorTransferFunction* ctf = property->GetRGBTransferFunction(0);
-  tf.Colour.resize(3);
-  if (!ctf || ctf->GetSize() == 0)
-  {
-    return this->Fail("the volume property has no colour transfer function nodes");
-  }
-  if (IsLinearRGB(ctf))
-  {
-    LinearRGBNodes(ctf, tf);
-  }
-  else
-  {
-    TabulatedRGBNodes(ctf, tf);
-  }
-  for (int c = 0; c < 3 && err.empty(); ++c)
-  {
-    err = pdvr::Validate(tf.Colour[c], "colour");
-  }
+  const std::string err = pdvr::vtkglue::ConvertTransferFunctions(property, inputs.Functions);
   return err.empty() || this->Fail(err);
 }
 

@@ -1,0 +1,22 @@
+// Private to PrecisionDVR::Rendering: a vtkVolumeProperty's transfer
+// functions as the VTK-free renderers take them (docs/numerics.md 2.5), one
+// path for the precision mapper and the renderer-profile emulation.
+#pragma once
+
+#include "TransferFunction.h"
+
+#include <string>
+
+class vtkVolumeProperty;
+
+namespace pdvr
+{
+namespace vtkglue
+{
+// Component 0's opacity and grey or RGB colour function. Linear segments
+// only for opacity and grey; a colour function that is not linear RGB is
+// tabulated in binary64 (1024 segments of its range). Returns "" or a
+// message naming the problem.
+std::string ConvertTransferFunctions(vtkVolumeProperty* property, TransferFunctions& tf);
+}
+}

@@ -1,0 +1,102 @@
+/**
+ * @class vtkPipelineProfileRenderer
+ * @brief Renders a vtkImageData as a real renderer's pipeline does, stage by
+ * stage, on the CPU: VTK's GPU ray caster on Mesa's llvmpipe ("vtk-gpu"), VTK's
+ * fixed-point ray caster ("vtk-fixed-point"), or N ranks of the GPU ray
+ * caster composited by IceT ("paraview-icet-N").
+ *
+ * A profile (Base/Pipeline/PipelineProfile.h) names the renderer; settings
+ * override single stages ("table=4096,output=float", "arithmetic=fp16",
+ * "storage=exact") or make them exact, which is how `precision-dvr audit`
+ * attributes a renderer's error to its stages (docs/audit.md). The image is
+ * premultiplied RGBA as the renderer's framebuffer holds it (k / 255 with
+ * 8-bit output), row 0 at the bottom, laid out like
+ * vtkPrecisionVolumeMapper::GetOutputImage.
+ */
+#ifndef vtkPipelineProfileRenderer_h
+#define vtkPipelineProfileRenderer_h
+
+#include "PrecisionDVRRenderingModule.h"
+#include "vtkNew.h"
+#include "vtkObject.h"
+
+#include <string>
+
+class vtkCamera;
+class vtkImageData;
+class vtkVolumeProperty;
+
+class PRECISIONDVRRENDERING_EXPORT vtkPipelineProfileRenderer : public vtkObject
+{
+public:
+  static vtkPipelineProfileRenderer* New();
+  vtkTypeMacro(vtkPipelineProfileRenderer, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The renderer profile (default "vtk-gpu") and per-stage overrides,
+   * "key=value,..." (storage, filter, table, arithmetic, output,
+   * compositing, ranks, s; docs/audit.md). Checked at render time.
+   */
+  vtkSetStdStringFromCharMacro(Profile);
+  vtkGetCharFromStdStringMacro(Profile);
+  vtkSetStdStringFromCharMacro(ProfileSettings);
+  vtkGetCharFromStdStringMacro(ProfileSettings);
+  ///@}
+
+  ///@{
+  /**
+   * The sample distance in world units; 0 (default): the smallest spacing
+   * divided by the profile's s.
+   */
+  vtkSetMacro(SampleDistance, double);
+  vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  /**
+   * The volume (point scalars, one component) and its property (opacity and
+   * RGB colour of component 0, the scalar opacity unit distance) seen by
+   * the camera, width x height pixels. Returns false on error (GetLastError);
+   * the output image is then zero.
+   */
+  bool ComputeImage(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera, int width, int height);
+
+  vtkImageData* GetOutputImage();
+  const char* GetLastError() const { return this->LastError.c_str(); }
+  /** The resolved profile of the last render, every stage ("storage=unorm8,..."). */
+  const char* GetLastDescription() const { return this->LastDescription.c_str(); }
+  double GetLastSampleDistance() const { return this->LastSampleDistance; }
+  double GetLastSeconds() const { return this->LastSeconds; }
+  long long GetLastSamples() const { return this->LastSamples; }
+  /** The transfer-function table widths used (opacity, colour). */
+  int GetLastOpacityTableWidth() const { return this->LastTableWidths[0]; }
+  int GetLastColourTableWidth() const { return this->LastTableWidths[1]; }
+
+protected:
+  vtkPipelineProfileRenderer();
+  ~vtkPipelineProfileRenderer() override;
+
+private:
+  vtkPipelineProfileRenderer(const vtkPipelineProfileRenderer&) = delete;
+  void operator=(const vtkPipelineProfileRenderer&) = delete;
+  struct Inputs;
+  bool Fail(const std::string& message);
+  bool GatherInputs(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera, Inputs& in);
+  bool RenderGpu(vtkImageData* image, vtkVolumeProperty* property, Inputs& in, int width, int height, double* rgba);
+  bool RenderFixedPoint(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera, Inputs& in,
+    int width, int height, double* rgba);
+
+  std::string Profile = "vtk-gpu";
+  std::string ProfileSettings;
+  double SampleDistance = 0.0;
+  vtkNew<vtkImageData> Output;
+  std::string LastError;
+  std::string LastDescription;
+  double LastSampleDistance = 0.0;
+  double LastSeconds = 0.0;
+  long long LastSamples = 0;
+  int LastTableWidths[2] = { 0, 0 };
+};
+
+#endif
