@@ -152,6 +152,7 @@ bool vtkPipelineProfileRenderer::GatherInputs(
     voxel = std::min(voxel, std::fabs(spacing[r]));
   }
   const double d = this->SampleDistance > 0.0 ? this->SampleDistance : voxel / in.Profile.SamplesPerVoxel;
+  in.Profile.SamplesPerVoxel = voxel / d; // what the description reports
   // The mappers hold the distance as a float.
   in.SampleDistance = static_cast<double>(static_cast<float>(d));
   if (!(in.SampleDistance > 0.0) || !std::isfinite(in.SampleDistance))

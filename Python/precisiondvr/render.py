@@ -36,8 +36,9 @@ def default_camera(image, direction=(1.0, 1.0, 2.0), view_angle=30.0):
     return cam
 
 
-def make_volume(image, opacity, colour, mapper_settings):
-    """A vtkVolume with our mapper configured from a dict of Set<Name> values."""
+def make_volume(image, opacity, colour, mapper_settings, unit_distance=None):
+    """A vtkVolume with our mapper configured from a dict of Set<Name> values
+    (unit_distance: the property's scalar opacity unit distance, else VTK's 1)."""
     from vtkmodules.vtkRenderingCore import vtkVolume, vtkVolumeProperty
     from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
     mapper = vtkPrecisionVolumeMapper()
@@ -48,15 +49,17 @@ def make_volume(image, opacity, colour, mapper_settings):
     prop.SetScalarOpacity(opacity)
     prop.SetColor(colour)
     prop.SetInterpolationTypeToLinear()
+    if unit_distance is not None:
+        prop.SetScalarOpacityUnitDistance(unit_distance)
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
     return volume, mapper
 
 
-def render(image, opacity, colour, camera, size, mapper_settings):
+def render(image, opacity, colour, camera, size, mapper_settings, unit_distance=None):
     """Returns (float RGBA vtkImageData copy, seconds, samples)."""
-    volume, mapper = make_volume(image, opacity, colour, mapper_settings)
+    volume, mapper = make_volume(image, opacity, colour, mapper_settings, unit_distance)
     ok = mapper.ComputeImage(volume, camera, size[0], size[1])
     if not ok:
         raise RenderError(mapper.GetLastError() or "render failed")

@@ -9,6 +9,7 @@
   precision-dvr fit ...               fit an error model (instance, hybrid, or the mean over training landscapes)
   precision-dvr advise ...            which format and s reach a target SNR, and at what cost in time
   precision-dvr predict ...           a model's predicted SNR over p x s, p x q or p x q x s, as CSV
+  precision-dvr audit ...             a real renderer (VTK GPU / fixed point) against the exact reference
 """
 # One module per group of commands (render_commands: render, compare, data,
 # demo, formats; landscape_commands: landscape, banding; model_commands: fit,
@@ -21,7 +22,7 @@ import sys
 from .. import data as datasets
 from .. import render as R
 from .. import transfer_function as TF
-from . import landscape_commands, model_commands, render_commands
+from . import audit_commands, landscape_commands, model_commands, render_commands
 from .arguments import UsageError
 
 
@@ -33,6 +34,7 @@ def parser():
     render_commands.add_parsers(sub)
     landscape_commands.add_parsers(sub)
     model_commands.add_parsers(sub)
+    audit_commands.add_parsers(sub)
     return top
 
 

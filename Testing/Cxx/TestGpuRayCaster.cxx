@@ -1,0 +1,288 @@
+// The vtk-gpu emulation (Base/Pipeline): the texture unit's formulas on
+// hand-computed cases, VTK's table rules, the ray loop's sample count and
+// termination, the framebuffer and IceT blend, the profile names and
+// overrides, and the ray loop with MPFR against the fast kernels (the same
+// bits) on random scenes in several formats.
+#include "GpuRayCaster.h"
+#include "GpuTexturing.h"
+#include "ImageOutput.h"
+#include "PipelineProfile.h"
+#include "TestHarness.h"
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+using namespace pdvr;
+using namespace pdvr::pipeline;
+
+namespace
+{
+void TextureUnit()
+{
+  // llvmpipe's 8-bit path: two texels 0 and 255 along x (centres at 0.25 and 0.75).
+  const int dims[3] = { 2, 1, 1 };
+  const double range[2] = { 0.0, 255.0 };
+  const double up[2] = { 0.0, 255.0 }, down[2] = { 255.0, 0.0 };
+  VolumeTexture t8;
+  PDVR_CHECK(t8.Build(up, dims, ScalarKind::UInt8, range, VolumeStorage::Unorm8, TextureFilter::Unorm8Integer).empty());
+  const float third = static_cast<float>(1.0 / 255.0);
+  const float mid[3] = { 0.5f, 0.5f, 0.5f }, at03[3] = { 0.3f, 0.5f, 0.5f }, centre0[3] = { 0.25f, 0.5f, 0.5f };
+  PDVR_CHECK_EQ(t8.Fetch(mid), 128.0f * third);    // (128 * 255 + 128) >> 8 = 128, not 127.5
+  PDVR_CHECK_EQ(t8.Fetch(at03), 26.0f * third);    // weight round(153.6) - 128 = 26
+  PDVR_CHECK_EQ(t8.Fetch(centre0), 0.0f);
+  VolumeTexture t8down;
+  t8down.Build(down, dims, ScalarKind::UInt8, range, VolumeStorage::Unorm8, TextureFilter::Unorm8Integer);
+  PDVR_CHECK_EQ(t8down.Fetch(at03), 229.0f * third); // 255 + floor((-6630 + 128) / 256) = 255 - 26
+  // VTK's scale for 8-bit data divides by 256 where GL divided by 255.
+  PDVR_CHECK_EQ(t8.Scale, static_cast<float>(256.0 / 255.0));
+  PDVR_CHECK_EQ(t8.Bias, 0.0f);
+  PDVR_CHECK(t8.ScaleInShader);
+
+  // The float path: fused lerps, clamped to the edge texels.
+  const double ramp[2] = { 0.0, 1.0 };
+  const double unit[2] = { 0.0, 1.0 };
+  VolumeTexture tf;
+  PDVR_CHECK(tf.Build(ramp, dims, ScalarKind::Float32, unit, VolumeStorage::Fp32, TextureFilter::FloatFused).empty());
+  const float at09[3] = { 0.9f, 0.5f, 0.5f }, at0[3] = { 0.0f, 0.5f, 0.5f };
+  PDVR_CHECK_EQ(tf.Fetch(mid), 0.5);
+  PDVR_CHECK_EQ(tf.Fetch(at09), 1.0);
+  PDVR_CHECK_EQ(tf.Fetch(at0), 0.0);
+  // 16-bit data: 1/65536 against GL's 1/65535.
+  const double range16[2] = { 0.0, 65535.0 };
+  VolumeTexture t16;
+  t16.Build(up, dims, ScalarKind::UInt16, range16, VolumeStorage::Unorm16, TextureFilter::FloatFused);
+  PDVR_CHECK_EQ(t16.Scale, static_cast<float>(65536.0 / 65535.0));
+  // The 8-bit filter needs 8-bit texels.
+  VolumeTexture wrong;
+  PDVR_CHECK(PdvrHas(wrong.Build(ramp, dims, ScalarKind::Float32, unit, VolumeStorage::Fp32,
+    TextureFilter::Unorm8Integer), "needs unorm8 storage"));
+  // Exact storage interpolates the data in binary64 and normalizes it.
+  VolumeTexture exact;
+  exact.Build(up, dims, ScalarKind::UInt8, range, VolumeStorage::Exact, TextureFilter::Exact);
+  const double p03[3] = { 0.3, 0.5, 0.5 };
+  PDVR_CHECK_NEAR(exact.FetchExact(p03), 0.1, 1e-15);
+}
+
+void Tables()
+{
+  const std::vector<float> opacity = { 0.0f, 0.5f, 1.0f }, colour = { 0, 0, 0, 0.5f, 0.5f, 0.5f, 1, 1, 1 };
+  const double range[2] = { 0.0, 1.0 };
+  FunctionTables t;
+  PDVR_CHECK(t.Build(opacity, colour, nullptr, 1.0, 1.0, range).empty());
+  double a = -1.0;
+  t.Lookup(1.5 / 3.0, &a); // texel centre 1
+  PDVR_CHECK_EQ(a, 0.5);
+  t.Lookup(0.0, &a);
+  PDVR_CHECK_EQ(a, 0.0);
+  t.Lookup(1.0, &a); // clamped to the last texel
+  PDVR_CHECK_EQ(a, 1.0);
+  t.Lookup(-3.0, &a);
+  PDVR_CHECK_EQ(a, 0.0);
+  double rgb[3];
+  t.LookupColour(0.5, rgb);
+  PDVR_CHECK_EQ(rgb[1], 0.5);
+  // Opacity corrected on the CPU in binary64, stored as float; entries at or
+  // below 0.0001 kept.
+  const std::vector<float> small = { 0.00005f, 0.5f };
+  FunctionTables c;
+  c.Build(small, { 0, 0, 0, 1, 1, 1 }, nullptr, 0.5, 1.0, range);
+  c.Lookup(0.0, &a);
+  PDVR_CHECK_EQ(a, 0.00005f);
+  c.Lookup(1.0, &a);
+  PDVR_CHECK_EQ(a, static_cast<float>(1.0 - std::pow(0.5, 0.5)));
+  PDVR_CHECK(PdvrHas(c.Build(small, { 0, 0 }, nullptr, 0.5, 1.0, range), "not RGB"));
+  PDVR_CHECK(PdvrHas(c.Build(small, colour, nullptr, 0.0, 1.0, range), "must be positive"));
+  // VTK's width: at least 1024, a power of two, at most the GL maximum.
+  PDVR_CHECK_EQ(VtkGpuTableWidth(1), 1024);
+  PDVR_CHECK_EQ(VtkGpuTableWidth(-1), 1024);
+  PDVR_CHECK_EQ(VtkGpuTableWidth(1025), 2048);
+  PDVR_CHECK_EQ(VtkGpuTableWidth(5000, 4096), 4096);
+}
+
+// A 5^3 volume seen along -z by one parallel ray through (2, 2): entry at
+// index z = 4, s = 1, first sample one step in, so samples at z = 3, 2, 1, 0.
+GpuJob OneRayJob(const std::vector<double>& voxels, const std::vector<float>& opacity, RayGenerator** rays)
+{
+  GridGeometry g;
+  g.Dimensions[0] = g.Dimensions[1] = g.Dimensions[2] = 5;
+  g.StepWorld = 1.0;
+  CameraModel cam;
+  cam.Parallel = true;
+  cam.ParallelScale = 0.5;
+  cam.Position[0] = cam.Position[1] = 2.0;
+  cam.Position[2] = 10.0;
+  cam.FocalPoint[0] = cam.FocalPoint[1] = 2.0;
+  *rays = new RayGenerator(cam, g, 1, 1);
+  GpuJob job;
+  job.Rays = *rays;
+  job.Volume.Values = voxels.data();
+  job.Volume.Dimensions[0] = job.Volume.Dimensions[1] = job.Volume.Dimensions[2] = 5;
+  job.Volume.Kind = ScalarKind::Float32;
+  job.Volume.Range[0] = 0.0;
+  job.Volume.Range[1] = 1.0;
+  job.Tables.Opacity = opacity;
+  job.Tables.Colour.assign(3 * opacity.size(), 1.0f);
+  std::string err;
+  ProfileByName("vtk-gpu", &job.Profile, &err);
+  job.Profile.OutputBits = 0;
+  job.Width = job.Height = 1;
+  job.Threads = 1;
+  return job;
+}
+
+void RayLoop()
+{
+  const std::vector<double> voxels(125, 0.5);
+  RayGenerator* rays = nullptr;
+  GpuJob job = OneRayJob(voxels, { 0.25f, 0.25f }, &rays);
+  double rgba[4];
+  GpuStatistics st;
+  PDVR_CHECK(RenderGpuImage(job, rgba, &st).empty());
+  PDVR_CHECK_EQ(st.Samples, 4);
+  PDVR_CHECK_EQ(rgba[3], 0.68359375); // 1 - 0.75^4, exact in float
+  PDVR_CHECK_EQ(rgba[0], 0.68359375);
+  job.Profile.OutputBits = 8;
+  RenderGpuImage(job, rgba, &st);
+  PDVR_CHECK_EQ(rgba[3], 174.0 / 255.0); // nearbyint(174.32)
+  // Early termination once alpha exceeds 1 - 1/255: 0.9, 0.99, 0.999.
+  delete rays;
+  job = OneRayJob(voxels, { 0.9f, 0.9f }, &rays);
+  RenderGpuImage(job, rgba, &st);
+  PDVR_CHECK_EQ(st.Samples, 3);
+  // Bad jobs.
+  GpuJob empty;
+  PDVR_CHECK(PdvrHas(RenderGpuImage(empty, rgba), "incomplete"));
+  job.Profile.TableWidth = -1;
+  PDVR_CHECK(PdvrHas(RenderGpuImage(job, rgba), "exact table needs"));
+  delete rays;
+}
+
+void Output()
+{
+  PDVR_CHECK_EQ(ToUnorm8(-0.5), 0);
+  PDVR_CHECK_EQ(ToUnorm8(2.0), 255);
+  PDVR_CHECK_EQ(ToUnorm8(0.5), 128); // 127.5 rounds to even
+  PDVR_CHECK_EQ(ToUnorm8(1.5 / 255.0), 2);
+  // IceT's over: back * (255 - a) / 255 truncated, plus front.
+  const std::uint8_t front[4] = { 100, 50, 0, 128 };
+  std::uint8_t back[4] = { 200, 200, 200, 255 };
+  BlendOverUbyte(front, back);
+  PDVR_CHECK_EQ(back[0], 100 + (200 * 127) / 255); // 100 + 99
+  PDVR_CHECK_EQ(back[3], 255);
+  const std::vector<std::vector<std::uint8_t>> images = { { 10, 10, 10, 10 }, { 0, 0, 0, 0 }, { 255, 0, 0, 255 } };
+  const std::vector<std::uint8_t> c = CompositeFrontToBack(images);
+  PDVR_CHECK_EQ(c[0], 10 + (255 * 245) / 255);
+  PDVR_CHECK_EQ(c[1], 10);
+}
+
+void Profiles()
+{
+  PipelineProfile p;
+  std::string err;
+  PDVR_CHECK(ProfileByName("vtk-gpu", &p, &err) && p.RayLoop.Precision == 24 && p.OutputBits == 8);
+  PDVR_CHECK(ProfileByName("paraview-icet-4", &p, &err) && p.Ranks == 4);
+  PDVR_CHECK(ProfileByName("vtk-fixed-point", &p, &err) && p.Renderer == PipelineProfile::Family::VtkFixedPoint);
+  PDVR_CHECK(!ProfileByName("paraview-icet-0", &p, &err) && PdvrHas(err, "number of ranks"));
+  PDVR_CHECK(!ProfileByName("ospray", &p, &err) && PdvrHas(err, "vtk-fixed-point"));
+  ProfileByName("vtk-gpu", &p, &err);
+  PDVR_CHECK(ApplyOverrides("table=4096,arithmetic=fp16,output=float,storage=exact,s=4", &p, &err));
+  PDVR_CHECK(p.TableWidth == 4096 && p.RayLoop.Precision == 11 && p.OutputBits == 0 &&
+    p.Storage == VolumeStorage::Exact && p.SamplesPerVoxel == 4.0);
+  PDVR_CHECK(PdvrHas(Describe(p), "table=4096,arithmetic=fp16,output=float"));
+  const PipelineProfile kept = p;
+  PDVR_CHECK(!ApplyOverrides("table=4096,table=1", &p, &err) && PdvrHas(err, "table '1'"));
+  PDVR_CHECK(p.TableWidth == kept.TableWidth); // a refused list changes nothing
+  PDVR_CHECK(!ApplyOverrides("bogus=1", &p, &err) && PdvrHas(err, "unknown profile stage 'bogus'"));
+  PDVR_CHECK(!ApplyOverrides("storage", &p, &err) && PdvrHas(err, "key=value"));
+  PDVR_CHECK(!ApplyOverrides("arithmetic=fp12", &p, &err) && PdvrHas(err, "not a format"));
+  PDVR_CHECK(!ApplyOverrides("output=16", &p, &err) && PdvrHas(err, "8 or float"));
+}
+
+// Random small scenes: the ray loop through MPFR and through the fast
+// kernels gives the same bits, for every storage and format.
+void MpfrAgrees(int scenes)
+{
+  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  const char* formats[] = { "fp32", "bf16", "fp16", "fp64" };
+  long long compared = 0, mismatches = 0;
+  for (int n = 0; n < scenes; ++n)
+  {
+    GridGeometry g;
+    for (int k = 0; k < 3; ++k)
+    {
+      g.Dimensions[k] = 2 + static_cast<int>(rng() % 5);
+    }
+    const size_t count = static_cast<size_t>(g.Dimensions[0]) * g.Dimensions[1] * g.Dimensions[2];
+    const ScalarKind kind = n % 3 == 0 ? ScalarKind::UInt8 : n % 3 == 1 ? ScalarKind::Float32 : ScalarKind::Other;
+    std::vector<double> voxels(count);
+    for (double& v : voxels)
+    {
+      v = kind == ScalarKind::UInt8 ? static_cast<double>(rng() % 256) : 100.0 * u01(rng) - 20.0;
+    }
+    g.StepWorld = 0.2 + u01(rng);
+    CameraModel cam;
+    for (int k = 0; k < 3; ++k)
+    {
+      cam.FocalPoint[k] = 0.5 * (g.Dimensions[k] - 1);
+      cam.Position[k] = cam.FocalPoint[k] + 20.0 * (u01(rng) - 0.5);
+    }
+    cam.Position[2] += 15.0;
+    RayGenerator rays(cam, g, 6, 5);
+    GpuJob job;
+    job.Rays = &rays;
+    job.Volume.Values = voxels.data();
+    for (int k = 0; k < 3; ++k)
+    {
+      job.Volume.Dimensions[k] = g.Dimensions[k];
+    }
+    job.Volume.Kind = kind;
+    job.Volume.Range[0] = kind == ScalarKind::UInt8 ? 0.0 : -20.0;
+    job.Volume.Range[1] = kind == ScalarKind::UInt8 ? 255.0 : 80.0;
+    for (int i = 0; i < 16; ++i)
+    {
+      job.Tables.Opacity.push_back(static_cast<float>(0.6 * u01(rng)));
+      for (int c = 0; c < 3; ++c)
+      {
+        job.Tables.Colour.push_back(static_cast<float>(u01(rng)));
+      }
+    }
+    job.SampleDistance = g.StepWorld;
+    job.UnitDistance = 1.0;
+    std::string err;
+    ProfileByName("vtk-gpu", &job.Profile, &err);
+    FormatByName(formats[n % 4], &job.Profile.RayLoop);
+    job.Profile.OutputBits = n % 2 ? 8 : 0;
+    job.Width = 6;
+    job.Height = 5;
+    std::vector<double> fast(4 * 30), slow(4 * 30);
+    const std::string e1 = RenderGpuImage(job, fast.data());
+    job.UseMpfr = true;
+    const std::string e2 = RenderGpuImage(job, slow.data());
+    PDVR_CHECK(e1.empty() && e2.empty());
+    for (size_t i = 0; i < fast.size(); ++i)
+    {
+      ++compared;
+      if (!(fast[i] == slow[i]) && !(std::isnan(fast[i]) && std::isnan(slow[i])))
+      {
+        ++mismatches;
+      }
+    }
+  }
+  std::printf("ray loop: MPFR against the fast kernels, %d scenes, %lld values, %lld mismatches\n", scenes,
+    compared, mismatches);
+  PDVR_CHECK_EQ(mismatches, 0);
+}
+} // namespace
+
+int main(int argc, char** argv)
+{
+  TextureUnit();
+  Tables();
+  RayLoop();
+  Output();
+  Profiles();
+  MpfrAgrees(argc > 1 ? std::atoi(argv[1]) : 400);
+  return PDVR_TEST_RESULT();
+}

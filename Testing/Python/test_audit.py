@@ -1,0 +1,102 @@
+"""precision-dvr audit end to end (pvpython, software OpenGL under Xvfb): the
+real GPU ray caster against the exact reference and the simulation of its
+profile, on a double and an 8-bit volume; the files it writes; the
+attribution's bookkeeping; recommendations checked by the real renderer;
+and bad input (unknown renderer, no OpenGL, an earlier audit in the way)."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+from precisiondvr import audit as A
+from precisiondvr import render as R
+from precisiondvr import transfer_function as TF
+from precisiondvr_vtk.PrecisionDVRFilters import vtkMarschnerLobbSource
+from vtkmodules.vtkImagingCore import vtkImageShiftScale
+
+from harness import check, finish
+
+CLI = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bin", "precision-dvr")
+work = tempfile.mkdtemp(prefix="pdvr-test-audit-")
+
+
+def marschner_lobb(uint8):
+    src = vtkMarschnerLobbSource()
+    src.SetResolution(24)
+    src.Update()
+    if not uint8:
+        return src.GetOutput()
+    lo, hi = src.GetOutput().GetPointData().GetScalars().GetRange()
+    cast = vtkImageShiftScale()
+    cast.SetInputData(src.GetOutput())
+    cast.SetShift(-lo)
+    cast.SetScale(255.0 / (hi - lo))
+    cast.SetOutputScalarTypeToUnsignedChar()
+    cast.ClampOverflowOn()
+    cast.Update()
+    return cast.GetOutput()
+
+
+def audit(label, image, renderer, s=2.0):
+    rng = image.GetPointData().GetScalars().GetRange()
+    opacity, colour = TF.build(TF.load("transparent"), rng, grey=False)
+    scene = A.Scene(image, opacity, colour, R.default_camera(image), [64, 64], s, A.paraview_unit_distance(image))
+    out = os.path.join(work, label)
+    record = A.run(scene, renderer, out, {"data": label}, log=lambda m: print("   ", m))
+    return record, out
+
+
+for label, uint8 in (("double", False), ("uint8", True)):
+    rec, out = audit(label, marschner_lobb(uint8), "vtk-gpu")
+    print("%s: real %.2f dB, simulated %.2f dB, %.2f%% of pixels identical"
+          % (label, rec["real_snr_db"], rec["simulated_snr_db"], 100 * rec["pixels_identical"]))
+    check(abs(rec["difference_db"]) <= 1.0, "%s: simulated SNR within 1 dB of the real one (%+.2f)"
+          % (label, rec["difference_db"]))
+    check(rec["pixels_identical"] >= 0.98, "%s: the simulation gives the real pixels (%.4f identical)"
+          % (label, rec["pixels_identical"]))
+    for name in ("audit.json", "real.vti", "reference.vti", "simulated.vti", "error-real.png",
+                 "error-simulated.png", "real-vs-simulated.png"):
+        check(os.path.isfile(os.path.join(out, name)), "%s: wrote %s" % (label, name))
+    with open(os.path.join(out, "audit.json")) as f:
+        saved = json.load(f)
+    check(saved["real_snr_db"] == rec["real_snr_db"] and saved["renderer"] == "vtk-gpu",
+          "%s: audit.json holds the figures" % label)
+    stages = [s["stage"] for s in rec["attribution"]]
+    check(stages == ["table width", "texture quantization", "sampling s", "arithmetic", "output"],
+          "%s: attribution stages in order (%s)" % (label, ", ".join(stages)))
+    total = rec["simulated_snr_db"] + sum(s["gain_db"] for s in rec["attribution"])
+    check(abs(total - rec["attribution"][-1]["snr_db"]) < 1e-9, "%s: the gains add up" % label)
+    check(rec["attribution"][-1]["snr_db"] > rec["simulated_snr_db"] + 10.0,
+          "%s: every stage exact comes close to the reference (%.1f dB)" % (label, rec["attribution"][-1]["snr_db"]))
+    gains = [r["predicted_gain_db"] for r in rec["recommendations"]]
+    check(gains == sorted(gains, reverse=True), "%s: recommendations best first" % label)
+    for r in rec["recommendations"]:
+        if "real_gain_db" in r:
+            check(abs(r["real_gain_db"] - r["predicted_gain_db"]) <= 1.0,
+                  "%s: '%s' predicted %+.2f dB, real %+.2f dB" % (label, r["change"], r["predicted_gain_db"],
+                                                                 r["real_gain_db"]))
+    storage = "unorm8" if uint8 else "fp32"
+    check("storage=%s" % storage in rec["simulation"]["description"], "%s: %s texture" % (label, storage))
+    if uint8:
+        alone = {s["stage"]: s["gain_alone_db"] for s in rec["attribution"]}
+        check(alone["texture quantization"] > 0.5,
+              "uint8: llvmpipe's 8-bit filter costs SNR (%.2f dB alone)" % alone["texture quantization"])
+
+
+def cli(*args, env=None):
+    e = dict(os.environ)
+    e.update(env or {})
+    return subprocess.run([CLI] + list(args), capture_output=True, text=True, timeout=600, env=e)
+
+
+p = cli("audit", "--renderer", "ospray", "--out", os.path.join(work, "x"))
+check(p.returncode == 2 and "unknown renderer 'ospray'" in p.stderr, "an unknown renderer is refused by name")
+p = cli("audit", "--renderer", "vtk-gpu", "--size", "16", "--out", os.path.join(work, "nogl"),
+        env={"MESA_GL_VERSION_OVERRIDE": "2.1", "MESA_GLSL_VERSION_OVERRIDE": "120"})
+check(p.returncode == 2 and "no usable OpenGL" in p.stderr, "no OpenGL 3.2: a clear error (%s)"
+      % p.stderr.strip().splitlines()[-1:])
+check(not os.path.exists(os.path.join(work, "nogl", "audit.json")), "no OpenGL: nothing written")
+p = cli("audit", "--renderer", "vtk-gpu", "--out", os.path.join(work, "double"))
+check(p.returncode == 2 and "--overwrite" in p.stderr, "an earlier audit is kept without --overwrite")
+finish("test_audit")
