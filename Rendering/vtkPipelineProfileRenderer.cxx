@@ -93,6 +93,19 @@ bool vtkPipelineProfileRenderer::Fail(const std::string& message)
   return false;
 }
 
+void vtkPipelineProfileRenderer::SetJitterTable(vtkDataArray* values)
+{
+  this->Jitter.clear();
+  if (values)
+  {
+    for (vtkIdType i = 0; i < values->GetNumberOfTuples(); ++i)
+    {
+      this->Jitter.push_back(static_cast<float>(values->GetComponent(i, 0)));
+    }
+  }
+  this->Modified();
+}
+
 vtkImageData* vtkPipelineProfileRenderer::GetOutputImage()
 {
   return this->Output;
@@ -206,6 +219,18 @@ bool vtkPipelineProfileRenderer::RenderGpu(
   job.Profile = in.Profile;
   job.Width = width;
   job.Height = height;
+  if (!this->Jitter.empty())
+  {
+    const int n = static_cast<int>(std::lround(std::sqrt(static_cast<double>(this->Jitter.size()))));
+    if (static_cast<size_t>(n) * n != this->Jitter.size())
+    {
+      return this->Fail("the jitter table must be square (64 x 64 values for VTK's)");
+    }
+    job.Jitter = this->Jitter;
+    job.JitterSize = n;
+    job.WindowOffset[0] = this->WindowOffset[0];
+    job.WindowOffset[1] = this->WindowOffset[1];
+  }
   pp::GpuStatistics stats;
   const std::string err = pp::RenderGpuImage(job, rgba, &stats);
   if (!err.empty())

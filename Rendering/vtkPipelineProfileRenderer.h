@@ -21,8 +21,10 @@
 #include "vtkObject.h"
 
 #include <string>
+#include <vector>
 
 class vtkCamera;
+class vtkDataArray;
 class vtkImageData;
 class vtkVolumeProperty;
 
@@ -52,6 +54,19 @@ public:
    */
   vtkSetMacro(SampleDistance, double);
   vtkGetMacro(SampleDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Ray jitter as VTK's GPU mapper does it with UseJittering on (ParaView's
+   * Volume representation): a square table of values in [0, 1], rows from
+   * the bottom, repeated over the window (VTK's 64 x 64 blue noise; see
+   * precisiondvr.icet for how it is measured from the real renderer), and
+   * the window position of the image's pixel (0, 0). nullptr: no jitter.
+   */
+  void SetJitterTable(vtkDataArray* values);
+  vtkSetVector2Macro(WindowOffset, int);
+  vtkGetVector2Macro(WindowOffset, int);
   ///@}
 
   /**
@@ -90,6 +105,8 @@ private:
   std::string Profile = "vtk-gpu";
   std::string ProfileSettings;
   double SampleDistance = 0.0;
+  std::vector<float> Jitter;
+  int WindowOffset[2] = { 0, 0 };
   vtkNew<vtkImageData> Output;
   std::string LastError;
   std::string LastDescription;

@@ -57,16 +57,32 @@ public:
   }
 
   // One ray: rgba receives the blended colour and opacity (premultiplied).
-  long long Integrate(const RaySetup& ray, double rgba[4])
+  // jitter < 0: none.
+  long long Integrate(const RaySetup& ray, double jitter, double rgba[4])
   {
+    V offset = this->A.Make();
+    V amount = this->A.Make();
+    if (jitter >= 0.0)
+    {
+      this->A.SetDouble(amount, jitter);
+    }
     for (int k = 0; k < 3; ++k)
     {
       // The front face's texture coordinate and the step, in texture units.
       V entry = this->A.Make();
       this->A.SetDouble(entry, (ray.Entry[k] + 0.5) / this->Dims[k]);
       this->A.SetDouble(this->Step[k], ray.Step[k] / this->Dims[k]);
-      // With jitter off the first sample is one whole step in.
-      this->A.Add(this->Pos[k], entry, this->Step[k]);
+      // Without jitter the first sample is one whole step in; with it,
+      // g_rayJitter = g_dirStep * jitter.
+      if (jitter >= 0.0)
+      {
+        this->A.Mul(offset, this->Step[k], amount);
+        this->A.Add(this->Pos[k], entry, offset);
+      }
+      else
+      {
+        this->A.Add(this->Pos[k], entry, this->Step[k]);
+      }
       Arith::SetZero(this->Acc[k]);
     }
     Arith::SetZero(this->AccAlpha);
@@ -160,7 +176,14 @@ long long RenderRows(const GpuJob& job, const VolumeTexture& tex, const Function
       double* px = rgba + 4 * (static_cast<size_t>(j) * job.Width + i);
       if (ray.Samples > 0)
       {
-        samples += loop.Integrate(ray, px);
+        double jitter = -1.0;
+        if (!job.Jitter.empty())
+        {
+          const int n = job.JitterSize;
+          const int x = ((i + job.WindowOffset[0]) % n + n) % n, y = ((j + job.WindowOffset[1]) % n + n) % n;
+          jitter = job.Jitter[static_cast<size_t>(y) * n + x];
+        }
+        samples += loop.Integrate(ray, jitter, px);
         ++*hits;
       }
     }
@@ -196,6 +219,11 @@ std::string CheckJob(const GpuJob& job)
   if (job.Profile.TableWidth < 0 && !job.Functions)
   {
     return "an exact table needs the transfer functions";
+  }
+  if (!job.Jitter.empty() &&
+    (job.JitterSize < 1 || job.Jitter.size() != static_cast<size_t>(job.JitterSize) * job.JitterSize))
+  {
+    return "the jitter table must hold JitterSize^2 values";
   }
   return Validate(job.Profile.RayLoop);
 }

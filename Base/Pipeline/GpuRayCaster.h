@@ -50,6 +50,15 @@ struct GpuJob
   int Width = 0;
   int Height = 0;
   int Threads = 0;
+  // Ray jitter (vtkGPUVolumeRayCastMapper::UseJittering, on in ParaView's
+  // Volume representation): the first sample lies jitter(x, y) steps past
+  // the entry instead of one, jitter read from a JitterSize^2 table (rows
+  // from the bottom, repeated over the window) at the pixel's window
+  // coordinates: image pixel (i, j) is window pixel (i, j) + WindowOffset.
+  // Empty: no jitter.
+  std::vector<float> Jitter;
+  int JitterSize = 64;
+  int WindowOffset[2] = { 0, 0 };
   // For tests: the ray loop's operations through MPFR instead of the fast
   // kernels (the same bits).
   bool UseMpfr = false;
