@@ -175,6 +175,25 @@
           rate when higher; it asks 5). The frame's share is what remains after the rest of the
           view's frame, measured during the drag.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RendererProfile" command="SetProfile" number_of_elements="1"
+                         default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="idealized (the formats below)"/>
+          <Entry value="1" text="vtk-gpu"/>
+          <Entry value="2" text="vtk-fixed-point"/>
+        </EnumerationDomain>
+        <Documentation>Render as a real renderer's pipeline does (docs/audit.md): vtk-gpu is VTK's
+          GPU ray caster on Mesa llvmpipe (8-bit textures filtered in 8 bits, 1024-entry float
+          tables, an fp32 ray loop, an RGBA8 framebuffer), vtk-fixed-point VTK's CPU fixed-point
+          ray caster. The idealized pipeline rounds every stage to the formats below; a profile
+          ignores them and q, and takes SamplesPerVoxel as its sample distance.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="RendererProfileSettings" command="SetProfileSettings"
+                            number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Per-stage overrides of the renderer profile, key=value,...: storage, filter,
+          table, arithmetic, output (for example table=4096 or arithmetic=fp16;
+          docs/audit.md).</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="Format" command="SetFormat" number_of_elements="1"
                          default_values="0">
         <EnumerationDomain name="enum">
@@ -293,6 +312,8 @@
         </ShareProperties>
         <ExposedProperties>
           <PropertyGroup label="Precision Volume">
+            <Property name="RendererProfile"/>
+            <Property name="RendererProfileSettings"/>
             <Property name="Format"/>
             <Property name="Precision"/>
             <Property name="EffectivePrecisions"/>

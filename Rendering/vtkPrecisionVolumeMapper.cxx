@@ -1,5 +1,6 @@
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkPrecisionVolumeMapperInternals.h"
+#include "vtkPipelineProfileRenderer.h"
 
 #include "NumberText.h"
 #include "PrecisionFunctionConversion.h"
@@ -235,6 +236,8 @@ bool vtkPrecisionVolumeMapper::GatherInputs(
 {
   this->LastError.clear();
   this->LastAborted = false;
+  inputs.Property = vol ? vol->GetProperty() : nullptr;
+  inputs.CameraObject = camera;
   return this->CheckRequest(vol, camera, width, height) && this->PrepareVolume() &&
     this->ConvertStageFormats(inputs) && this->ConvertTransferFunctions(vol->GetProperty(), inputs) &&
     this->ComputeGeometry(vol, camera, inputs);
@@ -488,6 +491,10 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
 bool vtkPrecisionVolumeMapper::RunRenderJob(
   RenderInputs& inputs, int width, int height, vtkRenderer* ren, vtkDoubleArray* rgba)
 {
+  if (!this->Profile.empty())
+  {
+    return this->RunProfileJob(inputs, width, height, rgba);
+  }
   Internals& in = *this->Internal;
   const pdvr::RayGenerator rays(inputs.Camera, inputs.Grid, width, height);
   pdvr::RenderJob job;
@@ -532,6 +539,31 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   }
   rgba->Modified();
   this->UpdateProgress(1.0); // the last tile may have been another thread's
+  return true;
+}
+
+// A renderer profile's image of the same scene: the camera, size and
+// sample distance of this cast, the volume property's functions.
+bool vtkPrecisionVolumeMapper::RunProfileJob(RenderInputs& inputs, int width, int height, vtkDoubleArray* rgba)
+{
+  vtkNew<vtkPipelineProfileRenderer> renderer;
+  renderer->SetProfile(this->Profile.c_str());
+  renderer->SetProfileSettings(this->ProfileSettings.c_str());
+  renderer->SetSampleDistance(inputs.Grid.StepWorld);
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  if (!renderer->ComputeImage(input, inputs.Property, inputs.CameraObject, width, height))
+  {
+    return this->Fail(std::string("profile ") + this->Profile + ": " + renderer->GetLastError());
+  }
+  vtkDataArray* out = renderer->GetOutputImage()->GetPointData()->GetScalars();
+  std::copy(static_cast<vtkDoubleArray*>(out)->GetPointer(0),
+    static_cast<vtkDoubleArray*>(out)->GetPointer(0) + 4 * static_cast<size_t>(width) * height,
+    rgba->GetPointer(0));
+  pdvr::RenderStatistics stats;
+  stats.Seconds = renderer->GetLastSeconds();
+  stats.Samples = renderer->GetLastSamples();
+  this->ApplyStatistics(stats);
+  rgba->Modified();
   return true;
 }
 

@@ -51,6 +51,21 @@ public:
 
   ///@{
   /**
+   * Render as a real renderer's pipeline does instead of the idealized one
+   * (vtkPipelineProfileRenderer, docs/audit.md): "" (default, every stage at
+   * the formats below), "vtk-gpu" or "vtk-fixed-point", with per-stage
+   * overrides in ProfileSettings ("table=4096,arithmetic=fp16"). With a
+   * profile, the precision, format, q and back-end settings are not used;
+   * SamplesPerVoxel sets the sample distance. Checked at render time.
+   */
+  vtkSetStdStringFromCharMacro(Profile);
+  vtkGetCharFromStdStringMacro(Profile);
+  vtkSetStdStringFromCharMacro(ProfileSettings);
+  vtkGetCharFromStdStringMacro(ProfileSettings);
+  ///@}
+
+  ///@{
+  /**
    * Per-stage overrides; 0 means "use Precision".
    */
   vtkSetMacro(PositionPrecision, int);
@@ -407,6 +422,8 @@ protected:
   int Quantization = 0;
   double SamplesPerVoxel = 2.0;
   bool VoxelOpacityUnitDistance = true;
+  std::string Profile;
+  std::string ProfileSettings;
   double LastStillFrameSeconds = 0.0;
   bool EarlyRayTermination = true;
   int NumberOfThreads = 0;
@@ -467,6 +484,7 @@ private:
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
   bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,
     vtkDoubleArray* rgba);
+  bool RunProfileJob(RenderInputs& inputs, int width, int height, vtkDoubleArray* rgba);
   // Render's phases (vtkPrecisionVolumeMapperFrames.cxx): the frame's plan
   // (tile size, interactive or still, image sample distance), the cast into
   // the scratch image (kept only when complete), the 8-bit copy and its

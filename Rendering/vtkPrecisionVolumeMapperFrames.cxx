@@ -35,6 +35,11 @@ public:
   {
     this->Text.append(reinterpret_cast<const char*>(&v), sizeof v);
   }
+  void Add(const std::string& v)
+  {
+    this->Add(v.size());
+    this->Text.append(v);
+  }
   void Add(const std::vector<double>& v)
   {
     this->Add(v.size());
@@ -106,6 +111,8 @@ std::string vtkPrecisionVolumeMapper::FrameKeyOf(const RenderInputs& inputs, con
   key.Add(inputs.Grid.StepWorld);
   key.Add(inputs.Camera.Aspect);
   key.Add(plan.ImageSize);
+  key.Add(this->Profile);
+  key.Add(this->ProfileSettings);
   return key.Text;
 }
 

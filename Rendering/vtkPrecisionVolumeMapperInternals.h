@@ -88,6 +88,9 @@ struct vtkPrecisionVolumeMapper::RenderInputs
   double ViewAspect = 0.0;
   // Samples per voxel of this image (0: the SamplesPerVoxel property).
   double SamplesPerVoxel = 0.0;
+  // For a renderer profile (RunProfileJob): the VTK objects it reads.
+  vtkVolumeProperty* Property = nullptr;
+  vtkCamera* CameraObject = nullptr;
 };
 
 // How one frame in a render window is cast: the view's (tile's) size, and

@@ -34,6 +34,14 @@ vtkPrecisionVolumeMapper* vtkPrecisionVolumeRepresentation::GetPrecisionMapper()
   }
 
 PDVR_FORWARD(Precision, int)
+PDVR_FORWARD(ProfileSettings, const char*)
+
+void vtkPrecisionVolumeRepresentation::SetProfile(int index)
+{
+  static const char* const names[] = { "", "vtk-gpu", "vtk-fixed-point" };
+  this->GetPrecisionMapper()->SetProfile(index >= 0 && index < 3 ? names[index] : "unknown");
+  this->Modified();
+}
 PDVR_FORWARD(PositionPrecision, int)
 PDVR_FORWARD(InterpolationPrecision, int)
 PDVR_FORWARD(ClassificationPrecision, int)

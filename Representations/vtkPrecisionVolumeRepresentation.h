@@ -56,6 +56,16 @@ public:
   void SetCompositingFormat(int index);
   ///@}
 
+  ///@{
+  /**
+   * A real renderer's pipeline instead of the idealized one
+   * (vtkPrecisionVolumeMapper::SetProfile): 0 none, 1 vtk-gpu,
+   * 2 vtk-fixed-point, as the XML lists them; and its per-stage overrides.
+   */
+  void SetProfile(int index);
+  void SetProfileSettings(const char* settings);
+  ///@}
+
   /**
    * The precision p each stage computes in for the current settings, by the
    * mapper's rules (a named Format replaces Precision; a per-stage precision

@@ -303,8 +303,26 @@ std::string RenderGpuImage(const GpuJob& job, double* rgba, GpuStatistics* stats
   RunOnThreads(threads, [&](int) {
     MpfrExponentScope scope(f);
     long long h = 0;
-    const long long s = mpfr ? RenderRows<integrator::MpfrArith>(job, tex, tables, nextRow, rgba, &h)
-                             : RenderRows<integrator::FastArith<AnyKernel>>(job, tex, tables, nextRow, rgba, &h);
+    // The kernel fixed at compile time where it can be (fp32, the GPU's
+    // case, and fp64): the same bits as the run-time dispatch, faster.
+    const Kernel kind = FastFormat(f).Kind();
+    long long s = 0;
+    if (mpfr)
+    {
+      s = RenderRows<integrator::MpfrArith>(job, tex, tables, nextRow, rgba, &h);
+    }
+    else if (kind == Kernel::NativeFloat)
+    {
+      s = RenderRows<integrator::FastArith<Kernel::NativeFloat>>(job, tex, tables, nextRow, rgba, &h);
+    }
+    else if (kind == Kernel::NativeDouble)
+    {
+      s = RenderRows<integrator::FastArith<Kernel::NativeDouble>>(job, tex, tables, nextRow, rgba, &h);
+    }
+    else
+    {
+      s = RenderRows<integrator::FastArith<AnyKernel>>(job, tex, tables, nextRow, rgba, &h);
+    }
     samples += s;
     hits += h;
   });

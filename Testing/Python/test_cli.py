@@ -55,6 +55,20 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 2 and "q=60" in se, "q out of range: clear error")
     rc, so, se = run("render", "--format", "fp17", "--out", os.path.join(tmp, "z"))
     check(rc == 2 and "fp17" in se and "fp16" in se, "unknown format: clear error listing the known ones")
+    # A renderer profile instead of the idealized pipeline; bad settings named.
+    prof = os.path.join(tmp, "prof")
+    rc, so, se = run("render", "--data", "marschner-lobb", "--size", "24", "--profile", "vtk-gpu",
+                     "--profile-settings", "table=4096,output=float", "--out", prof)
+    rec = json.load(open(prof + ".json")) if rc == 0 else {}
+    check(rc == 0 and "table=4096" in rec["mapper"]["profile"]["description"]
+          and "output=float" in rec["mapper"]["profile"]["description"],
+          "render --profile vtk-gpu records the resolved profile (%s)" % se.strip()[-200:])
+    rc, so, se = run("render", "--size", "16", "--profile", "vtk-gpu", "--profile-settings", "table=1",
+                     "--out", os.path.join(tmp, "p2"))
+    check(rc == 2 and "table '1'" in se and not os.path.exists(os.path.join(tmp, "p2.json")),
+          "a bad profile setting: clear error, nothing written")
+    rc, so, se = run("render", "--size", "16", "--profile", "ospray", "--out", os.path.join(tmp, "p3"))
+    check(rc == 2 and "unknown renderer profile 'ospray'" in se, "an unknown profile: clear error")
     # A named format per stage, against MPFR; the JSON says which was used.
     half = os.path.join(tmp, "half")
     rc, so, se = run("render", "--data", "marschner-lobb", "--format", "fp32", "--interpolation-format", "fp16",

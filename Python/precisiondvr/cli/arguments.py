@@ -138,3 +138,14 @@ def add_render_options(p):
     p.add_argument("--parallel", action="store_true", help="orthographic instead of perspective projection")
     p.add_argument("--size", type=_size, default=[250, 250], help="image size N or WxH (default 250)")
     p.add_argument("--threads", type=int, default=0, help="worker threads (0: all cores)")
+
+
+def add_profile_options(p):
+    """--profile and --profile-settings, for the commands that render through one."""
+    p.add_argument("--profile", default=None,
+                   help="render as a real renderer's pipeline does instead of the idealized one: vtk-gpu "
+                        "(VTK's GPU ray caster on Mesa llvmpipe) or vtk-fixed-point (docs/audit.md); "
+                        "the colour is RGB, --s sets the sample distance, --p/--format are ignored")
+    p.add_argument("--profile-settings", default="",
+                   help="per-stage overrides of --profile, key=value,...: storage, filter, table, "
+                        "arithmetic, output (docs/audit.md)")

@@ -3,10 +3,11 @@ catalogue), demo (a precision sweep) and formats (the named hardware
 formats), each as a contact sheet against a high-precision reference."""
 import json
 import os
+import time
 
 from .. import data as datasets
 from .. import render as R
-from .arguments import FORMATS, UsageError, _format, _precision, add_render_options
+from .arguments import FORMATS, UsageError, _format, _precision, add_profile_options, add_render_options
 from .contact_sheets import contact_sweep
 from .scene import mapper_settings, prepare_scene, scene_record
 
@@ -22,12 +23,30 @@ def _check_render_outputs(args):
                              % (out + ext))
 
 
+def _render_profile(args, image, opacity, colour, camera):
+    """One image through a renderer profile (vtkPipelineProfileRenderer)."""
+    from .. import audit as A
+    scene = A.Scene(image, opacity, colour, camera, args.size, args.s, A.paraview_unit_distance(image))
+    t0 = time.time()
+    img, record = A.simulate(scene, args.profile, args.profile_settings)
+    return A.as_vti(img), time.time() - t0, record
+
+
 def cmd_render(args):
     _check_render_outputs(args)
     out = args.out
+    if args.profile:
+        args.rgb = True  # the real renderers' tables are RGB
     image, opacity, colour, camera = prepare_scene(args)
     settings = mapper_settings(args)
-    result, seconds, samples = R.render(image, opacity, colour, camera, args.size, settings)
+    if args.profile:
+        result, seconds, profile = _render_profile(args, image, opacity, colour, camera)
+        settings, samples = {"profile": profile}, 0
+        if args.reference_p:
+            raise UsageError("--reference-p compares the idealized pipeline; for a profile use "
+                             "`precision-dvr audit`")
+    else:
+        result, seconds, samples = R.render(image, opacity, colour, camera, args.size, settings)
     record = {"command": "render", "scene": scene_record(args), "mapper": settings,
               "render_seconds": seconds, "samples": samples, "code_version": R.code_version(),
               "created": R.now(), "outputs": [out + ".png", out + ".vti", out + ".json"]}
@@ -40,8 +59,12 @@ def cmd_render(args):
     R.write_vti(result, out + ".vti")
     R.write_png(result, out + ".png")
     R.write_json(R.json_safe(record), out + ".json")
-    msg = "rendered %s p=%d q=%d s=%g %dx%d in %.2f s (%d samples)" % (
-        args.data, args.p, args.q, args.s, args.size[0], args.size[1], seconds, samples)
+    if args.profile:
+        msg = "rendered %s as %s (%s) %dx%d in %.2f s" % (args.data, args.profile, settings["profile"]["description"],
+                                                         args.size[0], args.size[1], seconds)
+    else:
+        msg = "rendered %s p=%d q=%d s=%g %dx%d in %.2f s (%d samples)" % (
+            args.data, args.p, args.q, args.s, args.size[0], args.size[1], seconds, samples)
     if fid is not None:
         msg += "; SNR vs p=%d: %s" % (args.reference_p, R.format_snr(fid["snr_db"]))
     print(msg)
@@ -95,6 +118,7 @@ def add_parsers(sub):
     """render, compare, data, demo and formats, in the order --help lists them."""
     r = sub.add_parser("render", help="render one image")
     add_render_options(r)
+    add_profile_options(r)
     r.add_argument("--out", help="output prefix: PREFIX.png, PREFIX.vti, PREFIX.json")
     r.add_argument("--reference-p", type=_precision, default=None,
                    help="also render at this precision and report the SNR against it")
