@@ -3,12 +3,9 @@
 #include "GpuRayCaster.h"
 #include "NumberText.h"
 #include "PipelineProfile.h"
-#include "PrecisionFunctionConversion.h"
-#if __has_include("PrecisionFixedPointGlue.h")
 #include "FixedPointRayCaster.h"
 #include "PrecisionFixedPointGlue.h"
-#define PDVR_HAVE_FIXED_POINT 1
-#endif
+#include "PrecisionFunctionConversion.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -244,21 +241,72 @@ bool vtkPipelineProfileRenderer::RenderGpu(
   return true;
 }
 
+namespace
+{
+// The profile's stages as the fixed-point emulation's switches: each stage
+// is the mapper's own (storage=native, table=auto, arithmetic=fp32 for its
+// 15-bit loop, output=8) or exact; anything else has no meaning for it.
+std::string FixedPointStagesOf(const pp::PipelineProfile& p, pp::FixedPointStages* st)
+{
+  const std::string prefix = "profile '" + p.Name + "': ";
+  if (p.Filter != pp::TextureFilter::Native)
+  {
+    return prefix + "filter=" + pp::TextureFilterName(p.Filter) +
+      " has no meaning for the fixed-point mapper (it interpolates in its own 15-bit arithmetic, no "
+      "texture unit); use storage=exact or arithmetic=fp64";
+  }
+  if (p.TableWidth > 0)
+  {
+    return prefix + "table=" + pdvr::FormatDouble(p.TableWidth) +
+      ": the fixed-point mapper's table size follows the data (one entry per integer value, or 32768); "
+      "use table=auto or table=exact";
+  }
+  if (p.Storage != pp::VolumeStorage::Native && p.Storage != pp::VolumeStorage::Exact)
+  {
+    return prefix + "storage=" + pp::VolumeStorageName(p.Storage) +
+      ": the fixed-point mapper stores no texture; use storage=native or storage=exact";
+  }
+  const std::string arithmetic = pdvr::FormatName(p.RayLoop);
+  if (arithmetic != "fp32" && arithmetic != "fp64")
+  {
+    return prefix + "arithmetic=" + arithmetic +
+      ": the fixed-point mapper's loop is 15-bit integer arithmetic; use arithmetic=fp32 (the mapper's "
+      "own) or arithmetic=fp64 (exact)";
+  }
+  if (p.Ranks != 1 || p.CompositingBits != 8)
+  {
+    return prefix + "ranks and compositing have no meaning for the fixed-point mapper (one rank)";
+  }
+  st->ExactTables = p.TableWidth < 0;
+  st->ExactScalars = p.Storage == pp::VolumeStorage::Exact;
+  st->ExactArithmetic = arithmetic == "fp64";
+  st->FloatOutput = p.OutputBits == 0;
+  return std::string();
+}
+} // namespace
+
 bool vtkPipelineProfileRenderer::RenderFixedPoint(vtkImageData* image, vtkVolumeProperty* property,
   vtkCamera* camera, Inputs& in, int width, int height, double* rgba)
 {
-#ifdef PDVR_HAVE_FIXED_POINT
   pp::FixedPointJob job;
-  std::string err = FixedPointJobFromVTK(image, property, camera, width, height, in.SampleDistance, &job);
+  pdvr::TransferFunctions functions;
+  pp::FixedPointStages stages;
+  std::string err = FixedPointStagesOf(in.Profile, &stages);
   if (err.empty())
   {
+    err = pp::FixedPointJobFromVTK(image, property, camera, width, height, in.SampleDistance, &job);
+  }
+  if (err.empty() && stages.ExactTables)
+  {
+    err = pdvr::vtkglue::ConvertTransferFunctions(property, functions);
+    job.Functions = &functions;
+  }
+  if (err.empty())
+  {
+    job.Stages = stages;
     err = pp::RenderFixedPointImage(job, rgba);
   }
   return err.empty() || this->Fail(err);
-#else
-  (void)image, (void)property, (void)camera, (void)in, (void)width, (void)height, (void)rgba;
-  return this->Fail("the vtk-fixed-point emulation is not built");
-#endif
 }
 
 bool vtkPipelineProfileRenderer::ComputeImage(
@@ -283,7 +331,7 @@ bool vtkPipelineProfileRenderer::ComputeImage(
   {
     return false;
   }
-  if (in.Profile.Ranks != 1)
+  if (in.Profile.Ranks != 1 && in.Profile.Renderer == pp::PipelineProfile::Family::VtkGpu)
   {
     return this->Fail("profile '" + in.Profile.Name + "': compositing of several ranks is simulated by "
       "`precision-dvr audit`, not by one renderer");

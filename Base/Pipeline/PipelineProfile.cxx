@@ -5,6 +5,7 @@
 #include <charconv>
 #include <cstring>
 #include <sstream>
+#include <vector>
 
 namespace pdvr
 {
@@ -59,6 +60,46 @@ bool ParseBits(const std::string& text, int* bits)
   return ParseInt(text, bits) && *bits == 8;
 }
 
+// "P:EMIN:EMAX" or "P:EMIN:EMAX:sub": a custom format (MPFR's exponent
+// convention), valid by docs/numerics.md's rules.
+bool ParseCustomFormat(const std::string& text, NumberFormat* f)
+{
+  std::vector<std::string> parts;
+  size_t start = 0;
+  for (size_t colon; (colon = text.find(':', start)) != std::string::npos; start = colon + 1)
+  {
+    parts.push_back(text.substr(start, colon - start));
+  }
+  parts.push_back(text.substr(start));
+  if (parts.size() != 3 && !(parts.size() == 4 && parts[3] == "sub"))
+  {
+    return false;
+  }
+  NumberFormat out;
+  long long v[3];
+  for (int i = 0; i < 3; ++i)
+  {
+    if (!ParseInteger(parts[i], v[i]))
+    {
+      return false;
+    }
+  }
+  if (v[0] < MinPrecision || v[0] > MaxPrecision || v[1] < -(1LL << 30) || v[2] > (1LL << 30))
+  {
+    return false;
+  }
+  out.Precision = static_cast<int>(v[0]);
+  out.EMin = static_cast<long>(v[1]);
+  out.EMax = static_cast<long>(v[2]);
+  out.Subnormals = parts.size() == 4;
+  if (!Validate(out).empty())
+  {
+    return false;
+  }
+  *f = out;
+  return true;
+}
+
 bool Refuse(std::string* error, const std::string& message)
 {
   if (error)
@@ -102,8 +143,9 @@ bool ApplyOne(const std::string& key, const std::string& value, PipelineProfile*
   }
   if (key == "arithmetic")
   {
-    return FormatByName(value, &p->RayLoop) ||
-      Refuse(error, "arithmetic '" + value + "' is not a format (known: " + FormatNames() + ")");
+    return FormatByName(value, &p->RayLoop) || ParseCustomFormat(value, &p->RayLoop) ||
+      Refuse(error, "arithmetic '" + value + "' is not a format (known: " + FormatNames() +
+          ", or P:EMIN:EMAX[:sub] for p bits in that exponent range)");
   }
   if (key == "output")
   {

@@ -24,7 +24,16 @@ from . import real_renderers
 # reference's sampling).
 GPU_STAGES = (("table width", "table=exact"), ("texture quantization", "storage=exact"),
               ("sampling s", "s"), ("arithmetic", "arithmetic=fp64"), ("output", "output=float"))
-FIXED_POINT_STAGES = (("sampling s", "s"),)
+# The fixed-point mapper's (FixedPointStages in Base/Pipeline/FixedPointRayCaster.h):
+# its 15-bit tables, the truncated table index of the sample's scalar, the
+# sampling, its 15-bit loop, and its unsigned-short image's display into RGBA8.
+FIXED_POINT_STAGES = (("table", "table=exact"), ("texture quantization (the scalar index)", "storage=exact"),
+                      ("sampling s", "s"), ("arithmetic", "arithmetic=fp64"), ("output", "output=float"))
+
+# Scalar types for which the fixed-point mapper takes one table entry per
+# integer value (when the range spans at most 32767): cast to float, the
+# data get 32768 entries.
+_FIXED_POINT_INTEGER_TYPES = ("unsigned char", "signed char", "char", "unsigned short", "short")
 
 
 class AuditError(R.RenderError):
@@ -66,6 +75,23 @@ class Scene:
         self.prop.SetColor(colour)
         self.prop.SetInterpolationTypeToLinear()
         self.prop.SetScalarOpacityUnitDistance(unit_distance)
+        self._clip_camera()
+
+    def _clip_camera(self):
+        """The clipping range a renderer gives this camera for this volume
+        (ResetCameraClippingRange): the real renderers reset it before they
+        render, and the fixed-point mapper's rays depend on it, so the
+        simulation gets the same."""
+        from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume
+        from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
+        mapper = vtkPrecisionVolumeMapper()
+        mapper.SetInputData(self.image)
+        volume = vtkVolume()
+        volume.SetMapper(mapper)
+        ren = vtkRenderer()
+        ren.AddVolume(volume)
+        ren.SetActiveCamera(self.camera)
+        ren.ResetCameraClippingRange()
 
 
 def paraview_unit_distance(image):
@@ -185,9 +211,22 @@ def _candidates(scene, family, sim_record, storage):
         if storage in ("unorm8", "snorm8", "unorm16", "snorm16"):
             out.append(("float volume texture (data cast to float)", "storage=fp32", None, "float data"))
         out.append(("float framebuffer (no such option in VTK 9.2)", "output=float", None, None))
+    elif family == "vtk-fixed-point":
+        if _fixed_point_integer_table(scene.image):
+            out.append(("float data (32768-entry tables instead of one per integer value)", "",
+                        None, "float data"))
+        out.append(("float output (no such option in VTK 9.2)", "output=float", None, None))
     for factor in (2, 4):
         out.append(("s = %g" % (scene.s * factor), "", scene.s * factor, "s"))
     return out
+
+
+def _fixed_point_integer_table(image):
+    scalars = image.GetPointData().GetScalars()
+    if scalars is None or scalars.GetDataTypeAsString() not in _FIXED_POINT_INTEGER_TYPES:
+        return False
+    low, high = scalars.GetRange(0)
+    return high - low <= 32767
 
 
 def recommendations(scene, renderer, family, ref, real_snr, sim_snr, sim_record, storage):
@@ -195,7 +234,13 @@ def recommendations(scene, renderer, family, ref, real_snr, sim_snr, sim_record,
     the real renderer can make the change (s, float data) it is rendered too."""
     out = []
     for label, settings, s, check in _candidates(scene, family, sim_record, storage):
-        img, _ = simulate(scene, renderer, settings, s)
+        if check == "float data" and family == "vtk-fixed-point":
+            # The simulation's tables follow the data type: simulate the cast data.
+            cast = Scene(_cast_to_float(scene.image), scene.opacity, scene.colour, scene.camera, scene.size,
+                         scene.s, scene.unit_distance)
+            img, _ = simulate(cast, renderer, settings, s)
+        else:
+            img, _ = simulate(scene, renderer, settings, s)
         predicted = snr_db(ref, img)
         entry = {"change": label, "settings": settings or None, "s": s, "predicted_snr_db": predicted,
                  "predicted_gain_db": predicted - sim_snr}

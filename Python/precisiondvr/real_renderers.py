@@ -76,7 +76,6 @@ def _mapper(renderer):
 def render_real(renderer, image, prop, camera, size, sample_distance, max_frames=4):
     """The real mapper's image (H x W x 4 floats in [0, 1]) and a record of
     how it was made (OpenGL strings, frames rendered)."""
-    from vtkmodules.vtkRenderingCore import vtkVolume
     ren, win = _window(size)
     try:
         return _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames)
@@ -88,6 +87,7 @@ def render_real(renderer, image, prop, camera, size, sample_distance, max_frames
 
 
 def _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames):
+    from vtkmodules.vtkRenderingCore import vtkVolume
     gl_renderer, gl_version = opengl_info(win)
     mapper = _mapper(renderer)
     mapper.SetInputData(image)

@@ -197,6 +197,11 @@ void Profiles()
   PDVR_CHECK(!ApplyOverrides("storage", &p, &err) && PdvrHas(err, "key=value"));
   PDVR_CHECK(!ApplyOverrides("arithmetic=fp12", &p, &err) && PdvrHas(err, "not a format"));
   PDVR_CHECK(!ApplyOverrides("output=16", &p, &err) && PdvrHas(err, "8 or float"));
+  // A custom ray-loop format, as the landscape filter sweeps p.
+  PDVR_CHECK(ApplyOverrides("arithmetic=13:-20:20:sub", &p, &err));
+  PDVR_CHECK(p.RayLoop.Precision == 13 && p.RayLoop.EMin == -20 && p.RayLoop.EMax == 20 && p.RayLoop.Subnormals);
+  PDVR_CHECK(!ApplyOverrides("arithmetic=13:-20", &p, &err) && PdvrHas(err, "P:EMIN:EMAX"));
+  PDVR_CHECK(!ApplyOverrides("arithmetic=1:-20:20", &p, &err));
 }
 
 // Random small scenes: the ray loop through MPFR and through the fast

@@ -84,6 +84,24 @@ for label, uint8 in (("double", False), ("uint8", True)):
               "uint8: llvmpipe's 8-bit filter costs SNR (%.2f dB alone)" % alone["texture quantization"])
 
 
+# VTK's fixed-point ray caster: its emulation gives the real 8-bit pixels, and
+# each of its stages can be made exact.
+for label, uint8 in (("fixed-point-double", False), ("fixed-point-uint8", True)):
+    rec, out = audit(label, marschner_lobb(uint8), "vtk-fixed-point")
+    check(abs(rec["difference_db"]) <= 1.0 and rec["pixels_identical"] >= 0.98,
+          "%s: real %.2f dB, simulated %.2f dB, %.2f%% of pixels identical"
+          % (label, rec["real_snr_db"], rec["simulated_snr_db"], 100 * rec["pixels_identical"]))
+    stages = [s["stage"] for s in rec["attribution"]]
+    check(len(stages) == 5 and stages[0] == "table" and stages[-1] == "output",
+          "%s: the fixed-point stages (%s)" % (label, ", ".join(stages)))
+    total = rec["simulated_snr_db"] + sum(s["gain_db"] for s in rec["attribution"])
+    # What the stages leave is the mapper's geometry (its clipped rays, the
+    # pixels next to the outline it never casts), kept on purpose.
+    check(abs(total - rec["attribution"][-1]["snr_db"]) < 1e-9
+          and rec["attribution"][-1]["snr_db"] > rec["simulated_snr_db"] + 10.0,
+          "%s: the gains add up, every stage exact at %.1f dB" % (label, rec["attribution"][-1]["snr_db"]))
+
+
 def cli(*args, env=None):
     e = dict(os.environ)
     e.update(env or {})

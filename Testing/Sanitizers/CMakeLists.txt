@@ -23,7 +23,7 @@ target_link_options(base INTERFACE -fsanitize=address,undefined)
 enable_testing()
 foreach (test IN ITEMS TestLocale TestContentHash TestMpfrRounding TestFastArithmetic TestBackendsAgree TestVectorIntegrator TestHardCases TestConvergenceAlongP TestImageFidelity
     TestQuantizer TestRayGeometry TestSlabConvergence TestLandscape TestErrorModel TestInstanceModel TestVolumeHeaders TestRawVolume TestRootPow
-    TestSimdPow)
+    TestSimdPow TestFixedPointRayCaster TestGpuRayCaster)
   add_executable(${test} "${root}/Testing/Cxx/${test}.cxx")
   target_compile_options(${test} PRIVATE ${flags})
   target_link_libraries(${test} PRIVATE base ZLIB::ZLIB)
