@@ -23,6 +23,13 @@ add_test(NAME Python.cli
 set_tests_properties(Python.plugin Python.audit Python.bad_input Python.backends Python.landscape Python.models Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.reference_comparison Python.regression Python.cli PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 900)
 set_tests_properties(Python.cli PROPERTIES ENVIRONMENT "${precisiondvr_test_env};DISPLAY=")
+# paraview-icet-N: N ranks of ParaView's stock Volume composited by IceT
+# (mpiexec pvbatch) against their simulation.
+add_test(NAME Python.audit_icet
+  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_audit_icet.py")
+set_tests_properties(Python.audit_icet PROPERTIES
+  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview;mpi" TIMEOUT 900 RESOURCE_LOCK x_display)
 # Precision Volume at fp64 gives the stock Volume's image for the same
 # properties (built-in source always; the real MRI skips, visibly, without
 # shared/data: exit code 77).
@@ -85,6 +92,16 @@ add_test(NAME GUI.advisor
     "${CMAKE_BINARY_DIR}/Testing/gui_advisor.png")
 set_tests_properties(GUI.advisor PROPERTIES LABELS "paraview;gui" TIMEOUT 600)
 
+# Audit this Volume under real clicks: the stock Volume's scene gathered by
+# the dock, precision-dvr audit in a process of its own (Cancel, then to the
+# end), real and simulated SNR within 1 dB, the user's scene unchanged.
+add_test(NAME GUI.audit
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_audit.sh"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
+    "${CMAKE_BINARY_DIR}/Testing/gui_audit.png")
+set_tests_properties(GUI.audit PROPERTIES LABELS "paraview;gui" TIMEOUT 1200
+  ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR}")
+
 # The numerics and their C++ tests under AddressSanitizer + UBSan, and the
 # MPFR paths under valgrind (no errors, no leaks): a separate build.
 add_test(NAME Sanitizers.base
@@ -144,6 +161,6 @@ set_tests_properties(GUI.client_server PROPERTIES LABELS "paraview;gui;mpi" TIME
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
     Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.audit Python.reference_comparison Python.regression
-    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.background GUI.advisor GUI.open GUI.landscape GUI.client_server)
+    Python.matches_stock_volume Python.threads_per_rank Python.readers GUI.precision_volume GUI.drag GUI.background GUI.advisor GUI.audit GUI.open GUI.landscape GUI.client_server)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()

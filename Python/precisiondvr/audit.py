@@ -16,6 +16,8 @@ import time
 
 import numpy as np
 
+from . import icet
+from . import icet_real
 from . import render as R
 from . import real_renderers
 
@@ -27,6 +29,9 @@ GPU_STAGES = (("table width", "table=exact"), ("texture quantization", "storage=
 # The fixed-point mapper's (FixedPointStages in Base/Pipeline/FixedPointRayCaster.h):
 # its 15-bit tables, the truncated table index of the sample's scalar, the
 # sampling, its 15-bit loop, and its unsigned-short image's display into RGBA8.
+# N ranks of the GPU mapper composited by IceT: the GPU's stages, with the
+# compositing of the ranks' RGBA8 images before the output's 8 bits.
+ICET_STAGES = GPU_STAGES[:4] + (("compositing", "compositing=float"), GPU_STAGES[4])
 FIXED_POINT_STAGES = (("table", "table=exact"), ("texture quantization (the scalar index)", "storage=exact"),
                       ("sampling s", "s"), ("arithmetic", "arithmetic=fp64"), ("output", "output=float"))
 
@@ -48,6 +53,16 @@ def snr_db(reference, test):
     if signal == 0.0:
         raise AuditError("the reference image is black: the scene shows nothing (camera or transfer function?)")
     return math.inf if noise == 0.0 else 10.0 * math.log10(signal / noise)
+
+
+def ranks_of(renderer):
+    """N of paraview-icet-N (0 for the one-rank renderers)."""
+    if not renderer.startswith("paraview-icet-"):
+        return 0
+    text = renderer[len("paraview-icet-"):]
+    if not text.isdigit() or not 1 <= int(text) <= 1024:
+        raise AuditError("renderer '%s': N in paraview-icet-N must be a number of ranks, 1..1024" % renderer)
+    return int(text)
 
 
 def family_of(renderer):
@@ -106,6 +121,8 @@ def paraview_unit_distance(image):
 def simulate(scene, profile, settings="", s=None):
     """The profile's image (H x W x 4) and its resolved description."""
     from precisiondvr_vtk.PrecisionDVRRendering import vtkPipelineProfileRenderer
+    if ranks_of(profile):
+        return icet.simulate_icet(scene, ranks_of(profile), settings, s)
     r = vtkPipelineProfileRenderer()
     r.SetProfile(profile)
     r.SetProfileSettings(settings)
@@ -201,7 +218,7 @@ def _cast_to_float(image):
     return cast.GetOutput()
 
 
-def _candidates(scene, family, sim_record, storage):
+def _candidates(scene, renderer, family, sim_record, storage):
     """(label, profile settings, s, how the real renderer can check it)."""
     out = []
     if family == "vtk-gpu":
@@ -210,14 +227,27 @@ def _candidates(scene, family, sim_record, storage):
             out.append(("transfer-function table 4096", "table=4096", None, None))
         if storage in ("unorm8", "snorm8", "unorm16", "snorm16"):
             out.append(("float volume texture (data cast to float)", "storage=fp32", None, "float data"))
-        out.append(("float framebuffer (no such option in VTK 9.2)", "output=float", None, None))
+        if ranks_of(renderer) > 1:
+            out.append(("float compositing (IceT RGBA_FLOAT; ParaView 5.11 composites volumes in bytes)",
+                        "compositing=float", None, None))
+            out.append(("float framebuffer and compositing (no such option in VTK 9.2)",
+                        "output=float,compositing=float", None, None))
+        else:
+            out.append(("float framebuffer (no such option in VTK 9.2)", "output=float", None, None))
     elif family == "vtk-fixed-point":
         if _fixed_point_integer_table(scene.image):
             out.append(("float data (32768-entry tables instead of one per integer value)", "",
                         None, "float data"))
         out.append(("float output (no such option in VTK 9.2)", "output=float", None, None))
+    # ParaView's Volume representation has no sample-distance setting: the
+    # ranks' s is simulated only.
+    s_check, base = "s", scene.s
+    if ranks_of(renderer):
+        s_check = None
+        base = max(scene.voxel / p["sample_distance"] for p in sim_record["pieces"])
     for factor in (2, 4):
-        out.append(("s = %g" % (scene.s * factor), "", scene.s * factor, "s"))
+        s = float("%.3g" % (base * factor))
+        out.append(("s = %g" % s, "", s, s_check))
     return out
 
 
@@ -233,7 +263,7 @@ def recommendations(scene, renderer, family, ref, real_snr, sim_snr, sim_record,
     """Single changes to the renderer with their simulated SNR gain; where
     the real renderer can make the change (s, float data) it is rendered too."""
     out = []
-    for label, settings, s, check in _candidates(scene, family, sim_record, storage):
+    for label, settings, s, check in _candidates(scene, renderer, family, sim_record, storage):
         if check == "float data" and family == "vtk-fixed-point":
             # The simulation's tables follow the data type: simulate the cast data.
             cast = Scene(_cast_to_float(scene.image), scene.opacity, scene.colour, scene.camera, scene.size,
@@ -246,8 +276,7 @@ def recommendations(scene, renderer, family, ref, real_snr, sim_snr, sim_record,
                  "predicted_gain_db": predicted - sim_snr}
         if check:
             image = _cast_to_float(scene.image) if check == "float data" else scene.image
-            d = scene.voxel / (s if s else scene.s)
-            real, _ = real_renderers.render_real(family, image, scene.prop, scene.camera, scene.size, d)
+            real, _ = render_real(scene, renderer, image, s)
             entry["real_snr_db"] = snr_db(ref, real)
             entry["real_gain_db"] = entry["real_snr_db"] - real_snr
         out.append(entry)
@@ -262,18 +291,31 @@ def _storage_of(description):
     return ""
 
 
+def render_real(scene, renderer, image=None, s=None):
+    """The real renderer's image of the scene (optionally of other data or
+    at another s) and its record."""
+    image = scene.image if image is None else image
+    ranks = ranks_of(renderer)
+    if ranks:
+        # ParaView's own representation: its still-render sample distance per piece.
+        if image is not scene.image:
+            scene = Scene(image, scene.opacity, scene.colour, scene.camera, scene.size, scene.s,
+                          scene.unit_distance)
+        return icet_real.render_real_icet(scene, ranks)
+    d = scene.voxel / (s if s else scene.s)
+    return real_renderers.render_real(family_of(renderer), image, scene.prop, scene.camera, scene.size, d)
+
+
 def run(scene, renderer, out_dir, scene_record, log=print):
     """The whole audit; writes its files into out_dir and returns the record."""
     family = family_of(renderer)
-    if renderer != family:
-        raise AuditError("renderer '%s': audits of several ranks composited by IceT are not built yet "
-                         "(known here: vtk-gpu, vtk-fixed-point)" % renderer)
-    stages = GPU_STAGES if family == "vtk-gpu" else FIXED_POINT_STAGES
+    ranks = ranks_of(renderer)
+    stages = ICET_STAGES if ranks else GPU_STAGES if family == "vtk-gpu" else FIXED_POINT_STAGES
     t0 = time.time()
-    real, real_record = real_renderers.render_real(family, scene.image, scene.prop, scene.camera, scene.size,
-                                                   scene.sample_distance)
-    log("real %s: %s, %d frame(s)" % (renderer, real_record["opengl_renderer"], real_record["frames"]))
-    if family == "vtk-gpu" and "llvmpipe" not in real_record["opengl_renderer"]:
+    real, real_record = render_real(scene, renderer)
+    log("real %s: %s%s" % (renderer, real_record.get("opengl_renderer", "?"),
+                           ", %d frame(s)" % real_record["frames"] if "frames" in real_record else ""))
+    if family == "vtk-gpu" and "llvmpipe" not in real_record.get("opengl_renderer", "llvmpipe"):
         real_record["note"] = ("the vtk-gpu profile emulates Mesa llvmpipe's texture unit; this OpenGL (%s) "
                                "filters differently, so expect the simulation to differ more"
                                % real_record["opengl_renderer"])
@@ -297,7 +339,8 @@ def run(scene, renderer, out_dir, scene_record, log=print):
         "real": real_record, "simulation": sim_record,
         "reference": {"precision": 53, "s": ref_s, "last_doubling_snr_db": convergence,
                       "unit_distance": scene.unit_distance},
-        "sample_distance": scene.sample_distance, "s": scene.s,
+        "sample_distance": "ParaView's still-render rule per piece" if ranks else scene.sample_distance,
+        "s": None if ranks else scene.s,
         "attribution": steps, "recommendations": recs,
         "seconds": time.time() - t0, "code_version": R.code_version(), "created": R.now()}
     write_outputs(out_dir, record, real, ref, simulated)

@@ -9,9 +9,39 @@ Each renderer is set up the way the audit's simulation assumes
 jitter off, one still render repeated until two agree (VTK's GPU mapper skips
 the opacity correction of its first table build after a transfer-function
 change, so the first frame differs from all later ones)."""
+import os
+
 import numpy as np
 
 from .render import RenderError
+
+_DISPLAY = None
+
+
+def hold_display(required=True):
+    """Opens one connection to $DISPLAY and keeps it for the life of the
+    process. Xvfb resets when its last client disconnects and refuses
+    connections meanwhile; ranks (and this process) opening and closing
+    windows at different moments would otherwise fail now and then with
+    "bad X server connection"."""
+    global _DISPLAY
+    if not os.environ.get("DISPLAY"):
+        if not required:
+            return
+        raise RenderError("no X server: pvbatch needs one here (run under xvfb-run)")
+    if _DISPLAY is None:
+        import ctypes
+        import ctypes.util
+        name = ctypes.util.find_library("X11")
+        if not name:
+            return
+        lib = ctypes.CDLL(name)
+        lib.XOpenDisplay.restype = ctypes.c_void_p
+        lib.XOpenDisplay.argtypes = [ctypes.c_char_p]
+        dpy = lib.XOpenDisplay(None)
+        if not dpy:
+            raise RenderError("cannot connect to the X server at DISPLAY=%s" % os.environ["DISPLAY"])
+        _DISPLAY = (lib, dpy)
 
 
 def _window(size):
@@ -76,6 +106,7 @@ def _mapper(renderer):
 def render_real(renderer, image, prop, camera, size, sample_distance, max_frames=4):
     """The real mapper's image (H x W x 4 floats in [0, 1]) and a record of
     how it was made (OpenGL strings, frames rendered)."""
+    hold_display(required=False)
     ren, win = _window(size)
     try:
         return _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames)
