@@ -120,6 +120,23 @@
         <BooleanDomain name="bool"/>
         <Documentation>Render the luminance of the colours, as the paper.</Documentation>
       </IntVectorProperty>
+      <StringVectorProperty name="RendererProfile" command="SetRendererProfile" number_of_elements="1"
+                            default_values="">
+        <StringListDomain name="list">
+          <String value=""/>
+          <String value="vtk-gpu"/>
+          <String value="vtk-fixed-point"/>
+        </StringListDomain>
+        <Documentation>Sweep a real renderer's pipeline instead of the idealized one
+          (docs/audit.md): p is then the precision of its ray loop, every other stage
+          (texture storage and filtering, tables, the RGBA8 output) stays the renderer's,
+          and the colour is RGB. p-s sweeps only. Empty: the idealized pipeline.</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="RendererProfileSettings" command="SetRendererProfileSettings"
+                            number_of_elements="1" default_values="" panel_visibility="advanced">
+        <Documentation>Per-stage overrides of the renderer profile, key=value,... (for example
+          table=4096 or output=float).</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="ExponentMin" command="SetExponentMin" number_of_elements="1" default_values="-1000"
                          panel_visibility="advanced"/>
       <IntVectorProperty name="ExponentMax" command="SetExponentMax" number_of_elements="1" default_values="1000"

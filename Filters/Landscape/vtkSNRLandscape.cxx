@@ -248,6 +248,11 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   scene.Scalars = volumeIn->GetPointData()->GetScalars();
   const int dataBits = vtkFixedPointQuantizer::ResolutionBits(scene.Scalars->GetDataType());
   std::string err = BuildSpec(this, this->SweepKind, dataBits, scene.Spec, scene.Plan);
+  if (err.empty() && !this->RendererProfile.empty() && scene.Spec.Kind != pdvr::SweepKind::PS)
+  {
+    err = "renderer profile '" + this->RendererProfile +
+      "' fixes how the volume is stored: only p-s sweeps take a profile";
+  }
   if (err.empty() &&
     (this->ImageSize[0] < 1 || this->ImageSize[1] < 1 || this->ImageSize[0] > 16384 || this->ImageSize[1] > 16384))
   {
@@ -354,15 +359,15 @@ std::string vtkSNRLandscape::PrepareTransferFunction(Scene& scene)
     }
   }
   const bool normalized = this->NormalizedTransferFunction;
-  if (!tf->Build(scene.Range[0], scene.Range[1], normalized, this->Grayscale, scene.Opacity, scene.Gray,
+  if (!tf->Build(scene.Range[0], scene.Range[1], normalized, this->UsesGrayscale(), scene.Opacity, scene.Gray,
         scene.Color))
   {
     return std::string("transfer function: ") + tf->GetLastError();
   }
-  scene.TransferFunctionKey = "|grey=" + std::string(this->Grayscale ? "1" : "0") +
-    tf->NodesKeyText(scene.Range[0], scene.Range[1], normalized, this->Grayscale);
+  scene.TransferFunctionKey = "|grey=" + std::string(this->UsesGrayscale() ? "1" : "0") +
+    tf->NodesKeyText(scene.Range[0], scene.Range[1], normalized, this->UsesGrayscale());
   scene.Property->SetScalarOpacity(scene.Opacity);
-  if (this->Grayscale)
+  if (this->UsesGrayscale())
   {
     scene.Property->SetColor(scene.Gray);
   }
@@ -437,6 +442,7 @@ void vtkSNRLandscape::ConfigureMapper(Scene& scene)
   mapper->SetBackend(this->Backend);
   mapper->SetNumberOfThreads(this->NumberOfThreads);
   mapper->SetAbortCallback([this]() { return this->Stopping(); });
+  mapper->SetProfile(this->RendererProfile.c_str());
   scene.Actor->SetMapper(mapper);
   scene.Actor->SetProperty(scene.Property);
 }
@@ -483,6 +489,10 @@ std::string vtkSNRLandscape::ComposeSceneKey(Scene& scene)
       << Exact(camera->GetParallelScale());
   key << "|size=" << scene.Width << "x" << scene.Height << "|emin=" << this->ExponentMin
       << "|emax=" << this->ExponentMax << "|sub=" << this->Subnormals << "|rgb-over-black";
+  if (!this->RendererProfile.empty())
+  {
+    key << "|profile=" << this->RendererProfile << "|" << this->RendererProfileSettings;
+  }
   return key.str();
 }
 
@@ -505,6 +515,15 @@ std::string vtkSNRLandscape::RenderShare(Scene& scene, std::vector<double>& gath
     mapper->SetPrecision(r.P);
     mapper->SetQuantization(r.Q);
     mapper->SetSamplesPerVoxel(r.S);
+    if (!this->RendererProfile.empty())
+    {
+      // The profile's ray loop at p bits, in the swept exponent range.
+      pdvr::TextStream settings;
+      settings << this->RendererProfileSettings << (this->RendererProfileSettings.empty() ? "" : ",")
+               << "arithmetic=" << r.P << ":" << this->ExponentMin << ":" << this->ExponentMax
+               << (this->Subnormals ? ":sub" : "");
+      mapper->SetProfileSettings(settings.str().c_str());
+    }
     if (!mapper->ComputeImage(scene.Actor, scene.Camera, width, height))
     {
       return std::string(mapper->GetLastError());

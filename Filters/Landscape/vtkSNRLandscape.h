@@ -164,6 +164,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * A real renderer's pipeline instead of the idealized one (docs/audit.md):
+   * "" (default), "vtk-gpu" or "vtk-fixed-point", with per-stage overrides
+   * ("table=4096"). The swept p is then the ray loop's precision (with the
+   * exponent range below), every other stage stays the profile's, and the
+   * colour is RGB whatever Grayscale says. The profile fixes how the volume
+   * is stored, so p-q and p-q-s sweeps are refused.
+   */
+  vtkSetStdStringFromCharMacro(RendererProfile);
+  vtkGetCharFromStdStringMacro(RendererProfile);
+  vtkSetStdStringFromCharMacro(RendererProfileSettings);
+  vtkGetCharFromStdStringMacro(RendererProfileSettings);
+  ///@}
+
+  ///@{
   /** Exponent range and gradual underflow of the swept formats (MPFR convention). */
   vtkSetMacro(ExponentMin, long);
   vtkGetMacro(ExponentMin, long);
@@ -298,6 +313,10 @@ protected:
   std::string TransferFunctionJSON;
   bool NormalizedTransferFunction = false;
   bool Grayscale = true;
+  // Grey colour unless a renderer profile renders (their tables are RGB).
+  bool UsesGrayscale() const { return this->Grayscale && this->RendererProfile.empty(); }
+  std::string RendererProfile;
+  std::string RendererProfileSettings;
   long ExponentMin = -1000;
   long ExponentMax = 1000;
   bool Subnormals = false;

@@ -237,4 +237,18 @@ check(not planner.PlanRenders(10, 10, 10, 53) and "precision range 9..3" in plan
 fast, mpfr = planner.GetFastSecondsPerSample(), planner.GetMpfrSecondsPerSample()
 check(0 < fast < mpfr, "this machine's costs per sample: %.1f ns fast, %.0f ns MPFR" % (fast * 1e9, mpfr * 1e9))
 shutil.rmtree(work, ignore_errors=True)
+# A renderer profile's landscape: p is the precision of its ray loop, the
+# rest stays the renderer's (here the RGBA8 output, so the SNR against the
+# same profile at p = 100 reaches +inf once the 8-bit pixels agree); p-q
+# sweeps are refused by name.
+prof = L.run(landscape(SweepKind=1, PrecisionRange=[4, 24], PrecisionStep=4, SamplesPerVoxelRange=[2.0, 2.0],
+                       RendererProfile="vtk-gpu", RendererProfileSettings="table=2048"), progress=False)
+values = snr(prof)
+check(prof.GetLastError() == "" and len(values) == 6, "vtk-gpu p-s landscape rendered (%s)" % prof.GetLastError())
+finite = [v for v in values if v != float("inf")]
+check(all(b >= a - 0.5 for a, b in zip(finite, finite[1:])) and values[-1] == float("inf"),
+      "its SNR rises with the ray loop's p until the 8-bit images agree (%s)" % values.round(1))
+refused = landscape(SweepKind=0, RendererProfile="vtk-gpu")
+refused.Update()
+check("only p-s sweeps take a profile" in refused.GetLastError(), "a p-q sweep with a profile is refused")
 finish("test_landscape")
