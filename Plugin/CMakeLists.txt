@@ -64,6 +64,7 @@ if (PARAVIEW_USE_QT)
     pqPrecisionAdvisorDock.h
     pqPrecisionAdvisorChart.cxx
     pqPrecisionAdvisorChart.h
+    pqPrecisionAdvisorDockAudit.cxx pqPrecisionAdvisorDockAuditScene.cxx
     pqPrecisionAdvisorDockChart.cxx
     pqPrecisionAdvisorDockCompare.cxx
     pqPrecisionAdvisorDockFit.cxx
@@ -94,5 +95,8 @@ if (PARAVIEW_USE_QT)
   target_link_libraries(PrecisionDVR PRIVATE
     ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews VTK::jsoncpp PrecisionDVR::Landscape
     VTK::ChartsCore VTK::GUISupportQt VTK::RenderingContext2D VTK::ViewsContext2D
-    PrecisionDVR::Filters)
+    PrecisionDVR::Filters VTK::IOXML)
+  # Audit this Volume runs bin/precision-dvr of this source tree on this build.
+  set_property(SOURCE pqPrecisionAdvisorDockAudit.cxx APPEND PROPERTY COMPILE_DEFINITIONS
+    "PRECISIONDVR_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"" "PRECISIONDVR_BINARY_DIR=\"${CMAKE_BINARY_DIR}\"")
 endif ()

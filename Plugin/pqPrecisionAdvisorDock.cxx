@@ -79,6 +79,7 @@ pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(QWidget* parent)
 
 pqPrecisionAdvisorDock::~pqPrecisionAdvisorDock()
 {
+  this->stopAudit(); // kills and reaps a running audit process
   if (this->CompareJob.valid())
   {
     this->Prerender->SetAbortExecute(1);
@@ -176,6 +177,7 @@ void pqPrecisionAdvisorDock::build()
   this->ComparisonResult->setObjectName("ComparisonResult");
   v->addWidget(this->Compare);
   v->addWidget(this->ComparisonResult);
+  this->buildAudit(body, v); // Audit this Volume (stock Volume representation)
   QHBoxLayout* progress = new QHBoxLayout();
   progress->addWidget(this->FitProgress, 1);
   progress->addWidget(this->Cancel);
@@ -412,6 +414,7 @@ void pqPrecisionAdvisorDock::refresh()
   this->Suggestion->setText(text);
   this->Apply->setEnabled(isPrecisionVolume(repr) && !cheapest.isEmpty());
   this->Compare->setEnabled(isPrecisionVolume(repr) && !this->CompareJob.valid());
+  this->refreshAudit();
   this->updateChart();
   this->writeState();
   this->Refreshing = false;

@@ -28,6 +28,12 @@
  * fit and the buttons' screen rectangles; used by the GUI tests); with
  * PDVR_STALL_LOG set, every event-loop stall over 50 ms while a fit or
  * compare runs is printed.
+ *
+ * For ParaView's stock "Volume" representation, "Audit this Volume"
+ * (pqPrecisionAdvisorDockAudit.cxx) runs `precision-dvr audit` on the view's
+ * scene (its data, transfer functions, camera, size, mapper mode, sample
+ * and unit distance) in a separate process and shows the real renderer's
+ * SNR, the simulation's, the attribution and the recommendations.
  */
 #ifndef pqPrecisionAdvisorDock_h
 #define pqPrecisionAdvisorDock_h
@@ -38,6 +44,8 @@
 #include "vtkSmartPointer.h"
 
 #include <QElapsedTimer>
+#include <QJsonObject>
+#include <QProcess>
 #include <QTimer>
 
 #include <future>
@@ -46,9 +54,12 @@
 
 class QDoubleSpinBox;
 class QLabel;
+class QGroupBox;
 class QProgressBar;
+class QSpinBox;
 class QPushButton;
 class QTableWidget;
+class QVBoxLayout;
 class pqPrecisionAdvisorChart;
 class pqView;
 class pqDataRepresentation;
@@ -88,6 +99,11 @@ private Q_SLOTS:
   void frameRendered();
   void pollCosts();
   void forgetAll();
+  void auditVolume(); // pqPrecisionAdvisorDockAudit.cxx
+  void cancelAudit();
+  void pollAudit();
+  void auditFinished(int code, QProcess::ExitStatus status);
+  void auditFailedToStart(QProcess::ProcessError error);
 
 private:
   static bool isPrecisionVolume(pqDataRepresentation* repr);
@@ -101,6 +117,21 @@ private:
   QString transferFunctionJSON() const;
   static QString representationFormat(pqDataRepresentation* repr); // "fp16", "custom" or ""
   void measureCosts(const QString& format, int p);
+  static bool isStockVolume(pqDataRepresentation* repr); // pqPrecisionAdvisorDockAudit.cxx
+  void buildAudit(QWidget* body, QVBoxLayout* layout);
+  // Its phases before the command runs (pqPrecisionAdvisorDockAuditScene.cxx).
+  struct AuditRequest;
+  QString checkAuditedVolume(AuditRequest& r);
+  QString frameAudit(AuditRequest& r);
+  QString prepareAuditFiles(const AuditRequest& r);
+  void writeAuditVolume(const AuditRequest& r);
+  static QString auditLauncher(); // bin/precision-dvr of the build
+  void refreshAudit();
+  void startAuditProcess();
+  void stopAudit();
+  void showAudit(const QJsonObject& audit);
+  void endAudit(const QString& message, bool failed);
+  QJsonObject auditState() const;
 
   QPointer<pqDataRepresentation> Representation;
   vtkPrecisionAdvisor* Advisor;
@@ -151,6 +182,27 @@ private:
   QPointer<pqView> PendingVolumeView;
   QPointer<pqOutputPort> PendingPort;
   double CompareStallMs = -1.0; // the event loop's longest stall during the last background compare
+  // Audit this Volume: the scene written by a worker thread, then
+  // `precision-dvr audit` as a separate process, polled.
+  QGroupBox* AuditBox = nullptr;
+  QPushButton* Audit = nullptr;
+  QPushButton* AuditCancel = nullptr;
+  QSpinBox* AuditSize = nullptr;
+  QLabel* AuditStatus = nullptr;
+  QLabel* AuditSummary = nullptr;
+  QTableWidget* AuditTable = nullptr;
+  QProcess* AuditProcess = nullptr;
+  std::future<std::string> AuditWrite; // the input volume to .vti
+  QTimer AuditPoll;
+  QElapsedTimer AuditClock;
+  QElapsedTimer AuditSincePoll;
+  double AuditLongestGapMs = 0.0; // the event loop's longest stall while an audit ran (state file)
+  QString AuditDir;       // this audit's folder (input, tf.json, out/)
+  QStringList AuditArgs;  // the command's arguments once the volume is written
+  QString AuditScene;     // what was audited, in words
+  QString AuditError;     // the last failure, in words
+  QJsonObject AuditResult; // the last audit.json
+  bool AuditCancelled = false;
 };
 
 #endif

@@ -44,7 +44,7 @@ void pqPrecisionAdvisorDock::writeState()
   o["longest_stall_ms"] = this->LongestStallMs;
   // Screen rectangles of the buttons, for tests that click them.
   QJsonObject rects;
-  for (QPushButton* b : { this->Fit, this->Cancel, this->Apply, this->Compare })
+  for (QPushButton* b : { this->Fit, this->Cancel, this->Apply, this->Compare, this->Audit, this->AuditCancel })
   {
     const QPoint at = b->mapToGlobal(QPoint(0, 0));
     // Visible: shown, enabled and not scrolled out of the dock.
@@ -86,6 +86,7 @@ void pqPrecisionAdvisorDock::writeState()
   }
   o["seconds_per_sample"] = costs;
   o["frame_seconds"] = this->FrameSeconds;
+  o["audit"] = this->auditState();
   QFile f(QString(path) + ".tmp");
   if (f.open(QIODevice::WriteOnly))
   {

@@ -76,7 +76,7 @@ def family_of(renderer):
 class Scene:
     """The data, its VTK transfer functions and property, camera and size."""
 
-    def __init__(self, image, opacity, colour, camera, size, s, unit_distance):
+    def __init__(self, image, opacity, colour, camera, size, s, unit_distance, jitter=False):
         from vtkmodules.vtkRenderingCore import vtkVolumeProperty
         self.image, self.opacity, self.colour, self.camera, self.size = image, opacity, colour, camera, size
         spacing = image.GetSpacing()
@@ -85,6 +85,10 @@ class Scene:
         self.s = s
         self.sample_distance = self.voxel / s
         self.unit_distance = unit_distance
+        # Ray jitter as VTK's GPU mapper does it with UseJittering (ParaView's
+        # Volume representation): the real renderer jitters, the simulation
+        # takes VTK's noise as measured from it (icet.noise_table).
+        self.jitter = jitter
         self.prop = vtkVolumeProperty()
         self.prop.SetScalarOpacity(opacity)
         self.prop.SetColor(colour)
@@ -127,6 +131,8 @@ def simulate(scene, profile, settings="", s=None):
     r.SetProfile(profile)
     r.SetProfileSettings(settings)
     r.SetSampleDistance(scene.voxel / (s if s is not None else scene.s))
+    if getattr(scene, "jitter", False):
+        r.SetJitterTable(icet.noise_array())
     if not r.ComputeImage(scene.image, scene.prop, scene.camera, scene.size[0], scene.size[1]):
         raise AuditError("simulation of %s (%s): %s" % (profile, settings or "as is", r.GetLastError()))
     return R.to_numpy(r.GetOutputImage()).copy(), {
@@ -267,7 +273,7 @@ def recommendations(scene, renderer, family, ref, real_snr, sim_snr, sim_record,
         if check == "float data" and family == "vtk-fixed-point":
             # The simulation's tables follow the data type: simulate the cast data.
             cast = Scene(_cast_to_float(scene.image), scene.opacity, scene.colour, scene.camera, scene.size,
-                         scene.s, scene.unit_distance)
+                         scene.s, scene.unit_distance, scene.jitter)
             img, _ = simulate(cast, renderer, settings, s)
         else:
             img, _ = simulate(scene, renderer, settings, s)
@@ -303,13 +309,16 @@ def render_real(scene, renderer, image=None, s=None):
                           scene.unit_distance)
         return icet_real.render_real_icet(scene, ranks)
     d = scene.voxel / (s if s else scene.s)
-    return real_renderers.render_real(family_of(renderer), image, scene.prop, scene.camera, scene.size, d)
+    return real_renderers.render_real(family_of(renderer), image, scene.prop, scene.camera, scene.size, d,
+                                      jitter=scene.jitter)
 
 
 def run(scene, renderer, out_dir, scene_record, log=print):
     """The whole audit; writes its files into out_dir and returns the record."""
     family = family_of(renderer)
     ranks = ranks_of(renderer)
+    if scene.jitter and family != "vtk-gpu":
+        raise AuditError("jitter: VTK's %s has no ray jitter (only the GPU ray caster has)" % renderer)
     stages = ICET_STAGES if ranks else GPU_STAGES if family == "vtk-gpu" else FIXED_POINT_STAGES
     t0 = time.time()
     real, real_record = render_real(scene, renderer)

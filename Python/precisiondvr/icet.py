@@ -136,7 +136,8 @@ def noise_table():
     return _NOISE.copy()
 
 
-def _noise_array():
+def noise_array():
+    """noise_table() as a vtkFloatArray (vtkPipelineProfileRenderer::SetJitterTable)."""
     from vtkmodules.vtkCommonCore import vtkFloatArray
     from vtkmodules.util.numpy_support import numpy_to_vtk
     arr = numpy_to_vtk(noise_table(), deep=True, array_type=vtkFloatArray().GetDataType())
@@ -404,7 +405,7 @@ def simulate_icet(scene, ranks, settings="", s=None):
     profile_settings, compositing, grouping = _parse_settings(settings)
     extents = split_extent(list(scene.image.GetExtent()), ranks)
     spacing = scene.image.GetSpacing()
-    jitter = _noise_array()
+    jitter = noise_array()
     images, pieces = [], []
     for rank, ext in enumerate(extents):
         piece = _piece_image(scene.image, ext)

@@ -88,12 +88,14 @@ def _read_back(win, size):
     return a.reshape(size[1], size[0], 4).astype(np.float64) / 255.0
 
 
-def _mapper(renderer):
+def _mapper(renderer, jitter=False):
     if renderer == "vtk-gpu":
         from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
         m = vtkOpenGLGPUVolumeRayCastMapper()
-        m.SetUseJittering(0)
+        m.SetUseJittering(1 if jitter else 0)
         return m
+    if jitter:
+        raise RenderError("%s has no ray jitter (only VTK's GPU ray caster has)" % renderer)
     if renderer == "vtk-fixed-point":
         from vtkmodules.vtkRenderingVolume import vtkFixedPointVolumeRayCastMapper
         import vtkmodules.vtkRenderingVolumeOpenGL2  # noqa: F401 (its OpenGL image display)
@@ -103,13 +105,13 @@ def _mapper(renderer):
     raise RenderError("unknown real renderer '%s' (known: vtk-gpu, vtk-fixed-point)" % renderer)
 
 
-def render_real(renderer, image, prop, camera, size, sample_distance, max_frames=4):
+def render_real(renderer, image, prop, camera, size, sample_distance, max_frames=4, jitter=False):
     """The real mapper's image (H x W x 4 floats in [0, 1]) and a record of
     how it was made (OpenGL strings, frames rendered)."""
     hold_display(required=False)
     ren, win = _window(size)
     try:
-        return _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames)
+        return _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames, jitter)
     finally:
         # Each window holds an X connection and a GL context: release them
         # now, not when Python collects the objects (an audit renders many).
@@ -117,10 +119,10 @@ def render_real(renderer, image, prop, camera, size, sample_distance, max_frames
         win.Finalize()
 
 
-def _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames):
+def _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames, jitter):
     from vtkmodules.vtkRenderingCore import vtkVolume
     gl_renderer, gl_version = opengl_info(win)
-    mapper = _mapper(renderer)
+    mapper = _mapper(renderer, jitter)
     mapper.SetInputData(image)
     mapper.SetAutoAdjustSampleDistances(0)
     mapper.SetSampleDistance(sample_distance)
@@ -141,4 +143,4 @@ def _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, m
         raise RenderError("%s: %d frames of the same scene still differ (an unstable renderer)"
                           % (renderer, max_frames))
     return current, {"renderer": renderer, "opengl_renderer": gl_renderer, "opengl_version": gl_version,
-                     "frames": frame, "sample_distance": sample_distance, "jitter": False}
+                     "frames": frame, "sample_distance": sample_distance, "jitter": bool(jitter)}

@@ -38,10 +38,11 @@ def marschner_lobb(uint8):
     return cast.GetOutput()
 
 
-def audit(label, image, renderer, s=2.0):
+def audit(label, image, renderer, s=2.0, jitter=False):
     rng = image.GetPointData().GetScalars().GetRange()
     opacity, colour = TF.build(TF.load("transparent"), rng, grey=False)
-    scene = A.Scene(image, opacity, colour, R.default_camera(image), [64, 64], s, A.paraview_unit_distance(image))
+    scene = A.Scene(image, opacity, colour, R.default_camera(image), [64, 64], s, A.paraview_unit_distance(image),
+                    jitter)
     out = os.path.join(work, label)
     record = A.run(scene, renderer, out, {"data": label}, log=lambda m: print("   ", m))
     return record, out
@@ -83,6 +84,18 @@ for label, uint8 in (("double", False), ("uint8", True)):
         check(alone["texture quantization"] > 0.5,
               "uint8: llvmpipe's 8-bit filter costs SNR (%.2f dB alone)" % alone["texture quantization"])
 
+
+# Rays jittered as ParaView's Volume representation jitters them: the
+# simulation takes VTK's blue noise as measured from the renderer.
+rec, out = audit("jitter", marschner_lobb(True), "vtk-gpu", jitter=True)
+check(rec["real"]["jitter"] and abs(rec["difference_db"]) <= 1.0 and rec["pixels_identical"] >= 0.98,
+      "jittered: real %.2f dB, simulated %.2f dB, %.2f%% of pixels identical"
+      % (rec["real_snr_db"], rec["simulated_snr_db"], 100 * rec["pixels_identical"]))
+try:
+    audit("jitter-fixed", marschner_lobb(False), "vtk-fixed-point", jitter=True)
+    check(False, "jitter with the fixed-point mapper is refused")
+except A.AuditError as e:
+    check("no ray jitter" in str(e), "jitter with the fixed-point mapper is refused (%s)" % e)
 
 # VTK's fixed-point ray caster: its emulation gives the real 8-bit pixels, and
 # each of its stages can be made exact.

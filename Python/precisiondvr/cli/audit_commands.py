@@ -2,6 +2,7 @@
 against the exact converged reference, the simulation of its pipeline
 profile, the error attributed to its stages and what would improve it
 (docs/audit.md)."""
+import argparse
 import math
 import os
 
@@ -12,6 +13,9 @@ from .. import transfer_function as TF
 from .arguments import UsageError, _rate, _size, _vector3
 
 
+DEFAULT_DIRECTION = [1.0, 1.0, 2.0]
+
+
 def _unit_distance(text):
     try:
         v = float(text)
@@ -20,6 +24,78 @@ def _unit_distance(text):
     if not (math.isfinite(v) and v > 0):
         raise UsageError("--unit-distance %r must be a positive number of world units" % text)
     return v
+
+
+def _point3(text):
+    """Three finite numbers x,y,z (a point: zero is fine)."""
+    try:
+        v = [float(x) for x in text.split(",")]
+    except ValueError:
+        v = []
+    if len(v) != 3 or not all(math.isfinite(x) for x in v):
+        raise argparse.ArgumentTypeError("%r must be three numbers x,y,z" % text)
+    return v
+
+
+def _positive(what):
+    def parse(text):
+        try:
+            v = float(text)
+        except ValueError:
+            v = float("nan")
+        if not (math.isfinite(v) and v > 0):
+            raise argparse.ArgumentTypeError("%s %r must be a positive number" % (what, text))
+        return v
+    return parse
+
+
+def _smallest_spacing(image):
+    """The smallest voxel spacing over the axes with more than one point (as
+    audit.Scene's voxel, which --s counts samples per)."""
+    spacing, dims = image.GetSpacing(), image.GetDimensions()
+    axes = [abs(spacing[k]) for k in range(3) if dims[k] > 1]
+    return min(axes) if axes else abs(spacing[0])
+
+
+CAMERA_OPTIONS = ("camera_position", "focal_point", "view_up", "view_angle")
+
+
+def explicit_camera(args):
+    """The camera of --camera-position, --focal-point, --view-up and
+    --view-angle (a ParaView view's, as its properties give it), or None when
+    none is given; all four or none."""
+    given = [getattr(args, k) is not None for k in CAMERA_OPTIONS]
+    if not any(given):
+        return None
+    if not all(given):
+        missing = ", ".join("--" + k.replace("_", "-") for k, g in zip(CAMERA_OPTIONS, given) if not g)
+        raise UsageError("an explicit camera needs --camera-position, --focal-point, --view-up and --view-angle "
+                         "together (missing: %s); or give none and --camera x,y,z for a view direction" % missing)
+    if args.camera is not None:
+        raise UsageError("--camera (a view direction) and an explicit camera (--camera-position ...) exclude "
+                         "each other")
+    position, focal, up = args.camera_position, args.focal_point, args.view_up
+    direction = [focal[k] - position[k] for k in range(3)]
+    length = math.sqrt(sum(d * d for d in direction))
+    if length == 0:
+        raise UsageError("--camera-position and --focal-point are the same point")
+    up_length = math.sqrt(sum(u * u for u in up))
+    if up_length == 0:
+        raise UsageError("--view-up must not be zero")
+    cos = abs(sum(d * u for d, u in zip(direction, up))) / (length * up_length)
+    if cos > 0.999999:
+        raise UsageError("--view-up is parallel to the view direction (from --camera-position to --focal-point)")
+    if not 0 < args.view_angle < 180:
+        raise UsageError("--view-angle %g must be between 0 and 180 degrees" % args.view_angle)
+    from vtkmodules.vtkRenderingCore import vtkCamera
+    cam = vtkCamera()
+    # In ParaView's order (vtkSMCameraProxy): position, focal point, view up,
+    # angle; no orthogonalization, so the camera is the view's, bit for bit.
+    cam.SetPosition(*position)
+    cam.SetFocalPoint(*focal)
+    cam.SetViewUp(*up)
+    cam.SetViewAngle(args.view_angle)
+    return cam
 
 
 def cmd_audit(args):
@@ -33,11 +109,26 @@ def cmd_audit(args):
     if args.tf_normalized:
         preset.pop("_absolute", None)
     opacity, colour = TF.build(preset, rng, grey=False, source=args.tf)
-    camera = R.default_camera(image, args.camera)
+    camera = explicit_camera(args)
+    record = {"data": args.data, "tf": args.tf, "tf_normalized": bool(args.tf_normalized), "size": args.size}
+    if camera is None:
+        direction = args.camera if args.camera is not None else DEFAULT_DIRECTION
+        camera = R.default_camera(image, direction)
+        record["camera_direction"] = direction
+    else:
+        record.update({k: getattr(args, k) for k in CAMERA_OPTIONS})
     unit = _unit_distance(args.unit_distance) if args.unit_distance else A.paraview_unit_distance(image)
-    scene = A.Scene(image, opacity, colour, camera, args.size, args.s, unit)
-    record = {"data": args.data, "tf": args.tf, "tf_normalized": bool(args.tf_normalized),
-              "camera_direction": args.camera, "size": args.size}
+    s = args.s
+    if args.sample_distance is not None:
+        # World units, as a renderer's SampleDistance: s counts samples per
+        # smallest spacing, so the audit's sample distance is this one.
+        s = _smallest_spacing(image) / args.sample_distance
+        record["sample_distance"] = args.sample_distance
+    record["unit_distance"] = unit
+    if args.source:
+        record["source"] = args.source
+    record["jitter"] = bool(args.jitter)
+    scene = A.Scene(image, opacity, colour, camera, args.size, s, unit, jitter=args.jitter)
     result = A.run(scene, args.renderer, args.out, record)
     print("attribution (each stage made exact in turn; alone in brackets):")
     for step in result["attribution"]:
@@ -54,17 +145,36 @@ def cmd_audit(args):
 def add_parsers(sub):
     a = sub.add_parser("audit", help="a real renderer against the exact reference and its simulated profile")
     a.add_argument("--renderer", required=True,
-                   help="vtk-gpu (VTK's OpenGL GPU ray caster) or vtk-fixed-point (its CPU fixed-point one)")
+                   help="vtk-gpu (VTK's OpenGL GPU ray caster), vtk-fixed-point (its CPU fixed-point one) or "
+                        "paraview-icet-N (N ranks of ParaView's stock Volume composited by IceT, through "
+                        "mpiexec pvbatch; the sample distance is then ParaView's)")
     a.add_argument("--data", default="marschner-lobb", help="catalogue name or a volume file")
     a.add_argument("--tf", default="transparent", help="transfer function: preset or ParaView colour-map JSON")
     a.add_argument("--tf-normalized", action="store_true", help="the --tf file's nodes are on [0, 1]")
     a.add_argument("--size", type=_size, default=[200, 200], help="image size N or WxH (default 200)")
-    a.add_argument("--camera", type=_vector3, default=[1.0, 1.0, 2.0], help="view direction x,y,z (default 1,1,2)")
+    a.add_argument("--camera", type=_vector3, default=None,
+                   help="view direction x,y,z (default 1,1,2), the camera fitting the volume into the view")
+    a.add_argument("--camera-position", type=_point3, default=None,
+                   help="an explicit camera (a ParaView view's): its position x,y,z; needs --focal-point, "
+                        "--view-up and --view-angle too")
+    a.add_argument("--focal-point", type=_point3, default=None, help="the explicit camera's focal point x,y,z")
+    a.add_argument("--view-up", type=_point3, default=None, help="the explicit camera's view up x,y,z")
+    a.add_argument("--view-angle", type=_positive("view angle"), default=None,
+                   help="the explicit camera's (vertical) view angle in degrees")
     a.add_argument("--s", type=_rate, default=2.0,
                    help="samples per smallest voxel spacing of the real renderer (default 2: ParaView's still "
                         "renders step half the mean spacing)")
+    a.add_argument("--sample-distance", type=_positive("sample distance"), default=None,
+                   help="the real renderer's sample distance in world units (overrides --s), e.g. the one "
+                        "ParaView's Volume representation uses in a still render")
+    a.add_argument("--source", default=None,
+                   help="where the scene comes from, recorded in audit.json (the advisor dock passes "
+                        "'paraview: SOURCE')")
     a.add_argument("--unit-distance", default=None,
                    help="scalar opacity unit distance (default ParaView's: bounds diagonal / cube root of cells)")
+    a.add_argument("--jitter", action="store_true",
+                   help="ray jitter as ParaView's Volume representation always has it (vtk-gpu only; VTK's "
+                        "blue noise, measured from the real renderer, in the simulation)")
     a.add_argument("--out", required=True, help="output folder")
     a.add_argument("--overwrite", action="store_true", help="replace an earlier audit in --out")
     a.set_defaults(func=cmd_audit)
