@@ -2,6 +2,7 @@
 
 #include "NumberText.h"
 
+#include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
@@ -134,6 +135,26 @@ std::string ConvertTransferFunctions(vtkVolumeProperty* property, TransferFuncti
     err = Validate(tf.Colour[c], "colour");
   }
   return err;
+}
+
+std::string ConvertCamera(vtkCamera* camera, CameraModel& cam)
+{
+  camera->GetPosition(cam.Position);
+  camera->GetFocalPoint(cam.FocalPoint);
+  camera->GetViewUp(cam.ViewUp);
+  cam.ViewAngleDegrees = camera->GetViewAngle();
+  cam.Parallel = camera->GetParallelProjection() != 0;
+  cam.ParallelScale = camera->GetParallelScale();
+  camera->GetWindowCenter(cam.WindowCenter);
+  if (camera->GetUseHorizontalViewAngle())
+  {
+    return "cameras with a horizontal view angle are not supported";
+  }
+  if (camera->GetUseOffAxisProjection() || camera->GetViewShear()[0] != 0.0 || camera->GetViewShear()[1] != 0.0)
+  {
+    return "off-axis and sheared camera projections are not supported";
+  }
+  return std::string();
 }
 
 } // namespace vtkglue

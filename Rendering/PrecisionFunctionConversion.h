@@ -3,10 +3,12 @@
 // path for the precision mapper and the renderer-profile emulation.
 #pragma once
 
+#include "RayGeometry.h"
 #include "TransferFunction.h"
 
 #include <string>
 
+class vtkCamera;
 class vtkVolumeProperty;
 
 namespace pdvr
@@ -18,5 +20,10 @@ namespace vtkglue
 // tabulated in binary64 (1024 segments of its range). Returns "" or a
 // message naming the problem.
 std::string ConvertTransferFunctions(vtkVolumeProperty* property, TransferFunctions& tf);
+// The camera as the ray setup takes it (docs/numerics.md 2.5): position,
+// focal point, view up as stored, vertical view angle, projection, window
+// centre. Horizontal view angles, off-axis and sheared projections are
+// refused (""  or the message).
+std::string ConvertCamera(vtkCamera* camera, CameraModel& cam);
 }
 }

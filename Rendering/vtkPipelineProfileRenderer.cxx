@@ -52,22 +52,6 @@ pp::ScalarKind KindOf(int vtkType)
   }
 }
 
-std::string CameraFromVTK(vtkCamera* camera, pdvr::CameraModel& cam)
-{
-  camera->GetPosition(cam.Position);
-  camera->GetFocalPoint(cam.FocalPoint);
-  camera->GetViewUp(cam.ViewUp);
-  cam.ViewAngleDegrees = camera->GetViewAngle();
-  cam.Parallel = camera->GetParallelProjection() != 0;
-  cam.ParallelScale = camera->GetParallelScale();
-  camera->GetWindowCenter(cam.WindowCenter);
-  if (camera->GetUseHorizontalViewAngle() || camera->GetUseOffAxisProjection())
-  {
-    return "cameras with a horizontal view angle or an off-axis projection are not supported";
-  }
-  return std::string();
-}
-
 // A table as VTK's GPU mapper samples it: its own width rule unless the
 // profile sets one, GetTable over the data range, float entries.
 template <class F>
@@ -142,7 +126,7 @@ bool vtkPipelineProfileRenderer::GatherInputs(
   }
   in.Kind = KindOf(scalars->GetDataType());
   scalars->GetFiniteRange(in.Range, 0);
-  err = CameraFromVTK(camera, in.Camera);
+  err = pdvr::vtkglue::ConvertCamera(camera, in.Camera);
   if (!err.empty())
   {
     return this->Fail(err);

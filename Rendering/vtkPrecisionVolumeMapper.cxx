@@ -467,24 +467,9 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
     settings.CorrectionDenominator = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
   }
 
-  pdvr::CameraModel& cam = inputs.Camera;
-  camera->GetPosition(cam.Position);
-  camera->GetFocalPoint(cam.FocalPoint);
-  camera->GetViewUp(cam.ViewUp);
-  cam.ViewAngleDegrees = camera->GetViewAngle();
-  cam.Parallel = camera->GetParallelProjection() != 0;
-  cam.ParallelScale = camera->GetParallelScale();
-  camera->GetWindowCenter(cam.WindowCenter);
-  cam.Aspect = inputs.ViewAspect;
-  if (camera->GetUseHorizontalViewAngle())
-  {
-    return this->Fail("cameras with a horizontal view angle are not supported");
-  }
-  if (camera->GetUseOffAxisProjection() || camera->GetViewShear()[0] != 0.0 || camera->GetViewShear()[1] != 0.0)
-  {
-    return this->Fail("off-axis and sheared camera projections are not supported");
-  }
-  return true;
+  const std::string err = pdvr::vtkglue::ConvertCamera(camera, inputs.Camera);
+  inputs.Camera.Aspect = inputs.ViewAspect;
+  return err.empty() || this->Fail(err);
 }
 
 // The render job on this rank's threads, and its statistics.

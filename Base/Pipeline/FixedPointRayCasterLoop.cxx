@@ -7,6 +7,7 @@
 // texture unit's explicit fmaf.
 #include "FixedPointRayCaster.h"
 #include "FixedPointRayCasterInternals.h"
+#include "TextureFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -362,19 +363,6 @@ QuadPlane QuadCoordinatePlane(float t0, float t1, float x0, float x1, float y0, 
   return q;
 }
 
-// GL_LINEAR, CLAMP_TO_EDGE, llvmpipe's float path: texel index and weight.
-void LinearTexel(float u, int size, int* i0, int* i1, float* w)
-{
-  float c = u * static_cast<float>(size);
-  c = std::min(c, static_cast<float>(size));
-  c = c - 0.5f;
-  c = std::max(c, 0.0f);
-  const float f = std::floor(c);
-  *w = c - f;
-  *i0 = static_cast<int>(f);
-  *i1 = std::min(*i0 + 1, size - 1);
-}
-
 } // namespace
 
 void DisplayFixedPointImage(const FixedPointImage& im, int width, int height, double* rgba)
@@ -430,9 +418,9 @@ void DisplayFixedPointImage(const FixedPointImage& im, int width, int height, do
       {
         const float ta = a[ch] * texelScale, tb = b[ch] * texelScale;
         const float tc = c[ch] * texelScale, td = d[ch] * texelScale;
-        const float lo = std::fmaf(wx, tb - ta, ta);
-        const float hi = std::fmaf(wx, td - tc, tc);
-        const float v = std::fmaf(wy, hi - lo, lo) * 2.0f; // the shader's scale
+        const float lo = LerpTexel(wx, ta, tb);
+        const float hi = LerpTexel(wx, tc, td);
+        const float v = LerpTexel(wy, lo, hi) * 2.0f; // the shader's scale
         // Blend ONE, ONE_MINUS_SRC_ALPHA over 0: the source in unorm8
         // (llvmpipe: x * 255.0f, rounded to nearest even).
         const float k = std::nearbyint(std::min(std::max(v * 255.0f, 0.0f), 255.0f));

@@ -2,6 +2,7 @@
 
 #include "FastArithmetic.h"
 #include "NumberFormat.h"
+#include "TextureFilter.h"
 
 #include <algorithm>
 #include <cmath>
@@ -77,32 +78,14 @@ int Lerp8(int w, int a, int b)
   return (a + ((w * (b - a) + 128) >> 8)) & 255;
 }
 
-// One axis of the float linear filter (llvmpipe's float path, GL_CLAMP_TO_EDGE).
-void AxisFloat(float p, int n, int* i0, int* i1, float* w)
-{
-  float c = p * static_cast<float>(n);
-  c = std::min(c, static_cast<float>(n));
-  c = c - 0.5f;
-  c = std::max(c, 0.0f);
-  const float f = std::floor(c);
-  *i0 = static_cast<int>(f);
-  *w = c - f;
-  *i1 = std::min(*i0 + 1, n - 1);
-}
-
-float LerpFloat(float w, float a, float b)
-{
-  return std::fma(w, b - a, a);
-}
-
 // A linear lookup into one row of a W x 1 float texture (the y weight is 0:
 // the y lerp returns the row itself).
 float TableLookup(const float* table, int width, int stride, double u)
 {
   int i0, i1;
   float w;
-  AxisFloat(static_cast<float>(u), width, &i0, &i1, &w);
-  return LerpFloat(w, table[stride * i0], table[stride * i1]);
+  LinearTexel(static_cast<float>(u), width, &i0, &i1, &w);
+  return LerpTexel(w, table[stride * i0], table[stride * i1]);
 }
 } // namespace
 
@@ -229,7 +212,7 @@ double VolumeTexture::FetchFloat(const float p[3]) const
   float w[3];
   for (int k = 0; k < 3; ++k)
   {
-    AxisFloat(p[k], this->N[k], &i0[k], &i1[k], &w[k]);
+    LinearTexel(p[k], this->N[k], &i0[k], &i1[k], &w[k]);
   }
   const size_t nx = static_cast<size_t>(this->N[0]), nxy = nx * this->N[1];
   auto at = [&](int x, int y, int z) { return this->Floats[x + nx * y + nxy * z]; };
@@ -237,9 +220,9 @@ double VolumeTexture::FetchFloat(const float p[3]) const
   for (int c = 0; c < 4; ++c)
   {
     const int y = (c & 1) ? i1[1] : i0[1], z = (c & 2) ? i1[2] : i0[2];
-    yz[c] = LerpFloat(w[0], at(i0[0], y, z), at(i1[0], y, z));
+    yz[c] = LerpTexel(w[0], at(i0[0], y, z), at(i1[0], y, z));
   }
-  return LerpFloat(w[2], LerpFloat(w[1], yz[0], yz[1]), LerpFloat(w[1], yz[2], yz[3]));
+  return LerpTexel(w[2], LerpTexel(w[1], yz[0], yz[1]), LerpTexel(w[1], yz[2], yz[3]));
 }
 
 double VolumeTexture::FetchExact(const double p[3]) const

@@ -54,8 +54,8 @@ def _measure_noise():
     float filter weights on llvmpipe) is 1 - jitter; opacity 1 ends the ray
     there, so red = 1 - jitter, stored as 255 - k exactly."""
     from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
-    from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkRenderWindow, vtkVolume,
-                                             vtkVolumeProperty, vtkWindowToImageFilter)
+    from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkVolume, vtkVolumeProperty,
+                                             vtkWindowToImageFilter)
     from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
     from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
     from .real_renderers import opengl_info
@@ -80,15 +80,7 @@ def _measure_noise():
     prop.SetScalarOpacity(opacity)
     prop.SetColor(colour)
     prop.SetInterpolationTypeToLinear()
-    ren = vtkRenderer()
-    ren.SetBackground(0.0, 0.0, 0.0)
-    ren.SetBackgroundAlpha(0.0)
-    win = vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetAlphaBitPlanes(1)
-    win.SetMultiSamples(0)
-    win.SetSize(64, 64)
-    win.AddRenderer(ren)
+    ren, win = real_renderers.offscreen_window((64, 64))
     try:
         opengl_info(win)
         mapper = vtkOpenGLGPUVolumeRayCastMapper()

@@ -44,7 +44,9 @@ def hold_display(required=True):
         _DISPLAY = (lib, dpy)
 
 
-def _window(size):
+def offscreen_window(size):
+    """An offscreen RGBA8 window with one renderer on black, alpha 0: what the
+    audit reads back (premultiplied colour and alpha)."""
     from vtkmodules.vtkRenderingCore import vtkRenderer, vtkRenderWindow
     import vtkmodules.vtkRenderingOpenGL2  # noqa: F401 (the OpenGL render window)
     ren = vtkRenderer()
@@ -109,7 +111,7 @@ def render_real(renderer, image, prop, camera, size, sample_distance, max_frames
     """The real mapper's image (H x W x 4 floats in [0, 1]) and a record of
     how it was made (OpenGL strings, frames rendered)."""
     hold_display(required=False)
-    ren, win = _window(size)
+    ren, win = offscreen_window(size)
     try:
         return _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames, jitter)
     finally:

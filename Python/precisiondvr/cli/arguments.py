@@ -42,12 +42,26 @@ def _rate(text):
     return s
 
 
-def _vector3(text):
+def _numbers3(text):
+    """Three finite numbers x,y,z, or None."""
     try:
         v = [float(x) for x in text.split(",")]
     except ValueError:
-        v = []
-    if len(v) != 3 or not all(math.isfinite(x) for x in v) or not any(v):
+        return None
+    return v if len(v) == 3 and all(math.isfinite(x) for x in v) else None
+
+
+def _point3(text):
+    """A point x,y,z (zero is fine)."""
+    v = _numbers3(text)
+    if v is None:
+        raise argparse.ArgumentTypeError("%r must be three numbers x,y,z" % text)
+    return v
+
+
+def _vector3(text):
+    v = _numbers3(text)
+    if v is None or not any(v):
         raise argparse.ArgumentTypeError("camera direction %r must be three numbers x,y,z, not all zero" % text)
     return v
 

@@ -10,7 +10,7 @@ from .. import audit as A
 from .. import data as datasets
 from .. import render as R
 from .. import transfer_function as TF
-from .arguments import UsageError, _rate, _size, _vector3
+from .arguments import UsageError, _point3, _rate, _size, _vector3
 
 
 DEFAULT_DIRECTION = [1.0, 1.0, 2.0]
@@ -23,17 +23,6 @@ def _unit_distance(text):
         v = float("nan")
     if not (math.isfinite(v) and v > 0):
         raise UsageError("--unit-distance %r must be a positive number of world units" % text)
-    return v
-
-
-def _point3(text):
-    """Three finite numbers x,y,z (a point: zero is fine)."""
-    try:
-        v = [float(x) for x in text.split(",")]
-    except ValueError:
-        v = []
-    if len(v) != 3 or not all(math.isfinite(x) for x in v):
-        raise argparse.ArgumentTypeError("%r must be three numbers x,y,z" % text)
     return v
 
 
