@@ -168,6 +168,94 @@ def _failed_rank(text):
     return int(m.group(1)) if m else None
 
 
+def _write_inputs(scene, folder, screenshot):
+    """The volume (its scalars named), scene.json and the ranks' script."""
+    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
+    image = scene.image.NewInstance()
+    image.ShallowCopy(scene.image)
+    scalars = image.GetPointData().GetScalars()
+    if scalars is None:
+        raise R.RenderError("the volume has no point scalars")
+    array = scalars.GetName() or "scalars"
+    if not scalars.GetName():
+        scalars = scalars.NewInstance()
+        scalars.ShallowCopy(image.GetPointData().GetScalars())
+        scalars.SetName(array)
+        image.GetPointData().SetScalars(scalars)
+    w = vtkXMLImageDataWriter()
+    w.SetFileName(os.path.join(folder, "volume.vti"))
+    w.SetInputData(image)
+    w.SetDataModeToAppended()
+    w.EncodeAppendedDataOff()
+    if not w.Write():
+        raise R.RenderError("could not write the volume to %s" % folder)
+    with open(os.path.join(folder, "scene.json"), "w") as f:
+        json.dump(_scene_json(scene, array, screenshot), f)
+    with open(os.path.join(folder, "pvbatch_icet.py"), "w") as f:
+        f.write(PVBATCH_SCRIPT)
+
+
+def _run_ranks(mpiexec, pvbatch, ranks, folder, timeout):
+    """mpiexec -np N pvbatch --symmetric on the folder; each rank's report,
+    or an error naming the rank that failed."""
+    env = dict(os.environ)
+    env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+    if os.geteuid() == 0:
+        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+        env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+    cmd = [mpiexec, "-np", str(int(ranks)), "--oversubscribe", pvbatch, "--symmetric",
+           os.path.join(folder, "pvbatch_icet.py"), folder]
+    try:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
+    except subprocess.TimeoutExpired:
+        raise R.RenderError("mpiexec -np %d pvbatch did not finish in %d s" % (ranks, timeout))
+    infos = []
+    for r in range(ranks):
+        path = os.path.join(folder, "rank-%d.json" % r)
+        if not os.path.isfile(path):
+            out = p.stderr + p.stdout
+            bad = _failed_rank(out)
+            raise R.RenderError("mpiexec -np %d pvbatch: rank %d failed (exit code %d); the output ends:\n%s"
+                                % (ranks, r if bad is None else bad, p.returncode, _tail(out)))
+        with open(path) as f:
+            infos.append(json.load(f))
+    if p.returncode != 0:
+        raise R.RenderError("mpiexec -np %d pvbatch failed (exit code %d):\n%s"
+                            % (ranks, p.returncode, _tail(p.stderr + p.stdout)))
+    if not infos[0].get("stable", False):
+        raise R.RenderError("pvbatch: the last two renders of the same scene differ (an unstable renderer)")
+    return infos, " ".join(cmd[:4] + ["pvbatch", "--symmetric", "<script>", "<folder>"])
+
+
+def _record(scene, ranks, infos, extents, command, seconds):
+    spacing = scene.image.GetSpacing()
+    record = {"renderer": "paraview-icet-%d" % ranks, "ranks": ranks,
+              "opengl_renderer": infos[0].get("OpenGL renderer string", "unknown"),
+              "opengl_version": infos[0].get("OpenGL version string", "unknown"),
+              "first_frame_differs": infos[0].get("first_frame_differs"),
+              "pieces": [{"rank": i["rank"], "extent": i.get("extent"), "bounds": i.get("bounds"),
+                          "scalar_range": i.get("scalar_range"),
+                          # Not readable from ParaView's mapper: VTK's still-render rule
+                          # for the extent the rank reports.
+                          "sample_distance": still_sample_distance(spacing, i["extent"])
+                          if i.get("extent") else None} for i in infos],
+              "expected_extents": extents, "jitter": True, "seconds": seconds, "command": command}
+    record["extents_as_expected"] = [i.get("extent") for i in infos] == extents
+    return record
+
+
+def _screenshot_agrees(folder, raw):
+    """Whether rank 0's black-background screenshot has the read-back RGB."""
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    rd = vtkPNGReader()
+    rd.SetFileName(os.path.join(folder, "black.png"))
+    rd.Update()
+    d = rd.GetOutput().GetDimensions()
+    png = vtk_to_numpy(rd.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)
+    return bool(np.array_equal(png[..., :3], raw[..., :3]))
+
+
 def render_real_icet(scene, ranks, timeout=600, screenshot=False, keep=None):
     """The composited image of `ranks` ranks of ParaView's stock Volume
     representation ('GPU Based') on this scene, read back from rank 0's
@@ -175,7 +263,6 @@ def render_real_icet(scene, ranks, timeout=600, screenshot=False, keep=None):
     record (ranks, piece extents, the still-render sample distances of the
     pieces, OpenGL strings). Runs `mpiexec -np N pvbatch --symmetric`, which
     needs an X server (xvfb-run) like every renderer here."""
-    from vtkmodules.vtkIOXML import vtkXMLImageDataWriter
     if int(ranks) != ranks or ranks < 1:
         raise R.RenderError("the number of ranks must be a whole number >= 1 (got %r)" % (ranks,))
     mpiexec, pvbatch = shutil.which("mpiexec"), shutil.which("pvbatch")
@@ -189,79 +276,12 @@ def render_real_icet(scene, ranks, timeout=600, screenshot=False, keep=None):
     folder = keep or tempfile.mkdtemp(prefix="pdvr-icet-")
     t0 = time.time()
     try:
-        image = scene.image.NewInstance()
-        image.ShallowCopy(scene.image)
-        scalars = image.GetPointData().GetScalars()
-        if scalars is None:
-            raise R.RenderError("the volume has no point scalars")
-        array = scalars.GetName() or "scalars"
-        if not scalars.GetName():
-            scalars = scalars.NewInstance()
-            scalars.ShallowCopy(image.GetPointData().GetScalars())
-            scalars.SetName(array)
-            image.GetPointData().SetScalars(scalars)
-        w = vtkXMLImageDataWriter()
-        w.SetFileName(os.path.join(folder, "volume.vti"))
-        w.SetInputData(image)
-        w.SetDataModeToAppended()
-        w.EncodeAppendedDataOff()
-        if not w.Write():
-            raise R.RenderError("could not write the volume to %s" % folder)
-        with open(os.path.join(folder, "scene.json"), "w") as f:
-            json.dump(_scene_json(scene, array, screenshot), f)
-        with open(os.path.join(folder, "pvbatch_icet.py"), "w") as f:
-            f.write(PVBATCH_SCRIPT)
-        env = dict(os.environ)
-        env.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
-        if os.geteuid() == 0:
-            env.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
-            env.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
-        cmd = [mpiexec, "-np", str(int(ranks)), "--oversubscribe", pvbatch, "--symmetric",
-               os.path.join(folder, "pvbatch_icet.py"), folder]
-        try:
-            p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, env=env)
-        except subprocess.TimeoutExpired:
-            raise R.RenderError("mpiexec -np %d pvbatch did not finish in %d s" % (ranks, timeout))
-        infos = []
-        for r in range(ranks):
-            path = os.path.join(folder, "rank-%d.json" % r)
-            if not os.path.isfile(path):
-                out = p.stderr + p.stdout
-                bad = _failed_rank(out)
-                raise R.RenderError("mpiexec -np %d pvbatch: rank %d failed (exit code %d); the output ends:\n%s"
-                                    % (ranks, r if bad is None else bad, p.returncode, _tail(out)))
-            with open(path) as f:
-                infos.append(json.load(f))
-        if p.returncode != 0:
-            raise R.RenderError("mpiexec -np %d pvbatch failed (exit code %d):\n%s"
-                                % (ranks, p.returncode, _tail(p.stderr + p.stdout)))
+        _write_inputs(scene, folder, screenshot)
+        infos, command = _run_ranks(mpiexec, pvbatch, ranks, folder, timeout)
         raw = np.load(os.path.join(folder, "image.npy"))
-        if not infos[0].get("stable", False):
-            raise R.RenderError("pvbatch: the last two renders of the same scene differ (an unstable renderer)")
-        spacing = scene.image.GetSpacing()
-        record = {"renderer": "paraview-icet-%d" % ranks, "ranks": ranks,
-                  "opengl_renderer": infos[0].get("OpenGL renderer string", "unknown"),
-                  "opengl_version": infos[0].get("OpenGL version string", "unknown"),
-                  "first_frame_differs": infos[0].get("first_frame_differs"),
-                  "pieces": [{"rank": i["rank"], "extent": i.get("extent"), "bounds": i.get("bounds"),
-                              "scalar_range": i.get("scalar_range"),
-                              # Not readable from ParaView's mapper: VTK's still-render rule
-                              # for the extent the rank reports.
-                              "sample_distance": still_sample_distance(spacing, i["extent"])
-                              if i.get("extent") else None} for i in infos],
-                  "expected_extents": extents, "jitter": True, "seconds": time.time() - t0,
-                  "command": " ".join(cmd[:4] + ["pvbatch", "--symmetric", "<script>", "<folder>"])}
-        got = [i.get("extent") for i in infos]
-        record["extents_as_expected"] = got == extents
+        record = _record(scene, ranks, infos, extents, command, time.time() - t0)
         if screenshot:
-            from vtkmodules.vtkIOImage import vtkPNGReader
-            from vtkmodules.util.numpy_support import vtk_to_numpy
-            rd = vtkPNGReader()
-            rd.SetFileName(os.path.join(folder, "black.png"))
-            rd.Update()
-            d = rd.GetOutput().GetDimensions()
-            png = vtk_to_numpy(rd.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)
-            record["screenshot_rgb_equal"] = bool(np.array_equal(png[..., :3], raw[..., :3]))
+            record["screenshot_rgb_equal"] = _screenshot_agrees(folder, raw)
         return raw.astype(np.float64) / 255.0, record
     finally:
         if keep is None:
