@@ -6,8 +6,12 @@
 #include "GpuRayCaster.h"
 #include "GpuTexturing.h"
 #include "ImageOutput.h"
+#include "MpfrArithmetic.h"
 #include "PipelineProfile.h"
 #include "TestHarness.h"
+#include "TextureFilter.h"
+
+#include <mpfr.h>
 
 #include <cstdint>
 #include <random>
@@ -204,6 +208,71 @@ void Profiles()
   PDVR_CHECK(!ApplyOverrides("arithmetic=1:-20:20", &p, &err));
 }
 
+// The texture unit's float path (LinearTexel, LerpTexel) against the same
+// operations through MPFR in binary32 (p = 24, its exponent range and
+// subnormals), each rounded once: the native code must give the same bits
+// (no excess precision, the fused lerp really fused, nothing contracted).
+void TextureUnitAgreesWithMpfr(int cases)
+{
+  NumberFormat f32;
+  FormatByName("fp32", &f32);
+  MpfrExponentScope scope(f32);
+  mpfr_t c, t, w, d, r, x, y;
+  for (mpfr_ptr v : { c, t, w, d, r, x, y })
+  {
+    mpfr_init2(v, 24);
+  }
+  auto round = [](mpfr_ptr v, int ternary) { mpfr_subnormalize(v, ternary, MPFR_RNDN); };
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> span(-0.1, 1.1), unit(0.0, 1.0);
+  long long mismatches = 0;
+  for (int n = 0; n < cases; ++n)
+  {
+    const float u = static_cast<float>(span(rng));
+    const int size = 1 + static_cast<int>(rng() % 4096);
+    const float a = static_cast<float>(unit(rng)), b = static_cast<float>(unit(rng) * (n % 7 ? 1.0 : 1e-30));
+    int i0, i1;
+    float wn;
+    LinearTexel(u, size, &i0, &i1, &wn);
+    const float native = LerpTexel(wn, a, b);
+    // The same in MPFR.
+    mpfr_set_flt(x, u, MPFR_RNDN);
+    round(c, mpfr_mul_si(c, x, size, MPFR_RNDN));
+    if (mpfr_cmp_si(c, size) > 0)
+    {
+      mpfr_set_si(c, size, MPFR_RNDN);
+    }
+    round(c, mpfr_sub_d(c, c, 0.5, MPFR_RNDN));
+    if (mpfr_sgn(c) < 0)
+    {
+      mpfr_set_zero(c, 1);
+    }
+    mpfr_floor(t, c);
+    round(w, mpfr_sub(w, c, t, MPFR_RNDN));
+    const int j0 = static_cast<int>(mpfr_get_si(t, MPFR_RNDN));
+    mpfr_set_flt(x, a, MPFR_RNDN);
+    mpfr_set_flt(y, b, MPFR_RNDN);
+    round(d, mpfr_sub(d, y, x, MPFR_RNDN));
+    round(r, mpfr_fma(r, w, d, x, MPFR_RNDN));
+    if (j0 != i0 || i1 != std::min(j0 + 1, size - 1) || mpfr_get_flt(w, MPFR_RNDN) != wn ||
+      mpfr_get_flt(r, MPFR_RNDN) != native)
+    {
+      ++mismatches;
+    }
+    // The 8-bit path's coordinate in 8.8 fixed point: one float product.
+    const float s8 = u * static_cast<float>(size * 256);
+    mpfr_set_flt(x, u, MPFR_RNDN);
+    round(c, mpfr_mul_si(c, x, size * 256, MPFR_RNDN));
+    mismatches += mpfr_get_flt(c, MPFR_RNDN) != s8;
+  }
+  for (mpfr_ptr v : { c, t, w, d, r, x, y })
+  {
+    mpfr_clear(v);
+  }
+  std::printf("texture unit: MPFR against native float, %d cases, %lld mismatches\n", cases, mismatches);
+  PDVR_CHECK_EQ(mismatches, 0);
+}
+
 // Random small scenes: the ray loop through MPFR and through the fast
 // kernels gives the same bits, for every storage and format.
 void MpfrAgrees(int scenes)
@@ -289,5 +358,6 @@ int main(int argc, char** argv)
   Output();
   Profiles();
   MpfrAgrees(argc > 1 ? std::atoi(argv[1]) : 400);
+  TextureUnitAgreesWithMpfr(argc > 1 ? 500 * std::atoi(argv[1]) : 200000);
   return PDVR_TEST_RESULT();
 }
