@@ -69,6 +69,15 @@ with tempfile.TemporaryDirectory() as tmp:
           "a bad profile setting: clear error, nothing written")
     rc, so, se = run("render", "--size", "16", "--profile", "ospray", "--out", os.path.join(tmp, "p3"))
     check(rc == 2 and "unknown renderer profile 'ospray'" in se, "an unknown profile: clear error")
+    lp = os.path.join(tmp, "lp")
+    rc, so, se = run("landscape", "--profile", "vtk-gpu", "--kind", "ps", "--p-range", "8:24:8", "--s-range", "1:2",
+                     "--size", "16", "--out", lp, "--no-cache")
+    rec = json.load(open(os.path.join(lp, "landscape.json"))) if rc == 0 else {}
+    check(rc == 0 and rec["filter"]["RendererProfile"] == "vtk-gpu",
+          "landscape --profile vtk-gpu sweeps the profile (%s)" % se.strip()[-200:])
+    rc, so, se = run("landscape", "--profile", "vtk-gpu", "--kind", "pq", "--size", "16",
+                     "--out", os.path.join(tmp, "lp2"), "--no-cache")
+    check(rc == 2 and "only p-s sweeps take a profile" in se, "a p-q landscape with a profile is refused")
     # A named format per stage, against MPFR; the JSON says which was used.
     half = os.path.join(tmp, "half")
     rc, so, se = run("render", "--data", "marschner-lobb", "--format", "fp32", "--interpolation-format", "fp16",

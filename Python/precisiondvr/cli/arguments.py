@@ -157,9 +157,10 @@ def add_render_options(p):
 def add_profile_options(p):
     """--profile and --profile-settings, for the commands that render through one."""
     p.add_argument("--profile", default=None,
-                   help="render as a real renderer's pipeline does instead of the idealized one: vtk-gpu "
-                        "(VTK's GPU ray caster on Mesa llvmpipe) or vtk-fixed-point (docs/audit.md); "
-                        "the colour is RGB, --s sets the sample distance, --p/--format are ignored")
+                   help="a real renderer's pipeline instead of the idealized one: vtk-gpu (VTK's GPU ray "
+                        "caster on Mesa llvmpipe) or vtk-fixed-point (docs/audit.md); the colour is RGB and "
+                        "--s sets the sample distance. render ignores --p/--format; a landscape (p-s only) "
+                        "sweeps p as the precision of the renderer's ray loop")
     p.add_argument("--profile-settings", default="",
                    help="per-stage overrides of --profile, key=value,...: storage, filter, table, "
                         "arithmetic, output (docs/audit.md)")

@@ -7,7 +7,7 @@ import time
 from .. import data as datasets
 from .. import render as R
 from .arguments import (BACKENDS, UsageError, _int_range, _precision, _rate, _real_range,
-                        add_render_options)
+                        add_profile_options, add_render_options)
 from .contact_sheets import contact_sweep
 from .scene import mapper_settings, scene_record, tf_json
 
@@ -38,7 +38,8 @@ def _filter_settings(args, cache):
             "ImageSize": args.size, "CameraDirection": args.camera, "ParallelProjection": bool(args.parallel),
             "Grayscale": not args.rgb, "ExponentMin": args.emin, "ExponentMax": args.emax,
             "Subnormals": bool(args.subnormals), "Backend": BACKENDS[args.backend],
-            "NumberOfThreads": args.threads, "CacheDirectory": cache}
+            "NumberOfThreads": args.threads, "CacheDirectory": cache,
+            "RendererProfile": args.profile or "", "RendererProfileSettings": args.profile_settings}
 
 
 def _landscape_title(args):
@@ -104,6 +105,7 @@ def add_parsers(sub):
     """landscape and banding, in the order --help lists them."""
     ls = sub.add_parser("landscape", help="SNR error landscape over p x q, p x s or p x q x s, with its features")
     add_render_options(ls)
+    add_profile_options(ls)
     ls.add_argument("--kind", choices=("pq", "ps", "pqs"), default="ps",
                     help="p-q at fixed --s, p-s at fixed --q (default), or the full p-q-s volume")
     ls.add_argument("--reference", choices=("same", "converged"), default="same",
