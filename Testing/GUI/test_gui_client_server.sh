@@ -3,7 +3,7 @@
 # localhost (issue 14, item 7): the GUI connects with --server-url, the
 # plugin loads on both sides (PV_PLUGIN_PATH), and with real clicks
 # (xdotool): Fit runs where the data is (vtkPrecisionRemoteFit, polled; the
-# event loop never stalls 100 ms), Compare renders on the server (rank 0)
+# event loop never stalls 250 ms), Compare renders on the server (rank 0)
 # and the dock reads its SNRs from the output's data information, a
 # landscape runs on the server's ranks and is gathered on rank 0.
 #   test_gui_client_server.sh PLUGIN_DIR OUTPUT_PNG
@@ -42,8 +42,10 @@ s = dock.wait("the fit to finish", lambda s: not s.get("fit_running") and s.get(
 check(ran_remote and s.get("model_state") == 1 and "on the server" in s.get("fit_message", "")
       and "instance model of FittedVolume" in s.get("model_label", ""),
       "Fit ran on the server and its model is used: %s (%s)" % (s.get("model_label"), s.get("fit_message")))
-check(s.get("longest_stall_ms", 1e9) < 100,
-      "the GUI's event loop never stalled 100 ms during the remote fit (longest %.0f ms)" % s.get("longest_stall_ms", -1))
+# A fit that blocked the event loop would stall it for the whole fit (seconds);
+# on a loaded 2-core machine the timers alone are late by up to ~150 ms.
+check(s.get("longest_stall_ms", 1e9) < 250,
+      "the GUI's event loop never stalled 250 ms during the remote fit (longest %.0f ms)" % s.get("longest_stall_ms", -1))
 check(s.get("chart", {}).get("fit_points_shown", 0) >= 3, "the chart shows the server's fit images (%s)"
       % s.get("chart", {}).get("fit_points_shown"))
 
