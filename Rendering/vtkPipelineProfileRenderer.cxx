@@ -19,6 +19,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <vector>
 
@@ -321,6 +322,7 @@ bool vtkPipelineProfileRenderer::ComputeImage(
       "`precision-dvr audit`, not by one renderer");
   }
   double* rgba = pixels->GetPointer(0);
+  const auto t0 = std::chrono::steady_clock::now();
   const bool ok = in.Profile.Renderer == pp::PipelineProfile::Family::VtkGpu
     ? this->RenderGpu(image, property, in, width, height, rgba)
     : this->RenderFixedPoint(image, property, camera, in, width, height, rgba);
@@ -329,6 +331,7 @@ bool vtkPipelineProfileRenderer::ComputeImage(
     pixels->Fill(0.0);
     return false;
   }
+  this->LastSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   this->LastSampleDistance = in.SampleDistance;
   this->LastDescription = pp::Describe(in.Profile);
   this->Modified();

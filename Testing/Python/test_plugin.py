@@ -61,6 +61,34 @@ simple.Render(view)
 alpha4 = mapper.GetOutputImage().GetPointData().GetScalars().GetRange(3)
 check(mapper.GetPrecision() == 4 and alpha4 != alpha, "p = 4 renders differently (%s vs %s)" % (alpha4, alpha))
 
+# A renderer profile on the representation: the view shows the profile's
+# image, exactly what vtkPipelineProfileRenderer makes of the same scene.
+from precisiondvr_vtk.PrecisionDVRRendering import vtkPipelineProfileRenderer
+from vtkmodules.util.numpy_support import vtk_to_numpy
+rep.RendererProfile = "vtk-gpu"
+rep.RendererProfileSettings = "table=2048"
+simple.Render(view)
+check(mapper.GetProfile() == "vtk-gpu" and mapper.GetLastError() == "",
+      "RendererProfile reaches the mapper (%s)" % mapper.GetLastError())
+shown = vtk_to_numpy(mapper.GetOutputImage().GetPointData().GetScalars()).copy()
+direct = vtkPipelineProfileRenderer()
+direct.SetProfile("vtk-gpu")
+direct.SetProfileSettings("table=2048")
+spacing = sm.Fetch(ml).GetSpacing()
+direct.SetSampleDistance(min(spacing) / rep.SamplesPerVoxel)
+check(direct.ComputeImage(sm.Fetch(ml), active.GetActor().GetProperty(), view.GetClientSideObject().GetActiveCamera(), 120, 120),
+      "the profile renderer renders the same scene (%s)" % direct.GetLastError())
+expected = vtk_to_numpy(direct.GetOutputImage().GetPointData().GetScalars())
+check(shown.shape == expected.shape and (shown == expected).all() and (shown * 255 % 1 == 0).all(),
+      "the view's image is the vtk-gpu profile's, 8-bit values (max %.3f)" % shown.max())
+rep.RendererProfileSettings = "table=1"
+simple.Render(view)
+check("table '1'" in mapper.GetLastError(), "a bad profile setting is reported (%s)" % mapper.GetLastError())
+rep.RendererProfile = "idealized (the formats below)"
+rep.RendererProfileSettings = ""
+simple.Render(view)
+check(mapper.GetProfile() == "" and mapper.GetLastError() == "", "back to the idealized pipeline")
+
 # Fidelity filter through the proxy layer: identical inputs give +inf.
 fid = simple.ImageFidelity(Input=ml, Test=ml)
 fid.UpdatePipeline()
