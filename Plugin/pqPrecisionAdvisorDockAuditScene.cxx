@@ -91,7 +91,7 @@ QString enumerationText(vtkSMProxy* p, const char* name)
 
 // The sample distance of a still render of the stock Volume representation
 // (vtkSmartVolumeMapper: LockSampleDistanceToInputSpacing on, automatic
-// adjustment off in still renders; /tmp/research/vtk-gpu.md 3.5): VTK's
+// adjustment off in still renders; docs/audit.md, paraview-icet-N): VTK's
 // vtkVolumeMapper::SpacingAdjustedSampleDistance as a float, or the smart
 // mapper's float (sx + sy + sz) / 6 when the two are within 0.1%.
 double stillSampleDistance(const double spacing[3], const int extent[6])

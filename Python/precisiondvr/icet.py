@@ -12,8 +12,8 @@ ParaView's stock "Volume" representation, composited by IceT.
                        and tables, converted to bytes, ordered front to back
                        and composited with IceT's truncating over
 
-What a rank of ParaView 5.11 does (/tmp/research/paraview-volume-icet.md,
-vtk-gpu.md): its piece is the extent translator's block (pieces share a
+What a rank of ParaView 5.11 does (docs/audit.md, from VTK 9.2's and
+ParaView 5.11's source): its piece is the extent translator's block (pieces share a
 plane of points); the GPU mapper's still-render sample distance is
 vtkVolumeMapper::SpacingAdjustedSampleDistance of the piece's own extent;
 the volume texture's scalar range, and so the transfer-function tables' range
