@@ -2,7 +2,7 @@
 
 #include "NumberText.h"
 
-#include <charconv>
+#include <climits>
 #include <cstring>
 #include <sstream>
 #include <vector>
@@ -42,11 +42,16 @@ std::string Join(const char* const (&names)[N])
   return s;
 }
 
+// A whole decimal int (Base/Text's parser; no leading '+', as before).
 bool ParseInt(const std::string& text, int* v)
 {
-  const char* end = text.data() + text.size();
-  const std::from_chars_result r = std::from_chars(text.data(), end, *v);
-  return r.ec == std::errc() && r.ptr == end;
+  long long x = 0;
+  if (text.empty() || text[0] == '+' || !ParseInteger(text, x) || x < INT_MIN || x > INT_MAX)
+  {
+    return false;
+  }
+  *v = static_cast<int>(x);
+  return true;
 }
 
 // "8" or "float" (0): the bits of an output or compositing stage.
