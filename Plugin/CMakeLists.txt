@@ -33,6 +33,15 @@ if (PARAVIEW_USE_QT)
     INTERFACES effective_precisions_interface
     SOURCES effective_precisions_sources)
   list(APPEND precisiondvr_gui_interfaces ${effective_precisions_interface})
+  # The stock Volume's settings in the Precision Volume's panel, and which
+  # of them it refuses.
+  paraview_plugin_add_property_widget(
+    KIND GROUP_WIDGET
+    TYPE "precision_dvr_stock_volume_settings"
+    CLASS_NAME pqStockVolumeSettingsWidget
+    INTERFACES stock_settings_interface
+    SOURCES stock_settings_sources)
+  list(APPEND precisiondvr_gui_interfaces ${stock_settings_interface})
   # A new SNR Error Landscape takes its input's transfer function.
   paraview_plugin_add_auto_start(
     CLASS_NAME pqSNRLandscapeBehavior
@@ -56,6 +65,7 @@ if (PARAVIEW_USE_QT)
     pqBackgroundStillFrames.h
     ${dock_sources}
     ${effective_precisions_sources}
+    ${stock_settings_sources}
     ${landscape_autostart_sources}
     ${landscape_plan_sources}
     pqEffectivePrecisionsWidget.cxx
@@ -80,7 +90,9 @@ if (PARAVIEW_USE_QT)
     pqReferenceComparison.cxx
     pqReferenceComparison.h
     pqSNRLandscapeBehavior.cxx
-    pqSNRLandscapeBehavior.h)
+    pqSNRLandscapeBehavior.h
+    pqStockVolumeSettingsWidget.cxx
+    pqStockVolumeSettingsWidget.h)
 endif ()
 
 paraview_add_plugin(PrecisionDVR

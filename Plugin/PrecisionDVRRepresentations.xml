@@ -28,6 +28,15 @@
         <Documentation>The precision p each stage computes in for the current Format,
           Precision and per-stage settings, with the named format in parentheses.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="RefusedSettings" command="GetRefusedSettings"
+                            information_only="1" number_of_elements="1"
+                            panel_visibility="default">
+        <Documentation>The stock Volume's settings (Shade, Blend Mode, Isosurfaces, Slice,
+          Interpolation Type, Scalar Opacity Unit Distance, Use Cropping, Use Separate Opacity
+          Array, Use Transfer 2D, scattering), shown here with the ones the Precision Volume
+          does not honour and why: while one is set nothing is drawn, and the render says so
+          in Output Messages.</Documentation>
+      </StringVectorProperty>
       <IntVectorProperty name="LowestPrecision" command="GetLowestPrecision" information_only="1"
                          number_of_elements="1" default_values="0" panel_visibility="never">
         <Documentation>The lowest stage precision (the advisor's operating point).</Documentation>
@@ -346,6 +355,17 @@
             <Property name="Backend"/>
             <Property name="EmptySpaceSkipping"/>
             <Property name="NumberOfThreads"/>
+            <Hints>
+              <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                       property="Representation" value="Precision Volume"/>
+            </Hints>
+          </PropertyGroup>
+          <!-- ParaView shows the stock Volume's own settings only for
+               "Volume"; the Precision Volume shows them here, with what it
+               does with each (pqStockVolumeSettingsWidget). -->
+          <PropertyGroup label="Stock Volume Settings"
+                         panel_widget="precision_dvr_stock_volume_settings">
+            <Property name="RefusedSettings" function="RefusedSettings"/>
             <Hints>
               <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
                                        property="Representation" value="Precision Volume"/>

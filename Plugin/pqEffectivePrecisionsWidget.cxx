@@ -10,6 +10,7 @@
 
 #include <QFile>
 #include <QHBoxLayout>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
@@ -71,17 +72,30 @@ void pqEffectivePrecisionsWidget::refresh()
   this->Text->setText(QString::fromUtf8(vtkSMPropertyHelper(property).GetAsString(0)));
 }
 
+namespace
+{
+// A widget's rectangle on the screen: x, y, width, height.
+QJsonArray ScreenRect(const QWidget* w)
+{
+  const QPoint origin = w->mapToGlobal(QPoint(0, 0));
+  return QJsonArray{ origin.x(), origin.y(), w->width(), w->height() };
+}
+} // namespace
+
 void pqEffectivePrecisionsWidget::writeState()
 {
-  // So that the test's screenshot shows this part of the panel.
-  for (QWidget* p = this->parentWidget(); p; p = p->parentWidget())
+  // So that the test's screenshot shows this part of the panel: once, so
+  // that a test may then scroll the panel itself to reach other fields.
+  QScrollArea* scroll = nullptr;
+  for (QWidget* p = this->parentWidget(); p && !scroll; p = p->parentWidget())
   {
-    if (auto* scroll = qobject_cast<QScrollArea*>(p))
-    {
-      scroll->ensureWidgetVisible(this, 0, 40);
-      scroll->horizontalScrollBar()->setValue(0); // keep the labels in view
-      break;
-    }
+    scroll = qobject_cast<QScrollArea*>(p);
+  }
+  if (scroll && !this->ScrolledIntoView)
+  {
+    scroll->ensureWidgetVisible(this, 0, 40);
+    scroll->horizontalScrollBar()->setValue(0); // keep the labels in view
+    this->ScrolledIntoView = true;
   }
   QWidget* panel = this->parentWidget();
   while (panel && !qobject_cast<pqProxyWidget*>(panel))
@@ -104,10 +118,21 @@ void pqEffectivePrecisionsWidget::writeState()
     o["visible"] = w->isVisible();
     o["decorators_enable"] = decoratorsEnable;
     o["decorators_show"] = decoratorsShow;
+    o["rect"] = ScreenRect(w);
     widgets[w->objectName()] = o;
   }
   QJsonObject state;
   state["effective_precisions"] = this->Text->text();
+  // What the panel's visible part is, for a test that clicks into it.
+  if (scroll)
+  {
+    state["panel_viewport"] = ScreenRect(scroll->viewport());
+  }
+  // The stock Volume settings' line (pqStockVolumeSettingsWidget).
+  if (const auto* refused = panel ? panel->findChild<QLabel*>("RefusedSettingsText") : nullptr)
+  {
+    state["refused_settings"] = refused->text();
+  }
   state["format"] =
     this->proxy()->GetProperty("Format") ? vtkSMPropertyHelper(this->proxy(), "Format").GetAsInt() : -1;
   state["widgets"] = widgets;

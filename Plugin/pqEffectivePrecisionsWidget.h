@@ -7,9 +7,11 @@
  *
  * With PDVR_PANEL_STATE set, the text and the enabled state of every
  * property widget of the same panel (as the panel shows it, and as its
- * decorators decide it, which also covers hidden advanced widgets) are
- * written there as JSON twice a second when they change, and the panel is
- * scrolled to this line (for the GUI test and its screenshot).
+ * decorators decide it, which also covers hidden advanced widgets), with
+ * its rectangle on the screen, the panel's visible rectangle and the stock
+ * Volume settings' line are written there as JSON twice a second when they
+ * change, and the panel is scrolled to this line once (for the GUI tests
+ * and their screenshots).
  */
 #ifndef pqEffectivePrecisionsWidget_h
 #define pqEffectivePrecisionsWidget_h
@@ -37,6 +39,7 @@ private:
   QLabel* Text = nullptr;
   QTimer* RefreshTimer = nullptr;
   QByteArray LastState;
+  bool ScrolledIntoView = false;
 };
 
 #endif

@@ -6,6 +6,7 @@
 #include "FixedPointRayCaster.h"
 #include "PrecisionFixedPointGlue.h"
 #include "PrecisionFunctionConversion.h"
+#include "PrecisionSceneSupport.h"
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
@@ -105,6 +106,12 @@ bool vtkPipelineProfileRenderer::GatherInputs(
   if (!image || !property || !camera)
   {
     return this->Fail("ComputeImage needs an image, a volume property and a camera");
+  }
+  // The profiles emulate unlit composite rendering of linear samples only.
+  const std::vector<pdvr::vtkglue::Refusal> refused = pdvr::vtkglue::FindRefusals(nullptr, property);
+  if (!refused.empty())
+  {
+    return this->Fail(pdvr::vtkglue::RefusalError(refused));
   }
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (!scalars || scalars->GetNumberOfComponents() != 1)

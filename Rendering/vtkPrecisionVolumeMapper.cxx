@@ -4,6 +4,7 @@
 
 #include "NumberText.h"
 #include "PrecisionFunctionConversion.h"
+#include "PrecisionSceneSupport.h"
 #include "FixedPointQuantizer.h"
 #include "vtkFixedPointQuantizer.h"
 #include "RayCastRenderer.h"
@@ -238,7 +239,7 @@ bool vtkPrecisionVolumeMapper::GatherInputs(
   this->LastAborted = false;
   inputs.Property = vol ? vol->GetProperty() : nullptr;
   inputs.CameraObject = camera;
-  return this->CheckRequest(vol, camera, width, height) && this->PrepareVolume() &&
+  return this->CheckRequest(vol, camera, width, height) && this->CheckSceneSettings(vol) && this->PrepareVolume() &&
     this->ConvertStageFormats(inputs) && this->ConvertTransferFunctions(vol->GetProperty(), inputs) &&
     this->ComputeGeometry(vol, camera, inputs);
 }
@@ -277,6 +278,54 @@ bool vtkPrecisionVolumeMapper::CheckRequest(
     return this->Fail(msg.str());
   }
   return true;
+}
+
+// A setting the ray caster does not compute fails the render: the image is
+// not drawn as if it were honoured (PrecisionSceneSupport.h).
+namespace
+{
+std::vector<pdvr::vtkglue::Refusal> AllRefusals(vtkPrecisionVolumeMapper* mapper,
+  const std::vector<std::pair<std::string, std::string>>& host, vtkVolumeProperty* property)
+{
+  std::vector<pdvr::vtkglue::Refusal> refused;
+  for (const auto& r : host)
+  {
+    refused.push_back({ r.first, r.second });
+  }
+  for (pdvr::vtkglue::Refusal& r : pdvr::vtkglue::FindRefusals(mapper, property))
+  {
+    refused.push_back(std::move(r));
+  }
+  return refused;
+}
+} // namespace
+
+bool vtkPrecisionVolumeMapper::CheckSceneSettings(vtkVolume* vol)
+{
+  const std::vector<pdvr::vtkglue::Refusal> refused = AllRefusals(this, this->HostRefusals, vol->GetProperty());
+  return refused.empty() || this->Fail(pdvr::vtkglue::RefusalError(refused));
+}
+
+const char* vtkPrecisionVolumeMapper::DescribeRefusedSettings(vtkVolumeProperty* property, const char* separator)
+{
+  this->RefusedSettingsText =
+    pdvr::vtkglue::DescribeRefusals(AllRefusals(this, this->HostRefusals, property), separator);
+  return this->RefusedSettingsText.c_str();
+}
+
+void vtkPrecisionVolumeMapper::AddHostRefusal(const char* setting, const char* reason)
+{
+  this->HostRefusals.emplace_back(setting ? setting : "", reason ? reason : "");
+  this->Modified();
+}
+
+void vtkPrecisionVolumeMapper::RemoveAllHostRefusals()
+{
+  if (!this->HostRefusals.empty())
+  {
+    this->HostRefusals.clear();
+    this->Modified();
+  }
 }
 
 // Numeric formats per stage: the base format (named, or precision and

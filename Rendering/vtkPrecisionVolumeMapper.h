@@ -18,9 +18,11 @@
 #include "PrecisionDVRRenderingModule.h"
 #include "vtkVolumeMapper.h"
 
-#include <memory>
 #include <functional>
+#include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 class vtkCamera;
 class vtkDoubleArray;
@@ -379,6 +381,28 @@ public:
   const char* DescribeStagePrecisions();
 
   /**
+   * The settings of this mapper and of the given volume property that the
+   * ray caster does not compute ("Shade: lighting ... is not computed yet;
+   * Blend Mode Isosurface: ..."), empty when every one is honoured. A
+   * render with any of them fails and draws nothing: an image without them
+   * would be another scene's. Honoured: Composite blending, Linear (and
+   * ParaView's Cubic, which VTK 9.2 stores as Linear) interpolation, 1-D
+   * colour and opacity functions, Shade off.
+   */
+  const char* DescribeRefusedSettings(vtkVolumeProperty* property, const char* separator = "; ");
+
+  ///@{
+  /**
+   * Settings of the application that holds this mapper which reach neither
+   * the mapper nor the volume property as such (ParaView's Use Separate
+   * Opacity Array becomes a second component of the rendered array), refused
+   * like the mapper's own, before them: named as the application names them.
+   */
+  void AddHostRefusal(const char* setting, const char* reason);
+  void RemoveAllHostRefusals();
+  ///@}
+
+  /**
    * The lowest precision of the five stages for the current settings (what
    * the error models predict with), or 0 when the settings are not valid.
    */
@@ -477,6 +501,10 @@ private:
   static vtkDoubleArray* ResetImage(vtkImageData* image, int width, int height);
   bool GatherInputs(vtkVolume* vol, vtkCamera* camera, int width, int height, RenderInputs& inputs);
   bool CheckRequest(vtkVolume* vol, vtkCamera* camera, int width, int height);
+  bool CheckSceneSettings(vtkVolume* vol);
+  // The host's refusals and then FindRefusals' (PrecisionSceneSupport.h).
+  std::vector<std::pair<std::string, std::string>> HostRefusals;
+  std::string RefusedSettingsText;
   bool ConvertStageFormats(RenderInputs& inputs);
   bool ResolveStageFormats(RenderInputs& inputs, std::string& error) const;
   std::string StagePrecisionsText;

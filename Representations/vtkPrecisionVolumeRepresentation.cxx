@@ -82,6 +82,31 @@ const char* vtkPrecisionVolumeRepresentation::GetEffectivePrecisions()
   return this->GetPrecisionMapper()->DescribeStagePrecisions();
 }
 
+// The representation turns a separate opacity array into a second
+// component of the rendered array, which the mapper would refuse as
+// multi-component data: refused here by the name the panel gives it.
+void vtkPrecisionVolumeRepresentation::UpdateHostRefusals()
+{
+  vtkPrecisionVolumeMapper* mapper = this->GetPrecisionMapper();
+  mapper->RemoveAllHostRefusals();
+  if (this->UseSeparateOpacityArray)
+  {
+    mapper->AddHostRefusal("Use Separate Opacity Array", "opacity from a second array is not computed yet");
+  }
+}
+
+void vtkPrecisionVolumeRepresentation::UpdateMapperParameters()
+{
+  this->Superclass::UpdateMapperParameters();
+  this->UpdateHostRefusals();
+}
+
+const char* vtkPrecisionVolumeRepresentation::GetRefusedSettings()
+{
+  this->UpdateHostRefusals();
+  return this->GetPrecisionMapper()->DescribeRefusedSettings(this->Property, "\n");
+}
+
 int vtkPrecisionVolumeRepresentation::GetLowestPrecision()
 {
   return this->GetPrecisionMapper()->GetLowestStagePrecision();

@@ -78,6 +78,16 @@ public:
    */
   const char* GetEffectivePrecisions();
 
+  /**
+   * The stock Volume's settings this representation holds that the
+   * Precision Volume does not compute, one per line with its reason
+   * ("Shade: lighting ... is not computed yet"); empty when every
+   * one is honoured. While any is set nothing is drawn and the render
+   * reports them (Output Messages): an image without them would be another
+   * scene's. For the properties panel (an information-only property).
+   */
+  const char* GetRefusedSettings();
+
   /** The lowest stage precision (what error models predict with); 0 when not valid. */
   int GetLowestPrecision();
 
@@ -113,7 +123,10 @@ protected:
   vtkPrecisionVolumeRepresentation();
   ~vtkPrecisionVolumeRepresentation() override = default;
 
+  void UpdateMapperParameters() override;
+
 private:
+  void UpdateHostRefusals();
 
   vtkPrecisionVolumeRepresentation(const vtkPrecisionVolumeRepresentation&) = delete;
   void operator=(const vtkPrecisionVolumeRepresentation&) = delete;

@@ -1,0 +1,103 @@
+#include "PrecisionSceneSupport.h"
+
+#include "NumberText.h"
+
+#include "vtkPlaneCollection.h"
+#include "vtkVolumeMapper.h"
+#include "vtkVolumeProperty.h"
+
+namespace pdvr
+{
+namespace vtkglue
+{
+namespace
+{
+// ParaView's names of the blend modes where it offers them (its image
+// volume representation has Composite, Isosurface and Slice), VTK's for the
+// rest.
+const char* BlendModeName(int mode)
+{
+  switch (mode)
+  {
+    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
+      return "Maximum Intensity";
+    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
+      return "Minimum Intensity";
+    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
+      return "Average Intensity";
+    case vtkVolumeMapper::ADDITIVE_BLEND:
+      return "Additive";
+    case vtkVolumeMapper::ISOSURFACE_BLEND:
+      return "Isosurface";
+    case vtkVolumeMapper::SLICE_BLEND:
+      return "Slice";
+    default:
+      return "unknown";
+  }
+}
+} // namespace
+
+std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, vtkVolumeProperty* property)
+{
+  std::vector<Refusal> refusals;
+  if (property && property->GetShade(0))
+  {
+    refusals.push_back({ "Shade",
+      "lighting (gradients and the view's lights) is not computed yet" });
+  }
+  if (mapper && mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  {
+    refusals.push_back({ std::string("Blend Mode ") + BlendModeName(mapper->GetBlendMode()),
+      "only Composite blending is computed yet" });
+  }
+  // VTK 9.2's vtkVolumeProperty keeps Nearest or Linear (it clamps
+  // ParaView's Cubic, its default, to Linear): only Nearest differs.
+  if (property && property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION)
+  {
+    refusals.push_back(
+      { "Interpolation Type Nearest", "only trilinear sampling (Linear) is computed yet" });
+  }
+  if (mapper && mapper->GetCropping())
+  {
+    refusals.push_back({ "Use Cropping", "cropping is not applied yet" });
+  }
+  if (mapper && mapper->GetClippingPlanes() && mapper->GetClippingPlanes()->GetNumberOfItems() > 0)
+  {
+    TextStream what;
+    what << "clipping planes (" << mapper->GetClippingPlanes()->GetNumberOfItems() << ")";
+    refusals.push_back({ what.str(), "clipping planes are not applied yet" });
+  }
+  if (property && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  {
+    refusals.push_back({ "Use Transfer 2D",
+      "2-D transfer functions are not computed yet" });
+  }
+  // A stored gradient opacity that is not disabled multiplies every sample's
+  // opacity in VTK's mappers (a disabled one is the constant 1).
+  else if (property && property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
+  {
+    refusals.push_back(
+      { "gradient opacity", "gradient-magnitude opacity is not computed yet" });
+  }
+  return refusals;
+}
+
+std::string DescribeRefusals(const std::vector<Refusal>& refusals, const char* separator)
+{
+  std::string text;
+  for (const Refusal& r : refusals)
+  {
+    text += (text.empty() ? "" : separator) + r.Setting + ": " + r.Reason;
+  }
+  return text;
+}
+
+std::string RefusalError(const std::vector<Refusal>& refusals)
+{
+  return "not drawn: the Precision Volume does not honour these settings, and drawn without "
+         "them its image would be another scene's: " +
+    DescribeRefusals(refusals);
+}
+
+} // namespace vtkglue
+} // namespace pdvr

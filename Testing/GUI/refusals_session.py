@@ -1,0 +1,28 @@
+"""Runs inside the ParaView GUI (paraview --script) for test_gui_refusals.sh:
+the Wavelet shown as "Precision Volume" on one exact background colour, no
+orientation axes and no scalar bar (so that any pixel of another colour in
+the view is the volume). The panel's fields are clicked by xdotool; the
+plugin writes what the panel shows to PDVR_PANEL_STATE."""
+import os
+import traceback
+
+from paraview import simple
+from session_io import write_result
+
+try:
+    view = simple.GetActiveViewOrCreate("RenderView")
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.2, 0.3, 0.4]
+    source = simple.Wavelet()
+    rep = simple.Show(source, view)
+    rep.SetRepresentationType("Precision Volume")
+    simple.ColorBy(rep, ("POINTS", "RTData"))
+    rep.SetScalarBarVisibility(view, False)
+    simple.SetActiveSource(source)
+    simple.ResetCamera(view)
+    simple.Render(view)
+    result = {"representation": rep.SMProxy.GetProperty("Representation").GetElement(0)}
+except Exception:
+    result = {"error": traceback.format_exc()}
+write_result(os.environ["PDVR_REFUSALS_READY"], result)

@@ -1,0 +1,136 @@
+#!/usr/bin/env bash
+# A stock Volume setting the Precision Volume does not compute, set in its
+# own panel with real input (xdotool under openbox on ParaView's own Xvfb),
+# is refused, never ignored (issue 27, item 7): ParaView 5.11 shows Shade
+# and Blend Mode only for "Volume"; the Precision Volume's panel shows them
+# under "Stock Volume Settings". A click on Shade: the view shows nothing but
+# its background, the panel's line says why in red, Output Messages (the
+# terminal log) carry the render error; a second click: the volume is back.
+# Blend Mode set to Isosurface from the keyboard: refused the same way, and
+# back to Composite. Screenshots are kept next to OUTPUT_PNG.
+#   test_gui_refusals.sh PLUGIN_DIR OUTPUT_PNG
+set -euo pipefail
+plugin_dir="$1"
+shot="$2"
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+export PDVR_GUI_SCREEN=1600x1200 PDVR_GUI_FILL=1
+source "$here/gui_common.sh"
+
+export PV_PLUGIN_PATH="$plugin_dir" PDVR_PANEL_STATE="$work/panel.json" \
+  PDVR_REFUSALS_READY="$work/ready.json"
+start_paraview "$here/refusals_session.py" "$work/ready.json"
+
+PYTHONPATH="$here/../Python:$here" python3 - "$work" "$shot" <<'PY'
+import json, os, subprocess, sys, time
+from harness import check, finish
+work, shot = sys.argv[1:3]
+BACKGROUND = (51, 76, 102)  # the session's 0.2, 0.3, 0.4
+
+
+def state():
+    try:
+        with open(os.path.join(work, "panel.json")) as f:
+            return json.load(f)
+    except (OSError, ValueError):
+        return {}
+
+
+def wait(what, test, seconds=60):
+    deadline = time.time() + seconds
+    while time.time() < deadline:
+        s = state()
+        if s and test(s):
+            return s
+        time.sleep(0.2)
+    print("timed out waiting for %s; panel state: %s" % (what, json.dumps(state())[:2000]))
+    return state()
+
+
+def screenshot(suffix):
+    time.sleep(2.0)  # the view re-renders, the panel repaints
+    path = shot[:-4] + suffix + ".png"
+    subprocess.run("xwd -root -silent | convert xwd:- '%s'" % path, shell=True, check=True)
+    print("screenshot: %s" % path)
+    return path
+
+
+def volume_pixels(path):
+    """Pixels of the view (the background's bounding box) that are not the background."""
+    out = subprocess.run(["convert", path, "-strip", "-depth", "8", "rgb:-"], capture_output=True, check=True).stdout
+    size = subprocess.run(["identify", "-format", "%w %h", path], capture_output=True, text=True).stdout.split()
+    w, h = int(size[0]), int(size[1])
+    bg = bytes(BACKGROUND)
+    rows = [out[3 * w * y:3 * w * (y + 1)] for y in range(h)]
+    hits = [(y, x) for y in range(0, h, 2) for x in range(0, w, 2) if rows[y][3 * x:3 * x + 3] == bg]
+    if not hits:
+        return -1
+    y0, y1 = min(p[0] for p in hits), max(p[0] for p in hits)
+    x0, x1 = min(p[1] for p in hits), max(p[1] for p in hits)
+    return sum(1 for y in range(y0, y1 + 1, 2) for x in range(x0, x1 + 1, 2) if rows[y][3 * x:3 * x + 3] != bg)
+
+
+def xdo(*args):
+    subprocess.run(["xdotool"] + [str(a) for a in args], check=True)
+
+
+def reach(name):
+    """Scrolls the panel until the widget `name` lies in its visible part; its rect."""
+    for _ in range(40):
+        s = state()
+        rect = s.get("widgets", {}).get(name, {}).get("rect")
+        view = s.get("panel_viewport")
+        if rect and view:
+            if rect[1] >= view[1] and rect[1] + rect[3] <= view[1] + view[3]:
+                return rect
+            xdo("mousemove", view[0] + view[2] // 2, view[1] + view[3] // 2, "sleep", "0.2",
+                "click", "5" if rect[1] > view[1] else "4")
+        time.sleep(0.7)
+    return None
+
+
+s = wait("the panel with the stock Volume settings", lambda s: "Shade" in s.get("widgets", {}) and "panel_viewport" in s)
+check("Shade" in s.get("widgets", {}) and "BlendMode" in s.get("widgets", {}),
+      "the Precision Volume's panel has the stock Volume's Shade and Blend Mode fields")
+before = screenshot("_before")
+drawn = volume_pixels(before)
+check(drawn > 2000, "the Precision Volume is drawn (%d view pixels of the volume)" % drawn)
+check("Honoured" in s.get("refused_settings", ""), "the panel's line: %s" % s.get("refused_settings"))
+
+rect = reach("Shade")
+check(rect is not None, "the Shade field scrolled into the panel's view (%s)" % rect)
+x, y, w, h = rect
+xdo("mousemove", x + 9, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.2", "mousemove", 5, 5)
+s = wait("the refusal of Shade", lambda s: "Not drawn" in s.get("refused_settings", ""))
+refused_text = s.get("refused_settings", "")
+check("Not drawn" in refused_text and "Shade" in refused_text, "after the click the panel says: %s" % refused_text)
+shaded = screenshot("_shade")
+check(volume_pixels(shaded) == 0, "with Shade on nothing is drawn (%d view pixels not background)" % volume_pixels(shaded))
+log = open(os.path.join(work, "paraview.log"), errors="replace").read()
+check("not drawn" in log and "Shade: lighting" in log, "Output Messages carry the render error naming Shade")
+
+rect = reach("Shade")
+x, y, w, h = rect
+xdo("mousemove", x + 9, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.2", "mousemove", 5, 5)
+s = wait("Shade off again", lambda s: "Honoured" in s.get("refused_settings", ""))
+back = screenshot("_shade_off")
+check(volume_pixels(back) == drawn, "Shade off: the volume is back (%d pixels, %d before)" % (volume_pixels(back), drawn))
+
+# Blend Mode from the keyboard: a click gives the combo box the focus (and
+# opens its list), Down picks Isosurface, Return takes it.
+rect = reach("BlendMode")
+check(rect is not None, "the Blend Mode field scrolled into view (%s)" % rect)
+x, y, w, h = rect
+# (the combo box may reach past the panel's visible width: click its left part)
+xdo("mousemove", x + 30, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.8", "key", "Down", "sleep", "0.3", "key", "Return")
+s = wait("the refusal of the Isosurface blend", lambda s: "Not drawn" in s.get("refused_settings", ""))
+check("Blend Mode Isosurface" in s.get("refused_settings", ""), "Isosurface blending refused: %s" % s.get("refused_settings"))
+iso = screenshot("_isosurface")
+check(volume_pixels(iso) == 0, "with Blend Mode Isosurface nothing is drawn (%d)" % volume_pixels(iso))
+rect = reach("BlendMode")
+x, y, w, h = rect
+xdo("mousemove", x + 30, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.8", "key", "Up", "sleep", "0.3", "key", "Return")
+s = wait("Composite again", lambda s: "Honoured" in s.get("refused_settings", ""))
+final = screenshot("")
+check(volume_pixels(final) == drawn, "Composite again: the volume is back (%d pixels)" % volume_pixels(final))
+finish("test_gui_refusals")
+PY

@@ -1,0 +1,192 @@
+"""pvpython: a setting the Precision Volume does not compute is refused by
+name, never ignored (issue 27, item 7).
+
+In a ParaView render view, each stock Volume setting that changes the stock
+Volume's image and that the Precision Volume does not compute yet (Shade,
+the Isosurface and Slice blend modes, Nearest interpolation, cropping, a
+separate opacity array, the 2-D transfer function) is set as a user would
+set it: the Precision Volume then draws nothing (the view is its
+background), its render error says "not drawn" and names the setting, and
+the representation's RefusedSettings (the panel's line) names it too. Set
+back, the image is bit for bit the one before. ParaView's Cubic
+interpolation (its default, which VTK 9.2 stores as Linear) is honoured.
+
+Through VTK alone: the mapper's other blend modes (Maximum, Minimum and
+Average Intensity, Additive), its cropping, a clipping plane and a gradient
+opacity function make ComputeImage fail with the setting's name and a zero
+image; a renderer profile given a shaded property refuses it too."""
+import os
+import tempfile
+
+import numpy as np
+from paraview import simple
+
+from precisiondvr import paraview_support
+from precisiondvr import render as R
+from precisiondvr import transfer_function as TF
+import precisiondvr_vtk.PrecisionDVRRendering as PR
+
+import harness
+from harness import check, finish
+
+SIZE = [160, 160]
+BACKGROUND = [0.2, 0.3, 0.4]
+
+paraview_support.load_plugin()
+view = harness.plain_view(SIZE)
+view.Background = BACKGROUND
+tmp = tempfile.mkdtemp(prefix="pdvr-refusals-")
+shots = [0]
+
+
+def grab():
+    """The view's RGB pixels after a still render."""
+    shots[0] += 1
+    path = os.path.join(tmp, "shot%d.png" % shots[0])
+    simple.Render(view)
+    simple.SaveScreenshot(path, view, ImageResolution=SIZE, TransparentBackground=0)
+    return harness.read_png_rgb(path)
+
+
+background = np.array([round(255 * c) for c in BACKGROUND], dtype=np.float64)
+
+
+def drawn_pixels(image):
+    return int(np.any(image != background, axis=2).sum())
+
+
+source = simple.Wavelet()
+rep = simple.Show(source, view)
+simple.ColorBy(rep, ("POINTS", "RTData"))
+rep.RescaleTransferFunctionToDataRange(False, True)
+rep.SetScalarBarVisibility(view, False)
+simple.ResetCamera(view)
+view.GetActiveCamera().Azimuth(25)
+view.GetActiveCamera().Elevation(15)
+simple.ResetCamera(view)
+
+rep.SetRepresentationType("Volume")
+stock_plain = grab()
+rep.SetRepresentationType("Precision Volume")
+plain = grab()
+mapper = rep.GetClientSideObject().GetActiveRepresentation().GetActor().GetMapper()
+check(mapper.GetLastError() == "" and drawn_pixels(plain) > 2000,
+      "the Precision Volume draws the Wavelet (%d pixels, error '%s')" % (drawn_pixels(plain), mapper.GetLastError()))
+rep.UpdatePropertyInformation()
+check(rep.GetPropertyValue("RefusedSettings") == "", "nothing refused by default: '%s'" % rep.GetPropertyValue("RefusedSettings"))
+
+
+def refused(label, name, settings, restore, stock_differs=True):
+    """Sets `settings` (property -> value), checks the refusal of `name`,
+    then `restore` and the image of before."""
+    if stock_differs:
+        rep.SetRepresentationType("Volume")
+        for key, value in settings.items():
+            setattr(rep, key, value)
+        stock = grab()
+        difference = int(np.any(stock != stock_plain, axis=2).sum())
+        check(difference > 100, "%s changes the stock Volume's image (%d pixels)" % (label, difference))
+        rep.SetRepresentationType("Precision Volume")
+    for key, value in settings.items():
+        setattr(rep, key, value)
+    image = grab()
+    error = mapper.GetLastError()
+    rep.UpdatePropertyInformation()
+    panel = rep.GetPropertyValue("RefusedSettings")
+    print("%s: error '%s'" % (label, error))
+    check(drawn_pixels(image) == 0, "%s: nothing drawn (%d pixels differ from the background)" % (label, drawn_pixels(image)))
+    check(error.startswith("not drawn") and name in error, "%s: the render error names '%s'" % (label, name))
+    check(name in panel, "%s: RefusedSettings names it ('%s')" % (label, panel))
+    for key, value in restore.items():
+        setattr(rep, key, value)
+    again = grab()
+    rep.UpdatePropertyInformation()
+    check(np.array_equal(again, plain) and mapper.GetLastError() == "" and rep.GetPropertyValue("RefusedSettings") == "",
+          "%s set back: the image of before, bit for bit, nothing refused" % label)
+
+
+refused("Shade", "Shade", {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0},
+        {"Shade": 0})
+lo, hi = source.PointData["RTData"].GetRange()
+refused("Isosurface blending", "Blend Mode Isosurface", {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)]},
+        {"BlendMode": "Composite"})
+refused("Slice blending", "Blend Mode Slice", {"BlendMode": "Slice"}, {"BlendMode": "Composite"})
+refused("Nearest interpolation", "Interpolation Type Nearest", {"InterpolationType": "Nearest"},
+        {"InterpolationType": "Cubic"})
+refused("Cropping", "Use Cropping", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5]}, {"UseCropping": 0})
+refused("a separate opacity array", "Use Separate Opacity Array",
+        {"UseSeparateOpacityArray": 1, "OpacityArrayName": ["POINTS", "RTData"]}, {"UseSeparateOpacityArray": 0},
+        stock_differs=False)
+refused("the 2-D transfer function", "Use Transfer 2D", {"UseTransfer2D": 1}, {"UseTransfer2D": 0}, stock_differs=False)
+
+# ParaView's Cubic is VTK 9.2's Linear: honoured, the same image.
+rep.InterpolationType = "Linear"
+linear = grab()
+check(np.array_equal(linear, plain) and mapper.GetLastError() == "",
+      "Interpolation Type Linear gives the image of ParaView's default Cubic (VTK 9.2 keeps Linear)")
+rep.InterpolationType = "Cubic"
+
+# VTK alone: the mapper's own settings.
+image = source.GetClientSideObject().GetOutput()
+op, col = TF.build(TF.load("transparent"), image.GetPointData().GetScalars().GetRange())
+
+
+def vtk_refusal(label, name, configure):
+    volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
+    configure(m, volume.GetProperty())
+    ok = m.ComputeImage(volume, R.default_camera(image), 32, 32)
+    out = m.GetOutputImage().GetPointData().GetScalars()
+    zero = all(out.GetRange(c) == (0.0, 0.0) for c in range(4))
+    check(not ok and m.GetLastError().startswith("not drawn") and name in m.GetLastError() and zero,
+          "VTK: %s refused by name, zero image (%s)" % (label, m.GetLastError()))
+
+
+volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
+check(m.ComputeImage(volume, R.default_camera(image), 32, 32), "VTK: the plain scene renders (%s)" % m.GetLastError())
+vtk_refusal("maximum intensity", "Blend Mode Maximum Intensity", lambda m, p: m.SetBlendModeToMaximumIntensity())
+vtk_refusal("minimum intensity", "Blend Mode Minimum Intensity", lambda m, p: m.SetBlendModeToMinimumIntensity())
+vtk_refusal("average intensity", "Blend Mode Average Intensity", lambda m, p: m.SetBlendModeToAverageIntensity())
+vtk_refusal("additive", "Blend Mode Additive", lambda m, p: m.SetBlendModeToAdditive())
+vtk_refusal("cropping", "Use Cropping", lambda m, p: m.CroppingOn())
+
+
+def add_plane(m, p):
+    from vtkmodules.vtkCommonDataModel import vtkPlane
+    plane = vtkPlane()
+    plane.SetOrigin(0.0, 0.0, 0.0)
+    plane.SetNormal(1.0, 0.0, 0.0)
+    m.AddClippingPlane(plane)
+
+
+vtk_refusal("a clipping plane", "clipping planes (1)", add_plane)
+
+
+def gradient_opacity(m, p):
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    g = vtkPiecewiseFunction()
+    g.AddPoint(0.0, 0.0)
+    g.AddPoint(10.0, 1.0)
+    p.SetGradientOpacity(g)
+
+
+vtk_refusal("a gradient opacity function", "gradient opacity", gradient_opacity)
+
+
+def disabled_gradient_opacity(m, p):
+    gradient_opacity(m, p)
+    p.DisableGradientOpacityOn()
+
+
+volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
+disabled_gradient_opacity(m, volume.GetProperty())
+check(m.ComputeImage(volume, R.default_camera(image), 32, 32),
+      "VTK: a disabled gradient opacity function changes nothing and is honoured (%s)" % m.GetLastError())
+
+# A renderer profile on a shaded property.
+profile = PR.vtkPipelineProfileRenderer()
+profile.SetProfile("vtk-gpu")
+shaded = R.make_volume(image, op, col, {})[0].GetProperty()
+shaded.ShadeOn()
+check(not profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32) and "Shade" in profile.GetLastError(),
+      "a renderer profile refuses a shaded property (%s)" % profile.GetLastError())
+finish("test_refusals")
