@@ -50,13 +50,14 @@ add_subdirectory(Base)
 vtk_module_find_modules(precisiondvr_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Landscape"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Audit"
   "${CMAKE_CURRENT_SOURCE_DIR}/IO"
   "${CMAKE_CURRENT_SOURCE_DIR}/Rendering"
   "${CMAKE_CURRENT_SOURCE_DIR}/Representations")
 vtk_module_scan(
   MODULE_FILES ${precisiondvr_module_files}
   REQUEST_MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape
-    PrecisionDVR::Representations
+    PrecisionDVR::Audit PrecisionDVR::Representations
   PROVIDES_MODULES precisiondvr_modules
   HIDE_MODULES_FROM_CACHE ON
   # Each module's Testing/ (C++ tests through vtk_add_test_cxx) and its
@@ -77,6 +78,7 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 set(PRECISIONDVR_PYTHON_DIR "${CMAKE_BINARY_DIR}/python")
 vtk_module_wrap_python(
   MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape
+    PrecisionDVR::Audit
   TARGET PrecisionDVR::Python
   PYTHON_PACKAGE "precisiondvr_vtk"
   MODULE_DESTINATION "python"

@@ -5,6 +5,8 @@ vtk_module_add_module(PrecisionDVR::Filters
     vtkImageFidelity
     vtkMarschnerLobbSource
     vtkSheppLoganSource
-    vtkVolumeFileCheck)
+    vtkVolumeFileCheck
+  HEADERS
+    vtkWholeVolumeRequest.h)
 vtk_module_link(PrecisionDVR::Filters PRIVATE PrecisionDVR::BaseText PrecisionDVR::BaseVolume PrecisionDVR::BaseStudy PrecisionDVR::BaseIO)
 vtk_module_compile_options(PrecisionDVR::Filters PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})

@@ -97,8 +97,10 @@ endif ()
 
 paraview_add_plugin(PrecisionDVR
   VERSION "${PROJECT_VERSION}"
-  MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape PrecisionDVR::Representations
+  MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape PrecisionDVR::Audit
+    PrecisionDVR::Representations
   SERVER_MANAGER_XML PrecisionDVRSources.xml PrecisionDVRReaders.xml PrecisionDVRLandscape.xml PrecisionDVRRepresentations.xml
+    PrecisionDVRAudit.xml
   UI_INTERFACES ${precisiondvr_gui_interfaces}
   SOURCES ${precisiondvr_gui_sources}
   XML_DOCUMENTATION OFF)

@@ -1,6 +1,8 @@
 #include "Json.h"
 #include "NumberText.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -370,6 +372,183 @@ std::string Parse(const std::string& text, Value& value)
 {
   value = Value();
   return Parser(text).Parse(value);
+}
+
+Value Value::MakeNumber(double v)
+{
+  Value out;
+  out.T = Number;
+  out.N = v;
+  return out;
+}
+
+Value Value::MakeString(std::string s)
+{
+  Value out;
+  out.T = String;
+  out.S = std::move(s);
+  return out;
+}
+
+Value Value::MakeBool(bool b)
+{
+  Value out;
+  out.T = Bool;
+  out.N = b ? 1.0 : 0.0;
+  return out;
+}
+
+Value Value::MakeArray()
+{
+  Value out;
+  out.T = Array;
+  return out;
+}
+
+Value Value::MakeObject()
+{
+  Value out;
+  out.T = Object;
+  return out;
+}
+
+Value& Value::Set(const std::string& key, Value v)
+{
+  this->T = Object;
+  for (auto& kv : this->O)
+  {
+    if (kv.first == key)
+    {
+      kv.second = std::move(v);
+      return *this;
+    }
+  }
+  this->O.emplace_back(key, std::move(v));
+  return *this;
+}
+
+Value& Value::Append(Value v)
+{
+  this->T = Array;
+  this->A.push_back(std::move(v));
+  return *this;
+}
+
+namespace
+{
+void WriteString(const std::string& s, std::string& out)
+{
+  out += '"';
+  for (const char c : s)
+  {
+    const unsigned char u = static_cast<unsigned char>(c);
+    switch (c)
+    {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (u < 0x20)
+        {
+          static const char hex[] = "0123456789abcdef";
+          out += "\\u00";
+          out += hex[u >> 4];
+          out += hex[u & 15];
+        }
+        else
+        {
+          out += c; // UTF-8 passes through
+        }
+    }
+  }
+  out += '"';
+}
+
+void WriteValue(const Value& v, int indent, int depth, std::string& out)
+{
+  const std::string pad = indent > 0 ? "\n" + std::string(static_cast<size_t>(indent * (depth + 1)), ' ') : "";
+  const std::string end = indent > 0 ? "\n" + std::string(static_cast<size_t>(indent * depth), ' ') : "";
+  switch (v.T)
+  {
+    case Value::Null:
+      out += "null";
+      break;
+    case Value::Bool:
+      out += v.N != 0.0 ? "true" : "false";
+      break;
+    case Value::Number:
+      if (std::isfinite(v.N))
+      {
+        out += FormatDouble(v.N);
+      }
+      else
+      {
+        WriteString(std::isnan(v.N) ? "nan" : v.N > 0 ? "inf" : "-inf", out);
+      }
+      break;
+    case Value::String:
+      WriteString(v.S, out);
+      break;
+    case Value::Array:
+      if (v.A.empty())
+      {
+        out += "[]";
+        break;
+      }
+      out += '[';
+      for (size_t i = 0; i < v.A.size(); ++i)
+      {
+        out += (i ? "," : "") + pad;
+        WriteValue(v.A[i], indent, depth + 1, out);
+      }
+      out += end + "]";
+      break;
+    case Value::Object:
+    {
+      if (v.O.empty())
+      {
+        out += "{}";
+        break;
+      }
+      std::vector<const std::pair<std::string, Value>*> members;
+      for (const auto& kv : v.O)
+      {
+        members.push_back(&kv);
+      }
+      std::stable_sort(members.begin(), members.end(),
+        [](const std::pair<std::string, Value>* a, const std::pair<std::string, Value>* b) { return a->first < b->first; });
+      out += '{';
+      for (size_t i = 0; i < members.size(); ++i)
+      {
+        out += (i ? "," : "") + pad;
+        WriteString(members[i]->first, out);
+        out += indent > 0 ? ": " : ":";
+        WriteValue(members[i]->second, indent, depth + 1, out);
+      }
+      out += end + "}";
+      break;
+    }
+  }
+}
+} // namespace
+
+std::string Write(const Value& value, int indent)
+{
+  std::string out;
+  WriteValue(value, indent, 0, out);
+  return out;
 }
 
 } // namespace json

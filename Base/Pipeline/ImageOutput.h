@@ -5,6 +5,8 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace pdvr
@@ -30,6 +32,22 @@ void BlendOverUbyte(const std::uint8_t front[4], std::uint8_t back[4]);
 // (Radix-k groups pixels of partial images differently, and the truncating
 // division makes grouping visible at the 1/255 level: docs/audit.md.)
 std::vector<std::uint8_t> CompositeFrontToBack(const std::vector<std::vector<std::uint8_t>>& images);
+
+// IceT's radix-kr rounds for n ranks (radixkrGetK with ICET_MAGIC_K = 8 by
+// default): each round's k and remainder r (k images per group).
+std::vector<std::pair<int, int>> RadixKrRounds(int n, int magicK = 8);
+
+// The ranks' images listed front to back, composited as IceT's radix-kr
+// does with one tile: in each round consecutive images form groups of k,
+// and within a group partial images pair as a binary tree (0 over 1, 2
+// over 3, then the pairs). A round with a remainder is not emulated:
+// empty result and *error says so. The bytes blend with BlendOverUbyte;
+// the float images (4 floats per pixel) with IceT's ICET_BLEND_FLOAT,
+// back * (1 - front alpha) + front, each operation rounded to float.
+std::vector<std::uint8_t> CompositeRadixKr(const std::vector<std::vector<std::uint8_t>>& frontToBack,
+  std::string* error, int magicK = 8);
+std::vector<float> CompositeRadixKrFloat(const std::vector<std::vector<float>>& frontToBack,
+  std::string* error, int magicK = 8);
 
 } // namespace pipeline
 } // namespace pdvr

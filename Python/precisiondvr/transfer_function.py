@@ -56,6 +56,13 @@ def _text_of(preset, source):
         raise TransferFunctionError("%s: a node has a non-finite value" % source)
 
 
+def json_of(preset, source="transfer function"):
+    """(ParaView colour-map JSON text, normalized) of a preset dict as load()
+    gives it: built-in presets are on [0, 1] of the data range, a user's
+    file in data units."""
+    return _text_of(preset, source), not preset.get("_absolute", False)
+
+
 def parse(preset, source="transfer function"):
     """Validate one preset dict; returns (rgb_nodes, opacity_nodes, colour_space)."""
     _checked(_text_of(preset, source), source)

@@ -1,8 +1,11 @@
 """precision-dvr audit end to end (pvpython, software OpenGL under Xvfb): the
-real GPU ray caster against the exact reference and the simulation of its
+audit engine (vtkPrecisionAudit, through precisiondvr.audit) on the real
+GPU ray caster against the exact reference and the simulation of its
 profile, on a double and an 8-bit volume; the files it writes; the
 attribution's bookkeeping; recommendations checked by the real renderer;
-and bad input (unknown renderer, no OpenGL, an earlier audit in the way)."""
+the fixed-point mapper (whose real render must not change what the
+simulation sees); and bad input (unknown renderer, no OpenGL, an earlier
+audit in the way)."""
 import json
 import os
 import subprocess
@@ -39,12 +42,10 @@ def marschner_lobb(uint8):
 
 
 def audit(label, image, renderer, s=2.0, jitter=False):
-    rng = image.GetPointData().GetScalars().GetRange()
-    opacity, colour = TF.build(TF.load("transparent"), rng, grey=False)
-    scene = A.Scene(image, opacity, colour, R.default_camera(image), [64, 64], s, A.paraview_unit_distance(image),
-                    jitter)
+    tf_text, normalized = TF.json_of(TF.load("transparent"))
     out = os.path.join(work, label)
-    record = A.run(scene, renderer, out, {"data": label}, log=lambda m: print("   ", m))
+    record = A.run(image, tf_text, normalized, R.default_camera(image), [64, 64], renderer, out, {"data": label},
+                   s=s, unit_distance=A.paraview_unit_distance(image), jitter=jitter, log=lambda m: print("   ", m))
     return record, out
 
 

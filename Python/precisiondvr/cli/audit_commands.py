@@ -1,7 +1,8 @@
 """precision-dvr audit: a real renderer (VTK's GPU or fixed-point ray caster)
 against the exact converged reference, the simulation of its pipeline
 profile, the error attributed to its stages and what would improve it
-(docs/audit.md)."""
+(docs/audit.md). The engine is vtkPrecisionAudit (precisiondvr.audit), the
+one the advisor dock runs."""
 import argparse
 import math
 import os
@@ -9,8 +10,8 @@ import os
 from .. import audit as A
 from .. import data as datasets
 from .. import render as R
-from .. import transfer_function as TF
 from .arguments import UsageError, _point3, _rate, _size, _vector3
+from .scene import tf_json
 
 
 DEFAULT_DIRECTION = [1.0, 1.0, 2.0]
@@ -36,14 +37,6 @@ def _positive(what):
             raise argparse.ArgumentTypeError("%s %r must be a positive number" % (what, text))
         return v
     return parse
-
-
-def _smallest_spacing(image):
-    """The smallest voxel spacing over the axes with more than one point (as
-    audit.Scene's voxel, which --s counts samples per)."""
-    spacing, dims = image.GetSpacing(), image.GetDimensions()
-    axes = [abs(spacing[k]) for k in range(3) if dims[k] > 1]
-    return min(axes) if axes else abs(spacing[0])
 
 
 CAMERA_OPTIONS = ("camera_position", "focal_point", "view_up", "view_angle")
@@ -91,13 +84,9 @@ def cmd_audit(args):
     if os.path.exists(os.path.join(args.out, "audit.json")) and not args.overwrite:
         raise UsageError("%s/audit.json exists: pass --overwrite to replace it (earlier results are kept "
                          "otherwise)" % args.out)
-    A.family_of(args.renderer)  # a bad name fails before any rendering
+    A.check_renderer(args.renderer)  # a bad name fails before any rendering
     image = datasets.load(args.data)
-    rng = image.GetPointData().GetScalars().GetRange(0)
-    preset = TF.load(args.tf)
-    if args.tf_normalized:
-        preset.pop("_absolute", None)
-    opacity, colour = TF.build(preset, rng, grey=False, source=args.tf)
+    tf_text, normalized = tf_json(args)
     camera = explicit_camera(args)
     record = {"data": args.data, "tf": args.tf, "tf_normalized": bool(args.tf_normalized), "size": args.size}
     if camera is None:
@@ -107,18 +96,16 @@ def cmd_audit(args):
     else:
         record.update({k: getattr(args, k) for k in CAMERA_OPTIONS})
     unit = _unit_distance(args.unit_distance) if args.unit_distance else A.paraview_unit_distance(image)
-    s = args.s
     if args.sample_distance is not None:
-        # World units, as a renderer's SampleDistance: s counts samples per
-        # smallest spacing, so the audit's sample distance is this one.
-        s = _smallest_spacing(image) / args.sample_distance
+        # World units, as a renderer's SampleDistance (the engine counts s
+        # per smallest spacing from it).
         record["sample_distance"] = args.sample_distance
     record["unit_distance"] = unit
     if args.source:
         record["source"] = args.source
     record["jitter"] = bool(args.jitter)
-    scene = A.Scene(image, opacity, colour, camera, args.size, s, unit, jitter=args.jitter)
-    result = A.run(scene, args.renderer, args.out, record)
+    result = A.run(image, tf_text, normalized, camera, args.size, args.renderer, args.out, record,
+                   s=args.s, sample_distance=args.sample_distance, unit_distance=unit, jitter=args.jitter)
     print("attribution (each stage made exact in turn; alone in brackets):")
     for step in result["attribution"]:
         print("  %-22s %+7.2f dB -> %7.2f dB  (%+.2f dB)" % (step["stage"], step["gain_db"], step["snr_db"],

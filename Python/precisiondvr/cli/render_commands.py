@@ -9,7 +9,7 @@ from .. import data as datasets
 from .. import render as R
 from .arguments import FORMATS, UsageError, _format, _precision, add_profile_options, add_render_options
 from .contact_sheets import contact_sweep
-from .scene import mapper_settings, prepare_scene, scene_record
+from .scene import mapper_settings, prepare_scene, scene_record, tf_json
 
 
 def _check_render_outputs(args):
@@ -23,13 +23,14 @@ def _check_render_outputs(args):
                              % (out + ext))
 
 
-def _render_profile(args, image, opacity, colour, camera):
-    """One image through a renderer profile (vtkPipelineProfileRenderer)."""
+def _render_profile(args, image, camera):
+    """One image through a renderer profile (the audit engine's simulation)."""
     from .. import audit as A
-    scene = A.Scene(image, opacity, colour, camera, args.size, args.s, A.paraview_unit_distance(image))
+    tf_text, normalized = tf_json(args)
     t0 = time.time()
-    img, record = A.simulate(scene, args.profile, args.profile_settings)
-    return A.as_vti(img), time.time() - t0, record
+    img, record = A.simulate(image, tf_text, normalized, camera, args.size, args.profile, args.profile_settings,
+                             s=args.s, unit_distance=A.paraview_unit_distance(image))
+    return img, time.time() - t0, record
 
 
 def cmd_render(args):
@@ -40,7 +41,7 @@ def cmd_render(args):
     image, opacity, colour, camera = prepare_scene(args)
     settings = mapper_settings(args)
     if args.profile:
-        result, seconds, profile = _render_profile(args, image, opacity, colour, camera)
+        result, seconds, profile = _render_profile(args, image, camera)
         settings, samples = {"profile": profile}, 0
         if args.reference_p:
             raise UsageError("--reference-p compares the idealized pipeline; for a profile use "

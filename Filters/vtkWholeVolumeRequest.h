@@ -1,5 +1,5 @@
 // The update request of the filters that render whole images (landscape,
-// reference comparison, remote fit): every rank needs the whole volume,
+// reference comparison, remote fit, audit job): every rank needs the whole volume,
 // so each asks for the whole extent as piece 0 of 1, exactly.
 #ifndef vtkWholeVolumeRequest_h
 #define vtkWholeVolumeRequest_h

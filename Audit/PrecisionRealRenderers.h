@@ -1,0 +1,61 @@
+// The real renderers the audit measures: VTK's own volume mappers drawn by
+// the OpenGL this machine has (Mesa's llvmpipe under Xvfb here), each in an
+// offscreen window of its own, read back as the framebuffer holds them
+// (premultiplied RGBA8 over black with alpha 0) as k / 255.
+//
+// Each is set up the way the audit's simulation assumes (docs/audit.md):
+// automatic sample distances off, the sample distance given, one still
+// render repeated until two agree (VTK's GPU mapper skips the opacity
+// correction of its first table build after a transfer-function change, so
+// the first frame differs from the later ones). A window lives only inside
+// one call, on the calling thread (its own X connection and GL context), so
+// the audit may run on a worker thread beside a GUI.
+#pragma once
+
+#include "PrecisionAuditImage.h"
+
+#include "vtkFloatArray.h"
+#include "vtkSmartPointer.h"
+
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkImageData;
+class vtkVolumeProperty;
+
+namespace pdvr
+{
+namespace audit
+{
+
+struct RealRecord
+{
+  std::string Renderer, OpenGLRenderer, OpenGLVersion;
+  int Frames = 0;
+  double SampleDistance = 0.0;
+  bool Jitter = false;
+};
+
+// The real mapper's image ("vtk-gpu": vtkOpenGLGPUVolumeRayCastMapper,
+// "vtk-fixed-point": vtkFixedPointVolumeRayCastMapper on one thread) of the
+// volume seen by the camera at width x height. False with *error: no
+// OpenGL 3.2 (VTK's message quoted), jitter asked of the fixed-point
+// mapper, or frames that never agree.
+bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera,
+  int width, int height, double sampleDistance, bool jitter, RgbaImage* out, RealRecord* record,
+  std::string* error);
+
+// VTK's 64 x 64 jitter noise as 4096 values k / 255.0f, rows from the
+// bottom (jitter of window pixel (x, y) = table[(y % 64) * 64 + x % 64]),
+// measured from the real GPU mapper once per process: a float volume two
+// points thick with scalar = z seen along -z, one ray per pixel, opacity 1,
+// colour = scalar, so red = 1 - jitter exactly. False with *error when this
+// OpenGL does not render that scene as llvmpipe does.
+bool JitterNoise(std::vector<float>* table, std::string* error);
+// The table as vtkPipelineProfileRenderer::SetJitterTable takes it (none
+// for an empty table).
+vtkSmartPointer<vtkFloatArray> JitterArray(const std::vector<float>& table);
+
+} // namespace audit
+} // namespace pdvr
