@@ -446,6 +446,7 @@
       <IntVectorProperty name="ParallelProjection" command="SetParallelProjection" number_of_elements="1"
                          default_values="0"/>
       <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="1" default_values="32"/>
+      <StringVectorProperty name="ModelForm" command="SetModelForm" number_of_elements="1" default_values="octave"/>
       <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1"
                             default_values=""/>
       <Property name="StartFit" command="StartFit"/>

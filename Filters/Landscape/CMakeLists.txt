@@ -5,6 +5,7 @@ vtk_module_add_module(PrecisionDVR::Landscape
     vtkPrecisionFrameCost
     vtkPrecisionReferenceComparison
     vtkPrecisionRemoteFit
+    vtkPrecisionSceneDescriptors
     vtkSNRLandscape
   SOURCES
     vtkPrecisionReferenceComparisonRenders.cxx

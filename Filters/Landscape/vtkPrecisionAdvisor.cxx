@@ -101,6 +101,13 @@ std::string MeanDescription(const std::string& form)
 {
   return form == "paper" ? "paper's mean model (Table 3)" : "octave form's mean model (our training scenes)";
 }
+
+// What a scene's descriptors depend on: the data set, its array and the
+// transfer function (not q or the camera).
+std::string DescriptorKey(const SceneKey& k)
+{
+  return k.Identity + "\n" + k.Array + "\n" + k.TransferFunction;
+}
 } // namespace
 
 struct vtkPrecisionAdvisor::Internals
@@ -118,6 +125,12 @@ struct vtkPrecisionAdvisor::Internals
   int LastPoints = 0;
   double LastFitSeconds = 0.0;
   std::unique_ptr<SceneKey> External; // the scene a fit run elsewhere is for
+  std::string DescriptorsFor, Descriptors; // the descriptors of one scene (DescriptorKey), as JSON
+
+  bool DescriptorModel() const
+  {
+    return this->Form == "octave" && !this->Descriptors.empty() && this->DescriptorsFor == DescriptorKey(this->Now);
+  }
 
   const FittedModel* FitForNow() const
   {
@@ -146,6 +159,19 @@ void vtkPrecisionAdvisor::SetScene(const char* dataIdentity, const char* dataNam
   k.Parallel = parallelProjection;
   this->Internal->Now = k;
   this->Modified();
+}
+
+void vtkPrecisionAdvisor::SetSceneDescriptors(const char* descriptorsJSON)
+{
+  Internals& in = *this->Internal;
+  in.Descriptors = descriptorsJSON ? descriptorsJSON : "";
+  in.DescriptorsFor = DescriptorKey(in.Now);
+  this->Modified();
+}
+
+bool vtkPrecisionAdvisor::HasSceneDescriptors()
+{
+  return this->Internal->DescriptorModel();
 }
 
 int vtkPrecisionAdvisor::GetModelState()
@@ -181,6 +207,10 @@ vtkPrecisionErrorModel* vtkPrecisionAdvisor::GetModel()
   const int state = this->GetModelState();
   // Reloaded only when what it should hold changed (the dock asks often).
   std::string want = "mean:" + in.Form;
+  if ((state == MEAN || state == STALE) && in.DescriptorModel())
+  {
+    want = "descriptors:" + in.Descriptors;
+  }
   if (state == LOADED)
   {
     want = "loaded:" + in.LoadedJSON;
@@ -192,7 +222,12 @@ vtkPrecisionErrorModel* vtkPrecisionAdvisor::GetModel()
   if (want != in.ActiveSource)
   {
     const double l = in.Active->GetRayLength();
-    if (state == MEAN || state == STALE)
+    if ((state == MEAN || state == STALE) && in.DescriptorModel())
+    {
+      in.Active->SetFromSceneDescriptors(in.Descriptors.c_str());
+      in.Active->SetScenario(("descriptor mean model of " + in.Now.Name).c_str());
+    }
+    else if (state == MEAN || state == STALE)
     {
       in.Active->SetForm(in.Form.c_str());
     }
@@ -219,10 +254,12 @@ const char* vtkPrecisionAdvisor::GetModelDescription()
         " images)";
       break;
     case STALE:
-      in.Description = MeanDescription(in.Form) + "; the instance model of " + in.Now.Name + " is stale";
+      in.Description = (in.DescriptorModel() ? "descriptor mean model of " + in.Now.Name : MeanDescription(in.Form)) +
+        "; the instance model of " + in.Now.Name + " is stale";
       break;
     default:
-      in.Description = MeanDescription(in.Form);
+      in.Description = in.DescriptorModel() ? "descriptor mean model of " + in.Now.Name + " (octave form)"
+                                            : MeanDescription(in.Form);
   }
   return in.Description.c_str();
 }

@@ -11,7 +11,7 @@
  * scene; GetModelState then says whether the model for this data set is
  * fitted to exactly this scene (FITTED), was fitted to it before something
  * changed (STALE, with GetStaleReason), or whether there is none (MEAN). A
- * stale model is never used: GetModel() then is the paper's mean model, as
+ * stale model is never used: GetModel() then is the mean model, as
  * for a data set that never had a fit, so another data set's or another
  * transfer function's fit never shows. Each data set keeps its own fit, so
  * returning to it (or undoing the change) restores it. A model loaded from
@@ -45,6 +45,18 @@ public:
   /** The scene advice is for (identity: what tells data sets apart). */
   void SetScene(const char* dataIdentity, const char* dataName, const char* arrayName,
     const char* transferFunctionJSON, int quantization, bool parallelProjection);
+
+  /**
+   * The descriptors of the current scene's data, array and transfer
+   * function (JSON as vtkPrecisionSceneDescriptors computes them; "" when
+   * they are not known). While they belong to the current scene the mean
+   * model of the octave form is the descriptor mean model of this scene
+   * (docs/models.md: 3.7 dB on held-out scenes, against 9.7 dB for the one
+   * constant mean); the paper's form keeps Table 3's mean.
+   */
+  void SetSceneDescriptors(const char* descriptorsJSON);
+  /** Whether the descriptor mean model of the current scene is known. */
+  bool HasSceneDescriptors();
 
   enum ModelStates
   {

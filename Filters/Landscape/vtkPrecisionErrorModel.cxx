@@ -1,5 +1,8 @@
 #include "vtkPrecisionErrorModel.h"
 
+#include "Json.h"
+#include "SceneDescriptors.h"
+
 #include "ErrorModel.h"
 #include "InstanceModel.h"
 #include "OctaveModel.h"
@@ -182,6 +185,41 @@ bool vtkPrecisionErrorModel::SetForm(const char* name)
   }
   this->Internal->Model.Parameters = pdvr::MeanParameters(form);
   this->Internal->Model.Kind = "mean";
+  this->Modified();
+  return true;
+}
+
+bool vtkPrecisionErrorModel::SetFromSceneDescriptors(const char* descriptorsJSON)
+{
+  pdvr::json::Value doc;
+  const std::string why = pdvr::json::Parse(descriptorsJSON ? descriptorsJSON : "", doc);
+  pdvr::SceneDescriptors d;
+  double* fields[] = { &d.Log2L, &d.Log2Depth, &d.Coverage, &d.Sharpness, &d.TfWidth, &d.DataBits };
+  const char* names[] = { "log2_l", "log2_depth", "coverage", "sharpness", "tf_width", "data_bits" };
+  for (int i = 0; i < 6 && why.empty(); ++i)
+  {
+    const pdvr::json::Value* v = doc.Find(names[i]);
+    if (!v || v->T != pdvr::json::Value::Number)
+    {
+      this->LastError = std::string("scene descriptors: no number '") + names[i] + "'";
+      return false;
+    }
+    *fields[i] = v->N;
+  }
+  if (!why.empty())
+  {
+    this->LastError = "scene descriptors: " + why;
+    return false;
+  }
+  this->Internal->Model.Parameters = pdvr::MeanParameters(pdvr::ModelForm::Octave);
+  for (const auto& kv : pdvr::PredictParameters(pdvr::ShippedDescriptorModel(), d))
+  {
+    if (double* f = pdvr::ParameterField(this->Internal->Model.Parameters, kv.first))
+    {
+      *f = kv.second;
+    }
+  }
+  this->Internal->Model.Kind = "descriptor";
   this->Modified();
   return true;
 }

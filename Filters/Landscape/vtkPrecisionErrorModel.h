@@ -58,6 +58,13 @@ public:
    * paper procedure's). */
   bool SetForm(const char* name);
   const char* GetForm();
+  /**
+   * The descriptor mean model of a scene (docs/models.md): the octave form,
+   * the shipped descriptor model's parameters predicted from the scene's
+   * descriptors (JSON as vtkPrecisionSceneDescriptors gives them), kind
+   * "descriptor". False with GetLastError for descriptors that do not parse.
+   */
+  bool SetFromSceneDescriptors(const char* descriptorsJSON);
   /** The octave form's start: the p below which it predicts 0 dB (NaN for
    * the paper's form). */
   double GetPrecisionStart(double s);

@@ -89,6 +89,12 @@ vtkTypeBool vtkPrecisionRemoteFit::ProcessRequest(
     }
     vtkImageData* volume = vtkImageData::GetData(in[0]);
     vtkDataArray* scalars = volume ? volume->GetPointData()->GetScalars() : nullptr;
+    if (!this->Advisor->SetModelForm(this->ModelForm.c_str()))
+    {
+      this->LastError = this->Advisor->GetLastError();
+      this->State = vtkPrecisionAdvisor::FIT_FAILED;
+      return 1;
+    }
     this->Advisor->SetScene("remote", "remote", scalars && scalars->GetName() ? scalars->GetName() : "",
       this->TransferFunctionJSON.c_str(), this->Quantization, this->ParallelProjection);
     // The CLI's and the landscape filter's cache, on the server.

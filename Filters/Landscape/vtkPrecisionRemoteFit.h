@@ -39,6 +39,9 @@ public:
   vtkGetMacro(ParallelProjection, bool);
   vtkSetClampMacro(ImageSize, int, 8, 1024);
   vtkGetMacro(ImageSize, int);
+  /** The model form fitted: "octave" (default) or "paper" (vtkPrecisionAdvisor::SetModelForm). */
+  vtkSetStdStringFromCharMacro(ModelForm);
+  vtkGetCharFromStdStringMacro(ModelForm);
   /** The server's render cache; empty: its $XDG_CACHE_HOME or ~/.cache/precisiondvr/renders. */
   vtkSetStdStringFromCharMacro(CacheDirectory);
   vtkGetCharFromStdStringMacro(CacheDirectory);
@@ -76,6 +79,7 @@ private:
   int Quantization = 0;
   bool ParallelProjection = false;
   int ImageSize = 32;
+  std::string ModelForm = "octave";
   std::string CacheDirectory;
   int State = 0;
   bool Starting = false;
