@@ -1,5 +1,6 @@
 set(precisiondvr_gui_sources)
 set(precisiondvr_gui_interfaces)
+set(precisiondvr_ui_files)
 if (PARAVIEW_USE_QT)
   # Restores for "Precision Volume" what ParaView 5.11 only does for the
   # stock "Volume" representation (colour array, scalar bar).
@@ -61,38 +62,38 @@ if (PARAVIEW_USE_QT)
   list(APPEND precisiondvr_gui_sources
     ${autostart_sources}
     ${still_frames_sources}
-    pqBackgroundStillFrames.cxx
-    pqBackgroundStillFrames.h
     ${dock_sources}
     ${effective_precisions_sources}
     ${stock_settings_sources}
     ${landscape_autostart_sources}
     ${landscape_plan_sources}
-    pqEffectivePrecisionsWidget.cxx
-    pqEffectivePrecisionsWidget.h
-    pqPrecisionAdvisorDock.cxx
-    pqPrecisionAdvisorDock.h
-    pqPrecisionAdvisorChart.cxx
-    pqPrecisionAdvisorChart.h
-    pqPrecisionAdvisorDockAudit.cxx pqPrecisionAdvisorDockAuditScene.cxx
-    pqPrecisionAdvisorDockChart.cxx
-    pqPrecisionAdvisorDockCompare.cxx
-    pqPrecisionAdvisorDockFit.cxx
-    pqPrecisionAdvisorDockState.cxx
-    pqLandscapeAbortGate.cxx
-    pqLandscapeAbortGate.h
-    pqLandscapePlanWidget.cxx
-    pqLandscapePlanWidget.h
-    pqPrecisionTransferFunction.cxx
-    pqPrecisionTransferFunction.h
-    pqPrecisionVolumeBehavior.cxx
-    pqPrecisionVolumeBehavior.h
-    pqReferenceComparison.cxx
-    pqReferenceComparison.h
-    pqSNRLandscapeBehavior.cxx
-    pqSNRLandscapeBehavior.h
-    pqStockVolumeSettingsWidget.cxx
-    pqStockVolumeSettingsWidget.h)
+    pqBackgroundStillFrames.cxx pqBackgroundStillFrames.h
+    pqEffectivePrecisionsWidget.cxx pqEffectivePrecisionsWidget.h
+    # The advisor dock: the view and its controller, its model and scene,
+    # the jobs and their controller, the chart, the audit panel.
+    pqPrecisionAdvisorDock.cxx pqPrecisionAdvisorDock.h
+    pqPrecisionAdvisorModel.cxx pqPrecisionAdvisorModel.h
+    pqPrecisionAdvisorScene.cxx pqPrecisionAdvisorScene.h
+    pqPrecisionJob.h
+    pqPrecisionJobController.cxx pqPrecisionJobController.h
+    pqPrecisionFitJob.cxx pqPrecisionFitJob.h
+    pqPrecisionCompareJob.cxx pqPrecisionCompareJob.h
+    pqPrecisionAuditJob.cxx pqPrecisionAuditJob.h
+    pqPrecisionAdvisorChart.cxx pqPrecisionAdvisorChart.h
+    pqPrecisionAuditPanel.cxx pqPrecisionAuditPanel.h
+    pqPrecisionFrameCosts.cxx pqPrecisionFrameCosts.h
+    pqTestProbe.cxx pqTestProbe.h
+    pqLandscapeAbortGate.cxx pqLandscapeAbortGate.h
+    pqLandscapePlanWidget.cxx pqLandscapePlanWidget.h
+    pqPrecisionTransferFunction.cxx pqPrecisionTransferFunction.h
+    pqPrecisionVolumeBehavior.cxx pqPrecisionVolumeBehavior.h
+    pqReferenceComparison.cxx pqReferenceComparison.h
+    pqSNRLandscapeBehavior.cxx pqSNRLandscapeBehavior.h
+    pqStockVolumeSettingsWidget.cxx pqStockVolumeSettingsWidget.h)
+  # The dock's views are laid out in .ui files (ParaView's DockWidget example).
+  set(precisiondvr_ui_files
+    UI/pqPrecisionAdvisorDock.ui UI/pqPrecisionAdvisorChart.ui UI/pqPrecisionAuditPanel.ui)
+  list(APPEND CMAKE_AUTOUIC_SEARCH_PATHS "${CMAKE_CURRENT_SOURCE_DIR}/UI")
 endif ()
 
 paraview_add_plugin(PrecisionDVR
@@ -100,8 +101,9 @@ paraview_add_plugin(PrecisionDVR
   MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape PrecisionDVR::Audit
     PrecisionDVR::Representations
   SERVER_MANAGER_XML PrecisionDVRSources.xml PrecisionDVRReaders.xml PrecisionDVRLandscape.xml PrecisionDVRRepresentations.xml
-    PrecisionDVRAudit.xml
+    PrecisionDVRAdvisorHelpers.xml
   UI_INTERFACES ${precisiondvr_gui_interfaces}
+  UI_FILES ${precisiondvr_ui_files}
   SOURCES ${precisiondvr_gui_sources}
   XML_DOCUMENTATION OFF)
 
@@ -109,8 +111,5 @@ if (PARAVIEW_USE_QT)
   target_link_libraries(PrecisionDVR PRIVATE
     ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews VTK::jsoncpp PrecisionDVR::Landscape
     VTK::ChartsCore VTK::GUISupportQt VTK::RenderingContext2D VTK::ViewsContext2D
-    PrecisionDVR::Filters VTK::IOXML)
-  # Audit this Volume runs bin/precision-dvr of this source tree on this build.
-  set_property(SOURCE pqPrecisionAdvisorDockAudit.cxx APPEND PROPERTY COMPILE_DEFINITIONS
-    "PRECISIONDVR_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"" "PRECISIONDVR_BINARY_DIR=\"${CMAKE_BINARY_DIR}\"")
+    PrecisionDVR::Filters PrecisionDVR::Rendering PrecisionDVR::Representations VTK::IOXML)
 endif ()

@@ -1,4 +1,5 @@
 #include "pqBackgroundStillFrames.h"
+#include "pqTestProbe.h"
 
 #include "pqApplicationCore.h"
 #include "pqCoreUtilities.h"
@@ -9,7 +10,6 @@
 #include "vtkSMProxy.h"
 
 #include <QDateTime>
-#include <QFile>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMainWindow>
@@ -17,11 +17,11 @@
 #include <QProgressBar>
 #include <QRect>
 #include <QStatusBar>
-#include <QTextStream>
+#include <QJsonArray>
+#include <QJsonObject>
 #include <QToolButton>
 
 #include <algorithm>
-#include <cstdlib>
 
 namespace
 {
@@ -47,17 +47,42 @@ int StateOf(vtkSMProxy* proxy, double* progress)
 }
 } // namespace
 
+namespace
+{
+pqBackgroundStillFrames* TheInstance = nullptr;
+}
+
+pqBackgroundStillFrames* pqBackgroundStillFrames::instance()
+{
+  return TheInstance;
+}
+
+bool pqBackgroundStillFrames::previewShown(pqView* view)
+{
+  return TheInstance && view && TheInstance->Previews.contains(view);
+}
+
 pqBackgroundStillFrames::pqBackgroundStillFrames(QObject* parent)
   : QObject(parent)
 {
+  TheInstance = this;
   this->Poll.setInterval(PollMilliseconds);
   QObject::connect(&this->Poll, &QTimer::timeout, this, &pqBackgroundStillFrames::poll);
 }
 
-pqBackgroundStillFrames::~pqBackgroundStillFrames() = default;
+pqBackgroundStillFrames::~pqBackgroundStillFrames()
+{
+  if (TheInstance == this)
+  {
+    TheInstance = nullptr;
+  }
+}
 
 void pqBackgroundStillFrames::onStartup()
 {
+  // The test probe (PDVR_TEST_PROBE), made before the first representation
+  // so that it observes every Precision Volume's frames.
+  pqTestProbe::instance();
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
   QObject::connect(model, &pqServerManagerModel::representationAdded, this,
     &pqBackgroundStillFrames::onRepresentationAdded);
@@ -89,8 +114,10 @@ void pqBackgroundStillFrames::onRepresentationAdded(pqRepresentation* repr)
 
 void pqBackgroundStillFrames::onViewAdded(pqView* view)
 {
-  // After every render of a view: a still frame may have gone to a worker.
-  QObject::connect(view, &pqView::endRender, this, [this]() {
+  // After every render of a view: a still frame may have gone to a worker,
+  // or an exact one replaced a preview.
+  QObject::connect(view, &pqView::endRender, this, [this, view]() {
+    this->viewRendered(view);
     if (!this->Poll.isActive())
     {
       this->Poll.start();
@@ -105,7 +132,7 @@ void pqBackgroundStillFrames::poll()
   double progress = 1.0;
   for (pqView* view : model->findItems<pqView*>())
   {
-    bool draw = false;
+    bool draw = false, casting = false;
     for (pqRepresentation* r : view->getRepresentations())
     {
       vtkSMProxy* proxy = r->getProxy();
@@ -121,6 +148,15 @@ void pqBackgroundStillFrames::poll()
         progress = std::min(progress, p);
       }
       draw = draw || state == 2;
+      casting = casting || state == 1;
+    }
+    // A new still frame is being cast for it (a change since the cancel):
+    // the preview is no longer the last word. (A level waiting to be drawn
+    // right after a cancel is the preview itself.)
+    if (casting && this->Previews.remove(view))
+    {
+      this->showPreviewNotice();
+      Q_EMIT this->previewChanged();
     }
     if (draw)
     {
@@ -133,7 +169,11 @@ void pqBackgroundStillFrames::poll()
     this->Poll.stop();
     if (this->Status)
     {
-      this->Status->hide();
+      // The preview notice stays while a cancelled frame's preview is shown.
+      this->Label->hide();
+      this->Bar->hide();
+      this->CancelButton->hide();
+      this->Status->setVisible(!this->Previews.isEmpty());
     }
     return;
   }
@@ -141,6 +181,11 @@ void pqBackgroundStillFrames::poll()
   if (this->Status)
   {
     this->Bar->setValue(static_cast<int>(100.0 * progress));
+    for (QWidget* w : { static_cast<QWidget*>(this->Label), static_cast<QWidget*>(this->Bar),
+           static_cast<QWidget*>(this->CancelButton) })
+    {
+      w->show();
+    }
     this->Status->show();
   }
 }
@@ -150,16 +195,73 @@ void pqBackgroundStillFrames::cancel()
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
   for (pqRepresentation* r : model->findItems<pqRepresentation*>())
   {
-    if (HasBackgroundFrames(r->getProxy()) && r->getProxy()->GetProperty("CancelStillFrame"))
+    vtkSMProxy* proxy = r->getProxy();
+    if (!HasBackgroundFrames(proxy) || !proxy->GetProperty("CancelStillFrame") || !r->getView())
     {
-      r->getProxy()->InvokeCommand("CancelStillFrame");
-      if (r->getView())
-      {
-        r->getView()->render(); // draws the best level the frame finished
-      }
+      continue;
+    }
+    double progress = 1.0;
+    const bool pending = r->isVisible() && StateOf(proxy, &progress) != 0;
+    proxy->InvokeCommand("CancelStillFrame");
+    if (pending)
+    {
+      // The view keeps the best level it finished: a preview until an
+      // exact still frame of it is drawn (its seconds change then).
+      this->Previews[r->getView()] = exactFrameMark(r->getView());
+    }
+    r->getView()->render(); // draws the best level the frame finished
+  }
+  this->showPreviewNotice();
+  Q_EMIT this->previewChanged();
+  this->poll();
+}
+
+QString pqBackgroundStillFrames::exactFrameMark(pqView* view)
+{
+  QStringList marks;
+  for (pqRepresentation* r : view ? view->getRepresentations() : QList<pqRepresentation*>())
+  {
+    vtkSMProxy* proxy = r->getProxy();
+    if (r->isVisible() && proxy && proxy->GetProperty("LastStillFrameSeconds"))
+    {
+      proxy->UpdatePropertyInformation(proxy->GetProperty("LastStillFrameSeconds"));
+      marks << QString::number(vtkSMPropertyHelper(proxy, "LastStillFrameSeconds").GetAsDouble(), 'g', 17);
     }
   }
-  this->poll();
+  return marks.join(' ');
+}
+
+void pqBackgroundStillFrames::viewRendered(pqView* view)
+{
+  auto it = this->Previews.find(view);
+  if (it == this->Previews.end() || exactFrameMark(view) == it.value())
+  {
+    return;
+  }
+  // An exact still frame was drawn since the cancel (a change that cast
+  // one in the render, say): the view shows it, not the preview.
+  this->Previews.erase(it);
+  this->showPreviewNotice();
+  Q_EMIT this->previewChanged();
+}
+
+void pqBackgroundStillFrames::showPreviewNotice()
+{
+  for (auto it = this->Previews.begin(); it != this->Previews.end();)
+  {
+    it = it.key() ? std::next(it) : this->Previews.erase(it);
+  }
+  this->ensureStatusWidget();
+  if (!this->PreviewNotice)
+  {
+    return;
+  }
+  const bool shown = !this->Previews.isEmpty();
+  this->PreviewNotice->setVisible(shown);
+  if (shown)
+  {
+    this->Status->show();
+  }
 }
 
 void pqBackgroundStillFrames::ensureStatusWidget()
@@ -186,6 +288,14 @@ void pqBackgroundStillFrames::ensureStatusWidget()
   this->CancelButton->setText("Cancel");
   this->CancelButton->setToolTip(
     "Stop casting the exact still frame; the preview stays on screen until the next change");
+  this->PreviewNotice = new QLabel(
+    "Precision Volume: a preview is on screen, not the exact image (its still frame was cancelled; the next "
+    "change casts it again)",
+    this->Status);
+  this->PreviewNotice->setObjectName("PrecisionStillFramePreviewNotice");
+  this->PreviewNotice->setStyleSheet("QLabel { color: #a04000; }");
+  this->PreviewNotice->hide();
+  layout->addWidget(this->PreviewNotice);
   layout->addWidget(this->Label);
   layout->addWidget(this->Bar);
   layout->addWidget(this->CancelButton);
@@ -198,27 +308,22 @@ void pqBackgroundStillFrames::logPoll(int pending, double progress)
   const qint64 now = QDateTime::currentMSecsSinceEpoch();
   const qint64 gap = this->LastPoll > 0 ? now - this->LastPoll : 0;
   this->LastPoll = pending > 0 ? now : 0;
-  const char* path = std::getenv("PDVR_STILL_FRAME_LOG");
-  if (!path || !*path || (pending == 0 && this->LoggedIdle))
+  pqTestProbe* probe = pqTestProbe::instance();
+  if (!probe || (pending == 0 && this->LoggedIdle))
   {
     return;
   }
   this->LoggedIdle = pending == 0;
-  QFile file(QString::fromLocal8Bit(path));
-  if (file.open(QIODevice::Append | QIODevice::Text))
+  QRect button;
+  bool visible = false;
+  if (this->CancelButton)
   {
-    QRect button;
-    bool visible = false;
-    if (this->CancelButton)
-    {
-      button = QRect(this->CancelButton->mapToGlobal(QPoint(0, 0)), this->CancelButton->size());
-      visible = this->CancelButton->isVisible();
-    }
-    // QTextStream writes numbers in the C locale.
-    QTextStream out(&file);
-    out << "{\"pending\": " << pending << ", \"progress_percent\": " << static_cast<int>(100.0 * progress)
-        << ", \"msecs\": " << now << ", \"gap_msecs\": " << gap << ", \"cancel\": [" << button.x() << ", "
-        << button.y() << ", " << button.width() << ", " << button.height() << ", " << (visible ? 1 : 0)
-        << "]}\n";
+    button = QRect(this->CancelButton->mapToGlobal(QPoint(0, 0)), this->CancelButton->size());
+    visible = this->CancelButton->isVisible();
   }
+  probe->append("still_frames",
+    QJsonObject{ { "pending", pending }, { "progress_percent", static_cast<int>(100.0 * progress) },
+      { "poll_msecs", now }, { "gap_msecs", gap },
+      { "cancel", QJsonArray{ button.x(), button.y(), button.width(), button.height(), visible ? 1 : 0 } },
+      { "preview_shown", !this->Previews.isEmpty() } });
 }

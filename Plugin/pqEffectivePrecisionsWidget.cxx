@@ -1,4 +1,5 @@
 #include "pqEffectivePrecisionsWidget.h"
+#include "pqTestProbe.h"
 
 #include "pqCoreUtilities.h"
 #include "pqPropertyWidgetDecorator.h"
@@ -8,17 +9,14 @@
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
 
-#include <QFile>
 #include <QHBoxLayout>
 #include <QJsonArray>
-#include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
 #include <QTimer>
 
-#include <cstdlib>
 
 pqEffectivePrecisionsWidget::pqEffectivePrecisionsWidget(
   vtkSMProxy* proxy, vtkSMProperty* property, QWidget* parent)
@@ -44,12 +42,15 @@ pqEffectivePrecisionsWidget::pqEffectivePrecisionsWidget(
   pqCoreUtilities::connect(proxy, vtkCommand::UpdatePropertyEvent, this, SLOT(scheduleRefresh()));
   this->scheduleRefresh();
 
-  if (std::getenv("PDVR_PANEL_STATE") && *std::getenv("PDVR_PANEL_STATE"))
+  if (pqTestProbe* probe = pqTestProbe::instance())
   {
+    // The panel, for the GUI tests: refreshed twice a second (a decorator
+    // hides or shows its siblings without telling this widget).
     auto* stateTimer = new QTimer(this);
     stateTimer->setInterval(500);
     this->connect(stateTimer, SIGNAL(timeout()), SLOT(writeState()));
     stateTimer->start();
+    probe->setSection("panel", this, [this]() { return this->State; });
   }
 }
 
@@ -136,20 +137,9 @@ void pqEffectivePrecisionsWidget::writeState()
   state["format"] =
     this->proxy()->GetProperty("Format") ? vtkSMPropertyHelper(this->proxy(), "Format").GetAsInt() : -1;
   state["widgets"] = widgets;
-  const QByteArray json = QJsonDocument(state).toJson();
-  if (json == this->LastState)
+  if (state != this->State)
   {
-    return;
-  }
-  const QString path = QString::fromLocal8Bit(std::getenv("PDVR_PANEL_STATE"));
-  QFile file(path + ".tmp");
-  if (file.open(QIODevice::WriteOnly) && file.write(json) == json.size())
-  {
-    file.close();
-    QFile::remove(path);
-    if (QFile::rename(path + ".tmp", path))
-    {
-      this->LastState = json;
-    }
+    this->State = state;
+    pqTestProbe::instance()->changed();
   }
 }

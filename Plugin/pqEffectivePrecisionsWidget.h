@@ -5,18 +5,20 @@
  * (fp16)"), from the representation's information-only property
  * EffectivePrecisions, refreshed whenever a property reaches the server.
  *
- * With PDVR_PANEL_STATE set, the text and the enabled state of every
+ * With a test probe (pqTestProbe), the text and the enabled state of every
  * property widget of the same panel (as the panel shows it, and as its
  * decorators decide it, which also covers hidden advanced widgets), with
  * its rectangle on the screen, the panel's visible rectangle and the stock
- * Volume settings' line are written there as JSON twice a second when they
- * change, and the panel is scrolled to this line once (for the GUI tests
- * and their screenshots).
+ * Volume settings' line are its "panel" section, read twice a second, and
+ * the panel is scrolled to this line once (for the GUI tests and their
+ * screenshots).
  */
 #ifndef pqEffectivePrecisionsWidget_h
 #define pqEffectivePrecisionsWidget_h
 
 #include "pqPropertyWidget.h"
+
+#include <QJsonObject>
 
 class QLabel;
 class QTimer;
@@ -33,12 +35,12 @@ public:
 private Q_SLOTS:
   void scheduleRefresh();
   void refresh();
-  void writeState();
+  void writeState(); // the probe's section
 
 private:
   QLabel* Text = nullptr;
   QTimer* RefreshTimer = nullptr;
-  QByteArray LastState;
+  QJsonObject State; // what the panel shows, for the test probe
   bool ScrolledIntoView = false;
 };
 

@@ -134,8 +134,8 @@ bool pqLandscapeAbortGate::eventFilter(QObject* receiver, QEvent* event)
     // A timer may render a view (the interactor's still render), and a
     // render updates the pipeline the landscape is running in: timers wait
     // (a timer whose event is dropped fires again later), but for the GUI
-    // tests' widget-state timer, which only reads widgets.
-    return receiver->objectName() != QLatin1String("pdvrWidgetStateTimer");
+    // test probe's timer, which only writes what the parts last showed.
+    return receiver->objectName() != QLatin1String("pdvrTestProbeTimer");
   }
   if (!IsUserInput(event->type()))
   {

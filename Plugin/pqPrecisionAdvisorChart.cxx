@@ -1,15 +1,16 @@
 #include "pqPrecisionAdvisorChart.h"
+#include "ui_pqPrecisionAdvisorChart.h"
 
 #include "vtkPrecisionErrorModel.h"
 #include "vtkPrecisionFrameCost.h"
 
 #include "QVTKOpenGLNativeWidget.h"
 #include "vtkAxis.h"
-#include "vtkChartLegend.h"
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
 #include "vtkContextView.h"
 #include "vtkDoubleArray.h"
+#include "vtkStringArray.h"
 #include "vtkGenericOpenGLRenderWindow.h"
 #include "vtkNew.h"
 #include "vtkPen.h"
@@ -22,6 +23,7 @@
 
 #include <QComboBox>
 #include <QJsonArray>
+#include <QStringList>
 #include <QLabel>
 #include <QVBoxLayout>
 
@@ -96,8 +98,8 @@ double Top(std::initializer_list<double> values)
       top = std::max(top, v);
     }
   }
-  // Headroom above the data for the legend (top left).
-  return std::min(400.0, std::ceil(top / 0.7 / 10.0) * 10.0);
+  // A little headroom above the data (the key is below the chart).
+  return std::min(400.0, std::ceil(top / 0.9 / 10.0) * 10.0);
 }
 
 // What both model pages draw first, over x (p or s): the model, the model
@@ -145,6 +147,7 @@ void DescribeModelPage(QJsonObject& d, const ModelSeries& s, int p, double snr, 
 void SetAxes(vtkChartXY* chart, const char* xTitle, double x0, double x1, bool logX, double top)
 {
   vtkAxis* x = chart->GetAxis(vtkAxis::BOTTOM);
+  x->SetCustomTickPositions(nullptr); // the frame-time page sets its own
   x->SetTitle(xTitle);
   x->SetBehavior(vtkAxis::FIXED);
   x->SetLogScale(logX);
@@ -154,42 +157,71 @@ void SetAxes(vtkChartXY* chart, const char* xTitle, double x0, double x1, bool l
   y->SetBehavior(vtkAxis::FIXED);
   y->SetRange(0, top);
 }
+// A few round ticks (1, 2, 5 times a power of ten) over [x0, x1] of a log
+// axis, with labels of two significant digits: VTK's own ticks of a log
+// axis over less than a decade ran into each other ("0.350.40.45").
+void SetLogTicks(vtkAxis* axis, double x0, double x1)
+{
+  vtkNew<vtkDoubleArray> positions;
+  vtkNew<vtkStringArray> labels;
+  std::vector<double> candidates;
+  for (int e = static_cast<int>(std::floor(std::log10(x0))) - 1; e <= static_cast<int>(std::ceil(std::log10(x1))) + 1; ++e)
+  {
+    for (const double m : { 1.0, 2.0, 5.0 })
+    {
+      const double v = m * std::pow(10.0, e);
+      if (v >= x0 && v <= x1)
+      {
+        candidates.push_back(v);
+      }
+    }
+  }
+  // At most five: every second one while there are more.
+  while (candidates.size() > 5)
+  {
+    std::vector<double> fewer;
+    for (size_t i = 0; i < candidates.size(); i += 2)
+    {
+      fewer.push_back(candidates[i]);
+    }
+    candidates.swap(fewer);
+  }
+  if (candidates.size() < 2)
+  {
+    // Less than a 1-2-5 step apart: the two ends.
+    candidates = { x0 * 1.05, x1 / 1.05 };
+  }
+  for (double v : candidates)
+  {
+    positions->InsertNextValue(v);
+    labels->InsertNextValue(QString::number(v, 'g', 2).toStdString());
+  }
+  axis->SetCustomTickPositions(positions, labels);
+}
 } // namespace
+
+// The widgets of pqPrecisionAdvisorChart.ui.
+struct pqPrecisionAdvisorChart::UI : public Ui::pqPrecisionAdvisorChart
+{
+};
 
 pqPrecisionAdvisorChart::pqPrecisionAdvisorChart(QWidget* parent)
   : QWidget(parent)
+  , Ui(new UI)
   , View(vtkContextView::New())
   , Chart(vtkChartXY::New())
 {
   this->setObjectName("AdvisorChart");
-  QVBoxLayout* v = new QVBoxLayout(this);
-  v->setContentsMargins(0, 0, 0, 0);
-  this->Page = new QComboBox(this);
-  this->Page->setObjectName("ChartPage");
-  this->Page->addItems({ tr("SNR against p (at the view's s)"), tr("SNR against s (at the view's p)"),
-    tr("SNR against frame time (each format)") });
-  this->Widget = new QVTKOpenGLNativeWidget(this);
-  this->Widget->setObjectName("AdvisorChartView");
-  this->Widget->setMinimumHeight(260);
+  this->Ui->setupUi(this);
   vtkNew<vtkGenericOpenGLRenderWindow> window;
-  this->Widget->setRenderWindow(window);
+  this->Ui->AdvisorChartView->setRenderWindow(window);
   this->View->SetRenderWindow(window);
-  this->View->SetInteractor(this->Widget->interactor());
+  this->View->SetInteractor(this->Ui->AdvisorChartView->interactor());
   this->View->GetRenderer()->SetBackground(1, 1, 1);
   this->View->GetScene()->AddItem(this->Chart);
-  this->Chart->SetShowLegend(true);
-  // Top left: the curves rise from the bottom left to a plateau on the right.
-  this->Chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
-  this->Chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::LEFT);
-  this->Chart->GetLegend()->GetLabelProperties()->SetFontSize(9);
-  this->Note = new QLabel(this);
-  this->Note->setWordWrap(true);
-  this->Note->setObjectName("ChartNote");
-  v->addWidget(this->Page);
-  v->addWidget(this->Widget, 1);
-  v->addWidget(this->Note);
-  QObject::connect(
-    this->Page, QOverload<int>::of(&QComboBox::currentIndexChanged), this, &pqPrecisionAdvisorChart::redraw);
+  this->Chart->SetShowLegend(false); // the key is the label below the chart
+  QObject::connect(this->Ui->ChartPage, QOverload<int>::of(&QComboBox::currentIndexChanged), this,
+    &pqPrecisionAdvisorChart::redraw);
 }
 
 pqPrecisionAdvisorChart::~pqPrecisionAdvisorChart()
@@ -203,9 +235,46 @@ std::string pqPrecisionAdvisorChart::CostKey(const QString& format, int p)
   return format.isEmpty() || format == "custom" ? "custom-" + std::to_string(p) : format.toStdString();
 }
 
+namespace
+{
+// What a chart of these inputs draws: the same text, the same chart. A
+// redraw renders the chart's GL window and recomposes the whole main
+// window (llvmpipe: tens of ms), so unchanged inputs draw nothing.
+std::string InputsText(const pqPrecisionAdvisorChartInputs& in)
+{
+  if (!in.Model)
+  {
+    return std::string();
+  }
+  QStringList parts{ QString::fromStdString(in.Model->ToJSON()), QString::number(in.S, 'g', 17),
+    QString::number(in.P), in.Format, QString::number(in.Target, 'g', 17), QString::number(in.Uncertainty, 'g', 17),
+    QString::number(in.HasMeasured), QString::number(in.MeasuredSNR, 'g', 17), QString::number(in.MeasuredP, 'g', 17),
+    QString::number(in.MeasuredS, 'g', 17), QString::number(in.MeasuredConverged), QString::number(in.FrameSeconds, 'g', 17),
+    QString::number(in.PreviewShown) };
+  for (const auto& image : in.FitImages)
+  {
+    for (double v : image)
+    {
+      parts << QString::number(v, 'g', 17);
+    }
+  }
+  for (const auto& kv : in.SecondsPerSample)
+  {
+    parts << QString::fromStdString(kv.first) << QString::number(kv.second, 'g', 17);
+  }
+  return parts.join('|').toStdString();
+}
+} // namespace
+
 void pqPrecisionAdvisorChart::setInputs(const pqPrecisionAdvisorChartInputs& inputs)
 {
+  const std::string text = InputsText(inputs);
   this->Inputs = inputs;
+  if (text == this->InputsDrawn && !text.empty())
+  {
+    return;
+  }
+  this->InputsDrawn = text;
   this->redraw();
 }
 
@@ -213,10 +282,10 @@ void pqPrecisionAdvisorChart::redraw()
 {
   this->Chart->ClearPlots();
   QJsonObject d;
-  d["page"] = this->Page->currentIndex();
+  d["page"] = this->Ui->ChartPage->currentIndex();
   if (this->Inputs.Model)
   {
-    switch (this->Page->currentIndex())
+    switch (this->Ui->ChartPage->currentIndex())
     {
       case 0:
         this->drawAgainstP(d);
@@ -229,10 +298,66 @@ void pqPrecisionAdvisorChart::redraw()
         break;
     }
   }
-  this->Description = d;
+  else
+  {
+    this->Chart->SetTitle("");
+  }
+  this->showKey(d);
   this->Chart->GetTitleProperties()->SetFontSize(11);
-  this->Widget->renderWindow()->Render();
-  this->Widget->update();
+  this->Ui->AdvisorChartView->renderWindow()->Render();
+  this->Ui->AdvisorChartView->update();
+  // The x axis' labels as drawn (the axis makes them when it renders).
+  QJsonArray ticks;
+  if (vtkStringArray* labels = this->Chart->GetAxis(vtkAxis::BOTTOM)->GetTickLabels())
+  {
+    for (vtkIdType i = 0; i < labels->GetNumberOfValues(); ++i)
+    {
+      ticks.append(QString::fromStdString(labels->GetValue(i)));
+    }
+  }
+  d["x_tick_labels"] = ticks;
+  this->Description = d;
+}
+
+void pqPrecisionAdvisorChart::clear(const QString& why)
+{
+  if (!this->InputsDrawn.empty() || this->Ui->ChartNote->text() != why || this->Chart->GetNumberOfPlots() > 0)
+  {
+    this->Inputs = pqPrecisionAdvisorChartInputs();
+    this->InputsDrawn.clear();
+    this->redraw();
+  }
+  this->Ui->ChartNote->setText(why);
+}
+
+// The key: each plot's colour and label, below the chart.
+void pqPrecisionAdvisorChart::showKey(QJsonObject& d)
+{
+  QStringList rows;
+  QJsonArray entries;
+  for (vtkIdType i = 0; i < this->Chart->GetNumberOfPlots(); ++i)
+  {
+    vtkPlot* plot = this->Chart->GetPlot(i);
+    unsigned char rgb[3];
+    plot->GetColor(rgb);
+    auto* points = vtkPlotPoints::SafeDownCast(plot);
+    const bool marker = points && points->GetMarkerStyle() != VTK_MARKER_NONE;
+    const int line = plot->GetPen()->GetLineType();
+    // A dot for markers, a dash for lines (dotted and dashed ones look alike here).
+    const QString swatch = marker ? QStringLiteral("&#9679;") : line == vtkPen::SOLID_LINE ? QStringLiteral("&#9644;")
+                                                                                         : QStringLiteral("&#8211;&#8211;");
+    const QString label = QString::fromStdString(plot->GetLabel()).toHtmlEscaped();
+    rows << QString("<span style=\"color:#%1%2%3\">%4</span>&nbsp;%5")
+              .arg(rgb[0], 2, 16, QLatin1Char('0'))
+              .arg(rgb[1], 2, 16, QLatin1Char('0'))
+              .arg(rgb[2], 2, 16, QLatin1Char('0'))
+              .arg(swatch, label);
+    entries.append(label);
+  }
+  this->Ui->ChartLegend->setText(rows.join(QStringLiteral(" &nbsp; ")));
+  this->Ui->ChartLegend->setVisible(!rows.isEmpty());
+  d["key"] = entries;
+  d["legend_inside"] = this->Chart->GetShowLegend();
 }
 
 void pqPrecisionAdvisorChart::drawAgainstP(QJsonObject& d)
@@ -263,8 +388,15 @@ void pqPrecisionAdvisorChart::drawAgainstP(QJsonObject& d)
   }
   if (in.P > 0)
   {
-    Add(this->Chart, tr("%1: p = %2, %3 dB").arg(in.Format).arg(in.P).arg(Db(operating)), { double(in.P) },
-      { operating }, Operating, 1.0f, vtkPen::NO_PEN, VTK_MARKER_DIAMOND, 12.0f);
+    // After a cancelled exact still frame the view shows a coarser preview:
+    // the point is the representation's setting, not the image on screen.
+    Add(this->Chart,
+      tr("%1: p = %2, %3 dB%4")
+        .arg(in.Format)
+        .arg(in.P)
+        .arg(Db(operating))
+        .arg(in.PreviewShown ? tr(" (the view shows a preview, not this image)") : QString()),
+      { double(in.P) }, { operating }, Operating, 1.0f, vtkPen::NO_PEN, VTK_MARKER_DIAMOND, 12.0f);
   }
   if (measured)
   {
@@ -273,10 +405,11 @@ void pqPrecisionAdvisorChart::drawAgainstP(QJsonObject& d)
   }
   this->Chart->SetTitle(tr("Predicted SNR against p at s = %1").arg(in.S).toStdString());
   SetAxes(this->Chart, "p (bits)", 2, 53, false, top);
-  this->Note->setText(series.FitX.empty() && !in.FitImages.empty()
+  this->Ui->ChartNote->setText(series.FitX.empty() && !in.FitImages.empty()
       ? tr("The fit rendered no image at s = %1: its points are on the s page.").arg(in.S)
       : QString());
   d["ridge_p"] = ridge;
+  d["preview_shown"] = in.PreviewShown;
   DescribeModelPage(d, series, in.P, operating, measured, this->Chart);
 }
 
@@ -311,7 +444,7 @@ void pqPrecisionAdvisorChart::drawAgainstS(QJsonObject& d)
   }
   this->Chart->SetTitle(tr("Predicted SNR against s at p = %1").arg(p).toStdString());
   SetAxes(this->Chart, "s (samples per voxel)", 0, last, false, top);
-  this->Note->setText(QString());
+  this->Ui->ChartNote->setText(QString());
   DescribeModelPage(d, series, p, operating, measured, this->Chart);
 }
 
@@ -404,8 +537,9 @@ void pqPrecisionAdvisorChart::drawAgainstTime(QJsonObject& d)
       1.5f, vtkPen::DASH_LINE);
   }
   this->Chart->SetTitle(tr("Predicted SNR against frame time at s = %1").arg(in.S).toStdString());
-  SetAxes(this->Chart, seconds ? "predicted frame time (s)" : "cost (ns per sample)", tmax > 0 ? tmin / 1.5 : 0.1,
-    tmax > 0 ? tmax * 1.5 : 1.0, true, Top({ top }));
+  const double x0 = tmax > 0 ? tmin / 1.5 : 0.1, x1 = tmax > 0 ? tmax * 1.5 : 1.0;
+  SetAxes(this->Chart, seconds ? "predicted frame time (s)" : "cost (ns per sample)", x0, x1, true, Top({ top }));
+  SetLogTicks(this->Chart->GetAxis(vtkAxis::BOTTOM), x0, x1);
   QString note = seconds ? tr("The view's still frame (%1 s) times each format's measured cost per sample.")
                              .arg(in.FrameSeconds, 0, 'g', 3)
                          : tr("No still frame yet: each format's measured cost per sample.");
@@ -413,7 +547,7 @@ void pqPrecisionAdvisorChart::drawAgainstTime(QJsonObject& d)
   {
     note += tr(" Not measured: %1.").arg(unmeasured.join(", "));
   }
-  this->Note->setText(note);
+  this->Ui->ChartNote->setText(note);
   d["pareto"] = list;
   d["frame_seconds"] = in.FrameSeconds;
   d["unmeasured"] = unmeasured.join(",");

@@ -15,7 +15,11 @@
  *    per sample of each format measured on this machine,
  *    vtkPrecisionFrameCost), and the Pareto front (the formats no other
  *    beats in both).
- * describe() returns what is drawn, as JSON, for the dock's state file.
+ * Its key is a list under the chart, not VTK's legend inside the plot area,
+ * where it hid the rise and the key Pareto point; the frame-time page's
+ * log axis gets a few round ticks of its own (VTK's overlapped). The
+ * layout is pqPrecisionAdvisorChart.ui. describe() returns what is drawn,
+ * as JSON, for the test probe.
  */
 #ifndef pqPrecisionAdvisorChart_h
 #define pqPrecisionAdvisorChart_h
@@ -26,12 +30,10 @@
 
 #include <array>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
-class QComboBox;
-class QLabel;
-class QVTKOpenGLNativeWidget;
 class vtkChartXY;
 class vtkContextView;
 class vtkPrecisionErrorModel;
@@ -50,6 +52,7 @@ struct pqPrecisionAdvisorChartInputs
   bool HasMeasured = false;
   bool MeasuredConverged = false; // against a converged reference (else same s)
   double FrameSeconds = 0.0;  // the representation's last still frame (0: unknown)
+  bool PreviewShown = false;  // the view shows a cancelled still frame's preview, not this operating point's image
   std::map<std::string, double> SecondsPerSample; // measured per format ("custom-<p>" for custom)
 };
 
@@ -65,6 +68,9 @@ public:
   /** The cost key of a format (a named one, or custom at p). */
   static std::string CostKey(const QString& format, int p);
 
+  /** Nothing drawn (no scene, or one the advice refuses), with why below it. */
+  void clear(const QString& why);
+
 private Q_SLOTS:
   void redraw();
 
@@ -72,13 +78,14 @@ private:
   void drawAgainstP(QJsonObject& d);
   void drawAgainstS(QJsonObject& d);
   void drawAgainstTime(QJsonObject& d);
+  void showKey(QJsonObject& d);
 
-  QComboBox* Page = nullptr;
-  QLabel* Note = nullptr;
-  QVTKOpenGLNativeWidget* Widget = nullptr;
+  struct UI;
+  std::unique_ptr<UI> Ui;
   vtkContextView* View = nullptr;
   vtkChartXY* Chart = nullptr;
   pqPrecisionAdvisorChartInputs Inputs;
+  std::string InputsDrawn; // what the chart shows now (redrawn only when it changes)
   QJsonObject Description;
 };
 

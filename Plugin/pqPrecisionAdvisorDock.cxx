@@ -1,75 +1,132 @@
 #include "pqPrecisionAdvisorDock.h"
-#include "pqPrecisionTransferFunction.h"
+#include "ui_pqPrecisionAdvisorDock.h"
+
+#include "pqBackgroundStillFrames.h"
 #include "pqPrecisionAdvisorChart.h"
-#include "pqReferenceComparison.h"
+#include "pqPrecisionAdvisorModel.h"
+#include "pqPrecisionAuditJob.h"
+#include "pqPrecisionAuditPanel.h"
+#include "pqPrecisionCompareJob.h"
+#include "pqPrecisionFitJob.h"
+#include "pqPrecisionFrameCosts.h"
+#include "pqPrecisionJobController.h"
+#include "pqTestProbe.h"
 
 #include "vtkPrecisionAdvisor.h"
 #include "vtkPrecisionErrorModel.h"
-#include "vtkPrecisionReferenceComparison.h"
 
 #include "pqActiveObjects.h"
-#include "pqDataRepresentation.h"
-#include "pqOutputPort.h"
-#include "pqPipelineSource.h"
 #include "pqApplicationCore.h"
-#include "pqObjectBuilder.h"
-#include "pqServer.h"
+#include "pqDataRepresentation.h"
+#include "pqPipelineSource.h"
 #include "pqServerManagerModel.h"
 #include "pqView.h"
-#include "vtkAlgorithm.h"
-#include "vtkCommand.h"
-#include "vtkEventQtSlotConnect.h"
-#include "vtkImageData.h"
-#include "vtkNew.h"
-#include "vtkPVDataInformation.h"
+#include "vtkSMEnumerationDomain.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMProxy.h"
-#include "vtkSMParaViewPipelineControllerWithRendering.h"
-#include "vtkSMViewLayoutProxy.h"
-#include "vtkSMSourceProxy.h"
-#include "vtkSMTransferFunctionProxy.h"
-#include "vtk_jsoncpp.h"
 
 #include <QAction>
-#include <QApplication>
-#include <QCursor>
-#include <QDir>
-#include <QDoubleSpinBox>
 #include <QFileDialog>
-#include <QFormLayout>
-#include <QHBoxLayout>
-#include <QHeaderView>
-#include <QLabel>
-#include <QProgressBar>
-#include <QPushButton>
+#include <QJsonArray>
 #include <QScrollArea>
-#include <QTabWidget>
-#include <QTableWidget>
-#include <QVBoxLayout>
 
-#include <algorithm>
 #include <cmath>
-#include <cstdlib>
+
+struct pqPrecisionAdvisorDock::UI : public Ui::pqPrecisionAdvisorDock
+{
+};
 
 namespace
 {
-const char* const PrecisionVolume = "Precision Volume";
-}
-
-bool pqPrecisionAdvisorDock::isPrecisionVolume(pqDataRepresentation* repr)
+// The Precision Volume's Format as its enumeration reads ("fp16", "custom").
+QString RepresentationFormat(pqDataRepresentation* repr)
 {
   vtkSMProxy* p = repr ? repr->getProxy() : nullptr;
-  return p && p->GetProperty("Representation") &&
-    QString(vtkSMPropertyHelper(p, "Representation").GetAsString()) == PrecisionVolume;
+  vtkSMProperty* prop = p ? p->GetProperty("Format") : nullptr;
+  auto* domain = prop ? prop->FindDomain<vtkSMEnumerationDomain>() : nullptr;
+  const int value = prop ? vtkSMPropertyHelper(prop).GetAsInt() : -1;
+  for (unsigned int i = 0; domain && i < domain->GetNumberOfEntries(); ++i)
+  {
+    if (domain->GetEntryValue(i) == value)
+    {
+      return QString(domain->GetEntryText(i));
+    }
+  }
+  return QString();
 }
+
+const char* const FormNames[] = { "octave", "paper" }; // the ModelForm combo's entries
+} // namespace
 
 pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(const QString& title, QWidget* parent)
   : QDockWidget(title, parent)
-  , Advisor(vtkPrecisionAdvisor::New())
-  , Links(vtkEventQtSlotConnect::New())
+  , Ui(new UI)
+  , Model(new pqPrecisionAdvisorModel(this))
+  , Jobs(new pqPrecisionJobController(this))
+  , Costs(new pqPrecisionFrameCosts(this))
 {
-  this->build();
+  this->setObjectName("pqPrecisionAdvisorDock");
+  this->toggleViewAction()->setObjectName("actionPrecisionAdvisor"); // View > Precision Advisor
+  QWidget* body = new QWidget(this);
+  this->Ui->setupUi(body);
+  // Scrolls rather than squeezes when the window is short: the chart (at
+  // the bottom) keeps its height and nothing is drawn over it.
+  auto* scroll = new QScrollArea(this);
+  scroll->setObjectName("AdvisorScroll");
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setWidget(body);
+  this->setWidget(scroll);
+  this->Ui->StaleNotice->setVisible(false);
+  this->Ui->RefusalNotice->setVisible(false);
+  this->Ui->JobStatus->setTextFormat(Qt::RichText);
+  this->Ui->ComparisonResult->setTextFormat(Qt::RichText);
+
+  // The user's actions: the model's settings, and jobs for the controller.
+  QObject::connect(this->Ui->TargetSNR, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this->Model,
+    &pqPrecisionAdvisorModel::setTarget);
+  QObject::connect(this->Ui->Uncertainty, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this->Model,
+    &pqPrecisionAdvisorModel::setUncertainty);
+  QObject::connect(this->Ui->ModelForm, QOverload<int>::of(&QComboBox::activated), this,
+    &pqPrecisionAdvisorDock::chooseModelForm);
+  QObject::connect(this->Ui->MeanButton, &QPushButton::clicked, this->Model, &pqPrecisionAdvisorModel::useMeanModel);
+  QObject::connect(this->Ui->LoadButton, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::loadModel);
+  QObject::connect(this->Ui->FitButton, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::fit);
+  QObject::connect(this->Ui->ApplyButton, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::applyCheapest);
+  QObject::connect(this->Ui->CompareButton, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::compare);
+  QObject::connect(this->Ui->AuditPanel->auditButton(), &QPushButton::clicked, this, &pqPrecisionAdvisorDock::audit);
+  QObject::connect(this->Ui->AuditPanel->sizeBox(), QOverload<int>::of(&QSpinBox::valueChanged), this,
+    &pqPrecisionAdvisorDock::render);
+  QObject::connect(this->Ui->CancelJobButton, &QPushButton::clicked, this->Jobs, &pqPrecisionJobController::cancel);
+
+  // Every change of the model, a job or the frame times: the views again.
+  QObject::connect(this->Model, &pqPrecisionAdvisorModel::changed, this, &pqPrecisionAdvisorDock::render);
+  QObject::connect(this->Costs, &pqPrecisionFrameCosts::changed, this, &pqPrecisionAdvisorDock::render);
+  QObject::connect(this->Jobs, &pqPrecisionJobController::started, this, &pqPrecisionAdvisorDock::render);
+  QObject::connect(this->Jobs, &pqPrecisionJobController::progressed, this, &pqPrecisionAdvisorDock::renderJob);
+  QObject::connect(this->Jobs, &pqPrecisionJobController::finished, this, &pqPrecisionAdvisorDock::jobFinished);
+  QObject::connect(this->Jobs, &pqPrecisionJobController::refused, this, &pqPrecisionAdvisorDock::jobRefused);
+  // Edit > Reset Session: the running job goes with the session.
+  QObject::connect(pqApplicationCore::instance()->getServerManagerModel(), &pqServerManagerModel::serverRemoved,
+    this->Jobs, &pqPrecisionJobController::cancel);
+  if (auto* background = pqBackgroundStillFrames::instance())
+  {
+    QObject::connect(background, &pqBackgroundStillFrames::previewChanged, this, &pqPrecisionAdvisorDock::render);
+  }
+
+  if (pqTestProbe* probe = pqTestProbe::instance())
+  {
+    // What the dock last showed: the probe writes it during a landscape's
+    // run too, when nothing may touch the pipeline.
+    probe->setSection("advisor", this, [this]() { return this->ProbeState; });
+    probe->watchWidgets({ "FitButton", "CancelJobButton", "ApplyButton", "CompareButton", "MeanButton", "ModelForm",
+      "TargetSNR", "AuditButton", "AuditSize", "ChartPage" });
+  }
+  pqActiveObjects& active = pqActiveObjects::instance();
+  QObject::connect(&active, QOverload<pqDataRepresentation*>::of(&pqActiveObjects::representationChanged),
+    this->Model, &pqPrecisionAdvisorModel::setRepresentation);
+  this->Model->setRepresentation(active.activeRepresentation());
 }
 
 pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(QWidget* parent)
@@ -77,303 +134,100 @@ pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(QWidget* parent)
 {
 }
 
-pqPrecisionAdvisorDock::~pqPrecisionAdvisorDock()
+pqPrecisionAdvisorDock::~pqPrecisionAdvisorDock() = default; // the controller cancels and joins a running job
+
+void pqPrecisionAdvisorDock::render()
 {
-  this->stopAudit(); // kills and reaps a running audit process
-  if (this->CompareJob.valid())
+  if (this->Rendering)
   {
-    this->Prerender->SetAbortExecute(1);
-    this->CompareJob.wait();
+    return; // reading information properties modifies them, which asks again
   }
-  this->Links->Delete();
-  this->Advisor->Delete(); // cancels and joins a running fit
+  this->Rendering = true;
+  this->Costs->follow(this->Model->scene().Kind == pqPrecisionAdvisorScene::PRECISION_VOLUME
+      ? this->Model->scene().Representation.data()
+      : nullptr);
+  this->renderAdvice();
+  this->renderComparison();
+  this->renderAudit();
+  this->renderChart();
+  this->renderJob();
+  this->Rendering = false;
 }
 
-void pqPrecisionAdvisorDock::build()
+void pqPrecisionAdvisorDock::renderAdvice()
 {
-  this->setObjectName("pqPrecisionAdvisorDock");
-  this->toggleViewAction()->setObjectName("actionPrecisionAdvisor"); // View > Precision Advisor
-  QWidget* body = new QWidget(this);
-  body->setObjectName("AdvisorBody"); // object names: stable paths for recorded ParaView tests
-  QVBoxLayout* v = new QVBoxLayout(body);
-  this->Scene = new QLabel(body);
-  this->Scene->setWordWrap(true);
-  this->ModelLabel = new QLabel(body);
-  this->ModelLabel->setWordWrap(true);
-  this->Stale = new QLabel(body);
-  this->Stale->setWordWrap(true);
-  this->Stale->setStyleSheet("color: #a04000;");
-  this->Stale->setObjectName("StaleNotice");
-  v->addWidget(this->Scene);
-  v->addWidget(this->ModelLabel);
-  v->addWidget(this->Stale);
-  QFormLayout* form = new QFormLayout();
-  this->Target = new QDoubleSpinBox(body);
-  this->Target->setRange(0, 300);
-  this->Target->setValue(40);
-  this->Target->setSuffix(" dB");
-  this->Uncertainty = new QDoubleSpinBox(body);
-  this->Uncertainty->setRange(0, 50);
-  this->Uncertainty->setValue(10);
-  this->Uncertainty->setSuffix(" dB");
-  this->Uncertainty->setToolTip(
-    tr("Subtracted from every prediction: the validated error of the model's form and kind on held-out "
-       "scenes (docs/models.md): about 10 dB for the mean model, 1 dB for an instance model of the octave form."));
-  form->addRow(tr("Target SNR"), this->Target);
-  form->addRow(tr("Uncertainty"), this->Uncertainty);
-  v->addLayout(form);
-  this->Table = new QTableWidget(0, 3, body);
-  // "(meets)": the prediction less the uncertainty reaches the target.
-  this->Table->setHorizontalHeaderLabels({ tr("format"), tr("p"), tr("predicted SNR (meets: less the uncertainty)") });
-  this->Table->horizontalHeader()->setStretchLastSection(true);
-  this->Table->verticalHeader()->setVisible(false);
-  this->Table->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  QTabWidget* tabs = new QTabWidget(body);
-  tabs->setObjectName("AdvisorTabs");
-  this->Chart = new pqPrecisionAdvisorChart(tabs);
-  tabs->addTab(this->Chart, tr("Chart"));
-  tabs->addTab(this->Table, tr("Formats"));
-  this->Suggestion = new QLabel(body);
-  this->Suggestion->setWordWrap(true);
-  v->addWidget(this->Suggestion);
-  QHBoxLayout* buttons = new QHBoxLayout();
-  QPushButton* mean = new QPushButton(tr("Mean"), body);
-  mean->setToolTip(tr("Use the mean model (no images): the octave form's, fitted to our training scenes"));
-  QPushButton* load = new QPushButton(tr("Load..."), body);
-  load->setToolTip(tr("Load a model saved by 'precision-dvr fit'"));
-  QPushButton* fit = new QPushButton(tr("Fit"), body);
-  fit->setToolTip(tr("Fit an instance model to the active data and transfer function in the background "
-                     "(about 15 renders of 32x32 pixels, one a converged reference in MPFR; cached)"));
-  this->Fit = fit;
-  this->Cancel = new QPushButton(tr("Cancel"), body);
-  this->Cancel->setObjectName("CancelFitButton");
-  this->Cancel->setToolTip(tr("Stop the fit (within one render; the images rendered stay in the cache)"));
-  this->Cancel->setEnabled(false);
-  this->FitStatus = new QLabel(body);
-  this->FitStatus->setWordWrap(true);
-  this->FitProgress = new QProgressBar(body);
-  this->FitProgress->setRange(0, 1); // busy (0, 0) while a fit runs: its image count is known at the end
-  this->FitProgress->setValue(0);
-  this->FitProgress->setTextVisible(false);
-  this->Apply = new QPushButton(tr("Apply"), body);
-  this->Apply->setToolTip(tr("Set the cheapest format that meets the target on the representation"));
-  mean->setObjectName("MeanButton");
-  load->setObjectName("LoadButton");
-  fit->setObjectName("FitButton");
-  this->Apply->setObjectName("ApplyButton");
-  this->Target->setObjectName("TargetSNR");
-  for (QPushButton* b : { mean, load, fit, this->Apply })
+  const pqPrecisionAdvisorScene& scene = this->Model->scene();
+  vtkPrecisionAdvisor* advisor = this->Model->advisor();
+  UI& ui = *this->Ui;
+  const bool none = scene.Kind == pqPrecisionAdvisorScene::NONE;
+  const bool refused = !scene.Refusal.isEmpty();
+  if (none)
   {
-    buttons->addWidget(b);
+    ui.SceneLabel->setText(tr("No active representation: nothing to advise on."));
   }
-  v->addLayout(buttons);
-  this->Compare = new QPushButton(tr("Compare with Reference"), body);
-  this->Compare->setObjectName("CompareButton");
-  this->Compare->setToolTip(tr("Render this view at its format and at p = 100 (MPFR, same s) and show the difference "
-                               "image beside it, with the measured SNR next to the prediction (a Precision Reference "
-                               "Comparison in the pipeline: keep it, or change its Format to try another)"));
-  this->ComparisonResult = new QLabel(body);
-  this->ComparisonResult->setWordWrap(true);
-  this->ComparisonResult->setObjectName("ComparisonResult");
-  v->addWidget(this->Compare);
-  v->addWidget(this->ComparisonResult);
-  this->buildAudit(body, v); // Audit this Volume (stock Volume representation)
-  QHBoxLayout* progress = new QHBoxLayout();
-  progress->addWidget(this->FitProgress, 1);
-  progress->addWidget(this->Cancel);
-  v->addLayout(progress);
-  v->addWidget(this->FitStatus);
-  // The controls first, then the chart with the rest of the height.
-  v->addWidget(tabs, 1);
-  // Scrolls rather than squeezes when the window is short: the chart (at
-  // the bottom) keeps its height and nothing is drawn over it.
-  QScrollArea* scroll = new QScrollArea(this);
-  scroll->setObjectName("AdvisorScroll");
-  scroll->setWidgetResizable(true);
-  scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setWidget(body);
-  this->setWidget(scroll);
-
-  QObject::connect(mean, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::useMeanModel);
-  QObject::connect(load, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::loadModel);
-  QObject::connect(fit, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::fitModel);
-  QObject::connect(this->Cancel, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::cancelFit);
-  this->Poll.setInterval(100);
-  QObject::connect(&this->Poll, &QTimer::timeout, this, &pqPrecisionAdvisorDock::pollFit);
-  this->Heartbeat.setInterval(10);
-  QObject::connect(&this->Heartbeat, &QTimer::timeout, this, &pqPrecisionAdvisorDock::heartbeat);
-  this->ComparePoll.setInterval(100);
-  QObject::connect(&this->ComparePoll, &QTimer::timeout, this, &pqPrecisionAdvisorDock::pollCompare);
-  this->CostPoll.setInterval(200);
-  QObject::connect(&this->CostPoll, &QTimer::timeout, this, &pqPrecisionAdvisorDock::pollCosts);
-  if (std::getenv("PDVR_ADVISOR_STATE"))
+  else
   {
-    // The state file also follows the layout (where the buttons are on the
-    // screen), not only the advice.
-    QTimer* layout = new QTimer(this);
-    layout->setInterval(500);
-    QObject::connect(layout, &QTimer::timeout, this, &pqPrecisionAdvisorDock::writeState);
-    layout->start();
+    ui.SceneLabel->setText(tr("%1: %2 x %3 x %4 voxels (l = %5), s = %6%7")
+                             .arg(scene.DataName)
+                             .arg(scene.Dimensions[0])
+                             .arg(scene.Dimensions[1])
+                             .arg(scene.Dimensions[2])
+                             .arg(scene.RayLength)
+                             .arg(scene.SamplesPerVoxel)
+                             .arg(scene.Kind == pqPrecisionAdvisorScene::PRECISION_VOLUME
+                                 ? QString()
+                                 : tr(" (s is the Precision Volume's; here the default)")));
   }
-  pqServerManagerModel* smModel = pqApplicationCore::instance()->getServerManagerModel();
-  QObject::connect(smModel, &pqServerManagerModel::sourceRemoved, this, &pqPrecisionAdvisorDock::forgetSource);
-  QObject::connect(smModel, &pqServerManagerModel::serverRemoved, this, &pqPrecisionAdvisorDock::forgetAll);
-  QObject::connect(this->Apply, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::applyCheapest);
-  QObject::connect(this->Compare, &QPushButton::clicked, this, &pqPrecisionAdvisorDock::compareWithReference);
-  QObject::connect(this->Target, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
-    &pqPrecisionAdvisorDock::refresh);
-  QObject::connect(this->Uncertainty, QOverload<double>::of(&QDoubleSpinBox::valueChanged), this,
-    &pqPrecisionAdvisorDock::refresh);
-  pqActiveObjects& active = pqActiveObjects::instance();
-  QObject::connect(&active, QOverload<pqDataRepresentation*>::of(&pqActiveObjects::representationChanged), this,
-    &pqPrecisionAdvisorDock::setRepresentation);
-  this->setRepresentation(active.activeRepresentation());
-}
-
-void pqPrecisionAdvisorDock::setRepresentation(pqDataRepresentation* repr)
-{
-  this->Representation = repr;
-  this->refresh();
-}
-
-// Re-advise on any change of the representation (s, format, array, q), its
-// colour map and opacity function (the transfer function) and its view
-// (the camera kind).
-void pqPrecisionAdvisorDock::linkProxies()
-{
-  vtkSMProxy* want[4] = { nullptr, nullptr, nullptr, nullptr };
-  if (this->Representation && this->Representation->getProxy())
+  const QString form = this->Model->modelForm();
+  ui.ModelForm->setCurrentIndex(form == QLatin1String("paper") ? 1 : 0);
+  vtkPrecisionErrorModel* model = this->Model->model();
+  const int state = advisor->GetModelState();
+  const QString description = advisor->GetModelDescription();
+  QString label = none ? QString()
+    : description.contains(model->GetKind()) ? tr("Model: %1").arg(description)
+                                              : tr("Model: %1 (%2)").arg(description, model->GetKind());
+  if (!none && form == QLatin1String("octave") && state != vtkPrecisionAdvisor::FITTED &&
+    state != vtkPrecisionAdvisor::LOADED && this->Model->descriptorsState() != QLatin1String("known"))
   {
-    vtkSMProxy* p = this->Representation->getProxy();
-    want[0] = p;
-    want[1] = p->GetProperty("LookupTable") ? vtkSMPropertyHelper(p, "LookupTable").GetAsProxy() : nullptr;
-    want[2] =
-      p->GetProperty("ScalarOpacityFunction") ? vtkSMPropertyHelper(p, "ScalarOpacityFunction").GetAsProxy() : nullptr;
-    want[3] = this->Representation->getView() ? this->Representation->getView()->getProxy() : nullptr;
+    const QString why = this->Model->descriptorsState();
+    label += why == QLatin1String("computing")
+      ? tr(". The scene's descriptors are being computed; until then the constant mean model advises.")
+      : why.isEmpty() ? QString() : tr(". No descriptor mean model for this scene (%1).").arg(why);
   }
-  if (std::equal(want, want + 4, this->Linked))
+  ui.ModelLabel->setText(label);
+  const QString stale = none ? QString() : QString(advisor->GetStaleReason());
+  ui.StaleNotice->setText(stale.isEmpty() ? QString()
+                                          : tr("The instance model is stale: %1. The advice below is the mean "
+                                               "model's; Re-fit fits again.")
+                                              .arg(stale));
+  ui.StaleNotice->setVisible(!stale.isEmpty());
+  ui.RefusalNotice->setText(refused ? tr("Not advised: this scene has settings the precision ray caster does not "
+                                         "compute, and advice for the unlit composite scene would be another "
+                                         "scene's:\n%1")
+                                        .arg(scene.Refusal)
+                                    : QString());
+  ui.RefusalNotice->setVisible(refused);
+  ui.FitButton->setText(state == vtkPrecisionAdvisor::STALE ? tr("Re-fit") : tr("Fit"));
+  ui.FitButton->setEnabled(!none);
+  ui.MeanButton->setEnabled(!none);
+  ui.CompareButton->setEnabled(scene.Kind == pqPrecisionAdvisorScene::PRECISION_VOLUME);
+  ui.TargetSNR->blockSignals(true);
+  ui.TargetSNR->setValue(this->Model->target());
+  ui.TargetSNR->blockSignals(false);
+  ui.Uncertainty->blockSignals(true);
+  ui.Uncertainty->setValue(this->Model->uncertainty());
+  ui.Uncertainty->blockSignals(false);
+  if (none || refused)
   {
+    ui.FormatTable->setRowCount(0);
+    ui.Suggestion->clear();
+    ui.ApplyButton->setEnabled(false);
     return;
   }
-  this->Links->Disconnect();
-  for (int i = 0; i < 4; ++i)
-  {
-    this->Linked[i] = want[i];
-    if (want[i])
-    {
-      this->Links->Connect(want[i], vtkCommand::PropertyModifiedEvent, this, SLOT(refresh()));
-    }
-  }
-}
-
-// The scene the advice is for, as vtkPrecisionAdvisor compares it with a
-// fit's: the data set (its source proxy and port), array, transfer
-// function, q and camera kind. Returns the transfer function's JSON.
-QString pqPrecisionAdvisorDock::updateScene()
-{
-  pqDataRepresentation* repr = this->Representation;
-  pqOutputPort* port = repr ? repr->getOutputPortFromInput() : nullptr;
-  if (!port || !port->getSource())
-  {
-    this->Advisor->SetScene("", "", "", "", 0, false);
-    return QString();
-  }
-  vtkSMProxy* p = repr->getProxy();
-  const QString identity =
-    QString("%1:%2").arg(port->getSource()->getProxy()->GetGlobalIDAsString()).arg(port->getPortNumber());
-  const QString array = p->GetProperty("ColorArrayName")
-    ? QString(vtkSMPropertyHelper(p, "ColorArrayName").GetInputArrayNameToProcess())
-    : QString();
-  const int q = p->GetProperty("Quantization") ? vtkSMPropertyHelper(p, "Quantization").GetAsInt() : 0;
-  vtkSMProxy* view = repr->getView() ? repr->getView()->getProxy() : nullptr;
-  const bool parallel = view && view->GetProperty("CameraParallelProjection") &&
-    vtkSMPropertyHelper(view, "CameraParallelProjection").GetAsInt() != 0;
-  const QString tf = this->transferFunctionJSON();
-  this->SceneQuantization = q;
-  this->SceneParallel = parallel;
-  this->Advisor->SetScene(identity.toUtf8().constData(), port->getSource()->getSMName().toUtf8().constData(),
-    array.toUtf8().constData(), tf.toUtf8().constData(), q, parallel);
-  return tf;
-}
-
-QString pqPrecisionAdvisorDock::transferFunctionJSON() const
-{
-  vtkSMProxy* p = this->Representation ? this->Representation->getProxy() : nullptr;
-  if (!p || !p->GetProperty("LookupTable"))
-  {
-    return QString();
-  }
-  // The colour map as the colour-map editor's Save would write it, so the
-  // fit sees the representation's transfer function exactly.
-  vtkSMProxy* opacity =
-    p->GetProperty("ScalarOpacityFunction") ? vtkSMPropertyHelper(p, "ScalarOpacityFunction").GetAsProxy() : nullptr;
-  return pqPrecisionTransferFunctionJSON(vtkSMPropertyHelper(p, "LookupTable").GetAsProxy(), opacity);
-}
-
-void pqPrecisionAdvisorDock::refresh()
-{
-  if (this->Refreshing)
-  {
-    return; // reading the representation's information properties modifies them
-  }
-  this->Refreshing = true;
-  pqDataRepresentation* repr = this->Representation;
-  this->linkProxies();
-  this->updateScene();
-  vtkPrecisionErrorModel* model = this->Advisor->GetModel();
-  double l = model->GetRayLength();
-  QString scene = tr("No active representation.");
-  if (repr)
-  {
-    vtkSMProxy* p = repr->getProxy();
-    if (p->GetProperty("SamplesPerVoxel"))
-    {
-      this->SamplesPerVoxel = vtkSMPropertyHelper(p, "SamplesPerVoxel").GetAsDouble();
-    }
-    vtkPVDataInformation* info = repr->getInputDataInformation();
-    int ext[6] = { 0, -1, 0, -1, 0, -1 };
-    if (info)
-    {
-      info->GetExtent(ext);
-    }
-    const int dims[3] = { ext[1] - ext[0] + 1, ext[3] - ext[2] + 1, ext[5] - ext[4] + 1 };
-    if (dims[0] > 0 && dims[1] > 0 && dims[2] > 0)
-    {
-      l = std::max(dims[0], std::max(dims[1], dims[2]));
-      model->SetRayLength(l);
-    }
-    scene = tr("%1: %2 x %3 x %4 voxels (l = %5), s = %6%7")
-              .arg(repr->getInput() ? repr->getInput()->getSMName() : QString("?"))
-              .arg(dims[0])
-              .arg(dims[1])
-              .arg(dims[2])
-              .arg(l)
-              .arg(this->SamplesPerVoxel)
-              .arg(isPrecisionVolume(repr) ? QString() : tr(" (s is the Precision Volume's; here the default)"));
-  }
-  this->Scene->setText(scene);
-  // The uncertainty follows the form and kind of model in use: its
-  // validated error on held-out scenes (docs/models.md), rounded up to the
-  // box's step.
-  const int state = this->Advisor->GetModelState();
-  if (state != this->LastState)
-  {
-    this->Uncertainty->blockSignals(true);
-    this->Uncertainty->setValue(std::ceil(model->GetValidatedError() * 10.0) / 10.0);
-    this->Uncertainty->blockSignals(false);
-    this->LastState = state;
-  }
-  this->ModelLabel->setText(tr("Model: %1 (%2)").arg(this->Advisor->GetModelDescription()).arg(model->GetKind()));
-  const QString stale = this->Advisor->GetStaleReason();
-  this->Stale->setText(stale.isEmpty() ? QString()
-                                       : tr("The instance model is stale: %1. The advice below is the mean "
-                                            "model's; Re-fit fits again.")
-                                           .arg(stale));
-  this->Stale->setVisible(!stale.isEmpty());
-  this->Fit->setText(state == vtkPrecisionAdvisor::STALE ? tr("Re-fit") : tr("Fit"));
-  model->Advise(this->SamplesPerVoxel, this->Target->value(), this->Uncertainty->value());
+  const double target = this->Model->target(), margin = this->Model->uncertainty();
+  model->Advise(scene.SamplesPerVoxel, target, margin);
   const int n = model->GetNumberOfAdvisedFormats();
-  this->Table->setRowCount(n);
+  ui.FormatTable->setRowCount(n);
   for (int i = 0; i < n; ++i)
   {
     const bool meets = model->GetAdvisedFormatMeetsTarget(i);
@@ -385,91 +239,256 @@ void pqPrecisionAdvisorDock::refresh()
     {
       it->setForeground(meets ? QBrush(Qt::darkGreen) : QBrush(Qt::darkRed));
     }
-    this->Table->setItem(i, 0, name);
-    this->Table->setItem(i, 1, p);
-    this->Table->setItem(i, 2, snr);
+    ui.FormatTable->setItem(i, 0, name);
+    ui.FormatTable->setItem(i, 1, p);
+    ui.FormatTable->setItem(i, 2, snr);
   }
   const int smallest = model->GetAdvisedSmallestPrecision();
   const QString cheapest = model->GetAdvisedCheapestFormat();
   // "Reaches" and "meets" compare the prediction less the uncertainty with
   // the target: say so, or a prediction above the target reads as a
   // contradiction.
-  const QString margin = tr("with the %1 dB uncertainty taken off the prediction").arg(this->Uncertainty->value());
+  const QString less = tr("with the %1 dB uncertainty taken off the prediction").arg(margin);
   QString text = smallest > 0
     ? tr("At s = %1: p >= %2 bits reaches %3 dB %4; the cheapest named format is %5.")
-        .arg(this->SamplesPerVoxel)
+        .arg(scene.SamplesPerVoxel)
         .arg(smallest)
-        .arg(this->Target->value())
-        .arg(margin)
+        .arg(target)
+        .arg(less)
         .arg(cheapest.isEmpty() ? tr("none") : cheapest)
     : tr("At s = %1 no precision up to 53 bits reaches %2 dB %3 (sampling limits it: raise s).")
-        .arg(this->SamplesPerVoxel)
-        .arg(this->Target->value())
-        .arg(margin);
+        .arg(scene.SamplesPerVoxel)
+        .arg(target)
+        .arg(less);
   const double ridge = model->GetAdvisedRidge();
   if (std::isfinite(ridge))
   {
     text += tr(" Beyond p = %1 more precision buys at most 3 dB (ridge IV).").arg(ridge, 0, 'f', 1);
   }
-  this->Suggestion->setText(text);
-  this->Apply->setEnabled(isPrecisionVolume(repr) && !cheapest.isEmpty());
-  this->Compare->setEnabled(isPrecisionVolume(repr) && !this->CompareJob.valid());
-  this->refreshAudit();
-  this->updateChart();
-  this->writeState();
-  this->Refreshing = false;
+  ui.Suggestion->setText(text);
+  ui.ApplyButton->setEnabled(scene.Kind == pqPrecisionAdvisorScene::PRECISION_VOLUME && !cheapest.isEmpty());
 }
 
-void pqPrecisionAdvisorDock::useMeanModel()
+void pqPrecisionAdvisorDock::renderComparison()
 {
-  this->Advisor->UseMeanModel();
-  this->refresh();
-}
-
-void pqPrecisionAdvisorDock::loadModel()
-{
-  const QString file =
-    QFileDialog::getOpenFileName(this, tr("Load error model"), QString(), tr("Error models (*.json)"));
-  if (file.isEmpty())
+  QString stale;
+  const pqPrecisionAdvisorModel::Comparison* c = this->Model->comparison(&stale);
+  if (!c)
   {
+    this->Ui->ComparisonResult->clear();
     return;
   }
-  if (!this->Advisor->LoadModel(file.toUtf8().constData()))
+  this->Ui->ComparisonResult->setText(stale.isEmpty()
+      ? c->Text.toHtmlEscaped()
+      : tr("<span style=\"color:#a04000\"><b>Stale</b>: %1 changed since this comparison; Compare again for this "
+           "view.</span><br><span style=\"color:gray\">%2</span>")
+          .arg(stale.toHtmlEscaped(), c->Text.toHtmlEscaped()));
+}
+
+void pqPrecisionAdvisorDock::renderAudit()
+{
+  const pqPrecisionAdvisorScene& scene = this->Model->scene();
+  pqPrecisionAuditPanel* panel = this->Ui->AuditPanel;
+  const int side = panel->longestSide();
+  QString stale;
+  const pqPrecisionAdvisorModel::Audit* a = this->Model->audit(side, &stale);
+  auto* running = this->Jobs->isRunning() ? qobject_cast<pqPrecisionAuditJob*>(this->Jobs->job()) : nullptr;
+  const bool ofThisData = running && running->scene().Identity == scene.Identity;
+  const bool stock = scene.Kind == pqPrecisionAdvisorScene::STOCK_VOLUME;
+  // Shown for a stock Volume, and while this data's audit or its result is there.
+  panel->setVisible(stock || ofThisData || a);
+  panel->auditButton()->setEnabled(stock);
+  if (ofThisData)
   {
-    this->Suggestion->setText(this->Advisor->GetLastError());
+    panel->setStatus(running->progress());
+    panel->clearRecord();
     return;
   }
-  this->refresh();
+  if (a)
+  {
+    panel->setStatus(stale.isEmpty() || a->Failed ? a->Text : tr("Audited another scene of %1 (%2 changed since).")
+                                                                  .arg(scene.DataName, stale),
+      a->Failed);
+    if (a->Failed)
+    {
+      panel->clearRecord();
+    }
+    else
+    {
+      panel->showRecord(a->Record, stale);
+    }
+    return;
+  }
+  panel->clearRecord();
+  const QString why = stock ? pqPrecisionAuditJob::Check(scene) : QString();
+  panel->setStatus(!why.isEmpty() ? tr("Audit not possible here: %1").arg(why)
+      : stock                     ? tr("Audits what ParaView's Volume mapper makes of this view against the exact image.")
+                                  : QString(),
+    !why.isEmpty());
 }
 
-void pqPrecisionAdvisorDock::forgetSource(pqPipelineSource* source)
+void pqPrecisionAdvisorDock::renderChart()
 {
-  for (int port = 0; source && port < source->getNumberOfOutputPorts(); ++port)
+  const pqPrecisionAdvisorScene& scene = this->Model->scene();
+  pqPrecisionAdvisorChart* chart = this->Ui->AdvisorChart;
+  if (scene.Kind == pqPrecisionAdvisorScene::NONE)
   {
-    const QString identity = QString("%1:%2").arg(source->getProxy()->GetGlobalIDAsString()).arg(port);
-    this->Advisor->Forget(identity.toUtf8().constData());
+    chart->clear(tr("Nothing loaded."));
+    return;
+  }
+  if (!scene.Refusal.isEmpty())
+  {
+    chart->clear(tr("Not advised: see the settings above."));
+    return;
+  }
+  vtkPrecisionAdvisor* advisor = this->Model->advisor();
+  pqPrecisionAdvisorChartInputs in;
+  in.Model = this->Model->model();
+  in.S = scene.SamplesPerVoxel;
+  in.Target = this->Model->target();
+  in.Uncertainty = this->Model->uncertainty();
+  if (scene.Kind == pqPrecisionAdvisorScene::PRECISION_VOLUME)
+  {
+    vtkSMProxy* p = scene.Representation->getProxy();
+    p->UpdatePropertyInformation(p->GetProperty("LowestPrecision"));
+    in.P = vtkSMPropertyHelper(p, "LowestPrecision").GetAsInt();
+    in.Format = RepresentationFormat(scene.Representation);
+    in.FrameSeconds = this->Costs->frameSeconds();
+    in.PreviewShown = pqBackgroundStillFrames::previewShown(scene.View());
+  }
+  for (int i = 0; i < advisor->GetNumberOfFitImages(); ++i)
+  {
+    in.FitImages.push_back({ advisor->GetFitImage(i, 0), advisor->GetFitImage(i, 1), advisor->GetFitImage(i, 2),
+      advisor->GetFitImage(i, 3) });
+  }
+  // The last comparison, when it belongs to this scene.
+  QString stale;
+  const pqPrecisionAdvisorModel::Comparison* c = this->Model->comparison(&stale);
+  if (c && stale.isEmpty() && c->HasNumbers)
+  {
+    in.HasMeasured = true;
+    in.MeasuredSNR = c->Numbers.Measured;
+    in.MeasuredP = c->Numbers.P;
+    in.MeasuredS = c->Numbers.S;
+    in.MeasuredConverged = c->Numbers.ReferenceS != c->Numbers.S;
+  }
+  in.SecondsPerSample = this->Costs->secondsPerSample();
+  if (scene.Kind == pqPrecisionAdvisorScene::PRECISION_VOLUME)
+  {
+    std::vector<std::pair<std::string, int>> wanted; // cost key, p
+    for (int i = 0; i < in.Model->GetNumberOfAdvisedFormats(); ++i)
+    {
+      wanted.emplace_back(in.Model->GetAdvisedFormatName(i), in.Model->GetAdvisedFormatPrecision(i));
+    }
+    if (in.P > 0)
+    {
+      wanted.emplace_back(pqPrecisionAdvisorChart::CostKey(in.Format, in.P), in.P);
+    }
+    this->Costs->measure(wanted);
+  }
+  chart->setInputs(in);
+}
+
+void pqPrecisionAdvisorDock::renderJob()
+{
+  UI& ui = *this->Ui;
+  const bool running = this->Jobs->isRunning();
+  pqPrecisionJob* job = this->Jobs->job();
+  // While it runs: its name and seconds, not Qt's busy animation, which
+  // repaints the whole window (composed through OpenGL, as it holds GL
+  // views) many times a second and took the GUI thread's time from the
+  // jobs' polls; a job's share done is not known before its end.
+  ui.JobProgress->setRange(0, 1);
+  ui.JobProgress->setValue(0);
+  ui.JobProgress->setTextVisible(running);
+  ui.JobProgress->setFormat(running ? tr("%1: %2 s").arg(job->name()).arg(static_cast<int>(this->Jobs->seconds()))
+                                    : QString());
+  ui.CancelJobButton->setEnabled(running);
+  if (!running)
+  {
+    this->Refusal.clear();
+  }
+  const QString refusal =
+    this->Refusal.isEmpty() ? QString() : QString("<br><span style=\"color:#a00000\">%1</span>").arg(this->Refusal.toHtmlEscaped());
+  if (running)
+  {
+    ui.JobStatus->setText(job->progress().toHtmlEscaped().replace('\n', "<br>") + refusal);
+  }
+  else
+  {
+    ui.JobStatus->setText(this->JobMessage.toHtmlEscaped().replace('\n', "<br>"));
+  }
+  ui.JobStatus->setStyleSheet(!running && this->JobMessageFailed ? "color: #a00000;" : QString());
+  if (running && qobject_cast<pqPrecisionAuditJob*>(job))
+  {
+    this->renderAudit(); // its progress line
+  }
+  if (pqTestProbe* probe = pqTestProbe::instance())
+  {
+    this->ProbeState = this->probeState();
+    probe->changed();
   }
 }
 
-void pqPrecisionAdvisorDock::forgetAll()
+void pqPrecisionAdvisorDock::fit()
 {
-  // Edit > Reset Session and disconnects: the new session's proxies may
-  // reuse the old global ids.
-  this->Advisor->CancelFit();
-  this->Advisor->ForgetAll();
-  this->refresh();
+  this->Jobs->start(new pqPrecisionFitJob(this->Model->advisor(), this->Model->scene()));
+}
+
+void pqPrecisionAdvisorDock::compare()
+{
+  // The advice's model predicts (the mean model while a fit is stale);
+  // taken now: the new filter becomes the active source for a moment.
+  const std::string model = this->Model->model()->ToJSON();
+  this->Jobs->start(new pqPrecisionCompareJob(this->Model->scene(), model));
+}
+
+void pqPrecisionAdvisorDock::audit()
+{
+  this->Jobs->start(new pqPrecisionAuditJob(this->Model->scene(), this->Ui->AuditPanel->longestSide()));
+}
+
+void pqPrecisionAdvisorDock::jobFinished(pqPrecisionJob* job, int state)
+{
+  this->JobMessage = job->outcome();
+  this->JobMessageFailed = state == pqPrecisionJob::FAILED;
+  if (auto* compare = qobject_cast<pqPrecisionCompareJob*>(job))
+  {
+    if (state == pqPrecisionJob::DONE && compare->comparison())
+    {
+      this->Model->setComparison(compare->scene(), compare->comparison(), compare->result());
+    }
+  }
+  else if (auto* audit = qobject_cast<pqPrecisionAuditJob*>(job))
+  {
+    // A refused or failed audit's reason belongs to that scene too: it goes
+    // when the scene changes (Shade turned off, say).
+    if (state == pqPrecisionJob::DONE || state == pqPrecisionJob::FAILED)
+    {
+      this->Model->setAudit(audit->scene(), audit->longestSide(), audit->result(), job->outcome(), audit->folder(),
+        state == pqPrecisionJob::FAILED);
+    }
+  }
+  this->Model->refreshSoon(); // a fit's model, a comparison's numbers
+  this->render();
+}
+
+void pqPrecisionAdvisorDock::jobRefused(const QString& message)
+{
+  this->Refusal = message;
+  this->renderJob();
 }
 
 void pqPrecisionAdvisorDock::applyCheapest()
 {
-  pqDataRepresentation* repr = this->Representation;
-  vtkPrecisionErrorModel* model = this->Advisor->GetModel();
+  const pqPrecisionAdvisorScene& scene = this->Model->scene();
+  vtkPrecisionErrorModel* model = this->Model->model();
   const QString cheapest = model->GetAdvisedCheapestFormat();
-  if (!isPrecisionVolume(repr) || cheapest.isEmpty())
+  if (scene.Kind != pqPrecisionAdvisorScene::PRECISION_VOLUME || !scene.Refusal.isEmpty() || cheapest.isEmpty())
   {
     return;
   }
-  vtkSMProxy* p = repr->getProxy();
+  vtkSMProxy* p = scene.Representation->getProxy();
   // The Format enumeration: 0 custom, then the named formats in order.
   for (int i = 0; i < model->GetNumberOfAdvisedFormats(); ++i)
   {
@@ -477,8 +496,101 @@ void pqPrecisionAdvisorDock::applyCheapest()
     {
       vtkSMPropertyHelper(p, "Format").Set(i + 1);
       p->UpdateVTKObjects();
-      repr->renderViewEventually();
+      scene.Representation->renderViewEventually();
       break;
     }
   }
+}
+
+void pqPrecisionAdvisorDock::loadModel()
+{
+  const QString file =
+    QFileDialog::getOpenFileName(this, tr("Load error model"), QString(), tr("Error models (*.json)"));
+  QString error;
+  if (!file.isEmpty() && !this->Model->loadModel(file, &error))
+  {
+    this->JobMessage = error;
+    this->JobMessageFailed = true;
+    this->renderJob();
+  }
+}
+
+void pqPrecisionAdvisorDock::chooseModelForm(int index)
+{
+  this->Model->setModelForm(FormNames[index == 1 ? 1 : 0]);
+}
+
+QJsonObject pqPrecisionAdvisorDock::probeState() const
+{
+  const pqPrecisionAdvisorScene& scene = this->Model->scene();
+  vtkPrecisionAdvisor* advisor = this->Model->advisor();
+  vtkPrecisionErrorModel* model = this->Model->model();
+  UI& ui = *this->Ui;
+  QJsonObject o;
+  o["scene"] = ui.SceneLabel->text();
+  o["scene_kind"] = static_cast<int>(scene.Kind);
+  o["refusal"] = scene.Refusal;
+  o["refusal_notice"] = ui.RefusalNotice->isVisible() ? ui.RefusalNotice->text() : QString();
+  o["model_state"] = advisor->GetModelState();
+  o["stale_reason"] = QString(advisor->GetStaleReason());
+  o["model"] = QString(model->GetKind());
+  o["model_form"] = this->Model->modelForm();
+  o["model_label"] = ui.ModelLabel->text();
+  o["descriptors"] = this->Model->descriptorsState();
+  o["fit_button"] = ui.FitButton->text();
+  o["images_used"] = model->GetImagesUsed();
+  o["samples_per_voxel"] = scene.SamplesPerVoxel;
+  o["ray_length"] = model->GetRayLength();
+  o["target_db"] = this->Model->target();
+  o["uncertainty_db"] = this->Model->uncertainty();
+  o["smallest_p"] = model->GetAdvisedSmallestPrecision();
+  o["cheapest"] = QString(model->GetAdvisedCheapestFormat());
+  o["ridge_p"] = model->GetAdvisedRidge();
+  o["formats"] = ui.FormatTable->rowCount();
+  o["suggestion"] = ui.Suggestion->text();
+  o["apply_enabled"] = ui.ApplyButton->isEnabled();
+  o["transfer_function_json"] = scene.TransferFunction;
+  o["comparison_result"] = ui.ComparisonResult->text();
+  QString stale;
+  const pqPrecisionAdvisorModel::Comparison* c = this->Model->comparison(&stale);
+  o["comparison"] = c && c->Source ? c->Source->getSMName() : QString();
+  o["comparison_stale"] = stale;
+  QJsonObject job;
+  pqPrecisionJob* j = this->Jobs->job();
+  job["running"] = this->Jobs->isRunning();
+  job["name"] = j ? j->name() : QString();
+  job["status"] = ui.JobStatus->text();
+  job["longest_stall_ms"] = this->Jobs->longestStallMs();
+  job["seconds"] = this->Jobs->seconds();
+  job["points"] = qobject_cast<pqPrecisionFitJob*>(j) ? static_cast<pqPrecisionFitJob*>(j)->points() : 0;
+  job["message"] = this->JobMessage;
+  job["refused"] = this->Refusal;
+  o["job"] = job;
+  o["last_fit_seconds"] = advisor->GetLastFitSeconds();
+  o["representation_format"] = RepresentationFormat(scene.Kind == pqPrecisionAdvisorScene::PRECISION_VOLUME
+      ? scene.Representation.data()
+      : nullptr);
+  o["chart"] = ui.AdvisorChart->describe();
+  QJsonObject costs;
+  for (const auto& kv : this->Costs->secondsPerSample())
+  {
+    costs[QString::fromStdString(kv.first)] = kv.second;
+  }
+  o["seconds_per_sample"] = costs;
+  o["frame_seconds"] = this->Costs->frameSeconds();
+  QJsonObject audit = ui.AuditPanel->describe();
+  const pqPrecisionAdvisorModel::Audit* a = this->Model->audit(ui.AuditPanel->longestSide(), &stale);
+  audit["stale"] = a ? stale : QString();
+  if (a)
+  {
+    audit["folder"] = a->Folder;
+    audit["failed"] = a->Failed;
+    for (const char* key : { "real_snr_db", "simulated_snr_db", "difference_db", "pixels_identical", "renderer",
+           "sample_distance", "scene" })
+    {
+      audit[key] = a->Record[key];
+    }
+  }
+  o["audit"] = audit;
+  return o;
 }

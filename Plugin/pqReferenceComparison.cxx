@@ -16,8 +16,16 @@
 #include "vtkSMProxy.h"
 #include "vtkSMRenderViewProxy.h"
 #include "vtkSMTransferFunctionProxy.h"
+#include "vtkSMEnumerationDomain.h"
+
+#include <QPointer>
+#include <QTimer>
+#include <QWidget>
+
+#include <QStringList>
 
 #include <algorithm>
+#include <cstring>
 #include <cmath>
 
 const char* const pqReferenceComparisonXMLName = "PrecisionReferenceComparison";
@@ -49,6 +57,28 @@ QString Decibels(double v)
   return std::isinf(v) ? QString(v > 0 ? "+inf" : "-inf") : QString::number(v, 'f', 1);
 }
 } // namespace
+
+QString pqComparedSettingsText(vtkSMProxy* representation)
+{
+  QStringList values;
+  for (const char* name : ComparedProperties)
+  {
+    vtkSMProperty* prop = representation ? representation->GetProperty(name) : nullptr;
+    if (!prop || std::strcmp(name, "Backend") == 0 || std::strcmp(name, "NumberOfThreads") == 0)
+    {
+      continue;
+    }
+    vtkSMPropertyHelper helper(prop);
+    QStringList elements;
+    for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
+    {
+      // 17 digits: every double reads back exactly, whatever the locale.
+      elements << QString::number(helper.GetAsDouble(i), 'g', 17);
+    }
+    values << QString("%1=%2").arg(name, elements.join(','));
+  }
+  return values.join(' ');
+}
 
 QString pqConfigureReferenceComparison(vtkSMProxy* comparison, pqDataRepresentation* shown)
 {
@@ -106,6 +136,59 @@ bool pqReferenceComparisonResult(pqPipelineSource* comparison, pqReferenceCompar
     FieldValue(info, "ReferenceSamplesPerVoxel", &n->ReferenceS);
 }
 
+namespace
+{
+// An enumeration property set by its entry's text ("Any Location").
+void SetByText(vtkSMProxy* proxy, const char* name, const char* text)
+{
+  vtkSMProperty* prop = proxy ? proxy->GetProperty(name) : nullptr;
+  auto* domain = prop ? prop->FindDomain<vtkSMEnumerationDomain>() : nullptr;
+  for (unsigned int i = 0; domain && i < domain->GetNumberOfEntries(); ++i)
+  {
+    if (std::strcmp(domain->GetEntryText(i), text) == 0)
+    {
+      vtkSMPropertyHelper(prop).Set(domain->GetEntryValue(i));
+      return;
+    }
+  }
+}
+
+// The difference image framed in the left of its view and the colour
+// legend on the right, beside it, never over it: the view's camera looks
+// at the image plane from the front (2-D), with the image's height or its
+// width (whichever needs more) filling the part of the view left of the
+// legend.
+void FrameDifference(pqDataRepresentation* difference)
+{
+  pqView* view = difference ? difference->getView() : nullptr;
+  vtkPVDataInformation* info = difference ? difference->getInputDataInformation() : nullptr;
+  QWidget* widget = view ? view->widget() : nullptr;
+  if (!view || !info || !widget || widget->width() < 2 || widget->height() < 2)
+  {
+    return;
+  }
+  double b[6];
+  info->GetBounds(b);
+  const double w = std::max(b[1] - b[0], 1e-9), h = std::max(b[3] - b[2], 1e-9);
+  const double aspect = static_cast<double>(widget->width()) / widget->height();
+  const double imageShare = 0.72, heightShare = 0.9; // of the view's width (the rest is the legend's) and height
+  const double scale = std::max(h / (2.0 * heightShare), w / (2.0 * imageShare * aspect));
+  // The image's centre at the middle of its share of the width.
+  const double shift = (0.5 - imageShare / 2.0) * 2.0 * scale * aspect;
+  const double focal[3] = { 0.5 * (b[0] + b[1]) + shift, 0.5 * (b[2] + b[3]), 0.5 * (b[4] + b[5]) };
+  const double position[3] = { focal[0], focal[1], focal[2] + 10.0 * std::max(w, h) };
+  const double up[3] = { 0.0, 1.0, 0.0 };
+  vtkSMProxy* v = view->getProxy();
+  vtkSMPropertyHelper(v, "CameraParallelProjection").Set(1);
+  vtkSMPropertyHelper(v, "CameraFocalPoint").Set(focal, 3);
+  vtkSMPropertyHelper(v, "CameraPosition").Set(position, 3);
+  vtkSMPropertyHelper(v, "CameraViewUp").Set(up, 3);
+  vtkSMPropertyHelper(v, "CameraParallelScale").Set(scale);
+  v->UpdateVTKObjects();
+  view->render();
+}
+} // namespace
+
 void pqLabelReferenceComparison(pqDataRepresentation* difference, bool firstShown)
 {
   pqOutputPort* port = difference ? difference->getOutputPortFromInput() : nullptr;
@@ -138,11 +221,23 @@ void pqLabelReferenceComparison(pqDataRepresentation* difference, bool firstShow
   {
     if (vtkSMProxy* bar = vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, view))
     {
+      // A title of three short lines above the bar, which stands at the
+      // view's right edge beside the framed image (FrameDifference).
       const QString title = pqReferenceComparisonResult(port->getSource(), &n)
-        ? QObject::tr("log10 |error|: %1 dB measured, %2 dB predicted").arg(Decibels(n.Measured)).arg(Decibels(n.Predicted))
-        : QObject::tr("log10 |error| against the reference");
+        ? QObject::tr("log10 error\n%1 dB measured\n%2 dB predicted").arg(Decibels(n.Measured)).arg(Decibels(n.Predicted))
+        : QObject::tr("log10 error\nagainst the reference");
       vtkSMPropertyHelper(bar, "Title").Set(title.toUtf8().constData());
       vtkSMPropertyHelper(bar, "ComponentTitle").Set("");
+      if (firstShown)
+      {
+        vtkSMPropertyHelper(bar, "AutoOrient").Set(0);
+        SetByText(bar, "Orientation", "Vertical");
+        SetByText(bar, "WindowLocation", "Any Location");
+        const double at[2] = { 0.84, 0.06 };
+        vtkSMPropertyHelper(bar, "Position").Set(at, 2);
+        vtkSMPropertyHelper(bar, "ScalarBarLength").Set(0.62);
+        vtkSMPropertyHelper(bar, "HorizontalTitle").Set(1);
+      }
       bar->UpdateVTKObjects();
     }
   }
@@ -154,7 +249,9 @@ void pqLabelReferenceComparison(pqDataRepresentation* difference, bool firstShow
     }
     proxy->UpdateVTKObjects();
     view->UpdateVTKObjects();
-    difference->getView()->resetDisplay();
+    // Framed once the new view has its size on the screen.
+    QPointer<pqDataRepresentation> later = difference;
+    QTimer::singleShot(0, [later]() { FrameDifference(later); });
   }
   difference->renderViewEventually();
 }

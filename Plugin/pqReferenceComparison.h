@@ -28,6 +28,13 @@ extern const char* const pqReferenceComparisonXMLName;
 /** The largest side of a comparison made from a view. */
 constexpr int pqReferenceComparisonLongestSide = 400;
 
+/**
+ * The values of the representation's properties a comparison copies, as
+ * text (what a comparison's result depends on; the back-end and threads,
+ * which give the same bits, are left out).
+ */
+QString pqComparedSettingsText(vtkSMProxy* representation);
+
 /** Empty, or why the representation's scene could not be taken. */
 QString pqConfigureReferenceComparison(vtkSMProxy* comparison, pqDataRepresentation* shown);
 

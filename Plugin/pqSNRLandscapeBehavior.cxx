@@ -1,4 +1,5 @@
 #include "pqSNRLandscapeBehavior.h"
+#include "pqTestProbe.h"
 #include "pqReferenceComparison.h"
 
 #include "pqLandscapeAbortGate.h"
@@ -52,14 +53,11 @@ void pqSNRLandscapeBehavior::onStartup()
   QObject::connect(model, &pqServerManagerModel::sourceAdded, this, &pqSNRLandscapeBehavior::onSourceAdded);
   QObject::connect(
     model, &pqServerManagerModel::representationAdded, this, &pqSNRLandscapeBehavior::onRepresentationAdded);
-  const char* state = std::getenv("PDVR_WIDGET_STATE");
-  if (state && *state)
+  if (pqTestProbe* probe = pqTestProbe::instance())
   {
-    auto* timer = new QTimer(this);
-    timer->setObjectName("pdvrWidgetStateTimer"); // runs during a landscape (pqLandscapeAbortGate)
-    timer->setInterval(250);
-    QObject::connect(timer, &QTimer::timeout, this, &pqSNRLandscapeBehavior::writeWidgetState);
-    timer->start();
+    // What the landscape GUI test clicks: ParaView's Apply, the status
+    // bar's abort button, and the plan line.
+    probe->watchWidgets({ "Accept", "AbortButton", "LandscapePlanText" });
   }
 }
 
@@ -299,38 +297,3 @@ void pqSNRLandscapeBehavior::labelLandscapeOutput(pqDataRepresentation* data)
   data->renderViewEventually();
 }
 
-void pqSNRLandscapeBehavior::writeWidgetState()
-{
-  QJsonObject widgets;
-  QWidget* main = pqCoreUtilities::mainWidget();
-  const QStringList names = QString::fromUtf8(std::getenv("PDVR_WIDGET_NAMES")).split(',', Qt::SkipEmptyParts);
-  for (const QString& name : names)
-  {
-    QWidget* w = main ? main->findChild<QWidget*>(name) : nullptr;
-    if (!w)
-    {
-      continue;
-    }
-    const QPoint at = w->mapToGlobal(QPoint(0, 0));
-    QString text;
-    if (auto* label = qobject_cast<QLabel*>(w))
-    {
-      text = label->text();
-    }
-    else if (auto* button = qobject_cast<QAbstractButton*>(w))
-    {
-      text = button->text();
-    }
-    widgets[name] = QJsonObject{ { "rect", QJsonArray{ at.x(), at.y(), w->width(), w->height() } },
-      { "visible", w->isVisible() }, { "enabled", w->isEnabled() }, { "text", text } };
-  }
-  const QString path = QString::fromUtf8(std::getenv("PDVR_WIDGET_STATE"));
-  QFile file(path + ".tmp");
-  if (file.open(QIODevice::WriteOnly))
-  {
-    file.write(QJsonDocument(widgets).toJson(QJsonDocument::Compact));
-    file.close();
-    // rename(2) replaces the old state at once: a reader never sees none.
-    std::rename((path + ".tmp").toLocal8Bit().constData(), path.toLocal8Bit().constData());
-  }
-}

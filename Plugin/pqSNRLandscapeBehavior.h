@@ -21,11 +21,9 @@
  * Precision Volume in the active view (pqReferenceComparison.h), its
  * difference image opens labelled, and the abort button stops it too.
  *
- * With PDVR_WIDGET_STATE set, the screen rectangle, enabled state and text
- * of the widgets named in PDVR_WIDGET_NAMES (comma-separated object names:
- * ParaView's Apply button "Accept", the status bar's "AbortButton", the
- * plan's "LandscapePlanText") are written there as JSON four times a second,
- * for the GUI tests that click them.
+ * With a test probe, ParaView's Apply button "Accept", the status bar's
+ * "AbortButton" and the plan's "LandscapePlanText" are among the widgets it
+ * reports (pqTestProbe), for the GUI tests that click them.
  */
 #ifndef pqSNRLandscapeBehavior_h
 #define pqSNRLandscapeBehavior_h
@@ -56,7 +54,6 @@ private Q_SLOTS:
   void onComparisonAdded(pqPipelineSource* comparison);
   void onRepresentationAdded(pqRepresentation* repr);
   void labelLandscapeOutput(pqDataRepresentation* repr);
-  void writeWidgetState();
 
 private:
   void watchForAbort(pqPipelineSource* source);

@@ -16,6 +16,7 @@
 #define vtkPrecisionVolumeMapper_h
 
 #include "PrecisionDVRRenderingModule.h"
+#include "vtkCommand.h" // FrameCastEvent
 #include "vtkVolumeMapper.h"
 
 #include <functional>
@@ -40,6 +41,18 @@ public:
   static vtkPrecisionVolumeMapper* New();
   vtkTypeMacro(vtkPrecisionVolumeMapper, vtkVolumeMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Invoked for every image cast into a window (on the thread that
+   * renders): the call data is the cast as JSON text (const char*):
+   * interactive, background, image_sample_distance, width, height and
+   * sample_fraction_x1000. What a test driving the GUI with real input
+   * events observes to see which frames were coarse (pqTestProbe).
+   */
+  enum
+  {
+    FrameCastEvent = vtkCommand::UserEvent + 53
+  };
 
   ///@{
   /**

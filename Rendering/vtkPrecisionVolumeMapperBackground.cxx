@@ -231,7 +231,7 @@ void vtkPrecisionVolumeMapper::InstallBackgroundLevels()
     this->UpdateDisplayImage(in.Scratch);
     in.FrameKey = level.Key;
     in.DisplaySceneKey = level.SceneKey;
-    vtkPrecisionVolumeMapperFrameLog::LogFrame(false, true, level.Plan.ImageSampleDistance, w, h, level.Plan.SampleFraction);
+    vtkPrecisionVolumeMapperFrameLog::LogFrame(this, false, true, level.Plan.ImageSampleDistance, w, h, level.Plan.SampleFraction);
   }
 }
 

@@ -4,6 +4,8 @@
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkPrecisionVolumeMapperInternals.h"
 
+#include "NumberText.h"
+
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -372,7 +374,7 @@ bool vtkPrecisionVolumeMapper::CastFrame(RenderInputs& inputs, const FramePlan& 
   this->RecordCast(plan, w, h);
   this->UpdateDisplayImage(in.Output);
   in.DisplaySceneKey = this->SceneKeyOf(inputs);
-  vtkPrecisionVolumeMapperFrameLog::LogFrame(plan.Interactive, false, plan.ImageSampleDistance, w, h, plan.SampleFraction);
+  vtkPrecisionVolumeMapperFrameLog::LogFrame(this, plan.Interactive, false, plan.ImageSampleDistance, w, h, plan.SampleFraction);
   return true;
 }
 
@@ -428,23 +430,20 @@ void vtkPrecisionVolumeMapper::DrawImage(vtkRenderer* ren, vtkVolume* vol)
   in.Screen.Draw(ren, vol, in.DisplaySize[0], in.DisplaySize[1], in.Display.data(), in.DisplayVersion);
 }
 
-// With PDVR_FRAME_LOG set (GUI tests), one line per cast image: whether it
-// was interactive, its image sample distance and size. The GUI's own
-// process is the only place a test driving it with real input events can
-// see which frames were coarse.
-void vtkPrecisionVolumeMapperFrameLog::LogFrame(bool interactive, bool background, int distance, int width, int height, double sampleFraction)
+// One FrameCastEvent per cast image: whether it was interactive, its image
+// sample distance and size. The GUI's own process is the only place a test
+// driving it with real input events can see which frames were coarse.
+void vtkPrecisionVolumeMapperFrameLog::LogFrame(vtkPrecisionVolumeMapper* mapper, bool interactive, bool background,
+  int distance, int width, int height, double sampleFraction)
 {
-  const char* path = std::getenv("PDVR_FRAME_LOG");
-  if (!path || !*path)
+  if (!mapper->HasObserver(vtkPrecisionVolumeMapper::FrameCastEvent))
   {
     return;
   }
-  if (FILE* f = std::fopen(path, "a"))
-  {
-    std::fprintf(f,
-      "{\"interactive\": %s, \"background\": %s, \"image_sample_distance\": %d, \"width\": %d, "
-      "\"height\": %d, \"sample_fraction_x1000\": %d}\n",
-      interactive ? "true" : "false", background ? "true" : "false", distance, width, height, static_cast<int>(std::lround(1000 * sampleFraction)));
-    std::fclose(f);
-  }
+  pdvr::TextStream text;
+  text << "{\"interactive\": " << (interactive ? "true" : "false") << ", \"background\": "
+       << (background ? "true" : "false") << ", \"image_sample_distance\": " << distance << ", \"width\": " << width
+       << ", \"height\": " << height << ", \"sample_fraction_x1000\": " << std::lround(1000 * sampleFraction) << "}";
+  const std::string json = text.str();
+  mapper->InvokeEvent(vtkPrecisionVolumeMapper::FrameCastEvent, const_cast<char*>(json.c_str()));
 }

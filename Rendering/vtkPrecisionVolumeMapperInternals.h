@@ -139,8 +139,9 @@ struct vtkPrecisionVolumeMapper::BackgroundStillFrame
 
 namespace vtkPrecisionVolumeMapperFrameLog
 {
-// With PDVR_FRAME_LOG set (GUI tests), one line per image cast into a
-// window: interactive or not, cast in the background or not, its image
-// sample distance, size and share of samples.
-void LogFrame(bool interactive, bool background, int distance, int width, int height, double sampleFraction);
+// FrameCastEvent for one image cast into a window: interactive or not,
+// cast in the background or not, its image sample distance, size and share
+// of samples.
+void LogFrame(vtkPrecisionVolumeMapper* mapper, bool interactive, bool background, int distance, int width,
+  int height, double sampleFraction);
 }

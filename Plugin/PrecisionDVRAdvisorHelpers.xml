@@ -1,5 +1,22 @@
 <ServerManagerConfiguration>
+  <!-- The Precision Advisor dock's work where the data is (built-in session
+       or pvserver): proxies it makes and polls, never registered. -->
   <ProxyGroup name="precision_dvr_helpers">
+    <SourceProxy name="SceneDescriptors" class="vtkPrecisionSceneDescriptors">
+      <Documentation>The scene's descriptors for the descriptor mean model (vtkPrecisionSceneDescriptors).</Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <DataTypeDomain name="input_type"><DataType value="vtkImageData"/></DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="ArrayName" command="SetArrayName" number_of_elements="1" default_values=""/>
+      <StringVectorProperty name="TransferFunctionJSON" command="SetTransferFunctionJSON" number_of_elements="1"
+                            default_values=""/>
+      <Property name="StartCompute" command="StartCompute"/>
+      <IntVectorProperty name="State" command="GetState" information_only="1" number_of_elements="1"
+                         default_values="0"/>
+      <StringVectorProperty name="DescriptorsJSON" command="GetDescriptorsJSON" information_only="1"
+                            number_of_elements="1"/>
+      <StringVectorProperty name="LastError" command="GetLastError" information_only="1" number_of_elements="1"/>
+    </SourceProxy>
     <SourceProxy name="AuditJob" class="vtkPrecisionAuditJob">
       <Documentation>The Precision Advisor's Audit this Volume where the data is (vtkPrecisionAuditJob).</Documentation>
       <InputProperty name="Input" command="SetInputConnection">

@@ -1,0 +1,76 @@
+/**
+ * @class pqPrecisionAdvisorScene
+ * @brief The scene the advisor dock advises on, as read from the active
+ * representation: what data set, array, transfer function, q and camera
+ * kind (what a fit depends on), the data's size and the Precision Volume's
+ * s, and the settings the Precision Volume refuses.
+ *
+ * It also gives the keys that tell whether a result still belongs to the
+ * scene: a fit's (FitKey: data, array, transfer function, q, camera kind),
+ * a comparison's (everything the comparison copied from the view: its
+ * numerics and camera too) and an audit's (the stock Volume's mapper,
+ * distances, camera and size). A result made for another key is stale.
+ */
+#ifndef pqPrecisionAdvisorScene_h
+#define pqPrecisionAdvisorScene_h
+
+#include <QPointer>
+#include <QString>
+
+#include "pqDataRepresentation.h" // QPointer members need the whole type
+class pqOutputPort;
+class pqView;
+
+class pqPrecisionAdvisorScene
+{
+public:
+  enum Kinds
+  {
+    NONE,             // nothing active, or no data
+    PRECISION_VOLUME, // the "Precision Volume" representation
+    STOCK_VOLUME,     // ParaView's "Volume"
+    OTHER             // any other representation of the data
+  };
+
+  /** The scene of a representation (NONE for null). */
+  static pqPrecisionAdvisorScene Of(pqDataRepresentation* repr);
+
+  Kinds Kind = NONE;
+  QPointer<pqDataRepresentation> Representation;
+  QString Identity; // the source proxy's global id and port: what tells data sets apart
+  QString DataName;
+  QString Array;
+  QString TransferFunction; // ParaView colour-map JSON of the colour map and opacity
+  int Quantization = 0;
+  bool Parallel = false;
+  int Dimensions[3] = { 0, 0, 0 };
+  double RayLength = 0.0; // l: the largest dimension
+  double SamplesPerVoxel = 2.0;
+  bool RemoteServer = false;
+  /**
+   * The settings the Precision Volume's ray caster does not compute, one a
+   * line ("Shade: lighting ... is not computed yet"), for both volume
+   * representations: they share Shade, the blend mode, cropping and the
+   * rest, and the one rule refuses them (pdvr::vtkglue::FindRefusals).
+   */
+  QString Refusal;
+
+  bool IsVolume() const { return this->Kind == PRECISION_VOLUME || this->Kind == STOCK_VOLUME; }
+  pqOutputPort* Port() const;
+  pqView* View() const;
+
+  /** What a fit depends on. */
+  QString FitKey() const;
+  /** What a comparison of this view depends on. */
+  QString ComparisonKey() const;
+  /** What an audit of this view at at most longestSide pixels depends on. */
+  QString AuditKey(int longestSide) const;
+  /** What differs between the scene of key `was` and now, in words ("" when nothing). */
+  static QString Difference(const QString& was, const QString& now);
+
+private:
+  QString CameraText() const;
+  QString Parts(const char* what) const;
+};
+
+#endif

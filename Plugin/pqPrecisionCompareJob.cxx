@@ -1,0 +1,216 @@
+#include "pqPrecisionCompareJob.h"
+#include "pqReferenceComparison.h"
+
+#include "vtkPrecisionReferenceComparison.h"
+
+#include "pqActiveObjects.h"
+#include "pqApplicationCore.h"
+#include "pqDataRepresentation.h"
+#include "pqObjectBuilder.h"
+#include "pqOutputPort.h"
+#include "pqPipelineSource.h"
+#include "pqServer.h"
+#include "pqView.h"
+#include "vtkAlgorithm.h"
+#include "vtkCallbackCommand.h"
+#include "vtkCommand.h"
+#include "vtkExecutive.h"
+#include "vtkImageData.h"
+#include "vtkNew.h"
+#include "vtkSMParaViewPipelineControllerWithRendering.h"
+#include "vtkSMPropertyHelper.h"
+#include "vtkSMSourceProxy.h"
+#include "vtkSMViewLayoutProxy.h"
+#include "vtkSMViewProxy.h"
+
+#include <algorithm>
+#include <chrono>
+#include <thread>
+
+pqPrecisionCompareJob::pqPrecisionCompareJob(
+  const pqPrecisionAdvisorScene& scene, const std::string& modelJSON, QObject* parent)
+  : pqPrecisionJob(parent)
+  , Scene(scene)
+  , ModelJSON(modelJSON)
+{
+}
+
+pqPrecisionCompareJob::~pqPrecisionCompareJob()
+{
+  if (this->Worker.valid())
+  {
+    this->Prerender->SetAbortExecute(1);
+    this->Worker.wait();
+  }
+}
+
+QString pqPrecisionCompareJob::start()
+{
+  pqDataRepresentation* repr = this->Scene.Representation;
+  pqOutputPort* port = this->Scene.Port();
+  pqView* volumeView = this->Scene.View();
+  if (this->Scene.Kind != pqPrecisionAdvisorScene::PRECISION_VOLUME || !port || !volumeView)
+  {
+    return this->Outcome = tr("Compare: show the volume as Precision Volume first.");
+  }
+  if (!this->Scene.Refusal.isEmpty())
+  {
+    return this->Outcome = tr("Compare refused: the Precision Volume draws nothing while these settings are set "
+                              "(%1).")
+                             .arg(QString(this->Scene.Refusal).replace('\n', "; "));
+  }
+  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
+  pqPipelineSource* comparison =
+    builder->createFilter("filters", pqReferenceComparisonXMLName, port->getSource(), port->getPortNumber());
+  const QString why = comparison ? pqConfigureReferenceComparison(comparison->getProxy(), repr) : tr("not created");
+  if (!why.isEmpty())
+  {
+    if (comparison)
+    {
+      builder->destroy(comparison);
+    }
+    return this->Outcome = tr("Compare: %1.").arg(why);
+  }
+  vtkSMPropertyHelper(comparison->getProxy(), "ModelJSON").Set(this->ModelJSON.c_str());
+  comparison->getProxy()->UpdateVTKObjects();
+  comparison->setModifiedState(pqProxy::UNMODIFIED);
+  this->Comparison = comparison;
+  // The volume stays the active source: the dock goes on advising on it,
+  // and the properties panel is not rebuilt for the new filter.
+  pqActiveObjects::instance().setActivePort(port);
+  auto* local = vtkPrecisionReferenceComparison::SafeDownCast(comparison->getProxy()->GetClientSideObject());
+  auto* upstream = vtkAlgorithm::SafeDownCast(port->getSource()->getProxy()->GetClientSideObject());
+  vtkImageData* volume =
+    upstream ? vtkImageData::SafeDownCast(upstream->GetOutputDataObject(port->getPortNumber())) : nullptr;
+  if (!local || !volume)
+  {
+    // A remote server renders it in the pipeline, where the data is.
+    this->showDifference();
+    return QString();
+  }
+  this->Prerender = vtkSmartPointer<vtkPrecisionReferenceComparison>::New();
+  this->Prerender->CopySettings(local);
+  this->PrerenderVolume = vtkSmartPointer<vtkImageData>::New();
+  this->PrerenderVolume->DeepCopy(volume);
+  this->Prerender->SetInputDataObject(this->PrerenderVolume);
+  this->Prerender->SetInputArrayToProcess(0, local->GetInputArrayInformation(0));
+  // One core for the GUI; no messages from the worker (VTK's go to a widget
+  // of the GUI thread): its error is its LastError.
+  this->Prerender->SetNumberOfThreads(std::max(1, static_cast<int>(std::thread::hardware_concurrency()) - 1));
+  vtkNew<vtkCallbackCommand> quiet;
+  for (vtkObject* o :
+    { static_cast<vtkObject*>(this->Prerender), static_cast<vtkObject*>(this->Prerender->GetExecutive()) })
+  {
+    o->AddObserver(vtkCommand::ErrorEvent, quiet);
+    o->AddObserver(vtkCommand::WarningEvent, quiet);
+  }
+  vtkPrecisionReferenceComparison* job = this->Prerender;
+  this->Worker = std::async(std::launch::async, [job]() {
+    job->Update();
+    return std::string(job->GetLastError());
+  });
+  return QString();
+}
+
+pqPrecisionJob::States pqPrecisionCompareJob::poll()
+{
+  if (!this->Worker.valid())
+  {
+    // Remote, rendered in the pipeline; or cancelled before the worker ran.
+    return this->Cancelled ? CANCELLED : this->Outcome.startsWith(tr("Compare:")) ? FAILED : DONE;
+  }
+  if (this->Worker.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+  {
+    return RUNNING;
+  }
+  const std::string error = this->Worker.get();
+  const bool aborted =
+    this->Cancelled || this->Prerender->GetAbortExecute() != 0 || error.find("aborted") != std::string::npos;
+  this->Prerender = nullptr;
+  this->PrerenderVolume = nullptr;
+  if (aborted || !error.empty())
+  {
+    // Nothing was shown: the comparison goes again, and says why.
+    this->discard();
+    this->Outcome = aborted ? tr("Compare cancelled.") : tr("Compare: %1").arg(error.c_str());
+    return aborted ? CANCELLED : FAILED;
+  }
+  this->showDifference();
+  return this->Outcome.startsWith(tr("Compare:")) ? FAILED : DONE;
+}
+
+void pqPrecisionCompareJob::cancel()
+{
+  this->Cancelled = true;
+  if (this->Prerender)
+  {
+    this->Prerender->SetAbortExecute(1);
+  }
+}
+
+QString pqPrecisionCompareJob::progress() const
+{
+  if (this->Cancelled)
+  {
+    return tr("Cancelling the comparison...");
+  }
+  return tr("Rendering the view at p = 100 for %1 in the background...")
+    .arg(this->Comparison ? this->Comparison->getSMName() : QString());
+}
+
+void pqPrecisionCompareJob::discard()
+{
+  if (this->Comparison)
+  {
+    pqApplicationCore::instance()->getObjectBuilder()->destroy(this->Comparison);
+  }
+}
+
+void pqPrecisionCompareJob::showDifference()
+{
+  pqPipelineSource* comparison = this->Comparison;
+  pqView* volumeView = this->Scene.View();
+  pqOutputPort* port = this->Scene.Port();
+  if (!comparison || !volumeView || !port)
+  {
+    this->Outcome = tr("Compare: the volume or its view was deleted meanwhile.");
+    return;
+  }
+  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
+  pqView* view = builder->createView("RenderView", port->getServer());
+  vtkSMViewLayoutProxy* layout = vtkSMViewLayoutProxy::FindLayout(volumeView->getViewProxy());
+  const int at = layout ? layout->GetViewLocation(volumeView->getViewProxy()) : -1;
+  vtkNew<vtkSMParaViewPipelineControllerWithRendering> controller;
+  if (at >= 0)
+  {
+    // Below the volume's view, not beside it: the view angle is vertical,
+    // so a view made lower keeps the whole volume in sight, where one made
+    // narrower clips it at its sides.
+    const int first = layout->SplitVertical(at, 0.5);
+    layout->AssignView(first + 1, view->getViewProxy());
+  }
+  else
+  {
+    controller->AssignViewToLayout(view->getViewProxy());
+  }
+  controller->Show(vtkSMSourceProxy::SafeDownCast(comparison->getProxy()), 0, view->getViewProxy());
+  view->render();
+  this->DifferenceView = view;
+  // The dock goes on advising on the volume.
+  pqActiveObjects::instance().setActiveView(volumeView);
+  pqActiveObjects::instance().setActivePort(port);
+  pqReferenceComparisonNumbers numbers;
+  if (!pqReferenceComparisonResult(comparison, &numbers))
+  {
+    vtkSMProxy* proxy = comparison->getProxy();
+    proxy->UpdatePropertyInformation(proxy->GetProperty("LastError"));
+    const QString error = vtkSMPropertyHelper(proxy, "LastError").GetAsString();
+    this->Outcome = tr("Compare: %1").arg(error.isEmpty() ? tr("the comparison has no result") : error);
+    return;
+  }
+  vtkSMProxy* proxy = comparison->getProxy();
+  proxy->UpdatePropertyInformation(proxy->GetProperty("LastSummary"));
+  this->Result =
+    tr("%1: %2.").arg(comparison->getSMName()).arg(vtkSMPropertyHelper(proxy, "LastSummary").GetAsString());
+  this->Outcome = tr("Compared: the difference image is in %1, below the volume's view.").arg(view->getSMName());
+}
