@@ -82,7 +82,10 @@ void pqBackgroundStillFrames::onStartup()
 {
   // The test probe (PDVR_TEST_PROBE), made before the first representation
   // so that it observes every Precision Volume's frames.
-  pqTestProbe::instance();
+  if (pqTestProbe* probe = pqTestProbe::instance())
+  {
+    probe->watchWidgets({ "PrecisionStillFrameCancel", "PrecisionStillFramePreviewNotice" });
+  }
   pqServerManagerModel* model = pqApplicationCore::instance()->getServerManagerModel();
   QObject::connect(model, &pqServerManagerModel::representationAdded, this,
     &pqBackgroundStillFrames::onRepresentationAdded);

@@ -193,7 +193,8 @@ void SetLogTicks(vtkAxis* axis, double x0, double x1)
   }
   for (double v : candidates)
   {
-    positions->InsertNextValue(v);
+    // A log axis takes its tick positions in its scaled (log10) coordinates.
+    positions->InsertNextValue(std::log10(v));
     labels->InsertNextValue(QString::number(v, 'g', 2).toStdString());
   }
   axis->SetCustomTickPositions(positions, labels);
@@ -317,6 +318,7 @@ void pqPrecisionAdvisorChart::redraw()
   }
   d["x_tick_labels"] = ticks;
   this->Description = d;
+  Q_EMIT this->drawn();
 }
 
 void pqPrecisionAdvisorChart::clear(const QString& why)

@@ -71,6 +71,10 @@ public:
   /** Nothing drawn (no scene, or one the advice refuses), with why below it. */
   void clear(const QString& why);
 
+Q_SIGNALS:
+  /** After every redraw (a new page, new inputs). */
+  void drawn();
+
 private Q_SLOTS:
   void redraw();
 

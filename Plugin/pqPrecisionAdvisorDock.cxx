@@ -99,6 +99,13 @@ pqPrecisionAdvisorDock::pqPrecisionAdvisorDock(const QString& title, QWidget* pa
   QObject::connect(this->Ui->AuditPanel->sizeBox(), QOverload<int>::of(&QSpinBox::valueChanged), this,
     &pqPrecisionAdvisorDock::render);
   QObject::connect(this->Ui->CancelJobButton, &QPushButton::clicked, this->Jobs, &pqPrecisionJobController::cancel);
+  QObject::connect(this->Ui->AdvisorChart, &pqPrecisionAdvisorChart::drawn, this, [this]() {
+    if (pqTestProbe* probe = pqTestProbe::instance())
+    {
+      this->ProbeState = this->probeState(); // the chart's page, say
+      probe->changed();
+    }
+  });
 
   // Every change of the model, a job or the frame times: the views again.
   QObject::connect(this->Model, &pqPrecisionAdvisorModel::changed, this, &pqPrecisionAdvisorDock::render);
@@ -454,9 +461,13 @@ void pqPrecisionAdvisorDock::jobFinished(pqPrecisionJob* job, int state)
   this->JobMessageFailed = state == pqPrecisionJob::FAILED;
   if (auto* compare = qobject_cast<pqPrecisionCompareJob*>(job))
   {
-    if (state == pqPrecisionJob::DONE && compare->comparison())
+    if (state == pqPrecisionJob::DONE && compare->comparison() && !compare->result().isEmpty())
     {
       this->Model->setComparison(compare->scene(), compare->comparison(), compare->result());
+    }
+    else if (state == pqPrecisionJob::DONE)
+    {
+      this->JobMessageFailed = true; // the difference could not be shown: the outcome says why
     }
   }
   else if (auto* audit = qobject_cast<pqPrecisionAuditJob*>(job))

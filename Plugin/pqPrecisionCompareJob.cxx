@@ -84,8 +84,8 @@ QString pqPrecisionCompareJob::start()
     upstream ? vtkImageData::SafeDownCast(upstream->GetOutputDataObject(port->getPortNumber())) : nullptr;
   if (!local || !volume)
   {
-    // A remote server renders it in the pipeline, where the data is.
-    this->showDifference();
+    // A remote server renders it in the pipeline, where the data is
+    // (finish(), at the first poll).
     return QString();
   }
   this->Prerender = vtkSmartPointer<vtkPrecisionReferenceComparison>::New();
@@ -116,8 +116,8 @@ pqPrecisionJob::States pqPrecisionCompareJob::poll()
 {
   if (!this->Worker.valid())
   {
-    // Remote, rendered in the pipeline; or cancelled before the worker ran.
-    return this->Cancelled ? CANCELLED : this->Outcome.startsWith(tr("Compare:")) ? FAILED : DONE;
+    // Remote: rendered in the pipeline when finish() shows it.
+    return this->Cancelled ? CANCELLED : DONE;
   }
   if (this->Worker.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
   {
@@ -135,8 +135,12 @@ pqPrecisionJob::States pqPrecisionCompareJob::poll()
     this->Outcome = aborted ? tr("Compare cancelled.") : tr("Compare: %1").arg(error.c_str());
     return aborted ? CANCELLED : FAILED;
   }
+  return DONE; // finish() shows it
+}
+
+void pqPrecisionCompareJob::finish()
+{
   this->showDifference();
-  return this->Outcome.startsWith(tr("Compare:")) ? FAILED : DONE;
 }
 
 void pqPrecisionCompareJob::cancel()

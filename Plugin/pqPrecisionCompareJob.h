@@ -41,6 +41,7 @@ public:
   QString start() override;
   States poll() override;
   void cancel() override;
+  void finish() override;
   QString progress() const override;
   QString outcome() const override { return this->Outcome; }
   int stallMeasureDelayMs() const override { return 300; }

@@ -37,6 +37,12 @@ public:
   virtual States poll() = 0;
   /** Asks it to stop; poll() then reports CANCELLED (or DONE if it was ahead). */
   virtual void cancel() = 0;
+  /**
+   * Once poll() said DONE: what the GUI thread does with the result (a
+   * comparison's difference view, say). ParaView's own work, not the
+   * job's: the event loop's stalls are no longer measured.
+   */
+  virtual void finish() {}
   /** What it does now, for the status line ("12 images so far."). */
   virtual QString progress() const = 0;
   /** The outcome in words, once it ended (the failure's reason included). */

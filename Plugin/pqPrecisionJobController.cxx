@@ -42,7 +42,9 @@ bool pqPrecisionJobController::start(pqPrecisionJob* job)
     this->end(pqPrecisionJob::FAILED);
     return false;
   }
-  this->MeasureAfterMs = this->Current->stallMeasureDelayMs();
+  // Counted from now: what start() set off (a new pipeline object's panel,
+  // say) and the job's own delay are ParaView's work, not the job's.
+  this->MeasureAfterMs = this->Clock.elapsed() + this->Current->stallMeasureDelayMs();
   this->SinceBeat.start();
   this->Heartbeat.start();
   this->Poll.start();
@@ -92,6 +94,10 @@ void pqPrecisionJobController::end(int state)
   this->Poll.stop();
   this->Heartbeat.stop();
   this->LastSeconds = this->Clock.elapsed() / 1000.0;
+  if (state == pqPrecisionJob::DONE)
+  {
+    this->Current->finish();
+  }
   this->Last = std::move(this->Current);
   Q_EMIT this->finished(this->Last.get(), state);
 }

@@ -154,11 +154,13 @@ void pqTestProbe::write()
   QWidget* main = pqCoreUtilities::mainWidget();
   for (const QString& name : this->Watched)
   {
-    // Looked up once (a search of the whole window), then kept.
+    // Looked up once (a search of the whole window), then kept; one not
+    // there yet (a landscape's plan line) is looked for again every 2 s.
     QPointer<QWidget>& w = this->Widgets[name];
-    if (!w && main)
+    if (!w && main && (this->Sequence % 8 == 0 || !this->Searched.contains(name)))
     {
       w = main->findChild<QWidget*>(name);
+      this->Searched.insert(name);
     }
     if (!w)
     {

@@ -71,6 +71,7 @@ private:
   QMap<QString, Section> Sections;
   QStringList Watched;
   QMap<QString, QPointer<QWidget>> Widgets;
+  QSet<QString> Searched;
   QMap<QString, QJsonArray> Logs;
   QSet<vtkObject*> Observed;
   QTimer Timer, Soon;
