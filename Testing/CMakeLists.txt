@@ -100,15 +100,22 @@ add_test(NAME GUI.advisor
     "${CMAKE_BINARY_DIR}/Testing/gui_advisor.png")
 set_tests_properties(GUI.advisor PROPERTIES LABELS "paraview;gui" TIMEOUT 600)
 
+# One job at a time under real clicks: a Fit asked for during a Compare is
+# refused with a message, Cancel stops the Compare, then a Fit and its Cancel.
+add_test(NAME GUI.jobs
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_jobs.sh"
+    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
+    "${CMAKE_BINARY_DIR}/Testing/gui_jobs.png")
+set_tests_properties(GUI.jobs PROPERTIES LABELS "paraview;gui" TIMEOUT 600)
+
 # Audit this Volume under real clicks: the stock Volume's scene gathered by
-# the dock, precision-dvr audit in a process of its own (Cancel, then to the
-# end), real and simulated SNR within 1 dB, the user's scene unchanged.
+# the dock, the audit engine where the data is (Cancel, then to the end),
+# real and simulated SNR within 1 dB, the user's scene unchanged.
 add_test(NAME GUI.audit
   COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_audit.sh"
     "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
     "${CMAKE_BINARY_DIR}/Testing/gui_audit.png")
-set_tests_properties(GUI.audit PROPERTIES LABELS "paraview;gui" TIMEOUT 1200
-  ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR}")
+set_tests_properties(GUI.audit PROPERTIES LABELS "paraview;gui" TIMEOUT 1200)
 
 # The numerics and their C++ tests under AddressSanitizer + UBSan, and the
 # MPFR paths under valgrind (no errors, no leaks): a separate build.
@@ -169,6 +176,6 @@ set_tests_properties(GUI.client_server PROPERTIES LABELS "paraview;gui;mpi" TIME
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
     Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.audit Python.reference_comparison Python.regression
-    Python.matches_stock_volume Python.threads_per_rank Python.readers Python.refusals GUI.precision_volume GUI.refusals GUI.drag GUI.background GUI.advisor GUI.audit GUI.open GUI.landscape GUI.client_server)
+    Python.matches_stock_volume Python.threads_per_rank Python.readers Python.refusals GUI.precision_volume GUI.refusals GUI.drag GUI.background GUI.advisor GUI.jobs GUI.audit GUI.open GUI.landscape GUI.client_server)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()

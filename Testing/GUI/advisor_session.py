@@ -5,12 +5,15 @@ are real input events from xdotool once this script has returned to the
 event loop. What a test cannot click without knowing the layout of the
 colour-map editor and the pipeline browser, it asks for through files that
 a repeating timer of the render view's interactor (run by Qt's event loop,
-on the GUI thread) looks for: $PDVR_ADVISOR_COMMANDS/edit-tf (apply another
-colour preset to the active colour map), /select-other (make the second
+on the GUI thread) looks for: $PDVR_ADVISOR_COMMANDS/edit-tf and /edit-tf-again (apply
+another colour preset to the active colour map), /select-other (make the second
 source active), /select-first, /report-views (write the views, their
 visible representations and colour arrays to $PDVR_ADVISOR_COMMANDS/../views.json),
 /landscape (a small SNR Error Landscape of the fitted volume, its points and
-the server's ranks to ../landscape.json)."""
+the server's ranks to ../landscape.json), /delete-all (every source
+deleted: nothing loaded), /report-sources (the pipeline's
+sources by name to ../sources.json), /shade-on and /shade-off (the volume's
+Shade, a setting the Precision Volume refuses)."""
 import os
 import traceback
 
@@ -39,6 +42,8 @@ try:
             os.remove(path)
             if name == "edit-tf":
                 simple.GetColorTransferFunction("MarschnerLobb").ApplyPreset("Viridis (matplotlib)", True)
+            elif name == "edit-tf-again":
+                simple.GetColorTransferFunction("MarschnerLobb").ApplyPreset("Cool to Warm", True)
             elif name == "select-other":
                 simple.SetActiveSource(other)
             elif name == "select-first":
@@ -52,6 +57,14 @@ try:
                 write_result(os.path.join(commands, "..", "landscape.json"),
                              {"points": info.GetNumberOfPoints(), "ranks": ranks,
                               "remote": simple.servermanager.ActiveConnection.IsRemote()})
+            elif name == "delete-all":
+                for proxy in list(simple.GetSources().values()):
+                    simple.Delete(proxy)
+            elif name == "report-sources":
+                write_result(os.path.join(commands, "..", "sources.json"),
+                             {"sources": sorted(k[0] for k in simple.GetSources())})
+            elif name in ("shade-on", "shade-off"):
+                simple.GetDisplayProperties(src, view).Shade = 1 if name == "shade-on" else 0
             elif name == "report-views":
                 views = []
                 for v in simple.GetViews():

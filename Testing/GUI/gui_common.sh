@@ -5,6 +5,9 @@
 # $work (a temporary directory), $display, DISPLAY, and runs "cleanup" on
 # exit (kills $gui, $wm and $xvfb). PDVR_GUI_SCREEN sets the screen
 # (default 1280x1024); PDVR_GUI_FILL=1 makes ParaView's window fill it.
+# The plugin's test probe writes what the GUI shows to $probe
+# (PDVR_TEST_PROBE, pqTestProbe); probe EXPRESSION prints a Python
+# expression over it as "d" (probe.py).
 for tool in Xvfb openbox xdotool xwd convert; do
   command -v "$tool" > /dev/null || { echo "$tool is missing (scripts/setup.sh installs it)"; exit 1; }
 done
@@ -43,6 +46,9 @@ display=":$(head -n 1 "$work/display")"
 export DISPLAY="$display"
 # session_io.py, for the session scripts run inside ParaView.
 export PYTHONPATH="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)${PYTHONPATH:+:$PYTHONPATH}"
+probe="$work/probe.json"
+export PDVR_TEST_PROBE="$probe"
+probe() { python3 "$(dirname "${BASH_SOURCE[0]}")/probe.py" "$probe" "$1"; }
 xserver_up() { kill -0 "$xvfb" 2>/dev/null && xdotool getmouselocation > /dev/null 2>&1; }
 wait_for 30 "Xvfb on $display" xserver_up || { cat "$work/xvfb.log"; exit 1; }
 echo "Xvfb on $display"

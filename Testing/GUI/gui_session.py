@@ -36,7 +36,7 @@ except Exception:
     result = {"error": traceback.format_exc()}
 # The panel session of test_gui.sh (PDVR_GUI_PANEL set): a named format for
 # every stage, so that the panel disables Precision and shows p = 11 for
-# each stage (the plugin writes what the panel shows to PDVR_PANEL_STATE).
+# each stage (the plugin's test probe writes what the panel shows).
 if os.environ.get("PDVR_GUI_PANEL") and "error" not in result:
     try:
         rep.Format = "fp16"

@@ -2,7 +2,8 @@
 the Wavelet shown as "Precision Volume" on one exact background colour, no
 orientation axes and no scalar bar (so that any pixel of another colour in
 the view is the volume). The panel's fields are clicked by xdotool; the
-plugin writes what the panel shows to PDVR_PANEL_STATE."""
+plugin's test probe (PDVR_TEST_PROBE) writes what the panel and the
+advisor dock show."""
 import os
 import traceback
 

@@ -32,7 +32,7 @@ mkdir -p "$work/locales"
 localedef -i de_DE -f UTF-8 "$work/locales/de_DE.UTF-8" > /dev/null 2>&1 || {
   echo "localedef -i de_DE -f UTF-8 failed (Debian's 'locales' package is missing)"; exit 1; }
 export LOCPATH="$work/locales" LANG=de_DE.UTF-8 LC_ALL=de_DE.UTF-8
-export PDVR_ADVISOR_STATE="$work/advisor.json"
+export PDVR_TEST_PROBE="$work/probe.json"  # what the plugin shows (pqTestProbe)
 # Starts ParaView on gui_session.py (logging to $1) and waits up to 120 s for
 # the session's result file; extra environment comes before the call.
 start_session() {
@@ -51,8 +51,7 @@ xwd -root -display "$display" -silent > "$work/screen.xwd"
 convert "xwd:$work/screen.xwd" "$shot"
 echo "screenshot: $shot"
 cat "$work/result.json"; echo
-cat "$work/advisor.json" 2>/dev/null; echo
-PYTHONPATH="$here/../Python" python3 - "$work/result.json" "$shot" "$work/advisor.json" <<'PY'
+PYTHONPATH="$here/../Python" python3 - "$work/result.json" "$shot" "$work/probe.json" <<'PY'
 import json, os, subprocess, sys
 from harness import check, finish
 r = json.load(open(sys.argv[1]))
@@ -64,10 +63,11 @@ check(r["scalar_bar"], "GUI behaviour showed the scalar bar")
 check(r["precision"] == 10, "Precision property set")
 check(r.get("decimal_point") == ",", "the GUI ran under a comma-decimal locale (%r)" % r.get("decimal_point"))
 # The Precision Advisor dock followed the active representation.
-a = json.load(open(sys.argv[3])) if os.path.exists(sys.argv[3]) else {}
+a = json.load(open(sys.argv[3]))["sections"].get("advisor", {}) if os.path.exists(sys.argv[3]) else {}
 check(a.get("samples_per_voxel") == 4.0 and a.get("ray_length") == 40, "advisor dock sees s = 4, l = 40 (%s)"
       % {k: a.get(k) for k in ("samples_per_voxel", "ray_length")})
-check(a.get("model") == "mean" and a.get("formats") == 7, "advisor dock lists the 7 named formats (mean model)")
+check(a.get("model") == "descriptor" and a.get("formats") == 7,
+      "advisor dock lists the 7 named formats (the scene's descriptor mean model: %s)" % a.get("model_label"))
 check(a.get("representation_format") == "custom", "advisor dock reads the representation's format (%s)"
       % a.get("representation_format"))
 check("At s = 4" in a.get("suggestion", ""), "advisor dock suggests: %s" % a.get("suggestion"))
@@ -97,26 +97,27 @@ kill "$gui" 2>/dev/null || true
 wait "$gui" 2>/dev/null || true
 rm -f "$work/result.json"
 panel_shot="${shot%.png}_panel.png"
-export PDVR_GUI_PANEL=1 PDVR_PANEL_STATE="$work/panel.json"
+rm -f "$work/probe.json"
+export PDVR_GUI_PANEL=1
 start_session "$work/paraview_panel.log"
 # The panel state is written twice a second once the event loop has updated it.
 for _ in $(seq 1 30); do
-  grep -q '"format": 4' "$work/panel.json" 2>/dev/null && break
+  [ "$(python3 "$here/probe.py" "$work/probe.json" "d['sections']['panel']['format']")" = 4 ] && break
   sleep 1
 done
 sleep 2
 xwd -root -display "$display" -silent > "$work/screen_panel.xwd"
 convert "xwd:$work/screen_panel.xwd" "$panel_shot"
 echo "panel screenshot: $panel_shot"
-grep '"effective_precisions"' "$work/panel.json" 2>/dev/null || echo "no panel state written"
-PYTHONPATH="$here/../Python" python3 - "$work/result.json" "$work/panel.json" <<'PY'
+python3 "$here/probe.py" "$work/probe.json" "d['sections']['panel']['effective_precisions']"
+PYTHONPATH="$here/../Python" python3 - "$work/result.json" "$work/probe.json" <<'PY'
 import json, os, sys
 from harness import check, finish
 r = json.load(open(sys.argv[1]))
 if "error" in r:
     print("the panel session failed:\n" + r["error"]); sys.exit(1)
 check(r.get("format") == 4, "panel session set Format = fp16 (%s)" % r.get("format"))
-s = json.load(open(sys.argv[2])) if os.path.exists(sys.argv[2]) else {}
+s = json.load(open(sys.argv[2]))["sections"].get("panel", {}) if os.path.exists(sys.argv[2]) else {}
 check(s.get("format") == 4, "the panel state was written with Format = fp16 (%s)" % s.get("format"))
 w = s.get("widgets", {})
 # A named format hides the fields it replaces: greyed out, they showed the

@@ -1,16 +1,18 @@
 #!/usr/bin/env bash
 # A slow still frame in the GUI, with real input events (issue 13, items 1
 # and 4): ParaView on its own Xvfb with openbox, a Precision Volume in MPFR
-# (background_session.py; an exact frame of several seconds). The mapper
-# logs every image it casts (PDVR_FRAME_LOG); the GUI's poll logs the
-# progress it shows, the time between two polls and the Cancel button's
-# place (PDVR_STILL_FRAME_LOG). Checked:
+# (background_session.py; an exact frame of several seconds). The test
+# probe logs every image the mapper casts ("frames") and the GUI's polls:
+# the progress shown, the time between two polls and the Cancel button's
+# place ("still_frames"). Checked:
 #  - the frame is cast in the background, a coarse preview first, with the
 #    progress in the status bar, and the event loop answers throughout;
 #  - a real drag while it is being cast gets interactive frames at once,
 #    and a new still frame follows the release;
-#  - a real click on Cancel stops it: no exact frame of that scene;
-#  - the next change's exact frame arrives, every pixel of the view.
+#  - a real click on Cancel stops it: no exact frame of that scene, and the
+#    status bar says that a preview, not the exact image, is on screen;
+#  - the next change's exact frame arrives, every pixel of the view, and
+#    the notice goes.
 #   test_gui_background.sh PLUGIN_DIR OUTPUT_PNG
 set -euo pipefail
 plugin_dir="$1"
@@ -18,17 +20,14 @@ shot="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/gui_common.sh"
 
-frames="$work/frames.jsonl"
-polls="$work/still.jsonl"
-export PV_PLUGIN_PATH="$plugin_dir" PDVR_FRAME_LOG="$frames" PDVR_STILL_FRAME_LOG="$polls" \
-  PDVR_BACKGROUND_READY="$work/ready.json"
+export PV_PLUGIN_PATH="$plugin_dir" PDVR_BACKGROUND_READY="$work/ready.json"
 start_paraview "$here/background_session.py" "$work/ready.json"
 
-count() { [ -f "$1" ] && wc -l < "$1" || echo 0; }
-last_poll() { [ -f "$polls" ] && tail -n 1 "$polls" || echo '{}'; }
-poll_field() { last_poll | python3 -c "import json,sys; print(json.load(sys.stdin).get('$1', ''))"; }
+count() { local n; n="$(probe "len(d['logs'].get('$1', []))")"; echo "${n:-0}"; }
+poll_field() { probe "(d['logs'].get('still_frames') or [{}])[-1].get('$1', '')"; }
 pending_with_progress() { gui_alive; [ "$(poll_field pending)" = 1 ] && [ "$(poll_field progress_percent)" -gt "${1:-0}" ]; }
-idle() { gui_alive; [ "$(count "$polls")" -gt 0 ] && [ "$(poll_field pending)" = 0 ]; }
+idle() { gui_alive; [ "$(count still_frames)" -gt 0 ] && [ "$(poll_field pending)" = 0 ]; }
+notice() { probe "d['widgets'].get('PrecisionStillFramePreviewNotice', {}).get('visible', False)"; }
 
 # 1. The session's Render returned; the exact frame is being cast.
 wait_for 60 "the still frame in the background, its progress above 5%" pending_with_progress 5 || {
@@ -41,7 +40,7 @@ read -r vx vy vw vh <<< "$(background_rect "${shot%.png}_progress.png" $backgrou
 echo "render view on the screen: ${vw}x${vh} at ($vx, $vy)"
 
 # 2. A real drag while it is being cast.
-before_drag="$(count "$frames")"
+before_drag="$(count frames)"
 cx=$((vx + vw / 2)); cy=$((vy + vh / 2)); step=$((vw / 40))
 xdotool mousemove "$((cx - 4 * step))" "$cy" sleep 0.2 mousedown 1
 for i in $(seq -3 4); do
@@ -50,20 +49,21 @@ for i in $(seq -3 4); do
 done
 sleep 0.2
 xdotool mouseup 1 mousemove "$((vx + vw + 40))" "$cy"
-after_drag="$(count "$frames")"
+after_drag="$(count frames)"
 sleep 1
 wait_for 60 "a new still frame after the drag, progress above 5%" pending_with_progress 5 || true
 
 # 3. A real click on Cancel (where the GUI last placed it).
-before_cancel="$(count "$frames")"
-read -r bx by bw bh visible <<< "$(last_poll | python3 -c 'import json,sys; print(*json.load(sys.stdin)["cancel"])')"
+before_cancel="$(count frames)"
+read -r bx by bw bh visible <<< "$(probe "' '.join(map(str, d['logs']['still_frames'][-1]['cancel']))")"
 echo "click Cancel at ($((bx + bw / 2)), $((by + bh / 2))), visible $visible"
 clicked_ms="$(date +%s%3N)"
 xdotool mousemove "$((bx + bw / 2))" "$((by + bh / 2))" sleep 0.3 mousedown 1 sleep 0.1 mouseup 1 sleep 0.2 \
   mousemove 5 5
 wait_for 30 "the poll to see no frame pending" idle || true
 sleep 3
-after_cancel="$(count "$frames")"
+after_cancel="$(count frames)"
+notice_after_cancel="$(notice)"
 screenshot "${shot%.png}_cancelled.png"
 
 # 4. A change (two steps of a drag) and its exact frame, to the end.
@@ -74,19 +74,23 @@ wait_for 240 "the exact frame after the last change" idle || true
 sleep 1
 screenshot "$shot"
 echo "screenshot: $shot"
-echo "frames:"; cat "$frames"
-echo "polls: $(count "$polls") lines; the last: $(last_poll)"
+notice_at_end="$(notice)"
+echo "frames: $(probe "d['logs']['frames']")"
+echo "polls: $(count still_frames); the last: $(probe "d['logs']['still_frames'][-1]")"
 
-PYTHONPATH="$here/../Python" python3 - "$frames" "$polls" "$before_drag" "$after_drag" "$before_cancel" \
-  "$after_cancel" "$vw" "$vh" "$work/ready.json" "$work/paraview.log" "$clicked_ms" <<'PY'
+PYTHONPATH="$here/../Python" python3 - "$probe" "$notice_after_cancel" "$before_drag" "$after_drag" "$before_cancel" \
+  "$after_cancel" "$vw" "$vh" "$work/ready.json" "$work/paraview.log" "$clicked_ms" "$notice_at_end" <<'PY'
 import json, sys
 from harness import check, finish
-frames_path, polls_path = sys.argv[1:3]
+probe_path, notice_after_cancel = sys.argv[1:3]
 before_drag, after_drag, before_cancel, after_cancel, vw, vh = map(int, sys.argv[3:9])
 ready, paraview_log = sys.argv[9:11]
 clicked_ms = int(sys.argv[11])
-frames = [json.loads(l) for l in open(frames_path).read().splitlines()]
-polls = [json.loads(l) for l in open(polls_path).read().splitlines()]
+notice_at_end = sys.argv[12]
+logs = json.load(open(probe_path))["logs"]
+frames, polls = logs["frames"], logs["still_frames"]
+for p in polls:
+    p["msecs"] = p["poll_msecs"]
 check(json.load(open(ready)).get("background_still_frames") == 1,
       "the GUI turned BackgroundStillFrames on for the new representation")
 first = frames[:before_drag]
@@ -108,6 +112,9 @@ check(before_click and before_click[-1]["pending"] == 1 and before_click[-1]["pr
       "a frame was being cast when Cancel was clicked (%s)" % (before_click[-1:],))
 check(stopped is not None and stopped["msecs"] - clicked_ms < 2000,
       "the click on Cancel stopped it within 2 s (%s ms)" % (stopped["msecs"] - clicked_ms if stopped else None))
+check(notice_after_cancel == "True" and stopped is not None and stopped.get("preview_shown"),
+      "after the Cancel the status bar says a preview, not the exact image, is on screen (%s)" % notice_after_cancel)
+check(notice_at_end == "False", "once the next exact frame is drawn the notice goes (%s)" % notice_at_end)
 last = frames[-1] if frames else {}
 check(last.get("background") and last.get("image_sample_distance") == 1 and not last.get("interactive")
       and [last.get("width"), last.get("height")] == [vw, vh],

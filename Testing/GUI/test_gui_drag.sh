@@ -2,8 +2,8 @@
 # Level of detail under a real mouse drag: ParaView on its own Xvfb server
 # with a window manager (openbox), a Precision Volume set up by
 # drag_session.py, and a left-button drag in the render view by xdotool
-# (real X input events, as a user's). The mapper logs every cast image to
-# PDVR_FRAME_LOG; the frames cast during the drag must be interactive and
+# (real X input events, as a user's). The test probe logs every image the
+# mapper casts (its FrameCastEvent); the frames cast during the drag must be interactive and
 # coarse (image sample distance > 1), the last one a still frame casting
 # every pixel of the view. A screenshot of the screen after the drag is kept.
 #   test_gui_drag.sh PLUGIN_DIR OUTPUT_PNG
@@ -15,13 +15,13 @@ shot="$2"
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 source "$here/gui_common.sh"
 
-log="$work/frames.jsonl"
-export PV_PLUGIN_PATH="$plugin_dir" PDVR_FRAME_LOG="$log" PDVR_DRAG_READY="$work/ready.json"
+export PV_PLUGIN_PATH="$plugin_dir" PDVR_DRAG_READY="$work/ready.json"
 start_paraview "$here/drag_session.py" "$work/ready.json"
 
 # The GUI is idle: the last image cast was a still frame, and the frame log
 # has not grown for 3 s since (a still frame can take many seconds here).
-lines() { [ -f "$log" ] && wc -l < "$log" || echo 0; }
+lines() { local n; n="$(probe "len(d['logs'].get('frames', []))")"; echo "${n:-0}"; }
+last_still() { [ "$(probe "d['logs']['frames'][-1]['interactive']")" = False ]; }
 settled_count=-1
 settled_since=$SECONDS
 log_settled() {
@@ -29,7 +29,7 @@ log_settled() {
   local n
   n="$(lines)"
   if [ "$n" != "$settled_count" ]; then settled_count="$n"; settled_since=$SECONDS; fi
-  [ "$n" -gt 0 ] && [ $((SECONDS - settled_since)) -ge 3 ] && tail -n 1 "$log" | grep -q '"interactive": false'
+  [ "$n" -gt 0 ] && [ $((SECONDS - settled_since)) -ge 3 ] && last_still
 }
 
 background="$(python3 -c 'import json,sys; print(" ".join(map(str, json.load(open(sys.argv[1]))["background"])))' \
@@ -74,14 +74,14 @@ echo "screenshot: $shot"
 after_rect="$(rect "$shot")"
 echo "render view after the drag: $after_rect"
 echo "frames cast by the drag:"
-tail -n "+$((before + 1))" "$log"
+probe "'\\n'.join(str(f) for f in d['logs']['frames'][$before:])"
 
-PYTHONPATH="$here/../Python" python3 - "$log" "$before" "$after_rect" "$work/before.png" "$shot" \
+PYTHONPATH="$here/../Python" python3 - "$probe" "$before" "$after_rect" "$work/before.png" "$shot" \
   "$work/ready.json" "$work/paraview.log" <<'PY'
 import json, subprocess, sys
 from harness import check, finish
 log, before, after_rect, before_png, after_png, ready, paraview_log = sys.argv[1:8]
-frames = [json.loads(line) for line in open(log).read().splitlines()[int(before):]]
+frames = json.load(open(log))["logs"]["frames"][int(before):]
 session = json.load(open(ready))
 print("session: AutoAdjustSampleDistances = %d" % session["auto_adjust"])
 check(len(frames) >= 2, "the drag cast %d images (at least one while moving, one after)" % len(frames))

@@ -16,8 +16,7 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 export PDVR_GUI_SCREEN=1600x1200 PDVR_GUI_FILL=1
 source "$here/gui_common.sh"
 
-export PV_PLUGIN_PATH="$plugin_dir" PDVR_PANEL_STATE="$work/panel.json" \
-  PDVR_REFUSALS_READY="$work/ready.json"
+export PV_PLUGIN_PATH="$plugin_dir" PDVR_REFUSALS_READY="$work/ready.json"
 start_paraview "$here/refusals_session.py" "$work/ready.json"
 
 PYTHONPATH="$here/../Python:$here" python3 - "$work" "$shot" <<'PY'
@@ -27,12 +26,12 @@ work, shot = sys.argv[1:3]
 BACKGROUND = (51, 76, 102)  # the session's 0.2, 0.3, 0.4
 
 
+from gui_clicks import Dock
+dock = Dock(work, shot)
+
+
 def state():
-    try:
-        with open(os.path.join(work, "panel.json")) as f:
-            return json.load(f)
-    except (OSError, ValueError):
-        return {}
+    return dock.probe.section("panel")
 
 
 def wait(what, test, seconds=60):
@@ -107,11 +106,29 @@ shaded = screenshot("_shade")
 check(volume_pixels(shaded) == 0, "with Shade on nothing is drawn (%d view pixels not background)" % volume_pixels(shaded))
 log = open(os.path.join(work, "paraview.log"), errors="replace").read()
 check("not drawn" in log and "Shade: lighting" in log, "Output Messages carry the render error naming Shade")
+# The advisor dock does not advise on, fit or compare the lit scene as if it
+# were the unlit composite one: it says which setting, and refuses.
+a = dock.wait("the dock's refusal", lambda a: "Shade" in a.get("refusal_notice", ""), 30)
+check("Shade" in a.get("refusal_notice", "") and a.get("formats") == 0 and a.get("suggestion") == "",
+      "the dock names the refused setting and advises nothing: %s" % a.get("refusal_notice", "").splitlines()[:1])
+dock.click("FitButton")
+a = dock.wait("the Fit's refusal", lambda a: "Fit refused" in a.get("job", {}).get("message", ""), 30)
+check("Fit refused" in a.get("job", {}).get("message", "") and "Shade" in a.get("job", {}).get("message", "")
+      and not a.get("job", {}).get("running"),
+      "a click on Fit is refused with the refused setting: %s" % a.get("job", {}).get("message"))
+dock.click("CompareButton")
+a = dock.wait("the Compare's refusal", lambda a: "Compare refused" in a.get("job", {}).get("message", ""), 30)
+check("Compare refused" in a.get("job", {}).get("message", "") and "Shade" in a.get("job", {}).get("message", ""),
+      "a click on Compare is refused with the refused setting: %s" % a.get("job", {}).get("message"))
+dock.screenshot("_dock_refusal")
 
 rect = reach("Shade")
 x, y, w, h = rect
 xdo("mousemove", x + 9, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.2", "mousemove", 5, 5)
 s = wait("Shade off again", lambda s: "Honoured" in s.get("refused_settings", ""))
+a = dock.wait("the dock's advice again", lambda a: not a.get("refusal_notice") and a.get("formats") == 7, 30)
+check(not a.get("refusal_notice") and a.get("formats") == 7, "Shade off: the dock advises again (%s)"
+      % a.get("suggestion", "")[:80])
 back = screenshot("_shade_off")
 check(volume_pixels(back) == drawn, "Shade off: the volume is back (%d pixels, %d before)" % (volume_pixels(back), drawn))
 

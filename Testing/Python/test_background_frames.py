@@ -22,15 +22,13 @@ from harness import check, finish, mapper_image, plain_view, read_png_rgb
 
 paraview_support.load_plugin()
 tmp = tempfile.mkdtemp()
-log_path = os.path.join(tmp, "frames.jsonl")
-os.environ["PDVR_FRAME_LOG"] = log_path
+# Every image the mapper casts into the window, as its FrameCastEvent tells
+# (what the GUI's test probe observes).
+cast_frames = []
 
 
 def frame_log():
-    if not os.path.exists(log_path):
-        return []
-    with open(log_path) as f:
-        return [json.loads(line) for line in f if line.strip()]
+    return list(cast_frames)
 
 
 def state(rep):
@@ -60,6 +58,16 @@ rep = paraview_support.show_precision_volume(src, view)
 rep.SetScalarBarVisibility(view, False)
 simple.ResetCamera(view)
 mapper = rep.GetClientSideObject().GetActiveRepresentation().GetActor().GetMapper()
+from vtkmodules.util.misc import calldata_type  # noqa: E402
+from vtkmodules.util.vtkConstants import VTK_STRING  # noqa: E402
+
+
+@calldata_type(VTK_STRING)
+def on_cast(obj, event, text):
+    cast_frames.append(json.loads(text))
+
+
+mapper.AddObserver(mapper.FrameCastEvent, on_cast)
 check(rep.BackgroundStillFrames == 0, "scripts cast still frames in Render() by default")
 
 # 1. A slow frame (MPFR) in the background: Render returns with a preview.
