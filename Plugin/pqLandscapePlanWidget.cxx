@@ -11,6 +11,7 @@
 #include "vtkPVDataInformation.h"
 #include "vtkPVDataSetAttributesInformation.h"
 #include "vtkSMInputProperty.h"
+#include "vtkSMProperty.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMUncheckedPropertyHelper.h"
 
@@ -41,7 +42,12 @@ QString Samples(double n)
   return n >= 1e9 ? QString("%1 G").arg(n / 1e9, 0, 'f', 1) : QString("%1 M").arg(n / 1e6, 0, 'f', 0);
 }
 
-// The unchecked (shown, maybe not applied) settings that decide the plan.
+// The settings that decide the plan.
+const char* const PlanProperties[] = { "SweepKind", "ReferenceKind", "PrecisionRange", "PrecisionStep",
+  "QuantizationRange", "QuantizationStep", "SamplesPerVoxelRange", "SamplesPerVoxelStep", "FixedQuantization",
+  "FixedSamplesPerVoxel", "ReferencePrecision", "ReferenceSamplesPerVoxel", "ImageSize", "Backend" };
+
+// Their unchecked (shown, maybe not applied) values.
 void CopySettings(vtkSMProxy* proxy, vtkSNRLandscape* planner)
 {
   auto i = [proxy](const char* name, int k = 0) { return vtkSMUncheckedPropertyHelper(proxy, name).GetAsInt(k); };
@@ -84,8 +90,17 @@ pqLandscapePlanWidget::pqLandscapePlanWidget(vtkSMProxy* proxy, vtkSMProperty* p
   this->RefreshTimer->setSingleShot(true);
   this->RefreshTimer->setInterval(0);
   this->connect(this->RefreshTimer, SIGNAL(timeout()), SLOT(refresh()));
-  // Every edit in the panel (before Apply) and every applied change.
-  pqCoreUtilities::connect(proxy, vtkCommand::UncheckedPropertyModifiedEvent, this, SLOT(scheduleRefresh()));
+  // Every edit in the panel (before Apply): the panel's widgets set the
+  // properties' unchecked values, and a proxy does not pass on its
+  // properties' UncheckedPropertyModifiedEvent (connected to the proxy, the
+  // plan stayed the applied one until Apply). And every applied change.
+  for (const char* name : PlanProperties)
+  {
+    if (vtkSMProperty* prop = proxy->GetProperty(name))
+    {
+      pqCoreUtilities::connect(prop, vtkCommand::UncheckedPropertyModifiedEvent, this, SLOT(scheduleRefresh()));
+    }
+  }
   pqCoreUtilities::connect(proxy, vtkCommand::PropertyModifiedEvent, this, SLOT(scheduleRefresh()));
   this->scheduleRefresh();
 }

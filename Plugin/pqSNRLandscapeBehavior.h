@@ -9,10 +9,16 @@
  * landscape of hundreds of renders. Not while a state file loads (the state
  * holds the landscape's own transfer function).
  *
- * Its outputs open as the CLI's figures: the heat map (port 0) coloured by
- * SNR_dB in a 2-D render view with the p and s (or q) axes labelled and the
- * contours (port 4: 10 dB iso-lines, p = 11 / 24) drawn over it; the curves
- * (port 3) in a line chart of SNR against p. After an aborted run it
+ * Its outputs open as the CLI's figures, each in a view made for it: the
+ * heat map (port 0) coloured by SNR_dB in a 2-D render view of its own
+ * (never the volume's 3-D view: made at the landscape's first Apply in the
+ * GUI, in a layout tab of its own, active while ParaView shows the
+ * outputs), framed on the whole image with the s (or q) axis stretched to
+ * the shape of the view, the axes labelled in the data's values, the colour
+ * legend beside it, and
+ * the contours (port 4: 10 dB iso-lines, p = 11 / 24) drawn over it; the
+ * curves (port 3) in a line chart beside it of SNR against p over the
+ * landscape's p range, its key top left, away from the curves. After an aborted run it
  * changes the hidden RunToken, so that Apply lights up and goes on from the
  * cache. pqLandscapeAbortGate makes the status bar's abort button work on
  * its runs.
@@ -28,12 +34,20 @@
 #ifndef pqSNRLandscapeBehavior_h
 #define pqSNRLandscapeBehavior_h
 
+#include <QMap>
 #include <QObject>
+#include <QPointer>
+
+#include "pqPipelineSource.h" // QPointer members need the whole types
+#include "pqView.h"
 
 class pqDataRepresentation;
 class pqLandscapeAbortGate;
 class pqPipelineSource;
+class pqOutputPort;
 class pqRepresentation;
+class pqServer;
+class vtkPVDataInformation;
 
 class pqSNRLandscapeBehavior : public QObject
 {
@@ -57,7 +71,15 @@ private Q_SLOTS:
 
 private:
   void watchForAbort(pqPipelineSource* source);
+  pqView* heatMapView(pqPipelineSource* landscape, pqServer* server);
+  void prepareHeatMapView(pqPipelineSource* landscape);
+  struct FirstApply
+  {
+    pqSNRLandscapeBehavior* Behavior;
+    QPointer<pqPipelineSource> Landscape;
+  };
   pqLandscapeAbortGate* AbortGate = nullptr;
+  QMap<pqPipelineSource*, QPointer<pqView>> HeatMapViews;
 };
 
 #endif

@@ -47,6 +47,13 @@ try:
     def helper(proxy, name):
         return vtkSMPropertyHelper(proxy, name)
 
+    def layout_name(view):
+        # The layout (tab) the view is in, by its registration name.
+        from paraview.modules.vtkRemotingViews import vtkSMViewLayoutProxy
+        layout = vtkSMViewLayoutProxy.FindLayout(view)
+        pxm = vtkSMProxyManager.GetProxyManager().GetActiveSessionProxyManager()
+        return pxm.GetProxyName("layouts", layout) if layout else ""
+
     def landscape_state():
         found = [p for p in proxies("sources") if p.GetXMLName() == "SNRLandscape"]
         if not found:
@@ -71,24 +78,57 @@ try:
         shown = []
         for v in proxies("views"):
             reps = helper(v, "Representations")
+            # What else the view shows (the volume's 3-D view must not get the heat map).
+            others = []
+            for i in range(reps.GetNumberOfElements()):
+                r = reps.GetAsProxy(i)
+                if r.GetProperty("Input") and helper(r, "Input").GetAsProxy() != ls and r.GetProperty("Visibility") \
+                        and helper(r, "Visibility").GetAsInt():
+                    others.append(helper(r, "Input").GetAsProxy().GetXMLName())
             for i in range(reps.GetNumberOfElements()):
                 r = reps.GetAsProxy(i)
                 if not r.GetProperty("Input") or helper(r, "Input").GetAsProxy() != ls:
                     continue
-                entry = {"view": v.GetXMLName(), "port": helper(r, "Input").GetOutputPort()}
+                entry = {"view": v.GetXMLName(), "view_id": v.GetGlobalIDAsString(), "others": others,
+                         "port": helper(r, "Input").GetOutputPort(), "tab": layout_name(v)}
                 if v.GetXMLName() == "XYChartView":
                     entry.update(x_array=helper(r, "XArrayName").GetAsString(),
                                  use_index=helper(r, "UseIndexForXAxis").GetAsInt(),
                                  bottom=helper(v, "BottomAxisTitle").GetAsString(),
-                                 left=helper(v, "LeftAxisTitle").GetAsString())
+                                 left=helper(v, "LeftAxisTitle").GetAsString(),
+                                 title=helper(v, "ChartTitle").GetAsString(),
+                                 title_size=helper(v, "ChartTitleFontSize").GetAsInt(),
+                                 x_range=[helper(v, "BottomAxisUseCustomRange").GetAsInt(),
+                                          helper(v, "BottomAxisRangeMinimum").GetAsDouble(),
+                                          helper(v, "BottomAxisRangeMaximum").GetAsDouble()],
+                                 p_range=[helper(ls, "PrecisionRange").GetAsInt(0),
+                                          helper(ls, "PrecisionRange").GetAsInt(1)],
+                                 legend=helper(v, "LegendLocation").GetAsInt(),
+                                 labels=[helper(r, "SeriesLabel").GetAsString(k)
+                                         for k in range(1, helper(r, "SeriesLabel").GetNumberOfElements(), 2)])
                 elif v.GetXMLName() == "RenderView" and r.GetProperty("ColorArrayName"):
-                    grid = helper(r, "DataAxesGrid").GetAsProxy() if r.GetProperty("DataAxesGrid") else None
+                    grid = helper(v, "AxesGrid").GetAsProxy() if v.GetProperty("AxesGrid") else None
                     entry.update(colour=helper(r, "ColorArrayName").GetInputArrayNameToProcess() or "",
                                  visible=helper(r, "Visibility").GetAsInt(),
                                  mode="2D" if helper(v, "InteractionMode").GetAsInt() == 1 else "3D",
-                                 x_title=helper(grid, "XTitle").GetAsString() if grid else "")
+                                 grid=helper(grid, "Visibility").GetAsInt() if grid else 0,
+                                 x_title=helper(grid, "XTitle").GetAsString() if grid else "",
+                                 y_title=helper(grid, "YTitle").GetAsString() if grid else "")
+                    if entry["port"] == 0 and entry["visible"]:
+                        # The frame: the image's (scaled) bounds against what the camera sees.
+                        scale = [helper(r, "Scale").GetAsDouble(k) for k in range(3)]
+                        b = ls.GetClientSideObject().GetOutputDataObject(0).GetBounds()
+                        size = [helper(v, "ViewSize").GetAsInt(k) for k in range(2)]
+                        cam = v.GetActiveCamera()
+                        half_h = cam.GetParallelScale()
+                        half_w = half_h * size[0] / max(1, size[1])
+                        fp = cam.GetFocalPoint()
+                        entry["frame"] = {"image": [b[0] * scale[0], b[1] * scale[0], b[2] * scale[1], b[3] * scale[1]],
+                                          "seen": [fp[0] - half_w, fp[0] + half_w, fp[1] - half_h, fp[1] + half_h],
+                                          "parallel": cam.GetParallelProjection(), "size": size}
                 shown.append(entry)
         out["shown"] = shown
+        out["volume_tab"] = layout_name(view.SMProxy)
         return out
 
     def on_timer(obj, event):
