@@ -10,6 +10,7 @@
 #include "pqOutputPort.h"
 #include "pqPipelineSource.h"
 #include "pqServer.h"
+#include "pqServerManagerModel.h"
 #include "pqView.h"
 #include "vtkAlgorithm.h"
 #include "vtkCallbackCommand.h"
@@ -17,7 +18,9 @@
 #include "vtkExecutive.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkSMParaViewPipelineController.h"
 #include "vtkSMParaViewPipelineControllerWithRendering.h"
+#include "vtkSMSessionProxyManager.h"
 #include "vtkSMPropertyHelper.h"
 #include "vtkSMSourceProxy.h"
 #include "vtkSMViewLayoutProxy.h"
@@ -59,26 +62,33 @@ QString pqPrecisionCompareJob::start()
                               "(%1).")
                              .arg(QString(this->Scene.Refusal).replace('\n', "; "));
   }
-  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
-  pqPipelineSource* comparison =
-    builder->createFilter("filters", pqReferenceComparisonXMLName, port->getSource(), port->getPortNumber());
-  const QString why = comparison ? pqConfigureReferenceComparison(comparison->getProxy(), repr) : tr("not created");
+  // Made now, registered (shown in the pipeline browser) only when the
+  // difference is ready (finish()): a new pipeline object sets ParaView's
+  // panels to work on the GUI thread, which is the job's end's work, not
+  // its run's; and a cancelled or failed Compare leaves nothing behind.
+  vtkSMSessionProxyManager* pxm = port->getServer()->proxyManager();
+  vtkSmartPointer<vtkSMProxy> comparison;
+  comparison.TakeReference(pxm->NewProxy("filters", pqReferenceComparisonXMLName));
+  if (!comparison)
+  {
+    return this->Outcome = tr("Compare: no %1 filter.").arg(pqReferenceComparisonXMLName);
+  }
+  vtkNew<vtkSMParaViewPipelineController> controller;
+  controller->PreInitializeProxy(comparison);
+  vtkSMPropertyHelper(comparison, "Input").Set(port->getSource()->getProxy(), port->getPortNumber());
+  controller->PostInitializeProxy(comparison);
+  const QString why = pqConfigureReferenceComparison(comparison, repr);
   if (!why.isEmpty())
   {
-    if (comparison)
-    {
-      builder->destroy(comparison);
-    }
     return this->Outcome = tr("Compare: %1.").arg(why);
   }
-  vtkSMPropertyHelper(comparison->getProxy(), "ModelJSON").Set(this->ModelJSON.c_str());
-  comparison->getProxy()->UpdateVTKObjects();
-  comparison->setModifiedState(pqProxy::UNMODIFIED);
-  this->Comparison = comparison;
-  // The volume stays the active source: the dock goes on advising on it,
-  // and the properties panel is not rebuilt for the new filter.
-  pqActiveObjects::instance().setActivePort(port);
-  auto* local = vtkPrecisionReferenceComparison::SafeDownCast(comparison->getProxy()->GetClientSideObject());
+  vtkSMPropertyHelper(comparison, "ModelJSON").Set(this->ModelJSON.c_str());
+  // The scene is this one: the comparison is not set again from the view
+  // when it is registered (pqSNRLandscapeBehavior::onComparisonAdded).
+  comparison->SetAnnotation(pqReferenceComparisonConfiguredAnnotation, "1");
+  comparison->UpdateVTKObjects();
+  this->Pending = comparison;
+  auto* local = vtkPrecisionReferenceComparison::SafeDownCast(comparison->GetClientSideObject());
   auto* upstream = vtkAlgorithm::SafeDownCast(port->getSource()->getProxy()->GetClientSideObject());
   vtkImageData* volume =
     upstream ? vtkImageData::SafeDownCast(upstream->GetOutputDataObject(port->getPortNumber())) : nullptr;
@@ -140,6 +150,23 @@ pqPrecisionJob::States pqPrecisionCompareJob::poll()
 
 void pqPrecisionCompareJob::finish()
 {
+  if (this->Pending && !this->Scene.Port())
+  {
+    this->Outcome = tr("Compare: the volume was deleted meanwhile.");
+    return;
+  }
+  if (this->Pending)
+  {
+    vtkNew<vtkSMParaViewPipelineController> controller;
+    controller->RegisterPipelineProxy(this->Pending);
+    this->Comparison =
+      pqApplicationCore::instance()->getServerManagerModel()->findItem<pqPipelineSource*>(this->Pending.Get());
+    this->Pending = nullptr;
+    if (this->Comparison)
+    {
+      this->Comparison->setModifiedState(pqProxy::UNMODIFIED);
+    }
+  }
   this->showDifference();
 }
 
@@ -158,16 +185,12 @@ QString pqPrecisionCompareJob::progress() const
   {
     return tr("Cancelling the comparison...");
   }
-  return tr("Rendering the view at p = 100 for %1 in the background...")
-    .arg(this->Comparison ? this->Comparison->getSMName() : QString());
+  return tr("Rendering the view and its reference at p = 100 in the background...");
 }
 
 void pqPrecisionCompareJob::discard()
 {
-  if (this->Comparison)
-  {
-    pqApplicationCore::instance()->getObjectBuilder()->destroy(this->Comparison);
-  }
+  this->Pending = nullptr; // never registered: nothing to remove from the pipeline
 }
 
 void pqPrecisionCompareJob::showDifference()

@@ -9,7 +9,8 @@
  * into this process's render cache; the pipeline's comparison then finds
  * them there and the difference image opens at once. With a remote server
  * it renders there, in the pipeline (the GUI waits, with ParaView's
- * progress bar). Cancel stops the worker and removes the new filter.
+ * progress bar). The filter joins the pipeline when the difference is
+ * ready; Cancel stops the worker and leaves nothing behind.
  */
 #ifndef pqPrecisionCompareJob_h
 #define pqPrecisionCompareJob_h
@@ -27,6 +28,7 @@
 #include "pqPipelineSource.h" // QPointer members need the whole type
 #include "pqView.h"
 class vtkImageData;
+class vtkSMProxy;
 class vtkPrecisionReferenceComparison;
 
 class pqPrecisionCompareJob : public pqPrecisionJob
@@ -59,6 +61,7 @@ private:
   void discard();
   pqPrecisionAdvisorScene Scene;
   std::string ModelJSON;
+  vtkSmartPointer<vtkSMProxy> Pending; // made, configured, not yet registered
   QPointer<pqPipelineSource> Comparison;
   QPointer<pqView> DifferenceView;
   vtkSmartPointer<vtkPrecisionReferenceComparison> Prerender;

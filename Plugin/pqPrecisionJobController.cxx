@@ -116,7 +116,8 @@ void pqPrecisionJobController::beat()
     if (pqTestProbe* probe = pqTestProbe::instance())
     {
       probe->append("stalls",
-        QJsonObject{ { "job", this->Current ? this->Current->name() : QString() }, { "gap_ms", gap } });
+        QJsonObject{ { "job", this->Current ? this->Current->name() : QString() }, { "gap_ms", gap },
+          { "at_ms", static_cast<double>(this->Clock.elapsed()) } });
     }
   }
 }

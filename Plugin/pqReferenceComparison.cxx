@@ -29,6 +29,7 @@
 #include <cmath>
 
 const char* const pqReferenceComparisonXMLName = "PrecisionReferenceComparison";
+const char* const pqReferenceComparisonConfiguredAnnotation = "PrecisionDVR.ConfiguredScene";
 
 namespace
 {
@@ -171,7 +172,10 @@ void FrameDifference(pqDataRepresentation* difference)
   info->GetBounds(b);
   const double w = std::max(b[1] - b[0], 1e-9), h = std::max(b[3] - b[2], 1e-9);
   const double aspect = static_cast<double>(widget->width()) / widget->height();
-  const double imageShare = 0.72, heightShare = 0.9; // of the view's width (the rest is the legend's) and height
+  // Of the view's width (the rest, some 190 pixels, is the legend's: its
+  // title's measured and predicted SNR were cut at 0.84 of a narrow view)
+  // and of its height.
+  const double imageShare = std::max(0.4, std::min(0.72, 1.0 - 190.0 / widget->width())), heightShare = 0.9;
   const double scale = std::max(h / (2.0 * heightShare), w / (2.0 * imageShare * aspect));
   // The image's centre at the middle of its share of the width.
   const double shift = (0.5 - imageShare / 2.0) * 2.0 * scale * aspect;
@@ -179,6 +183,13 @@ void FrameDifference(pqDataRepresentation* difference)
   const double position[3] = { focal[0], focal[1], focal[2] + 10.0 * std::max(w, h) };
   const double up[3] = { 0.0, 1.0, 0.0 };
   vtkSMProxy* v = view->getProxy();
+  vtkSMProxy* lut = vtkSMPropertyHelper(difference->getProxy(), "LookupTable", true).GetAsProxy();
+  if (vtkSMProxy* bar = lut ? vtkSMTransferFunctionProxy::FindScalarBarRepresentation(lut, v) : nullptr)
+  {
+    const double at[2] = { imageShare + 40.0 / widget->width(), 0.06 };
+    vtkSMPropertyHelper(bar, "Position").Set(at, 2);
+    bar->UpdateVTKObjects();
+  }
   vtkSMPropertyHelper(v, "CameraParallelProjection").Set(1);
   vtkSMPropertyHelper(v, "CameraFocalPoint").Set(focal, 3);
   vtkSMPropertyHelper(v, "CameraPosition").Set(position, 3);
@@ -233,8 +244,6 @@ void pqLabelReferenceComparison(pqDataRepresentation* difference, bool firstShow
         vtkSMPropertyHelper(bar, "AutoOrient").Set(0);
         SetByText(bar, "Orientation", "Vertical");
         SetByText(bar, "WindowLocation", "Any Location");
-        const double at[2] = { 0.84, 0.06 };
-        vtkSMPropertyHelper(bar, "Position").Set(at, 2);
         vtkSMPropertyHelper(bar, "ScalarBarLength").Set(0.62);
         vtkSMPropertyHelper(bar, "HorizontalTitle").Set(1);
       }

@@ -25,6 +25,12 @@ class vtkSMProxy;
 /** The XML name of the comparison's proxy. */
 extern const char* const pqReferenceComparisonXMLName;
 
+/**
+ * The annotation of a comparison configured for its scene before it was
+ * registered (the dock's Compare): not to be set again from the active view.
+ */
+extern const char* const pqReferenceComparisonConfiguredAnnotation;
+
 /** The largest side of a comparison made from a view. */
 constexpr int pqReferenceComparisonLongestSide = 400;
 

@@ -151,10 +151,12 @@ void pqSNRLandscapeBehavior::prepareHeatMapView(pqPipelineSource* landscape)
 
 void pqSNRLandscapeBehavior::onComparisonAdded(pqPipelineSource* comparison)
 {
-  // Made from the Filters menu (the dock's Compare does the same): the scene
+  // Made from the Filters menu (the dock's Compare configures its own before
+  // registering it): the scene
   // of the input's Precision Volume in the active view, else at least the
   // input's transfer function.
-  if (!pqApplicationCore::instance()->isLoadingState())
+  if (!pqApplicationCore::instance()->isLoadingState() &&
+    !comparison->getProxy()->HasAnnotation(pqReferenceComparisonConfiguredAnnotation))
   {
     vtkSMProxy* proxy = comparison->getProxy();
     auto* input = vtkSMInputProperty::SafeDownCast(proxy->GetProperty("Input"));
