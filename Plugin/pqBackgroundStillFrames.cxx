@@ -291,10 +291,11 @@ void pqBackgroundStillFrames::ensureStatusWidget()
   this->CancelButton->setText("Cancel");
   this->CancelButton->setToolTip(
     "Stop casting the exact still frame; the preview stays on screen until the next change");
-  this->PreviewNotice = new QLabel(
-    "Precision Volume: a preview is on screen, not the exact image (its still frame was cancelled; the next "
-    "change casts it again)",
-    this->Status);
+  // Short: the status bar's widgets set the window's least width (a whole
+  // sentence here widened the window past the screen). The why in its tip.
+  this->PreviewNotice = new QLabel("Preview, not the exact image", this->Status);
+  this->PreviewNotice->setToolTip("The Precision Volume's exact still frame was cancelled: a coarser preview is on "
+                                  "screen. The next change of the view casts the exact frame again.");
   this->PreviewNotice->setObjectName("PrecisionStillFramePreviewNotice");
   this->PreviewNotice->setStyleSheet("QLabel { color: #a04000; }");
   this->PreviewNotice->hide();
