@@ -478,6 +478,11 @@ void pqPrecisionAdvisorDock::jobFinished(pqPrecisionJob* job, int state)
     {
       this->Model->setAudit(audit->scene(), audit->longestSide(), audit->result(), job->outcome(), audit->folder(),
         state == pqPrecisionJob::FAILED);
+      if (state == pqPrecisionJob::DONE)
+      {
+        // The panel above shows the outcome with its scene; not twice.
+        this->JobMessage = tr("Audit done: its result is in the Audit panel above.");
+      }
     }
   }
   this->Model->refreshSoon(); // a fit's model, a comparison's numbers

@@ -7,7 +7,9 @@ should audit (the view's camera and size, the unit distance). The clicks on
 script has returned to the event loop. $PDVR_ADVISOR_COMMANDS/report (polled
 by a timer of the render view's interactor, on the GUI thread) writes the
 same scene again to ../scene.json: the test checks that the audit changed
-nothing in it."""
+nothing in it; /shade-on and /shade-off set the Volume's Shade (a setting
+the audit's exact renderers do not compute); /edit-tf applies another
+colour preset."""
 import os
 import traceback
 
@@ -49,6 +51,12 @@ try:
             os.remove(os.path.join(commands, name))
             if name == "report":
                 write_result(os.path.join(commands, "..", "scene.json"), scene(view, rep, src))
+            elif name in ("shade-on", "shade-off"):
+                rep.Shade = 1 if name == "shade-on" else 0
+                simple.Render(view)
+            elif name == "edit-tf":
+                simple.GetColorTransferFunction("MarschnerLobb").ApplyPreset("Viridis (matplotlib)", True)
+                simple.Render(view)
 
     interactor = view.GetRenderWindow().GetInteractor()
     interactor.AddObserver("TimerEvent", on_timer)
