@@ -42,14 +42,20 @@ bool pqPrecisionJobController::start(pqPrecisionJob* job)
     this->end(pqPrecisionJob::FAILED);
     return false;
   }
-  // Counted from now: what start() set off (a new pipeline object's panel,
-  // say) and the job's own delay are ParaView's work, not the job's.
+  Q_EMIT this->started(this->Current.get());
+  this->poll();
+  if (!this->Current)
+  {
+    return true; // it ended at once
+  }
+  // Stalls counted from here: what start() set off and the first poll
+  // waited for (a remote fit's first answer comes once the server has
+  // updated the pipeline that feeds it) and the job's own delay are the
+  // start's work, not the run's.
   this->MeasureAfterMs = this->Clock.elapsed() + this->Current->stallMeasureDelayMs();
   this->SinceBeat.start();
   this->Heartbeat.start();
   this->Poll.start();
-  Q_EMIT this->started(this->Current.get());
-  this->poll();
   return true;
 }
 

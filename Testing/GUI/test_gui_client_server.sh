@@ -15,7 +15,7 @@ export PDVR_GUI_SCREEN=1600x1200 PDVR_GUI_FILL=1
 source "$here/gui_common.sh"
 
 mkdir -p "$work/home" "$work/commands"
-export HOME="$work/home" PV_PLUGIN_PATH="$plugin_dir" PDVR_ADVISOR_STATE="$work/advisor.json" \
+export HOME="$work/home" PV_PLUGIN_PATH="$plugin_dir" \
   PDVR_ADVISOR_COMMANDS="$work/commands" PDVR_ADVISOR_READY="$work/ready.json"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 port="$(python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
@@ -32,30 +32,32 @@ from harness import check, finish
 from gui_clicks import Dock
 work, shot = sys.argv[1:3]
 dock = Dock(work, shot)
+job = lambda s: s.get("job", {})
 
-s = dock.wait("the dock", lambda s: "FittedVolume" in s.get("scene", "") and s["buttons"]["FitButton"][4])
+s = dock.wait("the dock", lambda s: "FittedVolume" in s.get("scene", "") and dock.shown("FitButton"))
 time.sleep(2)
 check(dock.click("FitButton"), "the Fit button is on the screen and was clicked")
-s = dock.wait("the fit on the server", lambda s: s.get("fit_remote") or s.get("model_state") == 1, 60)
-ran_remote = bool(s.get("fit_remote"))
-s = dock.wait("the fit to finish", lambda s: not s.get("fit_running") and s.get("model_state") == 1, 300)
-check(ran_remote and s.get("model_state") == 1 and "on the server" in s.get("fit_message", "")
+s = dock.wait("the fit", lambda s: job(s).get("name") == "Fit" and (job(s).get("running") or s.get("model_state") == 1), 60)
+s = dock.wait("the fit to finish", lambda s: not job(s).get("running") and s.get("model_state") == 1, 300)
+check(s.get("model_state") == 1 and "on the server" in job(s).get("message", "")
       and "instance model of FittedVolume" in s.get("model_label", ""),
-      "Fit ran on the server and its model is used: %s (%s)" % (s.get("model_label"), s.get("fit_message")))
+      "Fit ran on the server and its model is used: %s (%s)" % (s.get("model_label"), job(s).get("message")))
 # A fit that blocked the event loop would stall it for the whole fit (seconds);
 # on a loaded 2-core machine the timers alone are late by up to ~150 ms.
-check(s.get("longest_stall_ms", 1e9) < 250,
-      "the GUI's event loop never stalled 250 ms during the remote fit (longest %.0f ms)" % s.get("longest_stall_ms", -1))
+check(job(s).get("longest_stall_ms", 1e9) < 250,
+      "the GUI's event loop never stalled 250 ms during the remote fit (longest %.0f ms; the gaps over 100 ms: %s)"
+      % (job(s).get("longest_stall_ms", -1),
+         [(g["at_ms"], g["gap_ms"]) for g in dock.probe.log("stalls") if g["job"] == "Fit" and g["gap_ms"] > 100]))
 check(s.get("chart", {}).get("fit_points_shown", 0) >= 3, "the chart shows the server's fit images (%s)"
       % s.get("chart", {}).get("fit_points_shown"))
 
 check(dock.click("CompareButton"), "the Compare button was clicked")
-s = dock.wait("the comparison", lambda s: "measured" in s.get("comparison_result", ""), 120)
+s = dock.wait("the comparison", lambda s: "measured" in s.get("comparison_result", "") and not job(s).get("running"), 120)
 check("measured" in s.get("comparison_result", "") and "instance" in s.get("comparison_result", ""),
       "the comparison rendered on the server: %s" % s.get("comparison_result"))
 views = dock.command_result("report-views", "views.json")
 difference = [v for v in views.get("views", []) if any(r["producer"] == "PrecisionReferenceComparison" for r in v["shown"])]
-check(len(difference) == 1, "its difference image is shown beside the volume")
+check(len(difference) == 1, "its difference image is shown below the volume")
 dock.screenshot("")
 
 landscape = dock.command_result("landscape", "landscape.json", 120)
