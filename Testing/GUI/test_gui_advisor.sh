@@ -65,6 +65,11 @@ check(s.get("model_state") == 1 and "instance model of FittedVolume" in s.get("m
       "the fit finished and is used: %s (%s)" % (s.get("model_label"), job(s).get("message")))
 # A fit that blocked the event loop would stall it for the whole fit (seconds);
 # on a loaded 2-core machine the timers alone are late by up to ~150 ms.
+xdg = os.path.join(work, "home", "cache", "precisiondvr", "renders")
+home_cache = os.path.join(work, "home", ".cache", "precisiondvr")
+check(os.path.isdir(xdg) and os.listdir(xdg) and not os.path.exists(home_cache),
+      "the fit's renders are cached under $XDG_CACHE_HOME, the landscape's rule (%d entries; ~/.cache/precisiondvr %s)"
+      % (len(os.listdir(xdg)) if os.path.isdir(xdg) else 0, "exists" if os.path.exists(home_cache) else "absent"))
 check(job(s).get("longest_stall_ms", 1e9) < 250,
       "the GUI's event loop never stalled 250 ms during the fit (longest %.0f ms, fit %.1f s)"
       % (job(s).get("longest_stall_ms", -1), s.get("last_fit_seconds", -1)))
