@@ -2,6 +2,7 @@
 
 #include "NumberText.h"
 
+#include "vtkPiecewiseFunction.h"
 #include "vtkPlaneCollection.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
@@ -34,6 +35,26 @@ const char* BlendModeName(int mode)
     default:
       return "unknown";
   }
+}
+
+// Null, or every node at value 1 (then the function is 1 everywhere,
+// whatever its midpoints and sharpness).
+bool IsConstantOne(vtkPiecewiseFunction* f)
+{
+  if (!f)
+  {
+    return true;
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return false;
+    }
+  }
+  return true;
 }
 } // namespace
 
@@ -73,8 +94,11 @@ std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, vtkVolumeProperty* pr
       "2-D transfer functions are not computed yet" });
   }
   // A stored gradient opacity that is not disabled multiplies every sample's
-  // opacity in VTK's mappers (a disabled one is the constant 1).
-  else if (property && property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
+  // opacity in VTK's mappers; a disabled one counts as the constant 1, and
+  // so does the constant 1 that vtkVolumeProperty::GetGradientOpacity
+  // creates (VTK's fixed-point mapper asks for it on every render).
+  else if (property && !property->GetDisableGradientOpacity(0) &&
+    !IsConstantOne(property->GetStoredGradientOpacity(0)))
   {
     refusals.push_back(
       { "gradient opacity", "gradient-magnitude opacity is not computed yet" });

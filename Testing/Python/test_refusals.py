@@ -181,6 +181,12 @@ volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
 disabled_gradient_opacity(m, volume.GetProperty())
 check(m.ComputeImage(volume, R.default_camera(image), 32, 32),
       "VTK: a disabled gradient opacity function changes nothing and is honoured (%s)" % m.GetLastError())
+# The constant 1 that vtkVolumeProperty::GetGradientOpacity creates (VTK's
+# fixed-point mapper asks for it on every render) changes nothing either.
+volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
+volume.GetProperty().GetGradientOpacity()
+check(volume.GetProperty().HasGradientOpacity() and m.ComputeImage(volume, R.default_camera(image), 32, 32),
+      "VTK: the default constant-1 gradient opacity is honoured (%s)" % m.GetLastError())
 
 # A renderer profile on a shaded property.
 profile = PR.vtkPipelineProfileRenderer()
