@@ -29,7 +29,11 @@ log_settled() {
   local n
   n="$(lines)"
   if [ "$n" != "$settled_count" ]; then settled_count="$n"; settled_since=$SECONDS; fi
-  [ "$n" -gt 0 ] && [ $((SECONDS - settled_since)) -ge 3 ] && tail -n 1 "$log" | grep -q '"interactive": false'
+  # Settled: quiet for 3 s after an exact still frame (distance 1). A
+  # background frame's coarse levels (8x8, 4x4 pixels per ray) come first
+  # when the frame is predicted to be long, as on a loaded machine.
+  [ "$n" -gt 0 ] && [ $((SECONDS - settled_since)) -ge 3 ] &&
+    tail -n 1 "$log" | grep '"interactive": false' | grep -q '"image_sample_distance": 1,'
 }
 
 background="$(python3 -c 'import json,sys; print(" ".join(map(str, json.load(open(sys.argv[1]))["background"])))' \
