@@ -13,6 +13,8 @@
 #   Study       image fidelity, landscapes, features, error models, render cache
 #   Pipeline    profiles of real renderers (VTK's GPU and fixed-point ray
 #               casters, IceT compositing): their own stages and loops
+#   Settings    the render settings (every setting that changes a pixel,
+#               declared once) and the camera placement the commands share
 #
 # This file is also read by Testing/Sanitizers (a separate project) with its
 # own flags in PRECISIONDVR_NUMERIC_FLAGS.
@@ -62,6 +64,7 @@ add_subdirectory(Volume)
 add_subdirectory(Render)
 add_subdirectory(Study)
 add_subdirectory(Pipeline)
+add_subdirectory(Settings)
 
 # Every room, for the VTK modules and the tests that use several.
 add_library(PrecisionDVRBase INTERFACE)

@@ -98,7 +98,7 @@ endif ()
 paraview_add_plugin(PrecisionDVR
   VERSION "${PROJECT_VERSION}"
   MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape PrecisionDVR::Representations
-  SERVER_MANAGER_XML PrecisionDVRSources.xml PrecisionDVRReaders.xml PrecisionDVRLandscape.xml PrecisionDVRRepresentations.xml
+  SERVER_MANAGER_XML PrecisionDVRSettings.xml PrecisionDVRSources.xml PrecisionDVRReaders.xml PrecisionDVRLandscape.xml PrecisionDVRRepresentations.xml
   UI_INTERFACES ${precisiondvr_gui_interfaces}
   SOURCES ${precisiondvr_gui_sources}
   XML_DOCUMENTATION OFF)

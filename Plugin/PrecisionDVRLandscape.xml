@@ -81,16 +81,6 @@
       <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="2" default_values="128 128">
         <IntRangeDomain name="range" min="1 1" max="16384 16384"/>
       </IntVectorProperty>
-      <DoubleVectorProperty name="CameraDirection" command="SetCameraDirection" number_of_elements="3"
-                            default_values="1 1 2">
-        <Documentation>The view direction (from the volume's centre towards the camera); the distance fits the volume.</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="ViewAngle" command="SetViewAngle" number_of_elements="1" default_values="30">
-        <DoubleRangeDomain name="range" min="1" max="179"/>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="ParallelProjection" command="SetParallelProjection" number_of_elements="1" default_values="0">
-        <BooleanDomain name="bool"/>
-      </IntVectorProperty>
       <StringVectorProperty name="TransferFunctionJSON" command="SetTransferFunctionJSON" number_of_elements="1"
                             default_values="">
         <Documentation>
@@ -120,31 +110,32 @@
         <BooleanDomain name="bool"/>
         <Documentation>Render the luminance of the colours, as the paper.</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="RendererProfile" command="SetRendererProfile" number_of_elements="1"
-                            default_values="">
-        <StringListDomain name="list">
-          <String value=""/>
-          <String value="vtk-gpu"/>
-          <String value="vtk-fixed-point"/>
-        </StringListDomain>
-        <Documentation>Sweep a real renderer's pipeline instead of the idealized one
-          (docs/audit.md): p is then the precision of its ray loop, every other stage
-          (texture storage and filtering, tables, the RGBA8 output) stays the renderer's,
-          and the colour is RGB. p-s sweeps only. Empty: the idealized pipeline.</Documentation>
-      </StringVectorProperty>
-      <StringVectorProperty name="RendererProfileSettings" command="SetRendererProfileSettings"
-                            number_of_elements="1" default_values="" panel_visibility="advanced">
-        <Documentation>Per-stage overrides of the renderer profile, key=value,... (for example
-          table=4096 or output=float).</Documentation>
-      </StringVectorProperty>
-      <IntVectorProperty name="ExponentMin" command="SetExponentMin" number_of_elements="1" default_values="-1000"
-                         panel_visibility="advanced"/>
-      <IntVectorProperty name="ExponentMax" command="SetExponentMax" number_of_elements="1" default_values="1000"
-                         panel_visibility="advanced"/>
-      <IntVectorProperty name="Subnormals" command="SetSubnormals" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <BooleanDomain name="bool"/>
-      </IntVectorProperty>
+      <!-- The camera and the settings every render starts from, declared once
+           (PrecisionDVRSettings.xml); each point sets p, q and s. -->
+      <SubProxy command="SetCameraSettings">
+        <Proxy name="CameraSettings" proxygroup="precisiondvr_settings" proxyname="CameraSettings"/>
+        <ExposedProperties>
+          <Property name="CameraDirection"/>
+          <Property name="ViewAngle"/>
+          <Property name="ParallelProjection"/>
+          <Property name="ParallelScale"/>
+          <Property name="UseExplicitCamera"/>
+          <Property name="CameraPosition"/>
+          <Property name="CameraFocalPoint"/>
+          <Property name="CameraViewUp"/>
+        </ExposedProperties>
+      </SubProxy>
+      <SubProxy command="SetRenderSettings">
+        <Proxy name="RenderSettings" proxygroup="precisiondvr_settings" proxyname="LandscapeRenderSettings"/>
+        <ExposedProperties>
+          <Property name="RendererProfile"/>
+          <Property name="RendererProfileSettings"/>
+          <Property name="ExponentMin"/>
+          <Property name="ExponentMax"/>
+          <Property name="Subnormals"/>
+          <Property name="VoxelOpacityUnitDistance"/>
+        </ExposedProperties>
+      </SubProxy>
       <IntVectorProperty name="Backend" command="SetBackend" number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -239,31 +230,48 @@
                             number_of_elements="1" panel_visibility="never">
         <Documentation>Empty after a complete run; what stopped it otherwise.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="Format" command="SetFormat" number_of_elements="1" default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="custom"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-        <Documentation>The named format under test for every stage; custom uses Precision and the exponent range.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="Precision" command="SetPrecision" number_of_elements="1" default_values="24">
-        <IntRangeDomain name="range" min="2" max="256"/>
-        <Documentation>Precision p under test (bits), when Format is custom.</Documentation>
-        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="Format" value="0"/></Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="Quantization" command="SetQuantization" number_of_elements="1" default_values="0">
-        <IntRangeDomain name="range" min="0" max="53"/>
-        <Documentation>Input quantization q under test (0: the data as it is); the reference never quantizes.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="SamplesPerVoxel" command="SetSamplesPerVoxel" number_of_elements="1" default_values="2">
-        <DoubleRangeDomain name="range" min="0.1" max="100"/>
-      </DoubleVectorProperty>
+      <!-- The render under test: the Precision Volume's settings (the advisor
+           dock copies its settings subproxy into this one), declared once. -->
+      <SubProxy command="SetRenderSettings">
+        <Proxy name="RenderSettings" proxygroup="precisiondvr_settings" proxyname="RenderSettings"/>
+        <ExposedProperties>
+          <Property name="RendererProfile"/>
+          <Property name="RendererProfileSettings"/>
+          <Property name="Format"/>
+          <Property name="Precision"/>
+          <Property name="EffectivePrecisions"/>
+          <Property name="LowestPrecision"/>
+          <Property name="Quantization"/>
+          <Property name="SamplesPerVoxel"/>
+          <Property name="VoxelOpacityUnitDistance"/>
+          <Property name="PositionPrecision"/>
+          <Property name="InterpolationPrecision"/>
+          <Property name="ClassificationPrecision"/>
+          <Property name="CorrectionPrecision"/>
+          <Property name="CompositingPrecision"/>
+          <Property name="ExponentMin"/>
+          <Property name="ExponentMax"/>
+          <Property name="Subnormals"/>
+          <Property name="PositionFormat"/>
+          <Property name="InterpolationFormat"/>
+          <Property name="ClassificationFormat"/>
+          <Property name="CorrectionFormat"/>
+          <Property name="CompositingFormat"/>
+        </ExposedProperties>
+      </SubProxy>
+      <SubProxy command="SetCameraSettings">
+        <Proxy name="CameraSettings" proxygroup="precisiondvr_settings" proxyname="CameraSettings"/>
+        <ExposedProperties>
+          <Property name="UseExplicitCamera"/>
+          <Property name="CameraPosition"/>
+          <Property name="CameraFocalPoint"/>
+          <Property name="CameraViewUp"/>
+          <Property name="ViewAngle"/>
+          <Property name="ParallelProjection"/>
+          <Property name="ParallelScale"/>
+          <Property name="CameraDirection"/>
+        </ExposedProperties>
+      </SubProxy>
       <IntVectorProperty name="ReferencePrecision" command="SetReferencePrecision" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="2" max="4096"/>
       </IntVectorProperty>
@@ -277,20 +285,6 @@
         <IntRangeDomain name="range" min="1 1" max="16384 16384"/>
         <Documentation>Pixels of both renders (the Compare button: the view's aspect, at most 400 a side).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="CameraPosition" command="SetCameraPosition" number_of_elements="3" default_values="0 0 0">
-        <Documentation>The camera; equal position and focal point: the landscape's default view (from 1 1 2).</Documentation>
-      </DoubleVectorProperty>
-      <DoubleVectorProperty name="CameraFocalPoint" command="SetCameraFocalPoint" number_of_elements="3" default_values="0 0 0"/>
-      <DoubleVectorProperty name="CameraViewUp" command="SetCameraViewUp" number_of_elements="3" default_values="0 1 0"/>
-      <DoubleVectorProperty name="CameraViewAngle" command="SetCameraViewAngle" number_of_elements="1" default_values="30">
-        <DoubleRangeDomain name="range" min="1" max="179"/>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="CameraParallelProjection" command="SetCameraParallelProjection" number_of_elements="1"
-                         default_values="0">
-        <BooleanDomain name="bool"/>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="CameraParallelScale" command="SetCameraParallelScale" number_of_elements="1"
-                            default_values="1"/>
       <StringVectorProperty name="TransferFunctionJSON" command="SetTransferFunctionJSON" number_of_elements="1"
                             default_values="">
         <Documentation>ParaView colour-map JSON in data units (a new comparison takes its input's colour map and opacity).</Documentation>
@@ -300,11 +294,6 @@
                             number_of_elements="1" default_values="1">
         <Documentation>The representation's: the distance the opacity refers to when VoxelOpacityUnitDistance is off.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="VoxelOpacityUnitDistance" command="SetVoxelOpacityUnitDistance" number_of_elements="1"
-                         default_values="0">
-        <BooleanDomain name="bool"/>
-        <Documentation>As the Precision Volume's: on, the opacity refers to one voxel (the paper's 1/s).</Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="Grayscale" command="SetGrayscale" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
         <Documentation>Render the colours' luminance (as the paper and the advisor's fit) instead of what the view shows.</Documentation>
@@ -314,104 +303,6 @@
         <Documentation>The error model that predicts (the advisor's, as JSON); empty: the paper's mean model.</Documentation>
         <Hints><Widget type="multi_line"/></Hints>
       </StringVectorProperty>
-      <IntVectorProperty name="PositionPrecision" command="SetPositionPrecision" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="PositionFormat" value="0"/></Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="PositionFormat" command="SetPositionFormat" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-      </IntVectorProperty>
-      <IntVectorProperty name="InterpolationPrecision" command="SetInterpolationPrecision" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="InterpolationFormat" value="0"/></Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="InterpolationFormat" command="SetInterpolationFormat" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-      </IntVectorProperty>
-      <IntVectorProperty name="ClassificationPrecision" command="SetClassificationPrecision" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="ClassificationFormat" value="0"/></Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="ClassificationFormat" command="SetClassificationFormat" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-      </IntVectorProperty>
-      <IntVectorProperty name="CorrectionPrecision" command="SetCorrectionPrecision" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="CorrectionFormat" value="0"/></Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="CorrectionFormat" command="SetCorrectionFormat" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-      </IntVectorProperty>
-      <IntVectorProperty name="CompositingPrecision" command="SetCompositingPrecision" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Hints><PropertyWidgetDecorator type="GenericDecorator" mode="enabled_state" property="CompositingFormat" value="0"/></Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="CompositingFormat" command="SetCompositingFormat" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-      </IntVectorProperty>
-      <IntVectorProperty name="ExponentMin" command="SetExponentMin" number_of_elements="1" default_values="-1000"
-                         panel_visibility="advanced"/>
-      <IntVectorProperty name="ExponentMax" command="SetExponentMax" number_of_elements="1" default_values="1000"
-                         panel_visibility="advanced"/>
-      <IntVectorProperty name="Subnormals" command="SetSubnormals" number_of_elements="1" default_values="0"
-                         panel_visibility="advanced">
-        <BooleanDomain name="bool"/>
-      </IntVectorProperty>
       <IntVectorProperty name="Backend" command="SetBackend" number_of_elements="1" default_values="0"
                          panel_visibility="advanced">
         <EnumerationDomain name="enum">
@@ -442,7 +333,7 @@
       </InputProperty>
       <StringVectorProperty name="TransferFunctionJSON" command="SetTransferFunctionJSON" number_of_elements="1"
                             default_values=""/>
-      <IntVectorProperty name="Quantization" command="SetQuantization" number_of_elements="1" default_values="0"/>
+      <IntVectorProperty name="FitQuantization" command="SetFitQuantization" number_of_elements="1" default_values="0"/>
       <IntVectorProperty name="ParallelProjection" command="SetParallelProjection" number_of_elements="1"
                          default_values="0"/>
       <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="1" default_values="32"/>

@@ -9,25 +9,6 @@
                          base_proxyname="UniformGridVolumeRepresentation"
                          processes="client|renderserver|dataserver">
       <Documentation>Volume rendering with every operation rounded to precision p (MPFR).</Documentation>
-      <IntVectorProperty name="Precision" command="SetPrecision" number_of_elements="1"
-                         default_values="24">
-        <IntRangeDomain name="range" min="2" max="256"/>
-        <Documentation>Pipeline precision p in bits (11 = half, 24 = single, 53 = double).
-          Used when Format is custom.</Documentation>
-        <!-- Hidden while a named Format replaces it: a greyed field would show a
-             value that is not used (EffectivePrecisions shows what is). -->
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Format" value="0"/>
-        </Hints>
-      </IntVectorProperty>
-      <StringVectorProperty name="EffectivePrecisions" command="GetEffectivePrecisions"
-                            information_only="1" number_of_elements="1"
-                            panel_visibility="default"
-                            panel_widget="precision_dvr_effective_precisions">
-        <Documentation>The precision p each stage computes in for the current Format,
-          Precision and per-stage settings, with the named format in parentheses.</Documentation>
-      </StringVectorProperty>
       <StringVectorProperty name="RefusedSettings" command="GetRefusedSettings"
                             information_only="1" number_of_elements="1"
                             panel_visibility="default">
@@ -37,10 +18,6 @@
           does not honour and why: while one is set nothing is drawn, and the render says so
           in Output Messages.</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="LowestPrecision" command="GetLowestPrecision" information_only="1"
-                         number_of_elements="1" default_values="0" panel_visibility="never">
-        <Documentation>The lowest stage precision (the advisor's operating point).</Documentation>
-      </IntVectorProperty>
       <DoubleVectorProperty name="LastStillFrameSeconds" command="GetLastStillFrameSeconds" information_only="1"
                             number_of_elements="1" default_values="0" panel_visibility="never">
         <Documentation>Seconds of the last exact still frame (the advisor's frame times).</Documentation>
@@ -67,98 +44,33 @@
       <Property name="CancelStillFrame" command="CancelStillFrame" panel_visibility="never">
         <Documentation>Stop the background still frame; the image on screen stays.</Documentation>
       </Property>
-      <IntVectorProperty name="Quantization" command="SetQuantization" number_of_elements="1"
-                         default_values="0">
-        <IntRangeDomain name="range" min="0" max="53"/>
-        <Documentation>Input quantization q in bits; 0 keeps the data as it is.</Documentation>
-      </IntVectorProperty>
-      <DoubleVectorProperty name="SamplesPerVoxel" command="SetSamplesPerVoxel"
-                            number_of_elements="1" default_values="2">
-        <DoubleRangeDomain name="range" min="0.1" max="100"/>
-        <Documentation>Sampling rate s in samples per voxel.</Documentation>
-      </DoubleVectorProperty>
-      <IntVectorProperty name="PositionPrecision" command="SetPositionPrecision"
-                         number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Override for the position stage (sample positions; 0: use
-          Precision). Hidden while PositionFormat names a format.</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="PositionFormat" value="0"/>
-        </Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="InterpolationPrecision" command="SetInterpolationPrecision"
-                         number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Override for the interpolation stage (0: use Precision).</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="InterpolationFormat" value="0"/>
-        </Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="ClassificationPrecision" command="SetClassificationPrecision"
-                         number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Override for the classification stage (0: use Precision).</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="ClassificationFormat" value="0"/>
-        </Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="CorrectionPrecision" command="SetCorrectionPrecision"
-                         number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Override for the correction stage (0: use Precision).</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="CorrectionFormat" value="0"/>
-        </Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="CompositingPrecision" command="SetCompositingPrecision"
-                         number_of_elements="1" default_values="0" panel_visibility="advanced">
-        <IntRangeDomain name="range" min="0" max="256"/>
-        <Documentation>Override for the compositing stage (0: use Precision).</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="CompositingFormat" value="0"/>
-        </Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="ExponentMin" command="SetExponentMin" number_of_elements="1"
-                         default_values="-1000" panel_visibility="advanced">
-        <Documentation>Smallest exponent (MPFR convention); used when Format is custom.</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Format" value="0"/>
-        </Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="ExponentMax" command="SetExponentMax" number_of_elements="1"
-                         default_values="1000" panel_visibility="advanced">
-        <Documentation>Largest exponent (MPFR convention); used when Format is custom.</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Format" value="0"/>
-        </Hints>
-      </IntVectorProperty>
-      <IntVectorProperty name="Subnormals" command="SetSubnormals" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <BooleanDomain name="bool"/>
-        <Documentation>Gradual underflow; used when Format is custom.</Documentation>
-        <Hints>
-          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
-                                   property="Format" value="0"/>
-        </Hints>
-      </IntVectorProperty>
-      <!-- Off by default so that the same properties give the stock Volume's
-           image; the CLI and the landscape filter keep the mapper's default (on). -->
-      <IntVectorProperty name="VoxelOpacityUnitDistance" command="SetVoxelOpacityUnitDistance"
-                         number_of_elements="1" default_values="0">
-        <BooleanDomain name="bool"/>
-        <Documentation>Which distance the opacity function refers to. Off (ParaView's
-          convention, the stock Volume's): the representation's Scalar Opacity Unit
-          Distance, so the image matches the stock Volume for the same properties. On (the paper's, and the
-          command line's and the SNR Error Landscape's default): one voxel, so the
-          correction exponent is exactly 1/s.</Documentation>
-      </IntVectorProperty>
+      <SubProxy command="SetRenderSettings">
+        <Proxy name="RenderSettings" proxygroup="precisiondvr_settings" proxyname="RenderSettings"/>
+        <ExposedProperties>
+          <Property name="RendererProfile"/>
+          <Property name="RendererProfileSettings"/>
+          <Property name="Format"/>
+          <Property name="Precision"/>
+          <Property name="EffectivePrecisions"/>
+          <Property name="LowestPrecision"/>
+          <Property name="Quantization"/>
+          <Property name="SamplesPerVoxel"/>
+          <Property name="VoxelOpacityUnitDistance"/>
+          <Property name="PositionPrecision"/>
+          <Property name="InterpolationPrecision"/>
+          <Property name="ClassificationPrecision"/>
+          <Property name="CorrectionPrecision"/>
+          <Property name="CompositingPrecision"/>
+          <Property name="ExponentMin"/>
+          <Property name="ExponentMax"/>
+          <Property name="Subnormals"/>
+          <Property name="PositionFormat"/>
+          <Property name="InterpolationFormat"/>
+          <Property name="ClassificationFormat"/>
+          <Property name="CorrectionFormat"/>
+          <Property name="CompositingFormat"/>
+        </ExposedProperties>
+      </SubProxy>
       <IntVectorProperty name="ImageSampleDistance" command="SetImageSampleDistance"
                          number_of_elements="1" default_values="1">
         <IntRangeDomain name="range" min="1" max="16"/>
@@ -184,110 +96,6 @@
           rate when higher; it asks 5). The frame's share is what remains after the rest of the
           view's frame, measured during the drag.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="RendererProfile" command="SetProfile" number_of_elements="1"
-                         default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="idealized (the formats below)"/>
-          <Entry value="1" text="vtk-gpu"/>
-          <Entry value="2" text="vtk-fixed-point"/>
-        </EnumerationDomain>
-        <Documentation>Render as a real renderer's pipeline does (docs/audit.md): vtk-gpu is VTK's
-          GPU ray caster on Mesa llvmpipe (8-bit textures filtered in 8 bits, 1024-entry float
-          tables, an fp32 ray loop, an RGBA8 framebuffer), vtk-fixed-point VTK's CPU fixed-point
-          ray caster. The idealized pipeline rounds every stage to the formats below; a profile
-          ignores them and q, and takes SamplesPerVoxel as its sample distance.</Documentation>
-      </IntVectorProperty>
-      <StringVectorProperty name="RendererProfileSettings" command="SetProfileSettings"
-                            number_of_elements="1" default_values="" panel_visibility="advanced">
-        <Documentation>Per-stage overrides of the renderer profile, key=value,...: storage, filter,
-          table, arithmetic, output (for example table=4096 or arithmetic=fp16;
-          docs/audit.md).</Documentation>
-      </StringVectorProperty>
-      <IntVectorProperty name="Format" command="SetFormat" number_of_elements="1"
-                         default_values="0">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="custom"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-        <Documentation>A named hardware format for every stage (real exponent range and
-          subnormals); custom uses Precision, ExponentMin/Max and Subnormals.</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="PositionFormat" command="SetPositionFormat" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-        <Documentation>Named format of the position stage (overrides its precision).</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="InterpolationFormat" command="SetInterpolationFormat" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-        <Documentation>Named format of the interpolation stage (overrides its precision).</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="ClassificationFormat" command="SetClassificationFormat" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-        <Documentation>Named format of the classification stage (overrides its precision).</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="CorrectionFormat" command="SetCorrectionFormat" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-        <Documentation>Named format of the correction stage (overrides its precision).</Documentation>
-      </IntVectorProperty>
-      <IntVectorProperty name="CompositingFormat" command="SetCompositingFormat" number_of_elements="1"
-                         default_values="0" panel_visibility="advanced">
-        <EnumerationDomain name="enum">
-          <Entry value="0" text="none"/>
-          <Entry value="1" text="fp64"/>
-          <Entry value="2" text="fp32"/>
-          <Entry value="3" text="tf32"/>
-          <Entry value="4" text="fp16"/>
-          <Entry value="5" text="bf16"/>
-          <Entry value="6" text="fp8-e4m3"/>
-          <Entry value="7" text="fp8-e5m2"/>
-        </EnumerationDomain>
-        <Documentation>Named format of the compositing stage (overrides its precision).</Documentation>
-      </IntVectorProperty>
       <IntVectorProperty name="Backend" command="SetBackend" number_of_elements="1"
                          default_values="0" panel_visibility="advanced">
         <EnumerationDomain name="enum">

@@ -96,7 +96,7 @@ bool pqPrecisionAdvisorDock::startRemoteFit(pqOutputPort* port, const QString& t
   this->RemoteFit.TakeReference(fit);
   vtkSMPropertyHelper(fit, "Input").Set(port->getSource()->getProxy(), port->getPortNumber());
   vtkSMPropertyHelper(fit, "TransferFunctionJSON").Set(tf.toUtf8().constData());
-  vtkSMPropertyHelper(fit, "Quantization").Set(this->SceneQuantization);
+  vtkSMPropertyHelper(fit, "FitQuantization").Set(this->SceneQuantization);
   vtkSMPropertyHelper(fit, "ParallelProjection").Set(this->SceneParallel ? 1 : 0);
   vtkSMPropertyHelper(fit, "ImageSize").Set(FitImageSize);
   fit->UpdateVTKObjects();

@@ -19,18 +19,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 const char* const pqReferenceComparisonXMLName = "PrecisionReferenceComparison";
 
 namespace
 {
-// The Precision Volume's numerics under the names the comparison takes
-// (precisiondvr.paraview_support.COMPARED_PROPERTIES is the same list).
-const char* const ComparedProperties[] = { "Format", "Precision", "Quantization", "SamplesPerVoxel",
-  "PositionFormat", "InterpolationFormat", "ClassificationFormat", "CorrectionFormat", "CompositingFormat",
-  "PositionPrecision", "InterpolationPrecision", "ClassificationPrecision", "CorrectionPrecision",
-  "CompositingPrecision", "ExponentMin", "ExponentMax", "Subnormals", "VoxelOpacityUnitDistance",
-  "ScalarOpacityUnitDistance", "Backend", "NumberOfThreads" };
+// The render settings subproxy (PrecisionDVRSettings.xml) of a proxy that
+// exposes its properties (the Precision Volume representation, a
+// comparison), or nullptr: the proxy that owns its RendererProfile.
+vtkSMProxy* RenderSettingsOf(vtkSMProxy* proxy)
+{
+  vtkSMProperty* exposed = proxy ? proxy->GetProperty("RendererProfile") : nullptr;
+  vtkSMProxy* owner = exposed ? exposed->GetParent() : nullptr;
+  return owner && owner->GetXMLGroup() && std::strcmp(owner->GetXMLGroup(), "precisiondvr_settings") == 0
+    ? owner
+    : nullptr;
+}
 
 bool FieldValue(vtkPVDataInformation* info, const char* name, double* value)
 {
@@ -54,16 +59,18 @@ QString pqConfigureReferenceComparison(vtkSMProxy* comparison, pqDataRepresentat
 {
   vtkSMProxy* repr = shown ? shown->getProxy() : nullptr;
   auto* view = shown && shown->getView() ? vtkSMRenderViewProxy::SafeDownCast(shown->getView()->getProxy()) : nullptr;
-  if (!comparison || !repr || !view || !repr->GetProperty("Precision"))
+  vtkSMProxy* settings = RenderSettingsOf(repr);
+  vtkSMProxy* compared = RenderSettingsOf(comparison);
+  if (!compared || !settings || !view)
   {
     return QObject::tr("show the volume as Precision Volume in a render view first");
   }
-  for (const char* name : ComparedProperties)
+  // Every render setting, whatever settings there are: the one declaration
+  // is the settings proxy (a renderer profile included).
+  compared->Copy(settings);
+  for (const char* name : { "ScalarOpacityUnitDistance", "Backend", "NumberOfThreads" })
   {
-    if (repr->GetProperty(name) && comparison->GetProperty(name))
-    {
-      comparison->GetProperty(name)->Copy(repr->GetProperty(name));
-    }
+    comparison->GetProperty(name)->Copy(repr->GetProperty(name));
   }
   const char* array = vtkSMPropertyHelper(repr, "ColorArrayName").GetInputArrayNameToProcess();
   if (array && *array)
@@ -80,12 +87,13 @@ QString pqConfigureReferenceComparison(vtkSMProxy* comparison, pqDataRepresentat
   }
   vtkSMPropertyHelper(comparison, "TransferFunctionJSON").Set(tf.toUtf8().constData());
   vtkCamera* camera = view->GetActiveCamera();
+  vtkSMPropertyHelper(comparison, "UseExplicitCamera").Set(1);
   vtkSMPropertyHelper(comparison, "CameraPosition").Set(camera->GetPosition(), 3);
   vtkSMPropertyHelper(comparison, "CameraFocalPoint").Set(camera->GetFocalPoint(), 3);
   vtkSMPropertyHelper(comparison, "CameraViewUp").Set(camera->GetViewUp(), 3);
-  vtkSMPropertyHelper(comparison, "CameraViewAngle").Set(camera->GetViewAngle());
-  vtkSMPropertyHelper(comparison, "CameraParallelProjection").Set(camera->GetParallelProjection());
-  vtkSMPropertyHelper(comparison, "CameraParallelScale").Set(camera->GetParallelScale());
+  vtkSMPropertyHelper(comparison, "ViewAngle").Set(camera->GetViewAngle());
+  vtkSMPropertyHelper(comparison, "ParallelProjection").Set(camera->GetParallelProjection());
+  vtkSMPropertyHelper(comparison, "ParallelScale").Set(camera->GetParallelScale());
   int size[2] = { 256, 256 };
   vtkSMPropertyHelper(view, "ViewSize").Get(size, 2);
   const double scale =

@@ -1,6 +1,6 @@
 vtk_module_add_module(PrecisionDVR::Rendering
-  CLASSES vtkPipelineProfileRenderer vtkPrecisionTransferFunction vtkPrecisionVolumeMapper
+  CLASSES vtkPipelineProfileRenderer vtkPrecisionCameraSettings vtkPrecisionRenderSettings vtkPrecisionTransferFunction vtkPrecisionVolumeMapper
   SOURCES PrecisionFixedPointGlue.cxx PrecisionFunctionConversion.cxx PrecisionImageDisplay.cxx PrecisionSceneSupport.cxx vtkPrecisionVolumeMapperFrames.cxx vtkPrecisionVolumeMapperBackground.cxx
   PRIVATE_HEADERS PrecisionFixedPointGlue.h PrecisionFunctionConversion.h PrecisionImageDisplay.h PrecisionSceneSupport.h vtkPrecisionVolumeMapperInternals.h)
-vtk_module_link(PrecisionDVR::Rendering PRIVATE PrecisionDVR::BasePipeline PrecisionDVR::BaseRender PrecisionDVR::BaseVolume PrecisionDVR::BaseIO)
+vtk_module_link(PrecisionDVR::Rendering PUBLIC PrecisionDVR::BaseSettings PRIVATE PrecisionDVR::BasePipeline PrecisionDVR::BaseRender PrecisionDVR::BaseVolume PrecisionDVR::BaseIO)
 vtk_module_compile_options(PrecisionDVR::Rendering PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})

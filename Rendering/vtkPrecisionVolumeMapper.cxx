@@ -1,6 +1,7 @@
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkPrecisionVolumeMapperInternals.h"
 #include "vtkPipelineProfileRenderer.h"
+#include "vtkPrecisionRenderSettings.h"
 
 #include "NumberText.h"
 #include "PrecisionFunctionConversion.h"
@@ -63,8 +64,28 @@ int RanksOnThisNode()
 } // namespace
 
 vtkPrecisionVolumeMapper::vtkPrecisionVolumeMapper()
-  : Internal(new Internals)
+  : RenderSettings(vtkSmartPointer<vtkPrecisionRenderSettings>::New())
+  , Internal(new Internals)
 {
+}
+
+vtkPrecisionRenderSettings* vtkPrecisionVolumeMapper::GetRenderSettings()
+{
+  return this->RenderSettings;
+}
+
+void vtkPrecisionVolumeMapper::SetRenderSettings(vtkPrecisionRenderSettings* settings)
+{
+  if (settings && settings != this->RenderSettings)
+  {
+    this->RenderSettings = settings;
+    this->Modified();
+  }
+}
+
+vtkMTimeType vtkPrecisionVolumeMapper::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->RenderSettings->GetMTime());
 }
 
 vtkPrecisionVolumeMapper::~vtkPrecisionVolumeMapper()
@@ -78,11 +99,6 @@ bool vtkPrecisionVolumeMapper::Fail(const std::string& message)
   this->Internal->FrameKey.clear();
   vtkErrorMacro(<< message);
   return false;
-}
-
-int vtkPrecisionVolumeMapper::GetDataResolutionBits()
-{
-  return this->PrepareVolume() ? this->Internal->DataBits : 0;
 }
 
 bool vtkPrecisionVolumeMapper::PrepareVolume()
@@ -135,26 +151,22 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
     return this->Fail(std::string("scalar type ") + scalars->GetDataTypeAsString() +
       " is not supported");
   }
+  const int quantization = this->RenderSettings->GetQuantization();
   const std::string arrayName = scalars->GetName() ? scalars->GetName() : "";
   if (in.Prepared && in.PreparedInput == input->GetMTime() &&
-    in.PreparedScalars == scalars->GetMTime() && in.PreparedQuantization == this->Quantization &&
+    in.PreparedScalars == scalars->GetMTime() && in.PreparedQuantization == quantization &&
     in.PreparedArray == arrayName)
   {
     return true;
   }
   this->StopBackgroundFrame(); // it reads the voxels about to be rebuilt
   in.Prepared = false;
-  if (this->Quantization != 0 && this->Quantization > bits)
+  if (quantization != 0 && quantization > bits)
   {
     pdvr::TextStream msg;
-    msg << "quantization q=" << this->Quantization << " exceeds the data's own resolution: "
+    msg << "quantization q=" << quantization << " exceeds the data's own resolution: "
         << scalars->GetDataTypeAsString() << " data resolves " << bits << " bits";
     return this->Fail(msg.str());
-  }
-  if (this->Quantization < 0 || this->Quantization == 1)
-  {
-    return this->Fail("quantization q=" + std::to_string(this->Quantization) +
-      " is below the minimum of 2 bits (0 keeps the data as it is)");
   }
   in.Values.resize(static_cast<size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
@@ -172,12 +184,12 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
     }
     in.Values[static_cast<size_t>(i)] = v;
   }
-  if (this->Quantization != 0 && this->Quantization < bits)
+  if (quantization != 0 && quantization < bits)
   {
     double range[2];
     scalars->GetRange(range, 0);
     const std::string err = pdvr::QuantizeFixedPoint(in.Values.data(), in.Values.size(), range[0],
-      range[1], this->Quantization, bits, in.Values.data());
+      range[1], quantization, bits, in.Values.data());
     if (!err.empty())
     {
       return this->Fail(err);
@@ -187,7 +199,7 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
   in.DataBits = bits;
   in.PreparedInput = input->GetMTime();
   in.PreparedScalars = scalars->GetMTime();
-  in.PreparedQuantization = this->Quantization;
+  in.PreparedQuantization = quantization;
   in.PreparedArray = arrayName;
   in.Prepared = true;
   ++in.ValuesVersion;
@@ -271,13 +283,8 @@ bool vtkPrecisionVolumeMapper::CheckRequest(
     msg << "image size " << width << "x" << height << " must be at least 1x1";
     return this->Fail(msg.str());
   }
-  if (!(this->SamplesPerVoxel > 0.0) || !std::isfinite(this->SamplesPerVoxel))
-  {
-    pdvr::TextStream msg;
-    msg << "sampling rate s=" << this->SamplesPerVoxel << " must be a positive number";
-    return this->Fail(msg.str());
-  }
-  return true;
+  const std::string bad = this->RenderSettings->GetValidationError();
+  return bad.empty() || this->Fail(bad);
 }
 
 // A setting the ray caster does not compute fails the render: the image is
@@ -328,12 +335,12 @@ void vtkPrecisionVolumeMapper::RemoveAllHostRefusals()
   }
 }
 
-// Numeric formats per stage: the base format (named, or precision and
-// exponent range), then each stage's precision override and named format.
+// Numeric formats per stage from the settings (Base/Settings), and the
+// execution choices that change no bit.
 bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
 {
-  std::string bad;
-  if (!this->ResolveStageFormats(inputs, bad))
+  const std::string bad = pdvr::ResolveStageFormats(this->RenderSettings->GetValue(), &inputs.Settings.Formats);
+  if (!bad.empty())
   {
     return this->Fail(bad);
   }
@@ -343,112 +350,6 @@ bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
   settings.Vectorized = this->Vectorized;
   settings.EarlyTermination = this->EarlyRayTermination;
   return true;
-}
-
-// The one place the properties become stage formats (rendering and
-// DescribeStagePrecisions): the base format (named, or precision and
-// exponent range), then each stage's precision override and named format.
-bool vtkPrecisionVolumeMapper::ResolveStageFormats(RenderInputs& inputs, std::string& error) const
-{
-  pdvr::NumberFormat base;
-  base.Precision = this->Precision;
-  base.EMin = this->ExponentMin;
-  base.EMax = this->ExponentMax;
-  base.Subnormals = this->Subnormals;
-  if (!this->Format.empty() && this->Format != "custom" && !pdvr::FormatByName(this->Format, &base))
-  {
-    error = "unknown format '" + this->Format + "' (known: " + pdvr::FormatNames() + ", custom)";
-    return false;
-  }
-  pdvr::StageFormats& formats = inputs.Settings.Formats;
-  formats = pdvr::StageFormats::Uniform(base);
-  const int overrides[5] = { this->PositionPrecision, this->InterpolationPrecision,
-    this->ClassificationPrecision, this->CorrectionPrecision, this->CompositingPrecision };
-  const std::string* stageFormats[5] = { &this->PositionFormat, &this->InterpolationFormat,
-    &this->ClassificationFormat, &this->CorrectionFormat, &this->CompositingFormat };
-  for (int k = 0; k < 5; ++k)
-  {
-    const char* stage = pdvr::StageName(static_cast<pdvr::Stage>(k));
-    if (overrides[k] < 0)
-    {
-      error = std::string(stage) + " precision override " + std::to_string(overrides[k]) +
-        " is negative (0 means none)";
-      return false;
-    }
-    if (overrides[k] > 0)
-    {
-      formats.Formats[k].Precision = overrides[k];
-    }
-    const std::string& name = *stageFormats[k];
-    if (!name.empty() && !pdvr::FormatByName(name, &formats.Formats[k]))
-    {
-      error = std::string("unknown ") + stage + " format '" + name + "' (known: " + pdvr::FormatNames() + ")";
-      return false;
-    }
-  }
-  error = pdvr::Validate(formats);
-  return error.empty();
-}
-
-const char* vtkPrecisionVolumeMapper::DescribeStagePrecisions()
-{
-  RenderInputs inputs;
-  std::string bad;
-  if (!this->ResolveStageFormats(inputs, bad))
-  {
-    this->StagePrecisionsText = "not valid: " + bad;
-    return this->StagePrecisionsText.c_str();
-  }
-  const pdvr::StageFormats& stages = inputs.Settings.Formats;
-  std::string names[pdvr::NumberOfStages];
-  bool uniform = true;
-  for (int k = 0; k < pdvr::NumberOfStages; ++k)
-  {
-    names[k] = pdvr::FormatName(stages.Formats[k]);
-    uniform = uniform && names[k] == names[0];
-  }
-  std::string text;
-  for (int k = 0; k < pdvr::NumberOfStages; ++k)
-  {
-    text += std::string(k ? ", " : "") + pdvr::StageName(static_cast<pdvr::Stage>(k)) + " " +
-      std::to_string(stages.Formats[k].Precision);
-    if (!uniform && names[k] != "custom")
-    {
-      text += " (" + names[k] + ")";
-    }
-  }
-  if (uniform && names[0] != "custom")
-  {
-    text += " (" + names[0] + ")";
-  }
-  this->StagePrecisionsText = text;
-  return this->StagePrecisionsText.c_str();
-}
-
-const char* vtkPrecisionVolumeMapper::FormatNameOfIndex(int index)
-{
-  if (index == 0)
-  {
-    return "";
-  }
-  const char* name = pdvr::FormatNameAt(index - 1);
-  return name ? name : "unknown-format-index";
-}
-
-int vtkPrecisionVolumeMapper::GetLowestStagePrecision()
-{
-  RenderInputs inputs;
-  std::string bad;
-  if (!this->ResolveStageFormats(inputs, bad))
-  {
-    return 0;
-  }
-  int lowest = inputs.Settings.Formats.Formats[0].Precision;
-  for (int k = 1; k < pdvr::NumberOfStages; ++k)
-  {
-    lowest = std::min(lowest, inputs.Settings.Formats.Formats[k].Precision);
-  }
-  return lowest;
 }
 
 // Transfer functions from the property (component 0): opacity, then grey or
@@ -502,10 +403,10 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
   }
   // An interactive frame may sample more sparsely (FramePlan); every other
   // render at the property's s.
-  const double s = inputs.SamplesPerVoxel > 0.0 ? inputs.SamplesPerVoxel : this->SamplesPerVoxel;
+  const double s = inputs.SamplesPerVoxel > 0.0 ? inputs.SamplesPerVoxel : this->RenderSettings->GetSamplesPerVoxel();
   grid.StepWorld = voxel / s;
   pdvr::IntegrationSettings& settings = inputs.Settings;
-  if (this->VoxelOpacityUnitDistance)
+  if (this->RenderSettings->GetVoxelOpacityUnitDistance())
   {
     settings.CorrectionNumerator = 1.0;
     settings.CorrectionDenominator = s;
@@ -525,7 +426,7 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
 bool vtkPrecisionVolumeMapper::RunRenderJob(
   RenderInputs& inputs, int width, int height, vtkRenderer* ren, vtkDoubleArray* rgba)
 {
-  if (!this->Profile.empty())
+  if (*this->RenderSettings->GetRendererProfile())
   {
     return this->RunProfileJob(inputs, width, height, rgba);
   }
@@ -581,13 +482,14 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
 bool vtkPrecisionVolumeMapper::RunProfileJob(RenderInputs& inputs, int width, int height, vtkDoubleArray* rgba)
 {
   vtkNew<vtkPipelineProfileRenderer> renderer;
-  renderer->SetProfile(this->Profile.c_str());
-  renderer->SetProfileSettings(this->ProfileSettings.c_str());
+  const std::string profile = this->RenderSettings->GetRendererProfile();
+  renderer->SetProfile(profile.c_str());
+  renderer->SetProfileSettings(this->RenderSettings->GetRendererProfileSettings());
   renderer->SetSampleDistance(inputs.Grid.StepWorld);
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
   if (!renderer->ComputeImage(input, inputs.Property, inputs.CameraObject, width, height))
   {
-    return this->Fail(std::string("profile ") + this->Profile + ": " + renderer->GetLastError());
+    return this->Fail("profile " + profile + ": " + renderer->GetLastError());
   }
   vtkDataArray* out = renderer->GetOutputImage()->GetPointData()->GetScalars();
   std::copy(static_cast<vtkDoubleArray*>(out)->GetPointer(0),
@@ -639,19 +541,10 @@ const char* vtkPrecisionVolumeMapper::GetLastKernel(int stage) const
 void vtkPrecisionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Format: " << (this->Format.empty() ? "custom" : this->Format) << "\n";
   os << indent << "Backend: " << this->Backend << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "Vectorized: " << this->Vectorized << "\n";
-  os << indent << "Precision: " << this->Precision << "\n";
-  os << indent << "Stage overrides: " << this->PositionPrecision << " "
-     << this->InterpolationPrecision << " " << this->ClassificationPrecision << " "
-     << this->CorrectionPrecision << " " << this->CompositingPrecision << "\n";
-  os << indent << "Exponent range: [" << this->ExponentMin << ", " << this->ExponentMax
-     << "] subnormals " << this->Subnormals << "\n";
-  os << indent << "Quantization: " << this->Quantization << "\n";
-  os << indent << "SamplesPerVoxel: " << this->SamplesPerVoxel << "\n";
-  os << indent << "VoxelOpacityUnitDistance: " << this->VoxelOpacityUnitDistance << "\n";
+  os << indent << "RenderSettings: " << this->RenderSettings->GetSettingsJSON() << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";

@@ -16,6 +16,7 @@
 #define vtkPrecisionVolumeMapper_h
 
 #include "PrecisionDVRRenderingModule.h"
+#include "vtkSmartPointer.h"
 #include "vtkVolumeMapper.h"
 
 #include <functional>
@@ -28,6 +29,7 @@ class vtkCamera;
 class vtkDoubleArray;
 class vtkImageData;
 class vtkRayCastImageDisplayHelper;
+class vtkPrecisionRenderSettings;
 class vtkVolumeProperty;
 namespace pdvr
 {
@@ -43,93 +45,18 @@ public:
 
   ///@{
   /**
-   * Pipeline precision p in bits (2..4096), for every stage without an
-   * override. Default 24 (the significand of IEEE single). Values outside
-   * the range are reported as errors at render time, never clamped.
+   * Everything that changes a pixel: the stage formats (a named Format, or
+   * Precision with the exponent range and subnormals; per-stage precisions
+   * and formats), q, s, the opacity unit-distance convention and the
+   * renderer profile (vtkPrecisionRenderSettings; declared once in
+   * Base/Settings/RenderSettings.h). Each mapper has its own until
+   * SetRenderSettings shares one; a change of the settings is a change of
+   * the mapper. Checked at render time: bad values are reported, never
+   * clamped.
    */
-  vtkSetMacro(Precision, int);
-  vtkGetMacro(Precision, int);
-  ///@}
-
-  ///@{
-  /**
-   * Render as a real renderer's pipeline does instead of the idealized one
-   * (vtkPipelineProfileRenderer, docs/audit.md): "" (default, every stage at
-   * the formats below), "vtk-gpu" or "vtk-fixed-point", with per-stage
-   * overrides in ProfileSettings ("table=4096,arithmetic=fp16"). With a
-   * profile, the precision, format, q and back-end settings are not used;
-   * SamplesPerVoxel sets the sample distance. Checked at render time.
-   */
-  vtkSetStdStringFromCharMacro(Profile);
-  vtkGetCharFromStdStringMacro(Profile);
-  vtkSetStdStringFromCharMacro(ProfileSettings);
-  vtkGetCharFromStdStringMacro(ProfileSettings);
-  ///@}
-
-  ///@{
-  /**
-   * Per-stage overrides; 0 means "use Precision".
-   */
-  vtkSetMacro(PositionPrecision, int);
-  vtkGetMacro(PositionPrecision, int);
-  vtkSetMacro(InterpolationPrecision, int);
-  vtkGetMacro(InterpolationPrecision, int);
-  vtkSetMacro(ClassificationPrecision, int);
-  vtkGetMacro(ClassificationPrecision, int);
-  vtkSetMacro(CorrectionPrecision, int);
-  vtkGetMacro(CorrectionPrecision, int);
-  vtkSetMacro(CompositingPrecision, int);
-  vtkGetMacro(CompositingPrecision, int);
-  ///@}
-
-  ///@{
-  /**
-   * Exponent range in MPFR's convention (mantissa in [0.5, 1)); default the
-   * paper's [-1000, 1000]. Subnormals turn on gradual underflow.
-   */
-  vtkSetMacro(ExponentMin, long);
-  vtkGetMacro(ExponentMin, long);
-  vtkSetMacro(ExponentMax, long);
-  vtkGetMacro(ExponentMax, long);
-  vtkSetMacro(Subnormals, bool);
-  vtkGetMacro(Subnormals, bool);
-  vtkBooleanMacro(Subnormals, bool);
-  ///@}
-
-  ///@{
-  /**
-   * A named hardware format for every stage: fp64, fp32, tf32, fp16, bf16,
-   * fp8-e4m3 or fp8-e5m2 (real exponent ranges and subnormals). When set it
-   * replaces Precision, ExponentMin/Max and Subnormals; empty or "custom"
-   * (default) uses those.
-   */
-  vtkSetStdStringFromCharMacro(Format);
-  vtkGetCharFromStdStringMacro(Format);
-  ///@}
-
-  /**
-   * The format of an index of the server-manager XML's enumerations: 0 ""
-   * (none), then the named formats in order (1 fp64, 2 fp32, ...); an index
-   * they do not offer gives a name the mapper reports as unknown.
-   */
-  static const char* FormatNameOfIndex(int index);
-
-  ///@{
-  /**
-   * Per-stage named formats (empty = none); they take precedence over the
-   * per-stage precision overrides. Stages may have different exponent ranges
-   * (fp16 storage with fp32 compositing, say).
-   */
-  vtkSetStdStringFromCharMacro(PositionFormat);
-  vtkGetCharFromStdStringMacro(PositionFormat);
-  vtkSetStdStringFromCharMacro(InterpolationFormat);
-  vtkGetCharFromStdStringMacro(InterpolationFormat);
-  vtkSetStdStringFromCharMacro(ClassificationFormat);
-  vtkGetCharFromStdStringMacro(ClassificationFormat);
-  vtkSetStdStringFromCharMacro(CorrectionFormat);
-  vtkGetCharFromStdStringMacro(CorrectionFormat);
-  vtkSetStdStringFromCharMacro(CompositingFormat);
-  vtkGetCharFromStdStringMacro(CompositingFormat);
+  vtkPrecisionRenderSettings* GetRenderSettings();
+  void SetRenderSettings(vtkPrecisionRenderSettings* settings);
+  vtkMTimeType GetMTime() override;
   ///@}
 
   ///@{
@@ -163,35 +90,6 @@ public:
   vtkSetMacro(Vectorized, bool);
   vtkGetMacro(Vectorized, bool);
   vtkBooleanMacro(Vectorized, bool);
-  ///@}
-
-  ///@{
-  /**
-   * Input quantization q in bits; 0 (default) keeps the data as it is. Must
-   * not exceed the data's own resolution (8 for 8-bit integers, 24 for float,
-   * 53 for double, ...): asking for more is an error.
-   */
-  vtkSetMacro(Quantization, int);
-  vtkGetMacro(Quantization, int);
-  ///@}
-
-  ///@{
-  /**
-   * Sampling rate s in samples per voxel (voxel = smallest spacing).
-   */
-  vtkSetMacro(SamplesPerVoxel, double);
-  vtkGetMacro(SamplesPerVoxel, double);
-  ///@}
-
-  ///@{
-  /**
-   * When on (default), the opacity reference distance d_r is one voxel, as in
-   * the paper, so the correction exponent is exactly 1/s. When off, d_r is the
-   * volume property's ScalarOpacityUnitDistance.
-   */
-  vtkSetMacro(VoxelOpacityUnitDistance, bool);
-  vtkGetMacro(VoxelOpacityUnitDistance, bool);
-  vtkBooleanMacro(VoxelOpacityUnitDistance, bool);
   ///@}
 
   ///@{
@@ -371,16 +269,6 @@ public:
   ///@}
 
   /**
-   * The precision p each stage computes in for the current settings (a
-   * named Format replaces Precision; a per-stage precision override
-   * replaces p; a per-stage named format replaces both), e.g. "position 11,
-   * interpolation 11, classification 11, correction 11, compositing 11
-   * (fp16)"; a named format in parentheses, once when every stage has the
-   * same. Settings a render would reject give "not valid: " and the reason.
-   */
-  const char* DescribeStagePrecisions();
-
-  /**
    * The settings of this mapper and of the given volume property that the
    * ray caster does not compute ("Shade: lighting ... is not computed yet;
    * Blend Mode Isosurface: ..."), empty when every one is honoured. A
@@ -403,12 +291,6 @@ public:
   ///@}
 
   /**
-   * The lowest precision of the five stages for the current settings (what
-   * the error models predict with), or 0 when the settings are not valid.
-   */
-  int GetLowestStagePrecision();
-
-  /**
    * The back-end the last render used ("mpfr" or "fast") and the kernel of
    * each stage (0 position .. 4 compositing): native-double, native-float,
    * rounded-double, error-free-double or mpfr.
@@ -421,12 +303,6 @@ public:
   const char* GetLastLanes() const { return this->LastLanes.c_str(); }
   vtkGetMacro(LastBatchesRedone, long long);
 
-  /**
-   * The data's own resolution in bits for the current input scalars (the
-   * largest valid Quantization), or 0 when there is no valid input.
-   */
-  int GetDataResolutionBits();
-
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow*) override;
 
@@ -434,20 +310,7 @@ protected:
   vtkPrecisionVolumeMapper();
   ~vtkPrecisionVolumeMapper() override;
 
-  int Precision = 24;
-  int PositionPrecision = 0;
-  int InterpolationPrecision = 0;
-  int ClassificationPrecision = 0;
-  int CorrectionPrecision = 0;
-  int CompositingPrecision = 0;
-  long ExponentMin = -1000;
-  long ExponentMax = 1000;
-  bool Subnormals = false;
-  int Quantization = 0;
-  double SamplesPerVoxel = 2.0;
-  bool VoxelOpacityUnitDistance = true;
-  std::string Profile;
-  std::string ProfileSettings;
+  vtkSmartPointer<vtkPrecisionRenderSettings> RenderSettings;
   double LastStillFrameSeconds = 0.0;
   bool EarlyRayTermination = true;
   int NumberOfThreads = 0;
@@ -462,9 +325,6 @@ protected:
   double BackgroundStillFrameSeconds = 0.3;
   bool WaitForStillFrames = false;
   long long NumberOfCasts = 0;
-  std::string Format;
-  std::string PositionFormat, InterpolationFormat, ClassificationFormat, CorrectionFormat,
-    CompositingFormat;
   int Backend = 0;
   bool EmptySpaceSkipping = true;
   bool Vectorized = true;
@@ -506,8 +366,6 @@ private:
   std::vector<std::pair<std::string, std::string>> HostRefusals;
   std::string RefusedSettingsText;
   bool ConvertStageFormats(RenderInputs& inputs);
-  bool ResolveStageFormats(RenderInputs& inputs, std::string& error) const;
-  std::string StagePrecisionsText;
   bool ConvertTransferFunctions(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
   bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,

@@ -3,6 +3,7 @@
 // whether the last image can be drawn again, and drawing it.
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkPrecisionVolumeMapperInternals.h"
+#include "vtkPrecisionRenderSettings.h"
 
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
@@ -111,8 +112,8 @@ std::string vtkPrecisionVolumeMapper::FrameKeyOf(const RenderInputs& inputs, con
   key.Add(inputs.Grid.StepWorld);
   key.Add(inputs.Camera.Aspect);
   key.Add(plan.ImageSize);
-  key.Add(this->Profile);
-  key.Add(this->ProfileSettings);
+  key.Add(std::string(this->RenderSettings->GetRendererProfile()));
+  key.Add(std::string(this->RenderSettings->GetRendererProfileSettings()));
   return key.Text;
 }
 
@@ -132,17 +133,16 @@ std::string vtkPrecisionVolumeMapper::SceneKeyOf(const RenderInputs& inputs) con
 std::string vtkPrecisionVolumeMapper::CostKeyOf(vtkVolume* vol) const
 {
   FrameKeyWriter key;
-  RenderInputs inputs;
-  std::string invalid;
-  if (this->ResolveStageFormats(inputs, invalid))
+  pdvr::StageFormats formats;
+  if (pdvr::ResolveStageFormats(this->RenderSettings->GetValue(), &formats).empty())
   {
-    AddFormats(key, inputs.Settings.Formats);
+    AddFormats(key, formats);
   }
   key.Add(this->Backend);
   key.Add(this->Vectorized);
   key.Add(this->EmptySpaceSkipping);
-  key.Add(this->SamplesPerVoxel);
-  key.Add(this->VoxelOpacityUnitDistance);
+  key.Add(this->RenderSettings->GetSamplesPerVoxel());
+  key.Add(this->RenderSettings->GetVoxelOpacityUnitDistance());
   key.Add(vol && vol->GetProperty() ? vol->GetProperty()->GetColorChannels(0) : 0);
   int dims[3] = { 0, 0, 0 };
   if (vtkImageData* image = vtkImageData::SafeDownCast(const_cast<vtkPrecisionVolumeMapper*>(this)->GetInput()))
@@ -207,7 +207,7 @@ bool vtkPrecisionVolumeMapper::GatherPlannedInputs(
     plan.ImageSampleDistance > 1 ? static_cast<double>(plan.ViewSize[0]) / plan.ViewSize[1] : 0.0;
   if (plan.SampleFraction < 1.0)
   {
-    inputs.SamplesPerVoxel = this->SamplesPerVoxel * plan.SampleFraction;
+    inputs.SamplesPerVoxel = this->RenderSettings->GetSamplesPerVoxel() * plan.SampleFraction;
   }
   return this->GatherInputs(vol, camera, plan.ImageSize[0], plan.ImageSize[1], inputs);
 }

@@ -4,6 +4,7 @@
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVView.h"
+#include "vtkPrecisionRenderSettings.h"
 #include "vtkPrecisionVolumeMapper.h"
 
 vtkStandardNewMacro(vtkPrecisionVolumeRepresentation);
@@ -33,54 +34,15 @@ vtkPrecisionVolumeMapper* vtkPrecisionVolumeRepresentation::GetPrecisionMapper()
     this->Modified();                                                                              \
   }
 
-PDVR_FORWARD(Precision, int)
-PDVR_FORWARD(ProfileSettings, const char*)
-
-void vtkPrecisionVolumeRepresentation::SetProfile(int index)
-{
-  static const char* const names[] = { "", "vtk-gpu", "vtk-fixed-point" };
-  this->GetPrecisionMapper()->SetProfile(index >= 0 && index < 3 ? names[index] : "unknown");
-  this->Modified();
-}
-PDVR_FORWARD(PositionPrecision, int)
-PDVR_FORWARD(InterpolationPrecision, int)
-PDVR_FORWARD(ClassificationPrecision, int)
-PDVR_FORWARD(CorrectionPrecision, int)
-PDVR_FORWARD(CompositingPrecision, int)
-PDVR_FORWARD(Subnormals, bool)
-PDVR_FORWARD(Quantization, int)
-PDVR_FORWARD(SamplesPerVoxel, double)
-PDVR_FORWARD(VoxelOpacityUnitDistance, bool)
+PDVR_FORWARD(RenderSettings, vtkPrecisionRenderSettings*)
 PDVR_FORWARD(ImageSampleDistance, int)
 PDVR_FORWARD(AutoAdjustSampleDistances, bool)
 PDVR_FORWARD(MaximumImageSampleDistance, int)
 PDVR_FORWARD(InteractiveFrameRate, double)
 PDVR_FORWARD(NumberOfThreads, int)
-PDVR_FORWARD(ExponentMin, int)
-PDVR_FORWARD(ExponentMax, int)
 PDVR_FORWARD(Backend, int)
 PDVR_FORWARD(EmptySpaceSkipping, bool)
 #undef PDVR_FORWARD
-
-#define PDVR_FORWARD_FORMAT(name)                                                                  \
-  void vtkPrecisionVolumeRepresentation::Set##name(int index)                                      \
-  {                                                                                                \
-    this->GetPrecisionMapper()->Set##name(vtkPrecisionVolumeMapper::FormatNameOfIndex(index));                                   \
-    this->Modified();                                                                              \
-  }
-
-PDVR_FORWARD_FORMAT(Format)
-PDVR_FORWARD_FORMAT(PositionFormat)
-PDVR_FORWARD_FORMAT(InterpolationFormat)
-PDVR_FORWARD_FORMAT(ClassificationFormat)
-PDVR_FORWARD_FORMAT(CorrectionFormat)
-PDVR_FORWARD_FORMAT(CompositingFormat)
-#undef PDVR_FORWARD_FORMAT
-
-const char* vtkPrecisionVolumeRepresentation::GetEffectivePrecisions()
-{
-  return this->GetPrecisionMapper()->DescribeStagePrecisions();
-}
 
 // The representation turns a separate opacity array into a second
 // component of the rendered array, which the mapper would refuse as
@@ -105,11 +67,6 @@ const char* vtkPrecisionVolumeRepresentation::GetRefusedSettings()
 {
   this->UpdateHostRefusals();
   return this->GetPrecisionMapper()->DescribeRefusedSettings(this->Property, "\n");
-}
-
-int vtkPrecisionVolumeRepresentation::GetLowestPrecision()
-{
-  return this->GetPrecisionMapper()->GetLowestStagePrecision();
 }
 
 double vtkPrecisionVolumeRepresentation::GetLastStillFrameSeconds()

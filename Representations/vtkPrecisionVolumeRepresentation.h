@@ -1,8 +1,9 @@
 /**
  * @class vtkPrecisionVolumeRepresentation
  * @brief ParaView's image volume representation with the volume mapper
- * replaced by vtkPrecisionVolumeMapper; p, q, s and the exponent range are
- * forwarded so they can be set as representation properties.
+ * replaced by vtkPrecisionVolumeMapper. Its render settings are a
+ * vtkPrecisionRenderSettings subproxy (Plugin/PrecisionDVRSettings.xml)
+ * shared with the mapper; the mapper's execution choices are forwarded.
  */
 #ifndef vtkPrecisionVolumeRepresentation_h
 #define vtkPrecisionVolumeRepresentation_h
@@ -12,6 +13,7 @@
 
 #include <string>
 
+class vtkPrecisionRenderSettings;
 class vtkPrecisionVolumeMapper;
 
 class PRECISIONDVRREPRESENTATIONS_EXPORT vtkPrecisionVolumeRepresentation
@@ -22,18 +24,15 @@ public:
   vtkTypeMacro(vtkPrecisionVolumeRepresentation, vtkImageVolumeRepresentation);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  void SetPrecision(int p);
-  void SetPositionPrecision(int p);
-  void SetInterpolationPrecision(int p);
-  void SetClassificationPrecision(int p);
-  void SetCorrectionPrecision(int p);
-  void SetCompositingPrecision(int p);
-  void SetExponentMin(int e);
-  void SetExponentMax(int e);
-  void SetSubnormals(bool on);
-  void SetQuantization(int q);
-  void SetSamplesPerVoxel(double s);
-  void SetVoxelOpacityUnitDistance(bool on);
+  /**
+   * The render settings (stage formats, q, s, unit-distance convention,
+   * renderer profile), shared with the mapper; the server-manager XML
+   * gives the representation its settings proxy through this.
+   */
+  void SetRenderSettings(vtkPrecisionRenderSettings* settings);
+
+  // The mapper's execution choices (frames, threads, back-end, skipping):
+  // they change no pixel of the exact image.
   void SetImageSampleDistance(int d);
   void SetAutoAdjustSampleDistances(bool on);
   void SetMaximumImageSampleDistance(int d);
@@ -41,42 +40,6 @@ public:
   void SetNumberOfThreads(int n);
   void SetBackend(int b);
   void SetEmptySpaceSkipping(bool on);
-
-  ///@{
-  /**
-   * Named formats by index, as the XML's enumerations list them:
-   * 0 none/custom, 1 fp64, 2 fp32, 3 tf32, 4 fp16, 5 bf16, 6 fp8-e4m3,
-   * 7 fp8-e5m2.
-   */
-  void SetFormat(int index);
-  void SetPositionFormat(int index);
-  void SetInterpolationFormat(int index);
-  void SetClassificationFormat(int index);
-  void SetCorrectionFormat(int index);
-  void SetCompositingFormat(int index);
-  ///@}
-
-  ///@{
-  /**
-   * A real renderer's pipeline instead of the idealized one
-   * (vtkPrecisionVolumeMapper::SetProfile): 0 none, 1 vtk-gpu,
-   * 2 vtk-fixed-point, as the XML lists them; and its per-stage overrides.
-   */
-  void SetProfile(int index);
-  void SetProfileSettings(const char* settings);
-  ///@}
-
-  /**
-   * The precision p each stage computes in for the current settings, by the
-   * mapper's rules (a named Format replaces Precision; a per-stage precision
-   * override replaces p; a per-stage named format replaces both), e.g.
-   * "position 11, interpolation 11, classification 11, correction 11,
-   * compositing 11 (fp16)". A named format is given in parentheses: once when
-   * every stage has the same, else after each stage that has one. Settings
-   * the mapper would reject give "not valid: " and the reason. For the
-   * properties panel (an information-only property).
-   */
-  const char* GetEffectivePrecisions();
 
   /**
    * The stock Volume's settings this representation holds that the
@@ -87,9 +50,6 @@ public:
    * scene's. For the properties panel (an information-only property).
    */
   const char* GetRefusedSettings();
-
-  /** The lowest stage precision (what error models predict with); 0 when not valid. */
-  int GetLowestPrecision();
 
   /** Seconds of the mapper's last exact still frame (0 before one). */
   double GetLastStillFrameSeconds();

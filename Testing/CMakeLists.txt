@@ -9,7 +9,7 @@ set(precisiondvr_test_env
 set(precisiondvr_xvfb "${PRECISIONDVR_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
 
 foreach (test IN ITEMS plugin bad_input backends landscape models transfer_function numerics_from_docs frames background_frames advisor audit
-    reference_comparison refusals)
+    reference_comparison refusals settings_table)
   add_test(NAME Python.${test}
     COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
       "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_${test}.py")
@@ -20,7 +20,7 @@ add_test(NAME Python.regression
 add_test(NAME Python.cli
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli.py"
     "${CMAKE_SOURCE_DIR}/bin/precision-dvr")
-set_tests_properties(Python.plugin Python.audit Python.bad_input Python.refusals Python.backends Python.landscape Python.models Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.reference_comparison Python.regression Python.cli PROPERTIES
+set_tests_properties(Python.plugin Python.audit Python.bad_input Python.refusals Python.settings_table Python.backends Python.landscape Python.models Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.reference_comparison Python.regression Python.cli PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 900)
 set_tests_properties(Python.cli PROPERTIES ENVIRONMENT "${precisiondvr_test_env};DISPLAY=")
 # paraview-icet-N: N ranks of ParaView's stock Volume composited by IceT
@@ -169,6 +169,6 @@ set_tests_properties(GUI.client_server PROPERTIES LABELS "paraview;gui;mpi" TIME
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
     Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.audit Python.reference_comparison Python.regression
-    Python.matches_stock_volume Python.threads_per_rank Python.readers Python.refusals GUI.precision_volume GUI.refusals GUI.drag GUI.background GUI.advisor GUI.audit GUI.open GUI.landscape GUI.client_server)
+    Python.matches_stock_volume Python.threads_per_rank Python.readers Python.refusals Python.settings_table GUI.precision_volume GUI.refusals GUI.drag GUI.background GUI.advisor GUI.audit GUI.open GUI.landscape GUI.client_server)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()

@@ -220,15 +220,15 @@ def cost_decomposition(scene):
                 ("grey (1 channel, 2 nodes), pow", grey, False),
                 ("ParaView colour map, voxel unit distance (sqrt)", None, True),
                 ("grey, voxel unit distance (sqrt)", grey, True)]
-    voxel_before = m.GetVoxelOpacityUnitDistance()
+    voxel_before = m.GetRenderSettings().GetVoxelOpacityUnitDistance()
     rows = []
     shown = "p = 24" if args.cause_format == "custom" else args.cause_format
     flush("  bare mapper (ComputeImage %dx%d, %s, ScalarOpacityUnitDistance %g, s = %g), best of %d:"
-          % (W, H, shown, prop.GetScalarOpacityUnitDistance(0), m.GetSamplesPerVoxel(), args.cause_repeat))
-    m.SetFormat(args.cause_format)
+          % (W, H, shown, prop.GetScalarOpacityUnitDistance(0), m.GetRenderSettings().GetSamplesPerVoxel(), args.cause_repeat))
+    m.GetRenderSettings().SetFormat(args.cause_format)
     try:
         for label, colour, voxel in variants:
-            m.SetVoxelOpacityUnitDistance(voxel)
+            m.GetRenderSettings().SetVoxelOpacityUnitDistance(voxel)
             vol = volume_with(actor, colour)
             best = None
             for _ in range(max(args.cause_repeat, 1)):
@@ -244,8 +244,8 @@ def cost_decomposition(scene):
             flush("    %-50s wall %.3f s cpu %.2f s, %d samples, %.1f cpu-ns/sample"
                   % (label, best[0], best[1], s, rows[-1]["cpu_ns_per_sample"]))
     finally:
-        m.SetVoxelOpacityUnitDistance(voxel_before)
-        m.SetFormat("custom")
+        m.GetRenderSettings().SetVoxelOpacityUnitDistance(voxel_before)
+        m.GetRenderSettings().SetFormat("custom")
     return rows
 
 

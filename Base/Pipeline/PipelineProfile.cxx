@@ -203,9 +203,16 @@ bool TextureFilterByName(const std::string& name, TextureFilter* f)
   return ByName(FilterNames, name, f);
 }
 
+const char* SingleRendererProfileAt(int i)
+{
+  static const char* const names[] = { "vtk-gpu", "vtk-fixed-point" };
+  return i >= 0 && i < 2 ? names[i] : nullptr;
+}
+
 std::string ProfileNames()
 {
-  return "vtk-gpu, vtk-fixed-point, paraview-icet-N (N ranks of vtk-gpu composited by IceT)";
+  return std::string(SingleRendererProfileAt(0)) + ", " + SingleRendererProfileAt(1) +
+    ", paraview-icet-N (N ranks of vtk-gpu composited by IceT)";
 }
 
 bool ProfileByName(const std::string& name, PipelineProfile* profile, std::string* error)

@@ -97,6 +97,10 @@ bool ApplyOverrides(const std::string& overrides, PipelineProfile* profile, std:
 std::string Describe(const PipelineProfile& profile);
 // The names ProfileByName knows, for messages and --help.
 std::string ProfileNames();
+// The profiles of one renderer (no compositing of ranks), in the order the
+// server-manager XML lists them: 0 vtk-gpu, 1 vtk-fixed-point; nullptr past
+// the end.
+const char* SingleRendererProfileAt(int i);
 
 } // namespace pipeline
 } // namespace pdvr

@@ -2,6 +2,7 @@
 
 #include "NumberText.h"
 
+#include "vtkPrecisionCameraSettings.h"
 #include "vtkPrecisionErrorModel.h"
 #include "vtkSNRLandscape.h"
 
@@ -298,7 +299,7 @@ bool vtkPrecisionAdvisor::StartFit(vtkImageData* volume, int imageSize, const ch
   L->SetTransferFunctionJSON(in.Now.TransferFunction.c_str());
   L->SetNormalizedTransferFunction(false);
   L->SetImageSize(imageSize, imageSize);
-  L->SetParallelProjection(in.Now.Parallel);
+  L->GetCameraSettings()->SetParallelProjection(in.Now.Parallel);
   L->SetCacheDirectory(cacheDirectory ? cacheDirectory : "");
   // One process fits (rank 0 of a pvserver): sharing the renders out over
   // the ranks would wait for ranks that do not take part.

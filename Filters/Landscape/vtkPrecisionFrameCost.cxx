@@ -7,6 +7,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPrecisionRenderSettings.h"
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -39,13 +40,13 @@ double vtkPrecisionFrameCost::MeasureSecondsPerSample(const char* format, int pr
   property->SetInterpolationTypeToLinear();
   vtkNew<vtkPrecisionVolumeMapper> mapper;
   mapper->SetInputData(source->GetOutput());
-  mapper->SetSamplesPerVoxel(2.0);
   mapper->SetNumberOfThreads(threads);
   mapper->SetEmptySpaceSkipping(false);
   mapper->SetEarlyRayTermination(false);
-  const std::string name = format ? format : "";
-  mapper->SetFormat(name == "custom" ? "" : name.c_str());
-  mapper->SetPrecision(precision);
+  vtkPrecisionRenderSettings* settings = mapper->GetRenderSettings();
+  settings->SetSamplesPerVoxel(2.0);
+  settings->SetFormat(format);
+  settings->SetPrecision(precision);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(property);

@@ -7,7 +7,9 @@
 #include "NumberFormat.h"
 #include "NumberText.h"
 #include "NumericsRevision.h"
+#include "vtkPrecisionCameraSettings.h"
 #include "vtkPrecisionErrorModel.h"
+#include "vtkPrecisionRenderSettings.h"
 #include "vtkPrecisionTransferFunction.h"
 #include "vtkPrecisionVolumeMapper.h"
 
@@ -48,7 +50,9 @@ const double NaN = std::numeric_limits<double>::quiet_NaN();
 } // namespace
 
 vtkPrecisionReferenceComparison::vtkPrecisionReferenceComparison()
-  : MeasuredSNR(NaN)
+  : RenderSettings(vtkSmartPointer<vtkPrecisionRenderSettings>::New())
+  , CameraSettings(vtkSmartPointer<vtkPrecisionCameraSettings>::New())
+  , MeasuredSNR(NaN)
   , PredictedSNR(NaN)
   , Internal(new Internals)
 {
@@ -60,49 +64,38 @@ vtkPrecisionReferenceComparison::vtkPrecisionReferenceComparison()
 
 vtkPrecisionReferenceComparison::~vtkPrecisionReferenceComparison() = default;
 
-void vtkPrecisionReferenceComparison::SetStageFormat(int stage, int index)
+vtkPrecisionRenderSettings* vtkPrecisionReferenceComparison::GetRenderSettings()
 {
-  const std::string name = vtkPrecisionVolumeMapper::FormatNameOfIndex(index);
-  if (this->StageFormat[stage] != name)
+  return this->RenderSettings;
+}
+
+void vtkPrecisionReferenceComparison::SetRenderSettings(vtkPrecisionRenderSettings* settings)
+{
+  if (settings && settings != this->RenderSettings)
   {
-    this->StageFormat[stage] = name;
+    this->RenderSettings = settings;
     this->Modified();
   }
 }
 
-void vtkPrecisionReferenceComparison::SetFormat(int index)
+vtkPrecisionCameraSettings* vtkPrecisionReferenceComparison::GetCameraSettings()
 {
-  this->SetStageFormat(0, index);
-}
-void vtkPrecisionReferenceComparison::SetPositionFormat(int index)
-{
-  this->SetStageFormat(1, index);
-}
-void vtkPrecisionReferenceComparison::SetInterpolationFormat(int index)
-{
-  this->SetStageFormat(2, index);
-}
-void vtkPrecisionReferenceComparison::SetClassificationFormat(int index)
-{
-  this->SetStageFormat(3, index);
-}
-void vtkPrecisionReferenceComparison::SetCorrectionFormat(int index)
-{
-  this->SetStageFormat(4, index);
-}
-void vtkPrecisionReferenceComparison::SetCompositingFormat(int index)
-{
-  this->SetStageFormat(5, index);
+  return this->CameraSettings;
 }
 
-void vtkPrecisionReferenceComparison::SetFormatName(const char* name)
+void vtkPrecisionReferenceComparison::SetCameraSettings(vtkPrecisionCameraSettings* settings)
 {
-  const std::string text = name ? name : "";
-  if (this->StageFormat[0] != text)
+  if (settings && settings != this->CameraSettings)
   {
-    this->StageFormat[0] = text;
+    this->CameraSettings = settings;
     this->Modified();
   }
+}
+
+vtkMTimeType vtkPrecisionReferenceComparison::GetMTime()
+{
+  return std::max(
+    { this->Superclass::GetMTime(), this->RenderSettings->GetMTime(), this->CameraSettings->GetMTime() });
 }
 
 void vtkPrecisionReferenceComparison::CopySettings(vtkPrecisionReferenceComparison* from)
@@ -111,34 +104,13 @@ void vtkPrecisionReferenceComparison::CopySettings(vtkPrecisionReferenceComparis
   {
     return;
   }
-  this->Precision = from->Precision;
-  this->PositionPrecision = from->PositionPrecision;
-  this->InterpolationPrecision = from->InterpolationPrecision;
-  this->ClassificationPrecision = from->ClassificationPrecision;
-  this->CorrectionPrecision = from->CorrectionPrecision;
-  this->CompositingPrecision = from->CompositingPrecision;
-  this->ExponentMin = from->ExponentMin;
-  this->ExponentMax = from->ExponentMax;
-  this->Subnormals = from->Subnormals;
-  this->Quantization = from->Quantization;
-  this->SamplesPerVoxel = from->SamplesPerVoxel;
-  this->VoxelOpacityUnitDistance = from->VoxelOpacityUnitDistance;
+  // Copies, not the same objects: the other comparison's may change while
+  // this one renders on another thread.
+  this->RenderSettings->DeepCopy(from->RenderSettings);
+  this->CameraSettings->DeepCopy(from->CameraSettings);
   this->ScalarOpacityUnitDistance = from->ScalarOpacityUnitDistance;
-  for (int k = 0; k < 6; ++k)
-  {
-    this->StageFormat[k] = from->StageFormat[k];
-  }
   this->ReferencePrecision = from->ReferencePrecision;
   this->ReferenceSamplesPerVoxel = from->ReferenceSamplesPerVoxel;
-  for (int k = 0; k < 3; ++k)
-  {
-    this->CameraPosition[k] = from->CameraPosition[k];
-    this->CameraFocalPoint[k] = from->CameraFocalPoint[k];
-    this->CameraViewUp[k] = from->CameraViewUp[k];
-  }
-  this->CameraViewAngle = from->CameraViewAngle;
-  this->CameraParallelProjection = from->CameraParallelProjection;
-  this->CameraParallelScale = from->CameraParallelScale;
   this->ImageSize[0] = from->ImageSize[0];
   this->ImageSize[1] = from->ImageSize[1];
   this->TransferFunctionJSON = from->TransferFunctionJSON;
@@ -286,9 +258,14 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
     msg << "image size " << this->ImageSize[0] << "x" << this->ImageSize[1] << " must be 1..16384 pixels a side";
     return msg.str();
   }
-  if (!(this->SamplesPerVoxel > 0) || !(this->ReferenceSamplesPerVoxel >= 0))
+  const std::string invalid = this->RenderSettings->GetValidationError();
+  if (!invalid.empty())
   {
-    return "samples per voxel must be positive (reference: positive, or 0 for the same s)";
+    return "render under test: " + invalid;
+  }
+  if (!(this->ReferenceSamplesPerVoxel >= 0) || !std::isfinite(this->ReferenceSamplesPerVoxel))
+  {
+    return "the reference's samples per voxel must be positive, or 0 for the same s";
   }
   scene.Width = this->ImageSize[0];
   scene.Height = this->ImageSize[1];
@@ -299,7 +276,8 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
   int dims[3];
   input->GetDimensions(dims);
   scene.RayLength = std::max(dims[0], std::max(dims[1], dims[2]));
-  scene.ReferenceS = this->ReferenceSamplesPerVoxel > 0 ? this->ReferenceSamplesPerVoxel : this->SamplesPerVoxel;
+  scene.ReferenceS =
+    this->ReferenceSamplesPerVoxel > 0 ? this->ReferenceSamplesPerVoxel : this->RenderSettings->GetSamplesPerVoxel();
 
   // Transfer function.
   vtkNew<vtkPrecisionTransferFunction> tf;
@@ -328,10 +306,9 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
   }
   scene.Property->SetScalarOpacityUnitDistance(this->ScalarOpacityUnitDistance);
 
-  const std::string err = this->PlaceCamera(scene);
-  if (!err.empty())
+  if (!this->CameraSettings->PlaceCamera(scene.Volume, scene.Camera))
   {
-    return err;
+    return std::string("camera: ") + this->CameraSettings->GetLastError();
   }
 
   // The mapper with the numerics under test.
@@ -339,7 +316,6 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
   mapper->SetInputData(scene.Volume);
   mapper->SetBackend(this->Backend);
   mapper->SetNumberOfThreads(this->NumberOfThreads);
-  mapper->SetVoxelOpacityUnitDistance(this->VoxelOpacityUnitDistance);
   mapper->SetAbortCallback([this]() { return this->GetAbortExecute() != 0; });
   scene.Actor->SetMapper(mapper);
   scene.Actor->SetProperty(scene.Property);
@@ -359,16 +335,16 @@ std::string vtkPrecisionReferenceComparison::Predict(Scene& scene)
   const double p = scene.LowestPrecision;
   // Like with like: a same-s reference measures the arithmetic (and q),
   // a converged one the sampling error as well.
-  const double s = this->SamplesPerVoxel;
+  const double s = this->RenderSettings->GetSamplesPerVoxel();
+  const int q = this->RenderSettings->GetQuantization();
   const bool converged = this->ReferenceSamplesPerVoxel > 0 && this->ReferenceSamplesPerVoxel != s;
   if (converged)
   {
-    this->PredictedSNR =
-      this->Quantization > 0 ? model->PredictPQS(p, this->Quantization, s) : model->PredictPS(p, s);
+    this->PredictedSNR = q > 0 ? model->PredictPQS(p, q, s) : model->PredictPS(p, s);
   }
   else
   {
-    this->PredictedSNR = model->PredictSameS(p, this->Quantization, s);
+    this->PredictedSNR = model->PredictSameS(p, q, s);
   }
   scene.ModelKind = model->GetKind();
   this->MeasuredSNR = pdvr::ClampedSNR(scene.Fid);
@@ -426,8 +402,9 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
     double Value;
   };
   const Number numbers[] = { { "MeasuredSNR_dB", this->MeasuredSNR }, { "PredictedSNR_dB", this->PredictedSNR },
-    { "Precision", static_cast<double>(scene.LowestPrecision) }, { "SamplesPerVoxel", this->SamplesPerVoxel },
-    { "Quantization", static_cast<double>(this->Quantization) },
+    { "Precision", static_cast<double>(scene.LowestPrecision) },
+    { "SamplesPerVoxel", this->RenderSettings->GetSamplesPerVoxel() },
+    { "Quantization", static_cast<double>(this->RenderSettings->GetQuantization()) },
     { "ReferencePrecision", static_cast<double>(this->ReferencePrecision) },
     { "ReferenceSamplesPerVoxel", scene.ReferenceS }, { "MaxAbsError", scene.Fid.MaxAbs },
     { "RenderSeconds", this->LastRenderSeconds }, { "ReferenceSeconds", this->LastReferenceSeconds } };
@@ -457,7 +434,8 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
   pdvr::TextStream summary;
   summary << "measured " << pdvr::FormatDouble(this->MeasuredSNR, 4) << " dB, predicted "
           << pdvr::FormatDouble(this->PredictedSNR, 4) << " dB (" << model << ") at p = " << scene.LowestPrecision
-          << ", s = " << pdvr::FormatDouble(this->SamplesPerVoxel, 6) << " against p = " << this->ReferencePrecision
+          << ", s = " << pdvr::FormatDouble(this->RenderSettings->GetSamplesPerVoxel(), 6)
+          << " against p = " << this->ReferencePrecision
           << ", s = " << pdvr::FormatDouble(scene.ReferenceS, 6);
   this->LastSummary = summary.str();
 }
@@ -465,8 +443,8 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
 void vtkPrecisionReferenceComparison::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Precision: " << this->Precision << " Format: " << this->StageFormat[0] << "\n";
-  os << indent << "SamplesPerVoxel: " << this->SamplesPerVoxel << " Quantization: " << this->Quantization << "\n";
+  os << indent << "RenderSettings: " << this->RenderSettings->GetSettingsJSON() << "\n";
+  os << indent << "Camera:" << this->CameraSettings->GetKeyText() << "\n";
   os << indent << "ReferencePrecision: " << this->ReferencePrecision
      << " ReferenceSamplesPerVoxel: " << this->ReferenceSamplesPerVoxel << "\n";
   os << indent << "ImageSize: " << this->ImageSize[0] << "x" << this->ImageSize[1] << "\n";

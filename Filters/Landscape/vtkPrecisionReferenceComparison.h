@@ -7,17 +7,16 @@
  * Input: a vtkImageData volume; the array rendered is the input array to
  * process (SetInputArrayToProcess, ParaView's SelectInputScalars), else the
  * active point scalars. The transfer function is ParaView colour-map JSON
- * (required). The camera is explicit (the view's, copied by the advisor
- * dock); with CameraPosition equal to CameraFocalPoint it is the landscape's
- * default, from direction (1, 1, 2) at the distance where the volume fits.
+ * (required). The camera is a vtkPrecisionCameraSettings: the view's,
+ * copied by the advisor dock (UseExplicitCamera), or the commands' default
+ * view from a direction (1, 1, 2) at the distance where the volume fits.
  *
- * The render under test takes the Precision Volume representation's
- * numerics under the same names (Precision, Format, per-stage precisions
- * and formats, exponent range, subnormals, Quantization, SamplesPerVoxel,
- * VoxelOpacityUnitDistance, ScalarOpacityUnitDistance), so it is the image
- * that representation draws at this size. (VoxelOpacityUnitDistance is on
- * by default here, as in the mapper; the server-manager XML defaults it
- * off, as the representation.) The reference is p = ReferencePrecision (default 100, MPFR)
+ * The render under test uses a vtkPrecisionRenderSettings: the advisor dock
+ * copies the Precision Volume representation's (its stage formats, q, s,
+ * unit-distance convention and renderer profile: a profiled view is
+ * compared as the profile draws it), so it is the image that
+ * representation draws at this size; ScalarOpacityUnitDistance is the
+ * representation's volume property's. The reference is p = ReferencePrecision (default 100, MPFR)
  * on the data as it is, at the same s, or at ReferenceSamplesPerVoxel when
  * that is positive (a converged reference, which adds the sampling error).
  * Renders are kept in a cache of this process (by the hash of the voxels
@@ -47,11 +46,14 @@
 
 #include "PrecisionDVRLandscapeModule.h"
 #include "vtkAlgorithm.h"
+#include "vtkSmartPointer.h"
 
 #include <memory>
 #include <string>
 
 class vtkDataArray;
+class vtkPrecisionCameraSettings;
+class vtkPrecisionRenderSettings;
 class vtkImageData;
 class vtkTable;
 
@@ -63,51 +65,16 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   ///@{
-  /** The numerics under test, as vtkPrecisionVolumeMapper takes them. */
-  vtkSetMacro(Precision, int);
-  vtkGetMacro(Precision, int);
-  vtkSetMacro(PositionPrecision, int);
-  vtkGetMacro(PositionPrecision, int);
-  vtkSetMacro(InterpolationPrecision, int);
-  vtkGetMacro(InterpolationPrecision, int);
-  vtkSetMacro(ClassificationPrecision, int);
-  vtkGetMacro(ClassificationPrecision, int);
-  vtkSetMacro(CorrectionPrecision, int);
-  vtkGetMacro(CorrectionPrecision, int);
-  vtkSetMacro(CompositingPrecision, int);
-  vtkGetMacro(CompositingPrecision, int);
-  vtkSetMacro(ExponentMin, int);
-  vtkGetMacro(ExponentMin, int);
-  vtkSetMacro(ExponentMax, int);
-  vtkGetMacro(ExponentMax, int);
-  vtkSetMacro(Subnormals, bool);
-  vtkGetMacro(Subnormals, bool);
-  vtkSetMacro(Quantization, int);
-  vtkGetMacro(Quantization, int);
-  vtkSetMacro(SamplesPerVoxel, double);
-  vtkGetMacro(SamplesPerVoxel, double);
-  vtkSetMacro(VoxelOpacityUnitDistance, bool);
-  vtkGetMacro(VoxelOpacityUnitDistance, bool);
-  // The representation's (the volume property's): used when
-  // VoxelOpacityUnitDistance is off.
+  /**
+   * The render under test: every setting that changes its pixels (shared
+   * with the ParaView proxy's settings subproxy), and the volume property's
+   * scalar opacity unit distance, used when the settings'
+   * VoxelOpacityUnitDistance is off.
+   */
+  vtkPrecisionRenderSettings* GetRenderSettings();
+  void SetRenderSettings(vtkPrecisionRenderSettings* settings);
   vtkSetMacro(ScalarOpacityUnitDistance, double);
   vtkGetMacro(ScalarOpacityUnitDistance, double);
-  ///@}
-
-  ///@{
-  /**
-   * Named formats by index, as the representation's enumerations: 0 none,
-   * then the formats in pdvr's order (1 fp64, 2 fp32, ...). SetFormatName
-   * etc. take the names ("fp16"; "" for none).
-   */
-  void SetFormat(int index);
-  void SetPositionFormat(int index);
-  void SetInterpolationFormat(int index);
-  void SetClassificationFormat(int index);
-  void SetCorrectionFormat(int index);
-  void SetCompositingFormat(int index);
-  void SetFormatName(const char* name);
-  const char* GetFormatName() const { return this->StageFormat[0].c_str(); }
   ///@}
 
   ///@{
@@ -119,19 +86,11 @@ public:
   ///@}
 
   ///@{
-  /** The view. */
-  vtkSetVector3Macro(CameraPosition, double);
-  vtkGetVector3Macro(CameraPosition, double);
-  vtkSetVector3Macro(CameraFocalPoint, double);
-  vtkGetVector3Macro(CameraFocalPoint, double);
-  vtkSetVector3Macro(CameraViewUp, double);
-  vtkGetVector3Macro(CameraViewUp, double);
-  vtkSetMacro(CameraViewAngle, double);
-  vtkGetMacro(CameraViewAngle, double);
-  vtkSetMacro(CameraParallelProjection, bool);
-  vtkGetMacro(CameraParallelProjection, bool);
-  vtkSetMacro(CameraParallelScale, double);
-  vtkGetMacro(CameraParallelScale, double);
+  /**
+   * How both renders see the volume, and their size in pixels.
+   */
+  vtkPrecisionCameraSettings* GetCameraSettings();
+  void SetCameraSettings(vtkPrecisionCameraSettings* settings);
   vtkSetVector2Macro(ImageSize, int);
   vtkGetVector2Macro(ImageSize, int);
   ///@}
@@ -182,6 +141,7 @@ public:
   vtkTable* GetSummary();
 
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vtkMTimeType GetMTime() override;
 
 protected:
   vtkPrecisionReferenceComparison();
@@ -193,28 +153,11 @@ protected:
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*);
 
-  int Precision = 24;
-  int PositionPrecision = 0;
-  int InterpolationPrecision = 0;
-  int ClassificationPrecision = 0;
-  int CorrectionPrecision = 0;
-  int CompositingPrecision = 0;
-  int ExponentMin = -1000;
-  int ExponentMax = 1000;
-  bool Subnormals = false;
-  int Quantization = 0;
-  double SamplesPerVoxel = 2.0;
-  bool VoxelOpacityUnitDistance = true;
+  vtkSmartPointer<vtkPrecisionRenderSettings> RenderSettings;
+  vtkSmartPointer<vtkPrecisionCameraSettings> CameraSettings;
   double ScalarOpacityUnitDistance = 1.0;
-  std::string StageFormat[6]; // the base format, then the five stages
   int ReferencePrecision = 100;
   double ReferenceSamplesPerVoxel = 0.0;
-  double CameraPosition[3] = { 0, 0, 0 };
-  double CameraFocalPoint[3] = { 0, 0, 0 };
-  double CameraViewUp[3] = { 0, 1, 0 };
-  double CameraViewAngle = 30.0;
-  bool CameraParallelProjection = false;
-  double CameraParallelScale = 1.0;
   int ImageSize[2] = { 256, 256 };
   std::string TransferFunctionJSON;
   bool Grayscale = false;
@@ -233,15 +176,14 @@ protected:
 private:
   vtkPrecisionReferenceComparison(const vtkPrecisionReferenceComparison&) = delete;
   void operator=(const vtkPrecisionReferenceComparison&) = delete;
-  void SetStageFormat(int stage, int index);
   bool Fail(const std::string& message);
   double ProgressBase = 0.0, ProgressShare = 1.0; // this render's part of the run
 
   // RequestData's phases (vtkPrecisionReferenceComparison.cxx).
   struct Scene;
   std::string PrepareScene(vtkImageData* input, vtkInformationVector** in, Scene& scene);
-  // vtkPrecisionReferenceComparisonRenders.cxx: the camera, the renders' cache keys, the renders.
-  std::string PlaceCamera(Scene& scene);
+  // vtkPrecisionReferenceComparisonRenders.cxx: the renders' cache keys,
+  // the renders and this process's cache of them.
   void ComposeKeys(vtkImageData* input, vtkDataArray* scalars, Scene& scene);
   std::string RenderBoth(Scene& scene);
   std::string Predict(Scene& scene);

@@ -80,46 +80,6 @@ ImageCache& Renders()
 }
 } // namespace
 
-std::string vtkPrecisionReferenceComparison::PlaceCamera(Scene& scene)
-{
-  // Camera: the view's, or the landscape's default view of the volume.
-  if (!(this->CameraViewAngle > 0 && this->CameraViewAngle < 180) ||
-    (this->CameraParallelProjection && !(this->CameraParallelScale > 0)))
-  {
-    return "camera: the view angle must be in (0, 180) degrees and a parallel scale positive";
-  }
-  vtkCamera* camera = scene.Camera;
-  double b[6];
-  scene.Volume->GetBounds(b);
-  const double centre[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
-  const double radius = std::max(1e-300,
-    0.5 * std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4])));
-  const double* p = this->CameraPosition;
-  const double* f = this->CameraFocalPoint;
-  if (p[0] == f[0] && p[1] == f[1] && p[2] == f[2])
-  {
-    const double dist = radius / std::sin(this->CameraViewAngle * M_PI / 360.0);
-    const double n = std::sqrt(6.0);
-    camera->SetFocalPoint(centre[0], centre[1], centre[2]);
-    camera->SetPosition(centre[0] + dist / n, centre[1] + dist / n, centre[2] + 2 * dist / n);
-    camera->SetViewUp(0, 1, 0);
-    camera->OrthogonalizeViewUp();
-    camera->SetParallelScale(radius);
-  }
-  else
-  {
-    camera->SetPosition(p[0], p[1], p[2]);
-    camera->SetFocalPoint(f[0], f[1], f[2]);
-    camera->SetViewUp(this->CameraViewUp);
-    // As given (not orthogonalized): the view's camera to the last bit.
-    camera->SetParallelScale(this->CameraParallelScale);
-  }
-  camera->SetViewAngle(this->CameraViewAngle);
-  camera->SetParallelProjection(this->CameraParallelProjection);
-
-  return std::string();
-}
-
 void vtkPrecisionReferenceComparison::ComposeKeys(vtkImageData* input, vtkDataArray* scalars, Scene& scene)
 {
   vtkCamera* camera = scene.Camera;
@@ -154,9 +114,8 @@ void vtkPrecisionReferenceComparison::ComposeKeys(vtkImageData* input, vtkDataAr
   {
     key << "," << Exact(input->GetDirectionMatrix()->GetData()[i]);
   }
-  key << "|" << scene.ArrayName << "|"
-      << this->TransferFunctionJSON << "|grey=" << this->Grayscale << "|vud=" << this->VoxelOpacityUnitDistance << ","
-      << Exact(this->ScalarOpacityUnitDistance);
+  key << "|" << scene.ArrayName << "|" << this->TransferFunctionJSON << "|grey=" << this->Grayscale
+      << "|unit-distance=" << Exact(this->ScalarOpacityUnitDistance);
   for (const double* v : { pos, fp, up })
   {
     key << "|" << Exact(v[0]) << "," << Exact(v[1]) << "," << Exact(v[2]);
@@ -164,59 +123,19 @@ void vtkPrecisionReferenceComparison::ComposeKeys(vtkImageData* input, vtkDataAr
   key << "|" << Exact(camera->GetViewAngle()) << ";" << camera->GetParallelProjection() << ";"
       << Exact(camera->GetParallelScale()) << "|" << scene.Width << "x" << scene.Height;
   const std::string base = key.str();
-  scene.ReferenceKey = base + "|reference p=" + std::to_string(this->ReferencePrecision) + " s=" + Exact(scene.ReferenceS);
+  // The reference: p bits in the paper's exponent range on the data as it
+  // is, with the convention of the render under test.
+  scene.ReferenceSettings->SetPrecision(this->ReferencePrecision);
+  scene.ReferenceSettings->SetSamplesPerVoxel(scene.ReferenceS);
+  scene.ReferenceSettings->SetVoxelOpacityUnitDistance(this->RenderSettings->GetVoxelOpacityUnitDistance());
+  scene.ReferenceKey = base + "|reference" + scene.ReferenceSettings->GetKeyText();
   pdvr::TextStream test;
-  test << base << "|test p=" << this->Precision << " q=" << this->Quantization << " s=" << Exact(this->SamplesPerVoxel)
-       << " e=" << this->ExponentMin << "," << this->ExponentMax << "," << this->Subnormals;
-  for (int k = 0; k < 5; ++k)
-  {
-    const int stage[5] = { this->PositionPrecision, this->InterpolationPrecision, this->ClassificationPrecision,
-      this->CorrectionPrecision, this->CompositingPrecision };
-    test << " " << stage[k];
-  }
-  for (const std::string& f : this->StageFormat)
-  {
-    test << " [" << f << "]";
-  }
+  test << base << "|test" << this->RenderSettings->GetKeyText();
   scene.TestKey = test.str();
 }
 
 namespace
 {
-// The numerics of one render: the base format and its stage overrides.
-struct Numerics
-{
-  int Precision, Stage[5];
-  long EMin, EMax;
-  bool Subnormals;
-  int Quantization;
-  double S;
-  const std::string* Formats; // six: base, then the stages
-};
-
-void Configure(vtkPrecisionVolumeMapper* m, const Numerics& n)
-{
-  static const std::string none[6];
-  const std::string* f = n.Formats ? n.Formats : none;
-  m->SetPrecision(n.Precision);
-  m->SetExponentMin(n.EMin);
-  m->SetExponentMax(n.EMax);
-  m->SetSubnormals(n.Subnormals);
-  m->SetQuantization(n.Quantization);
-  m->SetSamplesPerVoxel(n.S);
-  m->SetFormat(f[0].c_str());
-  m->SetPositionPrecision(n.Stage[0]);
-  m->SetInterpolationPrecision(n.Stage[1]);
-  m->SetClassificationPrecision(n.Stage[2]);
-  m->SetCorrectionPrecision(n.Stage[3]);
-  m->SetCompositingPrecision(n.Stage[4]);
-  m->SetPositionFormat(f[1].c_str());
-  m->SetInterpolationFormat(f[2].c_str());
-  m->SetClassificationFormat(f[3].c_str());
-  m->SetCorrectionFormat(f[4].c_str());
-  m->SetCompositingFormat(f[5].c_str());
-}
-
 // The RGB of the mapper's last image (premultiplied, over black), as the
 // landscapes compare.
 std::vector<double> RGBOf(vtkPrecisionVolumeMapper* m, int width, int height)
@@ -251,14 +170,9 @@ std::string vtkPrecisionReferenceComparison::RenderBoth(Scene& scene)
   });
   const unsigned long tag = mapper->AddObserver(vtkCommand::ProgressEvent, progress);
 
-  const Numerics numerics = { this->Precision,
-    { this->PositionPrecision, this->InterpolationPrecision, this->ClassificationPrecision, this->CorrectionPrecision,
-      this->CompositingPrecision },
-    this->ExponentMin, this->ExponentMax, this->Subnormals, this->Quantization, this->SamplesPerVoxel,
-    this->StageFormat };
-  Configure(mapper, numerics);
-  scene.LowestPrecision = mapper->GetLowestStagePrecision();
-  scene.StagePrecisions = mapper->DescribeStagePrecisions();
+  mapper->GetRenderSettings()->DeepCopy(this->RenderSettings);
+  scene.LowestPrecision = this->RenderSettings->GetLowestPrecision();
+  scene.StagePrecisions = this->RenderSettings->GetEffectivePrecisions();
   std::string err;
   if (!testCached && !mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
   {
@@ -278,9 +192,7 @@ std::string vtkPrecisionReferenceComparison::RenderBoth(Scene& scene)
   {
     this->ProgressBase = share;
     this->ProgressShare = 1.0 - share;
-    const Numerics reference = { this->ReferencePrecision, { 0, 0, 0, 0, 0 }, -1000, 1000, false, 0, scene.ReferenceS,
-      nullptr };
-    Configure(mapper, reference);
+    mapper->GetRenderSettings()->DeepCopy(scene.ReferenceSettings);
     if (!mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
     {
       err = mapper->GetLastAborted() ? "aborted" : std::string("reference render: ") + mapper->GetLastError();

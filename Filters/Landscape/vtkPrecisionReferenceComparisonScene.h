@@ -8,6 +8,7 @@
 
 #include "ImageFidelity.h"
 #include "vtkPrecisionReferenceComparison.h"
+#include "vtkPrecisionRenderSettings.h"
 #include "vtkPrecisionVolumeMapper.h"
 
 #include "vtkCamera.h"
@@ -47,6 +48,7 @@ struct vtkPrecisionReferenceComparison::Scene
   vtkNew<vtkVolume> Actor;
   int Width = 0, Height = 0;
   double ReferenceS = 2.0;
+  vtkNew<vtkPrecisionRenderSettings> ReferenceSettings; // the reference render's
   int LowestPrecision = 0;
   std::string StagePrecisions;
   std::string Backend;

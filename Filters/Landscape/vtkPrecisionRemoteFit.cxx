@@ -90,7 +90,7 @@ vtkTypeBool vtkPrecisionRemoteFit::ProcessRequest(
     vtkImageData* volume = vtkImageData::GetData(in[0]);
     vtkDataArray* scalars = volume ? volume->GetPointData()->GetScalars() : nullptr;
     this->Advisor->SetScene("remote", "remote", scalars && scalars->GetName() ? scalars->GetName() : "",
-      this->TransferFunctionJSON.c_str(), this->Quantization, this->ParallelProjection);
+      this->TransferFunctionJSON.c_str(), this->FitQuantization, this->ParallelProjection);
     // The CLI's and the landscape filter's cache, on the server.
     const std::string cache =
       this->CacheDirectory.empty() ? vtkSNRLandscape::DefaultCacheDirectory() : this->CacheDirectory;

@@ -33,8 +33,8 @@ public:
   /** The scene of the fit (as the dock's vtkPrecisionAdvisor::SetScene takes it). */
   vtkSetStdStringFromCharMacro(TransferFunctionJSON);
   vtkGetCharFromStdStringMacro(TransferFunctionJSON);
-  vtkSetMacro(Quantization, int);
-  vtkGetMacro(Quantization, int);
+  vtkSetMacro(FitQuantization, int);
+  vtkGetMacro(FitQuantization, int);
   vtkSetMacro(ParallelProjection, bool);
   vtkGetMacro(ParallelProjection, bool);
   vtkSetClampMacro(ImageSize, int, 8, 1024);
@@ -73,7 +73,7 @@ private:
 
   vtkPrecisionAdvisor* Advisor;
   std::string TransferFunctionJSON;
-  int Quantization = 0;
+  int FitQuantization = 0;
   bool ParallelProjection = false;
   int ImageSize = 32;
   std::string CacheDirectory;

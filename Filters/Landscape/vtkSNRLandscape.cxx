@@ -10,6 +10,8 @@
 #include "vtkPrecisionTransferFunction.h"
 #include "vtkSNRLandscapeOutputs.h"
 #include "vtkSNRLandscapePlan.h"
+#include "vtkPrecisionCameraSettings.h"
+#include "vtkPrecisionRenderSettings.h"
 #include "vtkPrecisionVolumeMapper.h"
 
 #include "vtkCamera.h"
@@ -64,13 +66,76 @@ std::string Exact(double v)
 }
 
 vtkSNRLandscape::vtkSNRLandscape()
-  : Internal(new Internals)
+  : CameraSettings(vtkSmartPointer<vtkPrecisionCameraSettings>::New())
+  , RenderSettings(vtkSmartPointer<vtkPrecisionRenderSettings>::New())
+  , Internal(new Internals)
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(5);
 }
 
 vtkSNRLandscape::~vtkSNRLandscape() = default;
+
+vtkPrecisionRenderSettings* vtkSNRLandscape::GetRenderSettings()
+{
+  return this->RenderSettings;
+}
+
+void vtkSNRLandscape::SetRenderSettings(vtkPrecisionRenderSettings* settings)
+{
+  if (settings && settings != this->RenderSettings)
+  {
+    this->RenderSettings = settings;
+    this->Modified();
+  }
+}
+
+vtkPrecisionCameraSettings* vtkSNRLandscape::GetCameraSettings()
+{
+  return this->CameraSettings;
+}
+
+void vtkSNRLandscape::SetCameraSettings(vtkPrecisionCameraSettings* settings)
+{
+  if (settings && settings != this->CameraSettings)
+  {
+    this->CameraSettings = settings;
+    this->Modified();
+  }
+}
+
+vtkMTimeType vtkSNRLandscape::GetMTime()
+{
+  return std::max(
+    { this->Superclass::GetMTime(), this->RenderSettings->GetMTime(), this->CameraSettings->GetMTime() });
+}
+
+bool vtkSNRLandscape::UsesGrayscale() const
+{
+  return this->Grayscale && !*this->RenderSettings->GetRendererProfile();
+}
+
+namespace
+{
+// The landscape sweeps one p for every stage: settings that would set a
+// stage apart are refused rather than overridden unseen.
+std::string CheckSweptSettings(const pdvr::RenderSettings& s)
+{
+  if (!s.Format.empty())
+  {
+    return "the landscape sweeps p: Format must be custom (it is " + s.Format + ")";
+  }
+  for (int k = 0; k < pdvr::NumberOfStages; ++k)
+  {
+    if (s.StagePrecision(k) != 0 || !s.StageFormat(k).empty())
+    {
+      return std::string("the landscape sweeps one p for every stage: the ") +
+        pdvr::StageName(static_cast<pdvr::Stage>(k)) + " stage's precision and format must be unset";
+    }
+  }
+  return std::string();
+}
+} // namespace
 
 void vtkSNRLandscape::AddOpacityNode(double x, double a)
 {
@@ -214,7 +279,6 @@ struct vtkSNRLandscape::Scene
   vtkNew<vtkVolumeProperty> Property;
   std::string TransferFunctionKey;
   vtkNew<vtkCamera> Camera;
-  double Radius = 1.0;
   vtkNew<vtkPrecisionVolumeMapper> Mapper;
   vtkNew<vtkVolume> Actor;
   int Width = 0, Height = 0;
@@ -248,10 +312,14 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   scene.Scalars = volumeIn->GetPointData()->GetScalars();
   const int dataBits = vtkFixedPointQuantizer::ResolutionBits(scene.Scalars->GetDataType());
   std::string err = BuildSpec(this, this->SweepKind, dataBits, scene.Spec, scene.Plan);
-  if (err.empty() && !this->RendererProfile.empty() && scene.Spec.Kind != pdvr::SweepKind::PS)
+  const std::string profile = this->RenderSettings->GetRendererProfile();
+  if (err.empty())
   {
-    err = "renderer profile '" + this->RendererProfile +
-      "' fixes how the volume is stored: only p-s sweeps take a profile";
+    err = CheckSweptSettings(this->RenderSettings->GetValue());
+  }
+  if (err.empty() && !profile.empty() && scene.Spec.Kind != pdvr::SweepKind::PS)
+  {
+    err = "renderer profile '" + profile + "' fixes how the volume is stored: only p-s sweeps take a profile";
   }
   if (err.empty() &&
     (this->ImageSize[0] < 1 || this->ImageSize[1] < 1 || this->ImageSize[0] > 16384 || this->ImageSize[1] > 16384))
@@ -271,9 +339,9 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
 
   // Scene, key, renders on this rank's share, outputs on rank 0.
   err = this->PrepareTransferFunction(scene);
-  if (err.empty())
+  if (err.empty() && !this->CameraSettings->PlaceCamera(scene.Volume, scene.Camera))
   {
-    err = this->PlaceCamera(scene);
+    err = std::string("camera: ") + this->CameraSettings->GetLastError();
   }
   if (!err.empty())
   {
@@ -379,70 +447,14 @@ std::string vtkSNRLandscape::PrepareTransferFunction(Scene& scene)
   return std::string();
 }
 
-std::string vtkSNRLandscape::PlaceCamera(Scene& scene)
-{
-  vtkCamera* camera = scene.Camera;
-  double b[6];
-  scene.Volume->GetBounds(b);
-  const double centre[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
-  scene.Radius = 0.5 *
-    std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4]));
-  if (!(scene.Radius > 0))
-  {
-    scene.Radius = 1.0;
-  }
-  if (!(this->ViewAngle > 0 && this->ViewAngle < 180))
-  {
-    return "view angle " + Exact(this->ViewAngle) + " must be between 0 and 180 degrees";
-  }
-  if (this->UseExplicitCamera)
-  {
-    camera->SetPosition(this->CameraPosition);
-    camera->SetFocalPoint(this->CameraFocalPoint);
-    camera->SetViewUp(this->CameraViewUp);
-  }
-  else
-  {
-    // On the direction, at the distance where the bounding sphere fills the view angle.
-    const double* d = this->CameraDirection;
-    const double n = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    if (!(n > 0) || !std::isfinite(n))
-    {
-      return "camera direction must be finite and not zero";
-    }
-    const double dist = scene.Radius / std::sin(this->ViewAngle * M_PI / 180.0 / 2);
-    camera->SetFocalPoint(centre[0], centre[1], centre[2]);
-    camera->SetPosition(centre[0] + dist * d[0] / n, centre[1] + dist * d[1] / n, centre[2] + dist * d[2] / n);
-    if (std::fabs(d[1]) > 0.99 * n)
-    {
-      camera->SetViewUp(0, 0, 1);
-    }
-    else
-    {
-      camera->SetViewUp(0, 1, 0);
-    }
-  }
-  camera->OrthogonalizeViewUp();
-  camera->SetViewAngle(this->ViewAngle);
-  if (this->ParallelProjection)
-  {
-    camera->ParallelProjectionOn();
-    camera->SetParallelScale(scene.Radius);
-  }
-  return std::string();
-}
-
 void vtkSNRLandscape::ConfigureMapper(Scene& scene)
 {
   vtkPrecisionVolumeMapper* mapper = scene.Mapper;
   mapper->SetInputData(scene.Volume);
-  mapper->SetExponentMin(this->ExponentMin);
-  mapper->SetExponentMax(this->ExponentMax);
-  mapper->SetSubnormals(this->Subnormals);
+  mapper->GetRenderSettings()->DeepCopy(this->RenderSettings);
   mapper->SetBackend(this->Backend);
   mapper->SetNumberOfThreads(this->NumberOfThreads);
   mapper->SetAbortCallback([this]() { return this->Stopping(); });
-  mapper->SetProfile(this->RendererProfile.c_str());
   scene.Actor->SetMapper(mapper);
   scene.Actor->SetProperty(scene.Property);
 }
@@ -487,12 +499,13 @@ std::string vtkSNRLandscape::ComposeSceneKey(Scene& scene)
       << Exact(fp[1]) << "," << Exact(fp[2]) << ";" << Exact(up[0]) << "," << Exact(up[1]) << "," << Exact(up[2])
       << ";" << Exact(camera->GetViewAngle()) << ";" << camera->GetParallelProjection() << ";"
       << Exact(camera->GetParallelScale());
-  key << "|size=" << scene.Width << "x" << scene.Height << "|emin=" << this->ExponentMin
-      << "|emax=" << this->ExponentMax << "|sub=" << this->Subnormals << "|rgb-over-black";
-  if (!this->RendererProfile.empty())
-  {
-    key << "|profile=" << this->RendererProfile << "|" << this->RendererProfileSettings;
-  }
+  // The settings of every render, the swept three marked 0 (the point's
+  // key adds them).
+  pdvr::RenderSettings swept = this->RenderSettings->GetValue();
+  swept.Precision = 0;
+  swept.Quantization = 0;
+  swept.SamplesPerVoxel = 0.0;
+  key << "|size=" << scene.Width << "x" << scene.Height << "|" << pdvr::KeyText(swept) << "|rgb-over-black";
   return key.str();
 }
 
@@ -512,18 +525,20 @@ std::string vtkSNRLandscape::RenderShare(Scene& scene, std::vector<double>& gath
   runner.SceneKey = this->LastSceneKey;
   runner.Render = [&](const pdvr::RenderParameters& r, std::vector<double>& rgb, pdvr::RenderOutcome& outcome) {
     vtkPrecisionVolumeMapper* mapper = scene.Mapper;
-    mapper->SetPrecision(r.P);
-    mapper->SetQuantization(r.Q);
-    mapper->SetSamplesPerVoxel(r.S);
-    if (!this->RendererProfile.empty())
+    pdvr::RenderSettings point = this->RenderSettings->GetValue();
+    point.Precision = r.P;
+    point.Quantization = r.Q;
+    point.SamplesPerVoxel = r.S;
+    if (!point.RendererProfile.empty())
     {
       // The profile's ray loop at p bits, in the swept exponent range.
-      pdvr::TextStream settings;
-      settings << this->RendererProfileSettings << (this->RendererProfileSettings.empty() ? "" : ",")
-               << "arithmetic=" << r.P << ":" << this->ExponentMin << ":" << this->ExponentMax
-               << (this->Subnormals ? ":sub" : "");
-      mapper->SetProfileSettings(settings.str().c_str());
+      pdvr::TextStream overrides;
+      overrides << point.RendererProfileSettings << (point.RendererProfileSettings.empty() ? "" : ",")
+                << "arithmetic=" << r.P << ":" << point.ExponentMin << ":" << point.ExponentMax
+                << (point.Subnormals ? ":sub" : "");
+      point.RendererProfileSettings = overrides.str();
     }
+    mapper->GetRenderSettings()->SetValue(point);
     if (!mapper->ComputeImage(scene.Actor, scene.Camera, width, height))
     {
       return std::string(mapper->GetLastError());
@@ -648,6 +663,8 @@ void vtkSNRLandscape::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SamplesPerVoxelRange: " << this->SamplesPerVoxelRange[0] << " "
      << this->SamplesPerVoxelRange[1] << " step " << this->SamplesPerVoxelStep << "\n";
   os << indent << "ImageSize: " << this->ImageSize[0] << "x" << this->ImageSize[1] << "\n";
+  os << indent << "RenderSettings: " << this->RenderSettings->GetSettingsJSON() << "\n";
+  os << indent << "Camera:" << this->CameraSettings->GetKeyText() << "\n";
   os << indent << "CacheDirectory: " << this->CacheDirectory << "\n";
   os << indent << "UseDefaultCache: " << this->UseDefaultCache << "\n";
 }

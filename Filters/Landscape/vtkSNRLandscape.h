@@ -33,6 +33,7 @@
 
 #include "PrecisionDVRLandscapeModule.h"
 #include "vtkAlgorithm.h"
+#include "vtkSmartPointer.h"
 
 #include <atomic>
 #include <memory>
@@ -40,6 +41,8 @@
 
 class vtkImageData;
 class vtkPolyData;
+class vtkPrecisionCameraSettings;
+class vtkPrecisionRenderSettings;
 class vtkTable;
 
 class PRECISIONDVRLANDSCAPE_EXPORT vtkSNRLandscape : public vtkAlgorithm
@@ -114,25 +117,13 @@ public:
 
   ///@{
   /**
-   * Camera: by default it looks at the volume's centre from CameraDirection
-   * (default 1,1,2), far enough that the bounding sphere fits ViewAngle, as
-   * the CLI does. With UseExplicitCamera the position, focal point and view
-   * up are used as given.
+   * Camera (vtkPrecisionCameraSettings): by default it looks at the
+   * volume's centre from CameraDirection (1, 1, 2), far enough that the
+   * bounding sphere fits ViewAngle, as the command line does; with
+   * UseExplicitCamera the position, focal point and view-up are used as given.
    */
-  vtkSetVector3Macro(CameraDirection, double);
-  vtkGetVector3Macro(CameraDirection, double);
-  vtkSetMacro(ViewAngle, double);
-  vtkGetMacro(ViewAngle, double);
-  vtkSetMacro(ParallelProjection, bool);
-  vtkGetMacro(ParallelProjection, bool);
-  vtkSetMacro(UseExplicitCamera, bool);
-  vtkGetMacro(UseExplicitCamera, bool);
-  vtkSetVector3Macro(CameraPosition, double);
-  vtkGetVector3Macro(CameraPosition, double);
-  vtkSetVector3Macro(CameraFocalPoint, double);
-  vtkGetVector3Macro(CameraFocalPoint, double);
-  vtkSetVector3Macro(CameraViewUp, double);
-  vtkGetVector3Macro(CameraViewUp, double);
+  vtkPrecisionCameraSettings* GetCameraSettings();
+  void SetCameraSettings(vtkPrecisionCameraSettings* settings);
   ///@}
 
   ///@{
@@ -165,27 +156,18 @@ public:
 
   ///@{
   /**
-   * A real renderer's pipeline instead of the idealized one (docs/audit.md):
-   * "" (default), "vtk-gpu" or "vtk-fixed-point", with per-stage overrides
-   * ("table=4096"). The swept p is then the ray loop's precision (with the
-   * exponent range below), every other stage stays the profile's, and the
-   * colour is RGB whatever Grayscale says. The profile fixes how the volume
-   * is stored, so p-q and p-q-s sweeps are refused.
+   * The settings every render starts from (vtkPrecisionRenderSettings):
+   * each point sets its p (for every stage: Format and the per-stage
+   * precisions and formats must be empty, or the run is refused), q and s.
+   * The exponent range and subnormals are the swept formats'; the opacity
+   * unit-distance convention is kept. With a renderer profile
+   * ("vtk-gpu", "vtk-fixed-point"; docs/audit.md) the swept p is the ray
+   * loop's precision (with the exponent range), every other stage stays the
+   * profile's, and the colour is RGB whatever Grayscale says; the profile
+   * fixes how the volume is stored, so p-q and p-q-s sweeps are refused.
    */
-  vtkSetStdStringFromCharMacro(RendererProfile);
-  vtkGetCharFromStdStringMacro(RendererProfile);
-  vtkSetStdStringFromCharMacro(RendererProfileSettings);
-  vtkGetCharFromStdStringMacro(RendererProfileSettings);
-  ///@}
-
-  ///@{
-  /** Exponent range and gradual underflow of the swept formats (MPFR convention). */
-  vtkSetMacro(ExponentMin, long);
-  vtkGetMacro(ExponentMin, long);
-  vtkSetMacro(ExponentMax, long);
-  vtkGetMacro(ExponentMax, long);
-  vtkSetMacro(Subnormals, bool);
-  vtkGetMacro(Subnormals, bool);
+  vtkPrecisionRenderSettings* GetRenderSettings();
+  void SetRenderSettings(vtkPrecisionRenderSettings* settings);
   ///@}
 
   ///@{
@@ -269,6 +251,7 @@ public:
   ///@}
 
   vtkTypeBool ProcessRequest(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vtkMTimeType GetMTime() override;
 
 #ifndef __VTK_WRAP__
   /**
@@ -303,23 +286,13 @@ protected:
   int ReferencePrecision = 100;
   double ReferenceSamplesPerVoxel = 100.0;
   int ImageSize[2] = { 250, 250 };
-  double CameraDirection[3] = { 1, 1, 2 };
-  double ViewAngle = 30.0;
-  bool ParallelProjection = false;
-  bool UseExplicitCamera = false;
-  double CameraPosition[3] = { 0, 0, 1 };
-  double CameraFocalPoint[3] = { 0, 0, 0 };
-  double CameraViewUp[3] = { 0, 1, 0 };
+  vtkSmartPointer<vtkPrecisionCameraSettings> CameraSettings;
   std::string TransferFunctionJSON;
   bool NormalizedTransferFunction = false;
   bool Grayscale = true;
   // Grey colour unless a renderer profile renders (their tables are RGB).
-  bool UsesGrayscale() const { return this->Grayscale && this->RendererProfile.empty(); }
-  std::string RendererProfile;
-  std::string RendererProfileSettings;
-  long ExponentMin = -1000;
-  long ExponentMax = 1000;
-  bool Subnormals = false;
+  bool UsesGrayscale() const;
+  vtkSmartPointer<vtkPrecisionRenderSettings> RenderSettings;
   int Backend = 0;
   int NumberOfThreads = 0;
   std::string CacheDirectory;
@@ -358,7 +331,6 @@ private:
   // RequestData's phases (vtkSNRLandscape.cxx), over what one run renders.
   struct Scene;
   std::string PrepareTransferFunction(Scene& scene);
-  std::string PlaceCamera(Scene& scene);
   void ConfigureMapper(Scene& scene);
   std::string ComposeSceneKey(Scene& scene);
   std::string RenderShare(Scene& scene, std::vector<double>& gathered, bool& holdsResult);

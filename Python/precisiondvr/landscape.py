@@ -28,20 +28,21 @@ def rank():
 
 
 def default_cache_dir():
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    return os.path.join(base, "precisiondvr", "renders")
+    """The render cache's folder: the landscape filter's one rule
+    (vtkSNRLandscape::DefaultCacheDirectory)."""
+    from precisiondvr_vtk.PrecisionDVRLandscape import vtkSNRLandscape
+    return vtkSNRLandscape.DefaultCacheDirectory()
 
 
 def make_filter(image, tf_json, normalized, settings):
-    """A configured vtkSNRLandscape over `image`; settings: Set<Name> values."""
+    """A configured vtkSNRLandscape over `image`; settings: Set<Name> values
+    (the filter's, its render settings' and its camera's)."""
     from precisiondvr_vtk.PrecisionDVRLandscape import vtkSNRLandscape
     f = vtkSNRLandscape()
     f.SetInputDataObject(0, image)
     f.SetTransferFunctionJSON(tf_json)
     f.SetNormalizedTransferFunction(bool(normalized))
-    for name, value in settings.items():
-        v = value if isinstance(value, (list, tuple)) else [value]
-        getattr(f, "Set" + name)(*v)
+    R.set_values(f, settings)
     return f
 
 

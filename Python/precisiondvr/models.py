@@ -28,7 +28,10 @@ PAPER_TABLE3 = {  # mean, std, max, min (Table 3; READING-NOTES pairing)
     "k3": (-0.106, None, None, None), "k4": (3.50, 1.64, 5.86, 0.666), "m3": (34.0, 16.6, 64.5, 3.13)}
 # The pipeline precision p of each named format (significand bits, the
 # leading one included), as the model sees it.
-FORMAT_P = {"fp8-e5m2": 3, "fp8-e4m3": 4, "bf16": 8, "fp16": 11, "tf32": 11, "fp32": 24, "fp64": 53}
+def format_precision(name):
+    """p of a named format, from NumberFormat's one table (fp16 -> 11)."""
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionRenderSettings
+    return vtkPrecisionRenderSettings.GetFormatPrecision(name)
 
 
 def validated_error_db(model):
@@ -76,9 +79,7 @@ def fitting_model(image, tf_json, normalized, settings, base=None, form=None):
     f = m.GetLandscapeFilter()
     f.SetTransferFunctionJSON(tf_json)
     f.SetNormalizedTransferFunction(bool(normalized))
-    for name, value in settings.items():
-        v = value if isinstance(value, (list, tuple)) else [value]
-        getattr(f, "Set" + name)(*v)
+    R.set_values(f, settings)
     return m
 
 
@@ -373,7 +374,7 @@ def advise(model, costs, target_snr, rates, uncertainty_db):
     cheapest that meets the target; the Pareto front of SNR against time."""
     rows = []
     for name, cost in costs.items():
-        p = FORMAT_P[name]
+        p = format_precision(name)
         for s in rates:
             rows.append({"format": name, "p": p, "s": s, "predicted_snr_db": model.PredictPS(p, s),
                          "predicted_seconds": predicted_seconds(cost, s), "ridge_p": model.RidgeIV(s)})

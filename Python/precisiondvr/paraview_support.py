@@ -39,14 +39,14 @@ def show_precision_volume(source, view=None, **properties):
     return rep
 
 
-# The Precision Volume's numeric properties a Precision Reference Comparison
-# takes under the same names (the advisor dock copies the same list).
-COMPARED_PROPERTIES = (
-    "Format", "Precision", "Quantization", "SamplesPerVoxel",
-    "PositionFormat", "InterpolationFormat", "ClassificationFormat", "CorrectionFormat", "CompositingFormat",
-    "PositionPrecision", "InterpolationPrecision", "ClassificationPrecision", "CorrectionPrecision",
-    "CompositingPrecision", "ExponentMin", "ExponentMax", "Subnormals", "VoxelOpacityUnitDistance",
-    "ScalarOpacityUnitDistance", "Backend", "NumberOfThreads")
+def render_settings_proxy(proxy):
+    """The render settings subproxy (Plugin/PrecisionDVRSettings.xml) of a
+    proxy that exposes its properties (a Precision Volume representation, a
+    Precision Reference Comparison): the owner of its RendererProfile."""
+    owner = proxy.SMProxy.GetProperty("RendererProfile").GetParent()
+    if owner is None or owner.GetXMLGroup() != "precisiondvr_settings":
+        raise ValueError("%s has no render settings" % proxy.SMProxy.GetXMLName())
+    return owner
 
 
 def transfer_function_json(rep):
@@ -90,18 +90,22 @@ def compare_with_reference(source, view=None, longest=400, model_json="", **prop
     view = view or simple.GetActiveView()
     rep = simple.GetDisplayProperties(source, view)
     comparison = simple.PrecisionReferenceComparison(Input=source)
-    for name in COMPARED_PROPERTIES:
+    # Every render setting (the settings proxy is their one declaration),
+    # then the volume property's unit distance and the execution choices.
+    render_settings_proxy(comparison).Copy(render_settings_proxy(rep))
+    for name in ("ScalarOpacityUnitDistance", "Backend", "NumberOfThreads"):
         setattr(comparison, name, getattr(rep, name))
     comparison.Scalars = ["POINTS", rep.ColorArrayName[1]]
     comparison.TransferFunctionJSON = transfer_function_json(rep)
     comparison.ModelJSON = model_json
     camera = view.GetActiveCamera()
+    comparison.UseExplicitCamera = 1
     comparison.CameraPosition = list(camera.GetPosition())
     comparison.CameraFocalPoint = list(camera.GetFocalPoint())
     comparison.CameraViewUp = list(camera.GetViewUp())
-    comparison.CameraViewAngle = camera.GetViewAngle()
-    comparison.CameraParallelProjection = camera.GetParallelProjection()
-    comparison.CameraParallelScale = camera.GetParallelScale()
+    comparison.ViewAngle = camera.GetViewAngle()
+    comparison.ParallelProjection = camera.GetParallelProjection()
+    comparison.ParallelScale = camera.GetParallelScale()
     size = list(view.ViewSize)
     comparison.ImageSize = size if longest is None else comparison_size(size, longest)
     for key, value in properties.items():

@@ -15,36 +15,57 @@ class RenderError(RuntimeError):
     """The mapper refused or failed; the message names the problem."""
 
 
-def default_camera(image, direction=(1.0, 1.0, 2.0), view_angle=30.0):
-    """A camera looking at the volume's centre from `direction`, far enough
-    that the whole bounding sphere fits the view (like ResetCamera)."""
+def default_camera(image, direction=(1.0, 1.0, 2.0), view_angle=30.0, parallel=False):
+    """The commands' camera: looking at the volume's centre from `direction`,
+    far enough that the bounding sphere fills the view angle. The one
+    placement of every command (vtkPrecisionCameraSettings; docs/numerics.md
+    section 8)."""
     from vtkmodules.vtkRenderingCore import vtkCamera
-    b = image.GetBounds()
-    centre = [(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2]
-    radius = 0.5 * math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2) or 1.0
-    n = math.sqrt(sum(d * d for d in direction))
-    if n == 0:
-        raise RenderError("camera direction must not be zero")
-    dist = radius / math.sin(math.radians(view_angle) / 2)
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionCameraSettings
+    placement = vtkPrecisionCameraSettings()
+    placement.SetCameraDirection(*direction)
+    placement.SetViewAngle(view_angle)
+    placement.SetParallelProjection(bool(parallel))
     cam = vtkCamera()
-    cam.SetFocalPoint(*centre)
-    cam.SetPosition(*[centre[k] + dist * direction[k] / n for k in range(3)])
-    # y up, unless the view is along y.
-    cam.SetViewUp(*((0.0, 0.0, 1.0) if abs(direction[1]) > 0.99 * n else (0.0, 1.0, 0.0)))
-    cam.OrthogonalizeViewUp()
-    cam.SetViewAngle(view_angle)
+    if not placement.PlaceCamera(image, cam):
+        raise RenderError(placement.GetLastError())
     return cam
+
+
+def set_values(obj, values):
+    """Sets a dict of Set<Name> values on a mapper, a landscape filter or a
+    comparison: each on the object itself when it has the setter, else on
+    its render settings or its camera settings (the one declaration of
+    those: vtkPrecisionRenderSettings, vtkPrecisionCameraSettings)."""
+    holders = [obj] + [getattr(obj, g)() for g in ("GetRenderSettings", "GetCameraSettings") if hasattr(obj, g)]
+    for name, value in values.items():
+        target = next((h for h in holders if hasattr(h, "Set" + name)), None)
+        if target is None:
+            raise RenderError("%s has no setting %s" % (obj.GetClassName(), name))
+        v = value if isinstance(value, (list, tuple)) else [value]
+        getattr(target, "Set" + name)(*v)
+
+
+def make_volume_settings_check(values):
+    """Why a render would refuse these render-setting values (the first
+    problem, by the settings' rules), or ""; values that are not render
+    settings are ignored."""
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionRenderSettings
+    settings = vtkPrecisionRenderSettings()
+    known = {settings.GetSettingName(i) for i in range(settings.GetNumberOfSettings())}
+    set_values(settings, {k: v for k, v in values.items() if k in known})
+    return settings.GetValidationError()
 
 
 def make_volume(image, opacity, colour, mapper_settings, unit_distance=None):
     """A vtkVolume with our mapper configured from a dict of Set<Name> values
-    (unit_distance: the property's scalar opacity unit distance, else VTK's 1)."""
+    (render settings and the mapper's own; unit_distance: the property's
+    scalar opacity unit distance, else VTK's 1)."""
     from vtkmodules.vtkRenderingCore import vtkVolume, vtkVolumeProperty
     from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
     mapper = vtkPrecisionVolumeMapper()
     mapper.SetInputData(image)
-    for name, value in mapper_settings.items():
-        getattr(mapper, "Set" + name)(value)
+    set_values(mapper, mapper_settings)
     prop = vtkVolumeProperty()
     prop.SetScalarOpacity(opacity)
     prop.SetColor(colour)

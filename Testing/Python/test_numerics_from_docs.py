@@ -176,7 +176,7 @@ def main():
                     and list(cam.GetViewUp()) == cam_doc[2])
         prop = vtkVolumeProperty(); prop.SetScalarOpacity(op); prop.SetColor(gr); prop.SetInterpolationTypeToLinear()
         mapper = vtkPrecisionVolumeMapper(); mapper.SetInputData(img)
-        mapper.SetPrecision(p); mapper.SetSamplesPerVoxel(s)
+        mapper.GetRenderSettings().SetPrecision(p); mapper.GetRenderSettings().SetSamplesPerVoxel(s)
         vol = vtkVolume(); vol.SetMapper(mapper); vol.SetProperty(prop)
         ok = mapper.ComputeImage(vol, cam, W, H)
         got = [mapper.GetOutputImage().GetPointData().GetScalars().GetValue(q) for q in range(4 * W * H)]

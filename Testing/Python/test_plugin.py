@@ -47,7 +47,7 @@ active = rep.GetClientSideObject().GetActiveRepresentation()
 check(active.GetClassName() == "vtkPrecisionVolumeRepresentation", "active representation %s" % active.GetClassName())
 mapper = active.GetActor().GetMapper()
 check(mapper.GetClassName() == "vtkPrecisionVolumeMapper", "mapper class %s" % mapper.GetClassName())
-check(mapper.GetPrecision() == 10, "precision forwarded to the mapper")
+check(mapper.GetRenderSettings().GetPrecision() == 10, "precision forwarded to the mapper")
 img = mapper.GetOutputImage()
 dims = img.GetDimensions()
 check(dims[0] == 120 and dims[1] == 120, "mapper image matches the view size %s" % (dims,))
@@ -59,7 +59,7 @@ check(mapper.GetLastError() == "", "no render error")
 rep.Precision = 4
 simple.Render(view)
 alpha4 = mapper.GetOutputImage().GetPointData().GetScalars().GetRange(3)
-check(mapper.GetPrecision() == 4 and alpha4 != alpha, "p = 4 renders differently (%s vs %s)" % (alpha4, alpha))
+check(mapper.GetRenderSettings().GetPrecision() == 4 and alpha4 != alpha, "p = 4 renders differently (%s vs %s)" % (alpha4, alpha))
 
 # A renderer profile on the representation: the view shows the profile's
 # image, exactly what vtkPipelineProfileRenderer makes of the same scene.
@@ -68,7 +68,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 rep.RendererProfile = "vtk-gpu"
 rep.RendererProfileSettings = "table=2048"
 simple.Render(view)
-check(mapper.GetProfile() == "vtk-gpu" and mapper.GetLastError() == "",
+check(mapper.GetRenderSettings().GetRendererProfile() == "vtk-gpu" and mapper.GetLastError() == "",
       "RendererProfile reaches the mapper (%s)" % mapper.GetLastError())
 shown = vtk_to_numpy(mapper.GetOutputImage().GetPointData().GetScalars()).copy()
 direct = vtkPipelineProfileRenderer()
@@ -87,7 +87,7 @@ check("table '1'" in mapper.GetLastError(), "a bad profile setting is reported (
 rep.RendererProfile = "idealized (the formats below)"
 rep.RendererProfileSettings = ""
 simple.Render(view)
-check(mapper.GetProfile() == "" and mapper.GetLastError() == "", "back to the idealized pipeline")
+check(mapper.GetRenderSettings().GetRendererProfile() == "" and mapper.GetLastError() == "", "back to the idealized pipeline")
 
 # Fidelity filter through the proxy layer: identical inputs give +inf.
 fid = simple.ImageFidelity(Input=ml, Test=ml)

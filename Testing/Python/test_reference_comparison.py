@@ -59,9 +59,9 @@ ref_mapper = vtkPrecisionVolumeMapper()
 vtk_rep = rep.GetClientSideObject().GetActiveRepresentation()
 actor = vtk_rep.GetActor()
 ref_mapper.SetInputData(src.GetClientSideObject().GetOutput())
-ref_mapper.SetPrecision(100)
-ref_mapper.SetSamplesPerVoxel(rep.SamplesPerVoxel)
-ref_mapper.SetVoxelOpacityUnitDistance(rep.VoxelOpacityUnitDistance)
+ref_mapper.GetRenderSettings().SetPrecision(100)
+ref_mapper.GetRenderSettings().SetSamplesPerVoxel(rep.SamplesPerVoxel)
+ref_mapper.GetRenderSettings().SetVoxelOpacityUnitDistance(rep.VoxelOpacityUnitDistance)
 volume = vtkVolume()
 volume.SetMapper(ref_mapper)
 volume.SetProperty(actor.GetProperty())
@@ -89,6 +89,22 @@ check(summary.GetNumberOfRows() == 1 and summary.GetColumnByName("Stages").GetVa
       "the summary row names the stages (%s)" % summary.GetColumnByName("Stages").GetValue(0))
 print("   ", alg.GetLastSummary())
 fp16_snr = field("MeasuredSNR_dB")
+
+# 1b. A Precision Volume drawn through a renderer profile is compared as the
+# profile draws it: the comparison takes every render setting, the profile
+# included (it took a list of properties without it before).
+rep.RendererProfile = "vtk-gpu"
+simple.Render(view)
+profiled = vtk_to_numpy(mapper.GetOutputImage().GetPointData().GetScalars()).copy()
+cmp_profile = paraview_support.compare_with_reference(src, view, longest=None)
+cmp_profile.UpdatePipeline()
+rendered_profile = arrays(cmp_profile)[1]("Rendered")
+check(mapper.GetLastError() == "" and not np.array_equal(profiled, drawn), "the view draws the vtk-gpu profile")
+check(np.array_equal(rendered_profile, profiled[:, :3]) and np.all(rendered_profile * 255 % 1 == 0),
+      "Rendered has the bits the profiled Precision Volume drew (RGBA8 values), not the idealized fp16 image")
+simple.Delete(cmp_profile)
+rep.RendererProfile = "idealized (the formats below)"
+simple.Render(view)
 
 # 2. Another format reuses the reference; fp32 is closer to it than fp16.
 ref_seconds = alg.GetLastReferenceSeconds()
@@ -156,9 +172,9 @@ for what, setter, needle in [
         ("no transfer function", lambda f: f.SetTransferFunctionJSON(""), "transfer function"),
         ("broken JSON", lambda f: f.SetTransferFunctionJSON("[{"), "transfer function"),
         ("zero image size", lambda f: f.SetImageSize(0, 10), "image size"),
-        ("p = 1", lambda f: f.SetPrecision(1), "precision"),
+        ("p = 1", lambda f: f.GetRenderSettings().SetPrecision(1), "precision"),
         ("bad model", lambda f: f.SetModelJSON("{}"), "model json"),
-        ("s = 0", lambda f: f.SetSamplesPerVoxel(0), "samples per voxel")]:
+        ("s = 0", lambda f: f.GetRenderSettings().SetSamplesPerVoxel(0), "samples per voxel")]:
     f = vtkPrecisionReferenceComparison()
     f.SetInputDataObject(src.GetClientSideObject().GetOutput())
     f.SetTransferFunctionJSON(cmp.TransferFunctionJSON)

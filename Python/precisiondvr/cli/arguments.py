@@ -22,16 +22,6 @@ def _precision(text):
     return p
 
 
-def _quant(text):
-    try:
-        q = int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError("quantization %r is not an integer number of bits" % text)
-    if q != 0 and not 2 <= q <= 53:
-        raise argparse.ArgumentTypeError("quantization q=%d is outside 2..53 bits (0 keeps the data)" % q)
-    return q
-
-
 def _rate(text):
     try:
         s = float(text)
@@ -66,15 +56,74 @@ def _vector3(text):
     return v
 
 
-# The mapper's named formats (pdvr::FormatByName) and back-end codes.
-FORMATS = ("fp64", "fp32", "tf32", "fp16", "bf16", "fp8-e4m3", "fp8-e5m2")
+def _settings_class():
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionRenderSettings
+    return vtkPrecisionRenderSettings
+
+
+def render_setting_table():
+    """The render settings as Base/Settings/RenderSettings.h declares them:
+    (name, kind, flag, meaning, default text) per setting, in order."""
+    S = _settings_class()
+    return [(S.GetSettingName(i), S.GetSettingKind(i), S.GetSettingFlag(i), S.GetSettingMeaning(i),
+             S.GetSettingDefault(i)) for i in range(S.GetNumberOfSettings())]
+
+
+def format_names():
+    """The named formats, in the order of NumberFormat's table (fp64 first)."""
+    S = _settings_class()
+    return tuple(S.GetFormatNameOfIndex(i) for i in range(1, S.GetNumberOfFormats() + 1))
+
+
+FORMATS = format_names()
 BACKENDS = {"automatic": 0, "mpfr": 1, "fast": 2}
+# The settings of a renderer profile: only the commands that render
+# through one take them (add_profile_options).
+PROFILE_SETTINGS = ("RendererProfile", "RendererProfileSettings")
 
 
 def _format(text):
     if text not in FORMATS:
         raise argparse.ArgumentTypeError("unknown format %r (known: %s)" % (text, ", ".join(FORMATS)))
     return text
+
+
+def _typed(kind, text):
+    """A setting's text (already checked by the settings) as a Python value."""
+    if kind in ("int", "long"):
+        return int(text)
+    if kind == "real":
+        return float(text)
+    if kind == "bool":
+        return text == "1"
+    return text
+
+
+def _setting_type(name, kind):
+    """An argparse type that the render settings themselves check (their
+    message names the setting and the problem)."""
+    def parse(text):
+        settings = _settings_class()()
+        if not settings.SetSettingFromText(name, text):
+            raise argparse.ArgumentTypeError(settings.GetLastError())
+        return _typed(kind, settings.GetSettingText(name))
+    parse.__name__ = name  # argparse names the type in its messages
+    return parse
+
+
+def _add_setting_options(p, names):
+    """One --flag per render setting in `names`, with the table's meaning and
+    default: a setting added to the table is an option here without a line."""
+    for name, kind, flag, meaning, default in render_setting_table():
+        if name not in names:
+            continue
+        if kind == "bool":
+            p.add_argument("--" + flag, dest=flag.replace("-", "_"), action=argparse.BooleanOptionalAction,
+                           default=default == "1", help="%s (default %s)" % (meaning, "on" if default == "1" else "off"))
+            continue
+        shown = (" (default %s)" % default) if default else ""
+        p.add_argument("--" + flag, dest=flag.replace("-", "_"), type=_setting_type(name, kind),
+                       default=_typed(kind, default), help=meaning + shown)
 
 
 def _size(text):
@@ -114,10 +163,6 @@ def _real_range(text):
     return v if len(v) == 3 else v + [1.0]
 
 
-# The pipeline's stages, in order; each has a --STAGE-p and a --STAGE-format.
-STAGES = ("position", "interpolation", "classification", "correction", "compositing")
-
-
 def add_render_options(p):
     p.add_argument("--data", default="marschner-lobb",
                    help="catalogue name (see 'precision-dvr data') or a .vti/.mhd/.vtk/.slc/.dat/.raw[.gz] file")
@@ -128,26 +173,12 @@ def add_render_options(p):
                    help="the --tf file's nodes are on [0, 1], scaled to the data's range as the presets are "
                         "(default for a file: data units, as ParaView saves them)")
     p.add_argument("--rgb", action="store_true", help="colour (RGB) instead of the paper's greyscale")
-    p.add_argument("--p", type=_precision, default=24, help="pipeline precision in bits (default 24)")
-    for stage in STAGES:
-        p.add_argument("--%s-p" % stage, type=_precision, default=None,
-                       help="override the precision of the %s stage" % stage)
-    p.add_argument("--format", type=_format, default=None,
-                   help="named hardware format for every stage (%s); replaces --p/--emin/--emax/"
-                        "--subnormals" % ", ".join(FORMATS))
-    for stage in STAGES:
-        p.add_argument("--%s-format" % stage, type=_format, default=None,
-                       help="named format of the %s stage (overrides --%s-p)" % (stage, stage))
+    _add_setting_options(p, [row[0] for row in render_setting_table() if row[0] not in PROFILE_SETTINGS])
     p.add_argument("--backend", choices=("automatic", "mpfr", "fast"), default="automatic",
                    help="arithmetic back-end (default automatic: exact fast kernels where every stage has "
                         "one, else MPFR; all give the same bits)")
     p.add_argument("--no-skipping", action="store_true",
                    help="turn off empty-space skipping (the image is the same; for timing)")
-    p.add_argument("--q", type=_quant, default=0, help="input quantization in bits (0: the data as is)")
-    p.add_argument("--s", type=_rate, default=2.0, help="samples per voxel (default 2)")
-    p.add_argument("--emin", type=int, default=-1000, help="minimum exponent, MPFR convention (default -1000)")
-    p.add_argument("--emax", type=int, default=1000, help="maximum exponent, MPFR convention (default 1000)")
-    p.add_argument("--subnormals", action="store_true", help="gradual underflow (mpfr_subnormalize)")
     p.add_argument("--camera", type=_vector3, default=[1.0, 1.0, 2.0], help="view direction x,y,z (default 1,1,2)")
     p.add_argument("--parallel", action="store_true", help="orthographic instead of perspective projection")
     p.add_argument("--size", type=_size, default=[250, 250], help="image size N or WxH (default 250)")
@@ -155,12 +186,7 @@ def add_render_options(p):
 
 
 def add_profile_options(p):
-    """--profile and --profile-settings, for the commands that render through one."""
-    p.add_argument("--profile", default=None,
-                   help="a real renderer's pipeline instead of the idealized one: vtk-gpu (VTK's GPU ray "
-                        "caster on Mesa llvmpipe) or vtk-fixed-point (docs/audit.md); the colour is RGB and "
-                        "--s sets the sample distance. render ignores --p/--format; a landscape (p-s only) "
-                        "sweeps p as the precision of the renderer's ray loop")
-    p.add_argument("--profile-settings", default="",
-                   help="per-stage overrides of --profile, key=value,...: storage, filter, table, "
-                        "arithmetic, output (docs/audit.md)")
+    """--profile and --profile-settings, for the commands that render through
+    one (render ignores --p/--format with a profile; a landscape, p-s only,
+    sweeps p as the precision of the renderer's ray loop)."""
+    _add_setting_options(p, PROFILE_SETTINGS)

@@ -27,19 +27,22 @@ def _prepare_output_folder(out, overwrite):
 
 
 def _filter_settings(args, cache):
-    """The landscape filter's Set<Name> values."""
+    """The landscape filter's Set<Name> values: its sweep, and the render
+    settings every point starts from (the filter refuses a named format or a
+    per-stage setting, since it sweeps one p for every stage)."""
     from .. import landscape as L
-    return {"SweepKind": L.KINDS[args.kind], "ReferenceKind": L.REFERENCES[args.reference],
-            "PrecisionRange": args.p_range[:2], "PrecisionStep": args.p_range[2],
-            "QuantizationRange": args.q_range[:2], "QuantizationStep": args.q_range[2],
-            "SamplesPerVoxelRange": args.s_range[:2], "SamplesPerVoxelStep": args.s_range[2],
-            "FixedQuantization": args.q, "FixedSamplesPerVoxel": args.s,
-            "ReferencePrecision": args.reference_p, "ReferenceSamplesPerVoxel": args.reference_s,
-            "ImageSize": args.size, "CameraDirection": args.camera, "ParallelProjection": bool(args.parallel),
-            "Grayscale": not args.rgb, "ExponentMin": args.emin, "ExponentMax": args.emax,
-            "Subnormals": bool(args.subnormals), "Backend": BACKENDS[args.backend],
-            "NumberOfThreads": args.threads, "CacheDirectory": cache,
-            "RendererProfile": args.profile or "", "RendererProfileSettings": args.profile_settings}
+    # (It skips empty space whenever it may: skipping changes no bit.)
+    values = {k: v for k, v in mapper_settings(args).items()
+              if k not in ("Precision", "Quantization", "SamplesPerVoxel", "EmptySpaceSkipping")}
+    values.update({"SweepKind": L.KINDS[args.kind], "ReferenceKind": L.REFERENCES[args.reference],
+                   "PrecisionRange": args.p_range[:2], "PrecisionStep": args.p_range[2],
+                   "QuantizationRange": args.q_range[:2], "QuantizationStep": args.q_range[2],
+                   "SamplesPerVoxelRange": args.s_range[:2], "SamplesPerVoxelStep": args.s_range[2],
+                   "FixedQuantization": args.q, "FixedSamplesPerVoxel": args.s,
+                   "ReferencePrecision": args.reference_p, "ReferenceSamplesPerVoxel": args.reference_s,
+                   "ImageSize": args.size, "CameraDirection": args.camera, "ParallelProjection": bool(args.parallel),
+                   "Grayscale": not args.rgb, "CacheDirectory": cache})
+    return values
 
 
 def _landscape_title(args):

@@ -46,7 +46,7 @@ def _fitted_model(args):
         for k, v in params.items():
             m.SetParameter(k, v)
         record["v_from_descriptors"] = desc
-    hybrid_p = M.FORMAT_P[args.hybrid_format]
+    hybrid_p = M.format_precision(args.hybrid_format)
     M.fit(m, args.fit, args.landscape, fixed_s=args.s, hybrid_p=hybrid_p)
     m.SetScenario("%s, %s TF, camera %s, %dx%d" % (args.data, args.tf, ",".join("%g" % c for c in args.camera),
                                                   args.size[0], args.size[1]))

@@ -1,32 +1,33 @@
 """What the imaging commands build from their render options: the mapper's
 settings, the scene (data, transfer function, camera) and its record."""
 import json
-import math
 
 from .. import data as datasets
 from .. import render as R
 from .. import transfer_function as TF
-from .arguments import BACKENDS, STAGES
+from .arguments import BACKENDS, UsageError, render_setting_table
 
 
 def mapper_settings(args, precision=None):
-    """The mapper's Set<Name> values. An explicit precision (references, sweeps)
-    replaces any named format."""
-    s = {"Precision": precision if precision is not None else args.p,
-         "Quantization": args.q, "SamplesPerVoxel": args.s,
-         "ExponentMin": args.emin, "ExponentMax": args.emax,
-         "Subnormals": bool(args.subnormals), "NumberOfThreads": args.threads,
-         "Backend": BACKENDS[getattr(args, "backend", "automatic")],
-         "EmptySpaceSkipping": not getattr(args, "no_skipping", False)}
-    if getattr(args, "format", None) and precision is None:
-        s["Format"] = args.format
-    for stage in STAGES:
-        v = getattr(args, "%s_p" % stage)
-        if v is not None:
-            s[stage.capitalize() + "Precision"] = v
-        f = getattr(args, "%s_format" % stage, None)
-        if f and precision is None:
-            s[stage.capitalize() + "Format"] = f
+    """The render's Set<Name> values: every render setting of the table from
+    its option (the renderer profile ones where the command takes them),
+    and the mapper's own. An explicit precision (references, sweeps)
+    replaces any named format. Settings a render would refuse are refused
+    here, by the settings' own rules (UsageError)."""
+    s = {}
+    for name, kind, flag, meaning, default in render_setting_table():
+        dest = flag.replace("-", "_")
+        if hasattr(args, dest):
+            s[name] = getattr(args, dest)
+    if precision is not None:
+        s["Precision"] = precision
+        for name in [n for n in s if n == "Format" or n.endswith("Format")]:
+            s[name] = ""
+    check = R.make_volume_settings_check(s)
+    if check:
+        raise UsageError(check)
+    s.update({"NumberOfThreads": args.threads, "Backend": BACKENDS[getattr(args, "backend", "automatic")],
+              "EmptySpaceSkipping": not getattr(args, "no_skipping", False)})
     return s
 
 
@@ -43,11 +44,7 @@ def prepare_scene(args):
     rng = image.GetPointData().GetScalars().GetRange(0)
     preset = load_tf(args)
     opacity, colour = TF.build(preset, rng, grey=not args.rgb, source=args.tf)
-    camera = R.default_camera(image, args.camera)
-    if args.parallel:
-        camera.ParallelProjectionOn()
-        b = image.GetBounds()
-        camera.SetParallelScale(0.5 * math.sqrt((b[1] - b[0]) ** 2 + (b[3] - b[2]) ** 2 + (b[5] - b[4]) ** 2))
+    camera = R.default_camera(image, args.camera, parallel=args.parallel)
     return image, opacity, colour, camera
 
 

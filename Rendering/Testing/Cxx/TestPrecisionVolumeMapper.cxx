@@ -18,6 +18,7 @@
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPrecisionRenderSettings.h"
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
@@ -66,8 +67,8 @@ int TestPrecisionVolumeMapper(int argc, char* argv[])
 
   vtkNew<vtkPrecisionVolumeMapper> mapper;
   mapper->SetInputConnection(source->GetOutputPort());
-  mapper->SetPrecision(precision);
-  mapper->SetSamplesPerVoxel(2.0);
+  mapper->GetRenderSettings()->SetPrecision(precision);
+  mapper->GetRenderSettings()->SetSamplesPerVoxel(2.0);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(property);
