@@ -16,30 +16,8 @@ vtkStandardNewMacro(vtkFixedPointQuantizer);
 
 int vtkFixedPointQuantizer::ResolutionBits(int vtkType)
 {
-  switch (vtkType)
-  {
-    case VTK_CHAR:
-    case VTK_SIGNED_CHAR:
-    case VTK_UNSIGNED_CHAR:
-      return 8;
-    case VTK_SHORT:
-    case VTK_UNSIGNED_SHORT:
-      return 16;
-    case VTK_INT:
-    case VTK_UNSIGNED_INT:
-      return 32;
-    case VTK_FLOAT:
-      return 24;
-    case VTK_DOUBLE:
-    case VTK_LONG:
-    case VTK_UNSIGNED_LONG:
-    case VTK_LONG_LONG:
-    case VTK_UNSIGNED_LONG_LONG:
-    case VTK_ID_TYPE:
-      return 53;
-    default:
-      return 0;
-  }
+  // Base/Volume's rule over VTK's type size (0 for bit and string arrays).
+  return pdvr::ResolutionBits(vtkType == VTK_FLOAT || vtkType == VTK_DOUBLE, vtkDataArray::GetDataTypeSize(vtkType));
 }
 
 int vtkFixedPointQuantizer::RequestInformation(

@@ -1,14 +1,12 @@
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkPrecisionVolumeMapperInternals.h"
-#include "vtkPipelineProfileRenderer.h"
 #include "vtkPrecisionRenderSettings.h"
 
 #include "NumberText.h"
-#include "PrecisionFunctionConversion.h"
-#include "PrecisionSceneSupport.h"
 #include "FixedPointQuantizer.h"
-#include "vtkFixedPointQuantizer.h"
-#include "RayCastRenderer.h"
+#include "PrecisionFunctionConversion.h"
+#include "PrecisionProfileCast.h"
+#include "PrecisionSceneSupport.h"
 #include "WorkerThreads.h"
 
 #include "vtkCamera.h"
@@ -90,13 +88,13 @@ vtkMTimeType vtkPrecisionVolumeMapper::GetMTime()
 
 vtkPrecisionVolumeMapper::~vtkPrecisionVolumeMapper()
 {
-  this->StopBackgroundFrame(); // its thread reads the voxels
+  this->Internal->Background.Stop(); // its thread reads the voxels
 }
 
 bool vtkPrecisionVolumeMapper::Fail(const std::string& message)
 {
   this->LastError = message;
-  this->Internal->FrameKey.clear();
+  this->Internal->Display.ForgetFrameKey();
   vtkErrorMacro(<< message);
   return false;
 }
@@ -145,7 +143,8 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
         << dims[2] << " but " << scalars->GetNumberOfTuples() << " scalars";
     return this->Fail(msg.str());
   }
-  const int bits = vtkFixedPointQuantizer::ResolutionBits(scalars->GetDataType());
+  const int type = scalars->GetDataType();
+  const int bits = pdvr::ResolutionBits(type == VTK_FLOAT || type == VTK_DOUBLE, vtkDataArray::GetDataTypeSize(type));
   if (bits == 0)
   {
     return this->Fail(std::string("scalar type ") + scalars->GetDataTypeAsString() +
@@ -159,7 +158,7 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
   {
     return true;
   }
-  this->StopBackgroundFrame(); // it reads the voxels about to be rebuilt
+  in.Background.Stop(); // it reads the voxels about to be rebuilt
   in.Prepared = false;
   if (quantization != 0 && quantization > bits)
   {
@@ -228,7 +227,7 @@ int vtkPrecisionVolumeMapper::ThreadsForThisRank(int requested)
 bool vtkPrecisionVolumeMapper::RenderInternal(
   vtkVolume* vol, vtkCamera* camera, int width, int height, vtkRenderer* ren)
 {
-  this->StopBackgroundFrame(); // one cast at a time uses the preparation cache
+  this->Internal->Background.Stop(); // one cast at a time uses the preparation cache
   vtkDoubleArray* rgba = ResetImage(this->Internal->Output, width, height);
   RenderInputs inputs;
   if (!this->GatherInputs(vol, camera, width, height, inputs))
@@ -339,12 +338,12 @@ void vtkPrecisionVolumeMapper::RemoveAllHostRefusals()
 // execution choices that change no bit.
 bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
 {
-  const std::string bad = pdvr::ResolveStageFormats(this->RenderSettings->GetValue(), &inputs.Settings.Formats);
+  const std::string bad = pdvr::ResolveStageFormats(this->RenderSettings->GetValue(), &inputs.Cast.Settings.Formats);
   if (!bad.empty())
   {
     return this->Fail(bad);
   }
-  pdvr::IntegrationSettings& settings = inputs.Settings;
+  pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
   settings.Arithmetic = static_cast<pdvr::Backend>(this->Backend);
   settings.EmptySpaceSkipping = this->EmptySpaceSkipping;
   settings.Vectorized = this->Vectorized;
@@ -357,7 +356,7 @@ bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
 bool vtkPrecisionVolumeMapper::ConvertTransferFunctions(
   vtkVolumeProperty* property, RenderInputs& inputs)
 {
-  const std::string err = pdvr::vtkglue::ConvertTransferFunctions(property, inputs.Functions);
+  const std::string err = pdvr::vtkglue::ConvertTransferFunctions(property, inputs.Cast.Functions);
   return err.empty() || this->Fail(err);
 }
 
@@ -375,7 +374,7 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
   vtkMatrix4x4::Multiply4x4(input->GetPhysicalToIndexMatrix(), worldToData, worldToIndex);
   int extent[6];
   input->GetExtent(extent);
-  pdvr::GridGeometry& grid = inputs.Grid;
+  pdvr::GridGeometry& grid = inputs.Cast.Grid;
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 4; ++c)
@@ -405,7 +404,7 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
   // render at the property's s.
   const double s = inputs.SamplesPerVoxel > 0.0 ? inputs.SamplesPerVoxel : this->RenderSettings->GetSamplesPerVoxel();
   grid.StepWorld = voxel / s;
-  pdvr::IntegrationSettings& settings = inputs.Settings;
+  pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
   if (this->RenderSettings->GetVoxelOpacityUnitDistance())
   {
     settings.CorrectionNumerator = 1.0;
@@ -417,45 +416,43 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
     settings.CorrectionDenominator = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
   }
 
-  const std::string err = pdvr::vtkglue::ConvertCamera(camera, inputs.Camera);
-  inputs.Camera.Aspect = inputs.ViewAspect;
+  const std::string err = pdvr::vtkglue::ConvertCamera(camera, inputs.Cast.Camera);
+  inputs.Cast.Camera.Aspect = inputs.ViewAspect;
   return err.empty() || this->Fail(err);
 }
 
-// The render job on this rank's threads, and its statistics.
+// The render job on this rank's threads, and its statistics: the
+// idealized pipeline, or the renderer profile the settings name.
 bool vtkPrecisionVolumeMapper::RunRenderJob(
   RenderInputs& inputs, int width, int height, vtkRenderer* ren, vtkDoubleArray* rgba)
 {
+  Internals& in = *this->Internal;
+  pdvr::RenderStatistics stats;
+  std::string err;
   if (*this->RenderSettings->GetRendererProfile())
   {
-    return this->RunProfileJob(inputs, width, height, rgba);
+    err = pdvr::vtkglue::CastThroughProfile(this->RenderSettings->GetValue(), vtkImageData::SafeDownCast(this->GetInput()),
+      inputs.Property, inputs.CameraObject, width, height, inputs.Cast.Grid.StepWorld, rgba->GetPointer(0), &stats);
+    if (!err.empty())
+    {
+      return this->Fail(err);
+    }
+    this->ApplyStatistics(stats);
+    rgba->Modified();
+    return true;
   }
-  Internals& in = *this->Internal;
-  const pdvr::RayGenerator rays(inputs.Camera, inputs.Grid, width, height);
-  pdvr::RenderJob job;
-  job.Rays = &rays;
-  job.Volume.Values = in.Values.data();
-  std::copy(in.Dimensions, in.Dimensions + 3, job.Volume.Dimensions);
-  job.Functions = &inputs.Functions;
-  job.Settings = inputs.Settings;
-  job.Width = width;
-  job.Height = height;
-  job.Threads = ThreadsForThisRank(this->NumberOfThreads);
+  std::function<bool()> abort;
   if (ren && ren->GetRenderWindow())
   {
     vtkRenderWindow* win = ren->GetRenderWindow();
-    job.AbortCheck = [win]() { return win->CheckAbortStatus() != 0; };
+    abort = [win]() { return win->CheckAbortStatus() != 0; };
   }
   else if (this->AbortCallback)
   {
-    job.AbortCheck = this->AbortCallback;
+    abort = this->AbortCallback;
   }
-  job.Progress = [this](double f) { this->UpdateProgress(f); };
-  job.Cache = &in.PreparedScene;
-  job.VolumeVersion = in.ValuesVersion;
-
-  pdvr::RenderStatistics stats;
-  const std::string err = pdvr::RenderImage(job, rgba->GetPointer(0), &stats);
+  err = pdvr::vtkglue::CastImage(inputs.Cast, in.Volume(), width, height, ThreadsForThisRank(this->NumberOfThreads),
+    abort, [this](double f) { this->UpdateProgress(f); }, rgba->GetPointer(0), &stats);
   this->ApplyStatistics(stats);
   if (stats.NonFinitePixels > 0 && !stats.Aborted && err.empty())
   {
@@ -465,7 +462,7 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   }
   if (!err.empty())
   {
-    return this->Fail(err); // RenderImage left the image zeroed
+    return this->Fail(err); // the cast left the image zeroed
   }
   if (stats.Aborted)
   {
@@ -474,32 +471,6 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   }
   rgba->Modified();
   this->UpdateProgress(1.0); // the last tile may have been another thread's
-  return true;
-}
-
-// A renderer profile's image of the same scene: the camera, size and
-// sample distance of this cast, the volume property's functions.
-bool vtkPrecisionVolumeMapper::RunProfileJob(RenderInputs& inputs, int width, int height, vtkDoubleArray* rgba)
-{
-  vtkNew<vtkPipelineProfileRenderer> renderer;
-  const std::string profile = this->RenderSettings->GetRendererProfile();
-  renderer->SetProfile(profile.c_str());
-  renderer->SetProfileSettings(this->RenderSettings->GetRendererProfileSettings());
-  renderer->SetSampleDistance(inputs.Grid.StepWorld);
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
-  if (!renderer->ComputeImage(input, inputs.Property, inputs.CameraObject, width, height))
-  {
-    return this->Fail("profile " + profile + ": " + renderer->GetLastError());
-  }
-  vtkDataArray* out = renderer->GetOutputImage()->GetPointData()->GetScalars();
-  std::copy(static_cast<vtkDoubleArray*>(out)->GetPointer(0),
-    static_cast<vtkDoubleArray*>(out)->GetPointer(0) + 4 * static_cast<size_t>(width) * height,
-    rgba->GetPointer(0));
-  pdvr::RenderStatistics stats;
-  stats.Seconds = renderer->GetLastSeconds();
-  stats.Samples = renderer->GetLastSamples();
-  this->ApplyStatistics(stats);
-  rgba->Modified();
   return true;
 }
 
@@ -530,7 +501,7 @@ vtkImageData* vtkPrecisionVolumeMapper::GetOutputImage()
 
 void vtkPrecisionVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
-  this->Internal->Screen.ReleaseGraphicsResources(win);
+  this->Internal->Display.ReleaseGraphicsResources(win);
 }
 
 const char* vtkPrecisionVolumeMapper::GetLastKernel(int stage) const

@@ -34,6 +34,11 @@ class vtkVolumeProperty;
 namespace pdvr
 {
 struct RenderStatistics;
+namespace vtkglue
+{
+struct FramePlan;
+struct LevelOfDetail;
+}
 }
 
 class PRECISIONDVRRENDERING_EXPORT vtkPrecisionVolumeMapper : public vtkVolumeMapper
@@ -370,37 +375,27 @@ private:
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
   bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,
     vtkDoubleArray* rgba);
-  bool RunProfileJob(RenderInputs& inputs, int width, int height, vtkDoubleArray* rgba);
-  // Render's phases (vtkPrecisionVolumeMapperFrames.cxx): the frame's plan
-  // (tile size, interactive or still, image sample distance), the cast into
-  // the scratch image (kept only when complete), the 8-bit copy and its
-  // drawing.
-  struct FramePlan;
-  bool PlanFrame(vtkRenderer* ren, vtkVolume* vol, FramePlan& plan);
-  void RenderPlannedFrame(vtkRenderer* ren, vtkVolume* vol, const FramePlan& plan);
-  bool CastFrame(RenderInputs& inputs, const FramePlan& plan, vtkRenderer* ren);
-  std::string FrameKeyOf(const RenderInputs& inputs, const FramePlan& plan) const;
-  std::string SceneKeyOf(const RenderInputs& inputs) const;
-  std::string CostKeyOf(vtkVolume* vol) const;
-  bool GatherPlannedInputs(vtkVolume* vol, vtkCamera* camera, const FramePlan& plan, RenderInputs& inputs);
-  void RecordCast(const FramePlan& plan, int width, int height);
-  static void SizeImage(FramePlan& plan);
-  void CoarsenTo(double wanted, FramePlan& plan) const;
   // The Last* statistics of a finished cast (this thread or the worker's).
   void ApplyStatistics(const pdvr::RenderStatistics& stats);
-  // Still frames on a worker thread (vtkPrecisionVolumeMapperBackground.cxx):
-  // whether this frame goes there (and starting it), installing what it
-  // finished, and stopping it (joined) before anything it reads changes.
-  bool CastInBackground(vtkVolume* vol, vtkCamera* camera, const RenderInputs& inputs,
-    const FramePlan& plan, const std::string& key);
-  void InstallBackgroundLevels();
-  void StopBackgroundFrame();
-  void PlanCoarseFrame(double seconds, FramePlan& plan) const;
-  void UpdateDisplayImage(vtkImageData* image);
-  void DrawImage(vtkRenderer* ren, vtkVolume* vol);
 
-  struct BackgroundLevel;
-  struct BackgroundStillFrame;
+  // Render's phases (vtkPrecisionVolumeMapperFrames.cxx), over the frame
+  // planner, the background caster and the display cache: the plan, the
+  // inputs at its size and sampling, casting here or on the worker (which
+  // levels), installing what the worker finished, and drawing.
+  bool GatherPlannedInputs(vtkVolume* vol, vtkCamera* camera, const pdvr::vtkglue::FramePlan& plan,
+    RenderInputs& inputs);
+  void RenderPlannedFrame(vtkRenderer* ren, vtkVolume* vol, const pdvr::vtkglue::FramePlan& plan);
+  bool CastFrame(RenderInputs& inputs, const pdvr::vtkglue::FramePlan& plan, vtkRenderer* ren,
+    const std::string& key);
+  bool CastInBackground(vtkVolume* vol, vtkCamera* camera, const RenderInputs& inputs,
+    const pdvr::vtkglue::FramePlan& plan, const std::string& key);
+  void InstallBackgroundLevels();
+  void RecordCast(const pdvr::vtkglue::FramePlan& plan);
+  std::string FrameKeyOf(const RenderInputs& inputs, const pdvr::vtkglue::FramePlan& plan) const;
+  std::string SceneKeyOf(const RenderInputs& inputs) const;
+  std::string CostKeyOf(vtkVolume* vol) const;
+  pdvr::vtkglue::LevelOfDetail LevelOfDetailSettings() const;
+
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };

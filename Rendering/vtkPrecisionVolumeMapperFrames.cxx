@@ -1,9 +1,10 @@
-// vtkPrecisionVolumeMapper in a render window: which image a frame casts
-// (the tile's size, interactive or still, the image sample distance),
-// whether the last image can be drawn again, and drawing it.
+// vtkPrecisionVolumeMapper in a render window: the frame's plan (the frame
+// planner), whether the last image can be drawn again (the display cache),
+// whether the frame is cast here or on the background caster and in which
+// levels, installing what the worker finished, and drawing.
 #include "vtkPrecisionVolumeMapper.h"
-#include "vtkPrecisionVolumeMapperInternals.h"
 #include "vtkPrecisionRenderSettings.h"
+#include "vtkPrecisionVolumeMapperInternals.h"
 
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
@@ -54,9 +55,6 @@ public:
   std::string Text;
 };
 
-// Casts with fewer rays do not update the measured cost of a ray.
-constexpr double MinimumRaysForCost = 16384.0;
-
 }
 
 namespace
@@ -98,19 +96,20 @@ void AddScene(FrameKeyWriter& key, const pdvr::IntegrationSettings& s,
 }
 } // namespace
 
-std::string vtkPrecisionVolumeMapper::FrameKeyOf(const RenderInputs& inputs, const FramePlan& plan) const
+std::string vtkPrecisionVolumeMapper::FrameKeyOf(
+  const RenderInputs& inputs, const pdvr::vtkglue::FramePlan& plan) const
 {
   FrameKeyWriter key;
-  const pdvr::IntegrationSettings& s = inputs.Settings;
-  AddScene(key, s, inputs.Functions, inputs.Grid, inputs.Camera, this->Internal->ValuesVersion);
+  const pdvr::IntegrationSettings& s = inputs.Cast.Settings;
+  AddScene(key, s, inputs.Cast.Functions, inputs.Cast.Grid, inputs.Cast.Camera, this->Internal->ValuesVersion);
   key.Add(s.CorrectionNumerator);
   key.Add(s.CorrectionDenominator);
   key.Add(s.EarlyTermination);
   key.Add(s.EmptySpaceSkipping);
   key.Add(s.Arithmetic);
   key.Add(s.Vectorized);
-  key.Add(inputs.Grid.StepWorld);
-  key.Add(inputs.Camera.Aspect);
+  key.Add(inputs.Cast.Grid.StepWorld);
+  key.Add(inputs.Cast.Camera.Aspect);
   key.Add(plan.ImageSize);
   key.Add(std::string(this->RenderSettings->GetRendererProfile()));
   key.Add(std::string(this->RenderSettings->GetRendererProfileSettings()));
@@ -120,7 +119,8 @@ std::string vtkPrecisionVolumeMapper::FrameKeyOf(const RenderInputs& inputs, con
 std::string vtkPrecisionVolumeMapper::SceneKeyOf(const RenderInputs& inputs) const
 {
   FrameKeyWriter key;
-  AddScene(key, inputs.Settings, inputs.Functions, inputs.Grid, inputs.Camera, this->Internal->ValuesVersion);
+  AddScene(key, inputs.Cast.Settings, inputs.Cast.Functions, inputs.Cast.Grid, inputs.Cast.Camera,
+    this->Internal->ValuesVersion);
   return key.Text;
 }
 
@@ -155,46 +155,52 @@ std::string vtkPrecisionVolumeMapper::CostKeyOf(vtkVolume* vol) const
 
 namespace
 {
+using pdvr::vtkglue::BackgroundCaster;
+using pdvr::vtkglue::FramePlan;
+using pdvr::vtkglue::FramePlanner;
+
 double NowSeconds()
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// The shortest of the recorded gaps between interactive frames: the time
-// the rest of the window's frame takes (a slow mouse only lengthens gaps).
-double FrameOverhead(const double* gaps, int count)
-{
-  double shortest = 0.0;
-  for (int i = 0; i < std::min(count, 8); ++i)
-  {
-    shortest = i == 0 ? gaps[i] : std::min(shortest, gaps[i]);
-  }
-  return shortest;
-}
+// Intermediate background levels when the exact frame is predicted to take
+// longer than this (or its cost is not known).
+constexpr double IntermediateAfterSeconds = 4.0;
 } // namespace
+
+pdvr::vtkglue::LevelOfDetail vtkPrecisionVolumeMapper::LevelOfDetailSettings() const
+{
+  pdvr::vtkglue::LevelOfDetail lod;
+  lod.AutoAdjustSampleDistances = this->AutoAdjustSampleDistances;
+  lod.ImageSampleDistance = this->ImageSampleDistance;
+  lod.MaximumImageSampleDistance = this->MaximumImageSampleDistance;
+  lod.InteractiveUpdateRate = this->InteractiveUpdateRate;
+  lod.InteractiveFrameRate = this->InteractiveFrameRate;
+  return lod;
+}
 
 void vtkPrecisionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 {
   Internals& in = *this->Internal;
   const double start = NowSeconds();
-  FramePlan plan;
-  if (!this->PlanFrame(ren, vol, plan))
+  // The part of the renderer's viewport in the window's current tile: a
+  // screenshot larger than the view renders tile by tile, each with its own
+  // camera window centre and view angle (vtkWindowToImageFilter).
+  int view[2], lowerLeft[2];
+  ren->GetTiledSizeAndOrigin(&view[0], &view[1], lowerLeft, lowerLeft + 1);
+  if (view[0] < 1 || view[1] < 1)
   {
     return;
   }
-  // Between two interactive frames of a drag the window did the rest of
-  // its frame (PlanFrame takes it off the next frame's time).
-  if (plan.Interactive && in.LastRenderWasInteractive && in.LastRenderEnd > 0.0)
-  {
-    const double gap = start - in.LastRenderEnd;
-    if (gap >= 0.0 && gap < 1.0)
-    {
-      in.OverheadGaps[in.OverheadGapCount++ % 8] = gap;
-    }
-  }
+  // The measured costs hold for the settings they were measured with.
+  in.Planner.UseCostKey(this->CostKeyOf(vol));
+  vtkRenderWindow* win = ren->GetRenderWindow();
+  const FramePlan plan = in.Planner.Plan(
+    view, win ? win->GetDesiredUpdateRate() : 0.0, vol->GetAllocatedRenderTime(), this->LevelOfDetailSettings());
+  in.Planner.StartRender(start, plan.Interactive);
   this->RenderPlannedFrame(ren, vol, plan);
-  in.LastRenderWasInteractive = plan.Interactive;
-  in.LastRenderEnd = NowSeconds();
+  in.Planner.EndRender(NowSeconds(), plan.Interactive);
 }
 
 // The inputs of a planned frame: a coarse image whose size does not divide
@@ -218,18 +224,16 @@ void vtkPrecisionVolumeMapper::RenderPlannedFrame(vtkRenderer* ren, vtkVolume* v
   RenderInputs inputs;
   if (!this->GatherPlannedInputs(vol, ren->GetActiveCamera(), plan, inputs))
   {
-    this->StopBackgroundFrame();
-    in.FrameKey.clear();
-    in.Display.clear(); // the error is reported; nothing stale is drawn
+    in.Background.Stop();
+    in.Display.Clear(); // the error is reported; nothing stale is drawn
     return;
   }
   this->InstallBackgroundLevels();
   const std::string key = this->FrameKeyOf(inputs, plan);
-  if (key != in.FrameKey && !this->CastInBackground(vol, ren->GetActiveCamera(), inputs, plan, key))
+  if (key != in.Display.FrameKey() && !this->CastInBackground(vol, ren->GetActiveCamera(), inputs, plan, key))
   {
-    if (this->CastFrame(inputs, plan, ren))
+    if (this->CastFrame(inputs, plan, ren, key))
     {
-      in.FrameKey = key;
       if (!plan.Interactive && plan.ImageSampleDistance == 1)
       {
         this->LastStillFrameSeconds = this->LastRenderSeconds;
@@ -237,128 +241,19 @@ void vtkPrecisionVolumeMapper::RenderPlannedFrame(vtkRenderer* ren, vtkVolume* v
     }
     else if (!this->LastAborted)
     {
-      in.FrameKey.clear();
-      in.Display.clear();
+      in.Display.Clear();
       return;
     }
     // Aborted: the previous image stays and is drawn; never half an image.
   }
-  if (!in.Display.empty())
-  {
-    this->DrawImage(ren, vol);
-  }
+  in.Display.Draw(ren, vol);
 }
 
-bool vtkPrecisionVolumeMapper::PlanFrame(vtkRenderer* ren, vtkVolume* vol, FramePlan& plan)
-{
-  // The part of the renderer's viewport in the window's current tile: a
-  // screenshot larger than the view renders tile by tile, each with its own
-  // camera window centre and view angle (vtkWindowToImageFilter).
-  int lowerLeft[2];
-  ren->GetTiledSizeAndOrigin(&plan.ViewSize[0], &plan.ViewSize[1], lowerLeft, lowerLeft + 1);
-  if (plan.ViewSize[0] < 1 || plan.ViewSize[1] < 1)
-  {
-    return false;
-  }
-  // The measured costs hold for the settings they were measured with.
-  Internals& in = *this->Internal;
-  const std::string costKey = this->CostKeyOf(vol);
-  if (costKey != in.CostKey)
-  {
-    in.CostKey = costKey;
-    in.SecondsPerRay = 0.0;
-    in.LastInteractiveSeconds = 0.0;
-  }
-  vtkRenderWindow* win = ren->GetRenderWindow();
-  const double rate = win ? win->GetDesiredUpdateRate() : 0.0;
-  plan.Interactive = this->AutoAdjustSampleDistances && rate > 0.0 && rate >= this->InteractiveUpdateRate;
-  int distance = this->ImageSampleDistance;
-  if (plan.Interactive)
-  {
-    // The frame's time: one frame at the target rate (InteractiveFrameRate
-    // or the window's, the higher) less the rest of the window's frame, at
-    // most what the renderer allocated to this volume, at least a quarter
-    // of a frame; over the measured cost of a ray.
-    const double frame = 1.0 / std::max(rate, this->InteractiveFrameRate);
-    double budget = std::max(frame - FrameOverhead(in.OverheadGaps, in.OverheadGapCount), 0.25 * frame);
-    const double allocated = vol->GetAllocatedRenderTime();
-    if (allocated > 0.0 && allocated < budget)
-    {
-      budget = allocated;
-    }
-    FramePlan coarse = plan;
-    if (in.LastInteractiveSeconds > 0.0 && in.LastInteractiveView[0] == plan.ViewSize[0] &&
-      in.LastInteractiveView[1] == plan.ViewSize[1])
-    {
-      // During a drag: the last interactive frame's cost scaled to the
-      // budget (a frame's cost is about proportional to its rays times its
-      // samples), at most a factor 2 per frame each way.
-      // A frame that fits and uses most of the budget keeps its distance:
-      // a frame's cost jumps between neighbouring distances (tiles,
-      // threads), and chasing the budget exactly would alternate them.
-      const double ratio = std::min(4.0, std::max(0.25, in.LastInteractiveSeconds / budget));
-      this->CoarsenTo(in.LastInteractiveDistance * (ratio >= 0.6 && ratio <= 1.0 ? 1.0 : std::sqrt(ratio)), coarse);
-    }
-    else
-    {
-      this->PlanCoarseFrame(budget, coarse);
-    }
-    plan.SampleFraction = coarse.SampleFraction;
-    distance = std::max(distance, coarse.ImageSampleDistance);
-  }
-  plan.ImageSampleDistance = std::max(distance, 1);
-  SizeImage(plan);
-  return true;
-}
-
-// The image of a plan at its distance: one ray per distance^2 pixels.
-void vtkPrecisionVolumeMapper::SizeImage(FramePlan& plan)
-{
-  for (int k = 0; k < 2; ++k)
-  {
-    plan.ImageSize[k] = std::max(1, (plan.ViewSize[k] + plan.ImageSampleDistance - 1) / plan.ImageSampleDistance);
-  }
-}
-
-// A coarse frame at an effective distance (pixels per ray in each
-// direction, over the square root of the share of samples): up to
-// MaximumImageSampleDistance, beyond which it takes fewer samples along each
-// ray (a ray's cost is about proportional to them), down to an eighth, as
-// VTK's CPU mapper raises its interactive sample distance.
-void vtkPrecisionVolumeMapper::CoarsenTo(double wanted, FramePlan& plan) const
-{
-  const int maximum = std::max(this->MaximumImageSampleDistance, 1);
-  plan.ImageSampleDistance = std::min(std::max(static_cast<int>(std::ceil(wanted)), 1), maximum);
-  plan.SampleFraction = 1.0;
-  if (wanted > maximum)
-  {
-    const double m = static_cast<double>(maximum);
-    plan.SampleFraction = std::max(0.125, (m * m) / (wanted * wanted));
-  }
-  SizeImage(plan);
-}
-
-// The coarsest frame that fits a time, from the measured cost of a ray for
-// these settings; when it is not known (the first frame, another format or
-// back-end) the coarsest frame there is, an eighth of the samples at the
-// largest distance.
-void vtkPrecisionVolumeMapper::PlanCoarseFrame(double seconds, FramePlan& plan) const
-{
-  const double secondsPerRay = this->Internal->SecondsPerRay;
-  if (!(secondsPerRay > 0.0))
-  {
-    this->CoarsenTo(1.0e9, plan);
-    return;
-  }
-  const double pixels = static_cast<double>(plan.ViewSize[0]) * plan.ViewSize[1];
-  const double rays = std::max(1.0, seconds / secondsPerRay);
-  this->CoarsenTo(std::sqrt(pixels / rays), plan);
-}
-
-bool vtkPrecisionVolumeMapper::CastFrame(RenderInputs& inputs, const FramePlan& plan, vtkRenderer* ren)
+bool vtkPrecisionVolumeMapper::CastFrame(
+  RenderInputs& inputs, const FramePlan& plan, vtkRenderer* ren, const std::string& key)
 {
   Internals& in = *this->Internal;
-  this->StopBackgroundFrame(); // one cast at a time uses the preparation cache
+  in.Background.Stop(); // one cast at a time uses the preparation cache
   const int w = plan.ImageSize[0], h = plan.ImageSize[1];
   vtkDoubleArray* rgba = ResetImage(in.Scratch, w, h);
   if (!this->RunRenderJob(inputs, w, h, ren, rgba))
@@ -369,63 +264,172 @@ bool vtkPrecisionVolumeMapper::CastFrame(RenderInputs& inputs, const FramePlan& 
   // image a new array next time, so the two never share one).
   in.Output->ShallowCopy(in.Scratch);
   in.Output->Modified();
-  this->RecordCast(plan, w, h);
-  this->UpdateDisplayImage(in.Output);
-  in.DisplaySceneKey = this->SceneKeyOf(inputs);
+  this->RecordCast(plan);
+  in.Display.Show(in.Output, key, this->SceneKeyOf(inputs));
   vtkPrecisionVolumeMapperFrameLog::LogFrame(plan.Interactive, false, plan.ImageSampleDistance, w, h, plan.SampleFraction);
   return true;
 }
 
-// A cast's bookkeeping: the count, what the window drew last, and the cost
-// of a ray, from casts large enough that a frame's fixed cost (threads,
-// tiles, the display copy) is small beside it: counted from the coarse
-// frames of a drag, that fixed cost made rays look dearer with every frame
-// and the distance climb to the maximum.
-void vtkPrecisionVolumeMapper::RecordCast(const FramePlan& plan, int w, int h)
+// A cast's bookkeeping: the count, what the window drew last, the cost.
+void vtkPrecisionVolumeMapper::RecordCast(const FramePlan& plan)
 {
-  Internals& in = *this->Internal;
   ++this->NumberOfCasts;
   this->LastInteractive = plan.Interactive;
   this->LastImageSampleDistance = plan.ImageSampleDistance;
-  const double castSeconds = this->LastRenderSeconds - this->LastPrepareSeconds;
-  if (plan.Interactive)
+  this->Internal->Planner.RecordCast(plan, this->LastRenderSeconds, this->LastPrepareSeconds);
+}
+
+// Whether this still frame is cast on the background caster (and starting
+// it there): slow or of unknown cost, unless a screenshot waits for it.
+bool vtkPrecisionVolumeMapper::CastInBackground(vtkVolume* vol, vtkCamera* camera,
+  const RenderInputs& inputs, const FramePlan& plan, const std::string& key)
+{
+  Internals& in = *this->Internal;
+  if (!this->BackgroundStillFrames || plan.Interactive)
   {
-    in.LastInteractiveView[0] = plan.ViewSize[0];
-    in.LastInteractiveView[1] = plan.ViewSize[1];
-    in.LastInteractiveDistance = plan.ImageSampleDistance / std::sqrt(plan.SampleFraction);
-    in.LastInteractiveSeconds = this->LastRenderSeconds;
+    return false; // cast here (CastFrame stops a worker first)
   }
-  // Rays of an image with fewer samples cost less: scaled to all of them.
-  if (castSeconds > 0.0 && static_cast<double>(w) * h >= MinimumRaysForCost)
+  BackgroundCaster& caster = in.Background;
+  if (caster.HasFrame() && caster.Key() == key && caster.Failed())
   {
-    const double perRay = castSeconds / (static_cast<double>(w) * h) / plan.SampleFraction;
-    in.SecondsPerRay = in.SecondsPerRay > 0.0 ? 0.5 * (in.SecondsPerRay + perRay) : perRay;
+    return false; // cast here: it reports the same error, and no worker loops on it
+  }
+  if (caster.HasFrame() && caster.Key() == key)
+  {
+    if (this->WaitForStillFrames)
+    {
+      // A screenshot: the exact image, now.
+      caster.Wait();
+      this->InstallBackgroundLevels();
+      return in.Display.FrameKey() == key;
+    }
+    return true; // being cast: draw what there is
+  }
+  if (this->WaitForStillFrames)
+  {
+    return false;
+  }
+  if (key == in.CancelledKey)
+  {
+    return true; // the user stopped this frame; keep what is on screen
+  }
+  const double secondsPerRay = in.Planner.SecondsPerRay(); // 0: not known for these settings
+  const double predicted = secondsPerRay * plan.ImageSize[0] * plan.ImageSize[1];
+  if (secondsPerRay > 0.0 && predicted < this->BackgroundStillFrameSeconds)
+  {
+    return false;
+  }
+  caster.Stop();
+
+  // The levels: a preview that takes about one interactive frame, unless
+  // the image on screen shows this scene (the last frame of a drag); an
+  // intermediate image for long frames; the exact frame.
+  std::vector<BackgroundCaster::Level> levels;
+  const std::string sceneKey = this->SceneKeyOf(inputs);
+  FramePlan preview = plan;
+  in.Planner.PlanCoarse(1.0 / this->InteractiveFrameRate, this->MaximumImageSampleDistance, preview);
+  const bool needPreview = in.Display.Empty() || in.Display.SceneKey() != sceneKey;
+  if (needPreview)
+  {
+    levels.emplace_back();
+    levels.back().Plan = preview;
+  }
+  if (!(secondsPerRay > 0.0) || predicted > IntermediateAfterSeconds)
+  {
+    // Long frames refine: a quarter, then a sixteenth of the pixels per
+    // ray (8 and 4 pixels apart; 8% more rays than the exact frame alone),
+    // where finer than the preview.
+    const double previewEffective = preview.ImageSampleDistance / std::sqrt(preview.SampleFraction);
+    for (const double distance : { 8.0, 4.0 })
+    {
+      FramePlan middle = plan;
+      FramePlanner::CoarsenTo(distance, this->MaximumImageSampleDistance, middle);
+      if (middle.ImageSampleDistance < previewEffective || !needPreview)
+      {
+        levels.emplace_back();
+        levels.back().Plan = middle;
+      }
+    }
+  }
+  levels.emplace_back();
+  levels.back().Plan = plan;
+  levels.back().Exact = true;
+  levels.back().Inputs = inputs.Cast;
+  levels.back().Key = key;
+  for (BackgroundCaster::Level& level : levels)
+  {
+    level.SceneKey = sceneKey;
+    if (level.Exact)
+    {
+      continue;
+    }
+    RenderInputs coarse;
+    if (!this->GatherPlannedInputs(vol, camera, level.Plan, coarse))
+    {
+      return false; // reported; the frame is cast here and fails the same way
+    }
+    level.Inputs = coarse.Cast;
+    level.Key = this->FrameKeyOf(coarse, level.Plan);
+  }
+  caster.Start(key, std::move(levels), in.Volume(), ThreadsForThisRank(this->NumberOfThreads));
+  return true;
+}
+
+// The levels the worker finished since the last render, in order: each is
+// drawn; only the exact one becomes the output image.
+void vtkPrecisionVolumeMapper::InstallBackgroundLevels()
+{
+  Internals& in = *this->Internal;
+  for (BackgroundCaster::Level& level : in.Background.TakeFinished())
+  {
+    if (!level.Error.empty())
+    {
+      in.Background.MarkFailed();
+      this->Fail(level.Error);
+      in.Display.Clear();
+      continue;
+    }
+    const int w = level.Plan.ImageSize[0], h = level.Plan.ImageSize[1];
+    vtkDoubleArray* rgba = ResetImage(in.Scratch, w, h);
+    std::copy(level.Rgba.begin(), level.Rgba.end(), rgba->GetPointer(0));
+    this->ApplyStatistics(level.Stats);
+    this->LastError.clear();
+    if (level.Exact)
+    {
+      in.Output->ShallowCopy(in.Scratch);
+      in.Output->Modified();
+      this->LastStillFrameSeconds = level.Stats.Seconds;
+    }
+    if (level.Stats.NonFinitePixels > 0)
+    {
+      vtkWarningMacro(<< level.Stats.NonFinitePixels << " of " << w * h
+                      << " pixels are NaN or infinite: the format overflowed");
+    }
+    this->RecordCast(level.Plan);
+    in.Display.Show(in.Scratch, level.Key, level.SceneKey);
+    vtkPrecisionVolumeMapperFrameLog::LogFrame(false, true, level.Plan.ImageSampleDistance, w, h, level.Plan.SampleFraction);
   }
 }
 
-// 8-bit copy for display only; the double image keeps full precision.
-void vtkPrecisionVolumeMapper::UpdateDisplayImage(vtkImageData* image)
+int vtkPrecisionVolumeMapper::GetStillFrameState()
 {
-  Internals& in = *this->Internal;
-  int dims[3];
-  image->GetDimensions(dims);
-  const double* src = vtkDoubleArray::SafeDownCast(image->GetPointData()->GetScalars())->GetPointer(0);
-  in.Display.resize(static_cast<size_t>(dims[0]) * dims[1] * 4);
-  for (size_t i = 0; i < in.Display.size(); ++i)
-  {
-    const double v = std::min(1.0, std::max(0.0, src[i]));
-    in.Display[i] = static_cast<unsigned char>(std::lround(v * 255.0));
-  }
-  in.DisplaySize[0] = dims[0];
-  in.DisplaySize[1] = dims[1];
-  ++in.DisplayVersion;
+  return this->Internal->Background.State();
 }
 
-// The image over the renderer's (tiled) viewport, blended premultiplied.
-void vtkPrecisionVolumeMapper::DrawImage(vtkRenderer* ren, vtkVolume* vol)
+double vtkPrecisionVolumeMapper::GetStillFrameProgress()
+{
+  return this->Internal->Background.Progress();
+}
+
+void vtkPrecisionVolumeMapper::CancelStillFrame()
 {
   Internals& in = *this->Internal;
-  in.Screen.Draw(ren, vol, in.DisplaySize[0], in.DisplaySize[1], in.Display.data(), in.DisplayVersion);
+  if (in.Background.Running())
+  {
+    in.CancelledKey = in.Background.Key();
+    this->InstallBackgroundLevels(); // the best level it finished stays on screen
+    in.Background.Stop();
+  }
 }
 
 // With PDVR_FRAME_LOG set (GUI tests), one line per cast image: whether it

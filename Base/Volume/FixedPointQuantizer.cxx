@@ -7,6 +7,15 @@
 namespace pdvr
 {
 
+int ResolutionBits(bool floatingPoint, int bytes)
+{
+  if (floatingPoint)
+  {
+    return bytes == 4 ? 24 : bytes == 8 ? 53 : 0;
+  }
+  return bytes == 1 || bytes == 2 || bytes == 4 ? 8 * bytes : bytes == 8 ? 53 : 0;
+}
+
 std::string QuantizeFixedPoint(
   const double* in, size_t n, double lo, double hi, int q, int dataBits, double* out)
 {

@@ -8,8 +8,11 @@
 namespace pdvr
 {
 
-// Bits a scalar type resolves: the most q may be for data of that type.
-// typeBits: integer width for integer types; 24 for float; 53 for double.
+// Bits a scalar type of bytes bytes resolves, the most q may be for data of
+// that type: its width for 8-, 16- and 32-bit integers, 53 for 64-bit ones
+// (held as binary64), 24 for float, 53 for double; 0 for any other type.
+int ResolutionBits(bool floatingPoint, int bytes);
+
 constexpr int MinQuantizationBits = 2;
 constexpr int MaxQuantizationBits = 53;
 

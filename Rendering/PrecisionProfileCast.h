@@ -1,0 +1,27 @@
+// Private to vtkPrecisionVolumeMapper: its image when the render settings
+// name a renderer profile: vtkPipelineProfileRenderer's image of the same
+// scene (the volume property's functions, this camera, size and sample
+// distance), in place of the idealized pipeline's.
+#pragma once
+
+#include <string>
+
+class vtkCamera;
+class vtkImageData;
+class vtkVolumeProperty;
+
+namespace pdvr
+{
+struct RenderSettings;
+struct RenderStatistics;
+
+namespace vtkglue
+{
+
+// Fills rgba (width x height premultiplied RGBA doubles) and stats' time
+// and samples; empty on success, else "profile NAME: why" (rgba untouched).
+std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
+  vtkCamera* camera, int width, int height, double sampleDistance, double* rgba, RenderStatistics* stats);
+
+} // namespace vtkglue
+} // namespace pdvr
