@@ -1,5 +1,5 @@
 precisiondvr_base_room(Study
-  SOURCES ContentHash.cxx ErrorModel.cxx ImageFidelity.cxx InstanceModel.cxx Landscape.cxx LandscapeFeatures.cxx
+  SOURCES Advice.cxx ContentHash.cxx ErrorModel.cxx ImageFidelity.cxx InstanceModel.cxx Landscape.cxx LandscapeFeatures.cxx
     Minimize.cxx OctaveModel.cxx
     RenderCache.cxx
   DEPENDS Text Arithmetic IO

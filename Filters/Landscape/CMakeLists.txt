@@ -1,5 +1,6 @@
 vtk_module_add_module(PrecisionDVR::Landscape
   CLASSES
+    vtkPrecisionAdvice
     vtkPrecisionAdvisor
     vtkPrecisionErrorModel
     vtkPrecisionFrameCost

@@ -35,6 +35,11 @@ struct vtkPrecisionErrorModel::Internals
   std::atomic<int> PointsDone{ 0 };
 };
 
+const pdvr::ModelParameters& vtkPrecisionErrorModel::GetModelParameters() const
+{
+  return this->Internal->Model.Parameters;
+}
+
 vtkPrecisionErrorModel::vtkPrecisionErrorModel()
   : Internal(new Internals)
 {

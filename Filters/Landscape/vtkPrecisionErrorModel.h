@@ -32,6 +32,7 @@ class vtkSNRLandscape;
 namespace pdvr
 {
 struct InstanceResult;
+struct ModelParameters;
 struct InstanceSettings;
 using SnrFunction = std::function<double(int p, int q, double s)>;
 }
@@ -86,6 +87,10 @@ public:
   /** l: the lattice resolution along the rays (largest dimension) of the scenario. */
   vtkSetMacro(RayLength, double);
   vtkGetMacro(RayLength, double);
+#ifndef __VTK_WRAP__
+  /** The model's form and parameters, for the advisor (vtkPrecisionAdvice). */
+  const pdvr::ModelParameters& GetModelParameters() const;
+#endif
   ///@}
 
   ///@{

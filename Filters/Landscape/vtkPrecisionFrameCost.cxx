@@ -1,5 +1,7 @@
 #include "vtkPrecisionFrameCost.h"
 
+#include "Advice.h"
+
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkImageData.h"
@@ -17,6 +19,30 @@
 #include <string>
 
 vtkStandardNewMacro(vtkPrecisionFrameCost);
+
+namespace
+{
+// A first render prepares (rounds the voxels, starts the threads); the best
+// of the next runs is the cost: the least disturbed by the rest of the
+// machine.
+bool BestRenderSeconds(vtkPrecisionVolumeMapper* mapper, vtkVolume* volume, vtkCamera* camera, int width,
+  int height, int runs, double* seconds, long long* samples)
+{
+  for (int run = 0; run <= runs; ++run)
+  {
+    if (!mapper->ComputeImage(volume, camera, width, height))
+    {
+      return false;
+    }
+    if (run > 0 && (run == 1 || mapper->GetLastRenderSeconds() < *seconds))
+    {
+      *seconds = mapper->GetLastRenderSeconds();
+      *samples = mapper->GetLastSamples();
+    }
+  }
+  return true;
+}
+} // namespace
 
 double vtkPrecisionFrameCost::MeasureSecondsPerSample(const char* format, int precision, int threads)
 {
@@ -56,22 +82,48 @@ double vtkPrecisionFrameCost::MeasureSecondsPerSample(const char* format, int pr
   const double c[3] = { (b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2 };
   camera->SetFocalPoint(c);
   camera->SetPosition(c[0] + 1.2 * (b[1] - b[0]), c[1] + 0.9 * (b[3] - b[2]), c[2] + 1.6 * (b[5] - b[4]));
-  double best = nan;
-  // A first render prepares (rounds the voxels, starts the threads); the
-  // best of the next three is the cost.
-  for (int run = 0; run < 4; ++run)
+  double seconds = nan;
+  long long samples = 0;
+  if (!BestRenderSeconds(mapper, volume, camera, size, size, 3, &seconds, &samples) || samples <= 0)
   {
-    if (!mapper->ComputeImage(volume, camera, size, size) || mapper->GetLastSamples() <= 0)
+    return nan;
+  }
+  return seconds / static_cast<double>(samples);
+}
+
+bool vtkPrecisionFrameCost::MeasureScene(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera,
+  int width, int height, const char* format, int threads)
+{
+  this->LastError.clear();
+  if (!image || !property || !camera)
+  {
+    this->LastError = "a volume, a property and a camera are required";
+    return false;
+  }
+  vtkNew<vtkPrecisionVolumeMapper> mapper;
+  mapper->SetInputData(image);
+  mapper->SetNumberOfThreads(threads);
+  mapper->GetRenderSettings()->SetFormat(format);
+  vtkNew<vtkVolume> volume;
+  volume->SetMapper(mapper);
+  volume->SetProperty(property);
+  double seconds[2] = { 0.0, 0.0 };
+  long long samples = 0;
+  const double rates[2] = { 1.0, 4.0 };
+  for (int k = 0; k < 2; ++k)
+  {
+    mapper->GetRenderSettings()->SetSamplesPerVoxel(rates[k]);
+    if (!BestRenderSeconds(mapper, volume, camera, width, height, 2, &seconds[k], &samples))
     {
-      return nan;
-    }
-    const double perSample = mapper->GetLastRenderSeconds() / static_cast<double>(mapper->GetLastSamples());
-    if (run > 0)
-    {
-      best = std::isnan(best) ? perSample : std::min(best, perSample);
+      this->LastError = mapper->GetLastError();
+      return false;
     }
   }
-  return best;
+  const pdvr::CostLine line = pdvr::CostLineFromRates(seconds[0], seconds[1]);
+  this->LastSecondsAtS1 = line.SecondsAtS1;
+  this->LastSecondsPerUnitS = line.SecondsPerUnitS;
+  this->LastSamplesAtS4 = samples;
+  return true;
 }
 
 double vtkPrecisionFrameCost::PredictFrameSeconds(double seconds, double costFrom, double costTo)

@@ -343,55 +343,44 @@ def octave_mean_from_landscapes(scenes):
 # --- what accuracy costs in time -------------------------------------------
 
 def measure_costs(image, opacity, colour, camera, size, formats, threads=0):
-    """Seconds per frame of our renderer for each named format at s = 1 and
-    s = 4 on this machine and this scene; the cost is modelled as linear in
-    s between them (samples grow with s; ray setup and the image do not)."""
+    """Each named format's cost line on this scene and machine: seconds per
+    frame at s = 1 and per unit of s, from renders at s = 1 and s = 4
+    (vtkPrecisionFrameCost.MeasureScene; the samples, hence the time, grow
+    linearly with s)."""
+    from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionFrameCost
+    volume, _ = R.make_volume(image, opacity, colour, {})
+    meter = vtkPrecisionFrameCost()
     costs = {}
     for name in formats:
-        t, samples = {}, {}
-        for s in (1.0, 4.0):
-            best = None
-            for _ in range(2):  # the first render prepares the volume
-                _, sec, n = R.render(image, opacity, colour, camera, size,
-                                     {"Format": name, "SamplesPerVoxel": s, "NumberOfThreads": threads})
-                best = sec if best is None else min(best, sec)
-            t[s], samples[s] = best, n
-        slope = max(0.0, (t[4.0] - t[1.0]) / 3.0)
-        # Per composited sample: what carries over to other volume and image
-        # sizes (time = samples x this, samples ~ pixels hit x l x s).
-        per_sample = t[4.0] / samples[4.0] if samples[4.0] else None
-        costs[name] = {"seconds_at_s1": t[1.0], "seconds_per_unit_s": slope, "intercept": t[1.0] - slope,
-                       "ns_per_sample": 1e9 * per_sample if per_sample else None, "samples_at_s4": samples[4.0]}
+        if not meter.MeasureScene(image, volume.GetProperty(), camera, size[0], size[1], name, threads):
+            raise R.RenderError("measuring %s: %s" % (name, meter.GetLastError()))
+        at4 = meter.GetLastSecondsAtS1() + 3.0 * meter.GetLastSecondsPerUnitS()
+        samples = meter.GetLastSamplesAtS4()
+        costs[name] = {"seconds_at_s1": meter.GetLastSecondsAtS1(), "seconds_per_unit_s": meter.GetLastSecondsPerUnitS(),
+                       "ns_per_sample": 1e9 * at4 / samples if samples else None, "samples_at_s4": samples}
     return costs
-
-
-def predicted_seconds(cost, s):
-    return cost["intercept"] + cost["seconds_per_unit_s"] * s
 
 
 def advise(model, costs, target_snr, rates, uncertainty_db):
     """Candidates (format, s) with predicted SNR (p-s model) and time; the
-    cheapest that meets the target; the Pareto front of SNR against time."""
-    rows = []
+    fastest that meets the target; the Pareto front of SNR against time; per
+    s the smallest p and the narrowest named format that meet it (what the
+    dock applies). The one advisor engine of the dock and the command
+    line (vtkPrecisionAdvice, Base/Study/Advice.cxx)."""
+    from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionAdvice
+    engine = vtkPrecisionAdvice()
     for name, cost in costs.items():
-        p = format_precision(name)
-        for s in rates:
-            rows.append({"format": name, "p": p, "s": s, "predicted_snr_db": model.PredictPS(p, s),
-                         "predicted_seconds": predicted_seconds(cost, s), "ridge_p": model.RidgeIV(s)})
-    meets = [r for r in rows if r["predicted_snr_db"] - uncertainty_db >= target_snr]
-    best = min(meets, key=lambda r: r["predicted_seconds"]) if meets else None
-    front, top = [], -1.0
-    for r in sorted(rows, key=lambda r: (r["predicted_seconds"], -r["predicted_snr_db"])):
-        if r["predicted_snr_db"] > top:
-            front.append(r)
-            top = r["predicted_snr_db"]
-    for r in rows:
-        r["pareto"] = r in front
-        r["meets_target"] = r in meets
-        r["cheapest"] = r is best
-    # The smallest p that meets the target at each s (and where more stops helping).
-    smallest = {}
+        engine.AddFormat(name, cost["seconds_at_s1"], cost["seconds_per_unit_s"])
     for s in rates:
-        ps = [p for p in range(2, 54) if model.PredictPS(p, s) - uncertainty_db >= target_snr]
-        smallest[s] = min(ps) if ps else None
-    return rows, best, smallest
+        engine.AddRate(s)
+    engine.Compute(model, target_snr, uncertainty_db)
+    rows = [{"format": engine.GetCandidateFormat(i), "p": engine.GetCandidatePrecision(i),
+             "s": engine.GetCandidateS(i), "predicted_snr_db": engine.GetCandidateSNR(i),
+             "predicted_seconds": engine.GetCandidateSeconds(i), "ridge_p": engine.GetCandidateRidge(i),
+             "pareto": engine.GetCandidateIsPareto(i), "meets_target": engine.GetCandidateMeetsTarget(i),
+             "cheapest": engine.GetCandidateIsFastest(i)}
+            for i in range(engine.GetNumberOfCandidates())]
+    best = rows[engine.GetFastestCandidate()] if engine.GetFastestCandidate() >= 0 else None
+    smallest = {engine.GetRateS(j): engine.GetRateSmallestPrecision(j) or None for j in range(engine.GetNumberOfRates())}
+    narrowest = {engine.GetRateS(j): engine.GetRateNarrowestFormat(j) or None for j in range(engine.GetNumberOfRates())}
+    return rows, best, smallest, narrowest

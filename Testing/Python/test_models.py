@@ -83,7 +83,7 @@ opacity, colour = TF.build(TF.PRESETS["transparent"], volume.GetPointData().GetS
 camera = R.default_camera(volume)
 costs = M.measure_costs(volume, opacity, colour, camera, [20, 20], ["bf16", "fp16", "fp32"], 2)
 stated = max(stated, M.validated_error_db(model))
-rows, best, smallest = M.advise(model, costs, 30.0, [1.0, 2.0, 4.0, 8.0], stated)
+rows, best, smallest, narrowest = M.advise(model, costs, 30.0, [1.0, 2.0, 4.0, 8.0], stated)
 check(best is not None and best["meets_target"], "the advisor finds a candidate for 30 dB: %s" % (best,))
 other = R.default_camera(volume, (2.0, -1.0, 1.0))
 ref, _, _ = R.render(volume, opacity, colour, other, [20, 20], {"Precision": 100, "SamplesPerVoxel": 100.0})

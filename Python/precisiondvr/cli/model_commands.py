@@ -180,7 +180,7 @@ def _measure_scene_costs(args):
     return M.measure_costs(image, opacity, colour, camera, args.size, args.formats, args.threads)
 
 
-def _print_advice(args, m, uncertainty, costs, rows, best, smallest):
+def _print_advice(args, m, uncertainty, costs, rows, best, smallest, narrowest):
     print("advice for %s, %s TF, %dx%d, target %.0f dB (model: %s, uncertainty +-%.1f dB)" % (
         args.data, args.tf, args.size[0], args.size[1], args.target_snr, m.GetKind(), uncertainty))
     print("| format | p | s | predicted SNR (dB) | predicted time (s) | meets target | Pareto |")
@@ -193,8 +193,8 @@ def _print_advice(args, m, uncertainty, costs, rows, best, smallest):
         print("  cost of %s here: %.3f s per frame at s = 1, +%.3f s per unit of s; %.0f ns per sample" % (
             name, c["seconds_at_s1"], c["seconds_per_unit_s"], c["ns_per_sample"] or 0))
     for s in args.rates:
-        print("  s = %g: smallest p for %.0f dB: %s; ridge IV (beyond it more precision buys at most 3 dB) at p = %.1f" % (
-            s, args.target_snr, smallest[s], m.RidgeIV(s)))
+        print("  s = %g: smallest p for %.0f dB: %s (narrowest named format: %s); ridge IV (beyond it more precision "
+              "buys at most 3 dB) at p = %.1f" % (s, args.target_snr, smallest[s], narrowest[s] or "none", m.RidgeIV(s)))
     if best:
         print("cheapest meeting the target: %s at s = %g, %.1f dB predicted, %.3f s per frame" % (
             best["format"], best["s"], best["predicted_snr_db"], best["predicted_seconds"]))
@@ -211,11 +211,12 @@ def cmd_advise(args):
     uncertainty = args.uncertainty if args.uncertainty is not None else max(
         M.validated_error_db(m), residual or 0.0)
     costs = _measure_scene_costs(args)
-    rows, best, smallest = M.advise(m, costs, args.target_snr, args.rates, uncertainty)
-    _print_advice(args, m, uncertainty, costs, rows, best, smallest)
+    rows, best, smallest, narrowest = M.advise(m, costs, args.target_snr, args.rates, uncertainty)
+    _print_advice(args, m, uncertainty, costs, rows, best, smallest, narrowest)
     advice = {"command": "advise", "scene": scene_record(args), "target_snr_db": args.target_snr,
               "uncertainty_db": uncertainty, "model": json.loads(m.ToJSON()), "costs": costs, "candidates": rows,
               "cheapest": best, "smallest_p": {str(k): v for k, v in smallest.items()},
+              "narrowest_format": {str(k): v for k, v in narrowest.items()},
               "code_version": R.code_version(), "created": R.now(), **record}
     R.write_json(R.json_safe(advice), os.path.join(args.out, "advice.json"))
     _pareto_plot(rows, args, os.path.join(args.out, "advice.png"))
