@@ -39,13 +39,6 @@ bool vtkPrecisionTransferFunction::SetFromJSON(const char* json)
   return true;
 }
 
-void vtkPrecisionTransferFunction::RemoveAllNodes()
-{
-  this->Internal->Preset.Points.clear();
-  this->Internal->Preset.RGBPoints.clear();
-  this->Modified();
-}
-
 void vtkPrecisionTransferFunction::AddOpacityNode(double x, double a, double midpoint, double sharpness)
 {
   this->Internal->Preset.Points.push_back({ x, a, midpoint, sharpness });
@@ -55,12 +48,6 @@ void vtkPrecisionTransferFunction::AddOpacityNode(double x, double a, double mid
 void vtkPrecisionTransferFunction::AddColorNode(double x, double r, double g, double b)
 {
   this->Internal->Preset.RGBPoints.push_back({ x, r, g, b });
-  this->Modified();
-}
-
-void vtkPrecisionTransferFunction::SetColorSpace(const char* space)
-{
-  this->Internal->Preset.ColorSpace = space ? space : "RGB";
   this->Modified();
 }
 

@@ -48,10 +48,8 @@ public:
    * SetFromJSON applies; an empty opacity list means ParaView's default
    * linear ramp over the colour nodes.
    */
-  void RemoveAllNodes();
   void AddOpacityNode(double x, double a, double midpoint = 0.5, double sharpness = 0.0);
   void AddColorNode(double x, double r, double g, double b);
-  void SetColorSpace(const char* space);
   bool Validate();
   ///@}
 

@@ -28,7 +28,6 @@
 class vtkCamera;
 class vtkDoubleArray;
 class vtkImageData;
-class vtkRayCastImageDisplayHelper;
 class vtkPrecisionRenderSettings;
 class vtkVolumeProperty;
 namespace pdvr

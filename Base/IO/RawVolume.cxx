@@ -38,12 +38,6 @@ int RawScalarBytes(RawScalar t)
   return 0;
 }
 
-const char* RawScalarName(RawScalar t)
-{
-  static const char* names[] = { "uint8", "int8", "uint16", "int16", "uint32", "int32", "float32", "float64" };
-  return names[static_cast<int>(t)];
-}
-
 namespace
 {
 

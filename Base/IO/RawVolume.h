@@ -27,7 +27,6 @@ enum class RawScalar
 };
 
 int RawScalarBytes(RawScalar t);
-const char* RawScalarName(RawScalar t);
 
 struct RawVolumeLayout
 {

@@ -177,12 +177,6 @@ bool ApplyOne(const std::string& key, const std::string& value, PipelineProfile*
 }
 } // namespace
 
-const char* ScalarKindName(ScalarKind k)
-{
-  static const char* const names[] = { "uint8", "int8", "uint16", "int16", "float32", "other" };
-  return names[static_cast<int>(k)];
-}
-
 const char* VolumeStorageName(VolumeStorage s)
 {
   return StorageNames[static_cast<int>(s)];

@@ -28,7 +28,6 @@ enum class ScalarKind : int
   Float32 = 4,
   Other = 5 // int, double, 64-bit integers: converted on the CPU
 };
-const char* ScalarKindName(ScalarKind k);
 
 // Where the sample values come from.
 enum class VolumeStorage : int

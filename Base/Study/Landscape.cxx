@@ -11,25 +11,6 @@
 namespace pdvr
 {
 
-const char* SweepKindName(SweepKind k)
-{
-  switch (k)
-  {
-    case SweepKind::PQ:
-      return "p-q";
-    case SweepKind::PS:
-      return "p-s";
-    case SweepKind::PQS:
-      return "p-q-s";
-  }
-  return "?";
-}
-
-const char* ReferenceKindName(ReferenceKind k)
-{
-  return k == ReferenceKind::Same ? "same" : "converged";
-}
-
 std::vector<int> IntegerRange(int first, int last, int step)
 {
   std::vector<int> v;

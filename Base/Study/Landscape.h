@@ -32,8 +32,6 @@ enum class ReferenceKind
   Converged = 1, // p = Pref, q = Qref, s = Sref: the truncated landscape (Fig. 1a)
 };
 
-const char* SweepKindName(SweepKind k);
-const char* ReferenceKindName(ReferenceKind k);
 
 struct RenderParameters
 {

@@ -11,8 +11,9 @@
  * scene; GetModelState then says whether the model for this data set is
  * fitted to exactly this scene (FITTED), was fitted to it before something
  * changed (STALE, with GetStaleReason), or whether there is none (MEAN). A
- * stale model is never used: GetModel() then is the paper's mean model, as
- * for a data set that never had a fit, so another data set's or another
+ * stale model is never used: GetModel() then is the mean model of the
+ * model form (SetModelForm; the octave form's by default), as for a data
+ * set that never had a fit, so another data set's or another
  * transfer function's fit never shows. Each data set keeps its own fit, so
  * returning to it (or undoing the change) restores it. A model loaded from
  * a file (LoadModel) applies to every scene until UseMeanModel or a fit: it

@@ -156,26 +156,6 @@ double vtkPrecisionErrorModel::GetParameter(const char* name)
   return f ? *f : std::numeric_limits<double>::quiet_NaN();
 }
 
-int vtkPrecisionErrorModel::GetNumberOfParameters()
-{
-  return static_cast<int>(pdvr::ParameterNames(this->Internal->Model.Parameters.Form).size());
-}
-
-const char* vtkPrecisionErrorModel::GetParameterName(int i)
-{
-  static const std::vector<std::string> paper = pdvr::ParameterNames(pdvr::ModelForm::Paper),
-                                        octave = pdvr::ParameterNames(pdvr::ModelForm::Octave);
-  const std::vector<std::string>& names =
-    this->Internal->Model.Parameters.Form == pdvr::ModelForm::Octave ? octave : paper;
-  return i >= 0 && i < static_cast<int>(names.size()) ? names[static_cast<size_t>(i)].c_str() : nullptr;
-}
-
-void vtkPrecisionErrorModel::ResetToPaperMean()
-{
-  this->Internal->Model = pdvr::ErrorModel();
-  this->Modified();
-}
-
 bool vtkPrecisionErrorModel::SetForm(const char* name)
 {
   pdvr::ModelForm form;
@@ -212,16 +192,6 @@ bool vtkPrecisionErrorModel::SetKind(const char* kind)
 double vtkPrecisionErrorModel::GetValidatedError()
 {
   return pdvr::ValidatedErrorDb(this->Internal->Model.Parameters.Form, this->Internal->Model.Kind);
-}
-
-double vtkPrecisionErrorModel::GetPrecisionStart(double s)
-{
-  return pdvr::PrecisionStart(this->Internal->Model.Parameters, s, this->RayLength);
-}
-
-void vtkPrecisionErrorModel::ClearLandscapePoints()
-{
-  this->Internal->Points.clear();
 }
 
 void vtkPrecisionErrorModel::AddLandscapePoint(double p, double q, double s, double snr)

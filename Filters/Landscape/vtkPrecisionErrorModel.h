@@ -49,19 +49,12 @@ public:
    * k_m2 m_k2 m_m2 k3 k4 m3) or octave (k1 m1 c0 m2 k2 k5 k3 k4 m3). */
   void SetParameter(const char* name, double value);
   double GetParameter(const char* name);
-  int GetNumberOfParameters();
-  const char* GetParameterName(int i);
-  /** Back to Table 3's means (the paper's mean model, paper form). */
-  void ResetToPaperMean();
   /** "paper" or "octave": switches to that form's mean model (false, with
    * GetLastError, for an unknown name). The fits then run the form's own
    * procedure and plan (SetVIRates, SetTracedRates and RisePoints are the
    * paper procedure's). */
   bool SetForm(const char* name);
   const char* GetForm();
-  /** The octave form's start: the p below which it predicts 0 dB (NaN for
-   * the paper's form). */
-  double GetPrecisionStart(double s);
   ///@}
 
   ///@{
@@ -71,7 +64,6 @@ public:
    * for a landscape against the same s at fixedS (reference at referenceQ).
    * Returns the mean |model - landscape| (dB); NaN for the paper's form.
    */
-  void ClearLandscapePoints();
   void AddLandscapePoint(double p, double q, double s, double snr);
   /** A point of one of several scenes, with its l and reference q: the fit
    * is then the one parameter set for all of them (the mean model). */
