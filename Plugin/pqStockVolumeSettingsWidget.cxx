@@ -91,9 +91,9 @@ void pqStockVolumeSettingsWidget::refresh()
   {
     this->Status->setStyleSheet(QString());
     this->Status->setText(tr("Honoured at these values. Shade, the Isosurface and Slice blend "
-                             "modes, Nearest interpolation, cropping, a separate opacity array and "
-                             "2-D transfer functions are not computed yet: setting one stops the "
-                             "drawing and says why."));
+                             "modes, cropping, a separate opacity array, 2-D transfer functions "
+                             "and, with a renderer profile, Nearest interpolation are not computed "
+                             "yet: setting one stops the drawing and says why."));
     return;
   }
   QStringList lines;

@@ -58,7 +58,20 @@ bool IsConstantOne(vtkPiecewiseFunction* f)
 }
 } // namespace
 
-std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, vtkVolumeProperty* property)
+SupportedSettings SupportedSettings::IdealizedPipeline()
+{
+  SupportedSettings s;
+  s.NearestInterpolation = true;
+  return s;
+}
+
+SupportedSettings SupportedSettings::RendererProfiles()
+{
+  return SupportedSettings();
+}
+
+std::vector<Refusal> FindRefusals(
+  vtkVolumeMapper* mapper, vtkVolumeProperty* property, const SupportedSettings& supported)
 {
   std::vector<Refusal> refusals;
   if (property && property->GetShade(0))
@@ -73,10 +86,11 @@ std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, vtkVolumeProperty* pr
   }
   // VTK 9.2's vtkVolumeProperty keeps Nearest or Linear (it clamps
   // ParaView's Cubic, its default, to Linear): only Nearest differs.
-  if (property && property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION)
+  if (property && property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION &&
+    !supported.NearestInterpolation)
   {
-    refusals.push_back(
-      { "Interpolation Type Nearest", "only trilinear sampling (Linear) is computed yet" });
+    refusals.push_back({ "Interpolation Type Nearest",
+      "the renderer profiles emulate trilinear sampling (Linear) only, as yet" });
   }
   if (mapper && mapper->GetCropping())
   {

@@ -22,6 +22,18 @@ struct Refusal
   std::string Reason;
 };
 
+// What a renderer computes beyond the unlit, composite, trilinear scene
+// every renderer here computes: the idealized pipeline of Base/Render (the
+// Precision Volume without a renderer profile) and the renderer profiles
+// (Base/Pipeline, emulating VTK's own mappers) grow at their own pace.
+struct SupportedSettings
+{
+  bool NearestInterpolation = false;
+
+  static SupportedSettings IdealizedPipeline();
+  static SupportedSettings RendererProfiles();
+};
+
 // Every setting of the mapper (blend mode, cropping, clipping planes) and
 // of component 0 of the volume property (shading, interpolation, 2-D and
 // gradient-opacity transfer functions, label maps, clipped-voxel
@@ -30,7 +42,8 @@ struct Refusal
 // setting is honoured. Settings that only change a lit image (ambient,
 // diffuse, specular, anisotropy) count only through Shade. The mapper may
 // be null (a renderer profile given a property alone).
-std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, vtkVolumeProperty* property);
+std::vector<Refusal> FindRefusals(
+  vtkVolumeMapper* mapper, vtkVolumeProperty* property, const SupportedSettings& supported);
 
 // "Shade: <reason>; Blend Mode Isosurface: <reason>" (with that
 // separator); empty for none.

@@ -107,8 +107,8 @@ bool vtkPipelineProfileRenderer::GatherInputs(
   {
     return this->Fail("ComputeImage needs an image, a volume property and a camera");
   }
-  // The profiles emulate unlit composite rendering of linear samples only.
-  const std::vector<pdvr::vtkglue::Refusal> refused = pdvr::vtkglue::FindRefusals(nullptr, property);
+  const std::vector<pdvr::vtkglue::Refusal> refused =
+    pdvr::vtkglue::FindRefusals(nullptr, property, pdvr::vtkglue::SupportedSettings::RendererProfiles());
   if (!refused.empty())
   {
     return this->Fail(pdvr::vtkglue::RefusalError(refused));

@@ -251,7 +251,7 @@ bool vtkPrecisionVolumeMapper::GatherInputs(
   inputs.Property = vol ? vol->GetProperty() : nullptr;
   inputs.CameraObject = camera;
   return this->CheckRequest(vol, camera, width, height) && this->CheckSceneSettings(vol) && this->PrepareVolume() &&
-    this->ConvertStageFormats(inputs) && this->ConvertTransferFunctions(vol->GetProperty(), inputs) &&
+    this->ConvertStageFormats(inputs) && this->ConvertVolumeProperty(vol->GetProperty(), inputs) &&
     this->ComputeGeometry(vol, camera, inputs);
 }
 
@@ -298,7 +298,12 @@ std::vector<pdvr::vtkglue::Refusal> AllRefusals(vtkPrecisionVolumeMapper* mapper
   {
     refused.push_back({ r.first, r.second });
   }
-  for (pdvr::vtkglue::Refusal& r : pdvr::vtkglue::FindRefusals(mapper, property))
+  // A renderer profile computes what its emulation of VTK's mapper covers.
+  const std::string profile = mapper->GetRenderSettings()->GetRendererProfile();
+  const pdvr::vtkglue::SupportedSettings supported = profile.empty()
+    ? pdvr::vtkglue::SupportedSettings::IdealizedPipeline()
+    : pdvr::vtkglue::SupportedSettings::RendererProfiles();
+  for (pdvr::vtkglue::Refusal& r : pdvr::vtkglue::FindRefusals(mapper, property, supported))
   {
     refused.push_back(std::move(r));
   }
@@ -351,11 +356,15 @@ bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
   return true;
 }
 
-// Transfer functions from the property (component 0): opacity, then grey or
-// RGB colour (linear RGB as is, any other colour space resampled).
-bool vtkPrecisionVolumeMapper::ConvertTransferFunctions(
+// From the property (component 0): the transfer functions (opacity, then
+// grey or RGB colour: linear RGB as is, any other colour space resampled)
+// and how samples are interpolated (VTK 9.2 keeps Nearest or Linear).
+bool vtkPrecisionVolumeMapper::ConvertVolumeProperty(
   vtkVolumeProperty* property, RenderInputs& inputs)
 {
+  inputs.Cast.Settings.Interpolation = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? pdvr::SampleInterpolation::Nearest
+    : pdvr::SampleInterpolation::Linear;
   const std::string err = pdvr::vtkglue::ConvertTransferFunctions(property, inputs.Cast.Functions);
   return err.empty() || this->Fail(err);
 }

@@ -370,7 +370,7 @@ private:
   std::vector<std::pair<std::string, std::string>> HostRefusals;
   std::string RefusedSettingsText;
   bool ConvertStageFormats(RenderInputs& inputs);
-  bool ConvertTransferFunctions(vtkVolumeProperty* property, RenderInputs& inputs);
+  bool ConvertVolumeProperty(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
   bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,
     vtkDoubleArray* rgba);

@@ -77,6 +77,7 @@ void AddScene(FrameKeyWriter& key, const pdvr::IntegrationSettings& s,
   unsigned long long valuesVersion)
 {
   AddFormats(key, s.Formats);
+  key.Add(s.Interpolation);
   key.Add(functions.Opacity);
   key.Add(functions.Colour.size());
   for (const pdvr::PiecewiseLinear& f : functions.Colour)

@@ -42,6 +42,7 @@ public:
   static void SetOne(Value& r) { mpfr_set_ui(r.get(), 1, MPFR_RNDN); }
   static int Cmp(const Value& a, const Value& b) { return mpfr_cmp(a.get(), b.get()); }
   static int CmpOne(const Value& a) { return mpfr_cmp_ui(a.get(), 1); }
+  static int CmpHalf(const Value& a) { return mpfr_cmp_d(a.get(), 0.5); }
   static int Sign(const Value& a) { return mpfr_sgn(a.get()); }
   static bool IsZero(const Value& a) { return mpfr_zero_p(a.get()) != 0; }
   static bool IsFinite(const Value& a) { return mpfr_number_p(a.get()) != 0; }
@@ -92,6 +93,7 @@ public:
   static void SetOne(Value& r) { r = 1.0; }
   static int Cmp(Value a, Value b) { return (a > b) - (a < b); }
   static int CmpOne(Value a) { return (a > 1.0) - (a < 1.0); }
+  static int CmpHalf(Value a) { return (a > 0.5) - (a < 0.5); }
   static int Sign(Value a) { return (a > 0.0) - (a < 0.0); }
   static bool IsZero(Value a) { return a == 0.0; }
   static bool IsFinite(Value a) { return std::isfinite(a); }

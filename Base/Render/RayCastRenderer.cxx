@@ -31,7 +31,8 @@ std::string PreparationKey(const RenderJob& job)
   {
     k << " f" << f.Precision << ',' << f.EMin << ',' << f.EMax << ',' << f.Subnormals;
   }
-  k << " b" << static_cast<int>(job.Settings.Arithmetic) << " s" << job.Settings.EmptySpaceSkipping;
+  k << " b" << static_cast<int>(job.Settings.Arithmetic) << " s" << job.Settings.EmptySpaceSkipping << " v"
+    << job.Settings.Vectorized << " i" << static_cast<int>(job.Settings.Interpolation);
   auto nodes = [&k](const PiecewiseLinear& f) {
     k << " |";
     for (size_t j = 0; j < f.X.size(); ++j)

@@ -89,6 +89,7 @@ public:
     this->Channels = static_cast<int>(tf.Colour.size());
     // The correction exponent d/d_r, one rounding (exactly 1 when s = 1).
     this->ACor.DivDoubles(this->Exponent, s.CorrectionNumerator, s.CorrectionDenominator);
+    this->Nearest = s.Interpolation == SampleInterpolation::Nearest;
     this->Skipping = s.EmptySpaceSkipping && !scene.Transparent.empty();
     this->ZeroSkipping = s.EmptySpaceSkipping && scene.ColoursBounded;
     // Half the limit: the MPFR sample converted to double may round up.
@@ -514,7 +515,8 @@ private:
     this->AInt.Load(l.Corner[7], static_cast<double>(v[dx + dy + dz]));
   }
 
-  // Trilinear interpolation at the current positions into Sample.
+  // The sample at the current positions into Sample: trilinear, or the
+  // nearest voxel.
   PDVR_ALWAYS_INLINE void Interpolate()
   {
     for (int i = 0; i < L; ++i)
@@ -544,9 +546,30 @@ private:
           Arith::SetOne(l.Frac[k]);
         }
       }
-      // Corners in order (x, y, z) bit 0 = x, bit 1 = y, bit 2 = z.
       const size_t nx = static_cast<size_t>(this->Dim[0]);
       const size_t nxy = nx * static_cast<size_t>(this->Dim[1]);
+      if (this->Nearest)
+      {
+        // The corner on each axis whose side the fraction is on, the upper
+        // one from exactly 1/2 (a nearest texture filter's floor(X + 1/2)),
+        // loaded as the trilinear corners are.
+        long v[3];
+        for (int k = 0; k < 3; ++k)
+        {
+          v[k] = Arith::CmpHalf(l.Frac[k]) >= 0 ? i1[k] : l.Cell[k];
+        }
+        const size_t o = static_cast<size_t>(v[0]) + nx * static_cast<size_t>(v[1]) + nxy * static_cast<size_t>(v[2]);
+        if (this->Scene.VoxelsFloat)
+        {
+          this->AInt.Load(l.Corner[0], static_cast<double>(this->Scene.VoxelsFloat[o]));
+        }
+        else
+        {
+          this->AInt.Load(l.Corner[0], this->Scene.Voxels[o]);
+        }
+        continue;
+      }
+      // Corners in order (x, y, z) bit 0 = x, bit 1 = y, bit 2 = z.
       const size_t o = static_cast<size_t>(l.Cell[0]) + nx * static_cast<size_t>(l.Cell[1]) +
         nxy * static_cast<size_t>(l.Cell[2]);
       const size_t dx = static_cast<size_t>(i1[0] - l.Cell[0]);
@@ -561,14 +584,17 @@ private:
         this->LoadCorners(l, this->Scene.Voxels + o, dx, dy, dz);
       }
     }
-    // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
-    this->Lerp(0, 1, 0);
-    this->Lerp(2, 3, 0);
-    this->Lerp(4, 5, 0);
-    this->Lerp(6, 7, 0);
-    this->Lerp(0, 2, 1);
-    this->Lerp(4, 6, 1);
-    this->Lerp(0, 4, 2);
+    if (!this->Nearest)
+    {
+      // Along x: (y0,z0) (y1,z0) (y0,z1) (y1,z1); then y; then z.
+      this->Lerp(0, 1, 0);
+      this->Lerp(2, 3, 0);
+      this->Lerp(4, 5, 0);
+      this->Lerp(6, 7, 0);
+      this->Lerp(0, 2, 1);
+      this->Lerp(4, 6, 1);
+      this->Lerp(0, 4, 2);
+    }
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
@@ -582,6 +608,7 @@ private:
   Arith APos, AInt, ACls, ACor, ACmp;
   long Dim[3];
   int Channels = 1;
+  bool Nearest = false;
   bool Skipping = false;
   bool ZeroSkipping = false;
   double ColourSampleLimit = 0.0;

@@ -1,5 +1,5 @@
-// The ray integrator: emission-absorption, post-classified, trilinear,
-// front-to-back, with opacity correction (Kronander et al. 2010, eqs. 2-3).
+// The ray integrator: emission-absorption, post-classified, trilinear (or
+// nearest-voxel), front-to-back, with opacity correction (Kronander et al. 2010, eqs. 2-3).
 // One algorithm, written once over an arithmetic back-end: MPFR (the ground
 // truth) or the exact fast kernels of FastArithmetic.h, which give the same
 // bits. docs/numerics.md lists every operation in order. What its threads

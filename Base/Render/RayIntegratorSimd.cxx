@@ -82,7 +82,7 @@ std::unique_ptr<RayIntegrator> MakeIfNodesFit(
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings)
 {
-  if (scene.Chosen != Backend::Fast || !SimdIntegratorAvailable())
+  if (scene.Chosen != Backend::Fast || !SimdIntegratorCovers(scene.Kernels, settings))
   {
     return nullptr;
   }
@@ -142,10 +142,11 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   return nullptr;
 }
 
-bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, const StageFormats& formats)
+bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, const IntegrationSettings& settings)
 {
-  const StageLanes lanes(kernels, formats);
-  return SimdIntegratorAvailable() && (lanes.Native || lanes.Rounded || lanes.ErrorFree || lanes.Double);
+  const StageLanes lanes(kernels, settings.Formats);
+  return SimdIntegratorAvailable() && settings.Interpolation == SampleInterpolation::Linear &&
+    (lanes.Native || lanes.Rounded || lanes.ErrorFree || lanes.Double);
 }
 
 namespace
@@ -264,7 +265,7 @@ bool SimdIntegratorAvailable()
   return false;
 }
 
-bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>&, const StageFormats&)
+bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>&, const IntegrationSettings&)
 {
   return false;
 }

@@ -17,10 +17,11 @@ namespace pdvr
 // Whether this processor runs the vector integrator (AVX2 and FMA).
 bool SimdIntegratorAvailable();
 
-// Whether it runs for a scene whose stages have these kernels and formats
-// (the factory may still decline: nodes that are not floats, huge volumes);
-// PrepareScene builds its bricks only then.
-bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, const StageFormats& formats);
+// Whether it runs for a scene whose stages have these kernels and these
+// settings (formats; trilinear interpolation only). The factory may still
+// decline: nodes that are not floats, huge volumes. PrepareScene builds its
+// bricks only then.
+bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, const IntegrationSettings& settings);
 
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings);

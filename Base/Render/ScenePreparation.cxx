@@ -454,6 +454,18 @@ const char* BackendName(Backend b)
   return "unknown";
 }
 
+const char* SampleInterpolationName(SampleInterpolation i)
+{
+  switch (i)
+  {
+    case SampleInterpolation::Linear:
+      return "linear";
+    case SampleInterpolation::Nearest:
+      return "nearest";
+  }
+  return "unknown";
+}
+
 std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& tf,
   const IntegrationSettings& settings, PreparedScene* scene, int threads)
 {
@@ -512,7 +524,7 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
 
   // 9^3 / 8^3 of the voxels again; 32-bit offsets.
   const double bricked = 1.5 * static_cast<double>(grid.Count) + 4096.0;
-  if (s.Chosen == Backend::Fast && settings.Vectorized && SimdIntegratorCovers(s.Kernels, settings.Formats) &&
+  if (s.Chosen == Backend::Fast && settings.Vectorized && SimdIntegratorCovers(s.Kernels, settings) &&
     bricked < 0x1p31)
   {
     if (s.VoxelsFloat)

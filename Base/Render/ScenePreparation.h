@@ -33,9 +33,19 @@ enum class Backend : int
 };
 const char* BackendName(Backend b);
 
+// How a sample takes its value from the voxels (vtkVolumeProperty's
+// InterpolationType).
+enum class SampleInterpolation : int
+{
+  Linear = 0, // trilinear, in the interpolation format
+  Nearest = 1 // the voxel a GPU's nearest texture filter picks (docs/numerics.md 2)
+};
+const char* SampleInterpolationName(SampleInterpolation i);
+
 struct IntegrationSettings
 {
   StageFormats Formats = StageFormats::Uniform(NumberFormat());
+  SampleInterpolation Interpolation = SampleInterpolation::Linear;
   // Opacity-correction exponent d / d_r, given as a quotient of two doubles and
   // rounded once to the correction format: (1, s) when d_r is one voxel.
   double CorrectionNumerator = 1.0;

@@ -145,10 +145,14 @@ Scene RandomScene(std::mt19937_64& rng)
   s.Settings.CorrectionNumerator = 1.0;
   s.Settings.CorrectionDenominator = sv;
   s.Settings.EarlyTermination = (rng() % 4) != 0;
+  if (rng() % 4 == 0)
+  {
+    s.Settings.Interpolation = SampleInterpolation::Nearest;
+  }
   char buf[256];
-  std::snprintf(buf, sizeof buf, "dims %dx%dx%d s=%g p=%d..%d channels=%d %s", d[0], d[1], d[2],
+  std::snprintf(buf, sizeof buf, "dims %dx%dx%d s=%g p=%d..%d channels=%d %s %s", d[0], d[1], d[2],
     sv, s.Settings.Formats.Formats[0].Precision, s.Settings.Formats.Formats[4].Precision,
-    channels, s.Camera.Parallel ? "parallel" : "perspective");
+    channels, s.Camera.Parallel ? "parallel" : "perspective", SampleInterpolationName(s.Settings.Interpolation));
   s.Description = buf;
   return s;
 }

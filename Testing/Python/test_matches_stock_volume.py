@@ -4,6 +4,11 @@ opacity function and ScalarOpacityUnitDistance (ParaView's convention is the
 representation's default); the paper's per-voxel convention
 (VoxelOpacityUnitDistance on) gives a visibly different one.
 
+Then each property the Precision Volume honours beyond that scene (PROPERTY
+_VARIANTS: Nearest interpolation so far) must change its image and match the
+stock Volume's with the same property: SNR >= 25 dB (issue 27's target; the
+stock is fp32 on llvmpipe with jittered rays).
+
 Scenes: the plugin's Marschner-Lobb source (always there) and the held-out
 MRI head-mr from shared/data through precisiondvr.data. Without the shared
 data folder the built-in scene still runs, and the test then exits 77 so that
@@ -103,8 +108,42 @@ def compare_scene(label, source, array):
           "%s: the per-voxel convention renders differently (%.2f dB, %+.2f%%)"
           % (label, snr_voxel, 100.0 * shift_voxel))
     rep.VoxelOpacityUnitDistance = 0
+    for name, settings, defaults in PROPERTY_VARIANTS:
+        compare_variant(label, rep, name, settings, defaults, precision)
     simple.Hide(source, view)
     return snr
+
+
+# (name, the properties set on both representations, their values after).
+PROPERTY_VARIANTS = [
+    ("Nearest", {"InterpolationType": "Nearest"}, {"InterpolationType": "Cubic"}),
+]
+
+
+def compare_variant(label, rep, name, settings, defaults, without):
+    """With `settings` on the representation: the stock Volume and the
+    Precision Volume at fp64 agree, and the setting changes the Precision
+    Volume's image (`without`: its image before)."""
+    for key, value in settings.items():
+        setattr(rep, key, value)
+    rep.SetRepresentationType("Volume")
+    stock = grab("%s-%s-stock" % (label, name))
+    rep.SetRepresentationType("Precision Volume")
+    precision = grab("%s-%s-precision" % (label, name))
+    mapper = rep.GetClientSideObject().GetActiveRepresentation().GetActor().GetMapper()
+    check(mapper.GetLastError() == "", "%s %s: Precision Volume rendered (%s)" % (label, name, mapper.GetLastError()))
+    snr = snr_db(stock, precision)
+    changed = snr_db(without, precision)
+    shift = (precision.mean() - stock.mean()) / stock.mean()
+    print("%s %s: Precision Volume fp64 against stock Volume: SNR %.2f dB, mean %+.2f%%; "
+          "against its own image without it: %.2f dB" % (label, name, snr, 100.0 * shift, changed))
+    check(snr >= 25.0, "%s %s: SNR against the stock Volume %.2f dB >= 25" % (label, name, snr))
+    # Honoured, not ignored: the image is nearer the stock Volume's with the
+    # setting than its own without it (an ignored setting gives infinity).
+    check(changed < snr, "%s %s: the setting changes the image towards the stock Volume's "
+          "(%.2f dB to its image without it, %.2f dB to the stock)" % (label, name, changed, snr))
+    for key, value in defaults.items():
+        setattr(rep, key, value)
 
 
 # Built-in: Marschner-Lobb 40^3 on [-1, 1]^3 (voxel 2/39, far from 1.745).

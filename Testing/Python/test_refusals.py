@@ -3,8 +3,9 @@ name, never ignored (issue 27, item 7).
 
 In a ParaView render view, each stock Volume setting that changes the stock
 Volume's image and that the Precision Volume does not compute yet (Shade,
-the Isosurface and Slice blend modes, Nearest interpolation, cropping, a
-separate opacity array, the 2-D transfer function) is set as a user would
+the Isosurface and Slice blend modes, cropping, a separate opacity array,
+the 2-D transfer function; Nearest interpolation under a renderer profile)
+is set as a user would
 set it: the Precision Volume then draws nothing (the view is its
 background), its render error says "not drawn" and names the setting, and
 the representation's RefusedSettings (the panel's line) names it too. Set
@@ -111,8 +112,17 @@ lo, hi = source.PointData["RTData"].GetRange()
 refused("Isosurface blending", "Blend Mode Isosurface", {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)]},
         {"BlendMode": "Composite"})
 refused("Slice blending", "Blend Mode Slice", {"BlendMode": "Slice"}, {"BlendMode": "Composite"})
-refused("Nearest interpolation", "Interpolation Type Nearest", {"InterpolationType": "Nearest"},
-        {"InterpolationType": "Cubic"})
+# Nearest interpolation is computed by the idealized pipeline
+# (test_matches_stock_volume checks it) but not yet by the renderer profiles.
+refused("Nearest interpolation under a renderer profile", "Interpolation Type Nearest",
+        {"InterpolationType": "Nearest", "RendererProfile": "vtk-gpu"}, {"InterpolationType": "Cubic", "RendererProfile": "idealized (the formats below)"})
+rep.InterpolationType = "Nearest"
+nearest = grab()
+rep.UpdatePropertyInformation()
+check(mapper.GetLastError() == "" and drawn_pixels(nearest) > 2000 and not np.array_equal(nearest, plain)
+      and rep.GetPropertyValue("RefusedSettings") == "",
+      "Nearest interpolation without a profile: drawn, another image, nothing refused")
+rep.InterpolationType = "Cubic"
 refused("Cropping", "Use Cropping", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5]}, {"UseCropping": 0})
 refused("a separate opacity array", "Use Separate Opacity Array",
         {"UseSeparateOpacityArray": 1, "OpacityArrayName": ["POINTS", "RTData"]}, {"UseSeparateOpacityArray": 0},

@@ -1,0 +1,303 @@
+// Nearest-voxel sampling (vtkVolumeProperty's Nearest) is what
+// docs/numerics.md says it is, not only the same bits on both back-ends
+// (TestBackendsAgree checks that):
+//  1. at fp64 with s = 1 or 2, every pixel equals a plain-double
+//     re-implementation of the documented order of operations, written here
+//     from the documentation (positions added up per step, the fraction per
+//     axis as for trilinear sampling, the upper corner from exactly 1/2);
+//  2. on a volume of only 0 and 1 under an opacity that is 0 at both, nearest
+//     sampling draws nothing (every sample is a voxel value) while trilinear
+//     sampling draws the boundaries (samples in between);
+//  3. a sample exactly half-way between two voxels takes the upper one.
+#include "RayCastRenderer.h"
+#include "TestHarness.h"
+#include "TestScenes.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <vector>
+
+using namespace pdvr;
+
+namespace
+{
+double Uniform(std::mt19937_64& rng, double lo, double hi)
+{
+  return lo + (hi - lo) * std::ldexp(static_cast<double>(rng() >> 11), -53);
+}
+
+// f(v) as docs/numerics.md section 2 gives it, in doubles.
+double Classify(const PiecewiseLinear& f, double v)
+{
+  const size_t n = f.X.size();
+  if (v <= f.X[0])
+  {
+    return f.Y[0];
+  }
+  if (v >= f.X[n - 1])
+  {
+    return f.Y[n - 1];
+  }
+  size_t j = 0;
+  while (j + 2 < n && f.X[j + 1] <= v)
+  {
+    ++j;
+  }
+  const double dx = f.X[j + 1] - f.X[j];
+  if (dx == 0.0)
+  {
+    return f.Y[j + 1];
+  }
+  return f.Y[j] + ((v - f.X[j]) / dx) * (f.Y[j + 1] - f.Y[j]);
+}
+
+// One ray with nearest sampling, every operation in binary64; s is 1 or 2
+// (the correction exponent 1/s is then exact and x^(1/2) is sqrt).
+void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4])
+{
+  double C[3] = { 0, 0, 0 }, A = 0.0;
+  double pos[3] = { ray.Entry[0], ray.Entry[1], ray.Entry[2] };
+  const int* d = sc.Grid.Dimensions;
+  for (long long n = 0; n < ray.Samples; ++n)
+  {
+    if (n > 0)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        pos[k] += ray.Step[k];
+      }
+    }
+    long idx[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      const long cell = std::min(std::max(static_cast<long>(std::floor(pos[k])), 0L), std::max(d[k] - 2L, 0L));
+      const double frac = std::min(std::max(pos[k] - static_cast<double>(cell), 0.0), 1.0);
+      const long upper = std::min(cell + 1, d[k] - 1L);
+      idx[k] = frac >= 0.5 ? upper : cell;
+    }
+    const double v = sc.Values[static_cast<size_t>(idx[0] + d[0] * (idx[1] + static_cast<long>(d[1]) * idx[2]))];
+    const double a = Classify(sc.Functions.Opacity, v);
+    const double ad = s == 1.0 ? 1.0 - (1.0 - a) : 1.0 - std::sqrt(1.0 - a);
+    const double T = 1.0 - A;
+    for (size_t c = 0; c < sc.Functions.Colour.size(); ++c)
+    {
+      C[c] += T * (Classify(sc.Functions.Colour[c], v) * ad);
+    }
+    A += T * ad;
+    if (A == 1.0)
+    {
+      break;
+    }
+  }
+  const bool grey = sc.Functions.Colour.size() == 1;
+  for (int c = 0; c < 3; ++c)
+  {
+    rgba[c] = C[grey ? 0 : c];
+  }
+  rgba[3] = A;
+}
+
+Scene RandomScene(std::mt19937_64& rng, double s)
+{
+  Scene sc;
+  sc.Width = 9;
+  sc.Height = 8;
+  int* d = sc.Grid.Dimensions;
+  for (int k = 0; k < 3; ++k)
+  {
+    d[k] = 1 + static_cast<int>(rng() % 8);
+  }
+  sc.Values.resize(static_cast<size_t>(d[0]) * d[1] * d[2]);
+  for (double& v : sc.Values)
+  {
+    v = std::floor(Uniform(rng, 0.0, 256.0));
+  }
+  double spacing[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    spacing[k] = Uniform(rng, 0.5, 2.0);
+    sc.Grid.WorldToIndex[k][k] = 1.0 / spacing[k];
+  }
+  sc.Grid.StepWorld = std::min(spacing[0], std::min(spacing[1], spacing[2])) / s;
+  double centre[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    centre[k] = 0.5 * (d[k] - 1) * spacing[k];
+    sc.Camera.FocalPoint[k] = centre[k];
+  }
+  const double size = std::max(d[0] * spacing[0], std::max(d[1] * spacing[1], d[2] * spacing[2]));
+  const double th = Uniform(rng, 0, 6.283), ph = Uniform(rng, -1.2, 1.2), dist = 2.5 * size + 1.0;
+  sc.Camera.Position[0] = centre[0] + dist * std::cos(th) * std::cos(ph);
+  sc.Camera.Position[1] = centre[1] + dist * std::sin(ph);
+  sc.Camera.Position[2] = centre[2] + dist * std::sin(th) * std::cos(ph);
+  sc.Camera.ViewUp[0] = 0.1;
+  sc.Camera.ViewAngleDegrees = 25.0;
+  sc.Functions.Opacity.X = { 20.0, 90.0, 150.0, 240.0 };
+  sc.Functions.Opacity.Y = { 0.0, Uniform(rng, 0.0, 1.0), 0.05, 1.0 };
+  const int channels = (rng() & 1) ? 1 : 3;
+  for (int c = 0; c < channels; ++c)
+  {
+    PiecewiseLinear f;
+    f.X = { 0.0, Uniform(rng, 50.0, 200.0), 255.0 };
+    f.Y = { Uniform(rng, 0.0, 1.0), Uniform(rng, 0.0, 1.0), Uniform(rng, 0.0, 1.0) };
+    sc.Functions.Colour.push_back(f);
+  }
+  sc.Settings.Formats = StageFormats::Uniform(NumberFormat());
+  sc.Settings.CorrectionNumerator = 1.0;
+  sc.Settings.CorrectionDenominator = s;
+  sc.Settings.Interpolation = SampleInterpolation::Nearest;
+  return sc;
+}
+
+std::vector<double> Render(const Scene& sc, Backend backend)
+{
+  RayGenerator rays(sc.Camera, sc.Grid, sc.Width, sc.Height);
+  RenderJob job = SceneJob(sc, rays);
+  job.Settings.Arithmetic = backend;
+  job.Threads = 1;
+  std::vector<double> out(4 * sc.Width * sc.Height, -1.0);
+  const std::string err = RenderImage(job, out.data(), nullptr);
+  if (!err.empty())
+  {
+    std::printf("render failed: %s\n", err.c_str());
+    out.clear();
+  }
+  return out;
+}
+
+void CheckAgainstReference()
+{
+  std::mt19937_64 rng(20261222);
+  long pixels = 0, hit = 0, mismatches = 0;
+  for (int n = 0; n < 200; ++n)
+  {
+    const double s = (n & 1) ? 2.0 : 1.0;
+    const Scene sc = RandomScene(rng, s);
+    RayGenerator rays(sc.Camera, sc.Grid, sc.Width, sc.Height);
+    for (Backend b : { Backend::Mpfr, Backend::Fast })
+    {
+      const std::vector<double> img = Render(sc, b);
+      PDVR_CHECK(!img.empty());
+      if (img.empty())
+      {
+        continue;
+      }
+      for (int j = 0; j < sc.Height; ++j)
+      {
+        for (int i = 0; i < sc.Width; ++i)
+        {
+          const RaySetup ray = rays.Ray(i, j);
+          double ref[4];
+          ReferenceRay(sc, ray, s, ref);
+          const double* got = &img[4 * (j * sc.Width + i)];
+          ++pixels;
+          hit += ray.Samples > 0;
+          if (std::memcmp(ref, got, sizeof ref) != 0)
+          {
+            if (++mismatches <= 5)
+            {
+              std::printf("scene %d pixel (%d, %d) %s: %a %a %a %a, reference %a %a %a %a\n", n, i, j,
+                BackendName(b), got[0], got[1], got[2], got[3], ref[0], ref[1], ref[2], ref[3]);
+            }
+          }
+        }
+      }
+    }
+  }
+  std::printf("nearest at fp64 against the plain-double reference: %ld pixels (%ld hit), %ld mismatches\n",
+    pixels, hit, mismatches);
+  PDVR_CHECK(mismatches == 0);
+  PDVR_CHECK(hit > pixels / 5);
+}
+
+// A volume of 0 and 1: samples between voxels exist only when interpolated.
+void CheckOnlyVoxelValues()
+{
+  std::mt19937_64 rng(7);
+  Scene sc;
+  sc.Width = sc.Height = 24;
+  for (int k = 0; k < 3; ++k)
+  {
+    sc.Grid.Dimensions[k] = 12;
+  }
+  sc.Values.resize(12 * 12 * 12);
+  for (double& v : sc.Values)
+  {
+    v = static_cast<double>(rng() & 1);
+  }
+  sc.Grid.StepWorld = 1.0 / 3.0;
+  sc.Camera.FocalPoint[0] = sc.Camera.FocalPoint[1] = sc.Camera.FocalPoint[2] = 5.5;
+  sc.Camera.Position[0] = 30.0;
+  sc.Camera.Position[1] = 22.0;
+  sc.Camera.Position[2] = 40.0;
+  sc.Camera.ViewAngleDegrees = 30.0;
+  sc.Functions.Opacity.X = { 0.0, 0.5, 1.0 };
+  sc.Functions.Opacity.Y = { 0.0, 1.0, 0.0 };
+  sc.Functions.Colour.push_back(sc.Functions.Opacity);
+  sc.Settings.CorrectionDenominator = 3.0;
+  for (SampleInterpolation mode : { SampleInterpolation::Nearest, SampleInterpolation::Linear })
+  {
+    sc.Settings.Interpolation = mode;
+    const std::vector<double> img = Render(sc, Backend::Automatic);
+    PDVR_CHECK(!img.empty());
+    double largest = 0.0;
+    for (double x : img)
+    {
+      largest = std::max(largest, std::fabs(x));
+    }
+    std::printf("0/1 volume, opacity 0 at 0 and 1, %s: largest value %g\n", SampleInterpolationName(mode), largest);
+    PDVR_CHECK(mode == SampleInterpolation::Nearest ? largest == 0.0 : largest > 0.1);
+  }
+}
+
+// Two voxels along x, a ray along x with samples at 0, 0.5 and 1 (s = 2):
+// the middle sample takes voxel 1, so with an opacity that is 1 only at
+// voxel 1's value the ray is opaque from its second sample on.
+void CheckHalfWay()
+{
+  Scene sc;
+  sc.Width = sc.Height = 1;
+  sc.Grid.Dimensions[0] = 2;
+  sc.Grid.Dimensions[1] = sc.Grid.Dimensions[2] = 1;
+  sc.Values = { 0.0, 1.0 };
+  sc.Grid.StepWorld = 0.5;
+  sc.Camera.Parallel = true;
+  sc.Camera.ParallelScale = 0.25;
+  sc.Camera.Position[0] = -10.0;
+  sc.Camera.Position[1] = sc.Camera.Position[2] = 0.0;
+  sc.Camera.FocalPoint[0] = 0.5;
+  sc.Functions.Opacity.X = { 0.0, 1.0 };
+  sc.Functions.Opacity.Y = { 0.0, 1.0 };
+  sc.Functions.Colour.push_back(sc.Functions.Opacity);
+  sc.Settings.CorrectionDenominator = 2.0;
+  sc.Settings.Interpolation = SampleInterpolation::Nearest;
+  RayGenerator rays(sc.Camera, sc.Grid, 1, 1);
+  const RaySetup ray = rays.Ray(0, 0);
+  std::printf("half-way ray: entry x %g, step x %g, %lld samples\n", ray.Entry[0], ray.Step[0], ray.Samples);
+  PDVR_CHECK(ray.Entry[0] == 0.0 && ray.Step[0] == 0.5 && ray.Samples == 3);
+  for (Backend b : { Backend::Mpfr, Backend::Fast })
+  {
+    RenderStatistics st;
+    RenderJob job = SceneJob(sc, rays);
+    job.Settings.Arithmetic = b;
+    job.Settings.EarlyTermination = true;
+    job.Settings.EmptySpaceSkipping = false;
+    double rgba[4];
+    PDVR_CHECK(RenderImage(job, rgba, &st).empty());
+    // Sample 0 (voxel 0) is transparent; sample 1 (x = 1/2: voxel 1) opaque.
+    std::printf("%s: alpha %g after %lld samples\n", BackendName(b), rgba[3], st.Samples);
+    PDVR_CHECK(rgba[3] == 1.0 && st.Samples == 2);
+  }
+}
+} // namespace
+
+int main()
+{
+  CheckAgainstReference();
+  CheckOnlyVoxelValues();
+  CheckHalfWay();
+  return PDVR_TEST_RESULT();
+}
