@@ -62,6 +62,7 @@ SupportedSettings SupportedSettings::IdealizedPipeline()
 {
   SupportedSettings s;
   s.NearestInterpolation = true;
+  s.BlendModes = true;
   return s;
 }
 
@@ -79,10 +80,22 @@ std::vector<Refusal> FindRefusals(
     refusals.push_back({ "Shade",
       "lighting (gradients and the view's lights) is not computed yet" });
   }
-  if (mapper && mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  const int blend = mapper ? mapper->GetBlendMode() : vtkVolumeMapper::COMPOSITE_BLEND;
+  if (blend == vtkVolumeMapper::SLICE_BLEND)
   {
-    refusals.push_back({ std::string("Blend Mode ") + BlendModeName(mapper->GetBlendMode()),
-      "only Composite blending is computed yet" });
+    refusals.push_back({ std::string("Blend Mode ") + BlendModeName(blend),
+      "slicing through the volume is not computed yet" });
+  }
+  else if (blend < vtkVolumeMapper::COMPOSITE_BLEND || blend > vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    TextStream what;
+    what << "Blend Mode " << blend;
+    refusals.push_back({ what.str(), "not a blend mode VTK 9.2 defines" });
+  }
+  else if (blend != vtkVolumeMapper::COMPOSITE_BLEND && !supported.BlendModes)
+  {
+    refusals.push_back({ std::string("Blend Mode ") + BlendModeName(blend),
+      "the renderer profiles emulate Composite blending only, as yet" });
   }
   // VTK 9.2's vtkVolumeProperty keeps Nearest or Linear (it clamps
   // ParaView's Cubic, its default, to Linear): only Nearest differs.

@@ -29,6 +29,9 @@ struct Refusal
 struct SupportedSettings
 {
   bool NearestInterpolation = false;
+  // Maximum, Minimum and Average Intensity, Additive and Isosurface (Slice
+  // is computed by neither yet).
+  bool BlendModes = false;
 
   static SupportedSettings IdealizedPipeline();
   static SupportedSettings RendererProfiles();

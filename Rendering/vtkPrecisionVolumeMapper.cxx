@@ -10,6 +10,7 @@
 #include "WorkerThreads.h"
 
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -252,6 +253,7 @@ bool vtkPrecisionVolumeMapper::GatherInputs(
   inputs.CameraObject = camera;
   return this->CheckRequest(vol, camera, width, height) && this->CheckSceneSettings(vol) && this->PrepareVolume() &&
     this->ConvertStageFormats(inputs) && this->ConvertVolumeProperty(vol->GetProperty(), inputs) &&
+    this->ConvertBlendMode(vol->GetProperty(), inputs) &&
     this->ComputeGeometry(vol, camera, inputs);
 }
 
@@ -362,11 +364,38 @@ bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
 bool vtkPrecisionVolumeMapper::ConvertVolumeProperty(
   vtkVolumeProperty* property, RenderInputs& inputs)
 {
-  inputs.Cast.Settings.Interpolation = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+  pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
+  settings.Interpolation = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
     ? pdvr::SampleInterpolation::Nearest
     : pdvr::SampleInterpolation::Linear;
   const std::string err = pdvr::vtkglue::ConvertTransferFunctions(property, inputs.Cast.Functions);
   return err.empty() || this->Fail(err);
+}
+
+// The blend mode and what it reads: the mapper's mode (CheckSceneSettings
+// refused the ones not computed), the property's iso-values, the scalars'
+// finite range (component 0) over which VTK's GPU mapper normalizes values,
+// and the mapper's average-intensity range.
+bool vtkPrecisionVolumeMapper::ConvertBlendMode(vtkVolumeProperty* property, RenderInputs& inputs)
+{
+  pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
+  settings.Blend = static_cast<pdvr::BlendMode>(this->GetBlendMode());
+  settings.IsoValues.clear();
+  if (settings.Blend == pdvr::BlendMode::Isosurface)
+  {
+    vtkContourValues* iso = property->GetIsoSurfaceValues();
+    for (int i = 0; i < iso->GetNumberOfContours(); ++i)
+    {
+      settings.IsoValues.push_back(iso->GetValue(i));
+    }
+  }
+  vtkDataArray* scalars = this->GetInput() ? this->GetInput()->GetPointData()->GetScalars() : nullptr;
+  if (scalars)
+  {
+    scalars->GetFiniteRange(settings.NormalizationRange, 0);
+  }
+  this->GetAverageIPScalarRange(settings.AverageRange);
+  return true;
 }
 
 // Geometry: world -> data (inverse actor matrix) -> physical-to-index, minus

@@ -371,6 +371,7 @@ private:
   std::string RefusedSettingsText;
   bool ConvertStageFormats(RenderInputs& inputs);
   bool ConvertVolumeProperty(vtkVolumeProperty* property, RenderInputs& inputs);
+  bool ConvertBlendMode(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
   bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,
     vtkDoubleArray* rgba);

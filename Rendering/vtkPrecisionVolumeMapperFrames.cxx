@@ -78,6 +78,10 @@ void AddScene(FrameKeyWriter& key, const pdvr::IntegrationSettings& s,
 {
   AddFormats(key, s.Formats);
   key.Add(s.Interpolation);
+  key.Add(s.Blend);
+  key.Add(s.IsoValues);
+  key.Add(s.NormalizationRange);
+  key.Add(s.AverageRange);
   key.Add(functions.Opacity);
   key.Add(functions.Colour.size());
   for (const pdvr::PiecewiseLinear& f : functions.Colour)

@@ -38,6 +38,13 @@ add_test(NAME Python.matches_stock_volume
     "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_matches_stock_volume.py")
 set_tests_properties(Python.matches_stock_volume PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77)
+# VTK's blend modes at fp64 give VTK's GPU mapper's images (the real MRI
+# part skips, visibly, without shared/data).
+add_test(NAME Python.blend_modes
+  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_blend_modes.py")
+set_tests_properties(Python.blend_modes PROPERTIES
+  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
 add_test(NAME Python.readers

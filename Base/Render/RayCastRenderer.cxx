@@ -32,7 +32,8 @@ std::string PreparationKey(const RenderJob& job)
     k << " f" << f.Precision << ',' << f.EMin << ',' << f.EMax << ',' << f.Subnormals;
   }
   k << " b" << static_cast<int>(job.Settings.Arithmetic) << " s" << job.Settings.EmptySpaceSkipping << " v"
-    << job.Settings.Vectorized << " i" << static_cast<int>(job.Settings.Interpolation);
+    << job.Settings.Vectorized << " i" << static_cast<int>(job.Settings.Interpolation) << " m"
+    << static_cast<int>(job.Settings.Blend);
   auto nodes = [&k](const PiecewiseLinear& f) {
     k << " |";
     for (size_t j = 0; j < f.X.size(); ++j)

@@ -9,6 +9,7 @@
 #include <climits>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <vector>
 
 namespace pdvr
@@ -54,6 +55,9 @@ class Integrator final : public RayIntegrator
     V AlphaD, Associated, Transparency, Product;
     std::array<V, 3> Colour, AccColour;
     V AccAlpha;
+    V Extreme;            // Maximum, Minimum: the extreme sample so far
+    long long Counted = 0; // Average: the samples in its range
+    int IsoInterval = 0;  // Isosurface: Iso[k] <= the last sample <= Iso[k + 1]
     long Cell[3] = { 0, 0, 0 };
     bool Inside[3] = { false, false, false }; // the cell is floor(X), not clamped
     long long N = 0;     // samples taken so far
@@ -90,8 +94,12 @@ public:
     // The correction exponent d/d_r, one rounding (exactly 1 when s = 1).
     this->ACor.DivDoubles(this->Exponent, s.CorrectionNumerator, s.CorrectionDenominator);
     this->Nearest = s.Interpolation == SampleInterpolation::Nearest;
-    this->Skipping = s.EmptySpaceSkipping && !scene.Transparent.empty();
-    this->ZeroSkipping = s.EmptySpaceSkipping && scene.ColoursBounded;
+    this->Blend = s.Blend;
+    // Skipping rests on composite blending's arithmetic (docs/numerics.md 6).
+    const bool composite = s.Blend == BlendMode::Composite;
+    this->Skipping = composite && s.EmptySpaceSkipping && !scene.Transparent.empty();
+    this->ZeroSkipping = composite && s.EmptySpaceSkipping && scene.ColoursBounded;
+    this->SetUpBlend(s);
     // Half the limit: the MPFR sample converted to double may round up.
     this->ColourSampleLimit = 0.5 * scene.ColourSampleLimit;
     // For constant functions: v - x_j must not overflow (opacity included).
@@ -119,6 +127,36 @@ public:
   }
 
 private:
+  // The blend modes' constants, rounded once into the classification format:
+  // the iso-values between -inf and +inf (Isosurface), lo and w = RN(hi - lo)
+  // of the normalization (w = 1 for an empty range), the average's range.
+  void SetUpBlend(const IntegrationSettings& s)
+  {
+    std::vector<double> iso = s.IsoValues;
+    std::sort(iso.begin(), iso.end());
+    iso.insert(iso.begin(), -std::numeric_limits<double>::infinity());
+    iso.push_back(std::numeric_limits<double>::infinity());
+    for (double v : iso)
+    {
+      this->Iso.push_back(this->ACls.Make());
+      this->ACls.SetDouble(this->Iso.back(), v);
+    }
+    for (V* v : { &this->NormalizationLo, &this->NormalizationWidth, &this->AverageLo, &this->AverageHi })
+    {
+      this->ACls.Init(*v);
+    }
+    this->ACls.SetDouble(this->NormalizationLo, s.NormalizationRange[0]);
+    V hi = this->ACls.Make();
+    this->ACls.SetDouble(hi, s.NormalizationRange[1]);
+    this->ACls.Sub(this->NormalizationWidth, hi, this->NormalizationLo);
+    if (!(Arith::Sign(this->NormalizationWidth) > 0))
+    {
+      Arith::SetOne(this->NormalizationWidth);
+    }
+    this->ACls.SetDouble(this->AverageLo, s.AverageRange[0]);
+    this->ACls.SetDouble(this->AverageHi, s.AverageRange[1]);
+  }
+
   // Per-lane loops have the constant trip count L, which the compiler
   // unrolls: one rounded operation for every lane, then the next.
 
@@ -143,7 +181,7 @@ private:
     }
     this->AInt.Init(l.IDiff);
     this->AInt.Init(l.IProd);
-    for (V* v : { &l.Sample, &l.CDiff, &l.CT, &l.CProd })
+    for (V* v : { &l.Sample, &l.CDiff, &l.CT, &l.CProd, &l.Extreme })
     {
       this->ACls.Init(*v);
     }
@@ -171,6 +209,7 @@ private:
         Arith::SetZero(l.AccColour[c]);
       }
       Arith::SetZero(l.AccAlpha);
+      l.Counted = 0;
       for (int k = 0; k < 3; ++k)
       {
         this->APos.SetDouble(l.Pos[k], ray.Entry[k]);
@@ -188,6 +227,45 @@ private:
   void Finish(Lane& l, double* rgba)
   {
     double* out = rgba + 4 * l.Pixel;
+    if (this->Blend == BlendMode::MaximumIntensity || this->Blend == BlendMode::MinimumIntensity)
+    {
+      // The extreme sample, classified and composited once over nothing.
+      Arith::Copy(l.Sample, l.Extreme);
+      this->ClassifyUncorrected(l);
+      bool only[L];
+      for (int i = 0; i < L; ++i)
+      {
+        only[i] = &this->Lanes[i] == &l;
+      }
+      this->CompositeLanes(only);
+    }
+    if (this->Blend == BlendMode::AverageIntensity || this->Blend == BlendMode::Additive)
+    {
+      // Grey, opaque: S (Additive) or RN(S / RN(count)) (Average), clamped
+      // to [0, 1]; an average of no sample leaves the pixel empty.
+      V& g = l.AccColour[0];
+      if (this->Blend == BlendMode::AverageIntensity)
+      {
+        if (l.Counted == 0)
+        {
+          std::fill(out, out + 4, 0.0);
+          return;
+        }
+        this->ACmp.SetDouble(l.Transparency, static_cast<double>(l.Counted));
+        this->ACmp.Div(g, g, l.Transparency);
+      }
+      if (Arith::Sign(g) < 0)
+      {
+        Arith::SetZero(g);
+      }
+      else if (Arith::CmpOne(g) > 0)
+      {
+        Arith::SetOne(g);
+      }
+      out[0] = out[1] = out[2] = Arith::ToDouble(g);
+      out[3] = 1.0;
+      return;
+    }
     for (int c = 0; c < 3; ++c)
     {
       out[c] = Arith::ToDouble(l.AccColour[this->Channels == 1 ? 0 : c]);
@@ -241,12 +319,35 @@ private:
     }
   }
 
-  // Interpolation, classification, correction and compositing of the current
-  // sample on every lane. Returns true when the compositing was skipped (every
-  // live lane's corrected opacity is exactly 0, see below).
+  // The current sample on every lane: interpolation, then what the blend
+  // mode does with it. Returns true when the compositing was skipped (every
+  // live lane's corrected opacity is exactly 0, see Composite).
   PDVR_ALWAYS_INLINE bool Shade()
   {
     this->Interpolate();
+    switch (this->Blend)
+    {
+      case BlendMode::Composite:
+        return this->Composite();
+      case BlendMode::MaximumIntensity:
+      case BlendMode::MinimumIntensity:
+        this->TrackExtreme();
+        return false;
+      case BlendMode::AverageIntensity:
+      case BlendMode::Additive:
+        this->Accumulate();
+        return false;
+      case BlendMode::Isosurface:
+        this->CrossIsoValues();
+        return false;
+    }
+    return false;
+  }
+
+  // Composite blending: classification, correction and compositing of the
+  // current sample on every lane.
+  PDVR_ALWAYS_INLINE bool Composite()
+  {
     // Classification (post-classified) of opacity; colours only when used.
     for (int i = 0; i < L; ++i)
     {
@@ -322,46 +423,197 @@ private:
         }
       }
     }
-    // Compositing, eqs. (2)-(3): T = 1 - A'; C' += T * (c * a_d); A' += T * a_d.
+    bool every[L];
+    for (int i = 0; i < L; ++i)
+    {
+      every[i] = true;
+    }
+    this->CompositeLanes(every);
+    return false;
+  }
+
+  // Compositing, eqs. (2)-(3), on the lanes marked (their AlphaD and colours
+  // classified): T = 1 - A'; C' += T * (c * a_d); A' += T * a_d.
+  PDVR_ALWAYS_INLINE void CompositeLanes(const bool* marked)
+  {
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
-      this->ACmp.OneMinus(l.Transparency, l.AccAlpha);
+      if (marked[i])
+      {
+        this->ACmp.OneMinus(l.Transparency, l.AccAlpha);
+      }
     }
     for (int c = 0; c < this->Channels; ++c)
     {
       for (int i = 0; i < L; ++i)
       {
         Lane& l = this->Lanes[i];
-        Convert(this->ACmp, this->Same.ClsCmp, l.Colour[c], l.Classified[c + 1]);
+        if (marked[i])
+        {
+          Convert(this->ACmp, this->Same.ClsCmp, l.Colour[c], l.Classified[c + 1]);
+        }
       }
       for (int i = 0; i < L; ++i)
       {
         Lane& l = this->Lanes[i];
-        this->ACmp.Mul(l.Associated, l.Colour[c], l.AlphaD);
+        if (marked[i])
+        {
+          this->ACmp.Mul(l.Associated, l.Colour[c], l.AlphaD);
+        }
       }
       for (int i = 0; i < L; ++i)
       {
         Lane& l = this->Lanes[i];
-        this->ACmp.Mul(l.Product, l.Transparency, l.Associated);
+        if (marked[i])
+        {
+          this->ACmp.Mul(l.Product, l.Transparency, l.Associated);
+        }
       }
       for (int i = 0; i < L; ++i)
       {
         Lane& l = this->Lanes[i];
-        this->ACmp.Add(l.AccColour[c], l.AccColour[c], l.Product);
+        if (marked[i])
+        {
+          this->ACmp.Add(l.AccColour[c], l.AccColour[c], l.Product);
+        }
       }
     }
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
-      this->ACmp.Mul(l.Product, l.Transparency, l.AlphaD);
+      if (marked[i])
+      {
+        this->ACmp.Mul(l.Product, l.Transparency, l.AlphaD);
+      }
     }
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
-      this->ACmp.Add(l.AccAlpha, l.AccAlpha, l.Product);
+      if (marked[i])
+      {
+        this->ACmp.Add(l.AccAlpha, l.AccAlpha, l.Product);
+      }
     }
-    return false;
+  }
+
+  // One lane's Sample classified (opacity, colours) and composited without
+  // correction (a_d = RN_cmp(a)): a surface of the Isosurface mode, the
+  // extreme sample of Maximum and Minimum.
+  void ClassifyUncorrected(Lane& l)
+  {
+    for (size_t f = 0; f < this->Functions.size(); ++f)
+    {
+      this->Classify(this->Functions[f], l, l.Classified[f]);
+    }
+    Convert(this->ACmp, this->Same.ClsCmp, l.AlphaD, l.Classified[0]);
+  }
+
+  // Maximum and Minimum: the extreme sample so far (the first, then any
+  // that compares strictly larger or smaller: a NaN never replaces one).
+  PDVR_ALWAYS_INLINE void TrackExtreme()
+  {
+    const int wanted = this->Blend == BlendMode::MaximumIntensity ? 1 : -1;
+    for (int i = 0; i < L; ++i)
+    {
+      Lane& l = this->Lanes[i];
+      if (l.Pixel >= 0 && (l.N == 0 || Arith::Cmp(l.Sample, l.Extreme) == wanted))
+      {
+        Arith::Copy(l.Extreme, l.Sample);
+      }
+    }
+  }
+
+  // Average and Additive: S += RN(a' * n), with n the normalized sample
+  // RN(RN(v - lo) / w) (classification format), a' the opacity as is
+  // (Average, counting the samples in its range) or RN(a * d/d_r) in the
+  // correction format (Additive, VTK's scaled opacity table).
+  PDVR_ALWAYS_INLINE void Accumulate()
+  {
+    const bool additive = this->Blend == BlendMode::Additive;
+    for (int i = 0; i < L; ++i)
+    {
+      Lane& l = this->Lanes[i];
+      if (l.Pixel < 0)
+      {
+        continue;
+      }
+      if (!additive && (Arith::Cmp(l.Sample, this->AverageLo) < 0 || Arith::Cmp(l.Sample, this->AverageHi) > 0))
+      {
+        continue;
+      }
+      ++l.Counted;
+      this->Classify(this->Functions[0], l, l.Classified[0]);
+      if (additive)
+      {
+        Convert(this->ACor, this->Same.ClsCor, l.Alpha, l.Classified[0]);
+        this->ACor.Mul(l.Corrected, l.Alpha, this->Exponent);
+        Convert(this->ACmp, this->Same.CorCmp, l.AlphaD, l.Corrected);
+      }
+      else
+      {
+        Convert(this->ACmp, this->Same.ClsCmp, l.AlphaD, l.Classified[0]);
+      }
+      this->ACls.Sub(l.CDiff, l.Sample, this->NormalizationLo);
+      this->ACls.Div(l.CT, l.CDiff, this->NormalizationWidth);
+      Convert(this->ACmp, this->Same.ClsCmp, l.Colour[0], l.CT);
+      this->ACmp.Mul(l.Product, l.AlphaD, l.Colour[0]);
+      this->ACmp.Add(l.AccColour[0], l.AccColour[0], l.Product);
+    }
+  }
+
+  // Isosurface, as VTK's GPU ray caster finds its surfaces: the first sample
+  // fixes the interval of iso-values it lies in; a later sample below the
+  // interval's lower value or above its upper one crosses that value (one
+  // per sample), which is then classified and composited.
+  PDVR_ALWAYS_INLINE void CrossIsoValues()
+  {
+    const int last = static_cast<int>(this->Iso.size()) - 2; // the number of iso-values
+    bool crossed[L];
+    bool any = false;
+    for (int i = 0; i < L; ++i)
+    {
+      Lane& l = this->Lanes[i];
+      crossed[i] = false;
+      if (l.Pixel < 0)
+      {
+        continue;
+      }
+      int& k = l.IsoInterval;
+      if (l.N == 0)
+      {
+        k = last >> 1;
+        while (Arith::Cmp(l.Sample, this->Iso[k]) > 0)
+        {
+          ++k;
+        }
+        while (Arith::Cmp(l.Sample, this->Iso[k]) < 0)
+        {
+          --k;
+        }
+        continue;
+      }
+      k = std::min(std::max(k, 0), last);
+      int surface = -1;
+      if (Arith::Cmp(l.Sample, this->Iso[k]) < 0)
+      {
+        surface = k--;
+      }
+      if (Arith::Cmp(l.Sample, this->Iso[k + 1]) > 0)
+      {
+        surface = ++k;
+      }
+      if (surface >= 0)
+      {
+        Arith::Copy(l.Sample, this->Iso[surface]);
+        this->ClassifyUncorrected(l);
+        crossed[i] = any = true;
+      }
+    }
+    if (any)
+    {
+      this->CompositeLanes(crossed);
+    }
   }
 
   RoundedFunction Round(const PiecewiseLinear& f)
@@ -609,6 +861,9 @@ private:
   long Dim[3];
   int Channels = 1;
   bool Nearest = false;
+  BlendMode Blend = BlendMode::Composite;
+  std::vector<V> Iso;
+  V NormalizationLo, NormalizationWidth, AverageLo, AverageHi;
   bool Skipping = false;
   bool ZeroSkipping = false;
   double ColourSampleLimit = 0.0;

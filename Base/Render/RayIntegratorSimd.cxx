@@ -146,6 +146,7 @@ bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, con
 {
   const StageLanes lanes(kernels, settings.Formats);
   return SimdIntegratorAvailable() && settings.Interpolation == SampleInterpolation::Linear &&
+    settings.Blend == BlendMode::Composite &&
     (lanes.Native || lanes.Rounded || lanes.ErrorFree || lanes.Double);
 }
 

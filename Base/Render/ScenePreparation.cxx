@@ -466,12 +466,47 @@ const char* SampleInterpolationName(SampleInterpolation i)
   return "unknown";
 }
 
+const char* BlendModeName(BlendMode b)
+{
+  switch (b)
+  {
+    case BlendMode::Composite:
+      return "composite";
+    case BlendMode::MaximumIntensity:
+      return "maximum";
+    case BlendMode::MinimumIntensity:
+      return "minimum";
+    case BlendMode::AverageIntensity:
+      return "average";
+    case BlendMode::Additive:
+      return "additive";
+    case BlendMode::Isosurface:
+      return "isosurface";
+  }
+  return "unknown";
+}
+
 std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& tf,
   const IntegrationSettings& settings, PreparedScene* scene, int threads)
 {
   PreparedScene& s = *scene;
   s = PreparedScene();
   s.Volume = volume;
+  for (double v : settings.IsoValues)
+  {
+    if (!std::isfinite(v))
+    {
+      return "an iso-value is not finite";
+    }
+  }
+  if (!std::isfinite(settings.NormalizationRange[0]) || !std::isfinite(settings.NormalizationRange[1]))
+  {
+    return "the normalization range of the blend mode is not finite";
+  }
+  if (!(settings.AverageRange[0] <= settings.AverageRange[1]))
+  {
+    return "the average-intensity range is empty or not a number";
+  }
   const std::string err = ChooseBackend(settings, s);
   if (!err.empty())
   {
@@ -502,14 +537,16 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
 
   // The rounded voxels are kept for the fast back-end; for MPFR only while
   // the blocks are built.
-  const bool needRounded = s.Chosen == Backend::Fast || settings.EmptySpaceSkipping;
+  const bool needRounded =
+    s.Chosen == Backend::Fast || (settings.EmptySpaceSkipping && settings.Blend == BlendMode::Composite);
   bool identity = s.Chosen == Backend::Fast && s.Kernels[1] == Kernel::NativeDouble;
   bool useFloat = false;
   if (needRounded)
   {
     RoundVoxels(volume, grid, settings, threads, s, useFloat, identity);
   }
-  if (settings.EmptySpaceSkipping)
+  // The blocks serve composite blending only (RayIntegrator.cxx).
+  if (settings.EmptySpaceSkipping && settings.Blend == BlendMode::Composite)
   {
     if (useFloat)
     {

@@ -42,21 +42,44 @@ enum class SampleInterpolation : int
 };
 const char* SampleInterpolationName(SampleInterpolation i);
 
+// How the samples of a ray make its pixel (vtkVolumeMapper's blend modes,
+// with VTK's numbering; docs/numerics.md section 3a).
+enum class BlendMode : int
+{
+  Composite = 0,        // emission-absorption, front to back
+  MaximumIntensity = 1, // the classified largest sample
+  MinimumIntensity = 2, // the classified smallest sample
+  AverageIntensity = 3, // grey: the mean of opacity x normalized value
+  Additive = 4,         // grey: the sum of corrected opacity x normalized value
+  Isosurface = 5        // composited surfaces where the samples cross iso-values
+};
+const char* BlendModeName(BlendMode b);
+
 struct IntegrationSettings
 {
   StageFormats Formats = StageFormats::Uniform(NumberFormat());
   SampleInterpolation Interpolation = SampleInterpolation::Linear;
+  BlendMode Blend = BlendMode::Composite;
+  // Isosurface: the iso-values (binary64), ascending, at least one.
+  std::vector<double> IsoValues;
+  // Average and Additive: the range over which a sample value v is
+  // normalized, (v - lo) / (hi - lo), as VTK's GPU mapper normalizes its
+  // texture (the scalars' finite range).
+  double NormalizationRange[2] = { 0.0, 1.0 };
+  // Average: only samples whose value lies in [lo, hi] count
+  // (vtkVolumeMapper::AverageIPScalarRange).
+  double AverageRange[2] = { -std::numeric_limits<double>::max(), std::numeric_limits<double>::max() };
   // Opacity-correction exponent d / d_r, given as a quotient of two doubles and
   // rounded once to the correction format: (1, s) when d_r is one voxel.
   double CorrectionNumerator = 1.0;
   double CorrectionDenominator = 1.0;
   // Stop a ray once accumulated opacity is exactly 1: every later update adds
-  // RN(0 * x) = +0, so the bits cannot change.
+  // RN(0 * x) = +0, so the bits cannot change (Composite and Isosurface).
   bool EarlyTermination = true;
   // Skip work that provably changes no bit: samples in blocks whose values
   // classify to opacity exactly 0, and the colour classification and
   // compositing of any sample whose corrected opacity is exactly 0 (each
-  // would add RN(T * (c * 0)) = +-0).
+  // would add RN(T * (c * 0)) = +-0). Composite blending only.
   bool EmptySpaceSkipping = true;
   Backend Arithmetic = Backend::Automatic;
   // On processors with AVX2, integrate four rays per register where every

@@ -107,13 +107,15 @@ def _mapper(renderer, jitter=False):
     raise RenderError("unknown real renderer '%s' (known: vtk-gpu, vtk-fixed-point)" % renderer)
 
 
-def render_real(renderer, image, prop, camera, size, sample_distance, max_frames=4, jitter=False):
+def render_real(renderer, image, prop, camera, size, sample_distance, max_frames=4, jitter=False, blend_mode=0):
     """The real mapper's image (H x W x 4 floats in [0, 1]) and a record of
-    how it was made (OpenGL strings, frames rendered)."""
+    how it was made (OpenGL strings, frames rendered). blend_mode: VTK's
+    vtkVolumeMapper blend mode number (0 Composite)."""
     hold_display(required=False)
     ren, win = offscreen_window(size)
     try:
-        return _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames, jitter)
+        return _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames, jitter,
+                          blend_mode)
     finally:
         # Each window holds an X connection and a GL context: release them
         # now, not when Python collects the objects (an audit renders many).
@@ -121,11 +123,12 @@ def render_real(renderer, image, prop, camera, size, sample_distance, max_frames
         win.Finalize()
 
 
-def _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames, jitter):
+def _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames, jitter, blend_mode):
     from vtkmodules.vtkRenderingCore import vtkVolume
     gl_renderer, gl_version = opengl_info(win)
     mapper = _mapper(renderer, jitter)
     mapper.SetInputData(image)
+    mapper.SetBlendMode(blend_mode)
     mapper.SetAutoAdjustSampleDistances(0)
     mapper.SetSampleDistance(sample_distance)
     volume = vtkVolume()
@@ -145,4 +148,5 @@ def _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, m
         raise RenderError("%s: %d frames of the same scene still differ (an unstable renderer)"
                           % (renderer, max_frames))
     return current, {"renderer": renderer, "opengl_renderer": gl_renderer, "opengl_version": gl_version,
-                     "frames": frame, "sample_distance": sample_distance, "jitter": bool(jitter)}
+                     "frames": frame, "sample_distance": sample_distance, "jitter": bool(jitter),
+                     "blend_mode": blend_mode}

@@ -149,10 +149,28 @@ Scene RandomScene(std::mt19937_64& rng)
   {
     s.Settings.Interpolation = SampleInterpolation::Nearest;
   }
+  // Half the scenes blend otherwise (VTK's numbering: 1..5 after Composite).
+  if (rng() & 1)
+  {
+    s.Settings.Blend = static_cast<BlendMode>(1 + rng() % 5);
+    const int isoValues = static_cast<int>(rng() % 4);
+    for (int i = 0; i < isoValues; ++i)
+    {
+      s.Settings.IsoValues.push_back(Uniform(rng, lo, hi));
+    }
+    s.Settings.NormalizationRange[0] = lo;
+    s.Settings.NormalizationRange[1] = (rng() % 8 == 0) ? lo : hi;
+    if (rng() & 1)
+    {
+      s.Settings.AverageRange[0] = Uniform(rng, lo, hi);
+      s.Settings.AverageRange[1] = Uniform(rng, s.Settings.AverageRange[0], hi);
+    }
+  }
   char buf[256];
-  std::snprintf(buf, sizeof buf, "dims %dx%dx%d s=%g p=%d..%d channels=%d %s %s", d[0], d[1], d[2],
+  std::snprintf(buf, sizeof buf, "dims %dx%dx%d s=%g p=%d..%d channels=%d %s %s %s", d[0], d[1], d[2],
     sv, s.Settings.Formats.Formats[0].Precision, s.Settings.Formats.Formats[4].Precision,
-    channels, s.Camera.Parallel ? "parallel" : "perspective", SampleInterpolationName(s.Settings.Interpolation));
+    channels, s.Camera.Parallel ? "parallel" : "perspective", SampleInterpolationName(s.Settings.Interpolation),
+    BlendModeName(s.Settings.Blend));
   s.Description = buf;
   return s;
 }

@@ -1,7 +1,7 @@
 """Runs inside the ParaView GUI (paraview --script) for test_gui_refusals.sh:
 the Wavelet shown as "Precision Volume" on one exact background colour, no
 orientation axes and no scalar bar (so that any pixel of another colour in
-the view is the volume). The panel's fields are clicked by xdotool; the
+the view is the volume), one iso-value at mid-range. The panel's fields are clicked by xdotool; the
 plugin writes what the panel shows to PDVR_PANEL_STATE."""
 import os
 import traceback
@@ -19,6 +19,9 @@ try:
     rep.SetRepresentationType("Precision Volume")
     simple.ColorBy(rep, ("POINTS", "RTData"))
     rep.SetScalarBarVisibility(view, False)
+    # One iso-value at mid-range, so that Isosurface blending draws a surface.
+    lo, hi = source.PointData["RTData"].GetRange()
+    rep.IsosurfaceValues = [0.5 * (lo + hi)]
     simple.SetActiveSource(source)
     simple.ResetCamera(view)
     simple.Render(view)

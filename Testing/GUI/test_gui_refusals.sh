@@ -6,8 +6,8 @@
 # under "Stock Volume Settings". A click on Shade: the view shows nothing but
 # its background, the panel's line says why in red, Output Messages (the
 # terminal log) carry the render error; a second click: the volume is back.
-# Blend Mode set to Isosurface from the keyboard: refused the same way, and
-# back to Composite. Screenshots are kept next to OUTPUT_PNG.
+# Blend Mode from the keyboard: Isosurface is honoured (a surface is drawn),
+# Slice refused the same way as Shade, and back to Composite. Screenshots are kept next to OUTPUT_PNG.
 #   test_gui_refusals.sh PLUGIN_DIR OUTPUT_PNG
 set -euo pipefail
 plugin_dir="$1"
@@ -54,6 +54,25 @@ def screenshot(suffix):
     return path
 
 
+def differing_pixels(a, b):
+    """Pixels that differ between two screenshots (ImageMagick's AE count)."""
+    out = subprocess.run(["compare", "-metric", "AE", a, b, "null:"], capture_output=True, text=True)
+    return int(float(out.stderr.split()[0]))
+
+
+def settled_screenshot(suffix):
+    """A screenshot once the view has stopped changing (the still frame after
+    any coarser ones): two in a row that agree."""
+    path = screenshot(suffix)
+    for _ in range(10):
+        again = screenshot(suffix + "_again")
+        same = differing_pixels(path, again) == 0
+        os.replace(again, path)
+        if same:
+            break
+    return path
+
+
 def volume_pixels(path):
     """Pixels of the view (the background's bounding box) that are not the background."""
     out = subprocess.run(["convert", path, "-strip", "-depth", "8", "rgb:-"], capture_output=True, check=True).stdout
@@ -91,7 +110,7 @@ def reach(name):
 s = wait("the panel with the stock Volume settings", lambda s: "Shade" in s.get("widgets", {}) and "panel_viewport" in s)
 check("Shade" in s.get("widgets", {}) and "BlendMode" in s.get("widgets", {}),
       "the Precision Volume's panel has the stock Volume's Shade and Blend Mode fields")
-before = screenshot("_before")
+before = settled_screenshot("_before")
 drawn = volume_pixels(before)
 check(drawn > 2000, "the Precision Volume is drawn (%d view pixels of the volume)" % drawn)
 check("Honoured" in s.get("refused_settings", ""), "the panel's line: %s" % s.get("refused_settings"))
@@ -112,25 +131,45 @@ rect = reach("Shade")
 x, y, w, h = rect
 xdo("mousemove", x + 9, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.2", "mousemove", 5, 5)
 s = wait("Shade off again", lambda s: "Honoured" in s.get("refused_settings", ""))
-back = screenshot("_shade_off")
+back = settled_screenshot("_shade_off")
 check(volume_pixels(back) == drawn, "Shade off: the volume is back (%d pixels, %d before)" % (volume_pixels(back), drawn))
 
 # Blend Mode from the keyboard: a click gives the combo box the focus (and
-# opens its list), Down picks Isosurface, Return takes it.
-rect = reach("BlendMode")
-check(rect is not None, "the Blend Mode field scrolled into view (%s)" % rect)
-x, y, w, h = rect
-# (the combo box may reach past the panel's visible width: click its left part)
-xdo("mousemove", x + 30, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.8", "key", "Down", "sleep", "0.3", "key", "Return")
-s = wait("the refusal of the Isosurface blend", lambda s: "Not drawn" in s.get("refused_settings", ""))
-check("Blend Mode Isosurface" in s.get("refused_settings", ""), "Isosurface blending refused: %s" % s.get("refused_settings"))
+# opens its list), Down picks the next mode, Return takes it. Isosurface is
+# honoured (another image, still drawn); Slice is refused.
+def pick_blend_mode(key, times):
+    rect = reach("BlendMode")
+    check(rect is not None, "the Blend Mode field scrolled into view (%s)" % rect)
+    x, y, w, h = rect
+    # (the combo box may reach past the panel's visible width: click its left part)
+    keys = []
+    for _ in range(times):
+        keys += ["key", key, "sleep", "0.3"]
+    xdo("mousemove", x + 30, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.8", *keys, "key", "Return")
+
+
+pick_blend_mode("Down", 1)
 iso = screenshot("_isosurface")
-check(volume_pixels(iso) == 0, "with Blend Mode Isosurface nothing is drawn (%d)" % volume_pixels(iso))
-rect = reach("BlendMode")
-x, y, w, h = rect
-xdo("mousemove", x + 30, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.8", "key", "Up", "sleep", "0.3", "key", "Return")
+for _ in range(15):  # until the view shows the new blend mode
+    if differing_pixels(iso, before) > 500:
+        break
+    iso = screenshot("_isosurface")
+s = state()
+check("Honoured" in s.get("refused_settings", ""), "Isosurface blending honoured: %s" % s.get("refused_settings"))
+check(volume_pixels(iso) > 1000, "with Blend Mode Isosurface the surface is drawn (%d pixels)" % volume_pixels(iso))
+check(differing_pixels(iso, before) > 500,
+      "Isosurface gives another image than Composite (%d pixels differ)" % differing_pixels(iso, before))
+pick_blend_mode("Down", 1)
+s = wait("the refusal of the Slice blend", lambda s: "Not drawn" in s.get("refused_settings", ""))
+check("Blend Mode Slice" in s.get("refused_settings", ""), "Slice blending refused: %s" % s.get("refused_settings"))
+sliced = screenshot("_slice")
+# ParaView shows its slice-plane widget (thin lines and arrows) with Slice:
+# those pixels only, a few percent of the volume's.
+check(0 <= volume_pixels(sliced) < drawn // 20,
+      "with Blend Mode Slice the volume is not drawn (%d pixels: ParaView's plane widget)" % volume_pixels(sliced))
+pick_blend_mode("Up", 2)
 s = wait("Composite again", lambda s: "Honoured" in s.get("refused_settings", ""))
-final = screenshot("")
+final = settled_screenshot("")
 check(volume_pixels(final) == drawn, "Composite again: the volume is back (%d pixels)" % volume_pixels(final))
 finish("test_gui_refusals")
 PY

@@ -4,10 +4,11 @@ opacity function and ScalarOpacityUnitDistance (ParaView's convention is the
 representation's default); the paper's per-voxel convention
 (VoxelOpacityUnitDistance on) gives a visibly different one.
 
-Then each property the Precision Volume honours beyond that scene (PROPERTY
-_VARIANTS: Nearest interpolation so far) must change its image and match the
-stock Volume's with the same property: SNR >= 25 dB (issue 27's target; the
-stock is fp32 on llvmpipe with jittered rays).
+Then each property the Precision Volume honours beyond that scene
+(PROPERTY_VARIANTS: Nearest interpolation, Isosurface blending) must change its image
+and match the stock Volume's with the same property: SNR >= 25 dB (issue
+27's target; the stock is fp32 on llvmpipe with jittered rays) for Nearest,
+>= 18 dB for Isosurface (why: at PROPERTY_VARIANTS).
 
 Scenes: the plugin's Marschner-Lobb source (always there) and the held-out
 MRI head-mr from shared/data through precisiondvr.data. Without the shared
@@ -22,7 +23,7 @@ from paraview import simple
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from precisiondvr import data, paraview_support
+from precisiondvr import data, icet, paraview_support
 import precisiondvr_vtk.PrecisionDVRRendering  # noqa: F401 (wraps the mapper class)
 
 import harness
@@ -108,23 +109,41 @@ def compare_scene(label, source, array):
           "%s: the per-voxel convention renders differently (%.2f dB, %+.2f%%)"
           % (label, snr_voxel, 100.0 * shift_voxel))
     rep.VoxelOpacityUnitDistance = 0
-    for name, settings, defaults in PROPERTY_VARIANTS:
-        compare_variant(label, rep, name, settings, defaults, precision)
+    for name, settings, defaults, least in PROPERTY_VARIANTS:
+        compare_variant(label, rep, name, settings, defaults, least, precision)
     simple.Hide(source, view)
     return snr
 
 
-# (name, the properties set on both representations, their values after).
+# (name, the properties set on both representations, their values after,
+# the least SNR against the stock Volume).
 PROPERTY_VARIANTS = [
-    ("Nearest", {"InterpolationType": "Nearest"}, {"InterpolationType": "Cubic"}),
+    ("Nearest", {"InterpolationType": "Nearest"}, {"InterpolationType": "Cubic"}, 25.0),
+    # A surface is found where a sample crosses its value, so the step
+    # matters: the stock Volume's own still-render step (icet.py). What is
+    # left are pixels at the faces where rays enter: the stock's first sample
+    # lies a jittered fraction of a step past the entry, ours at it, so a
+    # crossing between those two positions is seen by one and not the other
+    # (Python.blend_modes shows the same faces against VTK's GPU mapper
+    # without jitter): 21.7 dB on Marschner-Lobb, 19.8 dB on head-mr.
+    ("Isosurface", {"BlendMode": "Isosurface", "IsosurfaceValues": "40%,70%", "SamplesPerVoxel": "stock"},
+     {"BlendMode": "Composite", "SamplesPerVoxel": 2.0}, 18.0),
 ]
 
 
-def compare_variant(label, rep, name, settings, defaults, without):
+def compare_variant(label, rep, name, settings, defaults, least, without):
     """With `settings` on the representation: the stock Volume and the
     Precision Volume at fp64 agree, and the setting changes the Precision
     Volume's image (`without`: its image before)."""
     for key, value in settings.items():
+        if key == "IsosurfaceValues":  # percentages of the data range
+            lo, hi = rep.Input.PointData[rep.ColorArrayName[1]].GetRange()
+            value = [lo + float(p.strip("%")) / 100.0 * (hi - lo) for p in value.split(",")]
+        if value == "stock":
+            data_object = rep.Input.GetClientSideObject().GetOutputDataObject(0)
+            spacing, extent = data_object.GetSpacing(), data_object.GetExtent()
+            value = min(abs(x) for x in spacing) / icet.still_sample_distance(spacing, extent)
+            print("%s %s: SamplesPerVoxel %.4f, the stock Volume's still-render step" % (label, name, value))
         setattr(rep, key, value)
     rep.SetRepresentationType("Volume")
     stock = grab("%s-%s-stock" % (label, name))
@@ -137,7 +156,7 @@ def compare_variant(label, rep, name, settings, defaults, without):
     shift = (precision.mean() - stock.mean()) / stock.mean()
     print("%s %s: Precision Volume fp64 against stock Volume: SNR %.2f dB, mean %+.2f%%; "
           "against its own image without it: %.2f dB" % (label, name, snr, 100.0 * shift, changed))
-    check(snr >= 25.0, "%s %s: SNR against the stock Volume %.2f dB >= 25" % (label, name, snr))
+    check(snr >= least, "%s %s: SNR against the stock Volume %.2f dB >= %.0f" % (label, name, snr, least))
     # Honoured, not ignored: the image is nearer the stock Volume's with the
     # setting than its own without it (an ignored setting gives infinity).
     check(changed < snr, "%s %s: the setting changes the image towards the stock Volume's "

@@ -3,19 +3,21 @@ name, never ignored (issue 27, item 7).
 
 In a ParaView render view, each stock Volume setting that changes the stock
 Volume's image and that the Precision Volume does not compute yet (Shade,
-the Isosurface and Slice blend modes, cropping, a separate opacity array,
-the 2-D transfer function; Nearest interpolation under a renderer profile)
-is set as a user would
+the Slice blend mode, cropping, a separate opacity array, the 2-D transfer
+function; Nearest interpolation and Isosurface blending under a renderer
+profile) is set as a user would
 set it: the Precision Volume then draws nothing (the view is its
 background), its render error says "not drawn" and names the setting, and
 the representation's RefusedSettings (the panel's line) names it too. Set
 back, the image is bit for bit the one before. ParaView's Cubic
 interpolation (its default, which VTK 9.2 stores as Linear) is honoured.
 
-Through VTK alone: the mapper's other blend modes (Maximum, Minimum and
-Average Intensity, Additive), its cropping, a clipping plane and a gradient
-opacity function make ComputeImage fail with the setting's name and a zero
-image; a renderer profile given a shaded property refuses it too."""
+Through VTK alone: the mapper's Slice blend mode, the other blend modes
+(Maximum, Minimum and Average Intensity, Additive) under a renderer profile,
+its cropping, a clipping plane and a gradient opacity function make
+ComputeImage fail with the setting's name and a zero image (the other blend
+modes without a profile render); a renderer profile given a shaded property
+refuses it too."""
 import os
 import tempfile
 
@@ -109,8 +111,11 @@ def refused(label, name, settings, restore, stock_differs=True):
 refused("Shade", "Shade", {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0},
         {"Shade": 0})
 lo, hi = source.PointData["RTData"].GetRange()
-refused("Isosurface blending", "Blend Mode Isosurface", {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)]},
-        {"BlendMode": "Composite"})
+# Isosurface blending is computed by the idealized pipeline
+# (test_matches_stock_volume) but not yet by the renderer profiles.
+refused("Isosurface blending under a renderer profile", "Blend Mode Isosurface",
+        {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-gpu"},
+        {"BlendMode": "Composite", "RendererProfile": "idealized (the formats below)"})
 refused("Slice blending", "Blend Mode Slice", {"BlendMode": "Slice"}, {"BlendMode": "Composite"})
 # Nearest interpolation is computed by the idealized pipeline
 # (test_matches_stock_volume checks it) but not yet by the renderer profiles.
@@ -153,10 +158,19 @@ def vtk_refusal(label, name, configure):
 
 volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
 check(m.ComputeImage(volume, R.default_camera(image), 32, 32), "VTK: the plain scene renders (%s)" % m.GetLastError())
-vtk_refusal("maximum intensity", "Blend Mode Maximum Intensity", lambda m, p: m.SetBlendModeToMaximumIntensity())
-vtk_refusal("minimum intensity", "Blend Mode Minimum Intensity", lambda m, p: m.SetBlendModeToMinimumIntensity())
-vtk_refusal("average intensity", "Blend Mode Average Intensity", lambda m, p: m.SetBlendModeToAverageIntensity())
-vtk_refusal("additive", "Blend Mode Additive", lambda m, p: m.SetBlendModeToAdditive())
+# The mapper's other blend modes are computed (test_blend_modes), except
+# under a renderer profile, and Slice.
+for label, name, mode in (("maximum intensity", "Blend Mode Maximum Intensity", 1),
+                          ("minimum intensity", "Blend Mode Minimum Intensity", 2),
+                          ("average intensity", "Blend Mode Average Intensity", 3),
+                          ("additive", "Blend Mode Additive", 4)):
+    volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
+    m.SetBlendMode(mode)
+    check(m.ComputeImage(volume, R.default_camera(image), 32, 32), "VTK: %s rendered (%s)" % (label, m.GetLastError()))
+    vtk_refusal(label + " under a renderer profile", name,
+                lambda m, p, mode=mode: (m.SetBlendMode(mode), m.GetRenderSettings().SetRendererProfile("vtk-gpu")))
+vtk_refusal("slice", "Blend Mode Slice", lambda m, p: m.SetBlendModeToSlice())
+vtk_refusal("an unknown blend mode", "Blend Mode 9", lambda m, p: m.SetBlendMode(9))
 vtk_refusal("cropping", "Use Cropping", lambda m, p: m.CroppingOn())
 
 

@@ -1,10 +1,11 @@
-// Nearest-voxel sampling (vtkVolumeProperty's Nearest) is what
-// docs/numerics.md says it is, not only the same bits on both back-ends
-// (TestBackendsAgree checks that):
-//  1. at fp64 with s = 1 or 2, every pixel equals a plain-double
-//     re-implementation of the documented order of operations, written here
-//     from the documentation (positions added up per step, the fraction per
-//     axis as for trilinear sampling, the upper corner from exactly 1/2);
+// The renderer is what docs/numerics.md says it is, not only the same bits
+// on both back-ends (TestBackendsAgree checks that):
+//  1. at fp64 with s = 1 or 2, every pixel of every blend mode (Composite,
+//     Maximum, Minimum and Average Intensity, Additive, Isosurface) with
+//     trilinear and nearest sampling equals a plain-double re-implementation
+//     of the documented order of operations, written here from the
+//     documentation (positions added up per step, the fraction per axis, the
+//     seven lerps or the nearest voxel, the blend mode's own arithmetic);
 //  2. on a volume of only 0 and 1 under an opacity that is 0 at both, nearest
 //     sampling draws nothing (every sample is a voxel value) while trilinear
 //     sampling draws the boundaries (samples in between);
@@ -54,43 +55,159 @@ double Classify(const PiecewiseLinear& f, double v)
   return f.Y[j] + ((v - f.X[j]) / dx) * (f.Y[j + 1] - f.Y[j]);
 }
 
-// One ray with nearest sampling, every operation in binary64; s is 1 or 2
-// (the correction exponent 1/s is then exact and x^(1/2) is sqrt).
+// The sample at position x (index space) as section 3 step 2 gives it.
+double Sample(const Scene& sc, const double x[3])
+{
+  const int* d = sc.Grid.Dimensions;
+  long i0[3], i1[3];
+  double f[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    i0[k] = std::min(std::max(static_cast<long>(std::floor(x[k])), 0L), std::max(d[k] - 2L, 0L));
+    i1[k] = std::min(i0[k] + 1, d[k] - 1L);
+    f[k] = std::min(std::max(x[k] - static_cast<double>(i0[k]), 0.0), 1.0);
+  }
+  auto voxel = [&](long a, long b, long c) {
+    return sc.Values[static_cast<size_t>(a + d[0] * (b + static_cast<long>(d[1]) * c))];
+  };
+  if (sc.Settings.Interpolation == SampleInterpolation::Nearest)
+  {
+    return voxel(f[0] >= 0.5 ? i1[0] : i0[0], f[1] >= 0.5 ? i1[1] : i0[1], f[2] >= 0.5 ? i1[2] : i0[2]);
+  }
+  auto lerp = [](double a, double b, double t) { return a + t * (b - a); };
+  const double x00 = lerp(voxel(i0[0], i0[1], i0[2]), voxel(i1[0], i0[1], i0[2]), f[0]);
+  const double x10 = lerp(voxel(i0[0], i1[1], i0[2]), voxel(i1[0], i1[1], i0[2]), f[0]);
+  const double x01 = lerp(voxel(i0[0], i0[1], i1[2]), voxel(i1[0], i0[1], i1[2]), f[0]);
+  const double x11 = lerp(voxel(i0[0], i1[1], i1[2]), voxel(i1[0], i1[1], i1[2]), f[0]);
+  return lerp(lerp(x00, x10, f[1]), lerp(x01, x11, f[1]), f[2]);
+}
+
+// Front-to-back compositing of one sample's colours and opacity a_d.
+void Composite(const Scene& sc, double v, double ad, double C[3], double& A)
+{
+  const double T = 1.0 - A;
+  for (size_t c = 0; c < sc.Functions.Colour.size(); ++c)
+  {
+    C[c] += T * (Classify(sc.Functions.Colour[c], v) * ad);
+  }
+  A += T * ad;
+}
+
+// One ray, every operation in binary64; s is 1 or 2 (the correction
+// exponent 1/s is then exact and x^(1/2) is sqrt).
 void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4])
 {
+  const IntegrationSettings& st = sc.Settings;
+  std::fill(rgba, rgba + 4, 0.0);
+  if (ray.Samples == 0)
+  {
+    return; // a ray that misses the volume leaves its pixel empty
+  }
   double C[3] = { 0, 0, 0 }, A = 0.0;
   double pos[3] = { ray.Entry[0], ray.Entry[1], ray.Entry[2] };
-  const int* d = sc.Grid.Dimensions;
+  double extreme = 0.0, sum = 0.0;
+  long long counted = 0;
+  std::vector<double> iso = st.IsoValues;
+  std::sort(iso.begin(), iso.end());
+  iso.insert(iso.begin(), -HUGE_VAL);
+  iso.push_back(HUGE_VAL);
+  const int last = static_cast<int>(iso.size()) - 2;
+  int k = 0;
+  const double lo = st.NormalizationRange[0];
+  const double w = st.NormalizationRange[1] - lo > 0.0 ? st.NormalizationRange[1] - lo : 1.0;
   for (long long n = 0; n < ray.Samples; ++n)
   {
     if (n > 0)
     {
-      for (int k = 0; k < 3; ++k)
+      for (int j = 0; j < 3; ++j)
       {
-        pos[k] += ray.Step[k];
+        pos[j] += ray.Step[j];
       }
     }
-    long idx[3];
-    for (int k = 0; k < 3; ++k)
+    const double v = Sample(sc, pos);
+    switch (st.Blend)
     {
-      const long cell = std::min(std::max(static_cast<long>(std::floor(pos[k])), 0L), std::max(d[k] - 2L, 0L));
-      const double frac = std::min(std::max(pos[k] - static_cast<double>(cell), 0.0), 1.0);
-      const long upper = std::min(cell + 1, d[k] - 1L);
-      idx[k] = frac >= 0.5 ? upper : cell;
+      case BlendMode::Composite:
+      {
+        const double a = Classify(sc.Functions.Opacity, v);
+        Composite(sc, v, s == 1.0 ? 1.0 - (1.0 - a) : 1.0 - std::sqrt(1.0 - a), C, A);
+        break;
+      }
+      case BlendMode::MaximumIntensity:
+      case BlendMode::MinimumIntensity:
+        if (n == 0 || (st.Blend == BlendMode::MaximumIntensity ? v > extreme : v < extreme))
+        {
+          extreme = v;
+        }
+        break;
+      case BlendMode::AverageIntensity:
+      case BlendMode::Additive:
+      {
+        if (st.Blend == BlendMode::AverageIntensity && (v < st.AverageRange[0] || v > st.AverageRange[1]))
+        {
+          break;
+        }
+        ++counted;
+        const double a = Classify(sc.Functions.Opacity, v);
+        const double weight = st.Blend == BlendMode::Additive ? a * (1.0 / s) : a;
+        sum += weight * ((v - lo) / w);
+        break;
+      }
+      case BlendMode::Isosurface:
+      {
+        if (n == 0)
+        {
+          k = last >> 1;
+          while (v > iso[k])
+          {
+            ++k;
+          }
+          while (v < iso[k])
+          {
+            --k;
+          }
+          break;
+        }
+        k = std::min(std::max(k, 0), last);
+        int surface = -1;
+        if (v < iso[k])
+        {
+          surface = k--;
+        }
+        if (v > iso[k + 1])
+        {
+          surface = ++k;
+        }
+        if (surface >= 0)
+        {
+          Composite(sc, iso[surface], Classify(sc.Functions.Opacity, iso[surface]), C, A);
+        }
+        break;
+      }
     }
-    const double v = sc.Values[static_cast<size_t>(idx[0] + d[0] * (idx[1] + static_cast<long>(d[1]) * idx[2]))];
-    const double a = Classify(sc.Functions.Opacity, v);
-    const double ad = s == 1.0 ? 1.0 - (1.0 - a) : 1.0 - std::sqrt(1.0 - a);
-    const double T = 1.0 - A;
-    for (size_t c = 0; c < sc.Functions.Colour.size(); ++c)
-    {
-      C[c] += T * (Classify(sc.Functions.Colour[c], v) * ad);
-    }
-    A += T * ad;
     if (A == 1.0)
     {
       break;
     }
+  }
+  if (st.Blend == BlendMode::MaximumIntensity || st.Blend == BlendMode::MinimumIntensity)
+  {
+    Composite(sc, extreme, Classify(sc.Functions.Opacity, extreme), C, A);
+  }
+  if (st.Blend == BlendMode::AverageIntensity || st.Blend == BlendMode::Additive)
+  {
+    if (st.Blend == BlendMode::AverageIntensity)
+    {
+      if (counted == 0)
+      {
+        return;
+      }
+      sum /= static_cast<double>(counted);
+    }
+    sum = std::min(std::max(sum, 0.0), 1.0);
+    rgba[0] = rgba[1] = rgba[2] = sum;
+    rgba[3] = 1.0;
+    return;
   }
   const bool grey = sc.Functions.Colour.size() == 1;
   for (int c = 0; c < 3; ++c)
@@ -148,7 +265,19 @@ Scene RandomScene(std::mt19937_64& rng, double s)
   sc.Settings.Formats = StageFormats::Uniform(NumberFormat());
   sc.Settings.CorrectionNumerator = 1.0;
   sc.Settings.CorrectionDenominator = s;
-  sc.Settings.Interpolation = SampleInterpolation::Nearest;
+  sc.Settings.Interpolation = (rng() & 1) ? SampleInterpolation::Nearest : SampleInterpolation::Linear;
+  sc.Settings.Blend = static_cast<BlendMode>(rng() % 6);
+  for (int i = static_cast<int>(rng() % 4); i > 0; --i)
+  {
+    sc.Settings.IsoValues.push_back(std::floor(Uniform(rng, 0.0, 256.0)) + 0.5);
+  }
+  sc.Settings.NormalizationRange[0] = 0.0;
+  sc.Settings.NormalizationRange[1] = 255.0;
+  if (rng() & 1)
+  {
+    sc.Settings.AverageRange[0] = 40.0;
+    sc.Settings.AverageRange[1] = 200.0;
+  }
   return sc;
 }
 
@@ -172,7 +301,8 @@ void CheckAgainstReference()
 {
   std::mt19937_64 rng(20261222);
   long pixels = 0, hit = 0, mismatches = 0;
-  for (int n = 0; n < 200; ++n)
+  long perMode[6] = { 0, 0, 0, 0, 0, 0 };
+  for (int n = 0; n < 400; ++n)
   {
     const double s = (n & 1) ? 2.0 : 1.0;
     const Scene sc = RandomScene(rng, s);
@@ -195,6 +325,7 @@ void CheckAgainstReference()
           const double* got = &img[4 * (j * sc.Width + i)];
           ++pixels;
           hit += ray.Samples > 0;
+          perMode[static_cast<int>(sc.Settings.Blend)] += ray.Samples > 0 && got[3] != 0.0;
           if (std::memcmp(ref, got, sizeof ref) != 0)
           {
             if (++mismatches <= 5)
@@ -207,8 +338,15 @@ void CheckAgainstReference()
       }
     }
   }
-  std::printf("nearest at fp64 against the plain-double reference: %ld pixels (%ld hit), %ld mismatches\n",
-    pixels, hit, mismatches);
+  std::printf("fp64 against the plain-double reference: %ld pixels (%ld hit), %ld mismatches; drawn "
+              "pixels per blend mode:", pixels, hit, mismatches);
+  for (int m = 0; m < 6; ++m)
+  {
+    std::printf(" %s %ld", BlendModeName(static_cast<BlendMode>(m)), perMode[m]);
+    // Every mode must have drawn something, or the comparison shows nothing.
+    PDVR_CHECK(perMode[m] > 100);
+  }
+  std::printf("\n");
   PDVR_CHECK(mismatches == 0);
   PDVR_CHECK(hit > pixels / 5);
 }

@@ -1,0 +1,117 @@
+"""pvpython: VTK's blend modes on vtkPrecisionVolumeMapper at fp64 give the
+image of VTK's GPU ray caster (vtkOpenGLGPUVolumeRayCastMapper on this
+machine's OpenGL, jitter off, the same sample distance and opacity unit
+distance) for the same scene: Maximum, Minimum and Average Intensity,
+Additive and Isosurface, with Composite for scale. Target (issue 27): SNR
+>= 25 dB for Maximum Intensity, the mode the issue names; every other mode
+>= 20 dB (the stock is fp32 with 8-bit textures and an 8-bit framebuffer).
+Each mode must also change the image against Composite, so that an ignored
+blend mode cannot pass.
+
+Scenes: Marschner-Lobb 40^3 (built in) and the held-out MRI head-mr from
+shared/data; without that folder the built-in scene still runs and the test
+exits 77 (skipped, never passed)."""
+import math
+import os
+import sys
+
+import numpy as np
+
+from precisiondvr import data
+from precisiondvr import real_renderers
+from precisiondvr import render as R
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
+
+import harness
+from harness import check, finish
+
+SIZE = (128, 128)
+S = 2.0  # samples per voxel: the GPU mapper's sample distance is voxel / S
+MODES = [  # (name, VTK blend mode, least SNR against the GPU mapper)
+    ("composite", 0, 25.0),
+    ("maximum", 1, 25.0),
+    ("minimum", 2, 20.0),
+    ("average", 3, 20.0),
+    ("additive", 4, 20.0),
+    # A crossing between the entry and VTK's first sample, one step past it,
+    # is ours alone: pixels along the faces where rays enter (about 2% of
+    # the drawn ones on Marschner-Lobb) make the difference.
+    ("isosurface", 5, 20.0),
+]
+
+
+def scene_property(lo, hi):
+    """Opacity from 0.05 to 0.6 over the range (so that Minimum shows
+    something), an RGB ramp, linear interpolation, iso-values at 40% and 70%."""
+    op = vtkPiecewiseFunction()
+    op.AddPoint(lo, 0.05)
+    op.AddPoint(lo + 0.3 * (hi - lo), 0.1)
+    op.AddPoint(hi, 0.6)
+    col = vtkColorTransferFunction()
+    col.AddRGBPoint(lo, 0.1, 0.2, 0.9)
+    col.AddRGBPoint(0.5 * (lo + hi), 0.9, 0.9, 0.2)
+    col.AddRGBPoint(hi, 1.0, 0.3, 0.1)
+    prop = vtkVolumeProperty()
+    prop.SetScalarOpacity(op)
+    prop.SetColor(col)
+    prop.SetInterpolationTypeToLinear()
+    prop.GetIsoSurfaceValues().SetValue(0, lo + 0.4 * (hi - lo))
+    prop.GetIsoSurfaceValues().SetValue(1, lo + 0.7 * (hi - lo))
+    return prop
+
+
+def ours(image, prop, camera, blend):
+    """Our mapper's RGBA image (rows from the bottom, premultiplied)."""
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
+    from vtkmodules.vtkRenderingCore import vtkVolume
+    mapper = vtkPrecisionVolumeMapper()
+    mapper.SetInputData(image)
+    R.set_values(mapper, {"Format": "fp64", "SamplesPerVoxel": S, "VoxelOpacityUnitDistance": 0})
+    mapper.SetBlendMode(blend)
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    ok = mapper.ComputeImage(volume, camera, SIZE[0], SIZE[1])
+    check(ok, "our mapper renders blend mode %d (%s)" % (blend, mapper.GetLastError()))
+    return R.to_numpy(mapper.GetOutputImage())
+
+
+def snr_db(reference, test):
+    noise = ((reference - test) ** 2).sum()
+    return math.inf if noise == 0 else 10.0 * math.log10((reference ** 2).sum() / noise)
+
+
+def compare(label, image):
+    lo, hi = image.GetPointData().GetScalars().GetFiniteRange(0)
+    prop = scene_property(lo, hi)
+    camera = R.default_camera(image)
+    spacing = image.GetSpacing()
+    dims = image.GetDimensions()
+    voxel = min(abs(spacing[k]) for k in range(3) if dims[k] > 1)
+    images = {}
+    for name, blend, least in MODES:
+        gpu, record = real_renderers.render_real("vtk-gpu", image, prop, camera, SIZE, voxel / S, blend_mode=blend)
+        mine = ours(image, prop, camera, blend)
+        images[name] = mine
+        # RGB of the premultiplied images (alpha is 1 for Average and Additive).
+        snr = snr_db(gpu[:, :, :3], mine[:, :, :3])
+        print("%s %s: against VTK's GPU mapper (%s) SNR %.2f dB, mean %.4f (GPU %.4f)"
+              % (label, name, record["opengl_renderer"], snr, mine[:, :, :3].mean(), gpu[:, :, :3].mean()))
+        check(gpu[:, :, :3].mean() > 0.002, "%s %s: the GPU mapper draws something" % (label, name))
+        check(snr >= least, "%s %s: SNR %.2f dB >= %.0f" % (label, name, snr, least))
+    for name, _, _ in MODES[1:]:
+        changed = snr_db(images["composite"][:, :, :3], images[name][:, :, :3])
+        check(changed < 15.0, "%s %s: another image than Composite's (%.2f dB to it)" % (label, name, changed))
+
+
+real_renderers.hold_display()
+compare("marschner-lobb", data.marschner_lobb(40))
+if not os.path.isdir(data.shared_data_dir()):
+    print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA); the built-in scene ran" % data.shared_data_dir())
+    if not harness._failures:
+        sys.stdout.flush()
+        os._exit(77)
+else:
+    compare("head-mr", data.load("head-mr"))
+finish("test_blend_modes")
