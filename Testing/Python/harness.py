@@ -59,15 +59,28 @@ def read_png_rgb(path):
     return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[:, :, :3].astype(np.float64)
 
 
-def finish(name, mpi_controller=None):
-    print("%s: %d checks failed" % (name, len(_failures)))
+def leave(code):
+    """Exits at once with `code`, after everything printed is out.
+
+    Without interpreter teardown: under Xvfb, Mesa's GLX can raise
+    GLXBadContext while ParaView destroys its windows at exit, after every
+    check has run, which would turn a passing run into a crash report. Under
+    pvpython sys.stdout is ParaView's vtkPythonStdStreamCaptureHelper, which
+    writes through the C library's buffered stdout: os._exit skips its
+    flush, and without PYTHONUNBUFFERED every line printed would be lost (a
+    failing test's checks with it)."""
+    import ctypes
     sys.stdout.flush()
     sys.stderr.flush()
+    ctypes.CDLL(None).fflush(None)
+    os._exit(code)
+
+
+def finish(name, mpi_controller=None):
+    print("%s: %d checks failed" % (name, len(_failures)))
     if mpi_controller is not None:
+        sys.stdout.flush()
         # mpiexec counts a rank that exits without MPI_Finalize as failed.
         mpi_controller.Barrier()
         mpi_controller.Finalize(0)
-    # Exit without interpreter teardown: under Xvfb, Mesa's GLX can raise
-    # GLXBadContext while ParaView destroys its windows at exit, after every
-    # check has run, which would turn a passing run into a crash report.
-    os._exit(1 if _failures else 0)
+    leave(1 if _failures else 0)

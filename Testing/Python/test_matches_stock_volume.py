@@ -115,8 +115,7 @@ data_dir = data.shared_data_dir()
 if not os.path.isdir(data_dir):
     print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA); the built-in scene ran" % data_dir)
     if not harness._failures:
-        sys.stdout.flush()
-        os._exit(77)
+        harness.leave(77)
 else:
     image = data.load("head-mr")
     producer = simple.TrivialProducer()

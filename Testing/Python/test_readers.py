@@ -194,6 +194,5 @@ if os.path.isdir(data_dir):
 elif harness_failures() == 0:
     # The synthetic part passed; the real-data part is skipped, visibly.
     print("SKIP (shared data part): no shared data folder at %s (set PRECISIONDVR_DATA)" % data_dir)
-    sys.stdout.flush()
-    os._exit(77)
+    harness.leave(77)
 finish("test_readers")
