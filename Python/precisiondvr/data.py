@@ -5,7 +5,7 @@ raises DataError naming the problem (missing file, wrong size, bad header).
 """
 import os
 
-from . import _build_paths
+from . import installation
 
 
 class DataError(ValueError):
@@ -13,11 +13,14 @@ class DataError(ValueError):
 
 
 def shared_data_dir():
-    """shared/data beside the checkout, or $PRECISIONDVR_DATA."""
+    """$PRECISIONDVR_DATA, else PREFIX/share/PrecisionDVR/data: in an
+    install the folder to put the volumes (or a link to them) in; in the build
+    tree a link to the checkout's ../shared/data (CMake's
+    PRECISIONDVR_DATA_DIR)."""
     env = os.environ.get("PRECISIONDVR_DATA")
     if env:
         return env
-    return os.path.normpath(os.path.join(_build_paths.SOURCE_DIR, "..", "shared", "data"))
+    return installation.DATA_DEFAULT
 
 
 def _require(path, size=None):

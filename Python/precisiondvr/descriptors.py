@@ -33,9 +33,10 @@ import os
 
 def default_model_path():
     """The descriptor model trained by scripts/train_descriptor_model.sh that
-    ships with the project (Data/descriptor-model.json)."""
-    from . import _build_paths
-    return os.path.join(_build_paths.SOURCE_DIR, "Data", "descriptor-model.json")
+    ships with the project (Data/descriptor-model.json, copied into the
+    package's resources)."""
+    from . import installation
+    return os.path.join(installation.RESOURCES, "descriptor-model.json")
 
 
 def scene_parameters(model, image, tf_json, normalized):

@@ -5,13 +5,17 @@ a scalar bar only for a representation named "Volume"; show_precision_volume
 does the same for "Precision Volume" (the GUI gets it from the plugin's
 pqPrecisionVolumeBehavior).
 """
-from . import _build_paths
+import os
+
+from . import installation
 
 
 def load_plugin():
     from paraview import simple
-    simple.LoadPlugin(_build_paths.PLUGIN, remote=False, ns=vars(simple))
-    return _build_paths.PLUGIN
+    if not os.path.isfile(installation.PLUGIN):
+        raise RuntimeError("precisiondvr: no ParaView plugin at %s (a broken build or install)" % installation.PLUGIN)
+    simple.LoadPlugin(installation.PLUGIN, remote=False, ns=vars(simple))
+    return installation.PLUGIN
 
 
 def show_precision_volume(source, view=None, **properties):

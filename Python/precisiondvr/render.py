@@ -8,7 +8,7 @@ import os
 import tempfile
 import time
 
-from . import _build_paths
+from . import installation
 
 
 class RenderError(RuntimeError):
@@ -185,14 +185,8 @@ def json_safe(v):
 
 
 def code_version():
-    """Project version plus the git commit of the source tree, if known."""
-    import subprocess
-    try:
-        rev = subprocess.run(["git", "-C", _build_paths.SOURCE_DIR, "rev-parse", "--short", "HEAD"],
-                             capture_output=True, text=True, timeout=10).stdout.strip()
-    except (OSError, subprocess.SubprocessError):
-        rev = ""
-    return _build_paths.VERSION + ("+" + rev if rev else "")
+    """Project version plus the git commit the package was built from, if known."""
+    return installation.code_version()
 
 
 def now():

@@ -22,7 +22,7 @@ state="$work/state.json"
 widgets="$work/widgets.json"
 export PV_PLUGIN_PATH="$plugin_dir" PDVR_LANDSCAPE_READY="$work/ready.json" PDVR_LANDSCAPE_STATE="$state" \
   PDVR_WIDGET_STATE="$widgets" PDVR_WIDGET_NAMES="Accept,AbortButton,LandscapePlanText" \
-  XDG_CACHE_HOME="$work/xdg" PYTHONPATH="$PYTHONPATH:$(cd "$plugin_dir/../../.." && pwd)/python"
+  XDG_CACHE_HOME="$work/xdg" PYTHONPATH="$PYTHONPATH:$(echo "$(cd "$plugin_dir/../../.." && pwd)"/lib/python3*/site-packages)"
 start_paraview "$here/landscape_session.py" "$work/ready.json"
 
 # value FILE EXPRESSION: a Python expression over the JSON in FILE as "d".

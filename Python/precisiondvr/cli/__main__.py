@@ -1,5 +1,6 @@
 """`pvpython -m precisiondvr.cli ARGS`: the command line without the
-bin/precision-dvr wrapper (PYTHONPATH=<build>/python)."""
+bin/precision-dvr launcher (PYTHONPATH=PREFIX/lib/python3.X/site-packages,
+in the build tree as in an install)."""
 import sys
 
 from . import main
