@@ -95,6 +95,15 @@ if (PARAVIEW_USE_QT)
     pqStockVolumeSettingsWidget.h)
 endif ()
 
+# Where the plugin's installation is (its prefix, the command line, the
+# Python packages), from the plugin's own file and the relative layout.
+list(APPEND precisiondvr_gui_sources PrecisionDVRInstallation.cxx PrecisionDVRInstallation.h)
+set_property(SOURCE PrecisionDVRInstallation.cxx APPEND PROPERTY COMPILE_DEFINITIONS
+  "PRECISIONDVR_PLUGIN_DESTINATION=\"${PRECISIONDVR_PLUGIN_DESTINATION}\""
+  "PRECISIONDVR_COMMAND_LINE=\"${CMAKE_INSTALL_BINDIR}/precision-dvr\""
+  "PRECISIONDVR_PYTHON_DESTINATION=\"${PRECISIONDVR_PYTHON_DESTINATION}\""
+  "PRECISIONDVR_DATA_DESTINATION=\"${PRECISIONDVR_DATA_DESTINATION}\"")
+
 paraview_add_plugin(PrecisionDVR
   VERSION "${PROJECT_VERSION}"
   MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape PrecisionDVR::Representations
@@ -108,7 +117,13 @@ if (PARAVIEW_USE_QT)
     ParaView::pqApplicationComponents ParaView::pqCore ParaView::RemotingViews VTK::jsoncpp PrecisionDVR::Landscape
     VTK::ChartsCore VTK::GUISupportQt VTK::RenderingContext2D VTK::ViewsContext2D
     PrecisionDVR::Filters VTK::IOXML)
-  # Audit this Volume runs bin/precision-dvr of this source tree on this build.
+  # Audit this Volume starts PRECISIONDVR_SOURCE_DIR "/bin/precision-dvr":
+  # given the prefix of the plugin's own installation (build tree or
+  # install), that is the launcher beside the plugin, and no absolute path
+  # is compiled in. A bridge until the dock asks PrecisionDVRInstallation.h
+  # itself (issue 26 item 4).
   set_property(SOURCE pqPrecisionAdvisorDockAudit.cxx APPEND PROPERTY COMPILE_DEFINITIONS
-    "PRECISIONDVR_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\"" "PRECISIONDVR_BINARY_DIR=\"${CMAKE_BINARY_DIR}\"")
+    "PRECISIONDVR_SOURCE_DIR=pdvr::installation::This().Prefix.c_str()")
+  set_property(SOURCE pqPrecisionAdvisorDockAudit.cxx APPEND PROPERTY COMPILE_OPTIONS
+    -include "${CMAKE_CURRENT_SOURCE_DIR}/PrecisionDVRInstallation.h")
 endif ()
