@@ -71,6 +71,11 @@ get_filename_component(precisiondvr_default_data "${CMAKE_SOURCE_DIR}/../shared/
 set(PRECISIONDVR_DATA_DIR "${precisiondvr_default_data}" CACHE PATH
   "The real volumes the build tree's data catalogue reads (an install reads PRECISIONDVR_DATA or PREFIX/${PRECISIONDVR_DATA_DESTINATION})")
 
+# Test helpers (the X display lock, pvpython tests through the launcher);
+# the modules' Testing/ folders use them too.
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(PrecisionDVRTesting)
+
 # VTK-free numerics: rounded arithmetic, ray integration, SNR, quantization;
 # one library per room of Base/ (Base/CMakeLists.txt), exported with the VTK
 # modules that link them.

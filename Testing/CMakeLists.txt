@@ -1,174 +1,112 @@
 add_subdirectory(Cxx)
 
-# pvpython tests: they need an X server, so each runs under xvfb-run.
+# pvpython tests, run by the build's launcher (bin/precision-dvr --run) with
+# an X server of their own, one at a time (cmake/PrecisionDVRTesting.cmake).
 find_program(PRECISIONDVR_PVPYTHON pvpython REQUIRED)
 find_program(PRECISIONDVR_XVFB_RUN xvfb-run REQUIRED)
-set(precisiondvr_test_env
-  "PYTHONPATH=${PRECISIONDVR_PYTHON_DIR}:${CMAKE_CURRENT_SOURCE_DIR}/Python"
-  "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR}")
-set(precisiondvr_xvfb "${PRECISIONDVR_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+set(precisiondvr_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 
-foreach (test IN ITEMS plugin bad_input backends landscape models transfer_function numerics_from_docs frames background_frames advisor audit
-    reference_comparison refusals)
-  add_test(NAME Python.${test}
-    COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_${test}.py")
+foreach (test IN ITEMS plugin bad_input backends landscape models transfer_function numerics_from_docs frames
+    background_frames advisor audit reference_comparison refusals)
+  precisiondvr_add_pvpython_test(NAME Python.${test} SCRIPT "${precisiondvr_py}/test_${test}.py" LABELS paraview)
 endforeach ()
-add_test(NAME Python.regression
-  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_regression.py" "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
-add_test(NAME Python.cli
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cli.py"
-    "${CMAKE_SOURCE_DIR}/bin/precision-dvr")
-set_tests_properties(Python.plugin Python.audit Python.bad_input Python.refusals Python.backends Python.landscape Python.models Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.reference_comparison Python.regression Python.cli PROPERTIES
-  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 900)
-set_tests_properties(Python.cli PROPERTIES ENVIRONMENT "${precisiondvr_test_env};DISPLAY=")
+precisiondvr_add_pvpython_test(NAME Python.regression SCRIPT "${precisiondvr_py}/test_regression.py"
+  ARGS "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline" LABELS paraview)
+# The command line end to end through the launcher, as a user runs it.
+precisiondvr_add_pvpython_test(NAME Python.cli SCRIPT "${precisiondvr_py}/test_cli.py" DRIVER LABELS paraview)
 # paraview-icet-N: N ranks of ParaView's stock Volume composited by IceT
 # (mpiexec pvbatch) against their simulation.
-add_test(NAME Python.audit_icet
-  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_audit_icet.py")
-set_tests_properties(Python.audit_icet PROPERTIES
-  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview;mpi" TIMEOUT 900 RESOURCE_LOCK x_display)
+precisiondvr_add_pvpython_test(NAME Python.audit_icet SCRIPT "${precisiondvr_py}/test_audit_icet.py"
+  LABELS paraview mpi)
 # Precision Volume at fp64 gives the stock Volume's image for the same
 # properties (built-in source always; the real MRI skips, visibly, without
 # shared/data: exit code 77).
-add_test(NAME Python.matches_stock_volume
-  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_matches_stock_volume.py")
-set_tests_properties(Python.matches_stock_volume PROPERTIES
-  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77)
+precisiondvr_add_pvpython_test(NAME Python.matches_stock_volume SCRIPT "${precisiondvr_py}/test_matches_stock_volume.py"
+  LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
-add_test(NAME Python.readers
-  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_readers.py")
-set_tests_properties(Python.readers PROPERTIES
-  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview;data" TIMEOUT 600 SKIP_RETURN_CODE 77)
+precisiondvr_add_pvpython_test(NAME Python.readers SCRIPT "${precisiondvr_py}/test_readers.py"
+  LABELS paraview data TIMEOUT 600 SKIP_RETURN_CODE 77)
 # NumberOfThreads = 0 is this MPI rank's share of the node's cores.
-add_test(NAME Python.threads_per_rank
-  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_threads_per_rank.py")
-set_tests_properties(Python.threads_per_rank PROPERTIES LABELS "paraview" TIMEOUT 300
-  ENVIRONMENT "${precisiondvr_test_env};OMPI_COMM_WORLD_LOCAL_SIZE=2")
-
+precisiondvr_add_pvpython_test(NAME Python.threads_per_rank SCRIPT "${precisiondvr_py}/test_threads_per_rank.py"
+  LABELS paraview TIMEOUT 300 ENVIRONMENT "OMPI_COMM_WORLD_LOCAL_SIZE=2")
 # The real volumes of ../shared/data (skipped, visibly, where that folder is absent).
-add_test(NAME Python.real_data
-  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_real_data.py"
-    "${CMAKE_SOURCE_DIR}/bin/precision-dvr")
-set_tests_properties(Python.real_data PROPERTIES
-  ENVIRONMENT "${precisiondvr_test_env};DISPLAY=" LABELS "paraview;data" TIMEOUT 900
-  SKIP_RETURN_CODE 77)
-
-# The real ParaView GUI on its own Xvfb server, with a screenshot.
-add_test(NAME GUI.precision_volume
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui.sh"
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
-    "${CMAKE_BINARY_DIR}/Testing/gui_precision_volume.png")
-set_tests_properties(GUI.precision_volume PROPERTIES LABELS "paraview;gui" TIMEOUT 300)
-
-# Level of detail under a real mouse drag (xdotool, openbox on the Xvfb
-# server): coarse interactive frames, then one still frame of every pixel.
-add_test(NAME GUI.drag
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_drag.sh"
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
-    "${CMAKE_BINARY_DIR}/Testing/gui_drag.png")
-set_tests_properties(GUI.drag PROPERTIES LABELS "paraview;gui" TIMEOUT 300)
-
-# A slow (MPFR) still frame in the background under real input: preview,
-# progress in the status bar, a drag mid-frame, a click on Cancel, and the
-# exact frame of the next change; the event loop answers throughout.
-add_test(NAME GUI.background
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_background.sh"
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
-    "${CMAKE_BINARY_DIR}/Testing/gui_background.png")
-set_tests_properties(GUI.background PROPERTIES LABELS "paraview;gui" TIMEOUT 420)
-
-# A stock Volume setting the Precision Volume does not compute (Shade, Blend
-# Mode), set with real clicks and keys in its panel, is refused, never ignored.
-add_test(NAME GUI.refusals
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_refusals.sh"
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
-    "${CMAKE_BINARY_DIR}/Testing/gui_refusals.png")
-set_tests_properties(GUI.refusals PROPERTIES LABELS "paraview;gui" TIMEOUT 300)
-
-# The advisor dock under real clicks: a background fit with Cancel, no
-# event-loop stall, stale after a colour-map change, per data set.
-add_test(NAME GUI.advisor
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_advisor.sh"
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
-    "${CMAKE_BINARY_DIR}/Testing/gui_advisor.png")
-set_tests_properties(GUI.advisor PROPERTIES LABELS "paraview;gui" TIMEOUT 600)
-
-# Audit this Volume under real clicks: the stock Volume's scene gathered by
-# the dock, precision-dvr audit in a process of its own (Cancel, then to the
-# end), real and simulated SNR within 1 dB, the user's scene unchanged.
-add_test(NAME GUI.audit
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_audit.sh"
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
-    "${CMAKE_BINARY_DIR}/Testing/gui_audit.png")
-set_tests_properties(GUI.audit PROPERTIES LABELS "paraview;gui" TIMEOUT 1200
-  ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR}")
-
-# The numerics and their C++ tests under AddressSanitizer + UBSan, and the
-# MPFR paths under valgrind (no errors, no leaks): a separate build.
-add_test(NAME Sanitizers.base
-  COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/sanitize.sh")
-set_tests_properties(Sanitizers.base PROPERTIES LABELS "sanitize" TIMEOUT 1200
-  ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR};PRECISIONDVR_SANITIZE_BUILD=${CMAKE_BINARY_DIR}/sanitize")
-
-# Bounded libFuzzer runs (clang) of the rounding kernels and RootPow against MPFR and of
-# the JSON readers and volume headers, on the corpora kept in
-# Testing/Fuzz/corpus (copied).
-add_test(NAME Fuzz.readers_and_kernels
-  COMMAND bash "${CMAKE_SOURCE_DIR}/scripts/fuzz.sh" 40)
-set_tests_properties(Fuzz.readers_and_kernels PROPERTIES LABELS "fuzz" TIMEOUT 600
-  ENVIRONMENT "PRECISIONDVR_FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz")
-
+precisiondvr_add_pvpython_test(NAME Python.real_data SCRIPT "${precisiondvr_py}/test_real_data.py" DRIVER
+  LABELS paraview data SKIP_RETURN_CODE 77)
 # A landscape shared out over 2 MPI ranks (ParaView's own engine) equals the
 # serial run.
 find_program(PRECISIONDVR_MPIEXEC NAMES mpiexec mpirun)
 find_program(PRECISIONDVR_PVBATCH pvbatch)
 if (PRECISIONDVR_MPIEXEC AND PRECISIONDVR_PVBATCH)
-  add_test(NAME Python.landscape_mpi
-    COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_MPIEXEC}" -np 2 "${PRECISIONDVR_PVBATCH}" --symmetric
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_landscape_mpi.py")
-  set_tests_properties(Python.landscape_mpi PROPERTIES LABELS "paraview;mpi" TIMEOUT 600
-    ENVIRONMENT "${precisiondvr_test_env};OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1"
-    RESOURCE_LOCK x_display)
+  precisiondvr_add_pvpython_test(NAME Python.landscape_mpi SCRIPT "${precisiondvr_py}/test_landscape_mpi.py" RANKS 2
+    LABELS paraview mpi TIMEOUT 600 ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1")
 endif ()
 
+# The real ParaView GUI on its own Xvfb server (with openbox and real input
+# events from xdotool, but GUI.precision_volume), each with a screenshot:
+# GUI/test_gui_NAME.sh PLUGIN_DIR [more] OUTPUT_PNG.
+set(precisiondvr_plugin_dir "${CMAKE_BINARY_DIR}/${PRECISIONDVR_PLUGIN_DESTINATION}")
+function (precisiondvr_add_gui_test name script timeout)
+  cmake_parse_arguments(PARSE_ARGV 3 arg "" "SKIP_RETURN_CODE" "ARGS;LABELS")
+  set(skip)
+  if (DEFINED arg_SKIP_RETURN_CODE)
+    set(skip SKIP_RETURN_CODE "${arg_SKIP_RETURN_CODE}")
+  endif ()
+  precisiondvr_add_x_test(NAME GUI.${name}
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/${script}" "${precisiondvr_plugin_dir}" ${arg_ARGS}
+      "${CMAKE_BINARY_DIR}/Testing/gui_${name}.png"
+    LABELS paraview gui ${arg_LABELS} TIMEOUT ${timeout} ${skip})
+endfunction ()
+# The Precision Volume in the GUI, its panel and the advisor's first state.
+precisiondvr_add_gui_test(precision_volume test_gui.sh 300)
+# Level of detail under a real mouse drag: coarse interactive frames, then
+# one still frame of every pixel.
+precisiondvr_add_gui_test(drag test_gui_drag.sh 300)
+# A slow (MPFR) still frame in the background under real input: preview,
+# progress in the status bar, a drag mid-frame, a click on Cancel, and the
+# exact frame of the next change; the event loop answers throughout.
+precisiondvr_add_gui_test(background test_gui_background.sh 420)
+# A stock Volume setting the Precision Volume does not compute (Shade, Blend
+# Mode), set with real clicks and keys in its panel, is refused, never ignored.
+precisiondvr_add_gui_test(refusals test_gui_refusals.sh 300)
+# The advisor dock under real clicks: a background fit with Cancel, no
+# event-loop stall, stale after a colour-map change, per data set.
+precisiondvr_add_gui_test(advisor test_gui_advisor.sh 600)
+# Audit this Volume under real clicks: the stock Volume's scene gathered by
+# the dock, precision-dvr audit (the launcher beside the plugin) in a process
+# of its own (Cancel, then to the end), real and simulated SNR within 1 dB,
+# the user's scene unchanged.
+precisiondvr_add_gui_test(audit test_gui_audit.sh 1200)
 # File > Open with real keystrokes opens the volumes ParaView has no reader
 # for (the plugin's readers; skipped, visibly, without shared/data).
-add_test(NAME GUI.open
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_open.sh"
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
-    "${CMAKE_SOURCE_DIR}/../shared/data"
-    "${CMAKE_BINARY_DIR}/Testing/gui_open.png")
-set_tests_properties(GUI.open PROPERTIES LABELS "paraview;gui;data" TIMEOUT 300 SKIP_RETURN_CODE 77)
-
+precisiondvr_add_gui_test(open test_gui_open.sh 300 ARGS "${PRECISIONDVR_DATA_DIR}" LABELS data SKIP_RETURN_CODE 77)
 # The landscape filter from the quick launch: its input's transfer function,
 # the plan before Apply, abort from the status bar, Apply again from the
 # cache, and the charts it opens (real clicks and keys).
-add_test(NAME GUI.landscape
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_landscape.sh"
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
-    "${CMAKE_BINARY_DIR}/Testing/gui_landscape.png")
-set_tests_properties(GUI.landscape PROPERTIES LABELS "paraview;gui" TIMEOUT 600)
-
+precisiondvr_add_gui_test(landscape test_gui_landscape.sh 600)
 # The advisor's Fit, Compare and a landscape against a pvserver of 2 MPI
 # ranks on localhost, with real clicks.
-add_test(NAME GUI.client_server
-  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/GUI/test_gui_client_server.sh"
-    "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR"
-    "${CMAKE_BINARY_DIR}/Testing/gui_client_server.png")
-set_tests_properties(GUI.client_server PROPERTIES LABELS "paraview;gui;mpi" TIMEOUT 600)
+precisiondvr_add_gui_test(client_server test_gui_client_server.sh 600 LABELS mpi)
 
-# Tests that start an X server (xvfb-run -a, or their own Xvfb and openbox)
-# pick a free display number and then start the server: two at once can
-# pick the same one (ctest -j). One at a time.
-foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
-    Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.audit Python.reference_comparison Python.regression
-    Python.matches_stock_volume Python.threads_per_rank Python.readers Python.refusals GUI.precision_volume GUI.refusals GUI.drag GUI.background GUI.advisor GUI.audit GUI.open GUI.landscape GUI.client_server)
-  set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
-endforeach ()
+# The numerics and their C++ tests under AddressSanitizer + UBSan, and the
+# MPFR paths under valgrind (no errors, no leaks): a separate build.
+add_test(NAME Sanitizers.base
+  COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/sanitize.sh")
+set_tests_properties(Sanitizers.base PROPERTIES LABELS "sanitize" TIMEOUT 1200
+  ENVIRONMENT "PRECISIONDVR_BUILD=${CMAKE_BINARY_DIR};PRECISIONDVR_SANITIZE_BUILD=${CMAKE_BINARY_DIR}/sanitize")
+
+# Bounded libFuzzer runs (clang) of the rounding kernels and RootPow against
+# MPFR and of the JSON readers and volume headers, on the corpora kept in
+# Testing/Fuzz/corpus (copied); the targets link the Base rooms built with
+# the fuzzer's instrumentation (Testing/Fuzz/CMakeLists.txt).
+add_test(NAME Fuzz.readers_and_kernels
+  COMMAND bash "${PROJECT_SOURCE_DIR}/scripts/fuzz.sh" 40)
+set_tests_properties(Fuzz.readers_and_kernels PROPERTIES LABELS "fuzz" TIMEOUT 900
+  ENVIRONMENT "PRECISIONDVR_FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz")
+
+# Every test that starts an X server takes the x_display lock (read from
+# ctest's own list of the tests).
+add_test(NAME Testing.x_display_lock
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_x_display_lock.py" "${CMAKE_CTEST_COMMAND}"
+    "${CMAKE_BINARY_DIR}")
+set_tests_properties(Testing.x_display_lock PROPERTIES LABELS "base")

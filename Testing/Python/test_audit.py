@@ -17,7 +17,8 @@ from vtkmodules.vtkImagingCore import vtkImageShiftScale
 
 from harness import check, finish
 
-CLI = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "bin", "precision-dvr")
+# The launcher of the build this package belongs to.
+from precisiondvr.installation import COMMAND_LINE as CLI  # noqa: E402
 work = tempfile.mkdtemp(prefix="pdvr-test-audit-")
 
 

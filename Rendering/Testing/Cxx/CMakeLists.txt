@@ -29,6 +29,7 @@ vtk_test_cxx_executable(PrecisionDVRRenderingCxxTests tests RENDERING_FACTORY
 set(precisiondvr_mapper_tests PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapper
   PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapperP5 PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapperP7)
 set_property(TEST ${precisiondvr_mapper_tests} APPEND PROPERTY LABELS "vtk" "render")
+precisiondvr_needs_x_display(${precisiondvr_mapper_tests})
 set_tests_properties(PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapperP5
   PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapperP7 PROPERTIES
   FAIL_REGULAR_EXPRESSION "ImageNotFound"
