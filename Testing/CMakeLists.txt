@@ -88,6 +88,15 @@ precisiondvr_add_gui_test(landscape test_gui_landscape.sh 600)
 # ranks on localhost, with real clicks.
 precisiondvr_add_gui_test(client_server test_gui_client_server.sh 600 LABELS mpi)
 
+# cmake --install to a temporary prefix, moved, with the source and build
+# trees hidden (a mount namespace): the plugin through PV_PLUGIN_PATH, a
+# Precision Volume's pixels, the regression images, an audit, and a
+# downstream project with find_package(PrecisionDVR) and its own
+# regression-image test (Install/test_install.sh).
+precisiondvr_add_x_test(NAME Install.relocated
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Install/test_install.sh" "${PROJECT_SOURCE_DIR}" "${CMAKE_BINARY_DIR}"
+  LABELS paraview install TIMEOUT 900)
+
 # The numerics and their C++ tests under AddressSanitizer + UBSan, and the
 # MPFR paths under valgrind (no errors, no leaks): a separate build.
 add_test(NAME Sanitizers.base
