@@ -1,11 +1,7 @@
 #!/usr/bin/env bash
-# Runs scripts/bench_gui.py under pvpython with the build tree (see its --help);
-# under xvfb-run when there is no X display.
+# Runs scripts/bench_gui.py (see its --help) under pvpython with the build's
+# package, through the one launcher (bin/precision-dvr --run: PYTHONPATH,
+# and xvfb-run when there is no X display).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${PRECISIONDVR_BUILD:-$here/build}"
-export PYTHONPATH="$build/python${PYTHONPATH:+:$PYTHONPATH}"
-if [ -n "${DISPLAY:-}" ]; then
-  exec pvpython --no-mpi "$here/scripts/bench_gui.py" "$@"
-fi
-exec xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --no-mpi "$here/scripts/bench_gui.py" "$@"
+exec "$here/bin/precision-dvr" --run "$here/scripts/bench_gui.py" "$@"

@@ -41,8 +41,7 @@ run "sl-transparent-pq-same" --data shepp-logan --tf transparent --kind pq --s 2
 run "hydrogen-transparent-ps-converged" --data hydrogen-atom --tf transparent --kind ps --reference converged \
   --size $((size / 2))
 run "hydrogen-transparent-pq-same" --data hydrogen-atom --tf transparent --kind pq --s 2 --size $((size / 2))
-PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python" python3 "$here/scripts/reproduction_table.py" "$out" \
-  > "$out/table.md"
+python3 "$here/scripts/reproduction_table.py" "$out" > "$out/table.md"
 cat "$out/table.md"
 if [ "$images" = 1 ]; then
   for name in ml-transparent-ps-same ml-transparent-ps-converged ml-transparent-pq-same ml-iso-ps-converged \

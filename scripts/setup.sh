@@ -16,7 +16,7 @@ packages=(
   qtbase5-dev libqt5svg5-dev qttools5-dev libqt5x11extras5-dev libqt5opengl5-dev
   qtxmlpatterns5-dev-tools libqt5xmlpatterns5-dev qtmultimedia5-dev libqt5webkit5-dev
   cmake ninja-build g++ pkg-config git xvfb xauth x11-apps openbox xdotool imagemagick valgrind clang libclang-rt-14-dev
-  python3-dev python3-numpy python3-matplotlib python3-mpi4py openmpi-bin libopenmpi-dev
+  python3-dev python3-numpy python3-matplotlib python3-scipy python3-mpi4py openmpi-bin libopenmpi-dev
   libhdf5-dev libnetcdf-dev libgdal-dev libboost-dev libeigen3-dev libexpat1-dev
   libfreetype-dev libavcodec-dev libavformat-dev libavutil-dev libswscale-dev libgl2ps-dev
   libglew-dev libjpeg-dev liblz4-dev liblzma-dev libpng-dev libtiff-dev libtheora-dev

@@ -68,11 +68,7 @@ for data in head-mr headsq walnut; do
     fi
   done
 done
-PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python${PYTHONPATH:+:$PYTHONPATH}" \
-  xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --no-mpi "$here/scripts/validation_table.py" "$out" \
-  | tee "$out/table4.md"
+"$cli" --run "$here/scripts/validation_table.py" "$out" | tee "$out/table4.md"
 # The advice check on the same landscapes (failure rate and waste of the
 # advisor's smallest p, per model kind).
-PYTHONPATH="${PRECISIONDVR_BUILD:-$here/build}/python${PYTHONPATH:+:$PYTHONPATH}" \
-  xvfb-run -a -s "-screen 0 1280x1024x24" pvpython --no-mpi "$here/scripts/advice_table.py" "$out" \
-  | tee "$out/advice.md"
+"$cli" --run "$here/scripts/advice_table.py" "$out" | tee "$out/advice.md"

@@ -24,7 +24,7 @@ own whole-landscape fit (vtkPrecisionErrorModel.FitToLandscapePoints):
 instance p-s and p-q per landscape, and the mean model (one parameter set
 for every landscape of the folder).
 
-  pvpython scripts/model_floor.py FOLDER [FOLDER...] [--mean mean-model.json]
+  bin/precision-dvr --run tools/model_floor.py FOLDER [FOLDER...] [--mean mean-model.json]
 """
 import argparse
 import json

@@ -5,8 +5,8 @@
 # error and images: how a plan option changes the procedure, judged on
 # training data only (docs/models.md).
 #
-#   scripts/replay_plan.sh TRAINING [ReplayInstanceFit plan options...]
-#   e.g. scripts/replay_plan.sh reproduction --rise-step 2
+#   tools/replay_plan.sh TRAINING [ReplayInstanceFit plan options...]
+#   e.g. tools/replay_plan.sh reproduction --rise-step 2
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 replay="${PRECISIONDVR_BUILD:-$here/build}/bin/ReplayInstanceFit"

@@ -5,7 +5,7 @@ landscape| any parameter set of each candidate reaches (robust least
 squares, then Nelder-Mead from a few starts), and the mean over the scenes.
 Plain python3 with numpy and scipy; reads landscape.csv and features.json.
 
-  python3 scripts/form_candidates.py reproduction
+  python3 tools/form_candidates.py reproduction
 """
 import csv
 import json
