@@ -1,5 +1,6 @@
-// Minimal check macros for the VTK-free unit tests: each failed check prints
-// where and why, and the test exits non-zero.
+// The checks of every C++ test, the VTK-free unit tests (Testing/Cxx) and the
+// VTK modules' tests (<module>/Testing/Cxx) alike: each failed check prints
+// where and why, and PDVR_TEST_RESULT() is the test's exit status.
 #pragma once
 
 #include <cmath>
@@ -8,7 +9,9 @@
 #include <string>
 #include <vector>
 
-static int pdvrFailures = 0;
+// One count per process (inline: the VTK test drivers link several test
+// files into one executable, and run one test per process).
+inline int pdvrFailures = 0;
 
 #define PDVR_CHECK(cond)                                                                          \
   do                                                                                               \
@@ -40,6 +43,18 @@ static int pdvrFailures = 0;
     {                                                                                              \
       std::printf("%s:%d: %s = %.17g, expected %.17g +- %g\n", __FILE__, __LINE__, #a, pdvrA,     \
         pdvrB, (double)(tol));                                                                     \
+      ++pdvrFailures;                                                                              \
+    }                                                                                              \
+  } while (0)
+
+// A check described in words rather than by its expression (the printed
+// reason), as the VTK modules' tests state theirs.
+#define PDVR_CHECK_MSG(cond, what)                                                                \
+  do                                                                                               \
+  {                                                                                                \
+    if (!(cond))                                                                                   \
+    {                                                                                              \
+      std::printf("%s:%d: check failed: %s\n", __FILE__, __LINE__, std::string(what).c_str());   \
       ++pdvrFailures;                                                                              \
     }                                                                                              \
   } while (0)

@@ -4,6 +4,8 @@ vtk_add_test_cxx(PrecisionDVRFiltersCxxTests tests
   TestFixedPointQuantizer.cxx
   TestImageFidelity.cxx)
 vtk_test_cxx_executable(PrecisionDVRFiltersCxxTests tests)
+# The project's one check harness (Testing/Cxx/TestHarness.h).
+target_include_directories(PrecisionDVRFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 
 set_property(TEST PrecisionDVR::FiltersCxx-TestFixedPointQuantizer PrecisionDVR::FiltersCxx-TestImageFidelity
   APPEND PROPERTY LABELS "vtk")

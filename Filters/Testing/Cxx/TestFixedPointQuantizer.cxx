@@ -13,13 +13,11 @@
 #include <iostream>
 #include <string>
 
-#include "ModuleTestCheck.h"
+#include "TestHarness.h"
 #include <vector>
 
 namespace
 {
-using moduletest::Check;
-
 template <class Array>
 vtkSmartPointer<vtkImageData> Line(const std::vector<double>& values)
 {
@@ -54,8 +52,8 @@ std::vector<double> Quantize(vtkImageData* image, int q, std::string* error = nu
   }
   vtkImageData* result = quantizer->GetOutput();
   vtkDataArray* scalars = result->GetPointData()->GetScalars();
-  Check(result->GetDimensions()[0] == image->GetDimensions()[0], "the output keeps the input's dimensions");
-  Check(scalars && scalars->GetName() && std::strcmp(scalars->GetName(), "values") == 0,
+  PDVR_CHECK_MSG(result->GetDimensions()[0] == image->GetDimensions()[0], "the output keeps the input's dimensions");
+  PDVR_CHECK_MSG(scalars && scalars->GetName() && std::strcmp(scalars->GetName(), "values") == 0,
     "the output keeps the array's name");
   for (vtkIdType i = 0; scalars && i < scalars->GetNumberOfTuples(); ++i)
   {
@@ -80,7 +78,7 @@ void CheckValues(const std::vector<double>& got, const std::vector<double>& expe
     }
     std::cerr << "\n";
   }
-  Check(same, what);
+  PDVR_CHECK_MSG(same, what);
 }
 } // namespace
 
@@ -105,13 +103,13 @@ int TestFixedPointQuantizer(int, char*[])
   // reports through vtkErrorMacro as well; that output is muted here.
   vtkObject::GlobalWarningDisplayOff();
   std::string error;
-  Check(Quantize(bytes, 9, &error).empty() && !error.empty(), "q = 9 on 8-bit data is refused");
+  PDVR_CHECK_MSG(Quantize(bytes, 9, &error).empty() && !error.empty(), "q = 9 on 8-bit data is refused");
   std::cout << "q = 9 on uint8: " << error << "\n";
-  Check(Quantize(reals, 1, &error).empty() && !error.empty(), "q = 1 is refused");
+  PDVR_CHECK_MSG(Quantize(reals, 1, &error).empty() && !error.empty(), "q = 1 is refused");
   vtkObject::GlobalWarningDisplayOn();
 
-  Check(vtkFixedPointQuantizer::ResolutionBits(VTK_UNSIGNED_CHAR) == 8, "uint8 resolves 8 bits");
-  Check(vtkFixedPointQuantizer::ResolutionBits(VTK_FLOAT) == 24, "float resolves 24 bits");
-  Check(vtkFixedPointQuantizer::ResolutionBits(VTK_DOUBLE) == 53, "double resolves 53 bits");
-  return moduletest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  PDVR_CHECK_MSG(vtkFixedPointQuantizer::ResolutionBits(VTK_UNSIGNED_CHAR) == 8, "uint8 resolves 8 bits");
+  PDVR_CHECK_MSG(vtkFixedPointQuantizer::ResolutionBits(VTK_FLOAT) == 24, "float resolves 24 bits");
+  PDVR_CHECK_MSG(vtkFixedPointQuantizer::ResolutionBits(VTK_DOUBLE) == 53, "double resolves 53 bits");
+  return PDVR_TEST_RESULT();
 }

@@ -14,13 +14,11 @@
 #include <limits>
 #include <string>
 
-#include "ModuleTestCheck.h"
+#include "TestHarness.h"
 #include <vector>
 
 namespace
 {
-using moduletest::Check;
-
 vtkSmartPointer<vtkImageData> Image(int width, int components, const std::vector<double>& values)
 {
   vtkNew<vtkDoubleArray> a;
@@ -52,16 +50,16 @@ int TestImageFidelity(int, char*[])
   fidelity->Update();
   std::cout << "SNR " << fidelity->GetSNR() << " dB, RMSE " << fidelity->GetRMSE() << ", max "
             << fidelity->GetMaxAbsError() << "\n";
-  Check(*fidelity->GetLastError() == '\0', "no error on valid images");
-  Check(Near(fidelity->GetSNR(), 40.0, 1e-9), "SNR is 40 dB");
-  Check(Near(fidelity->GetRMSE(), 0.05 / std::sqrt(3.0), 1e-12), "RMSE is 0.05 / sqrt(3)");
-  Check(Near(fidelity->GetMaxAbsError(), 0.05, 1e-12), "max abs error is 0.05");
-  Check(!fidelity->GetIdentical(), "different images are not identical");
+  PDVR_CHECK_MSG(*fidelity->GetLastError() == '\0', "no error on valid images");
+  PDVR_CHECK_MSG(Near(fidelity->GetSNR(), 40.0, 1e-9), "SNR is 40 dB");
+  PDVR_CHECK_MSG(Near(fidelity->GetRMSE(), 0.05 / std::sqrt(3.0), 1e-12), "RMSE is 0.05 / sqrt(3)");
+  PDVR_CHECK_MSG(Near(fidelity->GetMaxAbsError(), 0.05, 1e-12), "max abs error is 0.05");
+  PDVR_CHECK_MSG(!fidelity->GetIdentical(), "different images are not identical");
 
   fidelity->SetTestData(x);
   fidelity->Update();
-  Check(fidelity->GetSNR() == std::numeric_limits<double>::infinity(), "identical images: SNR +inf");
-  Check(fidelity->GetIdentical() && fidelity->GetMaxAbsError() == 0.0, "identical images: Identical, no error");
+  PDVR_CHECK_MSG(fidelity->GetSNR() == std::numeric_limits<double>::infinity(), "identical images: SNR +inf");
+  PDVR_CHECK_MSG(fidelity->GetIdentical() && fidelity->GetMaxAbsError() == 0.0, "identical images: Identical, no error");
 
   // RGBA: the alpha difference (0.5) counts only with IncludeAlpha.
   auto rgba = Image(1, 4, { 3.0, 4.0, 0.0, 1.0 });
@@ -69,11 +67,11 @@ int TestImageFidelity(int, char*[])
   fidelity->SetReferenceData(rgba);
   fidelity->SetTestData(rgbaAlpha);
   fidelity->Update();
-  Check(fidelity->GetSNR() == std::numeric_limits<double>::infinity(), "RGBA: alpha ignored by default");
+  PDVR_CHECK_MSG(fidelity->GetSNR() == std::numeric_limits<double>::infinity(), "RGBA: alpha ignored by default");
   fidelity->IncludeAlphaOn();
   fidelity->Update();
-  Check(Near(fidelity->GetMaxAbsError(), 0.5, 1e-15), "RGBA with IncludeAlpha: alpha difference counts");
-  Check(Near(fidelity->GetSNR(), 20.0 * std::log10(std::sqrt(26.0) / 0.5), 1e-9),
+  PDVR_CHECK_MSG(Near(fidelity->GetMaxAbsError(), 0.5, 1e-15), "RGBA with IncludeAlpha: alpha difference counts");
+  PDVR_CHECK_MSG(Near(fidelity->GetSNR(), 20.0 * std::log10(std::sqrt(26.0) / 0.5), 1e-9),
     "RGBA with IncludeAlpha: SNR over four components");
 
   // Different sizes are refused with a reason (the vtkErrorMacro output muted).
@@ -84,6 +82,6 @@ int TestImageFidelity(int, char*[])
   fidelity->Update();
   vtkObject::GlobalWarningDisplayOn();
   std::cout << "3 vs 2 pixels: " << fidelity->GetLastError() << "\n";
-  Check(*fidelity->GetLastError() != '\0', "images of different size are refused");
-  return moduletest::Failures() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  PDVR_CHECK_MSG(*fidelity->GetLastError() != '\0', "images of different size are refused");
+  return PDVR_TEST_RESULT();
 }
