@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets (clang, with ASan and UBSan) and runs each for
+# Builds the libFuzzer targets (clang, with ASan and UBSan; Testing/Fuzz/CMakeLists.txt
+# builds them and the Base rooms they link) and runs each for
 # a bounded time (default 40 s each; first argument) on its corpus kept in
 # Testing/Fuzz/corpus/<name>, copied to a scratch folder so that a run never
 # changes the repository:
@@ -16,20 +17,10 @@ seconds="${1:-40}"
 build="${PRECISIONDVR_FUZZ_BUILD:-$here/build/fuzz}"
 mkdir -p "$build"
 command -v clang++ > /dev/null || { echo "fuzz: clang++ is missing (scripts/setup.sh installs clang)"; exit 1; }
-flags=(-std=c++17 -O1 -g -fno-omit-frame-pointer -ffp-contract=off -fno-fast-math
-  -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined)
-for room in Text Arithmetic IO Study; do flags+=(-I"$here/Base/$room"); done
-b="$here/Base"
-clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRoundingKernels.cxx" \
-  "$b/Arithmetic/FastArithmetic.cxx" "$b/Arithmetic/MpfrArithmetic.cxx" "$b/Arithmetic/NumberFormat.cxx" \
-  "$b/Arithmetic/RootPow.cxx" "$b/Text/NumberText.cxx" -lmpfr -lgmp -o "$build/FuzzRoundingKernels"
-clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzJsonReaders.cxx" "$b/IO/ColourMapJson.cxx" "$b/Text/NumberText.cxx" \
-  "$b/Study/ErrorModel.cxx" "$b/IO/Json.cxx" "$b/Study/LandscapeFeatures.cxx" "$b/Arithmetic/NumberFormat.cxx" \
-  -lmpfr -lgmp -o "$build/FuzzJsonReaders"
-clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzVolumeHeaders.cxx" "$b/IO/VolumeHeaders.cxx" "$b/IO/MetaImageHeader.cxx" "$b/Text/NumberText.cxx" \
-  "$b/IO/RawVolume.cxx" -lz -o "$build/FuzzVolumeHeaders"
-clang++ "${flags[@]}" "$here/Testing/Fuzz/FuzzRootPow.cxx" "$b/Arithmetic/RootPow.cxx" -lmpfr -lgmp \
-  -o "$build/FuzzRootPow"
+# The targets and the Base rooms they link, from Testing/Fuzz/CMakeLists.txt.
+cmake -S "$here/Testing/Fuzz" -B "$build" -G Ninja -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+  > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
+ninja -C "$build" > "$build/build.log" 2>&1 || { tail -50 "$build/build.log"; exit 1; }
 status=0
 for target in kernels:FuzzRoundingKernels:64 json:FuzzJsonReaders:4096 headers:FuzzVolumeHeaders:4096 rootpow:FuzzRootPow:32; do
   IFS=: read -r name binary maxlen <<< "$target"
