@@ -1,7 +1,13 @@
 # VTK-free numerics, one library per room, each declaring the rooms it
 # depends on (as TTK's core/base modules do), so that the build checks the
-# dependency graph: a file including a header of a room it does not declare
-# does not compile.
+# dependency graph. Two checks, of different strength:
+#   - compiling: only a room's own folder is on its include path, and a
+#     dependency's folder comes through its (PUBLIC) link, so a header of a
+#     room outside a room's dependencies, direct or through the rooms it
+#     declares, does not compile (Text cannot include Arithmetic's);
+#   - configuring: a file of a room that includes a header of another room
+#     that it does not declare itself (reached only through a declared room's
+#     PUBLIC link) stops the configure (precisiondvr_check_base_includes).
 #
 #   Text        locale-free number text (std::to_chars / from_chars)
 #   Arithmetic  number formats, MPFR rounding, the exact fast kernels, RootPow
@@ -53,6 +59,43 @@ function (precisiondvr_base_room name)
       RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
   endif ()
   set(precisiondvr_base_rooms ${precisiondvr_base_rooms} ${target} PARENT_SCOPE)
+  set_property(GLOBAL APPEND PROPERTY PRECISIONDVR_BASE_ROOMS ${name})
+  set_property(GLOBAL PROPERTY PRECISIONDVR_BASE_ROOM_${name}_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+  set_property(GLOBAL PROPERTY PRECISIONDVR_BASE_ROOM_${name}_DEPENDS ${arg_DEPENDS})
+endfunction ()
+
+# Every #include "X.h" in a room's files names a header of the room itself
+# or of a room it DEPENDS on directly; else a FATAL_ERROR naming the file.
+function (precisiondvr_check_base_includes)
+  get_property(rooms GLOBAL PROPERTY PRECISIONDVR_BASE_ROOMS)
+  foreach (room IN LISTS rooms)
+    get_property(dir GLOBAL PROPERTY PRECISIONDVR_BASE_ROOM_${room}_DIR)
+    file(GLOB headers RELATIVE "${dir}" "${dir}/*.h")
+    foreach (header IN LISTS headers)
+      set(room_of_${header} ${room})
+    endforeach ()
+  endforeach ()
+  set(errors)
+  foreach (room IN LISTS rooms)
+    get_property(dir GLOBAL PROPERTY PRECISIONDVR_BASE_ROOM_${room}_DIR)
+    get_property(declared GLOBAL PROPERTY PRECISIONDVR_BASE_ROOM_${room}_DEPENDS)
+    file(GLOB files "${dir}/*.h" "${dir}/*.cxx")
+    foreach (file IN LISTS files)
+      file(STRINGS "${file}" includes REGEX "^[ \t]*#[ \t]*include[ \t]*\"[^\"]+\"")
+      foreach (line IN LISTS includes)
+        string(REGEX REPLACE "^[^\"]*\"([^\"]+)\".*$" "\\1" header "${line}")
+        set(other "${room_of_${header}}")
+        if (other AND NOT other STREQUAL room AND NOT other IN_LIST declared)
+          file(RELATIVE_PATH shown "${CMAKE_CURRENT_LIST_DIR}" "${file}")
+          list(APPEND errors "Base/${shown} includes ${header} of the room ${other}, which ${room} does not declare in DEPENDS")
+        endif ()
+      endforeach ()
+    endforeach ()
+  endforeach ()
+  if (errors)
+    list(JOIN errors "\n  " text)
+    message(FATAL_ERROR "Base rooms include headers of rooms they do not declare:\n  ${text}")
+  endif ()
 endfunction ()
 
 add_subdirectory(Text)
@@ -62,6 +105,7 @@ add_subdirectory(Volume)
 add_subdirectory(Render)
 add_subdirectory(Study)
 add_subdirectory(Pipeline)
+precisiondvr_check_base_includes()
 
 # Every room, for the VTK modules and the tests that use several.
 add_library(PrecisionDVRBase INTERFACE)
