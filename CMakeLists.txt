@@ -110,9 +110,14 @@ vtk_module_build(
   TEST_DIRECTORY_NAME "Testing")
 
 # Python wrapping so pvpython scripts, the CLI and tests drive the classes.
+# VTK names a header <build>/include/<target>.h after the TARGET: not
+# "Python" (an include/Python.h beside lib/python3.X made FindPython take the
+# build tree for a Python installation in a downstream project that has it
+# on CMAKE_PREFIX_PATH). Older builds left that header behind.
+file(REMOVE "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_INCLUDEDIR}/Python.h")
 vtk_module_wrap_python(
   MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape
-  TARGET PrecisionDVR::Python
+  TARGET PrecisionDVR::PrecisionDVRPython
   PYTHON_PACKAGE "precisiondvr_vtk"
   MODULE_DESTINATION "${PRECISIONDVR_PYTHON_DESTINATION}"
   LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
