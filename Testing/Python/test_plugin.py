@@ -10,7 +10,21 @@ from precisiondvr import paraview_support
 from harness import check, finish
 
 
-paraview_support.load_plugin()
+plugin_file = paraview_support.load_plugin()
+
+# The plugin finds the installation it belongs to (here the build tree) from
+# its own file: the launcher and the packages beside it
+# (Plugin/PrecisionDVRInstallation.h; Install.relocated checks an install).
+import ctypes  # noqa: E402
+import os  # noqa: E402
+from precisiondvr import installation  # noqa: E402
+lookup = ctypes.CDLL(plugin_file).PrecisionDVRInstallationPath
+lookup.restype = ctypes.c_char_p
+lookup.argtypes = [ctypes.c_char_p]
+check(lookup(b"prefix").decode() == os.path.realpath(installation.PREFIX), "the plugin's prefix is the package's: %s" % lookup(b"prefix"))
+check(os.access(lookup(b"command-line").decode(), os.X_OK), "the plugin finds the launcher: %s" % lookup(b"command-line"))
+check(os.path.isfile(os.path.join(lookup(b"python").decode(), "precisiondvr", "__init__.py")),
+      "the plugin finds the Python package: %s" % lookup(b"python"))
 ml = simple.MarschnerLobb(Resolution=24)
 ml.UpdatePipeline()
 info = ml.GetDataInformation()

@@ -10,8 +10,10 @@ sys.path.insert(0, os.path.dirname(__file__))
 from harness import check, finish  # noqa: E402
 
 cli = sys.argv[1]
-data_dir = os.environ.get("PRECISIONDVR_DATA") or os.path.normpath(
-    os.path.join(os.path.dirname(__file__), "..", "..", "..", "shared", "data"))
+# The catalogue's own rule: PRECISIONDVR_DATA, else the build's
+# share/PrecisionDVR/data (a link to CMake's PRECISIONDVR_DATA_DIR).
+from precisiondvr.data import shared_data_dir  # noqa: E402
+data_dir = shared_data_dir()
 if not os.path.isdir(data_dir):
     print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA)" % data_dir)
     sys.exit(77)
@@ -20,9 +22,9 @@ names = ("hydrogen-atom", "headsq", "head-mr", "neghip", "iron-protein", "hydrog
 with tempfile.TemporaryDirectory() as tmp:
     for name in names:
         out = os.path.join(tmp, name)
+        # The command line finds the folder by the same rule, unaided.
         p = subprocess.run([cli, "render", "--data", name, "--size", "8", "--p", "11", "--out", out],
-                           capture_output=True, text=True, timeout=600,
-                           env=dict(os.environ, PRECISIONDVR_DATA=data_dir))
+                           capture_output=True, text=True, timeout=600)
         check(p.returncode == 0 and os.path.isfile(out + ".vti"),
               "real data %s loads and renders (%s)" % (name, p.stderr.strip()[-200:]))
 finish("test_real_data")
