@@ -119,3 +119,13 @@ add_test(NAME Testing.x_display_lock
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/check_x_display_lock.py" "${CMAKE_CTEST_COMMAND}"
     "${CMAKE_BINARY_DIR}")
 set_tests_properties(Testing.x_display_lock PROPERTIES LABELS "base")
+
+# quick: a first check of a change across the layers in a couple of minutes
+# (docs/testing.md has each label's time): the numerics (Cxx/), the VTK
+# modules (their Testing/ folders: the Filters tests and the mapper's
+# regression image), pvpython with the plugin (its regression images, bad
+# input, 2 MPI ranks), the GUI once, and an install with the command line
+# and a downstream project.
+set_property(TEST Testing.x_display_lock Python.plugin Python.regression Python.bad_input Python.landscape_mpi
+    GUI.precision_volume Install.relocated
+  APPEND PROPERTY LABELS quick)

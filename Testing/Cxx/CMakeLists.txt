@@ -4,7 +4,8 @@ foreach (test IN ITEMS TestLocale TestContentHash TestMpfrRounding TestRootPow T
   target_link_libraries(${test} PRIVATE PrecisionDVR::Base ZLIB::ZLIB)
   target_compile_options(${test} PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})
   add_test(NAME Base.${test} COMMAND ${test})
-  set_tests_properties(Base.${test} PROPERTIES LABELS "base")
+  # All of them are quick too (seconds in all); the long runs below are not.
+  set_tests_properties(Base.${test} PROPERTIES LABELS "base;quick")
 endforeach ()
 
 # Not a test: replays a fitting procedure on a rendered landscape

@@ -8,4 +8,4 @@ vtk_test_cxx_executable(PrecisionDVRFiltersCxxTests tests)
 target_include_directories(PrecisionDVRFiltersCxxTests PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 
 set_property(TEST PrecisionDVR::FiltersCxx-TestFixedPointQuantizer PrecisionDVR::FiltersCxx-TestImageFidelity
-  APPEND PROPERTY LABELS "vtk")
+  APPEND PROPERTY LABELS "vtk" "quick")

@@ -30,6 +30,7 @@ set(precisiondvr_mapper_tests PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapp
   PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapperP5 PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapperP7)
 set_property(TEST ${precisiondvr_mapper_tests} APPEND PROPERTY LABELS "vtk" "render")
 precisiondvr_needs_x_display(${precisiondvr_mapper_tests})
+set_property(TEST PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapper APPEND PROPERTY LABELS "quick")
 set_tests_properties(PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapperP5
   PrecisionDVR::RenderingCxx-TestPrecisionVolumeMapperP7 PROPERTIES
   FAIL_REGULAR_EXPRESSION "ImageNotFound"
