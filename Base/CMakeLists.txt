@@ -39,7 +39,9 @@ set(precisiondvr_base_rooms)
 # precisiondvr_base_room(NAME SOURCES ... [DEPENDS rooms...] [LIBRARIES targets...]
 #   [PRIVATE_LIBRARIES targets...])
 function (precisiondvr_base_room name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;DEPENDS;LIBRARIES;PRIVATE_LIBRARIES")
+  # PUBLIC_HEADERS: the room's headers that the installed VTK headers include
+  # (the settings table the VTK classes are generated from), installed with them.
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "SOURCES;DEPENDS;LIBRARIES;PRIVATE_LIBRARIES;PUBLIC_HEADERS")
   set(target PrecisionDVRBase${name})
   add_library(${target} ${arg_SOURCES})
   add_library(PrecisionDVR::Base${name} ALIAS ${target})
@@ -59,6 +61,9 @@ function (precisiondvr_base_room name)
       LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
       ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
       RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+    if (arg_PUBLIC_HEADERS)
+      install(FILES ${arg_PUBLIC_HEADERS} DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/PrecisionDVR")
+    endif ()
   endif ()
   set(precisiondvr_base_rooms ${precisiondvr_base_rooms} ${target} PARENT_SCOPE)
   set_property(GLOBAL APPEND PROPERTY PRECISIONDVR_BASE_ROOMS ${name})

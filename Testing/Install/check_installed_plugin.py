@@ -80,5 +80,5 @@ rep.Precision = 4
 simple.Render(view)
 p4 = screenshot("installed_p4.png")
 changed = np.count_nonzero(np.abs(p4 - p8).max(axis=2) > 0) / float(p8.shape[0] * p8.shape[1])
-check(mapper.GetPrecision() == 4 and changed > 0.01, "p = 4 changes %.1f%% of the pixels" % (100 * changed))
+check(mapper.GetRenderSettings().GetPrecision() == 4 and changed > 0.01, "p = 4 changes %.1f%% of the pixels" % (100 * changed))
 finish("check_installed_plugin")

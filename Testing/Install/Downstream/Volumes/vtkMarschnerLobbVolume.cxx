@@ -7,6 +7,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkPointData.h"
+#include "vtkPrecisionRenderSettings.h"
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkVolumeProperty.h"
 
@@ -34,8 +35,8 @@ vtkMarschnerLobbVolume::vtkMarschnerLobbVolume()
   property->SetInterpolationTypeToLinear();
 
   this->PrecisionMapper->SetInputConnection(this->Source->GetOutputPort());
-  this->PrecisionMapper->SetPrecision(6);
-  this->PrecisionMapper->SetSamplesPerVoxel(2.0);
+  this->PrecisionMapper->GetRenderSettings()->SetPrecision(6);
+  this->PrecisionMapper->GetRenderSettings()->SetSamplesPerVoxel(2.0);
   this->SetMapper(this->PrecisionMapper);
   this->SetProperty(property);
 }
@@ -44,12 +45,12 @@ vtkMarschnerLobbVolume::~vtkMarschnerLobbVolume() = default;
 
 void vtkMarschnerLobbVolume::SetPrecision(int p)
 {
-  this->PrecisionMapper->SetPrecision(p);
+  this->PrecisionMapper->GetRenderSettings()->SetPrecision(p);
 }
 
 int vtkMarschnerLobbVolume::GetPrecision()
 {
-  return this->PrecisionMapper->GetPrecision();
+  return this->PrecisionMapper->GetRenderSettings()->GetPrecision();
 }
 
 const char* vtkMarschnerLobbVolume::GetLastError()
