@@ -96,12 +96,21 @@ if (PARAVIEW_USE_QT)
   list(APPEND CMAKE_AUTOUIC_SEARCH_PATHS "${CMAKE_CURRENT_SOURCE_DIR}/UI")
 endif ()
 
+# Where the plugin's installation is (its prefix, the command line, the
+# Python packages), from the plugin's own file and the relative layout.
+list(APPEND precisiondvr_gui_sources PrecisionDVRInstallation.cxx PrecisionDVRInstallation.h)
+set_property(SOURCE PrecisionDVRInstallation.cxx APPEND PROPERTY COMPILE_DEFINITIONS
+  "PRECISIONDVR_PLUGIN_DESTINATION=\"${PRECISIONDVR_PLUGIN_DESTINATION}\""
+  "PRECISIONDVR_COMMAND_LINE=\"${CMAKE_INSTALL_BINDIR}/precision-dvr\""
+  "PRECISIONDVR_PYTHON_DESTINATION=\"${PRECISIONDVR_PYTHON_DESTINATION}\""
+  "PRECISIONDVR_DATA_DESTINATION=\"${PRECISIONDVR_DATA_DESTINATION}\"")
+
 paraview_add_plugin(PrecisionDVR
   VERSION "${PROJECT_VERSION}"
   MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape PrecisionDVR::Audit
     PrecisionDVR::Representations
-  SERVER_MANAGER_XML PrecisionDVRSources.xml PrecisionDVRReaders.xml PrecisionDVRLandscape.xml PrecisionDVRRepresentations.xml
-    PrecisionDVRAdvisorHelpers.xml
+  SERVER_MANAGER_XML PrecisionDVRSettings.xml PrecisionDVRSources.xml PrecisionDVRReaders.xml PrecisionDVRLandscape.xml
+    PrecisionDVRRepresentations.xml PrecisionDVRAdvisorHelpers.xml
   UI_INTERFACES ${precisiondvr_gui_interfaces}
   UI_FILES ${precisiondvr_ui_files}
   SOURCES ${precisiondvr_gui_sources}

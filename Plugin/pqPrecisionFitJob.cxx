@@ -70,7 +70,7 @@ QString pqPrecisionFitJob::start()
     this->RemoteFit.TakeReference(fit);
     vtkSMPropertyHelper(fit, "Input").Set(port->getSource()->getProxy(), port->getPortNumber());
     vtkSMPropertyHelper(fit, "TransferFunctionJSON").Set(this->Scene.TransferFunction.toUtf8().constData());
-    vtkSMPropertyHelper(fit, "Quantization").Set(this->Scene.Quantization);
+    vtkSMPropertyHelper(fit, "FitQuantization").Set(this->Scene.Quantization);
     vtkSMPropertyHelper(fit, "ParallelProjection").Set(this->Scene.Parallel ? 1 : 0);
     vtkSMPropertyHelper(fit, "ImageSize").Set(FitImageSize);
     vtkSMPropertyHelper(fit, "ModelForm").Set(this->Advisor->GetModelForm());

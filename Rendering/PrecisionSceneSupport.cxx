@@ -2,6 +2,7 @@
 
 #include "NumberText.h"
 
+#include "vtkPiecewiseFunction.h"
 #include "vtkPlaneCollection.h"
 #include "vtkVolumeMapper.h"
 #include "vtkVolumeProperty.h"
@@ -35,9 +36,43 @@ const char* BlendModeName(int mode)
       return "unknown";
   }
 }
+
+// Null, or every node at value 1 (then the function is 1 everywhere,
+// whatever its midpoints and sharpness).
+bool IsConstantOne(vtkPiecewiseFunction* f)
+{
+  if (!f)
+  {
+    return true;
+  }
+  double node[4];
+  for (int i = 0; i < f->GetSize(); ++i)
+  {
+    f->GetNodeValue(i, node);
+    if (node[1] != 1.0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
-std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, vtkVolumeProperty* property)
+SupportedSettings SupportedSettings::IdealizedPipeline()
+{
+  SupportedSettings s;
+  s.NearestInterpolation = true;
+  s.BlendModes = true;
+  return s;
+}
+
+SupportedSettings SupportedSettings::RendererProfiles()
+{
+  return SupportedSettings();
+}
+
+std::vector<Refusal> FindRefusals(
+  vtkVolumeMapper* mapper, vtkVolumeProperty* property, const SupportedSettings& supported)
 {
   std::vector<Refusal> refusals;
   if (property && property->GetShade(0))
@@ -45,17 +80,30 @@ std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, vtkVolumeProperty* pr
     refusals.push_back({ "Shade",
       "lighting (gradients and the view's lights) is not computed yet" });
   }
-  if (mapper && mapper->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
+  const int blend = mapper ? mapper->GetBlendMode() : vtkVolumeMapper::COMPOSITE_BLEND;
+  if (blend == vtkVolumeMapper::SLICE_BLEND)
   {
-    refusals.push_back({ std::string("Blend Mode ") + BlendModeName(mapper->GetBlendMode()),
-      "only Composite blending is computed yet" });
+    refusals.push_back({ std::string("Blend Mode ") + BlendModeName(blend),
+      "slicing through the volume is not computed yet" });
+  }
+  else if (blend < vtkVolumeMapper::COMPOSITE_BLEND || blend > vtkVolumeMapper::ISOSURFACE_BLEND)
+  {
+    TextStream what;
+    what << "Blend Mode " << blend;
+    refusals.push_back({ what.str(), "not a blend mode VTK 9.2 defines" });
+  }
+  else if (blend != vtkVolumeMapper::COMPOSITE_BLEND && !supported.BlendModes)
+  {
+    refusals.push_back({ std::string("Blend Mode ") + BlendModeName(blend),
+      "the renderer profiles emulate Composite blending only, as yet" });
   }
   // VTK 9.2's vtkVolumeProperty keeps Nearest or Linear (it clamps
   // ParaView's Cubic, its default, to Linear): only Nearest differs.
-  if (property && property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION)
+  if (property && property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION &&
+    !supported.NearestInterpolation)
   {
-    refusals.push_back(
-      { "Interpolation Type Nearest", "only trilinear sampling (Linear) is computed yet" });
+    refusals.push_back({ "Interpolation Type Nearest",
+      "the renderer profiles emulate trilinear sampling (Linear) only, as yet" });
   }
   if (mapper && mapper->GetCropping())
   {
@@ -73,8 +121,11 @@ std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, vtkVolumeProperty* pr
       "2-D transfer functions are not computed yet" });
   }
   // A stored gradient opacity that is not disabled multiplies every sample's
-  // opacity in VTK's mappers (a disabled one is the constant 1).
-  else if (property && property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0))
+  // opacity in VTK's mappers; a disabled one counts as the constant 1, and
+  // so does the constant 1 that vtkVolumeProperty::GetGradientOpacity
+  // creates (VTK's fixed-point mapper asks for it on every render).
+  else if (property && !property->GetDisableGradientOpacity(0) &&
+    !IsConstantOne(property->GetStoredGradientOpacity(0)))
   {
     refusals.push_back(
       { "gradient opacity", "gradient-magnitude opacity is not computed yet" });

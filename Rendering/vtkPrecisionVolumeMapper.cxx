@@ -1,16 +1,16 @@
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkPrecisionVolumeMapperInternals.h"
-#include "vtkPipelineProfileRenderer.h"
+#include "vtkPrecisionRenderSettings.h"
 
 #include "NumberText.h"
-#include "PrecisionFunctionConversion.h"
-#include "PrecisionSceneSupport.h"
 #include "FixedPointQuantizer.h"
-#include "vtkFixedPointQuantizer.h"
-#include "RayCastRenderer.h"
+#include "PrecisionFunctionConversion.h"
+#include "PrecisionProfileCast.h"
+#include "PrecisionSceneSupport.h"
 #include "WorkerThreads.h"
 
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -63,26 +63,41 @@ int RanksOnThisNode()
 } // namespace
 
 vtkPrecisionVolumeMapper::vtkPrecisionVolumeMapper()
-  : Internal(new Internals)
+  : RenderSettings(vtkSmartPointer<vtkPrecisionRenderSettings>::New())
+  , Internal(new Internals)
 {
+}
+
+vtkPrecisionRenderSettings* vtkPrecisionVolumeMapper::GetRenderSettings()
+{
+  return this->RenderSettings;
+}
+
+void vtkPrecisionVolumeMapper::SetRenderSettings(vtkPrecisionRenderSettings* settings)
+{
+  if (settings && settings != this->RenderSettings)
+  {
+    this->RenderSettings = settings;
+    this->Modified();
+  }
+}
+
+vtkMTimeType vtkPrecisionVolumeMapper::GetMTime()
+{
+  return std::max(this->Superclass::GetMTime(), this->RenderSettings->GetMTime());
 }
 
 vtkPrecisionVolumeMapper::~vtkPrecisionVolumeMapper()
 {
-  this->StopBackgroundFrame(); // its thread reads the voxels
+  this->Internal->Background.Stop(); // its thread reads the voxels
 }
 
 bool vtkPrecisionVolumeMapper::Fail(const std::string& message)
 {
   this->LastError = message;
-  this->Internal->FrameKey.clear();
+  this->Internal->Display.ForgetFrameKey();
   vtkErrorMacro(<< message);
   return false;
-}
-
-int vtkPrecisionVolumeMapper::GetDataResolutionBits()
-{
-  return this->PrepareVolume() ? this->Internal->DataBits : 0;
 }
 
 bool vtkPrecisionVolumeMapper::PrepareVolume()
@@ -129,32 +144,29 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
         << dims[2] << " but " << scalars->GetNumberOfTuples() << " scalars";
     return this->Fail(msg.str());
   }
-  const int bits = vtkFixedPointQuantizer::ResolutionBits(scalars->GetDataType());
+  const int type = scalars->GetDataType();
+  const int bits = pdvr::ResolutionBits(type == VTK_FLOAT || type == VTK_DOUBLE, vtkDataArray::GetDataTypeSize(type));
   if (bits == 0)
   {
     return this->Fail(std::string("scalar type ") + scalars->GetDataTypeAsString() +
       " is not supported");
   }
+  const int quantization = this->RenderSettings->GetQuantization();
   const std::string arrayName = scalars->GetName() ? scalars->GetName() : "";
   if (in.Prepared && in.PreparedInput == input->GetMTime() &&
-    in.PreparedScalars == scalars->GetMTime() && in.PreparedQuantization == this->Quantization &&
+    in.PreparedScalars == scalars->GetMTime() && in.PreparedQuantization == quantization &&
     in.PreparedArray == arrayName)
   {
     return true;
   }
-  this->StopBackgroundFrame(); // it reads the voxels about to be rebuilt
+  in.Background.Stop(); // it reads the voxels about to be rebuilt
   in.Prepared = false;
-  if (this->Quantization != 0 && this->Quantization > bits)
+  if (quantization != 0 && quantization > bits)
   {
     pdvr::TextStream msg;
-    msg << "quantization q=" << this->Quantization << " exceeds the data's own resolution: "
+    msg << "quantization q=" << quantization << " exceeds the data's own resolution: "
         << scalars->GetDataTypeAsString() << " data resolves " << bits << " bits";
     return this->Fail(msg.str());
-  }
-  if (this->Quantization < 0 || this->Quantization == 1)
-  {
-    return this->Fail("quantization q=" + std::to_string(this->Quantization) +
-      " is below the minimum of 2 bits (0 keeps the data as it is)");
   }
   in.Values.resize(static_cast<size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
@@ -172,12 +184,12 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
     }
     in.Values[static_cast<size_t>(i)] = v;
   }
-  if (this->Quantization != 0 && this->Quantization < bits)
+  if (quantization != 0 && quantization < bits)
   {
     double range[2];
     scalars->GetRange(range, 0);
     const std::string err = pdvr::QuantizeFixedPoint(in.Values.data(), in.Values.size(), range[0],
-      range[1], this->Quantization, bits, in.Values.data());
+      range[1], quantization, bits, in.Values.data());
     if (!err.empty())
     {
       return this->Fail(err);
@@ -187,7 +199,7 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
   in.DataBits = bits;
   in.PreparedInput = input->GetMTime();
   in.PreparedScalars = scalars->GetMTime();
-  in.PreparedQuantization = this->Quantization;
+  in.PreparedQuantization = quantization;
   in.PreparedArray = arrayName;
   in.Prepared = true;
   ++in.ValuesVersion;
@@ -216,7 +228,7 @@ int vtkPrecisionVolumeMapper::ThreadsForThisRank(int requested)
 bool vtkPrecisionVolumeMapper::RenderInternal(
   vtkVolume* vol, vtkCamera* camera, int width, int height, vtkRenderer* ren)
 {
-  this->StopBackgroundFrame(); // one cast at a time uses the preparation cache
+  this->Internal->Background.Stop(); // one cast at a time uses the preparation cache
   vtkDoubleArray* rgba = ResetImage(this->Internal->Output, width, height);
   RenderInputs inputs;
   if (!this->GatherInputs(vol, camera, width, height, inputs))
@@ -240,7 +252,8 @@ bool vtkPrecisionVolumeMapper::GatherInputs(
   inputs.Property = vol ? vol->GetProperty() : nullptr;
   inputs.CameraObject = camera;
   return this->CheckRequest(vol, camera, width, height) && this->CheckSceneSettings(vol) && this->PrepareVolume() &&
-    this->ConvertStageFormats(inputs) && this->ConvertTransferFunctions(vol->GetProperty(), inputs) &&
+    this->ConvertStageFormats(inputs) && this->ConvertVolumeProperty(vol->GetProperty(), inputs) &&
+    this->ConvertBlendMode(vol->GetProperty(), inputs) &&
     this->ComputeGeometry(vol, camera, inputs);
 }
 
@@ -271,13 +284,8 @@ bool vtkPrecisionVolumeMapper::CheckRequest(
     msg << "image size " << width << "x" << height << " must be at least 1x1";
     return this->Fail(msg.str());
   }
-  if (!(this->SamplesPerVoxel > 0.0) || !std::isfinite(this->SamplesPerVoxel))
-  {
-    pdvr::TextStream msg;
-    msg << "sampling rate s=" << this->SamplesPerVoxel << " must be a positive number";
-    return this->Fail(msg.str());
-  }
-  return true;
+  const std::string bad = this->RenderSettings->GetValidationError();
+  return bad.empty() || this->Fail(bad);
 }
 
 // A setting the ray caster does not compute fails the render: the image is
@@ -292,7 +300,12 @@ std::vector<pdvr::vtkglue::Refusal> AllRefusals(vtkPrecisionVolumeMapper* mapper
   {
     refused.push_back({ r.first, r.second });
   }
-  for (pdvr::vtkglue::Refusal& r : pdvr::vtkglue::FindRefusals(mapper, property))
+  // A renderer profile computes what its emulation of VTK's mapper covers.
+  const std::string profile = mapper->GetRenderSettings()->GetRendererProfile();
+  const pdvr::vtkglue::SupportedSettings supported = profile.empty()
+    ? pdvr::vtkglue::SupportedSettings::IdealizedPipeline()
+    : pdvr::vtkglue::SupportedSettings::RendererProfiles();
+  for (pdvr::vtkglue::Refusal& r : pdvr::vtkglue::FindRefusals(mapper, property, supported))
   {
     refused.push_back(std::move(r));
   }
@@ -328,16 +341,16 @@ void vtkPrecisionVolumeMapper::RemoveAllHostRefusals()
   }
 }
 
-// Numeric formats per stage: the base format (named, or precision and
-// exponent range), then each stage's precision override and named format.
+// Numeric formats per stage from the settings (Base/Settings), and the
+// execution choices that change no bit.
 bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
 {
-  std::string bad;
-  if (!this->ResolveStageFormats(inputs, bad))
+  const std::string bad = pdvr::ResolveStageFormats(this->RenderSettings->GetValue(), &inputs.Cast.Settings.Formats);
+  if (!bad.empty())
   {
     return this->Fail(bad);
   }
-  pdvr::IntegrationSettings& settings = inputs.Settings;
+  pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
   settings.Arithmetic = static_cast<pdvr::Backend>(this->Backend);
   settings.EmptySpaceSkipping = this->EmptySpaceSkipping;
   settings.Vectorized = this->Vectorized;
@@ -345,119 +358,44 @@ bool vtkPrecisionVolumeMapper::ConvertStageFormats(RenderInputs& inputs)
   return true;
 }
 
-// The one place the properties become stage formats (rendering and
-// DescribeStagePrecisions): the base format (named, or precision and
-// exponent range), then each stage's precision override and named format.
-bool vtkPrecisionVolumeMapper::ResolveStageFormats(RenderInputs& inputs, std::string& error) const
-{
-  pdvr::NumberFormat base;
-  base.Precision = this->Precision;
-  base.EMin = this->ExponentMin;
-  base.EMax = this->ExponentMax;
-  base.Subnormals = this->Subnormals;
-  if (!this->Format.empty() && this->Format != "custom" && !pdvr::FormatByName(this->Format, &base))
-  {
-    error = "unknown format '" + this->Format + "' (known: " + pdvr::FormatNames() + ", custom)";
-    return false;
-  }
-  pdvr::StageFormats& formats = inputs.Settings.Formats;
-  formats = pdvr::StageFormats::Uniform(base);
-  const int overrides[5] = { this->PositionPrecision, this->InterpolationPrecision,
-    this->ClassificationPrecision, this->CorrectionPrecision, this->CompositingPrecision };
-  const std::string* stageFormats[5] = { &this->PositionFormat, &this->InterpolationFormat,
-    &this->ClassificationFormat, &this->CorrectionFormat, &this->CompositingFormat };
-  for (int k = 0; k < 5; ++k)
-  {
-    const char* stage = pdvr::StageName(static_cast<pdvr::Stage>(k));
-    if (overrides[k] < 0)
-    {
-      error = std::string(stage) + " precision override " + std::to_string(overrides[k]) +
-        " is negative (0 means none)";
-      return false;
-    }
-    if (overrides[k] > 0)
-    {
-      formats.Formats[k].Precision = overrides[k];
-    }
-    const std::string& name = *stageFormats[k];
-    if (!name.empty() && !pdvr::FormatByName(name, &formats.Formats[k]))
-    {
-      error = std::string("unknown ") + stage + " format '" + name + "' (known: " + pdvr::FormatNames() + ")";
-      return false;
-    }
-  }
-  error = pdvr::Validate(formats);
-  return error.empty();
-}
-
-const char* vtkPrecisionVolumeMapper::DescribeStagePrecisions()
-{
-  RenderInputs inputs;
-  std::string bad;
-  if (!this->ResolveStageFormats(inputs, bad))
-  {
-    this->StagePrecisionsText = "not valid: " + bad;
-    return this->StagePrecisionsText.c_str();
-  }
-  const pdvr::StageFormats& stages = inputs.Settings.Formats;
-  std::string names[pdvr::NumberOfStages];
-  bool uniform = true;
-  for (int k = 0; k < pdvr::NumberOfStages; ++k)
-  {
-    names[k] = pdvr::FormatName(stages.Formats[k]);
-    uniform = uniform && names[k] == names[0];
-  }
-  std::string text;
-  for (int k = 0; k < pdvr::NumberOfStages; ++k)
-  {
-    text += std::string(k ? ", " : "") + pdvr::StageName(static_cast<pdvr::Stage>(k)) + " " +
-      std::to_string(stages.Formats[k].Precision);
-    if (!uniform && names[k] != "custom")
-    {
-      text += " (" + names[k] + ")";
-    }
-  }
-  if (uniform && names[0] != "custom")
-  {
-    text += " (" + names[0] + ")";
-  }
-  this->StagePrecisionsText = text;
-  return this->StagePrecisionsText.c_str();
-}
-
-const char* vtkPrecisionVolumeMapper::FormatNameOfIndex(int index)
-{
-  if (index == 0)
-  {
-    return "";
-  }
-  const char* name = pdvr::FormatNameAt(index - 1);
-  return name ? name : "unknown-format-index";
-}
-
-int vtkPrecisionVolumeMapper::GetLowestStagePrecision()
-{
-  RenderInputs inputs;
-  std::string bad;
-  if (!this->ResolveStageFormats(inputs, bad))
-  {
-    return 0;
-  }
-  int lowest = inputs.Settings.Formats.Formats[0].Precision;
-  for (int k = 1; k < pdvr::NumberOfStages; ++k)
-  {
-    lowest = std::min(lowest, inputs.Settings.Formats.Formats[k].Precision);
-  }
-  return lowest;
-}
-
-// Transfer functions from the property (component 0): opacity, then grey or
-// RGB colour (linear RGB as is, any other colour space resampled).
-bool vtkPrecisionVolumeMapper::ConvertTransferFunctions(
+// From the property (component 0): the transfer functions (opacity, then
+// grey or RGB colour: linear RGB as is, any other colour space resampled)
+// and how samples are interpolated (VTK 9.2 keeps Nearest or Linear).
+bool vtkPrecisionVolumeMapper::ConvertVolumeProperty(
   vtkVolumeProperty* property, RenderInputs& inputs)
 {
-  const std::string err = pdvr::vtkglue::ConvertTransferFunctions(property, inputs.Functions);
+  pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
+  settings.Interpolation = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
+    ? pdvr::SampleInterpolation::Nearest
+    : pdvr::SampleInterpolation::Linear;
+  const std::string err = pdvr::vtkglue::ConvertTransferFunctions(property, inputs.Cast.Functions);
   return err.empty() || this->Fail(err);
+}
+
+// The blend mode and what it reads: the mapper's mode (CheckSceneSettings
+// refused the ones not computed), the property's iso-values, the scalars'
+// finite range (component 0) over which VTK's GPU mapper normalizes values,
+// and the mapper's average-intensity range.
+bool vtkPrecisionVolumeMapper::ConvertBlendMode(vtkVolumeProperty* property, RenderInputs& inputs)
+{
+  pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
+  settings.Blend = static_cast<pdvr::BlendMode>(this->GetBlendMode());
+  settings.IsoValues.clear();
+  if (settings.Blend == pdvr::BlendMode::Isosurface)
+  {
+    vtkContourValues* iso = property->GetIsoSurfaceValues();
+    for (int i = 0; i < iso->GetNumberOfContours(); ++i)
+    {
+      settings.IsoValues.push_back(iso->GetValue(i));
+    }
+  }
+  vtkDataArray* scalars = this->GetInput() ? this->GetInput()->GetPointData()->GetScalars() : nullptr;
+  if (scalars)
+  {
+    scalars->GetFiniteRange(settings.NormalizationRange, 0);
+  }
+  this->GetAverageIPScalarRange(settings.AverageRange);
+  return true;
 }
 
 // Geometry: world -> data (inverse actor matrix) -> physical-to-index, minus
@@ -474,7 +412,7 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
   vtkMatrix4x4::Multiply4x4(input->GetPhysicalToIndexMatrix(), worldToData, worldToIndex);
   int extent[6];
   input->GetExtent(extent);
-  pdvr::GridGeometry& grid = inputs.Grid;
+  pdvr::GridGeometry& grid = inputs.Cast.Grid;
   for (int r = 0; r < 3; ++r)
   {
     for (int c = 0; c < 4; ++c)
@@ -502,10 +440,10 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
   }
   // An interactive frame may sample more sparsely (FramePlan); every other
   // render at the property's s.
-  const double s = inputs.SamplesPerVoxel > 0.0 ? inputs.SamplesPerVoxel : this->SamplesPerVoxel;
+  const double s = inputs.SamplesPerVoxel > 0.0 ? inputs.SamplesPerVoxel : this->RenderSettings->GetSamplesPerVoxel();
   grid.StepWorld = voxel / s;
-  pdvr::IntegrationSettings& settings = inputs.Settings;
-  if (this->VoxelOpacityUnitDistance)
+  pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
+  if (this->RenderSettings->GetVoxelOpacityUnitDistance())
   {
     settings.CorrectionNumerator = 1.0;
     settings.CorrectionDenominator = s;
@@ -516,45 +454,43 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
     settings.CorrectionDenominator = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
   }
 
-  const std::string err = pdvr::vtkglue::ConvertCamera(camera, inputs.Camera);
-  inputs.Camera.Aspect = inputs.ViewAspect;
+  const std::string err = pdvr::vtkglue::ConvertCamera(camera, inputs.Cast.Camera);
+  inputs.Cast.Camera.Aspect = inputs.ViewAspect;
   return err.empty() || this->Fail(err);
 }
 
-// The render job on this rank's threads, and its statistics.
+// The render job on this rank's threads, and its statistics: the
+// idealized pipeline, or the renderer profile the settings name.
 bool vtkPrecisionVolumeMapper::RunRenderJob(
   RenderInputs& inputs, int width, int height, vtkRenderer* ren, vtkDoubleArray* rgba)
 {
-  if (!this->Profile.empty())
-  {
-    return this->RunProfileJob(inputs, width, height, rgba);
-  }
   Internals& in = *this->Internal;
-  const pdvr::RayGenerator rays(inputs.Camera, inputs.Grid, width, height);
-  pdvr::RenderJob job;
-  job.Rays = &rays;
-  job.Volume.Values = in.Values.data();
-  std::copy(in.Dimensions, in.Dimensions + 3, job.Volume.Dimensions);
-  job.Functions = &inputs.Functions;
-  job.Settings = inputs.Settings;
-  job.Width = width;
-  job.Height = height;
-  job.Threads = ThreadsForThisRank(this->NumberOfThreads);
+  pdvr::RenderStatistics stats;
+  std::string err;
+  if (*this->RenderSettings->GetRendererProfile())
+  {
+    err = pdvr::vtkglue::CastThroughProfile(this->RenderSettings->GetValue(), vtkImageData::SafeDownCast(this->GetInput()),
+      inputs.Property, inputs.CameraObject, width, height, inputs.Cast.Grid.StepWorld, rgba->GetPointer(0), &stats);
+    if (!err.empty())
+    {
+      return this->Fail(err);
+    }
+    this->ApplyStatistics(stats);
+    rgba->Modified();
+    return true;
+  }
+  std::function<bool()> abort;
   if (ren && ren->GetRenderWindow())
   {
     vtkRenderWindow* win = ren->GetRenderWindow();
-    job.AbortCheck = [win]() { return win->CheckAbortStatus() != 0; };
+    abort = [win]() { return win->CheckAbortStatus() != 0; };
   }
   else if (this->AbortCallback)
   {
-    job.AbortCheck = this->AbortCallback;
+    abort = this->AbortCallback;
   }
-  job.Progress = [this](double f) { this->UpdateProgress(f); };
-  job.Cache = &in.PreparedScene;
-  job.VolumeVersion = in.ValuesVersion;
-
-  pdvr::RenderStatistics stats;
-  const std::string err = pdvr::RenderImage(job, rgba->GetPointer(0), &stats);
+  err = pdvr::vtkglue::CastImage(inputs.Cast, in.Volume(), width, height, ThreadsForThisRank(this->NumberOfThreads),
+    abort, [this](double f) { this->UpdateProgress(f); }, rgba->GetPointer(0), &stats);
   this->ApplyStatistics(stats);
   if (stats.NonFinitePixels > 0 && !stats.Aborted && err.empty())
   {
@@ -564,7 +500,7 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   }
   if (!err.empty())
   {
-    return this->Fail(err); // RenderImage left the image zeroed
+    return this->Fail(err); // the cast left the image zeroed
   }
   if (stats.Aborted)
   {
@@ -573,31 +509,6 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   }
   rgba->Modified();
   this->UpdateProgress(1.0); // the last tile may have been another thread's
-  return true;
-}
-
-// A renderer profile's image of the same scene: the camera, size and
-// sample distance of this cast, the volume property's functions.
-bool vtkPrecisionVolumeMapper::RunProfileJob(RenderInputs& inputs, int width, int height, vtkDoubleArray* rgba)
-{
-  vtkNew<vtkPipelineProfileRenderer> renderer;
-  renderer->SetProfile(this->Profile.c_str());
-  renderer->SetProfileSettings(this->ProfileSettings.c_str());
-  renderer->SetSampleDistance(inputs.Grid.StepWorld);
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
-  if (!renderer->ComputeImage(input, inputs.Property, inputs.CameraObject, width, height))
-  {
-    return this->Fail(std::string("profile ") + this->Profile + ": " + renderer->GetLastError());
-  }
-  vtkDataArray* out = renderer->GetOutputImage()->GetPointData()->GetScalars();
-  std::copy(static_cast<vtkDoubleArray*>(out)->GetPointer(0),
-    static_cast<vtkDoubleArray*>(out)->GetPointer(0) + 4 * static_cast<size_t>(width) * height,
-    rgba->GetPointer(0));
-  pdvr::RenderStatistics stats;
-  stats.Seconds = renderer->GetLastSeconds();
-  stats.Samples = renderer->GetLastSamples();
-  this->ApplyStatistics(stats);
-  rgba->Modified();
   return true;
 }
 
@@ -628,7 +539,7 @@ vtkImageData* vtkPrecisionVolumeMapper::GetOutputImage()
 
 void vtkPrecisionVolumeMapper::ReleaseGraphicsResources(vtkWindow* win)
 {
-  this->Internal->Screen.ReleaseGraphicsResources(win);
+  this->Internal->Display.ReleaseGraphicsResources(win);
 }
 
 const char* vtkPrecisionVolumeMapper::GetLastKernel(int stage) const
@@ -639,19 +550,10 @@ const char* vtkPrecisionVolumeMapper::GetLastKernel(int stage) const
 void vtkPrecisionVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "Format: " << (this->Format.empty() ? "custom" : this->Format) << "\n";
   os << indent << "Backend: " << this->Backend << "\n";
   os << indent << "EmptySpaceSkipping: " << this->EmptySpaceSkipping << "\n";
   os << indent << "Vectorized: " << this->Vectorized << "\n";
-  os << indent << "Precision: " << this->Precision << "\n";
-  os << indent << "Stage overrides: " << this->PositionPrecision << " "
-     << this->InterpolationPrecision << " " << this->ClassificationPrecision << " "
-     << this->CorrectionPrecision << " " << this->CompositingPrecision << "\n";
-  os << indent << "Exponent range: [" << this->ExponentMin << ", " << this->ExponentMax
-     << "] subnormals " << this->Subnormals << "\n";
-  os << indent << "Quantization: " << this->Quantization << "\n";
-  os << indent << "SamplesPerVoxel: " << this->SamplesPerVoxel << "\n";
-  os << indent << "VoxelOpacityUnitDistance: " << this->VoxelOpacityUnitDistance << "\n";
+  os << indent << "RenderSettings: " << this->RenderSettings->GetSettingsJSON() << "\n";
   os << indent << "EarlyRayTermination: " << this->EarlyRayTermination << "\n";
   os << indent << "NumberOfThreads: " << this->NumberOfThreads << "\n";
   os << indent << "ImageSampleDistance: " << this->ImageSampleDistance << "\n";

@@ -177,12 +177,6 @@ bool ApplyOne(const std::string& key, const std::string& value, PipelineProfile*
 }
 } // namespace
 
-const char* ScalarKindName(ScalarKind k)
-{
-  static const char* const names[] = { "uint8", "int8", "uint16", "int16", "float32", "other" };
-  return names[static_cast<int>(k)];
-}
-
 const char* VolumeStorageName(VolumeStorage s)
 {
   return StorageNames[static_cast<int>(s)];
@@ -203,9 +197,16 @@ bool TextureFilterByName(const std::string& name, TextureFilter* f)
   return ByName(FilterNames, name, f);
 }
 
+const char* SingleRendererProfileAt(int i)
+{
+  static const char* const names[] = { "vtk-gpu", "vtk-fixed-point" };
+  return i >= 0 && i < 2 ? names[i] : nullptr;
+}
+
 std::string ProfileNames()
 {
-  return "vtk-gpu, vtk-fixed-point, paraview-icet-N (N ranks of vtk-gpu composited by IceT)";
+  return std::string(SingleRendererProfileAt(0)) + ", " + SingleRendererProfileAt(1) +
+    ", paraview-icet-N (N ranks of vtk-gpu composited by IceT)";
 }
 
 bool ProfileByName(const std::string& name, PipelineProfile* profile, std::string* error)

@@ -28,7 +28,6 @@ enum class ScalarKind : int
   Float32 = 4,
   Other = 5 // int, double, 64-bit integers: converted on the CPU
 };
-const char* ScalarKindName(ScalarKind k);
 
 // Where the sample values come from.
 enum class VolumeStorage : int
@@ -97,6 +96,10 @@ bool ApplyOverrides(const std::string& overrides, PipelineProfile* profile, std:
 std::string Describe(const PipelineProfile& profile);
 // The names ProfileByName knows, for messages and --help.
 std::string ProfileNames();
+// The profiles of one renderer (no compositing of ranks), in the order the
+// server-manager XML lists them: 0 vtk-gpu, 1 vtk-fixed-point; nullptr past
+// the end.
+const char* SingleRendererProfileAt(int i);
 
 } // namespace pipeline
 } // namespace pdvr

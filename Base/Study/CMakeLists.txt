@@ -6,7 +6,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${precisiondvr_d
 file(READ "${precisiondvr_descriptor_model}" PRECISIONDVR_DESCRIPTOR_MODEL_JSON)
 configure_file(ShippedDescriptorModelData.cxx.in "${CMAKE_CURRENT_BINARY_DIR}/ShippedDescriptorModelData.cxx" @ONLY)
 precisiondvr_base_room(Study
-  SOURCES ContentHash.cxx ErrorModel.cxx ImageFidelity.cxx InstanceModel.cxx Landscape.cxx LandscapeFeatures.cxx
+  SOURCES Advice.cxx ContentHash.cxx ErrorModel.cxx ImageFidelity.cxx InstanceModel.cxx Landscape.cxx LandscapeFeatures.cxx
     Minimize.cxx OctaveModel.cxx
     RenderCache.cxx SceneDescriptors.cxx "${CMAKE_CURRENT_BINARY_DIR}/ShippedDescriptorModelData.cxx"
   DEPENDS Text Arithmetic IO

@@ -32,6 +32,7 @@ class vtkSNRLandscape;
 namespace pdvr
 {
 struct InstanceResult;
+struct ModelParameters;
 struct InstanceSettings;
 using SnrFunction = std::function<double(int p, int q, double s)>;
 }
@@ -48,10 +49,6 @@ public:
    * k_m2 m_k2 m_m2 k3 k4 m3) or octave (k1 m1 c0 m2 k2 k5 k3 k4 m3). */
   void SetParameter(const char* name, double value);
   double GetParameter(const char* name);
-  int GetNumberOfParameters();
-  const char* GetParameterName(int i);
-  /** Back to Table 3's means (the paper's mean model, paper form). */
-  void ResetToPaperMean();
   /** "paper" or "octave": switches to that form's mean model (false, with
    * GetLastError, for an unknown name). The fits then run the form's own
    * procedure and plan (SetVIRates, SetTracedRates and RisePoints are the
@@ -65,9 +62,6 @@ public:
    * "descriptor". False with GetLastError for descriptors that do not parse.
    */
   bool SetFromSceneDescriptors(const char* descriptorsJSON);
-  /** The octave form's start: the p below which it predicts 0 dB (NaN for
-   * the paper's form). */
-  double GetPrecisionStart(double s);
   ///@}
 
   ///@{
@@ -77,7 +71,6 @@ public:
    * for a landscape against the same s at fixedS (reference at referenceQ).
    * Returns the mean |model - landscape| (dB); NaN for the paper's form.
    */
-  void ClearLandscapePoints();
   void AddLandscapePoint(double p, double q, double s, double snr);
   /** A point of one of several scenes, with its l and reference q: the fit
    * is then the one parameter set for all of them (the mean model). */
@@ -93,6 +86,10 @@ public:
   /** l: the lattice resolution along the rays (largest dimension) of the scenario. */
   vtkSetMacro(RayLength, double);
   vtkGetMacro(RayLength, double);
+#ifndef __VTK_WRAP__
+  /** The model's form and parameters, for the advisor (vtkPrecisionAdvice). */
+  const pdvr::ModelParameters& GetModelParameters() const;
+#endif
   ///@}
 
   ///@{

@@ -1,10 +1,11 @@
 # Unit tests of the VTK-free numerics (no VTK, no display).
-foreach (test IN ITEMS TestLocale TestContentHash TestMpfrRounding TestRootPow TestSimdPow TestFastArithmetic TestBackendsAgree TestVectorIntegrator TestHardCases TestLandscape TestErrorModel TestInstanceModel TestOctaveModel TestVolumeHeaders TestRawVolume TestConvergenceAlongP TestImageFidelity TestQuantizer TestRayGeometry TestSlabConvergence TestGpuRayCaster TestFixedPointRayCaster)
+foreach (test IN ITEMS TestLocale TestContentHash TestMpfrRounding TestRootPow TestSimdPow TestFastArithmetic TestBackendsAgree TestVectorIntegrator TestHardCases TestLandscape TestErrorModel TestInstanceModel TestOctaveModel TestVolumeHeaders TestRawVolume TestConvergenceAlongP TestImageFidelity TestQuantizer TestRayGeometry TestSlabConvergence TestGpuRayCaster TestFixedPointRayCaster TestRenderSettings TestPlainDoubleReference)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE PrecisionDVR::Base ZLIB::ZLIB)
   target_compile_options(${test} PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})
   add_test(NAME Base.${test} COMMAND ${test})
-  set_tests_properties(Base.${test} PROPERTIES LABELS "base")
+  # All of them are quick too (seconds in all); the long runs below are not.
+  set_tests_properties(Base.${test} PROPERTIES LABELS "base;quick")
 endforeach ()
 
 # Not a test: replays a fitting procedure on a rendered landscape

@@ -21,7 +21,9 @@ start_paraview "$here/drag_session.py" "$work/ready.json"
 # The GUI is idle: the last image cast was a still frame, and the frame log
 # has not grown for 3 s since (a still frame can take many seconds here).
 lines() { local n; n="$(probe "len(d['logs'].get('frames', []))")"; echo "${n:-0}"; }
-last_still() { [ "$(probe "d['logs']['frames'][-1]['interactive']")" = False ]; }
+last_exact_still() {
+  [ "$(probe "(lambda f: not f['interactive'] and f['image_sample_distance'] == 1)(d['logs']['frames'][-1])")" = True ]
+}
 settled_count=-1
 settled_since=$SECONDS
 log_settled() {
@@ -29,7 +31,10 @@ log_settled() {
   local n
   n="$(lines)"
   if [ "$n" != "$settled_count" ]; then settled_count="$n"; settled_since=$SECONDS; fi
-  [ "$n" -gt 0 ] && [ $((SECONDS - settled_since)) -ge 3 ] && last_still
+  # Settled: quiet for 3 s after an exact still frame (distance 1). A
+  # background frame's coarse levels (8x8, 4x4 pixels per ray) come first
+  # when the frame is predicted to be long, as on a loaded machine.
+  [ "$n" -gt 0 ] && [ $((SECONDS - settled_since)) -ge 3 ] && last_exact_still
 }
 
 background="$(python3 -c 'import json,sys; print(" ".join(map(str, json.load(open(sys.argv[1]))["background"])))' \

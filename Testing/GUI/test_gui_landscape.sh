@@ -24,7 +24,7 @@ source "$here/gui_common.sh"
 
 state="$work/state.json"
 export PV_PLUGIN_PATH="$plugin_dir" PDVR_LANDSCAPE_READY="$work/ready.json" PDVR_LANDSCAPE_STATE="$state" \
-  XDG_CACHE_HOME="$work/xdg" PYTHONPATH="$PYTHONPATH:$(cd "$plugin_dir/../../.." && pwd)/python"
+  XDG_CACHE_HOME="$work/xdg" PYTHONPATH="$PYTHONPATH:$(echo "$(cd "$plugin_dir/../../.." && pwd)"/lib/python3*/site-packages)"
 start_paraview "$here/landscape_session.py" "$work/ready.json"
 
 # value FILE EXPRESSION: a Python expression over the JSON in FILE as "d".

@@ -10,7 +10,21 @@ from precisiondvr import paraview_support
 from harness import check, finish
 
 
-paraview_support.load_plugin()
+plugin_file = paraview_support.load_plugin()
+
+# The plugin finds the installation it belongs to (here the build tree) from
+# its own file: the launcher and the packages beside it
+# (Plugin/PrecisionDVRInstallation.h; Install.relocated checks an install).
+import ctypes  # noqa: E402
+import os  # noqa: E402
+from precisiondvr import installation  # noqa: E402
+lookup = ctypes.CDLL(plugin_file).PrecisionDVRInstallationPath
+lookup.restype = ctypes.c_char_p
+lookup.argtypes = [ctypes.c_char_p]
+check(lookup(b"prefix").decode() == os.path.realpath(installation.PREFIX), "the plugin's prefix is the package's: %s" % lookup(b"prefix"))
+check(os.access(lookup(b"command-line").decode(), os.X_OK), "the plugin finds the launcher: %s" % lookup(b"command-line"))
+check(os.path.isfile(os.path.join(lookup(b"python").decode(), "precisiondvr", "__init__.py")),
+      "the plugin finds the Python package: %s" % lookup(b"python"))
 ml = simple.MarschnerLobb(Resolution=24)
 ml.UpdatePipeline()
 info = ml.GetDataInformation()
@@ -47,7 +61,7 @@ active = rep.GetClientSideObject().GetActiveRepresentation()
 check(active.GetClassName() == "vtkPrecisionVolumeRepresentation", "active representation %s" % active.GetClassName())
 mapper = active.GetActor().GetMapper()
 check(mapper.GetClassName() == "vtkPrecisionVolumeMapper", "mapper class %s" % mapper.GetClassName())
-check(mapper.GetPrecision() == 10, "precision forwarded to the mapper")
+check(mapper.GetRenderSettings().GetPrecision() == 10, "precision forwarded to the mapper")
 img = mapper.GetOutputImage()
 dims = img.GetDimensions()
 check(dims[0] == 120 and dims[1] == 120, "mapper image matches the view size %s" % (dims,))
@@ -59,7 +73,7 @@ check(mapper.GetLastError() == "", "no render error")
 rep.Precision = 4
 simple.Render(view)
 alpha4 = mapper.GetOutputImage().GetPointData().GetScalars().GetRange(3)
-check(mapper.GetPrecision() == 4 and alpha4 != alpha, "p = 4 renders differently (%s vs %s)" % (alpha4, alpha))
+check(mapper.GetRenderSettings().GetPrecision() == 4 and alpha4 != alpha, "p = 4 renders differently (%s vs %s)" % (alpha4, alpha))
 
 # A renderer profile on the representation: the view shows the profile's
 # image, exactly what vtkPipelineProfileRenderer makes of the same scene.
@@ -68,7 +82,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 rep.RendererProfile = "vtk-gpu"
 rep.RendererProfileSettings = "table=2048"
 simple.Render(view)
-check(mapper.GetProfile() == "vtk-gpu" and mapper.GetLastError() == "",
+check(mapper.GetRenderSettings().GetRendererProfile() == "vtk-gpu" and mapper.GetLastError() == "",
       "RendererProfile reaches the mapper (%s)" % mapper.GetLastError())
 shown = vtk_to_numpy(mapper.GetOutputImage().GetPointData().GetScalars()).copy()
 direct = vtkPipelineProfileRenderer()
@@ -87,7 +101,7 @@ check("table '1'" in mapper.GetLastError(), "a bad profile setting is reported (
 rep.RendererProfile = "idealized (the formats below)"
 rep.RendererProfileSettings = ""
 simple.Render(view)
-check(mapper.GetProfile() == "" and mapper.GetLastError() == "", "back to the idealized pipeline")
+check(mapper.GetRenderSettings().GetRendererProfile() == "" and mapper.GetLastError() == "", "back to the idealized pipeline")
 
 # Fidelity filter through the proxy layer: identical inputs give +inf.
 fid = simple.ImageFidelity(Input=ml, Test=ml)
