@@ -249,6 +249,7 @@
           <Property name="ClassificationPrecision"/>
           <Property name="CorrectionPrecision"/>
           <Property name="CompositingPrecision"/>
+          <Property name="ShadingPrecision"/>
           <Property name="ExponentMin"/>
           <Property name="ExponentMax"/>
           <Property name="Subnormals"/>
@@ -257,6 +258,7 @@
           <Property name="ClassificationFormat"/>
           <Property name="CorrectionFormat"/>
           <Property name="CompositingFormat"/>
+          <Property name="ShadingFormat"/>
         </ExposedProperties>
       </SubProxy>
       <SubProxy command="SetCameraSettings">

@@ -61,6 +61,7 @@
           <Property name="ClassificationPrecision"/>
           <Property name="CorrectionPrecision"/>
           <Property name="CompositingPrecision"/>
+          <Property name="ShadingPrecision"/>
           <Property name="ExponentMin"/>
           <Property name="ExponentMax"/>
           <Property name="Subnormals"/>
@@ -69,6 +70,7 @@
           <Property name="ClassificationFormat"/>
           <Property name="CorrectionFormat"/>
           <Property name="CompositingFormat"/>
+          <Property name="ShadingFormat"/>
         </ExposedProperties>
       </SubProxy>
       <IntVectorProperty name="ImageSampleDistance" command="SetImageSampleDistance"
@@ -151,6 +153,7 @@
             <Property name="ClassificationPrecision"/>
             <Property name="CorrectionPrecision"/>
             <Property name="CompositingPrecision"/>
+            <Property name="ShadingPrecision"/>
             <Property name="ExponentMin"/>
             <Property name="ExponentMax"/>
             <Property name="Subnormals"/>
@@ -160,6 +163,7 @@
             <Property name="ClassificationFormat"/>
             <Property name="CorrectionFormat"/>
             <Property name="CompositingFormat"/>
+            <Property name="ShadingFormat"/>
             <Property name="Backend"/>
             <Property name="EmptySpaceSkipping"/>
             <Property name="NumberOfThreads"/>

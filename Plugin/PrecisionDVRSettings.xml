@@ -133,6 +133,16 @@
                                    property="CompositingFormat" value="0"/>
         </Hints>
       </IntVectorProperty>
+      <IntVectorProperty name="ShadingPrecision" command="SetShadingPrecision"
+                         number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="256"/>
+        <Documentation>Override for the shading stage: the gradients and lighting of a scene with
+          Shade on (0: use Precision).</Documentation>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility"
+                                   property="ShadingFormat" value="0"/>
+        </Hints>
+      </IntVectorProperty>
       <IntVectorProperty name="ExponentMin" command="SetExponentMin" number_of_elements="1"
                          default_values="-1000" panel_visibility="advanced">
         <Documentation>Smallest exponent (MPFR convention); used when Format is custom.</Documentation>
@@ -227,6 +237,20 @@
           <Entry value="7" text="fp8-e5m2"/>
         </EnumerationDomain>
         <Documentation>Named format of the compositing stage (overrides its precision).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="ShadingFormat" command="SetShadingFormatIndex" number_of_elements="1"
+                         default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="none"/>
+          <Entry value="1" text="fp64"/>
+          <Entry value="2" text="fp32"/>
+          <Entry value="3" text="tf32"/>
+          <Entry value="4" text="fp16"/>
+          <Entry value="5" text="bf16"/>
+          <Entry value="6" text="fp8-e4m3"/>
+          <Entry value="7" text="fp8-e5m2"/>
+        </EnumerationDomain>
+        <Documentation>Named format of the shading stage (overrides its precision).</Documentation>
       </IntVectorProperty>
     </Proxy>
 

@@ -90,10 +90,11 @@ void pqStockVolumeSettingsWidget::refresh()
   if (refused.isEmpty())
   {
     this->Status->setStyleSheet(QString());
-    this->Status->setText(tr("Honoured at these values. Shade, the Slice blend mode, cropping, a "
-                             "separate opacity array, 2-D transfer functions and, with a renderer "
-                             "profile, Nearest interpolation and Isosurface blending are not "
-                             "computed yet: setting one stops the drawing and says why."));
+    this->Status->setText(tr("Honoured at these values. The Slice blend mode, cropping, a separate "
+                             "opacity array, 2-D transfer functions, volumetric scattering and, with "
+                             "a renderer profile, Shade, Nearest interpolation and Isosurface "
+                             "blending are not computed yet: setting one stops the drawing and says "
+                             "why."));
     return;
   }
   QStringList lines;

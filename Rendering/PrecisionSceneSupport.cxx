@@ -63,6 +63,7 @@ SupportedSettings SupportedSettings::IdealizedPipeline()
   SupportedSettings s;
   s.NearestInterpolation = true;
   s.BlendModes = true;
+  s.Shade = true;
   return s;
 }
 
@@ -75,10 +76,10 @@ std::vector<Refusal> FindRefusals(
   vtkVolumeMapper* mapper, vtkVolumeProperty* property, const SupportedSettings& supported)
 {
   std::vector<Refusal> refusals;
-  if (property && property->GetShade(0))
+  if (property && property->GetShade(0) && !supported.Shade)
   {
     refusals.push_back({ "Shade",
-      "lighting (gradients and the view's lights) is not computed yet" });
+      "the renderer profiles emulate unlit rendering only, as yet (lighting: gradients and the view's lights)" });
   }
   const int blend = mapper ? mapper->GetBlendMode() : vtkVolumeMapper::COMPOSITE_BLEND;
   if (blend == vtkVolumeMapper::SLICE_BLEND)

@@ -32,6 +32,8 @@ struct SupportedSettings
   // Maximum, Minimum and Average Intensity, Additive and Isosurface (Slice
   // is computed by neither yet).
   bool BlendModes = false;
+  // Shade: gradients and the scene's directional lights.
+  bool Shade = false;
 
   static SupportedSettings IdealizedPipeline();
   static SupportedSettings RendererProfiles();

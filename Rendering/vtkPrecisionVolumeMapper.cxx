@@ -15,6 +15,8 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -206,6 +208,20 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
   return true;
 }
 
+void vtkPrecisionVolumeMapper::SetComputeImageLights(vtkLightCollection* lights)
+{
+  if (this->ComputeImageLights != lights)
+  {
+    this->ComputeImageLights = lights;
+    this->Modified();
+  }
+}
+
+vtkLightCollection* vtkPrecisionVolumeMapper::GetComputeImageLights()
+{
+  return this->ComputeImageLights;
+}
+
 bool vtkPrecisionVolumeMapper::ComputeImage(
   vtkVolume* volume, vtkCamera* camera, int width, int height)
 {
@@ -231,7 +247,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
   this->Internal->Background.Stop(); // one cast at a time uses the preparation cache
   vtkDoubleArray* rgba = ResetImage(this->Internal->Output, width, height);
   RenderInputs inputs;
-  if (!this->GatherInputs(vol, camera, width, height, inputs))
+  if (!this->GatherInputs(vol, camera, ren, width, height, inputs))
   {
     return false;
   }
@@ -245,7 +261,7 @@ bool vtkPrecisionVolumeMapper::RenderInternal(
 }
 
 bool vtkPrecisionVolumeMapper::GatherInputs(
-  vtkVolume* vol, vtkCamera* camera, int width, int height, RenderInputs& inputs)
+  vtkVolume* vol, vtkCamera* camera, vtkRenderer* ren, int width, int height, RenderInputs& inputs)
 {
   this->LastError.clear();
   this->LastAborted = false;
@@ -253,8 +269,8 @@ bool vtkPrecisionVolumeMapper::GatherInputs(
   inputs.CameraObject = camera;
   return this->CheckRequest(vol, camera, width, height) && this->CheckSceneSettings(vol) && this->PrepareVolume() &&
     this->ConvertStageFormats(inputs) && this->ConvertVolumeProperty(vol->GetProperty(), inputs) &&
-    this->ConvertBlendMode(vol->GetProperty(), inputs) &&
-    this->ComputeGeometry(vol, camera, inputs);
+    this->ConvertBlendMode(vol->GetProperty(), inputs) && this->ComputeGeometry(vol, camera, inputs) &&
+    this->ConvertLighting(vol->GetProperty(), ren, inputs);
 }
 
 vtkDoubleArray* vtkPrecisionVolumeMapper::ResetImage(vtkImageData* out, int width, int height)
@@ -457,6 +473,93 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
   const std::string err = pdvr::vtkglue::ConvertCamera(camera, inputs.Cast.Camera);
   inputs.Cast.Camera.Aspect = inputs.ViewAspect;
   return err.empty() || this->Fail(err);
+}
+
+// Shade and its material (component 0 of the property), and the lights:
+// the renderer's switched-on lights (ComputeImage: SetComputeImageLights',
+// else the headlight a vtkRenderer creates when it has none). VTK's GPU ray
+// caster lights a lone headlight of intensity 1 by its own model (its
+// "default lighting"), any other set of lights light by light; positional
+// lights are refused (not computed yet).
+bool vtkPrecisionVolumeMapper::ConvertLighting(vtkVolumeProperty* property, vtkRenderer* ren, RenderInputs& inputs)
+{
+  pdvr::LightingSettings& lighting = inputs.Cast.Settings.Lighting;
+  lighting = pdvr::LightingSettings();
+  lighting.Shade = property->GetShade(0) != 0;
+  if (!lighting.Shade)
+  {
+    return true;
+  }
+  lighting.Ambient = property->GetAmbient(0);
+  lighting.Diffuse = property->GetDiffuse(0);
+  lighting.Specular = property->GetSpecular(0);
+  lighting.SpecularPower = property->GetSpecularPower(0);
+  lighting.TwoSided = ren ? ren->GetTwoSidedLighting() != 0 : true;
+  const double(&m)[3][4] = inputs.Cast.Grid.WorldToIndex;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lighting.GradientToWorld[r][c] = m[c][r];
+    }
+  }
+  vtkLightCollection* lights = ren ? ren->GetLights() : this->ComputeImageLights.GetPointer();
+  std::vector<vtkLight*> on;
+  if (lights)
+  {
+    vtkCollectionSimpleIterator it;
+    lights->InitTraversal(it);
+    while (vtkLight* light = lights->GetNextLight(it))
+    {
+      if (light->GetSwitch())
+      {
+        on.push_back(light);
+      }
+    }
+  }
+  if (on.empty() && !ren)
+  {
+    // What vtkRenderer::CreateLight makes: a white headlight of intensity 1.
+    pdvr::SceneLight headlight;
+    lighting.Headlight = true;
+    lighting.Lights.push_back(headlight);
+    return true;
+  }
+  lighting.Headlight =
+    on.size() == 1 && on[0]->GetIntensity() == 1.0 && on[0]->GetLightType() == VTK_LIGHT_TYPE_HEADLIGHT;
+  for (vtkLight* light : on)
+  {
+    if (light->GetPositional())
+    {
+      return this->Fail("not drawn: the Precision Volume does not honour these settings, and drawn without "
+                        "them its image would be another scene's: a positional light (spot or point "
+                        "light): only directional lights are computed yet");
+    }
+    pdvr::SceneLight l;
+    const double* from = light->GetTransformedPosition();
+    const double* to = light->GetTransformedFocalPoint();
+    double length = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      l.Direction[k] = to[k] - from[k];
+      length += l.Direction[k] * l.Direction[k];
+    }
+    length = std::sqrt(length);
+    if (!(length > 0.0) && !lighting.Headlight)
+    {
+      return this->Fail("a light's position equals its focal point: it has no direction");
+    }
+    const double intensity = light->GetIntensity();
+    for (int k = 0; k < 3; ++k)
+    {
+      l.Direction[k] = length > 0.0 ? l.Direction[k] / length : 0.0;
+      l.Ambient[k] = light->GetAmbientColor()[k] * intensity;
+      l.Diffuse[k] = light->GetDiffuseColor()[k] * intensity;
+      l.Specular[k] = light->GetSpecularColor()[k] * intensity;
+    }
+    lighting.Lights.push_back(l);
+  }
+  return true;
 }
 
 // The render job on this rank's threads, and its statistics: the

@@ -28,6 +28,7 @@
 class vtkCamera;
 class vtkDoubleArray;
 class vtkImageData;
+class vtkLightCollection;
 class vtkPrecisionRenderSettings;
 class vtkVolumeProperty;
 namespace pdvr
@@ -222,6 +223,17 @@ public:
    */
   bool ComputeImage(vtkVolume* volume, vtkCamera* camera, int width, int height);
 
+  ///@{
+  /**
+   * The lights of ComputeImage's scene when the volume property's Shade is
+   * on (in a window: the renderer's). None (the default): the white
+   * headlight of intensity 1 that a vtkRenderer makes when it has no light.
+   * Directional lights only; a positional one fails the render by name.
+   */
+  void SetComputeImageLights(vtkLightCollection* lights);
+  vtkLightCollection* GetComputeImageLights();
+  ///@}
+
 #ifndef __VTK_WRAP__
   /**
    * Polled between image tiles when no render window asks (ComputeImage from
@@ -315,6 +327,7 @@ protected:
   ~vtkPrecisionVolumeMapper() override;
 
   vtkSmartPointer<vtkPrecisionRenderSettings> RenderSettings;
+  vtkSmartPointer<vtkLightCollection> ComputeImageLights;
   double LastStillFrameSeconds = 0.0;
   bool EarlyRayTermination = true;
   int NumberOfThreads = 0;
@@ -363,7 +376,8 @@ private:
   // build for the job.
   struct RenderInputs;
   static vtkDoubleArray* ResetImage(vtkImageData* image, int width, int height);
-  bool GatherInputs(vtkVolume* vol, vtkCamera* camera, int width, int height, RenderInputs& inputs);
+  bool GatherInputs(
+    vtkVolume* vol, vtkCamera* camera, vtkRenderer* ren, int width, int height, RenderInputs& inputs);
   bool CheckRequest(vtkVolume* vol, vtkCamera* camera, int width, int height);
   bool CheckSceneSettings(vtkVolume* vol);
   // The host's refusals and then FindRefusals' (PrecisionSceneSupport.h).
@@ -373,6 +387,7 @@ private:
   bool ConvertVolumeProperty(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ConvertBlendMode(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
+  bool ConvertLighting(vtkVolumeProperty* property, vtkRenderer* ren, RenderInputs& inputs);
   bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,
     vtkDoubleArray* rgba);
   // The Last* statistics of a finished cast (this thread or the worker's).
@@ -382,12 +397,12 @@ private:
   // planner, the background caster and the display cache: the plan, the
   // inputs at its size and sampling, casting here or on the worker (which
   // levels), installing what the worker finished, and drawing.
-  bool GatherPlannedInputs(vtkVolume* vol, vtkCamera* camera, const pdvr::vtkglue::FramePlan& plan,
+  bool GatherPlannedInputs(vtkVolume* vol, vtkRenderer* ren, const pdvr::vtkglue::FramePlan& plan,
     RenderInputs& inputs);
   void RenderPlannedFrame(vtkRenderer* ren, vtkVolume* vol, const pdvr::vtkglue::FramePlan& plan);
   bool CastFrame(RenderInputs& inputs, const pdvr::vtkglue::FramePlan& plan, vtkRenderer* ren,
     const std::string& key);
-  bool CastInBackground(vtkVolume* vol, vtkCamera* camera, const RenderInputs& inputs,
+  bool CastInBackground(vtkVolume* vol, vtkRenderer* ren, const RenderInputs& inputs,
     const pdvr::vtkglue::FramePlan& plan, const std::string& key);
   void InstallBackgroundLevels();
   void RecordCast(const pdvr::vtkglue::FramePlan& plan);

@@ -82,6 +82,25 @@ void AddScene(FrameKeyWriter& key, const pdvr::IntegrationSettings& s,
   key.Add(s.IsoValues);
   key.Add(s.NormalizationRange);
   key.Add(s.AverageRange);
+  const pdvr::LightingSettings& l = s.Lighting;
+  key.Add(l.Shade);
+  if (l.Shade)
+  {
+    key.Add(l.Ambient);
+    key.Add(l.Diffuse);
+    key.Add(l.Specular);
+    key.Add(l.SpecularPower);
+    key.Add(l.TwoSided);
+    key.Add(l.Headlight);
+    key.Add(l.Lights.size());
+    for (const pdvr::SceneLight& light : l.Lights)
+    {
+      key.Add(light.Direction);
+      key.Add(light.Ambient);
+      key.Add(light.Diffuse);
+      key.Add(light.Specular);
+    }
+  }
   key.Add(functions.Opacity);
   key.Add(functions.Colour.size());
   for (const pdvr::PiecewiseLinear& f : functions.Colour)
@@ -212,7 +231,7 @@ void vtkPrecisionVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
 // the view's keeps the view's aspect (at distance 1 the image is the view,
 // its bits as ComputeImage's); a frame may take fewer samples per voxel.
 bool vtkPrecisionVolumeMapper::GatherPlannedInputs(
-  vtkVolume* vol, vtkCamera* camera, const FramePlan& plan, RenderInputs& inputs)
+  vtkVolume* vol, vtkRenderer* ren, const FramePlan& plan, RenderInputs& inputs)
 {
   inputs.ViewAspect =
     plan.ImageSampleDistance > 1 ? static_cast<double>(plan.ViewSize[0]) / plan.ViewSize[1] : 0.0;
@@ -220,14 +239,14 @@ bool vtkPrecisionVolumeMapper::GatherPlannedInputs(
   {
     inputs.SamplesPerVoxel = this->RenderSettings->GetSamplesPerVoxel() * plan.SampleFraction;
   }
-  return this->GatherInputs(vol, camera, plan.ImageSize[0], plan.ImageSize[1], inputs);
+  return this->GatherInputs(vol, ren->GetActiveCamera(), ren, plan.ImageSize[0], plan.ImageSize[1], inputs);
 }
 
 void vtkPrecisionVolumeMapper::RenderPlannedFrame(vtkRenderer* ren, vtkVolume* vol, const FramePlan& plan)
 {
   Internals& in = *this->Internal;
   RenderInputs inputs;
-  if (!this->GatherPlannedInputs(vol, ren->GetActiveCamera(), plan, inputs))
+  if (!this->GatherPlannedInputs(vol, ren, plan, inputs))
   {
     in.Background.Stop();
     in.Display.Clear(); // the error is reported; nothing stale is drawn
@@ -235,7 +254,7 @@ void vtkPrecisionVolumeMapper::RenderPlannedFrame(vtkRenderer* ren, vtkVolume* v
   }
   this->InstallBackgroundLevels();
   const std::string key = this->FrameKeyOf(inputs, plan);
-  if (key != in.Display.FrameKey() && !this->CastInBackground(vol, ren->GetActiveCamera(), inputs, plan, key))
+  if (key != in.Display.FrameKey() && !this->CastInBackground(vol, ren, inputs, plan, key))
   {
     if (this->CastFrame(inputs, plan, ren, key))
     {
@@ -286,7 +305,7 @@ void vtkPrecisionVolumeMapper::RecordCast(const FramePlan& plan)
 
 // Whether this still frame is cast on the background caster (and starting
 // it there): slow or of unknown cost, unless a screenshot waits for it.
-bool vtkPrecisionVolumeMapper::CastInBackground(vtkVolume* vol, vtkCamera* camera,
+bool vtkPrecisionVolumeMapper::CastInBackground(vtkVolume* vol, vtkRenderer* ren,
   const RenderInputs& inputs, const FramePlan& plan, const std::string& key)
 {
   Internals& in = *this->Internal;
@@ -369,7 +388,7 @@ bool vtkPrecisionVolumeMapper::CastInBackground(vtkVolume* vol, vtkCamera* camer
       continue;
     }
     RenderInputs coarse;
-    if (!this->GatherPlannedInputs(vol, camera, level.Plan, coarse))
+    if (!this->GatherPlannedInputs(vol, ren, level.Plan, coarse))
     {
       return false; // reported; the frame is cast here and fails the same way
     }

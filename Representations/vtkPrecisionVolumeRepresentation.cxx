@@ -1,5 +1,7 @@
 #include "vtkPrecisionVolumeRepresentation.h"
 
+#include "vtkVolumeProperty.h"
+
 
 #include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
@@ -54,6 +56,22 @@ void vtkPrecisionVolumeRepresentation::UpdateHostRefusals()
   if (this->UseSeparateOpacityArray)
   {
     mapper->AddHostRefusal("Use Separate Opacity Array", "opacity from a second array is not computed yet");
+  }
+  // The stock Volume's GPU mapper adds volumetric shadows to a lit volume
+  // when the blending is above 0 (its reach and anisotropy with them).
+  if (this->Property->GetShade() && this->VolumetricScatteringBlending > 0.0f)
+  {
+    mapper->AddHostRefusal("Volumetric Scattering Blending", "volumetric scattering (shadows) is not computed yet");
+  }
+}
+
+void vtkPrecisionVolumeRepresentation::SetVolumetricScatteringBlending(float blending)
+{
+  if (this->VolumetricScatteringBlending != blending)
+  {
+    this->VolumetricScatteringBlending = blending;
+    this->UpdateHostRefusals();
+    this->Modified();
   }
 }
 

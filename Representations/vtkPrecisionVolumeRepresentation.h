@@ -51,6 +51,13 @@ public:
    */
   const char* GetRefusedSettings();
 
+  /**
+   * ParaView's Volumetric Scattering Blending, kept here (the base class
+   * hands it to the stock mappers, which this representation replaces): a
+   * lit volume with scattering above 0 is refused (not computed yet).
+   */
+  void SetVolumetricScatteringBlending(float blending);
+
   /** Seconds of the mapper's last exact still frame (0 before one). */
   double GetLastStillFrameSeconds();
 
@@ -87,6 +94,8 @@ protected:
 
 private:
   void UpdateHostRefusals();
+
+  float VolumetricScatteringBlending = 0.0f;
 
   vtkPrecisionVolumeRepresentation(const vtkPrecisionVolumeRepresentation&) = delete;
   void operator=(const vtkPrecisionVolumeRepresentation&) = delete;

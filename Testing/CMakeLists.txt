@@ -27,6 +27,10 @@ precisiondvr_add_pvpython_test(NAME Python.matches_stock_volume SCRIPT "${precis
 # part skips, visibly, without shared/data).
 precisiondvr_add_pvpython_test(NAME Python.blend_modes SCRIPT "${precisiondvr_py}/test_blend_modes.py"
   LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
+# Shade at fp64 gives VTK's GPU mapper's lit images (headlight and light
+# kit; the real MRI part skips, visibly, without shared/data).
+precisiondvr_add_pvpython_test(NAME Python.shading SCRIPT "${precisiondvr_py}/test_shading.py"
+  LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
 precisiondvr_add_pvpython_test(NAME Python.readers SCRIPT "${precisiondvr_py}/test_readers.py"

@@ -22,6 +22,8 @@ const char* StageName(Stage s)
       return "correction";
     case Stage::Compositing:
       return "compositing";
+    case Stage::Shading:
+      return "shading";
   }
   return "unknown";
 }

@@ -42,16 +42,18 @@ std::string FormatName(const NumberFormat& f);
 constexpr int MinPrecision = 2;
 constexpr int MaxPrecision = 4096;
 
-// The five stages the paper rounds (Sec. 3): each may run at its own format.
+// The five stages the paper rounds (Sec. 3), and the lighting of shaded
+// scenes the paper leaves out: each may run at its own format.
 enum class Stage : int
 {
   Position = 0,
   Interpolation = 1,
   Classification = 2,
   Correction = 3,
-  Compositing = 4
+  Compositing = 4,
+  Shading = 5 // gradients and lighting (Shade on; docs/numerics.md 3.11)
 };
-constexpr int NumberOfStages = 5;
+constexpr int NumberOfStages = 6;
 const char* StageName(Stage s);
 
 struct StageFormats

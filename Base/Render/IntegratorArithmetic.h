@@ -35,6 +35,8 @@ public:
   void Mul(Value& r, const Value& a, const Value& b) { this->R.Mul(r, a, b); }
   void Div(Value& r, const Value& a, const Value& b) { this->R.Div(r, a, b); }
   void Pow(Value& r, const Value& a, const Value& b) { this->R.Pow(r, a, b); }
+  void Sqrt(Value& r, const Value& a) { this->R.Sqrt(r, a); }
+  static void Neg(Value& r, const Value& a) { mpfr_neg(r.get(), a.get(), MPFR_RNDN); }
   void OneMinus(Value& r, const Value& a) { this->R.OneMinus(r, a); }
   void SubInt(Value& r, const Value& a, long i) { this->R.SubInt(r, a, i); }
   void DivDoubles(Value& r, double n, double d) { this->R.DivDoubles(r, n, d); }
@@ -79,6 +81,8 @@ public:
   PDVR_ALWAYS_INLINE void Mul(Value& r, const Value& a, const Value& b) { r = this->K.template Mul<KK>(a, b); }
   PDVR_ALWAYS_INLINE void Div(Value& r, const Value& a, const Value& b) { r = this->K.template Div<KK>(a, b); }
   PDVR_ALWAYS_INLINE void Pow(Value& r, const Value& a, const Value& b) { r = this->K.template Pow<KK>(a, b); }
+  PDVR_ALWAYS_INLINE void Sqrt(Value& r, const Value& a) { r = this->K.template Sqrt<KK>(a); }
+  static void Neg(Value& r, const Value& a) { r = -a; }
   PDVR_ALWAYS_INLINE void OneMinus(Value& r, const Value& a) { r = this->K.template Sub<KK>(1.0, a); }
   PDVR_ALWAYS_INLINE void SubInt(Value& r, const Value& a, long i) { r = this->K.template SubInt<KK>(a, i); }
   void DivDoubles(Value& r, double n, double d)

@@ -33,7 +33,7 @@ std::string PreparationKey(const RenderJob& job)
   }
   k << " b" << static_cast<int>(job.Settings.Arithmetic) << " s" << job.Settings.EmptySpaceSkipping << " v"
     << job.Settings.Vectorized << " i" << static_cast<int>(job.Settings.Interpolation) << " m"
-    << static_cast<int>(job.Settings.Blend);
+    << static_cast<int>(job.Settings.Blend) << " l" << job.Settings.Lighting.Shade;
   auto nodes = [&k](const PiecewiseLinear& f) {
     k << " |";
     for (size_t j = 0; j < f.X.size(); ++j)

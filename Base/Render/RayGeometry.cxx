@@ -201,6 +201,7 @@ RaySetup RayGenerator::Ray(int i, int j) const
   {
     ray.Entry[k] = o[k] + tNear * d[k];
     ray.Step[k] = h * d[k];
+    ray.Direction[k] = dir[k];
   }
   return ray;
 }

@@ -41,6 +41,7 @@ struct RaySetup
   double Entry[3] = { 0, 0, 0 }; // index-space position of sample 0
   double Step[3] = { 0, 0, 0 };  // index-space increment between samples
   long long Samples = 0;         // 0: the ray misses the volume
+  double Direction[3] = { 0, 0, -1 }; // world-space unit direction (shading's view and headlight)
 };
 
 // The largest number of samples one ray may take (guards against a camera

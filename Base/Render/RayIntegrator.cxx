@@ -43,6 +43,14 @@ class Integrator final : public RayIntegrator
     bool Constant = false;
   };
 
+  // One lane's temporaries of the lighting (shading format but Neighbour,
+  // which is a position in the interpolation format).
+  struct LightingState
+  {
+    std::array<V, 3> Neighbour, Difference, Normal, Colour, Diffuse, Specular, Reflected;
+    V Up, Down, Length, NDotL, RLength, RDotV, T, U;
+  };
+
   // One ray's state. The first sample is at the entry point; each later one
   // adds the step (incremental positions, rounded per addition).
   struct Lane
@@ -58,6 +66,9 @@ class Integrator final : public RayIntegrator
     V Extreme;            // Maximum, Minimum: the extreme sample so far
     long long Counted = 0; // Average: the samples in its range
     int IsoInterval = 0;  // Isosurface: Iso[k] <= the last sample <= Iso[k + 1]
+    std::array<V, 3> Direction; // Shade: the ray's unit direction (shading format)
+    std::array<V, 3> Lit;       // Shade: the lit colour of the sample (shading format)
+    LightingState Shading;
     long Cell[3] = { 0, 0, 0 };
     bool Inside[3] = { false, false, false }; // the cell is floor(X), not clamped
     long long N = 0;     // samples taken so far
@@ -75,8 +86,14 @@ public:
     , ACls(s.Formats[Stage::Classification])
     , ACor(s.Formats[Stage::Correction])
     , ACmp(s.Formats[Stage::Compositing])
+    , AShd(s.Formats[Stage::Shading])
+    , SameIntShd(s.Formats[Stage::Interpolation] == s.Formats[Stage::Shading])
+    , SameClsShd(s.Formats[Stage::Classification] == s.Formats[Stage::Shading])
+    , SameShdCmp(s.Formats[Stage::Shading] == s.Formats[Stage::Compositing])
     , Exponent(ACor.Make())
   {
+    // Lighting for the blend modes VTK lights (Composite and Isosurface).
+    this->Shading = s.Lighting.Shade && (s.Blend == BlendMode::Composite || s.Blend == BlendMode::Isosurface);
     for (Lane& l : this->Lanes)
     {
       this->InitLane(l);
@@ -97,9 +114,13 @@ public:
     this->Blend = s.Blend;
     // Skipping rests on composite blending's arithmetic (docs/numerics.md 6).
     const bool composite = s.Blend == BlendMode::Composite;
-    this->Skipping = composite && s.EmptySpaceSkipping && !scene.Transparent.empty();
-    this->ZeroSkipping = composite && s.EmptySpaceSkipping && scene.ColoursBounded;
     this->SetUpBlend(s);
+    this->SetUpLighting(s.Lighting);
+    this->OutChannels = this->Shading ? 3 : this->Channels;
+    // Skipping a sample of opacity 0 needs its lit colour finite too.
+    const bool litFinite = !this->Shading || this->LitColoursBounded(s);
+    this->Skipping = composite && litFinite && s.EmptySpaceSkipping && !scene.Transparent.empty();
+    this->ZeroSkipping = composite && litFinite && s.EmptySpaceSkipping && scene.ColoursBounded;
     // Half the limit: the MPFR sample converted to double may round up.
     this->ColourSampleLimit = 0.5 * scene.ColourSampleLimit;
     // For constant functions: v - x_j must not overflow (opacity included).
@@ -157,6 +178,96 @@ private:
     this->ACls.SetDouble(this->AverageHi, s.AverageRange[1]);
   }
 
+  // The lighting's constants, rounded once into the shading format: the
+  // world-space gradient matrix, the material, each light's direction and
+  // colours, the sum of the lights' ambient colours.
+  void SetUpLighting(const LightingSettings& s)
+  {
+    this->HeadlightModel = s.Headlight;
+    this->TwoSided = s.TwoSided;
+    for (auto& row : this->GradientToWorld)
+    {
+      for (V& v : row)
+      {
+        this->AShd.Init(v);
+      }
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->AShd.SetDouble(this->GradientToWorld[r][c], s.GradientToWorld[r][c]);
+      }
+    }
+    const double material[4] = { s.Ambient, s.Diffuse, s.Specular, s.SpecularPower };
+    V* const materialValues[4] = { &this->MaterialAmbient, &this->MaterialDiffuse, &this->MaterialSpecular,
+      &this->MaterialPower };
+    for (int i = 0; i < 4; ++i)
+    {
+      this->AShd.Init(*materialValues[i]);
+      this->AShd.SetDouble(*materialValues[i], material[i]);
+    }
+    double ambient[3] = { 0.0, 0.0, 0.0 };
+    const size_t lights = s.Headlight ? std::min<size_t>(s.Lights.size(), 1) : s.Lights.size();
+    for (size_t j = 0; j < lights; ++j)
+    {
+      const SceneLight& light = s.Lights[j];
+      std::array<V, 3> direction, diffuse, specular;
+      for (int c = 0; c < 3; ++c)
+      {
+        for (V* v : { &direction[c], &diffuse[c], &specular[c] })
+        {
+          this->AShd.Init(*v);
+        }
+        this->AShd.SetDouble(direction[c], light.Direction[c]);
+        this->AShd.SetDouble(diffuse[c], light.Diffuse[c]);
+        this->AShd.SetDouble(specular[c], light.Specular[c]);
+        ambient[c] += light.Ambient[c];
+      }
+      this->LightDirections.push_back(std::move(direction));
+      this->LightDiffuse.push_back(std::move(diffuse));
+      this->LightSpecular.push_back(std::move(specular));
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      this->AShd.Init(this->AmbientSum[c]);
+      this->AShd.SetDouble(this->AmbientSum[c], ambient[c]);
+    }
+  }
+
+  // Whether every lit colour is provably finite and far from overflow in the
+  // shading and compositing formats: |lit| <= ka |A| + kd D c + ks S with
+  // |n.l| and r.v at most f = 1 + 2^(4-p) after rounding (p the shading
+  // precision), D and S summed over the lights, c and A at most their
+  // largest node or light value.
+  bool LitColoursBounded(const IntegrationSettings& s) const
+  {
+    const LightingSettings& l = s.Lighting;
+    double colour = 1.0, diffuse = 0.0, specular = 0.0, ambient = 0.0;
+    for (size_t f = 1; f < this->Functions.size(); ++f)
+    {
+      for (const V& y : this->Functions[f].Y)
+      {
+        colour = std::max(colour, std::fabs(Arith::ToDouble(y)));
+      }
+    }
+    for (const SceneLight& light : l.Lights)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        diffuse += std::fabs(light.Diffuse[c]);
+        specular += std::fabs(light.Specular[c]);
+        ambient += std::fabs(light.Ambient[c]);
+      }
+    }
+    const double f = 1.0 + std::ldexp(1.0, 4 - s.Formats[Stage::Shading].Precision);
+    const double power = std::pow(f, std::max(l.SpecularPower, 1.0));
+    const double bound = std::fabs(l.Ambient) * std::max(ambient, colour) +
+      std::fabs(l.Diffuse) * f * diffuse * colour + std::fabs(l.Specular) * power * specular;
+    const long emax = std::min(s.Formats[Stage::Shading].EMax, s.Formats[Stage::Compositing].EMax);
+    return std::isfinite(bound) && bound < std::ldexp(1.0, static_cast<int>(std::min(emax - 3, 1000L)));
+  }
+
   // Per-lane loops have the constant trip count L, which the compiler
   // unrolls: one rounded operation for every lane, then the next.
 
@@ -193,6 +304,20 @@ private:
     {
       this->ACmp.Init(*v);
     }
+    LightingState& g = l.Shading;
+    for (int k = 0; k < 3; ++k)
+    {
+      this->AInt.Init(g.Neighbour[k]);
+      for (V* v : { &g.Difference[k], &g.Normal[k], &g.Colour[k], &g.Diffuse[k], &g.Specular[k], &g.Reflected[k],
+             &l.Direction[k], &l.Lit[k] })
+      {
+        this->AShd.Init(*v);
+      }
+    }
+    for (V* v : { &g.Up, &g.Down, &g.Length, &g.NDotL, &g.RLength, &g.RDotV, &g.T, &g.U })
+    {
+      this->AShd.Init(*v);
+    }
   }
 
   // Gives the lane the next ray that meets the volume (rays that miss are
@@ -210,6 +335,13 @@ private:
       }
       Arith::SetZero(l.AccAlpha);
       l.Counted = 0;
+      if (this->Shading)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          this->AShd.SetDouble(l.Direction[k], ray.Direction[k]);
+        }
+      }
       for (int k = 0; k < 3; ++k)
       {
         this->APos.SetDouble(l.Pos[k], ray.Entry[k]);
@@ -268,7 +400,7 @@ private:
     }
     for (int c = 0; c < 3; ++c)
     {
-      out[c] = Arith::ToDouble(l.AccColour[this->Channels == 1 ? 0 : c]);
+      out[c] = Arith::ToDouble(l.AccColour[this->OutChannels == 1 ? 0 : c]);
     }
     out[3] = Arith::ToDouble(l.AccAlpha);
   }
@@ -423,6 +555,24 @@ private:
         }
       }
     }
+    if (this->Shading)
+    {
+      for (int i = 0; i < L; ++i)
+      {
+        Lane& l = this->Lanes[i];
+        if (noop[i] || l.Pixel < 0)
+        {
+          for (V& c : l.Lit)
+          {
+            Arith::SetZero(c);
+          }
+        }
+        else
+        {
+          this->Light(l);
+        }
+      }
+    }
     bool every[L];
     for (int i = 0; i < L; ++i)
     {
@@ -444,12 +594,16 @@ private:
         this->ACmp.OneMinus(l.Transparency, l.AccAlpha);
       }
     }
-    for (int c = 0; c < this->Channels; ++c)
+    for (int c = 0; c < this->OutChannels; ++c)
     {
       for (int i = 0; i < L; ++i)
       {
         Lane& l = this->Lanes[i];
-        if (marked[i])
+        if (marked[i] && this->Shading)
+        {
+          Convert(this->ACmp, this->SameShdCmp, l.Colour[c], l.Lit[c]);
+        }
+        else if (marked[i])
         {
           Convert(this->ACmp, this->Same.ClsCmp, l.Colour[c], l.Classified[c + 1]);
         }
@@ -607,6 +761,10 @@ private:
       {
         Arith::Copy(l.Sample, this->Iso[surface]);
         this->ClassifyUncorrected(l);
+        if (this->Shading)
+        {
+          this->Light(l); // at the sample's position, as VTK's GPU ray caster
+        }
         crossed[i] = any = true;
       }
     }
@@ -717,9 +875,19 @@ private:
     for (int k = 0; k < 3; ++k)
     {
       Convert(this->AInt, this->Same.PosInt, l.X[k], l.Pos[k]);
-      const long c = Arith::Floor(l.X[k]);
-      l.Cell[k] = std::min(std::max(c, 0L), std::max(this->Dim[k] - 2, 0L));
-      l.Inside[k] = c == l.Cell[k];
+    }
+    this->FindCell(l.X.data(), l.Cell, l.Inside);
+  }
+
+  // The cell of position x (interpolation format), clamped into the volume,
+  // and per axis whether it is floor(x) itself.
+  PDVR_ALWAYS_INLINE void FindCell(const V* x, long cell[3], bool inside[3]) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const long c = Arith::Floor(x[k]);
+      cell[k] = std::min(std::max(c, 0L), std::max(this->Dim[k] - 2, 0L));
+      inside[k] = c == cell[k];
     }
   }
 
@@ -767,6 +935,73 @@ private:
     this->AInt.Load(l.Corner[7], static_cast<double>(v[dx + dy + dz]));
   }
 
+  // The lane's fractions at position x in cell (FindCell), and its corner
+  // values: the eight of the cell, or in Corner[0] the nearest voxel.
+  PDVR_ALWAYS_INLINE void LoadCell(Lane& l, const V* x, const long cell[3], const bool inside[3])
+  {
+    long i1[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      i1[k] = std::min(cell[k] + 1, this->Dim[k] - 1);
+      if (this->Same.FracExact && inside[k])
+      {
+        // X - floor(X) for X >= 0 keeps a subset of X's bits, all at or
+        // above 2^(1-p) >= 2^(emin-1): a format number in [0, 1), so the
+        // rounding (and the clamp) cannot change it.
+        Arith::SubIntExact(l.Frac[k], x[k], cell[k]);
+        continue;
+      }
+      this->AInt.SubInt(l.Frac[k], x[k], cell[k]);
+      // Clamp to [0, 1]: positions outside the box (rounding at low p)
+      // take the boundary value.
+      if (Arith::Sign(l.Frac[k]) < 0)
+      {
+        Arith::SetZero(l.Frac[k]);
+      }
+      else if (Arith::CmpOne(l.Frac[k]) > 0)
+      {
+        Arith::SetOne(l.Frac[k]);
+      }
+    }
+    const size_t nx = static_cast<size_t>(this->Dim[0]);
+    const size_t nxy = nx * static_cast<size_t>(this->Dim[1]);
+    if (this->Nearest)
+    {
+      // The corner on each axis whose side the fraction is on, the upper
+      // one from exactly 1/2 (a nearest texture filter's floor(X + 1/2)),
+      // loaded as the trilinear corners are.
+      long v[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        v[k] = Arith::CmpHalf(l.Frac[k]) >= 0 ? i1[k] : cell[k];
+      }
+      const size_t o = static_cast<size_t>(v[0]) + nx * static_cast<size_t>(v[1]) + nxy * static_cast<size_t>(v[2]);
+      if (this->Scene.VoxelsFloat)
+      {
+        this->AInt.Load(l.Corner[0], static_cast<double>(this->Scene.VoxelsFloat[o]));
+      }
+      else
+      {
+        this->AInt.Load(l.Corner[0], this->Scene.Voxels[o]);
+      }
+      return;
+    }
+    // Corners in order (x, y, z) bit 0 = x, bit 1 = y, bit 2 = z.
+    const size_t o = static_cast<size_t>(cell[0]) + nx * static_cast<size_t>(cell[1]) +
+      nxy * static_cast<size_t>(cell[2]);
+    const size_t dx = static_cast<size_t>(i1[0] - cell[0]);
+    const size_t dy = nx * static_cast<size_t>(i1[1] - cell[1]);
+    const size_t dz = nxy * static_cast<size_t>(i1[2] - cell[2]);
+    if (this->Scene.VoxelsFloat)
+    {
+      this->LoadCorners(l, this->Scene.VoxelsFloat + o, dx, dy, dz);
+    }
+    else
+    {
+      this->LoadCorners(l, this->Scene.Voxels + o, dx, dy, dz);
+    }
+  }
+
   // The sample at the current positions into Sample: trilinear, or the
   // nearest voxel.
   PDVR_ALWAYS_INLINE void Interpolate()
@@ -774,67 +1009,7 @@ private:
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
-      long i1[3];
-      for (int k = 0; k < 3; ++k)
-      {
-        i1[k] = std::min(l.Cell[k] + 1, this->Dim[k] - 1);
-        if (this->Same.FracExact && l.Inside[k])
-        {
-          // X - floor(X) for X >= 0 keeps a subset of X's bits, all at or
-          // above 2^(1-p) >= 2^(emin-1): a format number in [0, 1), so the
-          // rounding (and the clamp) cannot change it.
-          Arith::SubIntExact(l.Frac[k], l.X[k], l.Cell[k]);
-          continue;
-        }
-        this->AInt.SubInt(l.Frac[k], l.X[k], l.Cell[k]);
-        // Clamp to [0, 1]: positions outside the box (rounding at low p)
-        // take the boundary value.
-        if (Arith::Sign(l.Frac[k]) < 0)
-        {
-          Arith::SetZero(l.Frac[k]);
-        }
-        else if (Arith::CmpOne(l.Frac[k]) > 0)
-        {
-          Arith::SetOne(l.Frac[k]);
-        }
-      }
-      const size_t nx = static_cast<size_t>(this->Dim[0]);
-      const size_t nxy = nx * static_cast<size_t>(this->Dim[1]);
-      if (this->Nearest)
-      {
-        // The corner on each axis whose side the fraction is on, the upper
-        // one from exactly 1/2 (a nearest texture filter's floor(X + 1/2)),
-        // loaded as the trilinear corners are.
-        long v[3];
-        for (int k = 0; k < 3; ++k)
-        {
-          v[k] = Arith::CmpHalf(l.Frac[k]) >= 0 ? i1[k] : l.Cell[k];
-        }
-        const size_t o = static_cast<size_t>(v[0]) + nx * static_cast<size_t>(v[1]) + nxy * static_cast<size_t>(v[2]);
-        if (this->Scene.VoxelsFloat)
-        {
-          this->AInt.Load(l.Corner[0], static_cast<double>(this->Scene.VoxelsFloat[o]));
-        }
-        else
-        {
-          this->AInt.Load(l.Corner[0], this->Scene.Voxels[o]);
-        }
-        continue;
-      }
-      // Corners in order (x, y, z) bit 0 = x, bit 1 = y, bit 2 = z.
-      const size_t o = static_cast<size_t>(l.Cell[0]) + nx * static_cast<size_t>(l.Cell[1]) +
-        nxy * static_cast<size_t>(l.Cell[2]);
-      const size_t dx = static_cast<size_t>(i1[0] - l.Cell[0]);
-      const size_t dy = nx * static_cast<size_t>(i1[1] - l.Cell[1]);
-      const size_t dz = nxy * static_cast<size_t>(i1[2] - l.Cell[2]);
-      if (this->Scene.VoxelsFloat)
-      {
-        this->LoadCorners(l, this->Scene.VoxelsFloat + o, dx, dy, dz);
-      }
-      else
-      {
-        this->LoadCorners(l, this->Scene.Voxels + o, dx, dy, dz);
-      }
+      this->LoadCell(l, l.X.data(), l.Cell, l.Inside);
     }
     if (!this->Nearest)
     {
@@ -854,12 +1029,162 @@ private:
     }
   }
 
+  // The same interpolation at another position x of one lane (a gradient's
+  // neighbour), into Corner[0]; the lane's cell and fractions are reused.
+  void InterpolateAt(Lane& l, const V* x)
+  {
+    long cell[3];
+    bool inside[3];
+    this->FindCell(x, cell, inside);
+    this->LoadCell(l, x, cell, inside);
+    if (!this->Nearest)
+    {
+      static const int order[7][3] = { { 0, 1, 0 }, { 2, 3, 0 }, { 4, 5, 0 }, { 6, 7, 0 }, { 0, 2, 1 },
+        { 4, 6, 1 }, { 0, 4, 2 } };
+      for (const auto& o : order)
+      {
+        this->AInt.Sub(l.IDiff, l.Corner[o[1]], l.Corner[o[0]]);
+        this->AInt.Mul(l.IProd, l.Frac[o[2]], l.IDiff);
+        this->AInt.Add(l.Corner[o[0]], l.Corner[o[0]], l.IProd);
+      }
+    }
+  }
+
+  // d = RN(d_0 * e_0) + ... for three products, summed left to right.
+  PDVR_ALWAYS_INLINE void Dot(V& d, const V* a, const V* b, V& t)
+  {
+    this->AShd.Mul(d, a[0], b[0]);
+    this->AShd.Mul(t, a[1], b[1]);
+    this->AShd.Add(d, d, t);
+    this->AShd.Mul(t, a[2], b[2]);
+    this->AShd.Add(d, d, t);
+  }
+
+  // Lighting of one lane's sample (docs/numerics.md 3.11): the gradient by
+  // central differences one voxel either side, the world-space normal, each
+  // light's diffuse and specular terms, and the lit colour into Lit (shading
+  // format) from the classified colours.
+  void Light(Lane& l)
+  {
+    LightingState& g = l.Shading;
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int side = 0; side < 2; ++side)
+      {
+        for (int j = 0; j < 3; ++j)
+        {
+          Arith::Copy(g.Neighbour[j], l.X[j]);
+        }
+        this->AInt.SubInt(g.Neighbour[k], l.X[k], side == 0 ? -1L : 1L);
+        this->InterpolateAt(l, g.Neighbour.data());
+        Convert(this->AShd, this->SameIntShd, side == 0 ? g.Up : g.Down, l.Corner[0]);
+      }
+      this->AShd.Sub(g.Difference[k], g.Up, g.Down);
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      this->Dot(g.Normal[r], this->GradientToWorld[r].data(), g.Difference.data(), g.T);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      Convert(this->AShd, this->SameClsShd, g.Colour[c], l.Classified[this->Channels == 1 ? 1 : c + 1]);
+      Arith::SetZero(g.Diffuse[c]);
+      Arith::SetZero(g.Specular[c]);
+    }
+    this->Dot(g.Length, g.Normal.data(), g.Normal.data(), g.T);
+    // A zero gradient has no direction: no diffuse or specular term (VTK's
+    // GPU ray caster normalizes it to NaN or to 0, which lights nothing).
+    if (!Arith::IsZero(g.Length))
+    {
+      this->AShd.Sqrt(g.Length, g.Length);
+      for (int r = 0; r < 3; ++r)
+      {
+        this->AShd.Div(g.Normal[r], g.Normal[r], g.Length);
+      }
+      for (size_t j = 0; j < this->LightDirections.size(); ++j)
+      {
+        const V* toward = this->HeadlightModel ? l.Direction.data() : this->LightDirections[j].data();
+        this->AddLight(l, toward, j);
+      }
+    }
+    // lit = RN(RN(RN(ka * A) + RN(RN(kd * D) * c)) + RN(ks * S)).
+    for (int c = 0; c < 3; ++c)
+    {
+      this->AShd.Mul(g.T, this->MaterialAmbient, this->HeadlightModel ? g.Colour[c] : this->AmbientSum[c]);
+      this->AShd.Mul(g.U, this->MaterialDiffuse, g.Diffuse[c]);
+      this->AShd.Mul(g.U, g.U, g.Colour[c]);
+      this->AShd.Add(g.T, g.T, g.U);
+      this->AShd.Mul(g.U, this->MaterialSpecular, g.Specular[c]);
+      this->AShd.Add(l.Lit[c], g.T, g.U);
+    }
+  }
+
+  // One light's terms: n.l (made positive for back faces with two-sided
+  // lighting); where positive, D += RN(n.l * diffuse colour) and, with the
+  // reflection r = normalize(2 (n.l) n - l) and r.v > 0,
+  // S += RN(RN(pow(r.v, power)) * specular colour). v is the ray's direction.
+  void AddLight(Lane& l, const V* toward, size_t j)
+  {
+    LightingState& g = l.Shading;
+    this->Dot(g.NDotL, g.Normal.data(), toward, g.T);
+    if (this->TwoSided && Arith::Sign(g.NDotL) < 0)
+    {
+      Arith::Neg(g.NDotL, g.NDotL);
+    }
+    if (!(Arith::Sign(g.NDotL) > 0))
+    {
+      return;
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      this->AShd.Mul(g.T, g.NDotL, this->LightDiffuse[j][c]);
+      this->AShd.Add(g.Diffuse[c], g.Diffuse[c], g.T);
+    }
+    this->AShd.Add(g.U, g.NDotL, g.NDotL);
+    for (int r = 0; r < 3; ++r)
+    {
+      this->AShd.Mul(g.T, g.U, g.Normal[r]);
+      this->AShd.Sub(g.Reflected[r], g.T, toward[r]);
+    }
+    this->Dot(g.RLength, g.Reflected.data(), g.Reflected.data(), g.T);
+    if (Arith::IsZero(g.RLength))
+    {
+      return;
+    }
+    this->AShd.Sqrt(g.RLength, g.RLength);
+    for (int r = 0; r < 3; ++r)
+    {
+      this->AShd.Div(g.Reflected[r], g.Reflected[r], g.RLength);
+    }
+    this->Dot(g.RDotV, g.Reflected.data(), l.Direction.data(), g.T);
+    if (!(Arith::Sign(g.RDotV) > 0))
+    {
+      return;
+    }
+    this->AShd.Pow(g.U, g.RDotV, this->MaterialPower);
+    for (int c = 0; c < 3; ++c)
+    {
+      this->AShd.Mul(g.T, g.U, this->LightSpecular[j][c]);
+      this->AShd.Add(g.Specular[c], g.Specular[c], g.T);
+    }
+  }
+
   const PreparedScene& Scene;
   IntegrationSettings Settings;
   StageCopies Same;
-  Arith APos, AInt, ACls, ACor, ACmp;
+  Arith APos, AInt, ACls, ACor, ACmp, AShd;
+  bool SameIntShd, SameClsShd, SameShdCmp;
+  // Lighting (SetUpLighting).
+  bool Shading = false;
+  bool HeadlightModel = false;
+  bool TwoSided = true;
+  std::array<std::array<V, 3>, 3> GradientToWorld;
+  V MaterialAmbient, MaterialDiffuse, MaterialSpecular, MaterialPower;
+  std::vector<std::array<V, 3>> LightDirections, LightDiffuse, LightSpecular;
+  std::array<V, 3> AmbientSum;
   long Dim[3];
-  int Channels = 1;
+  int Channels = 1;    // colour functions: 1 (grey) or 3
+  int OutChannels = 1; // composited colours: 3 when lit (the lights have colours)
   bool Nearest = false;
   BlendMode Blend = BlendMode::Composite;
   std::vector<V> Iso;

@@ -18,7 +18,7 @@ namespace pdvr
 bool SimdIntegratorAvailable();
 
 // Whether it runs for a scene whose stages have these kernels and these
-// settings (formats; trilinear interpolation and composite blending only). The factory may still
+// settings (formats; trilinear interpolation and unlit composite blending only). The factory may still
 // decline: nodes that are not floats, huge volumes. PrepareScene builds its
 // bricks only then.
 bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, const IntegrationSettings& settings);

@@ -55,6 +55,42 @@ enum class BlendMode : int
 };
 const char* BlendModeName(BlendMode b);
 
+// A directional light of the scene in world coordinates: the unit
+// direction the light travels (from its position to its focal point) and
+// its colours, each times the light's intensity.
+struct SceneLight
+{
+  double Direction[3] = { 0.0, 0.0, -1.0 };
+  double Ambient[3] = { 0.0, 0.0, 0.0 };
+  double Diffuse[3] = { 1.0, 1.0, 1.0 };
+  double Specular[3] = { 1.0, 1.0, 1.0 };
+};
+
+// Lighting with gradients: vtkVolumeProperty's Shade with its material and
+// the scene's lights, as VTK's GPU ray caster lights a volume
+// (docs/numerics.md 3.11). Composite and Isosurface blending only, as there.
+struct LightingSettings
+{
+  bool Shade = false;
+  // The material (vtkVolumeProperty's defaults).
+  double Ambient = 0.1;
+  double Diffuse = 0.7;
+  double Specular = 0.2;
+  double SpecularPower = 10.0;
+  bool TwoSided = true; // vtkRenderer's TwoSidedLighting: |n.l| for back faces
+  // VTK's model for a lone headlight of intensity 1 (its "default
+  // lighting"): the light travels along each ray, and the ambient term is
+  // Ambient x the sample's colour; Lights[0] gives the light's colours.
+  // Otherwise every light of Lights, and the ambient term is Ambient x the
+  // sum of the lights' ambient colours.
+  bool Headlight = false;
+  std::vector<SceneLight> Lights;
+  // From the differences of the samples one voxel either side along each
+  // index axis to the world-space gradient: the transpose of the 3x3 part
+  // of GridGeometry::WorldToIndex (the chain rule).
+  double GradientToWorld[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+};
+
 struct IntegrationSettings
 {
   StageFormats Formats = StageFormats::Uniform(NumberFormat());
@@ -69,6 +105,7 @@ struct IntegrationSettings
   // Average: only samples whose value lies in [lo, hi] count
   // (vtkVolumeMapper::AverageIPScalarRange).
   double AverageRange[2] = { -std::numeric_limits<double>::max(), std::numeric_limits<double>::max() };
+  LightingSettings Lighting;
   // Opacity-correction exponent d / d_r, given as a quotient of two doubles and
   // rounded once to the correction format: (1, s) when d_r is one voxel.
   double CorrectionNumerator = 1.0;

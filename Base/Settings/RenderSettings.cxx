@@ -25,14 +25,15 @@ bool RenderSettings::operator==(const RenderSettings& other) const
 int RenderSettings::StagePrecision(int stage) const
 {
   const int precisions[NumberOfStages] = { this->PositionPrecision, this->InterpolationPrecision,
-    this->ClassificationPrecision, this->CorrectionPrecision, this->CompositingPrecision };
+    this->ClassificationPrecision, this->CorrectionPrecision, this->CompositingPrecision,
+    this->ShadingPrecision };
   return stage >= 0 && stage < NumberOfStages ? precisions[stage] : 0;
 }
 
 const std::string& RenderSettings::StageFormat(int stage) const
 {
   const std::string* formats[NumberOfStages] = { &this->PositionFormat, &this->InterpolationFormat,
-    &this->ClassificationFormat, &this->CorrectionFormat, &this->CompositingFormat };
+    &this->ClassificationFormat, &this->CorrectionFormat, &this->CompositingFormat, &this->ShadingFormat };
   static const std::string none;
   return stage >= 0 && stage < NumberOfStages ? *formats[stage] : none;
 }

@@ -91,6 +91,8 @@ struct SettingValue<SettingKind::ProfileName>
     "precision of the opacity-correction stage (0: Precision)")                                    \
   X(Int, CompositingPrecision, 0, "compositing-p",                                                 \
     "precision of the compositing stage (0: Precision)")                                           \
+  X(Int, ShadingPrecision, 0, "shading-p",                                                         \
+    "precision of the shading stage, gradients and lighting of shaded scenes (0: Precision)")      \
   X(FormatName, PositionFormat, "", "position-format",                                             \
     "named format of the position stage (replaces its precision)")                                 \
   X(FormatName, InterpolationFormat, "", "interpolation-format",                                   \
@@ -101,6 +103,8 @@ struct SettingValue<SettingKind::ProfileName>
     "named format of the opacity-correction stage (replaces its precision)")                       \
   X(FormatName, CompositingFormat, "", "compositing-format",                                       \
     "named format of the compositing stage (replaces its precision)")                              \
+  X(FormatName, ShadingFormat, "", "shading-format",                                               \
+    "named format of the shading stage (replaces its precision)")                                  \
   X(Int, Quantization, 0, "q",                                                                     \
     "input quantization q in bits (0 keeps the data; at most the data's own resolution)")          \
   X(Real, SamplesPerVoxel, 2.0, "s", "sampling rate s in samples per voxel (the smallest spacing)") \
@@ -124,7 +128,7 @@ struct RenderSettings
   bool operator==(const RenderSettings& other) const;
   bool operator!=(const RenderSettings& other) const { return !(*this == other); }
 
-  // The per-stage settings by stage (0 position .. 4 compositing).
+  // The per-stage settings by stage (0 position .. 4 compositing, 5 shading).
   int StagePrecision(int stage) const;
   const std::string& StageFormat(int stage) const;
 };

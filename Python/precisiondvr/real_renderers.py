@@ -107,12 +107,18 @@ def _mapper(renderer, jitter=False):
     raise RenderError("unknown real renderer '%s' (known: vtk-gpu, vtk-fixed-point)" % renderer)
 
 
-def render_real(renderer, image, prop, camera, size, sample_distance, max_frames=4, jitter=False, blend_mode=0):
+def render_real(renderer, image, prop, camera, size, sample_distance, max_frames=4, jitter=False, blend_mode=0,
+                light_kit=False):
     """The real mapper's image (H x W x 4 floats in [0, 1]) and a record of
     how it was made (OpenGL strings, frames rendered). blend_mode: VTK's
-    vtkVolumeMapper blend mode number (0 Composite)."""
+    vtkVolumeMapper blend mode number (0 Composite); light_kit: VTK's
+    vtkLightKit (ParaView's default lights) instead of the headlight a
+    renderer makes (what a shaded property is lit by)."""
     hold_display(required=False)
     ren, win = offscreen_window(size)
+    if light_kit:
+        from vtkmodules.vtkRenderingCore import vtkLightKit
+        vtkLightKit().AddLightsToRenderer(ren)
     try:
         return _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, max_frames, jitter,
                           blend_mode)
@@ -149,4 +155,4 @@ def _render_in(win, ren, renderer, image, prop, camera, size, sample_distance, m
                           % (renderer, max_frames))
     return current, {"renderer": renderer, "opengl_renderer": gl_renderer, "opengl_version": gl_version,
                      "frames": frame, "sample_distance": sample_distance, "jitter": bool(jitter),
-                     "blend_mode": blend_mode}
+                     "blend_mode": blend_mode, "lights": ren.GetLights().GetNumberOfItems()}

@@ -166,11 +166,51 @@ Scene RandomScene(std::mt19937_64& rng)
       s.Settings.AverageRange[1] = Uniform(rng, s.Settings.AverageRange[0], hi);
     }
   }
+  // A third of the scenes lit: VTK's headlight model or 1-5 coloured
+  // directional lights, a random material.
+  if (rng() % 3 == 0)
+  {
+    LightingSettings& l = s.Settings.Lighting;
+    l.Shade = true;
+    l.Ambient = Uniform(rng, 0.0, 0.5);
+    l.Diffuse = Uniform(rng, 0.0, 1.0);
+    l.Specular = Uniform(rng, 0.0, 1.0);
+    const double powers[] = { 0.0, 1.0, 10.0, 20.0, 37.5, 128.0 };
+    l.SpecularPower = powers[rng() % 6];
+    l.TwoSided = (rng() & 1) != 0;
+    l.Headlight = rng() % 3 == 0;
+    const int lights = l.Headlight ? 1 : 1 + static_cast<int>(rng() % 5);
+    for (int j = 0; j < lights; ++j)
+    {
+      SceneLight light;
+      double n = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        light.Direction[k] = Uniform(rng, -1.0, 1.0);
+        n += light.Direction[k] * light.Direction[k];
+        light.Ambient[k] = (rng() & 1) ? 0.0 : Uniform(rng, 0.0, 0.3);
+        light.Diffuse[k] = Uniform(rng, 0.0, 1.0);
+        light.Specular[k] = Uniform(rng, 0.0, 1.0);
+      }
+      for (double& x : light.Direction)
+      {
+        x /= std::sqrt(n);
+      }
+      l.Lights.push_back(light);
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        l.GradientToWorld[r][c] = s.Grid.WorldToIndex[c][r];
+      }
+    }
+  }
   char buf[256];
-  std::snprintf(buf, sizeof buf, "dims %dx%dx%d s=%g p=%d..%d channels=%d %s %s %s", d[0], d[1], d[2],
+  std::snprintf(buf, sizeof buf, "dims %dx%dx%d s=%g p=%d..%d channels=%d %s %s %s%s", d[0], d[1], d[2],
     sv, s.Settings.Formats.Formats[0].Precision, s.Settings.Formats.Formats[4].Precision,
     channels, s.Camera.Parallel ? "parallel" : "perspective", SampleInterpolationName(s.Settings.Interpolation),
-    BlendModeName(s.Settings.Blend));
+    BlendModeName(s.Settings.Blend), s.Settings.Lighting.Shade ? " lit" : "");
   s.Description = buf;
   return s;
 }

@@ -14,6 +14,8 @@
 #include "TestHarness.h"
 #include "TestScenes.h"
 
+#include <mpfr.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -82,13 +84,137 @@ double Sample(const Scene& sc, const double x[3])
   return lerp(lerp(x00, x10, f[1]), lerp(x01, x11, f[1]), f[2]);
 }
 
-// Front-to-back compositing of one sample's colours and opacity a_d.
-void Composite(const Scene& sc, double v, double ad, double C[3], double& A)
+double Dot(const double* a, const double* b)
+{
+  double d = a[0] * b[0];
+  d += a[1] * b[1];
+  d += a[2] * b[2];
+  return d;
+}
+
+// x^y correctly rounded (MPFR at 53 bits; glibc's pow is not).
+double Pow(double x, double y)
+{
+  mpfr_t a, b;
+  mpfr_inits2(53, a, b, static_cast<mpfr_ptr>(nullptr));
+  mpfr_set_d(a, x, MPFR_RNDN);
+  mpfr_set_d(b, y, MPFR_RNDN);
+  mpfr_pow(a, a, b, MPFR_RNDN);
+  const double r = mpfr_get_d(a, MPFR_RNDN);
+  mpfr_clears(a, b, static_cast<mpfr_ptr>(nullptr));
+  return r;
+}
+
+// The lit colour of section 3.11 at position pos with classified colour c.
+void Light(const Scene& sc, const double pos[3], const double dir[3], const double c[3], double lit[3])
+{
+  const LightingSettings& l = sc.Settings.Lighting;
+  double diff[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    double up[3] = { pos[0], pos[1], pos[2] }, down[3] = { pos[0], pos[1], pos[2] };
+    up[k] = pos[k] + 1.0;
+    down[k] = pos[k] - 1.0;
+    diff[k] = Sample(sc, up) - Sample(sc, down);
+  }
+  double n[3];
+  for (int r = 0; r < 3; ++r)
+  {
+    n[r] = Dot(l.GradientToWorld[r], diff);
+  }
+  double D[3] = { 0, 0, 0 }, S[3] = { 0, 0, 0 }, ambient[3] = { 0, 0, 0 };
+  for (const SceneLight& light : l.Lights)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      ambient[k] += light.Ambient[k];
+    }
+  }
+  const double len2 = Dot(n, n);
+  if (len2 != 0.0)
+  {
+    const double len = std::sqrt(len2);
+    for (double& x : n)
+    {
+      x /= len;
+    }
+    for (const SceneLight& light : l.Lights)
+    {
+      const double* toward = l.Headlight ? dir : light.Direction;
+      double nl = Dot(n, toward);
+      if (l.TwoSided && nl < 0.0)
+      {
+        nl = -nl;
+      }
+      if (!(nl > 0.0))
+      {
+        continue;
+      }
+      for (int k = 0; k < 3; ++k)
+      {
+        D[k] += nl * light.Diffuse[k];
+      }
+      double r[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        r[k] = (nl + nl) * n[k] - toward[k];
+      }
+      const double rl2 = Dot(r, r);
+      if (rl2 == 0.0)
+      {
+        continue;
+      }
+      const double rl = std::sqrt(rl2);
+      for (double& x : r)
+      {
+        x /= rl;
+      }
+      const double rv = Dot(r, dir);
+      if (rv > 0.0)
+      {
+        const double sp = Pow(rv, l.SpecularPower);
+        for (int k = 0; k < 3; ++k)
+        {
+          S[k] += sp * light.Specular[k];
+        }
+      }
+      if (l.Headlight)
+      {
+        break;
+      }
+    }
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    lit[k] = ((l.Ambient * (l.Headlight ? c[k] : ambient[k])) + ((l.Diffuse * D[k]) * c[k])) + (l.Specular * S[k]);
+  }
+}
+
+// Front-to-back compositing of one sample's colours (classified at v, lit
+// at pos when Shade is on) and opacity a_d.
+void Composite(const Scene& sc, double v, const double pos[3], const double dir[3], double ad, double C[3], double& A)
 {
   const double T = 1.0 - A;
-  for (size_t c = 0; c < sc.Functions.Colour.size(); ++c)
+  const std::vector<PiecewiseLinear>& colour = sc.Functions.Colour;
+  if (sc.Settings.Lighting.Shade)
   {
-    C[c] += T * (Classify(sc.Functions.Colour[c], v) * ad);
+    double c[3], lit[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      c[k] = Classify(colour[colour.size() == 1 ? 0 : k], v);
+    }
+    Light(sc, pos, dir, c, lit);
+    for (int k = 0; k < 3; ++k)
+    {
+      C[k] += T * (lit[k] * ad);
+    }
+  }
+  else
+  {
+    for (size_t k = 0; k < colour.size(); ++k)
+    {
+      C[k] += T * (Classify(colour[k], v) * ad);
+    }
   }
   A += T * ad;
 }
@@ -130,7 +256,7 @@ void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4]
       case BlendMode::Composite:
       {
         const double a = Classify(sc.Functions.Opacity, v);
-        Composite(sc, v, s == 1.0 ? 1.0 - (1.0 - a) : 1.0 - std::sqrt(1.0 - a), C, A);
+        Composite(sc, v, pos, ray.Direction, s == 1.0 ? 1.0 - (1.0 - a) : 1.0 - std::sqrt(1.0 - a), C, A);
         break;
       }
       case BlendMode::MaximumIntensity:
@@ -180,7 +306,7 @@ void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4]
         }
         if (surface >= 0)
         {
-          Composite(sc, iso[surface], Classify(sc.Functions.Opacity, iso[surface]), C, A);
+          Composite(sc, iso[surface], pos, ray.Direction, Classify(sc.Functions.Opacity, iso[surface]), C, A);
         }
         break;
       }
@@ -192,7 +318,10 @@ void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4]
   }
   if (st.Blend == BlendMode::MaximumIntensity || st.Blend == BlendMode::MinimumIntensity)
   {
-    Composite(sc, extreme, Classify(sc.Functions.Opacity, extreme), C, A);
+    // Never lit (VTK lights Composite and Isosurface only).
+    Scene unlit = sc;
+    unlit.Settings.Lighting.Shade = false;
+    Composite(unlit, extreme, pos, ray.Direction, Classify(sc.Functions.Opacity, extreme), C, A);
   }
   if (st.Blend == BlendMode::AverageIntensity || st.Blend == BlendMode::Additive)
   {
@@ -209,7 +338,8 @@ void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4]
     rgba[3] = 1.0;
     return;
   }
-  const bool grey = sc.Functions.Colour.size() == 1;
+  const bool grey = sc.Functions.Colour.size() == 1 && !(st.Lighting.Shade &&
+    (st.Blend == BlendMode::Composite || st.Blend == BlendMode::Isosurface));
   for (int c = 0; c < 3; ++c)
   {
     rgba[c] = C[grey ? 0 : c];
@@ -273,6 +403,39 @@ Scene RandomScene(std::mt19937_64& rng, double s)
   }
   sc.Settings.NormalizationRange[0] = 0.0;
   sc.Settings.NormalizationRange[1] = 255.0;
+  if (rng() % 3 != 0)
+  {
+    LightingSettings& l = sc.Settings.Lighting;
+    l.Shade = true;
+    l.Ambient = 0.2;
+    l.Diffuse = 0.7;
+    l.Specular = 0.3;
+    l.SpecularPower = (rng() & 1) ? 20.0 : 7.5;
+    l.TwoSided = (rng() & 1) != 0;
+    l.Headlight = (rng() & 1) != 0;
+    for (int j = l.Headlight ? 1 : 1 + static_cast<int>(rng() % 4); j > 0; --j)
+    {
+      SceneLight light;
+      const double th = Uniform(rng, 0, 6.283), ph = Uniform(rng, -1.5, 1.5);
+      light.Direction[0] = std::cos(th) * std::cos(ph);
+      light.Direction[1] = std::sin(ph);
+      light.Direction[2] = std::sin(th) * std::cos(ph);
+      for (int k = 0; k < 3; ++k)
+      {
+        light.Ambient[k] = j == 1 ? 0.0 : Uniform(rng, 0.0, 0.2);
+        light.Diffuse[k] = Uniform(rng, 0.3, 1.0);
+        light.Specular[k] = Uniform(rng, 0.3, 1.0);
+      }
+      l.Lights.push_back(light);
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        l.GradientToWorld[r][c] = sc.Grid.WorldToIndex[c][r];
+      }
+    }
+  }
   if (rng() & 1)
   {
     sc.Settings.AverageRange[0] = 40.0;
@@ -302,6 +465,7 @@ void CheckAgainstReference()
   std::mt19937_64 rng(20261222);
   long pixels = 0, hit = 0, mismatches = 0;
   long perMode[6] = { 0, 0, 0, 0, 0, 0 };
+  long lit = 0;
   for (int n = 0; n < 400; ++n)
   {
     const double s = (n & 1) ? 2.0 : 1.0;
@@ -326,6 +490,8 @@ void CheckAgainstReference()
           ++pixels;
           hit += ray.Samples > 0;
           perMode[static_cast<int>(sc.Settings.Blend)] += ray.Samples > 0 && got[3] != 0.0;
+          lit += sc.Settings.Lighting.Shade && ray.Samples > 0 && got[3] != 0.0 &&
+            (sc.Settings.Blend == BlendMode::Composite || sc.Settings.Blend == BlendMode::Isosurface);
           if (std::memcmp(ref, got, sizeof ref) != 0)
           {
             if (++mismatches <= 5)
@@ -346,7 +512,8 @@ void CheckAgainstReference()
     // Every mode must have drawn something, or the comparison shows nothing.
     PDVR_CHECK(perMode[m] > 100);
   }
-  std::printf("\n");
+  std::printf(", lit %ld\n", lit);
+  PDVR_CHECK(lit > 1000);
   PDVR_CHECK(mismatches == 0);
   PDVR_CHECK(hit > pixels / 5);
 }

@@ -28,7 +28,7 @@ int main()
     PDVR_CHECK(SetSettingText(copy, d.Name, text).empty());
     PDVR_CHECK(copy == defaults);
   }
-  PDVR_CHECK(RenderSettingDescriptors().size() == 20);
+  PDVR_CHECK(RenderSettingDescriptors().size() == 22);
 
   // Text: exact reals, locale-free integers, booleans in either spelling.
   RenderSettings s;
@@ -100,12 +100,13 @@ int main()
   PDVR_CHECK(f.Formats[3].Precision == 30 && f.Formats[3].EMax == 16);
   PDVR_CHECK(f.Formats[4].Precision == 24 && f.Formats[4].EMax == 128);
   PDVR_CHECK(DescribeStagePrecisions(r) ==
-    "position 11 (fp16), interpolation 11 (fp16), classification 11 (fp16), correction 30, compositing 24 (fp32)");
+    "position 11 (fp16), interpolation 11 (fp16), classification 11 (fp16), correction 30, compositing 24 (fp32), "
+    "shading 11 (fp16)");
   PDVR_CHECK(LowestStagePrecision(r) == 11);
   RenderSettings uniform;
   uniform.Format = "fp16";
   PDVR_CHECK(DescribeStagePrecisions(uniform) ==
-    "position 11, interpolation 11, classification 11, correction 11, compositing 11 (fp16)");
+    "position 11, interpolation 11, classification 11, correction 11, compositing 11, shading 11 (fp16)");
   RenderSettings bad;
   bad.CorrectionPrecision = -3;
   PDVR_CHECK(PdvrHas(Validate(bad), "correction precision override -3 is negative"));

@@ -125,13 +125,13 @@ for name in ("Precision", "ExponentMin", "ExponentMax", "Subnormals"):
     check(name in w and not w[name]["decorators_show"] and not w[name]["visible"],
           "%s is hidden by its decorator under fp16 (%s)" % (name, w.get(name)))
 check("Format" in w and w["Format"]["enabled"] and w["Format"]["visible"], "the Format field stays shown")
-for stage in ("Position", "Interpolation", "Classification", "Correction"):
+for stage in ("Position", "Interpolation", "Classification", "Correction", "Shading"):
     check(stage + "Precision" in w and w[stage + "Precision"]["decorators_show"],
           "%sPrecision can be shown (its stage has no named format)" % stage)
 check("CompositingPrecision" in w and not w["CompositingPrecision"]["decorators_show"],
       "CompositingPrecision is hidden by CompositingFormat = fp16")
 text = s.get("effective_precisions", "")
-expected = ("position 11, interpolation 11, classification 11, correction 11, compositing 11 (fp16)")
+expected = ("position 11, interpolation 11, classification 11, correction 11, compositing 11, shading 11 (fp16)")
 check(text == expected, "the panel shows the effective p of each stage: %r" % text)
 check("EffectivePrecisions" in w and w["EffectivePrecisions"]["visible"], "the effective-p line is shown")
 finish("test_gui panel")

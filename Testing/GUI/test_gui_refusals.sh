@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
 # A stock Volume setting the Precision Volume does not compute, set in its
 # own panel with real input (xdotool under openbox on ParaView's own Xvfb),
-# is refused, never ignored (issue 27, item 7): ParaView 5.11 shows Shade
-# and Blend Mode only for "Volume"; the Precision Volume's panel shows them
-# under "Stock Volume Settings". A click on Shade: the view shows nothing but
-# its background, the panel's line says why in red, Output Messages (the
-# terminal log) carry the render error; a second click: the volume is back.
-# Blend Mode from the keyboard: Isosurface is honoured (a surface is drawn),
-# Slice refused the same way as Shade, and back to Composite. Screenshots are kept next to OUTPUT_PNG.
+# is refused, never ignored (issue 27, item 7), and one it computes is
+# drawn: ParaView 5.11 shows Shade and Blend Mode only for "Volume"; the
+# Precision Volume's panel shows them under "Stock Volume Settings". A click
+# on Shade: the lit volume is drawn; a second click: the unlit image of
+# before. Blend Mode from the keyboard: Isosurface is honoured (a surface is
+# drawn); Slice is refused: the view shows nothing but its background (and
+# ParaView's plane widget), the panel's line says why in red, Output
+# Messages (the terminal log) carry the render error; back to Composite.
+# Screenshots are kept next to OUTPUT_PNG.
 #   test_gui_refusals.sh PLUGIN_DIR OUTPUT_PNG
 set -euo pipefail
 plugin_dir="$1"
@@ -119,20 +121,26 @@ rect = reach("Shade")
 check(rect is not None, "the Shade field scrolled into the panel's view (%s)" % rect)
 x, y, w, h = rect
 xdo("mousemove", x + 9, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.2", "mousemove", 5, 5)
-s = wait("the refusal of Shade", lambda s: "Not drawn" in s.get("refused_settings", ""))
-refused_text = s.get("refused_settings", "")
-check("Not drawn" in refused_text and "Shade" in refused_text, "after the click the panel says: %s" % refused_text)
 shaded = screenshot("_shade")
-check(volume_pixels(shaded) == 0, "with Shade on nothing is drawn (%d view pixels not background)" % volume_pixels(shaded))
-log = open(os.path.join(work, "paraview.log"), errors="replace").read()
-check("not drawn" in log and "Shade: lighting" in log, "Output Messages carry the render error naming Shade")
+for _ in range(15):  # until the view shows the lit volume
+    if differing_pixels(shaded, before) > 500:
+        break
+    shaded = screenshot("_shade")
+s = state()
+check("Honoured" in s.get("refused_settings", ""), "after the click Shade is honoured: %s" % s.get("refused_settings"))
+check(volume_pixels(shaded) > 1000 and differing_pixels(shaded, before) > 500,
+      "with Shade on the lit volume is drawn (%d pixels, %d differ from the unlit view)"
+      % (volume_pixels(shaded), differing_pixels(shaded, before)))
 
 rect = reach("Shade")
 x, y, w, h = rect
 xdo("mousemove", x + 9, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.2", "mousemove", 5, 5)
-s = wait("Shade off again", lambda s: "Honoured" in s.get("refused_settings", ""))
 back = settled_screenshot("_shade_off")
-check(volume_pixels(back) == drawn, "Shade off: the volume is back (%d pixels, %d before)" % (volume_pixels(back), drawn))
+for _ in range(10):
+    if volume_pixels(back) == drawn:
+        break
+    back = settled_screenshot("_shade_off")
+check(volume_pixels(back) == drawn, "Shade off: the unlit volume of before (%d pixels, %d before)" % (volume_pixels(back), drawn))
 
 # Blend Mode from the keyboard: a click gives the combo box the focus (and
 # opens its list), Down picks the next mode, Return takes it. Isosurface is
@@ -162,6 +170,16 @@ check(differing_pixels(iso, before) > 500,
 pick_blend_mode("Down", 1)
 s = wait("the refusal of the Slice blend", lambda s: "Not drawn" in s.get("refused_settings", ""))
 check("Blend Mode Slice" in s.get("refused_settings", ""), "Slice blending refused: %s" % s.get("refused_settings"))
+def log_has(text, seconds=20):
+    deadline = time.time() + seconds
+    while time.time() < deadline:
+        if text in open(os.path.join(work, "paraview.log"), errors="replace").read():
+            return True
+        time.sleep(0.5)
+    return False
+
+
+check(log_has("Blend Mode Slice: slicing"), "Output Messages carry the render error naming Slice")
 sliced = screenshot("_slice")
 # ParaView shows its slice-plane widget (thin lines and arrows) with Slice:
 # those pixels only, a few percent of the volume's.

@@ -128,6 +128,9 @@ PROPERTY_VARIANTS = [
     # without jitter): 21.7 dB on Marschner-Lobb, 19.8 dB on head-mr.
     ("Isosurface", {"BlendMode": "Isosurface", "IsosurfaceValues": "40%,70%", "SamplesPerVoxel": "stock"},
      {"BlendMode": "Composite", "SamplesPerVoxel": 2.0}, 18.0),
+    # The material, lit by ParaView's default light kit.
+    ("Shade", {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0},
+     {"Shade": 0}, 25.0),
 ]
 
 

@@ -2,10 +2,11 @@
 name, never ignored (issue 27, item 7).
 
 In a ParaView render view, each stock Volume setting that changes the stock
-Volume's image and that the Precision Volume does not compute yet (Shade,
-the Slice blend mode, cropping, a separate opacity array, the 2-D transfer
-function; Nearest interpolation and Isosurface blending under a renderer
-profile) is set as a user would
+Volume's image and that the Precision Volume does not compute yet (the
+Slice blend mode, cropping, a separate opacity array, the 2-D transfer
+function, volumetric scattering of a lit volume; Shade, Nearest
+interpolation and Isosurface blending under a renderer profile) is set as a
+user would
 set it: the Precision Volume then draws nothing (the view is its
 background), its render error says "not drawn" and names the setting, and
 the representation's RefusedSettings (the panel's line) names it too. Set
@@ -108,8 +109,21 @@ def refused(label, name, settings, restore, stock_differs=True):
           "%s set back: the image of before, bit for bit, nothing refused" % label)
 
 
-refused("Shade", "Shade", {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0},
-        {"Shade": 0})
+# Shade is computed by the idealized pipeline (test_matches_stock_volume,
+# test_shading) but not yet by the renderer profiles, and the stock Volume's
+# volumetric scattering of a lit volume not at all.
+refused("Shade under a renderer profile", "Shade",
+        {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0, "RendererProfile": "vtk-gpu"},
+        {"Shade": 0, "RendererProfile": "idealized (the formats below)"})
+refused("volumetric scattering of a lit volume", "Volumetric Scattering Blending",
+        {"Shade": 1, "VolumetricScatteringBlending": 0.5}, {"Shade": 0, "VolumetricScatteringBlending": 0.0})
+rep.Shade = 1
+lit = grab()
+rep.UpdatePropertyInformation()
+check(mapper.GetLastError() == "" and drawn_pixels(lit) > 2000 and not np.array_equal(lit, plain)
+      and rep.GetPropertyValue("RefusedSettings") == "",
+      "Shade without a profile: drawn, another image, nothing refused")
+rep.Shade = 0
 lo, hi = source.PointData["RTData"].GetRange()
 # Isosurface blending is computed by the idealized pipeline
 # (test_matches_stock_volume) but not yet by the renderer profiles.
