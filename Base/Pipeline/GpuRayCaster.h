@@ -2,14 +2,16 @@
 // it runs on Mesa's llvmpipe, emulated on the CPU stage by stage: the volume
 // texture as VTK uploads it and the texture unit filters it, the
 // transfer-function tables (width, float entries, opacity correction on the
-// CPU, texel-centred linear lookup), the GLSL ray loop (first sample one
-// step in, no partial last step, early termination at alpha > 1 - 1/255) in
-// a chosen format, and the RGBA8 framebuffer. docs/audit.md lists every
-// operation and what still differs from the real renderer.
+// CPU, texel-centred lookup), the GLSL ray loop (first sample one step in,
+// no partial last step, early termination at alpha > 1 - 1/255) with each
+// of VTK's blend modes but Slice, linear or nearest sampling, in a chosen
+// format, and the RGBA8 framebuffer. docs/audit.md lists every operation
+// and what still differs from the real renderer.
 #pragma once
 
 #include "PipelineProfile.h"
 #include "RayGeometry.h"
+#include "RayModes.h"
 #include "TransferFunction.h"
 
 #include <string>
@@ -47,6 +49,8 @@ struct GpuJob
   double SampleDistance = 1.0; // as the mapper holds it (a float)
   double UnitDistance = 1.0;   // the property's scalar opacity unit distance
   PipelineProfile Profile;
+  // Nearest or linear sampling, the blend mode and what it reads.
+  RayModes Modes;
   int Width = 0;
   int Height = 0;
   int Threads = 0;

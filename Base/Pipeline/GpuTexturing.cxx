@@ -78,10 +78,14 @@ int Lerp8(int w, int a, int b)
   return (a + ((w * (b - a) + 128) >> 8)) & 255;
 }
 
-// A linear lookup into one row of a W x 1 float texture (the y weight is 0:
-// the y lerp returns the row itself).
-float TableLookup(const float* table, int width, int stride, double u)
+// A lookup into one row of a W x 1 float texture: linear (the y weight is
+// 0: the y lerp returns the row itself) or nearest.
+float TableLookup(const float* table, int width, int stride, double u, SampleInterpolation interpolation)
 {
+  if (interpolation == SampleInterpolation::Nearest)
+  {
+    return table[stride * NearestTexel(static_cast<float>(u), width)];
+  }
   int i0, i1;
   float w;
   LinearTexel(static_cast<float>(u), width, &i0, &i1, &w);
@@ -90,9 +94,10 @@ float TableLookup(const float* table, int width, int stride, double u)
 } // namespace
 
 std::string VolumeTexture::Build(const double* values, const int dims[3], ScalarKind kind,
-  const double range[2], VolumeStorage storage, TextureFilter filter)
+  const double range[2], VolumeStorage storage, TextureFilter filter, SampleInterpolation interpolation)
 {
   this->Filter = filter;
+  this->Interpolation = interpolation;
   for (int k = 0; k < 3; ++k)
   {
     this->N[k] = dims[k];
@@ -182,7 +187,26 @@ std::string VolumeTexture::Build(const double* values, const int dims[3], Scalar
 
 double VolumeTexture::Fetch(const float p[3]) const
 {
+  if (this->Interpolation == SampleInterpolation::Nearest)
+  {
+    return this->FetchNearest(p);
+  }
   return this->Filter == TextureFilter::Unorm8Integer ? this->FetchInteger8(p) : this->FetchFloat(p);
+}
+
+// One texel per axis, read as the linear path reads its texels: an 8-bit
+// texel k as (float)k * (float)(1/255) (lp_build_unsigned_norm_to_float),
+// any other as stored.
+double VolumeTexture::FetchNearest(const float p[3]) const
+{
+  const size_t nx = static_cast<size_t>(this->N[0]), nxy = nx * this->N[1];
+  const size_t index = NearestTexel(p[0], this->N[0]) + nx * NearestTexel(p[1], this->N[1]) +
+    nxy * NearestTexel(p[2], this->N[2]);
+  if (this->Filter == TextureFilter::Unorm8Integer)
+  {
+    return static_cast<float>(this->Bytes[index]) * static_cast<float>(1.0 / 255.0);
+  }
+  return this->Floats[index];
 }
 
 double VolumeTexture::FetchInteger8(const float p[3]) const
@@ -227,6 +251,19 @@ double VolumeTexture::FetchFloat(const float p[3]) const
 
 double VolumeTexture::FetchExact(const double p[3]) const
 {
+  const double span = this->Hi > this->Lo ? this->Hi - this->Lo : 1.0;
+  const size_t nx = static_cast<size_t>(this->N[0]), nxy = nx * this->N[1];
+  if (this->Interpolation == SampleInterpolation::Nearest)
+  {
+    size_t index = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double c = std::floor(p[k] * this->N[k]);
+      const size_t i = static_cast<size_t>(std::min(std::max(c, 0.0), static_cast<double>(this->N[k] - 1)));
+      index += (k == 0 ? 1 : k == 1 ? nx : nxy) * i;
+    }
+    return (this->Doubles[index] - this->Lo) / span;
+  }
   int i0[3], i1[3];
   double f[3];
   for (int k = 0; k < 3; ++k)
@@ -237,7 +274,6 @@ double VolumeTexture::FetchExact(const double p[3]) const
     i1[k] = std::min(i0[k] + 1, n - 1);
     f[k] = x - i0[k];
   }
-  const size_t nx = static_cast<size_t>(this->N[0]), nxy = nx * this->N[1];
   auto at = [&](int x, int y, int z) { return this->Doubles[x + nx * y + nxy * z]; };
   auto lerp = [](double w, double a, double b) { return a + w * (b - a); };
   double yz[4];
@@ -247,18 +283,20 @@ double VolumeTexture::FetchExact(const double p[3]) const
     yz[c] = lerp(f[0], at(i0[0], y, z), at(i1[0], y, z));
   }
   const double v = lerp(f[2], lerp(f[1], yz[0], yz[1]), lerp(f[1], yz[2], yz[3]));
-  const double span = this->Hi > this->Lo ? this->Hi - this->Lo : 1.0;
   return (v - this->Lo) / span;
 }
 
 std::string FunctionTables::Build(const std::vector<float>& opacity, const std::vector<float>& colour,
-  const TransferFunctions* exact, double sampleDistance, double unitDistance, const double range[2])
+  const TransferFunctions* exact, double sampleDistance, double unitDistance, const double range[2],
+  BlendMode blend, SampleInterpolation interpolation)
 {
   if (!(sampleDistance > 0.0) || !(unitDistance > 0.0) || !std::isfinite(sampleDistance / unitDistance))
   {
     return "sample distance and scalar opacity unit distance must be positive";
   }
   this->Factor = sampleDistance / unitDistance;
+  this->Blend = blend;
+  this->Interpolation = interpolation;
   this->Lo = range[0];
   this->Hi = range[1];
   this->ExactFunctions = exact != nullptr;
@@ -277,27 +315,41 @@ std::string FunctionTables::Build(const std::vector<float>& opacity, const std::
   }
   this->Opacity = opacity;
   this->Colour = colour;
-  // vtkOpenGLVolumeOpacityTable: corrected in binary64 and stored as float,
-  // entries at or below 0.0001 left as they are.
-  for (float& a : this->Opacity)
+  // vtkOpenGLVolumeOpacityTable::InternalUpdate: adjusted in binary64 and
+  // stored as float, entries at or below 0.0001 left as they are.
+  if (blend == BlendMode::Composite || blend == BlendMode::Additive)
   {
-    if (a > 0.0001f)
+    for (float& a : this->Opacity)
     {
-      a = static_cast<float>(1.0 - std::pow(1.0 - static_cast<double>(a), this->Factor));
+      if (a > 0.0001f)
+      {
+        a = static_cast<float>(this->Adjust(static_cast<double>(a)));
+      }
     }
   }
   return std::string();
+}
+
+// The opacity of one step for the blend mode (binary64): Composite's
+// correction, Additive's scaling, or none.
+double FunctionTables::Adjust(double alpha) const
+{
+  switch (this->Blend)
+  {
+    case BlendMode::Composite: return 1.0 - std::pow(1.0 - alpha, this->Factor);
+    case BlendMode::Additive: return alpha * this->Factor;
+    default: return alpha;
+  }
 }
 
 void FunctionTables::Lookup(double u, double* alpha) const
 {
   if (this->ExactFunctions)
   {
-    const double a = this->Functions->Opacity.Evaluate(this->Lo + u * (this->Hi - this->Lo));
-    *alpha = 1.0 - std::pow(1.0 - a, this->Factor);
+    *alpha = this->Adjust(this->Functions->Opacity.Evaluate(this->Lo + u * (this->Hi - this->Lo)));
     return;
   }
-  *alpha = TableLookup(this->Opacity.data(), static_cast<int>(this->Opacity.size()), 1, u);
+  *alpha = TableLookup(this->Opacity.data(), static_cast<int>(this->Opacity.size()), 1, u, this->Interpolation);
 }
 
 void FunctionTables::LookupColour(double u, double rgb[3]) const
@@ -306,7 +358,7 @@ void FunctionTables::LookupColour(double u, double rgb[3]) const
   {
     const double v = this->ExactFunctions
       ? this->Functions->Colour[c].Evaluate(this->Lo + u * (this->Hi - this->Lo))
-      : TableLookup(this->Colour.data() + c, static_cast<int>(this->Colour.size() / 3), 3, u);
+      : TableLookup(this->Colour.data() + c, static_cast<int>(this->Colour.size() / 3), 3, u, this->Interpolation);
     rgb[c] = std::min(1.0, std::max(0.0, v));
   }
 }

@@ -1,9 +1,12 @@
-// The texture unit's linear filter as Mesa's llvmpipe computes it on its
-// float path (GL_LINEAR, GL_CLAMP_TO_EDGE; docs/audit.md): for the GPU emulation's volume and table textures and the
-// fixed-point mapper's image display. IEEE binary32, in this order.
+// The texture unit's filters as Mesa's llvmpipe computes them (docs/audit.md):
+// the linear filter's float path (GL_LINEAR, GL_CLAMP_TO_EDGE) for the GPU
+// emulation's volume and table textures and the fixed-point mapper's image
+// display, and the nearest filter (GL_NEAREST) for the GPU emulation's
+// textures under Nearest interpolation. IEEE binary32, in this order.
 #pragma once
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 
 namespace pdvr
@@ -29,6 +32,18 @@ inline void LinearTexel(float u, int size, int* i0, int* i1, float* w)
 inline float LerpTexel(float w, float a, float b)
 {
   return std::fma(w, b - a, a);
+}
+
+// GL_NEAREST, GL_CLAMP_TO_EDGE on one axis (lp_bld_sample_soa.c and, for
+// 8-bit textures, lp_bld_sample_aos.c): the texel under coordinate u, the
+// float product u * size truncated to an integer (x86's cvttps2dq: NaN and
+// values from 2^31 up give INT_MIN) and clamped to [0, size - 1]; truncation
+// and floor differ only below 0, where both clamp to texel 0.
+inline int NearestTexel(float u, int size)
+{
+  const float c = u * static_cast<float>(size);
+  const int i = c >= -2147483648.0f && c < 2147483648.0f ? static_cast<int>(c) : INT_MIN;
+  return std::min(std::max(i, 0), size - 1);
 }
 
 } // namespace pipeline

@@ -1,13 +1,16 @@
 // The vtk-gpu emulation (Base/Pipeline): the texture unit's formulas on
-// hand-computed cases, VTK's table rules, the ray loop's sample count and
-// termination, the framebuffer and IceT blend, the profile names and
-// overrides, and the ray loop with MPFR against the fast kernels (the same
-// bits) on random scenes in several formats.
+// hand-computed cases (linear and nearest), VTK's table rules per blend
+// mode, the ray loop's sample count and termination, each blend mode's
+// arithmetic on one hand-computed ray, the framebuffer and IceT blend, the
+// profile names and overrides, and the ray loop with MPFR against the fast
+// kernels (the same bits) on random scenes in several formats, blend modes
+// and both interpolations.
 #include "GpuRayCaster.h"
 #include "GpuTexturing.h"
 #include "ImageOutput.h"
 #include "MpfrArithmetic.h"
 #include "PipelineProfile.h"
+#include "RayModes.h"
 #include "TestHarness.h"
 #include "TextureFilter.h"
 
@@ -68,6 +71,39 @@ void TextureUnit()
   PDVR_CHECK_NEAR(exact.FetchExact(p03), 0.1, 1e-15);
 }
 
+void NearestTextureUnit()
+{
+  // The texel under u: trunc(u * size) in float, clamped to the edge.
+  PDVR_CHECK_EQ(NearestTexel(0.49f, 2), 0);
+  PDVR_CHECK_EQ(NearestTexel(0.5f, 2), 1); // exactly on the texel edge: the upper texel
+  PDVR_CHECK_EQ(NearestTexel(-0.3f, 2), 0);
+  PDVR_CHECK_EQ(NearestTexel(1.0f, 2), 1);
+  PDVR_CHECK_EQ(NearestTexel(std::nanf(""), 4), 0);
+  PDVR_CHECK_EQ(NearestTexel(1e30f, 4), 0); // beyond int: x86's integer indefinite, then the clamp
+  const int dims[3] = { 2, 1, 1 };
+  const double range[2] = { 0.0, 255.0 };
+  const double up[2] = { 0.0, 255.0 };
+  VolumeTexture t8;
+  PDVR_CHECK(t8.Build(up, dims, ScalarKind::UInt8, range, VolumeStorage::Unorm8, TextureFilter::Unorm8Integer,
+    SampleInterpolation::Nearest).empty());
+  const float at03[3] = { 0.3f, 0.5f, 0.5f }, at07[3] = { 0.7f, 0.5f, 0.5f };
+  PDVR_CHECK_EQ(t8.Fetch(at03), 0.0);                                     // linear: 26 / 255
+  PDVR_CHECK_EQ(t8.Fetch(at07), 255.0f * static_cast<float>(1.0 / 255.0)); // the byte as the float path reads it
+  const double ramp[2] = { 0.25, 0.75 }, unit[2] = { 0.0, 1.0 };
+  VolumeTexture tf;
+  tf.Build(ramp, dims, ScalarKind::Float32, unit, VolumeStorage::Fp32, TextureFilter::FloatFused,
+    SampleInterpolation::Nearest);
+  PDVR_CHECK_EQ(tf.Fetch(at03), 0.25);
+  PDVR_CHECK_EQ(tf.Fetch(at07), 0.75);
+  // Exact storage: the binary64 voxel at floor(p n), normalized.
+  VolumeTexture exact;
+  exact.Build(up, dims, ScalarKind::UInt8, range, VolumeStorage::Exact, TextureFilter::Exact,
+    SampleInterpolation::Nearest);
+  const double p07[3] = { 0.7, 0.5, 0.5 }, p03[3] = { 0.3, 0.5, 0.5 };
+  PDVR_CHECK_EQ(exact.FetchExact(p07), 1.0);
+  PDVR_CHECK_EQ(exact.FetchExact(p03), 0.0);
+}
+
 void Tables()
 {
   const std::vector<float> opacity = { 0.0f, 0.5f, 1.0f }, colour = { 0, 0, 0, 0.5f, 0.5f, 0.5f, 1, 1, 1 };
@@ -95,6 +131,44 @@ void Tables()
   PDVR_CHECK_EQ(a, 0.00005f);
   c.Lookup(1.0, &a);
   PDVR_CHECK_EQ(a, static_cast<float>(1.0 - std::pow(0.5, 0.5)));
+  // Additive: scaled by d / unit (in binary64, stored as float), the same
+  // threshold; the other modes: as sampled.
+  FunctionTables add;
+  add.Build(small, { 0, 0, 0, 1, 1, 1 }, nullptr, 0.5, 1.0, range, BlendMode::Additive);
+  add.Lookup(0.0, &a);
+  PDVR_CHECK_EQ(a, 0.00005f);
+  add.Lookup(1.0, &a);
+  PDVR_CHECK_EQ(a, 0.25);
+  for (BlendMode b : { BlendMode::MaximumIntensity, BlendMode::MinimumIntensity, BlendMode::AverageIntensity,
+         BlendMode::Isosurface })
+  {
+    FunctionTables raw;
+    raw.Build(small, { 0, 0, 0, 1, 1, 1 }, nullptr, 0.5, 1.0, range, b);
+    raw.Lookup(1.0, &a);
+    PDVR_CHECK_EQ(a, 0.5);
+  }
+  // Nearest: texel trunc(u W), no lerp (linear gives 0.25 half-way between
+  // the texel centres of 0 and 0.5).
+  FunctionTables nearest;
+  nearest.Build(opacity, colour, nullptr, 1.0, 1.0, range, BlendMode::MaximumIntensity, SampleInterpolation::Nearest);
+  nearest.Lookup(0.32, &a);
+  PDVR_CHECK_EQ(a, 0.0);
+  nearest.Lookup(0.34, &a);
+  PDVR_CHECK_EQ(a, 0.5);
+  t.Lookup(1.0 / 3.0, &a);
+  PDVR_CHECK_NEAR(a, 0.25, 1e-6);
+  // Exact functions: Additive scales, Maximum leaves them.
+  TransferFunctions f;
+  f.Opacity.X = { 0.0, 1.0 };
+  f.Opacity.Y = { 0.0, 0.8 };
+  f.Colour.assign(3, f.Opacity);
+  FunctionTables exactAdd, exactMax;
+  exactAdd.Build({}, {}, &f, 0.5, 1.0, range, BlendMode::Additive);
+  exactMax.Build({}, {}, &f, 0.5, 1.0, range, BlendMode::MaximumIntensity);
+  exactAdd.Lookup(0.5, &a);
+  PDVR_CHECK_EQ(a, 0.2);
+  exactMax.Lookup(0.5, &a);
+  PDVR_CHECK_EQ(a, 0.4);
   PDVR_CHECK(PdvrHas(c.Build(small, { 0, 0 }, nullptr, 0.5, 1.0, range), "not RGB"));
   PDVR_CHECK(PdvrHas(c.Build(small, colour, nullptr, 0.0, 1.0, range), "must be positive"));
   // VTK's width: at least 1024, a power of two, at most the GL maximum.
@@ -159,6 +233,140 @@ void RayLoop()
   PDVR_CHECK(PdvrHas(RenderGpuImage(empty, rgba), "incomplete"));
   job.Profile.TableWidth = -1;
   PDVR_CHECK(PdvrHas(RenderGpuImage(job, rgba), "exact table needs"));
+  delete rays;
+}
+
+// The blend modes on one hand-computed ray: OneRayJob's ray with Nearest
+// interpolation (texel centres, so each sample is its voxel: 0.45, 0.75,
+// 0.25, 0.15 at z = 3, 2, 1, 0, and u = texel since the float range is
+// [0, 1]) and ten-entry tables read at trunc(10 u): opacity i / 20, colour
+// (i / 10, 1, 0.5). Every expected value is the shader's float arithmetic
+// written out.
+void BlendModes()
+{
+  const float planes[5] = { 0.15f, 0.25f, 0.75f, 0.45f, 0.95f };
+  std::vector<double> voxels(125);
+  for (size_t i = 0; i < voxels.size(); ++i)
+  {
+    voxels[i] = planes[i / 25];
+  }
+  std::vector<float> opacity, colour;
+  for (int i = 0; i < 10; ++i)
+  {
+    opacity.push_back(static_cast<float>(i / 20.0));
+    colour.insert(colour.end(), { static_cast<float>(i / 10.0), 1.0f, 0.5f });
+  }
+  RayGenerator* rays = nullptr;
+  GpuJob job = OneRayJob(voxels, opacity, &rays);
+  job.Tables.Colour = colour;
+  job.Modes.Interpolation = SampleInterpolation::Nearest;
+  const float a[10] = { 0.0f, 0.05f, 0.1f, 0.15f, 0.2f, 0.25f, 0.3f, 0.35f, 0.4f, 0.45f };
+  double rgba[4];
+  GpuStatistics st;
+  auto render = [&](BlendMode b) {
+    job.Modes.Blend = b;
+    const std::string err = RenderGpuImage(job, rgba, &st);
+    PDVR_CHECK(err.empty());
+    PDVR_CHECK_EQ(st.Samples, 4);
+  };
+  // Maximum: the largest sample, 0.75, classified once (table entry 7):
+  // rgb = colour * a, alpha = a.
+  render(BlendMode::MaximumIntensity);
+  PDVR_CHECK_EQ(rgba[0], 0.7f * a[7]);
+  PDVR_CHECK_EQ(rgba[1], a[7]);
+  PDVR_CHECK_EQ(rgba[2], 0.5f * a[7]);
+  PDVR_CHECK_EQ(rgba[3], a[7]);
+  // Minimum: 0.15, entry 1.
+  render(BlendMode::MinimumIntensity);
+  PDVR_CHECK_EQ(rgba[0], 0.1f * a[1]);
+  PDVR_CHECK_EQ(rgba[3], a[1]);
+  // Additive: sum of a u, the table scaled by d / unit = 1 / 2, front to
+  // back (0.45, 0.75, 0.25, 0.15), grey with alpha 1.
+  job.UnitDistance = 2.0;
+  render(BlendMode::Additive);
+  float sum = 0.0f;
+  const float samples[4] = { 0.45f, 0.75f, 0.25f, 0.15f };
+  const int entries[4] = { 4, 7, 2, 1 };
+  for (int k = 0; k < 4; ++k)
+  {
+    const float scaled = static_cast<float>(static_cast<double>(a[entries[k]]) * 0.5);
+    const float term = scaled * samples[k];
+    sum = sum + term;
+  }
+  PDVR_CHECK_EQ(rgba[0], sum);
+  PDVR_CHECK_EQ(rgba[2], sum);
+  PDVR_CHECK_EQ(rgba[3], 1.0);
+  job.UnitDistance = 1.0;
+  // Average over the samples whose data value lies in [0.2, 0.8] (the
+  // intensity lo + (hi - lo) u is u here): 0.45, 0.75, 0.25, unscaled
+  // opacity, divided by 3.
+  job.Modes.AverageRange[0] = 0.8; // VTK orders the range itself
+  job.Modes.AverageRange[1] = 0.2;
+  render(BlendMode::AverageIntensity);
+  sum = 0.0f;
+  for (int k = 0; k < 3; ++k)
+  {
+    const float term = a[entries[k]] * samples[k];
+    sum = sum + term;
+  }
+  PDVR_CHECK_EQ(rgba[0], sum / 3.0f);
+  PDVR_CHECK_EQ(rgba[3], 1.0);
+  // No sample in the range: the fragment is discarded.
+  job.Modes.AverageRange[0] = 0.9;
+  job.Modes.AverageRange[1] = 1.0;
+  render(BlendMode::AverageIntensity);
+  PDVR_CHECK(rgba[0] == 0.0 && rgba[3] == 0.0);
+  // Isosurface at 0.55 and 0.35 (given unsorted): the first sample (0.45)
+  // finds its interval, 0.75 crosses 0.55, 0.25 crosses 0.55 again, 0.15
+  // crosses 0.35; each crossing is its iso-value classified (entries 5, 5,
+  // 3, uncorrected) and blended front to back.
+  job.Modes.IsoValues = { 0.55, 0.35 };
+  render(BlendMode::Isosurface);
+  float c[3] = { 0.0f, 0.0f, 0.0f }, alpha = 0.0f;
+  const int crossed[3] = { 5, 5, 3 };
+  for (int entry : crossed)
+  {
+    const float t = 1.0f - alpha;
+    const float src[3] = { static_cast<float>(entry / 10.0) * a[entry], 1.0f * a[entry], 0.5f * a[entry] };
+    for (int k = 0; k < 3; ++k)
+    {
+      const float term = t * src[k];
+      c[k] = term + c[k];
+    }
+    const float term = t * a[entry];
+    alpha = term + alpha;
+  }
+  PDVR_CHECK_EQ(rgba[0], c[0]);
+  PDVR_CHECK_EQ(rgba[1], c[1]);
+  PDVR_CHECK_EQ(rgba[3], alpha);
+  // One iso-value above every sample: no crossing, nothing drawn; none at
+  // all: VTK's mapper draws nothing and casts no ray.
+  job.Modes.IsoValues = { 0.9 };
+  render(BlendMode::Isosurface);
+  PDVR_CHECK(rgba[0] == 0.0 && rgba[3] == 0.0);
+  job.Modes.IsoValues.clear();
+  PDVR_CHECK(RenderGpuImage(job, rgba, &st).empty());
+  PDVR_CHECK(st.Samples == 0 && rgba[3] == 0.0);
+  // Composite with Nearest: the four samples' corrected opacities (d / unit
+  // = 1: as sampled) blended front to back.
+  render(BlendMode::Composite);
+  alpha = 0.0f;
+  for (int entry : entries)
+  {
+    const float term = (1.0f - alpha) * a[entry];
+    alpha = term + alpha;
+  }
+  PDVR_CHECK_EQ(rgba[3], alpha);
+  // Slice and unknown modes are refused by name; the fixed-point family
+  // refuses Average Intensity and Isosurface.
+  job.Modes.Blend = static_cast<BlendMode>(6);
+  PDVR_CHECK(PdvrHas(RenderGpuImage(job, rgba), "blend mode 6"));
+  PDVR_CHECK(BlendModeRefusal(PipelineProfile::Family::VtkGpu, BlendMode::Isosurface).empty());
+  PDVR_CHECK(PdvrHas(BlendModeRefusal(PipelineProfile::Family::VtkFixedPoint, BlendMode::AverageIntensity),
+    "does not render the average"));
+  PDVR_CHECK(PdvrHas(BlendModeRefusal(PipelineProfile::Family::VtkFixedPoint, BlendMode::Isosurface),
+    "does not render the isosurface"));
+  PDVR_CHECK(BlendModeRefusal(PipelineProfile::Family::VtkFixedPoint, BlendMode::Additive).empty());
   delete rays;
 }
 
@@ -328,6 +536,14 @@ void MpfrAgrees(int scenes)
     ProfileByName("vtk-gpu", &job.Profile, &err);
     FormatByName(formats[n % 4], &job.Profile.RayLoop);
     job.Profile.OutputBits = n % 2 ? 8 : 0;
+    // Every blend mode (n % 6) with both interpolations ((n / 6) % 2), two
+    // iso-values and an average range inside the data range.
+    job.Modes.Blend = static_cast<BlendMode>(n % 6);
+    job.Modes.Interpolation = (n / 6) % 2 ? SampleInterpolation::Nearest : SampleInterpolation::Linear;
+    const double lo = job.Volume.Range[0], width = job.Volume.Range[1] - lo;
+    job.Modes.IsoValues = { lo + width * u01(rng), lo + width * u01(rng) };
+    job.Modes.AverageRange[0] = lo + 0.5 * width * u01(rng);
+    job.Modes.AverageRange[1] = lo + width * (0.5 + 0.5 * u01(rng));
     job.Width = 6;
     job.Height = 5;
     std::vector<double> fast(4 * 30), slow(4 * 30);
@@ -344,8 +560,9 @@ void MpfrAgrees(int scenes)
       }
     }
   }
-  std::printf("ray loop: MPFR against the fast kernels, %d scenes, %lld values, %lld mismatches\n", scenes,
-    compared, mismatches);
+  std::printf("ray loop: MPFR against the fast kernels, %d scenes (all blend modes, linear and nearest), %lld "
+              "values, %lld mismatches\n",
+    scenes, compared, mismatches);
   PDVR_CHECK_EQ(mismatches, 0);
 }
 } // namespace
@@ -353,8 +570,10 @@ void MpfrAgrees(int scenes)
 int main(int argc, char** argv)
 {
   TextureUnit();
+  NearestTextureUnit();
   Tables();
   RayLoop();
+  BlendModes();
   Output();
   Profiles();
   MpfrAgrees(argc > 1 ? std::atoi(argv[1]) : 400);
