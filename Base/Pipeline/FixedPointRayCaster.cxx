@@ -117,6 +117,12 @@ bool Composite(uint32_t color[3], uint16_t* remaining, const uint16_t sample[3],
   return *remaining >= 0xff;
 }
 
+void ExtremePixel(const FixedPointTables& tables, uint16_t index, uint16_t out[4])
+{
+  out[3] = tables.Opacity[index];
+  Premultiply(&tables.Color[3 * static_cast<size_t>(index)], out[3], out);
+}
+
 void PixelValue(const uint32_t color[3], uint16_t remaining, uint16_t out[4])
 {
   for (int c = 0; c < 3; ++c)
@@ -182,13 +188,15 @@ std::string BuildFixedPointTables(const FixedPointJob& job, FixedPointTables* ta
   tables->Color.assign(3 * 32768, 0);
   tables->Opacity.assign(32768, 0);
   const double factor = fixedpoint::ToFloat(job.SampleDistance) / job.ScalarOpacityUnitDistance;
+  const bool correct = job.Modes.Blend == BlendMode::Composite;
   for (size_t i = 0; i < n; ++i)
   {
     for (int c = 0; c < 3; ++c)
     {
       tables->Color[3 * i + c] = fixedpoint::TableEntry(job.ColorTable[3 * i + c]);
     }
-    tables->Opacity[i] = fixedpoint::TableEntry(fixedpoint::CorrectOpacity(job.OpacityTable[i], factor));
+    const float a = job.OpacityTable[i];
+    tables->Opacity[i] = fixedpoint::TableEntry(correct ? fixedpoint::CorrectOpacity(a, factor) : a);
   }
   return "";
 }

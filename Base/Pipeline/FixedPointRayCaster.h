@@ -1,8 +1,10 @@
 // A CPU emulation of VTK 9.2's vtkFixedPointVolumeRayCastMapper (the one in
 // ParaView 5.11), VTK-free and bit-faithful: one-component point scalars,
-// composite blending, trilinear interpolation, no shading, no cropping or
-// clipping planes, ImageSampleDistance 1, one volume with an identity
-// matrix. It reproduces the mapper's float ray setup, its 15-bit fixed-point
+// the blend modes the mapper renders (Composite and Additive through its
+// composite helper, Maximum and Minimum Intensity through its MIP helper),
+// trilinear or nearest interpolation, no shading, no cropping or clipping
+// planes, ImageSampleDistance 1, one volume with an identity matrix. It
+// reproduces the mapper's float ray setup, its 15-bit fixed-point
 // positions, weights, tables and compositing, its space leaping over 4-voxel
 // blocks, its row bounds, and the display of its 16-bit image (a GL_RGBA16
 // texture scaled by 2, linearly filtered across a quad, blended into an RGBA8
@@ -16,6 +18,7 @@
 #pragma once
 
 #include "PipelineProfile.h"
+#include "RayModes.h"
 #include "TransferFunction.h"
 
 #include <cstdint>
@@ -73,7 +76,9 @@ struct FixedPointStages
   // through; no unsigned-short image, texture, display filtering or RGBA8.
   // The pixels the row bounds never cast stay 0 (ray geometry).
   bool FloatOutput = false;
-  // Any stage of the ray loop (not only the output) is exact.
+  // Any stage of the ray loop (not only the output) is exact. (The exact
+  // loop stages exist for Composite blending with trilinear interpolation
+  // only; other modes refuse them.)
   bool AnyInLoop() const { return ExactTables || ExactScalars || ExactArithmetic; }
 };
 
@@ -94,6 +99,11 @@ struct FixedPointJob
   // function: its table copied to R, G and B.)
   std::vector<float> ColorTable;
   std::vector<float> OpacityTable;
+  // Nearest or trilinear sampling and the blend mode (the mapper refuses
+  // Average Intensity and Isosurface; iso-values and the average range are
+  // not read). The opacity table is corrected for the sample distance under
+  // Composite only, as UpdateColorTable does.
+  RayModes Modes;
   double SampleDistance = 1.0;            // world units; the mapper keeps it as a float
   double ScalarOpacityUnitDistance = 1.0; // vtkVolumeProperty's
   // Row-major 4x4 matrices as the mapper computes them in double
@@ -114,7 +124,8 @@ struct FixedPointJob
 
 // The fixed-point tables (ColorTable 3*32768 entries of 0..32767, not
 // premultiplied; OpacityTable 32768, opacity-corrected for the sample
-// distance), with the entries past Layout.Size zero.
+// distance under Composite blending), with the entries past Layout.Size
+// zero.
 struct FixedPointTables
 {
   FixedPointTableLayout Layout;
@@ -184,6 +195,9 @@ void Premultiply(const uint16_t rgb[3], uint16_t a, uint16_t out[3]);
 // Front-to-back compositing of a premultiplied sample; returns false when
 // the ray terminates (remaining transmittance below 255).
 bool Composite(uint32_t color[3], uint16_t* remaining, const uint16_t sample[3], uint16_t alpha);
+// The MIP helper's pixel of the extreme index (VTKKWRCHelper_LookupColorMax):
+// the table's opacity and the colour premultiplied by it, even for opacity 0.
+void ExtremePixel(const FixedPointTables& tables, uint16_t index, uint16_t out[4]);
 // The pixel written from the accumulated colour and remaining opacity.
 void PixelValue(const uint32_t color[3], uint16_t remaining, uint16_t out[4]);
 } // namespace fixedpoint

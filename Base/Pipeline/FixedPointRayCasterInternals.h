@@ -57,11 +57,15 @@ void ComputeRayInfo(const RayGeometry& g, int x, int y, uint32_t pos[3], uint32_
 } // namespace fixedpoint
 
 // Per 4x4x4 block of cells (voxels 4b .. 4b+4 on each axis): may a sample
-// in it have a non-zero opacity? (vtkVolumeRayCastSpaceLeapingImageFilter)
+// in it have a non-zero opacity, and the range of its voxels' table indices
+// (vtkVolumeRayCastSpaceLeapingImageFilter's min-max volume; the MIP helper
+// skips blocks that cannot beat the extreme so far). Min and Max are filled
+// for the mapper's own loop only.
 struct FixedPointSpaceLeap
 {
   int Blocks[3];
   std::vector<unsigned char> Flag;
+  std::vector<uint16_t> Min, Max;
 };
 
 struct FixedPointRayScene

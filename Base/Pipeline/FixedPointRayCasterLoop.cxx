@@ -1,6 +1,9 @@
 // The fixed-point mapper's space leaping (vtkVolumeRayCastSpaceLeapingImageFilter)
-// and its ray loop (vtkFixedPointCompositeHelperGenerateImageOne[Simple]Trilin
-// with the VTKKWRCHelper macros), rows spread over threads as the mapper
+// and its ray loops with the VTKKWRCHelper macros: the composite helper's
+// (vtkFixedPointCompositeHelperGenerateImageOne[Simple]Trilin and
+// ...One[Simple]NN, which also render Additive) and the MIP helper's
+// (vtkFixedPointMIPHelperGenerateImageOne[Simple]Trilin and ...OneNN, for
+// Maximum and Minimum Intensity), rows spread over threads as the mapper
 // does (pixels are independent, so the image does not depend on it), and the
 // display of the image (vtkOpenGLRayCastImageDisplayHelper on Mesa's
 // llvmpipe). Built with -ffp-contract=off: nothing is fused except the
@@ -34,6 +37,11 @@ std::string CheckVolume(const FixedPointJob& job)
     }
   }
   const size_t n = static_cast<size_t>(job.Dimensions[0]) * job.Dimensions[1] * job.Dimensions[2];
+  const std::string blend = BlendModeRefusal(PipelineProfile::Family::VtkFixedPoint, job.Modes.Blend);
+  if (!blend.empty())
+  {
+    return blend;
+  }
   if (job.Voxels.size() != n)
   {
     return "the voxel count (" + std::to_string(job.Voxels.size()) +
@@ -133,6 +141,8 @@ void BuildSpaceLeap(const FixedPointJob& job, const std::vector<uint32_t>& index
     }
   }
   leap->Flag.assign(lo.size(), 0);
+  leap->Min.assign(lo.begin(), lo.end());
+  leap->Max.assign(hi.begin(), hi.end());
   for (size_t b = 0; b < lo.size(); ++b)
   {
     for (uint32_t i = lo[b]; i <= hi[b] && i < opacity.size(); ++i)
@@ -211,6 +221,256 @@ void CastRay(const RayScene& s, int x, int y, uint16_t out[4])
   fixedpoint::PixelValue(color, remaining, out);
 }
 
+// The samples of one ray in the mapper's fixed point: its position, the
+// 4-voxel block and the flag of the block last entered, the cell whose
+// corner indices were last read.
+class FixedPointMarch
+{
+public:
+  FixedPointMarch(const RayScene& s, const uint32_t pos[3], const uint32_t dir[3])
+    : S(s)
+  {
+    std::copy(pos, pos + 3, this->Pos);
+    std::copy(dir, dir + 3, this->Dir);
+    const int* dim = s.Job->Dimensions;
+    const size_t inc[3] = { 1, static_cast<size_t>(dim[0]), static_cast<size_t>(dim[0]) * static_cast<size_t>(dim[1]) };
+    std::copy(inc, inc + 3, this->Inc);
+    // The mapper's "no block, no cell yet": one past the first on x.
+    this->OldBlock[0] = (pos[0] >> 17) + 1;
+    this->OldCell[0] = (pos[0] >> 15) + 1;
+  }
+  // FixedPointIncrement.
+  void Step()
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Pos[a] = (this->Dir[a] & 0x80000000u) ? this->Pos[a] + (this->Dir[a] & 0x7fffffffu) : this->Pos[a] - this->Dir[a];
+    }
+  }
+  // Whether the position entered another block (then Block is the new one).
+  bool EnteredBlock()
+  {
+    const uint32_t block[3] = { this->Pos[0] >> 17, this->Pos[1] >> 17, this->Pos[2] >> 17 };
+    if (std::equal(block, block + 3, this->OldBlock))
+    {
+      return false;
+    }
+    std::copy(block, block + 3, this->OldBlock);
+    const int* nb = this->S.Leap.Blocks;
+    this->Block = block[0] + static_cast<size_t>(nb[0]) * (block[1] + static_cast<size_t>(nb[1]) * block[2]);
+    return true;
+  }
+  // Reads the eight corner indices of the position's cell when it changed;
+  // returns whether it did.
+  bool LoadCell()
+  {
+    const uint32_t cell[3] = { this->Pos[0] >> 15, this->Pos[1] >> 15, this->Pos[2] >> 15 };
+    if (std::equal(cell, cell + 3, this->OldCell))
+    {
+      return false;
+    }
+    std::copy(cell, cell + 3, this->OldCell);
+    const size_t base = cell[0] * this->Inc[0] + cell[1] * this->Inc[1] + cell[2] * this->Inc[2];
+    const size_t offset[8] = { 0, this->Inc[0], this->Inc[1], this->Inc[1] + this->Inc[0], this->Inc[2],
+      this->Inc[2] + this->Inc[0], this->Inc[2] + this->Inc[1], this->Inc[2] + this->Inc[1] + this->Inc[0] };
+    for (int c = 0; c < 8; ++c)
+    {
+      this->Corners[c] = this->S.Index[base + offset[c]];
+    }
+    return true;
+  }
+  // ShiftVectorDown: the voxel a nearest-neighbour helper reads (pos >> 15
+  // on each axis, the floor of x 32767 / 32768 of the voxel coordinate).
+  size_t Voxel() const
+  {
+    return (this->Pos[0] >> 15) * this->Inc[0] + (this->Pos[1] >> 15) * this->Inc[1] +
+      (this->Pos[2] >> 15) * this->Inc[2];
+  }
+
+  uint32_t Pos[3];
+  size_t Block = 0;
+  uint32_t Corners[8] = { 0 };
+
+private:
+  const RayScene& S;
+  uint32_t Dir[3];
+  size_t Inc[3];
+  uint32_t OldBlock[3] = { 0, 0, 0 };
+  uint32_t OldCell[3] = { 0, 0, 0 };
+};
+
+// One ray of the composite helper's one-component nearest-neighbour loop
+// (...OneNN, ...OneSimpleNN): the voxel at pos >> 15, its table index; the
+// helper moves the position only while k < numSteps - 1, so its last
+// sample repeats the one before and the last position is never read.
+void CastNearestRay(const RayScene& s, int x, int y, uint16_t out[4])
+{
+  uint32_t pos[3], dir[3], numSteps;
+  fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
+  std::fill(out, out + 4, 0);
+  if (numSteps == 0)
+  {
+    return;
+  }
+  FixedPointMarch m(s, pos, dir);
+  size_t voxel = m.Voxel();
+  bool blockValid = false;
+  uint32_t color[3] = { 0, 0, 0 };
+  uint16_t remaining = 0x7fff;
+  for (uint32_t k = 0; k < numSteps; ++k)
+  {
+    if (k && k < numSteps - 1)
+    {
+      m.Step();
+      voxel = m.Voxel();
+    }
+    if (m.EnteredBlock())
+    {
+      blockValid = s.Leap.Flag[m.Block] != 0;
+    }
+    if (!blockValid)
+    {
+      continue;
+    }
+    const uint32_t val = static_cast<uint16_t>(s.Index[voxel]);
+    const uint16_t alpha = s.Tables.Opacity[val];
+    if (!alpha)
+    {
+      continue;
+    }
+    uint16_t sample[3];
+    fixedpoint::Premultiply(&s.Tables.Color[3 * static_cast<size_t>(val)], alpha, sample);
+    if (!fixedpoint::Composite(color, &remaining, sample, alpha))
+    {
+      break;
+    }
+  }
+  fixedpoint::PixelValue(color, remaining, out);
+}
+
+// CheckMIPMinMaxVolumeFlag: a block is visited when its flag is set and
+// its index range can beat the extreme index so far.
+bool ExtremeBlockValid(const RayScene& s, size_t block, uint16_t extreme, bool minimum)
+{
+  if (!s.Leap.Flag[block])
+  {
+    return false;
+  }
+  return minimum ? s.Leap.Min[block] < extreme : s.Leap.Max[block] > extreme;
+}
+
+// One ray of the MIP helper's one-component trilinear loops (Maximum or,
+// with FlipMIPComparison, Minimum Intensity): the extreme interpolated
+// index along the ray, looked up once. With the table's scale 1 and shift 0
+// (...OneSimpleTrilin) a cell is interpolated only when its extreme corner
+// beats the extreme so far, which can skip a sample whose rounded
+// interpolation would have won (the 15-bit weights sum to less than 1).
+void CastExtremeRay(const RayScene& s, int x, int y, bool minimum, uint16_t out[4])
+{
+  uint32_t pos[3], dir[3], numSteps;
+  fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
+  std::fill(out, out + 4, 0);
+  if (numSteps == 0)
+  {
+    return;
+  }
+  const bool simple = s.Tables.Layout.Scale == 1.0f && s.Tables.Layout.Shift == 0.0f;
+  FixedPointMarch m(s, pos, dir);
+  bool blockValid = false, defined = false;
+  uint16_t extreme = 0;
+  uint32_t cornerExtreme = 0;
+  auto beats = [minimum](uint32_t v, uint32_t e) { return minimum ? v < e : v > e; };
+  for (uint32_t k = 0; k < numSteps; ++k)
+  {
+    if (k)
+    {
+      m.Step();
+    }
+    if (m.EnteredBlock())
+    {
+      blockValid = !defined || ExtremeBlockValid(s, m.Block, extreme, minimum);
+    }
+    if (!blockValid)
+    {
+      continue;
+    }
+    if (m.LoadCell() && simple)
+    {
+      cornerExtreme = m.Corners[0];
+      for (int c = 1; c < 8; ++c)
+      {
+        cornerExtreme = beats(m.Corners[c], cornerExtreme) ? m.Corners[c] : cornerExtreme;
+      }
+    }
+    if (simple && defined && !beats(cornerExtreme, extreme))
+    {
+      continue;
+    }
+    const uint16_t val = fixedpoint::Interpolate(m.Corners, m.Pos);
+    if (!defined || beats(val, extreme))
+    {
+      extreme = val;
+      defined = true;
+    }
+  }
+  if (defined)
+  {
+    fixedpoint::ExtremePixel(s.Tables, extreme, out);
+  }
+}
+
+// One ray of the MIP helper's one-component nearest-neighbour loop
+// (...OneNN): the extreme voxel value (compared in the data's type) from
+// the voxel at the first position on, its table index looked up once.
+void CastExtremeNearestRay(const RayScene& s, int x, int y, bool minimum, uint16_t out[4])
+{
+  uint32_t pos[3], dir[3], numSteps;
+  fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
+  std::fill(out, out + 4, 0);
+  if (numSteps == 0)
+  {
+    return;
+  }
+  FixedPointMarch m(s, pos, dir);
+  size_t best = m.Voxel();
+  bool blockValid = false;
+  for (uint32_t k = 0; k < numSteps; ++k)
+  {
+    if (k)
+    {
+      m.Step();
+    }
+    if (m.EnteredBlock())
+    {
+      blockValid = ExtremeBlockValid(s, m.Block, static_cast<uint16_t>(s.Index[best]), minimum);
+    }
+    if (!blockValid)
+    {
+      continue;
+    }
+    const size_t voxel = m.Voxel();
+    const double v = s.Job->Voxels[voxel], e = s.Job->Voxels[best];
+    if (minimum ? v < e : v > e)
+    {
+      best = voxel;
+    }
+  }
+  fixedpoint::ExtremePixel(s.Tables, static_cast<uint16_t>(s.Index[best]), out);
+}
+
+// The mapper's own loop for the job's modes.
+void CastModesRay(const RayScene& s, int x, int y, uint16_t out[4])
+{
+  const RayModes& modes = s.Job->Modes;
+  const bool nearest = modes.Interpolation == SampleInterpolation::Nearest;
+  if (modes.Blend == BlendMode::MaximumIntensity || modes.Blend == BlendMode::MinimumIntensity)
+  {
+    const bool minimum = modes.Blend == BlendMode::MinimumIntensity;
+    return nearest ? CastExtremeNearestRay(s, x, y, minimum, out) : CastExtremeRay(s, x, y, minimum, out);
+  }
+  return nearest ? CastNearestRay(s, x, y, out) : CastRay(s, x, y, out);
+}
+
 void CastRows(const RayScene& s, int first, int stride, FixedPointImage* image)
 {
   const fixedpoint::RayGeometry& g = s.Geometry;
@@ -230,7 +490,7 @@ void CastRows(const RayScene& s, int first, int stride, FixedPointImage* image)
       }
       else
       {
-        CastRay(s, i, j, &image->Pixels[p]);
+        CastModesRay(s, i, j, &image->Pixels[p]);
       }
     }
   }

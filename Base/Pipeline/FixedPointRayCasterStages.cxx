@@ -248,6 +248,14 @@ bool BlockFlag(const FixedPointRayScene& s, const SamplePoint& p)
 
 std::string CheckFixedPointStages(const FixedPointJob& job)
 {
+  if (job.Stages.AnyInLoop() &&
+    (job.Modes.Blend != BlendMode::Composite || job.Modes.Interpolation != SampleInterpolation::Linear))
+  {
+    return std::string("the fixed-point emulation makes its loop's stages exact (table=exact, storage=exact, "
+                       "arithmetic=fp64) for Composite blending with Linear interpolation only, as yet (asked: ") +
+      BlendModeName(job.Modes.Blend) + " blending, " + SampleInterpolationName(job.Modes.Interpolation) +
+      " interpolation)";
+  }
   if (!job.Stages.ExactTables)
   {
     return "";

@@ -2,15 +2,19 @@
 // its fixed-point operations on hand-computed cases, one ray through a
 // 2x2x2 volume against a second, plain formulation of the mapper's
 // arithmetic, the display of that pixel, the switches that make single
-// stages exact (FixedPointStages) on the same ray, and the messages of bad
-// jobs.
+// stages exact (FixedPointStages) on the same ray, the blend modes and
+// nearest interpolation on hand-computed rays (its MIP helper, its
+// composite helper's nearest loop and Additive), and the messages of bad
+// jobs and refused modes.
 #include "FixedPointRayCaster.h"
 #include "TestHarness.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <vector>
 
+using namespace pdvr;
 using namespace pdvr::pipeline;
 namespace fp = pdvr::pipeline::fixedpoint;
 
@@ -412,6 +416,186 @@ void TestStages()
   PDVR_CHECK_NEAR(rgba[3], 1.0 - t, 1e-15);
 }
 
+// A 2 x 2 x 5 uint8 volume, planes of constant value along z, seen along +z
+// by a 1 x 1 parallel view (voxel = ((vx + 1) / 2, (vy + 1) / 2, 4 vz)),
+// sample distance 1, unit distance 2 (opacity correction exponent 1/2).
+// The ray's segment [0.01, 3.99] trimmed by 0.1% is sampled from the first
+// grid point past it, z = 1: three samples at fixed-point z = 32767, 65534,
+// 98301 (cells 0, 1, 2 after >> 15, fractions 32767, 32766, 32765), x and
+// y at 16384 (fraction 1/2) in cell 0. Opacity table i / 50 * 0.5 over
+// [0, 50], colour (1, 0.5, 0.25).
+const double Planes[5] = { 50, 20, 30, 40, 0 };
+
+FixedPointJob PlanesJob(BlendMode blend, SampleInterpolation interpolation)
+{
+  FixedPointJob job;
+  job.Kind = ScalarKind::UInt8;
+  job.Dimensions[0] = job.Dimensions[1] = 2;
+  job.Dimensions[2] = 5;
+  for (double v : Planes)
+  {
+    job.Voxels.insert(job.Voxels.end(), { v, v, v, v });
+  }
+  job.Range[0] = 0.0;
+  job.Range[1] = 50.0;
+  for (int i = 0; i <= 50; ++i)
+  {
+    job.OpacityTable.push_back(static_cast<float>(i / 50.0 * 0.5));
+    job.ColorTable.insert(job.ColorTable.end(), { 1.0f, 0.5f, 0.25f });
+  }
+  job.SampleDistance = 1.0;
+  job.ScalarOpacityUnitDistance = 2.0;
+  const double toVoxels[16] = { 0.5, 0, 0, 0.5, 0, 0.5, 0, 0.5, 0, 0, 4, 0, 0, 0, 0, 1 };
+  const double toView[16] = { 2, 0, 0, -1, 0, 2, 0, -1, 0, 0, 0.25, 0, 0, 0, 0, 1 };
+  for (int k = 0; k < 16; ++k)
+  {
+    job.ViewToVoxels[k] = toVoxels[k];
+    job.VoxelsToView[k] = toView[k];
+  }
+  job.CameraInVoxels[0] = job.CameraInVoxels[1] = 0.5;
+  job.CameraInVoxels[2] = -10.0;
+  job.Width = job.Height = 1;
+  job.Threads = 1;
+  job.Modes.Blend = blend;
+  job.Modes.Interpolation = interpolation;
+  return job;
+}
+
+// The mapper's interpolated index of a cell between planes lo and hi at
+// fixed-point z fraction f, x and y at 16384, written out: the xy weights
+// (0x4000 + w w') >> 15 of (16383, 16384), then z, then (0x7fff + sum) >> 15.
+uint32_t PlainPlaneIndex(uint32_t lo, uint32_t hi, uint32_t f)
+{
+  auto mul = [](uint32_t a, uint32_t b) { return (a * b + 16384) / 32768; };
+  uint32_t sum = 0;
+  for (uint32_t wx : { 16383u, 16384u })
+  {
+    for (uint32_t wy : { 16383u, 16384u })
+    {
+      const uint32_t xy = mul(wx, wy);
+      sum += lo * mul(xy, 32767 - f) + hi * mul(xy, f);
+    }
+  }
+  return (32767 + sum) / 32768;
+}
+
+// The 15-bit pixel of one table index, as the MIP helper writes it.
+void PlainExtremePixel(uint32_t index, uint16_t out[4])
+{
+  const uint32_t a = static_cast<uint32_t>(static_cast<float>(index / 50.0 * 0.5) * 32767.0 + 0.5);
+  const uint32_t entry[3] = { 32767, 16384, 8192 };
+  for (int c = 0; c < 3; ++c)
+  {
+    out[c] = static_cast<uint16_t>((entry[c] * a + 32767) / 32768);
+  }
+  out[3] = static_cast<uint16_t>(a);
+}
+
+void CheckPixel(const FixedPointJob& job, const uint16_t expected[4])
+{
+  FixedPointImage image;
+  const std::string err = RenderFixedPointRayImage(job, &image);
+  PDVR_CHECK(err.empty());
+  PDVR_CHECK(image.Drawn && image.InUseSize[0] == 1);
+  for (int c = 0; c < 4 && !image.Pixels.empty(); ++c)
+  {
+    PDVR_CHECK_EQ(image.Pixels[c], expected[c]);
+  }
+}
+
+void TestBlendModes()
+{
+  // The three trilinear samples' indices: about planes 1, 2 and 3 (the
+  // positions are x 32767 / 32768 of the voxel coordinates 1, 2, 3).
+  const uint32_t linear[3] = { PlainPlaneIndex(50, 20, 32767), PlainPlaneIndex(20, 30, 32766),
+    PlainPlaneIndex(30, 40, 32765) };
+  PDVR_CHECK(linear[0] == 20 && linear[1] == 30 && linear[2] == 40);
+  uint16_t expected[4];
+  // Maximum Intensity, trilinear: the largest index, its uncorrected
+  // opacity and premultiplied colour.
+  PlainExtremePixel(std::max({ linear[0], linear[1], linear[2] }), expected);
+  CheckPixel(PlanesJob(BlendMode::MaximumIntensity, SampleInterpolation::Linear), expected);
+  PlainExtremePixel(std::min({ linear[0], linear[1], linear[2] }), expected);
+  CheckPixel(PlanesJob(BlendMode::MinimumIntensity, SampleInterpolation::Linear), expected);
+  // Nearest: the voxel at pos >> 15, planes 0, 1, 2 (50, 20, 30). The MIP
+  // helper starts from plane 0's 50; Maximum then skips the block (its
+  // largest index, 50, does not beat 50) and keeps 50; Minimum finds 20.
+  PlainExtremePixel(50, expected);
+  CheckPixel(PlanesJob(BlendMode::MaximumIntensity, SampleInterpolation::Nearest), expected);
+  PlainExtremePixel(20, expected);
+  CheckPixel(PlanesJob(BlendMode::MinimumIntensity, SampleInterpolation::Nearest), expected);
+  // Composite, nearest: the composite helper moves only while k < numSteps
+  // - 1, so it reads planes 0, 1, 1 (50, 20, 20); opacities corrected with
+  // exponent 1/2.
+  auto corrected = [](uint32_t index) {
+    float a = static_cast<float>(index / 50.0 * 0.5);
+    a = static_cast<float>(1.0 - std::pow(1.0 - static_cast<double>(a), 0.5));
+    return static_cast<uint32_t>(a * 32767.0 + 0.5);
+  };
+  auto raw = [](uint32_t index) {
+    return static_cast<uint32_t>(static_cast<float>(index / 50.0 * 0.5) * 32767.0 + 0.5);
+  };
+  uint32_t alpha[3] = { corrected(50), corrected(20), corrected(20) };
+  Composite15(alpha, expected);
+  CheckPixel(PlanesJob(BlendMode::Composite, SampleInterpolation::Nearest), expected);
+  // Additive is the composite helper with the opacity table left
+  // uncorrected (UpdateColorTable corrects for Composite only).
+  for (uint32_t& a : alpha)
+  {
+    a = 0;
+  }
+  const uint32_t nearestIndex[3] = { 50, 20, 20 };
+  for (int k = 0; k < 3; ++k)
+  {
+    alpha[k] = raw(nearestIndex[k]);
+  }
+  Composite15(alpha, expected);
+  CheckPixel(PlanesJob(BlendMode::Additive, SampleInterpolation::Nearest), expected);
+  for (int k = 0; k < 3; ++k)
+  {
+    alpha[k] = raw(linear[k]);
+  }
+  Composite15(alpha, expected);
+  CheckPixel(PlanesJob(BlendMode::Additive, SampleInterpolation::Linear), expected);
+  for (int k = 0; k < 3; ++k)
+  {
+    alpha[k] = corrected(linear[k]);
+  }
+  Composite15(alpha, expected);
+  CheckPixel(PlanesJob(BlendMode::Composite, SampleInterpolation::Linear), expected);
+  // The table layout with a shift (data 10 .. 60, indices v - 10) takes the
+  // MIP helper's general loop, the same indices here.
+  FixedPointJob shifted = PlanesJob(BlendMode::MaximumIntensity, SampleInterpolation::Linear);
+  for (double& v : shifted.Voxels)
+  {
+    v += 10.0;
+  }
+  shifted.Range[0] = 10.0;
+  shifted.Range[1] = 60.0;
+  shifted.OpacityTable.resize(51);
+  PlainExtremePixel(std::max({ linear[0], linear[1], linear[2] }), expected);
+  CheckPixel(shifted, expected);
+  // Modes the mapper does not render are refused by name; the exact loop
+  // stages exist for Composite with trilinear interpolation only.
+  double rgba[4];
+  PDVR_CHECK(PdvrHas(RenderFixedPointImage(PlanesJob(BlendMode::AverageIntensity, SampleInterpolation::Linear), rgba),
+    "does not render the average blend mode"));
+  PDVR_CHECK(PdvrHas(RenderFixedPointImage(PlanesJob(BlendMode::Isosurface, SampleInterpolation::Linear), rgba),
+    "Selected blend mode not supported"));
+  FixedPointJob staged = PlanesJob(BlendMode::MaximumIntensity, SampleInterpolation::Linear);
+  staged.Stages.ExactArithmetic = true;
+  PDVR_CHECK(PdvrHas(RenderFixedPointImage(staged, rgba), "Composite blending with Linear interpolation only"));
+  staged = PlanesJob(BlendMode::Composite, SampleInterpolation::Nearest);
+  staged.Stages.ExactScalars = true;
+  PDVR_CHECK(PdvrHas(RenderFixedPointImage(staged, rgba), "nearest interpolation"));
+  // The float output stage applies to every mode: the ray's 15-bit value.
+  FixedPointJob floatOut = PlanesJob(BlendMode::MinimumIntensity, SampleInterpolation::Nearest);
+  floatOut.Stages.FloatOutput = true;
+  PDVR_CHECK(RenderFixedPointImage(floatOut, rgba).empty());
+  PlainExtremePixel(20, expected);
+  PDVR_CHECK_EQ(rgba[3], expected[3] / 32767.0);
+}
+
 } // namespace
 
 int main()
@@ -420,6 +604,7 @@ int main()
   TestLayouts();
   TestTinyVolume();
   TestStages();
+  TestBlendModes();
   TestBadJobs();
   return PDVR_TEST_RESULT();
 }
