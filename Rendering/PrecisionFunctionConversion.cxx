@@ -4,6 +4,7 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkContourValues.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
@@ -135,6 +136,23 @@ std::string ConvertTransferFunctions(vtkVolumeProperty* property, TransferFuncti
     err = Validate(tf.Colour[c], "colour");
   }
   return err;
+}
+
+SampleInterpolation ConvertInterpolation(vtkVolumeProperty* property)
+{
+  return property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION ? SampleInterpolation::Nearest
+                                                                      : SampleInterpolation::Linear;
+}
+
+std::vector<double> ConvertIsoValues(vtkVolumeProperty* property)
+{
+  std::vector<double> values;
+  vtkContourValues* iso = property->GetIsoSurfaceValues();
+  for (int i = 0; i < iso->GetNumberOfContours(); ++i)
+  {
+    values.push_back(iso->GetValue(i));
+  }
+  return values;
 }
 
 std::string ConvertCamera(vtkCamera* camera, CameraModel& cam)

@@ -1,12 +1,15 @@
 // Private to PrecisionDVR::Rendering: a vtkVolumeProperty's transfer
-// functions as the VTK-free renderers take them (docs/numerics.md 2.5), one
-// path for the precision mapper and the renderer-profile emulation.
+// functions, interpolation type and iso-values, and a camera, as the
+// VTK-free renderers take them (docs/numerics.md 2.5), one path for the
+// precision mapper and the renderer-profile emulation.
 #pragma once
 
 #include "RayGeometry.h"
+#include "ScenePreparation.h"
 #include "TransferFunction.h"
 
 #include <string>
+#include <vector>
 
 class vtkCamera;
 class vtkVolumeProperty;
@@ -20,6 +23,11 @@ namespace vtkglue
 // tabulated in binary64 (1024 segments of its range). Returns "" or a
 // message naming the problem.
 std::string ConvertTransferFunctions(vtkVolumeProperty* property, TransferFunctions& tf);
+// The interpolation type: VTK 9.2's vtkVolumeProperty keeps Nearest or
+// Linear (it stores ParaView's Cubic as Linear).
+SampleInterpolation ConvertInterpolation(vtkVolumeProperty* property);
+// The iso-values Isosurface blending reads, in the property's order.
+std::vector<double> ConvertIsoValues(vtkVolumeProperty* property);
 // The camera as the ray setup takes it (docs/numerics.md 2.5): position,
 // focal point, view up as stored, vertical view angle, projection, window
 // centre. Horizontal view angles, off-axis and sheared projections are

@@ -17,12 +17,15 @@ namespace vtkglue
 {
 
 std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
-  vtkCamera* camera, int width, int height, double sampleDistance, double* rgba, RenderStatistics* stats)
+  vtkCamera* camera, int width, int height, double sampleDistance, int blendMode, const double averageRange[2],
+  double* rgba, RenderStatistics* stats)
 {
   vtkNew<vtkPipelineProfileRenderer> renderer;
   renderer->SetProfile(settings.RendererProfile.c_str());
   renderer->SetProfileSettings(settings.RendererProfileSettings.c_str());
   renderer->SetSampleDistance(sampleDistance);
+  renderer->SetBlendMode(blendMode);
+  renderer->SetAverageIPScalarRange(averageRange[0], averageRange[1]);
   if (!renderer->ComputeImage(input, property, camera, width, height))
   {
     return "profile " + settings.RendererProfile + ": " + renderer->GetLastError();

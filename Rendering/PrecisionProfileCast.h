@@ -1,7 +1,8 @@
 // Private to vtkPrecisionVolumeMapper: its image when the render settings
 // name a renderer profile: vtkPipelineProfileRenderer's image of the same
-// scene (the volume property's functions, this camera, size and sample
-// distance), in place of the idealized pipeline's.
+// scene (the volume property's functions and interpolation, the mapper's
+// blend mode, this camera, size and sample distance), in place of the
+// idealized pipeline's.
 #pragma once
 
 #include <string>
@@ -20,8 +21,11 @@ namespace vtkglue
 
 // Fills rgba (width x height premultiplied RGBA doubles) and stats' time
 // and samples; empty on success, else "profile NAME: why" (rgba untouched).
+// blendMode and averageRange are the mapper's (vtkVolumeMapper's
+// numbering, AverageIPScalarRange).
 std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
-  vtkCamera* camera, int width, int height, double sampleDistance, double* rgba, RenderStatistics* stats);
+  vtkCamera* camera, int width, int height, double sampleDistance, int blendMode, const double averageRange[2],
+  double* rgba, RenderStatistics* stats);
 
 } // namespace vtkglue
 } // namespace pdvr

@@ -1,6 +1,8 @@
 #include "PrecisionSceneSupport.h"
 
 #include "NumberText.h"
+#include "PipelineProfile.h"
+#include "RayModes.h"
 
 #include "vtkPiecewiseFunction.h"
 #include "vtkPlaneCollection.h"
@@ -16,7 +18,7 @@ namespace
 // ParaView's names of the blend modes where it offers them (its image
 // volume representation has Composite, Isosurface and Slice), VTK's for the
 // rest.
-const char* BlendModeName(int mode)
+const char* ParaViewBlendModeName(int mode)
 {
   switch (mode)
   {
@@ -60,19 +62,34 @@ bool IsConstantOne(vtkPiecewiseFunction* f)
 
 SupportedSettings SupportedSettings::IdealizedPipeline()
 {
-  SupportedSettings s;
-  s.NearestInterpolation = true;
-  s.BlendModes = true;
-  return s;
-}
-
-SupportedSettings SupportedSettings::RendererProfiles()
-{
   return SupportedSettings();
 }
 
-std::vector<Refusal> FindRefusals(
-  vtkVolumeMapper* mapper, vtkVolumeProperty* property, const SupportedSettings& supported)
+SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
+{
+  SupportedSettings s;
+  pipeline::PipelineProfile resolved;
+  std::string unknown;
+  if (!pipeline::ProfileByName(profile, &resolved, &unknown))
+  {
+    s.NearestInterpolationRefusal = unknown;
+    for (int mode = vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND; mode <= vtkVolumeMapper::ISOSURFACE_BLEND; ++mode)
+    {
+      s.BlendModeRefusals[mode] = unknown;
+    }
+    return s;
+  }
+  // Both emulations sample Nearest as their mapper does; the blend modes
+  // differ between the mappers.
+  for (int mode = vtkVolumeMapper::COMPOSITE_BLEND; mode <= vtkVolumeMapper::ISOSURFACE_BLEND; ++mode)
+  {
+    s.BlendModeRefusals[mode] = pipeline::BlendModeRefusal(resolved.Renderer, static_cast<BlendMode>(mode));
+  }
+  return s;
+}
+
+std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, int blend, vtkVolumeProperty* property,
+  const SupportedSettings& supported)
 {
   std::vector<Refusal> refusals;
   if (property && property->GetShade(0))
@@ -80,10 +97,9 @@ std::vector<Refusal> FindRefusals(
     refusals.push_back({ "Shade",
       "lighting (gradients and the view's lights) is not computed yet" });
   }
-  const int blend = mapper ? mapper->GetBlendMode() : vtkVolumeMapper::COMPOSITE_BLEND;
   if (blend == vtkVolumeMapper::SLICE_BLEND)
   {
-    refusals.push_back({ std::string("Blend Mode ") + BlendModeName(blend),
+    refusals.push_back({ std::string("Blend Mode ") + ParaViewBlendModeName(blend),
       "slicing through the volume is not computed yet" });
   }
   else if (blend < vtkVolumeMapper::COMPOSITE_BLEND || blend > vtkVolumeMapper::ISOSURFACE_BLEND)
@@ -92,18 +108,16 @@ std::vector<Refusal> FindRefusals(
     what << "Blend Mode " << blend;
     refusals.push_back({ what.str(), "not a blend mode VTK 9.2 defines" });
   }
-  else if (blend != vtkVolumeMapper::COMPOSITE_BLEND && !supported.BlendModes)
+  else if (!supported.BlendModeRefusals[blend].empty())
   {
-    refusals.push_back({ std::string("Blend Mode ") + BlendModeName(blend),
-      "the renderer profiles emulate Composite blending only, as yet" });
+    refusals.push_back({ std::string("Blend Mode ") + ParaViewBlendModeName(blend), supported.BlendModeRefusals[blend] });
   }
   // VTK 9.2's vtkVolumeProperty keeps Nearest or Linear (it clamps
   // ParaView's Cubic, its default, to Linear): only Nearest differs.
   if (property && property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION &&
-    !supported.NearestInterpolation)
+    !supported.NearestInterpolationRefusal.empty())
   {
-    refusals.push_back({ "Interpolation Type Nearest",
-      "the renderer profiles emulate trilinear sampling (Linear) only, as yet" });
+    refusals.push_back({ "Interpolation Type Nearest", supported.NearestInterpolationRefusal });
   }
   if (mapper && mapper->GetCropping())
   {

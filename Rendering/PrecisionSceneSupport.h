@@ -4,6 +4,7 @@
 // precision study of it would answer the wrong question.
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -24,29 +25,35 @@ struct Refusal
 
 // What a renderer computes beyond the unlit, composite, trilinear scene
 // every renderer here computes: the idealized pipeline of Base/Render (the
-// Precision Volume without a renderer profile) and the renderer profiles
-// (Base/Pipeline, emulating VTK's own mappers) grow at their own pace.
+// Precision Volume without a renderer profile) and each renderer profile
+// (Base/Pipeline, emulating one of VTK's own mappers, which differ in the
+// blend modes they render) grow at their own pace.
 struct SupportedSettings
 {
-  bool NearestInterpolation = false;
-  // Maximum, Minimum and Average Intensity, Additive and Isosurface (Slice
-  // is computed by neither yet).
-  bool BlendModes = false;
+  // Why Nearest interpolation and each of VTK's blend modes Composite ..
+  // Isosurface (indexed by vtkVolumeMapper's number) are not computed;
+  // empty where they are. Slice is computed by none yet.
+  std::string NearestInterpolationRefusal;
+  std::array<std::string, 6> BlendModeRefusals;
 
   static SupportedSettings IdealizedPipeline();
-  static SupportedSettings RendererProfiles();
+  // The emulation a renderer profile name ("vtk-gpu", "vtk-fixed-point",
+  // "paraview-icet-N") stands for; an unknown name computes only the common
+  // scene, and says why.
+  static SupportedSettings RendererProfile(const std::string& profile);
 };
 
-// Every setting of the mapper (blend mode, cropping, clipping planes) and
-// of component 0 of the volume property (shading, interpolation, 2-D and
+// Every setting of the mapper (cropping, clipping planes), the blend mode
+// (the mapper's, or a renderer profile's given with a property alone) and
+// component 0 of the volume property (shading, interpolation, 2-D and
 // gradient-opacity transfer functions, label maps, clipped-voxel
 // intensity) that changes what VTK's own volume mappers draw and that the
 // precision ray caster does not compute, in that order; empty when every
 // setting is honoured. Settings that only change a lit image (ambient,
 // diffuse, specular, anisotropy) count only through Shade. The mapper may
-// be null (a renderer profile given a property alone).
-std::vector<Refusal> FindRefusals(
-  vtkVolumeMapper* mapper, vtkVolumeProperty* property, const SupportedSettings& supported);
+// be null.
+std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, int blendMode, vtkVolumeProperty* property,
+  const SupportedSettings& supported);
 
 // "Shade: <reason>; Blend Mode Isosurface: <reason>" (with that
 // separator); empty for none.

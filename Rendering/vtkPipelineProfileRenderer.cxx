@@ -31,6 +31,7 @@ namespace pp = pdvr::pipeline;
 struct vtkPipelineProfileRenderer::Inputs
 {
   pp::PipelineProfile Profile;
+  pp::RayModes Modes;
   pdvr::CameraModel Camera;
   pdvr::GridGeometry Grid;
   std::vector<double> Voxels;
@@ -107,12 +108,20 @@ bool vtkPipelineProfileRenderer::GatherInputs(
   {
     return this->Fail("ComputeImage needs an image, a volume property and a camera");
   }
-  const std::vector<pdvr::vtkglue::Refusal> refused =
-    pdvr::vtkglue::FindRefusals(nullptr, property, pdvr::vtkglue::SupportedSettings::RendererProfiles());
+  const std::vector<pdvr::vtkglue::Refusal> refused = pdvr::vtkglue::FindRefusals(
+    nullptr, this->BlendMode, property, pdvr::vtkglue::SupportedSettings::RendererProfile(this->Profile));
   if (!refused.empty())
   {
     return this->Fail(pdvr::vtkglue::RefusalError(refused));
   }
+  in.Modes.Interpolation = pdvr::vtkglue::ConvertInterpolation(property);
+  in.Modes.Blend = static_cast<pdvr::BlendMode>(this->BlendMode);
+  if (in.Modes.Blend == pdvr::BlendMode::Isosurface)
+  {
+    in.Modes.IsoValues = pdvr::vtkglue::ConvertIsoValues(property);
+  }
+  in.Modes.AverageRange[0] = this->AverageIPScalarRange[0];
+  in.Modes.AverageRange[1] = this->AverageIPScalarRange[1];
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (!scalars || scalars->GetNumberOfComponents() != 1)
   {
@@ -206,6 +215,7 @@ bool vtkPipelineProfileRenderer::RenderGpu(
   job.SampleDistance = in.SampleDistance;
   job.UnitDistance = property->GetScalarOpacityUnitDistance(0);
   job.Profile = in.Profile;
+  job.Modes = in.Modes;
   job.Width = width;
   job.Height = height;
   if (!this->Jitter.empty())
@@ -296,6 +306,7 @@ bool vtkPipelineProfileRenderer::RenderFixedPoint(vtkImageData* image, vtkVolume
   if (err.empty())
   {
     job.Stages = stages;
+    job.Modes = in.Modes;
     err = pp::RenderFixedPointImage(job, rgba);
   }
   return err.empty() || this->Fail(err);
@@ -351,4 +362,5 @@ void vtkPipelineProfileRenderer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Profile: " << this->Profile << "\n";
   os << indent << "ProfileSettings: " << this->ProfileSettings << "\n";
   os << indent << "SampleDistance: " << pdvr::FormatDouble(this->SampleDistance) << "\n";
+  os << indent << "BlendMode: " << pdvr::FormatDouble(this->BlendMode) << "\n";
 }

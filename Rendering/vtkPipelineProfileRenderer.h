@@ -58,6 +58,22 @@ public:
 
   ///@{
   /**
+   * The blend mode, numbered as vtkVolumeMapper's (default Composite), and
+   * the range of data values Average Intensity counts
+   * (vtkVolumeMapper::AverageIPScalarRange; default every value). The
+   * iso-values of Isosurface and the interpolation type come from the
+   * volume property. A mode the profile's mapper does not render (the
+   * fixed-point mapper's Average Intensity and Isosurface) or Slice fails
+   * the render with the reason.
+   */
+  vtkSetMacro(BlendMode, int);
+  vtkGetMacro(BlendMode, int);
+  vtkSetVector2Macro(AverageIPScalarRange, double);
+  vtkGetVector2Macro(AverageIPScalarRange, double);
+  ///@}
+
+  ///@{
+  /**
    * Ray jitter as VTK's GPU mapper does it with UseJittering on (ParaView's
    * Volume representation): a square table of values in [0, 1], rows from
    * the bottom, repeated over the window (VTK's 64 x 64 blue noise; see
@@ -71,8 +87,9 @@ public:
 
   /**
    * The volume (point scalars, one component) and its property (opacity and
-   * RGB colour of component 0, the scalar opacity unit distance) seen by
-   * the camera, width x height pixels. Returns false on error (GetLastError);
+   * RGB colour of component 0, the scalar opacity unit distance, the
+   * interpolation type, the iso-values) seen by the camera, width x height
+   * pixels. Returns false on error (GetLastError);
    * the output image is then zero.
    */
   bool ComputeImage(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera, int width, int height);
@@ -105,6 +122,8 @@ private:
   std::string Profile = "vtk-gpu";
   std::string ProfileSettings;
   double SampleDistance = 0.0;
+  int BlendMode = 0;
+  double AverageIPScalarRange[2] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MAX };
   std::vector<float> Jitter;
   int WindowOffset[2] = { 0, 0 };
   vtkNew<vtkImageData> Output;

@@ -10,7 +10,6 @@
 #include "WorkerThreads.h"
 
 #include "vtkCamera.h"
-#include "vtkContourValues.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
@@ -304,8 +303,8 @@ std::vector<pdvr::vtkglue::Refusal> AllRefusals(vtkPrecisionVolumeMapper* mapper
   const std::string profile = mapper->GetRenderSettings()->GetRendererProfile();
   const pdvr::vtkglue::SupportedSettings supported = profile.empty()
     ? pdvr::vtkglue::SupportedSettings::IdealizedPipeline()
-    : pdvr::vtkglue::SupportedSettings::RendererProfiles();
-  for (pdvr::vtkglue::Refusal& r : pdvr::vtkglue::FindRefusals(mapper, property, supported))
+    : pdvr::vtkglue::SupportedSettings::RendererProfile(profile);
+  for (pdvr::vtkglue::Refusal& r : pdvr::vtkglue::FindRefusals(mapper, mapper->GetBlendMode(), property, supported))
   {
     refused.push_back(std::move(r));
   }
@@ -365,9 +364,7 @@ bool vtkPrecisionVolumeMapper::ConvertVolumeProperty(
   vtkVolumeProperty* property, RenderInputs& inputs)
 {
   pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
-  settings.Interpolation = property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION
-    ? pdvr::SampleInterpolation::Nearest
-    : pdvr::SampleInterpolation::Linear;
+  settings.Interpolation = pdvr::vtkglue::ConvertInterpolation(property);
   const std::string err = pdvr::vtkglue::ConvertTransferFunctions(property, inputs.Cast.Functions);
   return err.empty() || this->Fail(err);
 }
@@ -383,11 +380,7 @@ bool vtkPrecisionVolumeMapper::ConvertBlendMode(vtkVolumeProperty* property, Ren
   settings.IsoValues.clear();
   if (settings.Blend == pdvr::BlendMode::Isosurface)
   {
-    vtkContourValues* iso = property->GetIsoSurfaceValues();
-    for (int i = 0; i < iso->GetNumberOfContours(); ++i)
-    {
-      settings.IsoValues.push_back(iso->GetValue(i));
-    }
+    settings.IsoValues = pdvr::vtkglue::ConvertIsoValues(property);
   }
   vtkDataArray* scalars = this->GetInput() ? this->GetInput()->GetPointData()->GetScalars() : nullptr;
   if (scalars)
@@ -470,7 +463,8 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   if (*this->RenderSettings->GetRendererProfile())
   {
     err = pdvr::vtkglue::CastThroughProfile(this->RenderSettings->GetValue(), vtkImageData::SafeDownCast(this->GetInput()),
-      inputs.Property, inputs.CameraObject, width, height, inputs.Cast.Grid.StepWorld, rgba->GetPointer(0), &stats);
+      inputs.Property, inputs.CameraObject, width, height, inputs.Cast.Grid.StepWorld, this->GetBlendMode(),
+      this->GetAverageIPScalarRange(), rgba->GetPointer(0), &stats);
     if (!err.empty())
     {
       return this->Fail(err);

@@ -4,19 +4,20 @@ name, never ignored (issue 27, item 7).
 In a ParaView render view, each stock Volume setting that changes the stock
 Volume's image and that the Precision Volume does not compute yet (Shade,
 the Slice blend mode, cropping, a separate opacity array, the 2-D transfer
-function; Nearest interpolation and Isosurface blending under a renderer
-profile) is set as a user would
+function; Isosurface blending under the vtk-fixed-point profile, whose
+mapper does not render it) is set as a user would
 set it: the Precision Volume then draws nothing (the view is its
 background), its render error says "not drawn" and names the setting, and
 the representation's RefusedSettings (the panel's line) names it too. Set
 back, the image is bit for bit the one before. ParaView's Cubic
 interpolation (its default, which VTK 9.2 stores as Linear) is honoured.
 
-Through VTK alone: the mapper's Slice blend mode, the other blend modes
-(Maximum, Minimum and Average Intensity, Additive) under a renderer profile,
-its cropping, a clipping plane and a gradient opacity function make
-ComputeImage fail with the setting's name and a zero image (the other blend
-modes without a profile render); a renderer profile given a shaded property
+Through VTK alone: the mapper's Slice blend mode, Average Intensity under
+the vtk-fixed-point profile, its cropping, a clipping plane and a gradient
+opacity function make ComputeImage fail with the setting's name and a zero
+image (the other blend modes render, without a profile and under both;
+Nearest interpolation renders under both profiles); a renderer profile
+given a shaded property, or the fixed-point profile given Isosurface,
 refuses it too."""
 import os
 import tempfile
@@ -112,22 +113,39 @@ refused("Shade", "Shade", {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular
         {"Shade": 0})
 lo, hi = source.PointData["RTData"].GetRange()
 # Isosurface blending is computed by the idealized pipeline
-# (test_matches_stock_volume) but not yet by the renderer profiles.
-refused("Isosurface blending under a renderer profile", "Blend Mode Isosurface",
-        {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-gpu"},
+# (test_matches_stock_volume) and the vtk-gpu profile
+# (test_profile_blend_modes); VTK's fixed-point mapper does not render it.
+refused("Isosurface blending under the vtk-fixed-point profile", "Blend Mode Isosurface",
+        {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-fixed-point"},
         {"BlendMode": "Composite", "RendererProfile": "idealized (the formats below)"})
 refused("Slice blending", "Blend Mode Slice", {"BlendMode": "Slice"}, {"BlendMode": "Composite"})
+
+
+def honoured(label, settings, restore):
+    """Sets `settings`: drawn, another image than the plain one, nothing
+    refused; then `restore`."""
+    for key, value in settings.items():
+        setattr(rep, key, value)
+    image = grab()
+    rep.UpdatePropertyInformation()
+    check(mapper.GetLastError() == "" and drawn_pixels(image) > 2000 and not np.array_equal(image, plain)
+          and rep.GetPropertyValue("RefusedSettings") == "",
+          "%s: drawn, another image, nothing refused (error '%s')" % (label, mapper.GetLastError()))
+    for key, value in restore.items():
+        setattr(rep, key, value)
+
+
 # Nearest interpolation is computed by the idealized pipeline
-# (test_matches_stock_volume checks it) but not yet by the renderer profiles.
-refused("Nearest interpolation under a renderer profile", "Interpolation Type Nearest",
-        {"InterpolationType": "Nearest", "RendererProfile": "vtk-gpu"}, {"InterpolationType": "Cubic", "RendererProfile": "idealized (the formats below)"})
-rep.InterpolationType = "Nearest"
-nearest = grab()
-rep.UpdatePropertyInformation()
-check(mapper.GetLastError() == "" and drawn_pixels(nearest) > 2000 and not np.array_equal(nearest, plain)
-      and rep.GetPropertyValue("RefusedSettings") == "",
-      "Nearest interpolation without a profile: drawn, another image, nothing refused")
-rep.InterpolationType = "Cubic"
+# (test_matches_stock_volume) and both renderer profiles
+# (test_profile_blend_modes).
+honoured("Nearest interpolation without a profile", {"InterpolationType": "Nearest"}, {"InterpolationType": "Cubic"})
+for name in ("vtk-gpu", "vtk-fixed-point"):
+    honoured("Nearest interpolation under the %s profile" % name,
+             {"InterpolationType": "Nearest", "RendererProfile": name},
+             {"InterpolationType": "Cubic", "RendererProfile": "idealized (the formats below)"})
+honoured("Isosurface blending under the vtk-gpu profile",
+         {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-gpu"},
+         {"BlendMode": "Composite", "RendererProfile": "idealized (the formats below)"})
 refused("Cropping", "Use Cropping", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5]}, {"UseCropping": 0})
 refused("a separate opacity array", "Use Separate Opacity Array",
         {"UseSeparateOpacityArray": 1, "OpacityArrayName": ["POINTS", "RTData"]}, {"UseSeparateOpacityArray": 0},
@@ -158,17 +176,22 @@ def vtk_refusal(label, name, configure):
 
 volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
 check(m.ComputeImage(volume, R.default_camera(image), 32, 32), "VTK: the plain scene renders (%s)" % m.GetLastError())
-# The mapper's other blend modes are computed (test_blend_modes), except
-# under a renderer profile, and Slice.
-for label, name, mode in (("maximum intensity", "Blend Mode Maximum Intensity", 1),
-                          ("minimum intensity", "Blend Mode Minimum Intensity", 2),
-                          ("average intensity", "Blend Mode Average Intensity", 3),
-                          ("additive", "Blend Mode Additive", 4)):
-    volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
-    m.SetBlendMode(mode)
-    check(m.ComputeImage(volume, R.default_camera(image), 32, 32), "VTK: %s rendered (%s)" % (label, m.GetLastError()))
-    vtk_refusal(label + " under a renderer profile", name,
-                lambda m, p, mode=mode: (m.SetBlendMode(mode), m.GetRenderSettings().SetRendererProfile("vtk-gpu")))
+# The mapper's other blend modes are computed (test_blend_modes), under
+# the vtk-gpu profile too, and under vtk-fixed-point those its mapper
+# renders (test_profile_blend_modes); Slice is not.
+# (VTK's GPU mapper tables RGB colour: the profiles get an RGB function.)
+op_rgb, col_rgb = TF.build(TF.load("transparent"), image.GetPointData().GetScalars().GetRange(), grey=False)
+for label, mode in (("maximum intensity", 1), ("minimum intensity", 2), ("average intensity", 3), ("additive", 4)):
+    for profile in ("", "vtk-gpu", "vtk-fixed-point"):
+        if profile == "vtk-fixed-point" and mode == 3:
+            continue
+        volume, m = R.make_volume(image, op_rgb, col_rgb, {"Format": "fp32"})
+        m.SetBlendMode(mode)
+        m.GetRenderSettings().SetRendererProfile(profile)
+        check(m.ComputeImage(volume, R.default_camera(image), 32, 32),
+              "VTK: %s rendered (profile '%s'; %s)" % (label, profile, m.GetLastError()))
+vtk_refusal("average intensity under the vtk-fixed-point profile", "Blend Mode Average Intensity",
+            lambda m, p: (m.SetBlendMode(3), m.GetRenderSettings().SetRendererProfile("vtk-fixed-point")))
 vtk_refusal("slice", "Blend Mode Slice", lambda m, p: m.SetBlendModeToSlice())
 vtk_refusal("an unknown blend mode", "Blend Mode 9", lambda m, p: m.SetBlendMode(9))
 vtk_refusal("cropping", "Use Cropping", lambda m, p: m.CroppingOn())
@@ -219,4 +242,11 @@ shaded = R.make_volume(image, op, col, {})[0].GetProperty()
 shaded.ShadeOn()
 check(not profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32) and "Shade" in profile.GetLastError(),
       "a renderer profile refuses a shaded property (%s)" % profile.GetLastError())
+# The fixed-point profile given a blend mode its mapper does not render.
+profile.SetProfile("vtk-fixed-point")
+profile.SetBlendMode(5)
+plain_property = R.make_volume(image, op, col, {})[0].GetProperty()
+check(not profile.ComputeImage(image, plain_property, R.default_camera(image), 32, 32)
+      and "Blend Mode Isosurface" in profile.GetLastError() and "Selected blend mode not supported" in profile.GetLastError(),
+      "the fixed-point profile refuses Isosurface by name (%s)" % profile.GetLastError())
 finish("test_refusals")
