@@ -1,5 +1,6 @@
 #include "GpuRayCaster.h"
 
+#include "BoxRasterizer.h"
 #include "GpuTexturing.h"
 #include "ImageOutput.h"
 #include "IntegratorArithmetic.h"
@@ -356,7 +357,7 @@ private:
 
 template <class Arith>
 long long RenderRows(const GpuJob& job, const VolumeTexture& tex, const FunctionTables& tables,
-  std::atomic<int>& nextRow, double* rgba, long long* hits)
+  const BoxRasterizer& box, std::atomic<int>& nextRow, double* rgba, long long* hits)
 {
   GpuRayLoop<Arith> loop(job.Profile.RayLoop, tex, tables, job.Volume, job.Modes);
   long long samples = 0;
@@ -364,7 +365,21 @@ long long RenderRows(const GpuJob& job, const VolumeTexture& tex, const Function
   {
     for (int i = 0; i < job.Width; ++i)
     {
-      const RaySetup ray = job.Rays->Ray(i, j);
+      // A pixel runs the loop where the rasterizer covers it with the box;
+      // the ray (entry and step) is ours, also for a fragment our exact
+      // intersection misses by a hair.
+      RaySetup ray = job.Rays->Ray(i, j);
+      if (box.Rasterized())
+      {
+        if (!box.Covered(i, j))
+        {
+          continue;
+        }
+        if (ray.Samples == 0)
+        {
+          ray = job.Rays->RayGrazingTheBox(i, j);
+        }
+      }
       double* px = rgba + 4 * (static_cast<size_t>(j) * job.Width + i);
       if (ray.Samples > 0)
       {
@@ -503,6 +518,7 @@ std::string RenderGpuImage(const GpuJob& job, double* rgba, GpuStatistics* stats
   const NumberFormat& f = job.Profile.RayLoop;
   const bool mpfr = job.UseMpfr || FastFormat(f).Kind() == Kernel::Mpfr;
   const int threads = std::max(1, std::min(ResolveThreadCount(job.Threads), job.Height));
+  const BoxRasterizer box(*job.Rays);
   std::atomic<int> nextRow(0);
   std::atomic<long long> samples(0), hits(0);
   RunOnThreads(threads, [&](int) {
@@ -514,19 +530,19 @@ std::string RenderGpuImage(const GpuJob& job, double* rgba, GpuStatistics* stats
     long long s = 0;
     if (mpfr)
     {
-      s = RenderRows<integrator::MpfrArith>(job, tex, tables, nextRow, rgba, &h);
+      s = RenderRows<integrator::MpfrArith>(job, tex, tables, box, nextRow, rgba, &h);
     }
     else if (kind == Kernel::NativeFloat)
     {
-      s = RenderRows<integrator::FastArith<Kernel::NativeFloat>>(job, tex, tables, nextRow, rgba, &h);
+      s = RenderRows<integrator::FastArith<Kernel::NativeFloat>>(job, tex, tables, box, nextRow, rgba, &h);
     }
     else if (kind == Kernel::NativeDouble)
     {
-      s = RenderRows<integrator::FastArith<Kernel::NativeDouble>>(job, tex, tables, nextRow, rgba, &h);
+      s = RenderRows<integrator::FastArith<Kernel::NativeDouble>>(job, tex, tables, box, nextRow, rgba, &h);
     }
     else
     {
-      s = RenderRows<integrator::FastArith<AnyKernel>>(job, tex, tables, nextRow, rgba, &h);
+      s = RenderRows<integrator::FastArith<AnyKernel>>(job, tex, tables, box, nextRow, rgba, &h);
     }
     samples += s;
     hits += h;

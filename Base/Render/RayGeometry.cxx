@@ -123,10 +123,86 @@ RayGenerator::RayGenerator(
     this->Lo[k] = n == 1 ? -0.5 : 0.0;
     this->Hi[k] = n == 1 ? 0.5 : static_cast<double>(n - 1);
   }
+  // Index -> world, the inverse of the affine WorldToIndex (for
+  // WindowPosition only; rays never use it).
+  const auto& m = grid.WorldToIndex;
+  const double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+    m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+  this->Invertible = det != 0.0 && std::isfinite(det);
+  for (int r = 0; r < 3 && this->Invertible; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      // The cofactor of (c, r) over the determinant.
+      const int r1 = (c + 1) % 3, r2 = (c + 2) % 3, c1 = (r + 1) % 3, c2 = (r + 2) % 3;
+      this->IndexToWorld[r][c] = (m[r1][c1] * m[r2][c2] - m[r1][c2] * m[r2][c1]) / det;
+    }
+  }
+  for (int r = 0; r < 3 && this->Invertible; ++r)
+  {
+    this->IndexToWorld[r][3] =
+      -(this->IndexToWorld[r][0] * m[0][3] + this->IndexToWorld[r][1] * m[1][3] + this->IndexToWorld[r][2] * m[2][3]);
+  }
   this->ErrorMessage = msg.str();
 }
 
+void RayGenerator::IndexBox(double lo[3], double hi[3]) const
+{
+  std::copy(this->Lo, this->Lo + 3, lo);
+  std::copy(this->Hi, this->Hi + 3, hi);
+}
+
+bool RayGenerator::WindowPosition(const double index[3], double window[2]) const
+{
+  if (!this->ErrorMessage.empty() || !this->Invertible)
+  {
+    return false;
+  }
+  double v[3];
+  for (int r = 0; r < 3; ++r)
+  {
+    const double* a = this->IndexToWorld[r];
+    v[r] = a[0] * index[0] + a[1] * index[1] + a[2] * index[2] + a[3] - this->Camera.Position[r];
+  }
+  const double x = v[0] * this->Right[0] + v[1] * this->Right[1] + v[2] * this->Right[2];
+  const double y = v[0] * this->Up[0] + v[1] * this->Up[1] + v[2] * this->Up[2];
+  const double z = v[0] * this->Forward[0] + v[1] * this->Forward[1] + v[2] * this->Forward[2];
+  const double aspect =
+    this->Camera.Aspect > 0.0 ? this->Camera.Aspect : static_cast<double>(this->Width) / this->Height;
+  // Ray(): ndc = (2 i + 1) / W - 1 + WindowCenter, direction Forward + ndc
+  // (aspect) tan Right + ..., or (parallel) an origin shifted by ndc
+  // (aspect) scale; solved for the pixel coordinate i + 0.5.
+  double ndc[2];
+  if (this->Camera.Parallel)
+  {
+    ndc[0] = x / (aspect * this->Camera.ParallelScale);
+    ndc[1] = y / this->Camera.ParallelScale;
+  }
+  else
+  {
+    if (!(z > 0.0))
+    {
+      return false;
+    }
+    ndc[0] = x / (z * aspect * this->TanHalfAngle);
+    ndc[1] = y / (z * this->TanHalfAngle);
+  }
+  window[0] = (ndc[0] - this->Camera.WindowCenter[0] + 1.0) * 0.5 * this->Width;
+  window[1] = (ndc[1] - this->Camera.WindowCenter[1] + 1.0) * 0.5 * this->Height;
+  return std::isfinite(window[0]) && std::isfinite(window[1]);
+}
+
 RaySetup RayGenerator::Ray(int i, int j) const
+{
+  return this->Clipped(i, j, false);
+}
+
+RaySetup RayGenerator::RayGrazingTheBox(int i, int j) const
+{
+  return this->Clipped(i, j, true);
+}
+
+RaySetup RayGenerator::Clipped(int i, int j, bool grazing) const
 {
   RaySetup ray;
   if (!this->ErrorMessage.empty())
@@ -179,7 +255,7 @@ RaySetup RayGenerator::Ray(int i, int j) const
   {
     if (d[k] == 0.0)
     {
-      if (o[k] < this->Lo[k] || o[k] > this->Hi[k])
+      if ((o[k] < this->Lo[k] || o[k] > this->Hi[k]) && !grazing)
       {
         return ray;
       }
@@ -190,13 +266,20 @@ RaySetup RayGenerator::Ray(int i, int j) const
     tNear = std::max(tNear, std::min(t1, t2));
     tFar = std::min(tFar, std::max(t1, t2));
   }
-  if (!(tFar >= tNear))
+  const double h = this->Grid.StepWorld;
+  if (grazing)
+  {
+    ray.Samples = std::isfinite(tNear) ? 1 : 0;
+  }
+  else if (!(tFar >= tNear))
   {
     return ray;
   }
-  const double h = this->Grid.StepWorld;
-  const double count = std::floor((tFar - tNear) / h) + 1.0;
-  ray.Samples = count > static_cast<double>(MaxSamplesPerRay) ? -1 : static_cast<long long>(count);
+  else
+  {
+    const double count = std::floor((tFar - tNear) / h) + 1.0;
+    ray.Samples = count > static_cast<double>(MaxSamplesPerRay) ? -1 : static_cast<long long>(count);
+  }
   for (int k = 0; k < 3; ++k)
   {
     ray.Entry[k] = o[k] + tNear * d[k];

@@ -58,13 +58,34 @@ public:
   // Pixel (i, j): i from the left, j from the bottom (VTK image order).
   RaySetup Ray(int i, int j) const;
 
+  // For renderers that draw the volume's box and march from the fragments
+  // it covers (VTK's GPU ray caster): the pixel's ray set up the same way
+  // even where Ray() finds it misses the box, from the farthest of the
+  // slab entries (t >= 0) it would need, with one sample (Samples 1); 0
+  // when no such entry exists (a ray parallel to a slab it lies outside of
+  // is taken as inside that slab).
+  RaySetup RayGrazingTheBox(int i, int j) const;
+
+  // The index-space box the rays are clipped to.
+  void IndexBox(double lo[3], double hi[3]) const;
+
+  // The window position (x from the left, y from the bottom, in pixels:
+  // pixel (i, j)'s centre is (i + 0.5, j + 0.5)) of an index-space point,
+  // through which Ray() would shoot; false for a point on or behind the
+  // camera's plane (perspective), or a singular volume matrix.
+  bool WindowPosition(const double index[3], double window[2]) const;
+
 private:
+  RaySetup Clipped(int i, int j, bool grazing) const;
+
   CameraModel Camera;
   GridGeometry Grid;
   int Width, Height;
   double Forward[3], Right[3], Up[3];
   double TanHalfAngle;
   double Lo[3], Hi[3];
+  double IndexToWorld[3][4];
+  bool Invertible = false;
   std::string ErrorMessage;
 };
 

@@ -5,6 +5,7 @@
 // profile names and overrides, and the ray loop with MPFR against the fast
 // kernels (the same bits) on random scenes in several formats, blend modes
 // and both interpolations.
+#include "BoxRasterizer.h"
 #include "GpuRayCaster.h"
 #include "GpuTexturing.h"
 #include "ImageOutput.h"
@@ -370,6 +371,74 @@ void BlendModes()
   delete rays;
 }
 
+// The box's coverage: a 5^3 box seen along -z by a 10 x 10 parallel view
+// of scale 5 (one pixel per voxel), the box's window outline [3, 7]^2
+// (snapped: 640 .. 1664 in 1/256 pixel after the half-pixel offset): the
+// pixels 3..6 on each axis. Shifted by half a pixel, [3.5, 7.5]^2, the
+// outline passes through pixel centres: the left and the top edge keep
+// theirs (columns 3..6, rows 4..7).
+void Coverage()
+{
+  GridGeometry g;
+  g.Dimensions[0] = g.Dimensions[1] = g.Dimensions[2] = 5;
+  g.StepWorld = 1.0;
+  CameraModel cam;
+  cam.Parallel = true;
+  cam.ParallelScale = 5.0;
+  cam.Position[0] = cam.Position[1] = 2.0;
+  cam.Position[2] = 10.0;
+  cam.FocalPoint[0] = cam.FocalPoint[1] = 2.0;
+  const RayGenerator rays(cam, g, 10, 10);
+  const BoxRasterizer box(rays);
+  PDVR_CHECK(box.Rasterized());
+  int covered = 0;
+  for (int j = 0; j < 10; ++j)
+  {
+    for (int i = 0; i < 10; ++i)
+    {
+      const bool inside = i >= 3 && i <= 6 && j >= 3 && j <= 6;
+      covered += box.Covered(i, j);
+      PDVR_CHECK(box.Covered(i, j) == inside);
+      PDVR_CHECK((rays.Ray(i, j).Samples > 0) == inside);
+    }
+  }
+  PDVR_CHECK_EQ(covered, 16);
+  CameraModel half = cam;
+  half.Position[0] = half.Position[1] = 1.5;
+  half.FocalPoint[0] = half.FocalPoint[1] = 1.5;
+  const RayGenerator shifted(half, g, 10, 10);
+  const BoxRasterizer onEdges(shifted);
+  PDVR_CHECK(onEdges.Covered(3, 4) && onEdges.Covered(6, 7) && onEdges.Covered(3, 7));
+  PDVR_CHECK(!onEdges.Covered(7, 4) && !onEdges.Covered(3, 3) && !onEdges.Covered(2, 5));
+  // A camera inside the box: VTK clips the box by the near plane, which is
+  // not emulated; the rays decide.
+  CameraModel inside;
+  inside.Position[0] = inside.Position[1] = inside.Position[2] = 2.0;
+  inside.FocalPoint[0] = inside.FocalPoint[1] = 2.0;
+  PDVR_CHECK(!BoxRasterizer(RayGenerator(inside, g, 4, 4)).Rasterized());
+  // A fragment whose exact ray misses: the box's outline at x = 2.501, just
+  // right of pixel 2's centre, snaps to 512 = 256 * 2, so the left edge
+  // takes that centre; the ray, parallel to the face 0.001 voxel outside
+  // it, never leaves the texture along x and takes its four samples from
+  // the edge texels (clamped): 1 - 0.75^4.
+  CameraModel grazing = cam;
+  grazing.Position[0] = grazing.FocalPoint[0] = 2.499;
+  const RayGenerator graze(grazing, g, 10, 10);
+  PDVR_CHECK(graze.Ray(2, 5).Samples == 0 && BoxRasterizer(graze).Covered(2, 5));
+  const std::vector<double> voxels(125, 0.5);
+  RayGenerator* unused = nullptr;
+  GpuJob job = OneRayJob(voxels, { 0.25f, 0.25f }, &unused);
+  delete unused;
+  job.Rays = &graze;
+  job.Width = job.Height = 10;
+  job.Volume.Kind = ScalarKind::Float32;
+  std::vector<double> rgba(400);
+  GpuStatistics st;
+  PDVR_CHECK(RenderGpuImage(job, rgba.data(), &st).empty());
+  PDVR_CHECK_EQ(rgba[4 * (5 * 10 + 2) + 3], 0.68359375);
+  PDVR_CHECK_EQ(rgba[4 * (5 * 10 + 1) + 3], 0.0); // not covered
+}
+
 void Output()
 {
   PDVR_CHECK_EQ(ToUnorm8(-0.5), 0);
@@ -574,6 +643,7 @@ int main(int argc, char** argv)
   Tables();
   RayLoop();
   BlendModes();
+  Coverage();
   Output();
   Profiles();
   MpfrAgrees(argc > 1 ? std::atoi(argv[1]) : 400);
