@@ -45,6 +45,15 @@ add_test(NAME Python.blend_modes
     "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_blend_modes.py")
 set_tests_properties(Python.blend_modes PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The renderer profiles give the real mappers' images in each blend mode
+# and interpolation type (the real MRI part skips, visibly, without
+# shared/data).
+add_test(NAME Python.profile_blend_modes
+  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
+    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_profile_blend_modes.py")
+set_tests_properties(Python.profile_blend_modes PROPERTIES
+  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77
+  RESOURCE_LOCK x_display)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
 add_test(NAME Python.readers

@@ -59,6 +59,41 @@ def read_png_rgb(path):
     return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[:, :, :3].astype(np.float64)
 
 
+def blend_scene_property(lo, hi, nearest=False):
+    """The blend-mode tests' volume property over the data range [lo, hi]:
+    opacity from 0.05 to 0.6 (nowhere 0, so that Minimum Intensity shows
+    something), an RGB ramp, linear or nearest interpolation, iso-values at
+    40% and 70% of the range."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
+    op = vtkPiecewiseFunction()
+    op.AddPoint(lo, 0.05)
+    op.AddPoint(lo + 0.3 * (hi - lo), 0.1)
+    op.AddPoint(hi, 0.6)
+    col = vtkColorTransferFunction()
+    col.AddRGBPoint(lo, 0.1, 0.2, 0.9)
+    col.AddRGBPoint(0.5 * (lo + hi), 0.9, 0.9, 0.2)
+    col.AddRGBPoint(hi, 1.0, 0.3, 0.1)
+    prop = vtkVolumeProperty()
+    prop.SetScalarOpacity(op)
+    prop.SetColor(col)
+    if nearest:
+        prop.SetInterpolationTypeToNearest()
+    else:
+        prop.SetInterpolationTypeToLinear()
+    prop.GetIsoSurfaceValues().SetValue(0, lo + 0.4 * (hi - lo))
+    prop.GetIsoSurfaceValues().SetValue(1, lo + 0.7 * (hi - lo))
+    return prop
+
+
+def snr_db(reference, test):
+    """10 log10(sum X^2 / sum (X - Y)^2) of two arrays (docs/numerics.md
+    section 4); +inf when they are equal."""
+    import math
+    noise = ((reference - test) ** 2).sum()
+    return math.inf if noise == 0 else 10.0 * math.log10((reference ** 2).sum() / noise)
+
+
 def finish(name, mpi_controller=None):
     print("%s: %d checks failed" % (name, len(_failures)))
     sys.stdout.flush()

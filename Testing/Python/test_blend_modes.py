@@ -11,7 +11,6 @@ blend mode cannot pass.
 Scenes: Marschner-Lobb 40^3 (built in) and the held-out MRI head-mr from
 shared/data; without that folder the built-in scene still runs and the test
 exits 77 (skipped, never passed)."""
-import math
 import os
 import sys
 
@@ -20,11 +19,9 @@ import numpy as np
 from precisiondvr import data
 from precisiondvr import real_renderers
 from precisiondvr import render as R
-from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
 
 import harness
-from harness import check, finish
+from harness import blend_scene_property, check, finish, snr_db
 
 SIZE = (128, 128)
 S = 2.0  # samples per voxel: the GPU mapper's sample distance is voxel / S
@@ -39,26 +36,6 @@ MODES = [  # (name, VTK blend mode, least SNR against the GPU mapper)
     # the drawn ones on Marschner-Lobb) make the difference.
     ("isosurface", 5, 20.0),
 ]
-
-
-def scene_property(lo, hi):
-    """Opacity from 0.05 to 0.6 over the range (so that Minimum shows
-    something), an RGB ramp, linear interpolation, iso-values at 40% and 70%."""
-    op = vtkPiecewiseFunction()
-    op.AddPoint(lo, 0.05)
-    op.AddPoint(lo + 0.3 * (hi - lo), 0.1)
-    op.AddPoint(hi, 0.6)
-    col = vtkColorTransferFunction()
-    col.AddRGBPoint(lo, 0.1, 0.2, 0.9)
-    col.AddRGBPoint(0.5 * (lo + hi), 0.9, 0.9, 0.2)
-    col.AddRGBPoint(hi, 1.0, 0.3, 0.1)
-    prop = vtkVolumeProperty()
-    prop.SetScalarOpacity(op)
-    prop.SetColor(col)
-    prop.SetInterpolationTypeToLinear()
-    prop.GetIsoSurfaceValues().SetValue(0, lo + 0.4 * (hi - lo))
-    prop.GetIsoSurfaceValues().SetValue(1, lo + 0.7 * (hi - lo))
-    return prop
 
 
 def ours(image, prop, camera, blend):
@@ -77,14 +54,9 @@ def ours(image, prop, camera, blend):
     return R.to_numpy(mapper.GetOutputImage())
 
 
-def snr_db(reference, test):
-    noise = ((reference - test) ** 2).sum()
-    return math.inf if noise == 0 else 10.0 * math.log10((reference ** 2).sum() / noise)
-
-
 def compare(label, image):
     lo, hi = image.GetPointData().GetScalars().GetFiniteRange(0)
-    prop = scene_property(lo, hi)
+    prop = blend_scene_property(lo, hi)
     camera = R.default_camera(image)
     spacing = image.GetSpacing()
     dims = image.GetDimensions()
