@@ -30,30 +30,21 @@ add_test(NAME Python.audit_icet
     "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_audit_icet.py")
 set_tests_properties(Python.audit_icet PROPERTIES
   ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview;mpi" TIMEOUT 900 RESOURCE_LOCK x_display)
-# Precision Volume at fp64 gives the stock Volume's image for the same
-# properties (built-in source always; the real MRI skips, visibly, without
-# shared/data: exit code 77).
-add_test(NAME Python.matches_stock_volume
-  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_matches_stock_volume.py")
-set_tests_properties(Python.matches_stock_volume PROPERTIES
-  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77)
-# VTK's blend modes at fp64 give VTK's GPU mapper's images (the real MRI
-# part skips, visibly, without shared/data).
-add_test(NAME Python.blend_modes
-  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_blend_modes.py")
-set_tests_properties(Python.blend_modes PROPERTIES
-  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77)
-# The renderer profiles give the real mappers' images in each blend mode
-# and interpolation type (the real MRI part skips, visibly, without
-# shared/data).
-add_test(NAME Python.profile_blend_modes
-  COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
-    "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_profile_blend_modes.py")
-set_tests_properties(Python.profile_blend_modes PROPERTIES
-  ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77
-  RESOURCE_LOCK x_display)
+# Against VTK's own renderers, on a built-in source always and on the real
+# MRI, which skips, visibly, without shared/data (exit code 77):
+# matches_stock_volume: the Precision Volume at fp64 gives the stock
+# Volume's image for the same properties; blend_modes: VTK's blend modes at
+# fp64 give VTK's GPU mapper's images; profile_blend_modes: the renderer
+# profiles give the real mappers' images in each blend mode and
+# interpolation type.
+foreach (test IN ITEMS matches_stock_volume blend_modes profile_blend_modes)
+  add_test(NAME Python.${test}
+    COMMAND ${precisiondvr_xvfb} "${PRECISIONDVR_PVPYTHON}" --no-mpi
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_${test}.py")
+  set_tests_properties(Python.${test} PROPERTIES
+    ENVIRONMENT "${precisiondvr_test_env}" LABELS "paraview" TIMEOUT 600 SKIP_RETURN_CODE 77
+    RESOURCE_LOCK x_display)
+endforeach ()
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
 add_test(NAME Python.readers
@@ -185,6 +176,6 @@ set_tests_properties(GUI.client_server PROPERTIES LABELS "paraview;gui;mpi" TIME
 # pick the same one (ctest -j). One at a time.
 foreach (test IN ITEMS Python.plugin Python.bad_input Python.backends Python.landscape Python.models
     Python.transfer_function Python.numerics_from_docs Python.frames Python.background_frames Python.advisor Python.audit Python.reference_comparison Python.regression
-    Python.matches_stock_volume Python.threads_per_rank Python.readers Python.refusals Python.settings_table GUI.precision_volume GUI.refusals GUI.drag GUI.background GUI.advisor GUI.audit GUI.open GUI.landscape GUI.client_server)
+    Python.threads_per_rank Python.readers Python.refusals Python.settings_table GUI.precision_volume GUI.refusals GUI.drag GUI.background GUI.advisor GUI.audit GUI.open GUI.landscape GUI.client_server)
   set_tests_properties(${test} PROPERTIES RESOURCE_LOCK x_display)
 endforeach ()

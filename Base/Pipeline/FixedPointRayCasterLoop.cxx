@@ -156,74 +156,10 @@ void BuildSpaceLeap(const FixedPointJob& job, const std::vector<uint32_t>& index
   }
 }
 
-// One ray of the one-component trilinear composite helper.
-void CastRay(const RayScene& s, int x, int y, uint16_t out[4])
-{
-  uint32_t pos[3], dir[3], numSteps;
-  fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
-  std::fill(out, out + 4, 0);
-  if (numSteps == 0)
-  {
-    return;
-  }
-  const int* dim = s.Job->Dimensions;
-  const size_t inc[3] = { 1, static_cast<size_t>(dim[0]),
-    static_cast<size_t>(dim[0]) * static_cast<size_t>(dim[1]) };
-  const size_t cornerOffset[8] = { 0, inc[0], inc[1], inc[1] + inc[0], inc[2], inc[2] + inc[0],
-    inc[2] + inc[1], inc[2] + inc[1] + inc[0] };
-  uint32_t oldCell[3] = { (pos[0] >> 15) + 1, 0, 0 };
-  uint32_t oldBlock[3] = { (pos[0] >> 17) + 1, 0, 0 };
-  bool blockValid = false;
-  uint32_t corners[8] = { 0 };
-  uint32_t color[3] = { 0, 0, 0 };
-  uint16_t remaining = 0x7fff;
-  const int* nb = s.Leap.Blocks;
-  for (uint32_t k = 0; k < numSteps; ++k)
-  {
-    for (int a = 0; k && a < 3; ++a)
-    {
-      pos[a] = (dir[a] & 0x80000000u) ? pos[a] + (dir[a] & 0x7fffffffu) : pos[a] - dir[a];
-    }
-    const uint32_t block[3] = { pos[0] >> 17, pos[1] >> 17, pos[2] >> 17 };
-    if (block[0] != oldBlock[0] || block[1] != oldBlock[1] || block[2] != oldBlock[2])
-    {
-      std::copy(block, block + 3, oldBlock);
-      blockValid =
-        s.Leap.Flag[block[0] + static_cast<size_t>(nb[0]) * (block[1] + static_cast<size_t>(nb[1]) * block[2])] != 0;
-    }
-    if (!blockValid)
-    {
-      continue;
-    }
-    const uint32_t cell[3] = { pos[0] >> 15, pos[1] >> 15, pos[2] >> 15 };
-    if (cell[0] != oldCell[0] || cell[1] != oldCell[1] || cell[2] != oldCell[2])
-    {
-      std::copy(cell, cell + 3, oldCell);
-      const size_t base = cell[0] * inc[0] + cell[1] * inc[1] + cell[2] * inc[2];
-      for (int c = 0; c < 8; ++c)
-      {
-        corners[c] = s.Index[base + cornerOffset[c]];
-      }
-    }
-    const uint16_t val = fixedpoint::Interpolate(corners, pos);
-    const uint16_t alpha = s.Tables.Opacity[val];
-    if (!alpha)
-    {
-      continue;
-    }
-    uint16_t sample[3];
-    fixedpoint::Premultiply(&s.Tables.Color[3 * static_cast<size_t>(val)], alpha, sample);
-    if (!fixedpoint::Composite(color, &remaining, sample, alpha))
-    {
-      break;
-    }
-  }
-  fixedpoint::PixelValue(color, remaining, out);
-}
-
-// The samples of one ray in the mapper's fixed point: its position, the
-// 4-voxel block and the flag of the block last entered, the cell whose
-// corner indices were last read.
+// One ray's march in the mapper's fixed point, shared by its helpers'
+// loops: the position, the 4-voxel block last entered (for the space-leap
+// flags and the min-max volume) and the cell whose corner indices were last
+// read.
 class FixedPointMarch
 {
 public:
@@ -233,7 +169,8 @@ public:
     std::copy(pos, pos + 3, this->Pos);
     std::copy(dir, dir + 3, this->Dir);
     const int* dim = s.Job->Dimensions;
-    const size_t inc[3] = { 1, static_cast<size_t>(dim[0]), static_cast<size_t>(dim[0]) * static_cast<size_t>(dim[1]) };
+    const size_t inc[3] = { 1, static_cast<size_t>(dim[0]),
+      static_cast<size_t>(dim[0]) * static_cast<size_t>(dim[1]) };
     std::copy(inc, inc + 3, this->Inc);
     // The mapper's "no block, no cell yet": one past the first on x.
     this->OldBlock[0] = (pos[0] >> 17) + 1;
@@ -244,7 +181,8 @@ public:
   {
     for (int a = 0; a < 3; ++a)
     {
-      this->Pos[a] = (this->Dir[a] & 0x80000000u) ? this->Pos[a] + (this->Dir[a] & 0x7fffffffu) : this->Pos[a] - this->Dir[a];
+      this->Pos[a] = (this->Dir[a] & 0x80000000u) ? this->Pos[a] + (this->Dir[a] & 0x7fffffffu)
+                                                  : this->Pos[a] - this->Dir[a];
     }
   }
   // Whether the position entered another block (then Block is the new one).
@@ -298,6 +236,51 @@ private:
   uint32_t OldBlock[3] = { 0, 0, 0 };
   uint32_t OldCell[3] = { 0, 0, 0 };
 };
+
+// One ray of the one-component trilinear composite helper.
+void CastRay(const RayScene& s, int x, int y, uint16_t out[4])
+{
+  uint32_t pos[3], dir[3], numSteps;
+  fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
+  std::fill(out, out + 4, 0);
+  if (numSteps == 0)
+  {
+    return;
+  }
+  FixedPointMarch m(s, pos, dir);
+  bool blockValid = false;
+  uint32_t color[3] = { 0, 0, 0 };
+  uint16_t remaining = 0x7fff;
+  for (uint32_t k = 0; k < numSteps; ++k)
+  {
+    if (k)
+    {
+      m.Step();
+    }
+    if (m.EnteredBlock())
+    {
+      blockValid = s.Leap.Flag[m.Block] != 0;
+    }
+    if (!blockValid)
+    {
+      continue;
+    }
+    m.LoadCell();
+    const uint16_t val = fixedpoint::Interpolate(m.Corners, m.Pos);
+    const uint16_t alpha = s.Tables.Opacity[val];
+    if (!alpha)
+    {
+      continue;
+    }
+    uint16_t sample[3];
+    fixedpoint::Premultiply(&s.Tables.Color[3 * static_cast<size_t>(val)], alpha, sample);
+    if (!fixedpoint::Composite(color, &remaining, sample, alpha))
+    {
+      break;
+    }
+  }
+  fixedpoint::PixelValue(color, remaining, out);
+}
 
 // One ray of the composite helper's one-component nearest-neighbour loop
 // (...OneNN, ...OneSimpleNN): the voxel at pos >> 15, its table index; the

@@ -89,6 +89,24 @@ def render(image, opacity, colour, camera, size, mapper_settings, unit_distance=
     return out, mapper.GetLastRenderSeconds(), mapper.GetLastSamples()
 
 
+def clip_camera(image, camera):
+    """Gives camera the clipping range a renderer gives it for this volume
+    (vtkRenderer::ResetCameraClippingRange), as the real renderers reset it
+    before they render (the fixed-point mapper's rays depend on it); returns
+    the camera."""
+    from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
+    mapper = vtkPrecisionVolumeMapper()
+    mapper.SetInputData(image)
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    ren = vtkRenderer()
+    ren.AddVolume(volume)
+    ren.SetActiveCamera(camera)
+    ren.ResetCameraClippingRange()
+    return camera
+
+
 def to_numpy(image):
     from vtkmodules.util.numpy_support import vtk_to_numpy
     dims = image.GetDimensions()

@@ -91,6 +91,23 @@ void TestLayouts()
   PDVR_CHECK(PdvrHas(FixedPointTableLayoutFor(ScalarKind::UInt8, false, reversed, &l), "range"));
 }
 
+// A 1x1 parallel view along +z of a volume 2 voxels wide in x and y:
+// voxel = ((vx + 1) / 2, (vy + 1) / 2, depth vz), the camera in front.
+void AlongZ(double depth, FixedPointJob* job)
+{
+  const double toVoxels[16] = { 0.5, 0, 0, 0.5, 0, 0.5, 0, 0.5, 0, 0, depth, 0, 0, 0, 0, 1 };
+  const double toView[16] = { 2, 0, 0, -1, 0, 2, 0, -1, 0, 0, 1.0 / depth, 0, 0, 0, 0, 1 };
+  for (int k = 0; k < 16; ++k)
+  {
+    job->ViewToVoxels[k] = toVoxels[k];
+    job->VoxelsToView[k] = toView[k];
+  }
+  job->CameraInVoxels[0] = job->CameraInVoxels[1] = 0.5;
+  job->CameraInVoxels[2] = -10.0;
+  job->Width = job->Height = 1;
+  job->Threads = 1;
+}
+
 // A 2x2x2 uint8 volume, 0 at z = 0 and 200 at z = 1, seen along +z by a
 // 1x1 parallel view: voxel = ((vx + 1) / 2, (vy + 1) / 2, vz).
 // (top: the value at z = 1, uint16 above 255; opacity i / top * 0.5.)
@@ -108,17 +125,7 @@ FixedPointJob TinyJob(int top = 200)
     job.ColorTable.insert(job.ColorTable.end(), { 1.0f, 0.5f, 0.25f });
   }
   job.SampleDistance = 0.25;
-  const double toVoxels[16] = { 0.5, 0, 0, 0.5, 0, 0.5, 0, 0.5, 0, 0, 1, 0, 0, 0, 0, 1 };
-  const double toView[16] = { 2, 0, 0, -1, 0, 2, 0, -1, 0, 0, 1, 0, 0, 0, 0, 1 };
-  for (int k = 0; k < 16; ++k)
-  {
-    job.ViewToVoxels[k] = toVoxels[k];
-    job.VoxelsToView[k] = toView[k];
-  }
-  job.CameraInVoxels[0] = job.CameraInVoxels[1] = 0.5;
-  job.CameraInVoxels[2] = -10.0;
-  job.Width = job.Height = 1;
-  job.Threads = 1;
+  AlongZ(1.0, &job);
   return job;
 }
 
@@ -445,17 +452,7 @@ FixedPointJob PlanesJob(BlendMode blend, SampleInterpolation interpolation)
   }
   job.SampleDistance = 1.0;
   job.ScalarOpacityUnitDistance = 2.0;
-  const double toVoxels[16] = { 0.5, 0, 0, 0.5, 0, 0.5, 0, 0.5, 0, 0, 4, 0, 0, 0, 0, 1 };
-  const double toView[16] = { 2, 0, 0, -1, 0, 2, 0, -1, 0, 0, 0.25, 0, 0, 0, 0, 1 };
-  for (int k = 0; k < 16; ++k)
-  {
-    job.ViewToVoxels[k] = toVoxels[k];
-    job.VoxelsToView[k] = toView[k];
-  }
-  job.CameraInVoxels[0] = job.CameraInVoxels[1] = 0.5;
-  job.CameraInVoxels[2] = -10.0;
-  job.Width = job.Height = 1;
-  job.Threads = 1;
+  AlongZ(4.0, &job);
   job.Modes.Blend = blend;
   job.Modes.Interpolation = interpolation;
   return job;

@@ -179,20 +179,32 @@ void Tables()
   PDVR_CHECK_EQ(VtkGpuTableWidth(5000, 4096), 4096);
 }
 
-// A 5^3 volume seen along -z by one parallel ray through (2, 2): entry at
-// index z = 4, s = 1, first sample one step in, so samples at z = 3, 2, 1, 0.
-GpuJob OneRayJob(const std::vector<double>& voxels, const std::vector<float>& opacity, RayGenerator** rays)
+// A unit-spaced 5^3 volume at the origin, one sample per voxel.
+GridGeometry Cube5()
 {
   GridGeometry g;
   g.Dimensions[0] = g.Dimensions[1] = g.Dimensions[2] = 5;
   g.StepWorld = 1.0;
+  return g;
+}
+
+// A parallel view along -z centred on (x, y), half height `scale`.
+CameraModel AlongMinusZ(double x, double y, double scale)
+{
   CameraModel cam;
   cam.Parallel = true;
-  cam.ParallelScale = 0.5;
-  cam.Position[0] = cam.Position[1] = 2.0;
+  cam.ParallelScale = scale;
+  cam.Position[0] = cam.FocalPoint[0] = x;
+  cam.Position[1] = cam.FocalPoint[1] = y;
   cam.Position[2] = 10.0;
-  cam.FocalPoint[0] = cam.FocalPoint[1] = 2.0;
-  *rays = new RayGenerator(cam, g, 1, 1);
+  return cam;
+}
+
+// A 5^3 volume seen along -z by one parallel ray through (2, 2): entry at
+// index z = 4, s = 1, first sample one step in, so samples at z = 3, 2, 1, 0.
+GpuJob OneRayJob(const std::vector<double>& voxels, const std::vector<float>& opacity, RayGenerator** rays)
+{
+  *rays = new RayGenerator(AlongMinusZ(2.0, 2.0, 0.5), Cube5(), 1, 1);
   GpuJob job;
   job.Rays = *rays;
   job.Volume.Values = voxels.data();
@@ -379,16 +391,8 @@ void BlendModes()
 // theirs (columns 3..6, rows 4..7).
 void Coverage()
 {
-  GridGeometry g;
-  g.Dimensions[0] = g.Dimensions[1] = g.Dimensions[2] = 5;
-  g.StepWorld = 1.0;
-  CameraModel cam;
-  cam.Parallel = true;
-  cam.ParallelScale = 5.0;
-  cam.Position[0] = cam.Position[1] = 2.0;
-  cam.Position[2] = 10.0;
-  cam.FocalPoint[0] = cam.FocalPoint[1] = 2.0;
-  const RayGenerator rays(cam, g, 10, 10);
+  const GridGeometry g = Cube5();
+  const RayGenerator rays(AlongMinusZ(2.0, 2.0, 5.0), g, 10, 10);
   const BoxRasterizer box(rays);
   PDVR_CHECK(box.Rasterized());
   int covered = 0;
@@ -403,10 +407,7 @@ void Coverage()
     }
   }
   PDVR_CHECK_EQ(covered, 16);
-  CameraModel half = cam;
-  half.Position[0] = half.Position[1] = 1.5;
-  half.FocalPoint[0] = half.FocalPoint[1] = 1.5;
-  const RayGenerator shifted(half, g, 10, 10);
+  const RayGenerator shifted(AlongMinusZ(1.5, 1.5, 5.0), g, 10, 10);
   const BoxRasterizer onEdges(shifted);
   PDVR_CHECK(onEdges.Covered(3, 4) && onEdges.Covered(6, 7) && onEdges.Covered(3, 7));
   PDVR_CHECK(!onEdges.Covered(7, 4) && !onEdges.Covered(3, 3) && !onEdges.Covered(2, 5));
@@ -421,9 +422,7 @@ void Coverage()
   // takes that centre; the ray, parallel to the face 0.001 voxel outside
   // it, never leaves the texture along x and takes its four samples from
   // the edge texels (clamped): 1 - 0.75^4.
-  CameraModel grazing = cam;
-  grazing.Position[0] = grazing.FocalPoint[0] = 2.499;
-  const RayGenerator graze(grazing, g, 10, 10);
+  const RayGenerator graze(AlongMinusZ(2.499, 2.0, 5.0), g, 10, 10);
   PDVR_CHECK(graze.Ray(2, 5).Samples == 0 && BoxRasterizer(graze).Covered(2, 5));
   const std::vector<double> voxels(125, 0.5);
   RayGenerator* unused = nullptr;

@@ -86,6 +86,25 @@ def blend_scene_property(lo, hi, nearest=False):
     return prop
 
 
+def precision_image(image, prop, camera, size, s, blend):
+    """Our mapper's image of the scene at fp64 (rows from the bottom,
+    premultiplied RGBA), s samples per voxel, the property's opacity unit
+    distance, VTK blend mode `blend`; a failed render is a failed check."""
+    from precisiondvr import render as R
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
+    from vtkmodules.vtkRenderingCore import vtkVolume
+    mapper = vtkPrecisionVolumeMapper()
+    mapper.SetInputData(image)
+    R.set_values(mapper, {"Format": "fp64", "SamplesPerVoxel": s, "VoxelOpacityUnitDistance": 0})
+    mapper.SetBlendMode(blend)
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    ok = mapper.ComputeImage(volume, camera, size[0], size[1])
+    check(ok, "our mapper renders blend mode %d at s = %g (%s)" % (blend, s, mapper.GetLastError()))
+    return R.to_numpy(mapper.GetOutputImage()).copy()
+
+
 def snr_db(reference, test):
     """10 log10(sum X^2 / sum (X - Y)^2) of two arrays (docs/numerics.md
     section 4); +inf when they are equal."""

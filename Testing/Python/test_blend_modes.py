@@ -21,7 +21,7 @@ from precisiondvr import real_renderers
 from precisiondvr import render as R
 
 import harness
-from harness import blend_scene_property, check, finish, snr_db
+from harness import blend_scene_property, check, finish, precision_image, snr_db
 
 SIZE = (128, 128)
 S = 2.0  # samples per voxel: the GPU mapper's sample distance is voxel / S
@@ -38,22 +38,6 @@ MODES = [  # (name, VTK blend mode, least SNR against the GPU mapper)
 ]
 
 
-def ours(image, prop, camera, blend):
-    """Our mapper's RGBA image (rows from the bottom, premultiplied)."""
-    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
-    from vtkmodules.vtkRenderingCore import vtkVolume
-    mapper = vtkPrecisionVolumeMapper()
-    mapper.SetInputData(image)
-    R.set_values(mapper, {"Format": "fp64", "SamplesPerVoxel": S, "VoxelOpacityUnitDistance": 0})
-    mapper.SetBlendMode(blend)
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    ok = mapper.ComputeImage(volume, camera, SIZE[0], SIZE[1])
-    check(ok, "our mapper renders blend mode %d (%s)" % (blend, mapper.GetLastError()))
-    return R.to_numpy(mapper.GetOutputImage())
-
-
 def compare(label, image):
     lo, hi = image.GetPointData().GetScalars().GetFiniteRange(0)
     prop = blend_scene_property(lo, hi)
@@ -64,7 +48,7 @@ def compare(label, image):
     images = {}
     for name, blend, least in MODES:
         gpu, record = real_renderers.render_real("vtk-gpu", image, prop, camera, SIZE, voxel / S, blend_mode=blend)
-        mine = ours(image, prop, camera, blend)
+        mine = precision_image(image, prop, camera, SIZE, S, blend)
         images[name] = mine
         # RGB of the premultiplied images (alpha is 1 for Average and Additive).
         snr = snr_db(gpu[:, :, :3], mine[:, :, :3])

@@ -31,7 +31,7 @@ from precisiondvr import real_renderers
 from precisiondvr import render as R
 
 import harness
-from harness import blend_scene_property, check, finish, snr_db
+from harness import blend_scene_property, check, finish, precision_image, snr_db
 
 SIZE = (128, 128)
 S = 2.0  # the real mappers' samples per voxel
@@ -40,41 +40,6 @@ MODES = [(0, "composite"), (1, "maximum"), (2, "minimum"), (3, "average"), (4, "
 RENDERED = {"vtk-gpu": (0, 1, 2, 3, 4, 5), "vtk-fixed-point": (0, 1, 2, 4)}
 LEAST_IDENTICAL = 0.999
 MOST_DIFFERENCE_DB = 1.0
-
-
-def clipped_camera(image):
-    """The default camera with the clipping range a renderer gives it for
-    this volume (the real renderers reset it; the fixed-point mapper's rays
-    depend on it)."""
-    from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume
-    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
-    camera = R.default_camera(image)
-    mapper = vtkPrecisionVolumeMapper()
-    mapper.SetInputData(image)
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    ren = vtkRenderer()
-    ren.AddVolume(volume)
-    ren.SetActiveCamera(camera)
-    ren.ResetCameraClippingRange()
-    return camera
-
-
-def exact(image, prop, camera, blend):
-    """The exact image of the scene: our mapper at fp64, s = REFERENCE_S,
-    the property's opacity unit distance."""
-    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
-    from vtkmodules.vtkRenderingCore import vtkVolume
-    mapper = vtkPrecisionVolumeMapper()
-    mapper.SetInputData(image)
-    R.set_values(mapper, {"Format": "fp64", "SamplesPerVoxel": REFERENCE_S, "VoxelOpacityUnitDistance": 0})
-    mapper.SetBlendMode(blend)
-    volume = vtkVolume()
-    volume.SetMapper(mapper)
-    volume.SetProperty(prop)
-    ok = mapper.ComputeImage(volume, camera, SIZE[0], SIZE[1])
-    check(ok, "the exact image of blend mode %d (%s)" % (blend, mapper.GetLastError()))
-    return R.to_numpy(mapper.GetOutputImage()).copy()
 
 
 def simulate(profile, image, prop, camera, blend, sample_distance):
@@ -103,7 +68,7 @@ rows = []
 
 def measure(label, image):
     lo, hi = image.GetPointData().GetScalars().GetFiniteRange(0)
-    camera = clipped_camera(image)
+    camera = R.clip_camera(image, R.default_camera(image))
     spacing, dims = image.GetSpacing(), image.GetDimensions()
     sample_distance = min(abs(spacing[k]) for k in range(3) if dims[k] > 1) / S
     reals = {}
@@ -111,7 +76,7 @@ def measure(label, image):
         interpolation = "nearest" if nearest else "linear"
         prop = blend_scene_property(lo, hi, nearest)
         for blend, name in MODES:
-            reference = exact(image, prop, camera, blend)[:, :, :3]
+            reference = precision_image(image, prop, camera, SIZE, REFERENCE_S, blend)[:, :, :3]
             for profile, rendered in RENDERED.items():
                 simulated, error = simulate(profile, image, prop, camera, blend, sample_distance)
                 if blend not in rendered:
