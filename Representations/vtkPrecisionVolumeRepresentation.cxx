@@ -87,6 +87,12 @@ const char* vtkPrecisionVolumeRepresentation::GetRefusedSettings()
   return this->GetPrecisionMapper()->DescribeRefusedSettings(this->Property, "\n");
 }
 
+const char* vtkPrecisionVolumeRepresentation::GetStudyRefusedSettings()
+{
+  this->UpdateHostRefusals();
+  return this->GetPrecisionMapper()->DescribeStudyRefusals(this->Property, "\n");
+}
+
 double vtkPrecisionVolumeRepresentation::GetLastStillFrameSeconds()
 {
   return this->GetPrecisionMapper()->GetLastStillFrameSeconds();

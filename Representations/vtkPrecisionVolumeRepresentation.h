@@ -44,12 +44,20 @@ public:
   /**
    * The stock Volume's settings this representation holds that the
    * Precision Volume does not compute, one per line with its reason
-   * ("Shade: lighting ... is not computed yet"); empty when every
+   * ("Blend Mode Slice: slicing ... is not computed yet"); empty when every
    * one is honoured. While any is set nothing is drawn and the render
    * reports them (Output Messages): an image without them would be another
    * scene's. For the properties panel (an information-only property).
    */
   const char* GetRefusedSettings();
+
+  /**
+   * The settings the precision study (the advisor's fit and Compare, the
+   * landscapes, the audit) refuses for this scene, one per line: the
+   * refused ones and those drawn here but not rendered by the study yet
+   * (vtkPrecisionVolumeMapper::DescribeStudyRefusals).
+   */
+  const char* GetStudyRefusedSettings();
 
   /**
    * ParaView's Volumetric Scattering Blending, kept here (the base class

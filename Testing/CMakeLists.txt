@@ -31,6 +31,10 @@ precisiondvr_add_pvpython_test(NAME Python.blend_modes SCRIPT "${precisiondvr_py
 # kit; the real MRI part skips, visibly, without shared/data).
 precisiondvr_add_pvpython_test(NAME Python.shading SCRIPT "${precisiondvr_py}/test_shading.py"
   LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The renderer profiles give the real mappers' images in each blend mode and
+# interpolation type (the real MRI part skips, visibly, without shared/data).
+precisiondvr_add_pvpython_test(NAME Python.profile_blend_modes SCRIPT "${precisiondvr_py}/test_profile_blend_modes.py"
+  LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
 precisiondvr_add_pvpython_test(NAME Python.readers SCRIPT "${precisiondvr_py}/test_readers.py"

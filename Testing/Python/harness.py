@@ -59,6 +59,60 @@ def read_png_rgb(path):
     return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(d[1], d[0], -1)[:, :, :3].astype(np.float64)
 
 
+def blend_scene_property(lo, hi, nearest=False):
+    """The blend-mode tests' volume property over the data range [lo, hi]:
+    opacity from 0.05 to 0.6 (nowhere 0, so that Minimum Intensity shows
+    something), an RGB ramp, linear or nearest interpolation, iso-values at
+    40% and 70% of the range."""
+    from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+    from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolumeProperty
+    op = vtkPiecewiseFunction()
+    op.AddPoint(lo, 0.05)
+    op.AddPoint(lo + 0.3 * (hi - lo), 0.1)
+    op.AddPoint(hi, 0.6)
+    col = vtkColorTransferFunction()
+    col.AddRGBPoint(lo, 0.1, 0.2, 0.9)
+    col.AddRGBPoint(0.5 * (lo + hi), 0.9, 0.9, 0.2)
+    col.AddRGBPoint(hi, 1.0, 0.3, 0.1)
+    prop = vtkVolumeProperty()
+    prop.SetScalarOpacity(op)
+    prop.SetColor(col)
+    if nearest:
+        prop.SetInterpolationTypeToNearest()
+    else:
+        prop.SetInterpolationTypeToLinear()
+    prop.GetIsoSurfaceValues().SetValue(0, lo + 0.4 * (hi - lo))
+    prop.GetIsoSurfaceValues().SetValue(1, lo + 0.7 * (hi - lo))
+    return prop
+
+
+def precision_image(image, prop, camera, size, s, blend):
+    """Our mapper's image of the scene at fp64 (rows from the bottom,
+    premultiplied RGBA), s samples per voxel, the property's opacity unit
+    distance, VTK blend mode `blend`; a failed render is a failed check."""
+    from precisiondvr import render as R
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
+    from vtkmodules.vtkRenderingCore import vtkVolume
+    mapper = vtkPrecisionVolumeMapper()
+    mapper.SetInputData(image)
+    R.set_values(mapper, {"Format": "fp64", "SamplesPerVoxel": s, "VoxelOpacityUnitDistance": 0})
+    mapper.SetBlendMode(blend)
+    volume = vtkVolume()
+    volume.SetMapper(mapper)
+    volume.SetProperty(prop)
+    ok = mapper.ComputeImage(volume, camera, size[0], size[1])
+    check(ok, "our mapper renders blend mode %d at s = %g (%s)" % (blend, s, mapper.GetLastError()))
+    return R.to_numpy(mapper.GetOutputImage()).copy()
+
+
+def snr_db(reference, test):
+    """10 log10(sum X^2 / sum (X - Y)^2) of two arrays (docs/numerics.md
+    section 4); +inf when they are equal."""
+    import math
+    noise = ((reference - test) ** 2).sum()
+    return math.inf if noise == 0 else 10.0 * math.log10((reference ** 2).sum() / noise)
+
+
 def leave(code):
     """Exits at once with `code`, after everything printed is out.
 
