@@ -65,6 +65,10 @@ vtk_module_python_default_destination(PRECISIONDVR_PYTHON_DESTINATION)
 set(PRECISIONDVR_PYTHON_DIR "${CMAKE_BINARY_DIR}/${PRECISIONDVR_PYTHON_DESTINATION}")
 set(PRECISIONDVR_PLUGIN_DESTINATION "${CMAKE_INSTALL_LIBDIR}/PrecisionDVR/PrecisionDVR")
 set(PRECISIONDVR_LIBEXEC_DESTINATION "${CMAKE_INSTALL_LIBEXECDIR}/PrecisionDVR")
+# What runs a command with an X server of its own when there is no DISPLAY
+# (Python/launcher/with-x-server, copied here by Python/): the launcher and
+# every test that renders use it.
+set(PRECISIONDVR_WITH_X_SERVER "${CMAKE_BINARY_DIR}/${PRECISIONDVR_LIBEXEC_DESTINATION}/with-x-server")
 set(PRECISIONDVR_DATA_DESTINATION "${CMAKE_INSTALL_DATADIR}/PrecisionDVR/data")
 set(PRECISIONDVR_CMAKE_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/PrecisionDVR")
 get_filename_component(precisiondvr_default_data "${CMAKE_SOURCE_DIR}/../shared/data" ABSOLUTE)

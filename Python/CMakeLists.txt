@@ -47,6 +47,13 @@ add_custom_command(OUTPUT "${precisiondvr_main}"
   DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/launcher/precision_dvr_main.py")
 install(FILES "${CMAKE_CURRENT_SOURCE_DIR}/launcher/precision_dvr_main.py"
   DESTINATION "${PRECISIONDVR_LIBEXEC_DESTINATION}")
+# The X server of a run without DISPLAY (the launcher's, and the tests').
+add_custom_command(OUTPUT "${PRECISIONDVR_WITH_X_SERVER}"
+  COMMAND "${CMAKE_COMMAND}" -E copy_if_different "${CMAKE_CURRENT_SOURCE_DIR}/launcher/with-x-server"
+    "${PRECISIONDVR_WITH_X_SERVER}"
+  DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/launcher/with-x-server")
+install(PROGRAMS "${CMAKE_CURRENT_SOURCE_DIR}/launcher/with-x-server"
+  DESTINATION "${PRECISIONDVR_LIBEXEC_DESTINATION}")
 
 # The layout, relative to the prefix (the same in the build tree and an
 # install): where the package finds the plugin, the launcher and the data.
@@ -80,7 +87,8 @@ configure_file(launcher/precision-dvr.in "${precisiondvr_launcher}" @ONLY
   FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
 install(PROGRAMS "${precisiondvr_launcher}" DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
-add_custom_target(precisiondvr_python ALL DEPENDS ${precisiondvr_python_outputs} "${precisiondvr_main}")
+add_custom_target(precisiondvr_python ALL DEPENDS ${precisiondvr_python_outputs} "${precisiondvr_main}"
+  "${PRECISIONDVR_WITH_X_SERVER}")
 add_dependencies(precisiondvr_python precisiondvr_revision)
 
 # The build tree's data catalogue reads the checkout's real volumes through

@@ -3,7 +3,7 @@ add_subdirectory(Cxx)
 # pvpython tests, run by the build's launcher (bin/precision-dvr --run) with
 # an X server of their own, one at a time (cmake/PrecisionDVRTesting.cmake).
 find_program(PRECISIONDVR_PVPYTHON pvpython REQUIRED)
-find_program(PRECISIONDVR_XVFB_RUN xvfb-run REQUIRED)
+find_program(PRECISIONDVR_XVFB Xvfb REQUIRED)
 set(precisiondvr_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 
 foreach (test IN ITEMS plugin bad_input backends landscape models transfer_function numerics_from_docs frames

@@ -2,10 +2,10 @@
 RESOURCE_LOCK x_display (cmake/PrecisionDVRTesting.cmake says why), read
 from ctest's own description of the tests (--show-only=json-v1).
 
-A test starts an X server when its command runs xvfb-run or Xvfb, the
-launcher bin/precision-dvr (which starts xvfb-run without a DISPLAY, and
-the tests empty it), or a script of Testing/GUI or Testing/Install (their
-own Xvfb, or xvfb-run inside).
+A test starts an X server when its command runs xvfb-run, Xvfb or
+with-x-server, the launcher bin/precision-dvr (which runs with-x-server
+without a DISPLAY, and the tests empty it), or a script of Testing/GUI or
+Testing/Install (their own Xvfb, or with-x-server inside).
 
   python3 check_x_display_lock.py CTEST BUILD_DIR
 """
@@ -25,7 +25,7 @@ tests = json.loads(out)["tests"]
 def starts_x(command):
     for arg in command:
         name = os.path.basename(arg)
-        if name in ("xvfb-run", "Xvfb", "precision-dvr") or any(arg.startswith(d) for d in x_scripts):
+        if name in ("xvfb-run", "Xvfb", "with-x-server", "precision-dvr") or any(arg.startswith(d) for d in x_scripts):
             return True
     return False
 

@@ -1,10 +1,13 @@
 # How PrecisionDVR's tests that need an X server are declared, in one place.
 #
-# Every test that starts an X server (xvfb-run -a, or its own Xvfb) takes the
-# lock x_display: a server picks a free display number and then starts, so
-# two started at once can pick the same one ("bad X server connection"
-# under ctest -j). Testing.x_display_lock (Testing/check_x_display_lock.py)
-# checks that no such test goes without it.
+# Every test that starts an X server (with-x-server, or its own Xvfb) takes the
+# lock x_display: one at a time. Their servers no longer race for a display
+# number (both pick one with Xvfb -displayfd and wait for their server to
+# exit), but the GUI tests measure the event loop's stalls, which a second
+# renderer on this 2-core machine would make, and openbox has failed now
+# and then to open a display a test just before had used.
+# Testing.x_display_lock (Testing/check_x_display_lock.py) checks that no
+# such test goes without it.
 
 # precisiondvr_needs_x_display(TEST...): tests declared elsewhere
 # (vtk_add_test_cxx) that start an X server.
@@ -19,7 +22,7 @@ endfunction ()
 # A pvpython test, run by the launcher (<build>/bin/precision-dvr --run
 # SCRIPT ARGS) with the environment it gives every pvpython script: the
 # build's Python packages on PYTHONPATH, an X server of its own (DISPLAY is
-# emptied, so it is always xvfb-run), and with RANKS, mpiexec -np <n>
+# emptied, so it is always with-x-server's), and with RANKS, mpiexec -np <n>
 # pvbatch --symmetric. Testing/Python (the harness) is on PYTHONPATH too.
 # DRIVER: SCRIPT is a plain python3 program that runs the launcher itself
 # (its path is the first argument), as a user does; the build's packages
@@ -64,7 +67,7 @@ endfunction ()
 #   [TIMEOUT <s>] [ENVIRONMENT ...] [SKIP_RETURN_CODE <code>])
 #
 # A test whose command starts its own X server (the GUI tests' Xvfb with a
-# window manager, the install test's xvfb-run).
+# window manager, the install test's with-x-server).
 function (precisiondvr_add_x_test)
   cmake_parse_arguments(PARSE_ARGV 0 arg "" "NAME;TIMEOUT;SKIP_RETURN_CODE" "COMMAND;LABELS;ENVIRONMENT")
   if (NOT arg_NAME OR NOT arg_COMMAND OR arg_UNPARSED_ARGUMENTS)

@@ -31,12 +31,14 @@ fail() {
   exit 1
 }
 
-xvfb=(xvfb-run -a -s "-screen 0 1280x1024x24")
-
 # The checks, run with the trees hidden: test_install.sh --checks WORK.
 if [ "${1:-}" = "--checks" ]; then
   work="$2"
   prefix="$work/prefix"
+  # The installed X server helper (the launcher's), for every check that
+  # renders.
+  xvfb=("$prefix/libexec/PrecisionDVR/with-x-server")
+  [ -x "${xvfb[0]}" ] || fail "no executable ${xvfb[0]} in the install"
   packages=("$prefix"/lib/python3*/site-packages)
   [ ${#packages[@]} -eq 1 ] && [ -d "${packages[0]}/precisiondvr" ] ||
     fail "no single site-packages folder with precisiondvr under $prefix/lib"

@@ -1,5 +1,5 @@
 """The precision-dvr command line, end to end through its launcher (pvpython
-under xvfb-run when there is no display)."""
+with an X server of its own when there is no display)."""
 import json
 import shutil
 import os

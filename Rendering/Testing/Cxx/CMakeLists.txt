@@ -2,10 +2,10 @@
 # The baselines live with the project's others in Testing/Data/Baseline, not
 # in VTK's default ../Data/Baseline, so -V is given here (NO_VALID turns the
 # default off). The render window needs an X server: every test runs under
-# xvfb-run, put in front of the command through the variable vtk_add_test_cxx
-# uses for its own launcher (mpiexec in VTK's MPI builds, unset here).
-find_program(PRECISIONDVR_XVFB_RUN xvfb-run REQUIRED)
-set(_vtk_test_cxx_pre_args "${PRECISIONDVR_XVFB_RUN}" -a -s "-screen 0 1280x1024x24")
+# with-x-server (CMakeLists.txt), put in front of the command through the
+# variable vtk_add_test_cxx uses for its own launcher (mpiexec in VTK's MPI
+# builds, unset here).
+set(_vtk_test_cxx_pre_args "${PRECISIONDVR_WITH_X_SERVER}")
 set(precisiondvr_baselines "${PROJECT_SOURCE_DIR}/Testing/Data/Baseline")
 
 set(TestPrecisionVolumeMapper_ARGS -V "DATA{${precisiondvr_baselines}/TestPrecisionVolumeMapper.png}")
