@@ -18,6 +18,14 @@
           does not honour and why: while one is set nothing is drawn, and the render says so
           in Output Messages.</Documentation>
       </StringVectorProperty>
+      <StringVectorProperty name="StudyRefusedSettings" command="GetStudyRefusedSettings"
+                            information_only="1" number_of_elements="1"
+                            panel_visibility="never">
+        <Documentation>The settings the precision study (the advisor's Fit and Compare, the
+          landscapes, the audit) refuses for this scene, one per line: the refused ones and
+          those the Precision Volume draws but the study does not render yet (Shade, every
+          blend mode but Composite, Nearest interpolation).</Documentation>
+      </StringVectorProperty>
       <DoubleVectorProperty name="LastStillFrameSeconds" command="GetLastStillFrameSeconds" information_only="1"
                             number_of_elements="1" default_values="0" panel_visibility="never">
         <Documentation>Seconds of the last exact still frame (the advisor's frame times).</Documentation>
@@ -138,6 +146,7 @@
             <Property name="EffectivePrecisions"/>
             <Property name="LowestPrecision"/>
             <Property name="LastStillFrameSeconds"/>
+            <Property name="StudyRefusedSettings"/>
             <Property name="BackgroundStillFrames"/>
             <Property name="StillFrameState"/>
             <Property name="StillFrameProgress"/>

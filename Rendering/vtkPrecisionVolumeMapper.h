@@ -299,14 +299,23 @@ public:
 
   /**
    * The settings of this mapper and of the given volume property that the
-   * ray caster does not compute ("Shade: lighting ... is not computed yet;
-   * Blend Mode Isosurface: ..."), empty when every one is honoured. A
-   * render with any of them fails and draws nothing: an image without them
-   * would be another scene's. Honoured: Composite blending, Linear (and
-   * ParaView's Cubic, which VTK 9.2 stores as Linear) interpolation, 1-D
-   * colour and opacity functions, Shade off.
+   * ray caster does not compute ("Blend Mode Slice: slicing through the
+   * volume is not computed yet; Use Cropping: ..."), empty when every one is
+   * honoured. A render with any of them fails and draws nothing: an image
+   * without them would be another scene's. What is honoured depends on the
+   * renderer profile (PrecisionSceneSupport.h: the idealized pipeline
+   * computes Shade, every blend mode but Slice and Nearest interpolation).
    */
   const char* DescribeRefusedSettings(vtkVolumeProperty* property, const char* separator = "; ");
+
+  /**
+   * DescribeRefusedSettings' settings and those this mapper draws but the
+   * precision study does not render yet (SupportedSettings::Study: Shade,
+   * every blend mode but Composite, Nearest interpolation): what the
+   * advisor's fit, Compare, the landscapes and the audit refuse for this
+   * scene, since their advice or error figures would be the plain scene's.
+   */
+  const char* DescribeStudyRefusals(vtkVolumeProperty* property, const char* separator = "; ");
 
   ///@{
   /**
@@ -396,6 +405,7 @@ private:
   // The host's refusals and then FindRefusals' (PrecisionSceneSupport.h).
   std::vector<std::pair<std::string, std::string>> HostRefusals;
   std::string RefusedSettingsText;
+  std::string StudyRefusalsText;
   bool ConvertStageFormats(RenderInputs& inputs);
   bool ConvertVolumeProperty(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ConvertBlendMode(vtkVolumeProperty* property, RenderInputs& inputs);

@@ -3,7 +3,7 @@ add_subdirectory(Cxx)
 # pvpython tests, run by the build's launcher (bin/precision-dvr --run) with
 # an X server of their own, one at a time (cmake/PrecisionDVRTesting.cmake).
 find_program(PRECISIONDVR_PVPYTHON pvpython REQUIRED)
-find_program(PRECISIONDVR_XVFB_RUN xvfb-run REQUIRED)
+find_program(PRECISIONDVR_XVFB Xvfb REQUIRED)
 set(precisiondvr_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 
 foreach (test IN ITEMS plugin bad_input backends landscape models transfer_function numerics_from_docs frames
@@ -30,6 +30,10 @@ precisiondvr_add_pvpython_test(NAME Python.blend_modes SCRIPT "${precisiondvr_py
 # Shade at fp64 gives VTK's GPU mapper's lit images (headlight and light
 # kit; the real MRI part skips, visibly, without shared/data).
 precisiondvr_add_pvpython_test(NAME Python.shading SCRIPT "${precisiondvr_py}/test_shading.py"
+  LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The renderer profiles give the real mappers' images in each blend mode and
+# interpolation type (the real MRI part skips, visibly, without shared/data).
+precisiondvr_add_pvpython_test(NAME Python.profile_blend_modes SCRIPT "${precisiondvr_py}/test_profile_blend_modes.py"
   LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
