@@ -1,5 +1,5 @@
 vtk_module_add_module(PrecisionDVR::Audit
-  CLASSES vtkPrecisionAudit vtkPrecisionAuditJob
+  CLASSES vtkPrecisionAudit vtkPrecisionAuditJob vtkRealMapperImage
   SOURCES PrecisionAuditImage.cxx PrecisionIceT.cxx PrecisionRealRenderers.cxx
   PRIVATE_HEADERS PrecisionAuditImage.h PrecisionIceT.h PrecisionRealRenderers.h)
 vtk_module_link(PrecisionDVR::Audit PRIVATE PrecisionDVR::BasePipeline PrecisionDVR::BaseIO PrecisionDVR::BaseText)

@@ -5,6 +5,8 @@
 #include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLightCollection.h"
+#include "vtkLightKit.h"
 #include "vtkNew.h"
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkOpenGLRenderWindow.h"
@@ -136,9 +138,10 @@ RgbaImage ReadBack(vtkRenderWindow* window, int width, int height)
 } // namespace
 
 bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera,
-  int width, int height, double sampleDistance, bool jitter, RgbaImage* out, RealRecord* record,
-  std::string* error)
+  int width, int height, const RealSettings& settings, RgbaImage* out, RealRecord* record, std::string* error)
 {
+  const double sampleDistance = settings.SampleDistance;
+  const bool jitter = settings.Jitter;
   vtkSmartPointer<vtkVolumeMapper> mapper;
   if (renderer == "vtk-gpu")
   {
@@ -167,11 +170,19 @@ bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumePrope
     return false;
   }
   OffscreenWindow w(width, height);
+  // The lights before the first render: a renderer without lights makes
+  // itself a headlight then, which would light the scene beside the kit.
+  if (settings.LightKit)
+  {
+    vtkNew<vtkLightKit> kit;
+    kit->AddLightsToRenderer(w.Renderer);
+  }
   if (!OpenGLInfo(w.Window, record, error))
   {
     return false;
   }
   mapper->SetInputData(image);
+  mapper->SetBlendMode(settings.BlendMode);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(property);
@@ -191,6 +202,8 @@ bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumePrope
       record->Frames = frame;
       record->SampleDistance = sampleDistance;
       record->Jitter = jitter;
+      record->BlendMode = settings.BlendMode;
+      record->Lights = w.Renderer->GetLights()->GetNumberOfItems();
       return true;
     }
     previous = std::move(current);

@@ -29,22 +29,35 @@ namespace pdvr
 namespace audit
 {
 
+// How a real mapper is set up beyond the scene: the sample distance (world
+// units, automatic adjustment off), VTK's ray jitter (GPU only), the
+// mapper's blend mode (vtkVolumeMapper's number) and the lights: the
+// renderer's own headlight, or VTK's light kit (ParaView's default lights).
+struct RealSettings
+{
+  double SampleDistance = 1.0;
+  bool Jitter = false;
+  int BlendMode = 0;
+  bool LightKit = false;
+};
+
 struct RealRecord
 {
   std::string Renderer, OpenGLRenderer, OpenGLVersion;
   int Frames = 0;
   double SampleDistance = 0.0;
   bool Jitter = false;
+  int BlendMode = 0;
+  int Lights = 0;
 };
 
 // The real mapper's image ("vtk-gpu": vtkOpenGLGPUVolumeRayCastMapper,
 // "vtk-fixed-point": vtkFixedPointVolumeRayCastMapper on one thread) of the
-// volume seen by the camera at width x height. False with *error: no
-// OpenGL 3.2 (VTK's message quoted), jitter asked of the fixed-point
-// mapper, or frames that never agree.
+// volume seen by the camera at width x height, rows from the bottom. False
+// with *error: no OpenGL 3.2 (VTK's message quoted), jitter asked of the
+// fixed-point mapper, or frames that never agree.
 bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera,
-  int width, int height, double sampleDistance, bool jitter, RgbaImage* out, RealRecord* record,
-  std::string* error);
+  int width, int height, const RealSettings& settings, RgbaImage* out, RealRecord* record, std::string* error);
 
 // VTK's 64 x 64 jitter noise as 4096 values k / 255.0f, rows from the
 // bottom (jitter of window pixel (x, y) = table[(y % 64) * 64 + x % 64]),

@@ -19,6 +19,7 @@
 #include "vtkPipelineProfileRenderer.h"
 #include "vtkPointData.h"
 #include "vtkPrecisionTransferFunction.h"
+#include "vtkPrecisionRenderSettings.h"
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
@@ -247,8 +248,11 @@ struct vtkPrecisionAudit::Internals
     }
     const double d = this->Voxel / (s > 0 ? s : this->S);
     audit::RealRecord r;
-    if (!audit::RenderReal(this->Family, image, this->Property(), this->Camera, this->Size[0], this->Size[1], d,
-          this->Jitter, out, &r, &this->Error))
+    audit::RealSettings settings;
+    settings.SampleDistance = d;
+    settings.Jitter = this->Jitter;
+    if (!audit::RenderReal(this->Family, image, this->Property(), this->Camera, this->Size[0], this->Size[1],
+          settings, out, &r, &this->Error))
     {
       return false;
     }
@@ -316,9 +320,10 @@ struct vtkPrecisionAudit::Internals
     }
     vtkNew<vtkPrecisionVolumeMapper> mapper;
     mapper->SetInputData(this->Image);
-    mapper->SetPrecision(53);
-    mapper->SetSamplesPerVoxel(s);
-    mapper->SetVoxelOpacityUnitDistance(false);
+    vtkPrecisionRenderSettings* settings = mapper->GetRenderSettings();
+    settings->SetPrecision(53);
+    settings->SetSamplesPerVoxel(s);
+    settings->SetVoxelOpacityUnitDistance(false);
     mapper->SetNumberOfThreads(this->Self->NumberOfThreads);
     vtkPrecisionAudit* self = this->Self;
     mapper->SetAbortCallback([self]() { return self->Cancel.load(); });

@@ -13,6 +13,9 @@
 #include "vtkSMPVRepresentationProxy.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
+#include "vtkSMPropertyIterator.h"
+#include "vtkSMStringVectorProperty.h"
+#include "vtkSmartPointer.h"
 #include "vtkSMProxy.h"
 #include "vtkSMRenderViewProxy.h"
 #include "vtkSMTransferFunctionProxy.h"
@@ -25,7 +28,6 @@
 #include <QStringList>
 
 #include <algorithm>
-#include <cstring>
 #include <cmath>
 #include <cstring>
 
@@ -66,11 +68,22 @@ QString Decibels(double v)
 
 QString pqComparedSettingsText(vtkSMProxy* representation)
 {
+  // Every render setting, read from the one declaration (the settings
+  // proxy, PrecisionDVRSettings.xml), but the ones that change no bit.
   QStringList values;
-  for (const char* name : ComparedProperties)
+  vtkSMProxy* settings = RenderSettingsOf(representation);
+  if (!settings)
   {
-    vtkSMProperty* prop = representation ? representation->GetProperty(name) : nullptr;
-    if (!prop || std::strcmp(name, "Backend") == 0 || std::strcmp(name, "NumberOfThreads") == 0)
+    return QString();
+  }
+  vtkSmartPointer<vtkSMPropertyIterator> it;
+  it.TakeReference(settings->NewPropertyIterator());
+  for (it->Begin(); !it->IsAtEnd(); it->Next())
+  {
+    const char* name = it->GetKey();
+    vtkSMProperty* prop = it->GetProperty();
+    if (!prop || prop->GetInformationOnly() || std::strcmp(name, "Backend") == 0 ||
+      std::strcmp(name, "NumberOfThreads") == 0)
     {
       continue;
     }
@@ -78,8 +91,10 @@ QString pqComparedSettingsText(vtkSMProxy* representation)
     QStringList elements;
     for (unsigned int i = 0; i < helper.GetNumberOfElements(); ++i)
     {
-      // 17 digits: every double reads back exactly, whatever the locale.
-      elements << QString::number(helper.GetAsDouble(i), 'g', 17);
+      // Strings as they are; numbers with 17 digits: every double reads
+      // back exactly, whatever the locale.
+      elements << (vtkSMStringVectorProperty::SafeDownCast(prop) ? QString::fromUtf8(helper.GetAsString(i))
+                                                                 : QString::number(helper.GetAsDouble(i), 'g', 17));
     }
     values << QString("%1=%2").arg(name, elements.join(','));
   }

@@ -105,6 +105,29 @@ def precision_image(image, prop, camera, size, s, blend):
     return R.to_numpy(mapper.GetOutputImage()).copy()
 
 
+def real_image(renderer, image, prop, camera, size, sample_distance, blend_mode=0, light_kit=False):
+    """The image VTK's own mapper draws (`renderer`: "vtk-gpu" or
+    "vtk-fixed-point"; vtkRealMapperImage, the audit's real renderer) as
+    an H x W x 4 array of floats k / 255 (premultiplied, rows from the
+    bottom), and a record of how it was drawn. blend_mode: VTK's blend mode
+    number; light_kit: VTK's light kit (ParaView's default lights) instead
+    of the headlight. A failed render raises, naming the problem."""
+    import numpy as np
+    from precisiondvr import render as R
+    from precisiondvr_vtk.PrecisionDVRAudit import vtkRealMapperImage
+    real = vtkRealMapperImage()
+    real.SetRenderer(renderer)
+    real.SetSampleDistance(sample_distance)
+    real.SetBlendMode(blend_mode)
+    real.SetLightKit(light_kit)
+    if not real.Render(image, prop, camera, size[0], size[1]):
+        raise RuntimeError("%s did not render: %s" % (renderer, real.GetLastError()))
+    rgba = np.asarray(R.to_numpy(real.GetOutputImage()), dtype=np.float64).copy()
+    return rgba, {"renderer": renderer, "opengl_renderer": real.GetOpenGLRenderer(),
+                  "opengl_version": real.GetOpenGLVersion(), "frames": real.GetFrames(),
+                  "lights": real.GetNumberOfLights()}
+
+
 def snr_db(reference, test):
     """10 log10(sum X^2 / sum (X - Y)^2) of two arrays (docs/numerics.md
     section 4); +inf when they are equal."""

@@ -17,11 +17,10 @@ import sys
 import numpy as np
 
 from precisiondvr import data
-from precisiondvr import real_renderers
 from precisiondvr import render as R
 
 import harness
-from harness import blend_scene_property, check, finish, precision_image, snr_db
+from harness import blend_scene_property, check, finish, precision_image, real_image, snr_db
 
 SIZE = (128, 128)
 S = 2.0  # samples per voxel: the GPU mapper's sample distance is voxel / S
@@ -47,7 +46,7 @@ def compare(label, image):
     voxel = min(abs(spacing[k]) for k in range(3) if dims[k] > 1)
     images = {}
     for name, blend, least in MODES:
-        gpu, record = real_renderers.render_real("vtk-gpu", image, prop, camera, SIZE, voxel / S, blend_mode=blend)
+        gpu, record = real_image("vtk-gpu", image, prop, camera, SIZE, voxel / S, blend_mode=blend)
         mine = precision_image(image, prop, camera, SIZE, S, blend)
         images[name] = mine
         # RGB of the premultiplied images (alpha is 1 for Average and Additive).
@@ -61,7 +60,6 @@ def compare(label, image):
         check(changed < 15.0, "%s %s: another image than Composite's (%.2f dB to it)" % (label, name, changed))
 
 
-real_renderers.hold_display()
 compare("marschner-lobb", data.marschner_lobb(40))
 if not os.path.isdir(data.shared_data_dir()):
     print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA); the built-in scene ran" % data.shared_data_dir())

@@ -23,7 +23,8 @@ from paraview import simple
 from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
-from precisiondvr import data, icet, paraview_support
+from precisiondvr import data, paraview_support
+from precisiondvr_vtk.PrecisionDVRAudit import vtkRealMapperImage
 import precisiondvr_vtk.PrecisionDVRRendering  # noqa: F401 (wraps the mapper class)
 
 import harness
@@ -120,7 +121,7 @@ def compare_scene(label, source, array):
 PROPERTY_VARIANTS = [
     ("Nearest", {"InterpolationType": "Nearest"}, {"InterpolationType": "Cubic"}, 25.0),
     # A surface is found where a sample crosses its value, so the step
-    # matters: the stock Volume's own still-render step (icet.py). What is
+    # matters: the stock Volume's own still-render step (Audit/PrecisionIceT.cxx). What is
     # left are pixels at the faces where rays enter: the stock's first sample
     # lies a jittered fraction of a step past the entry, ours at it, so a
     # crossing between those two positions is seen by one and not the other
@@ -145,7 +146,7 @@ def compare_variant(label, rep, name, settings, defaults, least, without):
         if value == "stock":
             data_object = rep.Input.GetClientSideObject().GetOutputDataObject(0)
             spacing, extent = data_object.GetSpacing(), data_object.GetExtent()
-            value = min(abs(x) for x in spacing) / icet.still_sample_distance(spacing, extent)
+            value = min(abs(x) for x in spacing) / vtkRealMapperImage.ParaViewStillSampleDistance(spacing, extent)
             print("%s %s: SamplesPerVoxel %.4f, the stock Volume's still-render step" % (label, name, value))
         setattr(rep, key, value)
     rep.SetRepresentationType("Volume")

@@ -27,11 +27,10 @@ import sys
 import numpy as np
 
 from precisiondvr import data
-from precisiondvr import real_renderers
 from precisiondvr import render as R
 
 import harness
-from harness import blend_scene_property, check, finish, precision_image, snr_db
+from harness import blend_scene_property, check, finish, precision_image, real_image, snr_db
 
 SIZE = (128, 128)
 S = 2.0  # the real mappers' samples per voxel
@@ -86,8 +85,8 @@ def measure(label, image):
                 if not check(simulated is not None, "%s %s %s %s: simulated (%s)"
                              % (label, profile, interpolation, name, error)):
                     continue
-                real, record = real_renderers.render_real(profile, image, prop, camera, SIZE, sample_distance,
-                                                          blend_mode=blend)
+                real, record = real_image(profile, image, prop, camera, SIZE, sample_distance,
+                                          blend_mode=blend)
                 reals[(profile, interpolation, blend)] = real
                 real_snr, sim_snr = snr_db(reference, real[:, :, :3]), snr_db(reference, simulated[:, :, :3])
                 same = identical_fraction(real, simulated)
@@ -126,7 +125,6 @@ def table():
                  100 * same, "identical" if math.isinf(against_real) else "%.2f dB" % against_real))
 
 
-real_renderers.hold_display()
 measure("marschner-lobb", data.marschner_lobb(40))
 if not os.path.isdir(data.shared_data_dir()):
     table()

@@ -22,14 +22,13 @@ import os
 import sys
 
 from precisiondvr import data
-from precisiondvr import real_renderers
 from precisiondvr import render as R
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkLightKit, vtkRenderer, vtkVolume,
                                          vtkVolumeProperty)
 
 import harness
-from harness import check, finish
+from harness import check, finish, real_image
 
 SIZE = (128, 128)
 S = 2.0
@@ -104,8 +103,8 @@ def compare(label, image):
     voxel = min(abs(spacing[k]) for k in range(3) if dims[k] > 1)
     for name, light_kit, blend, least in CASES:
         lit_prop = scene_property(lo, hi, True)
-        gpu, record = real_renderers.render_real("vtk-gpu", image, lit_prop, camera, SIZE, voxel / S,
-                                                 blend_mode=blend, light_kit=light_kit)
+        gpu, record = real_image("vtk-gpu", image, lit_prop, camera, SIZE, voxel / S,
+                                 blend_mode=blend, light_kit=light_kit)
         lights = lights_for(camera, light_kit)
         mine = ours(image, lit_prop, camera, blend, lights)
         unlit = ours(image, scene_property(lo, hi, False), camera, blend, lights)
@@ -118,7 +117,6 @@ def compare(label, image):
         check(changed < snr - 3.0, "%s %s: lighting changes the image (%.2f dB to the unlit one)" % (label, name, changed))
 
 
-real_renderers.hold_display()
 compare("marschner-lobb", data.marschner_lobb(40))
 if not os.path.isdir(data.shared_data_dir()):
     print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA); the built-in scene ran" % data.shared_data_dir())
