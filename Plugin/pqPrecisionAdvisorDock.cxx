@@ -208,9 +208,8 @@ void pqPrecisionAdvisorDock::renderAdvice()
                                                "model's; Re-fit fits again.")
                                               .arg(stale));
   ui.StaleNotice->setVisible(!stale.isEmpty());
-  ui.RefusalNotice->setText(refused ? tr("Not advised: this scene has settings the precision ray caster does not "
-                                         "compute, and advice for the unlit composite scene would be another "
-                                         "scene's:\n%1")
+  ui.RefusalNotice->setText(refused ? tr("Not advised: this scene has settings the precision study does not render, "
+                                         "and advice for the plain scene would be another scene's:\n%1")
                                         .arg(scene.Refusal)
                                     : QString());
   ui.RefusalNotice->setVisible(refused);

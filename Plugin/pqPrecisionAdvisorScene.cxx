@@ -90,10 +90,10 @@ pqPrecisionAdvisorScene pqPrecisionAdvisorScene::Of(pqDataRepresentation* repr)
     s.RayLength = std::max(s.Dimensions[0], std::max(s.Dimensions[1], s.Dimensions[2]));
   }
   s.RemoteServer = repr->getServer() && repr->getServer()->isRemote();
-  if (s.IsVolume() && p->GetProperty("RefusedSettings"))
+  if (s.IsVolume() && p->GetProperty("StudyRefusedSettings"))
   {
-    p->UpdatePropertyInformation(p->GetProperty("RefusedSettings"));
-    s.Refusal = QString::fromUtf8(vtkSMPropertyHelper(p, "RefusedSettings").GetAsString());
+    p->UpdatePropertyInformation(p->GetProperty("StudyRefusedSettings"));
+    s.Refusal = QString::fromUtf8(vtkSMPropertyHelper(p, "StudyRefusedSettings").GetAsString());
   }
   return s;
 }

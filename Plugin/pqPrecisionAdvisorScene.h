@@ -48,10 +48,13 @@ public:
   double SamplesPerVoxel = 2.0;
   bool RemoteServer = false;
   /**
-   * The settings the Precision Volume's ray caster does not compute, one a
-   * line ("Shade: lighting ... is not computed yet"), for both volume
-   * representations: they share Shade, the blend mode, cropping and the
-   * rest, and the one rule refuses them (pdvr::vtkglue::FindRefusals).
+   * The settings the precision study (the fit, Compare, the audit) refuses
+   * for this scene, one a line ("Shade: the precision study ... renders the
+   * unlit composite scene ..."): those the Precision Volume's ray caster
+   * does not compute and those it draws but the study does not render yet.
+   * For both volume representations: they share Shade, the blend mode,
+   * cropping and the rest, and one rule refuses them
+   * (vtkPrecisionVolumeMapper::DescribeStudyRefusals).
    */
   QString Refusal;
 

@@ -80,9 +80,9 @@ QString pqPrecisionAuditJob::Check(const pqPrecisionAdvisorScene& scene)
   }
   if (!scene.Refusal.isEmpty())
   {
-    // The one rule: what the precision ray caster does not compute, the
-    // audit's reference and simulation cannot either.
-    return tr("the scene has settings the audit's exact reference and simulation do not compute (%1).")
+    // The one rule (DescribeStudyRefusals): what the audit's exact
+    // reference and simulation do not render is refused.
+    return tr("the scene has settings the audit's exact reference and simulation do not render (%1).")
       .arg(QString(scene.Refusal).replace('\n', "; "));
   }
   pqServer* server = scene.Port()->getServer();

@@ -58,7 +58,7 @@ QString pqPrecisionCompareJob::start()
   }
   if (!this->Scene.Refusal.isEmpty())
   {
-    return this->Outcome = tr("Compare refused: the Precision Volume draws nothing while these settings are set "
+    return this->Outcome = tr("Compare refused: the scene has settings the reference comparison does not render "
                               "(%1).")
                              .arg(QString(this->Scene.Refusal).replace('\n', "; "));
   }

@@ -51,7 +51,7 @@ QString pqPrecisionFitJob::start()
   }
   if (!this->Scene.Refusal.isEmpty())
   {
-    return this->Outcome = tr("Fit refused: the scene has settings the precision ray caster does not compute "
+    return this->Outcome = tr("Fit refused: the scene has settings the fit's renders do not have "
                               "(%1); a model fitted without them would be another scene's.")
                              .arg(QString(this->Scene.Refusal).replace('\n', "; "));
   }

@@ -91,10 +91,9 @@ void pqStockVolumeSettingsWidget::refresh()
   {
     this->Status->setStyleSheet(QString());
     this->Status->setText(tr("Honoured at these values. The Slice blend mode, cropping, a separate "
-                             "opacity array, 2-D transfer functions, volumetric scattering and, with "
-                             "a renderer profile, Shade, Nearest interpolation and Isosurface "
-                             "blending are not computed yet: setting one stops the drawing and says "
-                             "why."));
+                             "opacity array, 2-D transfer functions, volumetric scattering, Shade "
+                             "with a renderer profile and Isosurface blending with the vtk-fixed-point "
+                             "one are not computed yet: setting one stops the drawing and says why."));
     return;
   }
   QStringList lines;

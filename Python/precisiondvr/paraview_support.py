@@ -89,10 +89,18 @@ def compare_with_reference(source, view=None, longest=400, model_json="", **prop
     """A Precision Reference Comparison of `source` as its Precision Volume
     shows it in `view`: the same numerics, array, transfer function and
     camera, at the view's aspect (at most `longest` pixels a side; None: the
-    view's size). Returns the filter proxy, not yet updated."""
+    view's size). Returns the filter proxy, not yet updated. Raises
+    ValueError, naming the settings, for a scene the comparison does not
+    render (the representation's StudyRefusedSettings: Shade, a blend mode
+    but Composite, Nearest interpolation, and whatever the Precision Volume
+    refuses): its figures would be the plain scene's."""
     from paraview import simple
     view = view or simple.GetActiveView()
     rep = simple.GetDisplayProperties(source, view)
+    rep.UpdatePropertyInformation()
+    refused = rep.GetPropertyValue("StudyRefusedSettings")
+    if refused:
+        raise ValueError("the comparison does not render this scene's settings: %s" % refused.replace("\n", "; "))
     comparison = simple.PrecisionReferenceComparison(Input=source)
     # Every render setting (the settings proxy is their one declaration),
     # then the volume property's unit distance and the execution choices.

@@ -106,6 +106,20 @@ simple.Delete(cmp_profile)
 rep.RendererProfile = "idealized (the formats below)"
 simple.Render(view)
 
+# A lit scene is drawn, but the comparison renders unlit ones: refused,
+# naming Shade, rather than measured as if it were the plain scene.
+rep.Shade = 1
+simple.Render(view)
+try:
+    paraview_support.compare_with_reference(src, view, longest=None)
+    lit_refusal = ""
+except ValueError as e:
+    lit_refusal = str(e)
+check("Shade" in lit_refusal and "does not render" in lit_refusal,
+      "a comparison of the lit scene is refused by name (%s)" % lit_refusal)
+rep.Shade = 0
+simple.Render(view)
+
 # 2. Another format reuses the reference; fp32 is closer to it than fp16.
 ref_seconds = alg.GetLastReferenceSeconds()
 cmp.Format = 2  # fp32
