@@ -91,13 +91,14 @@ add_subdirectory(Base)
 vtk_module_find_modules(precisiondvr_module_files
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters"
   "${CMAKE_CURRENT_SOURCE_DIR}/Filters/Landscape"
+  "${CMAKE_CURRENT_SOURCE_DIR}/Audit"
   "${CMAKE_CURRENT_SOURCE_DIR}/IO"
   "${CMAKE_CURRENT_SOURCE_DIR}/Rendering"
   "${CMAKE_CURRENT_SOURCE_DIR}/Representations")
 vtk_module_scan(
   MODULE_FILES ${precisiondvr_module_files}
   REQUEST_MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape
-    PrecisionDVR::Representations
+    PrecisionDVR::Audit PrecisionDVR::Representations
   PROVIDES_MODULES precisiondvr_modules
   HIDE_MODULES_FROM_CACHE ON
   # Each module's Testing/ (C++ tests through vtk_add_test_cxx) and its
@@ -121,6 +122,7 @@ vtk_module_build(
 file(REMOVE "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_INCLUDEDIR}/Python.h")
 vtk_module_wrap_python(
   MODULES PrecisionDVR::Filters PrecisionDVR::IO PrecisionDVR::Rendering PrecisionDVR::Landscape
+    PrecisionDVR::Audit
   TARGET PrecisionDVR::PrecisionDVRPython
   PYTHON_PACKAGE "precisiondvr_vtk"
   MODULE_DESTINATION "${PRECISIONDVR_PYTHON_DESTINATION}"

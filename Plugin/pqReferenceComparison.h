@@ -25,8 +25,21 @@ class vtkSMProxy;
 /** The XML name of the comparison's proxy. */
 extern const char* const pqReferenceComparisonXMLName;
 
+/**
+ * The annotation of a comparison configured for its scene before it was
+ * registered (the dock's Compare): not to be set again from the active view.
+ */
+extern const char* const pqReferenceComparisonConfiguredAnnotation;
+
 /** The largest side of a comparison made from a view. */
 constexpr int pqReferenceComparisonLongestSide = 400;
+
+/**
+ * The values of the representation's properties a comparison copies, as
+ * text (what a comparison's result depends on; the back-end and threads,
+ * which give the same bits, are left out).
+ */
+QString pqComparedSettingsText(vtkSMProxy* representation);
 
 /** Empty, or why the representation's scene could not be taken. */
 QString pqConfigureReferenceComparison(vtkSMProxy* comparison, pqDataRepresentation* shown);

@@ -6,6 +6,8 @@
 #include "vtkPrecisionRenderSettings.h"
 #include "vtkPrecisionVolumeMapperInternals.h"
 
+#include "NumberText.h"
+
 #include "vtkCamera.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
@@ -290,7 +292,7 @@ bool vtkPrecisionVolumeMapper::CastFrame(
   in.Output->Modified();
   this->RecordCast(plan);
   in.Display.Show(in.Output, key, this->SceneKeyOf(inputs));
-  vtkPrecisionVolumeMapperFrameLog::LogFrame(plan.Interactive, false, plan.ImageSampleDistance, w, h, plan.SampleFraction);
+  vtkPrecisionVolumeMapperFrameLog::LogFrame(this, plan.Interactive, false, plan.ImageSampleDistance, w, h, plan.SampleFraction);
   return true;
 }
 
@@ -431,7 +433,7 @@ void vtkPrecisionVolumeMapper::InstallBackgroundLevels()
     }
     this->RecordCast(level.Plan);
     in.Display.Show(in.Scratch, level.Key, level.SceneKey);
-    vtkPrecisionVolumeMapperFrameLog::LogFrame(false, true, level.Plan.ImageSampleDistance, w, h, level.Plan.SampleFraction);
+    vtkPrecisionVolumeMapperFrameLog::LogFrame(this, false, true, level.Plan.ImageSampleDistance, w, h, level.Plan.SampleFraction);
   }
 }
 
@@ -456,23 +458,20 @@ void vtkPrecisionVolumeMapper::CancelStillFrame()
   }
 }
 
-// With PDVR_FRAME_LOG set (GUI tests), one line per cast image: whether it
-// was interactive, its image sample distance and size. The GUI's own
-// process is the only place a test driving it with real input events can
-// see which frames were coarse.
-void vtkPrecisionVolumeMapperFrameLog::LogFrame(bool interactive, bool background, int distance, int width, int height, double sampleFraction)
+// One FrameCastEvent per cast image: whether it was interactive, its image
+// sample distance and size. The GUI's own process is the only place a test
+// driving it with real input events can see which frames were coarse.
+void vtkPrecisionVolumeMapperFrameLog::LogFrame(vtkPrecisionVolumeMapper* mapper, bool interactive, bool background,
+  int distance, int width, int height, double sampleFraction)
 {
-  const char* path = std::getenv("PDVR_FRAME_LOG");
-  if (!path || !*path)
+  if (!mapper->HasObserver(vtkPrecisionVolumeMapper::FrameCastEvent))
   {
     return;
   }
-  if (FILE* f = std::fopen(path, "a"))
-  {
-    std::fprintf(f,
-      "{\"interactive\": %s, \"background\": %s, \"image_sample_distance\": %d, \"width\": %d, "
-      "\"height\": %d, \"sample_fraction_x1000\": %d}\n",
-      interactive ? "true" : "false", background ? "true" : "false", distance, width, height, static_cast<int>(std::lround(1000 * sampleFraction)));
-    std::fclose(f);
-  }
+  pdvr::TextStream text;
+  text << "{\"interactive\": " << (interactive ? "true" : "false") << ", \"background\": "
+       << (background ? "true" : "false") << ", \"image_sample_distance\": " << distance << ", \"width\": " << width
+       << ", \"height\": " << height << ", \"sample_fraction_x1000\": " << std::lround(1000 * sampleFraction) << "}";
+  const std::string json = text.str();
+  mapper->InvokeEvent(vtkPrecisionVolumeMapper::FrameCastEvent, const_cast<char*>(json.c_str()));
 }

@@ -7,7 +7,7 @@ find_program(PRECISIONDVR_XVFB Xvfb REQUIRED)
 set(precisiondvr_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 
 foreach (test IN ITEMS plugin bad_input backends landscape models transfer_function numerics_from_docs frames
-    background_frames advisor audit reference_comparison refusals settings_table)
+    background_frames advisor audit reference_comparison refusals settings_table descriptors)
   precisiondvr_add_pvpython_test(NAME Python.${test} SCRIPT "${precisiondvr_py}/test_${test}.py" LABELS paraview)
 endforeach ()
 precisiondvr_add_pvpython_test(NAME Python.regression SCRIPT "${precisiondvr_py}/test_regression.py"
@@ -84,10 +84,13 @@ precisiondvr_add_gui_test(refusals test_gui_refusals.sh 300)
 # The advisor dock under real clicks: a background fit with Cancel, no
 # event-loop stall, stale after a colour-map change, per data set.
 precisiondvr_add_gui_test(advisor test_gui_advisor.sh 600)
+# One job at a time under real clicks: a Fit asked for during a Compare is
+# refused with a message, Cancel stops the Compare, then a Fit and its Cancel.
+precisiondvr_add_gui_test(jobs test_gui_jobs.sh 600)
 # Audit this Volume under real clicks: the stock Volume's scene gathered by
-# the dock, precision-dvr audit (the launcher beside the plugin) in a process
-# of its own (Cancel, then to the end), real and simulated SNR within 1 dB,
-# the user's scene unchanged.
+# the dock, the audit engine in ParaView's process where the data is (Cancel,
+# then to the end), real and simulated SNR within 1 dB, the user's scene
+# unchanged, Shade refused by the one rule, stale after a colour-map change.
 precisiondvr_add_gui_test(audit test_gui_audit.sh 1200)
 # File > Open with real keystrokes opens the volumes ParaView has no reader
 # for (the plugin's readers; skipped, visibly, without shared/data).

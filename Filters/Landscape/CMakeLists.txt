@@ -6,6 +6,7 @@ vtk_module_add_module(PrecisionDVR::Landscape
     vtkPrecisionFrameCost
     vtkPrecisionReferenceComparison
     vtkPrecisionRemoteFit
+    vtkPrecisionSceneDescriptors
     vtkSNRLandscape
   SOURCES
     vtkPrecisionReferenceComparisonRenders.cxx
