@@ -153,6 +153,27 @@ def leave(code):
     os._exit(code)
 
 
+def on_builtin_and_real_volume(name, run, real="head-mr", after=None):
+    """Runs `run(label, image)` on the built-in Marschner-Lobb 40^3 and on
+    the real volume `real` of the shared data folder, then `after()` (a
+    summary) and finish(name). Without that folder the built-in scene still
+    runs, and the test exits 77 (ctest's skip, visible in its summary)
+    unless a check failed."""
+    from precisiondvr import data
+    run("marschner-lobb", data.marschner_lobb(40))
+    have_real = os.path.isdir(data.shared_data_dir())
+    if have_real:
+        run(real, data.load(real))
+    if after is not None:
+        after()
+    if not have_real:
+        print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA); the built-in scene ran"
+              % data.shared_data_dir())
+        if not _failures:
+            leave(77)
+    finish(name)
+
+
 def finish(name, mpi_controller=None):
     print("%s: %d checks failed" % (name, len(_failures)))
     if mpi_controller is not None:

@@ -11,12 +11,9 @@ blend mode cannot pass.
 Scenes: Marschner-Lobb 40^3 (built in) and the held-out MRI head-mr from
 shared/data; without that folder the built-in scene still runs and the test
 exits 77 (skipped, never passed)."""
-import os
-import sys
 
 import numpy as np
 
-from precisiondvr import data
 from precisiondvr import render as R
 
 import harness
@@ -60,12 +57,4 @@ def compare(label, image):
         check(changed < 15.0, "%s %s: another image than Composite's (%.2f dB to it)" % (label, name, changed))
 
 
-compare("marschner-lobb", data.marschner_lobb(40))
-if not os.path.isdir(data.shared_data_dir()):
-    print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA); the built-in scene ran" % data.shared_data_dir())
-    if not harness._failures:
-        sys.stdout.flush()
-        os._exit(77)
-else:
-    compare("head-mr", data.load("head-mr"))
-finish("test_blend_modes")
+harness.on_builtin_and_real_volume("test_blend_modes", compare)

@@ -21,12 +21,10 @@ Scenes: Marschner-Lobb 40^3 (built in) and the held-out MRI head-mr from
 shared/data; without that folder the built-in scene still runs and the test
 exits 77 (skipped, never passed)."""
 import math
-import os
 import sys
 
 import numpy as np
 
-from precisiondvr import data
 from precisiondvr import render as R
 
 import harness
@@ -125,14 +123,4 @@ def table():
                  100 * same, "identical" if math.isinf(against_real) else "%.2f dB" % against_real))
 
 
-measure("marschner-lobb", data.marschner_lobb(40))
-if not os.path.isdir(data.shared_data_dir()):
-    table()
-    print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA); the built-in scene ran" % data.shared_data_dir())
-    if not harness._failures:
-        sys.stdout.flush()
-        os._exit(77)
-else:
-    measure("head-mr", data.load("head-mr"))
-    table()
-finish("test_profile_blend_modes")
+harness.on_builtin_and_real_volume("test_profile_blend_modes", measure, after=table)

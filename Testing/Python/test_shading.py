@@ -18,10 +18,7 @@ are not distorted, see docs/numerics.md 3.11) and the held-out MRI head-mr
 from shared/data; without that folder the built-in scene still runs and the
 test exits 77 (skipped, never passed)."""
 import math
-import os
-import sys
 
-from precisiondvr import data
 from precisiondvr import render as R
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkLightKit, vtkRenderer, vtkVolume,
@@ -117,12 +114,4 @@ def compare(label, image):
         check(changed < snr - 3.0, "%s %s: lighting changes the image (%.2f dB to the unlit one)" % (label, name, changed))
 
 
-compare("marschner-lobb", data.marschner_lobb(40))
-if not os.path.isdir(data.shared_data_dir()):
-    print("SKIP: no shared data folder at %s (set PRECISIONDVR_DATA); the built-in scene ran" % data.shared_data_dir())
-    if not harness._failures:
-        sys.stdout.flush()
-        os._exit(77)
-else:
-    compare("head-mr", data.load("head-mr"))
-finish("test_shading")
+harness.on_builtin_and_real_volume("test_shading", compare)
