@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <regex>
 #include <sstream>
 
@@ -557,30 +558,29 @@ int FailedRank(const std::string& text)
 // Points carry no midpoint or sharpness, so a function with others is refused.
 bool SceneJson(const IceTScene& scene, const std::string& array, Value* out, std::string* error)
 {
+  // Nodes (x, y, midpoint, sharpness) of the opacity and (x, r, g, b,
+  // midpoint, sharpness) of the colour function.
+  auto nodes = [error](int count, int width, const std::function<void(int, double*)>& node, Value* list) {
+    for (int i = 0; i < count; ++i)
+    {
+      double v[6];
+      node(i, v);
+      if (v[width - 2] != 0.5 || v[width - 1] != 0.0)
+      {
+        *error = "ParaView's RGBPoints and opacity Points carry no node midpoint/sharpness other than 0.5/0: "
+                 "this transfer function cannot be given to ParaView";
+        return false;
+      }
+      list->Append(NumberList(v, width));
+    }
+    return true;
+  };
   Value opacity = Value::MakeArray(), colour = Value::MakeArray();
-  for (int i = 0; i < scene.Opacity->GetSize(); ++i)
+  if (!nodes(scene.Opacity->GetSize(), 4, [&scene](int i, double* v) { scene.Opacity->GetNodeValue(i, v); },
+        &opacity) ||
+    !nodes(scene.Colour->GetSize(), 6, [&scene](int i, double* v) { scene.Colour->GetNodeValue(i, v); }, &colour))
   {
-    double v[4];
-    scene.Opacity->GetNodeValue(i, v);
-    if (v[2] != 0.5 || v[3] != 0.0)
-    {
-      *error = "ParaView's RGBPoints and opacity Points carry no node midpoint/sharpness other than 0.5/0: this "
-               "transfer function cannot be given to ParaView";
-      return false;
-    }
-    opacity.Append(NumberList(v, 4));
-  }
-  for (int i = 0; i < scene.Colour->GetSize(); ++i)
-  {
-    double v[6];
-    scene.Colour->GetNodeValue(i, v);
-    if (v[4] != 0.5 || v[5] != 0.0)
-    {
-      *error = "ParaView's RGBPoints and opacity Points carry no node midpoint/sharpness other than 0.5/0: this "
-               "transfer function cannot be given to ParaView";
-      return false;
-    }
-    colour.Append(NumberList(v, 6));
+    return false;
   }
   if (scene.Colour->GetColorSpace() != VTK_CTF_RGB)
   {

@@ -11,6 +11,7 @@
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -183,6 +184,16 @@ bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumePrope
   }
   mapper->SetInputData(image);
   mapper->SetBlendMode(settings.BlendMode);
+  for (const std::array<double, 6>& plane : settings.ClippingPlanes)
+  {
+    vtkNew<vtkPlane> p;
+    p->SetOrigin(plane[0], plane[1], plane[2]);
+    p->SetNormal(plane[3], plane[4], plane[5]);
+    mapper->AddClippingPlane(p);
+  }
+  mapper->SetCropping(settings.Cropping ? 1 : 0);
+  mapper->SetCroppingRegionPlanes(settings.CroppingRegionPlanes);
+  mapper->SetCroppingRegionFlags(settings.CroppingRegionFlags);
   vtkNew<vtkVolume> volume;
   volume->SetMapper(mapper);
   volume->SetProperty(property);

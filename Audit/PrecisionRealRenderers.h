@@ -17,6 +17,7 @@
 #include "vtkFloatArray.h"
 #include "vtkSmartPointer.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,12 @@ struct RealSettings
   bool Jitter = false;
   int BlendMode = 0;
   bool LightKit = false;
+  // The mapper's clipping planes (origin, normal in world coordinates) and
+  // cropping (region planes in data coordinates, VTK's region flags).
+  std::vector<std::array<double, 6>> ClippingPlanes;
+  bool Cropping = false;
+  double CroppingRegionPlanes[6] = { 0, 0, 0, 0, 0, 0 };
+  int CroppingRegionFlags = 0x2000;
 };
 
 struct RealRecord

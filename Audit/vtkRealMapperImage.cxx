@@ -46,6 +46,10 @@ bool vtkRealMapperImage::Render(
   settings.Jitter = this->Jitter;
   settings.BlendMode = this->BlendMode;
   settings.LightKit = this->LightKit;
+  settings.ClippingPlanes = this->ClippingPlanes;
+  settings.Cropping = this->Cropping;
+  std::copy(this->CroppingRegionPlanes, this->CroppingRegionPlanes + 6, settings.CroppingRegionPlanes);
+  settings.CroppingRegionFlags = this->CroppingRegionFlags;
   pdvr::audit::RgbaImage image;
   pdvr::audit::RealRecord record;
   if (!pdvr::audit::RenderReal(
@@ -59,6 +63,18 @@ bool vtkRealMapperImage::Render(
   this->Frames = record.Frames;
   this->NumberOfLights = record.Lights;
   return true;
+}
+
+void vtkRealMapperImage::AddClippingPlane(double ox, double oy, double oz, double nx, double ny, double nz)
+{
+  this->ClippingPlanes.push_back({ ox, oy, oz, nx, ny, nz });
+  this->Modified();
+}
+
+void vtkRealMapperImage::RemoveAllClippingPlanes()
+{
+  this->ClippingPlanes.clear();
+  this->Modified();
 }
 
 double vtkRealMapperImage::ParaViewStillSampleDistance(const double spacing[3], const int extent[6])

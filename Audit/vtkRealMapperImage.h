@@ -19,7 +19,9 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h"
 
+#include <array>
 #include <string>
+#include <vector>
 
 class vtkCamera;
 class vtkImageData;
@@ -50,6 +52,22 @@ public:
   vtkGetMacro(BlendMode, int);
   vtkSetMacro(LightKit, bool);
   vtkGetMacro(LightKit, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The mapper's clipping planes (world coordinates; a point is kept where
+   * normal . (x - origin) >= 0) and cropping (vtkVolumeMapper's region
+   * planes in data coordinates and region flags; default off).
+   */
+  void AddClippingPlane(double ox, double oy, double oz, double nx, double ny, double nz);
+  void RemoveAllClippingPlanes();
+  vtkSetMacro(Cropping, bool);
+  vtkGetMacro(Cropping, bool);
+  vtkSetVector6Macro(CroppingRegionPlanes, double);
+  vtkGetVector6Macro(CroppingRegionPlanes, double);
+  vtkSetMacro(CroppingRegionFlags, int);
+  vtkGetMacro(CroppingRegionFlags, int);
   ///@}
 
   /**
@@ -99,6 +117,10 @@ private:
   bool Jitter = false;
   int BlendMode = 0;
   bool LightKit = false;
+  std::vector<std::array<double, 6>> ClippingPlanes;
+  bool Cropping = false;
+  double CroppingRegionPlanes[6] = { 0, 0, 0, 0, 0, 0 };
+  int CroppingRegionFlags = 0x2000; // VTK's default: the sub-volume
   vtkSmartPointer<vtkImageData> Output;
   std::string LastError, OpenGLRenderer, OpenGLVersion;
   int Frames = 0;

@@ -24,7 +24,7 @@
         <Documentation>The settings the precision study (the advisor's Fit and Compare, the
           landscapes, the audit) refuses for this scene, one per line: the refused ones and
           those the Precision Volume draws but the study does not render yet (Shade, every
-          blend mode but Composite, Nearest interpolation).</Documentation>
+          blend mode but Composite, Nearest interpolation, cropping).</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="LastStillFrameSeconds" command="GetLastStillFrameSeconds" information_only="1"
                             number_of_elements="1" default_values="0" panel_visibility="never">

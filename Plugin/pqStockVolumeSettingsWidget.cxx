@@ -90,8 +90,8 @@ void pqStockVolumeSettingsWidget::refresh()
   if (refused.isEmpty())
   {
     this->Status->setStyleSheet(QString());
-    this->Status->setText(tr("Honoured at these values. The Slice blend mode, cropping, a separate "
-                             "opacity array, 2-D transfer functions, volumetric scattering, Shade "
+    this->Status->setText(tr("Honoured at these values. The Slice blend mode, a separate opacity "
+                             "array, 2-D transfer functions, volumetric scattering, Shade and cropping "
                              "with a renderer profile and Isosurface blending with the vtk-fixed-point "
                              "one are not computed yet: setting one stops the drawing and says why."));
     return;

@@ -69,6 +69,8 @@ SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
 {
   SupportedSettings s;
   s.ShadeRefusal = "the renderer profiles emulate unlit rendering only, as yet (lighting: gradients and the view's lights)";
+  s.CroppingRefusal = "the renderer profiles do not emulate cropping yet";
+  s.ClippingRefusal = "the renderer profiles do not emulate clipping planes yet";
   pipeline::PipelineProfile resolved;
   std::string unknown;
   if (!pipeline::ProfileByName(profile, &resolved, &unknown))
@@ -96,6 +98,10 @@ SupportedSettings SupportedSettings::Study()
                           "the unlit composite scene with trilinear sampling only, as yet";
   s.ShadeRefusal = why;
   s.NearestInterpolationRefusal = why;
+  s.CroppingRefusal = "the precision study (landscapes, the reference comparison, fits and audits) does not crop "
+                      "yet";
+  s.ClippingRefusal = "the precision study (landscapes, the reference comparison, fits and audits) does not clip "
+                      "yet";
   for (int mode = vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND; mode <= vtkVolumeMapper::ISOSURFACE_BLEND; ++mode)
   {
     s.BlendModeRefusals[mode] = why;
@@ -133,15 +139,24 @@ std::vector<Refusal> FindRefusals(vtkVolumeMapper* mapper, int blend, vtkVolumeP
   {
     refusals.push_back({ "Interpolation Type Nearest", supported.NearestInterpolationRefusal });
   }
-  if (mapper && mapper->GetCropping())
+  if (mapper && mapper->GetCropping() && !supported.CroppingRefusal.empty())
   {
-    refusals.push_back({ "Use Cropping", "cropping is not applied yet" });
+    refusals.push_back({ "Use Cropping", supported.CroppingRefusal });
   }
-  if (mapper && mapper->GetClippingPlanes() && mapper->GetClippingPlanes()->GetNumberOfItems() > 0)
+  if (mapper && mapper->GetClippingPlanes() && mapper->GetClippingPlanes()->GetNumberOfItems() > 0 &&
+    !supported.ClippingRefusal.empty())
   {
     TextStream what;
     what << "clipping planes (" << mapper->GetClippingPlanes()->GetNumberOfItems() << ")";
-    refusals.push_back({ what.str(), "clipping planes are not applied yet" });
+    refusals.push_back({ what.str(), supported.ClippingRefusal });
+  }
+  // VTK's GPU ray caster can give clipped samples a fixed intensity
+  // instead of skipping them; the sample region skips them.
+  if (mapper && mapper->GetClippingPlanes() && mapper->GetClippingPlanes()->GetNumberOfItems() > 0 && property &&
+    property->GetUseClippedVoxelIntensity())
+  {
+    refusals.push_back({ "clipped voxel intensity",
+      "clipped samples are skipped; a fixed intensity in their place is not computed" });
   }
   if (property && property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
   {

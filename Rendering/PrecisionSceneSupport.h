@@ -36,6 +36,10 @@ struct SupportedSettings
   std::string ShadeRefusal;
   std::string NearestInterpolationRefusal;
   std::array<std::string, 6> BlendModeRefusals;
+  // Why the mapper's cropping and clipping planes are not applied; empty
+  // where they are (the idealized pipeline's sample region).
+  std::string CroppingRefusal;
+  std::string ClippingRefusal;
 
   static SupportedSettings IdealizedPipeline();
   // The emulation a renderer profile name ("vtk-gpu", "vtk-fixed-point",

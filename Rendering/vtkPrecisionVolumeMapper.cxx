@@ -20,6 +20,8 @@
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPlane.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -27,6 +29,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -269,7 +272,7 @@ bool vtkPrecisionVolumeMapper::GatherInputs(
   return this->CheckRequest(vol, camera, width, height) && this->CheckSceneSettings(vol) && this->PrepareVolume() &&
     this->ConvertStageFormats(inputs) && this->ConvertVolumeProperty(vol->GetProperty(), inputs) &&
     this->ConvertBlendMode(vol->GetProperty(), inputs) && this->ComputeGeometry(vol, camera, inputs) &&
-    this->ConvertLighting(vol->GetProperty(), ren, inputs);
+    this->ConvertLighting(vol->GetProperty(), ren, inputs) && this->ConvertSampleRegion(inputs);
 }
 
 vtkDoubleArray* vtkPrecisionVolumeMapper::ResetImage(vtkImageData* out, int width, int height)
@@ -492,6 +495,92 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
 // caster lights a lone headlight of intensity 1 by its own model (its
 // "default lighting"), any other set of lights light by light; positional
 // lights are refused (not computed yet).
+bool vtkPrecisionVolumeMapper::ConvertSampleRegion(RenderInputs& inputs)
+{
+  pdvr::SampleRegion& region = inputs.Cast.Settings.Region;
+  region = pdvr::SampleRegion();
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  int extent[6];
+  input->GetExtent(extent);
+  // Clipping planes are in world coordinates: n . (w - o) >= 0 keeps a
+  // point (VTK's side). With w = IW x + t, the index-space plane is
+  // a_c = sum_r n_r IW[r][c], d = sum_r n_r (t_r - o_r), in binary64 in
+  // that order (docs/numerics.md 3.12).
+  vtkPlaneCollection* planes = this->GetClippingPlanes();
+  if (planes && planes->GetNumberOfItems() > 0)
+  {
+    vtkNew<vtkMatrix4x4> worldToIndex;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 4; ++c)
+      {
+        worldToIndex->SetElement(r, c, inputs.Cast.Grid.WorldToIndex[r][c]);
+      }
+    }
+    vtkNew<vtkMatrix4x4> indexToWorld;
+    vtkMatrix4x4::Invert(worldToIndex, indexToWorld);
+    vtkCollectionSimpleIterator it;
+    planes->InitTraversal(it);
+    while (vtkPlane* plane = planes->GetNextPlane(it))
+    {
+      double n[3], o[3];
+      plane->GetNormal(n);
+      plane->GetOrigin(o);
+      std::array<double, 4> p = { 0.0, 0.0, 0.0, 0.0 };
+      for (int c = 0; c < 4; ++c)
+      {
+        for (int r = 0; r < 3; ++r)
+        {
+          const double term = c < 3 ? indexToWorld->GetElement(r, c) : indexToWorld->GetElement(r, 3) - o[r];
+          p[c] = p[c] + n[r] * term;
+        }
+      }
+      if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]) || !std::isfinite(p[3]))
+      {
+        return this->Fail("a clipping plane with a non-finite origin or normal cannot be applied");
+      }
+      region.Planes.push_back(p);
+    }
+  }
+  // Cropping planes are in the volume's data coordinates, clamped to its
+  // bounds as VTK's GPU ray caster clamps them; per axis the index is
+  // RN(RN(RN(M_kk * p) + M_k3) - e_k) with M the image's physical-to-index
+  // matrix, which must keep the axes apart (no rotated direction).
+  if (this->GetCropping())
+  {
+    vtkMatrix4x4* m = input->GetPhysicalToIndexMatrix();
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        if (r != c && m->GetElement(r, c) != 0.0)
+        {
+          return this->Fail("cropping of an image whose direction matrix turns its axes is not computed");
+        }
+      }
+    }
+    double bounds[6], planesXYZ[6];
+    input->GetBounds(bounds);
+    this->GetCroppingRegionPlanes(planesXYZ);
+    region.Cropping = true;
+    region.CropFlags = this->GetCroppingRegionFlags();
+    for (int k = 0; k < 3; ++k)
+    {
+      double index[2];
+      for (int j = 0; j < 2; ++j)
+      {
+        const double p = std::min(std::max(planesXYZ[2 * k + j], bounds[2 * k]), bounds[2 * k + 1]);
+        double t = m->GetElement(k, k) * p;
+        t = t + m->GetElement(k, 3);
+        index[j] = t - extent[2 * k];
+      }
+      region.CropLo[k] = index[0];
+      region.CropHi[k] = index[1];
+    }
+  }
+  return true;
+}
+
 bool vtkPrecisionVolumeMapper::ConvertLighting(vtkVolumeProperty* property, vtkRenderer* ren, RenderInputs& inputs)
 {
   pdvr::LightingSettings& lighting = inputs.Cast.Settings.Lighting;

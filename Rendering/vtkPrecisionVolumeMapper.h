@@ -304,14 +304,16 @@ public:
    * honoured. A render with any of them fails and draws nothing: an image
    * without them would be another scene's. What is honoured depends on the
    * renderer profile (PrecisionSceneSupport.h: the idealized pipeline
-   * computes Shade, every blend mode but Slice and Nearest interpolation).
+   * computes Shade, every blend mode but Slice, Nearest interpolation,
+   * cropping and clipping planes).
    */
   const char* DescribeRefusedSettings(vtkVolumeProperty* property, const char* separator = "; ");
 
   /**
    * DescribeRefusedSettings' settings and those this mapper draws but the
    * precision study does not render yet (SupportedSettings::Study: Shade,
-   * every blend mode but Composite, Nearest interpolation): what the
+   * every blend mode but Composite, Nearest interpolation, cropping and
+   * clipping planes): what the
    * advisor's fit, Compare, the landscapes and the audit refuse for this
    * scene, since their advice or error figures would be the plain scene's.
    */
@@ -411,6 +413,9 @@ private:
   bool ConvertBlendMode(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
   bool ConvertLighting(vtkVolumeProperty* property, vtkRenderer* ren, RenderInputs& inputs);
+  // Clipping planes and cropping as the sample region (pdvr::SampleRegion),
+  // in the index space of ComputeGeometry.
+  bool ConvertSampleRegion(RenderInputs& inputs);
   bool RunRenderJob(RenderInputs& inputs, int width, int height, vtkRenderer* renForAbort,
     vtkDoubleArray* rgba);
   // The Last* statistics of a finished cast (this thread or the worker's).

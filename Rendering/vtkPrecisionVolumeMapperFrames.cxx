@@ -103,6 +103,9 @@ void AddScene(FrameKeyWriter& key, const pdvr::IntegrationSettings& s,
       key.Add(light.Specular);
     }
   }
+  std::vector<double> region;
+  s.Region.AppendKey(&region);
+  key.Add(region);
   key.Add(functions.Opacity);
   key.Add(functions.Colour.size());
   for (const pdvr::PiecewiseLinear& f : functions.Colour)

@@ -31,6 +31,10 @@ precisiondvr_add_pvpython_test(NAME Python.blend_modes SCRIPT "${precisiondvr_py
 # kit; the real MRI part skips, visibly, without shared/data).
 precisiondvr_add_pvpython_test(NAME Python.shading SCRIPT "${precisiondvr_py}/test_shading.py"
   LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
+# Clipping planes and cropping at fp64 give VTK's GPU mapper's images (the
+# real MRI part skips, visibly, without shared/data).
+precisiondvr_add_pvpython_test(NAME Python.clipping_cropping SCRIPT "${precisiondvr_py}/test_clipping_cropping.py"
+  LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
 # The renderer profiles give the real mappers' images in each blend mode and
 # interpolation type (the real MRI part skips, visibly, without shared/data).
 precisiondvr_add_pvpython_test(NAME Python.profile_blend_modes SCRIPT "${precisiondvr_py}/test_profile_blend_modes.py"

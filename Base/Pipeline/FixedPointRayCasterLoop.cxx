@@ -237,6 +237,21 @@ private:
   uint32_t OldCell[3] = { 0, 0, 0 };
 };
 
+// One sample of the composite helpers, table index val: its opacity (a
+// sample of opacity 0 is not blended), premultiplied colour and blend.
+// False once the ray is opaque enough to stop.
+bool CompositeSample(const RayScene& s, uint32_t val, uint32_t color[3], uint16_t* remaining)
+{
+  const uint16_t alpha = s.Tables.Opacity[val];
+  if (!alpha)
+  {
+    return true;
+  }
+  uint16_t sample[3];
+  fixedpoint::Premultiply(&s.Tables.Color[3 * static_cast<size_t>(val)], alpha, sample);
+  return fixedpoint::Composite(color, remaining, sample, alpha);
+}
+
 // One ray of the one-component trilinear composite helper.
 void CastRay(const RayScene& s, int x, int y, uint16_t out[4])
 {
@@ -267,14 +282,7 @@ void CastRay(const RayScene& s, int x, int y, uint16_t out[4])
     }
     m.LoadCell();
     const uint16_t val = fixedpoint::Interpolate(m.Corners, m.Pos);
-    const uint16_t alpha = s.Tables.Opacity[val];
-    if (!alpha)
-    {
-      continue;
-    }
-    uint16_t sample[3];
-    fixedpoint::Premultiply(&s.Tables.Color[3 * static_cast<size_t>(val)], alpha, sample);
-    if (!fixedpoint::Composite(color, &remaining, sample, alpha))
+    if (!CompositeSample(s, val, color, &remaining))
     {
       break;
     }
@@ -316,14 +324,7 @@ void CastNearestRay(const RayScene& s, int x, int y, uint16_t out[4])
       continue;
     }
     const uint32_t val = static_cast<uint16_t>(s.Index[voxel]);
-    const uint16_t alpha = s.Tables.Opacity[val];
-    if (!alpha)
-    {
-      continue;
-    }
-    uint16_t sample[3];
-    fixedpoint::Premultiply(&s.Tables.Color[3 * static_cast<size_t>(val)], alpha, sample);
-    if (!fixedpoint::Composite(color, &remaining, sample, alpha))
+    if (!CompositeSample(s, val, color, &remaining))
     {
       break;
     }

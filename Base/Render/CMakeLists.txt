@@ -1,5 +1,6 @@
 precisiondvr_base_room(Render
-  SOURCES RayCastRenderer.cxx RayGeometry.cxx RayIntegrator.cxx RayIntegratorSimd.cxx ScenePreparation.cxx
+  SOURCES RayCastRenderer.cxx RayGeometry.cxx RayIntegrator.cxx RayIntegratorSimd.cxx SampleRegion.cxx
+    ScenePreparation.cxx
     TransferFunction.cxx WorkerThreads.cxx
   DEPENDS Text Arithmetic
   LIBRARIES Threads::Threads)

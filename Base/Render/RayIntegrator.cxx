@@ -66,6 +66,9 @@ class Integrator final : public RayIntegrator
     V Extreme;            // Maximum, Minimum: the extreme sample so far
     long long Counted = 0; // Average: the samples in its range
     int IsoInterval = 0;  // Isosurface: Iso[k] <= the last sample <= Iso[k + 1]
+    bool HasExtreme = false; // Maximum, Minimum: a sample has counted
+    bool Kept = true;        // the current sample lies in the region (SampleRegion)
+    bool InPlanes = false;   // a sample of this ray has passed the clipping planes
     std::array<V, 3> Direction; // Shade: the ray's unit direction (shading format)
     std::array<V, 3> Lit;       // Shade: the lit colour of the sample (shading format)
     LightingState Shading;
@@ -111,6 +114,7 @@ public:
     // The correction exponent d/d_r, one rounding (exactly 1 when s = 1).
     this->ACor.DivDoubles(this->Exponent, s.CorrectionNumerator, s.CorrectionDenominator);
     this->Nearest = s.Interpolation == SampleInterpolation::Nearest;
+    this->Clipped = s.Region.Active();
     this->Blend = s.Blend;
     // Skipping rests on composite blending's arithmetic (docs/numerics.md 6).
     const bool composite = s.Blend == BlendMode::Composite;
@@ -167,9 +171,9 @@ private:
       this->ACls.Init(*v);
     }
     this->ACls.SetDouble(this->NormalizationLo, s.NormalizationRange[0]);
-    V hi = this->ACls.Make();
-    this->ACls.SetDouble(hi, s.NormalizationRange[1]);
-    this->ACls.Sub(this->NormalizationWidth, hi, this->NormalizationLo);
+    this->ACls.Init(this->NormalizationHi);
+    this->ACls.SetDouble(this->NormalizationHi, s.NormalizationRange[1]);
+    this->ACls.Sub(this->NormalizationWidth, this->NormalizationHi, this->NormalizationLo);
     if (!(Arith::Sign(this->NormalizationWidth) > 0))
     {
       Arith::SetOne(this->NormalizationWidth);
@@ -335,6 +339,10 @@ private:
       }
       Arith::SetZero(l.AccAlpha);
       l.Counted = 0;
+      l.HasExtreme = false;
+      l.InPlanes = !this->Clipped;
+      // VTK's initial interval: it stays when the first sample is cropped.
+      l.IsoInterval = 0;
       if (this->Shading)
       {
         for (int k = 0; k < 3; ++k)
@@ -359,6 +367,21 @@ private:
   void Finish(Lane& l, double* rgba)
   {
     double* out = rgba + 4 * l.Pixel;
+    if ((this->Blend == BlendMode::MaximumIntensity || this->Blend == BlendMode::MinimumIntensity) &&
+      !l.HasExtreme)
+    {
+      if (!l.InPlanes)
+      {
+        // Clipped away entirely: VTK's shader discards the ray.
+        std::fill(out, out + 4, 0.0);
+        return;
+      }
+      // Every sample cropped: VTK's shader starts the extreme at 0
+      // (Maximum) or 1 (Minimum) of its normalized texture and draws that,
+      // the scalar range's low or high end.
+      Arith::Copy(l.Extreme,
+        this->Blend == BlendMode::MaximumIntensity ? this->NormalizationLo : this->NormalizationHi);
+    }
     if (this->Blend == BlendMode::MaximumIntensity || this->Blend == BlendMode::MinimumIntensity)
     {
       // The extreme sample, classified and composited once over nothing.
@@ -422,6 +445,19 @@ private:
     for (int i = 0; i < L; ++i)
     {
       this->Locate(this->Lanes[i]);
+    }
+    if (this->Clipped)
+    {
+      // The region test reads the sample's position as binary64 (exact
+      // for p <= 53).
+      for (int i = 0; i < L; ++i)
+      {
+        Lane& l = this->Lanes[i];
+        const double x[3] = { Arith::ToDouble(l.Pos[0]), Arith::ToDouble(l.Pos[1]), Arith::ToDouble(l.Pos[2]) };
+        const SampleRegion::Place place = this->Settings.Region.Locate(x);
+        l.Kept = place == SampleRegion::KEPT;
+        l.InPlanes = l.InPlanes || place != SampleRegion::CLIPPED;
+      }
     }
     bool skip = this->Skipping;
     for (int i = 0; i < L; ++i)
@@ -526,7 +562,7 @@ private:
         const Lane& l = this->Lanes[i];
         noop[i] = Arith::IsZero(l.AlphaD) && Arith::IsFinite(l.AccAlpha) &&
           std::fabs(Arith::ToDouble(l.Sample)) < this->ColourSampleLimit;
-        all = all && (l.Pixel < 0 || noop[i]);
+        all = all && (l.Pixel < 0 || noop[i] || !l.Kept);
       }
       if (all)
       {
@@ -539,6 +575,21 @@ private:
       {
         noop[i] = false;
       }
+    }
+    // A sample outside the region is not blended at all (its a_d need not
+    // be 0): no colour, no lighting, no compositing.
+    bool marked[L];
+    bool none = true;
+    for (int i = 0; i < L; ++i)
+    {
+      const Lane& l = this->Lanes[i];
+      marked[i] = l.Kept;
+      noop[i] = noop[i] || !l.Kept;
+      none = none && (l.Pixel < 0 || !l.Kept);
+    }
+    if (none)
+    {
+      return true;
     }
     for (size_t f = 1; f < this->Functions.size(); ++f)
     {
@@ -573,12 +624,7 @@ private:
         }
       }
     }
-    bool every[L];
-    for (int i = 0; i < L; ++i)
-    {
-      every[i] = true;
-    }
-    this->CompositeLanes(every);
+    this->CompositeLanes(marked);
     return false;
   }
 
@@ -663,17 +709,19 @@ private:
     Convert(this->ACmp, this->Same.ClsCmp, l.AlphaD, l.Classified[0]);
   }
 
-  // Maximum and Minimum: the extreme sample so far (the first, then any
-  // that compares strictly larger or smaller: a NaN never replaces one).
+  // Maximum and Minimum: the extreme sample so far (the first in the
+  // region, then any that compares strictly larger or smaller: a NaN never
+  // replaces one).
   PDVR_ALWAYS_INLINE void TrackExtreme()
   {
     const int wanted = this->Blend == BlendMode::MaximumIntensity ? 1 : -1;
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
-      if (l.Pixel >= 0 && (l.N == 0 || Arith::Cmp(l.Sample, l.Extreme) == wanted))
+      if (l.Pixel >= 0 && l.Kept && (!l.HasExtreme || Arith::Cmp(l.Sample, l.Extreme) == wanted))
       {
         Arith::Copy(l.Extreme, l.Sample);
+        l.HasExtreme = true;
       }
     }
   }
@@ -688,7 +736,7 @@ private:
     for (int i = 0; i < L; ++i)
     {
       Lane& l = this->Lanes[i];
-      if (l.Pixel < 0)
+      if (l.Pixel < 0 || !l.Kept)
       {
         continue;
       }
@@ -729,9 +777,9 @@ private:
     {
       Lane& l = this->Lanes[i];
       crossed[i] = false;
-      if (l.Pixel < 0)
+      if (l.Pixel < 0 || !l.Kept)
       {
-        continue;
+        continue; // a sample outside the region leaves the interval as it is
       }
       int& k = l.IsoInterval;
       if (l.N == 0)
@@ -1185,10 +1233,11 @@ private:
   long Dim[3];
   int Channels = 1;    // colour functions: 1 (grey) or 3
   int OutChannels = 1; // composited colours: 3 when lit (the lights have colours)
+  bool Clipped = false; // a sample region (clipping planes, cropping) is set
   bool Nearest = false;
   BlendMode Blend = BlendMode::Composite;
   std::vector<V> Iso;
-  V NormalizationLo, NormalizationWidth, AverageLo, AverageHi;
+  V NormalizationLo, NormalizationHi, NormalizationWidth, AverageLo, AverageHi;
   bool Skipping = false;
   bool ZeroSkipping = false;
   double ColourSampleLimit = 0.0;

@@ -146,7 +146,7 @@ bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, con
 {
   const StageLanes lanes(kernels, settings.Formats);
   return SimdIntegratorAvailable() && settings.Interpolation == SampleInterpolation::Linear &&
-    settings.Blend == BlendMode::Composite && !settings.Lighting.Shade &&
+    settings.Blend == BlendMode::Composite && !settings.Lighting.Shade && !settings.Region.Active() &&
     (lanes.Native || lanes.Rounded || lanes.ErrorFree || lanes.Double);
 }
 

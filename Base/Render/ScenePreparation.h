@@ -7,6 +7,7 @@
 
 #include "FastArithmetic.h"
 #include "NumberFormat.h"
+#include "SampleRegion.h"
 #include "TransferFunction.h"
 
 #include <array>
@@ -106,6 +107,8 @@ struct IntegrationSettings
   // (vtkVolumeMapper::AverageIPScalarRange).
   double AverageRange[2] = { -std::numeric_limits<double>::max(), std::numeric_limits<double>::max() };
   LightingSettings Lighting;
+  // Clipping planes and cropping: the samples that count (SampleRegion.h).
+  SampleRegion Region;
   // Opacity-correction exponent d / d_r, given as a quotient of two doubles and
   // rounded once to the correction format: (1, s) when d_r is one voxel.
   double CorrectionNumerator = 1.0;

@@ -9,6 +9,7 @@
 #include "TestHarness.h"
 #include "TestScenes.h"
 
+#include <array>
 #include <cinttypes>
 #include <cstdint>
 #include <cstdlib>
@@ -206,11 +207,45 @@ Scene RandomScene(std::mt19937_64& rng)
       }
     }
   }
+  // A quarter of the scenes with a sample region: 1-3 clipping planes
+  // through the volume (index space), cropping planes and flags, or both.
+  if (rng() % 4 == 0)
+  {
+    SampleRegion& r = s.Settings.Region;
+    const int kind = static_cast<int>(rng() % 3);
+    if (kind != 1)
+    {
+      const int planes = 1 + static_cast<int>(rng() % 3);
+      for (int j = 0; j < planes; ++j)
+      {
+        std::array<double, 4> p;
+        double dot = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          p[k] = Uniform(rng, -1.0, 1.0);
+          dot += p[k] * Uniform(rng, 0.2, 0.8) * (d[k] - 1);
+        }
+        p[3] = -dot;
+        r.Planes.push_back(p);
+      }
+    }
+    if (kind != 0)
+    {
+      r.Cropping = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        r.CropLo[k] = Uniform(rng, -0.5, 0.5 * d[k]);
+        r.CropHi[k] = Uniform(rng, r.CropLo[k], d[k]);
+      }
+      r.CropFlags = static_cast<int>(rng() & 0x7ffffff);
+    }
+  }
   char buf[256];
-  std::snprintf(buf, sizeof buf, "dims %dx%dx%d s=%g p=%d..%d channels=%d %s %s %s%s", d[0], d[1], d[2],
+  std::snprintf(buf, sizeof buf, "dims %dx%dx%d s=%g p=%d..%d channels=%d %s %s %s%s%s", d[0], d[1], d[2],
     sv, s.Settings.Formats.Formats[0].Precision, s.Settings.Formats.Formats[4].Precision,
     channels, s.Camera.Parallel ? "parallel" : "perspective", SampleInterpolationName(s.Settings.Interpolation),
-    BlendModeName(s.Settings.Blend), s.Settings.Lighting.Shade ? " lit" : "");
+    BlendModeName(s.Settings.Blend), s.Settings.Lighting.Shade ? " lit" : "",
+    s.Settings.Region.Active() ? " region" : "");
   s.Description = buf;
   return s;
 }

@@ -17,6 +17,7 @@
 #include <mpfr.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -221,6 +222,35 @@ void Composite(const Scene& sc, double v, const double pos[3], const double dir[
 
 // One ray, every operation in binary64; s is 1 or 2 (the correction
 // exponent 1/s is then exact and x^(1/2) is sqrt).
+// The sample region as docs/numerics.md 3.12 states it, written apart from
+// SampleRegion::Keeps: every plane's sum in its order, then the cropping
+// region from the count of planes at or below the position per axis.
+bool InRegion(const Scene& sc, const double pos[3], bool* inPlanes)
+{
+  const SampleRegion& r = sc.Settings.Region;
+  for (const auto& p : r.Planes)
+  {
+    const double sum = ((p[0] * pos[0] + p[1] * pos[1]) + p[2] * pos[2]) + p[3];
+    if (!(sum >= 0.0))
+    {
+      return false;
+    }
+  }
+  *inPlanes = true;
+  if (!r.Cropping)
+  {
+    return true;
+  }
+  int bit = 0, scale = 1;
+  for (int k = 0; k < 3; ++k)
+  {
+    const int below = pos[k] < r.CropLo[k] ? 0 : (pos[k] < r.CropHi[k] ? 1 : 2);
+    bit += below * scale;
+    scale *= 3;
+  }
+  return ((r.CropFlags >> bit) & 1) != 0;
+}
+
 void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4])
 {
   const IntegrationSettings& st = sc.Settings;
@@ -232,6 +262,7 @@ void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4]
   double C[3] = { 0, 0, 0 }, A = 0.0;
   double pos[3] = { ray.Entry[0], ray.Entry[1], ray.Entry[2] };
   double extreme = 0.0, sum = 0.0;
+  bool hasExtreme = false, inPlanes = false;
   long long counted = 0;
   std::vector<double> iso = st.IsoValues;
   std::sort(iso.begin(), iso.end());
@@ -250,6 +281,10 @@ void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4]
         pos[j] += ray.Step[j];
       }
     }
+    if (!InRegion(sc, pos, &inPlanes))
+    {
+      continue; // taken, and it does nothing (the grid does not move)
+    }
     const double v = Sample(sc, pos);
     switch (st.Blend)
     {
@@ -261,9 +296,10 @@ void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4]
       }
       case BlendMode::MaximumIntensity:
       case BlendMode::MinimumIntensity:
-        if (n == 0 || (st.Blend == BlendMode::MaximumIntensity ? v > extreme : v < extreme))
+        if (!hasExtreme || (st.Blend == BlendMode::MaximumIntensity ? v > extreme : v < extreme))
         {
           extreme = v;
+          hasExtreme = true;
         }
         break;
       case BlendMode::AverageIntensity:
@@ -315,6 +351,15 @@ void ReferenceRay(const Scene& sc, const RaySetup& ray, double s, double rgba[4]
     {
       break;
     }
+  }
+  if ((st.Blend == BlendMode::MaximumIntensity || st.Blend == BlendMode::MinimumIntensity) && !hasExtreme)
+  {
+    if (!inPlanes)
+    {
+      return; // clipped away: no pixel
+    }
+    // Every sample cropped: the scalar range's end VTK's shader starts from.
+    extreme = st.Blend == BlendMode::MaximumIntensity ? st.NormalizationRange[0] : st.NormalizationRange[1];
   }
   if (st.Blend == BlendMode::MaximumIntensity || st.Blend == BlendMode::MinimumIntensity)
   {
@@ -441,6 +486,41 @@ Scene RandomScene(std::mt19937_64& rng, double s)
     sc.Settings.AverageRange[0] = 40.0;
     sc.Settings.AverageRange[1] = 200.0;
   }
+  // A third of the scenes clipped, cropped or both.
+  if (rng() % 3 == 0)
+  {
+    SampleRegion& r = sc.Settings.Region;
+    const int kind = static_cast<int>(rng() % 3);
+    const int* d = sc.Grid.Dimensions;
+    if (kind != 1)
+    {
+      for (int j = 1 + static_cast<int>(rng() % 2); j > 0; --j)
+      {
+        std::array<double, 4> p;
+        double through = 0.0;
+        for (int k = 0; k < 3; ++k)
+        {
+          p[k] = Uniform(rng, -1.0, 1.0);
+          through += p[k] * Uniform(rng, 0.3, 0.7) * (d[k] - 1);
+        }
+        p[3] = -through;
+        r.Planes.push_back(p);
+      }
+    }
+    if (kind != 0)
+    {
+      r.Cropping = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        r.CropLo[k] = Uniform(rng, 0.0, 0.5 * (d[k] - 1));
+        r.CropHi[k] = Uniform(rng, r.CropLo[k], d[k] - 1.0);
+      }
+      // VTK's presets half the time (vtkVolumeMapper.h: sub-volume, fence,
+      // inverted fence, cross, inverted cross), else random flags.
+      const int presets[] = { 0x0002000, 0x2ebfeba, 0x5140145, 0x0417410, 0x7be8bef };
+      r.CropFlags = (rng() & 1) ? presets[rng() % 5] : static_cast<int>(rng() & 0x7ffffff);
+    }
+  }
   return sc;
 }
 
@@ -465,7 +545,7 @@ void CheckAgainstReference()
   std::mt19937_64 rng(20261222);
   long pixels = 0, hit = 0, mismatches = 0;
   long perMode[6] = { 0, 0, 0, 0, 0, 0 };
-  long lit = 0;
+  long lit = 0, regionHits = 0;
   for (int n = 0; n < 400; ++n)
   {
     const double s = (n & 1) ? 2.0 : 1.0;
@@ -490,6 +570,7 @@ void CheckAgainstReference()
           ++pixels;
           hit += ray.Samples > 0;
           perMode[static_cast<int>(sc.Settings.Blend)] += ray.Samples > 0 && got[3] != 0.0;
+          regionHits += sc.Settings.Region.Active() && ray.Samples > 0 && got[3] != 0.0;
           lit += sc.Settings.Lighting.Shade && ray.Samples > 0 && got[3] != 0.0 &&
             (sc.Settings.Blend == BlendMode::Composite || sc.Settings.Blend == BlendMode::Isosurface);
           if (std::memcmp(ref, got, sizeof ref) != 0)
@@ -512,8 +593,9 @@ void CheckAgainstReference()
     // Every mode must have drawn something, or the comparison shows nothing.
     PDVR_CHECK(perMode[m] > 100);
   }
-  std::printf(", lit %ld\n", lit);
+  std::printf(", lit %ld, clipped or cropped %ld\n", lit, regionHits);
   PDVR_CHECK(lit > 1000);
+  PDVR_CHECK(regionHits > 1000);
   PDVR_CHECK(mismatches == 0);
   PDVR_CHECK(hit > pixels / 5);
 }

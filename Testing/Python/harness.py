@@ -86,10 +86,11 @@ def blend_scene_property(lo, hi, nearest=False):
     return prop
 
 
-def precision_image(image, prop, camera, size, s, blend):
+def precision_image(image, prop, camera, size, s, blend, setup=None):
     """Our mapper's image of the scene at fp64 (rows from the bottom,
     premultiplied RGBA), s samples per voxel, the property's opacity unit
-    distance, VTK blend mode `blend`; a failed render is a failed check."""
+    distance, VTK blend mode `blend`; setup(mapper) sets more of the mapper
+    (clipping planes, cropping); a failed render is a failed check."""
     from precisiondvr import render as R
     from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
     from vtkmodules.vtkRenderingCore import vtkVolume
@@ -97,6 +98,8 @@ def precision_image(image, prop, camera, size, s, blend):
     mapper.SetInputData(image)
     R.set_values(mapper, {"Format": "fp64", "SamplesPerVoxel": s, "VoxelOpacityUnitDistance": 0})
     mapper.SetBlendMode(blend)
+    if setup is not None:
+        setup(mapper)
     volume = vtkVolume()
     volume.SetMapper(mapper)
     volume.SetProperty(prop)
@@ -105,13 +108,14 @@ def precision_image(image, prop, camera, size, s, blend):
     return R.to_numpy(mapper.GetOutputImage()).copy()
 
 
-def real_image(renderer, image, prop, camera, size, sample_distance, blend_mode=0, light_kit=False):
+def real_image(renderer, image, prop, camera, size, sample_distance, blend_mode=0, light_kit=False, setup=None):
     """The image VTK's own mapper draws (`renderer`: "vtk-gpu" or
     "vtk-fixed-point"; vtkRealMapperImage, the audit's real renderer) as
     an H x W x 4 array of floats k / 255 (premultiplied, rows from the
     bottom), and a record of how it was drawn. blend_mode: VTK's blend mode
     number; light_kit: VTK's light kit (ParaView's default lights) instead
-    of the headlight. A failed render raises, naming the problem."""
+    of the headlight; setup(real) sets more (its clipping planes and
+    cropping). A failed render raises, naming the problem."""
     import numpy as np
     from precisiondvr import render as R
     from precisiondvr_vtk.PrecisionDVRAudit import vtkRealMapperImage
@@ -120,6 +124,8 @@ def real_image(renderer, image, prop, camera, size, sample_distance, blend_mode=
     real.SetSampleDistance(sample_distance)
     real.SetBlendMode(blend_mode)
     real.SetLightKit(light_kit)
+    if setup is not None:
+        setup(real)
     if not real.Render(image, prop, camera, size[0], size[1]):
         raise RuntimeError("%s did not render: %s" % (renderer, real.GetLastError()))
     rgba = np.asarray(R.to_numpy(real.GetOutputImage()), dtype=np.float64).copy()

@@ -129,6 +129,12 @@ PROPERTY_VARIANTS = [
     # without jitter): 21.7 dB on Marschner-Lobb, 19.8 dB on head-mr.
     ("Isosurface", {"BlendMode": "Isosurface", "IsosurfaceValues": "40%,70%", "SamplesPerVoxel": "stock"},
      {"BlendMode": "Composite", "SamplesPerVoxel": 2.0}, 18.0),
+    # ParaView's cropping box (CroppingOrigin + bounds x CroppingScale) with
+    # VTK's default flags, the sub-volume. The stock Volume's GPU mapper
+    # places its planes half a texel off (test_clipping_cropping), so its
+    # faces cut a slightly other box than ours.
+    ("Cropping", {"UseCropping": 1, "CroppingOrigin": [0.0, 0.0, 0.0], "CroppingScale": [0.8, 0.8, 0.8]},
+     {"UseCropping": 0, "CroppingScale": [1.0, 1.0, 1.0]}, 18.0),
     # The material, lit by ParaView's default light kit.
     ("Shade", {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0},
      {"Shade": 0}, 25.0),

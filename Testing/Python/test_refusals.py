@@ -14,8 +14,8 @@ back, the image is bit for bit the one before. ParaView's Cubic
 interpolation (its default, which VTK 9.2 stores as Linear) is honoured.
 
 Through VTK alone: the mapper's Slice blend mode, Average Intensity under
-the vtk-fixed-point profile, its cropping, a clipping plane and a gradient
-opacity function make ComputeImage fail with the setting's name and a zero
+the vtk-fixed-point profile, cropping and a clipping plane under a renderer
+profile and a gradient opacity function make ComputeImage fail with the setting's name and a zero
 image (the other blend modes render, without a profile and under both;
 Nearest interpolation renders under both profiles); a renderer profile
 given a shaded property, or the fixed-point profile given Isosurface,
@@ -167,7 +167,18 @@ for name in ("vtk-gpu", "vtk-fixed-point"):
 honoured("Isosurface blending under the vtk-gpu profile",
          {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-gpu"},
          {"BlendMode": "Composite", "RendererProfile": "idealized (the formats below)"})
-refused("Cropping", "Use Cropping", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5]}, {"UseCropping": 0})
+# Cropping is computed by the idealized pipeline (test_clipping_cropping,
+# test_matches_stock_volume), not yet by the renderer profiles, nor by the
+# precision study.
+honoured("Cropping without a profile", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5]}, {"UseCropping": 0})
+rep.UseCropping = 1
+rep.UpdatePropertyInformation()
+study = rep.GetPropertyValue("StudyRefusedSettings")
+check(study.startswith("Use Cropping: the precision study"), "Cropping: the study refuses it by name (%s)" % study)
+rep.UseCropping = 0
+refused("Cropping under a renderer profile", "Use Cropping",
+        {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5], "RendererProfile": "vtk-gpu"},
+        {"UseCropping": 0, "RendererProfile": "idealized (the formats below)"})
 refused("a separate opacity array", "Use Separate Opacity Array",
         {"UseSeparateOpacityArray": 1, "OpacityArrayName": ["POINTS", "RTData"]}, {"UseSeparateOpacityArray": 0},
         stock_differs=False)
@@ -215,7 +226,8 @@ vtk_refusal("average intensity under the vtk-fixed-point profile", "Blend Mode A
             lambda m, p: (m.SetBlendMode(3), m.GetRenderSettings().SetRendererProfile("vtk-fixed-point")))
 vtk_refusal("slice", "Blend Mode Slice", lambda m, p: m.SetBlendModeToSlice())
 vtk_refusal("an unknown blend mode", "Blend Mode 9", lambda m, p: m.SetBlendMode(9))
-vtk_refusal("cropping", "Use Cropping", lambda m, p: m.CroppingOn())
+vtk_refusal("cropping under a renderer profile", "Use Cropping",
+            lambda m, p: (m.CroppingOn(), m.GetRenderSettings().SetRendererProfile("vtk-gpu")))
 
 
 def add_plane(m, p):
@@ -226,7 +238,16 @@ def add_plane(m, p):
     m.AddClippingPlane(plane)
 
 
-vtk_refusal("a clipping plane", "clipping planes (1)", add_plane)
+vtk_refusal("a clipping plane under a renderer profile", "clipping planes (1)",
+            lambda m, p: (add_plane(m, p), m.GetRenderSettings().SetRendererProfile("vtk-fixed-point")))
+vtk_refusal("a clipped voxel intensity", "clipped voxel intensity",
+            lambda m, p: (add_plane(m, p), p.SetUseClippedVoxelIntensity(1)))
+# Without a profile both are computed (test_clipping_cropping).
+for label, configure in (("cropping", lambda m: m.CroppingOn()), ("a clipping plane", lambda m: add_plane(m, None))):
+    volume, m = R.make_volume(image, op, col, {"Format": "fp32"})
+    configure(m)
+    check(m.ComputeImage(volume, R.default_camera(image), 32, 32) and m.GetLastError() == "",
+          "VTK: %s renders without a profile (%s)" % (label, m.GetLastError()))
 
 
 def gradient_opacity(m, p):
