@@ -86,6 +86,21 @@ def blend_scene_property(lo, hi, nearest=False):
     return prop
 
 
+def smallest_spacing(image):
+    """The voxel size the samples per voxel refer to: the smallest spacing
+    over the axes with more than one point."""
+    spacing, dims = image.GetSpacing(), image.GetDimensions()
+    return min(abs(spacing[k]) for k in range(3) if dims[k] > 1)
+
+
+def blend_scene(image):
+    """The blend-mode tests' scene of `image`: (blend_scene_property over its
+    finite range, the CLI's default camera, the smallest spacing)."""
+    from precisiondvr import render as R
+    lo, hi = image.GetPointData().GetScalars().GetFiniteRange(0)
+    return blend_scene_property(lo, hi), R.default_camera(image), smallest_spacing(image)
+
+
 def precision_image(image, prop, camera, size, s, blend, setup=None):
     """Our mapper's image of the scene at fp64 (rows from the bottom,
     premultiplied RGBA), s samples per voxel, the property's opacity unit

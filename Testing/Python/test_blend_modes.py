@@ -12,12 +12,8 @@ Scenes: Marschner-Lobb 40^3 (built in) and the held-out MRI head-mr from
 shared/data; without that folder the built-in scene still runs and the test
 exits 77 (skipped, never passed)."""
 
-import numpy as np
-
-from precisiondvr import render as R
-
 import harness
-from harness import blend_scene_property, check, finish, precision_image, real_image, snr_db
+from harness import blend_scene, check, precision_image, real_image, snr_db
 
 SIZE = (128, 128)
 S = 2.0  # samples per voxel: the GPU mapper's sample distance is voxel / S
@@ -35,12 +31,7 @@ MODES = [  # (name, VTK blend mode, least SNR against the GPU mapper)
 
 
 def compare(label, image):
-    lo, hi = image.GetPointData().GetScalars().GetFiniteRange(0)
-    prop = blend_scene_property(lo, hi)
-    camera = R.default_camera(image)
-    spacing = image.GetSpacing()
-    dims = image.GetDimensions()
-    voxel = min(abs(spacing[k]) for k in range(3) if dims[k] > 1)
+    prop, camera, voxel = blend_scene(image)
     images = {}
     for name, blend, least in MODES:
         gpu, record = real_image("vtk-gpu", image, prop, camera, SIZE, voxel / S, blend_mode=blend)

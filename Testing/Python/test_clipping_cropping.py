@@ -21,10 +21,9 @@ Scenes: Marschner-Lobb 40^3 (built in) and the held-out MRI head-mr from
 shared/data; without that folder the built-in scene still runs and the test
 exits 77 (skipped, never passed)."""
 
-from precisiondvr import render as R
 
 import harness
-from harness import blend_scene_property, check, precision_image, real_image, snr_db
+from harness import blend_scene, check, precision_image, real_image, snr_db
 
 SIZE = (128, 128)
 S = 2.0  # samples per voxel: the GPU mapper's sample distance is voxel / S
@@ -92,12 +91,7 @@ def regions(image):
 
 
 def compare(label, image):
-    lo, hi = image.GetPointData().GetScalars().GetFiniteRange(0)
-    prop = blend_scene_property(lo, hi)
-    camera = R.default_camera(image)
-    spacing = image.GetSpacing()
-    dims = image.GetDimensions()
-    voxel = min(abs(spacing[k]) for k in range(3) if dims[k] > 1)
+    prop, camera, voxel = blend_scene(image)
     for blend, mode in ((0, "composite"), (1, "maximum")):
         plain = precision_image(image, prop, camera, SIZE, S, blend)
         for name, least, ours, real in regions(image):

@@ -20,6 +20,7 @@ its profile must refuse them by name.
 Scenes: Marschner-Lobb 40^3 (built in) and the held-out MRI head-mr from
 shared/data; without that folder the built-in scene still runs and the test
 exits 77 (skipped, never passed)."""
+
 import math
 import sys
 
@@ -28,7 +29,7 @@ import numpy as np
 from precisiondvr import render as R
 
 import harness
-from harness import blend_scene_property, check, finish, precision_image, real_image, snr_db
+from harness import blend_scene_property, check, precision_image, real_image, snr_db
 
 SIZE = (128, 128)
 S = 2.0  # the real mappers' samples per voxel

@@ -17,6 +17,7 @@ Scenes: Marschner-Lobb 40^3 (built in; a cube, so VTK's light-kit normals
 are not distorted, see docs/numerics.md 3.11) and the held-out MRI head-mr
 from shared/data; without that folder the built-in scene still runs and the
 test exits 77 (skipped, never passed)."""
+
 import math
 
 from precisiondvr import render as R
@@ -25,7 +26,7 @@ from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkLightKit, 
                                          vtkVolumeProperty)
 
 import harness
-from harness import check, finish, real_image
+from harness import check, real_image
 
 SIZE = (128, 128)
 S = 2.0
@@ -96,8 +97,7 @@ def snr_db(reference, test):
 def compare(label, image):
     lo, hi = image.GetPointData().GetScalars().GetFiniteRange(0)
     camera = R.default_camera(image)
-    spacing, dims = image.GetSpacing(), image.GetDimensions()
-    voxel = min(abs(spacing[k]) for k in range(3) if dims[k] > 1)
+    voxel = harness.smallest_spacing(image)
     for name, light_kit, blend, least in CASES:
         lit_prop = scene_property(lo, hi, True)
         gpu, record = real_image("vtk-gpu", image, lit_prop, camera, SIZE, voxel / S,
