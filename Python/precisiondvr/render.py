@@ -57,10 +57,62 @@ def make_volume_settings_check(values):
     return settings.GetValidationError()
 
 
+# VTK's vtkVolumeMapper blend modes the Precision Volume computes (Slice is
+# refused), by the CLI's names.
+BLEND_MODES = {"composite": 0, "maximum": 1, "minimum": 2, "average": 3, "additive": 4, "isosurface": 5}
+
+
+def scene_lights(camera, light_kit):
+    """The lights a render view with this camera lights a shaded volume by:
+    VTK's light kit (ParaView's default lights) placed for the camera, or
+    None (the mapper's headlight)."""
+    if not light_kit:
+        return None
+    from vtkmodules.vtkRenderingCore import vtkLightKit, vtkRenderer
+    ren = vtkRenderer()
+    ren.SetActiveCamera(camera)
+    vtkLightKit().AddLightsToRenderer(ren)
+    ren.UpdateLightsGeometryToFollowCamera()
+    return ren.GetLights()
+
+
+def apply_scene(volume, camera, scene):
+    """The scene beyond the transfer function (docs/numerics.md 2.5, 3.10-3.12)
+    on a volume with our mapper, from a dict (every key optional): shade,
+    light_kit, ambient, diffuse, specular, specular_power, blend (a
+    BLEND_MODES name), iso_values, interpolation ("linear", "nearest"),
+    crop (six region planes in data coordinates), crop_flags (VTK's region
+    flags), clip (a list of (ox, oy, oz, nx, ny, nz) planes)."""
+    from vtkmodules.vtkCommonDataModel import vtkPlane
+    mapper, prop = volume.GetMapper(), volume.GetProperty()
+    if scene.get("shade"):
+        prop.ShadeOn()
+        for key, setter in (("ambient", prop.SetAmbient), ("diffuse", prop.SetDiffuse),
+                            ("specular", prop.SetSpecular), ("specular_power", prop.SetSpecularPower)):
+            if scene.get(key) is not None:
+                setter(scene[key])
+        mapper.SetComputeImageLights(scene_lights(camera, scene.get("light_kit")))
+    mapper.SetBlendMode(BLEND_MODES[scene.get("blend", "composite")])
+    for i, v in enumerate(scene.get("iso_values") or []):
+        prop.GetIsoSurfaceValues().SetValue(i, v)
+    if scene.get("interpolation", "linear") == "nearest":
+        prop.SetInterpolationTypeToNearest()
+    if scene.get("crop"):
+        mapper.SetCropping(1)
+        mapper.SetCroppingRegionPlanes(scene["crop"])
+        mapper.SetCroppingRegionFlags(scene.get("crop_flags", 0x2000))
+    for plane in scene.get("clip") or []:
+        p = vtkPlane()
+        p.SetOrigin(plane[:3])
+        p.SetNormal(plane[3:])
+        mapper.AddClippingPlane(p)
+
+
 def make_volume(image, opacity, colour, mapper_settings, unit_distance=None):
     """A vtkVolume with our mapper configured from a dict of Set<Name> values
     (render settings and the mapper's own; unit_distance: the property's
-    scalar opacity unit distance, else VTK's 1)."""
+    scalar opacity unit distance, else VTK's 1). apply_scene adds the rest
+    of a scene."""
     from vtkmodules.vtkRenderingCore import vtkVolume, vtkVolumeProperty
     from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
     mapper = vtkPrecisionVolumeMapper()
@@ -78,9 +130,13 @@ def make_volume(image, opacity, colour, mapper_settings, unit_distance=None):
     return volume, mapper
 
 
-def render(image, opacity, colour, camera, size, mapper_settings, unit_distance=None):
-    """Returns (float RGBA vtkImageData copy, seconds, samples)."""
+def render(image, opacity, colour, camera, size, mapper_settings, unit_distance=None, scene=None):
+    """Returns (float RGBA vtkImageData copy, seconds, samples); scene:
+    apply_scene's dict (Shade, blend mode, interpolation, cropping,
+    clipping), default the plain composite scene."""
     volume, mapper = make_volume(image, opacity, colour, mapper_settings, unit_distance)
+    if scene:
+        apply_scene(volume, camera, scene)
     ok = mapper.ComputeImage(volume, camera, size[0], size[1])
     if not ok:
         raise RenderError(mapper.GetLastError() or "render failed")

@@ -35,6 +35,35 @@ with tempfile.TemporaryDirectory() as tmp:
     rc, so, se = run("compare", out + ".vti", out + ".vti")
     check(rc == 0 and json.loads(so)["snr_db"] == "inf", "compare of identical images gives inf")
 
+    # The scene beyond the transfer function (issue 27): each option changes
+    # the image and is recorded; bad combinations are named.
+    plain = os.path.join(tmp, "plain")
+    rc, so, se = run("render", "--size", "24", "--out", plain)
+    check(rc == 0, "plain render (%s)" % se.strip()[-200:])
+    variants = [("shade", ["--shade", "--light-kit", "--specular", "0.5"]),
+                ("maximum", ["--blend", "maximum"]),
+                ("isosurface", ["--blend", "isosurface", "--iso-values", "0.4,0.7"]),
+                ("nearest", ["--interpolation", "nearest"]),
+                ("crop", ["--crop=-0.5,0.5,-0.5,0.5,-0.5,0.5", "--crop-flags", "0x2ebfeba"]),
+                ("clip", ["--clip", "0,0,0,1,0.2,0", "--clip", "0,0,0,0,0,1"])]
+    for name, options in variants:
+        path = os.path.join(tmp, name)
+        rc, so, se = run("render", "--size", "24", "--out", path, *options)
+        rec = json.load(open(path + ".json")) if rc == 0 else {}
+        rc2, so2, se2 = run("compare", plain + ".vti", path + ".vti") if rc == 0 else (1, "{}", "")
+        changed = rc2 == 0 and not json.loads(so2)["identical"]
+        check(rc == 0 and changed and rec["scene"]["blend"] in ("composite", "maximum", "isosurface"),
+              "render %s: another image than the plain scene's, recorded (%s)" % (" ".join(options),
+                                                                                  se.strip()[-200:]))
+    check(rec.get("scene", {}).get("clip") == [[0, 0, 0, 1, 0.2, 0], [0, 0, 0, 0, 0, 1]],
+          "the JSON records the clipping planes (%s)" % rec.get("scene", {}).get("clip"))
+    for options, words in ((["--specular", "0.5"], "add --shade"), (["--blend", "isosurface"], "--iso-values"),
+                           (["--clip", "0,0,0,0,0,0"], "normal"), (["--crop", "1,2,3"], "cropping planes"),
+                           (["--shade", "--profile", "vtk-gpu"], "plain scene")):
+        rc, so, se = run("render", "--size", "16", "--out", os.path.join(tmp, "bad"), *options)
+        check(rc == 2 and words in se and not os.path.exists(os.path.join(tmp, "bad.json")),
+              "render %s: a clear error naming it, nothing written (%s)" % (" ".join(options), se.strip()[-160:]))
+
     locked = os.path.join(tmp, "locked")
     os.mkdir(locked)
     os.chmod(locked, 0o500)

@@ -185,6 +185,87 @@ def add_render_options(p):
     p.add_argument("--threads", type=int, default=0, help="worker threads (0: all cores)")
 
 
+def _numbers(count, what):
+    def parse(text):
+        try:
+            v = [float(x) for x in text.split(",")]
+        except ValueError:
+            v = []
+        if (count and len(v) != count) or not v or not all(math.isfinite(x) for x in v):
+            raise argparse.ArgumentTypeError("%s %r must be %s finite numbers separated by commas"
+                                             % (what, text, count or "one or more"))
+        return v
+    return parse
+
+
+def _crop_flags(text):
+    try:
+        v = int(text, 0)
+    except ValueError:
+        v = -1
+    if not 0 <= v < 1 << 27:
+        raise argparse.ArgumentTypeError("cropping region flags %r must be an integer of 27 bits (0x2000: the "
+                                         "middle region)" % text)
+    return v
+
+
+def add_scene_options(p):
+    """The scene beyond the transfer function, as VTK's volume property and
+    mapper hold it (docs/numerics.md 3.10-3.12): lighting, blend mode,
+    interpolation, cropping, clipping planes."""
+    from ..render import BLEND_MODES
+    g = p.add_argument_group("scene (as VTK's volume property and mapper hold it)")
+    g.add_argument("--shade", action="store_true",
+                   help="light the volume: gradients and the lights (docs/numerics.md 3.11)")
+    g.add_argument("--light-kit", action="store_true",
+                   help="with --shade: VTK's light kit (ParaView's default lights) instead of a headlight")
+    for name, default in (("ambient", 0.1), ("diffuse", 0.7), ("specular", 0.2), ("specular-power", 10.0)):
+        g.add_argument("--" + name, type=float, default=None,
+                       help="with --shade: the material's %s (default VTK's %g)" % (name.replace("-", " "), default))
+    g.add_argument("--blend", choices=sorted(BLEND_MODES, key=BLEND_MODES.get), default="composite",
+                   help="blend mode (default composite; docs/numerics.md 3.10)")
+    g.add_argument("--iso-values", type=_numbers(0, "iso-values"), default=None,
+                   help="with --blend isosurface: the iso-values v1,v2,... in data units")
+    g.add_argument("--interpolation", choices=("linear", "nearest"), default="linear",
+                   help="sampling (default linear, trilinear)")
+    g.add_argument("--crop", type=_numbers(6, "cropping planes"), default=None,
+                   help="cropping region planes x0,x1,y0,y1,z0,z1 in data coordinates (docs/numerics.md 3.12; "
+                        "--crop=-1,... when the first is negative)")
+    g.add_argument("--crop-flags", type=_crop_flags, default=0x2000,
+                   help="with --crop: VTK's cropping region flags (default 0x2000, the sub-volume)")
+    g.add_argument("--clip", type=_numbers(6, "a clipping plane"), action="append", default=None,
+                   help="a clipping plane ox,oy,oz,nx,ny,nz in world coordinates (the side the normal points to "
+                        "is kept; repeat for more)")
+
+
+def scene_options(args):
+    """add_scene_options' values as render.apply_scene's dict, with its
+    combinations checked (UsageError)."""
+    scene = {"shade": args.shade, "light_kit": args.light_kit, "ambient": args.ambient, "diffuse": args.diffuse,
+             "specular": args.specular, "specular_power": args.specular_power, "blend": args.blend,
+             "iso_values": args.iso_values, "interpolation": args.interpolation, "crop": args.crop,
+             "crop_flags": args.crop_flags, "clip": args.clip}
+    if not args.shade and (args.light_kit or any(scene[k] is not None for k in
+                                                 ("ambient", "diffuse", "specular", "specular_power"))):
+        raise UsageError("--light-kit, --ambient, --diffuse, --specular and --specular-power light a shaded "
+                         "volume: add --shade")
+    if (args.blend == "isosurface") != bool(args.iso_values):
+        raise UsageError("--blend isosurface needs --iso-values, and --iso-values needs --blend isosurface")
+    if args.crop_flags != 0x2000 and not args.crop:
+        raise UsageError("--crop-flags needs --crop (the planes)")
+    for plane in args.clip or []:
+        if plane[3] == plane[4] == plane[5] == 0.0:
+            raise UsageError("a clipping plane's normal %s is zero" % plane[3:])
+    return scene
+
+
+def plain_scene(scene):
+    """Whether the scene is the unlit composite trilinear one without a
+    region (what the landscapes and renderer profiles render)."""
+    return not (scene["shade"] or scene["blend"] != "composite" or scene["interpolation"] != "linear"
+                or scene["crop"] or scene["clip"])
+
+
 def add_profile_options(p):
     """--profile and --profile-settings, for the commands that render through
     one (render ignores --p/--format with a profile; a landscape, p-s only,

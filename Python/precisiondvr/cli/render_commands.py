@@ -7,7 +7,8 @@ import time
 
 from .. import data as datasets
 from .. import render as R
-from .arguments import FORMATS, UsageError, _format, _precision, add_profile_options, add_render_options
+from .arguments import (FORMATS, UsageError, _format, _precision, add_profile_options, add_render_options,
+                        add_scene_options, plain_scene, scene_options)
 from .contact_sheets import contact_sweep
 from .scene import mapper_settings, prepare_scene, scene_record, tf_json
 
@@ -38,6 +39,10 @@ def cmd_render(args):
     out = args.out
     if args.profile:
         args.rgb = True  # the real renderers' tables are RGB
+    scene = scene_options(args)
+    if args.profile and not plain_scene(scene):
+        raise UsageError("--profile renders the plain scene as yet (no --shade, --blend, --interpolation, --crop "
+                         "or --clip): the renderer profiles do not take them from the command line")
     image, opacity, colour, camera = prepare_scene(args)
     settings = mapper_settings(args)
     if args.profile:
@@ -47,14 +52,14 @@ def cmd_render(args):
             raise UsageError("--reference-p compares the idealized pipeline; for a profile use "
                              "`precision-dvr audit`")
     else:
-        result, seconds, samples = R.render(image, opacity, colour, camera, args.size, settings)
-    record = {"command": "render", "scene": scene_record(args), "mapper": settings,
+        result, seconds, samples = R.render(image, opacity, colour, camera, args.size, settings, scene=scene)
+    record = {"command": "render", "scene": dict(scene_record(args), **scene), "mapper": settings,
               "render_seconds": seconds, "samples": samples, "code_version": R.code_version(),
               "created": R.now(), "outputs": [out + ".png", out + ".vti", out + ".json"]}
     fid = None
     if args.reference_p:
         ref, _, _ = R.render(image, opacity, colour, camera, args.size,
-                             mapper_settings(args, precision=args.reference_p))
+                             mapper_settings(args, precision=args.reference_p), scene=scene)
         fid = R.fidelity(ref, result)
         record["fidelity_vs_p%d" % args.reference_p] = R.json_safe(fid)
     R.write_vti(result, out + ".vti")
@@ -119,6 +124,7 @@ def add_parsers(sub):
     """render, compare, data, demo and formats, in the order --help lists them."""
     r = sub.add_parser("render", help="render one image")
     add_render_options(r)
+    add_scene_options(r)
     add_profile_options(r)
     r.add_argument("--out", help="output prefix: PREFIX.png, PREFIX.vti, PREFIX.json")
     r.add_argument("--reference-p", type=_precision, default=None,
