@@ -18,15 +18,12 @@ are not distorted, see docs/numerics.md 3.11) and the held-out MRI head-mr
 from shared/data; without that folder the built-in scene still runs and the
 test exits 77 (skipped, never passed)."""
 
-import math
-
 from precisiondvr import render as R
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
-from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkLightKit, vtkRenderer, vtkVolume,
-                                         vtkVolumeProperty)
+from vtkmodules.vtkRenderingCore import vtkColorTransferFunction, vtkVolume, vtkVolumeProperty
 
 import harness
-from harness import check, real_image
+from harness import check, real_image, snr_db
 
 SIZE = (128, 128)
 S = 2.0
@@ -62,18 +59,6 @@ def scene_property(lo, hi, shade):
     return prop
 
 
-def lights_for(camera, light_kit):
-    """The lights a renderer with this camera lights by: VTK's light kit
-    placed for the camera, or None (ComputeImage's headlight)."""
-    if not light_kit:
-        return None
-    ren = vtkRenderer()
-    ren.SetActiveCamera(camera)
-    vtkLightKit().AddLightsToRenderer(ren)
-    ren.UpdateLightsGeometryToFollowCamera()
-    return ren.GetLights()
-
-
 def ours(image, prop, camera, blend, lights):
     from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionVolumeMapper
     mapper = vtkPrecisionVolumeMapper()
@@ -89,11 +74,6 @@ def ours(image, prop, camera, blend, lights):
     return R.to_numpy(mapper.GetOutputImage())
 
 
-def snr_db(reference, test):
-    noise = ((reference - test) ** 2).sum()
-    return math.inf if noise == 0 else 10.0 * math.log10((reference ** 2).sum() / noise)
-
-
 def compare(label, image):
     lo, hi = image.GetPointData().GetScalars().GetFiniteRange(0)
     camera = R.default_camera(image)
@@ -102,7 +82,7 @@ def compare(label, image):
         lit_prop = scene_property(lo, hi, True)
         gpu, record = real_image("vtk-gpu", image, lit_prop, camera, SIZE, voxel / S,
                                  blend_mode=blend, light_kit=light_kit)
-        lights = lights_for(camera, light_kit)
+        lights = R.scene_lights(camera, light_kit)
         mine = ours(image, lit_prop, camera, blend, lights)
         unlit = ours(image, scene_property(lo, hi, False), camera, blend, lights)
         snr = snr_db(gpu[:, :, :3], mine[:, :, :3])
