@@ -298,6 +298,12 @@ void pqPrecisionAdvisorDock::renderAudit()
   const int side = panel->longestSide();
   QString stale;
   const pqPrecisionAdvisorModel::Audit* a = this->Model->audit(side, &stale);
+  // A failure speaks of its scene only (Shade on, say): once that changed
+  // it is not shown; a result of another scene is, marked as such.
+  if (a && a->Failed && !stale.isEmpty())
+  {
+    a = nullptr;
+  }
   auto* running = this->Jobs->isRunning() ? qobject_cast<pqPrecisionAuditJob*>(this->Jobs->job()) : nullptr;
   const bool ofThisData = running && running->scene().Identity == scene.Identity;
   const bool stock = scene.Kind == pqPrecisionAdvisorScene::STOCK_VOLUME;
@@ -312,8 +318,8 @@ void pqPrecisionAdvisorDock::renderAudit()
   }
   if (a)
   {
-    panel->setStatus(stale.isEmpty() || a->Failed ? a->Text : tr("Audited another scene of %1 (%2 changed since).")
-                                                                  .arg(scene.DataName, stale),
+    panel->setStatus(stale.isEmpty() ? a->Text : tr("Audited another scene of %1 (%2 changed since).")
+                                                   .arg(scene.DataName, stale),
       a->Failed);
     if (a->Failed)
     {
@@ -413,10 +419,22 @@ void pqPrecisionAdvisorDock::renderJob()
   if (!running)
   {
     this->Refusal.clear();
+    // An outcome belongs to the scene it was made for: a refusal naming
+    // Shade goes once Shade is off, "Audit done" once another data set is
+    // active.
+    if (!this->JobMessage.isEmpty() && this->JobMessageScene != this->Model->scene().OutcomeKey())
+    {
+      this->JobMessage.clear();
+      this->JobMessageFailed = false;
+    }
   }
   const QString refusal =
     this->Refusal.isEmpty() ? QString() : QString("<br><span style=\"color:#a00000\">%1</span>").arg(this->Refusal.toHtmlEscaped());
-  if (running)
+  if (running && qobject_cast<pqPrecisionAuditJob*>(job))
+  {
+    ui.JobStatus->setText(refusal); // the Audit panel shows its progress: not twice
+  }
+  else if (running)
   {
     ui.JobStatus->setText(job->progress().toHtmlEscaped().replace('\n', "<br>") + refusal);
   }
@@ -457,6 +475,7 @@ void pqPrecisionAdvisorDock::audit()
 void pqPrecisionAdvisorDock::jobFinished(pqPrecisionJob* job, int state)
 {
   this->JobMessage = job->outcome();
+  this->JobMessageScene = this->Model->scene().OutcomeKey();
   this->JobMessageFailed = state == pqPrecisionJob::FAILED;
   if (auto* compare = qobject_cast<pqPrecisionCompareJob*>(job))
   {
@@ -525,6 +544,7 @@ void pqPrecisionAdvisorDock::loadModel()
   if (!file.isEmpty() && !this->Model->loadModel(file, &error))
   {
     this->JobMessage = error;
+    this->JobMessageScene = this->Model->scene().OutcomeKey();
     this->JobMessageFailed = true;
     this->renderJob();
   }

@@ -69,6 +69,7 @@ private:
   pqPrecisionJobController* Jobs;
   pqPrecisionFrameCosts* Costs;
   QString JobMessage; // the last job's outcome
+  QString JobMessageScene; // the OutcomeKey of the scene it speaks of
   bool JobMessageFailed = false;
   QString Refusal; // why a job asked for while one ran was refused (shown until that one ends)
   bool Rendering = false;

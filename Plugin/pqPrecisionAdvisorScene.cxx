@@ -173,6 +173,12 @@ QString pqPrecisionAdvisorScene::AuditKey(int longestSide) const
     Part("the audit's image size", QString::number(longestSide));
 }
 
+QString pqPrecisionAdvisorScene::OutcomeKey() const
+{
+  return this->Parts("result") + Part("the representation", QString::number(this->Kind)) +
+    Part("the refused settings", this->Refusal);
+}
+
 QString pqPrecisionAdvisorScene::Difference(const QString& was, const QString& now)
 {
   auto parse = [](const QString& key) {

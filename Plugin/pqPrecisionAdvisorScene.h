@@ -68,6 +68,12 @@ public:
   QString ComparisonKey() const;
   /** What an audit of this view at at most longestSide pixels depends on. */
   QString AuditKey(int longestSide) const;
+  /**
+   * What a job's outcome line ("Fit refused: ... Shade", "Audit done")
+   * speaks of: the data, its colouring, the representation and the refused
+   * settings, not the camera. The line goes when this changes.
+   */
+  QString OutcomeKey() const;
   /** What differs between the scene of key `was` and now, in words ("" when nothing). */
   static QString Difference(const QString& was, const QString& now);
 

@@ -244,6 +244,18 @@ QString pqPrecisionAuditJob::progress() const
   // comma lists get spaces to wrap at.
   QString line = this->Message;
   line.replace(QRegularExpression(",(?=\\S)"), ", ");
+  // The record's numbers round-trip (s=4.056168151475392); six digits
+  // read better here (QString::number: no locale).
+  static const QRegularExpression longNumber("\\d+\\.\\d{7,}");
+  for (QRegularExpressionMatch m = longNumber.match(line); m.hasMatch(); m = longNumber.match(line, m.capturedStart()))
+  {
+    const QString shorter = QString::number(m.captured(0).toDouble(), 'g', 6);
+    line.replace(m.capturedStart(), m.capturedLength(), shorter);
+    if (shorter.length() >= m.capturedLength())
+    {
+      break; // nothing shorter: stop rather than loop
+    }
+  }
   return tr("Auditing %1... %2 s%3")
     .arg(this->Description)
     .arg(QString::number(this->Seconds, 'f', 0))

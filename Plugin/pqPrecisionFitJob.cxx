@@ -150,7 +150,9 @@ pqPrecisionJob::States pqPrecisionFitJob::poll()
       this->Outcome = tr("Fitted in %1 s (%2 images).").arg(this->Advisor->GetLastFitSeconds(), 0, 'f', 1).arg(this->Points);
       return DONE;
     case vtkPrecisionAdvisor::FIT_CANCELLED:
-      this->Outcome = tr("Fit cancelled after %1 images; they stay in the render cache.").arg(this->Points);
+      this->Outcome = this->Points == 0
+        ? tr("Fit cancelled before its first image; what was rendered stays in the render cache.")
+        : tr("Fit cancelled after %1 images; they stay in the render cache.").arg(this->Points);
       return CANCELLED;
     default:
       this->Outcome = tr("Fit failed: %1").arg(this->Advisor->GetLastError());
@@ -176,6 +178,13 @@ QString pqPrecisionFitJob::progress() const
   if (this->Cancelled)
   {
     return tr("Cancelling the fit...");
+  }
+  // The first image waits for the exact references (p = 100, one per
+  // sampling rate), most of a cold fit's time.
+  if (this->Points == 0)
+  {
+    return tr("Fitting an instance model of %1 (%2 form)... rendering the exact references (p = 100) first.")
+      .arg(this->Scene.DataName, this->Advisor->GetModelForm());
   }
   return tr("Fitting an instance model of %1 (%2 form)... %3 images so far.")
     .arg(this->Scene.DataName, this->Advisor->GetModelForm())

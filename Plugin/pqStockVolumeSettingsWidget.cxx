@@ -90,10 +90,11 @@ void pqStockVolumeSettingsWidget::refresh()
   if (refused.isEmpty())
   {
     this->Status->setStyleSheet(QString());
-    this->Status->setText(tr("Honoured at these values. The Slice blend mode, a separate opacity "
-                             "array, 2-D transfer functions, volumetric scattering, Shade and cropping "
-                             "with a renderer profile and Isosurface blending with the vtk-fixed-point "
-                             "one are not computed yet: setting one stops the drawing and says why."));
+    this->Status->setText(tr("Honoured at these values (Interpolation Type Cubic is VTK 9.2's Linear). "
+                             "Refused when set, since not computed yet (nothing is drawn, and this line "
+                             "says why): the Slice blend mode, a separate opacity array, 2-D transfer "
+                             "functions, volumetric scattering; with a renderer profile also Shade and "
+                             "cropping, with the vtk-fixed-point one Isosurface blending."));
     return;
   }
   QStringList lines;

@@ -100,7 +100,14 @@ bool vtkPrecisionVolumeMapper::Fail(const std::string& message)
 {
   this->LastError = message;
   this->Internal->Display.ForgetFrameKey();
-  vtkErrorMacro(<< message);
+  // Once per failure, not once per render: a refused setting fails every
+  // render of the view (ParaView raises its Output Messages window on each
+  // error) until it is changed.
+  if (message != this->ReportedError)
+  {
+    vtkErrorMacro(<< message);
+    this->ReportedError = message;
+  }
   return false;
 }
 
@@ -272,7 +279,14 @@ bool vtkPrecisionVolumeMapper::GatherInputs(
   return this->CheckRequest(vol, camera, width, height) && this->CheckSceneSettings(vol) && this->PrepareVolume() &&
     this->ConvertStageFormats(inputs) && this->ConvertVolumeProperty(vol->GetProperty(), inputs) &&
     this->ConvertBlendMode(vol->GetProperty(), inputs) && this->ComputeGeometry(vol, camera, inputs) &&
-    this->ConvertLighting(vol->GetProperty(), ren, inputs) && this->ConvertSampleRegion(inputs);
+    this->ConvertLighting(vol->GetProperty(), ren, inputs) && this->ConvertSampleRegion(inputs) &&
+    this->SceneAccepted();
+}
+
+bool vtkPrecisionVolumeMapper::SceneAccepted()
+{
+  this->ReportedError.clear(); // the next failure is news again
+  return true;
 }
 
 vtkDoubleArray* vtkPrecisionVolumeMapper::ResetImage(vtkImageData* out, int width, int height)

@@ -437,6 +437,12 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
           << ", s = " << pdvr::FormatDouble(this->RenderSettings->GetSamplesPerVoxel(), 6)
           << " against p = " << this->ReferencePrecision
           << ", s = " << pdvr::FormatDouble(scene.ReferenceS, 6);
+  // A reference at the same s measures the arithmetic's error alone; the
+  // advice's figures (a converged reference) add the sampling error.
+  if (scene.ReferenceS == this->RenderSettings->GetSamplesPerVoxel())
+  {
+    summary << " (the same s: the arithmetic's error alone; the advice's figures add the sampling error)";
+  }
   this->LastSummary = summary.str();
 }
 
