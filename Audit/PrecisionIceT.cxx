@@ -111,6 +111,17 @@ bool SplitExtent(const Extent& whole, int pieces, std::vector<Extent>* out, std:
   return true;
 }
 
+namespace
+{
+// The pieces of the image's whole extent for `ranks` ranks (SplitExtent).
+bool SplitImage(vtkImageData* image, int ranks, std::vector<Extent>* out, std::string* error)
+{
+  int whole[6];
+  image->GetExtent(whole);
+  return SplitExtent({ whole[0], whole[1], whole[2], whole[3], whole[4], whole[5] }, ranks, out, error);
+}
+} // namespace
+
 double StillSampleDistance(const double spacing[3], const Extent& extent)
 {
   double dist = (spacing[0] + spacing[1] + spacing[2]) / 6.0;
@@ -367,10 +378,8 @@ bool SimulateIceT(const IceTScene& scene, int ranks, const std::string& settings
   {
     return false;
   }
-  int whole[6];
-  scene.Image->GetExtent(whole);
   std::vector<Extent> extents;
-  if (!SplitExtent({ whole[0], whole[1], whole[2], whole[3], whole[4], whole[5] }, ranks, &extents, error))
+  if (!SplitImage(scene.Image, ranks, &extents, error))
   {
     return false;
   }
@@ -693,10 +702,8 @@ bool RenderRealIceT(const IceTScene& scene, int ranks, const IceTTools& tools, R
     *error = "the ranks' script (precisiondvr/icet_ranks.py) is not at '" + tools.Script + "'";
     return false;
   }
-  int whole[6];
-  scene.Image->GetExtent(whole);
   std::vector<Extent> extents;
-  if (!SplitExtent({ whole[0], whole[1], whole[2], whole[3], whole[4], whole[5] }, ranks, &extents, error))
+  if (!SplitImage(scene.Image, ranks, &extents, error))
   {
     return false;
   }
