@@ -276,17 +276,15 @@ bool vtkPrecisionVolumeMapper::GatherInputs(
   this->LastAborted = false;
   inputs.Property = vol ? vol->GetProperty() : nullptr;
   inputs.CameraObject = camera;
-  return this->CheckRequest(vol, camera, width, height) && this->CheckSceneSettings(vol) && this->PrepareVolume() &&
+  const bool accepted = this->CheckRequest(vol, camera, width, height) && this->CheckSceneSettings(vol) && this->PrepareVolume() &&
     this->ConvertStageFormats(inputs) && this->ConvertVolumeProperty(vol->GetProperty(), inputs) &&
     this->ConvertBlendMode(vol->GetProperty(), inputs) && this->ComputeGeometry(vol, camera, inputs) &&
-    this->ConvertLighting(vol->GetProperty(), ren, inputs) && this->ConvertSampleRegion(inputs) &&
-    this->SceneAccepted();
-}
-
-bool vtkPrecisionVolumeMapper::SceneAccepted()
-{
-  this->ReportedError.clear(); // the next failure is news again
-  return true;
+    this->ConvertLighting(vol->GetProperty(), ren, inputs) && this->ConvertSampleRegion(inputs);
+  if (accepted)
+  {
+    this->ReportedError.clear(); // the next failure is news again
+  }
+  return accepted;
 }
 
 vtkDoubleArray* vtkPrecisionVolumeMapper::ResetImage(vtkImageData* out, int width, int height)

@@ -411,7 +411,6 @@ private:
   // The failure last reported to VTK's output window (Fail reports each
   // once until a scene is accepted again).
   std::string ReportedError;
-  bool SceneAccepted();
   bool ConvertStageFormats(RenderInputs& inputs);
   bool ConvertVolumeProperty(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ConvertBlendMode(vtkVolumeProperty* property, RenderInputs& inputs);
