@@ -39,9 +39,13 @@
           <Entry value="5" text="bf16"/>
           <Entry value="6" text="fp8-e4m3"/>
           <Entry value="7" text="fp8-e5m2"/>
+          <Entry value="8" text="fp16-fp32-addressing"/>
+          <Entry value="9" text="bf16-fp32-addressing"/>
         </EnumerationDomain>
         <Documentation>A named hardware format for every stage (real exponent range and
-          subnormals); custom uses Precision, ExponentMin/Max and Subnormals.</Documentation>
+          subnormals), or a pipeline preset: fp16-fp32-addressing (bf16-...) computes in fp16
+          (bf16) but keeps the sample positions in fp32, as GPU renderers address their textures;
+          custom uses Precision, ExponentMin/Max and Subnormals.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="Precision" command="SetPrecision" number_of_elements="1"
                          default_values="24">

@@ -166,7 +166,9 @@ const char* vtkPrecisionRenderSettings::GetFormatNameOfIndex(int index)
   {
     return "";
   }
-  const char* name = pdvr::FormatNameAt(index - 1);
+  const int formats = vtkPrecisionRenderSettings::GetNumberOfFormats();
+  const char* name =
+    index <= formats ? pdvr::FormatNameAt(index - 1) : pdvr::PipelinePresetNameAt(index - 1 - formats);
   return name ? name : "unknown-format-index";
 }
 
@@ -184,7 +186,29 @@ int vtkPrecisionRenderSettings::GetIndexOfFormat(const char* name)
       return i + 1;
     }
   }
+  for (int i = 0; pdvr::PipelinePresetNameAt(i); ++i)
+  {
+    if (n == pdvr::PipelinePresetNameAt(i))
+    {
+      return vtkPrecisionRenderSettings::GetNumberOfFormats() + i + 1;
+    }
+  }
   return -1;
+}
+
+int vtkPrecisionRenderSettings::GetNumberOfPipelinePresets()
+{
+  int n = 0;
+  while (pdvr::PipelinePresetNameAt(n))
+  {
+    ++n;
+  }
+  return n;
+}
+
+const char* vtkPrecisionRenderSettings::GetPipelinePresetMeaning(int i)
+{
+  return pdvr::PipelinePresetMeaningAt(i);
 }
 
 int vtkPrecisionRenderSettings::GetNumberOfFormats()

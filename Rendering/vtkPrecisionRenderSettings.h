@@ -146,13 +146,18 @@ public:
   ///@{
   /**
    * The named formats of the XML enumerations: index 0 is none (""), index
-   * i >= 1 NumberFormat's i-th name (fp64, fp32, ...); an index past the end
-   * gives a name the settings refuse. GetIndexOfFormat is the inverse (-1
-   * for an unknown name). GetFormatPrecision is the p of a name (0: unknown).
+   * i >= 1 NumberFormat's i-th name (fp64, fp32, ...), then the pipeline
+   * presets (fp16-fp32-addressing, ...: Format's enumeration lists them, a
+   * stage's does not, and a stage refuses one by name); an index past the
+   * end gives a name the settings refuse. GetIndexOfFormat is the inverse
+   * (-1 for an unknown name). GetFormatPrecision is the p of a name (0:
+   * unknown, or a preset).
    */
   static const char* GetFormatNameOfIndex(int index);
   static int GetIndexOfFormat(const char* name);
   static int GetNumberOfFormats();
+  static int GetNumberOfPipelinePresets();
+  static const char* GetPipelinePresetMeaning(int i);
   static int GetFormatPrecision(const char* name);
   ///@}
 

@@ -67,6 +67,62 @@ bool FormatByName(const std::string& name, NumberFormat* f)
   return false;
 }
 
+namespace
+{
+struct PipelinePreset
+{
+  const char* Name;
+  const char* Arithmetic; // every stage but the position stage
+  const char* Positions;
+  const char* Meaning;
+};
+const PipelinePreset PipelinePresets[] = {
+  { "fp16-fp32-addressing", "fp16", "fp32", "fp16 arithmetic, fp32 sample positions (texture addressing)" },
+  { "bf16-fp32-addressing", "bf16", "fp32", "bf16 arithmetic, fp32 sample positions (texture addressing)" },
+};
+constexpr int NumberOfPipelinePresets = static_cast<int>(sizeof(PipelinePresets) / sizeof(PipelinePresets[0]));
+} // namespace
+
+bool PipelinePresetByName(const std::string& name, StageFormats* f)
+{
+  for (const auto& preset : PipelinePresets)
+  {
+    if (name == preset.Name)
+    {
+      if (f)
+      {
+        NumberFormat arithmetic, positions;
+        FormatByName(preset.Arithmetic, &arithmetic);
+        FormatByName(preset.Positions, &positions);
+        *f = StageFormats::Uniform(arithmetic);
+        (*f)[Stage::Position] = positions;
+      }
+      return true;
+    }
+  }
+  return false;
+}
+
+const char* PipelinePresetNameAt(int i)
+{
+  return i >= 0 && i < NumberOfPipelinePresets ? PipelinePresets[i].Name : nullptr;
+}
+
+std::string PipelinePresetNames()
+{
+  std::string names;
+  for (const auto& preset : PipelinePresets)
+  {
+    names += std::string(names.empty() ? "" : ", ") + preset.Name;
+  }
+  return names;
+}
+
+const char* PipelinePresetMeaningAt(int i)
+{
+  return i >= 0 && i < NumberOfPipelinePresets ? PipelinePresets[i].Meaning : nullptr;
+}
+
 const char* FormatNameAt(int i)
 {
   const int n = static_cast<int>(sizeof(NamedFormats) / sizeof(NamedFormats[0]));

@@ -67,6 +67,21 @@ struct StageFormats
   static StageFormats Uniform(const NumberFormat& f);
 };
 
+// Pipelines that real low-precision renderers run, by name: one format for
+// the arithmetic, another for the sample positions. A GPU ray caster
+// addresses its 3-D texture with fp32 coordinates whatever precision its
+// shader computes in, so "fp16 everywhere" (the paper's reading of p) and
+// "fp16 arithmetic, fp32 addressing" are different renderers
+// (docs/numerics.md, 3.13). fp16-fp32-addressing, bf16-fp32-addressing.
+bool PipelinePresetByName(const std::string& name, StageFormats* f);
+// The i-th preset's name, or nullptr past the end.
+const char* PipelinePresetNameAt(int i);
+// The preset names, comma separated (for messages).
+std::string PipelinePresetNames();
+// What the i-th preset is, in a phrase ("fp16 arithmetic, fp32 sample
+// positions"), or nullptr past the end.
+const char* PipelinePresetMeaningAt(int i);
+
 // Returns an empty string when valid, else a message naming the bad value.
 // The exponent range is one per pipeline (MPFR's emin/emax are per thread),
 // so all stages must agree on it.

@@ -135,10 +135,13 @@ std::string CheckKind(SettingKind kind, const std::string& name, std::string& va
     {
       value.clear(); // "custom" and "" are the same choice; one text in keys
     }
-    if (!value.empty() && !FormatByName(value, nullptr))
+    // Format, which sets every stage, also takes a pipeline preset; a
+    // stage's format is one format.
+    const bool isPreset = name == "Format" && PipelinePresetByName(value, nullptr);
+    if (!value.empty() && !isPreset && !FormatByName(value, nullptr))
     {
       return "unknown " + name + " '" + value + "' (known: " + FormatNames() +
-        (name == "Format" ? ", custom)" : ")");
+        (name == "Format" ? ", custom, " + PipelinePresetNames() + ")" : ")");
     }
   }
   if (kind == SettingKind::ProfileName && !value.empty())
@@ -209,11 +212,19 @@ std::string ResolveStageFormats(const RenderSettings& settings, StageFormats* ou
   base.EMin = settings.ExponentMin;
   base.EMax = settings.ExponentMax;
   base.Subnormals = settings.Subnormals;
-  if (!settings.Format.empty() && settings.Format != "custom" && !FormatByName(settings.Format, &base))
+  StageFormats formats;
+  if (PipelinePresetByName(settings.Format, &formats))
   {
-    return "unknown format '" + settings.Format + "' (known: " + FormatNames() + ", custom)";
+    // The preset's stages; the per-stage settings below apply on top.
   }
-  StageFormats formats = StageFormats::Uniform(base);
+  else if (!settings.Format.empty() && settings.Format != "custom" && !FormatByName(settings.Format, &base))
+  {
+    return "unknown format '" + settings.Format + "' (known: " + FormatNames() + ", custom, " + PipelinePresetNames() + ")";
+  }
+  else
+  {
+    formats = StageFormats::Uniform(base);
+  }
   for (int k = 0; k < NumberOfStages; ++k)
   {
     const char* stage = StageName(static_cast<Stage>(k));

@@ -75,7 +75,8 @@ struct SettingValue<SettingKind::ProfileName>
 // line's --flag. In this order in texts, JSON and keys.
 #define PDVR_RENDER_SETTINGS(X)                                                                    \
   X(FormatName, Format, "", "format",                                                              \
-    "a named hardware format for every stage, with its real exponent range and subnormals; "       \
+    "a named hardware format for every stage, with its real exponent range and subnormals, or a "  \
+    "pipeline preset (fp16-fp32-addressing: fp16 arithmetic, fp32 sample positions); "             \
     "empty or custom: Precision, ExponentMin, ExponentMax and Subnormals")                         \
   X(Int, Precision, 24, "p", "pipeline precision p in bits for every stage without an override")  \
   X(Long, ExponentMin, -1000, "emin",                                                              \

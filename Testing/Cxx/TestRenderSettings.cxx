@@ -107,6 +107,28 @@ int main()
   uniform.Format = "fp16";
   PDVR_CHECK(DescribeStagePrecisions(uniform) ==
     "position 11, interpolation 11, classification 11, correction 11, compositing 11, shading 11 (fp16)");
+  // A pipeline preset: every stage in fp16 but the positions in fp32; the
+  // per-stage settings still apply on top; a stage is not a preset.
+  RenderSettings addressing;
+  PDVR_CHECK(SetSettingText(addressing, "Format", "fp16-fp32-addressing").empty());
+  PDVR_CHECK(ResolveStageFormats(addressing, &f).empty());
+  PDVR_CHECK(f.Formats[0].Precision == 24 && f.Formats[0].EMax == 128);
+  for (int k = 1; k < NumberOfStages; ++k)
+  {
+    PDVR_CHECK(f.Formats[k].Precision == 11 && f.Formats[k].EMax == 16 && f.Formats[k].Subnormals);
+  }
+  PDVR_CHECK(LowestStagePrecision(addressing) == 11);
+  addressing.PositionFormat = "fp16";
+  PDVR_CHECK(ResolveStageFormats(addressing, &f).empty() && f.Formats[0].Precision == 11);
+  addressing.PositionFormat.clear();
+  addressing.CompositingPrecision = 20;
+  PDVR_CHECK(ResolveStageFormats(addressing, &f).empty() && f.Formats[4].Precision == 20 && f.Formats[4].EMax == 16);
+  PDVR_CHECK(KeyText(addressing) != KeyText(uniform));
+  RenderSettings stagePreset;
+  PDVR_CHECK(PdvrHas(SetSettingText(stagePreset, "PositionFormat", "fp16-fp32-addressing"), "unknown PositionFormat"));
+  stagePreset.PositionFormat = "fp16-fp32-addressing"; // as a VTK setter stores it, unchecked
+  PDVR_CHECK(PdvrHas(Validate(stagePreset), "unknown position format 'fp16-fp32-addressing'"));
+  PDVR_CHECK(PdvrHas(SetSettingText(stagePreset, "Format", "fp17"), "fp16-fp32-addressing"));
   RenderSettings bad;
   bad.CorrectionPrecision = -3;
   PDVR_CHECK(PdvrHas(Validate(bad), "correction precision override -3 is negative"));

@@ -29,6 +29,9 @@ table = [(S.GetSettingName(i), S.GetSettingKind(i), S.GetSettingFlag(i), S.GetSe
          for i in range(S.GetNumberOfSettings())]
 names = [t[0] for t in table]
 formats = [S.GetFormatNameOfIndex(i) for i in range(1, S.GetNumberOfFormats() + 1)]
+presets = [S.GetFormatNameOfIndex(i) for i in range(S.GetNumberOfFormats() + 1,
+                                                     S.GetNumberOfFormats() + S.GetNumberOfPipelinePresets() + 1)]
+check(presets == ["fp16-fp32-addressing", "bf16-fp32-addressing"], "the pipeline presets: %s" % presets)
 profiles = []
 while S.GetRendererProfileNameOfIndex(len(profiles) + 1) not in ("unknown-profile-index",):
     profiles.append(S.GetRendererProfileNameOfIndex(len(profiles) + 1))
@@ -72,8 +75,11 @@ for name, kind, flag, default in table:
     check(same, "%s: XML default %r, table %r" % (name, xml_default, expected))
     if kind == "format":
         first = "custom" if name == "Format" else "none"
-        check(entries(prop) == [(0, first)] + [(i + 1, f) for i, f in enumerate(formats)],
-              "%s: the enumeration is NumberFormat's formats in order (%s)" % (name, entries(prop)))
+        # Format, which sets every stage, also lists the pipeline presets.
+        listed = formats + (presets if name == "Format" else [])
+        check(entries(prop) == [(0, first)] + [(i + 1, f) for i, f in enumerate(listed)],
+              "%s: the enumeration is NumberFormat's formats in order%s (%s)"
+              % (name, " and the presets" if name == "Format" else "", entries(prop)))
     if kind == "profile":
         e = entries(prop)
         check(e is not None and [t for _, t in e[1:]] == profiles and [v for v, _ in e] == list(range(len(profiles) + 1)),
