@@ -300,6 +300,14 @@
         <BooleanDomain name="bool"/>
         <Documentation>Render the colours' luminance (as the paper and the advisor's fit) instead of what the view shows.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="StageAttribution" command="SetStageAttribution" number_of_elements="1"
+                         default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Where the error comes from: renders each stage under test that computes in
+          fewer than 53 bits once more with that stage alone in fp64 and reports its gain in SNR
+          (the summary's last sentence, the table's AloneInFp64Gain_dB columns). Up to six more
+          renders at the cost of the one under test.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="ModelJSON" command="SetModelJSON" number_of_elements="1" default_values=""
                             panel_visibility="advanced">
         <Documentation>The error model that predicts (the advisor's, as JSON); empty: the paper's mean model.</Documentation>

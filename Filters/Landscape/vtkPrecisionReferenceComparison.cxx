@@ -36,6 +36,7 @@
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <list>
@@ -43,6 +44,44 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkPrecisionReferenceComparison);
+
+namespace
+{
+// "Where the error comes from, each stage alone in fp64: position +38.25 dB,
+// interpolation +0.10 dB, ... (the position stage costs most: ...)": the
+// stages by gain; one that buys 3 dB more than the next is named.
+std::string DescribeStageGains(const std::vector<vtkPrecisionReferenceComparisonCache::StageGain>& unsorted,
+  const std::string& note)
+{
+  if (unsorted.empty())
+  {
+    return "Stage attribution: " + note;
+  }
+  auto gains = unsorted;
+  std::stable_sort(gains.begin(), gains.end(),
+    [](const vtkPrecisionReferenceComparisonCache::StageGain& a,
+      const vtkPrecisionReferenceComparisonCache::StageGain& b) { return a.GainDb > b.GainDb; });
+  pdvr::TextStream text;
+  text.setf(std::ios::fixed);
+  text.precision(2);
+  text << "Where the error comes from, each stage alone in fp64: ";
+  for (size_t i = 0; i < gains.size(); ++i)
+  {
+    text << (i ? ", " : "") << gains[i].Stage << " " << (gains[i].GainDb >= 0 ? "+" : "") << gains[i].GainDb
+         << " dB";
+  }
+  if (gains.front().GainDb >= 3.0 && (gains.size() == 1 || gains.front().GainDb >= gains[1].GainDb + 3.0))
+  {
+    text << " (the " << gains.front().Stage << " stage costs most: give it more bits";
+    if (gains.front().Stage == "position")
+    {
+      text << ", as the fp16-fp32-addressing preset does";
+    }
+    text << ")";
+  }
+  return text.str();
+}
+} // namespace
 
 namespace
 {
@@ -118,6 +157,7 @@ void vtkPrecisionReferenceComparison::CopySettings(vtkPrecisionReferenceComparis
   this->ModelJSON = from->ModelJSON;
   this->Backend = from->Backend;
   this->NumberOfThreads = from->NumberOfThreads;
+  this->StageAttribution = from->StageAttribution;
   this->Modified();
 }
 
@@ -199,6 +239,7 @@ int vtkPrecisionReferenceComparison::RequestData(
   this->LastSummary.clear();
   this->MeasuredSNR = NaN;
   this->PredictedSNR = NaN;
+  this->LastStageGains.clear();
   vtkImageData::GetData(out, 0)->Initialize();
   vtkTable::GetData(out, 1)->Initialize();
 
@@ -214,6 +255,16 @@ int vtkPrecisionReferenceComparison::RequestData(
   if (err.empty())
   {
     err = this->RenderBoth(scene);
+  }
+  if (err == "aborted")
+  {
+    this->LastError = "comparison aborted: nothing is output (Apply again to render it)";
+    vtkWarningMacro(<< this->LastError);
+    return 1;
+  }
+  if (err.empty() && this->StageAttribution)
+  {
+    err = this->AttributeStages(scene);
   }
   if (err == "aborted")
   {
@@ -420,6 +471,15 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
     column->InsertNextValue(v.Value);
     table->AddColumn(column);
   }
+  for (const auto& g : scene.StageGains)
+  {
+    std::string name = g.Stage;
+    name[0] = static_cast<char>(std::toupper(name[0]));
+    vtkNew<vtkDoubleArray> column;
+    column->SetName((name + "AloneInFp64Gain_dB").c_str());
+    column->InsertNextValue(g.GainDb);
+    table->AddColumn(column);
+  }
   const std::string model = this->ModelJSON.empty() ? "mean (paper, Table 3)" : scene.ModelKind;
   const std::pair<const char*, std::string> texts[] = { { "Stages", scene.StagePrecisions }, { "Model", model },
     { "Backend", scene.Backend }, { "ReferenceBackend", scene.Reference.Backend },
@@ -442,6 +502,10 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
   if (scene.ReferenceS == this->RenderSettings->GetSamplesPerVoxel())
   {
     summary << " (the same s: the arithmetic's error alone; the advice's figures add the sampling error)";
+  }
+  if (this->StageAttribution)
+  {
+    summary << ". " << DescribeStageGains(scene.StageGains, scene.AttributionNote);
   }
   this->LastSummary = summary.str();
 }

@@ -105,6 +105,26 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Where the error comes from (default off): after the two renders, each
+   * stage of the render under test that computes in fewer than 53 bits is
+   * rendered once more with that stage alone in fp64, and its gain over the
+   * render under test is reported (StageGains_dB, the summary table's
+   * <Stage>AloneInFp64Gain_dB columns, and the summary's last sentence):
+   * the per-stage attribution of the audit, applied to the Precision
+   * Volume's own stages. The shading stage counts only in a shaded scene;
+   * under a renderer profile (which ignores the stage formats) nothing is
+   * attributed and the summary says so. At most six more renders at the
+   * cost of the one under test.
+   */
+  vtkSetMacro(StageAttribution, bool);
+  vtkGetMacro(StageAttribution, bool);
+  vtkBooleanMacro(StageAttribution, bool);
+  /** The last run's gains as "position=38.2,interpolation=0.1,..." (dB; empty: none attributed). */
+  const char* GetStageGains() const { return this->LastStageGains.c_str(); }
+  ///@}
+
+  ///@{
   /** The error model that predicts (vtkPrecisionErrorModel JSON; empty: the paper's mean model). */
   vtkSetStdStringFromCharMacro(ModelJSON);
   vtkGetCharFromStdStringMacro(ModelJSON);
@@ -164,6 +184,8 @@ protected:
   std::string ModelJSON;
   int Backend = 0;
   int NumberOfThreads = 0;
+  bool StageAttribution = false;
+  std::string LastStageGains;
 
   double MeasuredSNR;
   double PredictedSNR;
@@ -186,6 +208,8 @@ private:
   // the renders and this process's cache of them.
   void ComposeKeys(vtkImageData* input, vtkDataArray* scalars, Scene& scene);
   std::string RenderBoth(Scene& scene);
+  // Each stage alone in fp64 (vtkPrecisionReferenceComparisonRenders.cxx).
+  std::string AttributeStages(Scene& scene);
   std::string Predict(Scene& scene);
   void WriteOutputs(Scene& scene, vtkInformationVector* out);
   struct Internals;

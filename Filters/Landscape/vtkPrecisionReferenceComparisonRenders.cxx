@@ -1,6 +1,7 @@
 #include "vtkPrecisionReferenceComparisonScene.h"
 
 #include "ContentHash.h"
+#include "Landscape.h"
 #include "NumberText.h"
 #include "NumericsRevision.h"
 
@@ -12,6 +13,7 @@
 #include "vtkPointData.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <list>
 #include <mutex>
@@ -123,6 +125,7 @@ void vtkPrecisionReferenceComparison::ComposeKeys(vtkImageData* input, vtkDataAr
   key << "|" << Exact(camera->GetViewAngle()) << ";" << camera->GetParallelProjection() << ";"
       << Exact(camera->GetParallelScale()) << "|" << scene.Width << "x" << scene.Height;
   const std::string base = key.str();
+  scene.BaseKey = base;
   // The reference: p bits in the paper's exponent range on the data as it
   // is, with the convention of the render under test.
   scene.ReferenceSettings->SetPrecision(this->ReferencePrecision);
@@ -216,4 +219,90 @@ std::string vtkPrecisionReferenceComparison::RenderBoth(Scene& scene)
     }
   }
   return err;
+}
+
+std::string vtkPrecisionReferenceComparison::AttributeStages(Scene& scene)
+{
+  // The audit's question for a real renderer's stages (docs/audit.md),
+  // asked of the Precision Volume's own: which stage's rounding costs the
+  // most here? Each stage alone is moved to fp64 (53 bits, IEEE range: at
+  // p <= 24 elsewhere its own error is then below the rest by 2^-29 or
+  // more) and the gain in SNR against the same reference is that stage's
+  // share. The gains need not add up: errors of several stages can cancel
+  // or compound.
+  scene.StageGains.clear();
+  scene.AttributionNote.clear();
+  this->LastStageGains.clear();
+  const pdvr::RenderSettings tested = this->RenderSettings->GetValue();
+  if (!tested.RendererProfile.empty())
+  {
+    scene.AttributionNote = "a renderer profile ignores the stage formats: its stages are attributed by the audit";
+    return std::string();
+  }
+  pdvr::StageFormats formats;
+  const std::string bad = pdvr::ResolveStageFormats(tested, &formats);
+  if (!bad.empty())
+  {
+    return "stage attribution: " + bad;
+  }
+  vtkPrecisionVolumeMapper* mapper = scene.Mapper;
+  const bool shaded = scene.Property->GetShade(0) != 0;
+  pdvr::TextStream gains;
+  for (int k = 0; k < pdvr::NumberOfStages; ++k)
+  {
+    const auto stage = static_cast<pdvr::Stage>(k);
+    if (formats.Formats[k].Precision >= 53 || (stage == pdvr::Stage::Shading && !shaded))
+    {
+      continue;
+    }
+    pdvr::RenderSettings alone = tested;
+    // A stage's named format replaces its precision override (the
+    // resolution's order), so naming fp64 is enough; the override is
+    // cleared too so that the key says plainly what was rendered.
+    const std::string stageName = pdvr::StageName(stage);
+    std::string err = pdvr::SetSettingText(alone, std::string(1, static_cast<char>(std::toupper(stageName[0]))) +
+        stageName.substr(1) + "Format", "fp64");
+    if (err.empty())
+    {
+      err = pdvr::SetSettingText(alone, std::string(1, static_cast<char>(std::toupper(stageName[0]))) +
+          stageName.substr(1) + "Precision", "0");
+    }
+    if (!err.empty())
+    {
+      return "stage attribution: " + err;
+    }
+    vtkNew<vtkPrecisionRenderSettings> holder;
+    holder->SetValue(alone);
+    const std::string key = scene.BaseKey + "|test" + holder->GetKeyText();
+    CachedImage image;
+    if (!Renders().Find(key, image))
+    {
+      mapper->GetRenderSettings()->SetValue(alone);
+      if (!mapper->ComputeImage(scene.Actor, scene.Camera, scene.Width, scene.Height))
+      {
+        return mapper->GetLastAborted() ? "aborted"
+                                        : "stage attribution (" + stageName + " in fp64): " + mapper->GetLastError();
+      }
+      image.RGB = RGBOf(mapper, scene.Width, scene.Height);
+      image.Backend = mapper->GetLastBackend();
+      image.Seconds = mapper->GetLastRenderSeconds();
+      Renders().Store(key, image);
+    }
+    const pdvr::Fidelity fid =
+      pdvr::CompareImages(scene.Reference.RGB.data(), image.RGB.data(), image.RGB.size());
+    if (!fid.Defined)
+    {
+      return "stage attribution (" + stageName + " in fp64): the SNR is undefined: " + fid.Message;
+    }
+    const double snr = pdvr::ClampedSNR(fid);
+    const double gain = snr - pdvr::ClampedSNR(scene.Fid);
+    scene.StageGains.push_back({ stageName, snr, gain });
+    gains << (gains.str().empty() ? "" : ",") << stageName << "=" << pdvr::FormatDouble(gain, 6);
+  }
+  this->LastStageGains = gains.str();
+  if (scene.StageGains.empty())
+  {
+    scene.AttributionNote = "every stage computes in 53 bits or more: nothing to attribute";
+  }
+  return std::string();
 }

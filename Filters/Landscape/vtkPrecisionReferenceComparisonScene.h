@@ -30,6 +30,14 @@ struct CachedImage
   std::string Backend;
   double Seconds = 0.0;
 };
+
+// One stage's share of the error: the render with it alone in fp64.
+struct StageGain
+{
+  std::string Stage;
+  double SnrDb;  // that render's SNR against the reference
+  double GainDb; // minus the render under test's
+};
 } // namespace vtkPrecisionReferenceComparisonCache
 
 // Everything one run renders with, built by RequestData's phases in turn.
@@ -52,7 +60,10 @@ struct vtkPrecisionReferenceComparison::Scene
   int LowestPrecision = 0;
   std::string StagePrecisions;
   std::string Backend;
+  std::string BaseKey; // the scene's part of the keys (no numerics)
   std::string ReferenceKey, TestKey;
+  std::vector<vtkPrecisionReferenceComparisonCache::StageGain> StageGains;
+  std::string AttributionNote; // why nothing was attributed, if so
   std::vector<double> TestRGB;
   vtkPrecisionReferenceComparisonCache::CachedImage Reference;
   std::string ModelKind;

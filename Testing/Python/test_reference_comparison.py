@@ -90,6 +90,50 @@ check(summary.GetNumberOfRows() == 1 and summary.GetColumnByName("Stages").GetVa
 print("   ", alg.GetLastSummary())
 fp16_snr = field("MeasuredSNR_dB")
 
+# 1a. Where the error comes from: each stage alone in fp64, its gain over
+# fp16 measured against the same reference (the Precision Volume's own
+# stages; unlit, so no shading stage).
+cmp.StageAttribution = 1
+cmp.UpdatePipeline()
+gains = dict((k, float(v)) for k, v in (item.split("=") for item in alg.GetStageGains().split(",")))
+check(sorted(gains) == sorted(["position", "interpolation", "classification", "correction", "compositing"]),
+      "the five stages of an unlit scene are attributed (%s)" % alg.GetStageGains())
+summary = sm.Fetch(cmp, idx=1)
+check(abs(summary.GetColumnByName("PositionAloneInFp64Gain_dB").GetValue(0) - gains["position"]) < 1e-4,
+      "the summary table has each gain (position %+.2f dB)" % gains["position"])
+check("Where the error comes from" in alg.GetLastSummary(), "the summary says where the error comes from")
+print("   ", alg.GetLastSummary())
+# The position gain is the SNR of an independent render with the position
+# stage alone in fp64 (the rest fp16) minus fp16's.
+alone_mapper = vtkPrecisionVolumeMapper()
+alone_mapper.SetInputData(src.GetClientSideObject().GetOutput())
+alone_mapper.GetRenderSettings().SetFormat("fp16")
+alone_mapper.GetRenderSettings().SetPositionFormat("fp64")
+alone_mapper.GetRenderSettings().SetSamplesPerVoxel(rep.SamplesPerVoxel)
+alone_mapper.GetRenderSettings().SetVoxelOpacityUnitDistance(rep.VoxelOpacityUnitDistance)
+alone_volume = vtkVolume()
+alone_volume.SetMapper(alone_mapper)
+alone_volume.SetProperty(actor.GetProperty())
+check(alone_mapper.ComputeImage(alone_volume, camera, 150, 120), "the position-in-fp64 render")
+alone = vtk_to_numpy(alone_mapper.GetOutputImage().GetPointData().GetScalars())[:, :3]
+alone_snr = 10 * math.log10(float(np.sum(reference ** 2)) / float(np.sum((reference - alone) ** 2)))
+check(abs(gains["position"] - (alone_snr - measured)) < 1e-4,
+      "the position gain %+.4f dB = the independent render's %.4f dB - fp16's %.4f dB"
+      % (gains["position"], alone_snr, measured))
+# The preset that keeps the positions in fp32 takes the position stage's
+# share away: its position gain is below fp16's.
+cmp.Format = 8  # fp16-fp32-addressing
+cmp.UpdatePipeline()
+preset_gains = dict((k, float(v)) for k, v in (item.split("=") for item in alg.GetStageGains().split(",")))
+check(alg.GetLastError() == "" and preset_gains["position"] < gains["position"] - 1.0
+      and cmp.GetClientSideObject().GetRenderSettings().GetFormat() == "fp16-fp32-addressing",
+      "fp16-fp32-addressing: the position stage gains %+.2f dB from fp64 (fp16 everywhere: %+.2f dB)"
+      % (preset_gains["position"], gains["position"]))
+cmp.Format = 4
+cmp.StageAttribution = 0
+cmp.UpdatePipeline()
+check(alg.GetStageGains() == "" and "Where the error" not in alg.GetLastSummary(), "off: nothing attributed")
+
 # 1b. A Precision Volume drawn through a renderer profile is compared as the
 # profile draws it: the comparison takes every render setting, the profile
 # included (it took a list of properties without it before).
