@@ -83,6 +83,10 @@ QString pqPrecisionCompareJob::start()
     return this->Outcome = tr("Compare: %1.").arg(why);
   }
   vtkSMPropertyHelper(comparison, "ModelJSON").Set(this->ModelJSON.c_str());
+  // The dock also says which stage the error comes from (each stage alone
+  // in fp64: a few renders at the cost of the one under test, next to the
+  // p = 100 reference's).
+  vtkSMPropertyHelper(comparison, "StageAttribution").Set(1);
   // The scene is this one: the comparison is not set again from the view
   // when it is registered (pqSNRLandscapeBehavior::onComparisonAdded).
   comparison->SetAnnotation(pqReferenceComparisonConfiguredAnnotation, "1");

@@ -72,12 +72,15 @@ std::string DescribeStageGains(const std::vector<vtkPrecisionReferenceComparison
   }
   if (gains.front().GainDb >= 3.0 && (gains.size() == 1 || gains.front().GainDb >= gains[1].GainDb + 3.0))
   {
-    text << " (the " << gains.front().Stage << " stage costs most: give it more bits";
-    if (gains.front().Stage == "position")
+    text << " (the " << gains.front().Stage << " stage costs most: ";
+    if (gains.front().Stage == "position" && gains.front().Precision < 24)
     {
-      text << ", as the fp16-fp32-addressing preset does";
+      text << "keep the positions in fp32, as the fp16-fp32-addressing preset does)";
     }
-    text << ")";
+    else
+    {
+      text << "give it more bits)";
+    }
   }
   return text.str();
 }

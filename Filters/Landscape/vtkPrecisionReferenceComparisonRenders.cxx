@@ -296,7 +296,7 @@ std::string vtkPrecisionReferenceComparison::AttributeStages(Scene& scene)
     }
     const double snr = pdvr::ClampedSNR(fid);
     const double gain = snr - pdvr::ClampedSNR(scene.Fid);
-    scene.StageGains.push_back({ stageName, snr, gain });
+    scene.StageGains.push_back({ stageName, formats.Formats[k].Precision, snr, gain });
     gains << (gains.str().empty() ? "" : ",") << stageName << "=" << pdvr::FormatDouble(gain, 6);
   }
   this->LastStageGains = gains.str();

@@ -35,6 +35,7 @@ struct CachedImage
 struct StageGain
 {
   std::string Stage;
+  int Precision; // the stage's p in the render under test
   double SnrDb;  // that render's SNR against the reference
   double GainDb; // minus the render under test's
 };

@@ -104,6 +104,8 @@ s = wait("the comparison", lambda s: "measured" in s.get("comparison_result", ""
 result = s.get("comparison_result", "")
 check("measured" in result and "predicted" in result and "instance" in result and not s.get("comparison_stale"),
       "the dock shows the measured SNR beside the instance model's prediction: %s" % result)
+check("Where the error comes from, each stage alone in fp64: " in result and "position" in result
+      and "compositing" in result, "and which stage the error comes from")
 check(0 <= job(s).get("longest_stall_ms", -1) < 250,
       "the comparison rendered in the background: the event loop's longest stall %.0f ms"
       % job(s).get("longest_stall_ms", -1))

@@ -64,6 +64,20 @@ with tempfile.TemporaryDirectory() as tmp:
         check(rc == 2 and words in se and not os.path.exists(os.path.join(tmp, "bad.json")),
               "render %s: a clear error naming it, nothing written (%s)" % (" ".join(options), se.strip()[-160:]))
 
+    # A pipeline preset: the stages it sets are printed (not --p's 24), the
+    # positions stay in fp32; a stage takes formats, not presets.
+    rc, so, se = run("render", "--size", "24", "--format", "fp16-fp32-addressing", "--out", os.path.join(tmp, "preset"))
+    check(rc == 0 and "position 24 (fp32), interpolation 11 (fp16)" in so,
+          "render --format fp16-fp32-addressing: positions in fp32, the rest fp16 (%s)" % (so + se).strip()[-200:])
+    rc, so, se = run("render", "--size", "16", "--position-format", "fp16-fp32-addressing", "--out",
+                     os.path.join(tmp, "bad"))
+    check(rc == 2 and "PositionFormat" in se and not os.path.exists(os.path.join(tmp, "bad.json")),
+          "a preset as a stage's format: a clear error naming it (%s)" % se.strip()[-160:])
+    sheet = os.path.join(tmp, "presets")
+    rc, so, se = run("formats", "--size", "24", "--names", "fp16", "fp16-fp32-addressing", "--out", sheet)
+    check(rc == 0 and "fp16-fp32-addressing SNR" in so and os.path.isfile(os.path.join(sheet, "formats.png")),
+          "formats --names takes a preset beside the formats (%s)" % (so + se).strip()[-200:])
+
     locked = os.path.join(tmp, "locked")
     os.mkdir(locked)
     os.chmod(locked, 0o500)

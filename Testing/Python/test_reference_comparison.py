@@ -101,7 +101,8 @@ check(sorted(gains) == sorted(["position", "interpolation", "classification", "c
 summary = sm.Fetch(cmp, idx=1)
 check(abs(summary.GetColumnByName("PositionAloneInFp64Gain_dB").GetValue(0) - gains["position"]) < 1e-4,
       "the summary table has each gain (position %+.2f dB)" % gains["position"])
-check("Where the error comes from" in alg.GetLastSummary(), "the summary says where the error comes from")
+check("Where the error comes from" in alg.GetLastSummary() and "keep the positions in fp32" in alg.GetLastSummary(),
+      "the summary says where the error comes from, and to keep fp16's positions in fp32")
 print("   ", alg.GetLastSummary())
 # The position gain is the SNR of an independent render with the position
 # stage alone in fp64 (the rest fp16) minus fp16's.

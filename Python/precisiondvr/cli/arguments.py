@@ -75,7 +75,16 @@ def format_names():
     return tuple(S.GetFormatNameOfIndex(i) for i in range(1, S.GetNumberOfFormats() + 1))
 
 
+def pipeline_preset_names():
+    """The pipeline presets Format also takes (fp16-fp32-addressing, ...),
+    after the formats in the settings' enumeration."""
+    S = _settings_class()
+    n = S.GetNumberOfFormats()
+    return tuple(S.GetFormatNameOfIndex(i) for i in range(n + 1, n + S.GetNumberOfPipelinePresets() + 1))
+
+
 FORMATS = format_names()
+PRESETS = pipeline_preset_names()
 BACKENDS = {"automatic": 0, "mpfr": 1, "fast": 2}
 # The settings of a renderer profile: only the commands that render
 # through one take them (add_profile_options).
@@ -85,6 +94,12 @@ PROFILE_SETTINGS = ("RendererProfile", "RendererProfileSettings")
 def _format(text):
     if text not in FORMATS:
         raise argparse.ArgumentTypeError("unknown format %r (known: %s)" % (text, ", ".join(FORMATS)))
+    return text
+
+
+def _format_or_preset(text):
+    if text not in FORMATS + PRESETS:
+        raise argparse.ArgumentTypeError("unknown format or preset %r (known: %s)" % (text, ", ".join(FORMATS + PRESETS)))
     return text
 
 

@@ -44,6 +44,7 @@ def _render_configs(args, scene, ref, configs, differences):
     fidelity; returns (tiles, difference tiles, record rows)."""
     image, opacity, colour, camera = scene
     tiles, rows, diffs = [], [], []
+    width = max([10] + [len(c[0]) for c in configs])
     for label, stem, settings, key in configs:
         img, seconds, samples = R.render(image, opacity, colour, camera, args.size, settings)
         f = R.fidelity(ref, img)
@@ -53,8 +54,8 @@ def _render_configs(args, scene, ref, configs, differences):
         R.write_vti(img, os.path.join(args.out, stem + ".vti"))
         tiles.append((R.display_rgb8(img), "%s: SNR %s" % (label, R.format_snr(f["snr_db"]))))
         rows.append({**key, "render_seconds": seconds, "samples": samples, **R.json_safe(f)})
-        print("  %-10s SNR %-22s RMSE %.3e  max %.3e  (%.2f s)" % (label, R.format_snr(f["snr_db"]), f["rmse"],
-                                                                 f["max_abs_error"], seconds))
+        print("  %-*s SNR %-22s RMSE %.3e  max %.3e  (%.2f s)" % (width, label, R.format_snr(f["snr_db"]), f["rmse"],
+                                                                f["max_abs_error"], seconds))
     return tiles, diffs, rows
 
 

@@ -7,8 +7,8 @@ import time
 
 from .. import data as datasets
 from .. import render as R
-from .arguments import (FORMATS, UsageError, _format, _precision, add_profile_options, add_render_options,
-                        add_scene_options, plain_scene, scene_options)
+from .arguments import (FORMATS, UsageError, _format, _format_or_preset, _precision, add_profile_options, add_render_options,
+                        add_scene_options, plain_scene, render_setting_table, scene_options)
 from .contact_sheets import contact_sweep
 from .scene import mapper_settings, prepare_scene, scene_record, tf_json
 
@@ -32,6 +32,19 @@ def _render_profile(args, image, camera):
     img, record = A.simulate(image, tf_text, normalized, camera, args.size, args.profile, args.profile_settings,
                              s=args.s, unit_distance=A.paraview_unit_distance(image))
     return img, time.time() - t0, record
+
+
+def stage_precisions(settings):
+    """'position 24 (fp32), interpolation 11 (fp16), ...': what each stage
+    computes in (the settings' own description: a named format or preset
+    sets p, whatever --p says)."""
+    import json
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionRenderSettings
+    holder = vtkPrecisionRenderSettings()
+    if not holder.SetSettingsJSON(json.dumps({k: v for k, v in settings.items()
+                                               if k in {row[0] for row in render_setting_table()}})):
+        return "settings %s" % settings
+    return holder.GetEffectivePrecisions()
 
 
 def cmd_render(args):
@@ -69,8 +82,8 @@ def cmd_render(args):
         msg = "rendered %s as %s (%s) %dx%d in %.2f s" % (args.data, args.profile, settings["profile"]["description"],
                                                          args.size[0], args.size[1], seconds)
     else:
-        msg = "rendered %s p=%d q=%d s=%g %dx%d in %.2f s (%d samples)" % (
-            args.data, args.p, args.q, args.s, args.size[0], args.size[1], seconds, samples)
+        msg = "rendered %s at %s, q=%d s=%g %dx%d in %.2f s (%d samples)" % (
+            args.data, stage_precisions(settings), args.q, args.s, args.size[0], args.size[1], seconds, samples)
     if fid is not None:
         msg += "; SNR vs p=%d: %s" % (args.reference_p, R.format_snr(fid["snr_db"]))
     print(msg)
@@ -147,7 +160,8 @@ def add_parsers(sub):
     f = sub.add_parser("formats", help="the named hardware formats (fp8 .. fp64) against p = 100")
     add_render_options(f)
     f.add_argument("--out", default="precision-dvr-formats", help="output folder (default ./precision-dvr-formats)")
-    f.add_argument("--names", type=_format, nargs="+", default=list(reversed(FORMATS)),
-                   help="formats to render (default all: %s)" % ", ".join(reversed(FORMATS)))
+    f.add_argument("--names", type=_format_or_preset, nargs="+", default=list(reversed(FORMATS)),
+                   help="formats (or pipeline presets, e.g. fp16-fp32-addressing) to render "
+                        "(default all formats: %s)" % ", ".join(reversed(FORMATS)))
     f.add_argument("--reference-p", type=_precision, default=100)
     f.set_defaults(func=cmd_formats)
