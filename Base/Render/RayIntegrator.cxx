@@ -239,15 +239,10 @@ private:
     }
   }
 
-  // Whether every lit colour is provably finite and far from overflow in the
-  // shading and compositing formats: |lit| <= ka |A| + kd D c + ks S with
-  // |n.l| and r.v at most f = 1 + 2^(4-p) after rounding (p the shading
-  // precision), D and S summed over the lights, c and A at most their
-  // largest node or light value.
+  // LitColoursBounded over this integrator's rounded colour nodes.
   bool LitColoursBounded(const IntegrationSettings& s) const
   {
-    const LightingSettings& l = s.Lighting;
-    double colour = 1.0, diffuse = 0.0, specular = 0.0, ambient = 0.0;
+    double colour = 1.0;
     for (size_t f = 1; f < this->Functions.size(); ++f)
     {
       for (const V& y : this->Functions[f].Y)
@@ -255,21 +250,7 @@ private:
         colour = std::max(colour, std::fabs(Arith::ToDouble(y)));
       }
     }
-    for (const SceneLight& light : l.Lights)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        diffuse += std::fabs(light.Diffuse[c]);
-        specular += std::fabs(light.Specular[c]);
-        ambient += std::fabs(light.Ambient[c]);
-      }
-    }
-    const double f = 1.0 + std::ldexp(1.0, 4 - s.Formats[Stage::Shading].Precision);
-    const double power = std::pow(f, std::max(l.SpecularPower, 1.0));
-    const double bound = std::fabs(l.Ambient) * std::max(ambient, colour) +
-      std::fabs(l.Diffuse) * f * diffuse * colour + std::fabs(l.Specular) * power * specular;
-    const long emax = std::min(s.Formats[Stage::Shading].EMax, s.Formats[Stage::Compositing].EMax);
-    return std::isfinite(bound) && bound < std::ldexp(1.0, static_cast<int>(std::min(emax - 3, 1000L)));
+    return pdvr::LitColoursBounded(s, colour);
   }
 
   // Per-lane loops have the constant trip count L, which the compiler
@@ -1251,6 +1232,28 @@ private:
 // Rays per fast integrator: enough independent chains to hide the rounding
 // kernels' latency.
 constexpr int FastLanes = 4;
+
+bool LitColoursBounded(const IntegrationSettings& s, double largestColour)
+{
+  const LightingSettings& l = s.Lighting;
+  double diffuse = 0.0, specular = 0.0, ambient = 0.0;
+  for (const SceneLight& light : l.Lights)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      diffuse += std::fabs(light.Diffuse[c]);
+      specular += std::fabs(light.Specular[c]);
+      ambient += std::fabs(light.Ambient[c]);
+    }
+  }
+  const double colour = std::max(largestColour, 1.0);
+  const double f = 1.0 + std::ldexp(1.0, 4 - s.Formats[Stage::Shading].Precision);
+  const double power = std::pow(f, std::max(l.SpecularPower, 1.0));
+  const double bound = std::fabs(l.Ambient) * std::max(ambient, colour) +
+    std::fabs(l.Diffuse) * f * diffuse * colour + std::fabs(l.Specular) * power * specular;
+  const long emax = std::min(s.Formats[Stage::Shading].EMax, s.Formats[Stage::Compositing].EMax);
+  return std::isfinite(bound) && bound < std::ldexp(1.0, static_cast<int>(std::min(emax - 3, 1000L)));
+}
 
 std::unique_ptr<RayIntegrator> MakeRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings)

@@ -61,6 +61,14 @@ protected:
   long long Skipped = 0;
 };
 
+// For the integrators' skips of lit scenes (docs/numerics.md 3.11): whether
+// every lit colour is provably finite and far from overflow in the shading
+// and compositing formats, |lit| <= ka |A| + kd D c + ks S with |n.l| and
+// r.v at most f = 1 + 2^(4-p) after rounding (p the shading precision), D
+// and S summed over the lights, c at most largestColour (the largest
+// rounded colour node, at least 1) and A its lights' ambient colours.
+bool LitColoursBounded(const IntegrationSettings& s, double largestColour);
+
 std::unique_ptr<RayIntegrator> MakeRayIntegrator(
   const PreparedScene& scene, const TransferFunctions& tf, const IntegrationSettings& settings);
 

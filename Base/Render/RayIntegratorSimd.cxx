@@ -65,6 +65,15 @@ struct StageLanes
   bool Native = true, Rounded = true, ErrorFree = true, Double = true, Small = true, All24 = true;
 };
 
+// Every number of f is a binary32 number: at most 24 bits, none above the
+// floats' range, none with a bit below 2^-149 (MPFR's convention: the
+// smallest normal is 2^(emin-1); with subnormals the smallest number too).
+bool AllNumbersAreFloats(const NumberFormat& f)
+{
+  const long lowestBit = f.Subnormals ? f.EMin - 1 : f.EMin - f.Precision;
+  return f.Precision <= 24 && f.EMax <= 128 && lowestBit >= -149;
+}
+
 // Float lanes need every transfer-function node value to be a float.
 template <class Integrator>
 std::unique_ptr<RayIntegrator> MakeIfNodesFit(
@@ -107,7 +116,13 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
     }
   }
   const StageLanes lanes(scene.Kernels, settings.Formats);
-  if (scene.VoxelsFloat && largest < (1 << 24))
+  // Lighting makes numbers far below 1 often (r.v^power of a grazing
+  // reflection): where the shading format reaches below the floats' normal
+  // range (the paper's exponent range at p <= 24), float lanes could not
+  // hold them and would hand most batches to the scalar integrator; double
+  // lanes hold them. (A named format's numbers are all floats.)
+  const bool litBelowFloats = settings.Lighting.Shade && !AllNumbersAreFloats(settings.Formats[Stage::Shading]);
+  if (scene.VoxelsFloat && largest < (1 << 24) && !litBelowFloats)
   {
     std::unique_ptr<RayIntegrator> r;
     if (lanes.Native)
@@ -146,7 +161,7 @@ bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, con
 {
   const StageLanes lanes(kernels, settings.Formats);
   return SimdIntegratorAvailable() && settings.Interpolation == SampleInterpolation::Linear &&
-    settings.Blend == BlendMode::Composite && !settings.Lighting.Shade && !settings.Region.Active() &&
+    settings.Blend == BlendMode::Composite && !settings.Region.Active() &&
     (lanes.Native || lanes.Rounded || lanes.ErrorFree || lanes.Double);
 }
 

@@ -73,6 +73,7 @@ class SimdIntegrator final : public RayIntegrator
     alignas(32) T Step[3][W];
     alignas(32) T AccColour[3][W];
     alignas(32) T AccAlpha[W];
+    alignas(32) T Direction[3][W]; // Shade: the ray's unit direction (shading format)
     int Left[W];     // samples still to take on the lane's ray
     int Pixel[W];    // index into the caller's rays; -1: idle
     int Live = 0;    // lanes with a ray (bit i: lane i)
@@ -97,6 +98,7 @@ public:
     , FCls(s.Formats[Stage::Classification])
     , FCor(s.Formats[Stage::Correction])
     , FCmp(s.Formats[Stage::Compositing])
+    , FShd(s.Formats[Stage::Shading])
   {
     for (Group& g : this->G)
     {
@@ -104,7 +106,7 @@ public:
       {
         for (int k = 0; k < 3; ++k)
         {
-          g.Pos[k][i] = g.Step[k][i] = g.AccColour[k][i] = 0;
+          g.Pos[k][i] = g.Step[k][i] = g.AccColour[k][i] = g.Direction[k][i] = 0;
         }
         g.AccAlpha[i] = 0;
         g.Left[i] = 0;
@@ -147,8 +149,26 @@ public:
     MpfrReal e(s.Formats[Stage::Correction].Precision);
     Rounding(s.Formats[Stage::Correction]).DivDoubles(e, s.CorrectionNumerator, s.CorrectionDenominator);
     this->Exponent = e.ToDouble();
-    this->Skipping = s.EmptySpaceSkipping && !scene.Transparent.empty();
-    this->ZeroSkipping = s.EmptySpaceSkipping && scene.ColoursBounded;
+    // Lighting (Composite only: the lanes take no other blend mode).
+    this->Shading = s.Lighting.Shade && s.Blend == BlendMode::Composite;
+    this->OutChannels = this->Shading ? 3 : this->Channels;
+    bool litFinite = true;
+    if (this->Shading)
+    {
+      this->SetUpLighting(s);
+      double colour = 1.0;
+      for (size_t f = 1; f < this->Nodes.size(); ++f)
+      {
+        for (const T y : this->Nodes[f].Y)
+        {
+          colour = std::max(colour, std::fabs(static_cast<double>(y)));
+        }
+      }
+      litFinite = LitColoursBounded(s, colour);
+    }
+    // Skipping a sample of opacity 0 needs its lit colour finite too.
+    this->Skipping = litFinite && s.EmptySpaceSkipping && !scene.Transparent.empty();
+    this->ZeroSkipping = litFinite && s.EmptySpaceSkipping && scene.ColoursBounded;
     this->LerpShortcut = 4.0 * scene.VoxelMagnitude <
       std::ldexp(1.0, static_cast<int>(std::min(s.Formats[Stage::Interpolation].EMax - 1, 1000L)));
     this->Bricked = !scene.BrickedFloat.empty() || (!std::is_same<T, float>::value && !scene.BrickedDouble.empty());
@@ -173,7 +193,7 @@ public:
   long long Fallbacks() const override
   {
     return this->FPos.Scalar.Fallbacks() + this->FInt.Scalar.Fallbacks() + this->FCls.Scalar.Fallbacks() +
-      this->FCor.Scalar.Fallbacks() + this->FCmp.Scalar.Fallbacks() +
+      this->FCor.Scalar.Fallbacks() + this->FCmp.Scalar.Fallbacks() + this->FShd.Scalar.Fallbacks() +
       (this->Redo ? this->Redo->Fallbacks() : 0);
   }
 
@@ -219,7 +239,7 @@ public:
       // integrator (the same bits by construction), counted once.
       this->Samples = samples;
       this->Skipped = skipped;
-      for (auto* f : { &this->FPos, &this->FInt, &this->FCls, &this->FCor, &this->FCmp })
+      for (auto* f : { &this->FPos, &this->FInt, &this->FCls, &this->FCor, &this->FCmp, &this->FShd })
       {
         f->Escaped = false;
       }
@@ -243,7 +263,59 @@ private:
   bool Escaped() const
   {
     return this->StartEscaped || this->FPos.Escaped || this->FInt.Escaped || this->FCls.Escaped ||
-      this->FCor.Escaped || this->FCmp.Escaped;
+      this->FCor.Escaped || this->FCmp.Escaped || this->FShd.Escaped;
+  }
+
+  // A constant of the render in a lane: float lanes hold only floats (else
+  // the integrator declines, as for transfer-function nodes).
+  T HoldConstant(double x)
+  {
+    this->NodesHeld = this->NodesHeld && Holds<T>(x);
+    return static_cast<T>(x);
+  }
+
+  // Integrator::SetUpLighting: the lighting's constants rounded once into
+  // the shading format.
+  void SetUpLighting(const IntegrationSettings& s)
+  {
+    const LightingSettings& l = s.Lighting;
+    this->HeadlightModel = l.Headlight;
+    this->TwoSided = l.TwoSided;
+    this->SameIntShd = s.Formats[Stage::Interpolation] == s.Formats[Stage::Shading];
+    this->SameClsShd = s.Formats[Stage::Classification] == s.Formats[Stage::Shading];
+    this->SameShdCmp = s.Formats[Stage::Shading] == s.Formats[Stage::Compositing];
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        this->GradientToWorld[r][c] = this->HoldConstant(this->FShd.Scalar.Set(l.GradientToWorld[r][c]));
+      }
+    }
+    this->MaterialAmbient = this->HoldConstant(this->FShd.Scalar.Set(l.Ambient));
+    this->MaterialDiffuse = this->HoldConstant(this->FShd.Scalar.Set(l.Diffuse));
+    this->MaterialSpecular = this->HoldConstant(this->FShd.Scalar.Set(l.Specular));
+    this->MaterialPower = this->FShd.Scalar.Set(l.SpecularPower);
+    double ambient[3] = { 0.0, 0.0, 0.0 };
+    const size_t lights = l.Headlight ? std::min<size_t>(l.Lights.size(), 1) : l.Lights.size();
+    for (size_t j = 0; j < lights; ++j)
+    {
+      const SceneLight& light = l.Lights[j];
+      std::array<T, 3> direction, diffuse, specular;
+      for (int c = 0; c < 3; ++c)
+      {
+        direction[c] = this->HoldConstant(this->FShd.Scalar.Set(light.Direction[c]));
+        diffuse[c] = this->HoldConstant(this->FShd.Scalar.Set(light.Diffuse[c]));
+        specular[c] = this->HoldConstant(this->FShd.Scalar.Set(light.Specular[c]));
+        ambient[c] += light.Ambient[c];
+      }
+      this->LightDirections.push_back(direction);
+      this->LightDiffuse.push_back(diffuse);
+      this->LightSpecular.push_back(specular);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      this->AmbientSum[c] = this->HoldConstant(this->FShd.Scalar.Set(ambient[c]));
+    }
   }
 
   // Stores a scalar kernel's result in a lane.
@@ -320,6 +392,10 @@ private:
       {
         g.Pos[k][i] = this->Hold(this->FPos.Scalar.Set(ray.Entry[k]));
         g.Step[k][i] = this->Hold(this->FPos.Scalar.Set(ray.Step[k]));
+        if (this->Shading)
+        {
+          g.Direction[k][i] = this->Hold(this->FShd.Scalar.Set(ray.Direction[k]));
+        }
       }
       g.Left[i] = static_cast<int>(ray.Samples); // at most MaxSamplesPerRay
       g.Pixel[i] = p;
@@ -337,7 +413,7 @@ private:
     double* out = rgba + 4 * g.Pixel[i];
     for (int c = 0; c < 3; ++c)
     {
-      out[c] = static_cast<double>(g.AccColour[this->Channels == 1 ? 0 : c][i]);
+      out[c] = static_cast<double>(g.AccColour[this->OutChannels == 1 ? 0 : c][i]);
     }
     out[3] = static_cast<double>(g.AccAlpha[i]);
   }
@@ -348,6 +424,15 @@ private:
     {
       const R pos = V::Load(g.Pos[k]);
       at.X[k] = this->Same.PosInt ? pos : this->FInt.Set(pos, live);
+    }
+    this->LocateX(at);
+  }
+
+  // The cells of the positions at.X (interpolation format).
+  PDVR_AVX2_INLINE void LocateX(Location& at) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
       // floor, with NaN as 0 (mpfr_get_si); beyond the cells the clamp below
       // gives what saturating the integer would.
       const R x = at.X[k];
@@ -498,7 +583,7 @@ private:
       shaded[nShaded++] = j;
       if (stalled[j] != 0)
       {
-        for (int c = 0; c < this->Channels; ++c)
+        for (int c = 0; c < this->OutChannels; ++c)
         {
           V::Store(before[j][c], V::Load(g.AccColour[c]));
         }
@@ -533,7 +618,7 @@ private:
       if (stalled[j] != 0)
       {
         I same = V::ICmpEq(V::AsI(V::Load(g.AccAlpha)), V::AsI(V::Load(before[j][3])));
-        for (int c = 0; c < this->Channels; ++c)
+        for (int c = 0; c < this->OutChannels; ++c)
         {
           same = _mm256_and_si256(same, V::ICmpEq(V::AsI(V::Load(g.AccColour[c])), V::AsI(V::Load(before[j][c]))));
         }
@@ -596,12 +681,32 @@ private:
   PDVR_AVX2_INLINE void LoadCorners(const Location& at, std::array<Pack<V, NG>, 8>& c, int j) const;
   template <int NG>
   PDVR_AVX2_INLINE Pack<V, NG> Interpolate(const int* which, const Location* locations, const Masks<V, NG>& live);
+  // The same in the interpolation format (Interpolate converts it to cls).
+  template <int NG>
+  PDVR_AVX2_INLINE Pack<V, NG> InterpolateInt(const int* which, const Location* locations, const Masks<V, NG>& live);
+  // Integrator::Light on the lanes (SimdShading.h): the lit colours (shading
+  // format) of the samples at `at`, from their classified colours (cls; one
+  // channel for a grey map), on the lanes in live.
+  template <int NG>
+  PDVR_AVX2_INLINE std::array<Pack<V, NG>, 3> Light(
+    const int* which, const Location* at, const std::array<Pack<V, NG>, 3>& colour, const Masks<V, NG>& live);
+  template <int NG>
+  PDVR_AVX2_INLINE Pack<V, NG> Dot(const std::array<Pack<V, NG>, 3>& a, const std::array<Pack<V, NG>, 3>& b,
+    const Masks<V, NG>& live);
 
   const PreparedScene& Scene;
   TransferFunctions Functions;
   IntegrationSettings Settings;
   StageCopies Same;
-  SimdFormat<V, Mode> FPos, FInt, FCls, FCor, FCmp;
+  SimdFormat<V, Mode> FPos, FInt, FCls, FCor, FCmp, FShd;
+  // Lighting (SetUpLighting), in the shading format.
+  bool Shading = false, HeadlightModel = false, TwoSided = true;
+  bool SameIntShd = false, SameClsShd = false, SameShdCmp = false;
+  int OutChannels = 1; // 3 when lit (a grey map gives three lit channels)
+  T GradientToWorld[3][3] = {};
+  T MaterialAmbient = 0, MaterialDiffuse = 0, MaterialSpecular = 0, AmbientSum[3] = {};
+  double MaterialPower = 0.0;
+  std::vector<std::array<T, 3>> LightDirections, LightDiffuse, LightSpecular;
   int DimMinus1[3], DimMinus2[3], Stride[3];
   int Channels = 1;
   int ColourSource[3] = { 0, 1, 2 }; // the first channel with the same function

@@ -86,9 +86,16 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Loc
   const P transparency = this->FCmp.template Sub<NG>(one, accAlpha, live);
   Segments<NG> segments;
   int searched = -1; // the channel whose search filled segments
+  // Lit: the classified colours (cls), lit once all are known.
+  std::array<P, 3> classifiedColours;
   for (int c = 0; c < this->Channels; ++c)
   {
     const int source = this->ColourSource[c];
+    if (source != c && this->Shading)
+    {
+      classifiedColours[c] = classifiedColours[source];
+      continue;
+    }
     if (source != c)
     {
       // The same function as an earlier channel: the same updates of an
@@ -125,6 +132,11 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Loc
       PDVR_EACH classified[j] = V::Gather(this->Memo.data() + c + 1, key[j]);
     }
     PDVR_EACH classified[j] = V::Blend(classified[j], V::Zero(), noopMask[j]);
+    if (this->Shading)
+    {
+      classifiedColours[c] = classified;
+      continue;
+    }
     const P colour = this->Same.ClsCmp ? classified : this->FCmp.template Set<NG>(classified, live);
     const P associated = this->FCmp.template Mul<NG>(colour, alphaD, live);
     const P product = this->FCmp.template Mul<NG>(transparency, associated, live);
@@ -136,6 +148,38 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::Shade(const int* which, const Loc
       if (!skip[which[j]])
       {
         V::Store(this->G[which[j]].AccColour[c], acc[j]);
+      }
+    }
+  }
+  if (this->Shading)
+  {
+    // Integrator::Composite with Shade: the lanes that are not no-ops are
+    // lit (a grey map's one channel lights three), the no-ops composite
+    // +0, and every live lane composites three channels.
+    std::array<P, 3> lit;
+    bool anyLit = false;
+    PDVR_EACH anyLit = anyLit || !_mm256_testz_si256(colourLive[j], colourLive[j]);
+    if (anyLit)
+    {
+      lit = this->template Light<NG>(which, at, classifiedColours, colourLive);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      P shaded;
+      PDVR_EACH shaded[j] = anyLit ? V::Blend(lit[c][j], V::Zero(), V::AsR(_mm256_andnot_si256(colourLive[j], live[j])))
+                                   : V::Zero();
+      const P colour = this->SameShdCmp ? shaded : this->FCmp.template Set<NG>(shaded, live);
+      const P associated = this->FCmp.template Mul<NG>(colour, alphaD, live);
+      const P productC = this->FCmp.template Mul<NG>(transparency, associated, live);
+      P acc;
+      PDVR_EACH acc[j] = V::Load(this->G[which[j]].AccColour[c]);
+      acc = this->FCmp.template Add<NG>(acc, productC, live);
+      PDVR_EACH
+      {
+        if (!skip[which[j]])
+        {
+          V::Store(this->G[which[j]].AccColour[c], acc[j]);
+        }
       }
     }
   }
@@ -457,6 +501,15 @@ template <class V, LaneRounding Mode>
 template <int NG>
 PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Interpolate(const int* which, const Location* locations, const Masks<V, NG>& live)
 {
+  const Pack<V, NG> v = this->template InterpolateInt<NG>(which, locations, live);
+  return this->Same.IntCls ? v : this->FCls.template Set<NG>(v, live);
+}
+
+template <class V, LaneRounding Mode>
+template <int NG>
+PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::InterpolateInt(
+  const int* which, const Location* locations, const Masks<V, NG>& live)
+{
   std::array<Pack<V, NG>, 3> frac;
   std::array<Pack<V, NG>, 8> c;
   PDVR_EACH
@@ -502,7 +555,189 @@ PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Interpolate(const int* whi
   {
     c[0] = this->template Lerp<NG>(c[0], c[4], frac[2], live);
   }
-  return this->Same.IntCls ? c[0] : this->FCls.template Set<NG>(c[0], live);
+  return c[0];
+}
+
+// The lighting's lane masks: m where a compares with +0 by Predicate.
+template <int Predicate, class V, int NG>
+PDVR_AVX2_INLINE Masks<V, NG> WhereZeroIs(const Pack<V, NG>& a, const Masks<V, NG>& m)
+{
+  Masks<V, NG> r;
+  PDVR_EACH r[j] = _mm256_and_si256(m[j], V::AsI(V::template Cmp<Predicate>(a[j], V::Zero())));
+  return r;
+}
+
+template <class V, int NG>
+PDVR_AVX2_INLINE bool AnyLane(const Masks<V, NG>& m)
+{
+  bool a = false;
+  PDVR_EACH a = a || !_mm256_testz_si256(m[j], m[j]);
+  return a;
+}
+
+// updated where m, old elsewhere.
+template <class V, int NG>
+PDVR_AVX2_INLINE Pack<V, NG> KeepWhere(const Pack<V, NG>& old, const Pack<V, NG>& updated, const Masks<V, NG>& m)
+{
+  Pack<V, NG> r;
+  PDVR_EACH r[j] = V::Blend(old[j], updated[j], V::AsR(m[j]));
+  return r;
+}
+
+template <class V, int NG>
+PDVR_AVX2_INLINE Pack<V, NG> LaneSplat(typename V::T x)
+{
+  Pack<V, NG> r;
+  PDVR_EACH r[j] = V::Splat(x);
+  return r;
+}
+
+// d = RN(RN(RN(a_0 b_0) + RN(a_1 b_1)) + RN(a_2 b_2)) in the shading format.
+template <class V, LaneRounding Mode>
+template <int NG>
+PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Dot(
+  const std::array<Pack<V, NG>, 3>& a, const std::array<Pack<V, NG>, 3>& b, const Masks<V, NG>& live)
+{
+  Pack<V, NG> d = this->FShd.template Mul<NG>(a[0], b[0], live);
+  d = this->FShd.template Add<NG>(d, this->FShd.template Mul<NG>(a[1], b[1], live), live);
+  return this->FShd.template Add<NG>(d, this->FShd.template Mul<NG>(a[2], b[2], live), live);
+}
+
+// Integrator::Light (docs/numerics.md 3.11), operation for operation: the
+// gradient by central differences one voxel either side (x+1 before x-1,
+// axes in order, each interpolated as the sample is), the world-space
+// normal, each light's diffuse and specular terms where its conditions
+// hold (masked lanes keep their sums), and the lit colour.
+template <class V, LaneRounding Mode>
+template <int NG>
+PDVR_AVX2_INLINE std::array<Pack<V, NG>, 3> SimdIntegrator<V, Mode>::Light(
+  const int* which, const Location* at, const std::array<Pack<V, NG>, 3>& colour, const Masks<V, NG>& live)
+{
+  using P = Pack<V, NG>;
+  using Vec3 = std::array<P, 3>;
+  Vec3 difference;
+  for (int k = 0; k < 3; ++k)
+  {
+    P side[2];
+    for (int s = 0; s < 2; ++s)
+    {
+      Location neighbour[Groups];
+      PDVR_EACH
+      {
+        const Location& here = at[which[j]];
+        Location& n = neighbour[which[j]];
+        for (int a = 0; a < 3; ++a)
+        {
+          n.X[a] = here.X[a];
+        }
+        // x - (-1), then x - 1: RN_int(x + 1) and RN_int(x - 1).
+        n.X[k] = this->FInt.SubInt(here.X[k], V::Splat(s == 0 ? -1 : 1), live[j]);
+        this->LocateX(n);
+      }
+      const P value = this->template InterpolateInt<NG>(which, neighbour, live);
+      side[s] = this->SameIntShd ? value : this->FShd.template Set<NG>(value, live);
+    }
+    difference[k] = this->FShd.template Sub<NG>(side[0], side[1], live);
+  }
+  Vec3 normal;
+  for (int r = 0; r < 3; ++r)
+  {
+    normal[r] = this->template Dot<NG>(
+      { LaneSplat<V, NG>(this->GradientToWorld[r][0]), LaneSplat<V, NG>(this->GradientToWorld[r][1]), LaneSplat<V, NG>(this->GradientToWorld[r][2]) },
+      difference, live);
+  }
+  const P zero = LaneSplat<V, NG>(0);
+  Vec3 col, diffuse{ zero, zero, zero }, specular{ zero, zero, zero };
+  for (int c = 0; c < 3; ++c)
+  {
+    const P& classified = colour[this->Channels == 1 ? 0 : c];
+    col[c] = this->SameClsShd ? classified : this->FShd.template Set<NG>(classified, live);
+  }
+  const P length2 = this->template Dot<NG>(normal, normal, live);
+  // A zero gradient has no direction: no diffuse or specular term (a NaN
+  // length goes on, as the scalar IsZero test lets it).
+  const Masks<V, NG> directed = WhereZeroIs<_CMP_NEQ_UQ, V, NG>(length2, live);
+  if (AnyLane<V, NG>(directed))
+  {
+    P length;
+    PDVR_EACH length[j] = this->FShd.Sqrt(length2[j], directed[j]);
+    for (int r = 0; r < 3; ++r)
+    {
+      normal[r] = this->FShd.template Div<NG>(normal[r], length, directed);
+    }
+    Vec3 view;
+    for (int r = 0; r < 3; ++r)
+    {
+      PDVR_EACH view[r][j] = V::Load(this->G[which[j]].Direction[r]);
+    }
+    for (size_t light = 0; light < this->LightDirections.size(); ++light)
+    {
+      const Vec3 toward = this->HeadlightModel ? view
+                                               : Vec3{ LaneSplat<V, NG>(this->LightDirections[light][0]),
+                                                   LaneSplat<V, NG>(this->LightDirections[light][1]),
+                                                   LaneSplat<V, NG>(this->LightDirections[light][2]) };
+      P nl = this->template Dot<NG>(normal, toward, directed);
+      if (this->TwoSided)
+      {
+        // nl < 0: -nl, exactly (-0 stays, and lights nothing either way).
+        PDVR_EACH nl[j] = V::Blend(nl[j], V::Xor(nl[j], V::Splat(-0.0f)), V::template Cmp<_CMP_LT_OQ>(nl[j], V::Zero()));
+      }
+      const Masks<V, NG> facing = WhereZeroIs<_CMP_GT_OQ, V, NG>(nl, directed);
+      if (!AnyLane<V, NG>(facing))
+      {
+        continue;
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        const P term = this->FShd.template Mul<NG>(nl, LaneSplat<V, NG>(this->LightDiffuse[light][c]), facing);
+        diffuse[c] = KeepWhere<V, NG>(diffuse[c], this->FShd.template Add<NG>(diffuse[c], term, facing), facing);
+      }
+      const P twice = this->FShd.template Add<NG>(nl, nl, facing);
+      Vec3 reflected;
+      for (int r = 0; r < 3; ++r)
+      {
+        reflected[r] =
+          this->FShd.template Sub<NG>(this->FShd.template Mul<NG>(twice, normal[r], facing), toward[r], facing);
+      }
+      const P w = this->template Dot<NG>(reflected, reflected, facing);
+      const Masks<V, NG> reflects = WhereZeroIs<_CMP_NEQ_UQ, V, NG>(w, facing);
+      if (!AnyLane<V, NG>(reflects))
+      {
+        continue;
+      }
+      P rl;
+      PDVR_EACH rl[j] = this->FShd.Sqrt(w[j], reflects[j]);
+      for (int r = 0; r < 3; ++r)
+      {
+        reflected[r] = this->FShd.template Div<NG>(reflected[r], rl, reflects);
+      }
+      const P rv = this->template Dot<NG>(reflected, view, reflects);
+      const Masks<V, NG> towardViewer = WhereZeroIs<_CMP_GT_OQ, V, NG>(rv, reflects);
+      if (!AnyLane<V, NG>(towardViewer))
+      {
+        continue;
+      }
+      const P powered = this->FShd.template Pow<NG>(rv, this->MaterialPower, towardViewer);
+      for (int c = 0; c < 3; ++c)
+      {
+        const P term = this->FShd.template Mul<NG>(powered, LaneSplat<V, NG>(this->LightSpecular[light][c]), towardViewer);
+        specular[c] =
+          KeepWhere<V, NG>(specular[c], this->FShd.template Add<NG>(specular[c], term, towardViewer), towardViewer);
+      }
+    }
+  }
+  // lit = RN(RN(RN(ka * a) + RN(RN(kd * D) * c)) + RN(ks * S)).
+  std::array<P, 3> lit;
+  for (int c = 0; c < 3; ++c)
+  {
+    const P ambient = this->FShd.template Mul<NG>(
+      LaneSplat<V, NG>(this->MaterialAmbient), this->HeadlightModel ? col[c] : LaneSplat<V, NG>(this->AmbientSum[c]), live);
+    const P diffused = this->FShd.template Mul<NG>(
+      this->FShd.template Mul<NG>(LaneSplat<V, NG>(this->MaterialDiffuse), diffuse[c], live), col[c], live);
+    const P specularTerm = this->FShd.template Mul<NG>(LaneSplat<V, NG>(this->MaterialSpecular), specular[c], live);
+    lit[c] = this->FShd.template Add<NG>(this->FShd.template Add<NG>(ambient, diffused, live), specularTerm, live);
+  }
+  return lit;
 }
 } // namespace
 } // namespace pdvr

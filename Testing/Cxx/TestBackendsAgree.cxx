@@ -286,7 +286,7 @@ int main(int argc, char** argv)
   const long debugScene = std::getenv("PDVR_DEBUG_SCENE") ? std::atol(std::getenv("PDVR_DEBUG_SCENE")) : -1;
   std::mt19937_64 rng(seed);
   long fastScenes = 0, skippedScenes = 0, mismatches = 0;
-  long long samples = 0, skipped = 0, fallbacks = 0, vectorRenders = 0;
+  long long samples = 0, skipped = 0, fallbacks = 0, vectorRenders = 0, litVectorRenders = 0;
   for (long n = 0; n < scenes; ++n)
   {
     const Scene s = RandomScene(rng);
@@ -303,6 +303,25 @@ int main(int argc, char** argv)
       for (double v : s.Values)
       {
         std::printf("%g ", v);
+      }
+      const LightingSettings& l = s.Settings.Lighting;
+      std::printf("\nlighting: shade %d headlight %d two-sided %d ka %a kd %a ks %a power %a lights %zu\n", l.Shade,
+        l.Headlight, l.TwoSided, l.Ambient, l.Diffuse, l.Specular, l.SpecularPower, l.Lights.size());
+      for (const SceneLight& light : l.Lights)
+      {
+        std::printf("  light dir %a %a %a diffuse %a %a %a specular %a %a %a ambient %a %a %a\n",
+          light.Direction[0], light.Direction[1], light.Direction[2], light.Diffuse[0], light.Diffuse[1],
+          light.Diffuse[2], light.Specular[0], light.Specular[1], light.Specular[2], light.Ambient[0],
+          light.Ambient[1], light.Ambient[2]);
+      }
+      std::printf("colour:");
+      for (const auto& c : s.Functions.Colour)
+      {
+        for (size_t j = 0; j < c.X.size(); ++j)
+        {
+          std::printf(" (%a, %a)", c.X[j], c.Y[j]);
+        }
+        std::printf(" |");
       }
       std::printf("\nopacity:");
       for (size_t j = 0; j < s.Functions.Opacity.X.size(); ++j)
@@ -342,6 +361,7 @@ int main(int argc, char** argv)
         ++fastScenes;
         fallbacks += st.Fallbacks;
         vectorRenders += st.Vectorized;
+        litVectorRenders += st.Vectorized && s.Settings.Lighting.Shade;
       }
       if (v.Skip && st.SamplesSkipped > 0)
       {
@@ -369,9 +389,9 @@ int main(int argc, char** argv)
     }
   }
   std::printf("%ld scenes (%lld reference samples), %ld renders on the fast back-end (%lld with "
-              "the vector integrator), %ld with skipping active (%lld samples skipped), %lld fast "
-              "operations redone in MPFR, %ld mismatches\n",
-    scenes, samples, fastScenes, vectorRenders, skippedScenes, skipped, fallbacks, mismatches);
+              "the vector integrator, %lld of them lit), %ld with skipping active (%lld samples skipped), "
+              "%lld fast operations redone in MPFR, %ld mismatches\n",
+    scenes, samples, fastScenes, vectorRenders, litVectorRenders, skippedScenes, skipped, fallbacks, mismatches);
   PDVR_CHECK(mismatches == 0);
   if (debugScene < 0)
   {
@@ -380,6 +400,7 @@ int main(int argc, char** argv)
     // Where the processor has AVX2 the vector integrator must have run.
 #if defined(__x86_64__)
     PDVR_CHECK(!__builtin_cpu_supports("avx2") || vectorRenders > 0);
+    PDVR_CHECK(!__builtin_cpu_supports("avx2") || scenes < 200 || litVectorRenders > 0);
 #endif
     PDVR_CHECK(skippedScenes > 0);
   }

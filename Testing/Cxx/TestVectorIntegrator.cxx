@@ -203,6 +203,81 @@ int main()
     PDVR_CHECK(!SimdIntegratorAvailable() || vector.Stats.Samples < scalar.Stats.Samples / 2);
   }
 
+  // Lit (Shade on, docs/numerics.md 3.11): ParaView's light kit of four
+  // coloured lights, and VTK's headlight model, on every lane kind; a grey
+  // map lights three channels; a stage mix with the shading stage apart.
+  // A shading format whose numbers are not all floats (the paper's wide
+  // exponent range) takes double lanes: lighting's small numbers would hand
+  // the float lanes' batches to the scalar integrator; named formats
+  // (fp16, bf16, fp8: all floats) keep the float lanes.
+  Scene lit = ml;
+  {
+    LightingSettings& l = lit.Settings.Lighting;
+    l.Shade = true;
+    l.Ambient = 0.2;
+    l.Diffuse = 0.7;
+    l.Specular = 0.3;
+    l.SpecularPower = 20.0;
+    const double directions[4][3] = { { 0.3, -0.5, -0.81 }, { -0.7, 0.2, -0.68 }, { 0.1, 0.9, 0.42 },
+      { -0.2, -0.1, 0.97 } };
+    const double warmth[4][3] = { { 1.0, 0.97, 0.9 }, { 0.8, 0.85, 1.0 }, { 0.9, 0.9, 0.9 }, { 0.6, 0.6, 0.65 } };
+    for (int j = 0; j < 4; ++j)
+    {
+      SceneLight light;
+      const double n = std::sqrt(directions[j][0] * directions[j][0] + directions[j][1] * directions[j][1] +
+        directions[j][2] * directions[j][2]);
+      for (int k = 0; k < 3; ++k)
+      {
+        light.Direction[k] = directions[j][k] / n;
+        light.Diffuse[k] = light.Specular[k] = warmth[j][k];
+        light.Ambient[k] = j == 0 ? 0.1 : 0.0;
+      }
+      l.Lights.push_back(light);
+    }
+    // A grid that is not a cube of unit voxels: the gradient matrix matters.
+    const double g[3][3] = { { 1.0 / 0.9, 0, 0 }, { 0, 1.0 / 1.3, 0 }, { 0, 0, 1.0 / 0.7 } };
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        l.GradientToWorld[r][c] = g[r][c];
+      }
+    }
+  }
+  CheckLanes(lit, StageFormats::Uniform(wide8), "4 x double, rounded to p", "lit, light kit, p = 8");
+  CheckLanes(lit, StageFormats::Uniform(Named("fp16")), "8 x float, rounded to p", "lit, light kit, fp16");
+  CheckLanes(lit, StageFormats::Uniform(wide24), "4 x double, rounded to p", "lit, light kit, p = 24");
+  CheckLanes(lit, StageFormats::Uniform(Named("fp32")), "8 x binary32", "lit, light kit, fp32");
+  CheckLanes(lit, StageFormats::Uniform(wide16), "4 x double, rounded to p", "lit, light kit, p = 16");
+  CheckLanes(lit, StageFormats::Uniform(wide40), "4 x double, error-free", "lit, light kit, p = 40");
+  CheckLanes(lit, StageFormats::Uniform(Named("fp64")), "4 x double, native", "lit, light kit, fp64");
+  CheckLanes(lit, StageFormats::Uniform(wide24), "4 x double, rounded to p", "lit, light kit, p = 24, s = 1.745", 1.745);
+  StageFormats litMix = StageFormats::Uniform(wide8);
+  litMix.Formats[5] = wide11;
+  CheckLanes(lit, litMix, "4 x double, rounded to p", "lit, p = 8, shading p = 11");
+  Scene headlight = lit;
+  {
+    LightingSettings& l = headlight.Settings.Lighting;
+    l.Headlight = true;
+    l.Lights.resize(1);
+    l.SpecularPower = 10.0;
+  }
+  CheckLanes(headlight, StageFormats::Uniform(Named("fp16")), "8 x float, rounded to p", "lit, headlight, fp16");
+  CheckLanes(headlight, StageFormats::Uniform(Named("fp32")), "8 x binary32", "lit, headlight, fp32");
+  CheckLanes(headlight, StageFormats::Uniform(wide53), "4 x double, native", "lit, headlight, p = 53");
+  Scene litGrey = lit;
+  litGrey.Functions.Colour[1] = litGrey.Functions.Colour[0];
+  litGrey.Functions.Colour[2] = litGrey.Functions.Colour[0];
+  CheckLanes(litGrey, StageFormats::Uniform(wide11), "4 x double, rounded to p", "lit grey map, p = 11");
+  litGrey.Functions.Colour.resize(1);
+  CheckLanes(litGrey, StageFormats::Uniform(wide24), "4 x double, rounded to p", "lit one-channel map, p = 24");
+  // At p = 4 positions stall and a ray ends once its accumulators stop
+  // changing: all three lit channels, not the one classified channel.
+  CheckLanes(litGrey, StageFormats::Uniform(NumberFormat{ 4, -1000, 1000, false }), "4 x double, rounded to p",
+    "lit one-channel map, p = 4");
+  CheckLanes(litGrey, StageFormats::Uniform(Named("fp8-e4m3")), "8 x float, rounded to p",
+    "lit one-channel map, fp8-e4m3");
+
   // A grey map: three channels with one function (computed once, copied).
   Scene grey = ml;
   grey.Functions.Colour[1] = grey.Functions.Colour[0];
