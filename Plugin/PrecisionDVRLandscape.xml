@@ -125,6 +125,27 @@
           <Property name="CameraViewUp"/>
         </ExposedProperties>
       </SubProxy>
+      <SubProxy command="SetSceneSettings">
+        <Proxy name="SceneSettings" proxygroup="precisiondvr_settings" proxyname="SceneSettings"/>
+        <ExposedProperties>
+          <PropertyGroup label="Scene (as the view draws it)">
+            <Property name="Shade"/>
+            <Property name="Ambient"/>
+            <Property name="Diffuse"/>
+            <Property name="Specular"/>
+            <Property name="SpecularPower"/>
+            <Property name="Lighting"/>
+            <Property name="SceneLights"/>
+            <Property name="BlendMode"/>
+            <Property name="IsosurfaceValues"/>
+            <Property name="InterpolationType"/>
+            <Property name="Cropping"/>
+            <Property name="CroppingRegionPlanes"/>
+            <Property name="CroppingRegionFlags"/>
+            <Property name="ClippingPlanes"/>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
       <SubProxy command="SetRenderSettings">
         <Proxy name="RenderSettings" proxygroup="precisiondvr_settings" proxyname="LandscapeRenderSettings"/>
         <ExposedProperties>
@@ -274,6 +295,27 @@
           <Property name="CameraDirection"/>
         </ExposedProperties>
       </SubProxy>
+      <SubProxy command="SetSceneSettings">
+        <Proxy name="SceneSettings" proxygroup="precisiondvr_settings" proxyname="SceneSettings"/>
+        <ExposedProperties>
+          <PropertyGroup label="Scene (as the view draws it)">
+            <Property name="Shade"/>
+            <Property name="Ambient"/>
+            <Property name="Diffuse"/>
+            <Property name="Specular"/>
+            <Property name="SpecularPower"/>
+            <Property name="Lighting"/>
+            <Property name="SceneLights"/>
+            <Property name="BlendMode"/>
+            <Property name="IsosurfaceValues"/>
+            <Property name="InterpolationType"/>
+            <Property name="Cropping"/>
+            <Property name="CroppingRegionPlanes"/>
+            <Property name="CroppingRegionFlags"/>
+            <Property name="ClippingPlanes"/>
+          </PropertyGroup>
+        </ExposedProperties>
+      </SubProxy>
       <IntVectorProperty name="ReferencePrecision" command="SetReferencePrecision" number_of_elements="1" default_values="100">
         <IntRangeDomain name="range" min="2" max="4096"/>
       </IntVectorProperty>
@@ -340,6 +382,25 @@
                          default_values="0"/>
       <IntVectorProperty name="ImageSize" command="SetImageSize" number_of_elements="1" default_values="32"/>
       <StringVectorProperty name="ModelForm" command="SetModelForm" number_of_elements="1" default_values="octave"/>
+      <SubProxy command="SetSceneSettings">
+        <Proxy name="SceneSettings" proxygroup="precisiondvr_settings" proxyname="SceneSettings"/>
+        <ExposedProperties>
+          <Property name="Shade"/>
+          <Property name="Ambient"/>
+          <Property name="Diffuse"/>
+          <Property name="Specular"/>
+          <Property name="SpecularPower"/>
+          <Property name="Lighting"/>
+          <Property name="SceneLights"/>
+          <Property name="BlendMode"/>
+          <Property name="IsosurfaceValues"/>
+          <Property name="InterpolationType"/>
+          <Property name="Cropping"/>
+          <Property name="CroppingRegionPlanes"/>
+          <Property name="CroppingRegionFlags"/>
+          <Property name="ClippingPlanes"/>
+        </ExposedProperties>
+      </SubProxy>
       <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1"
                             default_values=""/>
       <Property name="StartFit" command="StartFit"/>

@@ -22,9 +22,16 @@
                             information_only="1" number_of_elements="1"
                             panel_visibility="never">
         <Documentation>The settings the precision study (the advisor's Fit and Compare, the
-          landscapes, the audit) refuses for this scene, one per line: the refused ones and
-          those the Precision Volume draws but the study does not render yet (Shade, every
-          blend mode but Composite, Nearest interpolation, cropping).</Documentation>
+          landscapes) refuses for this scene, one per line: those the Precision Volume refuses
+          (the study renders Shade, the blend modes, Nearest and cropping as it draws them).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="AuditRefusedSettings" command="GetAuditRefusedSettings"
+                            information_only="1" number_of_elements="1"
+                            panel_visibility="never">
+        <Documentation>The settings the audit refuses for this scene, one per line: those the
+          Precision Volume refuses and those the audit's exact reference and renderer profiles do
+          not render yet (Shade, every blend mode but Composite, Nearest interpolation, cropping,
+          clipping).</Documentation>
       </StringVectorProperty>
       <DoubleVectorProperty name="LastStillFrameSeconds" command="GetLastStillFrameSeconds" information_only="1"
                             number_of_elements="1" default_values="0" panel_visibility="never">
@@ -147,6 +154,7 @@
             <Property name="LowestPrecision"/>
             <Property name="LastStillFrameSeconds"/>
             <Property name="StudyRefusedSettings"/>
+            <Property name="AuditRefusedSettings"/>
             <Property name="BackgroundStillFrames"/>
             <Property name="StillFrameState"/>
             <Property name="StillFrameProgress"/>

@@ -305,5 +305,76 @@
       <DoubleVectorProperty name="CameraViewUp" command="SetCameraViewUp" number_of_elements="3"
                             default_values="0 1 0" panel_visibility="advanced"/>
     </Proxy>
+    <!-- The scene beyond the transfer function and the camera of a render
+         that has no view of its own (vtkPrecisionSceneSettings): the
+         landscape, the comparison and the remote fit render it as the view
+         draws it. Default: the plain unlit composite trilinear scene. -->
+    <Proxy name="SceneSettings" class="vtkPrecisionSceneSettings"
+           processes="client|renderserver|dataserver">
+      <Documentation>Lighting, blend mode, interpolation and region of a render that has no view of its own.</Documentation>
+      <IntVectorProperty name="Shade" command="SetShade" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Light the volume: gradients and the lights (docs/numerics.md 3.11).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Ambient" command="SetAmbient" number_of_elements="1" default_values="0.1"/>
+      <DoubleVectorProperty name="Diffuse" command="SetDiffuse" number_of_elements="1" default_values="0.7"/>
+      <DoubleVectorProperty name="Specular" command="SetSpecular" number_of_elements="1" default_values="0.2"/>
+      <DoubleVectorProperty name="SpecularPower" command="SetSpecularPower" number_of_elements="1"
+                            default_values="10"/>
+      <IntVectorProperty name="Lighting" command="SetLighting" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Headlight"/>
+          <Entry value="1" text="Light Kit"/>
+          <Entry value="2" text="Explicit Lights"/>
+        </EnumerationDomain>
+        <Documentation>The lights of a shaded volume: the headlight a renderer makes without lights,
+          VTK's light kit (ParaView's default lights) placed for the camera, or SceneLights.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SceneLights" command="AddLight" clean_command="RemoveAllLights"
+                            repeat_command="1" number_of_elements_per_command="12" use_index="0"
+                            number_of_elements="0" panel_visibility="advanced">
+        <Documentation>Explicit lights, 12 numbers each: type (1 headlight, 2 camera light, 3 scene
+          light), position, focal point, colour, intensity, positional (refused by the render).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="BlendMode" command="SetBlendMode" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Composite"/>
+          <Entry value="1" text="Maximum Intensity"/>
+          <Entry value="2" text="Minimum Intensity"/>
+          <Entry value="3" text="Average Intensity"/>
+          <Entry value="4" text="Additive"/>
+          <Entry value="5" text="Isosurface"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="IsosurfaceValues" command="AddIsoValue" clean_command="RemoveAllIsoValues"
+                            repeat_command="1" number_of_elements_per_command="1" use_index="0"
+                            number_of_elements="0">
+        <Documentation>The iso-values of an Isosurface blend, in data units.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="InterpolationType" command="SetInterpolationType" number_of_elements="1"
+                         default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Nearest"/>
+          <Entry value="1" text="Linear"/>
+        </EnumerationDomain>
+      </IntVectorProperty>
+      <IntVectorProperty name="Cropping" command="SetCropping" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="CroppingRegionPlanes" command="SetCroppingRegionPlanes" number_of_elements="6"
+                            default_values="0 1 0 1 0 1">
+        <Documentation>x0, x1, y0, y1, z0, z1 in the volume's data coordinates.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="CroppingRegionFlags" command="SetCroppingRegionFlags" number_of_elements="1"
+                         default_values="8192">
+        <Documentation>VTK's 27 region flags (8192 = 0x2000: the sub-volume).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ClippingPlanes" command="AddClippingPlane" clean_command="RemoveAllClippingPlanes"
+                            repeat_command="1" number_of_elements_per_command="6" use_index="0"
+                            number_of_elements="0">
+        <Documentation>Clipping planes ox, oy, oz, nx, ny, nz in world coordinates (the side the normal
+          points to is kept).</Documentation>
+      </DoubleVectorProperty>
+    </Proxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

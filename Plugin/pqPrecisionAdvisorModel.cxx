@@ -146,6 +146,7 @@ void pqPrecisionAdvisorModel::refresh()
   const pqPrecisionAdvisorScene& s = this->Scene;
   this->Advisor->SetScene(s.Identity.toUtf8().constData(), s.DataName.toUtf8().constData(),
     s.Array.toUtf8().constData(), s.TransferFunction.toUtf8().constData(), s.Quantization, s.Parallel);
+  this->Advisor->SetSceneSettings(s.Settings);
   // The descriptors of the new data, array or transfer function.
   const QString descriptorsNow = s.Identity + "\n" + s.Array + "\n" + s.TransferFunction;
   if (s.Kind == pqPrecisionAdvisorScene::NONE || s.TransferFunction.isEmpty())

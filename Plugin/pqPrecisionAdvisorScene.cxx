@@ -8,6 +8,10 @@
 #include "pqServer.h"
 #include "pqView.h"
 #include "vtkCamera.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkPrecisionSceneSettings.h"
+#include "vtkRenderer.h"
 #include "vtkPVArrayInformation.h"
 #include "vtkPVDataInformation.h"
 #include "vtkPVDataSetAttributesInformation.h"
@@ -18,6 +22,7 @@
 #include <QStringList>
 
 #include <algorithm>
+#include <vector>
 #include <cstring>
 
 namespace
@@ -42,6 +47,87 @@ QString Part(const char* name, const QString& value)
 QString EnumerationText(vtkSMProxy* p, const char* name)
 {
   return p && p->GetProperty(name) ? QString(vtkSMPropertyHelper(p, name).GetAsString()) : QString();
+}
+
+int IntOf(vtkSMProxy* p, const char* name, int otherwise)
+{
+  return p && p->GetProperty(name) ? vtkSMPropertyHelper(p, name).GetAsInt() : otherwise;
+}
+
+double DoubleOf(vtkSMProxy* p, const char* name, double otherwise)
+{
+  return p && p->GetProperty(name) ? vtkSMPropertyHelper(p, name).GetAsDouble() : otherwise;
+}
+
+// A repeated property's values (none: no element).
+void SetDoubles(vtkSMProxy* proxy, const char* name, const std::vector<double>& values)
+{
+  vtkSMPropertyHelper helper(proxy, name);
+  helper.SetNumberOfElements(0);
+  if (!values.empty())
+  {
+    helper.Set(values.data(), static_cast<unsigned int>(values.size()));
+  }
+}
+
+// The representation's Shade, material, blend mode, iso-values,
+// interpolation and cropping (the planes as ParaView's image volume
+// representation makes them: origin + data bounds x scale), and the
+// switched-on lights of the view's renderer (its light kit, headlight and
+// Light Inspector lights as they are).
+void ReadSceneSettings(vtkSMProxy* p, pqDataRepresentation* repr, vtkPrecisionSceneSettings* s)
+{
+  s->SetShade(IntOf(p, "Shade", 0) != 0);
+  s->SetAmbient(DoubleOf(p, "Ambient", 0.1));
+  s->SetDiffuse(DoubleOf(p, "Diffuse", 0.7));
+  s->SetSpecular(DoubleOf(p, "Specular", 0.2));
+  s->SetSpecularPower(DoubleOf(p, "SpecularPower", 10.0));
+  const int blend = IntOf(p, "BlendMode", 0);
+  s->SetBlendMode(blend);
+  s->RemoveAllIsoValues();
+  if (blend == 5 && p->GetProperty("IsosurfaceValues"))
+  {
+    vtkSMPropertyHelper iso(p, "IsosurfaceValues");
+    for (unsigned int i = 0; i < iso.GetNumberOfElements(); ++i)
+    {
+      s->AddIsoValue(iso.GetAsDouble(i));
+    }
+  }
+  // ParaView's Cubic is VTK 9.2's Linear.
+  s->SetInterpolationType(IntOf(p, "InterpolationType", 1) == 0 ? 0 : 1);
+  s->SetCropping(IntOf(p, "UseCropping", 0) != 0);
+  vtkPVDataInformation* info = repr ? repr->getInputDataInformation() : nullptr;
+  if (s->GetCropping() && info && p->GetProperty("CroppingOrigin") && p->GetProperty("CroppingScale"))
+  {
+    double bounds[6], origin[3], scale[3], planes[6];
+    info->GetBounds(bounds);
+    vtkSMPropertyHelper(p, "CroppingOrigin").Get(origin, 3);
+    vtkSMPropertyHelper(p, "CroppingScale").Get(scale, 3);
+    for (int i = 0; i < 6; ++i)
+    {
+      planes[i] = origin[i / 2] + bounds[i] * scale[i / 2];
+    }
+    s->SetCroppingRegionPlanes(planes);
+  }
+  s->SetLighting(vtkPrecisionSceneSettings::EXPLICIT);
+  s->RemoveAllLights();
+  pqView* view = repr ? repr->getView() : nullptr;
+  auto* rv = view ? vtkSMRenderViewProxy::SafeDownCast(view->getProxy()) : nullptr;
+  vtkRenderer* renderer = rv ? rv->GetRenderer() : nullptr;
+  if (renderer && renderer->GetLights())
+  {
+    vtkCollectionSimpleIterator it;
+    renderer->GetLights()->InitTraversal(it);
+    while (vtkLight* light = renderer->GetLights()->GetNextLight(it))
+    {
+      s->AddLightCopy(light); // leaves switched-off lights out
+    }
+  }
+  if (s->GetNumberOfLights() == 0)
+  {
+    // No light on (or no renderer to ask): the headlight a renderer makes.
+    s->SetLighting(vtkPrecisionSceneSettings::HEADLIGHT);
+  }
 }
 } // namespace
 
@@ -95,7 +181,47 @@ pqPrecisionAdvisorScene pqPrecisionAdvisorScene::Of(pqDataRepresentation* repr)
     p->UpdatePropertyInformation(p->GetProperty("StudyRefusedSettings"));
     s.Refusal = QString::fromUtf8(vtkSMPropertyHelper(p, "StudyRefusedSettings").GetAsString());
   }
+  if (s.IsVolume() && p->GetProperty("AuditRefusedSettings"))
+  {
+    p->UpdatePropertyInformation(p->GetProperty("AuditRefusedSettings"));
+    s.AuditRefusal = QString::fromUtf8(vtkSMPropertyHelper(p, "AuditRefusedSettings").GetAsString());
+  }
+  if (s.IsVolume())
+  {
+    ReadSceneSettings(p, repr, s.Settings);
+  }
   return s;
+}
+
+void pqPrecisionAdvisorScene::SetSceneProperties(vtkSMProxy* proxy) const
+{
+  vtkPrecisionSceneSettings* s = this->Settings;
+  vtkSMPropertyHelper(proxy, "Shade").Set(s->GetShade() ? 1 : 0);
+  vtkSMPropertyHelper(proxy, "Ambient").Set(s->GetAmbient());
+  vtkSMPropertyHelper(proxy, "Diffuse").Set(s->GetDiffuse());
+  vtkSMPropertyHelper(proxy, "Specular").Set(s->GetSpecular());
+  vtkSMPropertyHelper(proxy, "SpecularPower").Set(s->GetSpecularPower());
+  vtkSMPropertyHelper(proxy, "Lighting").Set(s->GetLighting());
+  std::vector<double> lights;
+  for (int i = 0; i < s->GetNumberOfLights(); ++i)
+  {
+    double light[12];
+    s->GetLight(i, light);
+    lights.insert(lights.end(), light, light + 12);
+  }
+  SetDoubles(proxy, "SceneLights", lights);
+  vtkSMPropertyHelper(proxy, "BlendMode").Set(s->GetBlendMode());
+  std::vector<double> iso;
+  for (int i = 0; i < s->GetNumberOfIsoValues(); ++i)
+  {
+    iso.push_back(s->GetIsoValue(i));
+  }
+  SetDoubles(proxy, "IsosurfaceValues", iso);
+  vtkSMPropertyHelper(proxy, "InterpolationType").Set(s->GetInterpolationType());
+  vtkSMPropertyHelper(proxy, "Cropping").Set(s->GetCropping() ? 1 : 0);
+  vtkSMPropertyHelper(proxy, "CroppingRegionPlanes").Set(s->GetCroppingRegionPlanes(), 6);
+  vtkSMPropertyHelper(proxy, "CroppingRegionFlags").Set(s->GetCroppingRegionFlags());
+  SetDoubles(proxy, "ClippingPlanes", std::vector<double>()); // ParaView's representation has none
 }
 
 pqOutputPort* pqPrecisionAdvisorScene::Port() const
@@ -130,7 +256,8 @@ QString pqPrecisionAdvisorScene::Parts(const char* what) const
   QString text = Part("the data set", std::strcmp(what, "fit") == 0 ? this->Identity : data) +
     Part("the scalar array", this->Array) + Part("the transfer function", this->TransferFunction) +
     Part("the quantization q", QString::number(this->Quantization)) +
-    Part("the camera kind", this->Parallel ? "parallel" : "perspective");
+    Part("the camera kind", this->Parallel ? "parallel" : "perspective") +
+    Part("the lighting, blend mode, interpolation or region", QString::fromUtf8(this->Settings->GetKeyText(nullptr)));
   return text;
 }
 
@@ -169,14 +296,14 @@ QString pqPrecisionAdvisorScene::AuditKey(int longestSide) const
     ? Exact(vtkSMPropertyHelper(p, "ScalarOpacityUnitDistance").GetAsDouble())
     : QString();
   return this->Parts("result") + Part("the volume rendering mode", EnumerationText(p, "VolumeRenderingMode")) +
-    Part("the unit distance", unit) + Part("the refused settings", this->Refusal) + this->CameraText() +
+    Part("the unit distance", unit) + Part("the refused settings", this->AuditRefusal) + this->CameraText() +
     Part("the audit's image size", QString::number(longestSide));
 }
 
 QString pqPrecisionAdvisorScene::OutcomeKey() const
 {
   return this->Parts("result") + Part("the representation", QString::number(this->Kind)) +
-    Part("the refused settings", this->Refusal);
+    Part("the refused settings", this->Refusal + "\n" + this->AuditRefusal);
 }
 
 QString pqPrecisionAdvisorScene::Difference(const QString& was, const QString& now)

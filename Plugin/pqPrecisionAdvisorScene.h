@@ -18,8 +18,11 @@
 #include <QString>
 
 #include "pqDataRepresentation.h" // QPointer members need the whole type
+#include "vtkPrecisionSceneSettings.h"
+#include "vtkSmartPointer.h"
 class pqOutputPort;
 class pqView;
+class vtkSMProxy;
 
 class pqPrecisionAdvisorScene
 {
@@ -48,15 +51,27 @@ public:
   double SamplesPerVoxel = 2.0;
   bool RemoteServer = false;
   /**
-   * The settings the precision study (the fit, Compare, the audit) refuses
-   * for this scene, one a line ("Shade: the precision study ... renders the
-   * unlit composite scene ..."): those the Precision Volume's ray caster
-   * does not compute and those it draws but the study does not render yet.
-   * For both volume representations: they share Shade, the blend mode,
-   * cropping and the rest, and one rule refuses them
-   * (vtkPrecisionVolumeMapper::DescribeStudyRefusals).
+   * The settings the precision study (the fit, Compare) refuses for this
+   * scene, one a line: those the Precision Volume's ray caster does not
+   * compute (vtkPrecisionVolumeMapper::DescribeStudyRefusals). For both
+   * volume representations: they share Shade, the blend mode, cropping
+   * and the rest.
    */
   QString Refusal;
+  /**
+   * What the audit refuses (DescribeAuditRefusals): the above and what
+   * its exact reference and renderer profiles do not render yet (Shade,
+   * the blend modes but Composite, Nearest, cropping, clipping).
+   */
+  QString AuditRefusal;
+  /**
+   * The representation's lighting (Shade, its material and the view's
+   * switched-on lights, copied), blend mode and iso-values, interpolation
+   * and cropping region, as the fit and Compare render them; never null.
+   */
+  vtkSmartPointer<vtkPrecisionSceneSettings> Settings = vtkSmartPointer<vtkPrecisionSceneSettings>::New();
+  /** Sets Settings on a proxy that exposes the SceneSettings properties (the comparison, the remote fit). */
+  void SetSceneProperties(vtkSMProxy* proxy) const;
 
   bool IsVolume() const { return this->Kind == PRECISION_VOLUME || this->Kind == STOCK_VOLUME; }
   pqOutputPort* Port() const;

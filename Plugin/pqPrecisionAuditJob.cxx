@@ -78,12 +78,14 @@ QString pqPrecisionAuditJob::Check(const pqPrecisionAdvisorScene& scene)
   {
     return tr("select a volume shown as ParaView's \"Volume\" representation first.");
   }
-  if (!scene.Refusal.isEmpty())
+  if (!scene.AuditRefusal.isEmpty())
   {
-    // The one rule (DescribeStudyRefusals): what the audit's exact
-    // reference and simulation do not render is refused.
+    // The audit's rule (DescribeAuditRefusals): what its exact reference
+    // and simulation of VTK's mappers do not render is refused (Shade, the
+    // blend modes but Composite, Nearest, cropping, until the renderer
+    // profiles learn them).
     return tr("the scene has settings the audit's exact reference and simulation do not render (%1).")
-      .arg(QString(scene.Refusal).replace('\n', "; "));
+      .arg(QString(scene.AuditRefusal).replace('\n', "; "));
   }
   pqServer* server = scene.Port()->getServer();
   if (server && server->isRemote() && server->getNumberOfPartitions() > 1)

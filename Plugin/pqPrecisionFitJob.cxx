@@ -74,6 +74,7 @@ QString pqPrecisionFitJob::start()
     vtkSMPropertyHelper(fit, "ParallelProjection").Set(this->Scene.Parallel ? 1 : 0);
     vtkSMPropertyHelper(fit, "ImageSize").Set(FitImageSize);
     vtkSMPropertyHelper(fit, "ModelForm").Set(this->Advisor->GetModelForm());
+    this->Scene.SetSceneProperties(fit); // the lighting, blend mode, interpolation and region
     fit->UpdateVTKObjects();
     this->Advisor->BeginExternalFit();
     fit->InvokeCommand("StartFit");
@@ -85,6 +86,9 @@ QString pqPrecisionFitJob::start()
   {
     return this->Outcome = tr("Fit: the active data is not image data.");
   }
+  // The fit renders the scene's lighting, blend mode, interpolation and
+  // region (the model's scene key holds them too: pqPrecisionAdvisorModel).
+  this->Advisor->SetSceneSettings(this->Scene.Settings);
   // One cache rule for the fit, the landscape and the CLI.
   const std::string cache = vtkSNRLandscape::DefaultCacheDirectory();
   if (!this->Advisor->StartFit(image, FitImageSize, cache.c_str()))

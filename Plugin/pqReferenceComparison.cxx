@@ -1,4 +1,5 @@
 #include "pqReferenceComparison.h"
+#include "pqPrecisionAdvisorScene.h"
 #include "pqPrecisionTransferFunction.h"
 
 #include "pqDataRepresentation.h"
@@ -147,6 +148,8 @@ QString pqConfigureReferenceComparison(vtkSMProxy* comparison, pqDataRepresentat
   const int pixels[2] = { std::max(1, static_cast<int>(std::lround(size[0] * scale))),
     std::max(1, static_cast<int>(std::lround(size[1] * scale))) };
   vtkSMPropertyHelper(comparison, "ImageSize").Set(pixels, 2);
+  // The lighting, blend mode, interpolation and region the view draws.
+  pqPrecisionAdvisorScene::Of(shown).SetSceneProperties(comparison);
   comparison->UpdateVTKObjects();
   return QString();
 }

@@ -6,6 +6,7 @@
 #include "pqPrecisionTransferFunction.h"
 
 #include "pqActiveObjects.h"
+#include "pqPrecisionAdvisorScene.h"
 #include "pqApplicationCore.h"
 #include "pqCoreUtilities.h"
 #include "pqDataRepresentation.h"
@@ -290,6 +291,14 @@ bool pqSNRLandscapeBehavior::TakeInputTransferFunction(pqPipelineSource* landsca
   }
   vtkSMPropertyHelper(proxy, "TransferFunctionJSON").Set(json.toUtf8().constData());
   vtkSMPropertyHelper(proxy, "NormalizedTransferFunction").Set(0);
+  // And the lighting, blend mode, interpolation and region of the input's
+  // volume in the active view, as it draws them.
+  const pqPrecisionAdvisorScene scene =
+    pqPrecisionAdvisorScene::Of(port->getRepresentation(pqActiveObjects::instance().activeView()));
+  if (scene.IsVolume())
+  {
+    scene.SetSceneProperties(proxy);
+  }
   return true;
 }
 

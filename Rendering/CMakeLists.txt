@@ -1,5 +1,5 @@
 vtk_module_add_module(PrecisionDVR::Rendering
-  CLASSES vtkPipelineProfileRenderer vtkPrecisionCameraSettings vtkPrecisionRenderSettings vtkPrecisionTransferFunction vtkPrecisionVolumeMapper
+  CLASSES vtkPipelineProfileRenderer vtkPrecisionCameraSettings vtkPrecisionRenderSettings vtkPrecisionSceneSettings vtkPrecisionTransferFunction vtkPrecisionVolumeMapper
   SOURCES PrecisionBackgroundCaster.cxx PrecisionCast.cxx PrecisionDisplayCache.cxx PrecisionFixedPointGlue.cxx
     PrecisionFramePlanner.cxx PrecisionFunctionConversion.cxx PrecisionImageDisplay.cxx PrecisionProfileCast.cxx
     PrecisionSceneSupport.cxx vtkPrecisionVolumeMapperFrames.cxx

@@ -93,15 +93,21 @@ SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
 
 SupportedSettings SupportedSettings::Study()
 {
+  // The landscapes, the reference comparison and the fits render through
+  // the idealized pipeline with the scene's settings
+  // (vtkPrecisionSceneSettings): they compute what it computes.
+  return IdealizedPipeline();
+}
+
+SupportedSettings SupportedSettings::Audit()
+{
   SupportedSettings s;
-  const std::string why = "the precision study (landscapes, the reference comparison, fits and audits) renders "
-                          "the unlit composite scene with trilinear sampling only, as yet";
+  const std::string why = "the audit's exact reference and simulation of VTK's mappers (the renderer profiles) "
+                          "render the unlit composite scene with trilinear sampling only, as yet";
   s.ShadeRefusal = why;
   s.NearestInterpolationRefusal = why;
-  s.CroppingRefusal = "the precision study (landscapes, the reference comparison, fits and audits) does not crop "
-                      "yet";
-  s.ClippingRefusal = "the precision study (landscapes, the reference comparison, fits and audits) does not clip "
-                      "yet";
+  s.CroppingRefusal = "the audit's exact reference and simulation of VTK's mappers do not crop yet";
+  s.ClippingRefusal = "the audit's exact reference and simulation of VTK's mappers do not clip yet";
   for (int mode = vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND; mode <= vtkVolumeMapper::ISOSURFACE_BLEND; ++mode)
   {
     s.BlendModeRefusals[mode] = why;

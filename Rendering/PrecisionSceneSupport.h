@@ -47,11 +47,16 @@ struct SupportedSettings
   // scene, and says why.
   static SupportedSettings RendererProfile(const std::string& profile);
   // What the precision study renders: the landscapes (vtkSNRLandscape),
-  // the reference comparison, the advisor's fit and the audit's reference
-  // draw the unlit composite scene with trilinear sampling, as yet. A scene
-  // with more is refused there: advice, a model or an error figure for the
-  // plain scene would be another scene's.
+  // the reference comparison and the advisor's fit take the scene's
+  // lighting, blend mode, interpolation and region
+  // (vtkPrecisionSceneSettings) and compute what the idealized pipeline
+  // computes.
   static SupportedSettings Study();
+  // What the audit renders: its exact reference and its simulation of
+  // VTK's mappers (the renderer profiles) draw the unlit composite scene
+  // with trilinear sampling, as yet. A scene with more is refused there:
+  // an audit of the plain scene would be another scene's.
+  static SupportedSettings Audit();
 };
 
 // Every setting of the mapper (cropping, clipping planes), the blend mode

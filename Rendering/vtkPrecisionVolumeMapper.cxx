@@ -356,13 +356,17 @@ const char* vtkPrecisionVolumeMapper::DescribeRefusedSettings(vtkVolumeProperty*
   return this->RefusedSettingsText.c_str();
 }
 
-const char* vtkPrecisionVolumeMapper::DescribeStudyRefusals(vtkVolumeProperty* property, const char* separator)
+namespace
 {
-  std::vector<pdvr::vtkglue::Refusal> refused = AllRefusals(this, this->HostRefusals, property);
-  for (pdvr::vtkglue::Refusal& r :
-    pdvr::vtkglue::FindRefusals(this, this->GetBlendMode(), property, pdvr::vtkglue::SupportedSettings::Study()))
+// This mapper's refusals and then those of a job's rule; a setting the
+// mapper refuses itself is named once, with its reason.
+std::string DescribeJobRefusals(vtkPrecisionVolumeMapper* mapper,
+  const std::vector<std::pair<std::string, std::string>>& host, vtkVolumeProperty* property,
+  const pdvr::vtkglue::SupportedSettings& job, const char* separator)
+{
+  std::vector<pdvr::vtkglue::Refusal> refused = AllRefusals(mapper, host, property);
+  for (pdvr::vtkglue::Refusal& r : pdvr::vtkglue::FindRefusals(mapper, mapper->GetBlendMode(), property, job))
   {
-    // A setting this mapper refuses itself is named once, with its reason.
     const bool named = std::any_of(refused.begin(), refused.end(),
       [&r](const pdvr::vtkglue::Refusal& known) { return known.Setting == r.Setting; });
     if (!named)
@@ -370,8 +374,22 @@ const char* vtkPrecisionVolumeMapper::DescribeStudyRefusals(vtkVolumeProperty* p
       refused.push_back(std::move(r));
     }
   }
-  this->StudyRefusalsText = pdvr::vtkglue::DescribeRefusals(refused, separator);
+  return pdvr::vtkglue::DescribeRefusals(refused, separator);
+}
+} // namespace
+
+const char* vtkPrecisionVolumeMapper::DescribeStudyRefusals(vtkVolumeProperty* property, const char* separator)
+{
+  this->StudyRefusalsText = DescribeJobRefusals(
+    this, this->HostRefusals, property, pdvr::vtkglue::SupportedSettings::Study(), separator);
   return this->StudyRefusalsText.c_str();
+}
+
+const char* vtkPrecisionVolumeMapper::DescribeAuditRefusals(vtkVolumeProperty* property, const char* separator)
+{
+  this->AuditRefusalsText = DescribeJobRefusals(
+    this, this->HostRefusals, property, pdvr::vtkglue::SupportedSettings::Audit(), separator);
+  return this->AuditRefusalsText.c_str();
 }
 
 void vtkPrecisionVolumeMapper::AddHostRefusal(const char* setting, const char* reason)

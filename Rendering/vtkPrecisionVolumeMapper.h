@@ -311,13 +311,20 @@ public:
 
   /**
    * DescribeRefusedSettings' settings and those this mapper draws but the
-   * precision study does not render yet (SupportedSettings::Study: Shade,
-   * every blend mode but Composite, Nearest interpolation, cropping and
-   * clipping planes): what the
-   * advisor's fit, Compare, the landscapes and the audit refuse for this
-   * scene, since their advice or error figures would be the plain scene's.
+   * precision study does not render (SupportedSettings::Study: the
+   * landscapes, the reference comparison and the advisor's fit take the
+   * scene's lighting, blend mode, interpolation and region through
+   * vtkPrecisionSceneSettings, so nothing beyond this mapper's own
+   * refusals): what Fit and Compare refuse for this scene.
    */
   const char* DescribeStudyRefusals(vtkVolumeProperty* property, const char* separator = "; ");
+  /**
+   * DescribeRefusedSettings' settings and those the audit does not render
+   * (SupportedSettings::Audit: its exact reference and its renderer
+   * profiles draw the unlit composite trilinear scene, as yet): what the
+   * audit refuses for this scene.
+   */
+  const char* DescribeAuditRefusals(vtkVolumeProperty* property, const char* separator = "; ");
 
   ///@{
   /**
@@ -408,6 +415,7 @@ private:
   std::vector<std::pair<std::string, std::string>> HostRefusals;
   std::string RefusedSettingsText;
   std::string StudyRefusalsText;
+  std::string AuditRefusalsText;
   // The failure last reported to VTK's output window (Fail reports each
   // once until a scene is accepted again).
   std::string ReportedError;

@@ -93,6 +93,12 @@ const char* vtkPrecisionVolumeRepresentation::GetStudyRefusedSettings()
   return this->GetPrecisionMapper()->DescribeStudyRefusals(this->Property, "\n");
 }
 
+const char* vtkPrecisionVolumeRepresentation::GetAuditRefusedSettings()
+{
+  this->UpdateHostRefusals();
+  return this->GetPrecisionMapper()->DescribeAuditRefusals(this->Property, "\n");
+}
+
 double vtkPrecisionVolumeRepresentation::GetLastStillFrameSeconds()
 {
   return this->GetPrecisionMapper()->GetLastStillFrameSeconds();

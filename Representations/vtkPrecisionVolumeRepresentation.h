@@ -53,11 +53,19 @@ public:
 
   /**
    * The settings the precision study (the advisor's fit and Compare, the
-   * landscapes, the audit) refuses for this scene, one per line: the
-   * refused ones and those drawn here but not rendered by the study yet
-   * (vtkPrecisionVolumeMapper::DescribeStudyRefusals).
+   * landscapes) refuses for this scene, one per line: the refused ones and
+   * those drawn here but not rendered by the study
+   * (vtkPrecisionVolumeMapper::DescribeStudyRefusals; the study renders
+   * Shade, the blend modes, Nearest and the region as this mapper does).
    */
   const char* GetStudyRefusedSettings();
+  /**
+   * The settings the audit refuses for this scene, one per line: the
+   * refused ones and those its exact reference and renderer profiles do
+   * not render yet (vtkPrecisionVolumeMapper::DescribeAuditRefusals: Shade,
+   * every blend mode but Composite, Nearest, cropping, clipping).
+   */
+  const char* GetAuditRefusedSettings();
 
   /**
    * ParaView's Volumetric Scattering Blending, kept here (the base class

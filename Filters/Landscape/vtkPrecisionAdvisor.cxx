@@ -4,6 +4,7 @@
 
 #include "vtkPrecisionCameraSettings.h"
 #include "vtkPrecisionErrorModel.h"
+#include "vtkPrecisionSceneSettings.h"
 #include "vtkSNRLandscape.h"
 
 #include "vtkCallbackCommand.h"
@@ -36,6 +37,10 @@ struct SceneKey
   std::string Identity, Name, Array, TransferFunction;
   int Quantization = 0;
   bool Parallel = false;
+  // The lighting, blend mode, interpolation and region (a copy of the
+  // caller's, never changed after), its camera-free key and its words.
+  vtkSmartPointer<vtkPrecisionSceneSettings> Settings;
+  std::string SettingsKey, SettingsDescription = "plain";
 };
 
 // What differs between the scene a fit was made for and the current one,
@@ -59,6 +64,11 @@ std::string Differences(const SceneKey& fitted, const SceneKey& now)
   if (fitted.Parallel != now.Parallel)
   {
     what.push_back(now.Parallel ? "the camera (now parallel projection)" : "the camera (now perspective)");
+  }
+  if (fitted.SettingsKey != now.SettingsKey)
+  {
+    what.push_back("the lighting, blend mode, interpolation or region (" + fitted.SettingsDescription + " -> " +
+      now.SettingsDescription + ")");
   }
   std::string text;
   for (size_t i = 0; i < what.size(); ++i)
@@ -158,7 +168,21 @@ void vtkPrecisionAdvisor::SetScene(const char* dataIdentity, const char* dataNam
   k.TransferFunction = transferFunctionJSON ? transferFunctionJSON : "";
   k.Quantization = quantization;
   k.Parallel = parallelProjection;
+  // The scene settings stay until SetSceneSettings gives others.
+  k.Settings = this->Internal->Now.Settings;
+  k.SettingsKey = this->Internal->Now.SettingsKey;
+  k.SettingsDescription = this->Internal->Now.SettingsDescription;
   this->Internal->Now = k;
+  this->Modified();
+}
+
+void vtkPrecisionAdvisor::SetSceneSettings(vtkPrecisionSceneSettings* settings)
+{
+  SceneKey& k = this->Internal->Now;
+  k.Settings = vtkSmartPointer<vtkPrecisionSceneSettings>::New();
+  k.Settings->DeepCopy(settings);
+  k.SettingsKey = k.Settings->GetKeyText(nullptr);
+  k.SettingsDescription = k.Settings->GetDescription();
   this->Modified();
 }
 
@@ -337,6 +361,10 @@ bool vtkPrecisionAdvisor::StartFit(vtkImageData* volume, int imageSize, const ch
   L->SetNormalizedTransferFunction(false);
   L->SetImageSize(imageSize, imageSize);
   L->GetCameraSettings()->SetParallelProjection(in.Now.Parallel);
+  if (in.Now.Settings)
+  {
+    L->GetSceneSettings()->DeepCopy(in.Now.Settings);
+  }
   L->SetCacheDirectory(cacheDirectory ? cacheDirectory : "");
   // One process fits (rank 0 of a pvserver): sharing the renders out over
   // the ranks would wait for ranks that do not take part.

@@ -36,6 +36,7 @@
 
 class vtkImageData;
 class vtkPrecisionErrorModel;
+class vtkPrecisionSceneSettings;
 
 class PRECISIONDVRLANDSCAPE_EXPORT vtkPrecisionAdvisor : public vtkObject
 {
@@ -47,6 +48,12 @@ public:
   /** The scene advice is for (identity: what tells data sets apart). */
   void SetScene(const char* dataIdentity, const char* dataName, const char* arrayName,
     const char* transferFunctionJSON, int quantization, bool parallelProjection);
+  /**
+   * The scene's lighting, blend mode, interpolation and region (copied;
+   * kept across SetScene until given again; default the plain scene): a
+   * fit renders them, and a fit of other settings is stale.
+   */
+  void SetSceneSettings(vtkPrecisionSceneSettings* settings);
 
   /**
    * The descriptors of the current scene's data, array and transfer

@@ -10,6 +10,7 @@
 #include "vtkPrecisionCameraSettings.h"
 #include "vtkPrecisionErrorModel.h"
 #include "vtkPrecisionRenderSettings.h"
+#include "vtkPrecisionSceneSettings.h"
 #include "vtkPrecisionTransferFunction.h"
 #include "vtkPrecisionVolumeMapper.h"
 
@@ -52,6 +53,7 @@ const double NaN = std::numeric_limits<double>::quiet_NaN();
 vtkPrecisionReferenceComparison::vtkPrecisionReferenceComparison()
   : RenderSettings(vtkSmartPointer<vtkPrecisionRenderSettings>::New())
   , CameraSettings(vtkSmartPointer<vtkPrecisionCameraSettings>::New())
+  , SceneSettings(vtkSmartPointer<vtkPrecisionSceneSettings>::New())
   , MeasuredSNR(NaN)
   , PredictedSNR(NaN)
   , Internal(new Internals)
@@ -92,10 +94,24 @@ void vtkPrecisionReferenceComparison::SetCameraSettings(vtkPrecisionCameraSettin
   }
 }
 
+vtkPrecisionSceneSettings* vtkPrecisionReferenceComparison::GetSceneSettings()
+{
+  return this->SceneSettings;
+}
+
+void vtkPrecisionReferenceComparison::SetSceneSettings(vtkPrecisionSceneSettings* settings)
+{
+  if (settings && settings != this->SceneSettings)
+  {
+    this->SceneSettings = settings;
+    this->Modified();
+  }
+}
+
 vtkMTimeType vtkPrecisionReferenceComparison::GetMTime()
 {
-  return std::max(
-    { this->Superclass::GetMTime(), this->RenderSettings->GetMTime(), this->CameraSettings->GetMTime() });
+  return std::max({ this->Superclass::GetMTime(), this->RenderSettings->GetMTime(), this->CameraSettings->GetMTime(),
+    this->SceneSettings->GetMTime() });
 }
 
 void vtkPrecisionReferenceComparison::CopySettings(vtkPrecisionReferenceComparison* from)
@@ -108,6 +124,7 @@ void vtkPrecisionReferenceComparison::CopySettings(vtkPrecisionReferenceComparis
   // this one renders on another thread.
   this->RenderSettings->DeepCopy(from->RenderSettings);
   this->CameraSettings->DeepCopy(from->CameraSettings);
+  this->SceneSettings->DeepCopy(from->SceneSettings);
   this->ScalarOpacityUnitDistance = from->ScalarOpacityUnitDistance;
   this->ReferencePrecision = from->ReferencePrecision;
   this->ReferenceSamplesPerVoxel = from->ReferenceSamplesPerVoxel;
@@ -319,6 +336,11 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
   mapper->SetAbortCallback([this]() { return this->GetAbortExecute() != 0; });
   scene.Actor->SetMapper(mapper);
   scene.Actor->SetProperty(scene.Property);
+  // The scene as the view draws it (after the camera: the lights follow it).
+  if (!this->SceneSettings->Apply(mapper, scene.Property, scene.Camera))
+  {
+    return std::string("scene: ") + this->SceneSettings->GetLastError();
+  }
 
   this->ComposeKeys(input, scalars, scene);
   return std::string();

@@ -54,6 +54,7 @@
 class vtkDataArray;
 class vtkPrecisionCameraSettings;
 class vtkPrecisionRenderSettings;
+class vtkPrecisionSceneSettings;
 class vtkImageData;
 class vtkTable;
 
@@ -93,6 +94,18 @@ public:
   void SetCameraSettings(vtkPrecisionCameraSettings* settings);
   vtkSetVector2Macro(ImageSize, int);
   vtkGetVector2Macro(ImageSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * The scene beyond the transfer function and the camera, for both
+   * renders (vtkPrecisionSceneSettings: Shade, its material and lights,
+   * the blend mode, interpolation, cropping and clipping planes; default
+   * the plain scene): the dock copies the view's. Part of both renders'
+   * cache keys.
+   */
+  vtkPrecisionSceneSettings* GetSceneSettings();
+  void SetSceneSettings(vtkPrecisionSceneSettings* settings);
   ///@}
 
   ///@{
@@ -155,6 +168,7 @@ protected:
 
   vtkSmartPointer<vtkPrecisionRenderSettings> RenderSettings;
   vtkSmartPointer<vtkPrecisionCameraSettings> CameraSettings;
+  vtkSmartPointer<vtkPrecisionSceneSettings> SceneSettings;
   double ScalarOpacityUnitDistance = 1.0;
   int ReferencePrecision = 100;
   double ReferenceSamplesPerVoxel = 0.0;

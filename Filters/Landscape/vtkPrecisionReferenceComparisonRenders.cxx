@@ -3,6 +3,7 @@
 #include "ContentHash.h"
 #include "NumberText.h"
 #include "NumericsRevision.h"
+#include "vtkPrecisionSceneSettings.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -121,7 +122,8 @@ void vtkPrecisionReferenceComparison::ComposeKeys(vtkImageData* input, vtkDataAr
     key << "|" << Exact(v[0]) << "," << Exact(v[1]) << "," << Exact(v[2]);
   }
   key << "|" << Exact(camera->GetViewAngle()) << ";" << camera->GetParallelProjection() << ";"
-      << Exact(camera->GetParallelScale()) << "|" << scene.Width << "x" << scene.Height;
+      << Exact(camera->GetParallelScale()) << "|" << scene.Width << "x" << scene.Height
+      << this->SceneSettings->GetKeyText(camera);
   const std::string base = key.str();
   // The reference: p bits in the paper's exponent range on the data as it
   // is, with the convention of the render under test.

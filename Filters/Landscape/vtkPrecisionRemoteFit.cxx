@@ -3,6 +3,7 @@
 #include "NumberText.h"
 #include "vtkPrecisionAdvisor.h"
 #include "vtkPrecisionErrorModel.h"
+#include "vtkPrecisionSceneSettings.h"
 #include "vtkSNRLandscape.h"
 
 #include "vtkDataArray.h"
@@ -20,6 +21,7 @@ vtkStandardNewMacro(vtkPrecisionRemoteFit);
 
 vtkPrecisionRemoteFit::vtkPrecisionRemoteFit()
   : Advisor(vtkPrecisionAdvisor::New())
+  , SceneSettings(vtkSmartPointer<vtkPrecisionSceneSettings>::New())
 {
   this->SetNumberOfInputPorts(1);
   this->SetNumberOfOutputPorts(0);
@@ -28,6 +30,20 @@ vtkPrecisionRemoteFit::vtkPrecisionRemoteFit()
 vtkPrecisionRemoteFit::~vtkPrecisionRemoteFit()
 {
   this->Advisor->Delete(); // cancels and joins a running fit
+}
+
+vtkPrecisionSceneSettings* vtkPrecisionRemoteFit::GetSceneSettings()
+{
+  return this->SceneSettings;
+}
+
+void vtkPrecisionRemoteFit::SetSceneSettings(vtkPrecisionSceneSettings* settings)
+{
+  if (settings && settings != this->SceneSettings)
+  {
+    this->SceneSettings = settings;
+    this->Modified();
+  }
 }
 
 int vtkPrecisionRemoteFit::FillInputPortInformation(int, vtkInformation* info)
@@ -97,6 +113,7 @@ vtkTypeBool vtkPrecisionRemoteFit::ProcessRequest(
     }
     this->Advisor->SetScene("remote", "remote", scalars && scalars->GetName() ? scalars->GetName() : "",
       this->TransferFunctionJSON.c_str(), this->FitQuantization, this->ParallelProjection);
+    this->Advisor->SetSceneSettings(this->SceneSettings);
     // The CLI's and the landscape filter's cache, on the server.
     const std::string cache =
       this->CacheDirectory.empty() ? vtkSNRLandscape::DefaultCacheDirectory() : this->CacheDirectory;

@@ -18,10 +18,12 @@
 
 #include "PrecisionDVRLandscapeModule.h"
 #include "vtkAlgorithm.h"
+#include "vtkSmartPointer.h"
 
 #include <string>
 
 class vtkPrecisionAdvisor;
+class vtkPrecisionSceneSettings;
 
 class PRECISIONDVRLANDSCAPE_EXPORT vtkPrecisionRemoteFit : public vtkAlgorithm
 {
@@ -39,6 +41,9 @@ public:
   vtkGetMacro(ParallelProjection, bool);
   vtkSetClampMacro(ImageSize, int, 8, 1024);
   vtkGetMacro(ImageSize, int);
+  /** The scene's lighting, blend mode, interpolation and region (the view's, copied by the dock). */
+  vtkPrecisionSceneSettings* GetSceneSettings();
+  void SetSceneSettings(vtkPrecisionSceneSettings* settings);
   /** The model form fitted: "octave" (default) or "paper" (vtkPrecisionAdvisor::SetModelForm). */
   vtkSetStdStringFromCharMacro(ModelForm);
   vtkGetCharFromStdStringMacro(ModelForm);
@@ -75,6 +80,7 @@ private:
   void operator=(const vtkPrecisionRemoteFit&) = delete;
 
   vtkPrecisionAdvisor* Advisor;
+  vtkSmartPointer<vtkPrecisionSceneSettings> SceneSettings;
   std::string TransferFunctionJSON;
   int FitQuantization = 0;
   bool ParallelProjection = false;

@@ -12,6 +12,7 @@
 #include "vtkSNRLandscapePlan.h"
 #include "vtkPrecisionCameraSettings.h"
 #include "vtkPrecisionRenderSettings.h"
+#include "vtkPrecisionSceneSettings.h"
 #include "vtkPrecisionVolumeMapper.h"
 
 #include "vtkCamera.h"
@@ -67,6 +68,7 @@ std::string Exact(double v)
 
 vtkSNRLandscape::vtkSNRLandscape()
   : CameraSettings(vtkSmartPointer<vtkPrecisionCameraSettings>::New())
+  , SceneSettings(vtkSmartPointer<vtkPrecisionSceneSettings>::New())
   , RenderSettings(vtkSmartPointer<vtkPrecisionRenderSettings>::New())
   , Internal(new Internals)
 {
@@ -104,10 +106,24 @@ void vtkSNRLandscape::SetCameraSettings(vtkPrecisionCameraSettings* settings)
   }
 }
 
+vtkPrecisionSceneSettings* vtkSNRLandscape::GetSceneSettings()
+{
+  return this->SceneSettings;
+}
+
+void vtkSNRLandscape::SetSceneSettings(vtkPrecisionSceneSettings* settings)
+{
+  if (settings && settings != this->SceneSettings)
+  {
+    this->SceneSettings = settings;
+    this->Modified();
+  }
+}
+
 vtkMTimeType vtkSNRLandscape::GetMTime()
 {
-  return std::max(
-    { this->Superclass::GetMTime(), this->RenderSettings->GetMTime(), this->CameraSettings->GetMTime() });
+  return std::max({ this->Superclass::GetMTime(), this->RenderSettings->GetMTime(), this->CameraSettings->GetMTime(),
+    this->SceneSettings->GetMTime() });
 }
 
 bool vtkSNRLandscape::UsesGrayscale() const
@@ -343,11 +359,14 @@ int vtkSNRLandscape::RequestData(vtkInformation*, vtkInformationVector** in, vtk
   {
     err = std::string("camera: ") + this->CameraSettings->GetLastError();
   }
+  if (err.empty())
+  {
+    err = this->ConfigureMapper(scene);
+  }
   if (!err.empty())
   {
     return this->Fail(err) ? 1 : 0;
   }
-  this->ConfigureMapper(scene);
   this->LastSceneKey = this->ComposeSceneKey(scene);
   std::vector<double> gathered;
   bool holdsResult = false;
@@ -447,7 +466,7 @@ std::string vtkSNRLandscape::PrepareTransferFunction(Scene& scene)
   return std::string();
 }
 
-void vtkSNRLandscape::ConfigureMapper(Scene& scene)
+std::string vtkSNRLandscape::ConfigureMapper(Scene& scene)
 {
   vtkPrecisionVolumeMapper* mapper = scene.Mapper;
   mapper->SetInputData(scene.Volume);
@@ -457,6 +476,12 @@ void vtkSNRLandscape::ConfigureMapper(Scene& scene)
   mapper->SetAbortCallback([this]() { return this->Stopping(); });
   scene.Actor->SetMapper(mapper);
   scene.Actor->SetProperty(scene.Property);
+  // The scene as the view draws it (after the camera: the lights follow it).
+  if (!this->SceneSettings->Apply(mapper, scene.Property, scene.Camera))
+  {
+    return std::string("scene: ") + this->SceneSettings->GetLastError();
+  }
+  return std::string();
 }
 
 std::string vtkSNRLandscape::ComposeSceneKey(Scene& scene)
@@ -506,6 +531,9 @@ std::string vtkSNRLandscape::ComposeSceneKey(Scene& scene)
   swept.Quantization = 0;
   swept.SamplesPerVoxel = 0.0;
   key << "|size=" << scene.Width << "x" << scene.Height << "|" << pdvr::KeyText(swept) << "|rgb-over-black";
+  // The scene beyond the transfer function, the lights as placed for this
+  // camera; nothing for the plain scene (whose renders were cached before).
+  key << this->SceneSettings->GetKeyText(scene.Camera);
   return key.str();
 }
 
@@ -665,6 +693,7 @@ void vtkSNRLandscape::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ImageSize: " << this->ImageSize[0] << "x" << this->ImageSize[1] << "\n";
   os << indent << "RenderSettings: " << this->RenderSettings->GetSettingsJSON() << "\n";
   os << indent << "Camera:" << this->CameraSettings->GetKeyText() << "\n";
+  os << indent << "Scene: " << this->SceneSettings->GetDescription() << "\n";
   os << indent << "CacheDirectory: " << this->CacheDirectory << "\n";
   os << indent << "UseDefaultCache: " << this->UseDefaultCache << "\n";
 }

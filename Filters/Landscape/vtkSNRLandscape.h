@@ -43,6 +43,7 @@ class vtkImageData;
 class vtkPolyData;
 class vtkPrecisionCameraSettings;
 class vtkPrecisionRenderSettings;
+class vtkPrecisionSceneSettings;
 class vtkTable;
 
 class PRECISIONDVRLANDSCAPE_EXPORT vtkSNRLandscape : public vtkAlgorithm
@@ -124,6 +125,21 @@ public:
    */
   vtkPrecisionCameraSettings* GetCameraSettings();
   void SetCameraSettings(vtkPrecisionCameraSettings* settings);
+  ///@}
+
+  ///@{
+  /**
+   * The scene beyond the transfer function and the camera
+   * (vtkPrecisionSceneSettings: Shade with its material and lights, the
+   * blend mode and iso-values, the interpolation, cropping and clipping
+   * planes; default the plain unlit composite trilinear scene), the same
+   * for every point and its reference. It enters the render-cache key, so
+   * a render of one scene is never handed to another. What the mapper does
+   * not compute for it (a renderer profile's unlit emulation, Slice) fails
+   * the run by name.
+   */
+  vtkPrecisionSceneSettings* GetSceneSettings();
+  void SetSceneSettings(vtkPrecisionSceneSettings* settings);
   ///@}
 
   ///@{
@@ -287,6 +303,7 @@ protected:
   double ReferenceSamplesPerVoxel = 100.0;
   int ImageSize[2] = { 250, 250 };
   vtkSmartPointer<vtkPrecisionCameraSettings> CameraSettings;
+  vtkSmartPointer<vtkPrecisionSceneSettings> SceneSettings;
   std::string TransferFunctionJSON;
   bool NormalizedTransferFunction = false;
   bool Grayscale = true;
@@ -331,7 +348,7 @@ private:
   // RequestData's phases (vtkSNRLandscape.cxx), over what one run renders.
   struct Scene;
   std::string PrepareTransferFunction(Scene& scene);
-  void ConfigureMapper(Scene& scene);
+  std::string ConfigureMapper(Scene& scene);
   std::string ComposeSceneKey(Scene& scene);
   std::string RenderShare(Scene& scene, std::vector<double>& gathered, bool& holdsResult);
   // After the renders: a cancel, an abort (partial outputs and a warning),

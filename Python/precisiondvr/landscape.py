@@ -34,15 +34,18 @@ def default_cache_dir():
     return vtkSNRLandscape.DefaultCacheDirectory()
 
 
-def make_filter(image, tf_json, normalized, settings):
+def make_filter(image, tf_json, normalized, settings, scene=None):
     """A configured vtkSNRLandscape over `image`; settings: Set<Name> values
-    (the filter's, its render settings' and its camera's)."""
+    (the filter's, its render settings' and its camera's); scene: the
+    lighting, blend mode, interpolation and region (render.scene_settings'
+    dict; default the plain scene)."""
     from precisiondvr_vtk.PrecisionDVRLandscape import vtkSNRLandscape
     f = vtkSNRLandscape()
     f.SetInputDataObject(0, image)
     f.SetTransferFunctionJSON(tf_json)
     f.SetNormalizedTransferFunction(bool(normalized))
     R.set_values(f, settings)
+    f.GetSceneSettings().DeepCopy(R.scene_settings(scene))
     return f
 
 

@@ -61,14 +61,16 @@ def parameters_of(model):
     return {k: model.GetParameter(k) for k in parameter_names(model.GetForm())}
 
 
-def fitting_model(image, tf_json, normalized, settings, base=None, form=None):
+def fitting_model(image, tf_json, normalized, settings, base=None, form=None, scene=None):
     """A model whose landscape filter renders the scenario (settings:
     Set<Name> values of vtkSNRLandscape: ImageSize, CameraDirection,
     CacheDirectory, Grayscale, NumberOfThreads...). base: a model file whose
     parameters the fit starts from and keeps where it fits nothing (the
     hybrid model's V; default the form's mean model). form: paper or octave
     (default: the base's, else DEFAULT_FORM); a base of another form is
-    refused."""
+    refused. scene: the lighting, blend mode, interpolation and region
+    its renders take (render.scene_settings' dict; default the plain
+    scene)."""
     m = new_model(form=form or DEFAULT_FORM)
     if base:
         if not m.Load(base):
@@ -80,6 +82,7 @@ def fitting_model(image, tf_json, normalized, settings, base=None, form=None):
     f.SetTransferFunctionJSON(tf_json)
     f.SetNormalizedTransferFunction(bool(normalized))
     R.set_values(f, settings)
+    f.GetSceneSettings().DeepCopy(R.scene_settings(scene))
     return m
 
 
@@ -342,13 +345,15 @@ def octave_mean_from_landscapes(scenes):
 
 # --- what accuracy costs in time -------------------------------------------
 
-def measure_costs(image, opacity, colour, camera, size, formats, threads=0):
+def measure_costs(image, opacity, colour, camera, size, formats, threads=0, scene=None):
     """Each named format's cost line on this scene and machine: seconds per
     frame at s = 1 and per unit of s, from renders at s = 1 and s = 4
     (vtkPrecisionFrameCost.MeasureScene; the samples, hence the time, grow
-    linearly with s)."""
+    linearly with s). scene: its lighting and interpolation (the volume
+    property's part of render.scene_settings' dict) are measured with."""
     from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionFrameCost
     volume, _ = R.make_volume(image, opacity, colour, {})
+    R.apply_scene(volume, camera, scene)
     meter = vtkPrecisionFrameCost()
     costs = {}
     for name in formats:

@@ -77,6 +77,40 @@ def transfer_function_json(rep):
         os.remove(path)
 
 
+def scene_properties(rep, view):
+    """The representation's lighting, blend mode, interpolation and region
+    as the SceneSettings properties (Plugin/PrecisionDVRSettings.xml) of a
+    comparison or landscape: Shade and its material, the view renderer's
+    switched-on lights (its light kit, headlight and Light Inspector
+    lights as they are), the blend mode with its iso-values, Nearest or
+    Linear (ParaView's Cubic is VTK 9.2's Linear), and the cropping planes
+    as ParaView's image volume representation makes them (origin + data
+    bounds x scale). The dock's rule (pqPrecisionAdvisorScene)."""
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionSceneSettings
+    s = vtkPrecisionSceneSettings()
+    renderer = view.GetClientSideObject().GetRenderer() if view is not None else None
+    lights = renderer.GetLights() if renderer is not None else None
+    for i in range(lights.GetNumberOfItems() if lights is not None else 0):
+        s.AddLightCopy(lights.GetItemAsObject(i))
+    flat = []
+    for i in range(s.GetNumberOfLights()):
+        one = [0.0] * 12
+        s.GetLight(i, one)
+        flat += one
+    blend = int(rep.SMProxy.GetProperty("BlendMode").GetElement(0))
+    props = {"Shade": int(rep.Shade), "Ambient": rep.Ambient, "Diffuse": rep.Diffuse, "Specular": rep.Specular,
+             "SpecularPower": rep.SpecularPower,
+             "Lighting": "Explicit Lights" if flat else "Headlight", "SceneLights": flat,
+             "BlendMode": blend, "IsosurfaceValues": list(rep.IsosurfaceValues) if blend == 5 else [],
+             "InterpolationType": "Nearest" if rep.InterpolationType == "Nearest" else "Linear",
+             "Cropping": int(rep.UseCropping), "ClippingPlanes": []}
+    if rep.UseCropping:
+        bounds = rep.Input.GetDataInformation().GetBounds()
+        origin, scale = list(rep.CroppingOrigin), list(rep.CroppingScale)
+        props["CroppingRegionPlanes"] = [origin[i // 2] + bounds[i] * scale[i // 2] for i in range(6)]
+    return props
+
+
 def comparison_size(view_size, longest=400):
     """The view's aspect with at most `longest` pixels a side (the reference
     renders in MPFR: its cost grows with the pixels)."""
@@ -91,9 +125,9 @@ def compare_with_reference(source, view=None, longest=400, model_json="", **prop
     camera, at the view's aspect (at most `longest` pixels a side; None: the
     view's size). Returns the filter proxy, not yet updated. Raises
     ValueError, naming the settings, for a scene the comparison does not
-    render (the representation's StudyRefusedSettings: Shade, a blend mode
-    but Composite, Nearest interpolation, and whatever the Precision Volume
-    refuses): its figures would be the plain scene's."""
+    render (the representation's StudyRefusedSettings: whatever the
+    Precision Volume refuses). The scene's lighting, blend mode,
+    interpolation and cropping are the view's (scene_properties)."""
     from paraview import simple
     view = view or simple.GetActiveView()
     rep = simple.GetDisplayProperties(source, view)
@@ -120,6 +154,8 @@ def compare_with_reference(source, view=None, longest=400, model_json="", **prop
     comparison.ParallelScale = camera.GetParallelScale()
     size = list(view.ViewSize)
     comparison.ImageSize = size if longest is None else comparison_size(size, longest)
+    for key, value in scene_properties(rep, view).items():
+        setattr(comparison, key, value)
     for key, value in properties.items():
         setattr(comparison, key, value)
     return comparison

@@ -76,36 +76,46 @@ def scene_lights(camera, light_kit):
     return ren.GetLights()
 
 
-def apply_scene(volume, camera, scene):
-    """The scene beyond the transfer function (docs/numerics.md 2.5, 3.10-3.12)
-    on a volume with our mapper, from a dict (every key optional): shade,
-    light_kit, ambient, diffuse, specular, specular_power, blend (a
-    BLEND_MODES name), iso_values, interpolation ("linear", "nearest"),
-    crop (six region planes in data coordinates), crop_flags (VTK's region
-    flags), clip (a list of (ox, oy, oz, nx, ny, nz) planes)."""
-    from vtkmodules.vtkCommonDataModel import vtkPlane
-    mapper, prop = volume.GetMapper(), volume.GetProperty()
-    if scene.get("shade"):
-        prop.ShadeOn()
-        for key, setter in (("ambient", prop.SetAmbient), ("diffuse", prop.SetDiffuse),
-                            ("specular", prop.SetSpecular), ("specular_power", prop.SetSpecularPower)):
-            if scene.get(key) is not None:
-                setter(scene[key])
-        mapper.SetComputeImageLights(scene_lights(camera, scene.get("light_kit")))
-    mapper.SetBlendMode(BLEND_MODES[scene.get("blend", "composite")])
-    for i, v in enumerate(scene.get("iso_values") or []):
-        prop.GetIsoSurfaceValues().SetValue(i, v)
-    if scene.get("interpolation", "linear") == "nearest":
-        prop.SetInterpolationTypeToNearest()
+def scene_settings(scene):
+    """A scene dict (every key optional): shade, light_kit, ambient,
+    diffuse, specular, specular_power, blend (a BLEND_MODES name),
+    iso_values, interpolation ("linear", "nearest"), crop (six region planes
+    in data coordinates), crop_flags (VTK's region flags), clip (a list of
+    (ox, oy, oz, nx, ny, nz) planes), as the vtkPrecisionSceneSettings that
+    the mapper, the landscape filter, the reference comparison and the fits
+    all take it from (the one declaration; docs/numerics.md 2.5,
+    3.10-3.12). Raises RenderError for settings that describe no scene."""
+    from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionSceneSettings
+    scene = scene or {}
+    s = vtkPrecisionSceneSettings()
+    s.SetShade(bool(scene.get("shade")))
+    for key, setter in (("ambient", s.SetAmbient), ("diffuse", s.SetDiffuse), ("specular", s.SetSpecular),
+                        ("specular_power", s.SetSpecularPower)):
+        if scene.get(key) is not None:
+            setter(scene[key])
+    s.SetLighting(vtkPrecisionSceneSettings.LIGHT_KIT if scene.get("light_kit")
+                  else vtkPrecisionSceneSettings.HEADLIGHT)
+    s.SetBlendMode(BLEND_MODES[scene.get("blend") or "composite"])
+    for v in scene.get("iso_values") or []:
+        s.AddIsoValue(v)
+    s.SetInterpolationType(0 if scene.get("interpolation") == "nearest" else 1)
     if scene.get("crop"):
-        mapper.SetCropping(1)
-        mapper.SetCroppingRegionPlanes(scene["crop"])
-        mapper.SetCroppingRegionFlags(scene.get("crop_flags", 0x2000))
+        s.SetCropping(True)
+        s.SetCroppingRegionPlanes(*scene["crop"])
+        s.SetCroppingRegionFlags(scene.get("crop_flags", 0x2000))
     for plane in scene.get("clip") or []:
-        p = vtkPlane()
-        p.SetOrigin(plane[:3])
-        p.SetNormal(plane[3:])
-        mapper.AddClippingPlane(p)
+        s.AddClippingPlane(*plane)
+    if s.GetValidationError():
+        raise RenderError("scene: " + s.GetValidationError())
+    return s
+
+
+def apply_scene(volume, camera, scene):
+    """The scene beyond the transfer function (scene_settings' dict) on a
+    volume with our mapper, the lights placed for camera."""
+    s = scene_settings(scene)
+    if not s.Apply(volume.GetMapper(), volume.GetProperty(), camera):
+        raise RenderError("scene: " + s.GetLastError())
 
 
 def make_volume(image, opacity, colour, mapper_settings, unit_distance=None):

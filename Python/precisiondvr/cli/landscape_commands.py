@@ -7,7 +7,7 @@ import time
 from .. import data as datasets
 from .. import render as R
 from .arguments import (BACKENDS, UsageError, _int_range, _precision, _rate, _real_range,
-                        add_profile_options, add_render_options)
+                        add_profile_options, add_render_options, add_scene_options, scene_options)
 from .contact_sheets import contact_sweep
 from .scene import mapper_settings, scene_record, tf_json
 
@@ -45,10 +45,12 @@ def _filter_settings(args, cache):
     return values
 
 
-def _landscape_title(args):
+def _landscape_title(args, scene=None):
     fixed = ("s = %g" % args.s) if args.kind == "pq" else ("q = %s" % (args.q or "data")) if args.kind == "ps" else ""
-    return "%s, %s TF, %s landscape%s, reference %s (p = %d%s)" % (
-        args.data, args.tf, {"pq": "p-q", "ps": "p-s", "pqs": "p-q-s"}[args.kind], (", " + fixed) if fixed else "",
+    described = R.scene_settings(scene).GetDescription()
+    return "%s, %s TF%s, %s landscape%s, reference %s (p = %d%s)" % (
+        args.data, args.tf, "" if described == "plain" else ", " + described,
+        {"pq": "p-q", "ps": "p-s", "pqs": "p-q-s"}[args.kind], (", " + fixed) if fixed else "",
         args.reference, args.reference_p, (", s = %g" % args.reference_s) if args.reference == "converged" else "")
 
 
@@ -72,12 +74,13 @@ def cmd_landscape(args):
     from .. import landscape as L
     me, ranks = L.rank()
     out = args.out
+    scene = scene_options(args)
     _prepare_output_folder(out, args.overwrite)
     image = datasets.load(args.data)
     tf_text, normalized = tf_json(args)
     cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
     settings = _filter_settings(args, cache)
-    f = L.make_filter(image, tf_text, normalized, settings)
+    f = L.make_filter(image, tf_text, normalized, settings, scene=scene)
     t0 = time.time()
     L.run(f, progress=not args.quiet)
     seconds = time.time() - t0
@@ -85,8 +88,8 @@ def cmd_landscape(args):
         return 0
     landscape = f.GetLandscape()
     n = landscape.GetNumberOfPoints()
-    title = _landscape_title(args)
-    record = {"command": "landscape", "scene": scene_record(args), "kind": args.kind, "reference": args.reference,
+    title = _landscape_title(args, scene)
+    record = {"command": "landscape", "scene": dict(scene_record(args), **scene), "kind": args.kind, "reference": args.reference,
               "filter": {k: v for k, v in settings.items() if k != "CacheDirectory"}, "cache": cache,
               "points": n, "images_rendered": f.GetLastImagesRendered(), "cache_hits": f.GetLastCacheHits(),
               "wall_seconds": seconds, "mpi_ranks": ranks, "warnings": f.GetLastWarnings(),
@@ -108,6 +111,7 @@ def add_parsers(sub):
     """landscape and banding, in the order --help lists them."""
     ls = sub.add_parser("landscape", help="SNR error landscape over p x q, p x s or p x q x s, with its features")
     add_render_options(ls)
+    add_scene_options(ls)
     add_profile_options(ls)
     ls.add_argument("--kind", choices=("pq", "ps", "pqs"), default="ps",
                     help="p-q at fixed --s, p-s at fixed --q (default), or the full p-q-s volume")

@@ -8,7 +8,8 @@ import os
 from .. import data as datasets
 from .. import render as R
 from .. import transfer_function as TF
-from .arguments import UsageError, _format, _precision, _rate, add_render_options
+from .arguments import (UsageError, _format, _precision, _rate, add_render_options, add_scene_options, plain_scene,
+                        scene_options)
 from .descriptor_commands import fit_descriptors, mean_from_descriptors
 from .scene import load_tf, scene_record, tf_json
 
@@ -26,16 +27,25 @@ def _fitted_model(args):
     from .. import descriptors as D
     from .. import models as M
     from .. import landscape as L
+    scene = scene_options(args)
     if getattr(args, "model", None):
         return M.load_model(args.model), {"model_file": args.model}
+    if args.fit == "descriptor" and not plain_scene(scene):
+        raise UsageError("--fit descriptor predicts from the descriptor model, trained on unlit composite "
+                         "trilinear scenes without a region: for --shade, --blend, --interpolation, --crop or "
+                         "--clip use --fit instance")
     if args.fit == "descriptor":
         return mean_from_descriptors(args, D.default_model_path())
     image = datasets.load(args.data)
     tf_text, normalized = tf_json(args)
     cache = "" if args.no_cache else (args.cache or L.default_cache_dir())
     m = M.fitting_model(image, tf_text, normalized, _landscape_settings(args, cache), base=args.base,
-                        form=args.form)
-    record = {}
+                        form=args.form, scene=scene)
+    record = {"scene": scene}
+    if args.fit == "hybrid" and not args.base and m.GetForm() == "octave" and not plain_scene(scene):
+        raise UsageError("the hybrid's V comes from the descriptor model, trained on unlit composite trilinear "
+                         "scenes without a region: with --shade, --blend, --interpolation, --crop or --clip pass "
+                         "--base or use --fit instance")
     if args.fit == "hybrid" and not args.base and m.GetForm() == "octave":
         # The hybrid's V from the scene's descriptors (validated at 1.35 dB
         # against 2.45 with the constant mean model's V, docs/models.md).
@@ -48,8 +58,9 @@ def _fitted_model(args):
         record["v_from_descriptors"] = desc
     hybrid_p = M.format_precision(args.hybrid_format)
     M.fit(m, args.fit, args.landscape, fixed_s=args.s, hybrid_p=hybrid_p)
-    m.SetScenario("%s, %s TF, camera %s, %dx%d" % (args.data, args.tf, ",".join("%g" % c for c in args.camera),
-                                                  args.size[0], args.size[1]))
+    described = R.scene_settings(scene).GetDescription()
+    m.SetScenario("%s, %s TF%s, camera %s, %dx%d" % (args.data, args.tf, "" if described == "plain" else ", " + described,
+                                                    ",".join("%g" % c for c in args.camera), args.size[0], args.size[1]))
     m.SetCodeVersion(R.code_version())
     images = M.fit_images(m)
     return m, dict(record, images=images)
@@ -150,6 +161,10 @@ def _fit_scene(args):
 def cmd_fit(args):
     if os.path.exists(args.out) and not args.overwrite:
         raise UsageError("%s exists: pass --overwrite to replace it" % args.out)
+    if args.fit in ("mean", "descriptors") and not plain_scene(scene_options(args)):
+        raise UsageError("--fit %s fits over the --training landscapes (or descriptors), not this scene: the scene "
+                         "options (--shade, --blend, --interpolation, --crop, --clip) go with --fit instance or "
+                         "hybrid" % args.fit)
     if args.fit == "descriptors":
         from .. import descriptors as D
         model, record = fit_descriptors(args)
@@ -177,7 +192,8 @@ def _measure_scene_costs(args):
     opacity, colour = TF.build(load_tf(args), image.GetPointData().GetScalars().GetRange(0), grey=not args.rgb,
                                source=args.tf)
     camera = R.default_camera(image, args.camera)
-    return M.measure_costs(image, opacity, colour, camera, args.size, args.formats, args.threads)
+    return M.measure_costs(image, opacity, colour, camera, args.size, args.formats, args.threads,
+                           scene=scene_options(args))
 
 
 def _print_advice(args, m, uncertainty, costs, rows, best, smallest, narrowest):
@@ -213,7 +229,7 @@ def cmd_advise(args):
     costs = _measure_scene_costs(args)
     rows, best, smallest, narrowest = M.advise(m, costs, args.target_snr, args.rates, uncertainty)
     _print_advice(args, m, uncertainty, costs, rows, best, smallest, narrowest)
-    advice = {"command": "advise", "scene": scene_record(args), "target_snr_db": args.target_snr,
+    advice = {"command": "advise", "scene": dict(scene_record(args), **scene_options(args)), "target_snr_db": args.target_snr,
               "uncertainty_db": uncertainty, "model": json.loads(m.ToJSON()), "costs": costs, "candidates": rows,
               "cheapest": best, "smallest_p": {str(k): v for k, v in smallest.items()},
               "narrowest_format": {str(k): v for k, v in narrowest.items()},
@@ -299,6 +315,7 @@ def _pareto_plot(rows, args, path):
 def _add_model_options(q, kinds):
     """The options fit and advise share: the scene, the kind of fit, its landscape and reference."""
     add_render_options(q)
+    add_scene_options(q)
     q.add_argument("--fit", choices=kinds, default="instance",
                    help="instance: a few arbitrary-precision images of this scene; hybrid: images at one standard "
                         "format only (VI), V from the scene's descriptors (octave form, no --base) or the --base "

@@ -1,4 +1,5 @@
-"""The imaging commands: render (one image), compare (two images), data (the
+"""The imaging commands: render (one image), compare (two images, or the
+scene against its reference), data (the
 catalogue), demo (a precision sweep) and formats (the named hardware
 formats), each as a contact sheet against a high-precision reference."""
 import json
@@ -91,7 +92,57 @@ def read_vti(path):
     return img
 
 
+def _tf_in_data_units(args, data_range):
+    """--tf as ParaView colour-map JSON in data units (the comparison's
+    form): a built-in preset's [0, 1] nodes scaled to the data's range."""
+    from .scene import load_tf
+    preset = load_tf(args)
+    if not preset.pop("_absolute", False):
+        lo, hi = data_range
+        for key, stride in (("RGBPoints", 4), ("Points", 4)):
+            if key in preset:
+                values = [float(v) for v in preset[key]]
+                for i in range(0, len(values), stride):
+                    values[i] = lo + values[i] * (hi - lo)
+                preset[key] = values
+    return json.dumps([preset])
+
+
+def _compare_scene(args):
+    """The scene at the settings under test against its reference at
+    --reference-p (vtkPrecisionReferenceComparison, the dock's Compare):
+    measured and predicted SNR as JSON."""
+    from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionReferenceComparison
+    scene = scene_options(args)
+    image = datasets.load(args.data)
+    c = vtkPrecisionReferenceComparison()
+    c.SetInputDataObject(0, image)
+    c.SetTransferFunctionJSON(_tf_in_data_units(args, image.GetPointData().GetScalars().GetRange(0)))
+    c.SetGrayscale(not args.rgb)
+    values = {k: v for k, v in mapper_settings(args).items() if k != "EmptySpaceSkipping"}
+    values.update({"ImageSize": args.size, "CameraDirection": args.camera, "ParallelProjection": bool(args.parallel),
+                   "ReferencePrecision": args.reference_p, "ReferenceSamplesPerVoxel": args.reference_s})
+    R.set_values(c, values)
+    c.GetSceneSettings().DeepCopy(R.scene_settings(scene))
+    c.Update()
+    if c.GetLastError():
+        raise R.RenderError(c.GetLastError())
+    result = {"scene": dict(scene_record(args), **scene), "measured_snr_db": c.GetMeasuredSNR(),
+              "predicted_snr_db": c.GetPredictedSNR(), "summary": c.GetLastSummary(),
+              "render_seconds": c.GetLastRenderSeconds(), "reference_seconds": c.GetLastReferenceSeconds()}
+    print(json.dumps(R.json_safe(result), indent=2, sort_keys=True))
+    return 0
+
+
 def cmd_compare(args):
+    if args.reference is None and args.test is None:
+        return _compare_scene(args)
+    if args.reference is None or args.test is None:
+        raise UsageError("compare takes two .vti images (reference and test), or none: then it renders the scene "
+                         "(--data, --tf, --p ..., the scene options) against --reference-p")
+    if not plain_scene(scene_options(args)):
+        raise UsageError("two .vti images are compared as they are: the scene options (--shade, --blend, "
+                         "--interpolation, --crop, --clip) describe a render; give them without the images")
     f = R.fidelity(read_vti(args.reference), read_vti(args.test))
     print(json.dumps(R.json_safe(f), indent=2, sort_keys=True))
     return 0
@@ -131,9 +182,16 @@ def add_parsers(sub):
                    help="also render at this precision and report the SNR against it")
     r.add_argument("--overwrite", action="store_true", help="replace existing outputs")
     r.set_defaults(func=cmd_render)
-    c = sub.add_parser("compare", help="SNR of a test image against a reference (.vti)")
-    c.add_argument("reference")
-    c.add_argument("test")
+    c = sub.add_parser("compare", help="SNR of a test image against a reference (.vti), or of the scene at the "
+                                       "settings under test against its reference")
+    c.add_argument("reference", nargs="?", help="the reference .vti (with test; none: render the scene)")
+    c.add_argument("test", nargs="?", help="the test .vti")
+    add_render_options(c)
+    add_scene_options(c)
+    c.add_argument("--reference-p", type=_precision, default=100,
+                   help="without images: the reference's precision (default 100)")
+    c.add_argument("--reference-s", type=float, default=0.0,
+                   help="without images: the reference's samples per voxel (default 0: the same s)")
     c.set_defaults(func=cmd_compare)
     d = sub.add_parser("data", help="list the known data sets")
     d.set_defaults(func=cmd_data)
