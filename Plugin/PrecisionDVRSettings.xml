@@ -331,10 +331,11 @@
           VTK's light kit (ParaView's default lights) placed for the camera, or SceneLights.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="SceneLights" command="AddLight" clean_command="RemoveAllLights"
-                            repeat_command="1" number_of_elements_per_command="12" use_index="0"
+                            repeat_command="1" number_of_elements_per_command="18" use_index="0"
                             number_of_elements="0" panel_visibility="advanced">
-        <Documentation>Explicit lights, 12 numbers each: type (1 headlight, 2 camera light, 3 scene
-          light), position, focal point, colour, intensity, positional (refused by the render).</Documentation>
+        <Documentation>Explicit lights, 18 numbers each: type (1 headlight, 2 camera light, 3 scene
+          light), position, focal point (a camera light's in the camera's frame), ambient, diffuse and
+          specular colour, intensity, positional (refused by the render).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="BlendMode" command="SetBlendMode" number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">

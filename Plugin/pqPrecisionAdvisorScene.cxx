@@ -205,9 +205,9 @@ void pqPrecisionAdvisorScene::SetSceneProperties(vtkSMProxy* proxy) const
   std::vector<double> lights;
   for (int i = 0; i < s->GetNumberOfLights(); ++i)
   {
-    double light[12];
+    double light[18];
     s->GetLight(i, light);
-    lights.insert(lights.end(), light, light + 12);
+    lights.insert(lights.end(), light, light + 18);
   }
   SetDoubles(proxy, "SceneLights", lights);
   vtkSMPropertyHelper(proxy, "BlendMode").Set(s->GetBlendMode());

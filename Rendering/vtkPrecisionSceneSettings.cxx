@@ -44,16 +44,19 @@ const char* BlendName(int mode)
 }
 } // namespace
 
-void vtkPrecisionSceneSettings::AddLight(int type, double px, double py, double pz, double fx, double fy, double fz,
-  double r, double g, double b, double intensity, int positional)
+void vtkPrecisionSceneSettings::AddLight(double type, double px, double py, double pz, double fx, double fy,
+  double fz, double ar, double ag, double ab, double dr, double dg, double db, double sr, double sg, double sb,
+  double intensity, double positional)
 {
   Light l;
-  l.Type = type;
+  l.Type = static_cast<int>(type);
   l.Position = { px, py, pz };
   l.FocalPoint = { fx, fy, fz };
-  l.Ambient = l.Diffuse = l.Specular = { r, g, b };
+  l.Ambient = { ar, ag, ab };
+  l.Diffuse = { dr, dg, db };
+  l.Specular = { sr, sg, sb };
   l.Intensity = intensity;
-  l.Positional = positional != 0;
+  l.Positional = positional != 0.0;
   this->Lights.push_back(l);
   this->Modified();
 }
@@ -100,9 +103,9 @@ int vtkPrecisionSceneSettings::GetNumberOfLights()
   return static_cast<int>(this->Lights.size());
 }
 
-void vtkPrecisionSceneSettings::GetLight(int i, double values[12])
+void vtkPrecisionSceneSettings::GetLight(int i, double values[18])
 {
-  std::fill(values, values + 12, 0.0);
+  std::fill(values, values + 18, 0.0);
   if (i < 0 || i >= this->GetNumberOfLights())
   {
     return;
@@ -113,10 +116,12 @@ void vtkPrecisionSceneSettings::GetLight(int i, double values[12])
   {
     values[1 + k] = l.Position[k];
     values[4 + k] = l.FocalPoint[k];
-    values[7 + k] = l.Diffuse[k];
+    values[7 + k] = l.Ambient[k];
+    values[10 + k] = l.Diffuse[k];
+    values[13 + k] = l.Specular[k];
   }
-  values[10] = l.Intensity;
-  values[11] = l.Positional ? 1 : 0;
+  values[16] = l.Intensity;
+  values[17] = l.Positional ? 1 : 0;
 }
 
 void vtkPrecisionSceneSettings::AddIsoValue(double v)

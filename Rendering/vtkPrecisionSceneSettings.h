@@ -70,18 +70,21 @@ public:
   /**
    * An explicit light: its type (VTK's: 1 headlight, 2 camera light, 3
    * scene light), position and focal point (a camera light's in the
-   * camera's frame, as vtkLight keeps it), colour (ambient, diffuse and
-   * specular alike), intensity, and whether it is positional (a positional
-   * light is refused by the render, by name).
+   * camera's frame, as vtkLight keeps it), its ambient, diffuse and
+   * specular colours (ParaView's light kit has a black ambient colour),
+   * intensity, and whether it is positional (a positional light is
+   * refused by the render, by name). All doubles: ParaView's repeated
+   * property (SceneLights) calls it with 18 doubles, and the client-server
+   * stream does not turn a double into an int argument.
    */
-  void AddLight(int type, double px, double py, double pz, double fx, double fy, double fz, double r, double g,
-    double b, double intensity, int positional);
+  void AddLight(double type, double px, double py, double pz, double fx, double fy, double fz, double ar, double ag,
+    double ab, double dr, double dg, double db, double sr, double sg, double sb, double intensity, double positional);
   /** A copy of a vtkLight (its three colours kept apart); switched-off lights are left out. */
   void AddLightCopy(vtkLight* light);
   void RemoveAllLights();
   int GetNumberOfLights();
-  /** Light i as AddLight's 12 numbers (the diffuse colour for all three), for a proxy's property. */
-  void GetLight(int i, double values[12]);
+  /** Light i as AddLight's 18 numbers, for a proxy's property. */
+  void GetLight(int i, double values[18]);
   ///@}
 
   ///@{

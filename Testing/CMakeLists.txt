@@ -7,7 +7,7 @@ find_program(PRECISIONDVR_XVFB Xvfb REQUIRED)
 set(precisiondvr_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 
 foreach (test IN ITEMS plugin bad_input backends landscape models transfer_function numerics_from_docs frames
-    background_frames advisor audit reference_comparison refusals settings_table descriptors)
+    background_frames advisor audit reference_comparison refusals settings_table descriptors study_scene)
   precisiondvr_add_pvpython_test(NAME Python.${test} SCRIPT "${precisiondvr_py}/test_${test}.py" LABELS paraview)
 endforeach ()
 precisiondvr_add_pvpython_test(NAME Python.regression SCRIPT "${precisiondvr_py}/test_regression.py"

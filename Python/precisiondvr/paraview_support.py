@@ -94,7 +94,7 @@ def scene_properties(rep, view):
         s.AddLightCopy(lights.GetItemAsObject(i))
     flat = []
     for i in range(s.GetNumberOfLights()):
-        one = [0.0] * 12
+        one = [0.0] * 18
         s.GetLight(i, one)
         flat += one
     blend = int(rep.SMProxy.GetProperty("BlendMode").GetElement(0))

@@ -160,6 +160,42 @@ with tempfile.TemporaryDirectory() as tmp:
     rec = json.load(open(os.path.join(ls, "landscape.json"))) if rc == 0 else {}
     check(rc == 0 and rec.get("images_rendered") == 0 and rec.get("cache_hits") == 20,
           "re-run with the cache renders nothing (%s)" % so.strip()[-200:])
+    # The study follows the scene (issue 27 item 9): a lit landscape is
+    # another landscape, recorded as lit, and not taken from the unlit
+    # one's cache entries.
+    lit = os.path.join(tmp, "landscape-lit")
+    rc, so, se = run(*(args[:-1] + [lit, "--shade", "--light-kit", "--quiet"]))
+    rec = json.load(open(os.path.join(lit, "landscape.json"))) if rc == 0 else {}
+    lit_csv = open(os.path.join(lit, "landscape.csv")).read().splitlines() if rc == 0 else []
+    snr = lambda lines: [row.split(",")[3] for row in lines[1:]]
+    check(rc == 0 and rec.get("cache_hits") == 0 and rec.get("images_rendered") == 22
+          and rec["scene"]["shade"] and rec["scene"]["light_kit"] and "shade (light kit" in so,
+          "landscape --shade --light-kit: rendered anew beside the unlit landscape's cache, recorded as lit "
+          "(%s)" % (se.strip()[-200:] or {k: rec.get(k) for k in ("cache_hits", "images_rendered")}))
+    check(len(lit_csv) == 21 and snr(lit_csv) != snr(csv), "the lit landscape's SNRs differ from the unlit ones")
+    rc, so, se = run("landscape", "--kind", "ps", "--p-range", "8:12:4", "--s-range", "1:1", "--size", "12",
+                     "--blend", "maximum", "--no-cache", "--quiet", "--out", os.path.join(tmp, "landscape-mip"))
+    check(rc == 0 and "blend maximum" in so, "landscape --blend maximum runs (%s)" % se.strip()[-200:])
+    rc, so, se = run("landscape", "--kind", "ps", "--p-range", "8:12:4", "--s-range", "1:1", "--size", "12",
+                     "--shade", "--profile", "vtk-gpu", "--no-cache", "--quiet", "--out", os.path.join(tmp, "lp-lit"))
+    check(rc != 0 and "Shade" in se and "renderer profiles" in se,
+          "landscape --shade --profile vtk-gpu: refused by name (%s)" % se.strip()[-200:])
+    compared = {}
+    for name, options in (("plain", []), ("lit", ["--shade", "--light-kit"])):
+        rc, so, se = run("compare", "--size", "16", "--format", "fp16", *options)
+        compared[name] = json.loads(so) if rc == 0 else {}
+        check(rc == 0 and isinstance(compared[name].get("measured_snr_db"), float),
+              "compare %s (the scene against p = 100) measures an SNR (%s)" % (" ".join(options) or "(plain)",
+                                                                             se.strip()[-200:]))
+    check(compared["plain"].get("measured_snr_db") != compared["lit"].get("measured_snr_db")
+          and compared["lit"].get("scene", {}).get("shade") is True,
+          "compare --shade measures the lit scene: another SNR (%s / %s dB)" % (
+              compared["plain"].get("measured_snr_db"), compared["lit"].get("measured_snr_db")))
+    rc, so, se = run("compare", out + ".vti", out + ".vti", "--shade")
+    check(rc == 2 and "compared as they are" in se, "compare of two images with --shade: refused by name")
+    rc, so, se = run("fit", "--fit", "mean", "--shade", "--out", os.path.join(tmp, "m.json"))
+    check(rc == 2 and "--fit mean" in se and "--shade" in se,
+          "fit --fit mean --shade: refused by name, the mean is over unlit training scenes (%s)" % se.strip()[-160:])
     # The full p-q-s volume: a 3-D landscape, panels per s, no 2-D features.
     lqs = os.path.join(tmp, "pqs")
     rc, so, se = run("landscape", "--kind", "pqs", "--p-range", "4:8:2", "--q-range", "6:10:4", "--s-range", "1:2",

@@ -106,17 +106,26 @@ simple.Delete(cmp_profile)
 rep.RendererProfile = "idealized (the formats below)"
 simple.Render(view)
 
-# A lit scene is drawn, but the comparison renders unlit ones: refused,
-# naming Shade, rather than measured as if it were the plain scene.
+# A lit scene (the view's light kit, ParaView's default lights) is compared
+# as the view draws it: the comparison takes the representation's Shade and
+# material and the view's lights (issue 27 item 9), so its Rendered image is
+# the lit one the Precision Volume drew, bit for bit.
 rep.Shade = 1
+rep.Ambient, rep.Specular, rep.SpecularPower = 0.2, 0.3, 20.0
 simple.Render(view)
-try:
-    paraview_support.compare_with_reference(src, view, longest=None)
-    lit_refusal = ""
-except ValueError as e:
-    lit_refusal = str(e)
-check("Shade" in lit_refusal and "does not render" in lit_refusal,
-      "a comparison of the lit scene is refused by name (%s)" % lit_refusal)
+lit_drawn = vtk_to_numpy(mapper.GetOutputImage().GetPointData().GetScalars()).copy()
+cmp_lit = paraview_support.compare_with_reference(src, view, longest=None)
+cmp_lit.UpdatePipeline()
+lit_out, lit_get, lit_field = arrays(cmp_lit)
+check(mapper.GetLastError() == "" and not np.array_equal(lit_drawn, drawn), "the view draws the lit scene")
+check(cmp_lit.Shade == 1 and cmp_lit.Lighting == "Explicit Lights" and len(cmp_lit.SceneLights) >= 18,
+      "the comparison takes Shade and the view's lights (%d lights)" % (len(cmp_lit.SceneLights) // 18))
+check(np.array_equal(lit_get("Rendered"), lit_drawn[:, :3]),
+      "Rendered has the bits the lit Precision Volume drew (max |diff| %g)"
+      % float(np.max(np.abs(lit_get("Rendered") - lit_drawn[:, :3]))))
+check(lit_field("MeasuredSNR_dB") != fp16_snr, "the lit scene's SNR is its own (%.2f dB against %.2f unlit)"
+      % (lit_field("MeasuredSNR_dB"), fp16_snr))
+simple.Delete(cmp_lit)
 rep.Shade = 0
 simple.Render(view)
 

@@ -124,14 +124,18 @@ rep.UpdatePropertyInformation()
 check(mapper.GetLastError() == "" and drawn_pixels(lit) > 2000 and not np.array_equal(lit, plain)
       and rep.GetPropertyValue("RefusedSettings") == "",
       "Shade without a profile: drawn, another image, nothing refused")
-# ... but the precision study renders unlit scenes: the advisor's fit,
-# Compare, landscapes and audit refuse the lit one by name.
+# ... and so does the precision study (the advisor's fit, Compare, the
+# landscapes take the scene: test_study_scene), but not yet the audit,
+# whose exact reference and renderer profiles are unlit: it refuses the
+# lit scene by name.
 study = rep.GetPropertyValue("StudyRefusedSettings")
-check(study.startswith("Shade: the precision study") and "\n" not in study,
-      "Shade: the study refuses it by name (%s)" % study)
+audit = rep.GetPropertyValue("AuditRefusedSettings")
+check(study == "", "Shade: the study refuses nothing (%s)" % study)
+check(audit.startswith("Shade: the audit") and "\n" not in audit, "Shade: the audit refuses it by name (%s)" % audit)
 rep.Shade = 0
 rep.UpdatePropertyInformation()
-check(rep.GetPropertyValue("StudyRefusedSettings") == "", "Shade off: the study refuses nothing")
+check(rep.GetPropertyValue("StudyRefusedSettings") == "" and rep.GetPropertyValue("AuditRefusedSettings") == "",
+      "Shade off: neither the study nor the audit refuses anything")
 lo, hi = source.PointData["RTData"].GetRange()
 # Isosurface blending is computed by the idealized pipeline
 # (test_matches_stock_volume) and the vtk-gpu profile
@@ -168,13 +172,15 @@ honoured("Isosurface blending under the vtk-gpu profile",
          {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-gpu"},
          {"BlendMode": "Composite", "RendererProfile": "idealized (the formats below)"})
 # Cropping is computed by the idealized pipeline (test_clipping_cropping,
-# test_matches_stock_volume), not yet by the renderer profiles, nor by the
-# precision study.
+# test_matches_stock_volume) and rendered by the precision study, not yet
+# by the renderer profiles, nor by the audit.
 honoured("Cropping without a profile", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5]}, {"UseCropping": 0})
 rep.UseCropping = 1
 rep.UpdatePropertyInformation()
 study = rep.GetPropertyValue("StudyRefusedSettings")
-check(study.startswith("Use Cropping: the precision study"), "Cropping: the study refuses it by name (%s)" % study)
+audit = rep.GetPropertyValue("AuditRefusedSettings")
+check(study == "", "Cropping: the study refuses nothing (%s)" % study)
+check(audit.startswith("Use Cropping: the audit"), "Cropping: the audit refuses it by name (%s)" % audit)
 rep.UseCropping = 0
 refused("Cropping under a renderer profile", "Use Cropping",
         {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5], "RendererProfile": "vtk-gpu"},
