@@ -565,6 +565,7 @@ QJsonObject pqPrecisionAdvisorDock::probeState() const
   o["scene"] = ui.SceneLabel->text();
   o["scene_kind"] = static_cast<int>(scene.Kind);
   o["refusal"] = scene.Refusal;
+  o["audit_refusal"] = scene.AuditRefusal;
   o["refusal_notice"] = ui.RefusalNotice->isVisible() ? ui.RefusalNotice->text() : QString();
   o["model_state"] = advisor->GetModelState();
   o["stale_reason"] = QString(advisor->GetStaleReason());

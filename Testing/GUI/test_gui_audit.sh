@@ -76,17 +76,19 @@ check(before.get("representation") == "Volume" and before.get("ranks") == 1,
                                                    before.get("ranks"), before.get("view_size")))
 children_before = children()
 
-# Shade on: the exact renderers do not compute it: refused, by the same
-# rule as the Precision Volume's, with its text.
+# Shade on: the audit's exact renderers do not compute it: refused, by the
+# audit's rule (AuditRefusedSettings), with its text; the study renders it
+# (nothing refused for Fit and Compare).
 dock.command("shade-on")
-s = wait("the refusal", lambda s: "Shade" in s.get("refusal", ""), 30)
+s = wait("the refusal", lambda s: "Shade" in s.get("audit_refusal", ""), 30)
+check(not s.get("refusal"), "Shade on: the study (Fit, Compare) refuses nothing (%s)" % s.get("refusal"))
 click("AuditButton")
 s = wait("the refused audit", lambda s: job(s).get("refused") or "refused" in job(s).get("message", "").lower(), 20)
 check(not auditing(s) and "Shade" in (job(s).get("refused", "") + job(s).get("message", "")),
       "with Shade on the audit is refused with the reason: %s" % (job(s).get("refused") or job(s).get("message")))
 dock.command("shade-off")
-s = wait("the refusal to go", lambda s: not s.get("refusal") and audit(s).get("enabled"), 30)
-check(not s.get("refusal") and audit(s).get("enabled"), "Shade off: the audit is offered again")
+s = wait("the refusal to go", lambda s: not s.get("audit_refusal") and audit(s).get("enabled"), 30)
+check(not s.get("audit_refusal") and audit(s).get("enabled"), "Shade off: the audit is offered again")
 
 # The audit's size, typed into its box: at most 96 pixels a side.
 # (A click where it has settled gives it the focus: the dock's layout moves

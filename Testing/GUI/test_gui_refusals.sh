@@ -130,31 +130,21 @@ check("Honoured" in s.get("refused_settings", ""), "after the click Shade is hon
 check(volume_pixels(shaded) > 1000 and differing_pixels(shaded, before) > 500,
       "with Shade on the lit volume is drawn (%d pixels, %d differ from the unlit view)"
       % (volume_pixels(shaded), differing_pixels(shaded, before)))
-# The Precision Volume draws the lit scene, but the advisor's fits and
-# comparisons render unlit ones: the dock does not advise on, fit or
-# compare the lit scene as if it were the unlit one. It says which setting,
-# and refuses.
-a = dock.wait("the dock's refusal", lambda a: "Shade" in a.get("refusal_notice", ""), 30)
-check("Shade" in a.get("refusal_notice", "") and a.get("formats") == 0 and a.get("suggestion") == "",
-      "the dock names the setting it does not study and advises nothing: %s"
-      % a.get("refusal_notice", "").splitlines()[:1])
-dock.click("FitButton")
-a = dock.wait("the Fit's refusal", lambda a: "Fit refused" in a.get("job", {}).get("message", ""), 30)
-check("Fit refused" in a.get("job", {}).get("message", "") and "Shade" in a.get("job", {}).get("message", "")
-      and not a.get("job", {}).get("running"),
-      "a click on Fit is refused naming Shade: %s" % a.get("job", {}).get("message"))
-dock.click("CompareButton")
-a = dock.wait("the Compare's refusal", lambda a: "Compare refused" in a.get("job", {}).get("message", ""), 30)
-check("Compare refused" in a.get("job", {}).get("message", "") and "Shade" in a.get("job", {}).get("message", ""),
-      "a click on Compare is refused naming Shade: %s" % a.get("job", {}).get("message"))
-dock.screenshot("_dock_refusal")
+# The Precision Volume draws the lit scene, and the study renders it too
+# (issue 27 item 9: Fit, Compare and the landscapes take the view's
+# lighting): the dock advises on it, nothing refused.
+a = dock.wait("the dock's advice on the lit scene", lambda a: not a.get("refusal_notice") and a.get("formats") == 7, 30)
+check(not a.get("refusal_notice") and a.get("formats") == 7 and "Shade" in a.get("audit_refusal", ""),
+      "Shade on: the dock advises on the lit scene, naming nothing (%s); the audit refuses it (%s)"
+      % (a.get("refusal_notice", "")[:80], a.get("audit_refusal", "")[:60]))
+dock.screenshot("_dock_lit")
 
 rect = reach("Shade")
 x, y, w, h = rect
 xdo("mousemove", x + 9, y + h // 2, "sleep", "0.3", "click", "1", "sleep", "0.2", "mousemove", 5, 5)
 s = wait("Shade off again", lambda s: "Honoured" in s.get("refused_settings", ""))
 a = dock.wait("the dock's advice again", lambda a: not a.get("refusal_notice") and a.get("formats") == 7, 30)
-check(not a.get("refusal_notice") and a.get("formats") == 7, "Shade off: the dock advises again (%s)"
+check(not a.get("refusal_notice") and a.get("formats") == 7, "Shade off: the dock still advises (%s)"
       % a.get("suggestion", "")[:80])
 back = settled_screenshot("_shade_off")
 for _ in range(10):
