@@ -123,11 +123,14 @@ void ReadSceneSettings(vtkSMProxy* p, pqDataRepresentation* repr, vtkPrecisionSc
       s->AddLightCopy(light); // leaves switched-off lights out
     }
   }
-  if (s->GetNumberOfLights() == 0)
+  if (!renderer)
   {
-    // No light on (or no renderer to ask): the headlight a renderer makes.
+    // No renderer to ask: the headlight a renderer makes.
     s->SetLighting(vtkPrecisionSceneSettings::HEADLIGHT);
   }
+  // A view without any light on stays explicit and without lights: a lit
+  // study of it is refused by name (GetValidationError), since a render
+  // without a view would light it by the headlight.
 }
 } // namespace
 

@@ -203,7 +203,8 @@ const char* vtkPrecisionSceneSettings::GetValidationError()
   }
   else if (this->Lighting == EXPLICIT && this->Shade && this->Lights.empty())
   {
-    why << "explicit lighting without a light: add the view's lights, or use the headlight";
+    why << "explicit lighting without a light (a view with no light on, which a render without a view cannot "
+           "draw: it would light the headlight): add the view's lights, or use the headlight";
   }
   else if (this->Cropping && (this->CroppingRegionFlags < 0 || this->CroppingRegionFlags >= (1 << 27)))
   {

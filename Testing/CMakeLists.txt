@@ -143,8 +143,9 @@ set_tests_properties(Testing.x_display_lock PROPERTIES LABELS "base")
 # (docs/testing.md has each label's time): the numerics (Cxx/), the VTK
 # modules (their Testing/ folders: the Filters tests and the mapper's
 # regression image), pvpython with the plugin (its regression images, bad
-# input, 2 MPI ranks), the GUI once, and an install with the command line
-# and a downstream project.
+# input, 2 MPI ranks, the study rendering the scene the view draws), the GUI
+# once, and an install with the command line and a downstream project.
 set_property(TEST Testing.x_display_lock Python.plugin Python.regression Python.bad_input Python.landscape_mpi
+    Python.study_scene
     GUI.precision_volume Install.relocated
   APPEND PROPERTY LABELS quick)

@@ -100,7 +100,9 @@ def scene_properties(rep, view):
     blend = int(rep.SMProxy.GetProperty("BlendMode").GetElement(0))
     props = {"Shade": int(rep.Shade), "Ambient": rep.Ambient, "Diffuse": rep.Diffuse, "Specular": rep.Specular,
              "SpecularPower": rep.SpecularPower,
-             "Lighting": "Explicit Lights" if flat else "Headlight", "SceneLights": flat,
+             # A view without any light on stays explicit and without
+             # lights: a lit comparison of it is refused by name.
+             "Lighting": "Explicit Lights" if renderer is not None else "Headlight", "SceneLights": flat,
              "BlendMode": blend, "IsosurfaceValues": list(rep.IsosurfaceValues) if blend == 5 else [],
              "InterpolationType": "Nearest" if rep.InterpolationType == "Nearest" else "Linear",
              "Cropping": int(rep.UseCropping), "ClippingPlanes": []}
