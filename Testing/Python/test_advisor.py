@@ -16,6 +16,7 @@ import time
 
 from precisiondvr import transfer_function as TF
 from precisiondvr_vtk.PrecisionDVRLandscape import vtkPrecisionAdvisor, vtkPrecisionFrameCost
+from precisiondvr_vtk.PrecisionDVRRendering import vtkPrecisionSceneSettings
 
 from harness import check, finish, small_scene
 
@@ -106,6 +107,29 @@ check(result == a.FIT_CANCELLED and "cancelled" in a.GetLastError(),
 check(cancel_seconds < 2.0, "within one render (%.3f s)" % cancel_seconds)
 check(a.GetModelState() == a.MEAN or a.GetModelState() == a.STALE,
       "a cancelled fit installs nothing (state %d)" % a.GetModelState())
+
+# 4b. The scene's lighting (issue 27 item 9): an unlit fit is stale for the
+# lit scene; a fit of the lit scene renders it lit (other SNRs at the same
+# p and s) and is in turn stale for the unlit one.
+a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", tf, 0, False)
+check(a.GetModelState() == a.FITTED, "the unlit scene's fit again")
+lit = vtkPrecisionSceneSettings()
+lit.SetShade(True)
+lit.SetLighting(vtkPrecisionSceneSettings.LIGHT_KIT)
+a.SetSceneSettings(lit)
+check(a.GetModelState() == a.STALE and "lighting" in a.GetStaleReason() and "plain -> shade (light kit" in a.GetStaleReason(),
+      "Shade on: the unlit fit is stale (%s)" % a.GetStaleReason())
+check(a.StartFit(volume, 24, cache) and a.WaitForFit() == a.FIT_DONE and a.GetModelState() == a.FITTED,
+      "a fit of the lit scene (%s)" % a.GetLastError())
+lit_images = {(im[0], im[2]): im[3] for im in ([a.GetFitImage(i, c) for c in range(4)]
+                                               for i in range(a.GetNumberOfFitImages()))}
+unlit_images = {(im[0], im[2]): im[3] for im in images}
+common = [k for k in lit_images if k in unlit_images and math.isfinite(unlit_images[k])]
+check(len(common) >= 3 and all(lit_images[k] != unlit_images[k] for k in common),
+      "the lit fit's images are lit: another SNR at each of %d common (p, s)" % len(common))
+a.SetSceneSettings(vtkPrecisionSceneSettings())
+check(a.GetModelState() == a.STALE and "shade (light kit" in a.GetStaleReason() and "-> plain" in a.GetStaleReason(),
+      "Shade off: the lit fit is stale (%s)" % a.GetStaleReason())
 
 # 5. Forget (the source was deleted) and a loaded model.
 a.SetScene("7", "MarschnerLobb1", "MarschnerLobb", tf, 0, False)
