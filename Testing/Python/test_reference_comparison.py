@@ -208,4 +208,33 @@ for what, setter, needle in [
     check(f.GetDifference().GetNumberOfPoints() == 0 and needle in f.GetLastError().lower(),
           "%s: %s" % (what, f.GetLastError()))
 
+# 7. The SceneSettings proxy (declared once, PrecisionDVRSettings.xml) reaches
+# the VTK objects of the landscape and the remote fit as it reaches the
+# comparison's (above): each property, the lights' 18 numbers included.
+light = [2, 0.1, 0.7, 0.6, 0, 0, 0, 0, 0, 0, 1, 0.97, 0.9, 1, 0.97, 0.9, 0.75, 0]
+landscape = simple.SNRErrorLandscape(Input=src)
+remote = sm._getPyProxy(sm.ProxyManager().SMProxyManager.NewProxy("precision_dvr_helpers", "RemoteFit"))
+for proxy in (landscape, remote):
+    proxy.Shade = 1
+    proxy.Ambient = 0.25
+    proxy.Lighting = "Explicit Lights"
+    proxy.SceneLights = light + light
+    proxy.BlendMode = "Isosurface"
+    proxy.IsosurfaceValues = [0.3, 0.6]
+    proxy.InterpolationType = "Nearest"
+    proxy.Cropping = 1
+    proxy.CroppingRegionPlanes = [0, 0.5, 0, 0.5, 0, 0.5]
+    proxy.ClippingPlanes = [0, 0, 0, 1, 0, 0]
+    proxy.UpdateVTKObjects()
+    settings = proxy.GetClientSideObject().GetSceneSettings()
+    got = [0.0] * 18
+    settings.GetLight(1, got)
+    check(settings.GetShade() and settings.GetAmbient() == 0.25 and settings.GetNumberOfLights() == 2
+          and got == [float(v) for v in light] and settings.GetBlendMode() == 5 and settings.GetNumberOfIsoValues() == 2
+          and settings.GetInterpolationType() == 0 and settings.GetCropping()
+          and settings.GetNumberOfClippingPlanes() == 1 and settings.GetValidationError() == "",
+          "%s: the scene properties reach its vtkPrecisionSceneSettings (%s)"
+          % (proxy.SMProxy.GetXMLName(), settings.GetDescription()))
+simple.Delete(landscape)
+
 finish("test_reference_comparison")
