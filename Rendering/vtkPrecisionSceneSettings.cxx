@@ -71,14 +71,17 @@ void vtkPrecisionSceneSettings::AddLightCopy(vtkLight* light)
   l.Type = light->GetLightType();
   // A scene light is kept where it shines from in the world (its transform
   // applied); a camera light in the camera's frame, placed again for the
-  // study's camera; a headlight follows the camera.
+  // study's camera; a headlight follows the camera, so where the view's
+  // camera last put it is not kept (the key of a fit would change with
+  // every move of the camera).
   const bool scene = light->LightTypeIsSceneLight();
+  const bool headlight = light->LightTypeIsHeadlight();
   const double* pos = scene ? light->GetTransformedPosition() : light->GetPosition();
   const double* fp = scene ? light->GetTransformedFocalPoint() : light->GetFocalPoint();
   for (int k = 0; k < 3; ++k)
   {
-    l.Position[k] = pos[k];
-    l.FocalPoint[k] = fp[k];
+    l.Position[k] = headlight ? (k == 2 ? 1.0 : 0.0) : pos[k];
+    l.FocalPoint[k] = headlight ? 0.0 : fp[k];
     l.Ambient[k] = light->GetAmbientColor()[k];
     l.Diffuse[k] = light->GetDiffuseColor()[k];
     l.Specular[k] = light->GetSpecularColor()[k];

@@ -202,6 +202,20 @@ cam_a, cam_b = R.default_camera(image, (1, 1, 2)), R.default_camera(image, (2, -
 check(s.GetKeyText(cam_a) != s.GetKeyText(cam_b), "the light kit's key follows the camera")
 check(s.GetKeyText(None) != "" and vtkPrecisionSceneSettings().GetKeyText(None) == "",
       "the plain scene's key text is empty, a lit one's is not")
+# A copied view headlight follows the camera: where the view's camera last
+# put it is no part of the scene (a fit's key would change with every move).
+from vtkmodules.vtkRenderingCore import vtkLight
+copies = []
+for position in ((1, 2, 3), (-4, 0, 5)):
+    head = vtkLight()
+    head.SetLightTypeToHeadlight()
+    head.SetPosition(position)
+    copy = vtkPrecisionSceneSettings()
+    copy.SetShade(True)
+    copy.SetLighting(copy.EXPLICIT)
+    copy.AddLightCopy(head)
+    copies.append(copy.GetKeyText(None))
+check(copies[0] == copies[1], "a copied headlight's key does not depend on where the view's camera put it")
 bad = vtkPrecisionSceneSettings()
 bad.SetBlendMode(5)
 f = vtkSNRLandscape()
