@@ -127,6 +127,20 @@ check(lit_field("MeasuredSNR_dB") != fp16_snr, "the lit scene's SNR is its own (
       % (lit_field("MeasuredSNR_dB"), fp16_snr))
 simple.Delete(cmp_lit)
 rep.Shade = 0
+# Use Cropping likewise: the planes as ParaView's representation makes
+# them from Cropping Origin and Scale.
+rep.UseCropping = 1
+rep.CroppingOrigin = [-0.2, -0.1, 0.0]
+rep.CroppingScale = [0.6, 0.8, 0.7]
+simple.Render(view)
+cropped_drawn = vtk_to_numpy(mapper.GetOutputImage().GetPointData().GetScalars()).copy()
+cmp_crop = paraview_support.compare_with_reference(src, view, longest=None)
+cmp_crop.UpdatePipeline()
+check(mapper.GetLastError() == "" and not np.array_equal(cropped_drawn, drawn)
+      and np.array_equal(arrays(cmp_crop)[1]("Rendered"), cropped_drawn[:, :3]),
+      "a cropped view is compared as drawn: Rendered has the cropped Precision Volume's bits")
+simple.Delete(cmp_crop)
+rep.UseCropping = 0
 simple.Render(view)
 
 # 2. Another format reuses the reference; fp32 is closer to it than fp16.
