@@ -7,7 +7,7 @@ find_program(PRECISIONDVR_XVFB Xvfb REQUIRED)
 set(precisiondvr_py "${CMAKE_CURRENT_SOURCE_DIR}/Python")
 
 foreach (test IN ITEMS plugin bad_input backends landscape models transfer_function numerics_from_docs frames
-    background_frames advisor audit reference_comparison refusals settings_table descriptors)
+    background_frames advisor audit reference_comparison refusals settings_table descriptors study_scene)
   precisiondvr_add_pvpython_test(NAME Python.${test} SCRIPT "${precisiondvr_py}/test_${test}.py" LABELS paraview)
 endforeach ()
 precisiondvr_add_pvpython_test(NAME Python.regression SCRIPT "${precisiondvr_py}/test_regression.py"
@@ -143,8 +143,9 @@ set_tests_properties(Testing.x_display_lock PROPERTIES LABELS "base")
 # (docs/testing.md has each label's time): the numerics (Cxx/), the VTK
 # modules (their Testing/ folders: the Filters tests and the mapper's
 # regression image), pvpython with the plugin (its regression images, bad
-# input, 2 MPI ranks), the GUI once, and an install with the command line
-# and a downstream project.
+# input, 2 MPI ranks, the study rendering the scene the view draws), the GUI
+# once, and an install with the command line and a downstream project.
 set_property(TEST Testing.x_display_lock Python.plugin Python.regression Python.bad_input Python.landscape_mpi
+    Python.study_scene
     GUI.precision_volume Install.relocated
   APPEND PROPERTY LABELS quick)

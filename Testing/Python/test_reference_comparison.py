@@ -151,18 +151,41 @@ simple.Delete(cmp_profile)
 rep.RendererProfile = "idealized (the formats below)"
 simple.Render(view)
 
-# A lit scene is drawn, but the comparison renders unlit ones: refused,
-# naming Shade, rather than measured as if it were the plain scene.
+# A lit scene (the view's light kit, ParaView's default lights) is compared
+# as the view draws it: the comparison takes the representation's Shade and
+# material and the view's lights (issue 27 item 9), so its Rendered image is
+# the lit one the Precision Volume drew, bit for bit.
 rep.Shade = 1
+rep.Ambient, rep.Specular, rep.SpecularPower = 0.2, 0.3, 20.0
 simple.Render(view)
-try:
-    paraview_support.compare_with_reference(src, view, longest=None)
-    lit_refusal = ""
-except ValueError as e:
-    lit_refusal = str(e)
-check("Shade" in lit_refusal and "does not render" in lit_refusal,
-      "a comparison of the lit scene is refused by name (%s)" % lit_refusal)
+lit_drawn = vtk_to_numpy(mapper.GetOutputImage().GetPointData().GetScalars()).copy()
+cmp_lit = paraview_support.compare_with_reference(src, view, longest=None)
+cmp_lit.UpdatePipeline()
+lit_out, lit_get, lit_field = arrays(cmp_lit)
+check(mapper.GetLastError() == "" and not np.array_equal(lit_drawn, drawn), "the view draws the lit scene")
+check(cmp_lit.Shade == 1 and cmp_lit.Lighting == "Explicit Lights" and len(cmp_lit.SceneLights) >= 18,
+      "the comparison takes Shade and the view's lights (%d lights)" % (len(cmp_lit.SceneLights) // 18))
+check(np.array_equal(lit_get("Rendered"), lit_drawn[:, :3]),
+      "Rendered has the bits the lit Precision Volume drew (max |diff| %g)"
+      % float(np.max(np.abs(lit_get("Rendered") - lit_drawn[:, :3]))))
+check(lit_field("MeasuredSNR_dB") != fp16_snr, "the lit scene's SNR is its own (%.2f dB against %.2f unlit)"
+      % (lit_field("MeasuredSNR_dB"), fp16_snr))
+simple.Delete(cmp_lit)
 rep.Shade = 0
+# Use Cropping likewise: the planes as ParaView's representation makes
+# them from Cropping Origin and Scale.
+rep.UseCropping = 1
+rep.CroppingOrigin = [-0.2, -0.1, 0.0]
+rep.CroppingScale = [0.6, 0.8, 0.7]
+simple.Render(view)
+cropped_drawn = vtk_to_numpy(mapper.GetOutputImage().GetPointData().GetScalars()).copy()
+cmp_crop = paraview_support.compare_with_reference(src, view, longest=None)
+cmp_crop.UpdatePipeline()
+check(mapper.GetLastError() == "" and not np.array_equal(cropped_drawn, drawn)
+      and np.array_equal(arrays(cmp_crop)[1]("Rendered"), cropped_drawn[:, :3]),
+      "a cropped view is compared as drawn: Rendered has the cropped Precision Volume's bits")
+simple.Delete(cmp_crop)
+rep.UseCropping = 0
 simple.Render(view)
 
 # 2. Another format reuses the reference; fp32 is closer to it than fp16.
@@ -243,5 +266,34 @@ for what, setter, needle in [
     f.Update()
     check(f.GetDifference().GetNumberOfPoints() == 0 and needle in f.GetLastError().lower(),
           "%s: %s" % (what, f.GetLastError()))
+
+# 7. The SceneSettings proxy (declared once, PrecisionDVRSettings.xml) reaches
+# the VTK objects of the landscape and the remote fit as it reaches the
+# comparison's (above): each property, the lights' 18 numbers included.
+light = [2, 0.1, 0.7, 0.6, 0, 0, 0, 0, 0, 0, 1, 0.97, 0.9, 1, 0.97, 0.9, 0.75, 0]
+landscape = simple.SNRErrorLandscape(Input=src)
+remote = sm._getPyProxy(sm.ProxyManager().SMProxyManager.NewProxy("precision_dvr_helpers", "RemoteFit"))
+for proxy in (landscape, remote):
+    proxy.Shade = 1
+    proxy.Ambient = 0.25
+    proxy.Lighting = "Explicit Lights"
+    proxy.SceneLights = light + light
+    proxy.BlendMode = "Isosurface"
+    proxy.IsosurfaceValues = [0.3, 0.6]
+    proxy.InterpolationType = "Nearest"
+    proxy.Cropping = 1
+    proxy.CroppingRegionPlanes = [0, 0.5, 0, 0.5, 0, 0.5]
+    proxy.ClippingPlanes = [0, 0, 0, 1, 0, 0]
+    proxy.UpdateVTKObjects()
+    settings = proxy.GetClientSideObject().GetSceneSettings()
+    got = [0.0] * 18
+    settings.GetLight(1, got)
+    check(settings.GetShade() and settings.GetAmbient() == 0.25 and settings.GetNumberOfLights() == 2
+          and got == [float(v) for v in light] and settings.GetBlendMode() == 5 and settings.GetNumberOfIsoValues() == 2
+          and settings.GetInterpolationType() == 0 and settings.GetCropping()
+          and settings.GetNumberOfClippingPlanes() == 1 and settings.GetValidationError() == "",
+          "%s: the scene properties reach its vtkPrecisionSceneSettings (%s)"
+          % (proxy.SMProxy.GetXMLName(), settings.GetDescription()))
+simple.Delete(landscape)
 
 finish("test_reference_comparison")
