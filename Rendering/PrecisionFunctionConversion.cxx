@@ -5,10 +5,13 @@
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
 #include "vtkContourValues.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkPiecewiseFunction.h"
 #include "vtkVolumeProperty.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pdvr
 {
@@ -177,3 +180,88 @@ std::string ConvertCamera(vtkCamera* camera, CameraModel& cam)
 
 } // namespace vtkglue
 } // namespace pdvr
+
+namespace pdvr
+{
+namespace vtkglue
+{
+std::string ConvertLighting(vtkVolumeProperty* property, vtkLightCollection* lights, bool headlightWhenNone,
+  bool twoSided, const double (&worldToIndex)[3][4], LightingSettings& lighting)
+{
+  lighting = LightingSettings();
+  lighting.Shade = property->GetShade(0) != 0;
+  if (!lighting.Shade)
+  {
+    return std::string();
+  }
+  lighting.Ambient = property->GetAmbient(0);
+  lighting.Diffuse = property->GetDiffuse(0);
+  lighting.Specular = property->GetSpecular(0);
+  lighting.SpecularPower = property->GetSpecularPower(0);
+  lighting.TwoSided = twoSided;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      lighting.GradientToWorld[r][c] = worldToIndex[c][r];
+    }
+  }
+  std::vector<vtkLight*> on;
+  if (lights)
+  {
+    vtkCollectionSimpleIterator it;
+    lights->InitTraversal(it);
+    while (vtkLight* light = lights->GetNextLight(it))
+    {
+      if (light->GetSwitch())
+      {
+        on.push_back(light);
+      }
+    }
+  }
+  if (on.empty() && headlightWhenNone)
+  {
+    // What vtkRenderer::CreateLight makes: a white headlight of intensity 1.
+    SceneLight headlight;
+    lighting.Headlight = true;
+    lighting.Lights.push_back(headlight);
+    return std::string();
+  }
+  lighting.Headlight =
+    on.size() == 1 && on[0]->GetIntensity() == 1.0 && on[0]->GetLightType() == VTK_LIGHT_TYPE_HEADLIGHT;
+  for (vtkLight* light : on)
+  {
+    if (light->GetPositional())
+    {
+      return "not drawn: the Precision Volume does not honour these settings, and drawn without "
+             "them its image would be another scene's: a positional light (spot or point "
+             "light): only directional lights are computed yet";
+    }
+    SceneLight l;
+    const double* from = light->GetTransformedPosition();
+    const double* to = light->GetTransformedFocalPoint();
+    double length = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      l.Direction[k] = to[k] - from[k];
+      length += l.Direction[k] * l.Direction[k];
+    }
+    length = std::sqrt(length);
+    if (!(length > 0.0) && !lighting.Headlight)
+    {
+      return "a light's position equals its focal point: it has no direction";
+    }
+    const double intensity = light->GetIntensity();
+    for (int k = 0; k < 3; ++k)
+    {
+      l.Direction[k] = length > 0.0 ? l.Direction[k] / length : 0.0;
+      l.Ambient[k] = light->GetAmbientColor()[k] * intensity;
+      l.Diffuse[k] = light->GetDiffuseColor()[k] * intensity;
+      l.Specular[k] = light->GetSpecularColor()[k] * intensity;
+    }
+    lighting.Lights.push_back(l);
+  }
+  return std::string();
+}
+}
+}

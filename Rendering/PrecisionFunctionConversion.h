@@ -12,6 +12,7 @@
 #include <vector>
 
 class vtkCamera;
+class vtkLightCollection;
 class vtkVolumeProperty;
 
 namespace pdvr
@@ -33,5 +34,14 @@ std::vector<double> ConvertIsoValues(vtkVolumeProperty* property);
 // centre. Horizontal view angles, off-axis and sheared projections are
 // refused (""  or the message).
 std::string ConvertCamera(vtkCamera* camera, CameraModel& cam);
+// The lighting of Shade (component 0's material) by the switched-on lights
+// of `lights` (docs/numerics.md 3.11), placed as the renderer placed them
+// (GetTransformedPosition / FocalPoint); with none switched on and
+// headlightWhenNone, the white headlight of intensity 1 a vtkRenderer makes
+// when it has no light. worldToIndex gives the gradient matrix. Returns ""
+// or a message naming the problem (a positional light, a light without a
+// direction).
+std::string ConvertLighting(vtkVolumeProperty* property, vtkLightCollection* lights, bool headlightWhenNone,
+  bool twoSided, const double (&worldToIndex)[3][4], LightingSettings& lighting);
 }
 }

@@ -6,6 +6,7 @@
 
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkLightCollection.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 
@@ -18,7 +19,7 @@ namespace vtkglue
 
 std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
   vtkCamera* camera, int width, int height, double sampleDistance, int blendMode, const double averageRange[2],
-  double* rgba, RenderStatistics* stats)
+  double* rgba, RenderStatistics* stats, vtkLightCollection* lights)
 {
   vtkNew<vtkPipelineProfileRenderer> renderer;
   renderer->SetProfile(settings.RendererProfile.c_str());
@@ -26,6 +27,7 @@ std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* inp
   renderer->SetSampleDistance(sampleDistance);
   renderer->SetBlendMode(blendMode);
   renderer->SetAverageIPScalarRange(averageRange[0], averageRange[1]);
+  renderer->SetLights(lights);
   if (!renderer->ComputeImage(input, property, camera, width, height))
   {
     return "profile " + settings.RendererProfile + ": " + renderer->GetLastError();

@@ -82,6 +82,12 @@ SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
     }
     return s;
   }
+  // vtk-gpu lights as VTK's GPU mapper does (docs/audit.md); the
+  // fixed-point emulation is unlit as yet.
+  if (resolved.Renderer == pipeline::PipelineProfile::Family::VtkGpu)
+  {
+    s.ShadeRefusal.clear();
+  }
   // Both emulations sample Nearest as their mapper does; the blend modes
   // differ between the mappers.
   for (int mode = vtkVolumeMapper::COMPOSITE_BLEND; mode <= vtkVolumeMapper::ISOSURFACE_BLEND; ++mode)

@@ -13,6 +13,11 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
+#include "vtkTransform.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -66,6 +71,164 @@ int SampleTable(F* f, const double range[2], int profileWidth, int channels, std
   f->GetTable(range[0], range[1], width, table.data());
   return width;
 }
+
+// The uniforms VTK's GPU mapper lights a shaded volume with
+// (vtkOpenGLGPUVolumeRayCastMapper.cxx: SetLightingShaderParameters,
+// BindTransformations, SetVolumeShaderParameters, SetCameraShaderParameters
+// at VTK 66143ef), each computed as VTK computes it and rounded to float
+// where VTK uploads it; and, for the profile's exact shading, the idealized
+// pipeline's lighting. lights: the renderer's (nullptr: the headlight it
+// makes when it has none). "" or the problem.
+std::string GpuLightingOf(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera,
+  vtkLightCollection* lights, const pdvr::GridGeometry& grid, pp::GpuLighting& out)
+{
+  out = pp::GpuLighting();
+  out.Shade = property->GetShade(0) != 0;
+  if (!out.Shade)
+  {
+    return std::string();
+  }
+  std::string err = pdvr::vtkglue::ConvertLighting(property, lights, true, true, grid.WorldToIndex, out.Exact);
+  if (!err.empty())
+  {
+    return err;
+  }
+  out.Ambient = static_cast<float>(property->GetAmbient(0));
+  out.Diffuse = static_cast<float>(property->GetDiffuse(0));
+  out.Specular = static_cast<float>(property->GetSpecular(0));
+  out.SpecularPower = static_cast<float>(property->GetSpecularPower(0));
+  out.TwoSided = true;
+  vtkNew<vtkLight> made; // vtkRenderer::CreateLight's: a white headlight of intensity 1
+  made->SetLightTypeToHeadlight();
+  std::vector<vtkLight*> all;
+  if (lights)
+  {
+    vtkCollectionSimpleIterator it;
+    lights->InitTraversal(it);
+    while (vtkLight* light = lights->GetNextLight(it))
+    {
+      all.push_back(light);
+    }
+  }
+  if (all.empty())
+  {
+    all.push_back(made);
+  }
+  // vtkOpenGLGPUVolumeRayCastMapper::ReplaceShaderValues: default lighting
+  // from the first switched-on light on, while every later light (switched
+  // on or not) leaves it a lone headlight of intensity 1.
+  int total = 0;
+  bool headlight = false;
+  for (vtkLight* light : all)
+  {
+    if (light->GetSwitch() > 0)
+    {
+      headlight = headlight || total == 0;
+      ++total;
+    }
+    if (headlight && (total > 1 || light->GetIntensity() != 1.0 || light->GetLightType() != VTK_LIGHT_TYPE_HEADLIGHT))
+    {
+      headlight = false;
+    }
+  }
+  out.Headlight = headlight;
+  vtkTransform* view = camera->GetModelViewTransformObject();
+  for (vtkLight* light : all)
+  {
+    if (light->GetSwitch() <= 0)
+    {
+      continue;
+    }
+    pp::GpuLight l;
+    const double intensity = light->GetIntensity();
+    double direction[3];
+    vtkMath::Subtract(light->GetTransformedFocalPoint(), light->GetTransformedPosition(), direction);
+    vtkMath::Normalize(direction);
+    const double* eye = view->TransformNormal(direction);
+    for (int c = 0; c < 3; ++c)
+    {
+      l.Ambient[c] = static_cast<float>(light->GetAmbientColor()[c] * intensity);
+      l.Diffuse[c] = static_cast<float>(light->GetDiffuseColor()[c] * intensity);
+      l.Specular[c] = static_cast<float>(light->GetSpecularColor()[c] * intensity);
+      l.Direction[c] = static_cast<float>(eye[c]);
+    }
+    out.Lights.push_back(l);
+  }
+  const double* position = camera->GetPosition();
+  for (int c = 0; c < 3; ++c)
+  {
+    out.CameraPosition[c] = static_cast<float>(position[c]);
+  }
+  // vtkVolumeTexture: the point bounds (LoadedBounds), DatasetStepSize =
+  // 1 / (b1 - b0), TextureToDataset = direction / step size and the
+  // origin; CellStep = 1.f / (extent length); CellSpacing the spacing.
+  int extent[6];
+  image->GetExtent(extent);
+  const double* origin = image->GetOrigin();
+  const double* spacing = image->GetSpacing();
+  const double* direction = image->GetDirectionMatrix()->GetData();
+  vtkNew<vtkMatrix4x4> texToData;
+  double blockOrigin[3];
+  vtkImageData::TransformContinuousIndexToPhysicalPoint(
+    extent[0], extent[2], extent[4], origin, spacing, direction, blockOrigin);
+  double step[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const int swap = spacing[k] < 0.0 ? 1 : 0;
+    const double b0 = origin[k] + static_cast<double>(extent[2 * k + swap]) * spacing[k];
+    const double b1 = origin[k] + static_cast<double>(extent[2 * k + 1 - swap]) * spacing[k];
+    step[k] = 1.0 / (b1 - b0);
+    out.CellStep[k] = 1.f / static_cast<float>(extent[2 * k + 1] - extent[2 * k]);
+    out.CellSpacing[k] = static_cast<float>(spacing[k]);
+  }
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      texToData->SetElement(r, c, direction[3 * r + c] / step[c]);
+    }
+    texToData->SetElement(r, 3, blockOrigin[r]);
+  }
+  // in_textureToEye: Multiply4x4(wcvc, volume x texToData) with wcvc the
+  // camera's model-view matrix transposed for OpenGL, uploaded as it is,
+  // so that the shader's matrix is that product transposed.
+  vtkNew<vtkMatrix4x4> wcvc, texToEye;
+  wcvc->DeepCopy(camera->GetModelViewTransformMatrix());
+  wcvc->Transpose();
+  vtkMatrix4x4::Multiply4x4(wcvc, texToData, texToEye);
+  vtkMatrix4x4* modelView = camera->GetModelViewTransformMatrix();
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      if (r < 3 && c < 3)
+      {
+        out.TextureToEye[r][c] = static_cast<float>(texToEye->GetElement(c, r));
+      }
+      out.ModelView[r][c] = static_cast<float>(modelView->GetElement(r, c));
+      out.TextureToDataset[r][c] = static_cast<float>(texToData->GetElement(r, c));
+    }
+  }
+  // Index (from the extent's start) to world: the inverse of the grid's
+  // world-to-index map, in binary64.
+  vtkNew<vtkMatrix4x4> worldToIndex;
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      worldToIndex->SetElement(r, c, grid.WorldToIndex[r][c]);
+    }
+  }
+  worldToIndex->Invert();
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out.IndexToWorld[r][c] = worldToIndex->GetElement(r, c);
+    }
+  }
+  return std::string();
+}
 } // namespace
 
 vtkPipelineProfileRenderer::vtkPipelineProfileRenderer() = default;
@@ -88,6 +251,15 @@ void vtkPipelineProfileRenderer::SetJitterTable(vtkDataArray* values)
     }
   }
   this->Modified();
+}
+
+void vtkPipelineProfileRenderer::SetLights(vtkLightCollection* lights)
+{
+  if (this->Lights != lights)
+  {
+    this->Lights = lights;
+    this->Modified();
+  }
 }
 
 vtkImageData* vtkPipelineProfileRenderer::GetOutputImage()
@@ -174,8 +346,8 @@ bool vtkPipelineProfileRenderer::GatherInputs(
   return true;
 }
 
-bool vtkPipelineProfileRenderer::RenderGpu(
-  vtkImageData* image, vtkVolumeProperty* property, Inputs& in, int width, int height, double* rgba)
+bool vtkPipelineProfileRenderer::RenderGpu(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera,
+  Inputs& in, int width, int height, double* rgba)
 {
   if (property->GetColorChannels(0) != 3 || !property->GetRGBTransferFunction(0))
   {
@@ -216,6 +388,11 @@ bool vtkPipelineProfileRenderer::RenderGpu(
   job.UnitDistance = property->GetScalarOpacityUnitDistance(0);
   job.Profile = in.Profile;
   job.Modes = in.Modes;
+  const std::string lit = GpuLightingOf(image, property, camera, this->Lights, in.Grid, job.Lighting);
+  if (!lit.empty())
+  {
+    return this->Fail(lit);
+  }
   job.Width = width;
   job.Height = height;
   if (!this->Jitter.empty())
@@ -342,7 +519,7 @@ bool vtkPipelineProfileRenderer::ComputeImage(
   double* rgba = pixels->GetPointer(0);
   const auto t0 = std::chrono::steady_clock::now();
   const bool ok = in.Profile.Renderer == pp::PipelineProfile::Family::VtkGpu
-    ? this->RenderGpu(image, property, in, width, height, rgba)
+    ? this->RenderGpu(image, property, camera, in, width, height, rgba)
     : this->RenderFixedPoint(image, property, camera, in, width, height, rgba);
   if (!ok)
   {

@@ -19,12 +19,14 @@
 #include "PrecisionDVRRenderingModule.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
+#include "vtkSmartPointer.h"
 
 #include <string>
 #include <vector>
 
 class vtkCamera;
 class vtkDataArray;
+class vtkLightCollection;
 class vtkImageData;
 class vtkVolumeProperty;
 
@@ -81,6 +83,19 @@ public:
    * the window position of the image's pixel (0, 0). nullptr: no jitter.
    */
   void SetJitterTable(vtkDataArray* values);
+  ///@}
+
+  ///@{
+  /**
+   * The lights a shaded volume (the property's Shade) is lit by, as the
+   * renderer holds them (placed for its camera: camera lights after
+   * vtkRenderer::UpdateLightsGeometryToFollowCamera, as
+   * precisiondvr.render.scene_lights gives them). nullptr (default): the
+   * headlight a vtkRenderer makes when it has no light. Two-sided lighting
+   * is vtkRenderer's default, on. The vtk-gpu profile lights as VTK's GPU
+   * mapper does (docs/audit.md); the fixed-point profile refuses Shade.
+   */
+  void SetLights(vtkLightCollection* lights);
   vtkSetVector2Macro(WindowOffset, int);
   vtkGetVector2Macro(WindowOffset, int);
   ///@}
@@ -115,7 +130,8 @@ private:
   struct Inputs;
   bool Fail(const std::string& message);
   bool GatherInputs(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera, Inputs& in);
-  bool RenderGpu(vtkImageData* image, vtkVolumeProperty* property, Inputs& in, int width, int height, double* rgba);
+  bool RenderGpu(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera, Inputs& in, int width,
+    int height, double* rgba);
   bool RenderFixedPoint(vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera, Inputs& in,
     int width, int height, double* rgba);
 
@@ -125,6 +141,7 @@ private:
   int BlendMode = 0;
   double AverageIPScalarRange[2] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MAX };
   std::vector<float> Jitter;
+  vtkSmartPointer<vtkLightCollection> Lights;
   int WindowOffset[2] = { 0, 0 };
   vtkNew<vtkImageData> Output;
   std::string LastError;

@@ -595,83 +595,10 @@ bool vtkPrecisionVolumeMapper::ConvertSampleRegion(RenderInputs& inputs)
 
 bool vtkPrecisionVolumeMapper::ConvertLighting(vtkVolumeProperty* property, vtkRenderer* ren, RenderInputs& inputs)
 {
-  pdvr::LightingSettings& lighting = inputs.Cast.Settings.Lighting;
-  lighting = pdvr::LightingSettings();
-  lighting.Shade = property->GetShade(0) != 0;
-  if (!lighting.Shade)
-  {
-    return true;
-  }
-  lighting.Ambient = property->GetAmbient(0);
-  lighting.Diffuse = property->GetDiffuse(0);
-  lighting.Specular = property->GetSpecular(0);
-  lighting.SpecularPower = property->GetSpecularPower(0);
-  lighting.TwoSided = ren ? ren->GetTwoSidedLighting() != 0 : true;
-  const double(&m)[3][4] = inputs.Cast.Grid.WorldToIndex;
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      lighting.GradientToWorld[r][c] = m[c][r];
-    }
-  }
-  vtkLightCollection* lights = ren ? ren->GetLights() : this->ComputeImageLights.GetPointer();
-  std::vector<vtkLight*> on;
-  if (lights)
-  {
-    vtkCollectionSimpleIterator it;
-    lights->InitTraversal(it);
-    while (vtkLight* light = lights->GetNextLight(it))
-    {
-      if (light->GetSwitch())
-      {
-        on.push_back(light);
-      }
-    }
-  }
-  if (on.empty() && !ren)
-  {
-    // What vtkRenderer::CreateLight makes: a white headlight of intensity 1.
-    pdvr::SceneLight headlight;
-    lighting.Headlight = true;
-    lighting.Lights.push_back(headlight);
-    return true;
-  }
-  lighting.Headlight =
-    on.size() == 1 && on[0]->GetIntensity() == 1.0 && on[0]->GetLightType() == VTK_LIGHT_TYPE_HEADLIGHT;
-  for (vtkLight* light : on)
-  {
-    if (light->GetPositional())
-    {
-      return this->Fail("not drawn: the Precision Volume does not honour these settings, and drawn without "
-                        "them its image would be another scene's: a positional light (spot or point "
-                        "light): only directional lights are computed yet");
-    }
-    pdvr::SceneLight l;
-    const double* from = light->GetTransformedPosition();
-    const double* to = light->GetTransformedFocalPoint();
-    double length = 0.0;
-    for (int k = 0; k < 3; ++k)
-    {
-      l.Direction[k] = to[k] - from[k];
-      length += l.Direction[k] * l.Direction[k];
-    }
-    length = std::sqrt(length);
-    if (!(length > 0.0) && !lighting.Headlight)
-    {
-      return this->Fail("a light's position equals its focal point: it has no direction");
-    }
-    const double intensity = light->GetIntensity();
-    for (int k = 0; k < 3; ++k)
-    {
-      l.Direction[k] = length > 0.0 ? l.Direction[k] / length : 0.0;
-      l.Ambient[k] = light->GetAmbientColor()[k] * intensity;
-      l.Diffuse[k] = light->GetDiffuseColor()[k] * intensity;
-      l.Specular[k] = light->GetSpecularColor()[k] * intensity;
-    }
-    lighting.Lights.push_back(l);
-  }
-  return true;
+  const std::string err = pdvr::vtkglue::ConvertLighting(property,
+    ren ? ren->GetLights() : this->ComputeImageLights.GetPointer(), !ren, ren ? ren->GetTwoSidedLighting() != 0 : true,
+    inputs.Cast.Grid.WorldToIndex, inputs.Cast.Settings.Lighting);
+  return err.empty() || this->Fail(err);
 }
 
 // The render job on this rank's threads, and its statistics: the
@@ -686,7 +613,8 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   {
     err = pdvr::vtkglue::CastThroughProfile(this->RenderSettings->GetValue(), vtkImageData::SafeDownCast(this->GetInput()),
       inputs.Property, inputs.CameraObject, width, height, inputs.Cast.Grid.StepWorld, this->GetBlendMode(),
-      this->GetAverageIPScalarRange(), rgba->GetPointer(0), &stats);
+      this->GetAverageIPScalarRange(), rgba->GetPointer(0), &stats,
+      ren ? ren->GetLights() : this->ComputeImageLights.GetPointer());
     if (!err.empty())
     {
       return this->Fail(err);

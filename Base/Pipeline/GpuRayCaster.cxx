@@ -4,6 +4,7 @@
 #include "GpuTexturing.h"
 #include "ImageOutput.h"
 #include "IntegratorArithmetic.h"
+#include "LightingTerms.h"
 #include "MpfrArithmetic.h"
 #include "WorkerThreads.h"
 
@@ -11,6 +12,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace pdvr
@@ -19,6 +21,419 @@ namespace pipeline
 {
 namespace
 {
+using lighting::Normalization;
+
+// The shader's lighting of one sample (vtkVolumeShaderComposer.h's
+// computeGradient and computeLighting, VTK 66143ef), in the ray loop's
+// format (Arith), each operation rounded once, nothing fused; GLSL's
+// normalize(v) is v * (1 / sqrt(dot(v, v))) on llvmpipe. docs/audit.md
+// lists the operations. With the profile's exact shading the lit colour is
+// the idealized pipeline's instead (docs/numerics.md 3.11 in binary64).
+template <class Arith>
+class GpuShader
+{
+public:
+  using V = typename Arith::Value;
+  GpuShader(Arith& a, const GpuLighting& l, const VolumeTexture& tex, const VolumeTexture* exactTex, const int dims[3],
+    const V& scale, const V& bias)
+    : A(a)
+    , L(l)
+    , Tex(tex)
+    , ExactTex(exactTex)
+    , Scale(scale)
+    , Bias(bias)
+    , X(Fp64())
+  {
+    for (V* v : { &Ka, &Kd, &Ks, &Power, &One, &Length, &T, &U, &NDotL, &RDotV })
+    {
+      this->A.Init(*v);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      for (V* v : { &CellStep[k], &Spacing[k], &Probe[k], &Up[k], &Down[k], &Gradient[k], &Normal[k], &View[k],
+             &TowardCamera[k], &FromCamera[k], &Reflected[k], &D[k], &S[k], &Lit[k] })
+      {
+        this->A.Init(*v);
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        this->A.Init(this->Eye[k][c]);
+        this->A.SetDouble(this->Eye[k][c], l.TextureToEye[k][c]);
+      }
+      this->A.SetDouble(this->CellStep[k], l.CellStep[k]);
+      this->A.SetDouble(this->Spacing[k], l.CellSpacing[k]);
+      this->Dims[k] = dims[k];
+    }
+    for (V* v : { &Temps.T, &Temps.U, &Temps.Length, &Temps.NDotL, &Temps.RDotV, &Temps.Reflected[0],
+           &Temps.Reflected[1], &Temps.Reflected[2] })
+    {
+      this->A.Init(*v);
+    }
+    this->A.SetDouble(this->Ka, l.Ambient);
+    this->A.SetDouble(this->Kd, l.Diffuse);
+    this->A.SetDouble(this->Ks, l.Specular);
+    this->A.SetDouble(this->Power, l.SpecularPower);
+    Arith::SetOne(this->One);
+    const size_t lights = l.Headlight ? std::min<size_t>(l.Lights.size(), 1) : l.Lights.size();
+    this->Lights.resize(lights);
+    for (size_t j = 0; j < lights; ++j)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        for (V* v : { &Lights[j].Direction[c], &Lights[j].Ambient[c], &Lights[j].Diffuse[c], &Lights[j].Specular[c] })
+        {
+          this->A.Init(*v);
+        }
+        this->A.SetDouble(this->Lights[j].Direction[c], l.Lights[j].Direction[c]);
+        this->A.SetDouble(this->Lights[j].Ambient[c], l.Lights[j].Ambient[c]);
+        this->A.SetDouble(this->Lights[j].Diffuse[c], l.Lights[j].Diffuse[c]);
+        this->A.SetDouble(this->Lights[j].Specular[c], l.Lights[j].Specular[c]);
+      }
+    }
+    // g_texToView = in_modelViewMatrix * in_volumeMatrix[0] *
+    // in_textureDatasetMatrix[0], the volume matrix the identity (exact):
+    // column j = sum over k of MV's column k times TD[k][j], k = 0..3 in turn.
+    for (int r = 0; r < 4; ++r)
+    {
+      for (int j = 0; j < 4; ++j)
+      {
+        V& m = this->TexToView[r][j];
+        this->A.Init(m);
+        V term = this->A.Make(), mv = this->A.Make(), td = this->A.Make();
+        for (int k = 0; k < 4; ++k)
+        {
+          this->A.SetDouble(mv, l.ModelView[r][k]);
+          this->A.SetDouble(td, l.TextureToDataset[k][j]);
+          this->A.Mul(k == 0 ? m : term, mv, td);
+          if (k > 0)
+          {
+            this->A.Add(m, m, term);
+          }
+        }
+      }
+    }
+  }
+
+  bool Exact() const { return this->ExactTex != nullptr; }
+
+  // Per ray. The headlight model's g_ldir = g_vdir = normalize(in_cameraPos
+  // - ip_vertexPos), the box's entry point in world coordinates as a float.
+  void StartRay(const RaySetup& ray)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      this->RayDirection[k] = ray.Direction[k];
+    }
+    if (!this->L.Headlight || this->Exact())
+    {
+      return;
+    }
+    V vertex = this->A.Make(), camera = this->A.Make();
+    for (int r = 0; r < 3; ++r)
+    {
+      const double* m = this->L.IndexToWorld[r];
+      const double w = m[0] * ray.Entry[0] + m[1] * ray.Entry[1] + m[2] * ray.Entry[2] + m[3];
+      this->A.SetDouble(vertex, static_cast<float>(w));
+      this->A.SetDouble(camera, this->L.CameraPosition[r]);
+      this->A.Sub(this->TowardCamera[r], camera, vertex);
+    }
+    lighting::Normalize(this->A, Normalization::MultiplyReciprocalRoot, this->TowardCamera, this->Length, this->T,
+      this->One);
+    for (int r = 0; r < 3; ++r)
+    {
+      Arith::Neg(this->FromCamera[r], this->TowardCamera[r]);
+    }
+  }
+
+  // colour (the table's, in the loop's format) becomes the lit colour of
+  // the sample at pos (texture coordinates): clamp(computeLighting, 0, 1).
+  void Light(const V* pos, V* colour)
+  {
+    if (this->Exact())
+    {
+      this->LightExactly(pos, colour);
+      return;
+    }
+    this->ShaderGradient(pos);
+    if (this->L.Headlight)
+    {
+      this->Headlight(colour);
+    }
+    else
+    {
+      this->LightList(pos, colour);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      // clamp(x, 0.0, 1.0)
+      if (Arith::Sign(colour[c]) < 0)
+      {
+        Arith::SetZero(colour[c]);
+      }
+      else if (Arith::CmpOne(colour[c]) > 0)
+      {
+        Arith::SetOne(colour[c]);
+      }
+    }
+  }
+
+private:
+  static NumberFormat Fp64()
+  {
+    NumberFormat f;
+    FormatByName("fp64", &f);
+    return f;
+  }
+
+  // The fetched scalar at position p (texture coordinates, the loop's
+  // format): the texture unit's value at the float position, scaled and
+  // biased (computeGradient's g1 * in_volume_scale + in_volume_bias).
+  void FetchAt(const V* p, V& out)
+  {
+    if (this->Tex.Exact())
+    {
+      const double q[3] = { Arith::ToDouble(p[0]), Arith::ToDouble(p[1]), Arith::ToDouble(p[2]) };
+      this->A.SetDouble(out, this->Tex.FetchExact(q));
+      return;
+    }
+    const float q[3] = { static_cast<float>(Arith::ToDouble(p[0])), static_cast<float>(Arith::ToDouble(p[1])),
+      static_cast<float>(Arith::ToDouble(p[2])) };
+    this->A.SetDouble(out, this->Tex.Fetch(q));
+    if (this->Tex.ScaleInShader)
+    {
+      this->A.Mul(this->T, out, this->Scale);
+      this->A.Add(out, this->T, this->Bias);
+    }
+  }
+
+  // computeGradient: fetches at texPos +- in_cellStep along each axis,
+  // (g1 - g2) / in_cellSpacing.
+  void ShaderGradient(const V* pos)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        Arith::Copy(this->Probe[j], pos[j]);
+      }
+      this->A.Add(this->Probe[k], pos[k], this->CellStep[k]);
+      this->FetchAt(this->Probe, this->Up[k]);
+      this->A.Sub(this->Probe[k], pos[k], this->CellStep[k]);
+      this->FetchAt(this->Probe, this->Down[k]);
+      this->A.Sub(this->T, this->Up[k], this->Down[k]);
+      this->A.Div(this->Gradient[k], this->T, this->Spacing[k]);
+    }
+  }
+
+  // VTK's default lighting: one headlight, the normal in dataset
+  // coordinates, the reflection formed before nl is made positive, the
+  // light's colours (not its ambient one) in each product.
+  void Headlight(V* colour)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      Arith::Copy(this->Normal[r], this->Gradient[r]);
+    }
+    // normalLength > 0 ? normalize(normal) : vec3(0)
+    if (!lighting::Normalize(this->A, Normalization::MultiplyReciprocalRoot, this->Normal, this->Length, this->T,
+          this->One))
+    {
+      for (V& n : this->Normal)
+      {
+        Arith::SetZero(n);
+      }
+    }
+    const GpuLightValues& light = this->Lights[0];
+    // nDotL = dot(normal, -g_ldir); r = normalize(2.0 * nDotL * normal + g_ldir);
+    // vDotR = dot(r, -g_vdir)
+    lighting::Dot(this->A, this->NDotL, this->Normal, this->FromCamera, this->T);
+    this->A.Add(this->U, this->NDotL, this->NDotL);
+    for (int r = 0; r < 3; ++r)
+    {
+      this->A.Mul(this->T, this->U, this->Normal[r]);
+      this->A.Add(this->Reflected[r], this->T, this->TowardCamera[r]);
+    }
+    lighting::Normalize(this->A, Normalization::MultiplyReciprocalRoot, this->Reflected, this->Length, this->T,
+      this->One);
+    lighting::Dot(this->A, this->RDotV, this->Reflected, this->FromCamera, this->T);
+    if (this->L.TwoSided && Arith::Sign(this->NDotL) < 0)
+    {
+      Arith::Neg(this->NDotL, this->NDotL);
+    }
+    const bool lit = Arith::Sign(this->NDotL) > 0;
+    if (lit && !(Arith::Sign(this->RDotV) > 0))
+    {
+      Arith::SetZero(this->RDotV); // max(vDotR, 0.0)
+    }
+    if (lit)
+    {
+      this->A.Pow(this->U, this->RDotV, this->Power);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      // diffuse = nDotL * in_diffuse * in_lightDiffuseColor * color.rgb;
+      // specular = pow(vDotR, in_shininess) * in_specular * in_lightSpecularColor;
+      // finalColor = in_ambient * color.rgb + diffuse + specular.
+      this->A.Mul(this->Lit[c], this->Ka, colour[c]);
+      if (lit)
+      {
+        this->A.Mul(this->T, this->NDotL, this->Kd);
+        this->A.Mul(this->T, this->T, light.Diffuse[c]);
+        this->A.Mul(this->T, this->T, colour[c]);
+        this->A.Add(this->Lit[c], this->Lit[c], this->T);
+        this->A.Mul(this->T, this->U, this->Ks);
+        this->A.Mul(this->T, this->T, light.Specular[c]);
+        this->A.Add(this->Lit[c], this->Lit[c], this->T);
+      }
+      Arith::Copy(colour[c], this->Lit[c]); // unlit: + vec3(0.0) twice, exact
+
+    }
+  }
+
+  // The light-list model (ParaView's light kit): the normal
+  // normalize(in_textureToEye * vec4(gradient, 0)), the view direction
+  // toward the sample from g_texToView * vec4(g_dataPos, 1), each light in
+  // turn (LightingTerms.h), the lights' ambient colours summed per sample.
+  void LightList(const V* pos, V* colour)
+  {
+    V w = this->A.Make();
+    for (int r = 0; r < 4; ++r)
+    {
+      V& out = r < 3 ? this->View[r] : w;
+      this->A.Mul(out, this->TexToView[r][0], pos[0]);
+      for (int k = 1; k < 3; ++k)
+      {
+        this->A.Mul(this->T, this->TexToView[r][k], pos[k]);
+        this->A.Add(out, out, this->T);
+      }
+      this->A.Add(out, out, this->TexToView[r][3]);
+    }
+    if (!Arith::IsZero(w))
+    {
+      for (V& v : this->View)
+      {
+        this->A.Div(v, v, w);
+      }
+    }
+    // -viewDirection = -normalize(-p) = normalize(p), exactly.
+    lighting::Normalize(this->A, Normalization::MultiplyReciprocalRoot, this->View, this->Length, this->T, this->One);
+    for (int r = 0; r < 3; ++r)
+    {
+      lighting::Dot(this->A, this->Normal[r], this->Eye[r], this->Gradient, this->T);
+    }
+    const bool oriented =
+      lighting::Normalize(this->A, Normalization::MultiplyReciprocalRoot, this->Normal, this->Length, this->T, this->One);
+    for (int c = 0; c < 3; ++c)
+    {
+      Arith::SetZero(this->D[c]);
+      Arith::SetZero(this->S[c]);
+    }
+    V ambient[3] = { this->A.Make(), this->A.Make(), this->A.Make() };
+    for (V& a : ambient)
+    {
+      Arith::SetZero(a);
+    }
+    for (const GpuLightValues& light : this->Lights)
+    {
+      // A zero gradient normalizes to NaN in the shader: nl > 0 fails.
+      if (oriented)
+      {
+        lighting::AddDirectionalLight(this->A, Normalization::MultiplyReciprocalRoot, this->L.TwoSided, this->Normal,
+          light.Direction, this->View, light.Diffuse, light.Specular, this->Power, this->One, this->D, this->S,
+          this->Temps);
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        this->A.Add(ambient[c], ambient[c], light.Ambient[c]);
+      }
+    }
+    lighting::LitColour(this->A, this->Ka, ambient, this->Kd, this->D, colour, this->Ks, this->S, this->Lit, this->T,
+      this->U);
+    for (int c = 0; c < 3; ++c)
+    {
+      Arith::Copy(colour[c], this->Lit[c]);
+    }
+  }
+
+  // The idealized pipeline's lighting (RayIntegrator.cxx's Light, the same
+  // terms) in binary64: the gradient of the exact interpolation one voxel
+  // either side, world-space normals, the ray's direction; not clamped.
+  void LightExactly(const V* pos, V* colour)
+  {
+    using F = integrator::FastArith<Kernel::NativeDouble>;
+    const LightingSettings& e = this->L.Exact;
+    double p[3], difference[3], normal[3], c[3], d[3] = { 0, 0, 0 }, s[3] = { 0, 0, 0 }, lit[3], t = 0, u = 0,
+      length = 0;
+    const double one = 1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      p[k] = Arith::ToDouble(pos[k]);
+      c[k] = Arith::ToDouble(colour[k]);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      double q[3] = { p[0], p[1], p[2] };
+      q[k] = p[k] + 1.0 / this->Dims[k];
+      const double up = this->ExactTex->FetchExact(q);
+      q[k] = p[k] - 1.0 / this->Dims[k];
+      difference[k] = up - this->ExactTex->FetchExact(q);
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      const double g[3] = { e.GradientToWorld[r][0], e.GradientToWorld[r][1], e.GradientToWorld[r][2] };
+      lighting::Dot(this->X, normal[r], g, difference, t);
+    }
+    double ambient[3] = { 0, 0, 0 };
+    const size_t lights = e.Headlight ? std::min<size_t>(e.Lights.size(), 1) : e.Lights.size();
+    for (size_t j = 0; j < lights; ++j)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        ambient[k] += e.Lights[j].Ambient[k];
+      }
+    }
+    if (lighting::Normalize(this->X, Normalization::Divide, normal, length, t, one))
+    {
+      for (size_t j = 0; j < lights; ++j)
+      {
+        const SceneLight& light = e.Lights[j];
+        lighting::AddDirectionalLight(this->X, Normalization::Divide, e.TwoSided, static_cast<const double*>(normal),
+          e.Headlight ? static_cast<const double*>(this->RayDirection) : static_cast<const double*>(light.Direction),
+          static_cast<const double*>(this->RayDirection),
+          light.Diffuse, light.Specular, e.SpecularPower, one, d, s, this->ExactTemps);
+      }
+    }
+    lighting::LitColour(this->X, e.Ambient, e.Headlight ? static_cast<const double*>(c) : ambient, e.Diffuse,
+      static_cast<const double*>(d), static_cast<const double*>(c), e.Specular, static_cast<const double*>(s), lit, t, u);
+    for (int k = 0; k < 3; ++k)
+    {
+      this->A.SetDouble(colour[k], lit[k]);
+    }
+  }
+
+  struct GpuLightValues
+  {
+    V Direction[3], Ambient[3], Diffuse[3], Specular[3];
+  };
+
+  Arith& A;
+  const GpuLighting& L;
+  const VolumeTexture& Tex;
+  const VolumeTexture* ExactTex;
+  const V& Scale;
+  const V& Bias;
+  integrator::FastArith<Kernel::NativeDouble> X; // binary64, the exact shading
+  lighting::LightTemporaries<double> ExactTemps;
+  std::vector<GpuLightValues> Lights;
+  V Ka, Kd, Ks, Power, One, Length, T, U, NDotL, RDotV;
+  V CellStep[3], Spacing[3], Probe[3], Up[3], Down[3], Gradient[3], Normal[3], View[3], TowardCamera[3],
+    FromCamera[3], Reflected[3], D[3], S[3], Lit[3];
+  V Eye[3][3], TexToView[4][4];
+  lighting::LightTemporaries<V> Temps;
+  double RayDirection[3] = { 0, 0, -1 };
+  int Dims[3];
+};
+
 // The GLSL ray loop of one pixel in the ray loop's format (Arith: the fast
 // kernels or MPFR, the same bits): positions in texture coordinates
 // stepped incrementally, the scale and bias, and what the blend mode does
@@ -32,7 +447,7 @@ class GpuRayLoop
 public:
   using V = typename Arith::Value;
   GpuRayLoop(const NumberFormat& f, const VolumeTexture& tex, const FunctionTables& tables, const GpuVolume& volume,
-    const RayModes& modes)
+    const RayModes& modes, const GpuLighting& lighting, const VolumeTexture* exactTex)
     : A(f)
     , Tex(tex)
     , Tables(tables)
@@ -59,6 +474,12 @@ public:
     }
     this->A.SetDouble(this->Scale, tex.Scale);
     this->A.SetDouble(this->Bias, tex.Bias);
+    // The shader lights Composite and Isosurface samples only.
+    if (lighting.Shade && (modes.Blend == BlendMode::Composite || modes.Blend == BlendMode::Isosurface))
+    {
+      this->Shader.reset(
+        new GpuShader<Arith>(this->A, lighting, tex, exactTex, volume.Dimensions, this->Scale, this->Bias));
+    }
     // GLSL's constant 1.0 - 1.0 / 255.0, folded in float.
     this->A.SetDouble(this->Threshold, static_cast<double>(1.0f - 1.0f / 255.0f));
     Arith::SetOne(this->One);
@@ -125,6 +546,10 @@ public:
     Arith::SetZero(this->AccAlpha);
     Arith::SetZero(this->Sum);
     this->Counted = 0;
+    if (this->Shader)
+    {
+      this->Shader->StartRay(ray);
+    }
     long long samples = 0;
     for (;;)
     {
@@ -182,15 +607,23 @@ private:
     this->A.SetDouble(this->Alpha, alpha);
   }
 
-  // g_srcColor = computeColor(x, Alpha); g_srcColor.rgb *= g_srcColor.a:
-  // Src receives the premultiplied colour.
-  void PremultipliedColour(const V& x)
+  // g_srcColor = computeColor(x, Alpha), lit at the sample's position
+  // when the shader lights (lit); g_srcColor.rgb *= g_srcColor.a: Src
+  // receives the premultiplied colour.
+  void PremultipliedColour(const V& x, bool lit)
   {
     double rgb[3];
     this->Tables.LookupColour(Arith::ToDouble(x), rgb);
     for (int c = 0; c < 3; ++c)
     {
       this->A.SetDouble(this->Colour[c], rgb[c]);
+    }
+    if (lit && this->Shader)
+    {
+      this->Shader->Light(this->Pos, this->Colour);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
       this->A.Mul(this->Src[c], this->Colour[c], this->Alpha);
     }
   }
@@ -217,7 +650,7 @@ private:
         this->LookupOpacity(this->U);
         if (Arith::Sign(this->Alpha) > 0) // the shader blends only samples with opacity above 0
         {
-          this->PremultipliedColour(this->U);
+          this->PremultipliedColour(this->U, true);
           this->BlendFrontToBack();
         }
         break;
@@ -293,7 +726,7 @@ private:
     if (crossed)
     {
       this->LookupOpacity(*crossed);
-      this->PremultipliedColour(*crossed);
+      this->PremultipliedColour(*crossed, true);
       this->BlendFrontToBack();
     }
   }
@@ -315,7 +748,7 @@ private:
       case BlendMode::MinimumIntensity:
         // g_srcColor = computeColor(e, computeOpacity(e)); rgb * a, a.
         this->LookupOpacity(this->Extreme);
-        this->PremultipliedColour(this->Extreme);
+        this->PremultipliedColour(this->Extreme, false);
         for (int c = 0; c < 3; ++c)
         {
           rgba[c] = Arith::ToDouble(this->Src[c]);
@@ -349,6 +782,7 @@ private:
   V Pos[3], Step[3], Colour[3], Acc[3], Src[3];
   V Extreme, Sum, Intensity, RangeLo, RangeWidth, AverageLo, AverageHi;
   std::vector<V> Iso; // l_normValues
+  std::unique_ptr<GpuShader<Arith>> Shader; // Shade on: the shader's lighting
   int IsoIndex = 0;
   long long Counted = 0;
   double TexMin[3], TexMax[3];
@@ -356,10 +790,10 @@ private:
 };
 
 template <class Arith>
-long long RenderRows(const GpuJob& job, const VolumeTexture& tex, const FunctionTables& tables,
-  const BoxRasterizer& box, std::atomic<int>& nextRow, double* rgba, long long* hits)
+long long RenderRows(const GpuJob& job, const VolumeTexture& tex, const VolumeTexture* exactTex,
+  const FunctionTables& tables, const BoxRasterizer& box, std::atomic<int>& nextRow, double* rgba, long long* hits)
 {
-  GpuRayLoop<Arith> loop(job.Profile.RayLoop, tex, tables, job.Volume, job.Modes);
+  GpuRayLoop<Arith> loop(job.Profile.RayLoop, tex, tables, job.Volume, job.Modes, job.Lighting, exactTex);
   long long samples = 0;
   for (int j = nextRow++; j < job.Height; j = nextRow++)
   {
@@ -422,6 +856,14 @@ std::string CheckJob(const GpuJob& job)
   if (job.Profile.Renderer != PipelineProfile::Family::VtkGpu)
   {
     return "profile '" + job.Profile.Name + "' is not a vtk-gpu profile";
+  }
+  if (job.Lighting.Shade && job.Lighting.Headlight && job.Lighting.Lights.empty())
+  {
+    return "the headlight model needs its light (its colours)";
+  }
+  if (job.Lighting.Shade && job.Profile.ExactShading && job.Lighting.Exact.Headlight && job.Lighting.Exact.Lights.empty())
+  {
+    return "the exact shading's headlight model needs its light (its colours)";
   }
   if (job.Profile.TableWidth < 0 && !job.Functions)
   {
@@ -497,6 +939,15 @@ std::string RenderGpuImage(const GpuJob& job, double* rgba, GpuStatistics* stats
   VolumeTexture tex;
   err = tex.Build(job.Volume.Values, job.Volume.Dimensions, job.Volume.Kind, job.Volume.Range, st.Storage, st.Filter,
     modes.Interpolation);
+  // The profile's exact shading reads the voxels' exact interpolation.
+  VolumeTexture exact;
+  const bool exactShading = job.Lighting.Shade && job.Profile.ExactShading;
+  if (err.empty() && exactShading)
+  {
+    err = exact.Build(job.Volume.Values, job.Volume.Dimensions, job.Volume.Kind, job.Volume.Range,
+      VolumeStorage::Exact, TextureFilter::Exact, modes.Interpolation);
+  }
+  const VolumeTexture* exactTex = exactShading ? &exact : nullptr;
   FunctionTables tables;
   if (err.empty())
   {
@@ -530,19 +981,19 @@ std::string RenderGpuImage(const GpuJob& job, double* rgba, GpuStatistics* stats
     long long s = 0;
     if (mpfr)
     {
-      s = RenderRows<integrator::MpfrArith>(job, tex, tables, box, nextRow, rgba, &h);
+      s = RenderRows<integrator::MpfrArith>(job, tex, exactTex, tables, box, nextRow, rgba, &h);
     }
     else if (kind == Kernel::NativeFloat)
     {
-      s = RenderRows<integrator::FastArith<Kernel::NativeFloat>>(job, tex, tables, box, nextRow, rgba, &h);
+      s = RenderRows<integrator::FastArith<Kernel::NativeFloat>>(job, tex, exactTex, tables, box, nextRow, rgba, &h);
     }
     else if (kind == Kernel::NativeDouble)
     {
-      s = RenderRows<integrator::FastArith<Kernel::NativeDouble>>(job, tex, tables, box, nextRow, rgba, &h);
+      s = RenderRows<integrator::FastArith<Kernel::NativeDouble>>(job, tex, exactTex, tables, box, nextRow, rgba, &h);
     }
     else
     {
-      s = RenderRows<integrator::FastArith<AnyKernel>>(job, tex, tables, box, nextRow, rgba, &h);
+      s = RenderRows<integrator::FastArith<AnyKernel>>(job, tex, exactTex, tables, box, nextRow, rgba, &h);
     }
     samples += s;
     hits += h;

@@ -12,6 +12,7 @@
 #include "PipelineProfile.h"
 #include "RayGeometry.h"
 #include "RayModes.h"
+#include "ScenePreparation.h"
 #include "TransferFunction.h"
 
 #include <string>
@@ -38,6 +39,55 @@ struct GpuTables
   std::vector<float> Colour; // r, g, b per entry (its own width: Colour.size() / 3)
 };
 
+// One switched-on light as VTK's GPU mapper uploads it (floats): its
+// colours times its intensity and, for the light-list model, its direction
+// in eye coordinates (in_lightDirection: the view transform's
+// TransformNormal of normalize(focal point - position)).
+struct GpuLight
+{
+  float Direction[3] = { 0.0f, 0.0f, -1.0f };
+  float Ambient[3] = { 0.0f, 0.0f, 0.0f };
+  float Diffuse[3] = { 1.0f, 1.0f, 1.0f };
+  float Specular[3] = { 1.0f, 1.0f, 1.0f };
+};
+
+// Lighting (the property's Shade, Composite and Isosurface only) as VTK's
+// shader computes it: the uniforms it reads, as the floats VTK sets
+// (vtkOpenGLGPUVolumeRayCastMapper.cxx), gathered by
+// vtkPipelineProfileRenderer; docs/audit.md lists the shader's operations.
+struct GpuLighting
+{
+  bool Shade = false;
+  // in_ambient, in_diffuse, in_specular, in_shininess (component 0).
+  float Ambient = 0.1f, Diffuse = 0.7f, Specular = 0.2f, SpecularPower = 10.0f;
+  bool TwoSided = true; // in_twoSidedLighting
+  // VTK's DefaultLighting: one switched-on light, a headlight of intensity
+  // 1; its direction is from the box's entry point toward in_cameraPos.
+  // Otherwise every light of Lights (directional; positional ones refused).
+  bool Headlight = false;
+  std::vector<GpuLight> Lights;
+  float CameraPosition[3] = { 0.0f, 0.0f, 0.0f }; // in_cameraPos (world = dataset coordinates)
+  // in_textureToEye as the shader multiplies the gradient by it:
+  // normal_r = ((E[r][0] g_0 + E[r][1] g_1) + E[r][2] g_2) (VTK uploads
+  // it without the transpose its other matrices get).
+  float TextureToEye[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  // in_modelViewMatrix and in_textureDatasetMatrix as GLSL matrices
+  // (M[row][column]): the shader forms g_texToView = MV * TD (the volume
+  // matrix is the identity) for the sample's eye position.
+  float ModelView[4][4] = { { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 }, { 0, 0, 0, 1 } };
+  float TextureToDataset[4][4] = { { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 }, { 0, 0, 0, 1 } };
+  // in_cellStep (1.f / (n - 1) per axis, texture units) and in_cellSpacing.
+  float CellStep[3] = { 1.0f, 1.0f, 1.0f };
+  float CellSpacing[3] = { 1.0f, 1.0f, 1.0f };
+  // The box's entry points in world coordinates from index space (binary64;
+  // the headlight's ip_vertexPos).
+  double IndexToWorld[3][4] = { { 1, 0, 0, 0 }, { 0, 1, 0, 0 }, { 0, 0, 1, 0 } };
+  // For the profile's exact shading (PipelineProfile::ExactShading): the
+  // idealized pipeline's lighting of the same scene (world-space lights,
+  // the gradient matrix; docs/numerics.md 3.11).
+  LightingSettings Exact;
+};
+
 struct GpuJob
 {
   // Pixel rays, with GridGeometry::StepWorld the sample distance.
@@ -51,6 +101,7 @@ struct GpuJob
   PipelineProfile Profile;
   // Nearest or linear sampling, the blend mode and what it reads.
   RayModes Modes;
+  GpuLighting Lighting;
   int Width = 0;
   int Height = 0;
   int Threads = 0;

@@ -152,6 +152,11 @@ bool ApplyOne(const std::string& key, const std::string& value, PipelineProfile*
       Refuse(error, "arithmetic '" + value + "' is not a format (known: " + FormatNames() +
           ", or P:EMIN:EMAX[:sub] for p bits in that exponent range)");
   }
+  if (key == "shading")
+  {
+    p->ExactShading = value == "exact";
+    return value == "exact" || value == "native" || Refuse(error, "shading '" + value + "' must be native or exact");
+  }
   if (key == "output")
   {
     return ParseBits(value, &p->OutputBits) || Refuse(error, "output '" + value + "' must be 8 or float");
@@ -173,7 +178,7 @@ bool ApplyOne(const std::string& key, const std::string& value, PipelineProfile*
       Refuse(error, "s '" + value + "' must be a number of samples per voxel in (0, 1024]");
   }
   return Refuse(error, "unknown profile stage '" + key +
-      "' (known: storage, filter, table, arithmetic, output, compositing, ranks, s)");
+      "' (known: storage, filter, table, arithmetic, shading, output, compositing, ranks, s)");
 }
 } // namespace
 
@@ -274,7 +279,7 @@ std::string Describe(const PipelineProfile& p)
     ",storage=" + VolumeStorageName(p.Storage) + ",filter=" + TextureFilterName(p.Filter) + ",table=" + table +
     ",arithmetic=" + FormatName(p.RayLoop) + ",output=" + (p.OutputBits ? FormatDouble(p.OutputBits) : "float") +
     ",ranks=" + FormatDouble(p.Ranks) + ",compositing=" + (p.CompositingBits ? FormatDouble(p.CompositingBits) : "float") +
-    ",s=" + FormatDouble(p.SamplesPerVoxel);
+    ",s=" + FormatDouble(p.SamplesPerVoxel) + ",shading=" + (p.ExactShading ? "exact" : "native");
 }
 
 } // namespace pipeline

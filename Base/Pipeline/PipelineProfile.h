@@ -75,6 +75,12 @@ struct PipelineProfile
   // The ray loop's arithmetic (GLSL float on the GPU); ignored by the
   // fixed-point family, whose loop is integer.
   NumberFormat RayLoop;
+  // Lighting (Shade on): false, the shader's own (vtk-gpu: its gradient of
+  // texture fetches, its frames and order of operations, in the ray loop's
+  // format); true, the lit colour as the exact renderer computes it
+  // (docs/numerics.md 3.11 in binary64: the gradient of the exact
+  // interpolation one voxel either side, world-space normals).
+  bool ExactShading = false;
   // The pixel format written: 8 (RGBA8 framebuffer) or 0 (float: exact output).
   int OutputBits = 8;
   // Ranks whose images are composited (IceT), and the bits of that

@@ -1,6 +1,7 @@
 #include "RayIntegrator.h"
 
 #include "IntegratorArithmetic.h"
+#include "LightingTerms.h"
 #include "MpfrArithmetic.h"
 #include "RayIntegratorSimd.h"
 
@@ -47,8 +48,9 @@ class Integrator final : public RayIntegrator
   // which is a position in the interpolation format).
   struct LightingState
   {
-    std::array<V, 3> Neighbour, Difference, Normal, Colour, Diffuse, Specular, Reflected;
-    V Up, Down, Length, NDotL, RLength, RDotV, T, U;
+    std::array<V, 3> Neighbour, Difference, Normal, Colour, Diffuse, Specular;
+    V Up, Down, Length, T, U;
+    lighting::LightTemporaries<V> Light; // AddLight's
   };
 
   // One ray's state. The first sample is at the entry point; each later one
@@ -203,6 +205,8 @@ private:
         this->AShd.SetDouble(this->GradientToWorld[r][c], s.GradientToWorld[r][c]);
       }
     }
+    this->AShd.Init(this->One);
+    Arith::SetOne(this->One);
     const double material[4] = { s.Ambient, s.Diffuse, s.Specular, s.SpecularPower };
     V* const materialValues[4] = { &this->MaterialAmbient, &this->MaterialDiffuse, &this->MaterialSpecular,
       &this->MaterialPower };
@@ -312,13 +316,14 @@ private:
     for (int k = 0; k < 3; ++k)
     {
       this->AInt.Init(g.Neighbour[k]);
-      for (V* v : { &g.Difference[k], &g.Normal[k], &g.Colour[k], &g.Diffuse[k], &g.Specular[k], &g.Reflected[k],
-             &l.Direction[k], &l.Lit[k] })
+      for (V* v : { &g.Difference[k], &g.Normal[k], &g.Colour[k], &g.Diffuse[k], &g.Specular[k],
+             &g.Light.Reflected[k], &l.Direction[k], &l.Lit[k] })
       {
         this->AShd.Init(*v);
       }
     }
-    for (V* v : { &g.Up, &g.Down, &g.Length, &g.NDotL, &g.RLength, &g.RDotV, &g.T, &g.U })
+    for (V* v : { &g.Up, &g.Down, &g.Length, &g.T, &g.U, &g.Light.T, &g.Light.U, &g.Light.Length,
+           &g.Light.NDotL, &g.Light.RDotV })
     {
       this->AShd.Init(*v);
     }
@@ -1099,14 +1104,7 @@ private:
   }
 
   // d = RN(d_0 * e_0) + ... for three products, summed left to right.
-  PDVR_ALWAYS_INLINE void Dot(V& d, const V* a, const V* b, V& t)
-  {
-    this->AShd.Mul(d, a[0], b[0]);
-    this->AShd.Mul(t, a[1], b[1]);
-    this->AShd.Add(d, d, t);
-    this->AShd.Mul(t, a[2], b[2]);
-    this->AShd.Add(d, d, t);
-  }
+  PDVR_ALWAYS_INLINE void Dot(V& d, const V* a, const V* b, V& t) { lighting::Dot(this->AShd, d, a, b, t); }
 
   // Lighting of one lane's sample (docs/numerics.md 3.11): the gradient by
   // central differences one voxel either side, the world-space normal, each
@@ -1139,82 +1137,23 @@ private:
       Arith::SetZero(g.Diffuse[c]);
       Arith::SetZero(g.Specular[c]);
     }
-    this->Dot(g.Length, g.Normal.data(), g.Normal.data(), g.T);
     // A zero gradient has no direction: no diffuse or specular term (VTK's
     // GPU ray caster normalizes it to NaN or to 0, which lights nothing).
-    if (!Arith::IsZero(g.Length))
+    if (lighting::Normalize(this->AShd, lighting::Normalization::Divide, g.Normal.data(), g.Length, g.T, this->One))
     {
-      this->AShd.Sqrt(g.Length, g.Length);
-      for (int r = 0; r < 3; ++r)
-      {
-        this->AShd.Div(g.Normal[r], g.Normal[r], g.Length);
-      }
       for (size_t j = 0; j < this->LightDirections.size(); ++j)
       {
+        // One light's terms (LightingTerms.h); v is the ray's direction.
         const V* toward = this->HeadlightModel ? l.Direction.data() : this->LightDirections[j].data();
-        this->AddLight(l, toward, j);
+        lighting::AddDirectionalLight(this->AShd, lighting::Normalization::Divide, this->TwoSided, g.Normal.data(),
+          toward, l.Direction.data(), this->LightDiffuse[j].data(), this->LightSpecular[j].data(),
+          this->MaterialPower, this->One, g.Diffuse.data(), g.Specular.data(), g.Light);
       }
     }
     // lit = RN(RN(RN(ka * A) + RN(RN(kd * D) * c)) + RN(ks * S)).
-    for (int c = 0; c < 3; ++c)
-    {
-      this->AShd.Mul(g.T, this->MaterialAmbient, this->HeadlightModel ? g.Colour[c] : this->AmbientSum[c]);
-      this->AShd.Mul(g.U, this->MaterialDiffuse, g.Diffuse[c]);
-      this->AShd.Mul(g.U, g.U, g.Colour[c]);
-      this->AShd.Add(g.T, g.T, g.U);
-      this->AShd.Mul(g.U, this->MaterialSpecular, g.Specular[c]);
-      this->AShd.Add(l.Lit[c], g.T, g.U);
-    }
-  }
-
-  // One light's terms: n.l (made positive for back faces with two-sided
-  // lighting); where positive, D += RN(n.l * diffuse colour) and, with the
-  // reflection r = normalize(2 (n.l) n - l) and r.v > 0,
-  // S += RN(RN(pow(r.v, power)) * specular colour). v is the ray's direction.
-  void AddLight(Lane& l, const V* toward, size_t j)
-  {
-    LightingState& g = l.Shading;
-    this->Dot(g.NDotL, g.Normal.data(), toward, g.T);
-    if (this->TwoSided && Arith::Sign(g.NDotL) < 0)
-    {
-      Arith::Neg(g.NDotL, g.NDotL);
-    }
-    if (!(Arith::Sign(g.NDotL) > 0))
-    {
-      return;
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      this->AShd.Mul(g.T, g.NDotL, this->LightDiffuse[j][c]);
-      this->AShd.Add(g.Diffuse[c], g.Diffuse[c], g.T);
-    }
-    this->AShd.Add(g.U, g.NDotL, g.NDotL);
-    for (int r = 0; r < 3; ++r)
-    {
-      this->AShd.Mul(g.T, g.U, g.Normal[r]);
-      this->AShd.Sub(g.Reflected[r], g.T, toward[r]);
-    }
-    this->Dot(g.RLength, g.Reflected.data(), g.Reflected.data(), g.T);
-    if (Arith::IsZero(g.RLength))
-    {
-      return;
-    }
-    this->AShd.Sqrt(g.RLength, g.RLength);
-    for (int r = 0; r < 3; ++r)
-    {
-      this->AShd.Div(g.Reflected[r], g.Reflected[r], g.RLength);
-    }
-    this->Dot(g.RDotV, g.Reflected.data(), l.Direction.data(), g.T);
-    if (!(Arith::Sign(g.RDotV) > 0))
-    {
-      return;
-    }
-    this->AShd.Pow(g.U, g.RDotV, this->MaterialPower);
-    for (int c = 0; c < 3; ++c)
-    {
-      this->AShd.Mul(g.T, g.U, this->LightSpecular[j][c]);
-      this->AShd.Add(g.Specular[c], g.Specular[c], g.T);
-    }
+    lighting::LitColour(this->AShd, this->MaterialAmbient, this->HeadlightModel ? g.Colour.data() : this->AmbientSum.data(),
+      this->MaterialDiffuse, g.Diffuse.data(), g.Colour.data(), this->MaterialSpecular, g.Specular.data(), l.Lit.data(),
+      g.T, g.U);
   }
 
   const PreparedScene& Scene;
@@ -1227,7 +1166,7 @@ private:
   bool HeadlightModel = false;
   bool TwoSided = true;
   std::array<std::array<V, 3>, 3> GradientToWorld;
-  V MaterialAmbient, MaterialDiffuse, MaterialSpecular, MaterialPower;
+  V MaterialAmbient, MaterialDiffuse, MaterialSpecular, MaterialPower, One;
   std::vector<std::array<V, 3>> LightDirections, LightDiffuse, LightSpecular;
   std::array<V, 3> AmbientSum;
   long Dim[3];
