@@ -13,6 +13,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageCast.h"
 #include "vtkImageData.h"
+#include "vtkLightCollection.h"
+#include "vtkLightKit.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -56,6 +58,11 @@ struct Stage
 };
 const std::vector<Stage> GpuStages = { { "table width", "table=exact" }, { "texture quantization", "storage=exact" },
   { "sampling s", "s" }, { "arithmetic", "arithmetic=fp64" }, { "output", "output=float" } };
+// A lit scene's: the shader's lighting made the exact renderer's (its
+// gradient of texture fetches, its frames and arithmetic) before the output.
+const std::vector<Stage> LitGpuStages = { { "table width", "table=exact" },
+  { "texture quantization", "storage=exact" }, { "sampling s", "s" }, { "arithmetic", "arithmetic=fp64" },
+  { "shading", "shading=exact" }, { "output", "output=float" } };
 // N ranks of the GPU mapper composited by IceT: compositing of the ranks'
 // RGBA8 images comes before the output's 8 bits.
 const std::vector<Stage> IceTStages = { { "table width", "table=exact" }, { "texture quantization", "storage=exact" },
@@ -170,6 +177,11 @@ struct vtkPrecisionAudit::Internals
   int Size[2] = { 0, 0 };
   double Voxel = 1.0, S = 2.0, SampleDistance = 0.5, Unit = 1.0;
   bool Jitter = false;
+  bool Shade = false, LightKit = false;
+  double Material[4] = { 0.1, 0.7, 0.2, 10.0 };
+  // The light kit placed for the camera (Shade with LightKit), else none:
+  // every renderer's own headlight.
+  vtkSmartPointer<vtkLightCollection> Lights;
   std::vector<float> Noise; // VTK's blue noise, measured (jittered and IceT audits)
   Value SceneRecord;
   std::string Error;
@@ -201,6 +213,11 @@ struct vtkPrecisionAudit::Internals
     p->SetColor(this->Colour);
     p->SetInterpolationTypeToLinear();
     p->SetScalarOpacityUnitDistance(this->Unit);
+    p->SetShade(this->Shade ? 1 : 0);
+    p->SetAmbient(this->Material[0]);
+    p->SetDiffuse(this->Material[1]);
+    p->SetSpecular(this->Material[2]);
+    p->SetSpecularPower(this->Material[3]);
     return p;
   }
 
@@ -251,6 +268,7 @@ struct vtkPrecisionAudit::Internals
     audit::RealSettings settings;
     settings.SampleDistance = d;
     settings.Jitter = this->Jitter;
+    settings.LightKit = this->Shade && this->LightKit;
     if (!audit::RenderReal(this->Family, image, this->Property(), this->Camera, this->Size[0], this->Size[1],
           settings, out, &r, &this->Error))
     {
@@ -263,6 +281,7 @@ struct vtkPrecisionAudit::Internals
     record->Set("frames", Number(r.Frames));
     record->Set("sample_distance", Number(r.SampleDistance));
     record->Set("jitter", Value::MakeBool(r.Jitter));
+    record->Set("lights", Number(r.Lights));
     return true;
   }
 
@@ -284,6 +303,7 @@ struct vtkPrecisionAudit::Internals
     r->SetProfile(this->RendererName.c_str());
     r->SetProfileSettings(settings.c_str());
     r->SetSampleDistance(this->Voxel / (s > 0 ? s : this->S));
+    r->SetLights(this->Lights);
     if (this->Jitter)
     {
       if (!this->NeedNoise())
@@ -327,6 +347,7 @@ struct vtkPrecisionAudit::Internals
     mapper->SetNumberOfThreads(this->Self->NumberOfThreads);
     vtkPrecisionAudit* self = this->Self;
     mapper->SetAbortCallback([self]() { return self->Cancel.load(); });
+    mapper->SetComputeImageLights(this->Lights);
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);
     volume->SetProperty(this->Property());
@@ -493,6 +514,15 @@ bool vtkPrecisionAudit::Internals::Prepare()
     this->Error = "jitter: VTK's " + self->Renderer + " has no ray jitter (only the GPU ray caster has)";
     return false;
   }
+  this->Shade = self->Shade;
+  this->LightKit = self->LightKit;
+  std::copy(self->Material, self->Material + 4, this->Material);
+  if (this->Shade && this->Ranks)
+  {
+    this->Error = "Shade: the " + self->Renderer + " audit renders the unlit scene only, as yet (its ranks' "
+      "pvbatch scene and the IceT simulation are not lit)";
+    return false;
+  }
   vtkImageData* image = self->Input;
   vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
   if (!scalars || scalars->GetNumberOfComponents() != 1 || image->GetNumberOfPoints() < 2)
@@ -572,6 +602,17 @@ bool vtkPrecisionAudit::Internals::Prepare()
     ren->SetActiveCamera(this->Camera);
     ren->ResetCameraClippingRange();
   }
+  this->Lights = nullptr;
+  if (this->Shade && this->LightKit)
+  {
+    // As a render view places its camera lights (precisiondvr.render.scene_lights).
+    vtkNew<vtkRenderer> ren;
+    ren->SetActiveCamera(this->Camera);
+    vtkNew<vtkLightKit> kit;
+    kit->AddLightsToRenderer(ren);
+    ren->UpdateLightsGeometryToFollowCamera();
+    this->Lights = ren->GetLights();
+  }
   return true;
 }
 
@@ -590,8 +631,9 @@ bool vtkPrecisionAudit::Run()
   }
   vtkImageData* image = in.Image;
   Value sceneRecord = in.SceneRecord;
-  const std::vector<Stage>& stages =
-    in.Ranks ? IceTStages : in.Family == "vtk-gpu" ? GpuStages : FixedPointStages;
+  const std::vector<Stage>& stages = in.Ranks ? IceTStages
+    : in.Family == "vtk-gpu"                  ? (in.Shade ? LitGpuStages : GpuStages)
+                                              : FixedPointStages;
   const auto t0 = std::chrono::steady_clock::now();
 
   audit::RgbaImage real, simulated, ref;
@@ -831,6 +873,19 @@ bool vtkPrecisionAudit::Run()
   record.Set("command", Text("audit"));
   record.Set("renderer", Text(this->Renderer));
   record.Set("scene", sceneRecord);
+  {
+    Value lighting = Value::MakeObject();
+    lighting.Set("shade", Value::MakeBool(in.Shade));
+    if (in.Shade)
+    {
+      lighting.Set("lights", Text(in.LightKit ? "light kit" : "headlight"));
+      lighting.Set("ambient", Number(in.Material[0]));
+      lighting.Set("diffuse", Number(in.Material[1]));
+      lighting.Set("specular", Number(in.Material[2]));
+      lighting.Set("specular_power", Number(in.Material[3]));
+    }
+    record.Set("lighting", lighting);
+  }
   record.Set("real_snr_db", Number(realSnr));
   record.Set("simulated_snr_db", Number(simSnr));
   record.Set("difference_db", Number(simSnr - realSnr));

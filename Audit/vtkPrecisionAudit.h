@@ -97,6 +97,24 @@ public:
 
   ///@{
   /**
+   * Lighting (the volume property's Shade, off by default) with the
+   * material (ambient, diffuse, specular, specular power; default VTK's
+   * 0.1, 0.7, 0.2, 10) by the headlight a renderer makes when it has no
+   * light, or by VTK's light kit (ParaView's default lights) placed for the
+   * camera: the same lights for the real renderer, the simulation and the
+   * reference. The vtk-gpu attribution then has a shading stage
+   * (shading=exact, after the arithmetic). paraview-icet-N audits are unlit.
+   */
+  vtkSetMacro(Shade, bool);
+  vtkGetMacro(Shade, bool);
+  vtkSetMacro(LightKit, bool);
+  vtkGetMacro(LightKit, bool);
+  vtkSetVector4Macro(Material, double);
+  vtkGetVector4Macro(Material, double);
+  ///@}
+
+  ///@{
+  /**
    * Where the files go ("": none), the scene as the caller names it (JSON,
    * recorded as audit.json's "scene"), the code version recorded, and the
    * threads of the reference renders (0: every core).
@@ -177,6 +195,9 @@ private:
   double SampleDistance = 0.0;
   double UnitDistance = 0.0;
   bool Jitter = false;
+  bool Shade = false;
+  bool LightKit = false;
+  double Material[4] = { 0.1, 0.7, 0.2, 10.0 };
   std::string OutputDirectory, SceneRecordJSON, CodeVersion;
   int NumberOfThreads = 0;
   std::string Mpiexec, Pvbatch, IceTScript;

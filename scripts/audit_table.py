@@ -18,7 +18,13 @@ def load(folder):
         if "audit.json" in files:
             with open(os.path.join(root, "audit.json")) as f:
                 out.append(json.load(f))
-    return sorted(out, key=lambda r: (r["renderer"], r["scene"]["data"], r["scene"]["tf"]))
+    return sorted(out, key=lambda r: (group(r), r["scene"]["data"], r["scene"]["tf"]))
+
+
+def group(r):
+    """The table an audit belongs to: its renderer, and its lights when lit."""
+    lighting = r.get("lighting") or {}
+    return r["renderer"] + (", lit by the %s" % lighting["lights"] if lighting.get("shade") else "")
 
 
 def num(v):
@@ -30,8 +36,8 @@ def main(folder):
     if not records:
         print("no audit.json under %s" % folder, file=sys.stderr)
         return 2
-    for renderer in sorted({r["renderer"] for r in records}):
-        rows = [r for r in records if r["renderer"] == renderer]
+    for renderer in sorted({group(r) for r in records}):
+        rows = [r for r in records if group(r) == renderer]
         stages = [s["stage"] for s in rows[0]["attribution"]]
         print("\n### %s\n" % renderer)
         print("| scene | real | simulated | difference | identical pixels | "

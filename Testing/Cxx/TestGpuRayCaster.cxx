@@ -4,7 +4,8 @@
 // arithmetic on one hand-computed ray, the framebuffer and IceT blend, the
 // profile names and overrides, and the ray loop with MPFR against the fast
 // kernels (the same bits) on random scenes in several formats, blend modes
-// and both interpolations.
+// and both interpolations, unlit and lit (the shader's headlight and
+// light-list models, and the profile's exact shading).
 #include "BoxRasterizer.h"
 #include "GpuRayCaster.h"
 #include "GpuTexturing.h"
@@ -17,6 +18,7 @@
 
 #include <mpfr.h>
 
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -551,12 +553,110 @@ void TextureUnitAgreesWithMpfr(int cases)
 
 // Random small scenes: the ray loop through MPFR and through the fast
 // kernels gives the same bits, for every storage and format.
-void MpfrAgrees(int scenes)
+// A random rotation (three angles) as a 3 x 3 matrix.
+void RandomRotation(std::mt19937_64& rng, double m[3][3])
 {
-  std::mt19937_64 rng(20261218);
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+  const double a = angle(rng), b = angle(rng), c = angle(rng);
+  const double rz[3][3] = { { std::cos(a), -std::sin(a), 0 }, { std::sin(a), std::cos(a), 0 }, { 0, 0, 1 } };
+  const double ry[3][3] = { { std::cos(b), 0, std::sin(b) }, { 0, 1, 0 }, { -std::sin(b), 0, std::cos(b) } };
+  const double rx[3][3] = { { 1, 0, 0 }, { 0, std::cos(c), -std::sin(c) }, { 0, std::sin(c), std::cos(c) } };
+  double t[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      t[r][k] = rz[r][0] * ry[0][k] + rz[r][1] * ry[1][k] + rz[r][2] * ry[2][k];
+    }
+  }
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      m[r][k] = t[r][0] * rx[0][k] + t[r][1] * rx[1][k] + t[r][2] * rx[2][k];
+    }
+  }
+}
+
+// Shade on the job (Composite and Isosurface): the headlight model or two
+// or three directional lights with random colours, a random view rotation
+// and translation, VTK's texture-to-dataset and untransposed
+// texture-to-eye matrices for a unit-spacing volume; every fourth scene
+// with the profile's exact shading.
+void RandomLighting(std::mt19937_64& rng, int n, const GridGeometry& g, GpuJob& job)
+{
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  GpuLighting& l = job.Lighting;
+  l.Shade = true;
+  l.Ambient = static_cast<float>(0.3 * u01(rng));
+  l.Diffuse = static_cast<float>(0.4 + 0.6 * u01(rng));
+  l.Specular = static_cast<float>(0.5 * u01(rng));
+  l.SpecularPower = static_cast<float>(1.0 + 40.0 * u01(rng));
+  l.TwoSided = n % 5 != 0;
+  l.Headlight = n % 3 == 0;
+  double view[3][3];
+  RandomRotation(rng, view);
+  const int lights = l.Headlight ? 1 : 2 + n % 2;
+  LightingSettings& e = l.Exact;
+  e.Shade = true;
+  e.Ambient = l.Ambient;
+  e.Diffuse = l.Diffuse;
+  e.Specular = l.Specular;
+  e.SpecularPower = l.SpecularPower;
+  e.TwoSided = l.TwoSided;
+  e.Headlight = l.Headlight;
+  for (int j = 0; j < lights; ++j)
+  {
+    GpuLight light;
+    SceneLight world;
+    double d[3], length = 0.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      d[c] = u01(rng) - 0.5;
+      length += d[c] * d[c];
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      world.Direction[c] = d[c] / std::sqrt(length);
+      light.Ambient[c] = static_cast<float>(0.2 * u01(rng));
+      light.Diffuse[c] = static_cast<float>(u01(rng));
+      light.Specular[c] = static_cast<float>(u01(rng));
+      world.Ambient[c] = light.Ambient[c];
+      world.Diffuse[c] = light.Diffuse[c];
+      world.Specular[c] = light.Specular[c];
+    }
+    for (int r = 0; r < 3; ++r)
+    {
+      light.Direction[r] = static_cast<float>(
+        view[r][0] * world.Direction[0] + view[r][1] * world.Direction[1] + view[r][2] * world.Direction[2]);
+    }
+    l.Lights.push_back(light);
+    e.Lights.push_back(world);
+  }
+  for (int r = 0; r < 3; ++r)
+  {
+    const double length = g.Dimensions[r] - 1.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      l.ModelView[r][c] = static_cast<float>(view[r][c]);
+      l.TextureToEye[r][c] = static_cast<float>(view[r][c] * length);
+      l.TextureToDataset[r][c] = r == c ? static_cast<float>(length) : 0.0f;
+    }
+    l.ModelView[r][3] = static_cast<float>(-30.0 * u01(rng));
+    l.CellStep[r] = 1.0f / static_cast<float>(g.Dimensions[r] - 1);
+    l.CameraPosition[r] = static_cast<float>(20.0 * (u01(rng) - 0.5));
+  }
+  job.Profile.ExactShading = n % 4 == 1;
+  job.Modes.Blend = n % 2 ? BlendMode::Isosurface : BlendMode::Composite;
+}
+
+void MpfrAgrees(int scenes, bool lit)
+{
+  std::mt19937_64 rng(lit ? 20261222 : 20261218);
   std::uniform_real_distribution<double> u01(0.0, 1.0);
   const char* formats[] = { "fp32", "bf16", "fp16", "fp64" };
   long long compared = 0, mismatches = 0;
+  int changed = 0;
   for (int n = 0; n < scenes; ++n)
   {
     GridGeometry g;
@@ -612,6 +712,10 @@ void MpfrAgrees(int scenes)
     job.Modes.IsoValues = { lo + width * u01(rng), lo + width * u01(rng) };
     job.Modes.AverageRange[0] = lo + 0.5 * width * u01(rng);
     job.Modes.AverageRange[1] = lo + width * (0.5 + 0.5 * u01(rng));
+    if (lit)
+    {
+      RandomLighting(rng, n, g, job);
+    }
     job.Width = 6;
     job.Height = 5;
     std::vector<double> fast(4 * 30), slow(4 * 30);
@@ -619,6 +723,15 @@ void MpfrAgrees(int scenes)
     job.UseMpfr = true;
     const std::string e2 = RenderGpuImage(job, slow.data());
     PDVR_CHECK(e1.empty() && e2.empty());
+    if (lit)
+    {
+      // Lighting must change the scene's image (so that an ignored Shade fails).
+      std::vector<double> unlit(fast.size());
+      job.UseMpfr = false;
+      job.Lighting.Shade = false;
+      PDVR_CHECK(RenderGpuImage(job, unlit.data()).empty());
+      changed += unlit != fast;
+    }
     for (size_t i = 0; i < fast.size(); ++i)
     {
       ++compared;
@@ -628,10 +741,18 @@ void MpfrAgrees(int scenes)
       }
     }
   }
-  std::printf("ray loop: MPFR against the fast kernels, %d scenes (all blend modes, linear and nearest), %lld "
+  std::printf("ray loop%s: MPFR against the fast kernels, %d scenes (%s, linear and nearest), %lld "
               "values, %lld mismatches\n",
-    scenes, compared, mismatches);
+    lit ? " with Shade" : "", scenes,
+    lit ? "Composite and Isosurface lit by the headlight or a light list, shader and exact shading"
+        : "all blend modes",
+    compared, mismatches);
   PDVR_CHECK_EQ(mismatches, 0);
+  if (lit)
+  {
+    std::printf("ray loop with Shade: %d of %d scenes lit differ from the unlit scene\n", changed, scenes);
+    PDVR_CHECK(changed > scenes / 2);
+  }
 }
 } // namespace
 
@@ -645,7 +766,8 @@ int main(int argc, char** argv)
   Coverage();
   Output();
   Profiles();
-  MpfrAgrees(argc > 1 ? std::atoi(argv[1]) : 400);
+  MpfrAgrees(argc > 1 ? std::atoi(argv[1]) : 400, false);
+  MpfrAgrees(argc > 1 ? std::atoi(argv[1]) : 400, true);
   TextureUnitAgreesWithMpfr(argc > 1 ? 500 * std::atoi(argv[1]) : 200000);
   return PDVR_TEST_RESULT();
 }

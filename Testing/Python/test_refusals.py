@@ -4,9 +4,9 @@ name, never ignored (issue 27, item 7).
 In a ParaView render view, each stock Volume setting that changes the stock
 Volume's image and that the Precision Volume does not compute yet (the
 Slice blend mode, cropping, a separate opacity array, the 2-D transfer
-function, volumetric scattering of a lit volume; Shade under a renderer
-profile; Isosurface blending under the vtk-fixed-point profile, whose
-mapper does not render it) is set as a user would
+function, volumetric scattering of a lit volume; Shade under the
+vtk-fixed-point profile; Isosurface blending under the vtk-fixed-point
+profile, whose mapper does not render it) is set as a user would
 set it: the Precision Volume then draws nothing (the view is its
 background), its render error says "not drawn" and names the setting, and
 the representation's RefusedSettings (the panel's line) names it too. Set
@@ -111,10 +111,12 @@ def refused(label, name, settings, restore, stock_differs=True):
 
 
 # Shade is computed by the idealized pipeline (test_matches_stock_volume,
-# test_shading) but not yet by the renderer profiles, and the stock Volume's
-# volumetric scattering of a lit volume not at all.
-refused("Shade under a renderer profile", "Shade",
-        {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0, "RendererProfile": "vtk-gpu"},
+# test_shading) and the vtk-gpu profile (test_profile_shading), not yet by
+# the vtk-fixed-point profile, and the stock Volume's volumetric scattering
+# of a lit volume not at all.
+refused("Shade under the vtk-fixed-point profile", "Shade",
+        {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0,
+         "RendererProfile": "vtk-fixed-point"},
         {"Shade": 0, "RendererProfile": "idealized (the formats below)"})
 refused("volumetric scattering of a lit volume", "Volumetric Scattering Blending",
         {"Shade": 1, "VolumetricScatteringBlending": 0.5}, {"Shade": 0, "VolumetricScatteringBlending": 0.0})
@@ -164,6 +166,9 @@ for name in ("vtk-gpu", "vtk-fixed-point"):
     honoured("Nearest interpolation under the %s profile" % name,
              {"InterpolationType": "Nearest", "RendererProfile": name},
              {"InterpolationType": "Cubic", "RendererProfile": "idealized (the formats below)"})
+honoured("Shade under the vtk-gpu profile (the view's light kit)",
+         {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0, "RendererProfile": "vtk-gpu"},
+         {"Shade": 0, "RendererProfile": "idealized (the formats below)"})
 honoured("Isosurface blending under the vtk-gpu profile",
          {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-gpu"},
          {"BlendMode": "Composite", "RendererProfile": "idealized (the formats below)"})
@@ -277,13 +282,22 @@ volume.GetProperty().GetGradientOpacity()
 check(volume.GetProperty().HasGradientOpacity() and m.ComputeImage(volume, R.default_camera(image), 32, 32),
       "VTK: the default constant-1 gradient opacity is honoured (%s)" % m.GetLastError())
 
-# A renderer profile on a shaded property.
+# The renderer profiles on a shaded property: vtk-gpu lights it (another
+# image than the unlit one), vtk-fixed-point refuses it by name.
 profile = PR.vtkPipelineProfileRenderer()
 profile.SetProfile("vtk-gpu")
+unlit_property = R.make_volume(image, op, col, {})[0].GetProperty()
+check(profile.ComputeImage(image, unlit_property, R.default_camera(image), 32, 32),
+      "the vtk-gpu profile renders the unlit property (%s)" % profile.GetLastError())
+unlit = R.to_numpy(profile.GetOutputImage()).copy()
 shaded = R.make_volume(image, op, col, {})[0].GetProperty()
 shaded.ShadeOn()
+check(profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32)
+      and not np.array_equal(R.to_numpy(profile.GetOutputImage()), unlit),
+      "the vtk-gpu profile lights a shaded property: another image (%s)" % profile.GetLastError())
+profile.SetProfile("vtk-fixed-point")
 check(not profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32) and "Shade" in profile.GetLastError(),
-      "a renderer profile refuses a shaded property (%s)" % profile.GetLastError())
+      "the vtk-fixed-point profile refuses a shaded property (%s)" % profile.GetLastError())
 # The fixed-point profile given a blend mode its mapper does not render.
 profile.SetProfile("vtk-fixed-point")
 profile.SetBlendMode(5)

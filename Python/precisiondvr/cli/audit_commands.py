@@ -15,6 +15,8 @@ from .scene import tf_json
 
 
 DEFAULT_DIRECTION = [1.0, 1.0, 2.0]
+# vtkVolumeProperty's ambient, diffuse, specular and specular power.
+VTK_MATERIAL = (0.1, 0.7, 0.2, 10.0)
 
 
 def _unit_distance(text):
@@ -104,8 +106,17 @@ def cmd_audit(args):
     if args.source:
         record["source"] = args.source
     record["jitter"] = bool(args.jitter)
+    material = [args.ambient, args.diffuse, args.specular, args.specular_power]
+    if not args.shade and (args.light_kit or any(v is not None for v in material)):
+        raise UsageError("--light-kit, --ambient, --diffuse, --specular and --specular-power light a shaded "
+                         "volume: add --shade")
+    material = [d if v is None else v for v, d in zip(material, VTK_MATERIAL)]
+    if args.shade:
+        record.update({"shade": True, "light_kit": bool(args.light_kit), "ambient": material[0],
+                       "diffuse": material[1], "specular": material[2], "specular_power": material[3]})
     result = A.run(image, tf_text, normalized, camera, args.size, args.renderer, args.out, record,
-                   s=args.s, sample_distance=args.sample_distance, unit_distance=unit, jitter=args.jitter)
+                   s=args.s, sample_distance=args.sample_distance, unit_distance=unit, jitter=args.jitter,
+                   shade=args.shade, light_kit=args.light_kit, material=material)
     print("attribution (each stage made exact in turn; alone in brackets):")
     for step in result["attribution"]:
         print("  %-22s %+7.2f dB -> %7.2f dB  (%+.2f dB)" % (step["stage"], step["gain_db"], step["snr_db"],
@@ -151,6 +162,14 @@ def add_parsers(sub):
     a.add_argument("--jitter", action="store_true",
                    help="ray jitter as ParaView's Volume representation always has it (vtk-gpu only; VTK's "
                         "blue noise, measured from the real renderer, in the simulation)")
+    a.add_argument("--shade", action="store_true",
+                   help="light the volume (vtk-gpu; the same lights for the real renderer, the simulation and "
+                        "the reference; the attribution gains a shading stage)")
+    a.add_argument("--light-kit", action="store_true",
+                   help="with --shade: VTK's light kit (ParaView's default lights) instead of a headlight")
+    for name, default in zip(("ambient", "diffuse", "specular", "specular-power"), VTK_MATERIAL):
+        a.add_argument("--" + name, type=float, default=None,
+                       help="with --shade: the material's %s (default VTK's %g)" % (name.replace("-", " "), default))
     a.add_argument("--out", required=True, help="output folder")
     a.add_argument("--overwrite", action="store_true", help="replace an earlier audit in --out")
     a.set_defaults(func=cmd_audit)
