@@ -284,13 +284,14 @@ check(volume.GetProperty().HasGradientOpacity() and m.ComputeImage(volume, R.def
 
 # The renderer profiles on a shaded property: vtk-gpu lights it (another
 # image than the unlit one), vtk-fixed-point refuses it by name.
+# (VTK's GPU mapper tables RGB colour: the blend-mode tests' RGB ramp.)
 profile = PR.vtkPipelineProfileRenderer()
 profile.SetProfile("vtk-gpu")
-unlit_property = R.make_volume(image, op, col, {})[0].GetProperty()
+unlit_property = harness.blend_scene_property(*image.GetPointData().GetScalars().GetRange())
 check(profile.ComputeImage(image, unlit_property, R.default_camera(image), 32, 32),
       "the vtk-gpu profile renders the unlit property (%s)" % profile.GetLastError())
 unlit = R.to_numpy(profile.GetOutputImage()).copy()
-shaded = R.make_volume(image, op, col, {})[0].GetProperty()
+shaded = harness.blend_scene_property(*image.GetPointData().GetScalars().GetRange())
 shaded.ShadeOn()
 check(profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32)
       and not np.array_equal(R.to_numpy(profile.GetOutputImage()), unlit),
