@@ -19,7 +19,7 @@ namespace vtkglue
 
 std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
   vtkCamera* camera, int width, int height, double sampleDistance, int blendMode, const double averageRange[2],
-  double* rgba, RenderStatistics* stats, vtkLightCollection* lights)
+  double* rgba, RenderStatistics* stats, vtkLightCollection* lights, const ProfileCropping* cropping)
 {
   vtkNew<vtkPipelineProfileRenderer> renderer;
   renderer->SetProfile(settings.RendererProfile.c_str());
@@ -28,6 +28,14 @@ std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* inp
   renderer->SetBlendMode(blendMode);
   renderer->SetAverageIPScalarRange(averageRange[0], averageRange[1]);
   renderer->SetLights(lights);
+  if (cropping)
+  {
+    renderer->SetCropping(true);
+    double planes[6];
+    std::copy(cropping->Planes, cropping->Planes + 6, planes);
+    renderer->SetCroppingRegionPlanes(planes);
+    renderer->SetCroppingRegionFlags(cropping->Flags);
+  }
   if (!renderer->ComputeImage(input, property, camera, width, height))
   {
     return "profile " + settings.RendererProfile + ": " + renderer->GetLastError();

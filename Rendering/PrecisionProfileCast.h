@@ -19,15 +19,22 @@ struct RenderStatistics;
 
 namespace vtkglue
 {
+// The mapper's cropping (vtkVolumeMapper's), for the profiles that crop.
+struct ProfileCropping
+{
+  double Planes[6] = { 0, 1, 0, 1, 0, 1 };
+  int Flags = 0x2000;
+};
 
 // Fills rgba (width x height premultiplied RGBA doubles) and stats' time
 // and samples; empty on success, else "profile NAME: why" (rgba untouched).
 // blendMode and averageRange are the mapper's (vtkVolumeMapper's
 // numbering, AverageIPScalarRange); lights the renderer's, for a shaded
-// volume (nullptr: the headlight a renderer makes when it has none).
+// volume (nullptr: the headlight a renderer makes when it has none);
+// cropping nullptr: none.
 std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
   vtkCamera* camera, int width, int height, double sampleDistance, int blendMode, const double averageRange[2],
-  double* rgba, RenderStatistics* stats, vtkLightCollection* lights = nullptr);
+  double* rgba, RenderStatistics* stats, vtkLightCollection* lights = nullptr, const ProfileCropping* cropping = nullptr);
 
 } // namespace vtkglue
 } // namespace pdvr

@@ -69,7 +69,7 @@ SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
 {
   SupportedSettings s;
   s.ShadeRefusal = "this renderer profile emulates unlit rendering only, as yet (lighting: gradients and the view's lights)";
-  s.CroppingRefusal = "the renderer profiles do not emulate cropping yet";
+  s.CroppingRefusal = "this renderer profile does not emulate cropping yet";
   s.ClippingRefusal = "the renderer profiles do not emulate clipping planes yet";
   pipeline::PipelineProfile resolved;
   std::string unknown;
@@ -87,6 +87,7 @@ SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
   if (resolved.Renderer == pipeline::PipelineProfile::Family::VtkGpu)
   {
     s.ShadeRefusal.clear();
+    s.CroppingRefusal.clear(); // a test per sample in texture space, as VTK's shader crops
   }
   // Both emulations sample Nearest as their mapper does; the blend modes
   // differ between the mappers.

@@ -72,6 +72,64 @@ int SampleTable(F* f, const double range[2], int profileWidth, int channels, std
   return width;
 }
 
+// vtkVolumeTexture's texture-to-dataset matrix of the image: the point
+// bounds (LoadedBounds), DatasetStepSize = 1 / (b1 - b0), the direction
+// over the step size and the extent's first point as the translation.
+void TextureToDataset(vtkImageData* image, vtkMatrix4x4* texToData, double bounds[6])
+{
+  int extent[6];
+  image->GetExtent(extent);
+  const double* origin = image->GetOrigin();
+  const double* spacing = image->GetSpacing();
+  const double* direction = image->GetDirectionMatrix()->GetData();
+  double blockOrigin[3];
+  vtkImageData::TransformContinuousIndexToPhysicalPoint(
+    extent[0], extent[2], extent[4], origin, spacing, direction, blockOrigin);
+  double step[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    const int swap = spacing[k] < 0.0 ? 1 : 0;
+    bounds[2 * k] = origin[k] + static_cast<double>(extent[2 * k + swap]) * spacing[k];
+    bounds[2 * k + 1] = origin[k] + static_cast<double>(extent[2 * k + 1 - swap]) * spacing[k];
+    step[k] = 1.0 / (bounds[2 * k + 1] - bounds[2 * k]);
+  }
+  texToData->Identity();
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      texToData->SetElement(r, c, direction[3 * r + c] / step[c]);
+    }
+    texToData->SetElement(r, 3, blockOrigin[r]);
+  }
+}
+
+// Cropping's uniforms (SetCroppingRegions: the planes clamped to the
+// point bounds, as floats; in_inverseTextureDatasetMatrix, the inverse of
+// the texture-to-dataset matrix in binary64, as floats).
+void GpuCroppingOf(vtkImageData* image, const double planes[6], int flags, pp::GpuCropping& out)
+{
+  out = pp::GpuCropping();
+  out.On = true;
+  out.Flags = flags;
+  vtkNew<vtkMatrix4x4> texToData;
+  double bounds[6];
+  TextureToDataset(image, texToData, bounds);
+  texToData->Invert();
+  for (int j = 0; j < 6; ++j)
+  {
+    const int k = j / 2;
+    double p = planes[j] < bounds[2 * k] ? bounds[2 * k] : planes[j];
+    p = p > bounds[2 * k + 1] ? bounds[2 * k + 1] : p;
+    out.Planes[j] = static_cast<float>(p);
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    out.DatasetToTexture[k][0] = static_cast<float>(texToData->GetElement(k, k));
+    out.DatasetToTexture[k][1] = static_cast<float>(texToData->GetElement(k, 3));
+  }
+}
+
 // The uniforms VTK's GPU mapper lights a shaded volume with
 // (vtkOpenGLGPUVolumeRayCastMapper.cxx: SetLightingShaderParameters,
 // BindTransformations, SetVolumeShaderParameters, SetCameraShaderParameters
@@ -159,36 +217,18 @@ std::string GpuLightingOf(vtkImageData* image, vtkVolumeProperty* property, vtkC
   {
     out.CameraPosition[c] = static_cast<float>(position[c]);
   }
-  // vtkVolumeTexture: the point bounds (LoadedBounds), DatasetStepSize =
-  // 1 / (b1 - b0), TextureToDataset = direction / step size and the
-  // origin; CellStep = 1.f / (extent length); CellSpacing the spacing.
+  // CellStep = 1.f / (extent length); CellSpacing the spacing.
   int extent[6];
   image->GetExtent(extent);
-  const double* origin = image->GetOrigin();
   const double* spacing = image->GetSpacing();
-  const double* direction = image->GetDirectionMatrix()->GetData();
-  vtkNew<vtkMatrix4x4> texToData;
-  double blockOrigin[3];
-  vtkImageData::TransformContinuousIndexToPhysicalPoint(
-    extent[0], extent[2], extent[4], origin, spacing, direction, blockOrigin);
-  double step[3];
   for (int k = 0; k < 3; ++k)
   {
-    const int swap = spacing[k] < 0.0 ? 1 : 0;
-    const double b0 = origin[k] + static_cast<double>(extent[2 * k + swap]) * spacing[k];
-    const double b1 = origin[k] + static_cast<double>(extent[2 * k + 1 - swap]) * spacing[k];
-    step[k] = 1.0 / (b1 - b0);
     out.CellStep[k] = 1.f / static_cast<float>(extent[2 * k + 1] - extent[2 * k]);
     out.CellSpacing[k] = static_cast<float>(spacing[k]);
   }
-  for (int r = 0; r < 3; ++r)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      texToData->SetElement(r, c, direction[3 * r + c] / step[c]);
-    }
-    texToData->SetElement(r, 3, blockOrigin[r]);
-  }
+  vtkNew<vtkMatrix4x4> texToData;
+  double bounds[6];
+  TextureToDataset(image, texToData, bounds);
   // in_textureToEye: Multiply4x4(wcvc, volume x texToData) with wcvc the
   // camera's model-view matrix transposed for OpenGL, uploaded as it is,
   // so that the shader's matrix is that product transposed.
@@ -280,8 +320,13 @@ bool vtkPipelineProfileRenderer::GatherInputs(
   {
     return this->Fail("ComputeImage needs an image, a volume property and a camera");
   }
-  const std::vector<pdvr::vtkglue::Refusal> refused = pdvr::vtkglue::FindRefusals(
-    nullptr, this->BlendMode, property, pdvr::vtkglue::SupportedSettings::RendererProfile(this->Profile));
+  const pdvr::vtkglue::SupportedSettings supported = pdvr::vtkglue::SupportedSettings::RendererProfile(this->Profile);
+  std::vector<pdvr::vtkglue::Refusal> refused =
+    pdvr::vtkglue::FindRefusals(nullptr, this->BlendMode, property, supported);
+  if (this->Cropping && !supported.CroppingRefusal.empty())
+  {
+    refused.push_back({ "Use Cropping", supported.CroppingRefusal });
+  }
   if (!refused.empty())
   {
     return this->Fail(pdvr::vtkglue::RefusalError(refused));
@@ -393,6 +438,10 @@ bool vtkPipelineProfileRenderer::RenderGpu(vtkImageData* image, vtkVolumePropert
   {
     return this->Fail(lit);
   }
+  if (this->Cropping)
+  {
+    GpuCroppingOf(image, this->CroppingRegionPlanes, this->CroppingRegionFlags, job.Cropping);
+  }
   job.Width = width;
   job.Height = height;
   if (!this->Jitter.empty())
@@ -467,6 +516,7 @@ std::string FixedPointStagesOf(const pp::PipelineProfile& p, pp::FixedPointStage
 bool vtkPipelineProfileRenderer::RenderFixedPoint(vtkImageData* image, vtkVolumeProperty* property,
   vtkCamera* camera, Inputs& in, int width, int height, double* rgba)
 {
+
   pp::FixedPointJob job;
   pdvr::TransferFunctions functions;
   pp::FixedPointStages stages;

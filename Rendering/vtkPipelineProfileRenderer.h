@@ -96,6 +96,21 @@ public:
    * mapper does (docs/audit.md); the fixed-point profile refuses Shade.
    */
   void SetLights(vtkLightCollection* lights);
+  ///@}
+
+  ///@{
+  /**
+   * Cropping as vtkVolumeMapper holds it (off by default; the region planes
+   * in data coordinates, VTK's region flags): the vtk-gpu profile crops as
+   * VTK's GPU mapper does (a test per sample in texture space,
+   * docs/audit.md); the fixed-point profile refuses it.
+   */
+  vtkSetMacro(Cropping, bool);
+  vtkGetMacro(Cropping, bool);
+  vtkSetVector6Macro(CroppingRegionPlanes, double);
+  vtkGetVector6Macro(CroppingRegionPlanes, double);
+  vtkSetMacro(CroppingRegionFlags, int);
+  vtkGetMacro(CroppingRegionFlags, int);
   vtkSetVector2Macro(WindowOffset, int);
   vtkGetVector2Macro(WindowOffset, int);
   ///@}
@@ -142,6 +157,9 @@ private:
   double AverageIPScalarRange[2] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MAX };
   std::vector<float> Jitter;
   vtkSmartPointer<vtkLightCollection> Lights;
+  bool Cropping = false;
+  double CroppingRegionPlanes[6] = { 0, 1, 0, 1, 0, 1 };
+  int CroppingRegionFlags = 0x2000;
   int WindowOffset[2] = { 0, 0 };
   vtkNew<vtkImageData> Output;
   std::string LastError;

@@ -611,10 +611,13 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   std::string err;
   if (*this->RenderSettings->GetRendererProfile())
   {
+    pdvr::vtkglue::ProfileCropping cropping;
+    this->GetCroppingRegionPlanes(cropping.Planes);
+    cropping.Flags = this->GetCroppingRegionFlags();
     err = pdvr::vtkglue::CastThroughProfile(this->RenderSettings->GetValue(), vtkImageData::SafeDownCast(this->GetInput()),
       inputs.Property, inputs.CameraObject, width, height, inputs.Cast.Grid.StepWorld, this->GetBlendMode(),
       this->GetAverageIPScalarRange(), rgba->GetPointer(0), &stats,
-      ren ? ren->GetLights() : this->ComputeImageLights.GetPointer());
+      ren ? ren->GetLights() : this->ComputeImageLights.GetPointer(), this->GetCropping() ? &cropping : nullptr);
     if (!err.empty())
     {
       return this->Fail(err);

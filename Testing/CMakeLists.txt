@@ -44,6 +44,10 @@ precisiondvr_add_pvpython_test(NAME Python.profile_blend_modes SCRIPT "${precisi
 # shared/data).
 precisiondvr_add_pvpython_test(NAME Python.profile_shading SCRIPT "${precisiondvr_py}/test_profile_shading.py"
   LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The vtk-gpu profile crops as VTK's GPU mapper does (the real MRI part
+# skips, visibly, without shared/data).
+precisiondvr_add_pvpython_test(NAME Python.profile_cropping SCRIPT "${precisiondvr_py}/test_profile_cropping.py"
+  LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
 precisiondvr_add_pvpython_test(NAME Python.readers SCRIPT "${precisiondvr_py}/test_readers.py"

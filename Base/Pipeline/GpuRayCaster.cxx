@@ -447,7 +447,7 @@ class GpuRayLoop
 public:
   using V = typename Arith::Value;
   GpuRayLoop(const NumberFormat& f, const VolumeTexture& tex, const FunctionTables& tables, const GpuVolume& volume,
-    const RayModes& modes, const GpuLighting& lighting, const VolumeTexture* exactTex)
+    const RayModes& modes, const GpuLighting& lighting, const VolumeTexture* exactTex, const GpuCropping& cropping)
     : A(f)
     , Tex(tex)
     , Tables(tables)
@@ -474,6 +474,7 @@ public:
     }
     this->A.SetDouble(this->Scale, tex.Scale);
     this->A.SetDouble(this->Bias, tex.Bias);
+    this->SetUpCropping(cropping);
     // The shader lights Composite and Isosurface samples only.
     if (lighting.Shade && (modes.Blend == BlendMode::Composite || modes.Blend == BlendMode::Isosurface))
     {
@@ -546,6 +547,18 @@ public:
     Arith::SetZero(this->AccAlpha);
     Arith::SetZero(this->Sum);
     this->Counted = 0;
+    // l_firstValue = true; l_maxValue = vec4(0.0) (Maximum) or
+    // l_minValue = vec4(1.0) (Minimum); l_initialIndex = 0.
+    this->HasExtreme = false;
+    if (this->Blend == BlendMode::MinimumIntensity)
+    {
+      Arith::SetOne(this->Extreme);
+    }
+    else
+    {
+      Arith::SetZero(this->Extreme);
+    }
+    this->IsoIndex = 0;
     if (this->Shader)
     {
       this->Shader->StartRay(ray);
@@ -553,8 +566,12 @@ public:
     long long samples = 0;
     for (;;)
     {
-      this->Fetch();
-      this->Accumulate(samples == 0);
+      // A cropped sample (g_skip) is neither fetched nor blended.
+      if (!this->Cropping || this->InCroppedRegion())
+      {
+        this->Fetch();
+        this->Accumulate(samples == 0);
+      }
       ++samples;
       bool outside = false;
       for (int k = 0; k < 3; ++k)
@@ -597,6 +614,54 @@ private:
       this->A.Mul(this->Tmp, this->U, this->Scale);
       this->A.Add(this->U, this->Tmp, this->Bias);
     }
+  }
+
+  // in_croppingPlanes in texture space (CroppingInit): per plane
+  // RN(RN(M_kk * plane) + M_k3), the other terms exact zeros and w = 1.
+  void SetUpCropping(const GpuCropping& c)
+  {
+    this->Cropping = c.On;
+    this->CropFlags = c.Flags;
+    V scale = this->A.Make(), offset = this->A.Make();
+    for (int j = 0; j < 6; ++j)
+    {
+      this->A.Init(this->CropPlanes[j]);
+      this->A.SetDouble(scale, c.DatasetToTexture[j / 2][0]);
+      this->A.SetDouble(offset, c.DatasetToTexture[j / 2][1]);
+      this->A.SetDouble(this->Tmp, c.Planes[j]);
+      this->A.Mul(this->Tmp, scale, this->Tmp);
+      this->A.Add(this->CropPlanes[j], this->Tmp, offset);
+    }
+  }
+
+  // computeRegion(croppingPlanesTexture, g_dataPos) and its flag: per axis
+  // 1 below the lower plane, 2 from it to below the upper one, 3 from the
+  // upper one on (0 for a NaN position); region c0 + 3 (c1 - 1) + 9 (c2 - 1).
+  bool InCroppedRegion() const
+  {
+    int region = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const V& x = this->Pos[k];
+      const V& lo = this->CropPlanes[2 * k];
+      const V& hi = this->CropPlanes[2 * k + 1];
+      int c = 0;
+      if (!IsNan(x) && !IsNan(lo) && Arith::Cmp(x, lo) < 0)
+      {
+        c = 1;
+      }
+      else if (LessEqual(lo, x) && !IsNan(hi) && Arith::Cmp(x, hi) < 0)
+      {
+        c = 2;
+      }
+      else if (LessEqual(hi, x))
+      {
+        c = 3;
+      }
+      region += k == 0 ? c : (c - 1) * (k == 1 ? 3 : 9);
+    }
+    // in_croppingFlags[r] = bit r - 1 of the flags (r = 1..31), 0 otherwise.
+    return region >= 1 && region <= 31 && ((this->CropFlags >> (region - 1)) & 1) != 0;
   }
 
   // The table's opacity at coordinate x, into Alpha.
@@ -655,16 +720,18 @@ private:
         }
         break;
       case BlendMode::MaximumIntensity: // if (l_maxValue.w < scalar.x || l_firstValue)
-        if (first || Arith::Cmp(this->Extreme, this->U) < 0)
+        if (!this->HasExtreme || Arith::Cmp(this->Extreme, this->U) < 0)
         {
           Arith::Copy(this->Extreme, this->U);
         }
+        this->HasExtreme = true;
         break;
       case BlendMode::MinimumIntensity: // if (l_minValue.w > scalar.x || l_firstValue)
-        if (first || Arith::Cmp(this->Extreme, this->U) > 0)
+        if (!this->HasExtreme || Arith::Cmp(this->Extreme, this->U) > 0)
         {
           Arith::Copy(this->Extreme, this->U);
         }
+        this->HasExtreme = true;
         break;
       case BlendMode::AverageIntensity:
       {
@@ -783,6 +850,10 @@ private:
   V Extreme, Sum, Intensity, RangeLo, RangeWidth, AverageLo, AverageHi;
   std::vector<V> Iso; // l_normValues
   std::unique_ptr<GpuShader<Arith>> Shader; // Shade on: the shader's lighting
+  bool Cropping = false;
+  int CropFlags = 0;
+  V CropPlanes[6]; // croppingPlanesTexture
+  bool HasExtreme = false; // !l_firstValue
   int IsoIndex = 0;
   long long Counted = 0;
   double TexMin[3], TexMax[3];
@@ -793,7 +864,8 @@ template <class Arith>
 long long RenderRows(const GpuJob& job, const VolumeTexture& tex, const VolumeTexture* exactTex,
   const FunctionTables& tables, const BoxRasterizer& box, std::atomic<int>& nextRow, double* rgba, long long* hits)
 {
-  GpuRayLoop<Arith> loop(job.Profile.RayLoop, tex, tables, job.Volume, job.Modes, job.Lighting, exactTex);
+  GpuRayLoop<Arith> loop(
+    job.Profile.RayLoop, tex, tables, job.Volume, job.Modes, job.Lighting, exactTex, job.Cropping);
   long long samples = 0;
   for (int j = nextRow++; j < job.Height; j = nextRow++)
   {

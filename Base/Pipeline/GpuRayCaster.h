@@ -88,6 +88,22 @@ struct GpuLighting
   LightingSettings Exact;
 };
 
+// Cropping (vtkVolumeMapper's Cropping) as VTK's shader tests it: each
+// sample's texture position g_dataPos against the planes carried into
+// texture coordinates, a sample in a region whose flag is off skipped
+// (g_skip: not fetched, not blended, not counted).
+struct GpuCropping
+{
+  bool On = false;
+  // in_croppingPlanes: the region planes (x0, x1, y0, y1, z0, z1, data
+  // coordinates) clamped to the point bounds, as floats.
+  float Planes[6] = { 0, 1, 0, 1, 0, 1 };
+  // in_inverseTextureDatasetMatrix's diagonal and translation per axis (the
+  // shader's datasetToTextureMat * vec4(plane, 0, 0, 1) reads only these).
+  float DatasetToTexture[3][2] = { { 1, 0 }, { 1, 0 }, { 1, 0 } };
+  int Flags = 0x2000; // VTK's region flags: bit r - 1 keeps region r (1..27)
+};
+
 struct GpuJob
 {
   // Pixel rays, with GridGeometry::StepWorld the sample distance.
@@ -102,6 +118,7 @@ struct GpuJob
   // Nearest or linear sampling, the blend mode and what it reads.
   RayModes Modes;
   GpuLighting Lighting;
+  GpuCropping Cropping;
   int Width = 0;
   int Height = 0;
   int Threads = 0;

@@ -3,8 +3,8 @@ name, never ignored (issue 27, item 7).
 
 In a ParaView render view, each stock Volume setting that changes the stock
 Volume's image and that the Precision Volume does not compute yet (the
-Slice blend mode, cropping, a separate opacity array, the 2-D transfer
-function, volumetric scattering of a lit volume; Shade under the
+Slice blend mode, a separate opacity array, the 2-D transfer function,
+volumetric scattering of a lit volume; Shade and cropping under the
 vtk-fixed-point profile; Isosurface blending under the vtk-fixed-point
 profile, whose mapper does not render it) is set as a user would
 set it: the Precision Volume then draws nothing (the view is its
@@ -14,12 +14,13 @@ back, the image is bit for bit the one before. ParaView's Cubic
 interpolation (its default, which VTK 9.2 stores as Linear) is honoured.
 
 Through VTK alone: the mapper's Slice blend mode, Average Intensity under
-the vtk-fixed-point profile, cropping and a clipping plane under a renderer
-profile and a gradient opacity function make ComputeImage fail with the setting's name and a zero
-image (the other blend modes render, without a profile and under both;
-Nearest interpolation renders under both profiles); a renderer profile
-given a shaded property, or the fixed-point profile given Isosurface,
-refuses it too."""
+the vtk-fixed-point profile, cropping under the vtk-fixed-point profile, a
+clipping plane under a renderer profile and a gradient opacity function
+make ComputeImage fail with the setting's name and a zero image (the other
+blend modes render, without a profile and under both; Nearest
+interpolation renders under both profiles); the fixed-point profile given
+a shaded property or Isosurface refuses it too, the vtk-gpu profile lights
+the shaded property."""
 import os
 import tempfile
 
@@ -173,17 +174,21 @@ honoured("Isosurface blending under the vtk-gpu profile",
          {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-gpu"},
          {"BlendMode": "Composite", "RendererProfile": "idealized (the formats below)"})
 # Cropping is computed by the idealized pipeline (test_clipping_cropping,
-# test_matches_stock_volume), not yet by the renderer profiles, nor by the
-# precision study.
+# test_matches_stock_volume) and the vtk-gpu profile, not yet by the
+# vtk-fixed-point profile, nor by the precision study.
 honoured("Cropping without a profile", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5]}, {"UseCropping": 0})
 rep.UseCropping = 1
 rep.UpdatePropertyInformation()
 study = rep.GetPropertyValue("StudyRefusedSettings")
 check(study.startswith("Use Cropping: the precision study"), "Cropping: the study refuses it by name (%s)" % study)
 rep.UseCropping = 0
-refused("Cropping under a renderer profile", "Use Cropping",
-        {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5], "RendererProfile": "vtk-gpu"},
+refused("Cropping under the vtk-fixed-point profile", "Use Cropping",
+        {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5], "RendererProfile": "vtk-fixed-point"},
         {"UseCropping": 0, "RendererProfile": "idealized (the formats below)"})
+# The vtk-gpu profile crops as VTK's GPU mapper does (test_profile_cropping).
+honoured("Cropping under the vtk-gpu profile", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5],
+                                                "RendererProfile": "vtk-gpu"},
+         {"UseCropping": 0, "RendererProfile": "idealized (the formats below)"})
 refused("a separate opacity array", "Use Separate Opacity Array",
         {"UseSeparateOpacityArray": 1, "OpacityArrayName": ["POINTS", "RTData"]}, {"UseSeparateOpacityArray": 0},
         stock_differs=False)
@@ -231,8 +236,8 @@ vtk_refusal("average intensity under the vtk-fixed-point profile", "Blend Mode A
             lambda m, p: (m.SetBlendMode(3), m.GetRenderSettings().SetRendererProfile("vtk-fixed-point")))
 vtk_refusal("slice", "Blend Mode Slice", lambda m, p: m.SetBlendModeToSlice())
 vtk_refusal("an unknown blend mode", "Blend Mode 9", lambda m, p: m.SetBlendMode(9))
-vtk_refusal("cropping under a renderer profile", "Use Cropping",
-            lambda m, p: (m.CroppingOn(), m.GetRenderSettings().SetRendererProfile("vtk-gpu")))
+vtk_refusal("cropping under the vtk-fixed-point profile", "Use Cropping",
+            lambda m, p: (m.CroppingOn(), m.GetRenderSettings().SetRendererProfile("vtk-fixed-point")))
 
 
 def add_plane(m, p):
