@@ -68,8 +68,8 @@ SupportedSettings SupportedSettings::IdealizedPipeline()
 SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
 {
   SupportedSettings s;
-  s.ShadeRefusal = "the renderer profiles emulate unlit rendering only, as yet (lighting: gradients and the view's lights)";
-  s.CroppingRefusal = "the renderer profiles do not emulate cropping yet";
+  s.ShadeRefusal = "this renderer profile emulates unlit rendering only, as yet (lighting: gradients and the view's lights)";
+  s.CroppingRefusal = "this renderer profile does not emulate cropping yet";
   s.ClippingRefusal = "the renderer profiles do not emulate clipping planes yet";
   pipeline::PipelineProfile resolved;
   std::string unknown;
@@ -81,6 +81,13 @@ SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
       s.BlendModeRefusals[mode] = unknown;
     }
     return s;
+  }
+  // vtk-gpu lights as VTK's GPU mapper does (docs/audit.md); the
+  // fixed-point emulation is unlit as yet.
+  if (resolved.Renderer == pipeline::PipelineProfile::Family::VtkGpu)
+  {
+    s.ShadeRefusal.clear();
+    s.CroppingRefusal.clear(); // a test per sample in texture space, as VTK's shader crops
   }
   // Both emulations sample Nearest as their mapper does; the blend modes
   // differ between the mappers.

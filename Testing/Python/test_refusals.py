@@ -3,10 +3,10 @@ name, never ignored (issue 27, item 7).
 
 In a ParaView render view, each stock Volume setting that changes the stock
 Volume's image and that the Precision Volume does not compute yet (the
-Slice blend mode, cropping, a separate opacity array, the 2-D transfer
-function, volumetric scattering of a lit volume; Shade under a renderer
-profile; Isosurface blending under the vtk-fixed-point profile, whose
-mapper does not render it) is set as a user would
+Slice blend mode, a separate opacity array, the 2-D transfer function,
+volumetric scattering of a lit volume; Shade and cropping under the
+vtk-fixed-point profile; Isosurface blending under the vtk-fixed-point
+profile, whose mapper does not render it) is set as a user would
 set it: the Precision Volume then draws nothing (the view is its
 background), its render error says "not drawn" and names the setting, and
 the representation's RefusedSettings (the panel's line) names it too. Set
@@ -14,12 +14,13 @@ back, the image is bit for bit the one before. ParaView's Cubic
 interpolation (its default, which VTK 9.2 stores as Linear) is honoured.
 
 Through VTK alone: the mapper's Slice blend mode, Average Intensity under
-the vtk-fixed-point profile, cropping and a clipping plane under a renderer
-profile and a gradient opacity function make ComputeImage fail with the setting's name and a zero
-image (the other blend modes render, without a profile and under both;
-Nearest interpolation renders under both profiles); a renderer profile
-given a shaded property, or the fixed-point profile given Isosurface,
-refuses it too."""
+the vtk-fixed-point profile, cropping under the vtk-fixed-point profile, a
+clipping plane under a renderer profile and a gradient opacity function
+make ComputeImage fail with the setting's name and a zero image (the other
+blend modes render, without a profile and under both; Nearest
+interpolation renders under both profiles); the fixed-point profile given
+a shaded property or Isosurface refuses it too, the vtk-gpu profile lights
+the shaded property."""
 import os
 import tempfile
 
@@ -111,10 +112,12 @@ def refused(label, name, settings, restore, stock_differs=True):
 
 
 # Shade is computed by the idealized pipeline (test_matches_stock_volume,
-# test_shading) but not yet by the renderer profiles, and the stock Volume's
-# volumetric scattering of a lit volume not at all.
-refused("Shade under a renderer profile", "Shade",
-        {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0, "RendererProfile": "vtk-gpu"},
+# test_shading) and the vtk-gpu profile (test_profile_shading), not yet by
+# the vtk-fixed-point profile, and the stock Volume's volumetric scattering
+# of a lit volume not at all.
+refused("Shade under the vtk-fixed-point profile", "Shade",
+        {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0,
+         "RendererProfile": "vtk-fixed-point"},
         {"Shade": 0, "RendererProfile": "idealized (the formats below)"})
 refused("volumetric scattering of a lit volume", "Volumetric Scattering Blending",
         {"Shade": 1, "VolumetricScatteringBlending": 0.5}, {"Shade": 0, "VolumetricScatteringBlending": 0.0})
@@ -168,12 +171,15 @@ for name in ("vtk-gpu", "vtk-fixed-point"):
     honoured("Nearest interpolation under the %s profile" % name,
              {"InterpolationType": "Nearest", "RendererProfile": name},
              {"InterpolationType": "Cubic", "RendererProfile": "idealized (the formats below)"})
+honoured("Shade under the vtk-gpu profile (the view's light kit)",
+         {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0, "RendererProfile": "vtk-gpu"},
+         {"Shade": 0, "RendererProfile": "idealized (the formats below)"})
 honoured("Isosurface blending under the vtk-gpu profile",
          {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-gpu"},
          {"BlendMode": "Composite", "RendererProfile": "idealized (the formats below)"})
 # Cropping is computed by the idealized pipeline (test_clipping_cropping,
-# test_matches_stock_volume) and rendered by the precision study, not yet
-# by the renderer profiles, nor by the audit.
+# test_matches_stock_volume), rendered by the precision study and by the
+# vtk-gpu profile; not yet by the vtk-fixed-point profile, nor by the audit.
 honoured("Cropping without a profile", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5]}, {"UseCropping": 0})
 rep.UseCropping = 1
 rep.UpdatePropertyInformation()
@@ -182,9 +188,13 @@ audit = rep.GetPropertyValue("AuditRefusedSettings")
 check(study == "", "Cropping: the study refuses nothing (%s)" % study)
 check(audit.startswith("Use Cropping: the audit"), "Cropping: the audit refuses it by name (%s)" % audit)
 rep.UseCropping = 0
-refused("Cropping under a renderer profile", "Use Cropping",
-        {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5], "RendererProfile": "vtk-gpu"},
+refused("Cropping under the vtk-fixed-point profile", "Use Cropping",
+        {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5], "RendererProfile": "vtk-fixed-point"},
         {"UseCropping": 0, "RendererProfile": "idealized (the formats below)"})
+# The vtk-gpu profile crops as VTK's GPU mapper does (test_profile_cropping).
+honoured("Cropping under the vtk-gpu profile", {"UseCropping": 1, "CroppingScale": [0.5, 0.5, 0.5],
+                                                "RendererProfile": "vtk-gpu"},
+         {"UseCropping": 0, "RendererProfile": "idealized (the formats below)"})
 refused("a separate opacity array", "Use Separate Opacity Array",
         {"UseSeparateOpacityArray": 1, "OpacityArrayName": ["POINTS", "RTData"]}, {"UseSeparateOpacityArray": 0},
         stock_differs=False)
@@ -232,8 +242,8 @@ vtk_refusal("average intensity under the vtk-fixed-point profile", "Blend Mode A
             lambda m, p: (m.SetBlendMode(3), m.GetRenderSettings().SetRendererProfile("vtk-fixed-point")))
 vtk_refusal("slice", "Blend Mode Slice", lambda m, p: m.SetBlendModeToSlice())
 vtk_refusal("an unknown blend mode", "Blend Mode 9", lambda m, p: m.SetBlendMode(9))
-vtk_refusal("cropping under a renderer profile", "Use Cropping",
-            lambda m, p: (m.CroppingOn(), m.GetRenderSettings().SetRendererProfile("vtk-gpu")))
+vtk_refusal("cropping under the vtk-fixed-point profile", "Use Cropping",
+            lambda m, p: (m.CroppingOn(), m.GetRenderSettings().SetRendererProfile("vtk-fixed-point")))
 
 
 def add_plane(m, p):
@@ -283,13 +293,23 @@ volume.GetProperty().GetGradientOpacity()
 check(volume.GetProperty().HasGradientOpacity() and m.ComputeImage(volume, R.default_camera(image), 32, 32),
       "VTK: the default constant-1 gradient opacity is honoured (%s)" % m.GetLastError())
 
-# A renderer profile on a shaded property.
+# The renderer profiles on a shaded property: vtk-gpu lights it (another
+# image than the unlit one), vtk-fixed-point refuses it by name.
+# (VTK's GPU mapper tables RGB colour: the blend-mode tests' RGB ramp.)
 profile = PR.vtkPipelineProfileRenderer()
 profile.SetProfile("vtk-gpu")
-shaded = R.make_volume(image, op, col, {})[0].GetProperty()
+unlit_property = harness.blend_scene_property(*image.GetPointData().GetScalars().GetRange())
+check(profile.ComputeImage(image, unlit_property, R.default_camera(image), 32, 32),
+      "the vtk-gpu profile renders the unlit property (%s)" % profile.GetLastError())
+unlit = R.to_numpy(profile.GetOutputImage()).copy()
+shaded = harness.blend_scene_property(*image.GetPointData().GetScalars().GetRange())
 shaded.ShadeOn()
+check(profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32)
+      and not np.array_equal(R.to_numpy(profile.GetOutputImage()), unlit),
+      "the vtk-gpu profile lights a shaded property: another image (%s)" % profile.GetLastError())
+profile.SetProfile("vtk-fixed-point")
 check(not profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32) and "Shade" in profile.GetLastError(),
-      "a renderer profile refuses a shaded property (%s)" % profile.GetLastError())
+      "the vtk-fixed-point profile refuses a shaded property (%s)" % profile.GetLastError())
 # The fixed-point profile given a blend mode its mapper does not render.
 profile.SetProfile("vtk-fixed-point")
 profile.SetBlendMode(5)
