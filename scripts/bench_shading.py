@@ -9,7 +9,7 @@ mapper settings, camera and sampling, and prints the seconds (the best of
 unlit measured in this run. Issue 27's target: a lit p = 24 still frame with
 the light kit costs at most 3x an unlit one.
 
-  scripts/bench_shading.sh [--scenes marschner-lobb-40 head-mr] [--p 24 53]
+  scripts/bench_shading.sh [--scenes marschner-lobb-40 head-mr] [--p 24 53] [--formats fp32 fp16]
                            [--size 250] [--s 2] [--tf transparent] [--json FILE]
 """
 import argparse
@@ -25,7 +25,9 @@ from precisiondvr import transfer_function as TF
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("--scenes", nargs="+", default=["marschner-lobb-40", "marschner-lobb-128", "head-mr"],
                 help="marschner-lobb-N (built in) or a data set name of precision-dvr data")
-ap.add_argument("--p", type=int, nargs="+", default=[24, 53])
+ap.add_argument("--p", type=int, nargs="*", default=[24, 53])
+ap.add_argument("--formats", nargs="*", default=[],
+                help="named formats to bench as well (fp32: float lanes, fp16: float lanes rounded to p)")
 ap.add_argument("--size", type=int, default=250)
 ap.add_argument("--s", type=float, default=2.0)
 ap.add_argument("--threads", type=int, default=0, help="0: every core")
@@ -79,14 +81,15 @@ for name in args.scenes:
     op, col = TF.build(TF.load(args.tf), image.GetPointData().GetScalars().GetRange(), grey=False)
     cam = R.default_camera(image)
     kit = light_kit(cam)
-    for p in args.p:
-        settings = {"Precision": p, "SamplesPerVoxel": args.s}
+    for p in list(args.p) + list(args.formats):
+        settings = ({"Format": p, "SamplesPerVoxel": args.s} if isinstance(p, str)
+                    else {"Precision": p, "SamplesPerVoxel": args.s})
         unlit, samples = seconds(image, op, col, cam, settings, False, None)
         head, _ = seconds(image, op, col, cam, settings, True, None)
         lit, _ = seconds(image, op, col, cam, settings, True, kit)
         rows.append({"scene": name, "p": p, "unlit": unlit, "headlight": head, "light_kit": lit,
                      "samples": samples})
-        print("%-20s %4d %10.3f %12.3f %14.3f %9.2fx %9.2fx" % (name, p, unlit, head, lit, head / unlit, lit / unlit))
+        print("%-20s %4s %10.3f %12.3f %14.3f %9.2fx %9.2fx" % (name, p, unlit, head, lit, head / unlit, lit / unlit))
 if args.json:
     with open(args.json, "w") as f:
         json.dump(rows, f, indent=1)
