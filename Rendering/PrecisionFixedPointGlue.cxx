@@ -4,6 +4,8 @@
 #include "vtkColorTransferFunction.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkPiecewiseFunction.h"
@@ -168,6 +170,14 @@ std::string FixedPointJobFromVTK(vtkImageData* image, vtkVolumeProperty* propert
   }
   job->Kind = KindOf(scalars->GetDataType());
   job->DoubleScalars = scalars->GetDataType() == VTK_DOUBLE;
+  // ComputeGradients: the threaded integer estimator for these four types
+  // only (VTK_SIGNED_CHAR takes the generic one).
+  const int type = scalars->GetDataType();
+  job->GradientEstimator = type == VTK_UNSIGNED_CHAR || type == VTK_CHAR || type == VTK_UNSIGNED_SHORT ||
+      type == VTK_SHORT
+    ? FixedPointGradientEstimator::IntegerSlabs
+    : FixedPointGradientEstimator::Generic;
+  job->GradientThreads = 1;
   job->Voxels.resize(static_cast<size_t>(n));
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -179,6 +189,55 @@ std::string FixedPointJobFromVTK(vtkImageData* image, vtkVolumeProperty* propert
   job->Height = height;
   ComputeMatrices(image, camera, width, height, job);
   return FillTables(property, job);
+}
+
+std::string FixedPointLightingFromVTK(
+  vtkVolumeProperty* property, vtkCamera* camera, vtkLightCollection* lights, FixedPointLighting* lighting)
+{
+  *lighting = FixedPointLighting();
+  if (!property || !camera)
+  {
+    return "the fixed-point emulation's lighting needs a volume property and a camera";
+  }
+  lighting->Shade = property->GetShade(0) != 0;
+  lighting->Ambient = property->GetAmbient(0);
+  lighting->Diffuse = property->GetDiffuse(0);
+  lighting->Specular = property->GetSpecular(0);
+  lighting->SpecularPower = property->GetSpecularPower(0);
+  lighting->TwoSided = true;
+  camera->GetPosition(lighting->CameraPosition);
+  camera->GetFocalPoint(lighting->CameraFocalPoint);
+  if (!lights || lights->GetNumberOfItems() == 0)
+  {
+    // vtkRenderer::CreateLight's headlight, placed on the camera.
+    FixedPointLight headlight;
+    camera->GetPosition(headlight.Position);
+    camera->GetFocalPoint(headlight.FocalPoint);
+    lighting->Lights.push_back(headlight);
+    return "";
+  }
+  vtkCollectionSimpleIterator it;
+  lights->InitTraversal(it);
+  while (vtkLight* light = lights->GetNextLight(it))
+  {
+    if (!light->GetSwitch())
+    {
+      continue;
+    }
+    FixedPointLight l;
+    light->GetTransformedPosition(l.Position);
+    light->GetTransformedFocalPoint(l.FocalPoint);
+    light->GetAmbientColor(l.AmbientColor);
+    light->GetDiffuseColor(l.DiffuseColor);
+    light->GetSpecularColor(l.SpecularColor);
+    l.Intensity = light->GetIntensity();
+    lighting->Lights.push_back(l);
+  }
+  if (lighting->Lights.empty() && lighting->Shade)
+  {
+    return "Shade with every light switched off: VTK's fixed-point mapper builds no shading table then";
+  }
+  return "";
 }
 
 } // namespace pipeline

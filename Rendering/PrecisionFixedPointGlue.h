@@ -9,6 +9,7 @@
 
 class vtkCamera;
 class vtkImageData;
+class vtkLightCollection;
 class vtkVolumeProperty;
 
 namespace pdvr
@@ -21,10 +22,19 @@ namespace pipeline
 // AutoAdjustSampleDistances off and SampleDistance = sampleDistance (world
 // units), ImageSampleDistance 1, linear interpolation, no shading: the data
 // range (GetRange), the transfer-function tables (GetTable over that range,
-// as many entries as the mapper takes), and the matrices of
-// ComputeMatrices (vtkCamera, vtkTransform, vtkMatrix4x4, in double).
-// Returns "" or a message naming the problem.
+// as many entries as the mapper takes), the matrices of ComputeMatrices
+// (vtkCamera, vtkTransform, vtkMatrix4x4, in double), and the gradient
+// estimator the scalar type selects (with one thread, as the audit's real
+// renderer runs the mapper). Returns "" or a message naming the problem.
 std::string FixedPointJobFromVTK(vtkImageData* image, vtkVolumeProperty* property,
   vtkCamera* camera, int width, int height, double sampleDistance, FixedPointJob* job);
+// Shade and what vtkEncodedGradientShader reads for it: the property's
+// material (component 0), the camera, and the renderer's switched-on lights
+// as placed for this camera (vtkRenderer::UpdateLightsGeometryToFollowCamera
+// done); lights null or empty: the headlight a vtkRenderer creates for
+// itself. A collection whose every light is off is refused (the mapper
+// would build no table). Two-sided lighting on (vtkRenderer's default).
+std::string FixedPointLightingFromVTK(
+  vtkVolumeProperty* property, vtkCamera* camera, vtkLightCollection* lights, FixedPointLighting* lighting);
 }
 }

@@ -18,7 +18,7 @@ namespace vtkglue
 
 std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
   vtkCamera* camera, int width, int height, double sampleDistance, int blendMode, const double averageRange[2],
-  double* rgba, RenderStatistics* stats)
+  vtkLightCollection* lights, double* rgba, RenderStatistics* stats)
 {
   vtkNew<vtkPipelineProfileRenderer> renderer;
   renderer->SetProfile(settings.RendererProfile.c_str());
@@ -26,6 +26,7 @@ std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* inp
   renderer->SetSampleDistance(sampleDistance);
   renderer->SetBlendMode(blendMode);
   renderer->SetAverageIPScalarRange(averageRange[0], averageRange[1]);
+  renderer->SetLights(lights);
   if (!renderer->ComputeImage(input, property, camera, width, height))
   {
     return "profile " + settings.RendererProfile + ": " + renderer->GetLastError();

@@ -9,6 +9,7 @@
 
 class vtkCamera;
 class vtkImageData;
+class vtkLightCollection;
 class vtkVolumeProperty;
 
 namespace pdvr
@@ -22,10 +23,11 @@ namespace vtkglue
 // Fills rgba (width x height premultiplied RGBA doubles) and stats' time
 // and samples; empty on success, else "profile NAME: why" (rgba untouched).
 // blendMode and averageRange are the mapper's (vtkVolumeMapper's
-// numbering, AverageIPScalarRange).
+// numbering, AverageIPScalarRange); lights: the renderer's, as placed for
+// the camera (null: the headlight), for a Shade the profile computes.
 std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
   vtkCamera* camera, int width, int height, double sampleDistance, int blendMode, const double averageRange[2],
-  double* rgba, RenderStatistics* stats);
+  vtkLightCollection* lights, double* rgba, RenderStatistics* stats);
 
 } // namespace vtkglue
 } // namespace pdvr

@@ -82,6 +82,12 @@ SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
     }
     return s;
   }
+  // The fixed-point profile shades as its mapper does (encoded normals and
+  // shading tables, FixedPointRayCaster.h); the GPU profile does not yet.
+  if (resolved.Renderer == pipeline::PipelineProfile::Family::VtkFixedPoint)
+  {
+    s.ShadeRefusal.clear();
+  }
   // Both emulations sample Nearest as their mapper does; the blend modes
   // differ between the mappers.
   for (int mode = vtkVolumeMapper::COMPOSITE_BLEND; mode <= vtkVolumeMapper::ISOSURFACE_BLEND; ++mode)

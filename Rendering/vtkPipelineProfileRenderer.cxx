@@ -13,6 +13,7 @@
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkImageData.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -88,6 +89,20 @@ void vtkPipelineProfileRenderer::SetJitterTable(vtkDataArray* values)
     }
   }
   this->Modified();
+}
+
+void vtkPipelineProfileRenderer::SetLights(vtkLightCollection* lights)
+{
+  if (this->Lights != lights)
+  {
+    this->Lights = lights;
+    this->Modified();
+  }
+}
+
+vtkLightCollection* vtkPipelineProfileRenderer::GetLights()
+{
+  return this->Lights;
 }
 
 vtkImageData* vtkPipelineProfileRenderer::GetOutputImage()
@@ -297,6 +312,10 @@ bool vtkPipelineProfileRenderer::RenderFixedPoint(vtkImageData* image, vtkVolume
   if (err.empty())
   {
     err = pp::FixedPointJobFromVTK(image, property, camera, width, height, in.SampleDistance, &job);
+  }
+  if (err.empty())
+  {
+    err = pp::FixedPointLightingFromVTK(property, camera, this->Lights, &job.Lighting);
   }
   if (err.empty() && stages.ExactTables)
   {

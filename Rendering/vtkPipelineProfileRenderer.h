@@ -19,6 +19,7 @@
 #include "PrecisionDVRRenderingModule.h"
 #include "vtkNew.h"
 #include "vtkObject.h"
+#include "vtkSmartPointer.h"
 
 #include <string>
 #include <vector>
@@ -26,6 +27,7 @@
 class vtkCamera;
 class vtkDataArray;
 class vtkImageData;
+class vtkLightCollection;
 class vtkVolumeProperty;
 
 class PRECISIONDVRRENDERING_EXPORT vtkPipelineProfileRenderer : public vtkObject
@@ -86,6 +88,15 @@ public:
   ///@}
 
   /**
+   * The lights of a shaded scene (the property's Shade), as the view's
+   * renderer has them placed for the camera (precisiondvr.render's
+   * scene_lights); null (default) or empty: the headlight a vtkRenderer
+   * creates for itself. Profiles that do not compute Shade refuse it.
+   */
+  void SetLights(vtkLightCollection* lights);
+  vtkLightCollection* GetLights();
+
+  /**
    * The volume (point scalars, one component) and its property (opacity and
    * RGB colour of component 0, the scalar opacity unit distance, the
    * interpolation type, the iso-values) seen by the camera, width x height
@@ -126,6 +137,7 @@ private:
   double AverageIPScalarRange[2] = { VTK_DOUBLE_MIN, VTK_DOUBLE_MAX };
   std::vector<float> Jitter;
   int WindowOffset[2] = { 0, 0 };
+  vtkSmartPointer<vtkLightCollection> Lights;
   vtkNew<vtkImageData> Output;
   std::string LastError;
   std::string LastDescription;

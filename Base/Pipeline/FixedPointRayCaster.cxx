@@ -132,6 +132,41 @@ void PixelValue(const uint32_t color[3], uint16_t remaining, uint16_t out[4])
   out[3] = static_cast<uint16_t>(~static_cast<uint32_t>(remaining) & Mask);
 }
 
+namespace
+{
+void ApplyShading(uint32_t diffuse, uint32_t specular, int c, uint16_t tmp[4])
+{
+  tmp[c] = static_cast<uint16_t>((diffuse * tmp[c] + 0x7fff) >> Shift);
+  tmp[c] = static_cast<uint16_t>(tmp[c] + ((specular * tmp[3] + 0x7fff) >> Shift));
+}
+} // namespace
+
+void ShadeSample(const FixedPointShadingTables& tables, const uint32_t normals[8], const uint32_t pos[3],
+  uint16_t tmp[4])
+{
+  uint32_t w[8];
+  Weights(pos, w);
+  for (int c = 0; c < 3; ++c)
+  {
+    uint32_t diffuse = 0, specular = 0;
+    for (int k = 0; k < 8; ++k)
+    {
+      diffuse += tables.Diffuse[3 * static_cast<size_t>(normals[k]) + c] * w[k];
+      specular += tables.Specular[3 * static_cast<size_t>(normals[k]) + c] * w[k];
+    }
+    ApplyShading((0x7fff + diffuse) >> Shift, (0x7fff + specular) >> Shift, c, tmp);
+  }
+}
+
+void ShadeSampleNearest(const FixedPointShadingTables& tables, uint32_t normal, uint16_t tmp[4])
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    ApplyShading(tables.Diffuse[3 * static_cast<size_t>(normal) + c],
+      tables.Specular[3 * static_cast<size_t>(normal) + c], c, tmp);
+  }
+}
+
 } // namespace fixedpoint
 
 std::string FixedPointTableLayoutFor(

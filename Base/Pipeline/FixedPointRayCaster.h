@@ -1,9 +1,10 @@
 // A CPU emulation of VTK 9.2's vtkFixedPointVolumeRayCastMapper (the one in
 // ParaView 5.11), VTK-free and bit-faithful: one-component point scalars,
 // the blend modes the mapper renders (Composite and Additive through its
-// composite helper, Maximum and Minimum Intensity through its MIP helper),
-// trilinear or nearest interpolation, no shading, no cropping or clipping
-// planes, ImageSampleDistance 1, one volume with an identity matrix. It
+// composite helper, or with Shade its composite shade helper; Maximum and
+// Minimum Intensity through its MIP helper, which never shades),
+// trilinear or nearest interpolation, no gradient opacity, no cropping or
+// clipping planes, ImageSampleDistance 1, one volume with an identity matrix. It
 // reproduces the mapper's float ray setup, its 15-bit fixed-point
 // positions, weights, tables and compositing, its space leaping over 4-voxel
 // blocks, its row bounds, and the display of its 16-bit image (a GL_RGBA16
@@ -17,6 +18,8 @@
 // to float where the mapper rounds them.
 #pragma once
 
+#include "EncodedGradientShading.h"
+#include "FixedPointNormals.h"
 #include "PipelineProfile.h"
 #include "RayModes.h"
 #include "TransferFunction.h"
@@ -77,8 +80,8 @@ struct FixedPointStages
   // The pixels the row bounds never cast stay 0 (ray geometry).
   bool FloatOutput = false;
   // Any stage of the ray loop (not only the output) is exact. (The exact
-  // loop stages exist for Composite blending with trilinear interpolation
-  // only; other modes refuse them.)
+  // loop stages exist for unshaded Composite blending with trilinear
+  // interpolation only; other modes and Shade refuse them.)
   bool AnyInLoop() const { return ExactTables || ExactScalars || ExactArithmetic; }
 };
 
@@ -120,6 +123,20 @@ struct FixedPointJob
   FixedPointStages Stages;
   // The transfer functions (data units), needed by Stages.ExactTables only.
   const TransferFunctions* Functions = nullptr;
+  // Shade: the lights and material of the shading tables, and how the
+  // mapper estimates the normals (its estimator by scalar type, and its
+  // thread count, which splits the integer estimator's slices into slabs).
+  // Read under Composite and Additive blending only: the MIP helper does
+  // not shade.
+  FixedPointLighting Lighting;
+  FixedPointGradientEstimator GradientEstimator = FixedPointGradientEstimator::IntegerSlabs;
+  int GradientThreads = 1;
+  // Whether this job's loop shades (Shade, and a blend mode of the
+  // composite helpers).
+  bool Shaded() const
+  {
+    return this->Lighting.Shade && (this->Modes.Blend == BlendMode::Composite || this->Modes.Blend == BlendMode::Additive);
+  }
 };
 
 // The fixed-point tables (ColorTable 3*32768 entries of 0..32767, not
@@ -200,6 +217,17 @@ bool Composite(uint32_t color[3], uint16_t* remaining, const uint16_t sample[3],
 void ExtremePixel(const FixedPointTables& tables, uint16_t index, uint16_t out[4]);
 // The pixel written from the accumulated colour and remaining opacity.
 void PixelValue(const uint32_t color[3], uint16_t remaining, uint16_t out[4]);
+// The composite shade helper's shading of a premultiplied sample tmp (rgb,
+// opacity tmp[3]): VTKKWRCHelper_InterpolateShading, the 8 corners'
+// diffuse and specular entries (normals[k]: corner k's encoded normal, the
+// corner order of Weights) interpolated with the sample's weights, then
+// rgb = diffuse x rgb + specular x opacity, each rounded as (a b + 0x7fff)
+// >> 15, the sum kept in 16 bits (as the helper's unsigned short).
+void ShadeSample(const FixedPointShadingTables& tables, const uint32_t normals[8], const uint32_t pos[3],
+  uint16_t tmp[4]);
+// The nearest-neighbour helpers' VTKKWRCHelper_LookupShading: the same with
+// the voxel's one normal.
+void ShadeSampleNearest(const FixedPointShadingTables& tables, uint32_t normal, uint16_t tmp[4]);
 } // namespace fixedpoint
 
 } // namespace pipeline

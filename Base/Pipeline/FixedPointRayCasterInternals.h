@@ -76,6 +76,9 @@ struct FixedPointRayScene
   FixedPointSpaceLeap Leap;
   fixedpoint::RayGeometry Geometry;
   double Factor = 1.0; // the opacity correction's exponent, sample / unit distance
+  // Shaded jobs only: each voxel's encoded normal and the shading tables.
+  std::vector<uint16_t> Normals;
+  FixedPointShadingTables Shading;
 };
 
 // FixedPointRayCasterStages.cxx: the ray loop with Job->Stages' exact

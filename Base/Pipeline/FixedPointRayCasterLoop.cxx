@@ -215,6 +215,10 @@ public:
     {
       this->Corners[c] = this->S.Index[base + offset[c]];
     }
+    for (int c = 0; !this->S.Normals.empty() && c < 8; ++c)
+    {
+      this->NormalCorners[c] = this->S.Normals[base + offset[c]];
+    }
     return true;
   }
   // ShiftVectorDown: the voxel a nearest-neighbour helper reads (pos >> 15
@@ -228,6 +232,7 @@ public:
   uint32_t Pos[3];
   size_t Block = 0;
   uint32_t Corners[8] = { 0 };
+  uint32_t NormalCorners[8] = { 0 }; // shaded scenes: the cell's encoded normals
 
 private:
   const RayScene& S;
@@ -325,6 +330,112 @@ void CastNearestRay(const RayScene& s, int x, int y, uint16_t out[4])
     }
     const uint32_t val = static_cast<uint16_t>(s.Index[voxel]);
     if (!CompositeSample(s, val, color, &remaining))
+    {
+      break;
+    }
+  }
+  fixedpoint::PixelValue(color, remaining, out);
+}
+
+// One sample of the composite shade helper, table index val: as
+// CompositeSample, with the sample's colour shaded before it is blended
+// (nearest: the voxel's normal; trilinear: the cell's 8 normals at the
+// sample's weights).
+bool ShadedSample(const RayScene& s, uint32_t val, const FixedPointMarch* cell, size_t voxel, uint32_t color[3],
+  uint16_t* remaining)
+{
+  uint16_t tmp[4];
+  tmp[3] = s.Tables.Opacity[val];
+  if (!tmp[3])
+  {
+    return true;
+  }
+  fixedpoint::Premultiply(&s.Tables.Color[3 * static_cast<size_t>(val)], tmp[3], tmp);
+  if (cell)
+  {
+    fixedpoint::ShadeSample(s.Shading, cell->NormalCorners, cell->Pos, tmp);
+  }
+  else
+  {
+    fixedpoint::ShadeSampleNearest(s.Shading, s.Normals[voxel], tmp);
+  }
+  return fixedpoint::Composite(color, remaining, tmp, tmp[3]);
+}
+
+// One ray of the composite shade helper's one-component trilinear loops
+// (vtkFixedPointCompositeShadeHelperGenerateImageOne[Simple]Trilin): the
+// unshaded loop's samples, each shaded.
+void CastShadedRay(const RayScene& s, int x, int y, uint16_t out[4])
+{
+  uint32_t pos[3], dir[3], numSteps;
+  fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
+  std::fill(out, out + 4, 0);
+  if (numSteps == 0)
+  {
+    return;
+  }
+  FixedPointMarch m(s, pos, dir);
+  bool blockValid = false;
+  uint32_t color[3] = { 0, 0, 0 };
+  uint16_t remaining = 0x7fff;
+  for (uint32_t k = 0; k < numSteps; ++k)
+  {
+    if (k)
+    {
+      m.Step();
+    }
+    if (m.EnteredBlock())
+    {
+      blockValid = s.Leap.Flag[m.Block] != 0;
+    }
+    if (!blockValid)
+    {
+      continue;
+    }
+    m.LoadCell();
+    const uint16_t val = fixedpoint::Interpolate(m.Corners, m.Pos);
+    if (!ShadedSample(s, val, &m, 0, color, &remaining))
+    {
+      break;
+    }
+  }
+  fixedpoint::PixelValue(color, remaining, out);
+}
+
+// One ray of the composite shade helper's nearest-neighbour loops
+// (...OneSimpleNN, ...OneNN): CastNearestRay's samples (the last one
+// repeating the one before), each shaded with its voxel's normal.
+void CastShadedNearestRay(const RayScene& s, int x, int y, uint16_t out[4])
+{
+  uint32_t pos[3], dir[3], numSteps;
+  fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
+  std::fill(out, out + 4, 0);
+  if (numSteps == 0)
+  {
+    return;
+  }
+  FixedPointMarch m(s, pos, dir);
+  size_t voxel = m.Voxel();
+  bool blockValid = false;
+  uint32_t color[3] = { 0, 0, 0 };
+  uint16_t remaining = 0x7fff;
+  for (uint32_t k = 0; k < numSteps; ++k)
+  {
+    if (k && k < numSteps - 1)
+    {
+      m.Step();
+      voxel = m.Voxel();
+    }
+    if (m.EnteredBlock())
+    {
+      blockValid = s.Leap.Flag[m.Block] != 0;
+    }
+    if (!blockValid)
+    {
+      continue;
+    }
+    const uint32_t val = static_cast<uint16_t>(s.Index[voxel]);
+    if (!ShadedSample(s, val, nullptr, voxel, color, &remaining))
     {
       break;
     }
@@ -452,6 +563,10 @@ void CastModesRay(const RayScene& s, int x, int y, uint16_t out[4])
     const bool minimum = modes.Blend == BlendMode::MinimumIntensity;
     return nearest ? CastExtremeNearestRay(s, x, y, minimum, out) : CastExtremeRay(s, x, y, minimum, out);
   }
+  if (s.Job->Shaded())
+  {
+    return nearest ? CastShadedNearestRay(s, x, y, out) : CastShadedRay(s, x, y, out);
+  }
   return nearest ? CastNearestRay(s, x, y, out) : CastRay(s, x, y, out);
 }
 
@@ -498,6 +613,25 @@ std::string RenderFixedPointRayImage(const FixedPointJob& job, FixedPointImage* 
   if (!error.empty())
   {
     return error;
+  }
+  if (job.Shaded())
+  {
+    error = CheckFixedPointLighting(job.Lighting);
+    if (!error.empty())
+    {
+      return error;
+    }
+    FixedPointGradientJob gradients;
+    gradients.Voxels = &job.Voxels;
+    std::copy(job.Dimensions, job.Dimensions + 3, gradients.Dimensions);
+    std::copy(job.Spacing, job.Spacing + 3, gradients.Spacing);
+    std::copy(job.Range, job.Range + 2, gradients.Range);
+    gradients.Estimator = job.GradientEstimator;
+    gradients.Threads = job.GradientThreads;
+    EncodeFixedPointNormals(gradients, &s.Normals);
+    EncodedShadingTables shading;
+    BuildEncodedShadingTables(job.Lighting, &shading);
+    ToFixedPointShadingTables(shading, &s.Shading);
   }
   const bool doubleArithmetic = job.Kind == ScalarKind::Other && job.DoubleScalars;
   s.Index.resize(job.Voxels.size());

@@ -248,6 +248,11 @@ bool BlockFlag(const FixedPointRayScene& s, const SamplePoint& p)
 
 std::string CheckFixedPointStages(const FixedPointJob& job)
 {
+  if (job.Stages.AnyInLoop() && job.Shaded())
+  {
+    return "the fixed-point emulation makes its loop's stages exact (table=exact, storage=exact, arithmetic=fp64) "
+           "for unshaded scenes only, as yet (Shade is on)";
+  }
   if (job.Stages.AnyInLoop() &&
     (job.Modes.Blend != BlendMode::Composite || job.Modes.Interpolation != SampleInterpolation::Linear))
   {
