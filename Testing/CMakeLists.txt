@@ -39,6 +39,11 @@ precisiondvr_add_pvpython_test(NAME Python.clipping_cropping SCRIPT "${precision
 # interpolation type (the real MRI part skips, visibly, without shared/data).
 precisiondvr_add_pvpython_test(NAME Python.profile_blend_modes SCRIPT "${precisiondvr_py}/test_profile_blend_modes.py"
   LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The vtk-fixed-point profile's Shade gives the real mapper's lit images
+# (headlight and light kit; the real MRI part skips, visibly, without
+# shared/data).
+precisiondvr_add_pvpython_test(NAME Python.profile_shading SCRIPT "${precisiondvr_py}/test_profile_shading.py"
+  LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
 precisiondvr_add_pvpython_test(NAME Python.readers SCRIPT "${precisiondvr_py}/test_readers.py"

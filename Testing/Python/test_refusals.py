@@ -4,7 +4,7 @@ name, never ignored (issue 27, item 7).
 In a ParaView render view, each stock Volume setting that changes the stock
 Volume's image and that the Precision Volume does not compute yet (the
 Slice blend mode, cropping, a separate opacity array, the 2-D transfer
-function, volumetric scattering of a lit volume; Shade under a renderer
+function, volumetric scattering of a lit volume; Shade under the vtk-gpu
 profile; Isosurface blending under the vtk-fixed-point profile, whose
 mapper does not render it) is set as a user would
 set it: the Precision Volume then draws nothing (the view is its
@@ -17,9 +17,11 @@ Through VTK alone: the mapper's Slice blend mode, Average Intensity under
 the vtk-fixed-point profile, cropping and a clipping plane under a renderer
 profile and a gradient opacity function make ComputeImage fail with the setting's name and a zero
 image (the other blend modes render, without a profile and under both;
-Nearest interpolation renders under both profiles); a renderer profile
+Nearest interpolation renders under both profiles); the vtk-gpu profile
 given a shaded property, or the fixed-point profile given Isosurface,
-refuses it too."""
+refuses it too. The vtk-fixed-point profile computes Shade (in the view and
+through VTK alone), and refuses a lit scene whose every light is off (its
+mapper would build no shading table)."""
 import os
 import tempfile
 
@@ -111,14 +113,23 @@ def refused(label, name, settings, restore, stock_differs=True):
 
 
 # Shade is computed by the idealized pipeline (test_matches_stock_volume,
-# test_shading) but not yet by the renderer profiles, and the stock Volume's
-# volumetric scattering of a lit volume not at all.
+# test_shading) and the vtk-fixed-point profile (test_profile_shading), not
+# yet by the vtk-gpu profile, and the stock Volume's volumetric scattering
+# of a lit volume not at all.
 refused("Shade under a renderer profile", "Shade",
         {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0, "RendererProfile": "vtk-gpu"},
         {"Shade": 0, "RendererProfile": "idealized (the formats below)"})
 refused("volumetric scattering of a lit volume", "Volumetric Scattering Blending",
         {"Shade": 1, "VolumetricScatteringBlending": 0.5}, {"Shade": 0, "VolumetricScatteringBlending": 0.0})
 rep.Shade = 1
+rep.RendererProfile = "vtk-fixed-point"
+lit_fixed_point = grab()
+rep.UpdatePropertyInformation()
+check(mapper.GetLastError() == "" and drawn_pixels(lit_fixed_point) > 2000
+      and rep.GetPropertyValue("RefusedSettings") == "",
+      "Shade under the vtk-fixed-point profile: drawn, nothing refused ('%s', '%s')"
+      % (mapper.GetLastError(), rep.GetPropertyValue("RefusedSettings")))
+rep.RendererProfile = "idealized (the formats below)"
 lit = grab()
 rep.UpdatePropertyInformation()
 check(mapper.GetLastError() == "" and drawn_pixels(lit) > 2000 and not np.array_equal(lit, plain)
@@ -277,13 +288,25 @@ volume.GetProperty().GetGradientOpacity()
 check(volume.GetProperty().HasGradientOpacity() and m.ComputeImage(volume, R.default_camera(image), 32, 32),
       "VTK: the default constant-1 gradient opacity is honoured (%s)" % m.GetLastError())
 
-# A renderer profile on a shaded property.
+# The vtk-gpu profile on a shaded property; the vtk-fixed-point profile
+# shades, unless every light is off.
 profile = PR.vtkPipelineProfileRenderer()
 profile.SetProfile("vtk-gpu")
 shaded = R.make_volume(image, op, col, {})[0].GetProperty()
 shaded.ShadeOn()
 check(not profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32) and "Shade" in profile.GetLastError(),
-      "a renderer profile refuses a shaded property (%s)" % profile.GetLastError())
+      "the vtk-gpu profile refuses a shaded property (%s)" % profile.GetLastError())
+profile.SetProfile("vtk-fixed-point")
+check(profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32),
+      "the vtk-fixed-point profile shades (%s)" % profile.GetLastError())
+dark = R.scene_lights(R.default_camera(image), True)
+for i in range(dark.GetNumberOfItems()):
+    dark.GetItemAsObject(i).SwitchOff()
+profile.SetLights(dark)
+check(not profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32)
+      and "every light switched off" in profile.GetLastError(),
+      "the vtk-fixed-point profile refuses Shade with every light off by name (%s)" % profile.GetLastError())
+profile.SetLights(None)
 # The fixed-point profile given a blend mode its mapper does not render.
 profile.SetProfile("vtk-fixed-point")
 profile.SetBlendMode(5)
