@@ -13,6 +13,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageCast.h"
 #include "vtkImageData.h"
+#include "vtkLightCollection.h"
+#include "vtkLightKit.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
@@ -67,6 +69,11 @@ const std::vector<Stage> IceTStages = { { "table width", "table=exact" }, { "tex
 const std::vector<Stage> FixedPointStages = { { "table", "table=exact" },
   { "texture quantization (the scalar index)", "storage=exact" }, { "sampling s", "s" },
   { "arithmetic", "arithmetic=fp64" }, { "output", "output=float" } };
+// A shaded scene of the fixed-point mapper: its loop's stages are not made
+// exact with Shade (FixedPointStages refuses them), so the sampling and the
+// output only; the rest, the shading included, stays in the last SNR
+// (docs/audit.md, "Shade under vtk-fixed-point").
+const std::vector<Stage> FixedPointShadedStages = { { "sampling s", "s" }, { "output", "output=float" } };
 
 int RanksOf(const std::string& renderer, std::string* error)
 {
@@ -170,6 +177,12 @@ struct vtkPrecisionAudit::Internals
   int Size[2] = { 0, 0 };
   double Voxel = 1.0, S = 2.0, SampleDistance = 0.5, Unit = 1.0;
   bool Jitter = false;
+  // Shade, and the lights of every render: null for the headlight a
+  // renderer makes itself, else the light kit placed for Camera (held by
+  // LightRenderer).
+  bool Shade = false, LightKit = false;
+  vtkNew<vtkRenderer> LightRenderer;
+  vtkLightCollection* Lights = nullptr;
   std::vector<float> Noise; // VTK's blue noise, measured (jittered and IceT audits)
   Value SceneRecord;
   std::string Error;
@@ -201,6 +214,7 @@ struct vtkPrecisionAudit::Internals
     p->SetColor(this->Colour);
     p->SetInterpolationTypeToLinear();
     p->SetScalarOpacityUnitDistance(this->Unit);
+    p->SetShade(this->Shade ? 1 : 0);
     return p;
   }
 
@@ -251,6 +265,7 @@ struct vtkPrecisionAudit::Internals
     audit::RealSettings settings;
     settings.SampleDistance = d;
     settings.Jitter = this->Jitter;
+    settings.LightKit = this->Shade && this->LightKit;
     if (!audit::RenderReal(this->Family, image, this->Property(), this->Camera, this->Size[0], this->Size[1],
           settings, out, &r, &this->Error))
     {
@@ -284,6 +299,7 @@ struct vtkPrecisionAudit::Internals
     r->SetProfile(this->RendererName.c_str());
     r->SetProfileSettings(settings.c_str());
     r->SetSampleDistance(this->Voxel / (s > 0 ? s : this->S));
+    r->SetLights(this->Lights);
     if (this->Jitter)
     {
       if (!this->NeedNoise())
@@ -325,6 +341,7 @@ struct vtkPrecisionAudit::Internals
     settings->SetSamplesPerVoxel(s);
     settings->SetVoxelOpacityUnitDistance(false);
     mapper->SetNumberOfThreads(this->Self->NumberOfThreads);
+    mapper->SetComputeImageLights(this->Lights);
     vtkPrecisionAudit* self = this->Self;
     mapper->SetAbortCallback([self]() { return self->Cancel.load(); });
     vtkNew<vtkVolume> volume;
@@ -493,6 +510,19 @@ bool vtkPrecisionAudit::Internals::Prepare()
     this->Error = "jitter: VTK's " + self->Renderer + " has no ray jitter (only the GPU ray caster has)";
     return false;
   }
+  this->Shade = self->Shade;
+  this->LightKit = self->LightKit;
+  const std::string shadeRefusal = this->Shade ? vtkPipelineProfileRenderer::ShadeRefusal(self->Renderer.c_str()) : "";
+  if (!shadeRefusal.empty())
+  {
+    this->Error = "Shade: " + shadeRefusal + " (renderer " + self->Renderer + ")";
+    return false;
+  }
+  if (this->LightKit && !this->Shade)
+  {
+    this->Error = "the light kit lights a shaded scene only (turn Shade on)";
+    return false;
+  }
   vtkImageData* image = self->Input;
   vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
   if (!scalars || scalars->GetNumberOfComponents() != 1 || image->GetNumberOfPoints() < 2)
@@ -572,6 +602,15 @@ bool vtkPrecisionAudit::Internals::Prepare()
     ren->SetActiveCamera(this->Camera);
     ren->ResetCameraClippingRange();
   }
+  if (this->Shade && this->LightKit)
+  {
+    // The kit as a render view places it (precisiondvr.render.scene_lights).
+    this->LightRenderer->SetActiveCamera(this->Camera);
+    vtkNew<vtkLightKit> kit;
+    kit->AddLightsToRenderer(this->LightRenderer);
+    this->LightRenderer->UpdateLightsGeometryToFollowCamera();
+    this->Lights = this->LightRenderer->GetLights();
+  }
   return true;
 }
 
@@ -590,8 +629,10 @@ bool vtkPrecisionAudit::Run()
   }
   vtkImageData* image = in.Image;
   Value sceneRecord = in.SceneRecord;
-  const std::vector<Stage>& stages =
-    in.Ranks ? IceTStages : in.Family == "vtk-gpu" ? GpuStages : FixedPointStages;
+  const std::vector<Stage>& stages = in.Ranks ? IceTStages
+    : in.Family == "vtk-gpu"                    ? GpuStages
+    : in.Shade                                  ? FixedPointShadedStages
+                                                : FixedPointStages;
   const auto t0 = std::chrono::steady_clock::now();
 
   audit::RgbaImage real, simulated, ref;
@@ -831,6 +872,10 @@ bool vtkPrecisionAudit::Run()
   record.Set("command", Text("audit"));
   record.Set("renderer", Text(this->Renderer));
   record.Set("scene", sceneRecord);
+  Value lighting = Value::MakeObject();
+  lighting.Set("shade", Value::MakeBool(in.Shade));
+  lighting.Set("lights", in.Shade ? Text(in.LightKit ? "light kit" : "headlight") : Value());
+  record.Set("lighting", lighting);
   record.Set("real_snr_db", Number(realSnr));
   record.Set("simulated_snr_db", Number(simSnr));
   record.Set("difference_db", Number(simSnr - realSnr));

@@ -97,6 +97,21 @@ public:
 
   ///@{
   /**
+   * Shade (vtkVolumeProperty's, with its default material: ambient 0.1,
+   * diffuse 0.7, specular 0.2, power 10), lit by the headlight a renderer
+   * makes itself or, with LightKit, by VTK's light kit placed for the
+   * camera as ParaView lights its views: the real renderer, its profile and
+   * the reference are lit alike. A profile that does not compute Shade
+   * refuses it before any render.
+   */
+  vtkSetMacro(Shade, bool);
+  vtkGetMacro(Shade, bool);
+  vtkSetMacro(LightKit, bool);
+  vtkGetMacro(LightKit, bool);
+  ///@}
+
+  ///@{
+  /**
    * Where the files go ("": none), the scene as the caller names it (JSON,
    * recorded as audit.json's "scene"), the code version recorded, and the
    * threads of the reference renders (0: every core).
@@ -177,6 +192,8 @@ private:
   double SampleDistance = 0.0;
   double UnitDistance = 0.0;
   bool Jitter = false;
+  bool Shade = false;
+  bool LightKit = false;
   std::string OutputDirectory, SceneRecordJSON, CodeVersion;
   int NumberOfThreads = 0;
   std::string Mpiexec, Pvbatch, IceTScript;

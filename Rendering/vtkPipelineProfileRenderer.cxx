@@ -105,6 +105,11 @@ vtkLightCollection* vtkPipelineProfileRenderer::GetLights()
   return this->Lights;
 }
 
+std::string vtkPipelineProfileRenderer::ShadeRefusal(const char* profile)
+{
+  return pdvr::vtkglue::SupportedSettings::RendererProfile(profile ? profile : "").ShadeRefusal;
+}
+
 vtkImageData* vtkPipelineProfileRenderer::GetOutputImage()
 {
   return this->Output;

@@ -95,6 +95,8 @@ public:
    */
   void SetLights(vtkLightCollection* lights);
   vtkLightCollection* GetLights();
+  /** "" when the profile computes Shade, else why not (checked before any render). */
+  static std::string ShadeRefusal(const char* profile);
 
   /**
    * The volume (point scalars, one component) and its property (opacity and

@@ -3,7 +3,8 @@
 folder (scripts/validate_audit.sh): per renderer and scene the real and the
 simulated SNR against the exact reference, their difference, the pixels the
 simulation gets exactly, and the attribution (gain of each stage made exact
-in turn).
+in turn); shaded audits (validate_audit.sh --shade) in tables of their own,
+one per renderer and lights.
 
   python3 scripts/audit_table.py FOLDER"""
 import json
@@ -18,7 +19,16 @@ def load(folder):
         if "audit.json" in files:
             with open(os.path.join(root, "audit.json")) as f:
                 out.append(json.load(f))
-    return sorted(out, key=lambda r: (r["renderer"], r["scene"]["data"], r["scene"]["tf"]))
+    return sorted(out, key=lambda r: (group(r), r["scene"]["data"], r["scene"]["tf"]))
+
+
+def group(r):
+    """The table a record goes in: its renderer, and its lights when shaded
+    (records before lighting was audited are unlit)."""
+    lighting = r.get("lighting") or {}
+    if lighting.get("shade"):
+        return "%s, Shade by the %s" % (r["renderer"], lighting.get("lights"))
+    return r["renderer"]
 
 
 def num(v):
@@ -30,8 +40,8 @@ def main(folder):
     if not records:
         print("no audit.json under %s" % folder, file=sys.stderr)
         return 2
-    for renderer in sorted({r["renderer"] for r in records}):
-        rows = [r for r in records if r["renderer"] == renderer]
+    for renderer in sorted({group(r) for r in records}):
+        rows = [r for r in records if group(r) == renderer]
         stages = [s["stage"] for s in rows[0]["attribution"]]
         print("\n### %s\n" % renderer)
         print("| scene | real | simulated | difference | identical pixels | "

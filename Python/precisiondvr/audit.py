@@ -64,10 +64,11 @@ def hold_display():
 
 
 def engine(image, tf_text, normalized, camera, size, renderer, s=2.0, sample_distance=None, unit_distance=None,
-           jitter=False, scene_record=None, out_dir=None, log=None):
+           jitter=False, scene_record=None, out_dir=None, log=None, shade=False, light_kit=False):
     """A vtkPrecisionAudit set up for the scene (tf_text: ParaView colour-map
     JSON, on [0, 1] of the data range when normalized; sample_distance in
-    world units replaces s; unit_distance None: ParaView's default)."""
+    world units replaces s; unit_distance None: ParaView's default; shade:
+    lit by the headlight, or with light_kit by VTK's light kit)."""
     from precisiondvr_vtk.PrecisionDVRAudit import vtkPrecisionAudit
     a = vtkPrecisionAudit()
     a.SetInputData(image)
@@ -80,6 +81,8 @@ def engine(image, tf_text, normalized, camera, size, renderer, s=2.0, sample_dis
     a.SetSampleDistance(float(sample_distance or 0.0))
     a.SetUnitDistance(float(unit_distance or 0.0))
     a.SetJitter(bool(jitter))
+    a.SetShade(bool(shade))
+    a.SetLightKit(bool(light_kit))
     a.SetSceneRecordJSON(json.dumps(R.json_safe(scene_record or {}), allow_nan=False))
     a.SetCodeVersion(R.code_version())
     a.SetIceTScript(icet_script())

@@ -104,8 +104,14 @@ def cmd_audit(args):
     if args.source:
         record["source"] = args.source
     record["jitter"] = bool(args.jitter)
+    if args.light_kit and not args.shade:
+        raise UsageError("--light-kit lights a shaded scene: pass --shade too")
+    record["shade"] = bool(args.shade)
+    if args.shade:
+        record["lights"] = "light kit" if args.light_kit else "headlight"
     result = A.run(image, tf_text, normalized, camera, args.size, args.renderer, args.out, record,
-                   s=args.s, sample_distance=args.sample_distance, unit_distance=unit, jitter=args.jitter)
+                   s=args.s, sample_distance=args.sample_distance, unit_distance=unit, jitter=args.jitter,
+                   shade=args.shade, light_kit=args.light_kit)
     print("attribution (each stage made exact in turn; alone in brackets):")
     for step in result["attribution"]:
         print("  %-22s %+7.2f dB -> %7.2f dB  (%+.2f dB)" % (step["stage"], step["gain_db"], step["snr_db"],
@@ -151,6 +157,11 @@ def add_parsers(sub):
     a.add_argument("--jitter", action="store_true",
                    help="ray jitter as ParaView's Volume representation always has it (vtk-gpu only; VTK's "
                         "blue noise, measured from the real renderer, in the simulation)")
+    a.add_argument("--shade", action="store_true",
+                   help="light the volume (Shade, VTK's default material) by the headlight; the real renderer, its "
+                        "profile and the reference alike (vtk-fixed-point only, as yet)")
+    a.add_argument("--light-kit", action="store_true",
+                   help="with --shade: VTK's light kit placed for the camera, as ParaView lights its views")
     a.add_argument("--out", required=True, help="output folder")
     a.add_argument("--overwrite", action="store_true", help="replace an earlier audit in --out")
     a.set_defaults(func=cmd_audit)
