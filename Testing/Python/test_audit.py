@@ -4,7 +4,10 @@ GPU ray caster against the exact reference and the simulation of its
 profile, on a double and an 8-bit volume; the files it writes; the
 attribution's bookkeeping; recommendations checked by the real renderer;
 the fixed-point mapper (whose real render must not change what the
-simulation sees); and bad input (unknown renderer, no OpenGL, an earlier
+simulation sees), lit too (Shade by the headlight and the light kit: the
+same 1 dB target, the lighting recorded, the attribution of the stages its
+shaded loop has; Shade under a profile that does not compute it refused
+before any render); and bad input (unknown renderer, no OpenGL, an earlier
 audit in the way)."""
 import json
 import os
@@ -42,11 +45,12 @@ def marschner_lobb(uint8):
     return cast.GetOutput()
 
 
-def audit(label, image, renderer, s=2.0, jitter=False):
+def audit(label, image, renderer, s=2.0, jitter=False, shade=False, light_kit=False):
     tf_text, normalized = TF.json_of(TF.load("transparent"))
     out = os.path.join(work, label)
     record = A.run(image, tf_text, normalized, R.default_camera(image), [64, 64], renderer, out, {"data": label},
-                   s=s, unit_distance=A.paraview_unit_distance(image), jitter=jitter, log=lambda m: print("   ", m))
+                   s=s, unit_distance=A.paraview_unit_distance(image), jitter=jitter, log=lambda m: print("   ", m),
+                   shade=shade, light_kit=light_kit)
     return record, out
 
 
@@ -115,6 +119,27 @@ for label, uint8 in (("fixed-point-double", False), ("fixed-point-uint8", True))
     check(abs(total - rec["attribution"][-1]["snr_db"]) < 1e-9
           and rec["attribution"][-1]["snr_db"] > rec["simulated_snr_db"] + 10.0,
           "%s: the gains add up, every stage exact at %.1f dB" % (label, rec["attribution"][-1]["snr_db"]))
+
+# Lit: the fixed-point mapper's Shade (its encoded normals and shading
+# tables) simulated within the same 1 dB, by the headlight and the light kit.
+lit_images = {}
+for label, kit in (("fixed-point-lit-headlight", False), ("fixed-point-lit-light-kit", True)):
+    rec, out = audit(label, marschner_lobb(True), "vtk-fixed-point", shade=True, light_kit=kit)
+    check(abs(rec["difference_db"]) <= 1.0 and rec["pixels_identical"] >= 0.98,
+          "%s: real %.2f dB, simulated %.2f dB, %.2f%% of pixels identical"
+          % (label, rec["real_snr_db"], rec["simulated_snr_db"], 100 * rec["pixels_identical"]))
+    check(rec["lighting"] == {"shade": True, "lights": "light kit" if kit else "headlight"},
+          "%s: the lighting recorded (%s)" % (label, rec["lighting"]))
+    stages = [s["stage"] for s in rec["attribution"]]
+    check(stages == ["sampling s", "output"], "%s: the shaded loop's stages (%s)" % (label, ", ".join(stages)))
+    lit_images[kit] = rec["real_snr_db"], rec["simulated_snr_db"]
+check(lit_images[False] != lit_images[True], "the light kit's audit is not the headlight's")
+try:
+    audit("gpu-lit", marschner_lobb(True), "vtk-gpu", shade=True)
+    check(False, "Shade under the vtk-gpu profile is refused")
+except A.AuditError as e:
+    check(str(e).startswith("Shade:") and "vtk-gpu" in str(e) and not os.path.exists(os.path.join(work, "gpu-lit")),
+          "Shade under the vtk-gpu profile is refused before any render (%s)" % e)
 
 
 def cli(*args, env=None):
