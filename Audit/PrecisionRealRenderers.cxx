@@ -2,6 +2,7 @@
 
 #include "vtkCamera.h"
 #include "vtkColorTransferFunction.h"
+#include "vtkFixedPointRayCastImage.h"
 #include "vtkFixedPointVolumeRayCastMapper.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -136,6 +137,33 @@ RgbaImage ReadBack(vtkRenderWindow* window, int width, int height)
   }
   return out;
 }
+// The fixed-point mapper's unsigned-short image as RealRecord::RayImage.
+void ReadRayImage(vtkFixedPointVolumeRayCastMapper* mapper, int width, int height, std::vector<double>* out)
+{
+  out->assign(static_cast<size_t>(4) * width * height, 0.0);
+  vtkFixedPointRayCastImage* image = mapper->GetRayCastImage();
+  const unsigned short* pixels = image ? image->GetImage() : nullptr;
+  if (!pixels)
+  {
+    return;
+  }
+  int memory[2], inUse[2], origin[2];
+  image->GetImageMemorySize(memory);
+  image->GetImageInUseSize(inUse);
+  image->GetImageOrigin(origin);
+  for (int j = 0; j < inUse[1] && origin[1] + j < height; ++j)
+  {
+    for (int i = 0; i < inUse[0] && origin[0] + i < width; ++i)
+    {
+      const unsigned short* p = pixels + 4 * (i + static_cast<size_t>(memory[0]) * j);
+      double* q = &(*out)[4 * (origin[0] + i + static_cast<size_t>(width) * (origin[1] + j))];
+      for (int c = 0; c < 4; ++c)
+      {
+        q[c] = p[c] / 32767.0;
+      }
+    }
+  }
+}
 } // namespace
 
 bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumeProperty* property, vtkCamera* camera,
@@ -144,6 +172,7 @@ bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumePrope
   const double sampleDistance = settings.SampleDistance;
   const bool jitter = settings.Jitter;
   vtkSmartPointer<vtkVolumeMapper> mapper;
+  vtkFixedPointVolumeRayCastMapper* fixedMapper = nullptr;
   if (renderer == "vtk-gpu")
   {
     auto gpu = vtkSmartPointer<vtkOpenGLGPUVolumeRayCastMapper>::New();
@@ -164,6 +193,7 @@ bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumePrope
     fixed->SetAutoAdjustSampleDistances(0);
     fixed->SetSampleDistance(static_cast<float>(sampleDistance));
     mapper = fixed;
+    fixedMapper = fixed;
   }
   else
   {
@@ -215,6 +245,11 @@ bool RenderReal(const std::string& renderer, vtkImageData* image, vtkVolumePrope
       record->Jitter = jitter;
       record->BlendMode = settings.BlendMode;
       record->Lights = w.Renderer->GetLights()->GetNumberOfItems();
+      record->RayImage.clear();
+      if (fixedMapper)
+      {
+        ReadRayImage(fixedMapper, width, height, &record->RayImage);
+      }
       return true;
     }
     previous = std::move(current);

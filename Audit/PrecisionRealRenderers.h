@@ -56,6 +56,11 @@ struct RealRecord
   bool Jitter = false;
   int BlendMode = 0;
   int Lights = 0;
+  // vtk-fixed-point: the mapper's 16-bit image before its display, each
+  // in-use pixel's four values / 32767 at its window pixel (width x height
+  // x 4, rows from the bottom, 0 where no ray was cast): what the
+  // vtk-fixed-point profile gives with output=float.
+  std::vector<double> RayImage;
 };
 
 // The real mapper's image ("vtk-gpu": vtkOpenGLGPUVolumeRayCastMapper,

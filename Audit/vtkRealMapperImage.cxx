@@ -15,6 +15,7 @@ vtkStandardNewMacro(vtkRealMapperImage);
 
 vtkRealMapperImage::vtkRealMapperImage()
   : Output(vtkSmartPointer<vtkImageData>::New())
+  , RayImage(vtkSmartPointer<vtkImageData>::New())
 {
 }
 
@@ -24,6 +25,7 @@ bool vtkRealMapperImage::Render(
   vtkImageData* volume, vtkVolumeProperty* property, vtkCamera* camera, int width, int height)
 {
   this->Output = vtkSmartPointer<vtkImageData>::New();
+  this->RayImage = vtkSmartPointer<vtkImageData>::New();
   this->LastError.clear();
   this->Frames = this->NumberOfLights = 0;
   if (!volume || !property || !camera)
@@ -58,6 +60,14 @@ bool vtkRealMapperImage::Render(
     return false;
   }
   pdvr::audit::ToVtk(image, this->Output);
+  if (!record.RayImage.empty())
+  {
+    pdvr::audit::RgbaImage rays;
+    rays.Width = width;
+    rays.Height = height;
+    rays.Rgba = record.RayImage;
+    pdvr::audit::ToVtk(rays, this->RayImage);
+  }
   this->OpenGLRenderer = record.OpenGLRenderer;
   this->OpenGLVersion = record.OpenGLVersion;
   this->Frames = record.Frames;
@@ -87,6 +97,11 @@ double vtkRealMapperImage::ParaViewStillSampleDistance(const double spacing[3], 
 vtkImageData* vtkRealMapperImage::GetOutputImage()
 {
   return this->Output;
+}
+
+vtkImageData* vtkRealMapperImage::GetRayImage()
+{
+  return this->RayImage;
 }
 
 void vtkRealMapperImage::PrintSelf(ostream& os, vtkIndent indent)

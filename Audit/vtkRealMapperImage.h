@@ -87,6 +87,14 @@ public:
   vtkImageData* GetOutputImage();
 
   /**
+   * vtk-fixed-point: the mapper's 16-bit image of the last render before
+   * its display (point array "RGBA", the four values / 32767 of each ray at
+   * its window pixel, 0 where none was cast): what the vtk-fixed-point
+   * profile gives with output=float. Empty for vtk-gpu.
+   */
+  vtkImageData* GetRayImage();
+
+  /**
    * The sample distance VTK's GPU mapper uses in a ParaView still render of
    * the stock Volume over this extent (vtkSmartVolumeMapper, its sample
    * distance locked to the input spacing, automatic adjustment off;
@@ -122,6 +130,7 @@ private:
   double CroppingRegionPlanes[6] = { 0, 0, 0, 0, 0, 0 };
   int CroppingRegionFlags = 0x2000; // VTK's default: the sub-volume
   vtkSmartPointer<vtkImageData> Output;
+  vtkSmartPointer<vtkImageData> RayImage;
   std::string LastError, OpenGLRenderer, OpenGLVersion;
   int Frames = 0;
   int NumberOfLights = 0;

@@ -144,9 +144,14 @@ def real_image(renderer, image, prop, camera, size, sample_distance, blend_mode=
     if not real.Render(image, prop, camera, size[0], size[1]):
         raise RuntimeError("%s did not render: %s" % (renderer, real.GetLastError()))
     rgba = np.asarray(R.to_numpy(real.GetOutputImage()), dtype=np.float64).copy()
+    rays = None
+    if real.GetRayImage().GetNumberOfPoints() > 0:
+        # vtk-fixed-point: its 16-bit image before the display, as the
+        # profile's output=float gives it.
+        rays = np.asarray(R.to_numpy(real.GetRayImage()), dtype=np.float64).copy()
     return rgba, {"renderer": renderer, "opengl_renderer": real.GetOpenGLRenderer(),
                   "opengl_version": real.GetOpenGLVersion(), "frames": real.GetFrames(),
-                  "lights": real.GetNumberOfLights()}
+                  "lights": real.GetNumberOfLights(), "ray_image": rays}
 
 
 def snr_db(reference, test):

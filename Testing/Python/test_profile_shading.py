@@ -10,10 +10,16 @@ the profile (vtkPipelineProfileRenderer "vtk-fixed-point" with the same
 lights) render the lit scene; both are measured against the exact lit image
 (our mapper at fp64, s = 16, the same lights), as the audit measures them.
 Printed per case: the real and the simulated SNR, their difference, the
-fraction of pixels whose four 8-bit values agree, and the SNR of the
-simulation against the real image. Targets: the simulated SNR within 1 dB of
-the real one (issue 27's gate for "the same shading as VTK"), at least 99.9%
-of the pixels identical. So that lighting ignored cannot pass, the real lit
+fraction of pixels whose four 8-bit values agree, the SNR of the simulation
+against the real image, and how many of the mapper's 16-bit values before
+its display (vtkRealMapperImage's ray image against the profile with
+output=float) differ, lit and unlit. Targets: the simulated SNR within 1 dB
+of the real one (issue 27's gate for "the same shading as VTK"), at least
+99.9% of the pixels identical, and the 16-bit image bit for bit on the
+built-in volume; on head-mr a few rays differ already unlit (20 of its
+65536 values, Linear; 4, Nearest: the unlit loop's, not the shading's, not
+explained yet), which the lit image shows in more values: there at most
+0.5% of the values may differ. So that lighting ignored cannot pass, the real lit
 image must differ from the unlit one (by more than 1 dB against it), and the
 light kit's image from the headlight's. Maximum Intensity with Shade on is
 rendered unlit by the mapper's MIP helper: the profile must give the unlit
@@ -41,17 +47,27 @@ LEAST_IDENTICAL = 0.999
 MOST_DIFFERENCE_DB = 1.0
 
 
-def simulate(image, prop, camera, blend, sample_distance, lights):
+def simulate(image, prop, camera, blend, sample_distance, lights, settings=""):
     """The profile's image, or (None, its error)."""
     from precisiondvr_vtk.PrecisionDVRRendering import vtkPipelineProfileRenderer
     r = vtkPipelineProfileRenderer()
     r.SetProfile("vtk-fixed-point")
+    r.SetProfileSettings(settings)
     r.SetSampleDistance(sample_distance)
     r.SetBlendMode(blend)
     r.SetLights(lights)
     if not r.ComputeImage(image, prop, camera, SIZE[0], SIZE[1]):
         return None, r.GetLastError()
     return R.to_numpy(r.GetOutputImage()).copy(), ""
+
+
+def ray_differences(simulated_rays, real_rays):
+    """How many of the 16-bit image's values differ, and by how much at most
+    (-1, -1 when either image is missing)."""
+    if simulated_rays is None or real_rays is None:
+        return -1, -1
+    d = np.abs(np.round(simulated_rays * 32767.0) - np.round(real_rays * 32767.0))
+    return int((d != 0).sum()), int(d.max())
 
 
 def identical_fraction(a, b):
@@ -69,6 +85,7 @@ def lit_property(lo, hi, nearest):
 
 
 rows = []
+ray_rows = []
 
 
 def measure(label, image):
@@ -78,8 +95,13 @@ def measure(label, image):
     sample_distance = min(abs(spacing[k]) for k in range(3) if dims[k] > 1) / S
     for nearest in (False, True):
         interpolation = "nearest" if nearest else "linear"
-        unlit, _ = real_image("vtk-fixed-point", image, blend_scene_property(lo, hi, nearest), camera, SIZE,
-                              sample_distance)
+        unlit, unlit_record = real_image("vtk-fixed-point", image, blend_scene_property(lo, hi, nearest), camera,
+                                         SIZE, sample_distance)
+        unlit_rays, _ = simulate(image, blend_scene_property(lo, hi, nearest), camera, 0, sample_distance, None,
+                                 "output=float")
+        unlit_count, unlit_largest = ray_differences(unlit_rays, unlit_record["ray_image"])
+        print("%s %s unlit: %d of the 16-bit image's values differ (largest %d)"
+              % (label, interpolation, unlit_count, unlit_largest))
         reals = {}
         for kit in (False, True):
             lighting = "light kit" if kit else "headlight"
@@ -100,9 +122,19 @@ def measure(label, image):
             difference = 0.0 if sim_snr == real_snr else sim_snr - real_snr
             same = identical_fraction(real, simulated)
             against_real = snr_db(real[:, :, :3], simulated[:, :, :3])
+            rays, _ = simulate(image, lit_property(lo, hi, nearest), camera, 0, sample_distance, lights,
+                               "output=float")
+            count, largest = ray_differences(rays, record["ray_image"])
             print("%s: real %.2f dB, simulated %.2f dB (%+.2f), %.2f%% of pixels identical, simulated against "
-                  "real %.2f dB (%d lights)" % (case, real_snr, sim_snr, difference, 100 * same, against_real,
-                                                record["lights"]))
+                  "real %.2f dB (%d lights); %d of the 16-bit image's values differ (largest %d)"
+                  % (case, real_snr, sim_snr, difference, 100 * same, against_real, record["lights"], count,
+                     largest))
+            if label == "marschner-lobb":
+                check(count == 0, "%s: the mapper's 16-bit image bit for bit (%d values differ)" % (case, count))
+            else:
+                check(0 <= count <= 0.005 * rays.size,
+                      "%s: the mapper's 16-bit image: %d values differ, by at most %d" % (case, count, largest))
+            ray_rows.append((case, unlit_count, count, largest))
             sys.stdout.flush()
             rows.append((label, interpolation, lighting, real_snr, sim_snr, difference, same, against_real))
             check(record["lights"] == (5 if kit else 1), "%s: the real renderer lit by %d lights" % (case, record["lights"]))
@@ -136,6 +168,10 @@ def table():
         print("| %s | %s | %s | %.2f dB | %.2f dB | %+.2f dB | %.2f%% | %s |"
               % (label, interpolation, lighting, real_snr, sim_snr, difference, 100 * same,
                  "identical" if math.isinf(against_real) else "%.2f dB" % against_real))
+    print("\n| case | 16-bit values differing, unlit | lit | largest, lit |")
+    print("|---|---|---|---|")
+    for case, unlit_count, count, largest in ray_rows:
+        print("| %s | %d | %d | %d |" % (case, unlit_count, count, largest))
 
 
 harness.on_builtin_and_real_volume("test_profile_shading", measure, after=table)
