@@ -68,7 +68,8 @@ SupportedSettings SupportedSettings::IdealizedPipeline()
 SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
 {
   SupportedSettings s;
-  s.ShadeRefusal = "the renderer profiles emulate unlit rendering only, as yet (lighting: gradients and the view's lights)";
+  s.ShadeRefusal = "this renderer profile emulates unlit rendering only, as yet (lighting: gradients and the view's "
+                   "lights; the vtk-fixed-point profile lights as its mapper does)";
   s.CroppingRefusal = "the renderer profiles do not emulate cropping yet";
   s.ClippingRefusal = "the renderer profiles do not emulate clipping planes yet";
   pipeline::PipelineProfile resolved;

@@ -117,12 +117,14 @@ def _number(v):
     return float(v) if v in ("inf", "-inf", "nan") else v
 
 
-def simulate(image, tf_text, normalized, camera, size, profile, settings="", s=2.0, unit_distance=None):
+def simulate(image, tf_text, normalized, camera, size, profile, settings="", s=2.0, unit_distance=None, shade=False,
+             light_kit=False):
     """One image of a renderer profile (vtkPipelineProfileRenderer, or the
     pieces of paraview-icet-N composited as IceT does): (float RGBA
     vtkImageData, record)."""
     hold_display()
-    a = engine(image, tf_text, normalized, camera, size, profile, s=s, unit_distance=unit_distance)
+    a = engine(image, tf_text, normalized, camera, size, profile, s=s, unit_distance=unit_distance, shade=shade,
+               light_kit=light_kit)
     if not a.SimulateProfile(settings or ""):
         raise AuditError(a.GetLastError())
     out = a.GetSimulatedImage().NewInstance()

@@ -59,10 +59,20 @@ with tempfile.TemporaryDirectory() as tmp:
           "the JSON records the clipping planes (%s)" % rec.get("scene", {}).get("clip"))
     for options, words in ((["--specular", "0.5"], "add --shade"), (["--blend", "isosurface"], "--iso-values"),
                            (["--clip", "0,0,0,0,0,0"], "normal"), (["--crop", "1,2,3"], "cropping planes"),
-                           (["--shade", "--profile", "vtk-gpu"], "plain scene")):
+                           (["--shade", "--profile", "vtk-gpu"], "Shade: this renderer profile"),
+                           (["--blend", "maximum", "--profile", "vtk-fixed-point"], "plain scene"),
+                           (["--shade", "--ambient", "0.3", "--profile", "vtk-fixed-point"], "default material")):
         rc, so, se = run("render", "--size", "16", "--out", os.path.join(tmp, "bad"), *options)
         check(rc == 2 and words in se and not os.path.exists(os.path.join(tmp, "bad.json")),
               "render %s: a clear error naming it, nothing written (%s)" % (" ".join(options), se.strip()[-160:]))
+    # The vtk-fixed-point profile lights as its mapper does (docs/audit.md).
+    unlit_profile, lit_profile = os.path.join(tmp, "profile-unlit"), os.path.join(tmp, "profile-lit")
+    rc1, _, se1 = run("render", "--size", "24", "--profile", "vtk-fixed-point", "--out", unlit_profile)
+    rc2, _, se2 = run("render", "--size", "24", "--profile", "vtk-fixed-point", "--shade", "--light-kit",
+                      "--out", lit_profile)
+    rc3, so3, _ = run("compare", unlit_profile + ".vti", lit_profile + ".vti") if rc1 == rc2 == 0 else (1, "{}", "")
+    check(rc3 == 0 and not json.loads(so3)["identical"],
+          "render --profile vtk-fixed-point --shade --light-kit: a lit image (%s)" % (se1 + se2).strip()[-200:])
 
     locked = os.path.join(tmp, "locked")
     os.mkdir(locked)

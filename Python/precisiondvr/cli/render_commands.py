@@ -30,7 +30,8 @@ def _render_profile(args, image, camera):
     tf_text, normalized = tf_json(args)
     t0 = time.time()
     img, record = A.simulate(image, tf_text, normalized, camera, args.size, args.profile, args.profile_settings,
-                             s=args.s, unit_distance=A.paraview_unit_distance(image))
+                             s=args.s, unit_distance=A.paraview_unit_distance(image), shade=args.shade,
+                             light_kit=args.light_kit)
     return img, time.time() - t0, record
 
 
@@ -40,9 +41,12 @@ def cmd_render(args):
     if args.profile:
         args.rgb = True  # the real renderers' tables are RGB
     scene = scene_options(args)
-    if args.profile and not plain_scene(scene):
-        raise UsageError("--profile renders the plain scene as yet (no --shade, --blend, --interpolation, --crop "
-                         "or --clip): the renderer profiles do not take them from the command line")
+    material = any(scene[k] is not None for k in ("ambient", "diffuse", "specular", "specular_power"))
+    if args.profile and (material or not plain_scene(dict(scene, shade=False))):
+        raise UsageError("--profile renders the plain scene, or with --shade [--light-kit] its lit version in VTK's "
+                         "default material, as yet (no --ambient, --diffuse, --specular, --specular-power, --blend, "
+                         "--interpolation, --crop or --clip): the renderer profiles do not take them from the "
+                         "command line")
     image, opacity, colour, camera = prepare_scene(args)
     settings = mapper_settings(args)
     if args.profile:
