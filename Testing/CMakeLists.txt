@@ -42,7 +42,8 @@ precisiondvr_add_pvpython_test(NAME Python.profile_blend_modes SCRIPT "${precisi
 # The vtk-fixed-point profile's Shade gives the real mapper's lit images
 # (headlight and light kit; the real MRI part skips, visibly, without
 # shared/data).
-precisiondvr_add_pvpython_test(NAME Python.profile_shading SCRIPT "${precisiondvr_py}/test_profile_shading.py"
+precisiondvr_add_pvpython_test(NAME Python.profile_shading_fixed_point
+  SCRIPT "${precisiondvr_py}/test_profile_shading_fixed_point.py"
   LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).

@@ -113,7 +113,7 @@ def refused(label, name, settings, restore, stock_differs=True):
 
 
 # Shade is computed by the idealized pipeline (test_matches_stock_volume,
-# test_shading) and the vtk-fixed-point profile (test_profile_shading), not
+# test_shading) and the vtk-fixed-point profile (test_profile_shading_fixed_point), not
 # yet by the vtk-gpu profile, and the stock Volume's volumetric scattering
 # of a lit volume not at all.
 refused("Shade under a renderer profile", "Shade",

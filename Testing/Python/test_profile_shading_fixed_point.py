@@ -174,4 +174,4 @@ def table():
         print("| %s | %d | %d | %d |" % (case, unlit_count, count, largest))
 
 
-harness.on_builtin_and_real_volume("test_profile_shading", measure, after=table)
+harness.on_builtin_and_real_volume("test_profile_shading_fixed_point", measure, after=table)
