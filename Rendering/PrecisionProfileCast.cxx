@@ -18,7 +18,7 @@ namespace vtkglue
 
 std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
   vtkCamera* camera, int width, int height, double sampleDistance, int blendMode, const double averageRange[2],
-  vtkLightCollection* lights, double* rgba, RenderStatistics* stats)
+  double* rgba, RenderStatistics* stats, vtkLightCollection* lights)
 {
   vtkNew<vtkPipelineProfileRenderer> renderer;
   renderer->SetProfile(settings.RendererProfile.c_str());

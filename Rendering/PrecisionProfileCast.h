@@ -23,11 +23,11 @@ namespace vtkglue
 // Fills rgba (width x height premultiplied RGBA doubles) and stats' time
 // and samples; empty on success, else "profile NAME: why" (rgba untouched).
 // blendMode and averageRange are the mapper's (vtkVolumeMapper's
-// numbering, AverageIPScalarRange); lights: the renderer's, as placed for
-// the camera (null: the headlight), for a Shade the profile computes.
+// numbering, AverageIPScalarRange); lights the renderer's, for a shaded
+// volume (nullptr: the headlight a renderer makes when it has none).
 std::string CastThroughProfile(const RenderSettings& settings, vtkImageData* input, vtkVolumeProperty* property,
   vtkCamera* camera, int width, int height, double sampleDistance, int blendMode, const double averageRange[2],
-  vtkLightCollection* lights, double* rgba, RenderStatistics* stats);
+  double* rgba, RenderStatistics* stats, vtkLightCollection* lights = nullptr);
 
 } // namespace vtkglue
 } // namespace pdvr

@@ -686,8 +686,8 @@ bool vtkPrecisionVolumeMapper::RunRenderJob(
   {
     err = pdvr::vtkglue::CastThroughProfile(this->RenderSettings->GetValue(), vtkImageData::SafeDownCast(this->GetInput()),
       inputs.Property, inputs.CameraObject, width, height, inputs.Cast.Grid.StepWorld, this->GetBlendMode(),
-      this->GetAverageIPScalarRange(), ren ? ren->GetLights() : this->ComputeImageLights.GetPointer(),
-      rgba->GetPointer(0), &stats);
+      this->GetAverageIPScalarRange(), rgba->GetPointer(0), &stats,
+      ren ? ren->GetLights() : this->ComputeImageLights.GetPointer());
     if (!err.empty())
     {
       return this->Fail(err);
