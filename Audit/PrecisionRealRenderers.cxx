@@ -122,6 +122,11 @@ RgbaImage ReadBack(vtkRenderWindow* window, int width, int height)
   grab->SetInput(window);
   grab->SetInputBufferTypeToRGBA();
   grab->ReadFrontBufferOff();
+  // The frame just rendered, not a render of the filter's own: that one
+  // sets the camera's view angle to degrees(2 atan(tan(radians(a) / 2))),
+  // a few ulps off, which moves some of the fixed-point mapper's rays by a
+  // fixed-point unit (20 of head-mr's 65536 16-bit values at 128 x 128).
+  grab->ShouldRerenderOff();
   grab->Update();
   RgbaImage out;
   out.Width = width;

@@ -15,11 +15,8 @@ against the real image, and how many of the mapper's 16-bit values before
 its display (vtkRealMapperImage's ray image against the profile with
 output=float) differ, lit and unlit. Targets: the simulated SNR within 1 dB
 of the real one (issue 27's gate for "the same shading as VTK"), at least
-99.9% of the pixels identical, and the 16-bit image bit for bit on the
-built-in volume; on head-mr a few rays differ already unlit (20 of its
-65536 values, Linear; 4, Nearest: the unlit loop's, not the shading's, not
-explained yet), which the lit image shows in more values: there at most
-0.5% of the values may differ. So that lighting ignored cannot pass, the real lit
+99.9% of the pixels identical, and the 16-bit image bit for bit, lit and
+unlit (what differs on screen is the display quad's filtering). So that lighting ignored cannot pass, the real lit
 image must differ from the unlit one (by more than 1 dB against it), and the
 light kit's image from the headlight's. Maximum Intensity with Shade on is
 rendered unlit by the mapper's MIP helper: the profile must give the unlit
@@ -129,11 +126,8 @@ def measure(label, image):
                   "real %.2f dB (%d lights); %d of the 16-bit image's values differ (largest %d)"
                   % (case, real_snr, sim_snr, difference, 100 * same, against_real, record["lights"], count,
                      largest))
-            if label == "marschner-lobb":
-                check(count == 0, "%s: the mapper's 16-bit image bit for bit (%d values differ)" % (case, count))
-            else:
-                check(0 <= count <= 0.005 * rays.size,
-                      "%s: the mapper's 16-bit image: %d values differ, by at most %d" % (case, count, largest))
+            check(count == 0 and unlit_count == 0, "%s: the mapper's 16-bit image bit for bit, lit and unlit "
+                  "(%d and %d values differ)" % (case, count, unlit_count))
             ray_rows.append((case, unlit_count, count, largest))
             sys.stdout.flush()
             rows.append((label, interpolation, lighting, real_snr, sim_snr, difference, same, against_real))
