@@ -74,6 +74,11 @@ const std::vector<Stage> IceTStages = { { "table width", "table=exact" }, { "tex
 const std::vector<Stage> FixedPointStages = { { "table", "table=exact" },
   { "texture quantization (the scalar index)", "storage=exact" }, { "sampling s", "s" },
   { "arithmetic", "arithmetic=fp64" }, { "output", "output=float" } };
+// A shaded scene of the fixed-point mapper: its loop's stages are not made
+// exact with Shade (FixedPointStages refuses them), so the sampling and the
+// output only; the rest, the shading included, stays in the last SNR
+// (docs/audit.md, "Shade under vtk-fixed-point").
+const std::vector<Stage> FixedPointShadedStages = { { "sampling s", "s" }, { "output", "output=float" } };
 
 int RanksOf(const std::string& renderer, std::string* error)
 {
@@ -523,6 +528,17 @@ bool vtkPrecisionAudit::Internals::Prepare()
       "pvbatch scene and the IceT simulation are not lit)";
     return false;
   }
+  const std::string shadeRefusal = this->Shade ? vtkPipelineProfileRenderer::ShadeRefusal(self->Renderer.c_str()) : "";
+  if (!shadeRefusal.empty())
+  {
+    this->Error = "Shade: " + shadeRefusal + " (renderer " + self->Renderer + ")";
+    return false;
+  }
+  if (this->LightKit && !this->Shade)
+  {
+    this->Error = "the light kit lights a shaded scene only (turn Shade on)";
+    return false;
+  }
   vtkImageData* image = self->Input;
   vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
   if (!scalars || scalars->GetNumberOfComponents() != 1 || image->GetNumberOfPoints() < 2)
@@ -633,6 +649,7 @@ bool vtkPrecisionAudit::Run()
   Value sceneRecord = in.SceneRecord;
   const std::vector<Stage>& stages = in.Ranks ? IceTStages
     : in.Family == "vtk-gpu"                  ? (in.Shade ? LitGpuStages : GpuStages)
+    : in.Shade                                ? FixedPointShadedStages
                                               : FixedPointStages;
   const auto t0 = std::chrono::steady_clock::now();
 

@@ -82,11 +82,12 @@ SupportedSettings SupportedSettings::RendererProfile(const std::string& profile)
     }
     return s;
   }
-  // vtk-gpu lights as VTK's GPU mapper does (docs/audit.md); the
-  // fixed-point emulation is unlit as yet.
+  // Both emulations light as their mappers do (docs/audit.md: VTK's GPU
+  // shader; the fixed-point mapper's encoded normals and shading tables,
+  // FixedPointRayCaster.h); vtk-gpu also crops as VTK's shader does.
+  s.ShadeRefusal.clear();
   if (resolved.Renderer == pipeline::PipelineProfile::Family::VtkGpu)
   {
-    s.ShadeRefusal.clear();
     s.CroppingRefusal.clear(); // a test per sample in texture space, as VTK's shader crops
   }
   // Both emulations sample Nearest as their mapper does; the blend modes

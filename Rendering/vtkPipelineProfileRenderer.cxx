@@ -302,6 +302,16 @@ void vtkPipelineProfileRenderer::SetLights(vtkLightCollection* lights)
   }
 }
 
+vtkLightCollection* vtkPipelineProfileRenderer::GetLights()
+{
+  return this->Lights;
+}
+
+std::string vtkPipelineProfileRenderer::ShadeRefusal(const char* profile)
+{
+  return pdvr::vtkglue::SupportedSettings::RendererProfile(profile ? profile : "").ShadeRefusal;
+}
+
 vtkImageData* vtkPipelineProfileRenderer::GetOutputImage()
 {
   return this->Output;
@@ -524,6 +534,10 @@ bool vtkPipelineProfileRenderer::RenderFixedPoint(vtkImageData* image, vtkVolume
   if (err.empty())
   {
     err = pp::FixedPointJobFromVTK(image, property, camera, width, height, in.SampleDistance, &job);
+  }
+  if (err.empty())
+  {
+    err = pp::FixedPointLightingFromVTK(property, camera, this->Lights, &job.Lighting);
   }
   if (err.empty() && stages.ExactTables)
   {

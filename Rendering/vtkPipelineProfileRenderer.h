@@ -28,6 +28,7 @@ class vtkCamera;
 class vtkDataArray;
 class vtkLightCollection;
 class vtkImageData;
+class vtkLightCollection;
 class vtkVolumeProperty;
 
 class PRECISIONDVRRENDERING_EXPORT vtkPipelineProfileRenderer : public vtkObject
@@ -92,10 +93,14 @@ public:
    * vtkRenderer::UpdateLightsGeometryToFollowCamera, as
    * precisiondvr.render.scene_lights gives them). nullptr (default): the
    * headlight a vtkRenderer makes when it has no light. Two-sided lighting
-   * is vtkRenderer's default, on. The vtk-gpu profile lights as VTK's GPU
-   * mapper does (docs/audit.md); the fixed-point profile refuses Shade.
+   * is vtkRenderer's default, on. Both profiles light as their mappers do
+   * (docs/audit.md); the fixed-point profile refuses Shade when every light
+   * is off (its mapper would build no shading table).
    */
   void SetLights(vtkLightCollection* lights);
+  vtkLightCollection* GetLights();
+  /** "" when the profile computes Shade, else why not (checked before any render). */
+  static std::string ShadeRefusal(const char* profile);
   ///@}
 
   ///@{

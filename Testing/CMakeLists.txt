@@ -48,6 +48,12 @@ precisiondvr_add_pvpython_test(NAME Python.profile_shading SCRIPT "${precisiondv
 # skips, visibly, without shared/data).
 precisiondvr_add_pvpython_test(NAME Python.profile_cropping SCRIPT "${precisiondvr_py}/test_profile_cropping.py"
   LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
+# The vtk-fixed-point profile's Shade gives the real mapper's lit images
+# (headlight and light kit; the real MRI part skips, visibly, without
+# shared/data).
+precisiondvr_add_pvpython_test(NAME Python.profile_shading_fixed_point
+  SCRIPT "${precisiondvr_py}/test_profile_shading_fixed_point.py"
+  LABELS paraview TIMEOUT 600 SKIP_RETURN_CODE 77)
 # ParaView opens every volume the CLI opens (the plugin's readers; the
 # shared/data part skips, visibly, without that folder).
 precisiondvr_add_pvpython_test(NAME Python.readers SCRIPT "${precisiondvr_py}/test_readers.py"

@@ -3,7 +3,8 @@
 folder (scripts/validate_audit.sh): per renderer and scene the real and the
 simulated SNR against the exact reference, their difference, the pixels the
 simulation gets exactly, and the attribution (gain of each stage made exact
-in turn).
+in turn); shaded audits (validate_audit.sh --shade) in tables of their own,
+one per renderer and lights.
 
   python3 scripts/audit_table.py FOLDER"""
 import json

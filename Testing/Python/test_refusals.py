@@ -4,9 +4,9 @@ name, never ignored (issue 27, item 7).
 In a ParaView render view, each stock Volume setting that changes the stock
 Volume's image and that the Precision Volume does not compute yet (the
 Slice blend mode, a separate opacity array, the 2-D transfer function,
-volumetric scattering of a lit volume; Shade and cropping under the
-vtk-fixed-point profile; Isosurface blending under the vtk-fixed-point
-profile, whose mapper does not render it) is set as a user would
+volumetric scattering of a lit volume; cropping under the vtk-fixed-point
+profile; Isosurface blending under the vtk-fixed-point profile, whose
+mapper does not render it) is set as a user would
 set it: the Precision Volume then draws nothing (the view is its
 background), its render error says "not drawn" and names the setting, and
 the representation's RefusedSettings (the panel's line) names it too. Set
@@ -19,8 +19,9 @@ clipping plane under a renderer profile and a gradient opacity function
 make ComputeImage fail with the setting's name and a zero image (the other
 blend modes render, without a profile and under both; Nearest
 interpolation renders under both profiles); the fixed-point profile given
-a shaded property or Isosurface refuses it too, the vtk-gpu profile lights
-the shaded property."""
+Isosurface refuses it too. Both profiles compute Shade (in the view and
+through VTK alone); the vtk-fixed-point profile refuses a lit scene whose
+every light is off (its mapper would build no shading table)."""
 import os
 import tempfile
 
@@ -112,16 +113,21 @@ def refused(label, name, settings, restore, stock_differs=True):
 
 
 # Shade is computed by the idealized pipeline (test_matches_stock_volume,
-# test_shading) and the vtk-gpu profile (test_profile_shading), not yet by
-# the vtk-fixed-point profile, and the stock Volume's volumetric scattering
-# of a lit volume not at all.
-refused("Shade under the vtk-fixed-point profile", "Shade",
-        {"Shade": 1, "Ambient": 0.2, "Diffuse": 0.7, "Specular": 0.3, "SpecularPower": 20.0,
-         "RendererProfile": "vtk-fixed-point"},
-        {"Shade": 0, "RendererProfile": "idealized (the formats below)"})
+# test_shading) and both renderer profiles (test_profile_shading,
+# test_profile_shading_fixed_point; honoured below), and the stock Volume's
+# volumetric scattering of a lit volume not at all.
 refused("volumetric scattering of a lit volume", "Volumetric Scattering Blending",
         {"Shade": 1, "VolumetricScatteringBlending": 0.5}, {"Shade": 0, "VolumetricScatteringBlending": 0.0})
 rep.Shade = 1
+for name in ("vtk-gpu", "vtk-fixed-point"):
+    rep.RendererProfile = name
+    lit_profile = grab()
+    rep.UpdatePropertyInformation()
+    check(mapper.GetLastError() == "" and drawn_pixels(lit_profile) > 2000
+          and rep.GetPropertyValue("RefusedSettings") == "",
+          "Shade under the %s profile: drawn, nothing refused ('%s', '%s')"
+          % (name, mapper.GetLastError(), rep.GetPropertyValue("RefusedSettings")))
+rep.RendererProfile = "idealized (the formats below)"
 lit = grab()
 rep.UpdatePropertyInformation()
 check(mapper.GetLastError() == "" and drawn_pixels(lit) > 2000 and not np.array_equal(lit, plain)
@@ -293,9 +299,10 @@ volume.GetProperty().GetGradientOpacity()
 check(volume.GetProperty().HasGradientOpacity() and m.ComputeImage(volume, R.default_camera(image), 32, 32),
       "VTK: the default constant-1 gradient opacity is honoured (%s)" % m.GetLastError())
 
-# The renderer profiles on a shaded property: vtk-gpu lights it (another
-# image than the unlit one), vtk-fixed-point refuses it by name.
-# (VTK's GPU mapper tables RGB colour: the blend-mode tests' RGB ramp.)
+# The renderer profiles on a shaded property: both light it (another image
+# than the unlit one); the vtk-fixed-point profile refuses it when every
+# light is off. (VTK's GPU mapper tables RGB colour: the blend-mode tests'
+# RGB ramp.)
 profile = PR.vtkPipelineProfileRenderer()
 profile.SetProfile("vtk-gpu")
 unlit_property = harness.blend_scene_property(*image.GetPointData().GetScalars().GetRange())
@@ -308,8 +315,20 @@ check(profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32)
       and not np.array_equal(R.to_numpy(profile.GetOutputImage()), unlit),
       "the vtk-gpu profile lights a shaded property: another image (%s)" % profile.GetLastError())
 profile.SetProfile("vtk-fixed-point")
-check(not profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32) and "Shade" in profile.GetLastError(),
-      "the vtk-fixed-point profile refuses a shaded property (%s)" % profile.GetLastError())
+check(profile.ComputeImage(image, unlit_property, R.default_camera(image), 32, 32),
+      "the vtk-fixed-point profile renders the unlit property (%s)" % profile.GetLastError())
+unlit = R.to_numpy(profile.GetOutputImage()).copy()
+check(profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32)
+      and not np.array_equal(R.to_numpy(profile.GetOutputImage()), unlit),
+      "the vtk-fixed-point profile lights a shaded property: another image (%s)" % profile.GetLastError())
+dark = R.scene_lights(R.default_camera(image), True)
+for i in range(dark.GetNumberOfItems()):
+    dark.GetItemAsObject(i).SwitchOff()
+profile.SetLights(dark)
+check(not profile.ComputeImage(image, shaded, R.default_camera(image), 32, 32)
+      and "every light switched off" in profile.GetLastError(),
+      "the vtk-fixed-point profile refuses Shade with every light off by name (%s)" % profile.GetLastError())
+profile.SetLights(None)
 # The fixed-point profile given a blend mode its mapper does not render.
 profile.SetProfile("vtk-fixed-point")
 profile.SetBlendMode(5)

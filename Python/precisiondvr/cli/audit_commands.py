@@ -163,8 +163,8 @@ def add_parsers(sub):
                    help="ray jitter as ParaView's Volume representation always has it (vtk-gpu only; VTK's "
                         "blue noise, measured from the real renderer, in the simulation)")
     a.add_argument("--shade", action="store_true",
-                   help="light the volume (vtk-gpu; the same lights for the real renderer, the simulation and "
-                        "the reference; the attribution gains a shading stage)")
+                   help="light the volume (vtk-gpu and vtk-fixed-point; the same lights for the real renderer, "
+                        "the simulation and the reference; the vtk-gpu attribution gains a shading stage)")
     a.add_argument("--light-kit", action="store_true",
                    help="with --shade: VTK's light kit (ParaView's default lights) instead of a headlight")
     for name, default in zip(("ambient", "diffuse", "specular", "specular-power"), VTK_MATERIAL):
