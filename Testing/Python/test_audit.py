@@ -128,18 +128,20 @@ for label, kit in (("fixed-point-lit-headlight", False), ("fixed-point-lit-light
     check(abs(rec["difference_db"]) <= 1.0 and rec["pixels_identical"] >= 0.98,
           "%s: real %.2f dB, simulated %.2f dB, %.2f%% of pixels identical"
           % (label, rec["real_snr_db"], rec["simulated_snr_db"], 100 * rec["pixels_identical"]))
-    check(rec["lighting"] == {"shade": True, "lights": "light kit" if kit else "headlight"},
-          "%s: the lighting recorded (%s)" % (label, rec["lighting"]))
+    check(rec["lighting"] == {"shade": True, "lights": "light kit" if kit else "headlight", "ambient": 0.1,
+                              "diffuse": 0.7, "specular": 0.2, "specular_power": 10},
+          "%s: the lighting recorded, VTK's default material (%s)" % (label, rec["lighting"]))
     stages = [s["stage"] for s in rec["attribution"]]
     check(stages == ["sampling s", "output"], "%s: the shaded loop's stages (%s)" % (label, ", ".join(stages)))
     lit_images[kit] = rec["real_snr_db"], rec["simulated_snr_db"]
 check(lit_images[False] != lit_images[True], "the light kit's audit is not the headlight's")
+# The IceT profiles' ranks render the unlit scene: refused before any render.
 try:
-    audit("gpu-lit", marschner_lobb(True), "vtk-gpu", shade=True)
-    check(False, "Shade under the vtk-gpu profile is refused")
+    audit("icet-lit", marschner_lobb(True), "paraview-icet-2", shade=True)
+    check(False, "Shade under paraview-icet-2 is refused")
 except A.AuditError as e:
-    check(str(e).startswith("Shade:") and "vtk-gpu" in str(e) and not os.path.exists(os.path.join(work, "gpu-lit")),
-          "Shade under the vtk-gpu profile is refused before any render (%s)" % e)
+    check(str(e).startswith("Shade:") and "paraview-icet-2" in str(e) and not os.path.exists(os.path.join(work, "icet-lit")),
+          "Shade under paraview-icet-2 is refused before any render (%s)" % e)
 
 
 def cli(*args, env=None):
