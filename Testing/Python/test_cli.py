@@ -59,7 +59,6 @@ with tempfile.TemporaryDirectory() as tmp:
           "the JSON records the clipping planes (%s)" % rec.get("scene", {}).get("clip"))
     for options, words in ((["--specular", "0.5"], "add --shade"), (["--blend", "isosurface"], "--iso-values"),
                            (["--clip", "0,0,0,0,0,0"], "normal"), (["--crop", "1,2,3"], "cropping planes"),
-                           (["--shade", "--profile", "vtk-gpu"], "Shade: this renderer profile"),
                            (["--blend", "maximum", "--profile", "vtk-fixed-point"], "plain scene"),
                            (["--shade", "--ambient", "0.3", "--profile", "vtk-fixed-point"], "default material")):
         rc, so, se = run("render", "--size", "16", "--out", os.path.join(tmp, "bad"), *options)
@@ -74,6 +73,12 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc3 == 0 and not json.loads(so3)["identical"],
           "render --profile vtk-fixed-point --shade --light-kit: a lit image (%s)" % (se1 + se2).strip()[-200:])
 
+    # Both profiles light (VTK's default material), as their mappers do.
+    for name in ("vtk-gpu", "vtk-fixed-point"):
+        path = os.path.join(tmp, "lit-" + name)
+        rc, so, se = run("render", "--size", "16", "--shade", "--light-kit", "--profile", name, "--out", path)
+        check(rc == 0 and os.path.isfile(path + ".png"), "render --shade --light-kit --profile %s (%s)"
+              % (name, se.strip()[-160:]))
     # A pipeline preset: the stages it sets are printed (not --p's 24), the
     # positions stay in fp32; a stage takes formats, not presets.
     rc, so, se = run("render", "--size", "24", "--format", "fp16-fp32-addressing", "--out", os.path.join(tmp, "preset"))
@@ -202,8 +207,7 @@ with tempfile.TemporaryDirectory() as tmp:
     check(rc == 0 and "blend maximum" in so, "landscape --blend maximum runs (%s)" % se.strip()[-200:])
     rc, so, se = run("landscape", "--kind", "ps", "--p-range", "8:12:4", "--s-range", "1:1", "--size", "12",
                      "--shade", "--profile", "vtk-gpu", "--no-cache", "--quiet", "--out", os.path.join(tmp, "lp-lit"))
-    check(rc != 0 and "Shade" in se and "renderer profiles" in se,
-          "landscape --shade --profile vtk-gpu: refused by name (%s)" % se.strip()[-200:])
+    check(rc == 0, "landscape --shade --profile vtk-gpu: the lit profile swept (%s)" % se.strip()[-200:])
     compared = {}
     for name, options in (("plain", []), ("lit", ["--shade", "--light-kit"])):
         rc, so, se = run("compare", "--size", "16", "--format", "fp16", *options)
