@@ -203,6 +203,9 @@ bool vtkPrecisionAuditJob::Begin(vtkInformationVector** in)
   audit->SetSampleDistance(sampleDistance);
   audit->SetUnitDistance(this->UnitDistance);
   audit->SetJitter(this->Jitter);
+  audit->SetShade(this->Shade);
+  audit->SetLightKit(this->LightKit);
+  audit->SetMaterial(this->Material);
   audit->SetOutputDirectory((this->Folder + "/out").c_str());
   // One core for the GUI (builtin session) or the server's own work.
   const unsigned cores = std::thread::hardware_concurrency();

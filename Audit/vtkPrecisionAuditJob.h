@@ -50,6 +50,15 @@ public:
   vtkSetMacro(SampleDistance, double);
   vtkSetMacro(UnitDistance, double);
   vtkSetMacro(Jitter, bool);
+  /**
+   * Shade with the material (ambient, diffuse, specular, specular power)
+   * and the lights: VTK's light kit placed for the camera (ParaView's
+   * default lights) or, without LightKit, the headlight a renderer makes
+   * (vtkPrecisionAudit's).
+   */
+  vtkSetMacro(Shade, bool);
+  vtkSetMacro(LightKit, bool);
+  vtkSetVector4Macro(Material, double);
   /** What the scene is, in words (recorded in audit.json's scene). */
   vtkSetStdStringFromCharMacro(Source);
   ///@}
@@ -96,6 +105,8 @@ private:
   double CameraPosition[3] = { 0, 0, 1 }, CameraFocalPoint[3] = { 0, 0, 0 }, CameraViewUp[3] = { 0, 1, 0 };
   double CameraViewAngle = 30.0, SampleDistance = 0.0, UnitDistance = 0.0;
   bool Jitter = false;
+  bool Shade = false, LightKit = false;
+  double Material[4] = { 0.1, 0.7, 0.2, 10.0 };
   bool Starting = false;
   int State = AUDIT_IDLE;
   std::string Folder, ResultJSON, LastError, Message;

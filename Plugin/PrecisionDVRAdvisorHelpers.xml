@@ -39,6 +39,10 @@
                             default_values="0"/>
       <DoubleVectorProperty name="UnitDistance" command="SetUnitDistance" number_of_elements="1" default_values="0"/>
       <IntVectorProperty name="Jitter" command="SetJitter" number_of_elements="1" default_values="0"/>
+      <IntVectorProperty name="Shade" command="SetShade" number_of_elements="1" default_values="0"/>
+      <IntVectorProperty name="LightKit" command="SetLightKit" number_of_elements="1" default_values="0"/>
+      <DoubleVectorProperty name="Material" command="SetMaterial" number_of_elements="4"
+                            default_values="0.1 0.7 0.2 10"/>
       <StringVectorProperty name="Source" command="SetSource" number_of_elements="1" default_values=""/>
       <Property name="StartAudit" command="StartAudit"/>
       <Property name="CancelAudit" command="CancelAudit"/>

@@ -5,6 +5,10 @@
 #include "pqServer.h"
 #include "pqView.h"
 #include "vtkCamera.h"
+#include "vtkLightCollection.h"
+#include "vtkLightKit.h"
+#include "vtkNew.h"
+#include "vtkRenderer.h"
 #include "vtkSMEnumerationDomain.h"
 #include "vtkSMProperty.h"
 #include "vtkSMPropertyHelper.h"
@@ -55,6 +59,43 @@ QString RendererOf(const QString& mode)
   }
   return QString();
 }
+
+// Whether the view's lights (as the scene read them: its renderer's
+// switched-on lights) are VTK's default light kit, the lights the audit
+// places for its camera: light for light, the same 18 numbers.
+bool LitByDefaultLightKit(vtkPrecisionSceneSettings* scene)
+{
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkLightKit> kit;
+  kit->AddLightsToRenderer(renderer);
+  vtkNew<vtkPrecisionSceneSettings> reference;
+  vtkCollectionSimpleIterator it;
+  renderer->GetLights()->InitTraversal(it);
+  while (vtkLight* light = renderer->GetLights()->GetNextLight(it))
+  {
+    reference->AddLightCopy(light);
+  }
+  if (scene->GetLighting() == vtkPrecisionSceneSettings::LIGHT_KIT)
+  {
+    return true;
+  }
+  if (scene->GetLighting() != vtkPrecisionSceneSettings::EXPLICIT ||
+    scene->GetNumberOfLights() != reference->GetNumberOfLights())
+  {
+    return false;
+  }
+  for (int i = 0; i < scene->GetNumberOfLights(); ++i)
+  {
+    double a[18], b[18];
+    scene->GetLight(i, a);
+    reference->GetLight(i, b);
+    if (!std::equal(a, a + 18, b))
+    {
+      return false;
+    }
+  }
+  return true;
+}
 } // namespace
 
 pqPrecisionAuditJob::pqPrecisionAuditJob(const pqPrecisionAdvisorScene& scene, int longestSide, QObject* parent)
@@ -81,11 +122,17 @@ QString pqPrecisionAuditJob::Check(const pqPrecisionAdvisorScene& scene)
   if (!scene.AuditRefusal.isEmpty())
   {
     // The audit's rule (DescribeAuditRefusals): what its exact reference
-    // and simulation of VTK's mappers do not render is refused (Shade, the
-    // blend modes but Composite, Nearest, cropping, until the renderer
-    // profiles learn them).
+    // and simulation of VTK's mappers do not render is refused (the blend
+    // modes but Composite, Nearest, cropping, clipping, until the audit
+    // learns them).
     return tr("the scene has settings the audit's exact reference and simulation do not render (%1).")
       .arg(QString(scene.AuditRefusal).replace('\n', "; "));
+  }
+  if (scene.Settings->GetShade() && !LitByDefaultLightKit(scene.Settings))
+  {
+    return tr("the view is lit by other lights than ParaView's default light kit (the Light Inspector's "
+              "lights, or the kit's settings changed); the audit lights a shaded volume by the default kit "
+              "(its real renderer, simulation and reference alike).");
   }
   pqServer* server = scene.Port()->getServer();
   if (server && server->isRemote() && server->getNumberOfPartitions() > 1)
@@ -167,6 +214,14 @@ QString pqPrecisionAuditJob::start()
   vtkSMPropertyHelper(job, "SampleDistance").Set(0.0); // the still render's, from the data's spacing
   vtkSMPropertyHelper(job, "UnitDistance").Set(unit);
   vtkSMPropertyHelper(job, "Jitter").Set(jitter ? 1 : 0);
+  // Lit as the view lights the volume: the audit's real renderer, its
+  // simulation and its reference take the light kit or the headlight.
+  vtkPrecisionSceneSettings* lit = this->Scene.Settings;
+  const bool shade = lit->GetShade();
+  vtkSMPropertyHelper(job, "Shade").Set(shade ? 1 : 0);
+  vtkSMPropertyHelper(job, "LightKit").Set(shade ? 1 : 0); // Check: the view's lights are the default kit
+  const double material[4] = { lit->GetAmbient(), lit->GetDiffuse(), lit->GetSpecular(), lit->GetSpecularPower() };
+  vtkSMPropertyHelper(job, "Material").Set(material, 4);
   const QString source = port->getSource()->getSMName();
   vtkSMPropertyHelper(job, "Source")
     .Set(QString("paraview: %1, %2 (%3), 1 rank").arg(source, this->Scene.Array, mode).toUtf8().constData());
@@ -178,7 +233,8 @@ QString pqPrecisionAuditJob::start()
                         .arg(size[1])
                         .arg(viewSize[0])
                         .arg(viewSize[1])
-                        .arg(jitter ? tr(", rays jittered as ParaView's") : QString());
+                        .arg(jitter ? tr(", rays jittered as ParaView's") : QString()) +
+    (shade ? tr(", lit by the light kit") : QString());
   job->InvokeCommand("StartAudit");
   return QString();
 }

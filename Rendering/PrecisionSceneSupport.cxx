@@ -109,10 +109,12 @@ SupportedSettings SupportedSettings::Study()
 
 SupportedSettings SupportedSettings::Audit()
 {
+  // Shade is audited (both renderer profiles light as their mappers do,
+  // the reference lights exactly, all three by the same lights); the rest
+  // of the scene beyond the plain one is not, as yet.
   SupportedSettings s;
   const std::string why = "the audit's exact reference and simulation of VTK's mappers (the renderer profiles) "
-                          "render the unlit composite scene with trilinear sampling only, as yet";
-  s.ShadeRefusal = why;
+                          "render the composite scene with trilinear sampling only, as yet";
   s.NearestInterpolationRefusal = why;
   s.CroppingRefusal = "the audit's exact reference and simulation of VTK's mappers do not crop yet";
   s.ClippingRefusal = "the audit's exact reference and simulation of VTK's mappers do not clip yet";

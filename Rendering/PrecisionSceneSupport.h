@@ -53,9 +53,9 @@ struct SupportedSettings
   // computes.
   static SupportedSettings Study();
   // What the audit renders: its exact reference and its simulation of
-  // VTK's mappers (the renderer profiles) draw the unlit composite scene
-  // with trilinear sampling, as yet. A scene with more is refused there:
-  // an audit of the plain scene would be another scene's.
+  // VTK's mappers (the renderer profiles) draw the composite scene, lit or
+  // not, with trilinear sampling, as yet. A scene with more is refused
+  // there: an audit of the plain scene would be another scene's.
   static SupportedSettings Audit();
 };
 

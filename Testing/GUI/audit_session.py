@@ -7,9 +7,10 @@ should audit (the view's camera and size, the unit distance). The clicks on
 script has returned to the event loop. $PDVR_ADVISOR_COMMANDS/report (polled
 by a timer of the render view's interactor, on the GUI thread) writes the
 same scene again to ../scene.json: the test checks that the audit changed
-nothing in it; /shade-on and /shade-off set the Volume's Shade (a setting
-the audit's exact renderers do not compute); /edit-tf applies another
-colour preset."""
+nothing in it; /shade-on and /shade-off set the Volume's Shade (lit by
+ParaView's light kit, which the audit renders), /nearest-on and
+/nearest-off its Nearest interpolation (a setting the audit's exact
+renderers do not compute); /edit-tf applies another colour preset."""
 import os
 import traceback
 
@@ -53,6 +54,9 @@ try:
                 write_result(os.path.join(commands, "..", "scene.json"), scene(view, rep, src))
             elif name in ("shade-on", "shade-off"):
                 rep.Shade = 1 if name == "shade-on" else 0
+                simple.Render(view)
+            elif name in ("nearest-on", "nearest-off"):
+                rep.InterpolationType = "Nearest" if name == "nearest-on" else "Linear"
                 simple.Render(view)
             elif name == "edit-tf":
                 simple.GetColorTransferFunction("MarschnerLobb").ApplyPreset("Viridis (matplotlib)", True)

@@ -2,11 +2,11 @@
 # "Audit this Volume" in the real ParaView GUI (issue 16 item 4, issue 26
 # item 4): ParaView on its own Xvfb with openbox, audit_session.py's
 # Marschner-Lobb volume as the stock "Volume" representation, and real
-# input events (xdotool) on the advisor dock: Shade turned on refuses the
-# audit (the one rule of what the exact renderers compute), the audit size
-# typed into its box, a click on "Audit this Volume" and one on the dock's
-# Cancel (the audit stops, the dock says so), then a click that audits to
-# the end. Checks that the audit runs where the data is, in ParaView's own
+# input events (xdotool) on the advisor dock: Nearest interpolation turned
+# on refuses the audit (the one rule of what the exact renderers compute),
+# the audit size typed into its box, a click on "Audit this Volume" and one
+# on the dock's Cancel (the audit stops, the dock says so), then Shade on
+# and a click that audits the lit view to the end. Checks that the audit runs where the data is, in ParaView's own
 # process (no child process: the old dock ran bash -> pvpython -> a program
 # kept in a string), that the dock gathered the view's scene (camera, size,
 # unit distance, the still-render sample distance by VTK's rule, the GPU
@@ -76,19 +76,19 @@ check(before.get("representation") == "Volume" and before.get("ranks") == 1,
                                                    before.get("ranks"), before.get("view_size")))
 children_before = children()
 
-# Shade on: the audit's exact renderers do not compute it: refused, by the
-# audit's rule (AuditRefusedSettings), with its text; the study renders it
-# (nothing refused for Fit and Compare).
-dock.command("shade-on")
-s = wait("the refusal", lambda s: "Shade" in s.get("audit_refusal", ""), 30)
-check(not s.get("refusal"), "Shade on: the study (Fit, Compare) refuses nothing (%s)" % s.get("refusal"))
+# Nearest interpolation: the audit's exact renderers do not compute it:
+# refused, by the audit's rule (AuditRefusedSettings), with its text; the
+# study renders it (nothing refused for Fit and Compare).
+dock.command("nearest-on")
+s = wait("the refusal", lambda s: "Nearest" in s.get("audit_refusal", ""), 30)
+check(not s.get("refusal"), "Nearest on: the study (Fit, Compare) refuses nothing (%s)" % s.get("refusal"))
 click("AuditButton")
 s = wait("the refused audit", lambda s: job(s).get("refused") or "refused" in job(s).get("message", "").lower(), 20)
-check(not auditing(s) and "Shade" in (job(s).get("refused", "") + job(s).get("message", "")),
-      "with Shade on the audit is refused with the reason: %s" % (job(s).get("refused") or job(s).get("message")))
-dock.command("shade-off")
+check(not auditing(s) and "Nearest" in (job(s).get("refused", "") + job(s).get("message", "")),
+      "with Nearest on the audit is refused with the reason: %s" % (job(s).get("refused") or job(s).get("message")))
+dock.command("nearest-off")
 s = wait("the refusal to go", lambda s: not s.get("audit_refusal") and audit(s).get("enabled"), 30)
-check(not s.get("audit_refusal") and audit(s).get("enabled"), "Shade off: the audit is offered again")
+check(not s.get("audit_refusal") and audit(s).get("enabled"), "Nearest off: the audit is offered again")
 
 # The audit's size, typed into its box: at most 96 pixels a side.
 # (A click where it has settled gives it the focus: the dock's layout moves
@@ -113,7 +113,13 @@ time.sleep(1)
 check("cancelled" in job(s).get("message", ""), "Cancel stopped the audit: %s" % job(s).get("message"))
 check(not records(), "a cancelled audit left no audit.json (%s)" % records())
 
-# Audit to the end; the job controller measures the GUI's event loop meanwhile.
+# Shade on (ParaView's light kit): audited, not refused; the audit to the
+# end lit; the job controller measures the GUI's event loop meanwhile.
+dock.command("shade-on")
+time.sleep(1)
+s = wait("the lit scene", lambda s: not s.get("audit_refusal") and audit(s).get("enabled"), 30)
+check(not s.get("audit_refusal") and audit(s).get("enabled"), "Shade on: the audit is offered (%s)"
+      % s.get("audit_refusal"))
 click("AuditButton")
 s = wait("the audit to start", lambda s: auditing(s), 60)
 t0, shot_taken = time.time(), False
@@ -182,10 +188,14 @@ check(record["scene"].get("sample_distance") == scene.get("sample_distance")
       and record["renderer"] == "vtk-gpu" and record["real_snr_db"] == real,
       "audit.json records the scene and the figures the dock shows: %s" % json.dumps(record["scene"])[:300])
 check(not glob.glob(os.path.join(a["folder"], "*.vti")), "no copy of the input was written (the data is here)")
+check(record.get("lighting", {}).get("shade") is True and record["lighting"].get("lights") == "light kit"
+      and "shading" in stages,
+      "the lit view audited lit, by the view's light kit, with a shading stage: %s" % record.get("lighting"))
 time.sleep(1)
 screenshot("")
 after = dock.command_result("report", "scene.json")
 check(after == before, "the user's scene is unchanged (camera, size, representation, colour map, sources)")
+dock.command("shade-off")
 
 # A new colour map: the audit is of the old scene, and says so.
 dock.command("edit-tf")

@@ -133,14 +133,19 @@ rep.UpdatePropertyInformation()
 check(mapper.GetLastError() == "" and drawn_pixels(lit) > 2000 and not np.array_equal(lit, plain)
       and rep.GetPropertyValue("RefusedSettings") == "",
       "Shade without a profile: drawn, another image, nothing refused")
-# ... and so does the precision study (the advisor's fit, Compare, the
-# landscapes take the scene: test_study_scene), but not yet the audit,
-# whose exact reference and renderer profiles are unlit: it refuses the
-# lit scene by name.
+# ... and so do the precision study (the advisor's fit, Compare, the
+# landscapes take the scene: test_study_scene) and the audit (both renderer
+# profiles light as their mappers do: test_audit).
 study = rep.GetPropertyValue("StudyRefusedSettings")
 audit = rep.GetPropertyValue("AuditRefusedSettings")
 check(study == "", "Shade: the study refuses nothing (%s)" % study)
-check(audit.startswith("Shade: the audit") and "\n" not in audit, "Shade: the audit refuses it by name (%s)" % audit)
+check(audit == "", "Shade: the audit refuses nothing (%s)" % audit)
+rep.InterpolationType = "Nearest"
+rep.UpdatePropertyInformation()
+audit = rep.GetPropertyValue("AuditRefusedSettings")
+check(audit.startswith("Interpolation Type Nearest: the audit") and "\n" not in audit,
+      "Nearest: the audit refuses it by name (%s)" % audit)
+rep.InterpolationType = "Cubic"
 rep.Shade = 0
 rep.UpdatePropertyInformation()
 check(rep.GetPropertyValue("StudyRefusedSettings") == "" and rep.GetPropertyValue("AuditRefusedSettings") == "",
