@@ -25,6 +25,7 @@
 #include "vtkPrecisionVolumeMapper.h"
 #include "vtkRenderer.h"
 #include "vtkVolume.h"
+#include "vtkContourValues.h"
 #include "vtkVolumeProperty.h"
 #include <vtksys/SystemTools.hxx>
 
@@ -74,11 +75,12 @@ const std::vector<Stage> IceTStages = { { "table width", "table=exact" }, { "tex
 const std::vector<Stage> FixedPointStages = { { "table", "table=exact" },
   { "texture quantization (the scalar index)", "storage=exact" }, { "sampling s", "s" },
   { "arithmetic", "arithmetic=fp64" }, { "output", "output=float" } };
-// A shaded scene of the fixed-point mapper: its loop's stages are not made
-// exact with Shade (FixedPointStages refuses them), so the sampling and the
-// output only; the rest, the shading included, stays in the last SNR
-// (docs/audit.md, "Shade under vtk-fixed-point").
-const std::vector<Stage> FixedPointShadedStages = { { "sampling s", "s" }, { "output", "output=float" } };
+// A fixed-point scene whose loop the emulation makes exact only as a whole
+// (Shade, or a blend mode but Composite: its table, storage and arithmetic
+// stages are refused there), so the sampling and the output only; the
+// rest stays in the last SNR (docs/audit.md, "Shade under
+// vtk-fixed-point").
+const std::vector<Stage> FixedPointOuterStages = { { "sampling s", "s" }, { "output", "output=float" } };
 
 int RanksOf(const std::string& renderer, std::string* error)
 {
@@ -183,6 +185,8 @@ struct vtkPrecisionAudit::Internals
   double Voxel = 1.0, S = 2.0, SampleDistance = 0.5, Unit = 1.0;
   bool Jitter = false;
   bool Shade = false, LightKit = false;
+  int Blend = 0;                 // vtkVolumeMapper's blend mode
+  std::vector<double> IsoValues; // Isosurface's
   double Material[4] = { 0.1, 0.7, 0.2, 10.0 };
   // The light kit placed for the camera (Shade with LightKit), else none:
   // every renderer's own headlight.
@@ -223,6 +227,10 @@ struct vtkPrecisionAudit::Internals
     p->SetDiffuse(this->Material[1]);
     p->SetSpecular(this->Material[2]);
     p->SetSpecularPower(this->Material[3]);
+    for (size_t i = 0; i < this->IsoValues.size(); ++i)
+    {
+      p->GetIsoSurfaceValues()->SetValue(static_cast<int>(i), this->IsoValues[i]);
+    }
     return p;
   }
 
@@ -274,6 +282,7 @@ struct vtkPrecisionAudit::Internals
     settings.SampleDistance = d;
     settings.Jitter = this->Jitter;
     settings.LightKit = this->Shade && this->LightKit;
+    settings.BlendMode = this->Blend;
     if (!audit::RenderReal(this->Family, image, this->Property(), this->Camera, this->Size[0], this->Size[1],
           settings, out, &r, &this->Error))
     {
@@ -309,6 +318,7 @@ struct vtkPrecisionAudit::Internals
     r->SetProfileSettings(settings.c_str());
     r->SetSampleDistance(this->Voxel / (s > 0 ? s : this->S));
     r->SetLights(this->Lights);
+    r->SetBlendMode(this->Blend);
     if (this->Jitter)
     {
       if (!this->NeedNoise())
@@ -353,6 +363,7 @@ struct vtkPrecisionAudit::Internals
     vtkPrecisionAudit* self = this->Self;
     mapper->SetAbortCallback([self]() { return self->Cancel.load(); });
     mapper->SetComputeImageLights(this->Lights);
+    mapper->SetBlendMode(this->Blend);
     vtkNew<vtkVolume> volume;
     volume->SetMapper(mapper);
     volume->SetProperty(this->Property());
@@ -539,6 +550,25 @@ bool vtkPrecisionAudit::Internals::Prepare()
     this->Error = "the light kit lights a shaded scene only (turn Shade on)";
     return false;
   }
+  this->Blend = self->BlendMode;
+  this->IsoValues = self->IsoValues;
+  if (this->Blend != 0 && this->Ranks)
+  {
+    this->Error = "Blend Mode " + std::to_string(this->Blend) + ": the " + self->Renderer +
+      " audit composites the ranks' Composite images only, as yet";
+    return false;
+  }
+  const std::string blendRefusal = vtkPipelineProfileRenderer::BlendModeRefusal(self->Renderer.c_str(), this->Blend);
+  if (!this->Ranks && !blendRefusal.empty())
+  {
+    this->Error = blendRefusal + " (renderer " + self->Renderer + ")";
+    return false;
+  }
+  if (this->Blend == 5 && this->IsoValues.empty())
+  {
+    this->Error = "Blend Mode Isosurface needs at least one iso-value (AddIsoValue, --iso-values)";
+    return false;
+  }
   vtkImageData* image = self->Input;
   vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
   if (!scalars || scalars->GetNumberOfComponents() != 1 || image->GetNumberOfPoints() < 2)
@@ -647,9 +677,13 @@ bool vtkPrecisionAudit::Run()
   }
   vtkImageData* image = in.Image;
   Value sceneRecord = in.SceneRecord;
+  // The modes each mapper lights (VTK's GPU shader Composite and
+  // Isosurface; the fixed-point mapper's composite and additive loops).
+  const bool gpuLit = in.Shade && (in.Blend == 0 || in.Blend == 5);
+  const bool fixedPointLit = in.Shade && (in.Blend == 0 || in.Blend == 4);
   const std::vector<Stage>& stages = in.Ranks ? IceTStages
-    : in.Family == "vtk-gpu"                  ? (in.Shade ? LitGpuStages : GpuStages)
-    : in.Shade                                ? FixedPointShadedStages
+    : in.Family == "vtk-gpu"                  ? (gpuLit ? LitGpuStages : GpuStages)
+    : fixedPointLit || in.Blend != 0          ? FixedPointOuterStages
                                               : FixedPointStages;
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -903,6 +937,21 @@ bool vtkPrecisionAudit::Run()
     }
     record.Set("lighting", lighting);
   }
+  {
+    static const char* const modes[] = { "composite", "maximum", "minimum", "average", "additive", "isosurface" };
+    Value blend = Value::MakeObject();
+    blend.Set("mode", Text(modes[in.Blend]));
+    if (in.Blend == 5)
+    {
+      Value iso = Value::MakeArray();
+      for (double v : in.IsoValues)
+      {
+        iso.Append(Number(v));
+      }
+      blend.Set("iso_values", iso);
+    }
+    record.Set("blend", blend);
+  }
   record.Set("real_snr_db", Number(realSnr));
   record.Set("simulated_snr_db", Number(simSnr));
   record.Set("difference_db", Number(simSnr - realSnr));
@@ -983,4 +1032,16 @@ void vtkPrecisionAudit::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Renderer: " << this->Renderer << "\n";
   os << indent << "ImageSize: " << this->ImageSize[0] << " x " << this->ImageSize[1] << "\n";
   os << indent << "OutputDirectory: " << this->OutputDirectory << "\n";
+}
+
+void vtkPrecisionAudit::AddIsoValue(double value)
+{
+  this->IsoValues.push_back(value);
+  this->Modified();
+}
+
+void vtkPrecisionAudit::RemoveAllIsoValues()
+{
+  this->IsoValues.clear();
+  this->Modified();
 }

@@ -37,6 +37,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <vector>
 
 class vtkCamera;
 class vtkFloatArray;
@@ -111,6 +112,21 @@ public:
   vtkGetMacro(LightKit, bool);
   vtkSetVector4Macro(Material, double);
   vtkGetVector4Macro(Material, double);
+  ///@}
+
+  ///@{
+  /**
+   * The blend mode (vtkVolumeMapper's number: 0 Composite, the default, 1
+   * Maximum, 2 Minimum, 3 Average Intensity, 4 Additive, 5 Isosurface with
+   * the iso-values below) of the real mapper, its simulation and the
+   * reference alike. A profile whose mapper does not render the mode (the
+   * fixed-point mapper: Average, Isosurface) refuses it before any render,
+   * as do paraview-icet-N audits (their ranks composite).
+   */
+  vtkSetClampMacro(BlendMode, int, 0, 5);
+  vtkGetMacro(BlendMode, int);
+  void AddIsoValue(double value);
+  void RemoveAllIsoValues();
   ///@}
 
   ///@{
@@ -198,6 +214,8 @@ private:
   bool Shade = false;
   bool LightKit = false;
   double Material[4] = { 0.1, 0.7, 0.2, 10.0 };
+  int BlendMode = 0;
+  std::vector<double> IsoValues;
   std::string OutputDirectory, SceneRecordJSON, CodeVersion;
   int NumberOfThreads = 0;
   std::string Mpiexec, Pvbatch, IceTScript;

@@ -206,6 +206,12 @@ bool vtkPrecisionAuditJob::Begin(vtkInformationVector** in)
   audit->SetShade(this->Shade);
   audit->SetLightKit(this->LightKit);
   audit->SetMaterial(this->Material);
+  audit->SetBlendMode(this->BlendMode);
+  audit->RemoveAllIsoValues();
+  for (double v : this->IsoValues)
+  {
+    audit->AddIsoValue(v);
+  }
   audit->SetOutputDirectory((this->Folder + "/out").c_str());
   // One core for the GUI (builtin session) or the server's own work.
   const unsigned cores = std::thread::hardware_concurrency();

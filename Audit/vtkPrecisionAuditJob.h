@@ -28,6 +28,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 class vtkPrecisionAudit;
 
@@ -59,6 +60,10 @@ public:
   vtkSetMacro(Shade, bool);
   vtkSetMacro(LightKit, bool);
   vtkSetVector4Macro(Material, double);
+  /** The blend mode (vtkVolumeMapper's number) and Isosurface's iso-values (vtkPrecisionAudit's). */
+  vtkSetClampMacro(BlendMode, int, 0, 5);
+  void AddIsoValue(double value) { this->IsoValues.push_back(value); }
+  void RemoveAllIsoValues() { this->IsoValues.clear(); }
   /** What the scene is, in words (recorded in audit.json's scene). */
   vtkSetStdStringFromCharMacro(Source);
   ///@}
@@ -107,6 +112,8 @@ private:
   bool Jitter = false;
   bool Shade = false, LightKit = false;
   double Material[4] = { 0.1, 0.7, 0.2, 10.0 };
+  int BlendMode = 0;
+  std::vector<double> IsoValues;
   bool Starting = false;
   int State = AUDIT_IDLE;
   std::string Folder, ResultJSON, LastError, Message;

@@ -43,6 +43,9 @@
       <IntVectorProperty name="LightKit" command="SetLightKit" number_of_elements="1" default_values="0"/>
       <DoubleVectorProperty name="Material" command="SetMaterial" number_of_elements="4"
                             default_values="0.1 0.7 0.2 10"/>
+      <IntVectorProperty name="BlendMode" command="SetBlendMode" number_of_elements="1" default_values="0"/>
+      <DoubleVectorProperty name="IsoValues" command="AddIsoValue" clean_command="RemoveAllIsoValues"
+                            repeat_command="1" number_of_elements_per_command="1" number_of_elements="0"/>
       <StringVectorProperty name="Source" command="SetSource" number_of_elements="1" default_values=""/>
       <Property name="StartAudit" command="StartAudit"/>
       <Property name="CancelAudit" command="CancelAudit"/>

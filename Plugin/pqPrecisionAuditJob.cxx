@@ -5,6 +5,7 @@
 #include "pqServer.h"
 #include "pqView.h"
 #include "vtkCamera.h"
+#include "vtkPipelineProfileRenderer.h"
 #include "vtkLightCollection.h"
 #include "vtkLightKit.h"
 #include "vtkNew.h"
@@ -147,6 +148,12 @@ QString pqPrecisionAuditJob::Check(const pqPrecisionAdvisorScene& scene)
   {
     return tr("the volume rendering mode \"%1\" has no audit (Smart, GPU Based and Ray Cast Only have).").arg(mode);
   }
+  const std::string blend =
+    vtkPipelineProfileRenderer::BlendModeRefusal(RendererOf(mode).toUtf8().constData(), scene.Settings->GetBlendMode());
+  if (!blend.empty())
+  {
+    return tr("%1 (the mode \"%2\" renders with it).").arg(QString::fromStdString(blend), mode);
+  }
   vtkSMPropertyHelper colour(p, "ColorArrayName");
   if (scene.Array.isEmpty() || colour.GetInputArrayAssociation() != 0 /* points */)
   {
@@ -222,6 +229,13 @@ QString pqPrecisionAuditJob::start()
   vtkSMPropertyHelper(job, "LightKit").Set(shade ? 1 : 0); // Check: the view's lights are the default kit
   const double material[4] = { lit->GetAmbient(), lit->GetDiffuse(), lit->GetSpecular(), lit->GetSpecularPower() };
   vtkSMPropertyHelper(job, "Material").Set(material, 4);
+  vtkSMPropertyHelper(job, "BlendMode").Set(lit->GetBlendMode());
+  std::vector<double> iso(static_cast<size_t>(lit->GetNumberOfIsoValues()));
+  for (size_t i = 0; i < iso.size(); ++i)
+  {
+    iso[i] = lit->GetIsoValue(static_cast<int>(i));
+  }
+  vtkSMPropertyHelper(job, "IsoValues").Set(iso.data(), static_cast<unsigned int>(iso.size()));
   const QString source = port->getSource()->getSMName();
   vtkSMPropertyHelper(job, "Source")
     .Set(QString("paraview: %1, %2 (%3), 1 rank").arg(source, this->Scene.Array, mode).toUtf8().constData());

@@ -109,19 +109,15 @@ SupportedSettings SupportedSettings::Study()
 
 SupportedSettings SupportedSettings::Audit()
 {
-  // Shade is audited (both renderer profiles light as their mappers do,
-  // the reference lights exactly, all three by the same lights); the rest
-  // of the scene beyond the plain one is not, as yet.
+  // Shade and the blend modes are audited (the renderer profiles light and
+  // blend as their mappers do, the reference exactly, all three alike; a
+  // mode a mapper does not render is the audit's own refusal, per
+  // renderer); Nearest and the sample region are not, as yet.
   SupportedSettings s;
-  const std::string why = "the audit's exact reference and simulation of VTK's mappers (the renderer profiles) "
-                          "render the composite scene with trilinear sampling only, as yet";
-  s.NearestInterpolationRefusal = why;
+  s.NearestInterpolationRefusal = "the audit's exact reference and simulation of VTK's mappers (the renderer "
+                                  "profiles) sample trilinearly only, as yet";
   s.CroppingRefusal = "the audit's exact reference and simulation of VTK's mappers do not crop yet";
   s.ClippingRefusal = "the audit's exact reference and simulation of VTK's mappers do not clip yet";
-  for (int mode = vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND; mode <= vtkVolumeMapper::ISOSURFACE_BLEND; ++mode)
-  {
-    s.BlendModeRefusals[mode] = why;
-  }
   return s;
 }
 

@@ -312,6 +312,17 @@ std::string vtkPipelineProfileRenderer::ShadeRefusal(const char* profile)
   return pdvr::vtkglue::SupportedSettings::RendererProfile(profile ? profile : "").ShadeRefusal;
 }
 
+std::string vtkPipelineProfileRenderer::BlendModeRefusal(const char* profile, int blendMode)
+{
+  if (blendMode < 0 || blendMode > 5)
+  {
+    return "Blend Mode " + std::to_string(blendMode) + ": not a blend mode VTK 9.2 defines";
+  }
+  const std::string why =
+    pdvr::vtkglue::SupportedSettings::RendererProfile(profile ? profile : "").BlendModeRefusals[blendMode];
+  return why.empty() ? why : "Blend Mode " + std::to_string(blendMode) + ": " + why;
+}
+
 vtkImageData* vtkPipelineProfileRenderer::GetOutputImage()
 {
   return this->Output;

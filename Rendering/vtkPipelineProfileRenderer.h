@@ -101,6 +101,8 @@ public:
   vtkLightCollection* GetLights();
   /** "" when the profile computes Shade, else why not (checked before any render). */
   static std::string ShadeRefusal(const char* profile);
+  /** "" when the profile computes the blend mode (vtkVolumeMapper's number), else why not. */
+  static std::string BlendModeRefusal(const char* profile, int blendMode);
   ///@}
 
   ///@{

@@ -64,12 +64,14 @@ def hold_display():
 
 
 def engine(image, tf_text, normalized, camera, size, renderer, s=2.0, sample_distance=None, unit_distance=None,
-           jitter=False, scene_record=None, out_dir=None, log=None, shade=False, light_kit=False, material=None):
+           jitter=False, scene_record=None, out_dir=None, log=None, shade=False, light_kit=False, material=None,
+           blend_mode=0, iso_values=None):
     """A vtkPrecisionAudit set up for the scene (tf_text: ParaView colour-map
     JSON, on [0, 1] of the data range when normalized; sample_distance in
     world units replaces s; unit_distance None: ParaView's default; shade:
     lit by the headlight, or by VTK's light kit with light_kit; material:
-    (ambient, diffuse, specular, specular power), None: VTK's defaults)."""
+    (ambient, diffuse, specular, specular power), None: VTK's defaults;
+    blend_mode: vtkVolumeMapper's number, iso_values Isosurface's)."""
     from precisiondvr_vtk.PrecisionDVRAudit import vtkPrecisionAudit
     a = vtkPrecisionAudit()
     a.SetInputData(image)
@@ -86,6 +88,9 @@ def engine(image, tf_text, normalized, camera, size, renderer, s=2.0, sample_dis
     a.SetLightKit(bool(light_kit))
     if material is not None:
         a.SetMaterial(*[float(v) for v in material])
+    a.SetBlendMode(int(blend_mode))
+    for v in iso_values or []:
+        a.AddIsoValue(float(v))
     a.SetSceneRecordJSON(json.dumps(R.json_safe(scene_record or {}), allow_nan=False))
     a.SetCodeVersion(R.code_version())
     a.SetIceTScript(icet_script())

@@ -45,12 +45,12 @@ def marschner_lobb(uint8):
     return cast.GetOutput()
 
 
-def audit(label, image, renderer, s=2.0, jitter=False, shade=False, light_kit=False):
+def audit(label, image, renderer, s=2.0, jitter=False, shade=False, light_kit=False, blend_mode=0, iso_values=None):
     tf_text, normalized = TF.json_of(TF.load("transparent"))
     out = os.path.join(work, label)
     record = A.run(image, tf_text, normalized, R.default_camera(image), [64, 64], renderer, out, {"data": label},
                    s=s, unit_distance=A.paraview_unit_distance(image), jitter=jitter, log=lambda m: print("   ", m),
-                   shade=shade, light_kit=light_kit)
+                   shade=shade, light_kit=light_kit, blend_mode=blend_mode, iso_values=iso_values)
     return record, out
 
 
@@ -135,6 +135,44 @@ for label, kit in (("fixed-point-lit-headlight", False), ("fixed-point-lit-light
     check(stages == ["sampling s", "output"], "%s: the shaded loop's stages (%s)" % (label, ", ".join(stages)))
     lit_images[kit] = rec["real_snr_db"], rec["simulated_snr_db"]
 check(lit_images[False] != lit_images[True], "the light kit's audit is not the headlight's")
+# Blend modes: the real mapper, its simulation and the reference blend
+# alike (Maximum Intensity on both mappers, lit by the light kit on the GPU
+# mapper, which lights no MIP; Isosurface on the GPU mapper), within the
+# same 1 dB; a mode the fixed-point mapper does not render, and any but
+# Composite under IceT, are refused before any render.
+lo, hi = marschner_lobb(True).GetPointData().GetScalars().GetRange()
+for label, renderer, shade, blend, iso in (("gpu-mip", "vtk-gpu", False, 1, None),
+                                           ("gpu-mip-lit", "vtk-gpu", True, 1, None),
+                                           ("fixed-point-mip", "vtk-fixed-point", False, 1, None),
+                                           ("gpu-iso", "vtk-gpu", False, 5, [lo + 0.4 * (hi - lo), lo + 0.7 * (hi - lo)])):
+    rec, out = audit(label, marschner_lobb(True), renderer, shade=shade, light_kit=shade, blend_mode=blend,
+                     iso_values=iso)
+    check(abs(rec["difference_db"]) <= 1.0 and rec["pixels_identical"] >= 0.98,
+          "%s: real %.2f dB, simulated %.2f dB, %.2f%% of pixels identical"
+          % (label, rec["real_snr_db"], rec["simulated_snr_db"], 100 * rec["pixels_identical"]))
+    check(rec["blend"]["mode"] == ("maximum" if blend == 1 else "isosurface")
+          and (blend != 5 or rec["blend"]["iso_values"] == iso),
+          "%s: the blend mode recorded (%s)" % (label, rec["blend"]))
+    stages = [s["stage"] for s in rec["attribution"]]
+    check("shading" not in stages, "%s: no shading stage (unlit, or a mode the mapper does not light): %s" % (label, ", ".join(stages)))
+    if label == "gpu-mip":
+        mip_real = rec["real_snr_db"]
+    if label == "gpu-mip-lit":
+        check(rec["real_snr_db"] == mip_real, "the GPU mapper lights no MIP: the lit MIP audit is the unlit one")
+for label, renderer, blend, words in (("fixed-point-iso", "vtk-fixed-point", 5, "fixed-point ray caster does not render"),
+                                      ("icet-mip", "paraview-icet-2", 1, "composites the ranks' Composite")):
+    try:
+        audit(label, marschner_lobb(True), renderer, blend_mode=blend, iso_values=[0.5 * (lo + hi)])
+        check(False, "%s is refused" % label)
+    except A.AuditError as e:
+        check(str(e).startswith("Blend Mode") and words in str(e) and not os.path.exists(os.path.join(work, label)),
+              "%s: refused before any render (%s)" % (label, e))
+try:
+    audit("gpu-iso-none", marschner_lobb(True), "vtk-gpu", blend_mode=5)
+    check(False, "Isosurface without iso-values is refused")
+except A.AuditError as e:
+    check("iso-value" in str(e), "Isosurface without iso-values: refused by name (%s)" % e)
+
 # The IceT profiles' ranks render the unlit scene: refused before any render.
 try:
     audit("icet-lit", marschner_lobb(True), "paraview-icet-2", shade=True)
@@ -159,4 +197,16 @@ check(p.returncode == 2 and "no usable OpenGL" in p.stderr, "no OpenGL 3.2: a cl
 check(not os.path.exists(os.path.join(work, "nogl", "audit.json")), "no OpenGL: nothing written")
 p = cli("audit", "--renderer", "vtk-gpu", "--out", os.path.join(work, "double"))
 check(p.returncode == 2 and "--overwrite" in p.stderr, "an earlier audit is kept without --overwrite")
+# The scene's options are render's; what the audit does not render is
+# refused before any render, and a blend mode reaches the audit.
+for args, words in ((["--interpolation", "nearest"], "trilinear"), (["--crop=-1,0,-1,0,-1,0"], "--crop"),
+                    (["--blend", "isosurface"], "--iso-values"), (["--specular", "0.5"], "add --shade")):
+    p = cli("audit", "--renderer", "vtk-gpu", "--size", "16", "--out", os.path.join(work, "bad-scene"), *args)
+    check(p.returncode == 2 and words in p.stderr and not os.path.exists(os.path.join(work, "bad-scene", "audit.json")),
+          "audit %s: refused by name, nothing written (%s)" % (" ".join(args), p.stderr.strip().splitlines()[-1:]))
+p = cli("audit", "--renderer", "vtk-fixed-point", "--size", "16", "--blend", "maximum", "--s", "1",
+        "--out", os.path.join(work, "cli-mip"))
+record = json.load(open(os.path.join(work, "cli-mip", "audit.json"))) if p.returncode == 0 else {}
+check(p.returncode == 0 and record.get("blend", {}).get("mode") == "maximum" and abs(record["difference_db"]) <= 1.0,
+      "audit --blend maximum: the blend mode reaches the audit (%s)" % (p.stderr.strip().splitlines()[-1:]))
 finish("test_audit")

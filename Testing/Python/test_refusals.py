@@ -188,6 +188,14 @@ honoured("Shade under the vtk-gpu profile (the view's light kit)",
 honoured("Isosurface blending under the vtk-gpu profile",
          {"BlendMode": "Isosurface", "IsosurfaceValues": [0.5 * (lo + hi)], "RendererProfile": "vtk-gpu"},
          {"BlendMode": "Composite", "RendererProfile": "idealized (the formats below)"})
+# The audit blends as the mappers do (test_audit): an Isosurface view is
+# not refused there (the fixed-point mapper's refusal is the audit's own).
+rep.BlendMode = "Isosurface"
+rep.IsosurfaceValues = [0.5 * (lo + hi)]
+rep.UpdatePropertyInformation()
+check(rep.GetPropertyValue("AuditRefusedSettings") == "",
+      "Isosurface: the audit refuses nothing (%s)" % rep.GetPropertyValue("AuditRefusedSettings"))
+rep.BlendMode = "Composite"
 # Cropping is computed by the idealized pipeline (test_clipping_cropping,
 # test_matches_stock_volume), rendered by the precision study and by the
 # vtk-gpu profile; not yet by the vtk-fixed-point profile, nor by the audit.

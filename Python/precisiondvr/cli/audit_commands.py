@@ -10,7 +10,7 @@ import os
 from .. import audit as A
 from .. import data as datasets
 from .. import render as R
-from .arguments import UsageError, _point3, _rate, _size, _vector3
+from .arguments import UsageError, _point3, _rate, _size, _vector3, add_scene_options, scene_options
 from .scene import tf_json
 
 
@@ -106,17 +106,21 @@ def cmd_audit(args):
     if args.source:
         record["source"] = args.source
     record["jitter"] = bool(args.jitter)
-    material = [args.ambient, args.diffuse, args.specular, args.specular_power]
-    if not args.shade and (args.light_kit or any(v is not None for v in material)):
-        raise UsageError("--light-kit, --ambient, --diffuse, --specular and --specular-power light a shaded "
-                         "volume: add --shade")
+    scene = scene_options(args)  # the one declaration of the scene's options (render's)
+    if scene["interpolation"] != "linear" or scene["crop"] or scene["clip"]:
+        raise UsageError("the audit renders trilinear samples of the whole volume, as yet: no --interpolation "
+                         "nearest, --crop or --clip")
+    material = [scene[k] for k in ("ambient", "diffuse", "specular", "specular_power")]
     material = [d if v is None else v for v, d in zip(material, VTK_MATERIAL)]
     if args.shade:
         record.update({"shade": True, "light_kit": bool(args.light_kit), "ambient": material[0],
                        "diffuse": material[1], "specular": material[2], "specular_power": material[3]})
+    if scene["blend"] != "composite":
+        record.update({"blend": scene["blend"], "iso_values": scene["iso_values"]})
     result = A.run(image, tf_text, normalized, camera, args.size, args.renderer, args.out, record,
                    s=args.s, sample_distance=args.sample_distance, unit_distance=unit, jitter=args.jitter,
-                   shade=args.shade, light_kit=args.light_kit, material=material)
+                   shade=args.shade, light_kit=args.light_kit, material=material,
+                   blend_mode=R.BLEND_MODES[scene["blend"]], iso_values=scene["iso_values"])
     print("attribution (each stage made exact in turn; alone in brackets):")
     for step in result["attribution"]:
         print("  %-22s %+7.2f dB -> %7.2f dB  (%+.2f dB)" % (step["stage"], step["gain_db"], step["snr_db"],
@@ -162,14 +166,11 @@ def add_parsers(sub):
     a.add_argument("--jitter", action="store_true",
                    help="ray jitter as ParaView's Volume representation always has it (vtk-gpu only; VTK's "
                         "blue noise, measured from the real renderer, in the simulation)")
-    a.add_argument("--shade", action="store_true",
-                   help="light the volume (vtk-gpu and vtk-fixed-point; the same lights for the real renderer, "
-                        "the simulation and the reference; the vtk-gpu attribution gains a shading stage)")
-    a.add_argument("--light-kit", action="store_true",
-                   help="with --shade: VTK's light kit (ParaView's default lights) instead of a headlight")
-    for name, default in zip(("ambient", "diffuse", "specular", "specular-power"), VTK_MATERIAL):
-        a.add_argument("--" + name, type=float, default=None,
-                       help="with --shade: the material's %s (default VTK's %g)" % (name.replace("-", " "), default))
+    # The scene's options are render's (one declaration): the real renderer,
+    # the simulation and the reference take Shade with its lights and
+    # material and the blend mode alike; --shade under vtk-gpu adds a
+    # shading stage to the attribution.
+    add_scene_options(a)
     a.add_argument("--out", required=True, help="output folder")
     a.add_argument("--overwrite", action="store_true", help="replace an earlier audit in --out")
     a.set_defaults(func=cmd_audit)
