@@ -257,8 +257,12 @@ bool CompositeSample(const RayScene& s, uint32_t val, uint32_t color[3], uint16_
   return fixedpoint::Composite(color, remaining, sample, alpha);
 }
 
-// One ray of the one-component trilinear composite helper.
-void CastRay(const RayScene& s, int x, int y, uint16_t out[4])
+// The composite helpers' one-component trilinear ray loop (the unshaded
+// ...GenerateImageOne[Simple]Trilin and the shade helper's alike): each
+// sample's table index, the cell interpolated, handed to sample(val, the
+// march, colour, remaining) until it says the ray is opaque enough.
+template <class Sample>
+void MarchTrilinear(const RayScene& s, int x, int y, uint16_t out[4], Sample sample)
 {
   uint32_t pos[3], dir[3], numSteps;
   fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
@@ -287,7 +291,7 @@ void CastRay(const RayScene& s, int x, int y, uint16_t out[4])
     }
     m.LoadCell();
     const uint16_t val = fixedpoint::Interpolate(m.Corners, m.Pos);
-    if (!CompositeSample(s, val, color, &remaining))
+    if (!sample(val, m, color, &remaining))
     {
       break;
     }
@@ -295,11 +299,12 @@ void CastRay(const RayScene& s, int x, int y, uint16_t out[4])
   fixedpoint::PixelValue(color, remaining, out);
 }
 
-// One ray of the composite helper's one-component nearest-neighbour loop
-// (...OneNN, ...OneSimpleNN): the voxel at pos >> 15, its table index; the
-// helper moves the position only while k < numSteps - 1, so its last
-// sample repeats the one before and the last position is never read.
-void CastNearestRay(const RayScene& s, int x, int y, uint16_t out[4])
+// Their nearest-neighbour loop (...OneNN, ...OneSimpleNN): the voxel at
+// pos >> 15; the helper moves the position only while k < numSteps - 1,
+// so its last sample repeats the one before and the last position is
+// never read. sample(val, the voxel, colour, remaining) as above.
+template <class Sample>
+void MarchNearest(const RayScene& s, int x, int y, uint16_t out[4], Sample sample)
 {
   uint32_t pos[3], dir[3], numSteps;
   fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
@@ -329,12 +334,28 @@ void CastNearestRay(const RayScene& s, int x, int y, uint16_t out[4])
       continue;
     }
     const uint32_t val = static_cast<uint16_t>(s.Index[voxel]);
-    if (!CompositeSample(s, val, color, &remaining))
+    if (!sample(val, voxel, color, &remaining))
     {
       break;
     }
   }
   fixedpoint::PixelValue(color, remaining, out);
+}
+
+// One ray of the one-component trilinear composite helper.
+void CastRay(const RayScene& s, int x, int y, uint16_t out[4])
+{
+  MarchTrilinear(s, x, y, out, [&s](uint32_t val, const FixedPointMarch&, uint32_t color[3], uint16_t* remaining) {
+    return CompositeSample(s, val, color, remaining);
+  });
+}
+
+// One ray of the composite helper's one-component nearest-neighbour loop.
+void CastNearestRay(const RayScene& s, int x, int y, uint16_t out[4])
+{
+  MarchNearest(s, x, y, out, [&s](uint32_t val, size_t, uint32_t color[3], uint16_t* remaining) {
+    return CompositeSample(s, val, color, remaining);
+  });
 }
 
 // One sample of the composite shade helper, table index val: as
@@ -367,39 +388,9 @@ bool ShadedSample(const RayScene& s, uint32_t val, const FixedPointMarch* cell, 
 // unshaded loop's samples, each shaded.
 void CastShadedRay(const RayScene& s, int x, int y, uint16_t out[4])
 {
-  uint32_t pos[3], dir[3], numSteps;
-  fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
-  std::fill(out, out + 4, 0);
-  if (numSteps == 0)
-  {
-    return;
-  }
-  FixedPointMarch m(s, pos, dir);
-  bool blockValid = false;
-  uint32_t color[3] = { 0, 0, 0 };
-  uint16_t remaining = 0x7fff;
-  for (uint32_t k = 0; k < numSteps; ++k)
-  {
-    if (k)
-    {
-      m.Step();
-    }
-    if (m.EnteredBlock())
-    {
-      blockValid = s.Leap.Flag[m.Block] != 0;
-    }
-    if (!blockValid)
-    {
-      continue;
-    }
-    m.LoadCell();
-    const uint16_t val = fixedpoint::Interpolate(m.Corners, m.Pos);
-    if (!ShadedSample(s, val, &m, 0, color, &remaining))
-    {
-      break;
-    }
-  }
-  fixedpoint::PixelValue(color, remaining, out);
+  MarchTrilinear(s, x, y, out, [&s](uint32_t val, const FixedPointMarch& m, uint32_t color[3], uint16_t* remaining) {
+    return ShadedSample(s, val, &m, 0, color, remaining);
+  });
 }
 
 // One ray of the composite shade helper's nearest-neighbour loops
@@ -407,40 +398,9 @@ void CastShadedRay(const RayScene& s, int x, int y, uint16_t out[4])
 // repeating the one before), each shaded with its voxel's normal.
 void CastShadedNearestRay(const RayScene& s, int x, int y, uint16_t out[4])
 {
-  uint32_t pos[3], dir[3], numSteps;
-  fixedpoint::ComputeRayInfo(s.Geometry, x, y, pos, dir, &numSteps);
-  std::fill(out, out + 4, 0);
-  if (numSteps == 0)
-  {
-    return;
-  }
-  FixedPointMarch m(s, pos, dir);
-  size_t voxel = m.Voxel();
-  bool blockValid = false;
-  uint32_t color[3] = { 0, 0, 0 };
-  uint16_t remaining = 0x7fff;
-  for (uint32_t k = 0; k < numSteps; ++k)
-  {
-    if (k && k < numSteps - 1)
-    {
-      m.Step();
-      voxel = m.Voxel();
-    }
-    if (m.EnteredBlock())
-    {
-      blockValid = s.Leap.Flag[m.Block] != 0;
-    }
-    if (!blockValid)
-    {
-      continue;
-    }
-    const uint32_t val = static_cast<uint16_t>(s.Index[voxel]);
-    if (!ShadedSample(s, val, nullptr, voxel, color, &remaining))
-    {
-      break;
-    }
-  }
-  fixedpoint::PixelValue(color, remaining, out);
+  MarchNearest(s, x, y, out, [&s](uint32_t val, size_t voxel, uint32_t color[3], uint16_t* remaining) {
+    return ShadedSample(s, val, nullptr, voxel, color, remaining);
+  });
 }
 
 // CheckMIPMinMaxVolumeFlag: a block is visited when its flag is set and
