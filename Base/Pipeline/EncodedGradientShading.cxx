@@ -4,6 +4,7 @@
 // rounded to float and added to the float table.
 #include "EncodedGradientShading.h"
 #include "FixedPointNormals.h"
+#include "FixedPointRayCasterInternals.h"
 
 #include <cmath>
 
@@ -14,11 +15,9 @@ namespace pipeline
 namespace
 {
 
-float F(double x)
-{
-  volatile float f = static_cast<float>(x);
-  return f;
-}
+// Every double -> float rounding the mapper does, kept (ToFloat's volatile
+// store: no optimizer may keep it wider).
+using fixedpoint::ToFloat;
 
 bool Finite3(const double v[3])
 {
@@ -64,9 +63,9 @@ void AddLight(const FixedPointLighting& m, const FixedPointLight& light, const d
           *sd[c] = 0.0f;
           *ss[c] = 0.0f;
         }
-        *sd[c] += F(ka * ambient[c]);
-        *sd[c] += F(kd * 0.0 * diffuse[c]);
-        *ss[c] += F(0.0 * specular[c]);
+        *sd[c] += ToFloat(ka * ambient[c]);
+        *sd[c] += ToFloat(kd * 0.0 * diffuse[c]);
+        *ss[c] += ToFloat(0.0 * specular[c]);
       }
       continue;
     }
@@ -85,11 +84,11 @@ void AddLight(const FixedPointLighting& m, const FixedPointLight& light, const d
     {
       if (update)
       {
-        *sd[c] += F(ka * ambient[c]);
+        *sd[c] += ToFloat(ka * ambient[c]);
       }
       else
       {
-        *sd[c] = F(ka * ambient[c]);
+        *sd[c] = ToFloat(ka * ambient[c]);
         *ss[c] = 0.0f;
       }
     }
@@ -97,14 +96,14 @@ void AddLight(const FixedPointLighting& m, const FixedPointLight& light, const d
     {
       for (int c = 0; c < 3; ++c)
       {
-        *sd[c] += F(kd * nDotL * diffuse[c]);
+        *sd[c] += ToFloat(kd * nDotL * diffuse[c]);
       }
       if (nDotH > 0.001)
       {
         const double value = ks * std::pow(nDotH, es);
         for (int c = 0; c < 3; ++c)
         {
-          *ss[c] += F(value * specular[c]);
+          *ss[c] += ToFloat(value * specular[c]);
         }
       }
     }

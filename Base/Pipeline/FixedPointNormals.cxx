@@ -3,6 +3,7 @@
 // operations: glibc's double atan2, asin, sin and cos as VTK calls them,
 // float where VTK stores a float.
 #include "FixedPointNormals.h"
+#include "FixedPointRayCasterInternals.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,13 +15,9 @@ namespace pipeline
 namespace
 {
 
-// x rounded to float through a volatile store (no optimizer may keep it
-// wider; see FixedPointRayCaster.cxx's ToFloat).
-float F(double x)
-{
-  volatile float f = static_cast<float>(x);
-  return f;
-}
+// Every double -> float rounding the mapper does, kept (ToFloat's volatile
+// store: no optimizer may keep it wider).
+using fixedpoint::ToFloat;
 
 // vtkMath::DegreesFromRadians(double), RadiansFromDegrees(double).
 double Degrees(double radians)
@@ -71,7 +68,7 @@ void TransformPoint(const double m[16], const float in[3], float out[3])
   float r[3];
   for (int i = 0; i < 3; ++i)
   {
-    r[i] = F(m[4 * i] * in[0] + m[4 * i + 1] * in[1] + m[4 * i + 2] * in[2] + m[4 * i + 3]);
+    r[i] = ToFloat(m[4 * i] * in[0] + m[4 * i + 1] * in[1] + m[4 * i + 2] * in[2] + m[4 * i + 3]);
   }
   std::copy(r, r + 3, out);
 }
@@ -83,7 +80,7 @@ std::vector<float> BuildDecodedTable()
   float* p = table.data();
   for (int j = 0; j < 256; ++j)
   {
-    const float phi = F(-89.5 + j * (179.0 / 254.0));
+    const float phi = ToFloat(-89.5 + j * (179.0 / 254.0));
     double rotatePhi[16];
     MatrixFromRotation(-static_cast<double>(phi), 0.0, 1.0, 0.0, rotatePhi);
     float v2[3];
@@ -93,7 +90,7 @@ std::vector<float> BuildDecodedTable()
       float v3[3] = { 0.0f, 0.0f, 0.0f };
       if (j < 255)
       {
-        const float theta = F(i * (359.0 / 255.0));
+        const float theta = ToFloat(i * (359.0 / 255.0));
         double rotateTheta[16];
         MatrixFromRotation(theta, 0.0, 0.0, 1.0, rotateTheta);
         TransformPoint(rotateTheta, v2, v3);
@@ -111,7 +108,7 @@ std::vector<float> BuildDecodedTable()
 // that is not the volume's, which no emulation can know: 0 here.
 float GenericValue(const std::vector<double>& v, long long i)
 {
-  return i >= 0 && i < static_cast<long long>(v.size()) ? F(v[static_cast<size_t>(i)]) : 0.0f;
+  return i >= 0 && i < static_cast<long long>(v.size()) ? ToFloat(v[static_cast<size_t>(i)]) : 0.0f;
 }
 
 } // namespace
@@ -132,12 +129,12 @@ uint16_t Encode(const float n[3])
   }
   else
   {
-    theta = F(Degrees(std::atan2(static_cast<double>(n[1]), static_cast<double>(n[0]))));
-    theta = theta < 0.0 ? F(theta + 360.0) : theta;
-    theta = theta >= 360.0 ? F(theta - 360.0) : theta;
+    theta = ToFloat(Degrees(std::atan2(static_cast<double>(n[1]), static_cast<double>(n[0]))));
+    theta = theta < 0.0 ? ToFloat(theta + 360.0) : theta;
+    theta = theta >= 360.0 ? ToFloat(theta - 360.0) : theta;
   }
-  float phi = F(Degrees(std::asin(static_cast<double>(n[2]))));
-  phi = phi > 90.5 ? F(phi - 360) : phi;
+  float phi = ToFloat(Degrees(std::asin(static_cast<double>(n[2]))));
+  phi = phi > 90.5 ? ToFloat(phi - 360) : phi;
   int low = static_cast<int>(theta * 255.0 / 359.0 + 0.5);
   int high = static_cast<int>((phi + 90.0) * 254.0 / 180.0 + 0.5);
   low = std::min(std::max(low, 0), 255);
@@ -187,9 +184,9 @@ void NormalAt(const FixedPointGradientJob& job, int x, int y, int z, float n[3])
       const long long before = p[a] > 0 ? here - inc[a] : here;
       const long long after = p[a] < top[a] ? here + inc[a] : here;
       const int difference = static_cast<int>(v[static_cast<size_t>(before)]) - static_cast<int>(v[static_cast<size_t>(after)]);
-      n[a] = F(static_cast<float>(difference) / aspect[a]);
+      n[a] = ToFloat(static_cast<float>(difference) / aspect[a]);
     }
-    const float t = F(std::sqrt(static_cast<double>(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])));
+    const float t = ToFloat(std::sqrt(static_cast<double>(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])));
     if (t > 0.0)
     {
       for (int a = 0; a < 3; ++a)
@@ -203,7 +200,7 @@ void NormalAt(const FixedPointGradientJob& job, int x, int y, int z, float n[3])
     }
     return;
   }
-  const float tolerance = F(.00001 * (job.Range[1] - job.Range[0]));
+  const float tolerance = ToFloat(.00001 * (job.Range[1] - job.Range[0]));
   bool found = false;
   for (int d = 1; d <= 3 && !found; ++d)
   {
@@ -212,11 +209,11 @@ void NormalAt(const FixedPointGradientJob& job, int x, int y, int z, float n[3])
       const float c = GenericValue(v, here);
       if (p[a] < d)
       {
-        n[a] = F(2.0 * (c - GenericValue(v, here + d * inc[a])));
+        n[a] = ToFloat(2.0 * (c - GenericValue(v, here + d * inc[a])));
       }
       else if (p[a] >= dim[a] - d)
       {
-        n[a] = F(2.0 * (GenericValue(v, here - d * inc[a]) - c));
+        n[a] = ToFloat(2.0 * (GenericValue(v, here - d * inc[a]) - c));
       }
       else
       {
@@ -225,9 +222,9 @@ void NormalAt(const FixedPointGradientJob& job, int x, int y, int z, float n[3])
     }
     for (int a = 0; a < 3; ++a)
     {
-      n[a] = F(n[a] / (d * aspect[a]));
+      n[a] = ToFloat(n[a] / (d * aspect[a]));
     }
-    const float t = F(std::sqrt(static_cast<double>(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])));
+    const float t = ToFloat(std::sqrt(static_cast<double>(n[0] * n[0] + n[1] * n[1] + n[2] * n[2])));
     if (t > tolerance)
     {
       for (int a = 0; a < 3; ++a)
