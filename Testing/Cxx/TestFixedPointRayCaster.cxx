@@ -7,6 +7,7 @@
 // composite helper's nearest loop and Additive), and the messages of bad
 // jobs and refused modes.
 #include "FixedPointRayCaster.h"
+#include "FixedPointTestViews.h"
 #include "TestHarness.h"
 
 #include <algorithm>
@@ -89,23 +90,6 @@ void TestLayouts()
   PDVR_CHECK_EQ(l.Scale, 1.0f);
   const double reversed[2] = { 1.0, 0.0 };
   PDVR_CHECK(PdvrHas(FixedPointTableLayoutFor(ScalarKind::UInt8, false, reversed, &l), "range"));
-}
-
-// A 1x1 parallel view along +z of a volume 2 voxels wide in x and y:
-// voxel = ((vx + 1) / 2, (vy + 1) / 2, depth vz), the camera in front.
-void AlongZ(double depth, FixedPointJob* job)
-{
-  const double toVoxels[16] = { 0.5, 0, 0, 0.5, 0, 0.5, 0, 0.5, 0, 0, depth, 0, 0, 0, 0, 1 };
-  const double toView[16] = { 2, 0, 0, -1, 0, 2, 0, -1, 0, 0, 1.0 / depth, 0, 0, 0, 0, 1 };
-  for (int k = 0; k < 16; ++k)
-  {
-    job->ViewToVoxels[k] = toVoxels[k];
-    job->VoxelsToView[k] = toView[k];
-  }
-  job->CameraInVoxels[0] = job->CameraInVoxels[1] = 0.5;
-  job->CameraInVoxels[2] = -10.0;
-  job->Width = job->Height = 1;
-  job->Threads = 1;
 }
 
 // A 2x2x2 uint8 volume, 0 at z = 0 and 200 at z = 1, seen along +z by a

@@ -14,6 +14,7 @@
 #include "EncodedGradientShading.h"
 #include "FixedPointNormals.h"
 #include "FixedPointRayCaster.h"
+#include "FixedPointTestViews.h"
 #include "TestHarness.h"
 
 #include <algorithm>
@@ -245,24 +246,8 @@ void TestShadeSample()
 }
 
 // A 2 x 2 x 5 uint8 volume of planes along z (50, 20, 30, 40, 0), seen
-// along +z by a 1 x 1 parallel view from z = -10 (the camera and the
-// headlight there): normals along -z or +z.
-void AlongZ(FixedPointJob* job)
-{
-  const double depth = 4.0;
-  const double toVoxels[16] = { 0.5, 0, 0, 0.5, 0, 0.5, 0, 0.5, 0, 0, depth, 0, 0, 0, 0, 1 };
-  const double toView[16] = { 2, 0, 0, -1, 0, 2, 0, -1, 0, 0, 1.0 / depth, 0, 0, 0, 0, 1 };
-  for (int k = 0; k < 16; ++k)
-  {
-    job->ViewToVoxels[k] = toVoxels[k];
-    job->VoxelsToView[k] = toView[k];
-  }
-  job->CameraInVoxels[0] = job->CameraInVoxels[1] = 0.5;
-  job->CameraInVoxels[2] = -10.0;
-  job->Width = job->Height = 1;
-  job->Threads = 1;
-}
-
+// along +z (AlongZ, depth 4; the camera and the headlight at z = -10):
+// normals along -z or +z.
 FixedPointJob PlanesJob(SampleInterpolation interpolation)
 {
   FixedPointJob job;
@@ -282,7 +267,7 @@ FixedPointJob PlanesJob(SampleInterpolation interpolation)
   }
   job.SampleDistance = 1.0;
   job.ScalarOpacityUnitDistance = 2.0;
-  AlongZ(&job);
+  AlongZ(4.0, &job);
   job.Modes.Interpolation = interpolation;
   job.Lighting.CameraPosition[0] = job.Lighting.CameraPosition[1] = 0.5;
   job.Lighting.CameraPosition[2] = -10.0;
