@@ -215,9 +215,7 @@ private:
       this->AShd.Init(*materialValues[i]);
       this->AShd.SetDouble(*materialValues[i], material[i]);
     }
-    double ambient[3] = { 0.0, 0.0, 0.0 };
-    const size_t lights = s.Headlight ? std::min<size_t>(s.Lights.size(), 1) : s.Lights.size();
-    for (size_t j = 0; j < lights; ++j)
+    for (size_t j = 0; j < s.LitLights(); ++j)
     {
       const SceneLight& light = s.Lights[j];
       std::array<V, 3> direction, diffuse, specular;
@@ -230,12 +228,13 @@ private:
         this->AShd.SetDouble(direction[c], light.Direction[c]);
         this->AShd.SetDouble(diffuse[c], light.Diffuse[c]);
         this->AShd.SetDouble(specular[c], light.Specular[c]);
-        ambient[c] += light.Ambient[c];
       }
       this->LightDirections.push_back(std::move(direction));
       this->LightDiffuse.push_back(std::move(diffuse));
       this->LightSpecular.push_back(std::move(specular));
     }
+    double ambient[3];
+    s.AmbientSum(ambient);
     for (int c = 0; c < 3; ++c)
     {
       this->AShd.Init(this->AmbientSum[c]);

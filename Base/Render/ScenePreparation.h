@@ -5,6 +5,8 @@
 // Everything here changes work, never bits (docs/numerics.md).
 #pragma once
 
+#include <algorithm>
+
 #include "FastArithmetic.h"
 #include "NumberFormat.h"
 #include "SampleRegion.h"
@@ -90,6 +92,22 @@ struct LightingSettings
   // index axis to the world-space gradient: the transpose of the 3x3 part
   // of GridGeometry::WorldToIndex (the chain rule).
   double GradientToWorld[3][3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+
+  // The lights that light: all of Lights, or the headlight model's one.
+  size_t LitLights() const { return this->Headlight ? std::min<size_t>(this->Lights.size(), 1) : this->Lights.size(); }
+  // The ambient sum A of those lights' ambient colours, in binary64 in
+  // their order (the integrators round it once to the shading format).
+  void AmbientSum(double sum[3]) const
+  {
+    sum[0] = sum[1] = sum[2] = 0.0;
+    for (size_t j = 0; j < this->LitLights(); ++j)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        sum[c] += this->Lights[j].Ambient[c];
+      }
+    }
+  }
 };
 
 struct IntegrationSettings

@@ -295,9 +295,7 @@ private:
     this->MaterialDiffuse = this->HoldConstant(this->FShd.Scalar.Set(l.Diffuse));
     this->MaterialSpecular = this->HoldConstant(this->FShd.Scalar.Set(l.Specular));
     this->MaterialPower = this->FShd.Scalar.Set(l.SpecularPower);
-    double ambient[3] = { 0.0, 0.0, 0.0 };
-    const size_t lights = l.Headlight ? std::min<size_t>(l.Lights.size(), 1) : l.Lights.size();
-    for (size_t j = 0; j < lights; ++j)
+    for (size_t j = 0; j < l.LitLights(); ++j)
     {
       const SceneLight& light = l.Lights[j];
       std::array<T, 3> direction, diffuse, specular;
@@ -306,12 +304,13 @@ private:
         direction[c] = this->HoldConstant(this->FShd.Scalar.Set(light.Direction[c]));
         diffuse[c] = this->HoldConstant(this->FShd.Scalar.Set(light.Diffuse[c]));
         specular[c] = this->HoldConstant(this->FShd.Scalar.Set(light.Specular[c]));
-        ambient[c] += light.Ambient[c];
       }
       this->LightDirections.push_back(direction);
       this->LightDiffuse.push_back(diffuse);
       this->LightSpecular.push_back(specular);
     }
+    double ambient[3];
+    l.AmbientSum(ambient);
     for (int c = 0; c < 3; ++c)
     {
       this->AmbientSum[c] = this->HoldConstant(this->FShd.Scalar.Set(ambient[c]));
