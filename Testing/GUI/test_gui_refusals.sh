@@ -132,10 +132,11 @@ check(volume_pixels(shaded) > 1000 and differing_pixels(shaded, before) > 500,
       % (volume_pixels(shaded), differing_pixels(shaded, before)))
 # The Precision Volume draws the lit scene, and the study renders it too
 # (issue 27 item 9: Fit, Compare and the landscapes take the view's
-# lighting): the dock advises on it, nothing refused.
+# lighting), as does the audit (item 8: both renderer profiles light as
+# their mappers do): the dock advises on it, nothing refused.
 a = dock.wait("the dock's advice on the lit scene", lambda a: not a.get("refusal_notice") and a.get("formats") == 7, 30)
-check(not a.get("refusal_notice") and a.get("formats") == 7 and "Shade" in a.get("audit_refusal", ""),
-      "Shade on: the dock advises on the lit scene, naming nothing (%s); the audit refuses it (%s)"
+check(not a.get("refusal_notice") and a.get("formats") == 7 and not a.get("audit_refusal"),
+      "Shade on: the dock advises on the lit scene, naming nothing (%s), nor does the audit refuse it (%s)"
       % (a.get("refusal_notice", "")[:80], a.get("audit_refusal", "")[:60]))
 dock.screenshot("_dock_lit")
 
