@@ -20,3 +20,29 @@ inline void AlongZ(double depth, pdvr::pipeline::FixedPointJob* job)
   job->Width = job->Height = 1;
   job->Threads = 1;
 }
+
+// A 2 x 2 x 5 uint8 volume of planes along z (50, 20, 30, 40, 0), the
+// opacity table i / 50 * 0.5 over [0, 50], colour (1, 0.5, 0.25), sample
+// distance 1, unit distance 2, seen AlongZ at depth 4.
+inline pdvr::pipeline::FixedPointJob PlanesAlongZ()
+{
+  pdvr::pipeline::FixedPointJob job;
+  job.Kind = pdvr::pipeline::ScalarKind::UInt8;
+  job.Dimensions[0] = job.Dimensions[1] = 2;
+  job.Dimensions[2] = 5;
+  for (double v : { 50.0, 20.0, 30.0, 40.0, 0.0 })
+  {
+    job.Voxels.insert(job.Voxels.end(), { v, v, v, v });
+  }
+  job.Range[0] = 0.0;
+  job.Range[1] = 50.0;
+  for (int i = 0; i <= 50; ++i)
+  {
+    job.OpacityTable.push_back(static_cast<float>(i / 50.0 * 0.5));
+    job.ColorTable.insert(job.ColorTable.end(), { 1.0f, 0.5f, 0.25f });
+  }
+  job.SampleDistance = 1.0;
+  job.ScalarOpacityUnitDistance = 2.0;
+  AlongZ(4.0, &job);
+  return job;
+}

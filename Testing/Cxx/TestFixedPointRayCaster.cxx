@@ -415,28 +415,11 @@ void TestStages()
 // 98301 (cells 0, 1, 2 after >> 15, fractions 32767, 32766, 32765), x and
 // y at 16384 (fraction 1/2) in cell 0. Opacity table i / 50 * 0.5 over
 // [0, 50], colour (1, 0.5, 0.25).
-const double Planes[5] = { 50, 20, 30, 40, 0 };
+// (PlanesAlongZ, FixedPointTestViews.h.)
 
 FixedPointJob PlanesJob(BlendMode blend, SampleInterpolation interpolation)
 {
-  FixedPointJob job;
-  job.Kind = ScalarKind::UInt8;
-  job.Dimensions[0] = job.Dimensions[1] = 2;
-  job.Dimensions[2] = 5;
-  for (double v : Planes)
-  {
-    job.Voxels.insert(job.Voxels.end(), { v, v, v, v });
-  }
-  job.Range[0] = 0.0;
-  job.Range[1] = 50.0;
-  for (int i = 0; i <= 50; ++i)
-  {
-    job.OpacityTable.push_back(static_cast<float>(i / 50.0 * 0.5));
-    job.ColorTable.insert(job.ColorTable.end(), { 1.0f, 0.5f, 0.25f });
-  }
-  job.SampleDistance = 1.0;
-  job.ScalarOpacityUnitDistance = 2.0;
-  AlongZ(4.0, &job);
+  FixedPointJob job = PlanesAlongZ();
   job.Modes.Blend = blend;
   job.Modes.Interpolation = interpolation;
   return job;

@@ -250,24 +250,7 @@ void TestShadeSample()
 // normals along -z or +z.
 FixedPointJob PlanesJob(SampleInterpolation interpolation)
 {
-  FixedPointJob job;
-  job.Kind = ScalarKind::UInt8;
-  job.Dimensions[0] = job.Dimensions[1] = 2;
-  job.Dimensions[2] = 5;
-  for (double v : { 50.0, 20.0, 30.0, 40.0, 0.0 })
-  {
-    job.Voxels.insert(job.Voxels.end(), { v, v, v, v });
-  }
-  job.Range[0] = 0.0;
-  job.Range[1] = 50.0;
-  for (int i = 0; i <= 50; ++i)
-  {
-    job.OpacityTable.push_back(static_cast<float>(i / 50.0 * 0.5));
-    job.ColorTable.insert(job.ColorTable.end(), { 1.0f, 0.5f, 0.25f });
-  }
-  job.SampleDistance = 1.0;
-  job.ScalarOpacityUnitDistance = 2.0;
-  AlongZ(4.0, &job);
+  FixedPointJob job = PlanesAlongZ();
   job.Modes.Interpolation = interpolation;
   job.Lighting.CameraPosition[0] = job.Lighting.CameraPosition[1] = 0.5;
   job.Lighting.CameraPosition[2] = -10.0;
