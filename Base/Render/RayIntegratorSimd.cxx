@@ -167,19 +167,32 @@ bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>& kernels, con
 
 namespace
 {
-PDVR_AVX2 void ApproximateAll(const double* x, int n, double e, double* y, double* bound, bool* covered)
+PDVR_AVX2 void ApproximateAll(
+  const double* x, int n, double e, bool wide, double* y, double* yLo, double* bound, bool* covered)
 {
   for (int i = 0; i < n; i += 4)
   {
-    alignas(32) double in[4] = { 1.0, 1.0, 1.0, 1.0 }, v[4], b[4], c[4];
+    alignas(32) double in[4] = { 1.0, 1.0, 1.0, 1.0 }, v[4], w[4] = { 0, 0, 0, 0 }, b[4], c[4];
     std::copy(x + i, x + std::min(n, i + 4), in);
-    const PowApproximation a = ApproximatePow(_mm256_load_pd(in), e);
-    _mm256_store_pd(v, a.Value);
-    _mm256_store_pd(b, a.Bound);
-    _mm256_store_pd(c, a.Valid);
+    if (wide)
+    {
+      const WidePowApproximation a = ApproximatePowWide(_mm256_load_pd(in), e, WidePowTables::Get());
+      _mm256_store_pd(v, a.Hi);
+      _mm256_store_pd(w, a.Lo);
+      _mm256_store_pd(b, a.Bound);
+      _mm256_store_pd(c, a.Valid);
+    }
+    else
+    {
+      const PowApproximation a = ApproximatePow(_mm256_load_pd(in), e);
+      _mm256_store_pd(v, a.Value);
+      _mm256_store_pd(b, a.Bound);
+      _mm256_store_pd(c, a.Valid);
+    }
     for (int j = 0; j < 4 && i + j < n; ++j)
     {
       y[i + j] = v[j];
+      yLo[i + j] = w[j];
       bound[i + j] = b[j];
       covered[i + j] = c[j] != 0.0;
     }
@@ -187,13 +200,14 @@ PDVR_AVX2 void ApproximateAll(const double* x, int n, double e, double* y, doubl
 }
 } // namespace
 
-bool ApproximatePowOnLanes(const double* x, int n, double e, double* y, double* bound, bool* covered)
+bool ApproximatePowOnLanes(
+  const double* x, int n, double e, bool wide, double* y, double* yLo, double* bound, bool* covered)
 {
   if (!SimdIntegratorAvailable())
   {
     return false;
   }
-  ApproximateAll(x, n, e, y, bound, covered);
+  ApproximateAll(x, n, e, wide, y, yLo, bound, covered);
   return true;
 }
 
@@ -292,7 +306,7 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   return nullptr;
 }
 
-bool ApproximatePowOnLanes(const double*, int, double, double*, double*, bool*)
+bool ApproximatePowOnLanes(const double*, int, double, bool, double*, double*, double*, bool*)
 {
   return false;
 }

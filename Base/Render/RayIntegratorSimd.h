@@ -38,9 +38,10 @@ void SetGuessedSegmentsEnabled(bool enabled);
 bool GuessedSegmentsEnabled();
 
 // For tests of the vector pow (SimdPow.h), on n values; false without AVX2.
-// The approximation: y ~ x^e, its relative error bound, and the lanes it
-// covers.
-bool ApproximatePowOnLanes(const double* x, int n, double e, double* y, double* bound, bool* covered);
+// The approximation: y + yLo ~ x^e (yLo = 0 unless wide: the double-double
+// one of 41 <= p <= 53), its relative error bound, and the lanes it covers.
+bool ApproximatePowOnLanes(
+  const double* x, int n, double e, bool wide, double* y, double* yLo, double* bound, bool* covered);
 // RN(x^e) in f as the vector integrator's correction stage computes it, on
 // float lanes or double lanes as the integrator would pick for f (every
 // stage in f); answered[i]: the vector pow gave it (else the scalar kernel).

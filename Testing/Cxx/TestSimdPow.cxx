@@ -79,7 +79,8 @@ std::vector<double> Exponents(const NumberFormat& f)
   return e;
 }
 
-void CheckApproximation(int count)
+// doubleDouble: the approximation of 41 <= p <= 53.
+void CheckApproximation(int count, bool doubleDouble)
 {
   double worstUse = 0.0, worstError = 0.0;
   long long covered = 0, promised = 0, checked = 0;
@@ -96,10 +97,10 @@ void CheckApproximation(int count)
           : group == 1 ? LogUniform(-30, 0)               // the rest of (0, 1]
                        : LogUniform(-1000, 1000);         // everything covered
       }
-      std::vector<double> out(count), bound(count);
+      std::vector<double> out(count), outLo(count), bound(count);
       std::vector<char> ok(count);
       bool* okp = reinterpret_cast<bool*>(ok.data());
-      if (!ApproximatePowOnLanes(in.data(), count, ev, out.data(), bound.data(), okp))
+      if (!ApproximatePowOnLanes(in.data(), count, ev, doubleDouble, out.data(), outLo.data(), bound.data(), okp))
       {
         std::printf("no AVX2 here: nothing to check\n");
         return;
@@ -107,7 +108,7 @@ void CheckApproximation(int count)
       for (int i = 0; i < count; ++i)
       {
         const double u = ev * std::log(in[i]);
-        const bool promisedHere = std::fabs(u) < 699.0;
+        const bool promisedHere = doubleDouble ? u > -654.0 && u < 699.0 : std::fabs(u) < 699.0;
         promised += promisedHere;
         if (promisedHere && !ok[i])
         {
@@ -123,6 +124,7 @@ void CheckApproximation(int count)
         mpfr_set_d(e.get(), ev, MPFR_RNDN);
         mpfr_pow(t.get(), x.get(), e.get(), MPFR_RNDN);
         mpfr_set_d(y.get(), out[i], MPFR_RNDN);
+        mpfr_add_d(y.get(), y.get(), outLo[i], MPFR_RNDN); // exact at 200 bits
         mpfr_sub(err.get(), y.get(), t.get(), MPFR_RNDN);
         mpfr_div(err.get(), err.get(), t.get(), MPFR_RNDN);
         const double rel = std::fabs(mpfr_get_d(err.get(), MPFR_RNDN));
@@ -137,9 +139,9 @@ void CheckApproximation(int count)
       }
     }
   }
-  std::printf("approximation: %lld checked (%lld promised), worst error %.3g = 2^%.1f, worst use of the "
+  std::printf("%s approximation: %lld checked (%lld promised), worst error %.3g = 2^%.1f, worst use of the "
               "bound %.4f\n",
-    checked, promised, worstError, std::log2(worstError), worstUse);
+    doubleDouble ? "double-double" : "binary64", checked, promised, worstError, std::log2(worstError), worstUse);
   PDVR_CHECK(checked >= promised && promised > 0);
 }
 
@@ -167,13 +169,20 @@ void CheckRounded(int count)
   {
     cases.push_back({ "doubles, error-free", custom(p), false, p <= 30 ? 0.99 : p <= 36 ? 0.95 : 0.8 });
   }
-  cases.push_back({ "doubles, p = 41 (scalar)", custom(41), false, 0.0 });
-  cases.push_back({ "doubles, p = 53 (scalar)", custom(53), false, 0.0 });
+  // The double-double approximation: the rounding boundaries are 2^-41 to
+  // 2^-54 apart, the bound about 2^-66.
+  // Near 1 with exponents of few bits (1/4, -1/2, 3, 222) 1 - ea is often a
+  // p-bit midpoint, and x^e lies about (ea)^2/2 ~ 2^-80 from it: beyond any
+  // double-double bound, so those go to the scalar kernel, most at p = 52.
+  for (int p : { 41, 45, 48, 52, 53 })
+  {
+    cases.push_back({ "doubles, double-double", custom(p), false, p == 52 ? 0.7 : 0.95 });
+  }
   for (int p : { 4, 8, 11, 24 })
   {
     cases.push_back({ "floats", custom(p), true, p < 5 ? 0.5 : 0.99 });
   }
-  for (const char* name : { "fp16", "bf16", "fp32", "tf32", "fp8-e4m3" })
+  for (const char* name : { "fp16", "bf16", "fp32", "tf32", "fp8-e4m3", "fp64" })
   {
     NumberFormat f;
     FormatByName(name, &f);
@@ -186,7 +195,7 @@ void CheckRounded(int count)
   for (const LaneCase& c : cases)
   {
     const NumberFormat& f = c.Format;
-    long long answered = 0, total = 0, wrong = 0, typical = 0, typicalAnswered = 0;
+    long long total = 0, wrong = 0, typical = 0, typicalAnswered = 0;
     for (double ev : Exponents(f))
     {
       const std::vector<double> in = CorrectionInputs(f, count);
@@ -211,7 +220,6 @@ void CheckRounded(int count)
           continue; // not a float: the integrator hands such rays to double lanes
         }
         ++total;
-        answered += ok[i] != 0;
         // The share that must be answered: powers inside the float range,
         // of positive inputs (zero has its own constant).
         if (in[i] > 0.0 && want >= 0x1p-100 && want <= 0x1p100)
@@ -239,10 +247,6 @@ void CheckRounded(int count)
       c.Name, f.Precision, total, wrong, share);
     PDVR_CHECK(wrong == 0);
     PDVR_CHECK(share >= c.LeastAnswered);
-    if (f.Precision > 40)
-    {
-      PDVR_CHECK(answered == 0);
-    }
   }
 }
 } // namespace
@@ -254,7 +258,8 @@ int main(int argc, char** argv)
   {
     State = std::strtoull(argv[2], nullptr, 10) | 1;
   }
-  CheckApproximation(count);
+  CheckApproximation(count, false);
+  CheckApproximation(count, true);
   CheckRounded(count);
   return PDVR_TEST_RESULT();
 }
