@@ -686,6 +686,8 @@ void vtkPrecisionVolumeMapper::ApplyStatistics(const pdvr::RenderStatistics& sta
   this->LastFallbacks = stats.Fallbacks;
   this->LastLanes = stats.Lanes ? stats.Lanes : "scalar";
   this->LastBatchesRedone = stats.BatchesRedone;
+  this->LastPowLanes = stats.PowLanes;
+  this->LastPowLanesDeclined = stats.PowLanesDeclined;
   this->LastPrepareSeconds = stats.PrepareSeconds;
   this->LastPreparedFromCache = stats.PreparedFromCache;
   this->LastNonFinitePixels = stats.NonFinitePixels;

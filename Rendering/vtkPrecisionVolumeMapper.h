@@ -349,6 +349,10 @@ public:
   // handed to the scalar integrator.
   const char* GetLastLanes() const { return this->LastLanes.c_str(); }
   vtkGetMacro(LastBatchesRedone, long long);
+  // Its pows (opacity correction, specular): the lanes that asked for one,
+  // and those its vector pow left to the scalar kernel (docs/numerics.md 5.6).
+  vtkGetMacro(LastPowLanes, long long);
+  vtkGetMacro(LastPowLanesDeclined, long long);
 
   void Render(vtkRenderer* ren, vtkVolume* vol) override;
   void ReleaseGraphicsResources(vtkWindow*) override;
@@ -379,6 +383,8 @@ protected:
   std::function<bool()> AbortCallback;
   std::string LastLanes = "scalar";
   long long LastBatchesRedone = 0;
+  long long LastPowLanes = 0;
+  long long LastPowLanesDeclined = 0;
 
   std::string LastError;
   std::string LastBackend;

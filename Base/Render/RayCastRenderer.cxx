@@ -129,6 +129,7 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   std::atomic<bool> stop(false);
   std::atomic<long long> samples(0), skipped(0), fallbacks(0), hits(0);
   std::atomic<long long> batchesRedone(0);
+  std::atomic<long long> powLanes(0), powLanesDeclined(0);
   std::atomic<const char*> lanes(nullptr);
   std::mutex errorMutex;
   std::string rayError;
@@ -199,6 +200,8 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
     skipped += integrator->SamplesSkipped();
     fallbacks += integrator->Fallbacks();
     batchesRedone += integrator->BatchesRedone();
+    powLanes += integrator->PowLanes();
+    powLanesDeclined += integrator->PowLanesDeclined();
     if (integrator->Lanes())
     {
       lanes = integrator->Lanes(); // every thread's integrator is the same kind
@@ -215,6 +218,8 @@ std::string RenderImage(const RenderJob& job, double* rgba, RenderStatistics* st
   st.Lanes = lanes;
   st.Vectorized = st.Lanes != nullptr;
   st.BatchesRedone = batchesRedone;
+  st.PowLanes = powLanes;
+  st.PowLanesDeclined = powLanesDeclined;
   st.RaysHit = hits;
   if (!rayError.empty())
   {

@@ -33,6 +33,8 @@ struct RenderStatistics
   bool Vectorized = false;      // the vector integrator ran (RayIntegratorSimd.h)...
   const char* Lanes = nullptr;  // ... on these lanes (a static string)
   long long BatchesRedone = 0;  // ray batches (tiles) it handed to the scalar integrator
+  long long PowLanes = 0;       // ... the lanes of its pows (RayIntegrator::PowLanes)...
+  long long PowLanesDeclined = 0; // ... and those its vector pow left to the scalar kernel
 };
 
 // The prepared scene of the last render, kept by a caller that renders the

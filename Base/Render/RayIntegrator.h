@@ -55,6 +55,11 @@ public:
   // scalar integrator.
   virtual const char* Lanes() const { return nullptr; }
   virtual long long BatchesRedone() const { return 0; }
+  // The vector integrator's pows (opacity correction, specular): lanes that
+  // asked for one, and lanes the vector pow declined to the scalar kernel
+  // (Ziv's test failed, or outside its cover; docs/numerics.md 5.6).
+  virtual long long PowLanes() const { return 0; }
+  virtual long long PowLanesDeclined() const { return 0; }
 
 protected:
   long long Samples = 0;

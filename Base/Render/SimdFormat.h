@@ -130,6 +130,8 @@ public:
   FastFormat Scalar;
   SimdPow PowLanes;
   bool Escaped = false;
+  // Lanes that asked Pow for a power, and those handed to the scalar kernel.
+  long long PowAsked = 0, PowDeclined = 0;
 
   PDVR_AVX2_INLINE R Set(R x, I live)
   {
@@ -250,8 +252,10 @@ public:
       return r;
     }
     const int lanes = V::LaneBits(live);
+    this->PowAsked += __builtin_popcount(static_cast<unsigned>(lanes));
     if (!this->PowLanes.Answers(e))
     {
+      this->PowDeclined += __builtin_popcount(static_cast<unsigned>(lanes));
       return this->PatchLanes(x, lanes, x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
     }
     // +0^e is one number for the render (the scalar rules); other lanes the
@@ -265,6 +269,7 @@ public:
       ok |= zeros;
     }
     const int rest = lanes & ~ok;
+    this->PowDeclined += __builtin_popcount(static_cast<unsigned>(rest));
     return rest == 0 ? r : this->PatchLanes(r, rest, x, x, [this, e](double a, double) { return this->Scalar.Pow(a, e); });
   }
 

@@ -197,6 +197,9 @@ public:
       (this->Redo ? this->Redo->Fallbacks() : 0);
   }
 
+  long long PowLanes() const override { return this->FCor.PowAsked + this->FShd.PowAsked; }
+  long long PowLanesDeclined() const override { return this->FCor.PowDeclined + this->FShd.PowDeclined; }
+
   const char* Lanes() const override
   {
     switch (Mode)

@@ -109,5 +109,10 @@ int main(int argc, char** argv)
   std::printf("n=%d p=%d %s (%s, %s): best of %d %.4f s, %lld samples, %lld skipped, %lld fallbacks\n", n, p,
     BackendName(st.Chosen), KernelName(st.Kernels[0]), st.Lanes ? st.Lanes : "scalar", repeats, best, st.Samples,
     st.SamplesSkipped, st.Fallbacks);
+  if (st.PowLanes > 0)
+  {
+    std::printf("vector pow: %lld lanes, %lld (%.4f%%) left to the scalar kernel\n", st.PowLanes, st.PowLanesDeclined,
+      100.0 * static_cast<double>(st.PowLanesDeclined) / static_cast<double>(st.PowLanes));
+  }
   return 0;
 }
