@@ -6,6 +6,9 @@
 #include "FastArithmetic.h"
 #include "MpfrArithmetic.h"
 #include "NumberFormat.h"
+#include "RayIntegratorSimd.h"
+
+#include <memory>
 
 namespace pdvr
 {
@@ -66,6 +69,7 @@ public:
   using Value = double;
   explicit FastArith(const NumberFormat& f)
     : K(f)
+    , WidePow(MakeOneLanePow(this->K))
   {
   }
   Value Make() const { return 0.0; }
@@ -80,7 +84,17 @@ public:
   PDVR_ALWAYS_INLINE void Sub(Value& r, const Value& a, const Value& b) { r = this->K.template Sub<KK>(a, b); }
   PDVR_ALWAYS_INLINE void Mul(Value& r, const Value& a, const Value& b) { r = this->K.template Mul<KK>(a, b); }
   PDVR_ALWAYS_INLINE void Div(Value& r, const Value& a, const Value& b) { r = this->K.template Div<KK>(a, b); }
-  PDVR_ALWAYS_INLINE void Pow(Value& r, const Value& a, const Value& b) { r = this->K.template Pow<KK>(a, b); }
+  // Above 40 bits the vector pow on one lane first (where it answers, its
+  // value is mpfr_pow's, as the kernel's is); exponents 1 and 1/2 keep the
+  // kernel's shortcuts.
+  PDVR_ALWAYS_INLINE void Pow(Value& r, const Value& a, const Value& b)
+  {
+    if (this->WidePow && b != 1.0 && b != 0.5 && this->WidePow->Round(a, b, &r))
+    {
+      return;
+    }
+    r = this->K.template Pow<KK>(a, b);
+  }
   PDVR_ALWAYS_INLINE void Sqrt(Value& r, const Value& a) { r = this->K.template Sqrt<KK>(a); }
   static void Neg(Value& r, const Value& a) { r = -a; }
   PDVR_ALWAYS_INLINE void OneMinus(Value& r, const Value& a) { r = this->K.template Sub<KK>(1.0, a); }
@@ -122,6 +136,7 @@ public:
 
 private:
   FastFormat K;
+  std::shared_ptr<const OneLanePow> WidePow; // 41 <= p <= 53 with AVX2, else null
 };
 
 } // namespace integrator

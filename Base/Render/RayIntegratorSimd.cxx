@@ -200,6 +200,42 @@ PDVR_AVX2 void ApproximateAll(
 }
 } // namespace
 
+namespace
+{
+class OneLanePowOnAvx2 final : public OneLanePow
+{
+public:
+  explicit OneLanePowOnAvx2(const FastFormat& f)
+    : Lanes(f, false)
+  {
+  }
+  PDVR_AVX2 bool Round(double x, double e, double* r) const override
+  {
+    if (!(x > 0.0) || !this->Lanes.Answers(e))
+    {
+      return false;
+    }
+    int ok = 0;
+    const __m256d v = this->Lanes.Round(_mm256_set1_pd(x), e, ok);
+    *r = _mm256_cvtsd_f64(v);
+    return (ok & 1) != 0;
+  }
+
+private:
+  SimdPow Lanes;
+};
+} // namespace
+
+std::unique_ptr<const OneLanePow> MakeOneLanePow(const FastFormat& f)
+{
+  if (!SimdIntegratorAvailable() || !VectorPowEnabled() || f.Kind() == Kernel::Mpfr || f.Format().Precision <= 40 ||
+    f.Format().Precision > 53)
+  {
+    return nullptr;
+  }
+  return std::unique_ptr<const OneLanePow>(new OneLanePowOnAvx2(f));
+}
+
 bool ApproximatePowOnLanes(
   const double* x, int n, double e, bool wide, double* y, double* yLo, double* bound, bool* covered)
 {
@@ -302,6 +338,11 @@ bool SimdIntegratorCovers(const std::array<Kernel, NumberOfStages>&, const Integ
 
 std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   const PreparedScene&, const TransferFunctions&, const IntegrationSettings&)
+{
+  return nullptr;
+}
+
+std::unique_ptr<const OneLanePow> MakeOneLanePow(const FastFormat&)
 {
   return nullptr;
 }

@@ -37,6 +37,21 @@ bool VectorPowEnabled();
 void SetGuessedSegmentsEnabled(bool enabled);
 bool GuessedSegmentsEnabled();
 
+// The vector pow (SimdPow.h) on one lane, for the scalar integrator's fast
+// arithmetic at 41 <= p <= 53 (fp64 included): there the scalar kernel's
+// powl cannot decide about one rounding in twenty and hands it to MPFR.
+class OneLanePow
+{
+public:
+  virtual ~OneLanePow() = default;
+  // RN_p(x^e) into *r and true when the vector pow answers (x > 0 inside its
+  // cover and Ziv's test passed); false leaves it to FastFormat::Pow.
+  virtual bool Round(double x, double e, double* r) const = 0;
+};
+// nullptr without AVX2, with the vector pow off, or for p <= 40 (there the
+// scalar kernel's glibc pow decides almost every rounding itself).
+std::unique_ptr<const OneLanePow> MakeOneLanePow(const FastFormat& f);
+
 // For tests of the vector pow (SimdPow.h), on n values; false without AVX2.
 // The approximation: y + yLo ~ x^e (yLo = 0 unless wide: the double-double
 // one of 41 <= p <= 53), its relative error bound, and the lanes it covers.
