@@ -8,6 +8,7 @@
 #   json     the colour-map and error-model JSON readers (FuzzJsonReaders.cxx)
 #   headers  the volume-file header checks and raw-volume layouts (FuzzVolumeHeaders.cxx)
 #   rootpow  RootPow, the pow above 53 bits, against mpfr_pow (FuzzRootPow.cxx)
+#   lanepow  the vector integrator's pow at p bits against mpfr_pow (FuzzLanePow.cxx)
 # Prints libFuzzer's figures; exits non-zero on any mismatch, broken
 # invariant or sanitizer finding. `scripts/fuzz.sh 600 --update-corpus`
 # merges what a run found back into the kept corpora (minimized).
@@ -22,7 +23,7 @@ cmake -S "$here/Testing/Fuzz" -B "$build" -G Ninja -DCMAKE_C_COMPILER=clang -DCM
   > "$build/configure.log" 2>&1 || { cat "$build/configure.log"; exit 1; }
 ninja -C "$build" > "$build/build.log" 2>&1 || { tail -50 "$build/build.log"; exit 1; }
 status=0
-for target in kernels:FuzzRoundingKernels:64 json:FuzzJsonReaders:4096 headers:FuzzVolumeHeaders:4096 rootpow:FuzzRootPow:32; do
+for target in kernels:FuzzRoundingKernels:64 json:FuzzJsonReaders:4096 headers:FuzzVolumeHeaders:4096 rootpow:FuzzRootPow:32 lanepow:FuzzLanePow:24; do
   IFS=: read -r name binary maxlen <<< "$target"
   work="$(mktemp -d)"
   cp -r "$here/Testing/Fuzz/corpus/$name/." "$work/"

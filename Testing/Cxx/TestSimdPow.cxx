@@ -249,6 +249,94 @@ void CheckRounded(int count)
     PDVR_CHECK(share >= c.LeastAnswered);
   }
 }
+// The hard cases of 41 <= p <= 53 (issue 28's list), at every such p and
+// fp64: exact powers (y^2, y^3 of a short y, (y^4)^(1/4)), squares of odd
+// integers M of (p + 2)/2 bits (M^2 has p or p + 1 bits, ending in 1: a
+// p-bit number or an exact midpoint, which the strict test must always
+// decline), x next to 1 (1 - j 2^-p and 1 + j 2^(1-p)), the exponents 1/s
+// and ParaView-like unit distances. Every result must be mpfr_pow's; the
+// share answered by the vector pow is printed.
+void CheckHardCases()
+{
+  std::vector<NumberFormat> formats;
+  for (int p = 41; p <= 53; ++p)
+  {
+    NumberFormat f;
+    f.Precision = p;
+    formats.push_back(f);
+  }
+  NumberFormat fp64;
+  FormatByName("fp64", &fp64);
+  formats.push_back(fp64);
+  long long total = 0, wrong = 0, answered = 0, midpoints = 0, midpointsAnswered = 0;
+  for (const NumberFormat& f : formats)
+  {
+    const int p = f.Precision;
+    std::vector<std::pair<double, double>> cases; // (x, e)
+    std::vector<char> midpoint;
+    for (int i = 0; i < 300; ++i)
+    {
+      // y with 17 bits: y^2, y^3 exact in binary64; (y^4)^(1/4) = y exactly.
+      const double y = (1.0 + static_cast<double>(Next() >> 48) * 0x1p-16) * std::ldexp(1.0, static_cast<int>(Next() % 9) - 6);
+      cases.push_back({ y, 2.0 });
+      cases.push_back({ y, 3.0 });
+      cases.push_back({ y * y * y * y, 0.25 });
+      cases.push_back({ y * y, -0.5 });
+      // M odd with k bits; M^2 has 2k - 1 or 2k bits.
+      const int k = (p + 2) / 2;
+      const std::uint64_t M = (1ull << (k - 1)) | (Next() >> (65 - k)) | 1ull;
+      const unsigned __int128 square = static_cast<unsigned __int128>(M) * M;
+      int bits = 0;
+      for (unsigned __int128 s = square; s != 0; s >>= 1)
+      {
+        ++bits;
+      }
+      midpoint.resize(cases.size());
+      midpoint.push_back(bits == p + 1);
+      cases.push_back({ std::ldexp(static_cast<double>(M), -(k - 1)), 2.0 });
+      // Next to 1, with the exponents of the correction.
+      const double j = static_cast<double>(1 + Next() % 8);
+      const double e = (Next() & 1) ? 1.0 / static_cast<double>(1 + Next() % 20)
+                                     : 0.5 * LogUniform(-7, 3) / LogUniform(-3, 3); // step / unit distance
+      cases.push_back({ 1.0 - j * std::ldexp(1.0, -p), e });
+      cases.push_back({ 1.0 + j * std::ldexp(1.0, 1 - p), e });
+      cases.push_back({ 1.0 - LogUniform(-50, -1), e });
+    }
+    MpfrExponentScope scope(f);
+    const Rounding rnd(f);
+    MpfrReal mx(p), me(p), r(p);
+    midpoint.resize(cases.size());
+    for (size_t i = 0; i < cases.size(); ++i)
+    {
+      const double x = RoundTo(f, cases[i].first), e = RoundTo(f, cases[i].second);
+      double y = 0.0;
+      bool ok = false;
+      if (!PowOnLanes(f, false, &x, 1, e, &y, &ok))
+      {
+        return; // no AVX2: CheckRounded said so
+      }
+      mpfr_set_d(mx.get(), x, MPFR_RNDN);
+      mpfr_set_d(me.get(), e, MPFR_RNDN);
+      rnd.Pow(r, mx, me);
+      const double want = r.ToDouble();
+      ++total;
+      answered += ok;
+      midpoints += midpoint[i];
+      midpointsAnswered += midpoint[i] && ok;
+      if (std::memcmp(&want, &y, sizeof want) != 0 && ++wrong <= 5)
+      {
+        std::printf("hard case p = %d: %a^%a = %a, lanes gave %a (%s)\n", p, x, e, want, y, ok ? "vector" : "scalar");
+      }
+    }
+  }
+  std::printf("hard cases, p = 41..53 and fp64: %lld powers, %lld wrong, %.4f answered by the vector pow; "
+              "%lld exact midpoints, %lld of them answered by it\n",
+    total, wrong, static_cast<double>(answered) / static_cast<double>(std::max(total, 1ll)), midpoints,
+    midpointsAnswered);
+  PDVR_CHECK(wrong == 0);
+  PDVR_CHECK(total > 0);
+  PDVR_CHECK(midpoints > 1000 && midpointsAnswered == 0);
+}
 } // namespace
 
 int main(int argc, char** argv)
@@ -261,5 +349,6 @@ int main(int argc, char** argv)
   CheckApproximation(count, false);
   CheckApproximation(count, true);
   CheckRounded(count);
+  CheckHardCases();
   return PDVR_TEST_RESULT();
 }

@@ -38,3 +38,5 @@ fuzz_target(FuzzJsonReaders IO Study)
 fuzz_target(FuzzVolumeHeaders IO)
 # RootPow, the pow above 53 bits, against mpfr_pow.
 fuzz_target(FuzzRootPow Arithmetic)
+# The vector integrator's pow (SimdPow.h) against mpfr_pow at p bits.
+fuzz_target(FuzzLanePow Render)
