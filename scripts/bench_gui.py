@@ -65,7 +65,9 @@ W, H = 876, 740
 TARGETS = [  # key, text, test on the figures
     ("still", "still frame at p = 24 no slower than the stock Volume",
      lambda f: (f["still_p24"], f["still_p24"] <= f["stock_still"])),
-    ("still_s1", "the same at the stock Volume's sampling (1 per voxel) no slower than it",
+    # Not the stock's sampling: VTK's still frame samples at half the mean
+    # spacing on these volumes (docs/plugin.md), s = 2; s = 1 is half of it.
+    ("still_s1", "the same at s = 1 (half the stock Volume's samples) no slower than it",
      lambda f: (f["p24_s1"]["wall"], f["p24_s1"]["wall"] <= f["stock_still"])),
     ("interactive", "interactive frames >= 10 per second",
      lambda f: (f["interactive_fps"], f["interactive_fps"] >= 10.0)),
