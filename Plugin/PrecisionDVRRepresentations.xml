@@ -37,6 +37,12 @@
                             number_of_elements="1" default_values="0" panel_visibility="never">
         <Documentation>Seconds of the last exact still frame (the advisor's frame times).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="StillSamplesPerVoxel" command="GetStillSamplesPerVoxel" information_only="1"
+                            number_of_elements="1" default_values="0" panel_visibility="never">
+        <Documentation>Samples per voxel of a still frame of this input: Samples Per Voxel, or
+          the stock Volume's distance in samples per voxel for Samples Per Voxel 0 (the
+          advisor's s).</Documentation>
+      </DoubleVectorProperty>
       <IntVectorProperty name="BackgroundStillFrames" command="SetBackgroundStillFrames"
                          number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
@@ -153,6 +159,7 @@
             <Property name="EffectivePrecisions"/>
             <Property name="LowestPrecision"/>
             <Property name="LastStillFrameSeconds"/>
+            <Property name="StillSamplesPerVoxel"/>
             <Property name="StudyRefusedSettings"/>
             <Property name="AuditRefusedSettings"/>
             <Property name="BackgroundStillFrames"/>
@@ -161,7 +168,7 @@
             <Property name="CancelStillFrame"/>
             <Property name="Quantization"/>
             <Property name="SamplesPerVoxel"/>
-            <Property name="ImageSampleDistance"/>
+              <Property name="ImageSampleDistance"/>
             <Property name="AutoAdjustSampleDistances"/>
             <Property name="MaximumImageSampleDistance"/>
             <Property name="InteractiveFrameRate"/>

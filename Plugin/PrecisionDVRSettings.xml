@@ -75,10 +75,17 @@
         <IntRangeDomain name="range" min="0" max="53"/>
         <Documentation>Input quantization q in bits; 0 keeps the data as it is.</Documentation>
       </IntVectorProperty>
+      <!-- 0 by default: a still frame samples where the stock Volume samples it,
+           so that switching from it changes only the arithmetic; the CLI and the
+           landscape filter keep the table's s = 2 (the paper's). -->
       <DoubleVectorProperty name="SamplesPerVoxel" command="SetSamplesPerVoxel"
-                            number_of_elements="1" default_values="2">
-        <DoubleRangeDomain name="range" min="0.1" max="100"/>
-        <Documentation>Sampling rate s in samples per voxel.</Documentation>
+                            number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Sampling rate s in samples per voxel (of the smallest spacing). 0: a
+          still frame samples where ParaView's stock Volume samples it, at VTK's
+          SpacingAdjustedSampleDistance (half the mean spacing; less below 100 cells a side),
+          rounded to a float as VTK's GPU mapper rounds it (2 samples per voxel on an
+          isotropic volume of 100 cells a side or more).</Documentation>
       </DoubleVectorProperty>
       <!-- Off by default so that the same properties give the stock Volume's
            image; the CLI and the landscape filter keep the mapper's default (on). -->

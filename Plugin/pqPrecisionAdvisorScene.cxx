@@ -164,6 +164,17 @@ pqPrecisionAdvisorScene pqPrecisionAdvisorScene::Of(pqDataRepresentation* repr)
     s.Quantization = p->GetProperty("Quantization") ? vtkSMPropertyHelper(p, "Quantization").GetAsInt() : 0;
     s.SamplesPerVoxel =
       p->GetProperty("SamplesPerVoxel") ? vtkSMPropertyHelper(p, "SamplesPerVoxel").GetAsDouble() : 2.0;
+    // With s = 0 the still frame samples at the stock Volume's distance: the
+    // mapper says what that is in samples per voxel for this input.
+    if (vtkSMProperty* still = p->GetProperty("StillSamplesPerVoxel"))
+    {
+      p->UpdatePropertyInformation(still);
+      const double stillS = vtkSMPropertyHelper(still).GetAsDouble();
+      if (stillS > 0.0)
+      {
+        s.SamplesPerVoxel = stillS;
+      }
+    }
   }
   vtkSMProxy* view = repr->getView() ? repr->getView()->getProxy() : nullptr;
   s.Parallel = view && view->GetProperty("CameraParallelProjection") &&

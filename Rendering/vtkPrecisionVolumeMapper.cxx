@@ -482,31 +482,30 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
     grid.WorldToIndex[r][3] -= extent[2 * r];
     grid.Dimensions[r] = in.Dimensions[r];
   }
-  const double* spacing = input->GetSpacing();
-  double voxel = std::fabs(spacing[0]);
-  for (int k = 0; k < 3; ++k)
+  double voxel = 0.0;
+  const double still = this->StillSampleDistance(input, &voxel);
+  if (!(voxel > 0.0))
   {
-    if (in.Dimensions[k] > 1)
-    {
-      voxel = std::min(voxel, std::fabs(spacing[k]));
-    }
-  }
-  if (!(voxel > 0.0) || !std::isfinite(voxel))
-  {
+    const double* spacing = input->GetSpacing();
     pdvr::TextStream msg;
     msg << "spacing (" << spacing[0] << ", " << spacing[1] << ", " << spacing[2]
         << ") must be non-zero and finite";
     return this->Fail(msg.str());
   }
   // An interactive frame may sample more sparsely (FramePlan); every other
-  // render at the property's s.
-  const double s = inputs.SamplesPerVoxel > 0.0 ? inputs.SamplesPerVoxel : this->RenderSettings->GetSamplesPerVoxel();
-  grid.StepWorld = voxel / s;
+  // render at the still frame's distance.
+  const bool planned = inputs.SamplesPerVoxel > 0.0;
+  grid.StepWorld = planned ? voxel / inputs.SamplesPerVoxel : still;
+  this->LastSampleDistance = grid.StepWorld;
+  this->LastSamplesPerVoxel = voxel / grid.StepWorld;
   pdvr::IntegrationSettings& settings = inputs.Cast.Settings;
   if (this->RenderSettings->GetVoxelOpacityUnitDistance())
   {
-    settings.CorrectionNumerator = 1.0;
-    settings.CorrectionDenominator = s;
+    // Exponent d / voxel: (1, s) exactly when d is voxel / s.
+    const bool perVoxel = planned || this->RenderSettings->GetSamplesPerVoxel() > 0.0;
+    settings.CorrectionNumerator = perVoxel ? 1.0 : grid.StepWorld;
+    settings.CorrectionDenominator =
+      perVoxel ? (planned ? inputs.SamplesPerVoxel : this->RenderSettings->GetSamplesPerVoxel()) : voxel;
   }
   else
   {
@@ -517,6 +516,52 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
   const std::string err = pdvr::vtkglue::ConvertCamera(camera, inputs.Cast.Camera);
   inputs.Cast.Camera.Aspect = inputs.ViewAspect;
   return err.empty() || this->Fail(err);
+}
+
+double vtkPrecisionVolumeMapper::GetStillSamplesPerVoxel()
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput());
+  double voxel = 0.0;
+  const double d = input ? this->StillSampleDistance(input, &voxel) : 0.0;
+  return d > 0.0 ? voxel / d : 0.0;
+}
+
+double vtkPrecisionVolumeMapper::StillSampleDistance(vtkImageData* input, double* voxel)
+{
+  *voxel = 0.0;
+  double spacing[3];
+  input->GetSpacing(spacing);
+  int dims[3];
+  input->GetDimensions(dims);
+  double smallest = std::fabs(spacing[0]);
+  for (int k = 0; k < 3; ++k)
+  {
+    if (dims[k] > 1)
+    {
+      smallest = std::min(smallest, std::fabs(spacing[k]));
+    }
+  }
+  if (!(smallest > 0.0) || !std::isfinite(smallest))
+  {
+    return 0.0;
+  }
+  *voxel = smallest;
+  if (this->RenderSettings->GetSamplesPerVoxel() > 0.0)
+  {
+    return smallest / this->RenderSettings->GetSamplesPerVoxel();
+  }
+  // As vtkOpenGLGPUVolumeRayCastMapper (VTK 9.2) takes it for a still frame
+  // with LockSampleDistanceToInputSpacing, which vtkSmartVolumeMapper turns
+  // on: VTK's own function of the spacing and extent, rounded to a float.
+  int extent[6];
+  input->GetExtent(extent);
+  const double d = static_cast<float>(this->SpacingAdjustedSampleDistance(spacing, extent));
+  if (!(d > 0.0) || !std::isfinite(d))
+  {
+    *voxel = 0.0; // (negative spacing: refused as the spacing above)
+    return 0.0;
+  }
+  return d;
 }
 
 // Shade and its material (component 0 of the property), and the lights:

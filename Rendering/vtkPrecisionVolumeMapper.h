@@ -289,6 +289,18 @@ public:
   // its image sample distance.
   vtkGetMacro(LastInteractive, bool);
   vtkGetMacro(LastImageSampleDistance, int);
+  // The last render's distance between samples along a ray (world units)
+  // and what that is in samples per voxel (the smallest spacing).
+  vtkGetMacro(LastSampleDistance, double);
+  vtkGetMacro(LastSamplesPerVoxel, double);
+  // A still frame's sample distance for this input (world units), and the
+  // input's smallest spacing (0 when the spacing is unusable): s per voxel,
+  // or for s = 0 VTK's SpacingAdjustedSampleDistance rounded to a float, as
+  // VTK's GPU ray caster takes it for a still frame.
+  double StillSampleDistance(vtkImageData* input, double* voxel);
+  // The same for the mapper's input in samples per voxel (0 without a
+  // usable input): the s the study and the advisor take for this view.
+  double GetStillSamplesPerVoxel();
   // Seconds of the last exact still frame cast into a window (every pixel;
   // 0 before one): what a frame of this scene costs at these settings.
   vtkGetMacro(LastStillFrameSeconds, double);
@@ -373,6 +385,8 @@ protected:
   double InteractiveFrameRate = 10.0;
   bool LastInteractive = false;
   int LastImageSampleDistance = 1;
+  double LastSampleDistance = 0.0;
+  double LastSamplesPerVoxel = 0.0;
   bool BackgroundStillFrames = false;
   double BackgroundStillFrameSeconds = 0.3;
   bool WaitForStillFrames = false;
@@ -429,6 +443,7 @@ private:
   bool ConvertVolumeProperty(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ConvertBlendMode(vtkVolumeProperty* property, RenderInputs& inputs);
   bool ComputeGeometry(vtkVolume* vol, vtkCamera* camera, RenderInputs& inputs);
+
   bool ConvertLighting(vtkVolumeProperty* property, vtkRenderer* ren, RenderInputs& inputs);
   // Clipping planes and cropping as the sample region (pdvr::SampleRegion),
   // in the index space of ComputeGeometry.

@@ -242,7 +242,13 @@ bool vtkPrecisionVolumeMapper::GatherPlannedInputs(
     plan.ImageSampleDistance > 1 ? static_cast<double>(plan.ViewSize[0]) / plan.ViewSize[1] : 0.0;
   if (plan.SampleFraction < 1.0)
   {
-    inputs.SamplesPerVoxel = this->RenderSettings->GetSamplesPerVoxel() * plan.SampleFraction;
+    // The still frame's samples per voxel, times the plan's fraction.
+    double voxel = 0.0, still = 0.0;
+    if (vtkImageData* input = vtkImageData::SafeDownCast(this->GetInput()))
+    {
+      still = this->StillSampleDistance(input, &voxel);
+    }
+    inputs.SamplesPerVoxel = (still > 0.0 ? voxel / still : this->RenderSettings->GetSamplesPerVoxel()) * plan.SampleFraction;
   }
   return this->GatherInputs(vol, ren->GetActiveCamera(), ren, plan.ImageSize[0], plan.ImageSize[1], inputs);
 }

@@ -104,6 +104,11 @@ double vtkPrecisionVolumeRepresentation::GetLastStillFrameSeconds()
   return this->GetPrecisionMapper()->GetLastStillFrameSeconds();
 }
 
+double vtkPrecisionVolumeRepresentation::GetStillSamplesPerVoxel()
+{
+  return this->GetPrecisionMapper()->GetStillSamplesPerVoxel();
+}
+
 void vtkPrecisionVolumeRepresentation::SetBackgroundStillFrames(bool on)
 {
   // Not Modified(): how a frame is scheduled changes no data or pixel.

@@ -77,6 +77,13 @@ public:
   /** Seconds of the mapper's last exact still frame (0 before one). */
   double GetLastStillFrameSeconds();
 
+  /**
+   * Samples per voxel of a still frame of this input (the mapper's
+   * GetStillSamplesPerVoxel: Samples Per Voxel, or the stock Volume's
+   * distance for Samples Per Voxel 0); 0 without an input.
+   */
+  double GetStillSamplesPerVoxel();
+
   ///@{
   /**
    * Still frames in the background (the mapper's BackgroundStillFrames):

@@ -263,9 +263,10 @@ std::string Validate(const RenderSettings& settings)
     return "quantization q=" + std::to_string(settings.Quantization) +
       " is below the minimum of 2 bits (0 keeps the data as it is)";
   }
-  if (!(settings.SamplesPerVoxel > 0.0) || !std::isfinite(settings.SamplesPerVoxel))
+  if (!(settings.SamplesPerVoxel >= 0.0) || !std::isfinite(settings.SamplesPerVoxel))
   {
-    return "sampling rate s=" + FormatDouble(settings.SamplesPerVoxel) + " must be a positive number of samples per voxel";
+    return "sampling rate s=" + FormatDouble(settings.SamplesPerVoxel) +
+      " must be a positive number of samples per voxel, or 0 for the stock Volume's sample distance";
   }
   if (!settings.RendererProfile.empty())
   {

@@ -108,7 +108,10 @@ struct SettingValue<SettingKind::ProfileName>
     "named format of the shading stage (replaces its precision)")                                  \
   X(Int, Quantization, 0, "q",                                                                     \
     "input quantization q in bits (0 keeps the data; at most the data's own resolution)")          \
-  X(Real, SamplesPerVoxel, 2.0, "s", "sampling rate s in samples per voxel (the smallest spacing)") \
+  X(Real, SamplesPerVoxel, 2.0, "s",                                                                \
+    "sampling rate s in samples per voxel (the smallest spacing); 0: a still frame samples at the " \
+    "distance VTK's stock volume mappers take (ParaView's Volume: vtkVolumeMapper's "             \
+    "SpacingAdjustedSampleDistance, half the mean spacing, less below 100 cells a side)")          \
   X(Bool, VoxelOpacityUnitDistance, true, "voxel-unit-distance",                                   \
     "the opacity function refers to one voxel, so the correction exponent is 1/s (the paper's); " \
     "off: to the volume property's scalar opacity unit distance (ParaView's)")                     \

@@ -347,8 +347,6 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
   int dims[3];
   input->GetDimensions(dims);
   scene.RayLength = std::max(dims[0], std::max(dims[1], dims[2]));
-  scene.ReferenceS =
-    this->ReferenceSamplesPerVoxel > 0 ? this->ReferenceSamplesPerVoxel : this->RenderSettings->GetSamplesPerVoxel();
 
   // Transfer function.
   vtkNew<vtkPrecisionTransferFunction> tf;
@@ -390,6 +388,15 @@ std::string vtkPrecisionReferenceComparison::PrepareScene(
   mapper->SetAbortCallback([this]() { return this->GetAbortExecute() != 0; });
   scene.Actor->SetMapper(mapper);
   scene.Actor->SetProperty(scene.Property);
+  // The render under test samples as the view's still frame does (s, or the
+  // stock Volume's distance); "the same s" for the reference is that one.
+  mapper->GetRenderSettings()->DeepCopy(this->RenderSettings);
+  scene.S = mapper->GetStillSamplesPerVoxel();
+  if (!(scene.S > 0.0))
+  {
+    return "the input's spacing must be non-zero and finite";
+  }
+  scene.ReferenceS = this->ReferenceSamplesPerVoxel > 0 ? this->ReferenceSamplesPerVoxel : scene.S;
   // The scene as the view draws it (after the camera: the lights follow it).
   if (!this->SceneSettings->Apply(mapper, scene.Property, scene.Camera))
   {
@@ -411,7 +418,7 @@ std::string vtkPrecisionReferenceComparison::Predict(Scene& scene)
   const double p = scene.LowestPrecision;
   // Like with like: a same-s reference measures the arithmetic (and q),
   // a converged one the sampling error as well.
-  const double s = this->RenderSettings->GetSamplesPerVoxel();
+  const double s = scene.S;
   const int q = this->RenderSettings->GetQuantization();
   const bool converged = this->ReferenceSamplesPerVoxel > 0 && this->ReferenceSamplesPerVoxel != s;
   if (converged)
@@ -479,7 +486,7 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
   };
   const Number numbers[] = { { "MeasuredSNR_dB", this->MeasuredSNR }, { "PredictedSNR_dB", this->PredictedSNR },
     { "Precision", static_cast<double>(scene.LowestPrecision) },
-    { "SamplesPerVoxel", this->RenderSettings->GetSamplesPerVoxel() },
+    { "SamplesPerVoxel", scene.S },
     { "Quantization", static_cast<double>(this->RenderSettings->GetQuantization()) },
     { "ReferencePrecision", static_cast<double>(this->ReferencePrecision) },
     { "ReferenceSamplesPerVoxel", scene.ReferenceS }, { "MaxAbsError", scene.Fid.MaxAbs },
@@ -519,12 +526,13 @@ void vtkPrecisionReferenceComparison::WriteOutputs(Scene& scene, vtkInformationV
   pdvr::TextStream summary;
   summary << "measured " << pdvr::FormatDouble(this->MeasuredSNR, 4) << " dB, predicted "
           << pdvr::FormatDouble(this->PredictedSNR, 4) << " dB (" << model << ") at p = " << scene.LowestPrecision
-          << ", s = " << pdvr::FormatDouble(this->RenderSettings->GetSamplesPerVoxel(), 6)
+          << ", s = " << pdvr::FormatDouble(scene.S, 6)
+          << (this->RenderSettings->GetSamplesPerVoxel() > 0.0 ? "" : " (the stock Volume's sample distance)")
           << " against p = " << this->ReferencePrecision
           << ", s = " << pdvr::FormatDouble(scene.ReferenceS, 6);
   // A reference at the same s measures the arithmetic's error alone; the
   // advice's figures (a converged reference) add the sampling error.
-  if (scene.ReferenceS == this->RenderSettings->GetSamplesPerVoxel())
+  if (scene.ReferenceS == scene.S)
   {
     summary << " (the same s: the arithmetic's error alone; the advice's figures add the sampling error)";
   }

@@ -131,7 +131,10 @@ void vtkPrecisionReferenceComparison::ComposeKeys(vtkImageData* input, vtkDataAr
   // The reference: p bits in the paper's exponent range on the data as it
   // is, with the convention of the render under test.
   scene.ReferenceSettings->SetPrecision(this->ReferencePrecision);
-  scene.ReferenceSettings->SetSamplesPerVoxel(scene.ReferenceS);
+  // The same s as a render under test at the stock distance (s = 0) is that
+  // very distance.
+  scene.ReferenceSettings->SetSamplesPerVoxel(
+    this->ReferenceSamplesPerVoxel > 0 ? this->ReferenceSamplesPerVoxel : this->RenderSettings->GetSamplesPerVoxel());
   scene.ReferenceSettings->SetVoxelOpacityUnitDistance(this->RenderSettings->GetVoxelOpacityUnitDistance());
   scene.ReferenceKey = base + "|reference" + scene.ReferenceSettings->GetKeyText();
   pdvr::TextStream test;

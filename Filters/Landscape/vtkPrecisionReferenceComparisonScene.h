@@ -56,6 +56,7 @@ struct vtkPrecisionReferenceComparison::Scene
   vtkNew<vtkPrecisionVolumeMapper> Mapper;
   vtkNew<vtkVolume> Actor;
   int Width = 0, Height = 0;
+  double S = 2.0;          // the render under test's samples per voxel (its still frame's)
   double ReferenceS = 2.0;
   vtkNew<vtkPrecisionRenderSettings> ReferenceSettings; // the reference render's
   int LowestPrecision = 0;

@@ -141,8 +141,11 @@ int main()
   bad.Quantization = 1;
   PDVR_CHECK(PdvrHas(Validate(bad), "q=1"));
   bad = RenderSettings();
+  bad.SamplesPerVoxel = -0.5;
+  PDVR_CHECK(PdvrHas(Validate(bad), "s=-0.5"));
+  // s = 0: the stock Volume's sample distance.
   bad.SamplesPerVoxel = 0.0;
-  PDVR_CHECK(PdvrHas(Validate(bad), "s=0"));
+  PDVR_CHECK(Validate(bad).empty());
   bad = RenderSettings();
   bad.RendererProfile = "vtk-gpu";
   bad.RendererProfileSettings = "tabel=3";

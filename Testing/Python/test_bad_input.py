@@ -92,8 +92,8 @@ grid.GetPointData().SetScalars(f)
 ok, err, zero = attempt(grid)
 check(not ok and "vtkImageData" in err, "non-image input is an error: %s" % err)
 
-ok, err, zero = attempt(volume(), SamplesPerVoxel=0.0)
-check(not ok and "s=0" in err, "s = 0 is an error: %s" % err)
+ok, err, zero = attempt(volume(), SamplesPerVoxel=-1.0)
+check(not ok and "s=-1" in err, "s = -1 is an error: %s" % err)
 
 # A TF JSON with unsorted, NaN or missing nodes is refused with the reason.
 for bad, needle in (({"Points": [0, 0, 0.5, 0]}, "RGBPoints"),

@@ -81,13 +81,21 @@ def compare_scene(label, source, array):
 
     rep.SetRepresentationType("Precision Volume")
     rep.Format = "fp64"
-    rep.SamplesPerVoxel = 2.0
+    # Samples Per Voxel 0, the representation's default: the stock Volume's
+    # own still-frame distance (issue 28 item 4), checked against the audit's
+    # independent statement of it.
+    check(rep.SamplesPerVoxel == 0, "%s: the stock Volume's sample distance by default" % label)
     precision = grab(label + "-precision")
     active = rep.GetClientSideObject().GetActiveRepresentation()
     check(active.GetClassName() == "vtkPrecisionVolumeRepresentation", "%s: %s active" % (label, active.GetClassName()))
     mapper = active.GetActor().GetMapper()
     check(mapper.GetLastError() == "", "%s: Precision Volume rendered (%s)" % (label, mapper.GetLastError()))
     check(float(rep.ScalarOpacityUnitDistance) == UNIT_DISTANCE, "%s: unit distance shared with Volume" % label)
+    data_object = rep.Input.GetClientSideObject().GetOutputDataObject(0)
+    stock_step = vtkRealMapperImage.ParaViewStillSampleDistance(data_object.GetSpacing(), data_object.GetExtent())
+    check(mapper.GetLastSampleDistance() == stock_step,
+          "%s: it sampled at the stock Volume's step %.6g (%.6g, %.3f per voxel)"
+          % (label, stock_step, mapper.GetLastSampleDistance(), mapper.GetLastSamplesPerVoxel()))
 
     mean_stock, mean_precision = stock.mean(), precision.mean()
     check(mean_stock > 3.0, "%s: the stock Volume shows something (mean %.2f of 255)" % (label, mean_stock))
@@ -121,14 +129,13 @@ def compare_scene(label, source, array):
 PROPERTY_VARIANTS = [
     ("Nearest", {"InterpolationType": "Nearest"}, {"InterpolationType": "Cubic"}, 25.0),
     # A surface is found where a sample crosses its value, so the step
-    # matters: the stock Volume's own still-render step (Audit/PrecisionIceT.cxx). What is
+    # matters: the stock Volume's own still-render step (the default). What is
     # left are pixels at the faces where rays enter: the stock's first sample
     # lies a jittered fraction of a step past the entry, ours at it, so a
     # crossing between those two positions is seen by one and not the other
     # (Python.blend_modes shows the same faces against VTK's GPU mapper
     # without jitter): 21.7 dB on Marschner-Lobb, 19.8 dB on head-mr.
-    ("Isosurface", {"BlendMode": "Isosurface", "IsosurfaceValues": "40%,70%", "SamplesPerVoxel": "stock"},
-     {"BlendMode": "Composite", "SamplesPerVoxel": 2.0}, 18.0),
+    ("Isosurface", {"BlendMode": "Isosurface", "IsosurfaceValues": "40%,70%"}, {"BlendMode": "Composite"}, 18.0),
     # ParaView's cropping box (CroppingOrigin + bounds x CroppingScale) with
     # VTK's default flags, the sub-volume. The stock Volume's GPU mapper
     # places its planes half a texel off (test_clipping_cropping), so its
@@ -149,11 +156,6 @@ def compare_variant(label, rep, name, settings, defaults, least, without):
         if key == "IsosurfaceValues":  # percentages of the data range
             lo, hi = rep.Input.PointData[rep.ColorArrayName[1]].GetRange()
             value = [lo + float(p.strip("%")) / 100.0 * (hi - lo) for p in value.split(",")]
-        if value == "stock":
-            data_object = rep.Input.GetClientSideObject().GetOutputDataObject(0)
-            spacing, extent = data_object.GetSpacing(), data_object.GetExtent()
-            value = min(abs(x) for x in spacing) / vtkRealMapperImage.ParaViewStillSampleDistance(spacing, extent)
-            print("%s %s: SamplesPerVoxel %.4f, the stock Volume's still-render step" % (label, name, value))
         setattr(rep, key, value)
     rep.SetRepresentationType("Volume")
     stock = grab("%s-%s-stock" % (label, name))

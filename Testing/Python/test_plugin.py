@@ -103,6 +103,47 @@ rep.RendererProfileSettings = ""
 simple.Render(view)
 check(mapper.GetRenderSettings().GetRendererProfile() == "" and mapper.GetLastError() == "", "back to the idealized pipeline")
 
+# By default (Samples Per Voxel 0) a still frame samples where the stock
+# Volume does (issue 28 item 4): VTK's SpacingAdjustedSampleDistance as VTK's
+# GPU mapper takes it, float((sx + sy + sz) / 6 f), f = 0.01 + 0.99 N / 100
+# below N = (cells_x cells_y cells_z)^0.333 = 100, computed here on its own.
+import numpy as np  # noqa: E402
+from vtkmodules.util.numpy_support import numpy_to_vtk as to_vtk  # noqa: E402
+from vtkmodules.vtkCommonDataModel import vtkImageData  # noqa: E402
+for n_side, spacing in ((24, (1.0, 1.0, 1.0)), (120, (1.0, 1.0, 1.0)), (40, (1.0, 0.5, 2.0))):
+    image = vtkImageData()
+    image.SetDimensions(n_side, n_side, n_side)
+    image.SetSpacing(*spacing)
+    values = to_vtk(np.random.default_rng(n_side).random(n_side ** 3), deep=True)
+    values.SetName("values")
+    image.GetPointData().SetScalars(values)
+    producer = simple.TrivialProducer()
+    producer.GetClientSideObject().SetOutput(image)
+    producer.UpdatePipeline()
+    default_rep = paraview_support.show_precision_volume(producer, view, Precision=24)
+    check(default_rep.SamplesPerVoxel == 0.0, "the representation's default s is 0 (the stock's distance)")
+    simple.ResetCamera(view)
+    simple.Render(view)
+    active_rep = default_rep.GetClientSideObject().GetActiveRepresentation()
+    default_mapper = active_rep.GetActor().GetMapper()
+    cells = float((n_side - 1) ** 3) ** 0.333
+    d = sum(spacing) / 6.0 * (0.01 + 0.99 * cells / 100 if cells < 100 else 1.0)
+    want = float(np.float32(d))
+    check(default_mapper.GetLastSampleDistance() == want and default_mapper.GetLastError() == "",
+          "%d^3, spacing %s: a still frame samples at the stock distance %.6g (%.6g, %.3g per voxel; %s)"
+          % (n_side, spacing, want, default_mapper.GetLastSampleDistance(), default_mapper.GetLastSamplesPerVoxel(),
+             default_mapper.GetLastError()))
+    # What the advisor dock reads: the representation's information property.
+    default_rep.SMProxy.UpdatePropertyInformation()
+    still_s = default_rep.SMProxy.GetProperty("StillSamplesPerVoxel").GetElement(0)
+    check(abs(still_s - min(spacing) / want) < 1e-12 and still_s == default_mapper.GetStillSamplesPerVoxel(),
+          "and says so in samples per voxel (%.6g)" % still_s)
+    default_rep.SamplesPerVoxel = 3.0
+    simple.Render(view)
+    check(default_mapper.GetLastSampleDistance() == min(spacing) / 3.0,
+          "Samples Per Voxel 3 takes the smallest spacing / 3 (%.6g)" % default_mapper.GetLastSampleDistance())
+    simple.Hide(producer, view)
+
 # Fidelity filter through the proxy layer: identical inputs give +inf.
 fid = simple.ImageFidelity(Input=ml, Test=ml)
 fid.UpdatePipeline()

@@ -82,7 +82,12 @@ check(np.allclose(get("Difference"), rendered - reference, rtol=0, atol=0), "Dif
 check(np.allclose(get("Error"), np.sqrt(np.sum((rendered - reference) ** 2, axis=1))), "Error is its length per pixel")
 mean = vtkPrecisionErrorModel()
 mean.SetRayLength(28)
-check(abs(field("PredictedSNR_dB") - mean.PredictSameS(11, 0, rep.SamplesPerVoxel)) < 1e-12 and field("Precision") == 11,
+# The representation's s is 0 (its default): the stock Volume's distance,
+# which the comparison reads as the view's s (7.24 per voxel at 28^3).
+still_s = actor.GetMapper().GetStillSamplesPerVoxel()
+check(rep.SamplesPerVoxel == 0 and field("SamplesPerVoxel") == still_s and still_s > 2,
+      "the comparison's s is the view's still frame's, the stock distance (%.4f per voxel)" % still_s)
+check(abs(field("PredictedSNR_dB") - mean.PredictSameS(11, 0, still_s)) < 1e-12 and field("Precision") == 11,
       "predicted %.2f dB: the mean model's precision term at fp16's p = 11 (same-s reference)" % field("PredictedSNR_dB"))
 summary = sm.Fetch(cmp, idx=1)
 check(summary.GetNumberOfRows() == 1 and summary.GetColumnByName("Stages").GetValue(0).endswith("(fp16)"),
@@ -256,7 +261,7 @@ for what, setter, needle in [
         ("zero image size", lambda f: f.SetImageSize(0, 10), "image size"),
         ("p = 1", lambda f: f.GetRenderSettings().SetPrecision(1), "precision"),
         ("bad model", lambda f: f.SetModelJSON("{}"), "model json"),
-        ("s = 0", lambda f: f.GetRenderSettings().SetSamplesPerVoxel(0), "samples per voxel")]:
+        ("s = -1", lambda f: f.GetRenderSettings().SetSamplesPerVoxel(-1), "samples per voxel")]:
     f = vtkPrecisionReferenceComparison()
     f.SetInputDataObject(src.GetClientSideObject().GetOutput())
     f.SetTransferFunctionJSON(cmp.TransferFunctionJSON)

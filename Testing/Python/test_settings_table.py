@@ -5,8 +5,9 @@ setting or a named format added there and not elsewhere fails this test.
 - Plugin/PrecisionDVRSettings.xml's RenderSettings proxy has one property
   per setting (and no other but its two information properties), with the
   table's command, kind and default (VoxelOpacityUnitDistance defaults off
-  there, ParaView's convention; the landscape's settings proxy puts the
-  table's on back), and each named-format enumeration lists exactly
+  and SamplesPerVoxel 0, the stock Volume's sample distance, there: ParaView's
+  conventions; the landscape's settings proxy puts the table's unit distance
+  back, and its renders take their s from its axes), and each named-format enumeration lists exactly
   NumberFormat's formats in its order, the profile enumeration exactly the
   single-renderer profiles;
 - no other server-manager XML file declares a format or profile
@@ -24,6 +25,9 @@ from precisiondvr.cli import parser as cli_parser
 from harness import check, finish
 
 here = os.path.dirname(os.path.abspath(__file__))
+# Settings whose GUI default is ParaView's convention, not the table's (the
+# paper's): the representation's XML default.
+PARAVIEW_CONVENTIONS = {"VoxelOpacityUnitDistance": "0", "SamplesPerVoxel": "0"}
 plugin = os.path.join(here, "..", "..", "Plugin")
 table = [(S.GetSettingName(i), S.GetSettingKind(i), S.GetSettingFlag(i), S.GetSettingDefault(i))
          for i in range(S.GetNumberOfSettings())]
@@ -66,8 +70,8 @@ for name, kind, flag, default in table:
     check(prop.tag == xml_tag[kind], "%s: %s for a %s setting" % (name, prop.tag, kind))
     xml_default = prop.get("default_values", "")
     expected = {"format": "0", "profile": "0"}.get(kind, default)
-    if name == "VoxelOpacityUnitDistance":
-        expected = "0"  # ParaView's convention; LandscapeRenderSettings puts the table's back
+    if name in PARAVIEW_CONVENTIONS:
+        expected = PARAVIEW_CONVENTIONS[name]  # LandscapeRenderSettings puts the table's back
     if kind == "real":
         same = float(xml_default) == float(expected)
     else:
@@ -87,9 +91,10 @@ for name, kind, flag, default in table:
     s = S()
     check(hasattr(s, "Set" + name) and hasattr(s, "Get" + name), "%s: Set/Get of the VTK holder" % name)
 landscape = proxies["LandscapeRenderSettings"]
-override = [p for p in landscape if p.get("name") == "VoxelOpacityUnitDistance"]
-check(len(override) == 1 and override[0].get("default_values") == dict((t[0], t[3]) for t in table)["VoxelOpacityUnitDistance"],
-      "the landscape's settings take the table's VoxelOpacityUnitDistance")
+for name in ["VoxelOpacityUnitDistance"]:  # (its s is the landscape's own axis)
+    override = [p for p in landscape if p.get("name") == name]
+    check(len(override) == 1 and override[0].get("default_values") == dict((t[0], t[3]) for t in table)[name],
+          "the landscape's settings take the table's %s" % name)
 
 # Nowhere else: no format list, no settings property outside the settings proxies.
 for path in sorted(glob.glob(os.path.join(plugin, "*.xml"))):
