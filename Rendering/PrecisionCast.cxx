@@ -1,7 +1,5 @@
 #include "PrecisionCast.h"
 
-#include <algorithm>
-
 namespace pdvr
 {
 namespace vtkglue
@@ -13,8 +11,7 @@ std::string CastImage(const CastInputs& inputs, const CastVolume& volume, int wi
   const RayGenerator rays(inputs.Camera, inputs.Grid, width, height);
   RenderJob job;
   job.Rays = &rays;
-  job.Volume.Values = volume.Values;
-  std::copy(volume.Dimensions, volume.Dimensions + 3, job.Volume.Dimensions);
+  job.Volume = volume.Samples;
   job.Functions = &inputs.Functions;
   job.Settings = inputs.Settings;
   job.Width = width;

@@ -24,12 +24,12 @@ struct CastInputs
   CameraModel Camera;
 };
 
-// The voxels a cast reads (x fastest, after quantization), and the
-// preparation cache casts of the same voxels share (Version names them).
+// The voxels a cast reads (a view in their own type, x fastest, after
+// quantization), and the preparation cache casts of the same voxels share
+// (Version names them).
 struct CastVolume
 {
-  const double* Values = nullptr;
-  int Dimensions[3] = { 0, 0, 0 };
+  VolumeSamples Samples;
   PreparedSceneCache* Cache = nullptr;
   unsigned long long Version = 0;
 };

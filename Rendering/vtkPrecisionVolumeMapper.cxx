@@ -32,9 +32,11 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkPrecisionVolumeMapper);
@@ -111,6 +113,74 @@ bool vtkPrecisionVolumeMapper::Fail(const std::string& message)
   return false;
 }
 
+namespace
+{
+// A view of a contiguous single-component array in its own type, when Base
+// reads that type (64-bit integers are not: they are rounded to binary64).
+bool ViewScalars(vtkDataArray* scalars, pdvr::VolumeSamples* samples)
+{
+  const void* p = scalars->GetVoidPointer(0);
+  switch (scalars->GetDataType())
+  {
+    case VTK_UNSIGNED_CHAR:
+      samples->View(static_cast<const std::uint8_t*>(p));
+      return true;
+    case VTK_SIGNED_CHAR:
+      samples->View(static_cast<const std::int8_t*>(p));
+      return true;
+    case VTK_CHAR:
+      if (std::is_signed<char>::value)
+      {
+        samples->View(static_cast<const std::int8_t*>(p));
+      }
+      else
+      {
+        samples->View(static_cast<const std::uint8_t*>(p));
+      }
+      return true;
+    case VTK_UNSIGNED_SHORT:
+      samples->View(static_cast<const std::uint16_t*>(p));
+      return true;
+    case VTK_SHORT:
+      samples->View(static_cast<const std::int16_t*>(p));
+      return true;
+    case VTK_UNSIGNED_INT:
+      samples->View(static_cast<const std::uint32_t*>(p));
+      return true;
+    case VTK_INT:
+      samples->View(static_cast<const std::int32_t*>(p));
+      return true;
+    case VTK_FLOAT:
+      samples->View(static_cast<const float*>(p));
+      return true;
+    case VTK_DOUBLE:
+      samples->View(static_cast<const double*>(p));
+      return true;
+    default:
+      return false;
+  }
+}
+
+// The index of the first non-finite voxel, or -1.
+vtkIdType FirstNonFinite(const pdvr::VolumeSamples& samples, vtkIdType n)
+{
+  return pdvr::VisitVoxels(samples.Type, samples.Values, [n](auto* v) -> vtkIdType {
+    using T = std::remove_const_t<std::remove_pointer_t<decltype(v)>>;
+    if (std::is_floating_point<T>::value)
+    {
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        if (!std::isfinite(static_cast<double>(v[i])))
+        {
+          return i;
+        }
+      }
+    }
+    return -1;
+  });
+}
+} // namespace
+
 bool vtkPrecisionVolumeMapper::PrepareVolume()
 {
   Internals& in = *this->Internal;
@@ -179,34 +249,47 @@ bool vtkPrecisionVolumeMapper::PrepareVolume()
         << scalars->GetDataTypeAsString() << " data resolves " << bits << " bits";
     return this->Fail(msg.str());
   }
-  in.Values.resize(static_cast<size_t>(n));
-  for (vtkIdType i = 0; i < n; ++i)
+  // The scalars are read where they are, in their own type (a render holds
+  // the volume once: issue 29); a binary64 copy only where that cannot be.
+  in.Scalars = nullptr;
+  std::vector<double>().swap(in.Converted);
+  in.Samples = pdvr::VolumeSamples();
+  std::copy(dims, dims + 3, in.Samples.Dimensions);
+  const bool quantized = quantization != 0 && quantization < bits;
+  const bool viewed = !quantized && scalars->HasStandardMemoryLayout() && ViewScalars(scalars, &in.Samples);
+  if (!viewed)
   {
-    const double v = scalars->GetComponent(i, 0);
-    if (!std::isfinite(v))
+    in.Converted.resize(static_cast<size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i)
     {
-      int ijk[3] = { static_cast<int>(i % dims[0]), static_cast<int>((i / dims[0]) % dims[1]),
-        static_cast<int>(i / (static_cast<vtkIdType>(dims[0]) * dims[1])) };
-      pdvr::TextStream msg;
-      msg << "voxel (" << ijk[0] << ", " << ijk[1] << ", " << ijk[2] << ") of array '"
-          << arrayName << "' is " << v << ": non-finite data is rejected";
-      in.Values.clear();
-      return this->Fail(msg.str());
+      in.Converted[static_cast<size_t>(i)] = scalars->GetComponent(i, 0);
     }
-    in.Values[static_cast<size_t>(i)] = v;
+    in.Samples.View(in.Converted.data());
   }
-  if (quantization != 0 && quantization < bits)
+  const vtkIdType bad = FirstNonFinite(in.Samples, n);
+  if (bad >= 0)
+  {
+    const int ijk[3] = { static_cast<int>(bad % dims[0]), static_cast<int>((bad / dims[0]) % dims[1]),
+      static_cast<int>(bad / (static_cast<vtkIdType>(dims[0]) * dims[1])) };
+    pdvr::TextStream msg;
+    msg << "voxel (" << ijk[0] << ", " << ijk[1] << ", " << ijk[2] << ") of array '" << arrayName << "' is "
+        << scalars->GetComponent(bad, 0) << ": non-finite data is rejected";
+    std::vector<double>().swap(in.Converted);
+    in.Samples = pdvr::VolumeSamples();
+    return this->Fail(msg.str());
+  }
+  if (quantized)
   {
     double range[2];
     scalars->GetRange(range, 0);
-    const std::string err = pdvr::QuantizeFixedPoint(in.Values.data(), in.Values.size(), range[0],
-      range[1], quantization, bits, in.Values.data());
+    const std::string err = pdvr::QuantizeFixedPoint(in.Converted.data(), in.Converted.size(), range[0],
+      range[1], quantization, bits, in.Converted.data());
     if (!err.empty())
     {
       return this->Fail(err);
     }
   }
-  std::copy(dims, dims + 3, in.Dimensions);
+  in.Scalars = scalars;
   in.DataBits = bits;
   in.PreparedInput = input->GetMTime();
   in.PreparedScalars = scalars->GetMTime();
@@ -480,13 +563,13 @@ bool vtkPrecisionVolumeMapper::ComputeGeometry(
       grid.WorldToIndex[r][c] = worldToIndex->GetElement(r, c);
     }
     grid.WorldToIndex[r][3] -= extent[2 * r];
-    grid.Dimensions[r] = in.Dimensions[r];
+    grid.Dimensions[r] = in.Samples.Dimensions[r];
   }
   const double* spacing = input->GetSpacing();
   double voxel = std::fabs(spacing[0]);
   for (int k = 0; k < 3; ++k)
   {
-    if (in.Dimensions[k] > 1)
+    if (in.Samples.Dimensions[k] > 1)
     {
       voxel = std::min(voxel, std::fabs(spacing[k]));
     }

@@ -12,18 +12,25 @@
 #include "PrecisionDisplayCache.h"
 #include "PrecisionFramePlanner.h"
 
+#include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkSmartPointer.h"
 
 #include <string>
 #include <vector>
 
 struct vtkPrecisionVolumeMapper::Internals
 {
-  // Voxel values in data units after quantization, x fastest, and what
-  // they were made from.
-  std::vector<double> Values;
-  int Dimensions[3] = { 0, 0, 0 };
+  // The voxels in data units after quantization, x fastest: a view of the
+  // input's scalars in their own type (held here, so that a background
+  // cast never reads a freed array), or of Converted, a binary64 copy made
+  // only where the view cannot serve (quantization; 64-bit integers, which
+  // are rounded to binary64; arrays not laid out as one contiguous block:
+  // docs/numerics.md section 1). And what they were made from.
+  vtkSmartPointer<vtkDataArray> Scalars;
+  std::vector<double> Converted;
+  pdvr::VolumeSamples Samples;
   int DataBits = 0;
   vtkMTimeType PreparedInput = 0;
   vtkMTimeType PreparedScalars = 0;
@@ -50,8 +57,7 @@ struct vtkPrecisionVolumeMapper::Internals
   pdvr::vtkglue::CastVolume Volume()
   {
     pdvr::vtkglue::CastVolume v;
-    v.Values = this->Values.data();
-    std::copy(this->Dimensions, this->Dimensions + 3, v.Dimensions);
+    v.Samples = this->Samples;
     v.Cache = &this->PreparedScene;
     v.Version = this->ValuesVersion;
     return v;

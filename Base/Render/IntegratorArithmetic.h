@@ -71,7 +71,8 @@ public:
   Value Make() const { return 0.0; }
   void Init(Value& v) const { v = 0.0; }
   PDVR_ALWAYS_INLINE void SetDouble(Value& r, double d) { r = this->K.template Set<KK>(d); }
-  // Voxels were rounded into the interpolation format in PrepareScene.
+  // A voxel the interpolation format holds exactly (else the integrator
+  // rounds it with SetDouble: PreparedScene::RoundOnLoad).
   PDVR_ALWAYS_INLINE void Load(Value& r, double stored) { r = stored; }
   PDVR_ALWAYS_INLINE void Set(Value& r, const Value& a) { r = this->K.template Set<KK>(a); }
   static void Copy(Value& r, const Value& a) { r = a; }

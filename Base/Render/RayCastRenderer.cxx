@@ -22,7 +22,7 @@ namespace
 std::string PreparationKey(const RenderJob& job)
 {
   TextStream k;
-  k << std::hexfloat << static_cast<const void*>(job.Volume.Values) << ' ' << job.VolumeVersion;
+  k << std::hexfloat << job.Volume.Values << ' ' << static_cast<int>(job.Volume.Type) << ' ' << job.VolumeVersion;
   for (int d : job.Volume.Dimensions)
   {
     k << ' ' << d;

@@ -955,17 +955,32 @@ private:
     }
   }
 
+  // A voxel into the interpolation format: as it is, or rounded where the
+  // format does not hold every voxel (PreparedScene::RoundOnLoad; MPFR's
+  // Load always rounds).
+  PDVR_ALWAYS_INLINE void LoadVoxel(V& r, double stored)
+  {
+    if (this->Scene.RoundOnLoad)
+    {
+      this->AInt.SetDouble(r, stored);
+    }
+    else
+    {
+      this->AInt.Load(r, stored);
+    }
+  }
+
   template <class T>
   PDVR_ALWAYS_INLINE void LoadCorners(Lane& l, const T* v, size_t dx, size_t dy, size_t dz)
   {
-    this->AInt.Load(l.Corner[0], static_cast<double>(v[0]));
-    this->AInt.Load(l.Corner[1], static_cast<double>(v[dx]));
-    this->AInt.Load(l.Corner[2], static_cast<double>(v[dy]));
-    this->AInt.Load(l.Corner[3], static_cast<double>(v[dx + dy]));
-    this->AInt.Load(l.Corner[4], static_cast<double>(v[dz]));
-    this->AInt.Load(l.Corner[5], static_cast<double>(v[dx + dz]));
-    this->AInt.Load(l.Corner[6], static_cast<double>(v[dy + dz]));
-    this->AInt.Load(l.Corner[7], static_cast<double>(v[dx + dy + dz]));
+    this->LoadVoxel(l.Corner[0], static_cast<double>(v[0]));
+    this->LoadVoxel(l.Corner[1], static_cast<double>(v[dx]));
+    this->LoadVoxel(l.Corner[2], static_cast<double>(v[dy]));
+    this->LoadVoxel(l.Corner[3], static_cast<double>(v[dx + dy]));
+    this->LoadVoxel(l.Corner[4], static_cast<double>(v[dz]));
+    this->LoadVoxel(l.Corner[5], static_cast<double>(v[dx + dz]));
+    this->LoadVoxel(l.Corner[6], static_cast<double>(v[dy + dz]));
+    this->LoadVoxel(l.Corner[7], static_cast<double>(v[dx + dy + dz]));
   }
 
   // The lane's fractions at position x in cell (FindCell), and its corner
@@ -1009,14 +1024,8 @@ private:
         v[k] = Arith::CmpHalf(l.Frac[k]) >= 0 ? i1[k] : cell[k];
       }
       const size_t o = static_cast<size_t>(v[0]) + nx * static_cast<size_t>(v[1]) + nxy * static_cast<size_t>(v[2]);
-      if (this->Scene.VoxelsFloat)
-      {
-        this->AInt.Load(l.Corner[0], static_cast<double>(this->Scene.VoxelsFloat[o]));
-      }
-      else
-      {
-        this->AInt.Load(l.Corner[0], this->Scene.Voxels[o]);
-      }
+      VisitVoxels(this->Scene.Volume.Type, this->Scene.Volume.Values,
+        [&](auto* voxels) { this->LoadVoxel(l.Corner[0], static_cast<double>(voxels[o])); });
       return;
     }
     // Corners in order (x, y, z) bit 0 = x, bit 1 = y, bit 2 = z.
@@ -1025,14 +1034,8 @@ private:
     const size_t dx = static_cast<size_t>(i1[0] - cell[0]);
     const size_t dy = nx * static_cast<size_t>(i1[1] - cell[1]);
     const size_t dz = nxy * static_cast<size_t>(i1[2] - cell[2]);
-    if (this->Scene.VoxelsFloat)
-    {
-      this->LoadCorners(l, this->Scene.VoxelsFloat + o, dx, dy, dz);
-    }
-    else
-    {
-      this->LoadCorners(l, this->Scene.Voxels + o, dx, dy, dz);
-    }
+    VisitVoxels(this->Scene.Volume.Type, this->Scene.Volume.Values,
+      [&](auto* voxels) { this->LoadCorners(l, voxels + o, dx, dy, dz); });
   }
 
   // The sample at the current positions into Sample: trilinear, or the

@@ -38,7 +38,7 @@ bool VectorPowEnabled()
 #if PDVR_HAVE_AVX2_INTEGRATOR
 bool SimdIntegratorAvailable()
 {
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("f16c");
 }
 
 namespace
@@ -95,8 +95,8 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   {
     return nullptr;
   }
-  // Voxel offsets in 32-bit gathers (and cells exact in floats); functions
-  // with nodes to clamp to.
+  // Voxel offsets in 32-bit gathers (and cells exact in floats), the
+  // bricks built (ScenePreparation.cxx); functions with nodes to clamp to.
   double voxels = 1.0;
   int largest = 1;
   for (int k = 0; k < 3; ++k)
@@ -104,7 +104,7 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
     voxels *= std::max(scene.Volume.Dimensions[k], 1);
     largest = std::max(largest, scene.Volume.Dimensions[k]);
   }
-  if (voxels >= 0x1p31 || tf.Opacity.X.empty() || (!scene.Voxels && !scene.VoxelsFloat))
+  if (voxels >= 0x1p31 || tf.Opacity.X.empty() || scene.BrickBytes.empty())
   {
     return nullptr;
   }
@@ -122,7 +122,8 @@ std::unique_ptr<RayIntegrator> MakeSimdRayIntegrator(
   // hold them and would hand most batches to the scalar integrator; double
   // lanes hold them. (A named format's numbers are all floats.)
   const bool litBelowFloats = settings.Lighting.Shade && !AllNumbersAreFloats(settings.Formats[Stage::Shading]);
-  if (scene.VoxelsFloat && largest < (1 << 24) && !litBelowFloats)
+  const bool floatBricks = scene.BrickType != BrickStorage::Float64 && scene.BrickType != BrickStorage::Int32;
+  if (floatBricks && largest < (1 << 24) && !litBelowFloats)
   {
     std::unique_ptr<RayIntegrator> r;
     if (lanes.Native)

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <mutex>
 #include <type_traits>
@@ -132,10 +133,12 @@ bool WidenForInterpolation(const NumberFormat& f, double& lo, double& hi)
 }
 // Whether every sample in a block (its cells read voxels [bB, bB + B] per
 // axis) provably classifies to opacity exactly 0, with no overflow on the way.
+// The voxels are judged as the integrator loads them: rounded into the
+// interpolation format by `load` when it is given.
 template <class T>
-bool BlockIsTransparent(const T* rounded, const size_t dims[3], const size_t block[3], int B,
-  const NumberFormat& fint, DoubleRounder& cls, const std::vector<ZeroRun>& runs, double clsLimit,
-  double colourSampleLimit)
+bool BlockIsTransparent(const T* voxels, const size_t dims[3], const size_t block[3], int B,
+  const NumberFormat& fint, DoubleRounder* load, DoubleRounder& cls, const std::vector<ZeroRun>& runs,
+  double clsLimit, double colourSampleLimit)
 {
   size_t lo[3], hi[3];
   for (int k = 0; k < 3; ++k)
@@ -151,7 +154,8 @@ bool BlockIsTransparent(const T* rounded, const size_t dims[3], const size_t blo
     {
       for (size_t x = lo[0]; x <= hi[0]; ++x)
       {
-        const double v = static_cast<double>(rounded[x + dims[0] * (y + dims[1] * z)]);
+        const double stored = static_cast<double>(voxels[x + dims[0] * (y + dims[1] * z)]);
+        const double v = load ? (*load)(stored) : stored;
         finite = finite && std::isfinite(v);
         vmin = std::min(vmin, v);
         vmax = std::max(vmax, v);
@@ -178,11 +182,6 @@ bool BlockIsTransparent(const T* rounded, const size_t dims[3], const size_t blo
   return false;
 }
 
-// PreparedScene's bricked copy of the voxels (see there).
-template <class T>
-void BuildBricks(const T* voxels, const size_t dims[3], int threads, const StageFormats& formats,
-  int bricks[3], std::vector<T>& out);
-
 // Runs f(begin, end) over [0, n) in contiguous parts on up to `threads`
 // threads (the caller's included); each other thread opens its own MPFR
 // exponent scope (MPFR's range is per thread).
@@ -201,9 +200,113 @@ void ParallelRanges(size_t n, int threads, const StageFormats& formats, F&& f)
     f(n * t / parts, n * (t + 1) / parts);
   });
 }
-template <class T>
+// The brick storages, narrowest first: the first that holds every loaded
+// value exactly is used (ties: float, which float lanes can load, before
+// int32).
+constexpr BrickStorage BrickTypes[] = { BrickStorage::UInt8, BrickStorage::Int8, BrickStorage::UInt16,
+  BrickStorage::Int16, BrickStorage::Binary16, BrickStorage::Float32, BrickStorage::Int32, BrickStorage::Float64 };
+constexpr int NumberOfBrickTypes = sizeof(BrickTypes) / sizeof(BrickTypes[0]);
+
+// Whether v is a binary16 number: +-0, +-infinity, or k 2^(e-10) with k
+// below 2^11 and e in [-14, 15] (k 2^-24 below 2^-14). NaN is not, so that
+// its payload is kept as float or double bricks keep it. On v's bits (a
+// frexp per voxel cost more than the rest of the preparation).
+bool IsBinary16(double v)
+{
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  const int biased = static_cast<int>((bits >> 52) & 0x7FF);
+  const std::uint64_t fraction = bits & ((std::uint64_t(1) << 52) - 1);
+  if (biased == 0x7FF)
+  {
+    return fraction == 0; // infinity, not NaN
+  }
+  if (biased == 0)
+  {
+    return fraction == 0; // +-0 (binary64 subnormals are far below 2^-24)
+  }
+  const int e = biased - 1023; // |v| in [2^e, 2^(e+1))
+  if (e > 15 || e < -24 || (e == 15 && fraction > (std::uint64_t(0x3FF) << 42)))
+  {
+    return false; // beyond 65504, or below 2^-24
+  }
+  // The bits below 2^(e-10) (normal), or below 2^-24 (subnormal), are zero.
+  const int dropped = e >= -14 ? 42 : 42 + (-14 - e);
+  return (fraction & ((std::uint64_t(1) << dropped) - 1)) == 0;
+}
+
+// The bit pattern of a binary16 number (IsBinary16).
+std::uint16_t Binary16Bits(double v)
+{
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &v, sizeof bits);
+  const auto sign = static_cast<std::uint16_t>((bits >> 48) & 0x8000);
+  const int biased = static_cast<int>((bits >> 52) & 0x7FF);
+  const std::uint64_t fraction = bits & ((std::uint64_t(1) << 52) - 1);
+  if (biased == 0x7FF)
+  {
+    return sign | 0x7C00;
+  }
+  if (biased == 0)
+  {
+    return sign;
+  }
+  const int e = biased - 1023;
+  if (e >= -14)
+  {
+    return sign | static_cast<std::uint16_t>((e + 15) << 10) | static_cast<std::uint16_t>(fraction >> 42);
+  }
+  // Subnormal: |v| / 2^-24, the significand with its leading bit shifted down.
+  return sign | static_cast<std::uint16_t>(((std::uint64_t(1) << 52) | fraction) >> (52 - (e + 24)));
+}
+
+// A loaded value (held exactly by D) as D stores it.
+template <class D>
+D StoreAs(double v)
+{
+  return static_cast<D>(v);
+}
+template <>
+Binary16 StoreAs<Binary16>(double v)
+{
+  return { Binary16Bits(v) };
+}
+
+// Whether storage t holds v exactly (-0 only in the floating-point ones;
+// NaN in float and double, as NaN).
+bool Holds(BrickStorage t, double v)
+{
+  // (In range first: the conversion to int64 is then defined.)
+  auto integer = [v](double lo, double hi) {
+    return v >= lo && v <= hi && static_cast<double>(static_cast<std::int64_t>(v)) == v && !(v == 0.0 && std::signbit(v));
+  };
+  switch (t)
+  {
+    case BrickStorage::UInt8:
+      return integer(0.0, 255.0);
+    case BrickStorage::Int8:
+      return integer(-128.0, 127.0);
+    case BrickStorage::UInt16:
+      return integer(0.0, 65535.0);
+    case BrickStorage::Int16:
+      return integer(-32768.0, 32767.0);
+    case BrickStorage::Binary16:
+      return IsBinary16(v);
+    case BrickStorage::Float32:
+      return static_cast<double>(static_cast<float>(v)) == v || std::isnan(v);
+    case BrickStorage::Int32:
+      return integer(-2147483648.0, 2147483647.0);
+    case BrickStorage::Float64:
+      break;
+  }
+  return true;
+}
+
+// PreparedScene's bricks (see there): the voxels as loaded (rounded by a
+// DoubleRounder of fint when round is set), stored as D.
+template <class D, class T>
 void BuildBricks(const T* voxels, const size_t dims[3], int threads, const StageFormats& formats,
-  int bricks[3], std::vector<T>& out)
+  bool round, int bricks[3], std::vector<std::uint8_t>& bytes)
 {
   constexpr int S = PreparedScene::BrickShift, E = PreparedScene::BrickEdge;
   for (int k = 0; k < 3; ++k)
@@ -212,15 +315,20 @@ void BuildBricks(const T* voxels, const size_t dims[3], int threads, const Stage
     bricks[k] = static_cast<int>((std::max<size_t>(dims[k], 2) - 2) >> S) + 1;
   }
   const size_t perBrick = static_cast<size_t>(E) * E * E;
-  out.resize(perBrick * bricks[0] * bricks[1] * bricks[2]);
+  const size_t count = perBrick * static_cast<size_t>(bricks[0]) * static_cast<size_t>(bricks[1]) *
+    static_cast<size_t>(bricks[2]);
+  // Padding: a 32-bit gather of the last element reads up to 3 bytes past it.
+  bytes.assign(count * sizeof(D) + 4, 0);
+  D* out = reinterpret_cast<D*>(bytes.data());
   ParallelRanges(static_cast<size_t>(bricks[2]), threads, formats, [&](size_t zBegin, size_t zEnd) {
+    DoubleRounder load(formats[Stage::Interpolation]);
     for (size_t bz = zBegin; bz < zEnd; ++bz)
     {
       for (int by = 0; by < bricks[1]; ++by)
       {
         for (int bx = 0; bx < bricks[0]; ++bx)
         {
-          T* brick = out.data() + perBrick * (bx + static_cast<size_t>(bricks[0]) * (by + static_cast<size_t>(bricks[1]) * bz));
+          D* brick = out + perBrick * (bx + static_cast<size_t>(bricks[0]) * (by + static_cast<size_t>(bricks[1]) * bz));
           for (int lz = 0; lz < E; ++lz)
           {
             const size_t z = std::min((bz << S) + lz, dims[2] - 1);
@@ -230,7 +338,8 @@ void BuildBricks(const T* voxels, const size_t dims[3], int threads, const Stage
               for (int lx = 0; lx < E; ++lx)
               {
                 const size_t x = std::min((static_cast<size_t>(bx) << S) + lx, dims[0] - 1);
-                brick[lx + E * (ly + E * lz)] = voxels[x + dims[0] * (y + dims[1] * z)];
+                const double v = static_cast<double>(voxels[x + dims[0] * (y + dims[1] * z)]);
+                brick[lx + E * (ly + E * lz)] = StoreAs<D>(round ? load(v) : v);
               }
             }
           }
@@ -282,64 +391,83 @@ struct VoxelGrid
   size_t Count;
 };
 
-// Voxels rounded into the interpolation format, once, exactly as the MPFR
-// path rounds each corner it loads (s.RoundedFloat or s.RoundedStorage).
-// At p <= 24 the rounded values are normally floats: rounded straight into
-// a float array (half the memory and memory traffic), checked value by
-// value; if one is not a float, the doubles are used instead. useFloat
-// tells which; identity becomes true when the rounding changed no voxel.
-void RoundVoxels(const VolumeSamples& volume, const VoxelGrid& grid, const IntegrationSettings& settings,
-  int threads, PreparedScene& s, bool& useFloat, bool& identity)
+// One pass over the voxels as the fast back-end loads them: rounded into
+// the interpolation format, exactly as the MPFR path rounds each corner it
+// loads (skipped when that rounding is the identity on doubles).
+struct LoadedVoxels
 {
-  const NumberFormat& fint = settings.Formats[Stage::Interpolation];
-  auto roundInto = [&](auto* out, bool& same, bool& exact) {
-    std::atomic<bool> allSame(true), allExact(true);
-    std::mutex magnitudeMutex;
-    double magnitude = 0.0;
-    ParallelRanges(grid.Count, threads, settings.Formats, [&](size_t begin, size_t end) {
-      using T = std::remove_pointer_t<decltype(out)>;
-      DoubleRounder round(fint);
-      bool mySame = true, myExact = true;
-      double myMagnitude = 0.0;
-      for (size_t i = begin; i < end; ++i)
-      {
-        const double v = volume.Values[i];
-        const double r = round(v);
-        const T stored = static_cast<T>(r);
-        mySame = mySame && (r == v || (std::isnan(r) && std::isnan(v)));
-        myExact = myExact && (static_cast<double>(stored) == r || std::isnan(r));
-        // NaN counts as unbounded (!(a <= b) is true for it).
-        myMagnitude = !(std::fabs(r) <= myMagnitude) ? std::fabs(r) : myMagnitude;
-        out[i] = stored;
-      }
-      allSame = allSame && mySame;
-      allExact = allExact && myExact;
-      std::lock_guard<std::mutex> lock(magnitudeMutex);
-      magnitude = !(myMagnitude <= magnitude) ? myMagnitude : magnitude;
-    });
-    same = allSame;
-    exact = allExact;
-    s.VoxelMagnitude = std::isnan(magnitude) ? std::numeric_limits<double>::infinity() : magnitude;
-  };
-  useFloat = fint.Precision <= 24;
-  if (useFloat)
+  bool Same = true;      // rounding changed no voxel (NaN stays NaN)
+  double Magnitude = 0.0; // the largest |value|, infinity with NaN
+  BrickStorage Narrowest = BrickStorage::Float64; // the first of BrickTypes that holds them all
+};
+
+template <class T>
+LoadedVoxels ScanLoadedVoxels(const T* voxels, const VoxelGrid& grid, const StageFormats& formats, bool round,
+  int threads)
+{
+  std::atomic<bool> allSame(true);
+  std::array<std::atomic<bool>, NumberOfBrickTypes> allHeld;
+  for (auto& h : allHeld)
   {
-    s.RoundedFloat.resize(grid.Count);
-    bool same = false, exact = false;
-    roundInto(s.RoundedFloat.data(), same, exact);
-    if (!exact)
+    h = true;
+  }
+  std::mutex magnitudeMutex;
+  double magnitude = 0.0;
+  ParallelRanges(grid.Count, threads, formats, [&](size_t begin, size_t end) {
+    DoubleRounder load(formats[Stage::Interpolation]);
+    bool same = true;
+    std::array<bool, NumberOfBrickTypes> held;
+    held.fill(true);
+    // From the narrowest type that may still hold every value on.
+    int first = 0;
+    double myMagnitude = 0.0;
+    for (size_t i = begin; i < end; ++i)
     {
-      std::vector<float>().swap(s.RoundedFloat);
-      useFloat = false;
+      const double v = static_cast<double>(voxels[i]);
+      const double r = round ? load(v) : v;
+      same = same && (r == v || (std::isnan(r) && std::isnan(v)));
+      // NaN counts as unbounded (!(a <= b) is true for it).
+      myMagnitude = !(std::fabs(r) <= myMagnitude) ? std::fabs(r) : myMagnitude;
+      for (int t = first; t < NumberOfBrickTypes - 1; ++t)
+      {
+        if (held[t] && !Holds(BrickTypes[t], r))
+        {
+          held[t] = false;
+        }
+      }
+      while (first < NumberOfBrickTypes - 1 && !held[first])
+      {
+        ++first;
+      }
+    }
+    // Only ever cleared: a load-and-store of a && b could lose another
+    // thread's false.
+    if (!same)
+    {
+      allSame = false;
+    }
+    for (int t = 0; t < NumberOfBrickTypes; ++t)
+    {
+      if (!held[t])
+      {
+        allHeld[t] = false;
+      }
+    }
+    std::lock_guard<std::mutex> lock(magnitudeMutex);
+    magnitude = !(myMagnitude <= magnitude) ? myMagnitude : magnitude;
+  });
+  LoadedVoxels out;
+  out.Same = allSame;
+  out.Magnitude = std::isnan(magnitude) ? std::numeric_limits<double>::infinity() : magnitude;
+  for (int t = 0; t < NumberOfBrickTypes; ++t)
+  {
+    if (allHeld[t])
+    {
+      out.Narrowest = BrickTypes[t];
+      break;
     }
   }
-  if (!useFloat)
-  {
-    s.RoundedStorage.resize(grid.Count);
-    bool same = false, exact = false;
-    roundInto(s.RoundedStorage.data(), same, exact);
-    identity = same;
-  }
+  return out;
 }
 
 // The limits of classification without overflow (see PreparedScene).
@@ -351,10 +479,10 @@ struct ClassificationLimits
 
 // The empty-space blocks: s.Transparent marks each block whose every sample
 // provably classifies to opacity exactly 0, with colours bounded so that
-// c * 0 = +-0 (what skipping needs). voxels: the rounded voxels the blocks
-// are judged on.
+// c * 0 = +-0 (what skipping needs). The blocks are judged on the voxels
+// as loaded: rounded into the interpolation format when round is set.
 template <class T>
-void MarkTransparentBlocks(const T* voxels, const VoxelGrid& grid, const TransferFunctions& tf,
+void MarkTransparentBlocks(const T* voxels, bool round, const VoxelGrid& grid, const TransferFunctions& tf,
   const IntegrationSettings& settings, const ClassificationLimits& limits, DoubleRounder& cls,
   int threads, PreparedScene& s)
 {
@@ -392,6 +520,7 @@ void MarkTransparentBlocks(const T* voxels, const VoxelGrid& grid, const Transfe
   const NumberFormat fcls = settings.Formats[Stage::Classification];
   ParallelRanges(static_cast<size_t>(s.Blocks[2]), threads, settings.Formats, [&](size_t zBegin, size_t zEnd) {
     DoubleRounder blockCls(fcls);
+    DoubleRounder load(fint);
     long long mine = 0;
     for (size_t bz = zBegin; bz < zEnd; ++bz)
     {
@@ -400,8 +529,8 @@ void MarkTransparentBlocks(const T* voxels, const VoxelGrid& grid, const Transfe
         for (int bx = 0; bx < s.Blocks[0]; ++bx)
         {
           const size_t block[3] = { static_cast<size_t>(bx), static_cast<size_t>(by), bz };
-          if (BlockIsTransparent(voxels, grid.Dims, block, B, fint, blockCls, runs, limits.Overflow,
-                s.ColourSampleLimit))
+          if (BlockIsTransparent(voxels, grid.Dims, block, B, fint, round ? &load : nullptr, blockCls, runs,
+                limits.Overflow, s.ColourSampleLimit))
           {
             s.Transparent[bx + static_cast<size_t>(s.Blocks[0]) * (by + static_cast<size_t>(s.Blocks[1]) * bz)] = 1;
             ++mine;
@@ -418,25 +547,32 @@ void MarkTransparentBlocks(const T* voxels, const VoxelGrid& grid, const Transfe
   }
 }
 
-// What the integrator loads: the rounded floats or doubles (fast back-end),
-// else the volume's own values (MPFR rounds on load; or the rounding changed
-// no voxel), freeing the rounded copies then.
-void ChooseLoadedVoxels(const VolumeSamples& volume, bool useFloat, bool identity, PreparedScene& s)
+// The bricks of the narrowest storage that holds the loaded voxels.
+template <class T>
+void BuildBricksOf(BrickStorage type, const T* voxels, const VoxelGrid& grid, int threads, const StageFormats& formats,
+  bool round, PreparedScene& s)
 {
-  if (s.Chosen == Backend::Fast && useFloat)
+  s.BrickType = type;
+  switch (type)
   {
-    s.VoxelsFloat = s.RoundedFloat.data();
+    case BrickStorage::UInt8:
+      return BuildBricks<std::uint8_t>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
+    case BrickStorage::Int8:
+      return BuildBricks<std::int8_t>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
+    case BrickStorage::UInt16:
+      return BuildBricks<std::uint16_t>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
+    case BrickStorage::Int16:
+      return BuildBricks<std::int16_t>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
+    case BrickStorage::Binary16:
+      return BuildBricks<Binary16>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
+    case BrickStorage::Float32:
+      return BuildBricks<float>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
+    case BrickStorage::Int32:
+      return BuildBricks<std::int32_t>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
+    case BrickStorage::Float64:
+      break;
   }
-  else if (s.Chosen == Backend::Fast && !identity)
-  {
-    s.Voxels = s.RoundedStorage.data();
-  }
-  else
-  {
-    s.Voxels = volume.Values;
-    std::vector<double>().swap(s.RoundedStorage);
-    std::vector<float>().swap(s.RoundedFloat);
-  }
+  BuildBricks<double>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
 }
 } // namespace
 
@@ -535,43 +671,32 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   s.ConstantSampleLimit = limits.Overflow - std::max(opacityNodeMagnitude, limits.ColourNodeMagnitude);
   const VoxelGrid grid(volume);
 
-  // The rounded voxels are kept for the fast back-end; for MPFR only while
-  // the blocks are built.
-  const bool needRounded =
-    s.Chosen == Backend::Fast || (settings.EmptySpaceSkipping && settings.Blend == BlendMode::Composite);
-  bool identity = s.Chosen == Backend::Fast && s.Kernels[1] == Kernel::NativeDouble;
-  bool useFloat = false;
-  if (needRounded)
+  // The fast back-end loads the voxels as they are, or rounds them as it
+  // loads them (PreparedScene::RoundOnLoad); MPFR always rounds on load.
+  const bool fast = s.Chosen == Backend::Fast;
+  LoadedVoxels loaded;
+  if (fast)
   {
-    RoundVoxels(volume, grid, settings, threads, s, useFloat, identity);
+    const bool round = s.Kernels[static_cast<int>(Stage::Interpolation)] != Kernel::NativeDouble;
+    loaded = VisitVoxels(volume.Type, volume.Values,
+      [&](auto* v) { return ScanLoadedVoxels(v, grid, settings.Formats, round, threads); });
+    s.RoundOnLoad = !loaded.Same;
+    s.VoxelMagnitude = loaded.Magnitude;
   }
+  const bool rounded = !fast || s.RoundOnLoad;
   // The blocks serve composite blending only (RayIntegrator.cxx).
   if (settings.EmptySpaceSkipping && settings.Blend == BlendMode::Composite)
   {
-    if (useFloat)
-    {
-      MarkTransparentBlocks(s.RoundedFloat.data(), grid, tf, settings, limits, cls, threads, s);
-    }
-    else
-    {
-      MarkTransparentBlocks(s.RoundedStorage.data(), grid, tf, settings, limits, cls, threads, s);
-    }
+    VisitVoxels(volume.Type, volume.Values,
+      [&](auto* v) { MarkTransparentBlocks(v, rounded, grid, tf, settings, limits, cls, threads, s); });
   }
-  ChooseLoadedVoxels(volume, useFloat, identity, s);
-
-  // 9^3 / 8^3 of the voxels again; 32-bit offsets.
+  // 9^3 / 8^3 of the voxels; 32-bit offsets.
   const double bricked = 1.5 * static_cast<double>(grid.Count) + 4096.0;
-  if (s.Chosen == Backend::Fast && settings.Vectorized && SimdIntegratorCovers(s.Kernels, settings) &&
-    bricked < 0x1p31)
+  if (fast && settings.Vectorized && SimdIntegratorCovers(s.Kernels, settings) && bricked < 0x1p31)
   {
-    if (s.VoxelsFloat)
-    {
-      BuildBricks(s.VoxelsFloat, grid.Dims, threads, settings.Formats, s.Bricks, s.BrickedFloat);
-    }
-    else
-    {
-      BuildBricks(s.Voxels, grid.Dims, threads, settings.Formats, s.Bricks, s.BrickedDouble);
-    }
+    VisitVoxels(volume.Type, volume.Values, [&](auto* v) {
+      BuildBricksOf(loaded.Narrowest, v, grid, threads, settings.Formats, s.RoundOnLoad, s);
+    });
   }
   return std::string();
 }

@@ -13,6 +13,7 @@
 #include "TransferFunction.h"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <string>
@@ -21,12 +22,73 @@
 namespace pdvr
 {
 
-// Voxel values in data units (already quantized), x fastest.
+// The types voxels are read in, as a VTK array holds them (a caller
+// converts any other type, e.g. 64-bit integers, to binary64 first:
+// docs/numerics.md section 1).
+enum class VoxelType : int
+{
+  UInt8,
+  Int8,
+  UInt16,
+  Int16,
+  UInt32,
+  Int32,
+  Float32,
+  Float64
+};
+
+// Voxel values in data units (already quantized), x fastest: a view of the
+// caller's array in its own type, never a copy (a render holds the volume
+// once: issue 29). The caller keeps the array alive and unchanged while
+// renders read it.
 struct VolumeSamples
 {
-  const double* Values = nullptr;
+  const void* Values = nullptr;
+  VoxelType Type = VoxelType::Float64;
   int Dimensions[3] = { 0, 0, 0 };
+
+  void View(const std::uint8_t* v) { this->Set(v, VoxelType::UInt8); }
+  void View(const std::int8_t* v) { this->Set(v, VoxelType::Int8); }
+  void View(const std::uint16_t* v) { this->Set(v, VoxelType::UInt16); }
+  void View(const std::int16_t* v) { this->Set(v, VoxelType::Int16); }
+  void View(const std::uint32_t* v) { this->Set(v, VoxelType::UInt32); }
+  void View(const std::int32_t* v) { this->Set(v, VoxelType::Int32); }
+  void View(const float* v) { this->Set(v, VoxelType::Float32); }
+  void View(const double* v) { this->Set(v, VoxelType::Float64); }
+
+private:
+  void Set(const void* v, VoxelType t)
+  {
+    this->Values = v;
+    this->Type = t;
+  }
 };
+
+// f(p) with p the voxels as a pointer to their own type.
+template <class F>
+decltype(auto) VisitVoxels(VoxelType type, const void* values, F&& f)
+{
+  switch (type)
+  {
+    case VoxelType::UInt8:
+      return f(static_cast<const std::uint8_t*>(values));
+    case VoxelType::Int8:
+      return f(static_cast<const std::int8_t*>(values));
+    case VoxelType::UInt16:
+      return f(static_cast<const std::uint16_t*>(values));
+    case VoxelType::Int16:
+      return f(static_cast<const std::int16_t*>(values));
+    case VoxelType::UInt32:
+      return f(static_cast<const std::uint32_t*>(values));
+    case VoxelType::Int32:
+      return f(static_cast<const std::int32_t*>(values));
+    case VoxelType::Float32:
+      return f(static_cast<const float*>(values));
+    case VoxelType::Float64:
+      break;
+  }
+  return f(static_cast<const double*>(values));
+}
 
 enum class Backend : int
 {
@@ -146,34 +208,58 @@ struct IntegrationSettings
   bool Vectorized = true;
 };
 
+// What the vector integrator's bricks store (PreparedScene::BrickType):
+// voxel types, and IEEE binary16 bit patterns (Binary16), which hold every
+// number of the fp16 format (so that fp16's rounded 16-bit data, whose
+// largest values round to 65504 or infinity, stays 2 bytes a voxel).
+enum class BrickStorage : int
+{
+  UInt8,
+  Int8,
+  UInt16,
+  Int16,
+  Binary16,
+  Float32,
+  Int32,
+  Float64
+};
+struct Binary16
+{
+  std::uint16_t Bits;
+};
+
 // Everything shared read-only by the threads of one render: the back-end
-// chosen, the voxels rounded into the interpolation format (fast back-end),
-// and the empty-space blocks.
+// chosen, the empty-space blocks and the vector integrator's bricks.
 struct PreparedScene
 {
   VolumeSamples Volume;
   Backend Chosen = Backend::Mpfr;
   std::array<Kernel, NumberOfStages> Kernels{};
-  std::vector<double> RoundedStorage;  // empty when Volume.Values serve as is
-  std::vector<float> RoundedFloat;     // the same when every value is a float
-  const double* Voxels = nullptr;      // what the integrator loads...
-  const float* VoxelsFloat = nullptr;  // ... unless this is set
-  // The largest |value| among the voxels the fast back-end loads (infinity
-  // if unknown or NaN).
+  // The fast back-end's integrators load Volume's values as they are when
+  // the interpolation format holds every voxel exactly (8- and 16-bit
+  // integers at p >= 16, floats at p >= 24, ...), else they round each
+  // value into that format as they load it (the same RN the MPFR back-end
+  // applies on load): no rounded copy of the volume is kept.
+  bool RoundOnLoad = false;
+  // The largest |value| among the voxels as the fast back-end loads them
+  // (infinity if unknown or NaN).
   double VoxelMagnitude = std::numeric_limits<double>::infinity();
   int BlockShift = 2;                  // 2^BlockShift cells per block edge
   int Blocks[3] = { 0, 0, 0 };
   std::vector<std::uint8_t> Transparent; // per block: opacity provably 0 (and 3 bytes of padding)
   long long TransparentBlocks = 0;
-  // For the vector integrator (RayIntegratorSimd.h): the voxels the fast
-  // back-end loads, again in bricks of 9^3 (8^3 cells plus the layer shared
-  // with the next brick, filled as the clamped lookup would), so that a cell's
-  // eight corners lie in one brick at fixed offsets and nearby samples read
-  // nearby memory. Empty when that integrator will not run.
+  // For the vector integrator (RayIntegratorSimd.h): the voxels as the fast
+  // back-end loads them (rounded into the interpolation format), in bricks
+  // of 9^3 (8^3 cells plus the layer shared with the next brick, filled as
+  // the clamped lookup would), so that a cell's eight corners lie in one
+  // brick at fixed offsets and nearby samples read nearby memory. Held in
+  // the narrowest storage that holds every such value exactly
+  // (BrickType), plus padding so that a 32-bit gather at the last element
+  // stays inside. Empty when that integrator will not run.
   static constexpr int BrickShift = 3;
   static constexpr int BrickEdge = (1 << BrickShift) + 1;
-  std::vector<float> BrickedFloat;
-  std::vector<double> BrickedDouble;
+  std::vector<std::uint8_t> BrickBytes;
+  BrickStorage BrickType = BrickStorage::Float64;
   int Bricks[3] = { 0, 0, 0 };
   // Every classified colour is finite, so c * 0 = +-0 (what both skips need).
   bool ColoursBounded = false;

@@ -119,9 +119,6 @@ public:
       this->DimMinus1[k] = d - 1;
       this->DimMinus2[k] = std::max(d - 2, 0);
     }
-    this->Stride[0] = 1;
-    this->Stride[1] = std::max(scene.Volume.Dimensions[0], 1);
-    this->Stride[2] = this->Stride[1] * std::max(scene.Volume.Dimensions[1], 1);
     this->Nodes.push_back(this->Round(tf.Opacity));
     for (const auto& c : tf.Colour)
     {
@@ -171,7 +168,6 @@ public:
     this->ZeroSkipping = litFinite && s.EmptySpaceSkipping && scene.ColoursBounded;
     this->LerpShortcut = 4.0 * scene.VoxelMagnitude <
       std::ldexp(1.0, static_cast<int>(std::min(s.Formats[Stage::Interpolation].EMax - 1, 1000L)));
-    this->Bricked = !scene.BrickedFloat.empty() || (!std::is_same<T, float>::value && !scene.BrickedDouble.empty());
     this->ColourSampleLimit = LimitIn<T>(0.5 * scene.ColourSampleLimit);
     this->SampleLimit = LimitIn<T>(0.5 * scene.ConstantSampleLimit);
     const int pc = s.Formats[Stage::Classification].Precision;
@@ -706,7 +702,7 @@ private:
   T MaterialAmbient = 0, MaterialDiffuse = 0, MaterialSpecular = 0, AmbientSum[3] = {};
   double MaterialPower = 0.0;
   std::vector<std::array<T, 3>> LightDirections, LightDiffuse, LightSpecular;
-  int DimMinus1[3], DimMinus2[3], Stride[3];
+  int DimMinus1[3], DimMinus2[3];
   int Channels = 1;
   int ColourSource[3] = { 0, 1, 2 }; // the first channel with the same function
   bool SameNodesAsPrevious[3] = { false, false, false }; // channel c's x equal channel c-1's
@@ -714,7 +710,6 @@ private:
   T ColourSampleLimit = 0, SampleLimit = 0;
   double Exponent = 1.0;
   bool NodesHeld = true, StartEscaped = false;
-  bool Bricked = false; // the scene's bricks hold the voxels this integrator loads
   // Every b - a of the interpolation is finite: interpolated values stay
   // within the voxels' magnitude M (plus rounding), and 4M is below the
   // interpolation format's overflow threshold.

@@ -8,6 +8,8 @@
 // namespace), as when this lived in RayIntegratorSimd.cxx.
 #pragma once
 
+#include "ScenePreparation.h"
+
 #include <array>
 #include <cstdint>
 
@@ -24,8 +26,9 @@ namespace pdvr
 {
 namespace
 {
-#define PDVR_AVX2 __attribute__((target("avx2,fma")))
-#define PDVR_AVX2_INLINE __attribute__((target("avx2,fma"), always_inline)) inline
+// (F16C for the bricks' binary16 voxels: every AVX2 processor has it.)
+#define PDVR_AVX2 __attribute__((target("avx2,fma,f16c")))
+#define PDVR_AVX2_INLINE __attribute__((target("avx2,fma,f16c"), always_inline)) inline
 
 struct Double4
 {
@@ -116,6 +119,40 @@ struct Double4
   {
     return _mm256_cvtps_pd(_mm_i32gather_ps(base, i, 4));
   }
+  // Voxels of the bricks' types (PreparedScene::BrickType), each exactly:
+  // the integers through 32-bit gathers (the bricks are padded for the
+  // bytes read past the last one), masked or sign-extended.
+  static PDVR_AVX2_INLINE R GatherVoxels(const double* base, Index i) { return Gather(base, i); }
+  static PDVR_AVX2_INLINE R GatherVoxels(const float* base, Index i) { return GatherFloat(base, i); }
+  static PDVR_AVX2_INLINE R GatherVoxels(const std::int32_t* base, Index i)
+  {
+    return _mm256_cvtepi32_pd(_mm_i32gather_epi32(reinterpret_cast<const int*>(base), i, 4));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const std::uint16_t* base, Index i)
+  {
+    const Index x = _mm_i32gather_epi32(reinterpret_cast<const int*>(base), i, 2);
+    return _mm256_cvtepi32_pd(_mm_and_si128(x, _mm_set1_epi32(0xFFFF)));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const std::int16_t* base, Index i)
+  {
+    const Index x = _mm_i32gather_epi32(reinterpret_cast<const int*>(base), i, 2);
+    return _mm256_cvtepi32_pd(_mm_srai_epi32(_mm_slli_epi32(x, 16), 16));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const std::uint8_t* base, Index i)
+  {
+    const Index x = _mm_i32gather_epi32(reinterpret_cast<const int*>(base), i, 1);
+    return _mm256_cvtepi32_pd(_mm_and_si128(x, _mm_set1_epi32(0xFF)));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const std::int8_t* base, Index i)
+  {
+    const Index x = _mm_i32gather_epi32(reinterpret_cast<const int*>(base), i, 1);
+    return _mm256_cvtepi32_pd(_mm_srai_epi32(_mm_slli_epi32(x, 24), 24));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const Binary16* base, Index i)
+  {
+    const Index x = _mm_and_si128(_mm_i32gather_epi32(reinterpret_cast<const int*>(base), i, 2), _mm_set1_epi32(0xFFFF));
+    return _mm256_cvtps_pd(_mm_cvtph_ps(_mm_packus_epi32(x, x)));
+  }
 };
 
 struct Float8
@@ -194,6 +231,38 @@ struct Float8
   }
   static PDVR_AVX2_INLINE R Gather(const T* base, Index i) { return _mm256_i32gather_ps(base, i, 4); }
   static PDVR_AVX2_INLINE R GatherFloat(const float* base, Index i) { return _mm256_i32gather_ps(base, i, 4); }
+  // Voxels of the bricks' types that are all floats (as Double4's; the
+  // integers are below 2^24, so converting them is exact).
+  static PDVR_AVX2_INLINE R GatherVoxels(const float* base, Index i) { return Gather(base, i); }
+  static PDVR_AVX2_INLINE R GatherVoxels(const std::uint16_t* base, Index i)
+  {
+    const Index x = _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), i, 2);
+    return _mm256_cvtepi32_ps(_mm256_and_si256(x, _mm256_set1_epi32(0xFFFF)));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const std::int16_t* base, Index i)
+  {
+    const Index x = _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), i, 2);
+    return _mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(x, 16), 16));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const std::uint8_t* base, Index i)
+  {
+    const Index x = _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), i, 1);
+    return _mm256_cvtepi32_ps(_mm256_and_si256(x, _mm256_set1_epi32(0xFF)));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const std::int8_t* base, Index i)
+  {
+    const Index x = _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), i, 1);
+    return _mm256_cvtepi32_ps(_mm256_srai_epi32(_mm256_slli_epi32(x, 24), 24));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const Binary16* base, Index i)
+  {
+    const Index x = _mm256_and_si256(_mm256_i32gather_epi32(reinterpret_cast<const int*>(base), i, 2),
+      _mm256_set1_epi32(0xFFFF));
+    // Packing works within 128-bit halves: halves 0-3 land in quadword 0,
+    // 4-7 in quadword 2.
+    const Index packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(x, x), 0x08);
+    return _mm256_cvtph_ps(_mm256_castsi256_si128(packed));
+  }
 };
 
 // NG registers processed together so that their chains of rounded operations

@@ -433,66 +433,62 @@ PDVR_AVX2_INLINE Pack<V, NG> SimdIntegrator<V, Mode>::Lerp(const Pack<V, NG>& a,
   return this->FInt.template Add<NG>(a, this->FInt.template Mul<NG>(f, this->FInt.template Sub<NG>(b, a, live), live), live);
 }
 
-// The eight corners of every lane's cell, into c[corner][j]: from the
-// bricks at fixed offsets, else from the voxel array (corners i and i + 1
-// per axis, i + 1 clamped).
+// The eight corners at brick offset o, from bricks of Stored values.
+template <class V, class Stored, size_t NG>
+PDVR_AVX2_INLINE void GatherBrickCorners(
+  const std::uint8_t* bytes, typename V::Index o, std::array<Pack<V, NG>, 8>& c, int j)
+{
+  constexpr int E = PreparedScene::BrickEdge;
+  const int offsets[8] = { 0, 1, E, E + 1, E * E, E * E + 1, E * E + E, E * E + E + 1 };
+  const Stored* voxels = reinterpret_cast<const Stored*>(bytes);
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    c[corner][j] = V::GatherVoxels(voxels, V::IndexAdd(o, V::IndexSplat(offsets[corner])));
+  }
+}
+
+// The eight corners of every lane's cell, into c[corner][j], from the
+// bricks at fixed offsets (in their type: float lanes run only on bricks
+// whose values are all floats, MakeSimdRayIntegrator).
 template <class V, LaneRounding Mode>
 template <size_t NG>
 PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::LoadCorners(const Location& at, std::array<Pack<V, NG>, 8>& c, int j) const
 {
   const PreparedScene& s = this->Scene;
-  if (this->Bricked)
+  constexpr int S = PreparedScene::BrickShift, E = PreparedScene::BrickEdge;
+  const Index low = V::IndexSplat((1 << S) - 1);
+  Index brick = V::IndexShiftRight(at.CellIndex[2], S);
+  brick = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(s.Bricks[1])), V::IndexShiftRight(at.CellIndex[1], S));
+  brick = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(s.Bricks[0])), V::IndexShiftRight(at.CellIndex[0], S));
+  Index local = V::IndexAnd(at.CellIndex[2], low);
+  local = V::IndexAdd(V::IndexMul(local, V::IndexSplat(E)), V::IndexAnd(at.CellIndex[1], low));
+  local = V::IndexAdd(V::IndexMul(local, V::IndexSplat(E)), V::IndexAnd(at.CellIndex[0], low));
+  const Index o = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(E * E * E)), local);
+  const std::uint8_t* bytes = s.BrickBytes.data();
+  switch (s.BrickType)
   {
-    constexpr int S = PreparedScene::BrickShift, E = PreparedScene::BrickEdge;
-    const Index low = V::IndexSplat((1 << S) - 1);
-    Index brick = V::IndexShiftRight(at.CellIndex[2], S);
-    brick = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(s.Bricks[1])), V::IndexShiftRight(at.CellIndex[1], S));
-    brick = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(s.Bricks[0])), V::IndexShiftRight(at.CellIndex[0], S));
-    Index local = V::IndexAnd(at.CellIndex[2], low);
-    local = V::IndexAdd(V::IndexMul(local, V::IndexSplat(E)), V::IndexAnd(at.CellIndex[1], low));
-    local = V::IndexAdd(V::IndexMul(local, V::IndexSplat(E)), V::IndexAnd(at.CellIndex[0], low));
-    const Index o = V::IndexAdd(V::IndexMul(brick, V::IndexSplat(E * E * E)), local);
-    const int offsets[8] = { 0, 1, E, E + 1, E * E, E * E + 1, E * E + E, E * E + E + 1 };
-    for (int corner = 0; corner < 8; ++corner)
-    {
-      const Index idx = V::IndexAdd(o, V::IndexSplat(offsets[corner]));
-      if constexpr (std::is_same<T, float>::value)
-      {
-        c[corner][j] = V::GatherFloat(s.BrickedFloat.data(), idx);
-      }
-      else
-      {
-        c[corner][j] = s.BrickedFloat.empty() ? V::Gather(s.BrickedDouble.data(), idx)
-                                              : V::GatherFloat(s.BrickedFloat.data(), idx);
-      }
-    }
-    return;
+    case BrickStorage::UInt8:
+      return GatherBrickCorners<V, std::uint8_t>(bytes, o, c, j);
+    case BrickStorage::Int8:
+      return GatherBrickCorners<V, std::int8_t>(bytes, o, c, j);
+    case BrickStorage::UInt16:
+      return GatherBrickCorners<V, std::uint16_t>(bytes, o, c, j);
+    case BrickStorage::Int16:
+      return GatherBrickCorners<V, std::int16_t>(bytes, o, c, j);
+    case BrickStorage::Binary16:
+      return GatherBrickCorners<V, Binary16>(bytes, o, c, j);
+    case BrickStorage::Float32:
+      return GatherBrickCorners<V, float>(bytes, o, c, j);
+    default:
+      break;
   }
-  Index offset = V::IndexSplat(0);
-  Index delta[3];
-  for (int k = 0; k < 3; ++k)
+  if constexpr (!std::is_same<T, float>::value)
   {
-    const Index stride = V::IndexSplat(this->Stride[k]);
-    const Index ci = at.CellIndex[k];
-    offset = V::IndexAdd(offset, V::IndexMul(ci, stride));
-    const Index i1 = V::IndexMin(V::IndexAdd(ci, V::IndexSplat(1)), V::IndexSplat(this->DimMinus1[k]));
-    delta[k] = V::IndexMul(V::IndexSub(i1, ci), stride);
-  }
-  // Offsets are below 2^31 (checked when the integrator is chosen).
-  const Index o = offset, dx = delta[0], dy = delta[1], dz = delta[2];
-  const Index idx[8] = { o, V::IndexAdd(o, dx), V::IndexAdd(o, dy), V::IndexAdd(o, V::IndexAdd(dx, dy)),
-    V::IndexAdd(o, dz), V::IndexAdd(o, V::IndexAdd(dx, dz)), V::IndexAdd(o, V::IndexAdd(dy, dz)),
-    V::IndexAdd(V::IndexAdd(o, dx), V::IndexAdd(dy, dz)) };
-  for (int corner = 0; corner < 8; ++corner)
-  {
-    if constexpr (std::is_same<T, float>::value)
+    if (s.BrickType == BrickStorage::Int32)
     {
-      c[corner][j] = V::GatherFloat(s.VoxelsFloat, idx[corner]);
+      return GatherBrickCorners<V, std::int32_t>(bytes, o, c, j);
     }
-    else
-    {
-      c[corner][j] = s.VoxelsFloat ? V::GatherFloat(s.VoxelsFloat, idx[corner]) : V::Gather(s.Voxels, idx[corner]);
-    }
+    GatherBrickCorners<V, double>(bytes, o, c, j);
   }
 }
 

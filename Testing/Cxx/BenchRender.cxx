@@ -79,7 +79,7 @@ int main(int argc, char** argv)
   RayGenerator rays(cam, g, size, size);
   RenderJob job;
   job.Rays = &rays;
-  job.Volume.Values = values.data();
+  job.Volume.View(values.data());
   job.Volume.Dimensions[0] = job.Volume.Dimensions[1] = job.Volume.Dimensions[2] = n;
   job.Functions = &tf;
   job.Settings.Formats = StageFormats::Uniform(p == 53 ? NumberFormat{ 53, -1021, 1024, true } : NumberFormat{ p, -1000, 1000, false });

@@ -1,5 +1,5 @@
 # Unit tests of the VTK-free numerics (no VTK, no display).
-foreach (test IN ITEMS TestLocale TestContentHash TestMpfrRounding TestRootPow TestSimdPow TestFastArithmetic TestBackendsAgree TestVectorIntegrator TestHardCases TestLandscape TestErrorModel TestInstanceModel TestOctaveModel TestVolumeHeaders TestRawVolume TestConvergenceAlongP TestImageFidelity TestQuantizer TestRayGeometry TestSlabConvergence TestGpuRayCaster TestFixedPointRayCaster TestFixedPointShading TestRenderSettings TestPlainDoubleReference)
+foreach (test IN ITEMS TestLocale TestContentHash TestMpfrRounding TestRootPow TestSimdPow TestFastArithmetic TestBackendsAgree TestVectorIntegrator TestVoxelTypes TestHardCases TestLandscape TestErrorModel TestInstanceModel TestOctaveModel TestVolumeHeaders TestRawVolume TestConvergenceAlongP TestImageFidelity TestQuantizer TestRayGeometry TestSlabConvergence TestGpuRayCaster TestFixedPointRayCaster TestFixedPointShading TestRenderSettings TestPlainDoubleReference)
   add_executable(${test} ${test}.cxx)
   target_link_libraries(${test} PRIVATE PrecisionDVR::Base ZLIB::ZLIB)
   target_compile_options(${test} PRIVATE ${PRECISIONDVR_NUMERIC_FLAGS})

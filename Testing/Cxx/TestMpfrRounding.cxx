@@ -77,7 +77,7 @@ int main()
     const int n = 50;
     std::vector<double> values(n, 0.7);
     VolumeSamples vol;
-    vol.Values = values.data();
+    vol.View(values.data());
     vol.Dimensions[0] = 1;
     vol.Dimensions[1] = 1;
     vol.Dimensions[2] = n;

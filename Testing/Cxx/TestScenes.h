@@ -28,7 +28,7 @@ inline pdvr::RenderJob SceneJob(const Scene& scene, const pdvr::RayGenerator& ra
 {
   pdvr::RenderJob job;
   job.Rays = &rays;
-  job.Volume.Values = scene.Values.data();
+  job.Volume.View(scene.Values.data());
   for (int k = 0; k < 3; ++k)
   {
     job.Volume.Dimensions[k] = scene.Grid.Dimensions[k];
@@ -58,7 +58,7 @@ inline pdvr::RenderJob LatticeJob(const pdvr::RayGenerator& rays, const std::vec
 {
   pdvr::RenderJob job;
   job.Rays = &rays;
-  job.Volume.Values = values.data();
+  job.Volume.View(values.data());
   job.Volume.Dimensions[0] = job.Volume.Dimensions[1] = job.Volume.Dimensions[2] = n;
   job.Functions = &tf;
   job.Settings.Formats = formats;

@@ -35,7 +35,7 @@ static double RenderCentre(int p, double s, const std::vector<double>& values, i
   tf.Colour[0].Y = { 1.0 };
   RenderJob job;
   job.Rays = &rays;
-  job.Volume.Values = values.data();
+  job.Volume.View(values.data());
   job.Volume.Dimensions[0] = 2;
   job.Volume.Dimensions[1] = 2;
   job.Volume.Dimensions[2] = nz;
