@@ -204,7 +204,8 @@ void ParallelRanges(size_t n, int threads, const StageFormats& formats, F&& f)
 // value exactly is used (ties: float, which float lanes can load, before
 // int32).
 constexpr BrickStorage BrickTypes[] = { BrickStorage::UInt8, BrickStorage::Int8, BrickStorage::UInt16,
-  BrickStorage::Int16, BrickStorage::Binary16, BrickStorage::Float32, BrickStorage::Int32, BrickStorage::Float64 };
+  BrickStorage::Int16, BrickStorage::Binary16, BrickStorage::BFloat16, BrickStorage::Float32, BrickStorage::Int32,
+  BrickStorage::Float64 };
 constexpr int NumberOfBrickTypes = sizeof(BrickTypes) / sizeof(BrickTypes[0]);
 
 // Whether v is a binary16 number: +-0, +-infinity, or k 2^(e-10) with k
@@ -260,6 +261,21 @@ std::uint16_t Binary16Bits(double v)
   return sign | static_cast<std::uint16_t>(((std::uint64_t(1) << 52) | fraction) >> (52 - (e + 24)));
 }
 
+// The bits of v as a float (a float itself).
+std::uint32_t FloatBits(double v)
+{
+  const float f = static_cast<float>(v);
+  std::uint32_t bits = 0;
+  std::memcpy(&bits, &f, sizeof bits);
+  return bits;
+}
+
+// Whether v is a float whose lower 16 bits are zero (not NaN, as binary16).
+bool IsBFloat16(double v)
+{
+  return static_cast<double>(static_cast<float>(v)) == v && (FloatBits(v) & 0xFFFF) == 0;
+}
+
 // A loaded value (held exactly by D) as D stores it.
 template <class D>
 D StoreAs(double v)
@@ -270,6 +286,11 @@ template <>
 Binary16 StoreAs<Binary16>(double v)
 {
   return { Binary16Bits(v) };
+}
+template <>
+BFloat16 StoreAs<BFloat16>(double v)
+{
+  return { static_cast<std::uint16_t>(FloatBits(v) >> 16) };
 }
 
 // Whether storage t holds v exactly (-0 only in the floating-point ones;
@@ -292,6 +313,8 @@ bool Holds(BrickStorage t, double v)
       return integer(-32768.0, 32767.0);
     case BrickStorage::Binary16:
       return IsBinary16(v);
+    case BrickStorage::BFloat16:
+      return IsBFloat16(v);
     case BrickStorage::Float32:
       return static_cast<double>(static_cast<float>(v)) == v || std::isnan(v);
     case BrickStorage::Int32:
@@ -565,6 +588,8 @@ void BuildBricksOf(BrickStorage type, const T* voxels, const VoxelGrid& grid, in
       return BuildBricks<std::int16_t>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
     case BrickStorage::Binary16:
       return BuildBricks<Binary16>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
+    case BrickStorage::BFloat16:
+      return BuildBricks<BFloat16>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
     case BrickStorage::Float32:
       return BuildBricks<float>(voxels, grid.Dims, threads, formats, round, s.Bricks, s.BrickBytes);
     case BrickStorage::Int32:

@@ -209,9 +209,12 @@ struct IntegrationSettings
 };
 
 // What the vector integrator's bricks store (PreparedScene::BrickType):
-// voxel types, and IEEE binary16 bit patterns (Binary16), which hold every
+// voxel types, IEEE binary16 bit patterns (Binary16), which hold every
 // number of the fp16 format (so that fp16's rounded 16-bit data, whose
-// largest values round to 65504 or infinity, stays 2 bytes a voxel).
+// largest values round to 65504 or infinity, stays 2 bytes a voxel), and
+// the upper halves of binary32 (BFloat16), which hold every float of at
+// most 8 significant bits (16-bit data rounded at p <= 8, where 65535
+// rounds to 65536).
 enum class BrickStorage : int
 {
   UInt8,
@@ -219,11 +222,16 @@ enum class BrickStorage : int
   UInt16,
   Int16,
   Binary16,
+  BFloat16,
   Float32,
   Int32,
   Float64
 };
 struct Binary16
+{
+  std::uint16_t Bits;
+};
+struct BFloat16
 {
   std::uint16_t Bits;
 };

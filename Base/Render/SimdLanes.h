@@ -153,6 +153,11 @@ struct Double4
     const Index x = _mm_and_si128(_mm_i32gather_epi32(reinterpret_cast<const int*>(base), i, 2), _mm_set1_epi32(0xFFFF));
     return _mm256_cvtps_pd(_mm_cvtph_ps(_mm_packus_epi32(x, x)));
   }
+  static PDVR_AVX2_INLINE R GatherVoxels(const BFloat16* base, Index i)
+  {
+    const Index x = _mm_i32gather_epi32(reinterpret_cast<const int*>(base), i, 2);
+    return _mm256_cvtps_pd(_mm_castsi128_ps(_mm_slli_epi32(x, 16))); // the upper half of a float
+  }
 };
 
 struct Float8
@@ -262,6 +267,11 @@ struct Float8
     // 4-7 in quadword 2.
     const Index packed = _mm256_permute4x64_epi64(_mm256_packus_epi32(x, x), 0x08);
     return _mm256_cvtph_ps(_mm256_castsi256_si128(packed));
+  }
+  static PDVR_AVX2_INLINE R GatherVoxels(const BFloat16* base, Index i)
+  {
+    const Index x = _mm256_i32gather_epi32(reinterpret_cast<const int*>(base), i, 2);
+    return _mm256_castsi256_ps(_mm256_slli_epi32(x, 16)); // the upper half of a float
   }
 };
 

@@ -477,6 +477,8 @@ PDVR_AVX2_INLINE void SimdIntegrator<V, Mode>::LoadCorners(const Location& at, s
       return GatherBrickCorners<V, std::int16_t>(bytes, o, c, j);
     case BrickStorage::Binary16:
       return GatherBrickCorners<V, Binary16>(bytes, o, c, j);
+    case BrickStorage::BFloat16:
+      return GatherBrickCorners<V, BFloat16>(bytes, o, c, j);
     case BrickStorage::Float32:
       return GatherBrickCorners<V, float>(bytes, o, c, j);
     default:

@@ -131,7 +131,7 @@ Preparation Prepare(const VolumeSamples& volume, const StageFormats& formats)
 
 const char* StorageName(BrickStorage s)
 {
-  const char* names[] = { "uint8", "int8", "uint16", "int16", "binary16", "float32", "int32", "float64" };
+  const char* names[] = { "uint8", "int8", "uint16", "int16", "binary16", "bfloat16", "float32", "int32", "float64" };
   return names[static_cast<int>(s)];
 }
 
@@ -214,16 +214,16 @@ int main()
     { "p = 40", StageFormats::Uniform(wide40) }, { "p = 53", StageFormats::Uniform(wide53) } };
   // The storages: the data's own type where the format holds it; where it
   // rounds, the narrowest that holds the rounded values (65535 rounds to
-  // 65536 at p = 8, to infinity in fp16: binary16 holds every fp16 number;
-  // 8-bit roundings of 16-bit integers and of small reals are binary16
-  // numbers too).
+  // 65536 at p = 8, a bfloat16 number, and to infinity in fp16: binary16
+  // holds every fp16 number; 8-bit roundings of 16-bit integers and of
+  // small reals are binary16 numbers too; of 32-bit integers, bfloat16).
   CheckType<std::uint8_t>("uint8", 0, 255, cases, { "uint8", "uint8", "uint8", "uint8", "uint8" });
   CheckType<std::int8_t>("int8", -128, 127, cases, { "int8", "int8", "int8", "int8", "int8" });
-  CheckType<std::uint16_t>("uint16", 0, 65535, cases, { "float32", "binary16", "uint16", "uint16", "uint16" });
+  CheckType<std::uint16_t>("uint16", 0, 65535, cases, { "bfloat16", "binary16", "uint16", "uint16", "uint16" });
   CheckType<std::int16_t>("int16", -32768, 32767, cases, { "binary16", "binary16", "int16", "int16", "int16" });
-  CheckType<std::uint32_t>("uint32", 0, 4294967295.0, cases, { nullptr, nullptr, "float32", "float64", "float64" });
+  CheckType<std::uint32_t>("uint32", 0, 4294967295.0, cases, { "bfloat16", nullptr, "float32", "float64", "float64" });
   CheckType<std::int32_t>("int32", -2147483648.0, 2147483647.0, cases,
-    { nullptr, nullptr, "float32", "int32", "int32" });
+    { "bfloat16", nullptr, "float32", "int32", "int32" });
   CheckType<float>("float32", -300.0, 700.0, cases, { "binary16", "binary16", "float32", "float32", "float32" });
   CheckType<double>("float64", -0.3, 0.7, cases, { "binary16", "binary16", "float32", "float64", "float64" });
   return PDVR_TEST_RESULT();
