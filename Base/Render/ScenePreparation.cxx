@@ -493,6 +493,42 @@ LoadedVoxels ScanLoadedVoxels(const T* voxels, const VoxelGrid& grid, const Stag
   return out;
 }
 
+// Whether format f holds every value of an 8- or 16-bit integer type
+// exactly (integers below 2^k in magnitude need p >= k and emax >= k): then
+// the voxels load as they are, into bricks of their own type, and out
+// gives that without a pass over them (Magnitude: the type's bound).
+bool HoldsEveryValueOf(VoxelType type, const NumberFormat& f, LoadedVoxels* out)
+{
+  int k = 0;
+  switch (type)
+  {
+    case VoxelType::UInt8:
+      k = 8;
+      out->Narrowest = BrickStorage::UInt8;
+      out->Magnitude = 255.0;
+      break;
+    case VoxelType::Int8:
+      k = 8;
+      out->Narrowest = BrickStorage::Int8;
+      out->Magnitude = 128.0;
+      break;
+    case VoxelType::UInt16:
+      k = 16;
+      out->Narrowest = BrickStorage::UInt16;
+      out->Magnitude = 65535.0;
+      break;
+    case VoxelType::Int16:
+      k = 16;
+      out->Narrowest = BrickStorage::Int16;
+      out->Magnitude = 32768.0;
+      break;
+    default:
+      return false;
+  }
+  out->Same = true;
+  return f.Precision >= k && f.EMax >= k;
+}
+
 // The limits of classification without overflow (see PreparedScene).
 struct ClassificationLimits
 {
@@ -700,7 +736,11 @@ std::string PrepareScene(const VolumeSamples& volume, const TransferFunctions& t
   // loads them (PreparedScene::RoundOnLoad); MPFR always rounds on load.
   const bool fast = s.Chosen == Backend::Fast;
   LoadedVoxels loaded;
-  if (fast)
+  if (fast && HoldsEveryValueOf(volume.Type, settings.Formats[Stage::Interpolation], &loaded))
+  {
+    s.VoxelMagnitude = loaded.Magnitude; // the type's bound: no pass over the voxels
+  }
+  else if (fast)
   {
     const bool round = s.Kernels[static_cast<int>(Stage::Interpolation)] != Kernel::NativeDouble;
     loaded = VisitVoxels(volume.Type, volume.Values,
