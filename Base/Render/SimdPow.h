@@ -37,6 +37,15 @@ struct PowApproximation
   __m256d Value, Bound, Valid;
 };
 
+// The inputs both approximations cover: 2^-1000 <= x < 2^1000 (positive,
+// normal, far from the ends), on the bits of x.
+PDVR_AVX2_INLINE __m256d CoveredInputs(__m256i xb)
+{
+  const __m256i lowest = _mm256_set1_epi64x(static_cast<long long>(23ull << 52) - 1); // below 2^-1000
+  const __m256i highest = _mm256_set1_epi64x(static_cast<long long>(2023ull << 52));  // 2^1000
+  return _mm256_castsi256_pd(_mm256_and_si256(_mm256_cmpgt_epi64(xb, lowest), _mm256_cmpgt_epi64(highest, xb)));
+}
+
 // a + b = s + err exactly (Knuth's TwoSum, any order of magnitudes).
 PDVR_AVX2_INLINE __m256d TwoSum(__m256d a, __m256d b, __m256d& err)
 {
@@ -51,11 +60,7 @@ PDVR_AVX2_INLINE PowApproximation ApproximatePow(__m256d x, double exponent)
   const __m256d one = _mm256_set1_pd(1.0);
   const __m256d e = _mm256_set1_pd(exponent);
   const __m256i xb = _mm256_castpd_si256(x);
-  // Covered: 2^-1000 <= x < 2^1000 (positive, normal, far from the ends).
-  const __m256i lowest = _mm256_set1_epi64x(static_cast<long long>(23ull << 52) - 1); // below 2^-1000
-  const __m256i highest = _mm256_set1_epi64x(static_cast<long long>(2023ull << 52));  // 2^1000
-  __m256d valid = _mm256_castsi256_pd(_mm256_and_si256(
-    _mm256_cmpgt_epi64(xb, lowest), _mm256_cmpgt_epi64(highest, xb)));
+  __m256d valid = CoveredInputs(xb);
 
   // x = 2^k m, exactly: m from the significand, k from the exponent field.
   const __m256i significand = _mm256_set1_epi64x(0x000FFFFFFFFFFFFFll);
@@ -234,10 +239,7 @@ PDVR_AVX2_INLINE WidePowApproximation ApproximatePowWide(__m256d x, double expon
   const __m256d half = _mm256_set1_pd(0.5);
   const __m256d e = _mm256_set1_pd(exponent);
   const __m256i xb = _mm256_castpd_si256(x);
-  const __m256i lowest = _mm256_set1_epi64x(static_cast<long long>(23ull << 52) - 1); // below 2^-1000
-  const __m256i highest = _mm256_set1_epi64x(static_cast<long long>(2023ull << 52));  // 2^1000
-  __m256d valid = _mm256_castsi256_pd(_mm256_and_si256(
-    _mm256_cmpgt_epi64(xb, lowest), _mm256_cmpgt_epi64(highest, xb)));
+  __m256d valid = CoveredInputs(xb);
 
   // x = 2^k m exactly, m in [1, 2); the top 7 bits of m's fraction pick i.
   const __m256i fraction = _mm256_set1_epi64x(0x000FFFFFFFFFFFFFll);

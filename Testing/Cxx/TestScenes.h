@@ -5,6 +5,7 @@
 
 #include "RayCastRenderer.h"
 
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -66,4 +67,26 @@ inline pdvr::RenderJob LatticeJob(const pdvr::RayGenerator& rays, const std::vec
   job.Settings.CorrectionDenominator = s;
   job.Width = job.Height = size;
   return job;
+}
+
+// A job's image (premultiplied RGBA, Width x Height), its statistics, and
+// whether it rendered (the reason is printed when not).
+struct RenderedImage
+{
+  std::vector<double> Image;
+  pdvr::RenderStatistics Stats;
+  bool Ok = false;
+};
+
+inline RenderedImage RenderJobImage(const pdvr::RenderJob& job)
+{
+  RenderedImage r;
+  r.Image.assign(4 * static_cast<size_t>(job.Width) * job.Height, 0.0);
+  const std::string err = pdvr::RenderImage(job, r.Image.data(), &r.Stats);
+  if (!err.empty())
+  {
+    std::printf("render failed: %s\n", err.c_str());
+  }
+  r.Ok = err.empty();
+  return r;
 }

@@ -52,12 +52,7 @@ Scene MarschnerLobbScene()
   return s;
 }
 
-struct Result
-{
-  std::vector<double> Image;
-  RenderStatistics Stats;
-  bool Ok = false;
-};
+using Result = RenderedImage;
 
 Result Render(const Scene& s, const StageFormats& formats, Backend backend, bool vectorized, bool skipping,
   int threads, double sv = 2.0)
@@ -82,15 +77,7 @@ Result Render(const Scene& s, const StageFormats& formats, Backend backend, bool
   job.Settings.EmptySpaceSkipping = skipping;
   job.Width = job.Height = size;
   job.Threads = threads;
-  Result r;
-  r.Image.assign(4 * static_cast<size_t>(size) * size, 0.0);
-  const std::string err = RenderImage(job, r.Image.data(), &r.Stats);
-  if (!err.empty())
-  {
-    std::printf("render failed: %s\n", err.c_str());
-  }
-  r.Ok = err.empty();
-  return r;
+  return RenderJobImage(job);
 }
 
 NumberFormat Named(const char* name)

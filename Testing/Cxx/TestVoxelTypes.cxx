@@ -51,12 +51,7 @@ std::vector<T> Lattice(double lo, double hi)
   return v;
 }
 
-struct Result
-{
-  std::vector<double> Image;
-  RenderStatistics Stats;
-  bool Ok = false;
-};
+using Result = RenderedImage;
 
 // A 40 x 40 view of the volume from (1, 1, 2); the transparent preset and
 // a colour ramp on [lo, hi].
@@ -96,15 +91,7 @@ Result Render(const VolumeSamples& volume, double lo, double hi, const StageForm
   job.Settings.EmptySpaceSkipping = skipping;
   job.Width = job.Height = size;
   job.Threads = 2;
-  Result r;
-  r.Image.assign(4 * static_cast<size_t>(size) * size, 0.0);
-  const std::string err = RenderImage(job, r.Image.data(), &r.Stats);
-  if (!err.empty())
-  {
-    std::printf("render failed: %s\n", err.c_str());
-  }
-  r.Ok = err.empty();
-  return r;
+  return RenderJobImage(job);
 }
 
 // The storage PrepareScene picks for the vector integrator, and whether it
