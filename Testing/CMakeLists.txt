@@ -72,7 +72,7 @@ if (PRECISIONDVR_MPIEXEC AND PRECISIONDVR_PVBATCH)
   precisiondvr_add_pvpython_test(NAME Python.landscape_mpi SCRIPT "${precisiondvr_py}/test_landscape_mpi.py" RANKS 2
     LABELS paraview mpi TIMEOUT 600 ENVIRONMENT "OMPI_MCA_rmaps_base_oversubscribe=1")
   # docs/plugin.md's client-server recipe as written: a pvserver of 2 ranks
-  # under xvfb-run renders the Precision Volume for a pvpython client; the
+  # under with-x-server renders the Precision Volume for a pvpython client; the
   # same server without an X server draws nothing of it.
   precisiondvr_add_pvpython_test(NAME Python.client_server SCRIPT "${precisiondvr_py}/test_client_server.py" DRIVER
     LABELS paraview mpi TIMEOUT 600 SKIP_RETURN_CODE 77)

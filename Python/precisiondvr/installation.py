@@ -5,6 +5,7 @@ PREFIX`) share one layout, so only paths relative to the prefix are recorded
 prefix moved elsewhere keeps working.
 
   PREFIX/bin/precision-dvr                       the launcher (command line)
+  PREFIX/libexec/PrecisionDVR/with-x-server      runs a command with an X server of its own
   PREFIX/lib/python3.X/site-packages/precisiondvr  this package
   PREFIX/lib/PrecisionDVR/PrecisionDVR/PrecisionDVR.so  the ParaView plugin
   PREFIX/share/PrecisionDVR/data                 the real volumes' default
@@ -20,6 +21,9 @@ PREFIX = os.path.normpath(os.path.join(PACKAGE_DIR, "..", _layout.PREFIX_FROM_PA
 
 PLUGIN = os.path.join(PREFIX, _layout.PLUGIN)
 COMMAND_LINE = os.path.join(PREFIX, _layout.COMMAND_LINE)
+# Runs a command with an X server of its own (the launcher's, beside it in
+# libexec: Python/launcher/with-x-server), e.g. a pvserver that must render.
+WITH_X_SERVER = os.path.join(PREFIX, "libexec", "PrecisionDVR", "with-x-server")
 DATA_DEFAULT = os.path.join(PREFIX, _layout.DATA)
 # Files shipped inside the package (the descriptor model of Data/).
 RESOURCES = os.path.join(PACKAGE_DIR, "resources")

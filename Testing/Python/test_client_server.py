@@ -1,7 +1,8 @@
 """The client-server recipe of docs/plugin.md works as written (issue 29,
 item 6): a pvserver of 2 MPI ranks started exactly as the docs say, under an
-X server of its own (`xvfb-run -a mpiexec -np 2 pvserver`, the plugin found
-through PV_PLUGIN_PATH), and a pvpython client that connects and shows the
+X server of its own (`PREFIX/libexec/PrecisionDVR/with-x-server mpiexec -np 2
+pvserver`, the plugin found through PV_PLUGIN_PATH), and a pvpython client
+that connects and shows the
 Wavelet as Precision Volume at p = 24: the server renders it (the volume's
 pixels are drawn, not only the outline the client draws when the server
 cannot render), and the same scene started without an X server draws
@@ -59,7 +60,7 @@ def drawn_share(png):
 
 
 def run(launcher, work, with_x):
-    """Starts the server (under xvfb-run or with no display at all),
+    """Starts the server (under with-x-server or with no display at all),
     connects the client; returns the client's exit status, the screenshot
     and the server's log."""
     from harness import check
@@ -70,7 +71,8 @@ def run(launcher, work, with_x):
     env.pop("DISPLAY", None)
     command = ["mpiexec", "-np", "2", "pvserver", "--server-port=%d" % port]
     if with_x:
-        command = ["xvfb-run", "-a"] + command
+        from precisiondvr import installation
+        command = [installation.WITH_X_SERVER] + command
     log_path = os.path.join(work, "pvserver-%s.log" % ("x" if with_x else "no-x"))
     log = open(log_path, "w")
     server = subprocess.Popen(command, env=env, stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
@@ -81,7 +83,7 @@ def run(launcher, work, with_x):
                 break
             time.sleep(0.5)
         listening = "Accepting connection" in open(log_path, errors="replace").read()
-        check(listening, "pvserver (%s) listens on port %d" % ("xvfb-run -a mpiexec -np 2" if with_x
+        check(listening, "pvserver (%s) listens on port %d" % ("with-x-server mpiexec -np 2" if with_x
                                                                else "mpiexec -np 2, no X server", port))
         if not listening:
             print(open(log_path, errors="replace").read())
@@ -114,7 +116,7 @@ def main():
     import tempfile
     from harness import check, finish
     launcher = sys.argv[1]
-    for tool in ("xvfb-run", "mpiexec", "pvserver"):
+    for tool in ("Xvfb", "mpiexec", "pvserver"):
         if not shutil.which(tool):
             print("SKIP: %s is not installed (scripts/setup.sh installs it)" % tool)
             sys.exit(77)
@@ -123,14 +125,14 @@ def main():
     check(status == 0, "the client connected and rendered (exit status %s)" % status)
     if status == 0:
         share = drawn_share(png)
-        check(share > 0.5, "with the server under xvfb-run the volume is drawn: %.0f%% of the centre" % (100 * share))
+        check(share > 0.5, "with the server under an X server the volume is drawn: %.0f%% of the centre" % (100 * share))
         check("require remote rendering" not in log, "the server rendered (no 'require remote rendering')")
     status, png, log = run(launcher, work, with_x=False)
     if status == 0:
         share = drawn_share(png)
         # The outline's lines alone cover about 5%.
         check(share < 0.25, "without an X server nothing of the volume is drawn (%.0f%% of the centre): "
-                            "why docs/plugin.md starts the server under xvfb-run" % (100 * share))
+                            "why docs/plugin.md starts the server with an X server" % (100 * share))
         check("require remote rendering" in log, "and the server says why: 'require remote rendering'")
     else:
         check(False, "the client against a server without X exited with %s" % status)
