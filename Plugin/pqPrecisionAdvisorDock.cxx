@@ -180,10 +180,11 @@ void pqPrecisionAdvisorDock::renderAdvice()
                              .arg(scene.Dimensions[1])
                              .arg(scene.Dimensions[2])
                              .arg(scene.RayLength)
-                             .arg(scene.SamplesPerVoxel)
-                             .arg(scene.Kind == pqPrecisionAdvisorScene::PRECISION_VOLUME
-                                 ? QString()
-                                 : tr(" (s is the Precision Volume's; here the default)")));
+                             .arg(scene.StockSampling ? QString::number(scene.SamplesPerVoxel, 'g', 4)
+                                                      : QString::number(scene.SamplesPerVoxel, 'g', 6))
+                             .arg(scene.Kind != pqPrecisionAdvisorScene::PRECISION_VOLUME
+                                 ? tr(" (s is the Precision Volume's; here the default)")
+                                 : scene.StockSampling ? tr(" (the stock Volume's sample distance)") : QString()));
   }
   const QString form = this->Model->modelForm();
   ui.ModelForm->setCurrentIndex(form == QLatin1String("paper") ? 1 : 0);

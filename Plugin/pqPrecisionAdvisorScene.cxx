@@ -172,6 +172,7 @@ pqPrecisionAdvisorScene pqPrecisionAdvisorScene::Of(pqDataRepresentation* repr)
       const double stillS = vtkSMPropertyHelper(still).GetAsDouble();
       if (stillS > 0.0)
       {
+        s.StockSampling = s.SamplesPerVoxel == 0.0;
         s.SamplesPerVoxel = stillS;
       }
     }

@@ -49,6 +49,9 @@ public:
   int Dimensions[3] = { 0, 0, 0 };
   double RayLength = 0.0; // l: the largest dimension
   double SamplesPerVoxel = 2.0;
+  // SamplesPerVoxel is the stock Volume's still-frame distance (the
+  // representation's Samples Per Voxel is 0), in samples per voxel.
+  bool StockSampling = false;
   bool RemoteServer = false;
   /**
    * The settings the precision study (the fit, Compare) refuses for this

@@ -41,6 +41,7 @@ if os.environ.get("PDVR_GUI_PANEL") and "error" not in result:
     try:
         rep.Format = "fp16"
         rep.CompositingFormat = "fp16"  # a stage format: disables CompositingPrecision
+        rep.SamplesPerVoxel = 0.0  # the representation's default: the stock Volume's distance
         simple.Render(view)
         result["format"] = rep.SMProxy.GetProperty("Format").GetElement(0)
     except Exception:

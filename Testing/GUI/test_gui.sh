@@ -135,5 +135,11 @@ text = s.get("effective_precisions", "")
 expected = ("position 11, interpolation 11, classification 11, correction 11, compositing 11, shading 11 (fp16)")
 check(text == expected, "the panel shows the effective p of each stage: %r" % text)
 check("EffectivePrecisions" in w and w["EffectivePrecisions"]["visible"], "the effective-p line is shown")
+# Samples Per Voxel 0 (the default): the dock takes the still frame's s, the
+# stock Volume's distance on this 40^3 volume (5.067 per voxel; Python.plugin
+# and Python.matches_stock_volume check the distance itself).
+a = json.load(open(sys.argv[2]))["sections"].get("advisor", {}) if os.path.exists(sys.argv[2]) else {}
+check(5.06 < (a.get("samples_per_voxel") or 0) < 5.08,
+      "with Samples Per Voxel 0 the advisor dock sees the stock distance's s = %s" % a.get("samples_per_voxel"))
 finish("test_gui panel")
 PY
