@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <array>
+#if PDVR_HAVE_AVX2_INTEGRATOR
+#include <cpuid.h>
+#endif
 #include <atomic>
 #include <memory>
 
@@ -38,7 +41,11 @@ bool VectorPowEnabled()
 #if PDVR_HAVE_AVX2_INTEGRATOR
 bool SimdIntegratorAvailable()
 {
-  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("f16c");
+  // F16C (the binary16 bricks) by CPUID leaf 1, ECX bit 29: clang's
+  // __builtin_cpu_supports does not know "f16c" (the fuzz build is clang's).
+  unsigned eax = 0, ebx = 0, ecx = 0, edx = 0;
+  const bool f16c = __get_cpuid(1, &eax, &ebx, &ecx, &edx) && (ecx & bit_F16C) != 0;
+  return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && f16c;
 }
 
 namespace
